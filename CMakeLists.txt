@@ -1,0 +1,65 @@
+# graindamp: granular damping of plate bending vibration (DEM coupled to plate models).
+#
+# Dependencies come from Debian 12 packages only (scripts/install-dependencies):
+# deal.II 9.4 (with PETSc, SLEPc, UMFPACK, MPI), Eigen3, FFTW3, GoogleTest, Google Benchmark.
+cmake_minimum_required(VERSION 3.18)
+project(graindamp VERSION 0.1 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
+
+option(GRAINDAMP_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+
+find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
+include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii / deal.ii.g
+if(NOT DEAL_II_WITH_PETSC OR NOT DEAL_II_WITH_SLEPC)
+  message(FATAL_ERROR "graindamp needs deal.II built with PETSc and SLEPc (Debian's libdeal.ii-dev is).")
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(FFTW3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark QUIET)
+include(FindMatplotlibPython)
+find_matplotlib_python(GRAINDAMP_PYTHON)
+
+# Flags for graindamp's own code. deal.II's flags are only applied to the few
+# files that include deal.II (see graindamp_use_deal_ii below).
+set(GRAINDAMP_OPT_FLAGS -O3 -fno-math-errno)
+if(GRAINDAMP_NATIVE)
+  list(APPEND GRAINDAMP_OPT_FLAGS -march=native)
+endif()
+add_library(graindamp_flags INTERFACE)
+target_compile_options(graindamp_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
+  $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}> -fopenmp-simd)
+target_compile_definitions(graindamp_flags INTERFACE
+  GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")
+target_include_directories(graindamp_flags INTERFACE ${CMAKE_SOURCE_DIR})
+
+# Link a target against the release build of deal.II (headers, definitions, library).
+function(graindamp_use_deal_ii target)
+  target_include_directories(${target} SYSTEM PRIVATE ${DEAL_II_INCLUDE_DIRS})
+  target_compile_definitions(${target} PRIVATE ${DEAL_II_USER_DEFINITIONS} ${DEAL_II_USER_DEFINITIONS_RELEASE})
+  target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_RELEASE})
+endfunction()
+
+add_subdirectory(src)
+add_subdirectory(fdtd)
+
+# Every executable links the object libraries directly (objects are not passed on
+# transitively), so every backend and contact law registers itself.
+function(graindamp_link target)
+  target_link_libraries(${target} PRIVATE graindamp_core graindamp_fdtd graindamp_flags)
+endfunction()
+
+add_executable(graindamp src/main.cc)
+graindamp_link(graindamp)
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(validation)

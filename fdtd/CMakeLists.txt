@@ -1,0 +1,2 @@
+# FDTD plate backend
+add_library(graindamp_fdtd INTERFACE)

@@ -1,0 +1,28 @@
+# Core: scene and parameters, DEM, plate interface and the rigid floor, coupling driver,
+# excitation, sensors, spectra, output, command line.
+add_library(graindamp_core OBJECT
+  cli.cc
+  container.cc
+  contact_law.cc
+  coupled_simulation.cc
+  csv_table.cc
+  dem.cc
+  excitation.cc
+  hertz_mindlin_contact.cc
+  json_writer.cc
+  neighbour_list.cc
+  parameters.cc
+  particle_arrangement.cc
+  particle_parameters.cc
+  plate_model.cc
+  progress.cc
+  restitution.cc
+  results_writer.cc
+  rigid_floor.cc
+  scene.cc
+  sensors.cc
+  spectra.cc
+  text.cc
+  time_step.cc)
+target_link_libraries(graindamp_core PUBLIC graindamp_flags Eigen3::Eigen FFTW3::fftw3)
+graindamp_use_deal_ii(graindamp_core)

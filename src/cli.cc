@@ -1,0 +1,135 @@
+#include "src/cli.h"
+
+#include "src/coupled_simulation.h"
+#include "src/errors.h"
+#include "src/parameters.h"
+#include "src/results_writer.h"
+#include "src/scene.h"
+
+#include <exception>
+#include <filesystem>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  namespace
+  {
+    constexpr int exit_input_error = 2;
+    constexpr int exit_blow_up     = 3;
+
+    const char *usage =
+      "usage:\n"
+      "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
+      "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
+      "  graindamp parameters [--json] [--set ...]\n"
+      "      print the documented template of every scene parameter\n"
+      "exit status: 0 success, 2 input not accepted, 3 numerical blow-up\n";
+
+    struct Options
+    {
+      std::string              command, scene, output;
+      std::vector<std::string> overrides;
+      bool                     json = false;
+    };
+
+    Options parse_options(int argc, char **argv)
+    {
+      Options o;
+      std::vector<std::string> args(argv + 1, argv + argc);
+      if (args.empty())
+        throw InputError("command", "", "run or parameters\n" + std::string(usage));
+      o.command = args[0];
+      for (std::size_t k = 1; k < args.size(); ++k)
+        {
+          const std::string &a = args[k];
+          auto               next = [&](const std::string &option) {
+            if (k + 1 >= args.size())
+              throw InputError(option, "", "a value after " + option);
+            return args[++k];
+          };
+          if (a == "--set")
+            o.overrides.push_back(next(a));
+          else if (a.rfind("--set=", 0) == 0)
+            o.overrides.push_back(a.substr(6));
+          else if (a == "--output")
+            o.output = next(a);
+          else if (a.rfind("--output=", 0) == 0)
+            o.output = a.substr(9);
+          else if (a == "--json")
+            o.json = true;
+          else if (!a.empty() && a[0] != '-' && o.scene.empty())
+            o.scene = a;
+          else
+            throw InputError("option", a, "SCENE, --set \"Section/Name=value\", --output DIR or --json");
+        }
+      return o;
+    }
+
+    int run(const Options &o, ParameterSet &parameters)
+    {
+      if (o.scene.empty())
+        throw InputError("SCENE", "", "a scene file (.prm or .json) after 'run'");
+      parameters.read_file(o.scene);
+      for (const auto &assignment : o.overrides)
+        parameters.apply_override(assignment);
+      const Scene       scene = Scene::parse(parameters, o.scene);
+      const std::string folder =
+        !o.output.empty() ? o.output
+                          : (!scene.output.directory.empty() ? scene.output.directory
+                                                             : "results/" + scene.name);
+      CoupledSimulation simulation(scene, parameters);
+      std::filesystem::create_directories(folder);
+      const RunResult result = simulation.simulate(folder + "/particles.csv");
+      write_results(folder, scene, parameters, simulation, result);
+      if (result.status != "ok")
+        {
+          std::cerr << "graindamp: numerical blow-up: " << result.message
+                    << "\ngraindamp: the results up to then are in " << folder << "\n";
+          return exit_blow_up;
+        }
+      std::cerr << "graindamp: " << result.steps << " steps of " << result.time_step.time_step_s
+                << " s in " << result.wall_time_s << " s (after " << result.settle_steps
+                << " settling steps); energy balance error " << result.energy.balance_error()
+                << "; results in " << folder << "\n";
+      return 0;
+    }
+  } // namespace
+
+  int run_command_line(int argc, char **argv)
+  {
+    try
+      {
+        const Options o = parse_options(argc, argv);
+        ParameterSet  parameters;
+        Scene::declare_parameters(parameters);
+        if (o.command == "run")
+          return run(o, parameters);
+        if (o.command == "parameters")
+          {
+            for (const auto &assignment : o.overrides)
+              parameters.apply_override(assignment);
+            parameters.print_template(std::cout, o.json);
+            return 0;
+          }
+        if (o.command == "help" || o.command == "--help" || o.command == "-h")
+          {
+            std::cout << usage;
+            return 0;
+          }
+        throw InputError("command", o.command, "run or parameters\n" + std::string(usage));
+      }
+    catch (const InputError &e)
+      {
+        std::cerr << "graindamp: error: " << e.what() << "\n";
+        return exit_input_error;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "graindamp: internal error: " << e.what() << "\n";
+        return 1;
+      }
+  }
+} // namespace graindamp

@@ -1,0 +1,513 @@
+#include "src/dem.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace graindamp
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+    double seconds_since(const Clock::time_point start)
+    {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    }
+
+    // A particle this far below the plate's mid-surface has fallen off the scene.
+    constexpr double lost_below_m = -1.0;
+
+    std::unique_ptr<ContactLaw> make_law(const std::string &name, const ContactPairProperties &pair)
+    {
+      const auto &entry = ContactLawRegistry::instance().find(name, "Particles/Contact law");
+      return entry.create(ParameterSection(nullptr, "Particles"), pair);
+    }
+
+    // 1/E* contribution of one body; a rigid body contributes nothing.
+    double compliance(const double modulus, const double factor)
+    {
+      return std::isinf(modulus) ? 0.0 : factor / modulus;
+    }
+  } // namespace
+
+  ContactPairProperties particle_pair_properties(const ParticleParameters &s)
+  {
+    const double nu = s.poissons_ratio;
+    return {1.0 / (2.0 * (1 - nu * nu) / s.youngs_modulus_Pa),
+            1.0 / (2.0 * (2 - nu) / s.shear_modulus_Pa),
+            0.5 * s.radius_m,
+            0.5 * s.mass_kg(),
+            s.damping_pp,
+            s.restitution_pp,
+            s.friction};
+  }
+
+  ContactPairProperties boundary_pair_properties(const ParticleParameters &s,
+                                                 const BoundaryMaterial   &b)
+  {
+    const double nu = s.poissons_ratio, nb = b.poissons_ratio;
+    return {1.0 / ((1 - nu * nu) / s.youngs_modulus_Pa + compliance(b.youngs_modulus_Pa, 1 - nb * nb)),
+            1.0 / ((2 - nu) / s.shear_modulus_Pa + compliance(b.shear_modulus_Pa, 2 - nb)),
+            s.radius_m,
+            s.mass_kg(),
+            s.damping_boundary,
+            s.restitution_boundary,
+            s.friction};
+  }
+
+  DemModel::DemModel(const ParticleParameters &species,
+                     const BoundaryMaterial   &boundary,
+                     const ContainerGeometry  &container,
+                     const double              gravity,
+                     const std::vector<Vec3>  &positions)
+    : species_(species)
+    , container_(container)
+    , gravity_(gravity)
+    , radius_(species.radius_m)
+    , mass_(species.mass_kg())
+    , inertia_(species.moment_of_inertia_kg_m2())
+    , particle_law_(make_law(species.contact_law, particle_pair_properties(species)))
+    , boundary_law_(make_law(species.contact_law, boundary_pair_properties(species, boundary)))
+    , skin_(0.2 * species.radius_m)
+  {
+    p_.resize(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i)
+      {
+        p_.id[i] = static_cast<long>(i);
+        p_.x[i] = positions[i].x, p_.y[i] = positions[i].y, p_.z[i] = positions[i].z;
+      }
+    boundary_history_.assign(boundary_count * p_.size(), ContactHistory{0, 0, 0, 0});
+    boundary_active_.assign(p_.size(), 0);
+  }
+
+  // ------------------------------------------------------------------ forces
+
+  void DemModel::compute_forces(const PlateModel &plate, std::vector<PointLoad> &loads)
+  {
+    auto start = Clock::now();
+    update_neighbours();
+    timings_.neighbour_s += seconds_since(start);
+
+    start = Clock::now();
+    add_body_forces();
+    particle_particle_contacts();
+    boundary_contacts(plate, loads);
+    ++stats_.steps;
+    timings_.contacts_s += seconds_since(start);
+  }
+
+  void DemModel::update_neighbours()
+  {
+    if (!neighbours_.needs_rebuild(p_))
+      return;
+    drop_lost_particles();
+    neighbours_.build(p_, 2 * radius_ + skin_, skin_);
+  }
+
+  void DemModel::drop_lost_particles()
+  {
+    const std::size_t n = p_.size();
+    std::vector<int>  new_index(n, -1);
+    std::size_t       kept = 0;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        if (p_.z[i] < lost_below_m || !std::isfinite(p_.z[i]))
+          {
+            // Its energy leaves the scene with it.
+            const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+            const double w2 = p_.wx[i] * p_.wx[i] + p_.wy[i] * p_.wy[i] + p_.wz[i] * p_.wz[i];
+            lost_energy_ += 0.5 * mass_ * v2 + 0.5 * inertia_ * w2 + mass_ * gravity_ * p_.z[i];
+            ++lost_count_;
+            continue;
+          }
+        for (int b = 0; b < boundary_count; ++b)
+          boundary_history_[kept * boundary_count + b] = boundary_history_[i * boundary_count + b];
+        boundary_active_[kept] = boundary_active_[i];
+        if (kept != i)
+          p_.move(i, kept);
+        new_index[i] = static_cast<int>(kept++);
+      }
+    if (kept == n)
+      return;
+    p_.resize(kept);
+    boundary_history_.resize(kept * boundary_count);
+    boundary_active_.resize(kept);
+    neighbours_.renumber(new_index);
+  }
+
+  void DemModel::add_body_forces()
+  {
+    const std::size_t n = p_.size();
+    const double      weight = mass_ * gravity_;
+    const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        p_.fx[i] = -drag * p_.vx[i];
+        p_.fy[i] = -drag * p_.vy[i];
+        p_.fz[i] = -drag * p_.vz[i] - weight;
+        p_.tx[i] = -spin_drag * p_.wx[i];
+        p_.ty[i] = -spin_drag * p_.wy[i];
+        p_.tz[i] = -spin_drag * p_.wz[i];
+      }
+  }
+
+  void DemModel::particle_particle_contacts()
+  {
+    ContactBatch &b = pp_batch_;
+    const double  touch = 2 * radius_, touch2 = touch * touch;
+    const int *__restrict owner   = neighbours_.owner.data();
+    const int *__restrict partner = neighbours_.partner.data();
+    ContactHistory *__restrict hist = neighbours_.history.data();
+    unsigned char *__restrict touching = neighbours_.touching.data();
+    const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
+
+    // 1. Which listed pairs touch (a flat, vectorised pass), then the touching ones in a
+    //    compact list; the history of pairs that stopped touching goes.
+    const std::size_t listed = neighbours_.partner.size();
+    pp_i_.resize(listed), pp_j_.resize(listed), pp_slot_.resize(listed), pp_touch_.resize(listed);
+    unsigned char *__restrict now = pp_touch_.data();
+#pragma omp simd
+    for (std::size_t s = 0; s < listed; ++s)
+      {
+        const int    i = owner[s], j = partner[s];
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        now[s] = dx * dx + dy * dy + dz * dz < touch2;
+      }
+    int *__restrict ci = pp_i_.data(), *__restrict cj = pp_j_.data(), *__restrict cs = pp_slot_.data();
+    std::size_t count = 0;
+    for (std::size_t s = 0; s < listed; ++s)
+      {
+        if (now[s])
+          {
+            ci[count] = owner[s], cj[count] = partner[s], cs[count] = static_cast<int>(s);
+            ++count;
+          }
+        else if (touching[s])
+          {
+            dissipated_ += hist[s][3]; // what the ended contact still held
+            hist[s]     = ContactHistory{0, 0, 0, 0};
+          }
+        touching[s] = now[s];
+      }
+    b.clear();
+    b.resize(count);
+
+    // 2. Their geometry and the relative velocity of the contact points,
+    //    v_i - v_j - lever (w_i + w_j) x n, with lever = r - delta/2.
+    const double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
+    const double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
+    double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(), *__restrict bnz = b.nz.data();
+    double *__restrict bvx = b.vx.data(), *__restrict bvy = b.vy.data(), *__restrict bvz = b.vz.data();
+    double *__restrict bov = b.overlap.data();
+    double *__restrict bhx = b.hx.data(), *__restrict bhy = b.hy.data(), *__restrict bhz = b.hz.data(),
+                       *__restrict bhe = b.he.data();
+    const double radius       = radius_;
+    double       max_approach = stats_.max_approach_speed_m_s;
+#pragma omp simd reduction(max : max_approach)
+    for (std::size_t k = 0; k < count; ++k)
+      {
+        const int    i = ci[k], j = cj[k];
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
+        const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+        const double overlap = touch - dist, lever = radius - 0.5 * overlap;
+        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+        const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
+        const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
+        const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
+        bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
+        bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
+        max_approach = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
+        const ContactHistory &h = hist[cs[k]];
+        bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
+      }
+    stats_.max_approach_speed_m_s = max_approach;
+
+    particle_law_->compute(b, dt_);
+
+    // 3. Equal and opposite forces; both spheres feel the torque -lever n x f.
+    double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(), *__restrict fz = p_.fz.data();
+    double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(), *__restrict tz = p_.tz.data();
+    const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(), *__restrict bfz = b.fz.data();
+    for (std::size_t k = 0; k < count; ++k)
+      {
+        const int    i = ci[k], j = cj[k];
+        const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
+        const double lever = radius - 0.5 * bov[k];
+        const double qx = -lever * (bny[k] * gz - bnz[k] * gy);
+        const double qy = -lever * (bnz[k] * gx - bnx[k] * gz);
+        const double qz = -lever * (bnx[k] * gy - bny[k] * gx);
+        fx[i] += gx, fy[i] += gy, fz[i] += gz;
+        fx[j] -= gx, fy[j] -= gy, fz[j] -= gz;
+        tx[i] += qx, ty[i] += qy, tz[i] += qz;
+        tx[j] += qx, ty[j] += qy, tz[j] += qz;
+        hist[cs[k]] = ContactHistory{bhx[k], bhy[k], bhz[k], bhe[k]};
+      }
+    contact_energy_ = b.elastic_energy_J;
+    stats_.particle_particle += static_cast<double>(count);
+    stats_.max_particle_particle = std::max(stats_.max_particle_particle, static_cast<long>(count));
+    stats_.max_overlap_m = std::max(stats_.max_overlap_m, b.max_overlap_m);
+  }
+
+  void DemModel::push_boundary_contact(const std::size_t i, const int boundary, const double nx,
+                                       const double ny, const double nz, const double overlap,
+                                       const double surface_velocity, const SurfacePoint &point)
+  {
+    touched_[i] |= static_cast<unsigned char>(1u << boundary);
+    bd_points_.push_back(point);
+    ContactBatch  &b     = boundary_batch_;
+    const double   lever = radius_ - overlap;
+    ContactHistory &h    = boundary_history_[i * boundary_count + boundary];
+    const std::size_t k  = b.push();
+    b.nx[k] = nx, b.ny[k] = ny, b.nz[k] = nz, b.overlap[k] = overlap;
+    // Contact point velocity v + w x (-lever n), relative to the boundary's (0, 0, w_dot).
+    b.vx[k] = p_.vx[i] - lever * (p_.wy[i] * nz - p_.wz[i] * ny);
+    b.vy[k] = p_.vy[i] - lever * (p_.wz[i] * nx - p_.wx[i] * nz);
+    b.vz[k] = p_.vz[i] - lever * (p_.wx[i] * ny - p_.wy[i] * nx) - surface_velocity;
+    b.hx[k] = h[0], b.hy[k] = h[1], b.hz[k] = h[2], b.he[k] = h[3];
+    stats_.max_approach_speed_m_s =
+      std::max(stats_.max_approach_speed_m_s, -(b.vx[k] * nx + b.vy[k] * ny + b.vz[k] * nz));
+    bd_i_.push_back(static_cast<int>(i));
+    bd_kind_.push_back(boundary);
+    bd_lever_.push_back(lever);
+    bd_surface_velocity_.push_back(surface_velocity);
+  }
+
+  void DemModel::boundary_contacts(const PlateModel &plate, std::vector<PointLoad> &loads)
+  {
+    ContactBatch &b = boundary_batch_;
+    b.clear();
+    bd_i_.clear(), bd_kind_.clear(), bd_lever_.clear(), bd_surface_velocity_.clear();
+    bd_points_.clear();
+    const std::size_t n = p_.size();
+    const double      r = radius_;
+    touched_.assign(n, 0);
+
+    // Floor and lid: only particles that can reach the surface (or the lid above it)
+    // need the plate's surface under them.
+    const auto [lowest, highest] = plate.surface_height_range();
+    floor_points_.clear(), floor_index_.clear();
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const bool near_floor = p_.z[i] - r < highest;
+        const bool near_lid   = container_.present && p_.z[i] + r > lowest + container_.height_m;
+        if (near_floor || near_lid)
+          {
+            floor_points_.push_back({p_.x[i], p_.y[i]});
+            floor_index_.push_back(static_cast<int>(i));
+          }
+      }
+    auto sampling = Clock::now();
+    plate.surface(floor_points_, floor_states_);
+    timings_.coupling_s += seconds_since(sampling);
+    for (std::size_t k = 0; k < floor_index_.size(); ++k)
+      {
+        const std::size_t   i = floor_index_[k];
+        const SurfaceState &s = floor_states_[k];
+        if (!std::isfinite(s.height_m))
+          continue; // off the plate
+        // Distance of the centre from the tangent plane, normal (-w_x, -w_y, 1)/|.|.
+        const double norm    = 1.0 / std::sqrt(1.0 + s.slope_x * s.slope_x + s.slope_y * s.slope_y);
+        const double overlap = r - (p_.z[i] - s.height_m) * norm;
+        if (overlap > 0)
+          push_boundary_contact(i, floor, -s.slope_x * norm, -s.slope_y * norm, norm, overlap,
+                                s.velocity_m_s, floor_points_[k]);
+        const double lid_overlap = r - (s.height_m + container_.height_m - p_.z[i]);
+        if (container_.present && lid_overlap > 0)
+          push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_points_[k]);
+      }
+
+    // Walls: they ride on the plate at their foot, below the contact.
+    if (container_.present)
+      {
+        const std::size_t first_wall_contact = b.size;
+        foot_points_.clear(), walls_.clear();
+        for (std::size_t i = 0; i < n; ++i)
+          {
+            const double x = p_.x[i], y = p_.y[i];
+            const double to_x_min = r - (x - container_.x_min_m), to_x_max = r - (container_.x_max_m - x);
+            const double to_y_min = r - (y - container_.y_min_m), to_y_max = r - (container_.y_max_m - y);
+            if (std::max(std::max(to_x_min, to_x_max), std::max(to_y_min, to_y_max)) <= 0)
+              continue;
+            if (to_x_min > 0)
+              walls_.push_back({i, wall_x_min, 1, 0, to_x_min}), foot_points_.push_back({container_.x_min_m, y});
+            if (to_x_max > 0)
+              walls_.push_back({i, wall_x_max, -1, 0, to_x_max}), foot_points_.push_back({container_.x_max_m, y});
+            if (to_y_min > 0)
+              walls_.push_back({i, wall_y_min, 0, 1, to_y_min}), foot_points_.push_back({x, container_.y_min_m});
+            if (to_y_max > 0)
+              walls_.push_back({i, wall_y_max, 0, -1, to_y_max}), foot_points_.push_back({x, container_.y_max_m});
+          }
+        sampling = Clock::now();
+        plate.surface(foot_points_, foot_states_);
+        timings_.coupling_s += seconds_since(sampling);
+        for (std::size_t k = 0; k < walls_.size(); ++k)
+          push_boundary_contact(walls_[k].i, walls_[k].wall, walls_[k].nx, walls_[k].ny, 0,
+                                walls_[k].overlap, foot_states_[k].velocity_m_s, foot_points_[k]);
+        stats_.particle_wall += static_cast<double>(b.size - first_wall_contact);
+        stats_.max_particle_wall =
+          std::max(stats_.max_particle_wall, static_cast<long>(b.size - first_wall_contact));
+      }
+
+    // Contacts that ended since the last step: their history goes, with what it stored.
+    for (std::size_t i = 0; i < n; ++i)
+      if (boundary_active_[i] & ~touched_[i])
+        for (int boundary = 0; boundary < boundary_count; ++boundary)
+          if ((boundary_active_[i] & ~touched_[i]) & (1u << boundary))
+            {
+              ContactHistory &h = boundary_history_[i * boundary_count + boundary];
+              dissipated_ += h[3];
+              h = ContactHistory{0, 0, 0, 0};
+            }
+    boundary_active_.swap(touched_);
+
+    boundary_law_->compute(b, dt_);
+
+    long floor_contacts = 0;
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const int    i = bd_i_[k];
+        const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k], lever = bd_lever_[k];
+        p_.fx[i] += fx, p_.fy[i] += fy, p_.fz[i] += fz;
+        p_.tx[i] += -lever * (b.ny[k] * fz - b.nz[k] * fy);
+        p_.ty[i] += -lever * (b.nz[k] * fx - b.nx[k] * fz);
+        p_.tz[i] += -lever * (b.nx[k] * fy - b.ny[k] * fx);
+        boundary_history_[i * boundary_count + bd_kind_[k]] =
+          ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
+        // The plate carries the vertical reaction where the contact stands on it.
+        loads.push_back({bd_points_[k].x_m, bd_points_[k].y_m, -fz});
+        floor_contacts += bd_kind_[k] == floor;
+      }
+    contact_energy_ += b.elastic_energy_J;
+    stats_.particle_plate += static_cast<double>(floor_contacts);
+    stats_.max_particle_plate = std::max(stats_.max_particle_plate, floor_contacts);
+    stats_.max_overlap_m = std::max(stats_.max_overlap_m, b.max_overlap_m);
+  }
+
+  // ------------------------------------------------------------- integration
+
+  void DemModel::advance(const PlateModel &plate)
+  {
+    const auto        start = Clock::now();
+    const std::size_t n     = p_.size();
+    const double      dt = dt_, inv_m = 1.0 / mass_, inv_i = 1.0 / inertia_;
+    double            speed2 = 0, spin2 = 0, height = 0, drag_work = 0;
+    double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
+    double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
+    double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
+    const double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(), *__restrict fz = p_.fz.data();
+    const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(), *__restrict tz = p_.tz.data();
+#pragma omp simd reduction(+ : speed2, spin2, height, drag_work)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double ux = vx[i], uy = vy[i], uz = vz[i], ox = wx[i], oy = wy[i], oz = wz[i];
+        vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
+        wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
+        height += z[i];
+        x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
+        // Kinetic energy at the integer level n from the centred velocity.
+        const double ax = ux + vx[i], ay = uy + vy[i], az = uz + vz[i];
+        const double bx = ox + wx[i], by = oy + wy[i], bz = oz + wz[i];
+        speed2 += 0.25 * (ax * ax + ay * ay + az * az);
+        spin2 += 0.25 * (bx * bx + by * by + bz * bz);
+        // Work of the settling drag -c m u (u = v^{n-1/2}) over the centred velocity.
+        drag_work += mass_ * (ux * ax + uy * ay + uz * az) + inertia_ * (ox * bx + oy * by + oz * bz);
+      }
+    kinetic_       = 0.5 * mass_ * speed2 + 0.5 * inertia_ * spin2;
+    gravitational_ = mass_ * gravity_ * height;
+    dissipated_ += 0.5 * settling_damping_ * drag_work * dt;
+    timings_.integration_s += seconds_since(start);
+
+    const auto accounting = Clock::now();
+    account_contact_work(plate);
+    timings_.contacts_s += seconds_since(accounting);
+  }
+
+  void DemModel::account_contact_work(const PlateModel &plate)
+  {
+    // The dissipation of one contact over the step, from the centred relative velocity
+    // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
+    // tangential work that the tangential element did not store.
+    const double dt = dt_;
+    auto dissipation = [dt](const ContactBatch &b, const std::size_t k, const double vx,
+                            const double vy, const double vz) {
+      const double nx = b.nx[k], ny = b.ny[k], nz = b.nz[k];
+      const double vn = vx * nx + vy * ny + vz * nz;
+      const double fn = b.fx[k] * nx + b.fy[k] * ny + b.fz[k] * nz;
+      const double ftx = b.fx[k] - fn * nx, fty = b.fy[k] - fn * ny, ftz = b.fz[k] - fn * nz;
+      const double tangential_work = -(ftx * vx + fty * vy + ftz * vz) * dt; // f_t . v_n = 0
+      return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
+    };
+
+    double             dissipated = 0;
+    const ContactBatch &pp        = pp_batch_;
+    const int *__restrict ci = pp_i_.data(), *__restrict cj = pp_j_.data();
+    const double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
+    const double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
+    const double radius = radius_;
+#pragma omp simd reduction(+ : dissipated)
+    for (std::size_t k = 0; k < pp.size; ++k)
+      {
+        const int    i = ci[k], j = cj[k];
+        const double lever = radius - 0.5 * pp.overlap[k];
+        const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
+        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+        const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
+        const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
+        const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
+        dissipated += dissipation(pp, k, 0.5 * (pp.vx[k] + ux), 0.5 * (pp.vy[k] + uy),
+                                  0.5 * (pp.vz[k] + uz));
+      }
+
+    const ContactBatch &bd = boundary_batch_;
+    if (bd.size > 0)
+      plate.response(bd_points_, bd_response_);
+    for (std::size_t k = 0; k < bd.size; ++k)
+      {
+        const int    i = bd_i_[k];
+        const double lever = bd_lever_[k];
+        const double nx = bd.nx[k], ny = bd.ny[k], nz = bd.nz[k];
+        const double ux = p_.vx[i] - lever * (p_.wy[i] * nz - p_.wz[i] * ny);
+        const double uy = p_.vy[i] - lever * (p_.wz[i] * nx - p_.wx[i] * nz);
+        const double uz = p_.vz[i] - lever * (p_.wx[i] * ny - p_.wy[i] * nx);
+        // The force saw the surface velocity bd_surface_velocity_; the work uses the
+        // plate's centred velocity at the same time level.
+        const double surface_then = bd_surface_velocity_[k], surface = bd_response_[k].velocity_m_s;
+        dissipated += dissipation(bd, k, 0.5 * (bd.vx[k] + ux), 0.5 * (bd.vy[k] + uy),
+                                  0.5 * (bd.vz[k] + surface_then + uz) - surface);
+      }
+    dissipated_ += dissipated;
+  }
+
+  // ----------------------------------------------------------------- energies
+
+  DemEnergies DemModel::energies() const
+  {
+    DemEnergies e;
+    e.kinetic_J       = kinetic_;
+    e.gravitational_J = gravitational_;
+    e.contact_J       = contact_energy_;
+    e.dissipated_J    = dissipated_;
+    e.lost_J          = lost_energy_;
+    return e;
+  }
+
+  void DemModel::reset_energy_accounts()
+  {
+    dissipated_  = 0;
+    lost_energy_ = 0;
+  }
+
+  bool DemModel::state_is_sane(const double speed_limit) const
+  {
+    const double limit2 = speed_limit * speed_limit;
+    for (std::size_t i = 0; i < p_.size(); ++i)
+      {
+        const double v2 = p_.vx[i] * p_.vx[i] + p_.vy[i] * p_.vy[i] + p_.vz[i] * p_.vz[i];
+        if (!std::isfinite(p_.x[i] + p_.y[i] + p_.z[i]) || !(v2 <= limit2))
+          return false;
+      }
+    return true;
+  }
+} // namespace graindamp

@@ -1,0 +1,183 @@
+#include "src/neighbour_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graindamp
+{
+  void NeighbourList::build(const ParticleArrays &p, const double cutoff, const double skin)
+  {
+    const int n = static_cast<int>(p.size());
+    ++builds_;
+    half_skin2_ = 0.25 * skin * skin;
+    x0_ = p.x, y0_ = p.y, z0_ = p.z;
+
+    // Keep the old list to carry the history of persisting pairs over.
+    std::vector<int>            old_start   = std::move(start);
+    std::vector<int>            old_partner = std::move(partner);
+    std::vector<ContactHistory> old_history  = std::move(history);
+    std::vector<unsigned char>  old_touching = std::move(touching);
+    start.assign(n + 1, 0);
+    partner.clear();
+    history.clear();
+    touching.clear();
+    if (n == 0)
+      return;
+
+    // Cells over the particles' bounding box, at most ~4 per particle.
+    double lo[3] = {std::numeric_limits<double>::max(), std::numeric_limits<double>::max(),
+                    std::numeric_limits<double>::max()};
+    double hi[3] = {-lo[0], -lo[1], -lo[2]};
+    for (int i = 0; i < n; ++i)
+      {
+        const double c[3] = {p.x[i], p.y[i], p.z[i]};
+        for (int d = 0; d < 3; ++d)
+          lo[d] = std::min(lo[d], c[d]), hi[d] = std::max(hi[d], c[d]);
+      }
+    double cell = cutoff;
+    int    dims[3];
+    auto   count_cells = [&] {
+      long total = 1;
+      for (int d = 0; d < 3; ++d)
+        {
+          dims[d] = std::max(1, static_cast<int>((hi[d] - lo[d]) / cell) + 1);
+          total *= dims[d];
+        }
+      return total;
+    };
+    while (count_cells() > 4L * n + 64)
+      cell *= 1.5;
+    const long cells = static_cast<long>(dims[0]) * dims[1] * dims[2];
+
+    // Counting sort of the particles into cells.
+    auto cell_of = [&](const int i, int c[3]) {
+      const double r[3] = {p.x[i], p.y[i], p.z[i]};
+      for (int d = 0; d < 3; ++d)
+        c[d] = std::min(dims[d] - 1, static_cast<int>((r[d] - lo[d]) / cell));
+    };
+    auto index_of = [&](const int c[3]) { return (static_cast<long>(c[2]) * dims[1] + c[1]) * dims[0] + c[0]; };
+    cell_start_.assign(cells + 1, 0);
+    cell_particles_.resize(n);
+    std::vector<long> home(n);
+    for (int i = 0; i < n; ++i)
+      {
+        int c[3];
+        cell_of(i, c);
+        home[i] = index_of(c);
+        ++cell_start_[home[i] + 1];
+      }
+    for (long c = 0; c < cells; ++c)
+      cell_start_[c + 1] += cell_start_[c];
+    {
+      std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+      for (int i = 0; i < n; ++i)
+        cell_particles_[fill[home[i]]++] = i;
+    }
+
+    const double cutoff2 = cutoff * cutoff;
+    for (int i = 0; i < n; ++i)
+      {
+        int c[3];
+        cell_of(i, c);
+        const std::size_t row_begin = partner.size();
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              {
+                const int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+                if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] ||
+                    nc[1] >= dims[1] || nc[2] >= dims[2])
+                  continue;
+                const long k = index_of(nc);
+                for (int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
+                  {
+                    const int j = cell_particles_[s];
+                    if (j <= i)
+                      continue;
+                    const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j],
+                                 ddz = p.z[i] - p.z[j];
+                    if (ddx * ddx + ddy * ddy + ddz * ddz < cutoff2)
+                      partner.push_back(j);
+                  }
+              }
+        // Ascending partners make the list independent of the cell layout.
+        std::sort(partner.begin() + row_begin, partner.end());
+        start[i + 1] = static_cast<int>(partner.size());
+      }
+
+    // Carry the history of pairs that were already listed.
+    history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
+    touching.assign(partner.size(), 0);
+    owner.resize(partner.size());
+    for (int i = 0; i < n; ++i)
+      std::fill(owner.begin() + start[i], owner.begin() + start[i + 1], i);
+    if (old_start.size() == static_cast<std::size_t>(n) + 1)
+      for (int i = 0; i < n; ++i)
+        {
+          int o = old_start[i];
+          for (int s = start[i]; s < start[i + 1]; ++s)
+            {
+              while (o < old_start[i + 1] && old_partner[o] < partner[s])
+                ++o;
+              if (o < old_start[i + 1] && old_partner[o] == partner[s])
+                history[s] = old_history[o], touching[s] = old_touching[o];
+            }
+        }
+  }
+
+  void NeighbourList::renumber(const std::vector<int> &new_index)
+  {
+    std::vector<int>            new_start{0}, new_partner;
+    std::vector<ContactHistory> new_history;
+    std::vector<unsigned char>  new_touching;
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+      {
+        if (new_index[i] < 0)
+          continue;
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          if (new_index[partner[s]] >= 0)
+            {
+              new_partner.push_back(new_index[partner[s]]);
+              new_history.push_back(history[s]);
+              new_touching.push_back(touching[s]);
+            }
+        new_start.push_back(static_cast<int>(new_partner.size()));
+      }
+    start   = std::move(new_start);
+    partner = std::move(new_partner);
+    owner.clear(); // rebuilt by the next build()
+    history  = std::move(new_history);
+    touching = std::move(new_touching);
+    x0_.clear(); // forces the next build
+  }
+
+  bool NeighbourList::needs_rebuild(const ParticleArrays &p) const
+  {
+    const std::size_t n = p.size();
+    if (x0_.size() != n)
+      return true;
+    double max2 = 0;
+#pragma omp simd reduction(max : max2)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+        max2 = std::max(max2, dx * dx + dy * dy + dz * dz);
+      }
+    return max2 > half_skin2_;
+  }
+
+  std::vector<std::array<int, 2>> all_pairs_within(const ParticleArrays &p, const double cutoff)
+  {
+    std::vector<std::array<int, 2>> pairs;
+    const int                       n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        {
+          const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+          if (dx * dx + dy * dy + dz * dz < cutoff * cutoff)
+            pairs.push_back({i, j});
+        }
+    return pairs;
+  }
+} // namespace graindamp

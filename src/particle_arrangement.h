@@ -1,0 +1,28 @@
+// Initial particle positions: a lattice, a random packing, or a CSV file.
+//
+// Every arrangement is checked: the particles lie on the plate (inside the container if
+// there is one) and do not overlap. A violation is an input error of the Particles
+// parameter at fault.
+#pragma once
+
+#include "src/container.h"
+#include "src/particle_arrays.h"
+#include "src/particle_parameters.h"
+#include "src/plate_model.h"
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  // `scene_folder` resolves a relative CSV path.
+  std::vector<Vec3> arrange_particles(const ParticleParameters &particles,
+                                      const PlateDescription   &plate,
+                                      const ContainerGeometry  &container,
+                                      const std::string        &scene_folder);
+
+  // Throws an input error of `parameter` if two particles overlap or one leaves the region.
+  void check_arrangement(const std::vector<Vec3> &positions, double radius,
+                         const PlateDescription &plate, const ContainerGeometry &container,
+                         const std::string &parameter);
+} // namespace graindamp

@@ -1,0 +1,63 @@
+"""Draws accelerance.png and acceleration.png from a graindamp results folder.
+
+usage: plot_results.py FOLDER TITLE
+"""
+import csv
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+
+def read_columns(path):
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], rows[1:]
+    return {name: [float(r[k]) for r in data] for k, name in enumerate(header)}
+
+
+def sensor_names(columns, suffix):
+    return [c[: -len(suffix)] for c in columns if c.endswith(suffix)]
+
+
+def plot_accelerance(folder, title):
+    a = read_columns(f"{folder}/accelerance.csv")
+    f = a["frequency_Hz"]
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for name in sensor_names(a, "_dB"):
+        points = [(x, y) for x, y in zip(f, a[name + "_dB"]) if x > 0 and math.isfinite(y)]
+        ax.semilogx([p[0] for p in points], [p[1] for p in points], lw=0.8, label=name)
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
+    ax.set_title(title)
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend()
+    fig.tight_layout()
+    fig.savefig(f"{folder}/accelerance.png", dpi=120)
+
+
+def plot_acceleration(folder, title):
+    t = read_columns(f"{folder}/timeseries.csv")
+    fig, (ax, axf) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True,
+                                  gridspec_kw={"height_ratios": [3, 1]})
+    for name in sensor_names(t, "_a_m_s2"):
+        ax.plot(t["time_s"], t[name + "_a_m_s2"], lw=0.6, label=name)
+    ax.set_ylabel("acceleration (m/s²)")
+    ax.set_title(title)
+    ax.grid(True, lw=0.3)
+    ax.legend()
+    axf.plot(t["time_s"], t["force_N"], lw=0.8, color="k")
+    axf.set_ylabel("force (N)")
+    axf.set_xlabel("time (s)")
+    axf.grid(True, lw=0.3)
+    fig.tight_layout()
+    fig.savefig(f"{folder}/acceleration.png", dpi=120)
+
+
+if __name__ == "__main__":
+    folder, title = sys.argv[1], sys.argv[2]
+    plot_accelerance(folder, title)
+    plot_acceleration(folder, title)

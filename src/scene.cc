@@ -1,0 +1,98 @@
+#include "src/scene.h"
+
+#include <filesystem>
+
+namespace graindamp
+{
+  void SimulationParameters::declare_parameters(const ParameterSection &s)
+  {
+    s.declare("End time", "0.5", ValueSpec::positive("s", 1e4),
+              "Simulated time after the excitation starts at t = 0.");
+    s.declare("Settling time", "0.3", ValueSpec::non_negative("s", 1e4),
+              "Time the particles settle under gravity before t = 0.");
+    s.declare("Time step", "0", ValueSpec::non_negative("s", 1),
+              "Common step of DEM and plate; 0 = automatic (the smaller of 1/50 of the "
+              "Hertz contact time at the largest impact speed and 0.9 of the plate's "
+              "stable step).");
+    s.declare("Gravity", "9.81", ValueSpec::non_negative("m/s^2", 1000),
+              "Gravitational acceleration, acting along -z on the particles.");
+    s.declare("Settling damping", "20", ValueSpec::non_negative("1/s", 1e6),
+              "Extra viscous damping during settling only: drag on the particles' velocity "
+              "and spin, and mass-proportional damping of the plate.");
+  }
+
+  SimulationParameters SimulationParameters::parse_parameters(const ParameterSection &s)
+  {
+    SimulationParameters p;
+    p.end_time_s           = s.get_double("End time");
+    p.settling_time_s      = s.get_double("Settling time");
+    p.time_step_s          = s.get_double("Time step");
+    p.gravity_m_s2         = s.get_double("Gravity");
+    p.settling_damping_1_s = s.get_double("Settling damping");
+    return p;
+  }
+
+  void OutputParameters::declare_parameters(const ParameterSection &s)
+  {
+    s.declare("Directory", "", ValueSpec::text("a folder path, or empty"),
+              "Results folder; empty = results/<scene file name>; --output overrides it.");
+    s.declare("Particle interval", "0", ValueSpec::non_negative("s", 1e4),
+              "Time between particle snapshots in particles.csv; 0 = no particle output.");
+    s.declare("Sample interval", "1e-5", ValueSpec::non_negative("s", 1e4),
+              "Time between rows of timeseries.csv; 0 = every step. (Spectra always use "
+              "every step.)");
+    s.declare("Maximum frequency", "5000", ValueSpec::non_negative("Hz", 1e9),
+              "Highest frequency written to accelerance.csv; 0 = up to the Nyquist frequency.");
+    s.declare("Exponential window", "0", ValueSpec::non_negative("s", 1e4),
+              "Decay time tau of the window exp(-t/tau) applied to force and response before "
+              "the transform, as in impact testing; 0 = no window.");
+    s.declare("Plots", "true", ValueSpec::boolean(),
+              "Draw accelerance.png and acceleration.png (needs Python with matplotlib).");
+  }
+
+  OutputParameters OutputParameters::parse_parameters(const ParameterSection &s)
+  {
+    OutputParameters p;
+    p.directory            = s.get("Directory");
+    p.particle_interval_s  = s.get_double("Particle interval");
+    p.sample_interval_s    = s.get_double("Sample interval");
+    p.maximum_frequency_Hz = s.get_double("Maximum frequency");
+    p.exponential_window_s = s.get_double("Exponential window");
+    p.plots                = s.get_bool("Plots");
+    return p;
+  }
+
+  void Scene::declare_parameters(ParameterSet &parameters)
+  {
+    PlateDescription::declare_parameters(parameters.section("Plate"));
+    ParticleParameters::declare_parameters(parameters.section("Particles"));
+    ContainerGeometry::declare_parameters(parameters.section("Container"));
+    Excitation::declare_parameters(parameters.section("Excitation"));
+    declare_sensor_parameters(parameters.section("Sensors"));
+    declare_backend_parameters(parameters.section("Backend"));
+    SimulationParameters::declare_parameters(parameters.section("Simulation"));
+    OutputParameters::declare_parameters(parameters.section("Output"));
+  }
+
+  Scene Scene::parse(const ParameterSet &parameters, const std::string &scene_file)
+  {
+    Scene scene;
+    if (!scene_file.empty())
+      {
+        const std::filesystem::path path(scene_file);
+        scene.name   = path.stem().string();
+        scene.folder = path.parent_path().string();
+      }
+    else
+      scene.name = "scene";
+    scene.plate      = PlateDescription::parse_parameters(parameters.section("Plate"));
+    scene.particles  = ParticleParameters::parse_parameters(parameters.section("Particles"));
+    scene.container  = ContainerGeometry::parse_parameters(parameters.section("Container"), scene.plate);
+    scene.excitation = Excitation::parse_parameters(parameters.section("Excitation"), scene.plate,
+                                                    scene.folder);
+    scene.sensors    = parse_sensor_parameters(parameters.section("Sensors"), scene.plate);
+    scene.simulation = SimulationParameters::parse_parameters(parameters.section("Simulation"));
+    scene.output     = OutputParameters::parse_parameters(parameters.section("Output"));
+    return scene;
+  }
+} // namespace graindamp

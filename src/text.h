@@ -1,0 +1,17 @@
+// Small text helpers shared by the scene reader, the CSV readers and the messages.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  // Shortest form that reads back to the same double ("0.5", "1e-06").
+  std::string format_number(double value);
+  // Strips spaces and tabs at both ends.
+  std::string trim(const std::string &s);
+  // Splits at every `separator`; pieces are trimmed.
+  std::vector<std::string> split(const std::string &s, char separator);
+  // Parses the whole string as a double; false if it is not one.
+  bool parse_double(const std::string &s, double &value);
+} // namespace graindamp
