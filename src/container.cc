@@ -24,12 +24,12 @@ namespace graindamp
       return c;
     const double sx = s.get_double("Size x"), sy = s.get_double("Size y");
     if (sx > plate.length_x_m)
-      throw InputError(s.path("Size x"), format_number(sx),
-                       "at most Plate/Length x = " + format_number(plate.length_x_m) +
+      throw InputError(s.path("Size x"), format_display(sx),
+                       "at most Plate/Length x = " + format_display(plate.length_x_m) +
                          " m (the box stands on the plate)");
     if (sy > plate.length_y_m)
-      throw InputError(s.path("Size y"), format_number(sy),
-                       "at most Plate/Length y = " + format_number(plate.length_y_m) +
+      throw InputError(s.path("Size y"), format_display(sy),
+                       "at most Plate/Length y = " + format_display(plate.length_y_m) +
                          " m (the box stands on the plate)");
     c.x_min_m = 0.5 * (plate.length_x_m - sx);
     c.x_max_m = 0.5 * (plate.length_x_m + sx);

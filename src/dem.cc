@@ -90,6 +90,7 @@ namespace graindamp
     timings_.neighbour_s += seconds_since(start);
 
     start = Clock::now();
+    estimate_velocities();
     add_body_forces();
     particle_particle_contacts();
     boundary_contacts(plate, loads);
@@ -136,19 +137,35 @@ namespace graindamp
     neighbours_.renumber(new_index);
   }
 
+  void DemModel::estimate_velocities()
+  {
+    // The force arrays still hold F^{n-1}: v^n ~ v^{n-1/2} + dt/2 F^{n-1}/m.
+    const std::size_t n = p_.size();
+    for (auto *e : {&evx_, &evy_, &evz_, &ewx_, &ewy_, &ewz_})
+      e->resize(n);
+    const double a = 0.5 * dt_ / mass_, b = 0.5 * dt_ / inertia_;
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        evx_[i] = p_.vx[i] + a * p_.fx[i], evy_[i] = p_.vy[i] + a * p_.fy[i], evz_[i] = p_.vz[i] + a * p_.fz[i];
+        ewx_[i] = p_.wx[i] + b * p_.tx[i], ewy_[i] = p_.wy[i] + b * p_.ty[i], ewz_[i] = p_.wz[i] + b * p_.tz[i];
+      }
+  }
+
   void DemModel::add_body_forces()
   {
     const std::size_t n = p_.size();
     const double      weight = mass_ * gravity_;
     const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
+#pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       {
-        p_.fx[i] = -drag * p_.vx[i];
-        p_.fy[i] = -drag * p_.vy[i];
-        p_.fz[i] = -drag * p_.vz[i] - weight;
-        p_.tx[i] = -spin_drag * p_.wx[i];
-        p_.ty[i] = -spin_drag * p_.wy[i];
-        p_.tz[i] = -spin_drag * p_.wz[i];
+        p_.fx[i] = -drag * evx_[i];
+        p_.fy[i] = -drag * evy_[i];
+        p_.fz[i] = -drag * evz_[i] - weight;
+        p_.tx[i] = -spin_drag * ewx_[i];
+        p_.ty[i] = -spin_drag * ewy_[i];
+        p_.tz[i] = -spin_drag * ewz_[i];
       }
   }
 
@@ -156,47 +173,44 @@ namespace graindamp
   {
     ContactBatch &b = pp_batch_;
     const double  touch = 2 * radius_, touch2 = touch * touch;
-    const int *__restrict owner   = neighbours_.owner.data();
     const int *__restrict partner = neighbours_.partner.data();
     ContactHistory *__restrict hist = neighbours_.history.data();
     unsigned char *__restrict touching = neighbours_.touching.data();
     const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
 
-    // 1. Which listed pairs touch (a flat, vectorised pass), then the touching ones in a
-    //    compact list; the history of pairs that stopped touching goes.
+    // 1. Which listed pairs touch, in a compact list; the history of pairs that stopped
+    //    touching goes.
+    const int *__restrict start = neighbours_.start.data();
+    const int n = static_cast<int>(p_.size());
     const std::size_t listed = neighbours_.partner.size();
-    pp_i_.resize(listed), pp_j_.resize(listed), pp_slot_.resize(listed), pp_touch_.resize(listed);
-    unsigned char *__restrict now = pp_touch_.data();
-#pragma omp simd
-    for (std::size_t s = 0; s < listed; ++s)
-      {
-        const int    i = owner[s], j = partner[s];
-        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-        now[s] = dx * dx + dy * dy + dz * dz < touch2;
-      }
+    pp_i_.resize(listed), pp_j_.resize(listed), pp_slot_.resize(listed);
     int *__restrict ci = pp_i_.data(), *__restrict cj = pp_j_.data(), *__restrict cs = pp_slot_.data();
     std::size_t count = 0;
-    for (std::size_t s = 0; s < listed; ++s)
-      {
-        if (now[s])
-          {
-            ci[count] = owner[s], cj[count] = partner[s], cs[count] = static_cast<int>(s);
-            ++count;
-          }
-        else if (touching[s])
-          {
-            dissipated_ += hist[s][3]; // what the ended contact still held
-            hist[s]     = ContactHistory{0, 0, 0, 0};
-          }
-        touching[s] = now[s];
-      }
+    for (int i = 0; i < n; ++i)
+      for (int s = start[i]; s < start[i + 1]; ++s)
+        {
+          const int    j  = partner[s];
+          const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+          if (dx * dx + dy * dy + dz * dz < touch2)
+            {
+              ci[count] = i, cj[count] = j, cs[count] = s;
+              ++count;
+              touching[s] = 1;
+            }
+          else if (touching[s])
+            {
+              dissipated_ += hist[s][3]; // what the ended contact still held
+              hist[s]     = ContactHistory{0, 0, 0, 0};
+              touching[s] = 0;
+            }
+        }
     b.clear();
     b.resize(count);
 
     // 2. Their geometry and the relative velocity of the contact points,
     //    v_i - v_j - lever (w_i + w_j) x n, with lever = r - delta/2.
-    const double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
-    const double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
+    const double *__restrict vx = evx_.data(), *__restrict vy = evy_.data(), *__restrict vz = evz_.data();
+    const double *__restrict wx = ewx_.data(), *__restrict wy = ewy_.data(), *__restrict wz = ewz_.data();
     double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(), *__restrict bnz = b.nz.data();
     double *__restrict bvx = b.vx.data(), *__restrict bvy = b.vy.data(), *__restrict bvz = b.vz.data();
     double *__restrict bov = b.overlap.data();
@@ -262,23 +276,22 @@ namespace graindamp
     const std::size_t k  = b.push();
     b.nx[k] = nx, b.ny[k] = ny, b.nz[k] = nz, b.overlap[k] = overlap;
     // Contact point velocity v + w x (-lever n), relative to the boundary's (0, 0, w_dot).
-    b.vx[k] = p_.vx[i] - lever * (p_.wy[i] * nz - p_.wz[i] * ny);
-    b.vy[k] = p_.vy[i] - lever * (p_.wz[i] * nx - p_.wx[i] * nz);
-    b.vz[k] = p_.vz[i] - lever * (p_.wx[i] * ny - p_.wy[i] * nx) - surface_velocity;
+    b.vx[k] = evx_[i] - lever * (ewy_[i] * nz - ewz_[i] * ny);
+    b.vy[k] = evy_[i] - lever * (ewz_[i] * nx - ewx_[i] * nz);
+    b.vz[k] = evz_[i] - lever * (ewx_[i] * ny - ewy_[i] * nx) - surface_velocity;
     b.hx[k] = h[0], b.hy[k] = h[1], b.hz[k] = h[2], b.he[k] = h[3];
     stats_.max_approach_speed_m_s =
       std::max(stats_.max_approach_speed_m_s, -(b.vx[k] * nx + b.vy[k] * ny + b.vz[k] * nz));
     bd_i_.push_back(static_cast<int>(i));
     bd_kind_.push_back(boundary);
     bd_lever_.push_back(lever);
-    bd_surface_velocity_.push_back(surface_velocity);
   }
 
   void DemModel::boundary_contacts(const PlateModel &plate, std::vector<PointLoad> &loads)
   {
     ContactBatch &b = boundary_batch_;
     b.clear();
-    bd_i_.clear(), bd_kind_.clear(), bd_lever_.clear(), bd_surface_velocity_.clear();
+    bd_i_.clear(), bd_kind_.clear(), bd_lever_.clear();
     bd_points_.clear();
     const std::size_t n = p_.size();
     const double      r = radius_;
@@ -398,6 +411,8 @@ namespace graindamp
     double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
     const double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(), *__restrict fz = p_.fz.data();
     const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(), *__restrict tz = p_.tz.data();
+    const double *__restrict ex = evx_.data(), *__restrict ey = evy_.data(), *__restrict ez = evz_.data();
+    const double *__restrict gx = ewx_.data(), *__restrict gy = ewy_.data(), *__restrict gz = ewz_.data();
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_work)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -411,12 +426,13 @@ namespace graindamp
         const double bx = ox + wx[i], by = oy + wy[i], bz = oz + wz[i];
         speed2 += 0.25 * (ax * ax + ay * ay + az * az);
         spin2 += 0.25 * (bx * bx + by * by + bz * bz);
-        // Work of the settling drag -c m u (u = v^{n-1/2}) over the centred velocity.
-        drag_work += mass_ * (ux * ax + uy * ay + uz * az) + inertia_ * (ox * bx + oy * by + oz * bz);
+        // Work of the settling drag -c m e (e: the velocity estimate) over the centred velocity.
+        drag_work += 0.5 * mass_ * (ex[i] * ax + ey[i] * ay + ez[i] * az) +
+                     0.5 * inertia_ * (gx[i] * bx + gy[i] * by + gz[i] * bz);
       }
     kinetic_       = 0.5 * mass_ * speed2 + 0.5 * inertia_ * spin2;
     gravitational_ = mass_ * gravity_ * height;
-    dissipated_ += 0.5 * settling_damping_ * drag_work * dt;
+    dissipated_ += settling_damping_ * drag_work * dt;
     timings_.integration_s += seconds_since(start);
 
     const auto accounting = Clock::now();
@@ -426,6 +442,16 @@ namespace graindamp
 
   void DemModel::account_contact_work(const PlateModel &plate)
   {
+    // The centred velocities v^n = v^{n+1/2} - dt/2 F^n/m (the estimate arrays are free now).
+    const std::size_t n = p_.size();
+    const double      a = 0.5 * dt_ / mass_, c = 0.5 * dt_ / inertia_;
+#pragma omp simd
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        evx_[i] = p_.vx[i] - a * p_.fx[i], evy_[i] = p_.vy[i] - a * p_.fy[i], evz_[i] = p_.vz[i] - a * p_.fz[i];
+        ewx_[i] = p_.wx[i] - c * p_.tx[i], ewy_[i] = p_.wy[i] - c * p_.ty[i], ewz_[i] = p_.wz[i] - c * p_.tz[i];
+      }
+
     // The dissipation of one contact over the step, from the centred relative velocity
     // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
     // tangential work that the tangential element did not store.
@@ -443,8 +469,8 @@ namespace graindamp
     double             dissipated = 0;
     const ContactBatch &pp        = pp_batch_;
     const int *__restrict ci = pp_i_.data(), *__restrict cj = pp_j_.data();
-    const double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
-    const double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
+    const double *__restrict vx = evx_.data(), *__restrict vy = evy_.data(), *__restrict vz = evz_.data();
+    const double *__restrict wx = ewx_.data(), *__restrict wy = ewy_.data(), *__restrict wz = ewz_.data();
     const double radius = radius_;
 #pragma omp simd reduction(+ : dissipated)
     for (std::size_t k = 0; k < pp.size; ++k)
@@ -453,13 +479,12 @@ namespace graindamp
         const double lever = radius - 0.5 * pp.overlap[k];
         const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
         const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-        const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
-        const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
-        const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
-        dissipated += dissipation(pp, k, 0.5 * (pp.vx[k] + ux), 0.5 * (pp.vy[k] + uy),
-                                  0.5 * (pp.vz[k] + uz));
+        dissipated += dissipation(pp, k, vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+                                  vy[i] - vy[j] - lever * (sz * nx - sx * nz),
+                                  vz[i] - vz[j] - lever * (sx * ny - sy * nx));
       }
 
+    // Plate contacts: the plate's centred velocity where the contact loads it.
     const ContactBatch &bd = boundary_batch_;
     if (bd.size > 0)
       plate.response(bd_points_, bd_response_);
@@ -468,14 +493,9 @@ namespace graindamp
         const int    i = bd_i_[k];
         const double lever = bd_lever_[k];
         const double nx = bd.nx[k], ny = bd.ny[k], nz = bd.nz[k];
-        const double ux = p_.vx[i] - lever * (p_.wy[i] * nz - p_.wz[i] * ny);
-        const double uy = p_.vy[i] - lever * (p_.wz[i] * nx - p_.wx[i] * nz);
-        const double uz = p_.vz[i] - lever * (p_.wx[i] * ny - p_.wy[i] * nx);
-        // The force saw the surface velocity bd_surface_velocity_; the work uses the
-        // plate's centred velocity at the same time level.
-        const double surface_then = bd_surface_velocity_[k], surface = bd_response_[k].velocity_m_s;
-        dissipated += dissipation(bd, k, 0.5 * (bd.vx[k] + ux), 0.5 * (bd.vy[k] + uy),
-                                  0.5 * (bd.vz[k] + surface_then + uz) - surface);
+        dissipated += dissipation(bd, k, vx[i] - lever * (wy[i] * nz - wz[i] * ny),
+                                  vy[i] - lever * (wz[i] * nx - wx[i] * nz),
+                                  vz[i] - lever * (wx[i] * ny - wy[i] * nx) - bd_response_[k].velocity_m_s);
       }
     dissipated_ += dissipated;
   }

@@ -5,7 +5,9 @@
 // forces come from a ContactLaw chosen by name. Time integration is leapfrog (velocity
 // Verlet with the velocities kept at half steps), symplectic for the elastic forces:
 //     v^{n+1/2} = v^{n-1/2} + dt F^n / m,     x^{n+1} = x^n + dt v^{n+1/2},
-// where F^n is computed from x^n and the velocities v^{n-1/2} of the last half step.
+// where F^n is computed from x^n. Its velocity-dependent parts (dashpots, drag) see the
+// second-order estimate v^n ~ v^{n-1/2} + dt/2 F^{n-1}/m: with the half-step velocity
+// alone a strongly damped impact would lose an O(dt / t_c) part of its restitution.
 //
 // A step is compute_forces(plate, loads), then the plate advances under `loads` (the
 // vertical reactions of the particles: floor contacts at the particle's position, wall
@@ -124,6 +126,7 @@ namespace graindamp
     void drop_lost_particles();
     void particle_particle_contacts();
     void boundary_contacts(const PlateModel &plate, std::vector<PointLoad> &loads);
+    void estimate_velocities();
     void add_body_forces();
     void account_contact_work(const PlateModel &plate);
     // Adds a contact against a boundary (no rotation, vertical velocity w_dot) to the batch.
@@ -137,6 +140,8 @@ namespace graindamp
     // Laws are immutable: copies of the model share them.
     std::shared_ptr<const ContactLaw>   particle_law_, boundary_law_;
     ParticleArrays                      p_;
+    // Velocity and spin estimated at the current integer level, for velocity-dependent forces.
+    std::vector<double>                 evx_, evy_, evz_, ewx_, ewy_, ewz_;
     NeighbourList                       neighbours_;
     double                              skin_;
     std::vector<ContactHistory>         boundary_history_; // boundary_count per particle
@@ -145,11 +150,9 @@ namespace graindamp
     // Batches of this step and where their entries came from.
     ContactBatch             pp_batch_, boundary_batch_;
     std::vector<int>         pp_i_, pp_j_, pp_slot_;
-    std::vector<unsigned char> pp_touch_;
     std::vector<int>         bd_i_, bd_kind_;
     std::vector<double>      bd_lever_;
     std::vector<SurfacePoint> bd_points_;             // where each boundary contact loads the plate
-    std::vector<double>       bd_surface_velocity_;   // the surface velocity its force saw
     std::vector<ResponseSample> bd_response_;
     std::vector<SurfacePoint> floor_points_, foot_points_;
     std::vector<SurfaceState> floor_states_, foot_states_;

@@ -18,7 +18,7 @@ namespace graindamp
     double x;
     if (!parse_double(raw, x) || !(x >= 0 && x <= length))
       throw InputError(s.path(name), raw,
-                       "center or a number in [0, " + format_number(length) + "] m (" +
+                       "center or a number in [0, " + format_display(length) + "] m (" +
                          length_parameter + "), measured from the plate's corner at the origin");
     return x;
   }

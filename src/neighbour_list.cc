@@ -109,9 +109,7 @@ namespace graindamp
     // Carry the history of pairs that were already listed.
     history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
     touching.assign(partner.size(), 0);
-    owner.resize(partner.size());
-    for (int i = 0; i < n; ++i)
-      std::fill(owner.begin() + start[i], owner.begin() + start[i + 1], i);
+
     if (old_start.size() == static_cast<std::size_t>(n) + 1)
       for (int i = 0; i < n; ++i)
         {
@@ -146,7 +144,6 @@ namespace graindamp
       }
     start   = std::move(new_start);
     partner = std::move(new_partner);
-    owner.clear(); // rebuilt by the next build()
     history  = std::move(new_history);
     touching = std::move(new_touching);
     x0_.clear(); // forces the next build

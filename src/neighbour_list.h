@@ -29,7 +29,6 @@ namespace graindamp
 
     std::vector<int>            start;   // size n + 1
     std::vector<int>            partner; // j of each pair
-    std::vector<int>            owner;   // i of each pair (the row), for flat loops
     std::vector<ContactHistory> history;  // one per pair
     std::vector<unsigned char>  touching; // one per pair: in contact at the last step
 

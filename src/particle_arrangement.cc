@@ -99,8 +99,8 @@ namespace graindamp
           const double s = p.lattice_spacing_m;
           pitch          = s;
           if (s < 2 * r)
-            throw InputError("Particles/Lattice spacing", format_number(s),
-                             "0 (automatic) or at least 2 r = " + format_number(2 * r) +
+            throw InputError("Particles/Lattice spacing", format_display(s),
+                             "0 (automatic) or at least 2 r = " + format_display(2 * r) +
                                " m, so that lattice sites do not overlap");
           const long nx = std::max(0L, static_cast<long>(std::floor((sx - 2 * r) / s + 1e-9)) + 1);
           const long ny = std::max(0L, static_cast<long>(std::floor((sy - 2 * r) / s + 1e-9)) + 1);
@@ -111,7 +111,7 @@ namespace graindamp
             throw InputError("Particles/Count", std::to_string(n),
                              "at most " + std::to_string(std::max(0L, nx * ny * nz)) +
                                " particles: the lattice at Particles/Lattice spacing = " +
-                               format_number(s) + " m has " + std::to_string(nx) + " x " +
+                               format_display(s) + " m has " + std::to_string(nx) + " x " +
                                std::to_string(ny) + " x " + std::to_string(nz) + " sites");
           const double x0 = 0.5 * (region.x0 + region.x1) - 0.5 * (nx - 1) * s;
           const double y0 = 0.5 * (region.y0 + region.y1) - 0.5 * (ny - 1) * s;
@@ -170,7 +170,7 @@ namespace graindamp
         uy(region.y0 + r, region.y1 - r), uz(region.z0 + r, region.z1 - r);
       if (region.x1 - region.x0 < 2 * r || region.y1 - region.y0 < 2 * r ||
           region.z1 - region.z0 < 2 * r)
-        throw InputError("Particles/Radius", format_number(r),
+        throw InputError("Particles/Radius", format_display(r),
                          "a radius whose particle fits in the container");
       OccupancyGrid     grid(r);
       std::vector<Vec3> sites;
@@ -226,15 +226,15 @@ namespace graindamp
                             s.z >= region.z0 + r - tolerance && s.z <= region.z1 - r + tolerance;
         if (!inside)
           throw InputError(parameter,
-                           "particle " + std::to_string(k) + " at (" + format_number(s.x) + ", " +
-                             format_number(s.y) + ", " + format_number(s.z) + ") m",
+                           "particle " + std::to_string(k) + " at (" + format_display(s.x) + ", " +
+                             format_display(s.y) + ", " + format_display(s.z) + ") m",
                            std::string("particles whose spheres lie ") +
                              (container.present ? "inside the container" : "above the plate") +
-                             ", x in [" + format_number(region.x0 + r) + ", " +
-                             format_number(region.x1 - r) + "], y in [" +
-                             format_number(region.y0 + r) + ", " + format_number(region.y1 - r) +
-                             "], z >= " + format_number(region.z0 + r) +
-                             (container.present ? " and z <= " + format_number(region.z1 - r) : ""));
+                             ", x in [" + format_display(region.x0 + r) + ", " +
+                             format_display(region.x1 - r) + "], y in [" +
+                             format_display(region.y0 + r) + ", " + format_display(region.y1 - r) +
+                             "], z >= " + format_display(region.z0 + r) +
+                             (container.present ? " and z <= " + format_display(region.z1 - r) : ""));
       }
     OccupancyGrid grid(r);
     for (std::size_t k = 0; k < sites.size(); ++k)
@@ -247,9 +247,9 @@ namespace graindamp
                                        std::pow(sites[k].z - sites[other].z, 2));
             throw InputError(parameter,
                              "particles " + std::to_string(other) + " and " + std::to_string(k) +
-                               " " + format_number(d) + " m apart",
+                               " " + format_display(d) + " m apart",
                              "particles that do not overlap (centres at least 2 r = " +
-                               format_number(2 * r) + " m apart)");
+                               format_display(2 * r) + " m apart)");
           }
         grid.insert(sites[k], static_cast<long>(k));
       }

@@ -11,7 +11,7 @@ namespace graindamp
     s.declare("Settling time", "0.3", ValueSpec::non_negative("s", 1e4),
               "Time the particles settle under gravity before t = 0.");
     s.declare("Time step", "0", ValueSpec::non_negative("s", 1),
-              "Common step of DEM and plate; 0 = automatic (the smaller of 1/50 of the "
+              "Common step of DEM and plate; 0 = automatic (the smaller of 1/100 of the "
               "Hertz contact time at the largest impact speed and 0.9 of the plate's "
               "stable step).");
     s.declare("Gravity", "9.81", ValueSpec::non_negative("m/s^2", 1000),

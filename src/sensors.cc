@@ -22,8 +22,8 @@ namespace graindamp
     const std::string   raw      = s.get("Points");
     const std::string   accepted = "name:x,y;name:x,y with names of letters, digits, _ or - and "
                                    "points on the plate, x in [0, " +
-                                   format_number(plate.length_x_m) + "], y in [0, " +
-                                   format_number(plate.length_y_m) + "] m, or center";
+                                   format_display(plate.length_x_m) + "], y in [0, " +
+                                   format_display(plate.length_y_m) + "] m, or center";
     std::vector<Sensor> sensors;
     std::set<std::string> names;
     for (const auto &item : split(raw, ';'))

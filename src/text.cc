@@ -19,6 +19,21 @@ namespace graindamp
     return buffer;
   }
 
+  std::string format_display(const double value)
+  {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+    return buffer;
+  }
+
+  std::string format_limit(const double value)
+  {
+    if (!std::isfinite(value) || value == 0)
+      return format_display(value);
+    const double scale = std::pow(10.0, std::floor(std::log10(std::abs(value))) - 5);
+    return format_display(std::trunc(value / scale) * scale);
+  }
+
   std::string trim(const std::string &s)
   {
     const auto first = s.find_first_not_of(" \t\r\n");

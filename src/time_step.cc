@@ -10,12 +10,6 @@
 
 namespace graindamp
 {
-  namespace
-  {
-    constexpr double contact_time_fraction = 1.0 / 50;
-    constexpr double plate_step_fraction   = 0.9;
-  } // namespace
-
   double largest_impact_speed(const Scene &scene, const PlateModel &plate,
                               const double highest_particle_m)
   {
@@ -56,19 +50,19 @@ namespace graindamp
       {
         if (user > c.plate_stable_step_s)
           throw InputError("Simulation/Time step", format_number(user),
-                           "0 (automatic) or at most " + format_number(c.plate_stable_step_s) +
+                           "0 (automatic) or at most " + format_limit(c.plate_stable_step_s) +
                              " s, the stable step of the " + plate.name() + " plate");
         if (user > c.dem_stable_step_s)
           throw InputError("Simulation/Time step", format_number(user),
-                           "0 (automatic) or at most " + format_number(c.dem_stable_step_s) +
+                           "0 (automatic) or at most " + format_limit(c.dem_stable_step_s) +
                              " s, the stability limit of the stiffest contact at the largest "
                              "impact speed of the scene (" +
-                             format_number(c.impact_speed_m_s) + " m/s)");
+                             format_display(c.impact_speed_m_s) + " m/s)");
         c.time_step_s = user;
         c.limited_by  = "user";
         return c;
       }
-    const double by_contact = contact_time_fraction * c.contact_time_s;
+    const double by_contact = c.contact_time_s / steps_per_contact_time;
     const double by_plate   = plate_step_fraction * c.plate_stable_step_s;
     if (!std::isfinite(by_contact) && !std::isfinite(by_plate))
       throw InputError("Simulation/Time step", "0",

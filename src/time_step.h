@@ -1,6 +1,6 @@
 // The common time step of DEM and plate.
 //
-// Automatic step:  dt = min( t_c(v_max) / 50,  0.9 dt_plate )
+// Automatic step:  dt = min( t_c(v_max) / 100,  0.9 dt_plate )
 //   t_c(v)   = 2.868 (m*^2 / (R* E*^2 v))^{1/5}, the Hertz contact time of the stiffest
 //              pair type (particle-particle or particle-boundary) at impact speed v;
 //   v_max    = sqrt(2 g H) + 2 (2 pi f A) + 2 P / (8 sqrt(D rho h)),
@@ -21,6 +21,12 @@ namespace graindamp
 {
   class DemModel;
   class PlateModel;
+
+  // The automatic step resolves the shortest contact with this many steps: enough for a
+  // requested restitution down to e = 0.1 to be met within 1 % (tests/test_restitution.cc).
+  constexpr double steps_per_contact_time = 100;
+  // The automatic step stays this far below the plate's stable step.
+  constexpr double plate_step_fraction = 0.9;
 
   struct TimeStepChoice
   {
