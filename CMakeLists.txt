@@ -40,6 +40,10 @@ target_compile_definitions(graindamp_flags INTERFACE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")
 target_include_directories(graindamp_flags INTERFACE ${CMAKE_SOURCE_DIR})
+# Eigen as a system library: its code is not ours to warn about.
+get_target_property(EIGEN3_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+add_library(graindamp_eigen INTERFACE)
+target_include_directories(graindamp_eigen SYSTEM INTERFACE ${EIGEN3_INCLUDES})
 
 # Link a target against the release build of deal.II (headers, definitions, library).
 function(graindamp_use_deal_ii target)

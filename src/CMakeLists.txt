@@ -24,5 +24,5 @@ add_library(graindamp_core OBJECT
   spectra.cc
   text.cc
   time_step.cc)
-target_link_libraries(graindamp_core PUBLIC graindamp_flags Eigen3::Eigen FFTW3::fftw3)
+target_link_libraries(graindamp_core PUBLIC graindamp_flags graindamp_eigen FFTW3::fftw3)
 graindamp_use_deal_ii(graindamp_core)

@@ -31,7 +31,7 @@ namespace graindamp
               "Time history of the force from t = 0 (a CSV file is scaled to Peak force).");
     s.declare("Peak force", "100", ValueSpec::real(-1e9, 1e9, "N"),
               "Largest force; positive pushes the plate up.");
-    s.declare("Duration", "0.00025", ValueSpec::positive("s", 10),
+    s.declare("Duration", "0.0002", ValueSpec::positive("s", 10),
               "Duration T of the half-sine or Hann pulse.");
     s.declare("Position x", "center", ValueSpec::text("center or a number in [0, Length x] (m)"),
               "Where the force acts, x from the plate's corner at the origin.");

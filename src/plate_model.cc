@@ -48,7 +48,7 @@ namespace graindamp
   void declare_backend_parameters(const ParameterSection &backend)
   {
     const auto &registry = PlateRegistry::instance();
-    backend.declare("Type", "rigid", ValueSpec::selection(registry.names()),
+    backend.declare("Type", "fdtd", ValueSpec::selection(registry.names()),
                     "Plate backend: " + registry.documentation() + ".");
     for (const auto &[name, entry] : registry.entries())
       if (!entry.subsection.empty())

@@ -39,12 +39,27 @@ def plot_accelerance(folder, title):
     fig.savefig(f"{folder}/accelerance.png", dpi=120)
 
 
+def active_span(times, series, fraction=0.01):
+    """Time until which some series still exceeds `fraction` of its peak (with a margin)."""
+    end = times[-1]
+    last = 0.0
+    for values in series:
+        peak = max((abs(v) for v in values), default=0.0)
+        for t, v in zip(times, values):
+            if abs(v) > fraction * peak:
+                last = max(last, t)
+    return min(end, 1.2 * last) if last > 0 else end
+
+
 def plot_acceleration(folder, title):
     t = read_columns(f"{folder}/timeseries.csv")
     fig, (ax, axf) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1]})
-    for name in sensor_names(t, "_a_m_s2"):
+    names = sensor_names(t, "_a_m_s2")
+    for name in names:
         ax.plot(t["time_s"], t[name + "_a_m_s2"], lw=0.6, label=name)
+    # Show the part of the record where something happens.
+    ax.set_xlim(0, active_span(t["time_s"], [t[n + "_a_m_s2"] for n in names] + [t["force_N"]]))
     ax.set_ylabel("acceleration (m/s²)")
     ax.set_title(title)
     ax.grid(True, lw=0.3)

@@ -59,12 +59,18 @@ int main(int argc, char **argv)
   long   steps  = 20000;
   double settle = 0.5;
   std::vector<std::string> overrides;
-  for (int k = 1; k + 1 < argc; k += 2)
+  for (int k = 1; k < argc; ++k)
     {
-      if (!std::strcmp(argv[k], "--set")) overrides.push_back(argv[k + 1]);
-      if (!std::strcmp(argv[k], "--repeat")) repeat = std::atoi(argv[k + 1]);
-      if (!std::strcmp(argv[k], "--steps")) steps = std::atol(argv[k + 1]);
-      if (!std::strcmp(argv[k], "--settle")) settle = std::atof(argv[k + 1]);
+      const bool has_value = k + 1 < argc;
+      if (!std::strcmp(argv[k], "--set") && has_value) overrides.push_back(argv[++k]);
+      else if (!std::strcmp(argv[k], "--repeat") && has_value) repeat = std::atoi(argv[++k]);
+      else if (!std::strcmp(argv[k], "--steps") && has_value) steps = std::atol(argv[++k]);
+      else if (!std::strcmp(argv[k], "--settle") && has_value) settle = std::atof(argv[++k]);
+      else
+        {
+          std::fprintf(stderr, "usage: bench_dem [--repeat N] [--steps N] [--settle S] [--set A/B=v]...\n");
+          return 2;
+        }
     }
 
   // 1. The scene, through the same parameter code as `graindamp run`.

@@ -1,0 +1,485 @@
+#include "fdtd/fdtd_plate.h"
+
+#include "src/errors.h"
+#include "src/json_writer.h"
+#include "src/text.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace graindamp
+{
+  namespace
+  {
+    int intervals(const double length, const double spacing)
+    {
+      return std::max(4, static_cast<int>(std::lround(length / spacing)));
+    }
+  } // namespace
+
+  FdtdPlate::FdtdPlate(const ParameterSection &own, const PlateDescription &plate)
+    : FdtdPlate(plate, own.get_double("Grid spacing"))
+  {}
+
+  FdtdPlate::FdtdPlate(const PlateDescription &plate, const double spacing)
+    : plate_(plate)
+    , grid_(plate, intervals(plate.length_x_m, spacing), intervals(plate.length_y_m, spacing))
+    , stride_(grid_.nodes_x() + 4)
+    , padded_size_((grid_.nodes_x() + 4) * (grid_.nodes_y() + 4))
+  {
+    // The interior loop assumes the standard stencil there.
+    for (int j = 2; j <= grid_.intervals_y() - 2; ++j)
+      for (int i = 2; i <= grid_.intervals_x() - 2; ++i)
+        if (!grid_.is_standard_row(grid_.index(i, j)))
+          throw std::logic_error("FdtdPlate: an interior row of K is not the standard stencil");
+    build_edge_stencils();
+    lambda_max_ = grid_.largest_eigenvalue();
+    const double xi = plate.stiffness_damping_s;
+    stable_step_ = std::sqrt(xi * xi + 4 / lambda_max_) - xi;
+
+    for (auto *level : {&level_a_, &level_b_, &level_c_})
+      level->assign(padded_size_, 0.0);
+    previous_ = &level_a_, current_ = &level_b_, spare_ = &level_c_;
+    kw_a_.assign(padded_size_, 0.0), kw_b_.assign(padded_size_, 0.0);
+    // The interior kernel (which also updates the edge columns) leaves the loads out.
+    is_interior_.assign(padded_size_, false);
+    for (int j = 2; j <= grid_.intervals_y() - 2; ++j)
+      for (int i = 0; i <= grid_.intervals_x(); ++i)
+        is_interior_[at(i, j)] = true;
+    kw_previous_ = &kw_a_, kw_current_ = &kw_b_;
+    force_.assign(padded_size_, 0.0);
+  }
+
+  void FdtdPlate::build_edge_stencils()
+  {
+    // The 13 offsets of a biharmonic row, in the order of their coefficients.
+    const int di[terms] = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
+    const int dj[terms] = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
+    for (int k = 0; k < terms; ++k)
+      offset_[k] = dj[k] * stride_ + di[k];
+    const auto &K  = grid_.stiffness();
+    const int   nx = grid_.intervals_x(), ny = grid_.intervals_y(), width = grid_.nodes_x();
+    // The coefficients of row (i, j) of K by offset; every entry must have one.
+    auto row_of = [&](const int i, const int j, double *coefficients) {
+      std::fill(coefficients, coefficients + terms, 0.0);
+      for (KirchhoffGridOperator::SparseMatrix::InnerIterator it(K, grid_.index(i, j)); it; ++it)
+        {
+          const int ci = static_cast<int>(it.col()) % width, cj = static_cast<int>(it.col()) / width;
+          int       k  = 0;
+          while (k < terms && (ci - i != di[k] || cj - j != dj[k]))
+            ++k;
+          if (k == terms)
+            throw std::logic_error("FdtdPlate: K couples nodes beyond the 13-point stencil");
+          coefficients[k] = it.value();
+        }
+    };
+    edge_rows_ = {0, 1, ny - 1, ny};
+    row_stencils_.assign(edge_rows_.size() * terms * width, 0.0);
+    for (std::size_t r = 0; r < edge_rows_.size(); ++r)
+      for (int i = 0; i <= nx; ++i)
+        {
+          double c[terms];
+          row_of(i, edge_rows_[r], c);
+          for (int k = 0; k < terms; ++k)
+            row_stencils_[(r * terms + k) * width + i] = c[k];
+        }
+    // Along the edges x = const the rows repeat (the grid is uniform): one stencil per
+    // edge column, checked on every row it serves.
+    edge_columns_ = {0, 1, nx - 1, nx};
+    column_stencils_.assign(edge_columns_.size() * terms, 0.0);
+    for (std::size_t e = 0; e < edge_columns_.size(); ++e)
+      for (int j = 2; j <= ny - 2; ++j)
+        {
+          double c[terms];
+          row_of(edge_columns_[e], j, c);
+          for (int k = 0; k < terms; ++k)
+            {
+              double &stored = column_stencils_[e * terms + k];
+              if (j == 2)
+                stored = c[k];
+              else if (std::abs(stored - c[k]) > 1e-12 * std::abs(grid_.stencil().centre))
+                throw std::logic_error("FdtdPlate: the edge-column rows of K are not uniform");
+            }
+        }
+  }
+
+  void FdtdPlate::declare_parameters(const ParameterSection &own)
+  {
+    own.declare("Grid spacing", "0.005", ValueSpec::positive("m", 1),
+                "Node spacing of the FDTD grid (adjusted to divide each side evenly; at least "
+                "4 intervals per side).");
+  }
+
+  void FdtdPlate::initialize(const double dt, const double start_time)
+  {
+    if (!(dt > 0 && dt <= stable_step_))
+      throw std::invalid_argument("FdtdPlate: time step " + format_number(dt) +
+                                  " s is not in (0, " + format_number(stable_step_) + "]");
+    dt_         = dt;
+    xi_ratio_   = plate_.stiffness_damping_s / dt;
+    start_time_ = start_time;
+    steps_      = 0;
+    for (auto *level : {&level_a_, &level_b_, &level_c_, &kw_a_, &kw_b_})
+      std::fill(level->begin(), level->end(), 0.0);
+    lowest_ = highest_ = 0;
+    update_coefficients();
+    reset_energy_accounts();
+  }
+
+  void FdtdPlate::set_settling_damping(const double mass_damping)
+  {
+    settling_damping_ = mass_damping;
+    update_coefficients();
+  }
+
+  void FdtdPlate::update_coefficients()
+  {
+    // Per node: (m/k^2 + c/(2k)) w^{n+1} = 2m/k^2 w^n - (m/k^2 - c/(2k)) w^{n-1} + f - K u.
+    const double k  = dt_, mu = plate_.mass_damping_1_s + settling_damping_;
+    const auto  &m  = grid_.mass();
+    c_.assign(padded_size_, 0.0), a_.assign(padded_size_, 0.0), b_.assign(padded_size_, 0.0);
+    g_.assign(padded_size_, 0.0);
+    for (int node = 0; node < grid_.size(); ++node)
+      c_[at(node)] = mu * m[node];
+    for (const int corner : grid_.corners())
+      c_[at(corner)] += plate_.corner_damping_N_s_m;
+    for (int node = 0; node < grid_.size(); ++node)
+      {
+        const int p = at(node);
+        g_[p] = 1 / (m[node] / (k * k) + c_[p] / (2 * k));
+        a_[p] = 2 * m[node] / (k * k) * g_[p];
+        b_[p] = -(m[node] / (k * k) - c_[p] / (2 * k)) * g_[p];
+      }
+    const int centre = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
+    interior_a_ = a_[centre], interior_b_ = b_[centre], interior_g_ = g_[centre];
+  }
+
+  void FdtdPlate::set_displacement(const std::vector<double> &now, const std::vector<double> &before)
+  {
+    for (int node = 0; node < grid_.size(); ++node)
+      {
+        const int p = at(node);
+        (*current_)[p]  = now[node];
+        (*previous_)[p] = before[node];
+        // w^{n-2} by linear extrapolation, for the velocity estimate of the first step.
+        (*spare_)[p] = 2 * before[node] - now[node];
+      }
+    const auto range = std::minmax_element(now.begin(), now.end());
+    lowest_ = *range.first, highest_ = *range.second;
+    compute_previous_kw();
+    reset_energy_accounts();
+  }
+
+  std::vector<double> FdtdPlate::displacement() const
+  {
+    const Eigen::VectorXd w = unpadded(*current_);
+    return std::vector<double>(w.data(), w.data() + w.size());
+  }
+
+  Eigen::VectorXd FdtdPlate::unpadded(const std::vector<double> &field) const
+  {
+    Eigen::VectorXd v(grid_.size());
+    for (int node = 0; node < grid_.size(); ++node)
+      v[node] = field[at(node)];
+    return v;
+  }
+
+  // ------------------------------------------------------------------- stepping
+
+  // K u^n = (1 + r) K w^n - r K w^{n-1} with r = xi/k: each kernel applies K to w^n, keeps
+  // the result for the next step and takes K w^{n-1} from the last one, so the xi term
+  // costs no extra pass over the grid.
+  template <bool with_xi>
+  void FdtdPlate::update_interior(double *const __restrict next)
+  {
+    const int    nx = grid_.intervals_x(), ny = grid_.intervals_y(), stride = stride_;
+    const auto  &s  = grid_.stencil();
+    const double A = interior_a_, B = interior_b_, G = interior_g_, r = xi_ratio_;
+    const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
+    const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
+    const double *const __restrict kw_before = kw_previous_->data();
+    double *const __restrict       kw_now    = kw_current_->data();
+    double lo = lowest_, hi = highest_;
+    for (int j = 2; j <= ny - 2; ++j)
+      {
+        const int first = at(2, j), count = nx - 3;
+        const double *const __restrict r0 = w + first, *const __restrict n1 = r0 - stride,
+                                       *const __restrict s1 = r0 + stride;
+        const double *const __restrict n2 = r0 - 2 * stride, *const __restrict s2 = r0 + 2 * stride;
+        const double *const __restrict wor = wo + first;
+        const double *const __restrict kb = kw_before + first;
+        double *const __restrict       kn = kw_now + first;
+        double *const __restrict       out = next + first;
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+        for (int i = 0; i < count; ++i)
+          {
+            const double kw = c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1]) + cy1 * (n1[i] + s1[i]) +
+                              cd * (n1[i - 1] + n1[i + 1] + s1[i - 1] + s1[i + 1]) +
+                              cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]);
+            double ku = kw;
+            if constexpr (with_xi)
+              {
+                ku    = (1 + r) * kw - r * kb[i];
+                kn[i] = kw;
+              }
+            // The loads are added afterwards, in advance().
+            const double wn = A * r0[i] + B * wor[i] - G * ku;
+            out[i]          = wn;
+            lo              = std::min(lo, wn);
+            hi              = std::max(hi, wn);
+          }
+        // The two nodes next to each edge x = const, while the rows are in the cache.
+        for (std::size_t e = 0; e < edge_columns_.size(); ++e)
+          {
+            const int                      p = at(edge_columns_[e], j);
+            const double *const __restrict c = column_stencils_.data() + e * terms;
+            double                         kw = 0;
+            for (int k = 0; k < terms; ++k)
+              kw += c[k] * w[p + offset_[k]];
+            double ku = kw;
+            if constexpr (with_xi)
+              {
+                ku        = (1 + r) * kw - r * kw_before[p];
+                kw_now[p] = kw;
+              }
+            const double wn = a_[p] * w[p] + b_[p] * wo[p] - g_[p] * ku;
+            next[p]         = wn;
+            lo              = std::min(lo, wn);
+            hi              = std::max(hi, wn);
+          }
+      }
+    lowest_ = lo, highest_ = hi;
+  }
+
+  template <bool with_xi>
+  void FdtdPlate::update_edge_rows(double *const __restrict next)
+  {
+    const int width = grid_.nodes_x();
+    const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data(),
+                                   *const __restrict f = force_.data();
+    const double *const __restrict a = a_.data(), *const __restrict b = b_.data(),
+                                   *const __restrict g = g_.data();
+    const double *const __restrict kw_before = kw_previous_->data();
+    double *const __restrict       kw_now    = kw_current_->data();
+    const double                   r         = xi_ratio_;
+    int o[terms];
+    std::copy(offset_, offset_ + terms, o);
+    double lo = lowest_, hi = highest_;
+    for (std::size_t row = 0; row < edge_rows_.size(); ++row)
+      {
+        const int                      first = at(0, edge_rows_[row]);
+        const double *const __restrict c     = row_stencils_.data() + row * terms * width;
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+        for (int i = 0; i < width; ++i)
+          {
+            const int p  = first + i;
+            double    kw = 0;
+            for (int k = 0; k < terms; ++k)
+              kw += c[k * width + i] * w[p + o[k]];
+            double ku = kw;
+            if constexpr (with_xi)
+              {
+                ku        = (1 + r) * kw - r * kw_before[p];
+                kw_now[p] = kw;
+              }
+            const double wn = a[p] * w[p] + b[p] * wo[p] + g[p] * (f[p] - ku);
+            next[p]         = wn;
+            lo              = std::min(lo, wn);
+            hi              = std::max(hi, wn);
+          }
+      }
+    lowest_ = lo, highest_ = hi;
+  }
+
+  void FdtdPlate::compute_previous_kw()
+  {
+    // K w^{n-1} for the first step after the state was set.
+    const Eigen::VectorXd kw = grid_.stiffness() * unpadded(*previous_);
+    std::fill(kw_previous_->begin(), kw_previous_->end(), 0.0);
+    for (int node = 0; node < grid_.size(); ++node)
+      (*kw_previous_)[at(node)] = kw[node];
+  }
+
+  void FdtdPlate::advance(const std::vector<PointLoad> &loads)
+  {
+    // Spread the loads over their four nodes.
+    for (const PointLoad &load : loads)
+      {
+        Stencil4 s;
+        if (!stencil_at(load.x_m, load.y_m, s))
+          continue;
+        for (int k = 0; k < 4; ++k)
+          {
+            force_[s.node[k]] += load.force_N * s.weight[k];
+            loaded_.push_back(s.node[k]);
+          }
+      }
+    lowest_  = std::numeric_limits<double>::infinity();
+    highest_ = -lowest_;
+    if (xi_ratio_ > 0)
+      {
+        update_interior<true>(spare_->data());
+        update_edge_rows<true>(spare_->data());
+        std::swap(kw_previous_, kw_current_);
+      }
+    else
+      {
+        update_interior<false>(spare_->data());
+        update_edge_rows<false>(spare_->data());
+      }
+    // The update is linear in f: the interior kernel leaves the loads out and they are
+    // added here, g f at each loaded interior node. Then the loads' work over the step,
+    // f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed twice counts once).
+    for (const int node : loaded_)
+      if (force_[node] != 0)
+        {
+          double &next = (*spare_)[node];
+          if (is_interior_[node])
+            {
+              next += g_[node] * force_[node];
+              lowest_ = std::min(lowest_, next), highest_ = std::max(highest_, next);
+            }
+          load_work_ += force_[node] * 0.5 * (next - (*previous_)[node]);
+          force_[node] = 0;
+        }
+    loaded_.clear();
+
+    std::vector<double> *oldest = previous_;
+    previous_ = current_, current_ = spare_, spare_ = oldest;
+    ++steps_;
+  }
+
+  // ------------------------------------------------------------------- reading
+
+  bool FdtdPlate::stencil_at(const double x, const double y, Stencil4 &s) const
+  {
+    if (!plate_.contains(x, y))
+      return false;
+    const double hx = grid_.spacing_x(), hy = grid_.spacing_y();
+    const int    i  = std::min(grid_.intervals_x() - 1, static_cast<int>(x / hx));
+    const int    j  = std::min(grid_.intervals_y() - 1, static_cast<int>(y / hy));
+    const double a  = x / hx - i, b = y / hy - j;
+    s.node[0] = at(i, j), s.node[1] = at(i + 1, j);
+    s.node[2] = at(i, j + 1), s.node[3] = at(i + 1, j + 1);
+    s.weight[0] = (1 - a) * (1 - b), s.weight[1] = a * (1 - b);
+    s.weight[2] = (1 - a) * b, s.weight[3] = a * b;
+    s.dx[0] = -(1 - b) / hx, s.dx[1] = (1 - b) / hx, s.dx[2] = -b / hx, s.dx[3] = b / hx;
+    s.dy[0] = -(1 - a) / hy, s.dy[1] = -a / hy, s.dy[2] = (1 - a) / hy, s.dy[3] = a / hy;
+    return true;
+  }
+
+  void FdtdPlate::surface(const std::vector<SurfacePoint> &points,
+                          std::vector<SurfaceState>       &states) const
+  {
+    states.resize(points.size());
+    const std::vector<double> &w = *current_, &wo = *previous_, &woo = *spare_;
+    const double               top = 0.5 * plate_.thickness_m, k = dt_;
+    for (std::size_t q = 0; q < points.size(); ++q)
+      {
+        Stencil4 s;
+        if (!stencil_at(points[q].x_m, points[q].y_m, s))
+          {
+            states[q] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
+            continue;
+          }
+        double height = 0, velocity = 0, sx = 0, sy = 0;
+        for (int c = 0; c < 4; ++c)
+          {
+            const int p = s.node[c];
+            height += s.weight[c] * w[p];
+            // Second-order estimate of the velocity at t_n from w^n, w^{n-1}, w^{n-2}.
+            velocity += s.weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) / (2 * k);
+            sx += s.dx[c] * w[p];
+            sy += s.dy[c] * w[p];
+          }
+        states[q] = {top + height, velocity, sx, sy};
+      }
+  }
+
+  void FdtdPlate::response(const std::vector<SurfacePoint> &points,
+                           std::vector<ResponseSample>     &samples) const
+  {
+    // After a step: previous_ = w^n, current_ = w^{n+1}, spare_ = w^{n-1}.
+    samples.resize(points.size());
+    const std::vector<double> &wn = *previous_, &up = *current_, &down = *spare_;
+    const double               k = dt_;
+    for (std::size_t q = 0; q < points.size(); ++q)
+      {
+        Stencil4 s;
+        samples[q] = {0, 0, 0};
+        if (!stencil_at(points[q].x_m, points[q].y_m, s))
+          continue;
+        for (int c = 0; c < 4; ++c)
+          {
+            const int p = s.node[c];
+            samples[q].displacement_m += s.weight[c] * wn[p];
+            samples[q].velocity_m_s += s.weight[c] * (up[p] - down[p]) / (2 * k);
+            samples[q].acceleration_m_s2 += s.weight[c] * (up[p] - 2 * wn[p] + down[p]) / (k * k);
+          }
+      }
+  }
+
+  std::pair<double, double> FdtdPlate::surface_height_range() const
+  {
+    const double top = 0.5 * plate_.thickness_m;
+    return {top + lowest_, top + highest_};
+  }
+
+  // ------------------------------------------------------------------ energies
+
+  PlateEnergies FdtdPlate::energies() const
+  {
+    // After a step, current_ = w^{n+1} and previous_ = w^n: the energy at t_{n+1/2}.
+    const Eigen::VectorXd up = unpadded(*current_), wn = unpadded(*previous_);
+    const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
+    const double kinetic   = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
+    const double potential = 0.5 * up.dot(grid_.stiffness() * wn);
+    PlateEnergies e;
+    e.kinetic_J = kinetic;
+    e.strain_J  = potential;
+    // The scheme's energy identity, exact in the discrete sense (see the header):
+    // H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - (losses of the step).
+    e.dissipated_J = load_work_ - (e.stored_J() - stored_at_reset_);
+    return e;
+  }
+
+  double FdtdPlate::vertical_momentum() const
+  {
+    const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
+    return m.dot(unpadded(*current_) - unpadded(*previous_)) / dt_;
+  }
+
+  void FdtdPlate::reset_energy_accounts()
+  {
+    load_work_       = 0;
+    stored_at_reset_ = 0;
+    stored_at_reset_ = energies().stored_J();
+  }
+
+  bool FdtdPlate::state_is_sane() const
+  {
+    const double bound = 10 * std::max(plate_.length_x_m, plate_.length_y_m);
+    for (const double w : *current_)
+      if (!(std::abs(w) < bound))
+        return false;
+    return true;
+  }
+
+  void FdtdPlate::describe(JsonWriter &json) const
+  {
+    json.field("grid_nx", grid_.nodes_x());
+    json.field("grid_ny", grid_.nodes_y());
+    json.field("grid_spacing_m", grid_.spacing_x());
+    json.field("grid_spacing_y_m", grid_.spacing_y());
+    json.field("grid_points", grid_.size());
+    json.field("stable_time_step_s", stable_step_);
+    json.field("largest_eigenvalue_1_s2", lambda_max_);
+    json.field("stable_step_rule", "k <= sqrt(xi^2 + 4/lambda_max) - xi, lambda_max of M^-1 K "
+                                   "with the corner springs");
+  }
+
+  GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD",
+                           "the paper's finite-difference Kirchhoff plate (Grid spacing)")
+} // namespace graindamp

@@ -1,0 +1,132 @@
+// The `fdtd` backend: the paper's finite-difference time-domain Kirchhoff plate, Eq. (1),
+//     D del^4 w + xi D d/dt del^4 w + rho h mu dw/dt + rho h d^2w/dt^2 = q,
+// with free edges and corners (or corner springs with dashpots), on a uniform grid.
+//
+// Time stepping (k = dt, w^n at t_n), explicit, two-step:
+//     M (w^{n+1} - 2 w^n + w^{n-1}) / k^2 + C (w^{n+1} - w^{n-1}) / (2k)
+//       + K (w^n + xi (w^n - w^{n-1}) / k) = f^n,
+// K and M from KirchhoffGridOperator, C = mu M + the corner dashpots (both diagonal, so
+// the update stays explicit). The scheme conserves, in the undamped case exactly, the
+// discrete energy
+//     H^{n+1/2} = 1/2 |(w^{n+1} - w^n)/k|_M^2 + 1/2 <K w^{n+1}, w^n>,
+// which is positive, and the scheme stable, iff  lambda_max (k^2 + 2 xi k) < 4 with
+// lambda_max the largest eigenvalue of M^{-1} K (springs included); C, centred, only
+// dissipates. So the stable step is k_max = sqrt(xi^2 + 4/lambda_max) - xi.
+// Summing the scheme times (w^{n+1} - w^{n-1})/2 gives the identity
+//     H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - k |dw/dt|_C^2
+//                             - xi k <K (w^n - w^{n-1})/k, (w^{n+1} - w^{n-1})/(2k)>,
+// exact to round-off: the plate's dissipation is what the loads put in and H does not hold.
+//
+// Point loads are spread over the four surrounding nodes with bilinear weights (total
+// force and moment kept); height, velocity, slope and acceleration at a point are read
+// with the same weights (the slope is the gradient of that bilinear interpolant).
+#pragma once
+
+#include "fdtd/kirchhoff_grid_operator.h"
+#include "src/plate_model.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace graindamp
+{
+  class FdtdPlate : public PlateModel
+  {
+  public:
+    FdtdPlate(const ParameterSection &own, const PlateDescription &plate);
+    // Directly from a grid resolution (tests, benchmarks).
+    FdtdPlate(const PlateDescription &plate, double grid_spacing_m);
+    static void declare_parameters(const ParameterSection &own);
+
+    std::string name() const override { return "fdtd"; }
+    double      stable_time_step() const override { return stable_step_; }
+    void        initialize(double time_step_s, double start_time_s) override;
+    double      time() const override { return start_time_ + steps_ * dt_; }
+    void        surface(const std::vector<SurfacePoint> &points,
+                        std::vector<SurfaceState>       &states) const override;
+    void        advance(const std::vector<PointLoad> &loads) override;
+    std::pair<double, double> surface_height_range() const override;
+    void        response(const std::vector<SurfacePoint> &points,
+                         std::vector<ResponseSample>     &samples) const override;
+    PlateEnergies energies() const override;
+    void          reset_energy_accounts() override;
+    void          set_settling_damping(double mass_damping_1_s) override;
+    bool          state_is_sane() const override;
+    void          describe(JsonWriter &json) const override;
+
+    const KirchhoffGridOperator &grid() const { return grid_; }
+    // Nodal displacements at the current level t_n (and the one before), for tests.
+    std::vector<double> displacement() const;
+    // Replaces the state (and restarts the energy accounts from it).
+    void set_displacement(const std::vector<double> &now, const std::vector<double> &before);
+    // Total vertical momentum sum m (w^{n+1} - w^n) / k after the last step (kg m/s).
+    double vertical_momentum() const;
+    // The largest eigenvalue of M^{-1} K behind the stable step (1/s^2).
+    double largest_eigenvalue() const { return lambda_max_; }
+
+  private:
+    // Bilinear interpolation: the four nodes around (x, y) (padded indices) and weights.
+    struct Stencil4
+    {
+      int    node[4];
+      double weight[4];
+      double dx[4], dy[4]; // weights of the x- and y-derivative of the interpolant
+    };
+    bool stencil_at(double x, double y, Stencil4 &s) const;
+    void build_edge_stencils();
+    void update_coefficients();
+    // Two kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, then the two
+    // nodes next to each edge x = const with their own stencil), and the two rows along each
+    // edge y = const (per-node stencils, vectorised along the row).
+    template <bool with_xi>
+    void update_interior(double *next);
+    template <bool with_xi>
+    void update_edge_rows(double *next);
+    void compute_previous_kw();
+    // Padded index of node (i, j), and of the grid's node number.
+    int at(const int i, const int j) const { return (j + 2) * stride_ + i + 2; }
+    int at(const int node) const { return at(node % grid_.nodes_x(), node / grid_.nodes_x()); }
+    // A padded nodal array as the grid's unpadded vector.
+    Eigen::VectorXd unpadded(const std::vector<double> &field) const;
+
+    PlateDescription      plate_;
+    KirchhoffGridOperator grid_;
+    double                lambda_max_, stable_step_;
+    double                dt_ = 0, start_time_ = 0;
+    long                  steps_ = 0;
+    double                settling_damping_ = 0;
+
+    // Nodal arrays are padded with two rows and columns of zeros on every side, so that the
+    // 13-point stencils at the edges read valid memory: node (i, j) sits at
+    // (j + 2) * stride_ + i + 2.
+    int stride_, padded_size_;
+    // Three time levels, rotated each step: previous_ = w^{n-1}, current_ = w^n, and
+    // spare_ = w^{n-2} before a step (w^{n+1} after it).
+    std::vector<double>  level_a_, level_b_, level_c_;
+    std::vector<double> *previous_, *current_, *spare_;
+    std::vector<double>  force_;     // nodal loads of this step
+    // K w^n of this step and K w^{n-1} of the last, for K u = (1 + r) K w^n - r K w^{n-1}.
+    std::vector<double>  kw_a_, kw_b_;
+    std::vector<double> *kw_previous_, *kw_current_;
+    double               xi_ratio_ = 0; // r = xi / k
+    std::vector<int>     loaded_;    // padded nodes with a load this step
+    std::vector<bool>    is_interior_; // padded nodes updated by the standard stencil
+    // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K u); c is the damping.
+    std::vector<double> a_, b_, g_, c_;
+    double              interior_a_ = 0, interior_b_ = 0, interior_g_ = 0;
+    // Edge stencils: the 13 padded offsets, then the coefficients of K for the rows along
+    // the edges y = const ([row][offset][i]) and for the columns along x = const
+    // ([column][offset], the same on every row 2 <= j <= Ny-2).
+    static constexpr int terms = 13;
+    int                  offset_[terms];
+    std::vector<int>     edge_rows_;    // j of the four edge rows
+    std::vector<double>  row_stencils_;
+    std::vector<int>     edge_columns_; // i of the four edge columns
+    std::vector<double>  column_stencils_;
+
+    // Energy accounts: the work of the loads since the last reset, and H then.
+    double load_work_ = 0, stored_at_reset_ = 0;
+    double lowest_ = 0, highest_ = 0; // range of w^{n} after the last step
+  };
+} // namespace graindamp

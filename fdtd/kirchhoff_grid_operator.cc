@@ -1,0 +1,195 @@
+#include "fdtd/kirchhoff_grid_operator.h"
+
+#include <Eigen/Dense>
+
+#include <cmath>
+#include <random>
+
+namespace graindamp
+{
+  namespace
+  {
+    // A linear functional of the nodal values: sum of coefficient * w[node].
+    struct Functional
+    {
+      int    node[4];
+      double coefficient[4];
+      int    size;
+    };
+
+    // Adds weight * (a b^T + b a^T) / 2 ... as weight * a_i b_j for all i, j (the caller
+    // passes both orders for mixed terms, so the result is symmetric).
+    void add_product(std::vector<Eigen::Triplet<double>> &triplets, const Functional &a,
+                     const Functional &b, const double weight)
+    {
+      for (int r = 0; r < a.size; ++r)
+        for (int c = 0; c < b.size; ++c)
+          triplets.emplace_back(a.node[r], b.node[c], weight * a.coefficient[r] * b.coefficient[c]);
+    }
+  } // namespace
+
+  KirchhoffGridOperator::KirchhoffGridOperator(const PlateDescription &plate,
+                                               const int intervals_x, const int intervals_y)
+    : nx_(intervals_x)
+    , ny_(intervals_y)
+    , hx_(plate.length_x_m / intervals_x)
+    , hy_(plate.length_y_m / intervals_y)
+  {
+    assemble(plate);
+    mark_standard_rows();
+  }
+
+  std::vector<int> KirchhoffGridOperator::corners() const
+  {
+    return {index(0, 0), index(nx_, 0), index(0, ny_), index(nx_, ny_)};
+  }
+
+  void KirchhoffGridOperator::assemble(const PlateDescription &plate)
+  {
+    const double D = plate.flexural_rigidity_N_m(), nu = plate.poissons_ratio;
+    const double area = hx_ * hy_;
+    auto d_xx = [&](const int i, const int j) {
+      return Functional{{index(i - 1, j), index(i, j), index(i + 1, j)},
+                        {1 / (hx_ * hx_), -2 / (hx_ * hx_), 1 / (hx_ * hx_)}, 3};
+    };
+    auto d_yy = [&](const int i, const int j) {
+      return Functional{{index(i, j - 1), index(i, j), index(i, j + 1)},
+                        {1 / (hy_ * hy_), -2 / (hy_ * hy_), 1 / (hy_ * hy_)}, 3};
+    };
+    // w_xy at the centre of the cell with lower-left node (i, j).
+    auto d_xy = [&](const int i, const int j) {
+      const double c = 1 / area;
+      return Functional{{index(i, j), index(i + 1, j), index(i, j + 1), index(i + 1, j + 1)},
+                        {c, -c, -c, c}, 4};
+    };
+
+    std::vector<Eigen::Triplet<double>> t;
+    t.reserve(static_cast<std::size_t>(size()) * 60);
+    for (int j = 0; j <= ny_; ++j)
+      for (int i = 0; i <= nx_; ++i)
+        {
+          const bool inner_x = i > 0 && i < nx_, inner_y = j > 0 && j < ny_;
+          if (inner_x && inner_y)
+            {
+              // D/2 W (X^2 + Y^2 + 2 nu X Y)
+              const Functional X = d_xx(i, j), Y = d_yy(i, j);
+              add_product(t, X, X, D * area);
+              add_product(t, Y, Y, D * area);
+              add_product(t, X, Y, D * area * nu);
+              add_product(t, Y, X, D * area * nu);
+            }
+          else if (inner_x) // on y = 0 or y = Ly: (1 - nu^2) w_xx^2, half weight
+            add_product(t, d_xx(i, j), d_xx(i, j), D * 0.5 * area * (1 - nu * nu));
+          else if (inner_y) // on x = 0 or x = Lx
+            add_product(t, d_yy(i, j), d_yy(i, j), D * 0.5 * area * (1 - nu * nu));
+        }
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i) // D/2 W 2 (1 - nu) Z^2
+        add_product(t, d_xy(i, j), d_xy(i, j), D * area * 2 * (1 - nu));
+    for (const int c : corners())
+      t.emplace_back(c, c, plate.corner_stiffness_N_m);
+
+    stiffness_.resize(size(), size());
+    stiffness_.setFromTriplets(t.begin(), t.end());
+    stiffness_.makeCompressed();
+
+    mass_.assign(size(), 0);
+    for (int j = 0; j <= ny_; ++j)
+      for (int i = 0; i <= nx_; ++i)
+        mass_[index(i, j)] = plate.mass_per_area_kg_m2() * area * (i == 0 || i == nx_ ? 0.5 : 1) *
+                             (j == 0 || j == ny_ ? 0.5 : 1);
+
+    // D hx hy (d_xxxx + d_yyyy + 2 d_xxyy)
+    const double a = 1 / std::pow(hx_, 4), b = 1 / std::pow(hy_, 4), c = 1 / (hx_ * hx_ * hy_ * hy_);
+    stencil_ = {D * area * (6 * a + 6 * b + 8 * c), D * area * (-4 * a - 4 * c),
+                D * area * (-4 * b - 4 * c),        D * area * 2 * c,
+                D * area * a,                       D * area * b};
+  }
+
+  void KirchhoffGridOperator::mark_standard_rows()
+  {
+    standard_.assign(size(), false);
+    const Stencil &s = stencil_;
+    for (int j = 2; j <= ny_ - 2; ++j)
+      for (int i = 2; i <= nx_ - 2; ++i)
+        {
+          const int row = index(i, j);
+          // The expected row, then compare with what was assembled.
+          const std::pair<int, double> expected[13] = {
+            {index(i, j), s.centre},          {index(i - 1, j), s.x1},
+            {index(i + 1, j), s.x1},          {index(i, j - 1), s.y1},
+            {index(i, j + 1), s.y1},          {index(i - 1, j - 1), s.diagonal},
+            {index(i + 1, j - 1), s.diagonal}, {index(i - 1, j + 1), s.diagonal},
+            {index(i + 1, j + 1), s.diagonal}, {index(i - 2, j), s.x2},
+            {index(i + 2, j), s.x2},          {index(i, j - 2), s.y2},
+            {index(i, j + 2), s.y2}};
+          double matched = 0, total = 0;
+          int    entries = 0;
+          for (SparseMatrix::InnerIterator it(stiffness_, row); it; ++it)
+            {
+              total += std::abs(it.value());
+              ++entries;
+              for (const auto &[col, value] : expected)
+                if (it.col() == col && std::abs(it.value() - value) <= 1e-10 * std::abs(s.centre))
+                  matched += std::abs(it.value());
+            }
+          standard_[row] = entries == 13 && std::abs(matched - total) <= 1e-12 * total;
+        }
+  }
+
+  double KirchhoffGridOperator::largest_eigenvalue() const
+  {
+    // Lanczos on S = M^{-1/2} K M^{-1/2} (symmetric), full reorthogonalisation, until the
+    // largest Ritz value has settled to 1e-12 (checked every 10 steps).
+    const int       n         = size();
+    const int       max_steps = std::min(n, 400);
+    Eigen::VectorXd inv_sqrt_m(n);
+    for (int k = 0; k < n; ++k)
+      inv_sqrt_m[k] = 1 / std::sqrt(mass_[k]);
+    auto apply = [&](const Eigen::VectorXd &v) -> Eigen::VectorXd {
+      return inv_sqrt_m.cwiseProduct(stiffness_ * inv_sqrt_m.cwiseProduct(v));
+    };
+    // The largest Ritz value of the first m steps, plus its residual bound.
+    auto top_ritz_value = [](const Eigen::VectorXd &alpha, const Eigen::VectorXd &beta, const int m) {
+      Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m);
+      for (int k = 0; k < m; ++k)
+        {
+          T(k, k) = alpha[k];
+          if (k + 1 < m)
+            T(k, k + 1) = T(k + 1, k) = beta[k];
+        }
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(T);
+      return std::make_pair(eigen.eigenvalues()[m - 1],
+                            std::abs(beta[m - 1] * eigen.eigenvectors()(m - 1, m - 1)));
+    };
+
+    std::mt19937                     random(12345);
+    std::normal_distribution<double> normal;
+    Eigen::MatrixXd                  Q(n, max_steps + 1);
+    for (int k = 0; k < n; ++k)
+      Q(k, 0) = normal(random);
+    Q.col(0).normalize();
+    Eigen::VectorXd alpha(max_steps), beta(max_steps);
+    double          last = 0;
+    std::pair<double, double> ritz{0, 0};
+    for (int m = 0; m < max_steps; ++m)
+      {
+        Eigen::VectorXd v = apply(Q.col(m));
+        alpha[m]          = Q.col(m).dot(v);
+        // Full reorthogonalisation against every Lanczos vector, twice.
+        for (int pass = 0; pass < 2; ++pass)
+          v -= Q.leftCols(m + 1) * (Q.leftCols(m + 1).transpose() * v);
+        beta[m]          = v.norm();
+        const bool ended = beta[m] <= 1e-14 * std::abs(alpha[m]) || m + 1 == max_steps;
+        if ((m + 1) % 10 == 0 || ended)
+          {
+            ritz = top_ritz_value(alpha, beta, m + 1);
+            if (ended || std::abs(ritz.first - last) <= 1e-12 * ritz.first)
+              break;
+            last = ritz.first;
+          }
+        Q.col(m + 1) = v / beta[m];
+      }
+    return ritz.first + ritz.second;
+  }
+} // namespace graindamp

@@ -1,0 +1,141 @@
+// Stability of the FDTD plate at its computed step.
+// - The step bound comes from the operator's own largest eigenvalue (springs included);
+//   the Lanczos estimate matches a dense eigensolver.
+// - Undamped, the discrete energy H = 1/2 |dw/dt|_M^2 + 1/2 <K w^{n+1}, w^n> is conserved
+//   to round-off over 1e5 steps.
+// - At 0.99 of the stable step (with springs, with and without the xi and mu losses) a
+//   response with every mode in it stays bounded over 1e6 steps.
+// - A user step of 1.05 times the bound is refused by `graindamp run`.
+#include "fdtd/fdtd_plate.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sys/wait.h>
+
+using namespace graindamp;
+
+namespace
+{
+  // Random nodal displacements: every mode of the grid is excited.
+  void excite_all_modes(FdtdPlate &plate, const unsigned seed)
+  {
+    std::mt19937                           random(seed);
+    std::uniform_real_distribution<double> u(-1e-6, 1e-6);
+    std::vector<double>                    w(plate.grid().size());
+    for (double &x : w)
+      x = u(random);
+    plate.set_displacement(w, w);
+  }
+
+  double largest_displacement(const FdtdPlate &plate)
+  {
+    double m = 0;
+    for (const double w : plate.displacement())
+      m = std::max(m, std::abs(w));
+    return m;
+  }
+
+  PlateDescription plate_on_springs()
+  {
+    PlateDescription p; // Table 1 acrylic plate
+    p.corner_stiffness_N_m = 5e6;
+    return p;
+  }
+} // namespace
+
+TEST(FdtdStability, LanczosMatchesDenseLargestEigenvalue)
+{
+  PlateDescription p = plate_on_springs();
+  // Free corners, moderate springs, and springs so stiff that they set the bound.
+  for (const double stiffness : {0.0, 5e6, 3e8})
+    {
+      p.corner_stiffness_N_m = stiffness;
+      const KirchhoffGridOperator grid(p, 14, 12);
+      Eigen::MatrixXd             S(grid.stiffness());
+      for (int r = 0; r < grid.size(); ++r)
+        for (int c = 0; c < grid.size(); ++c)
+          S(r, c) /= std::sqrt(grid.mass()[r] * grid.mass()[c]);
+      const double dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff();
+      EXPECT_NEAR(grid.largest_eigenvalue() / dense, 1.0, 1e-9) << "springs " << stiffness;
+    }
+}
+
+TEST(FdtdStability, UndampedEnergyConservedToRoundOff)
+{
+  const PlateDescription p = plate_on_springs();
+  FdtdPlate              plate(p, 0.005);
+  plate.initialize(0.99 * plate.stable_time_step(), 0);
+  excite_all_modes(plate, 1);
+  plate.advance({});
+  const double e0    = plate.energies().stored_J();
+  double       worst = 0;
+  for (int n = 1; n < 100000; ++n)
+    {
+      plate.advance({});
+      if (n % 100 == 0)
+        worst = std::max(worst, std::abs(plate.energies().stored_J() - e0) / e0);
+    }
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_LT(std::abs(plate.energies().dissipated_J) / e0, 1e-10);
+  std::printf("largest relative energy change over 1e5 steps: %.2e\n", worst);
+}
+
+TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
+{
+  PlateDescription lossy = plate_on_springs();
+  lossy.stiffness_damping_s  = 2e-6; // here the xi term dominates the bound
+  lossy.mass_damping_1_s     = 10;
+  lossy.corner_damping_N_s_m = 5;
+  for (const PlateDescription &p : {plate_on_springs(), lossy})
+    {
+      FdtdPlate plate(p, 0.01);
+      plate.initialize(0.99 * plate.stable_time_step(), 0);
+      excite_all_modes(plate, 2);
+      const double start = largest_displacement(plate);
+      plate.advance({});
+      const double e0 = plate.energies().stored_J();
+      for (int n = 1; n < 1000000; ++n)
+        plate.advance({});
+      EXPECT_TRUE(plate.state_is_sane());
+      EXPECT_LT(largest_displacement(plate), 10 * start);
+      EXPECT_LE(plate.energies().stored_J(), e0 * (1 + 1e-9)) << "energy never grows";
+      std::printf("xi = %g s: stable step %.4g s, energy after 1e6 steps %.3g of the start\n",
+                  p.stiffness_damping_s, plate.stable_time_step(), plate.energies().stored_J() / e0);
+    }
+}
+
+TEST(FdtdStability, UserStepAboveTheBoundIsRefused)
+{
+  const auto folder = std::filesystem::temp_directory_path() / "graindamp_fdtd_step";
+  std::filesystem::create_directories(folder);
+  FdtdPlate plate(PlateDescription(), 0.005); // the scene's plate
+  const double bound = plate.stable_time_step();
+  {
+    std::ofstream scene(folder / "scene.prm");
+    scene << "subsection Particles\n  set Count = 0\nend\n"
+             "subsection Simulation\n  set End time = 0.001\n  set Time step = "
+          << 1.05 * bound << "\nend\nsubsection Output\n  set Plots = false\nend\n";
+  }
+  const std::string command = std::string(GRAINDAMP_EXECUTABLE) + " run " + (folder / "scene.prm").string() +
+                              " --output " + (folder / "out").string() + " 2>&1";
+  FILE                 *pipe = popen(command.c_str(), "r");
+  std::string           output;
+  std::array<char, 512> buffer;
+  while (fgets(buffer.data(), buffer.size(), pipe))
+    output += buffer.data();
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 2) << output;
+  EXPECT_NE(output.find("Simulation/Time step"), std::string::npos) << output;
+  char limit[32];
+  std::snprintf(limit, sizeof(limit), "%.5g", bound);
+  EXPECT_NE(output.find(std::string(limit).substr(0, 5)), std::string::npos)
+    << "gives the bound " << limit << ": " << output;
+}
