@@ -34,8 +34,12 @@ if(GRAINDAMP_NATIVE)
   list(APPEND GRAINDAMP_OPT_FLAGS -march=native)
 endif()
 add_library(graindamp_flags INTERFACE)
+# GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's AVX-512 kernels.
 target_compile_options(graindamp_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}> -fopenmp-simd)
+  -Wno-maybe-uninitialized $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}> -fopenmp-simd)
+# gold links against deal.II's long list of libraries in seconds, where ld.bfd takes half
+# a minute per executable (deal.II's own configuration uses gold too).
+target_link_options(graindamp_flags INTERFACE -fuse-ld=gold)
 target_compile_definitions(graindamp_flags INTERFACE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")

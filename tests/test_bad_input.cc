@@ -35,10 +35,12 @@ namespace
     std::string output;
   };
 
+  // Each test writes into its own folder, so that tests may run in parallel.
   Outcome run(const std::string &arguments)
   {
-    const std::string command =
-      std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " --output " + (folder / "out").string() + " 2>&1";
+    const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
+    const std::string command = std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " --output " +
+                                (folder / ("out_" + name)).string() + " 2>&1";
     FILE                 *pipe = popen(command.c_str(), "r");
     std::string           output;
     std::array<char, 512> buffer;
