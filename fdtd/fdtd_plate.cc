@@ -215,9 +215,10 @@ namespace graindamp
 #pragma omp simd reduction(min : lo) reduction(max : hi)
         for (int i = 0; i < count; ++i)
           {
-            const double kw = c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1]) + cy1 * (n1[i] + s1[i]) +
-                              cd * (n1[i - 1] + n1[i + 1] + s1[i - 1] + s1[i + 1]) +
-                              cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]);
+            // Summed as a balanced tree (short dependency chains).
+            const double kw = (c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1])) +
+                              (cy1 * (n1[i] + s1[i]) + cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
+                              (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
             double ku = kw;
             if constexpr (with_xi)
               {

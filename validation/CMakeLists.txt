@@ -7,3 +7,12 @@ graindamp_link(plate_modes)
 
 add_executable(bench_fdtd bench_fdtd.cc)
 graindamp_link(bench_fdtd)
+
+# The paper's claims on its scene (about 2 minutes on two cores):
+#   cmake --build build --target paper-claims     (writes results/paper_claims/)
+add_custom_target(paper-claims
+  COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/paper_claims.py
+          --graindamp $<TARGET_FILE:graindamp> --output ${CMAKE_SOURCE_DIR}/results/paper_claims
+  DEPENDS graindamp
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+  USES_TERMINAL)
