@@ -231,24 +231,32 @@ namespace graindamp
             lo              = std::min(lo, wn);
             hi              = std::max(hi, wn);
           }
-        // The two nodes next to each edge x = const, while the rows are in the cache.
-        for (std::size_t e = 0; e < edge_columns_.size(); ++e)
+        // The two nodes next to each edge x = const, while the rows are in the cache: two
+        // adjacent nodes at a time, each column with its own stencil.
+        for (std::size_t e = 0; e < edge_columns_.size(); e += 2)
           {
             const int                      p = at(edge_columns_[e], j);
-            const double *const __restrict c = column_stencils_.data() + e * terms;
-            double                         kw = 0;
-            for (int k = 0; k < terms; ++k)
-              kw += c[k] * w[p + offset_[k]];
-            double ku = kw;
-            if constexpr (with_xi)
+            const double *const __restrict c0c = column_stencils_.data() + e * terms;
+            const double *const __restrict c1c = c0c + terms;
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+            for (int m = 0; m < 2; ++m)
               {
-                ku        = (1 + r) * kw - r * kw_before[p];
-                kw_now[p] = kw;
+                const double *const __restrict c = m == 0 ? c0c : c1c;
+                const int                      q = p + m;
+                double                         kw = 0;
+                for (int k = 0; k < terms; ++k)
+                  kw += c[k] * w[q + offset_[k]];
+                double ku = kw;
+                if constexpr (with_xi)
+                  {
+                    ku        = (1 + r) * kw - r * kw_before[q];
+                    kw_now[q] = kw;
+                  }
+                const double wn = a_[q] * w[q] + b_[q] * wo[q] - g_[q] * ku;
+                next[q]         = wn;
+                lo              = std::min(lo, wn);
+                hi              = std::max(hi, wn);
               }
-            const double wn = a_[p] * w[p] + b_[p] * wo[p] - g_[p] * ku;
-            next[p]         = wn;
-            lo              = std::min(lo, wn);
-            hi              = std::max(hi, wn);
           }
       }
     lowest_ = lo, highest_ = hi;
