@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -16,6 +17,16 @@ namespace graindamp
     int intervals(const double length, const double spacing)
     {
       return std::max(4, static_cast<int>(std::lround(length / spacing)));
+    }
+
+    // K w at one node, w pointing at it, with the 13 coefficients c in the order of
+    // FdtdPlate's stencil offsets (di, dj) and the padded row stride s.
+    inline double stencil13(const double *const __restrict c, const double *const __restrict w,
+                            const std::ptrdiff_t s)
+    {
+      return ((c[0] * w[0] + (c[1] * w[-1] + c[2] * w[1])) + (c[3] * w[-s] + c[4] * w[s])) +
+             ((c[5] * w[-s - 1] + c[6] * w[-s + 1]) + (c[7] * w[s - 1] + c[8] * w[s + 1])) +
+             ((c[9] * w[-2] + c[10] * w[2]) + (c[11] * w[-2 * s] + c[12] * w[2 * s]));
     }
   } // namespace
 
@@ -43,22 +54,12 @@ namespace graindamp
       level->assign(padded_size_, 0.0);
     previous_ = &level_a_, current_ = &level_b_, spare_ = &level_c_;
     kw_a_.assign(padded_size_, 0.0), kw_b_.assign(padded_size_, 0.0);
-    // The interior kernel (which also updates the edge columns) leaves the loads out.
-    is_interior_.assign(padded_size_, false);
-    for (int j = 2; j <= grid_.intervals_y() - 2; ++j)
-      for (int i = 0; i <= grid_.intervals_x(); ++i)
-        is_interior_[at(i, j)] = true;
     kw_previous_ = &kw_a_, kw_current_ = &kw_b_;
     force_.assign(padded_size_, 0.0);
   }
 
   void FdtdPlate::build_edge_stencils()
   {
-    // The 13 offsets of a biharmonic row, in the order of their coefficients.
-    const int di[terms] = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
-    const int dj[terms] = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
-    for (int k = 0; k < terms; ++k)
-      offset_[k] = dj[k] * stride_ + di[k];
     const auto &K  = grid_.stiffness();
     const int   nx = grid_.intervals_x(), ny = grid_.intervals_y(), width = grid_.nodes_x();
     // The coefficients of row (i, j) of K by offset; every entry must have one.
@@ -75,34 +76,53 @@ namespace graindamp
           coefficients[k] = it.value();
         }
     };
-    edge_rows_ = {0, 1, ny - 1, ny};
-    row_stencils_.assign(edge_rows_.size() * terms * width, 0.0);
-    for (std::size_t r = 0; r < edge_rows_.size(); ++r)
-      for (int i = 0; i <= nx; ++i)
+    // The grid is uniform, so along an edge the rows of K repeat: one stencil serves a whole
+    // column (rows 2 <= j <= Ny-2) or a whole edge row (columns 2 <= i <= Nx-2), checked on
+    // every node it serves.
+    auto uniform_row = [&](const std::vector<std::pair<int, int>> &nodes, double *stencil) {
+      row_of(nodes.front().first, nodes.front().second, stencil);
+      for (const auto &[i, j] : nodes)
         {
           double c[terms];
-          row_of(i, edge_rows_[r], c);
+          row_of(i, j, c);
           for (int k = 0; k < terms; ++k)
-            row_stencils_[(r * terms + k) * width + i] = c[k];
+            if (std::abs(stencil[k] - c[k]) > 1e-12 * std::abs(grid_.stencil().centre))
+              throw std::logic_error("FdtdPlate: the rows of K along an edge are not uniform");
         }
-    // Along the edges x = const the rows repeat (the grid is uniform): one stencil per
-    // edge column, checked on every row it serves.
+    };
+    // The edge columns come in adjacent pairs (0, 1) and (Nx-1, Nx), updated two at a time:
+    // the stencils of a pair are stored interleaved, coefficient k of member m at 2 k + m.
+    auto store_pair_stencil = [](const double *c, double *pair, const int m) {
+      for (int k = 0; k < terms; ++k)
+        pair[2 * k + m] = c[k];
+    };
     edge_columns_ = {0, 1, nx - 1, nx};
+    edge_rows_    = {0, 1, ny - 1, ny};
     column_stencils_.assign(edge_columns_.size() * terms, 0.0);
+    row_stencils_.assign(edge_rows_.size() * terms, 0.0);
+    corner_stencils_.assign(edge_rows_.size() * edge_columns_.size() * terms, 0.0);
     for (std::size_t e = 0; e < edge_columns_.size(); ++e)
-      for (int j = 2; j <= ny - 2; ++j)
-        {
-          double c[terms];
-          row_of(edge_columns_[e], j, c);
-          for (int k = 0; k < terms; ++k)
-            {
-              double &stored = column_stencils_[e * terms + k];
-              if (j == 2)
-                stored = c[k];
-              else if (std::abs(stored - c[k]) > 1e-12 * std::abs(grid_.stencil().centre))
-                throw std::logic_error("FdtdPlate: the edge-column rows of K are not uniform");
-            }
-        }
+      {
+        std::vector<std::pair<int, int>> nodes;
+        for (int j = 2; j <= ny - 2; ++j)
+          nodes.emplace_back(edge_columns_[e], j);
+        double c[terms];
+        uniform_row(nodes, c);
+        store_pair_stencil(c, &column_stencils_[(e / 2 * 2) * terms], e % 2);
+      }
+    for (std::size_t r = 0; r < edge_rows_.size(); ++r)
+      {
+        std::vector<std::pair<int, int>> nodes;
+        for (int i = 2; i <= nx - 2; ++i)
+          nodes.emplace_back(i, edge_rows_[r]);
+        uniform_row(nodes, &row_stencils_[r * terms]);
+        for (std::size_t e = 0; e < edge_columns_.size(); ++e)
+          {
+            double c[terms];
+            row_of(edge_columns_[e], edge_rows_[r], c);
+            store_pair_stencil(c, &corner_stencils_[(r * 4 + e / 2 * 2) * terms], e % 2);
+          }
+      }
   }
 
   void FdtdPlate::declare_parameters(const ParameterSection &own)
@@ -190,114 +210,149 @@ namespace graindamp
 
   // K u^n = (1 + r) K w^n - r K w^{n-1} with r = xi/k: each kernel applies K to w^n, keeps
   // the result for the next step and takes K w^{n-1} from the last one, so the xi term
-  // costs no extra pass over the grid.
+  // costs no extra pass over the grid. No kernel adds the loads: the update is linear in
+  // f, and advance() adds g f at the few loaded nodes afterwards.
   template <bool with_xi>
   void FdtdPlate::update_interior(double *const __restrict next)
   {
-    const int    nx = grid_.intervals_x(), ny = grid_.intervals_y(), stride = stride_;
-    const auto  &s  = grid_.stencil();
-    const double A = interior_a_, B = interior_b_, G = interior_g_, r = xi_ratio_;
-    const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
-    const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
-    const double *const __restrict kw_before = kw_previous_->data();
-    double *const __restrict       kw_now    = kw_current_->data();
-    double lo = lowest_, hi = highest_;
-    for (int j = 2; j <= ny - 2; ++j)
+    // Rows in pairs: the two rows share four of the six rows their stencils read, so the
+    // pair loads each value once for both. The edge-column nodes of a row follow it while
+    // its neighbourhood is in the cache.
+    const int last = grid_.intervals_y() - 2;
+    double    lo = lowest_, hi = highest_;
+    int       j  = 2;
+    for (; j + 1 <= last; j += 2)
       {
-        const int first = at(2, j), count = nx - 3;
-        const double *const __restrict r0 = w + first, *const __restrict n1 = r0 - stride,
-                                       *const __restrict s1 = r0 + stride;
-        const double *const __restrict n2 = r0 - 2 * stride, *const __restrict s2 = r0 + 2 * stride;
-        const double *const __restrict wor = wo + first;
-        const double *const __restrict kb = kw_before + first;
-        double *const __restrict       kn = kw_now + first;
-        double *const __restrict       out = next + first;
-#pragma omp simd reduction(min : lo) reduction(max : hi)
-        for (int i = 0; i < count; ++i)
-          {
-            // Summed as a balanced tree (short dependency chains).
-            const double kw = (c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1])) +
-                              (cy1 * (n1[i] + s1[i]) + cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
-                              (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
-            double ku = kw;
-            if constexpr (with_xi)
-              {
-                ku    = (1 + r) * kw - r * kb[i];
-                kn[i] = kw;
-              }
-            // The loads are added afterwards, in advance().
-            const double wn = A * r0[i] + B * wor[i] - G * ku;
-            out[i]          = wn;
-            lo              = std::min(lo, wn);
-            hi              = std::max(hi, wn);
-          }
-        // The two nodes next to each edge x = const, while the rows are in the cache: two
-        // adjacent nodes at a time, each column with its own stencil.
-        for (std::size_t e = 0; e < edge_columns_.size(); e += 2)
-          {
-            const int                      p = at(edge_columns_[e], j);
-            const double *const __restrict c0c = column_stencils_.data() + e * terms;
-            const double *const __restrict c1c = c0c + terms;
-#pragma omp simd reduction(min : lo) reduction(max : hi)
-            for (int m = 0; m < 2; ++m)
-              {
-                const double *const __restrict c = m == 0 ? c0c : c1c;
-                const int                      q = p + m;
-                double                         kw = 0;
-                for (int k = 0; k < terms; ++k)
-                  kw += c[k] * w[q + offset_[k]];
-                double ku = kw;
-                if constexpr (with_xi)
-                  {
-                    ku        = (1 + r) * kw - r * kw_before[q];
-                    kw_now[q] = kw;
-                  }
-                const double wn = a_[q] * w[q] + b_[q] * wo[q] - g_[q] * ku;
-                next[q]         = wn;
-                lo              = std::min(lo, wn);
-                hi              = std::max(hi, wn);
-              }
-          }
+        update_row_block<with_xi, 2>(j, next, lo, hi);
+        for (const int jj : {j, j + 1})
+          for (int e = 0; e < 4; e += 2)
+            update_node_pair<with_xi>(at(edge_columns_[e], jj), &column_stencils_[e * terms], next, lo, hi);
+      }
+    for (; j <= last; ++j)
+      {
+        update_row_block<with_xi, 1>(j, next, lo, hi);
+        for (int e = 0; e < 4; e += 2)
+          update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, lo, hi);
       }
     lowest_ = lo, highest_ = hi;
+  }
+
+  template <bool with_xi, int rows>
+  void FdtdPlate::update_row_block(const int j, double *const __restrict next, double &lowest,
+                                   double &highest)
+  {
+    const int    count = grid_.intervals_x() - 3, stride = stride_, first = at(2, j);
+    const auto  &s     = grid_.stencil();
+    const double A = interior_a_, B = interior_b_, G = interior_g_, r = xi_ratio_;
+    const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
+    // w on the rows j-2 .. j+rows+1, from column 2 on.
+    const double *__restrict row[rows + 4];
+    for (int q = 0; q < rows + 4; ++q)
+      row[q] = current_->data() + first + (q - 2) * stride;
+    const double *const __restrict wo  = previous_->data() + first;
+    const double *const __restrict kb  = kw_previous_->data() + first;
+    double *const __restrict       kn  = kw_current_->data() + first;
+    double *const __restrict       out = next + first;
+    double                         lo = lowest, hi = highest;
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+    for (int i = 0; i < count; ++i)
+      for (int m = 0; m < rows; ++m)
+        {
+          const double *const __restrict n2 = row[m], *const __restrict n1 = row[m + 1],
+                                         *const __restrict r0 = row[m + 2],
+                                         *const __restrict s1 = row[m + 3],
+                                         *const __restrict s2 = row[m + 4];
+          const int p = m * stride + i;
+          // The standard biharmonic row, summed as a balanced tree (short dependency chains).
+          const double kw = (c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1])) +
+                            (cy1 * (n1[i] + s1[i]) +
+                             cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
+                            (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
+          double ku = kw;
+          if constexpr (with_xi)
+            {
+              ku    = (1 + r) * kw - r * kb[p];
+              kn[p] = kw;
+            }
+          const double wn = A * r0[i] + B * wo[p] - G * ku;
+          out[p]          = wn;
+          lo              = std::min(lo, wn);
+          hi              = std::max(hi, wn);
+        }
+    lowest = lo, highest = hi;
+  }
+
+  template <bool with_xi>
+  inline void FdtdPlate::update_node_pair(const int q, const double *const __restrict c,
+                                          double *const __restrict next, double &lowest,
+                                          double &highest)
+  {
+    // Two adjacent nodes as one 2-wide vector (GCC/Clang vector extension; the compiler
+    // does not vectorise a loop of two by itself): stencil13 on interleaved coefficients.
+    typedef double Pair __attribute__((vector_size(16)));
+    auto load = [](const double *p) {
+      Pair v;
+      std::memcpy(&v, p, sizeof v);
+      return v;
+    };
+    const double *const w = current_->data() + q;
+    const int           s = stride_;
+    const Pair          kw =
+      ((load(c) * load(w) + (load(c + 2) * load(w - 1) + load(c + 4) * load(w + 1))) +
+       (load(c + 6) * load(w - s) + load(c + 8) * load(w + s))) +
+      ((load(c + 10) * load(w - s - 1) + load(c + 12) * load(w - s + 1)) +
+       (load(c + 14) * load(w + s - 1) + load(c + 16) * load(w + s + 1))) +
+      ((load(c + 18) * load(w - 2) + load(c + 20) * load(w + 2)) +
+       (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
+    Pair ku = kw;
+    if constexpr (with_xi)
+      {
+        ku = (1 + xi_ratio_) * kw - xi_ratio_ * load(kw_previous_->data() + q);
+        std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
+      }
+    const Pair wn = load(a_.data() + q) * load(w) + load(b_.data() + q) * load(previous_->data() + q) -
+                    load(g_.data() + q) * ku;
+    std::memcpy(next + q, &wn, sizeof wn);
+    lowest  = std::min({lowest, wn[0], wn[1]});
+    highest = std::max({highest, wn[0], wn[1]});
   }
 
   template <bool with_xi>
   void FdtdPlate::update_edge_rows(double *const __restrict next)
   {
-    const int width = grid_.nodes_x();
-    const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data(),
-                                   *const __restrict f = force_.data();
-    const double *const __restrict a = a_.data(), *const __restrict b = b_.data(),
-                                   *const __restrict g = g_.data();
+    const int count = grid_.intervals_x() - 3, stride = stride_;
+    const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
     const double *const __restrict kw_before = kw_previous_->data();
     double *const __restrict       kw_now    = kw_current_->data();
     const double                   r         = xi_ratio_;
-    int o[terms];
-    std::copy(offset_, offset_ + terms, o);
-    double lo = lowest_, hi = highest_;
+    double                         lo = lowest_, hi = highest_;
     for (std::size_t row = 0; row < edge_rows_.size(); ++row)
       {
-        const int                      first = at(0, edge_rows_[row]);
-        const double *const __restrict c     = row_stencils_.data() + row * terms * width;
+        // Columns 2 .. Nx-2: one stencil and one mass along the row, vectorised.
+        const int    first = at(2, edge_rows_[row]);
+        const double A = a_[first], B = b_[first], G = g_[first];
+        double       c[terms];
+        std::copy_n(&row_stencils_[row * terms], terms, c);
 #pragma omp simd reduction(min : lo) reduction(max : hi)
-        for (int i = 0; i < width; ++i)
+        for (int i = 0; i < count; ++i)
           {
-            const int p  = first + i;
-            double    kw = 0;
-            for (int k = 0; k < terms; ++k)
-              kw += c[k * width + i] * w[p + o[k]];
-            double ku = kw;
+            const int    p  = first + i;
+            const double kw = stencil13(c, w + p, stride);
+            double       ku = kw;
             if constexpr (with_xi)
               {
                 ku        = (1 + r) * kw - r * kw_before[p];
                 kw_now[p] = kw;
               }
-            const double wn = a[p] * w[p] + b[p] * wo[p] + g[p] * (f[p] - ku);
+            const double wn = A * w[p] + B * wo[p] - G * ku;
             next[p]         = wn;
             lo              = std::min(lo, wn);
             hi              = std::max(hi, wn);
           }
+        // The four nodes near the corners, each with its own row of K, in two pairs.
+        for (int e = 0; e < 4; e += 2)
+          update_node_pair<with_xi>(at(edge_columns_[e], edge_rows_[row]),
+                                    &corner_stencils_[(row * 4 + e) * terms], next, lo, hi);
       }
     lowest_ = lo, highest_ = hi;
   }
@@ -338,18 +393,15 @@ namespace graindamp
         update_interior<false>(spare_->data());
         update_edge_rows<false>(spare_->data());
       }
-    // The update is linear in f: the interior kernel leaves the loads out and they are
-    // added here, g f at each loaded interior node. Then the loads' work over the step,
-    // f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed twice counts once).
+    // The update is linear in f: the kernels leave the loads out and they are added here,
+    // g f at each loaded node. Then the loads' work over the step, f^n (w^{n+1} - w^{n-1}) / 2,
+    // before they are cleared (a node listed twice counts once).
     for (const int node : loaded_)
       if (force_[node] != 0)
         {
           double &next = (*spare_)[node];
-          if (is_interior_[node])
-            {
-              next += g_[node] * force_[node];
-              lowest_ = std::min(lowest_, next), highest_ = std::max(highest_, next);
-            }
+          next += g_[node] * force_[node];
+          lowest_ = std::min(lowest_, next), highest_ = std::max(highest_, next);
           load_work_ += force_[node] * 0.5 * (next - (*previous_)[node]);
           force_[node] = 0;
         }

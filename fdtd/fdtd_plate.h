@@ -76,13 +76,20 @@ namespace graindamp
     bool stencil_at(double x, double y, Stencil4 &s) const;
     void build_edge_stencils();
     void update_coefficients();
-    // Two kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, then the two
-    // nodes next to each edge x = const with their own stencil), and the two rows along each
-    // edge y = const (per-node stencils, vectorised along the row).
+    // The kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, two rows at a
+    // time, then the two nodes next to each edge x = const with their own stencil), and the
+    // two rows along each edge y = const (one stencil per row, vectorised, and the nodes
+    // near the corners with their own).
     template <bool with_xi>
     void update_interior(double *next);
+    template <bool with_xi, int rows>
+    void update_row_block(int j, double *next, double &lowest, double &highest);
     template <bool with_xi>
     void update_edge_rows(double *next);
+    // The nodes q and q+1 with their own rows of K (interleaved in c); folds w^{n+1} into
+    // the range [lowest, highest].
+    template <bool with_xi>
+    void update_node_pair(int q, const double *c, double *next, double &lowest, double &highest);
     void compute_previous_kw();
     // Padded index of node (i, j), and of the grid's node number.
     int at(const int i, const int j) const { return (j + 2) * stride_ + i + 2; }
@@ -111,19 +118,20 @@ namespace graindamp
     std::vector<double> *kw_previous_, *kw_current_;
     double               xi_ratio_ = 0; // r = xi / k
     std::vector<int>     loaded_;    // padded nodes with a load this step
-    std::vector<bool>    is_interior_; // padded nodes updated by the standard stencil
     // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K u); c is the damping.
     std::vector<double> a_, b_, g_, c_;
     double              interior_a_ = 0, interior_b_ = 0, interior_g_ = 0;
-    // Edge stencils: the 13 padded offsets, then the coefficients of K for the rows along
-    // the edges y = const ([row][offset][i]) and for the columns along x = const
-    // ([column][offset], the same on every row 2 <= j <= Ny-2).
-    static constexpr int terms = 13;
-    int                  offset_[terms];
+    // Edge stencils: the 13 offsets (di, dj) of a biharmonic row, in the order of their
+    // coefficients; the rows of K along the edges x = const ([column][offset], the same on
+    // every row 2 <= j <= Ny-2), along the edges y = const ([row][offset], the same on every
+    // column 2 <= i <= Nx-2) and at the 16 nodes near the corners ([row][column][offset]); the stencils of the column pairs (0, 1) and (Nx-1, Nx)
+    // are interleaved, coefficient k of the pair's member m at 2 k + m.
+    static constexpr int terms         = 13;
+    static constexpr int di[terms]     = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
+    static constexpr int dj[terms]     = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
     std::vector<int>     edge_rows_;    // j of the four edge rows
-    std::vector<double>  row_stencils_;
     std::vector<int>     edge_columns_; // i of the four edge columns
-    std::vector<double>  column_stencils_;
+    std::vector<double>  column_stencils_, row_stencils_, corner_stencils_;
 
     // Energy accounts: the work of the loads since the last reset, and H then.
     double load_work_ = 0, stored_at_reset_ = 0;
