@@ -39,6 +39,8 @@ namespace graindamp
     , grid_(plate, intervals(plate.length_x_m, spacing), intervals(plate.length_y_m, spacing))
     , stride_(grid_.nodes_x() + 4)
     , padded_size_((grid_.nodes_x() + 4) * (grid_.nodes_y() + 4))
+    , inverse_spacing_x_(1 / grid_.spacing_x())
+    , inverse_spacing_y_(1 / grid_.spacing_y())
   {
     // The interior loop assumes the standard stencil there.
     for (int j = 2; j <= grid_.intervals_y() - 2; ++j)
@@ -418,16 +420,16 @@ namespace graindamp
   {
     if (!plate_.contains(x, y))
       return false;
-    const double hx = grid_.spacing_x(), hy = grid_.spacing_y();
-    const int    i  = std::min(grid_.intervals_x() - 1, static_cast<int>(x / hx));
-    const int    j  = std::min(grid_.intervals_y() - 1, static_cast<int>(y / hy));
-    const double a  = x / hx - i, b = y / hy - j;
+    const double u = x * inverse_spacing_x_, v = y * inverse_spacing_y_;
+    const int    i = std::min(grid_.intervals_x() - 1, static_cast<int>(u));
+    const int    j = std::min(grid_.intervals_y() - 1, static_cast<int>(v));
+    const double a = u - i, b = v - j, rx = inverse_spacing_x_, ry = inverse_spacing_y_;
     s.node[0] = at(i, j), s.node[1] = at(i + 1, j);
     s.node[2] = at(i, j + 1), s.node[3] = at(i + 1, j + 1);
     s.weight[0] = (1 - a) * (1 - b), s.weight[1] = a * (1 - b);
     s.weight[2] = (1 - a) * b, s.weight[3] = a * b;
-    s.dx[0] = -(1 - b) / hx, s.dx[1] = (1 - b) / hx, s.dx[2] = -b / hx, s.dx[3] = b / hx;
-    s.dy[0] = -(1 - a) / hy, s.dy[1] = -a / hy, s.dy[2] = (1 - a) / hy, s.dy[3] = a / hy;
+    s.dx[0] = -(1 - b) * rx, s.dx[1] = (1 - b) * rx, s.dx[2] = -b * rx, s.dx[3] = b * rx;
+    s.dy[0] = -(1 - a) * ry, s.dy[1] = -a * ry, s.dy[2] = (1 - a) * ry, s.dy[3] = a * ry;
     return true;
   }
 
@@ -436,7 +438,7 @@ namespace graindamp
   {
     states.resize(points.size());
     const std::vector<double> &w = *current_, &wo = *previous_, &woo = *spare_;
-    const double               top = 0.5 * plate_.thickness_m, k = dt_;
+    const double               top = 0.5 * plate_.thickness_m, half_rate = 0.5 / dt_;
     for (std::size_t q = 0; q < points.size(); ++q)
       {
         Stencil4 s;
@@ -451,7 +453,7 @@ namespace graindamp
             const int p = s.node[c];
             height += s.weight[c] * w[p];
             // Second-order estimate of the velocity at t_n from w^n, w^{n-1}, w^{n-2}.
-            velocity += s.weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) / (2 * k);
+            velocity += s.weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
             sx += s.dx[c] * w[p];
             sy += s.dy[c] * w[p];
           }
@@ -465,7 +467,7 @@ namespace graindamp
     // After a step: previous_ = w^n, current_ = w^{n+1}, spare_ = w^{n-1}.
     samples.resize(points.size());
     const std::vector<double> &wn = *previous_, &up = *current_, &down = *spare_;
-    const double               k = dt_;
+    const double               half_rate = 0.5 / dt_, rate2 = 1 / (dt_ * dt_);
     for (std::size_t q = 0; q < points.size(); ++q)
       {
         Stencil4 s;
@@ -476,8 +478,8 @@ namespace graindamp
           {
             const int p = s.node[c];
             samples[q].displacement_m += s.weight[c] * wn[p];
-            samples[q].velocity_m_s += s.weight[c] * (up[p] - down[p]) / (2 * k);
-            samples[q].acceleration_m_s2 += s.weight[c] * (up[p] - 2 * wn[p] + down[p]) / (k * k);
+            samples[q].velocity_m_s += s.weight[c] * (up[p] - down[p]) * half_rate;
+            samples[q].acceleration_m_s2 += s.weight[c] * (up[p] - 2 * wn[p] + down[p]) * rate2;
           }
       }
   }

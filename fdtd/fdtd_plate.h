@@ -107,7 +107,8 @@ namespace graindamp
     // Nodal arrays are padded with two rows and columns of zeros on every side, so that the
     // 13-point stencils at the edges read valid memory: node (i, j) sits at
     // (j + 2) * stride_ + i + 2.
-    int stride_, padded_size_;
+    int    stride_, padded_size_;
+    double inverse_spacing_x_, inverse_spacing_y_; // 1/m
     // Three time levels, rotated each step: previous_ = w^{n-1}, current_ = w^n, and
     // spare_ = w^{n-2} before a step (w^{n+1} after it).
     std::vector<double>  level_a_, level_b_, level_c_;
