@@ -8,6 +8,7 @@
 
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -24,8 +25,10 @@ namespace graindamp
       "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
       "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
       "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
-      "  graindamp parameters [--json] [--set ...]\n"
-      "      print the documented template of every scene parameter\n"
+      "  graindamp parameters [SCENE] [--json] [--set ...] [--output DIR]\n"
+      "      print the documented template of every scene parameter, with the values of\n"
+      "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
+      "      DIR/parameters.prm (.json)\n"
       "exit status: 0 success, 2 input not accepted, 3 numerical blow-up\n";
 
     struct Options
@@ -109,9 +112,22 @@ namespace graindamp
           return run(o, parameters);
         if (o.command == "parameters")
           {
+            if (!o.scene.empty())
+              parameters.read_file(o.scene);
             for (const auto &assignment : o.overrides)
               parameters.apply_override(assignment);
-            parameters.print_template(std::cout, o.json);
+            if (o.output.empty())
+              {
+                parameters.print_template(std::cout, o.json);
+                return 0;
+              }
+            std::filesystem::create_directories(o.output);
+            const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
+            std::ofstream     out(file);
+            parameters.print_template(out, o.json);
+            if (!out)
+              throw InputError("--output", o.output, "a folder where " + file + " can be written");
+            std::cerr << "graindamp: parameters written to " << file << "\n";
             return 0;
           }
         if (o.command == "help" || o.command == "--help" || o.command == "-h")

@@ -456,7 +456,7 @@ namespace graindamp
         if (!parent_of(e.path).empty())
           for (const auto &s : sections)
             prm.enter_subsection(s);
-        prm.declare_entry(leaf_of(e.path), e.default_value, SpecPattern(e.spec),
+        prm.declare_entry(leaf_of(e.path), e.value, SpecPattern(e.spec),
                           e.documentation + " Accepted: " + e.spec.describe() + ".");
         if (!parent_of(e.path).empty())
           for (std::size_t i = 0; i < sections.size(); ++i)

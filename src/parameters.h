@@ -96,7 +96,8 @@ namespace graindamp
     // True when the scene file or the command line gave this parameter a value.
     bool was_set(const std::string &path) const;
 
-    // The documented template of every parameter, through deal.II's ParameterHandler.
+    // The documented template of every parameter with its current value (the default
+    // unless read or set), through deal.II's ParameterHandler.
     void print_template(std::ostream &out, bool json) const;
     // (path, value) of every parameter, in declaration order.
     std::vector<std::pair<std::string, std::string>> values() const;
