@@ -28,6 +28,18 @@ namespace graindamp
              ((c[5] * w[-s - 1] + c[6] * w[-s + 1]) + (c[7] * w[s - 1] + c[8] * w[s + 1])) +
              ((c[9] * w[-2] + c[10] * w[2]) + (c[11] * w[-2 * s] + c[12] * w[2 * s]));
     }
+
+    // The time update of one node (or a vector of nodes):
+    //     w^{n+1} = a w^n + b w^{n-1} - g K u^n,   K u^n = (1 + r) K w^n - r K w^{n-1}.
+    template <bool with_xi, class V>
+    inline V next_level(const V kw, const V kw_before, const V w, const V wo, const V a, const V b,
+                        const V g, const double r)
+    {
+      V ku = kw;
+      if constexpr (with_xi)
+        ku = (1 + r) * kw - r * kw_before;
+      return a * w + b * wo - g * ku;
+    }
   } // namespace
 
   FdtdPlate::FdtdPlate(const ParameterSection &own, const PlateDescription &plate)
@@ -270,14 +282,10 @@ namespace graindamp
                             (cy1 * (n1[i] + s1[i]) +
                              cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
                             (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
-          double ku = kw;
+          const double wn = next_level<with_xi>(kw, with_xi ? kb[p] : 0.0, r0[i], wo[p], A, B, G, r);
           if constexpr (with_xi)
-            {
-              ku    = (1 + r) * kw - r * kb[p];
-              kn[p] = kw;
-            }
-          const double wn = A * r0[i] + B * wo[p] - G * ku;
-          out[p]          = wn;
+            kn[p] = kw;
+          out[p] = wn;
           lo              = std::min(lo, wn);
           hi              = std::max(hi, wn);
         }
@@ -306,14 +314,11 @@ namespace graindamp
        (load(c + 14) * load(w + s - 1) + load(c + 16) * load(w + s + 1))) +
       ((load(c + 18) * load(w - 2) + load(c + 20) * load(w + 2)) +
        (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
-    Pair ku = kw;
+    const Pair kw_before = with_xi ? load(kw_previous_->data() + q) : Pair{0, 0};
+    const Pair wn = next_level<with_xi>(kw, kw_before, load(w), load(previous_->data() + q),
+                                        load(a_.data() + q), load(b_.data() + q), load(g_.data() + q), xi_ratio_);
     if constexpr (with_xi)
-      {
-        ku = (1 + xi_ratio_) * kw - xi_ratio_ * load(kw_previous_->data() + q);
-        std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
-      }
-    const Pair wn = load(a_.data() + q) * load(w) + load(b_.data() + q) * load(previous_->data() + q) -
-                    load(g_.data() + q) * ku;
+      std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
     std::memcpy(next + q, &wn, sizeof wn);
     lowest  = std::min({lowest, wn[0], wn[1]});
     highest = std::max({highest, wn[0], wn[1]});
@@ -340,14 +345,11 @@ namespace graindamp
           {
             const int    p  = first + i;
             const double kw = stencil13(c, w + p, stride);
-            double       ku = kw;
+            const double wn =
+              next_level<with_xi>(kw, with_xi ? kw_before[p] : 0.0, w[p], wo[p], A, B, G, r);
             if constexpr (with_xi)
-              {
-                ku        = (1 + r) * kw - r * kw_before[p];
-                kw_now[p] = kw;
-              }
-            const double wn = A * w[p] + B * wo[p] - G * ku;
-            next[p]         = wn;
+              kw_now[p] = kw;
+            next[p] = wn;
             lo              = std::min(lo, wn);
             hi              = std::max(hi, wn);
           }
