@@ -6,7 +6,9 @@
 // - on 10, 5 and 2.5 mm grids they converge at second order (the free-edge and
 //   free-corner conditions are exact to the order of the scheme);
 // - the mode with a node at every corner (19.596) keeps its frequency on stiff corner
-//   springs.
+//   springs;
+// - a rectangular plate with unequal spacings gives the same eigenvalues turned by 90
+//   degrees and converges at second order too.
 #include "fdtd/fdtd_modes.h"
 #include "fdtd/kirchhoff_grid_operator.h"
 
@@ -105,4 +107,36 @@ TEST(FdtdModes, CornerNodeModeIgnoresCornerSprings)
   // The others moved: the springs do act.
   EXPECT_GT(std::abs(dimensionless(p, modes.eigenvalues_1_s2[0])), 1.0);
   std::printf("corner-node mode: free %.6f, on springs %.6f\n", free[4], closest);
+}
+
+// Rectangular plates, with unequal spacings along x and y: the operator of a plate and that
+// of the same plate turned by 90 degrees have the same eigenvalues (the scheme treats x and y
+// alike), and on three grids they converge at second order as on the square.
+TEST(FdtdModes, RectangularPlateIsSymmetricAndConvergesAtSecondOrder)
+{
+  PlateDescription wide = free_plate(0.3), tall = free_plate(0.3);
+  wide.length_x_m = tall.length_y_m = 0.5;
+  wide.length_y_m = tall.length_x_m = 0.31;
+  auto lambdas = [](const PlateDescription &p, const int nx, const int ny) {
+    const KirchhoffGridOperator grid(p, nx, ny);
+    const PlateModes            modes = lowest_modes(grid, 9, shift_for(p));
+    std::vector<double>         lambda;
+    for (const double e : modes.eigenvalues_1_s2)
+      lambda.push_back(dimensionless(p, e));
+    return lambda;
+  };
+  // hx = 5 mm, hy = 4.92 mm, and turned.
+  const std::vector<double> a = lambdas(wide, 100, 63), b = lambdas(tall, 63, 100);
+  for (int k = 3; k < 9; ++k)
+    EXPECT_NEAR(b[k] * std::pow(0.5 / 0.31, 2) / a[k], 1.0, 1e-8) << "elastic mode " << k - 2;
+
+  const std::vector<double> coarse = lambdas(wide, 50, 31), medium = lambdas(wide, 100, 62),
+                            fine = lambdas(wide, 200, 124);
+  for (int k = 3; k < 9; ++k)
+    {
+      const double order = std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
+      EXPECT_NEAR(order, 2.0, 0.15) << "elastic mode " << k - 2;
+      std::printf("0.5 x 0.31 m, mode %d: %.5f %.5f %.5f  order %.3f\n", k - 2, coarse[k], medium[k],
+                  fine[k], order);
+    }
 }
