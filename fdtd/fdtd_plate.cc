@@ -29,16 +29,29 @@ namespace graindamp
              ((c[9] * w[-2] + c[10] * w[2]) + (c[11] * w[-2 * s] + c[12] * w[2 * s]));
     }
 
-    // The time update of one node (or a vector of nodes):
-    //     w^{n+1} = a w^n + b w^{n-1} - g K u^n,   K u^n = (1 + r) K w^n - r K w^{n-1}.
+    // The time update of one node (or a vector of nodes), dkw = K w^n - K w^{n-1}:
+    //     w^{n+1} = a w^n + b w^{n-1} - g K u^n,   K u^n = K w^n + r dkw.
     template <bool with_xi, class V>
-    inline V next_level(const V kw, const V kw_before, const V w, const V wo, const V a, const V b,
+    inline V next_level(const V kw, const V dkw, const V w, const V wo, const V a, const V b,
                         const V g, const double r)
     {
       V ku = kw;
       if constexpr (with_xi)
-        ku = (1 + r) * kw - r * kw_before;
+        ku = kw + r * dkw;
       return a * w + b * wo - g * ku;
+    }
+
+    // What the step dissipates at a node, from the scheme's energy identity (see the header):
+    //     c d^2 / (4k) + xi / (2k) (K w^n - K w^{n-1}) d,   d = w^{n+1} - w^{n-1},
+    // with l = c / (4k) and x = xi / (2k). Computed from c and xi directly, not from the
+    // update's coefficients, so the energy balance checks the update.
+    template <bool with_xi, class V>
+    inline V step_loss(const V d, const V dkw, const V l, const double x)
+    {
+      if constexpr (with_xi)
+        return d * (l * d + x * dkw);
+      else
+        return l * d * d;
     }
   } // namespace
 
@@ -157,7 +170,6 @@ namespace graindamp
     steps_      = 0;
     for (auto *level : {&level_a_, &level_b_, &level_c_, &kw_a_, &kw_b_})
       std::fill(level->begin(), level->end(), 0.0);
-    lowest_ = highest_ = 0;
     update_coefficients();
     reset_energy_accounts();
   }
@@ -188,6 +200,9 @@ namespace graindamp
       }
     const int centre = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
     interior_a_ = a_[centre], interior_b_ = b_[centre], interior_g_ = g_[centre];
+    loss_rate_     = 1 / (4 * k);
+    interior_loss_ = c_[centre] * loss_rate_;
+    xi_loss_       = plate_.stiffness_damping_s / (2 * k);
   }
 
   void FdtdPlate::set_displacement(const std::vector<double> &now, const std::vector<double> &before)
@@ -200,8 +215,6 @@ namespace graindamp
         // w^{n-2} by linear extrapolation, for the velocity estimate of the first step.
         (*spare_)[p] = 2 * before[node] - now[node];
       }
-    const auto range = std::minmax_element(now.begin(), now.end());
-    lowest_ = *range.first, highest_ = *range.second;
     compute_previous_kw();
     reset_energy_accounts();
   }
@@ -227,37 +240,35 @@ namespace graindamp
   // costs no extra pass over the grid. No kernel adds the loads: the update is linear in
   // f, and advance() adds g f at the few loaded nodes afterwards.
   template <bool with_xi>
-  void FdtdPlate::update_interior(double *const __restrict next)
+  void FdtdPlate::update_interior(double *const __restrict next, StepSums &sums)
   {
     // Rows in pairs: the two rows share four of the six rows their stencils read, so the
     // pair loads each value once for both. The edge-column nodes of a row follow it while
     // its neighbourhood is in the cache.
     const int last = grid_.intervals_y() - 2;
-    double    lo = lowest_, hi = highest_;
-    int       j  = 2;
+    int       j    = 2;
     for (; j + 1 <= last; j += 2)
       {
-        update_row_block<with_xi, 2>(j, next, lo, hi);
+        update_row_block<with_xi, 2>(j, next, sums);
         for (const int jj : {j, j + 1})
           for (int e = 0; e < 4; e += 2)
-            update_node_pair<with_xi>(at(edge_columns_[e], jj), &column_stencils_[e * terms], next, lo, hi);
+            update_node_pair<with_xi>(at(edge_columns_[e], jj), &column_stencils_[e * terms], next, sums);
       }
     for (; j <= last; ++j)
       {
-        update_row_block<with_xi, 1>(j, next, lo, hi);
+        update_row_block<with_xi, 1>(j, next, sums);
         for (int e = 0; e < 4; e += 2)
-          update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, lo, hi);
+          update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, sums);
       }
-    lowest_ = lo, highest_ = hi;
   }
 
   template <bool with_xi, int rows>
-  void FdtdPlate::update_row_block(const int j, double *const __restrict next, double &lowest,
-                                   double &highest)
+  void FdtdPlate::update_row_block(const int j, double *const __restrict next, StepSums &sums)
   {
     const int    count = grid_.intervals_x() - 3, stride = stride_, first = at(2, j);
     const auto  &s     = grid_.stencil();
     const double A = interior_a_, B = interior_b_, G = interior_g_, r = xi_ratio_;
+    const double L = interior_loss_, X = xi_loss_;
     const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
     // w on the rows j-2 .. j+rows+1, from column 2 on.
     const double *__restrict row[rows + 4];
@@ -267,8 +278,8 @@ namespace graindamp
     const double *const __restrict kb  = kw_previous_->data() + first;
     double *const __restrict       kn  = kw_current_->data() + first;
     double *const __restrict       out = next + first;
-    double                         lo = lowest, hi = highest;
-#pragma omp simd reduction(min : lo) reduction(max : hi)
+    double dd = 0, dk = 0;
+#pragma omp simd reduction(+ : dd, dk)
     for (int i = 0; i < count; ++i)
       for (int m = 0; m < rows; ++m)
         {
@@ -282,20 +293,22 @@ namespace graindamp
                             (cy1 * (n1[i] + s1[i]) +
                              cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
                             (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
-          const double wn = next_level<with_xi>(kw, with_xi ? kb[p] : 0.0, r0[i], wo[p], A, B, G, r);
+          const double dkw = with_xi ? kw - kb[p] : 0.0;
+          const double wn  = next_level<with_xi>(kw, dkw, r0[i], wo[p], A, B, G, r);
           if constexpr (with_xi)
             kn[p] = kw;
-          out[p] = wn;
-          lo              = std::min(lo, wn);
-          hi              = std::max(hi, wn);
+          out[p]         = wn;
+          const double d = wn - wo[p];
+          dd += d * d;
+          if constexpr (with_xi)
+            dk += d * dkw;
         }
-    lowest = lo, highest = hi;
+    sums.loss += L * dd + X * dk;
   }
 
   template <bool with_xi>
   inline void FdtdPlate::update_node_pair(const int q, const double *const __restrict c,
-                                          double *const __restrict next, double &lowest,
-                                          double &highest)
+                                          double *const __restrict next, StepSums &sums)
   {
     // Two adjacent nodes as one 2-wide vector (GCC/Clang vector extension; the compiler
     // does not vectorise a loop of two by itself): stencil13 on interleaved coefficients.
@@ -314,51 +327,54 @@ namespace graindamp
        (load(c + 14) * load(w + s - 1) + load(c + 16) * load(w + s + 1))) +
       ((load(c + 18) * load(w - 2) + load(c + 20) * load(w + 2)) +
        (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
-    const Pair kw_before = with_xi ? load(kw_previous_->data() + q) : Pair{0, 0};
-    const Pair wn = next_level<with_xi>(kw, kw_before, load(w), load(previous_->data() + q),
-                                        load(a_.data() + q), load(b_.data() + q), load(g_.data() + q), xi_ratio_);
+    const Pair dkw = with_xi ? kw - load(kw_previous_->data() + q) : Pair{0, 0};
+    const Pair wo  = load(previous_->data() + q);
+    const Pair wn  = next_level<with_xi>(kw, dkw, load(w), wo, load(a_.data() + q),
+                                        load(b_.data() + q), load(g_.data() + q), xi_ratio_);
     if constexpr (with_xi)
       std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
     std::memcpy(next + q, &wn, sizeof wn);
-    lowest  = std::min({lowest, wn[0], wn[1]});
-    highest = std::max({highest, wn[0], wn[1]});
+    const Pair loss = step_loss<with_xi>(wn - wo, dkw, load(c_.data() + q) * loss_rate_, xi_loss_);
+    sums.loss += loss[0] + loss[1];
   }
 
   template <bool with_xi>
-  void FdtdPlate::update_edge_rows(double *const __restrict next)
+  void FdtdPlate::update_edge_rows(double *const __restrict next, StepSums &sums)
   {
     const int count = grid_.intervals_x() - 3, stride = stride_;
     const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
     const double *const __restrict kw_before = kw_previous_->data();
     double *const __restrict       kw_now    = kw_current_->data();
-    const double                   r         = xi_ratio_;
-    double                         lo = lowest_, hi = highest_;
+    const double                   r = xi_ratio_, X = xi_loss_;
     for (std::size_t row = 0; row < edge_rows_.size(); ++row)
       {
         // Columns 2 .. Nx-2: one stencil and one mass along the row, vectorised.
         const int    first = at(2, edge_rows_[row]);
-        const double A = a_[first], B = b_[first], G = g_[first];
+        const double A = a_[first], B = b_[first], G = g_[first], L = c_[first] * loss_rate_;
         double       c[terms];
         std::copy_n(&row_stencils_[row * terms], terms, c);
-#pragma omp simd reduction(min : lo) reduction(max : hi)
+        double dd = 0, dk = 0;
+#pragma omp simd reduction(+ : dd, dk)
         for (int i = 0; i < count; ++i)
           {
             const int    p  = first + i;
             const double kw = stencil13(c, w + p, stride);
-            const double wn =
-              next_level<with_xi>(kw, with_xi ? kw_before[p] : 0.0, w[p], wo[p], A, B, G, r);
+            const double dkw = with_xi ? kw - kw_before[p] : 0.0;
+            const double wn  = next_level<with_xi>(kw, dkw, w[p], wo[p], A, B, G, r);
             if constexpr (with_xi)
               kw_now[p] = kw;
-            next[p] = wn;
-            lo              = std::min(lo, wn);
-            hi              = std::max(hi, wn);
+            next[p]        = wn;
+            const double d = wn - wo[p];
+            dd += d * d;
+            if constexpr (with_xi)
+              dk += d * dkw;
           }
+        sums.loss += L * dd + X * dk;
         // The four nodes near the corners, each with its own row of K, in two pairs.
         for (int e = 0; e < 4; e += 2)
           update_node_pair<with_xi>(at(edge_columns_[e], edge_rows_[row]),
-                                    &corner_stencils_[(row * 4 + e) * terms], next, lo, hi);
+                                    &corner_stencils_[(row * 4 + e) * terms], next, sums);
       }
-    lowest_ = lo, highest_ = hi;
   }
 
   void FdtdPlate::compute_previous_kw()
@@ -384,32 +400,38 @@ namespace graindamp
             loaded_.push_back(s.node[k]);
           }
       }
-    lowest_  = std::numeric_limits<double>::infinity();
-    highest_ = -lowest_;
+    StepSums sums;
     if (xi_ratio_ > 0)
       {
-        update_interior<true>(spare_->data());
-        update_edge_rows<true>(spare_->data());
-        std::swap(kw_previous_, kw_current_);
+        update_interior<true>(spare_->data(), sums);
+        update_edge_rows<true>(spare_->data(), sums);
       }
     else
       {
-        update_interior<false>(spare_->data());
-        update_edge_rows<false>(spare_->data());
+        update_interior<false>(spare_->data(), sums);
+        update_edge_rows<false>(spare_->data(), sums);
       }
     // The update is linear in f: the kernels leave the loads out and they are added here,
-    // g f at each loaded node. Then the loads' work over the step, f^n (w^{n+1} - w^{n-1}) / 2,
-    // before they are cleared (a node listed twice counts once).
+    // g f at each loaded node, with the change this makes to the node's loss. Then the loads'
+    // work over the step, f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed
+    // twice counts once).
     for (const int node : loaded_)
       if (force_[node] != 0)
         {
-          double &next = (*spare_)[node];
+          double      &next = (*spare_)[node];
+          const double before = (*previous_)[node], unloaded = next - before;
           next += g_[node] * force_[node];
-          lowest_ = std::min(lowest_, next), highest_ = std::max(highest_, next);
-          load_work_ += force_[node] * 0.5 * (next - (*previous_)[node]);
+          const double dkw = xi_ratio_ > 0 ? (*kw_current_)[node] - (*kw_previous_)[node] : 0.0;
+          const double L   = c_[node] * loss_rate_;
+          sums.loss += step_loss<true>(next - before, dkw, L, xi_loss_) -
+                       step_loss<true>(unloaded, dkw, L, xi_loss_);
+          load_work_ += force_[node] * 0.5 * (next - before);
           force_[node] = 0;
         }
     loaded_.clear();
+    if (xi_ratio_ > 0)
+      std::swap(kw_previous_, kw_current_);
+    dissipated_ += sums.loss;
 
     std::vector<double> *oldest = previous_;
     previous_ = current_, current_ = spare_, spare_ = oldest;
@@ -486,10 +508,32 @@ namespace graindamp
       }
   }
 
-  std::pair<double, double> FdtdPlate::surface_height_range() const
+  std::pair<double, double> FdtdPlate::surface_height_range(const SurfaceBox &box) const
   {
+    // The bilinear surface over a cell lies between its four nodes: the range over the
+    // nodes of the cells that the box touches.
+    const double inf = std::numeric_limits<double>::infinity();
+    const int    nx = grid_.intervals_x(), ny = grid_.intervals_y();
+    auto         first_node = [](const double u, const int n) {
+      return std::clamp(static_cast<int>(std::floor(u)), 0, n);
+    };
+    if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m || box.y0_m > plate_.length_y_m)
+      return {inf, -inf};
+    const int i0 = first_node(box.x0_m * inverse_spacing_x_, nx);
+    const int i1 = std::min(nx, first_node(box.x1_m * inverse_spacing_x_, nx) + 1);
+    const int j0 = first_node(box.y0_m * inverse_spacing_y_, ny);
+    const int j1 = std::min(ny, first_node(box.y1_m * inverse_spacing_y_, ny) + 1);
+    const double *const w  = current_->data();
+    double              lo = inf, hi = -inf;
+    for (int j = j0; j <= j1; ++j)
+      {
+        const int first = at(i0, j), count = i1 - i0 + 1;
+#pragma omp simd reduction(min : lo) reduction(max : hi)
+        for (int i = 0; i < count; ++i)
+          lo = std::min(lo, w[first + i]), hi = std::max(hi, w[first + i]);
+      }
     const double top = 0.5 * plate_.thickness_m;
-    return {top + lowest_, top + highest_};
+    return {top + lo, top + hi};
   }
 
   // ------------------------------------------------------------------ energies
@@ -504,9 +548,9 @@ namespace graindamp
     PlateEnergies e;
     e.kinetic_J = kinetic;
     e.strain_J  = potential;
-    // The scheme's energy identity, exact in the discrete sense (see the header):
-    // H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - (losses of the step).
-    e.dissipated_J = load_work_ - (e.stored_J() - stored_at_reset_);
+    // The losses summed step by step; by the scheme's energy identity (see the header) they
+    // equal the loads' work minus the change of H, to round-off, when the update is right.
+    e.dissipated_J = dissipated_;
     return e;
   }
 
@@ -518,9 +562,8 @@ namespace graindamp
 
   void FdtdPlate::reset_energy_accounts()
   {
-    load_work_       = 0;
-    stored_at_reset_ = 0;
-    stored_at_reset_ = energies().stored_J();
+    load_work_ = dissipated_ = 0;
+    stored_at_reset_         = energies().stored_J();
   }
 
   bool FdtdPlate::state_is_sane() const

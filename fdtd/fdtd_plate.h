@@ -15,7 +15,9 @@
 // Summing the scheme times (w^{n+1} - w^{n-1})/2 gives the identity
 //     H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - k |dw/dt|_C^2
 //                             - xi k <K (w^n - w^{n-1})/k, (w^{n+1} - w^{n-1})/(2k)>,
-// exact to round-off: the plate's dissipation is what the loads put in and H does not hold.
+// exact to round-off. The plate's dissipation is summed from the two loss terms, node by
+// node and step by step, so that the energy balance (loads' work = change of H + losses)
+// checks the update itself.
 //
 // Point loads are spread over the four surrounding nodes with bilinear weights (total
 // force and moment kept); height, velocity, slope and acceleration at a point are read
@@ -27,6 +29,7 @@
 
 #include <Eigen/Dense>
 
+#include <limits>
 #include <vector>
 
 namespace graindamp
@@ -46,7 +49,7 @@ namespace graindamp
     void        surface(const std::vector<SurfacePoint> &points,
                         std::vector<SurfaceState>       &states) const override;
     void        advance(const std::vector<PointLoad> &loads) override;
-    std::pair<double, double> surface_height_range() const override;
+    std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
     void        response(const std::vector<SurfacePoint> &points,
                          std::vector<ResponseSample>     &samples) const override;
     PlateEnergies energies() const override;
@@ -60,6 +63,8 @@ namespace graindamp
     std::vector<double> displacement() const;
     // Replaces the state (and restarts the energy accounts from it).
     void set_displacement(const std::vector<double> &now, const std::vector<double> &before);
+    // The work of the loads since the energy accounts were last reset (J).
+    double load_work() const { return load_work_; }
     // Total vertical momentum sum m (w^{n+1} - w^n) / k after the last step (kg m/s).
     double vertical_momentum() const;
     // The largest eigenvalue of M^{-1} K behind the stable step (1/s^2).
@@ -80,16 +85,22 @@ namespace graindamp
     // time, then the two nodes next to each edge x = const with their own stencil), and the
     // two rows along each edge y = const (one stencil per row, vectorised, and the nodes
     // near the corners with their own).
+    // What the kernels gather over a step: its losses (J), as
+    //   sum c d^2 loss_rate_ + xi_loss_ sum (K w^n - K w^{n-1}) d,  d = w^{n+1} - w^{n-1};
+    // in the kernels with one c for all their nodes, the two sums apart.
+    struct StepSums
+    {
+      double loss = 0;
+    };
     template <bool with_xi>
-    void update_interior(double *next);
+    void update_interior(double *next, StepSums &sums);
     template <bool with_xi, int rows>
-    void update_row_block(int j, double *next, double &lowest, double &highest);
+    void update_row_block(int j, double *next, StepSums &sums);
     template <bool with_xi>
-    void update_edge_rows(double *next);
-    // The nodes q and q+1 with their own rows of K (interleaved in c); folds w^{n+1} into
-    // the range [lowest, highest].
+    void update_edge_rows(double *next, StepSums &sums);
+    // The nodes q and q+1 with their own rows of K (interleaved in c).
     template <bool with_xi>
-    void update_node_pair(int q, const double *c, double *next, double &lowest, double &highest);
+    void update_node_pair(int q, const double *c, double *next, StepSums &sums);
     void compute_previous_kw();
     // Padded index of node (i, j), and of the grid's node number.
     int at(const int i, const int j) const { return (j + 2) * stride_ + i + 2; }
@@ -122,6 +133,8 @@ namespace graindamp
     // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K u); c is the damping.
     std::vector<double> a_, b_, g_, c_;
     double              interior_a_ = 0, interior_b_ = 0, interior_g_ = 0;
+    // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
+    double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
     // Edge stencils: the 13 offsets (di, dj) of a biharmonic row, in the order of their
     // coefficients; the rows of K along the edges x = const ([column][offset], the same on
     // every row 2 <= j <= Ny-2), along the edges y = const ([row][offset], the same on every
@@ -134,8 +147,7 @@ namespace graindamp
     std::vector<int>     edge_columns_; // i of the four edge columns
     std::vector<double>  column_stencils_, row_stencils_, corner_stencils_;
 
-    // Energy accounts: the work of the loads since the last reset, and H then.
-    double load_work_ = 0, stored_at_reset_ = 0;
-    double lowest_ = 0, highest_ = 0; // range of w^{n} after the last step
+    // Energy accounts since the last reset: the work of the loads, the losses, and H then.
+    double load_work_ = 0, dissipated_ = 0, stored_at_reset_ = 0;
   };
 } // namespace graindamp

@@ -298,8 +298,15 @@ namespace graindamp
     touched_.assign(n, 0);
 
     // Floor and lid: only particles that can reach the surface (or the lid above it)
-    // need the plate's surface under them.
-    const auto [lowest, highest] = plate.surface_height_range();
+    // need the plate's surface under them, and only the surface under the particles counts.
+    const double inf = std::numeric_limits<double>::infinity();
+    SurfaceBox   box{inf, -inf, inf, -inf};
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        box.x0_m = std::min(box.x0_m, p_.x[i]), box.x1_m = std::max(box.x1_m, p_.x[i]);
+        box.y0_m = std::min(box.y0_m, p_.y[i]), box.y1_m = std::max(box.y1_m, p_.y[i]);
+      }
+    const auto [lowest, highest] = plate.surface_height_range(box);
     floor_points_.clear(), floor_index_.clear();
     for (std::size_t i = 0; i < n; ++i)
       {

@@ -59,6 +59,12 @@ namespace graindamp
     double x_m, y_m;
   };
 
+  // A rectangle [x0, x1] x [y0, y1] of the plate's plane (m).
+  struct SurfaceBox
+  {
+    double x0_m, x1_m, y0_m, y1_m;
+  };
+
   // The top surface at a point, as a contact sees it at the current time.
   struct SurfaceState
   {
@@ -103,8 +109,9 @@ namespace graindamp
     virtual void surface(const std::vector<SurfacePoint> &points,
                          std::vector<SurfaceState>       &states) const = 0;
     virtual void advance(const std::vector<PointLoad> &loads) = 0;
-    // Lowest and highest top-surface height over the whole plate now (bounds suffice).
-    virtual std::pair<double, double> surface_height_range() const = 0;
+    // Lowest and highest top-surface height now at the points of the box (bounds suffice);
+    // {+inf, -inf} if the box misses the plate.
+    virtual std::pair<double, double> surface_height_range(const SurfaceBox &box) const = 0;
     virtual void response(const std::vector<SurfacePoint> &points,
                           std::vector<ResponseSample>     &samples) const = 0;
     virtual PlateEnergies energies() const = 0;

@@ -50,7 +50,7 @@ namespace graindamp
                    m.velocity_m_s, 0, 0};
   }
 
-  std::pair<double, double> RigidFloor::surface_height_range() const
+  std::pair<double, double> RigidFloor::surface_height_range(const SurfaceBox &) const
   {
     const double top = 0.5 * plate_.thickness_m + motion(time_).displacement_m;
     return {top, top};

@@ -23,7 +23,7 @@ namespace graindamp
     void        surface(const std::vector<SurfacePoint> &points,
                         std::vector<SurfaceState>       &states) const override;
     void        advance(const std::vector<PointLoad> &loads) override;
-    std::pair<double, double> surface_height_range() const override;
+    std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
     void        response(const std::vector<SurfacePoint> &points,
                          std::vector<ResponseSample>     &samples) const override;
     PlateEnergies energies() const override;

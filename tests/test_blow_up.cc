@@ -37,7 +37,7 @@ namespace
       w_ = w_ == 0 ? 1e-9 : 2 * w_;
       t_ += dt_;
     }
-    std::pair<double, double> surface_height_range() const override
+    std::pair<double, double> surface_height_range(const SurfaceBox &) const override
     {
       return {0.5 * plate_.thickness_m + w_, 0.5 * plate_.thickness_m + w_};
     }

@@ -8,8 +8,11 @@
 // - the mode with a node at every corner (19.596) keeps its frequency on stiff corner
 //   springs;
 // - a rectangular plate with unequal spacings gives the same eigenvalues turned by 90
-//   degrees and converges at second order too.
+//   degrees and converges at second order too;
+// - the mass and stiffness damping (mu, xi) make each mode decay at the analytical rate
+//   mu/2 + xi omega^2/2.
 #include "fdtd/fdtd_modes.h"
+#include "fdtd/fdtd_plate.h"
 #include "fdtd/kirchhoff_grid_operator.h"
 
 #include <gtest/gtest.h>
@@ -138,5 +141,51 @@ TEST(FdtdModes, RectangularPlateIsSymmetricAndConvergesAtSecondOrder)
       EXPECT_NEAR(order, 2.0, 0.15) << "elastic mode " << k - 2;
       std::printf("0.5 x 0.31 m, mode %d: %.5f %.5f %.5f  order %.3f\n", k - 2, coarse[k], medium[k],
                   fine[k], order);
+    }
+}
+
+// The two loss terms of Eq. (1) against their analytical decay rates. A free plate with
+// proportional damping (mu M + xi K) keeps its modes apart; a mode of angular frequency
+// omega decays as exp(-sigma t) with sigma = mu/2 + xi omega^2 / 2, so its energy as
+// exp(-2 sigma t). Started in one mode shape, the plate's energy must decay at that rate.
+TEST(FdtdModes, ModesDecayAtTheRatesOfMassAndStiffnessDamping)
+{
+  for (const auto &[mu, xi] : {std::pair{20.0, 0.0}, std::pair{0.0, 1e-5}})
+    {
+      PlateDescription p      = free_plate(0.3);
+      p.mass_damping_1_s      = mu;
+      p.stiffness_damping_s   = xi;
+      const int                   intervals = 50; // 10 mm
+      const KirchhoffGridOperator grid(p, intervals, intervals);
+      const PlateModes            modes = lowest_modes(grid, 11, shift_for(p));
+      for (const int k : {3, 10}) // the first and the eighth elastic mode
+        {
+          const double omega = std::sqrt(modes.eigenvalues_1_s2[k]);
+          const double sigma = mu / 2 + xi * omega * omega / 2;
+          FdtdPlate    plate(p, 0.5 / intervals);
+          const double dt = 0.9 * plate.stable_time_step();
+          plate.initialize(dt, 0);
+          std::vector<double> shape(modes.shapes.rows());
+          for (int i = 0; i < modes.shapes.rows(); ++i)
+            shape[i] = 1e-6 * modes.shapes(i, k) / modes.shapes.col(k).cwiseAbs().maxCoeff();
+          plate.set_displacement(shape, shape);
+          // ln H against t over about two decay times (at most 0.25 s), fitted by least squares.
+          const long   steps = std::lround(std::min(1.0 / sigma, 0.25) / dt);
+          double       st = 0, sy = 0, stt = 0, sty = 0;
+          long         samples = 0;
+          for (long n = 0; n < steps; ++n)
+            {
+              plate.advance({});
+              if (n % 64 == 0)
+                {
+                  const double t = (n + 0.5) * dt, y = std::log(plate.energies().stored_J());
+                  st += t, sy += y, stt += t * t, sty += t * y, ++samples;
+                }
+            }
+          const double slope = (samples * sty - st * sy) / (samples * stt - st * st);
+          EXPECT_NEAR(-slope / (2 * sigma), 1.0, 0.01) << "mu " << mu << ", xi " << xi << ", mode " << k - 2;
+          std::printf("mu %g 1/s, xi %g s, mode %d (%.1f Hz): energy decay rate %.4f 1/s, 2 sigma %.4f 1/s\n",
+                      mu, xi, k - 2, omega / (2 * M_PI), -slope, 2 * sigma);
+        }
     }
 }

@@ -5,6 +5,7 @@
 //   to round-off over 1e5 steps.
 // - At 0.99 of the stable step (with springs, with and without the xi and mu losses) a
 //   response with every mode in it stays bounded over 1e6 steps.
+// - Damped and loaded, the losses summed from the loss terms close the energy identity.
 // - A user step of 1.05 times the bound is refused by `graindamp run`.
 #include "fdtd/fdtd_plate.h"
 
@@ -86,6 +87,42 @@ TEST(FdtdStability, UndampedEnergyConservedToRoundOff)
   EXPECT_LT(worst, 1e-10);
   EXPECT_LT(std::abs(plate.energies().dissipated_J) / e0, 1e-10);
   std::printf("largest relative energy change over 1e5 steps: %.2e\n", worst);
+}
+
+// Damped (mu, xi, corner dashpots) and loaded at interior, edge, near-corner and corner
+// points: the losses, summed node by node from c and xi, equal the loads' work minus the
+// change of the stored energy H, as the scheme's energy identity says, to round-off. A
+// wrong loss term in any of the kernels, or in the correction at loaded nodes, breaks it.
+TEST(FdtdStability, LossesCloseTheEnergyIdentity)
+{
+  PlateDescription p       = plate_on_springs();
+  p.mass_damping_1_s       = 20;
+  p.stiffness_damping_s    = 5e-7;
+  p.corner_stiffness_N_m   = 500;
+  p.corner_damping_N_s_m   = 50;
+  for (const double xi : {0.0, 5e-7})
+    {
+      p.stiffness_damping_s = xi;
+      FdtdPlate plate(p, 0.005);
+      plate.initialize(0.9 * plate.stable_time_step(), 0);
+      excite_all_modes(plate, 2);
+      const double h0 = plate.energies().stored_J();
+      const double points[][2] = {{0.2, 0.3}, {0.0, 0.25}, {0.25, 0.5}, {0.003, 0.002}, {0.5, 0.5}, {0.4987, 0.0}};
+      for (int n = 0; n < 20000; ++n)
+        {
+          std::vector<PointLoad> loads;
+          for (int k = 0; k < 6; ++k)
+            loads.push_back({points[k][0], points[k][1], 10 * std::sin(2e3 * (k + 1) * n * 5e-7)});
+          plate.advance(loads);
+        }
+      const PlateEnergies e        = plate.energies();
+      const double        residual = plate.load_work() - (e.stored_J() - h0) - e.dissipated_J;
+      const double        scale    = std::max(std::abs(plate.load_work()), e.dissipated_J);
+      EXPECT_GT(e.dissipated_J, 0);
+      EXPECT_LT(std::abs(residual) / scale, 1e-9) << "xi = " << xi;
+      std::printf("xi %.1e: load work %.6e J, change of H %.6e J, losses %.6e J, residual %.2e\n", xi,
+                  plate.load_work(), e.stored_J() - h0, e.dissipated_J, residual / scale);
+    }
 }
 
 TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
