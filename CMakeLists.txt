@@ -1,6 +1,6 @@
 # graindamp: granular damping of plate bending vibration (DEM coupled to plate models).
 #
-# Dependencies come from Debian 12 packages only (scripts/install-dependencies):
+# Dependencies come from Debian 12 packages only (installed by scripts/setup):
 # deal.II 9.4 (with PETSc, SLEPc, UMFPACK, MPI), Eigen3, FFTW3, GoogleTest, Google Benchmark.
 cmake_minimum_required(VERSION 3.18)
 project(graindamp VERSION 0.1 LANGUAGES CXX)
@@ -23,7 +23,6 @@ endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(FFTW3 REQUIRED)
 find_package(GTest REQUIRED)
-find_package(benchmark QUIET)
 include(FindMatplotlibPython)
 find_matplotlib_python(GRAINDAMP_PYTHON)
 

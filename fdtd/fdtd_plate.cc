@@ -4,6 +4,8 @@
 #include "src/json_writer.h"
 #include "src/text.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -56,8 +58,29 @@ namespace graindamp
   } // namespace
 
   FdtdPlate::FdtdPlate(const ParameterSection &own, const PlateDescription &plate)
-    : FdtdPlate(plate, own.get_double("Grid spacing"))
+    : FdtdPlate(plate, feasible_spacing(own, plate))
   {}
+
+  double FdtdPlate::feasible_spacing(const ParameterSection &own, const PlateDescription &plate)
+  {
+    // Set-up and stepping need about 2 kB per node (measured: the operator, its assembly
+    // and the nodal arrays); refuse a grid that would not fit in half of this machine's memory.
+    const double spacing = own.get_double("Grid spacing");
+    const double nodes   = (intervals(plate.length_x_m, spacing) + 1.0) *
+                         (intervals(plate.length_y_m, spacing) + 1.0);
+    const double bytes_per_node = 2048;
+    const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+    if (memory > 0 && nodes * bytes_per_node > 0.5 * memory)
+      {
+        const double smallest = std::sqrt(plate.length_x_m * plate.length_y_m * bytes_per_node / (0.5 * memory));
+        throw InputError(own.path("Grid spacing"), format_display(spacing),
+                         "a spacing of at least " + format_display(smallest) + " m on this machine: " +
+                           format_display(spacing) + " m gives " + format_display(nodes) +
+                           " nodes, about " + format_display(nodes * bytes_per_node / 1e9) +
+                           " GB, more than half of its " + format_display(memory / 1e9) + " GB");
+      }
+    return spacing;
+  }
 
   FdtdPlate::FdtdPlate(const PlateDescription &plate, const double spacing)
     : plate_(plate)

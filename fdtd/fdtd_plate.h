@@ -41,6 +41,8 @@ namespace graindamp
     // Directly from a grid resolution (tests, benchmarks).
     FdtdPlate(const PlateDescription &plate, double grid_spacing_m);
     static void declare_parameters(const ParameterSection &own);
+    // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory.
+    static double feasible_spacing(const ParameterSection &own, const PlateDescription &plate);
 
     std::string name() const override { return "fdtd"; }
     double      stable_time_step() const override { return stable_step_; }

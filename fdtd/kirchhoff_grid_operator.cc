@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace graindamp
 {
@@ -139,57 +140,59 @@ namespace graindamp
 
   double KirchhoffGridOperator::largest_eigenvalue() const
   {
-    // Lanczos on S = M^{-1/2} K M^{-1/2} (symmetric), full reorthogonalisation, until the
-    // largest Ritz value has settled to 1e-12 (checked every 10 steps).
+    // Lanczos on S = M^{-1/2} K M^{-1/2} (symmetric) by the three-term recurrence, until the
+    // largest Ritz value has settled to 1e-12 (checked every 10 steps). Only two Lanczos
+    // vectors are kept (memory and time linear in the grid size); without
+    // reorthogonalisation converged Ritz values repeat as "ghosts", but the largest Ritz
+    // value still converges to lambda_max from below. Returned: that value plus its
+    // residual bound |beta_m s_m|, so that the estimate does not fall short.
     const int       n         = size();
-    const int       max_steps = std::min(n, 400);
+    const int       max_steps = std::min(n, 2000);
     Eigen::VectorXd inv_sqrt_m(n);
     for (int k = 0; k < n; ++k)
       inv_sqrt_m[k] = 1 / std::sqrt(mass_[k]);
     auto apply = [&](const Eigen::VectorXd &v) -> Eigen::VectorXd {
       return inv_sqrt_m.cwiseProduct(stiffness_ * inv_sqrt_m.cwiseProduct(v));
     };
-    // The largest Ritz value of the first m steps, plus its residual bound.
-    auto top_ritz_value = [](const Eigen::VectorXd &alpha, const Eigen::VectorXd &beta, const int m) {
-      Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m);
-      for (int k = 0; k < m; ++k)
-        {
-          T(k, k) = alpha[k];
-          if (k + 1 < m)
-            T(k, k + 1) = T(k + 1, k) = beta[k];
-        }
-      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(T);
-      return std::make_pair(eigen.eigenvalues()[m - 1],
-                            std::abs(beta[m - 1] * eigen.eigenvectors()(m - 1, m - 1)));
+    using Tridiagonal = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
+    auto tridiagonal = [](const std::vector<double> &alpha, const std::vector<double> &beta,
+                          const int m, const int options) {
+      Eigen::VectorXd diagonal = Eigen::Map<const Eigen::VectorXd>(alpha.data(), m);
+      Eigen::VectorXd off      = Eigen::Map<const Eigen::VectorXd>(beta.data(), std::max(m - 1, 0));
+      Tridiagonal     eigen;
+      eigen.computeFromTridiagonal(diagonal, off, options);
+      return eigen;
     };
 
     std::mt19937                     random(12345);
     std::normal_distribution<double> normal;
-    Eigen::MatrixXd                  Q(n, max_steps + 1);
+    Eigen::VectorXd                  q(n), q_before = Eigen::VectorXd::Zero(n);
     for (int k = 0; k < n; ++k)
-      Q(k, 0) = normal(random);
-    Q.col(0).normalize();
-    Eigen::VectorXd alpha(max_steps), beta(max_steps);
-    double          last = 0;
-    std::pair<double, double> ritz{0, 0};
-    for (int m = 0; m < max_steps; ++m)
+      q[k] = normal(random);
+    q.normalize();
+    std::vector<double> alpha, beta;
+    double              last = 0;
+    int                 m    = 0;
+    for (; m < max_steps; ++m)
       {
-        Eigen::VectorXd v = apply(Q.col(m));
-        alpha[m]          = Q.col(m).dot(v);
-        // Full reorthogonalisation against every Lanczos vector, twice.
-        for (int pass = 0; pass < 2; ++pass)
-          v -= Q.leftCols(m + 1) * (Q.leftCols(m + 1).transpose() * v);
-        beta[m]          = v.norm();
+        Eigen::VectorXd v = apply(q);
+        alpha.push_back(q.dot(v));
+        v -= alpha[m] * q + (m > 0 ? beta[m - 1] : 0.0) * q_before;
+        beta.push_back(v.norm());
         const bool ended = beta[m] <= 1e-14 * std::abs(alpha[m]) || m + 1 == max_steps;
         if ((m + 1) % 10 == 0 || ended)
           {
-            ritz = top_ritz_value(alpha, beta, m + 1);
-            if (ended || std::abs(ritz.first - last) <= 1e-12 * ritz.first)
+            const double top = tridiagonal(alpha, beta, m + 1, Eigen::EigenvaluesOnly).eigenvalues()[m];
+            if (ended || std::abs(top - last) <= 1e-12 * top)
               break;
-            last = ritz.first;
+            last = top;
           }
-        Q.col(m + 1) = v / beta[m];
+        q_before = q;
+        q        = v / beta[m];
       }
-    return ritz.first + ritz.second;
+    const int         steps = m + 1;
+    const Tridiagonal eigen = tridiagonal(alpha, beta, steps, Eigen::ComputeEigenvectors);
+    return eigen.eigenvalues()[steps - 1] +
+           std::abs(beta[steps - 1] * eigen.eigenvectors()(steps - 1, steps - 1));
   }
 } // namespace graindamp

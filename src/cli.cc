@@ -71,6 +71,16 @@ namespace graindamp
       return o;
     }
 
+    // `source` names where the folder came from: --output, or Output/Directory.
+    void create_output_folder(const std::string &folder, const std::string &source = "--output")
+    {
+      std::error_code error;
+      std::filesystem::create_directories(folder, error);
+      if (error || !std::filesystem::is_directory(folder))
+        throw InputError(source, folder,
+                         "a folder that can be created and written (" + error.message() + ")");
+    }
+
     int run(const Options &o, ParameterSet &parameters)
     {
       if (o.scene.empty())
@@ -84,7 +94,9 @@ namespace graindamp
                           : (!scene.output.directory.empty() ? scene.output.directory
                                                              : "results/" + scene.name);
       CoupledSimulation simulation(scene, parameters);
-      std::filesystem::create_directories(folder);
+      if (simulation.excitation_status().rfind("ignored", 0) == 0)
+        std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status() << "\n";
+      create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
       const RunResult result = simulation.simulate(folder + "/particles.csv");
       write_results(folder, scene, parameters, simulation, result);
       if (result.status != "ok")
@@ -121,7 +133,7 @@ namespace graindamp
                 parameters.print_template(std::cout, o.json);
                 return 0;
               }
-            std::filesystem::create_directories(o.output);
+            create_output_folder(o.output);
             const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
             std::ofstream     out(file);
             parameters.print_template(out, o.json);

@@ -34,8 +34,8 @@ namespace graindamp
     const double residual = input_J() - stored_change_J() - dissipated_J() - lost_J;
     // Terms below the round-off of the stored energy itself carry no information.
     const double scale    = std::max({std::abs(input_J()), std::abs(stored_change_J()),
-                                      std::abs(dissipated_J()), std::abs(lost_J),
-                                      1e-12 * std::abs(stored_start_J), 1e-300});
+                                      std::abs(dissipated_J()), std::abs(lost_J), std::abs(moving_start_J),
+                                      std::abs(moving_end_J), 1e-12 * std::abs(stored_start_J), 1e-300});
     return std::abs(residual) / scale;
   }
 
@@ -61,11 +61,23 @@ namespace graindamp
     for (const auto &sensor : scene.sensors)
       probe_points_.push_back(sensor.position);
     probe_points_.push_back(scene.excitation.position());
+    excitation_applied_ = scene.excitation.active() && plate_->takes_loads();
+    excitation_status_  = !scene.excitation.active() ? "none"
+                          : excitation_applied_     ? "applied"
+                                                    : "ignored: the " + plate_->name() + " backend takes no loads";
     // Faster than this is a blow-up, not physics.
     speed_limit_m_s_ = 1000 * std::max(step_.impact_speed_m_s, 1.0);
   }
 
   CoupledSimulation::~CoupledSimulation() = default;
+
+  double CoupledSimulation::moving_energy() const
+  {
+    double e = plate_->energies().stored_J();
+    if (dem_)
+      e += dem_->energies().kinetic_J + dem_->energies().contact_J;
+    return e;
+  }
 
   void CoupledSimulation::check_sanity(const double t) const
   {
@@ -83,7 +95,7 @@ namespace graindamp
     loads_.clear();
     if (dem_)
       dem_->compute_forces(*plate_, loads_);
-    const double force = scene_.excitation.force_N(t);
+    const double force = excitation_applied_ ? scene_.excitation.force_N(t) : 0.0;
     if (force != 0)
       loads_.push_back({scene_.excitation.position().x_m, scene_.excitation.position().y_m, force});
     result.timings.dem_s += seconds_since(start);
@@ -124,8 +136,9 @@ namespace graindamp
   {
     RunResult    result;
     const double dt = step_.time_step_s;
-    result.time_step = step_;
-    result.particles = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
+    result.time_step  = step_;
+    result.excitation = excitation_status_;
+    result.particles  = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
     result.settle_steps = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
     const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
     RunRecord &record    = result.record;
@@ -176,6 +189,7 @@ namespace graindamp
           }
         result.energy.stored_start_J =
           plate_->energies().stored_J() + (dem_ ? dem_->energies().stored_J() : 0.0);
+        result.energy.moving_start_J = moving_energy();
 
         std::ofstream particles;
         long          particle_stride = 0;
@@ -216,6 +230,7 @@ namespace graindamp
     result.energy.supplied_J          = plate_energy.supplied_J;
     result.energy.dissipated_plate_J  = plate_energy.dissipated_J;
     result.energy.stored_end_J        = plate_energy.stored_J();
+    result.energy.moving_end_J        = moving_energy();
     if (dem_)
       {
         const DemEnergies e = dem_->energies();

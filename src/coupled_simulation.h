@@ -43,13 +43,18 @@ namespace graindamp
     double excitation_work_J = 0; // done by the hammer on the plate
     double supplied_J = 0;        // done by a prescribed floor motion
     double stored_start_J = 0, stored_end_J = 0;
+    // The stored energy without the gravitational part (whose zero is arbitrary): kinetic
+    // and elastic, of plate and particles, at the start and at the end.
+    double moving_start_J = 0, moving_end_J = 0;
     double dissipated_plate_J = 0, dissipated_particles_J = 0;
     double lost_J = 0;            // carried off by particles that left the scene
 
     double input_J() const { return excitation_work_J + supplied_J; }
     double stored_change_J() const { return stored_end_J - stored_start_J; }
     double dissipated_J() const { return dissipated_plate_J + dissipated_particles_J; }
-    // |input - stored change - dissipated - lost| relative to the largest of the terms.
+    // |input - stored change - dissipated - lost| relative to the largest of the terms and
+    // of the kinetic and elastic energy at the start and the end (so that a scene with no
+    // input is measured against the energy that moves in it).
     double balance_error() const;
   };
 
@@ -70,6 +75,8 @@ namespace graindamp
     RunTimings        timings;
     ContactStatistics contacts;
     long              particles = 0, particles_lost = 0;
+    // "applied", "none", or why it was not (a backend that takes no loads).
+    std::string       excitation = "applied";
     RunRecord         record;
   };
 
@@ -89,10 +96,14 @@ namespace graindamp
     PlateModel           &plate() { return *plate_; }
     DemModel             *dem() { return dem_.get(); }
     const TimeStepChoice &time_step() const { return step_; }
+    // "applied", "none", or why the excitation is not applied.
+    const std::string &excitation_status() const { return excitation_status_; }
 
   private:
     void step(double t, bool record, RunResult &result);
     void check_sanity(double t) const;
+    // Kinetic and elastic energy of plate and particles now (J).
+    double moving_energy() const;
 
     Scene                       scene_;
     std::unique_ptr<PlateModel> plate_;
@@ -104,5 +115,7 @@ namespace graindamp
     double                      speed_limit_m_s_ = 0;
     DemTimings                  dem_timings_at_start_;
     long                        step_index_ = 0;
+    bool                        excitation_applied_ = true;
+    std::string                 excitation_status_;
   };
 } // namespace graindamp

@@ -28,9 +28,14 @@ namespace graindamp
     s.declare("Shape", "half-sine",
               ValueSpec::text("half-sine, hann, none, or the path of a CSV file with "
                               "columns time_s,force_N"),
-              "Time history of the force from t = 0 (a CSV file is scaled to Peak force).");
+              "Time history of the force from t = 0 (a CSV record is linearly interpolated and "
+              "zero outside its times).");
     s.declare("Peak force", "100", ValueSpec::real(-1e9, 1e9, "N"),
-              "Largest force; positive pushes the plate up.");
+              "Largest force of the half-sine or Hann pulse (or of a scaled CSV record); "
+              "positive pushes the plate up.");
+    s.declare("Scale to peak force", "false", ValueSpec::boolean(),
+              "For a CSV record: true scales it so that its largest |force| is Peak force; "
+              "false uses its force_N as it is (N).");
     s.declare("Duration", "0.0002", ValueSpec::positive("s", 10),
               "Duration T of the half-sine or Hann pulse.");
     s.declare("Position x", "center", ValueSpec::text("center or a number in [0, Length x] (m)"),
@@ -66,8 +71,12 @@ namespace graindamp
       }
     if (largest == 0)
       throw InputError(s.path("Shape"), e.shape_, "a CSV file with a nonzero force");
-    for (auto &f : e.table_f_)
-      f *= e.peak_N_ / largest;
+    if (s.get_bool("Scale to peak force"))
+      for (auto &f : e.table_f_)
+        f *= e.peak_N_ / largest;
+    // The peak of the record as used: the force of largest magnitude, with its sign.
+    e.peak_N_ = *std::max_element(e.table_f_.begin(), e.table_f_.end(),
+                                  [](const double a, const double b) { return std::abs(a) < std::abs(b); });
     e.duration_s_ = e.table_t_.back();
     return e;
   }

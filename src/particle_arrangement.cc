@@ -214,8 +214,11 @@ namespace graindamp
 
   void check_arrangement(const std::vector<Vec3> &sites, const double r,
                          const PlateDescription &plate, const ContainerGeometry &container,
-                         const std::string &parameter)
+                         const std::string &parameter, const std::string &value)
   {
+    auto name = [](const std::size_t k) {
+      return "particle " + std::to_string(k) + " (line " + std::to_string(k + 2) + " of a CSV file)";
+    };
     const Region region = region_of(plate, container);
     const double tolerance = 1e-9 * r;
     for (std::size_t k = 0; k < sites.size(); ++k)
@@ -225,16 +228,16 @@ namespace graindamp
                             s.y >= region.y0 + r - tolerance && s.y <= region.y1 - r + tolerance &&
                             s.z >= region.z0 + r - tolerance && s.z <= region.z1 - r + tolerance;
         if (!inside)
-          throw InputError(parameter,
-                           "particle " + std::to_string(k) + " at (" + format_display(s.x) + ", " +
-                             format_display(s.y) + ", " + format_display(s.z) + ") m",
+          throw InputError(parameter, value,
                            std::string("particles whose spheres lie ") +
                              (container.present ? "inside the container" : "above the plate") +
                              ", x in [" + format_display(region.x0 + r) + ", " +
                              format_display(region.x1 - r) + "], y in [" +
                              format_display(region.y0 + r) + ", " + format_display(region.y1 - r) +
                              "], z >= " + format_display(region.z0 + r) +
-                             (container.present ? " and z <= " + format_display(region.z1 - r) : ""));
+                             (container.present ? " and z <= " + format_display(region.z1 - r) : "") +
+                             ", but " + name(k) + " is at (" + format_display(s.x) + ", " +
+                             format_display(s.y) + ", " + format_display(s.z) + ") m");
       }
     OccupancyGrid grid(r);
     for (std::size_t k = 0; k < sites.size(); ++k)
@@ -245,11 +248,10 @@ namespace graindamp
             const double d = std::sqrt(std::pow(sites[k].x - sites[other].x, 2) +
                                        std::pow(sites[k].y - sites[other].y, 2) +
                                        std::pow(sites[k].z - sites[other].z, 2));
-            throw InputError(parameter,
-                             "particles " + std::to_string(other) + " and " + std::to_string(k) +
-                               " " + format_display(d) + " m apart",
+            throw InputError(parameter, value,
                              "particles that do not overlap (centres at least 2 r = " +
-                               format_display(2 * r) + " m apart)");
+                               format_display(2 * r) + " m apart), but " + name(other) + " and " +
+                               name(k) + " are " + format_display(d) + " m apart");
           }
         grid.insert(sites[k], static_cast<long>(k));
       }
@@ -274,7 +276,7 @@ namespace graindamp
       sites = random_packing(p, region, container.present);
     else
       sites = from_csv(p, scene_folder);
-    check_arrangement(sites, p.radius_m, plate, container, "Particles/Arrangement");
+    check_arrangement(sites, p.radius_m, plate, container, "Particles/Arrangement", p.arrangement);
     return sites;
   }
 } // namespace graindamp

@@ -120,13 +120,18 @@ namespace graindamp
     // Extra mass-proportional damping (1/s) used while the scene settles; 0 removes it.
     virtual void set_settling_damping(double mass_damping_1_s) = 0;
 
+    // False for a surface that no force moves (the rigid floor): the driver then applies
+    // no excitation and computes no accelerance.
+    virtual bool takes_loads() const { return true; }
+
     // Peak speed of a prescribed motion of the surface (a shaker floor); 0 if none.
     virtual double prescribed_speed_m_s() const { return 0; }
 
     // False if the state is no longer finite or bounded (a numerical blow-up).
     virtual bool state_is_sane() const = 0;
 
-    // Backend facts for summary.json (grid, modes, ...).
+    // Backend facts for summary.json, written at its top level (grid, modes, ...): keys
+    // that name the backend's own quantities, with their units.
     virtual void describe(JsonWriter &json) const = 0;
   };
 

@@ -4,6 +4,7 @@ usage: plot_results.py FOLDER TITLE
 """
 import csv
 import math
+import os
 import sys
 
 import matplotlib
@@ -74,5 +75,6 @@ def plot_acceleration(folder, title):
 
 if __name__ == "__main__":
     folder, title = sys.argv[1], sys.argv[2]
-    plot_accelerance(folder, title)
+    if os.path.exists(f"{folder}/accelerance.csv"):  # none without an applied excitation
+        plot_accelerance(folder, title)
     plot_acceleration(folder, title)

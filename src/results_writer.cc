@@ -133,9 +133,9 @@ namespace graindamp
     json.field("status", r.status);
     json.field("message", r.message);
     json.field("backend", simulation.plate().name());
-    json.key("backend_details").begin_object();
+    // The backend's own facts (fdtd: grid_nx, grid_ny, grid_spacing_m, stable_time_step_s, ...).
     simulation.plate().describe(json);
-    json.end_object();
+    json.field("excitation", r.excitation);
 
     json.field("time_step_s", r.time_step.time_step_s);
     json.key("time_step_limits").begin_object();
@@ -248,16 +248,23 @@ namespace graindamp
   {
     std::filesystem::create_directories(folder);
     write_timeseries(folder + "/timeseries.csv", result.record, scene.sensors);
-    const Accelerance accelerance =
-      compute_accelerance(result.record.force_N, result.record.acceleration_m_s2, result.record.dt_s,
-                          scene.output.exponential_window_s, scene.output.maximum_frequency_Hz);
-    write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
+    // The accelerance A/F needs a force: none without an applied excitation.
+    const bool excited = result.excitation == "applied";
+    std::filesystem::remove(folder + "/accelerance.csv");
+    std::filesystem::remove(folder + "/accelerance.png");
+    if (excited)
+      {
+        const Accelerance accelerance =
+          compute_accelerance(result.record.force_N, result.record.acceleration_m_s2, result.record.dt_s,
+                              scene.output.exponential_window_s, scene.output.maximum_frequency_Hz);
+        write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
+      }
     write_summary(folder + "/summary.json", scene, parameters, simulation, result);
     if (scene.output.plots)
       {
         std::string title = scene.name + ": " + simulation.plate().name() + ", " +
                             std::to_string(result.particles) + " particles";
-        if (scene.excitation.active())
+        if (excited)
           title += ", " + scene.excitation.shape() + " " +
                    format_number(scene.excitation.peak_force_N()) + " N";
         draw_plots(folder, title);

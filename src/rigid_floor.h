@@ -24,6 +24,7 @@ namespace graindamp
                         std::vector<SurfaceState>       &states) const override;
     void        advance(const std::vector<PointLoad> &loads) override;
     std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
+    bool                      takes_loads() const override { return false; }
     void        response(const std::vector<SurfacePoint> &points,
                          std::vector<ResponseSample>     &samples) const override;
     PlateEnergies energies() const override;

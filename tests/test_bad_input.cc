@@ -109,7 +109,7 @@ TEST(BadInput, InitialParticlesOverlap)
   std::ofstream(folder / "overlap.csv") << "x_m,y_m,z_m\n0.25,0.25,0.02\n0.253,0.25,0.02\n";
   expect_refused(run("run " + write_scene("overlap", "subsection Particles\n  set Count = 0\n"
                                                      "  set Arrangement = overlap.csv\nend\n")),
-                 "Particles/Arrangement", "particles 0 and 1");
+                 "Particles/Arrangement", "overlap.csv");
 }
 
 TEST(BadInput, ParticleOutsideTheContainer)
@@ -117,7 +117,7 @@ TEST(BadInput, ParticleOutsideTheContainer)
   std::ofstream(folder / "outside.csv") << "x_m,y_m,z_m\n0.25,0.25,0.02\n0.1,0.1,0.02\n";
   expect_refused(run("run " + write_scene("outside", "subsection Particles\n  set Count = 0\n"
                                                      "  set Arrangement = outside.csv\nend\n")),
-                 "Particles/Arrangement", "particle 1");
+                 "Particles/Arrangement", "outside.csv");
 }
 
 TEST(BadInput, MissingCsvFile)
@@ -167,4 +167,23 @@ TEST(BadInput, TimeStepAboveTheStableLimit)
 TEST(BadInput, MissingSceneFile)
 {
   expect_refused(run("run /nonexistent/scene.prm"), "scene file", "/nonexistent/scene.prm");
+}
+
+TEST(BadInput, OutputFolderCannotBeCreated)
+{
+  // The folder that run() passes with --output is made a plain file.
+  std::filesystem::create_directories(folder);
+  const auto blocked = folder / "out_OutputFolderCannotBeCreated";
+  std::filesystem::remove_all(blocked);
+  std::ofstream(blocked) << "not a folder\n";
+  expect_refused(run("run " + write_scene("blocked", "")), "--output", blocked.string());
+}
+
+TEST(BadInput, GridThatDoesNotFitInMemory)
+{
+  // 10 um on a 0.5 m plate: 2.5e9 nodes, terabytes.
+  const Outcome o = run("run " + write_scene("fine", "subsection Backend\n  set Type = fdtd\n"
+                                                     "  subsection FDTD\n    set Grid spacing = 1e-5\n  end\nend\n"));
+  expect_refused(o, "Backend/FDTD/Grid spacing", "1e-05");
+  EXPECT_NE(o.output.find("at least"), std::string::npos) << "gives the smallest spacing";
 }

@@ -4,6 +4,7 @@
 // - A particle at rest on the plate: the plate's deflection equals its static response
 //   K w = f to the particle's weight, f spread with the bilinear weights.
 // - A drop: the vertical impulse the particle loses is the one the plate gains.
+// - A CSV excitation acts as given (or scaled to Peak force on request).
 // - The coupled paper scene closes its energy balance within 1 %.
 #include "fdtd/fdtd_plate.h"
 #include "src/coupled_simulation.h"
@@ -17,6 +18,8 @@
 #include <Eigen/SparseCholesky>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <complex>
 #include <string>
 #include <vector>
@@ -67,6 +70,63 @@ TEST(FdtdCoupling, BarePlateIsLinearInTheForce)
   std::printf("largest relative difference of the accelerance, 10 N vs 100 N: %.2e\n", worst);
 }
 
+// A CSV excitation: the half-sine written as a record (sampled at 1 us, in N) drives the
+// bare plate as the built-in half-sine does, used as it is; scaled to twice its peak it
+// gives twice the response (the plate is linear). Compared: the force applied at every
+// step, and the centre's displacement.
+TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
+{
+  const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_hammer.csv").string();
+  {
+    std::ofstream out(csv);
+    out.precision(17);
+    out << "time_s,force_N\n";
+    for (int k = 0; k <= 200; ++k)
+      out << k * 1e-6 << "," << 40 * std::sin(M_PI * k / 200.0) << "\n";
+  }
+  struct Records
+  {
+    std::vector<double> force, displacement;
+  };
+  auto run = [](const std::vector<std::string> &overrides) {
+    std::vector<std::string> all = {"Particles/Count=0", "Simulation/End time=0.004",
+                                    "Simulation/Time step=5e-7"};
+    all.insert(all.end(), overrides.begin(), overrides.end());
+    SceneFixture      f(all);
+    CoupledSimulation simulation(f.scene, f.parameters);
+    const RunResult   r = simulation.simulate();
+    EXPECT_EQ(r.status, "ok");
+    Records records{r.record.force_N, {}};
+    for (const auto &sample : r.record.samples[0])
+      records.displacement.push_back(sample.displacement_m);
+    return records;
+  };
+  const Records built_in = run({"Excitation/Peak force=40"});
+  const Records as_given = run({"Excitation/Shape=" + csv, "Excitation/Peak force=1"});
+  const Records doubled  = run({"Excitation/Shape=" + csv, "Excitation/Peak force=80",
+                                "Excitation/Scale to peak force=true"});
+  ASSERT_EQ(built_in.force.size(), as_given.force.size());
+  ASSERT_EQ(built_in.displacement.size(), as_given.displacement.size());
+  // Relative to the peak of a, the largest |a - factor b|.
+  auto difference = [](const std::vector<double> &a, const std::vector<double> &b, const double factor) {
+    double peak = 0, worst = 0;
+    for (std::size_t n = 0; n < a.size(); ++n)
+      peak = std::max(peak, std::abs(factor * b[n])), worst = std::max(worst, std::abs(a[n] - factor * b[n]));
+    return worst / peak;
+  };
+  // Linear interpolation of 200 samples per pulse: 3e-5 of the peak force.
+  const double force_given = difference(as_given.force, built_in.force, 1);
+  const double force_doubled = difference(doubled.force, built_in.force, 2);
+  const double w_given = difference(as_given.displacement, built_in.displacement, 1);
+  const double w_doubled = difference(doubled.displacement, built_in.displacement, 2);
+  EXPECT_LT(force_given, 1e-4);
+  EXPECT_LT(force_doubled, 1e-4);
+  EXPECT_LT(w_given, 1e-4);
+  EXPECT_LT(w_doubled, 1e-4);
+  std::printf("CSV half-sine against the built-in one, of the peak: force %.1e, displacement %.1e; "
+              "scaled x2: %.1e, %.1e\n", force_given, w_given, force_doubled, w_doubled);
+}
+
 TEST(FdtdCoupling, ParticleAtRestDeflectsThePlateByItsWeight)
 {
   // One lead sphere at the centre of a plate on stiff corner springs, settled with strong
@@ -106,7 +166,7 @@ TEST(FdtdCoupling, DropImpulseLostByTheParticleIsGainedByThePlate)
 {
   // No gravity, no plate loss, free corners: only the contact exchanges momentum.
   SceneFixture f({"Particles/Count=1", "Plate/Corner spring stiffness=0", "Plate/Corner spring damping=0",
-                  "Plate/Mass damping=0", "Excitation/Shape=none", "Simulation/Gravity=0",
+                  "Plate/Mass damping=0", "Plate/Stiffness damping=0", "Excitation/Shape=none", "Simulation/Gravity=0",
                   "Simulation/Settling time=0", "Simulation/End time=0.002"});
   CoupledSimulation simulation(f.scene, f.parameters);
   DemModel         &dem = *simulation.dem();
