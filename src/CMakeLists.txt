@@ -8,8 +8,9 @@ add_library(graindamp_core OBJECT
   csv_table.cc
   dem.cc
   excitation.cc
-  hertz_mindlin_contact.cc
+  hertz_normal_force.cc
   json_writer.cc
+  mindlin_tangential_force.cc
   neighbour_list.cc
   parameters.cc
   particle_arrangement.cc
@@ -23,6 +24,7 @@ add_library(graindamp_core OBJECT
   sensors.cc
   spectra.cc
   text.cc
+  tsuji_damping.cc
   time_step.cc)
 target_link_libraries(graindamp_core PUBLIC graindamp_flags graindamp_eigen FFTW3::fftw3)
 graindamp_use_deal_ii(graindamp_core)

@@ -18,10 +18,9 @@ namespace graindamp
     // A particle this far below the plate's mid-surface has fallen off the scene.
     constexpr double lost_below_m = -1.0;
 
-    std::unique_ptr<ContactLaw> make_law(const std::string &name, const ContactPairProperties &pair)
+    std::unique_ptr<ContactLaw> make_law(const ContactModelNames &names, const ContactPairProperties &pair)
     {
-      const auto &entry = ContactLawRegistry::instance().find(name, "Particles/Contact law");
-      return entry.create(ParameterSection(nullptr, "Particles"), pair);
+      return std::make_unique<ContactLaw>(names, pair);
     }
 
     // 1/E* contribution of one body; a rigid body contributes nothing.
@@ -67,8 +66,8 @@ namespace graindamp
     , radius_(species.radius_m)
     , mass_(species.mass_kg())
     , inertia_(species.moment_of_inertia_kg_m2())
-    , particle_law_(make_law(species.contact_law, particle_pair_properties(species)))
-    , boundary_law_(make_law(species.contact_law, boundary_pair_properties(species, boundary)))
+    , particle_law_(make_law(species.contact, particle_pair_properties(species)))
+    , boundary_law_(make_law(species.contact, boundary_pair_properties(species, boundary)))
     , skin_(0.2 * species.radius_m)
   {
     p_.resize(positions.size());

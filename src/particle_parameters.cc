@@ -18,7 +18,6 @@ namespace graindamp
 
   void ParticleParameters::declare_parameters(const ParameterSection &s)
   {
-    const auto &laws = ContactLawRegistry::instance();
     s.declare("Count", "80", ValueSpec::integer(0, 10000000),
               "Number of particles; 0 = a bare plate (no DEM).");
     s.declare("Radius", "0.004", ValueSpec::positive("m", 1), "Particle radius r.");
@@ -51,8 +50,16 @@ namespace graindamp
     s.declare("Lattice jitter", "0.1", ValueSpec::real(0, 0.5, ""),
               "Random horizontal offset of lattice sites, as a fraction of the free gap "
               "between neighbours (breaks the symmetry of stacked columns).");
-    s.declare("Contact law", "hertz-mindlin", ValueSpec::selection(laws.names()),
-              "Contact law: " + laws.documentation() + ".");
+    // The contact law, part by part (src/contact_parts.h).
+    auto declare_part = [&](const std::string &name, const std::string &default_model,
+                            const auto &registry, const std::string &what) {
+      s.declare(name, default_model, ValueSpec::selection(registry.names()),
+                what + ": " + registry.documentation() + ".");
+    };
+    declare_part("Normal force", "hertz", NormalForceRegistry::instance(), "Normal contact force");
+    declare_part("Normal damping", "tsuji", NormalDampingRegistry::instance(), "Normal dashpot");
+    declare_part("Tangential force", "mindlin", TangentialForceRegistry::instance(),
+                 "Tangential contact force");
   }
 
   ParticleParameters ParticleParameters::parse_parameters(const ParameterSection &s)
@@ -73,7 +80,7 @@ namespace graindamp
     p.seed                 = s.get_integer("Seed");
     p.lattice_spacing_m    = s.get_double("Lattice spacing");
     p.lattice_jitter       = s.get_double("Lattice jitter");
-    p.contact_law          = s.get("Contact law");
+    p.contact              = {s.get("Normal force"), s.get("Normal damping"), s.get("Tangential force")};
     return p;
   }
 } // namespace graindamp

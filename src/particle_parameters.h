@@ -1,6 +1,7 @@
 // The `Particles` section: the granular material and how it is first placed.
 #pragma once
 
+#include "src/contact_law.h"
 #include "src/parameters.h"
 
 #include <string>
@@ -19,7 +20,7 @@ namespace graindamp
     long        seed = 1;
     double      lattice_spacing_m = 0; // 0 = spread evenly over the fewest layers
     double      lattice_jitter    = 0.1; // fraction of the free gap
-    std::string contact_law = "hertz-mindlin";
+    ContactModelNames contact; // the parts of the contact law, by name
 
     double mass_kg() const;
     double moment_of_inertia_kg_m2() const; // solid sphere: 2/5 m r^2

@@ -2,7 +2,7 @@
 #pragma once
 
 #include "src/dem.h"
-#include "src/hertz_mindlin_contact.h"
+#include "src/contact_law.h"
 #include "src/parameters.h"
 #include "src/rigid_floor.h"
 

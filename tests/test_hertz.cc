@@ -69,7 +69,7 @@ TEST(Hertz, ChungOoiTest1TwoGlassSpheres)
   const ParticleParameters glass = elastic_species(0.010, 48e9, 0.20, 2800);
   const double             v = 10, gap = 1e-5;
   // Coarser than the automatic step: 1/50 of the contact time at the impact speed 2 v.
-  const double dt = HertzMindlinContact(particle_pair_properties(glass)).contact_time(2 * v) / 50;
+  const double dt = ContactLaw({}, particle_pair_properties(glass)).contact_time(2 * v) / 50;
   DemHarness   h(glass, {{0.25 - 0.010 - gap, 0.25, 0.5}, {0.25 + 0.010 + gap, 0.25, 0.5}}, dt, 0.0);
   h.p().vx[0] = v, h.p().vx[1] = -v;
 
@@ -92,7 +92,7 @@ TEST(Hertz, ChungOoiTest2AluminiumSphereOnRigidFlat)
                                  std::numeric_limits<double>::infinity()};
   const double             v = 0.2, gap = 1e-6;
   const double dt =
-    HertzMindlinContact(boundary_pair_properties(aluminium, rigid)).contact_time(v) / 50;
+    ContactLaw({}, boundary_pair_properties(aluminium, rigid)).contact_time(v) / 50;
   PlateDescription plate;
   const double     top = 0.5 * plate.thickness_m;
   DemHarness       h(aluminium, {{0.25, 0.25, top + 0.1 + gap}}, dt, 0.0, ContainerGeometry(), &rigid);

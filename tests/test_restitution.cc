@@ -30,8 +30,8 @@ namespace
   {
     const double     E = plate.youngs_modulus_Pa, nu = plate.poissons_ratio;
     const BoundaryMaterial b{E, nu, E / (2 * (1 + nu))};
-    return std::min(HertzMindlinContact(particle_pair_properties(s)).contact_time(5.0),
-                    HertzMindlinContact(boundary_pair_properties(s, b)).contact_time(5.0)) / steps_per_contact_time;
+    return std::min(ContactLaw({}, particle_pair_properties(s)).contact_time(5.0),
+                    ContactLaw({}, boundary_pair_properties(s, b)).contact_time(5.0)) / steps_per_contact_time;
   }
 
   double particle_particle_restitution(const double e, const double v)
