@@ -85,8 +85,8 @@ namespace graindamp
   FdtdPlate::FdtdPlate(const PlateDescription &plate, const double spacing)
     : plate_(plate)
     , grid_(plate, intervals(plate.length_x_m, spacing), intervals(plate.length_y_m, spacing))
-    , stride_(grid_.nodes_x() + 4)
-    , padded_size_((grid_.nodes_x() + 4) * (grid_.nodes_y() + 4))
+    , stride_((grid_.nodes_x() + column_offset + 2 + 7) / 8 * 8)
+    , padded_size_(stride_ * (grid_.nodes_y() + 4))
     , inverse_spacing_x_(1 / grid_.spacing_x())
     , inverse_spacing_y_(1 / grid_.spacing_y())
   {
@@ -248,7 +248,7 @@ namespace graindamp
     return std::vector<double>(w.data(), w.data() + w.size());
   }
 
-  Eigen::VectorXd FdtdPlate::unpadded(const std::vector<double> &field) const
+  Eigen::VectorXd FdtdPlate::unpadded(const NodalArray &field) const
   {
     Eigen::VectorXd v(grid_.size());
     for (int node = 0; node < grid_.size(); ++node)
@@ -456,7 +456,7 @@ namespace graindamp
       std::swap(kw_previous_, kw_current_);
     dissipated_ += sums.loss;
 
-    std::vector<double> *oldest = previous_;
+    NodalArray *oldest = previous_;
     previous_ = current_, current_ = spare_, spare_ = oldest;
     ++steps_;
   }
@@ -484,7 +484,7 @@ namespace graindamp
                           std::vector<SurfaceState>       &states) const
   {
     states.resize(points.size());
-    const std::vector<double> &w = *current_, &wo = *previous_, &woo = *spare_;
+    const NodalArray &w = *current_, &wo = *previous_, &woo = *spare_;
     const double               top = 0.5 * plate_.thickness_m, half_rate = 0.5 / dt_;
     for (std::size_t q = 0; q < points.size(); ++q)
       {
@@ -513,7 +513,7 @@ namespace graindamp
   {
     // After a step: previous_ = w^n, current_ = w^{n+1}, spare_ = w^{n-1}.
     samples.resize(points.size());
-    const std::vector<double> &wn = *previous_, &up = *current_, &down = *spare_;
+    const NodalArray &wn = *previous_, &up = *current_, &down = *spare_;
     const double               half_rate = 0.5 / dt_, rate2 = 1 / (dt_ * dt_);
     for (std::size_t q = 0; q < points.size(); ++q)
       {

@@ -29,11 +29,31 @@
 
 #include <Eigen/Dense>
 
+#include <cstddef>
 #include <limits>
+#include <new>
 #include <vector>
 
 namespace graindamp
 {
+  // Allocates on 64-byte (cache-line) boundaries, so that the grid rows of a nodal array
+  // start on one and the vector loads and stores of the kernels split no lines.
+  template <class T>
+  struct CacheAlignedAllocator
+  {
+    using value_type                      = T;
+    static constexpr std::align_val_t line{64};
+    CacheAlignedAllocator()               = default;
+    template <class U>
+    CacheAlignedAllocator(const CacheAlignedAllocator<U> &)
+    {}
+    T   *allocate(const std::size_t n) { return static_cast<T *>(::operator new(n * sizeof(T), line)); }
+    void deallocate(T *p, std::size_t) { ::operator delete(p, line); }
+    bool operator==(const CacheAlignedAllocator &) const { return true; }
+    bool operator!=(const CacheAlignedAllocator &) const { return false; }
+  };
+  using NodalArray = std::vector<double, CacheAlignedAllocator<double>>;
+
   class FdtdPlate : public PlateModel
   {
   public:
@@ -105,10 +125,10 @@ namespace graindamp
     void update_node_pair(int q, const double *c, double *next, StepSums &sums);
     void compute_previous_kw();
     // Padded index of node (i, j), and of the grid's node number.
-    int at(const int i, const int j) const { return (j + 2) * stride_ + i + 2; }
+    int at(const int i, const int j) const { return (j + 2) * stride_ + i + column_offset; }
     int at(const int node) const { return at(node % grid_.nodes_x(), node / grid_.nodes_x()); }
     // A padded nodal array as the grid's unpadded vector.
-    Eigen::VectorXd unpadded(const std::vector<double> &field) const;
+    Eigen::VectorXd unpadded(const NodalArray &field) const;
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
@@ -117,23 +137,26 @@ namespace graindamp
     long                  steps_ = 0;
     double                settling_damping_ = 0;
 
-    // Nodal arrays are padded with two rows and columns of zeros on every side, so that the
-    // 13-point stencils at the edges read valid memory: node (i, j) sits at
-    // (j + 2) * stride_ + i + 2.
+    // Nodal arrays are padded with rows and columns of zeros (at least two on every side),
+    // so that the 13-point stencils at the edges read valid memory: node (i, j) sits at
+    // (j + 2) * stride_ + i + column_offset. The stride is a multiple of 8 doubles and
+    // column 2, where the interior kernel starts, at a multiple of 8: every row of the
+    // interior begins on a cache line.
+    static constexpr int column_offset = 6;
     int    stride_, padded_size_;
     double inverse_spacing_x_, inverse_spacing_y_; // 1/m
     // Three time levels, rotated each step: previous_ = w^{n-1}, current_ = w^n, and
     // spare_ = w^{n-2} before a step (w^{n+1} after it).
-    std::vector<double>  level_a_, level_b_, level_c_;
-    std::vector<double> *previous_, *current_, *spare_;
-    std::vector<double>  force_;     // nodal loads of this step
+    NodalArray  level_a_, level_b_, level_c_;
+    NodalArray *previous_, *current_, *spare_;
+    NodalArray  force_; // nodal loads of this step
     // K w^n of this step and K w^{n-1} of the last, for K u = (1 + r) K w^n - r K w^{n-1}.
-    std::vector<double>  kw_a_, kw_b_;
-    std::vector<double> *kw_previous_, *kw_current_;
+    NodalArray  kw_a_, kw_b_;
+    NodalArray *kw_previous_, *kw_current_;
     double               xi_ratio_ = 0; // r = xi / k
     std::vector<int>     loaded_;    // padded nodes with a load this step
     // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K u); c is the damping.
-    std::vector<double> a_, b_, g_, c_;
+    NodalArray a_, b_, g_, c_;
     double              interior_a_ = 0, interior_b_ = 0, interior_g_ = 0;
     // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
     double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
