@@ -438,20 +438,27 @@ namespace graindamp
     // g f at each loaded node, with the change this makes to the node's loss. Then the loads'
     // work over the step, f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed
     // twice counts once).
+    // (The sums are local: members would be stored and reloaded at every node.)
+    double *const       f = force_.data(), *const up = spare_->data();
+    const double *const down = previous_->data(), *const kw_now = kw_current_->data(),
+                        *const kw_before = kw_previous_->data();
+    const double rate = loss_rate_, x = xi_loss_;
+    const bool   with_xi = xi_ratio_ > 0;
+    double       loss = 0, work = 0;
     for (const int node : loaded_)
-      if (force_[node] != 0)
+      if (f[node] != 0)
         {
-          double      &next = (*spare_)[node];
-          const double before = (*previous_)[node], unloaded = next - before;
-          next += g_[node] * force_[node];
-          const double dkw = xi_ratio_ > 0 ? (*kw_current_)[node] - (*kw_previous_)[node] : 0.0;
-          const double L   = c_[node] * loss_rate_;
-          sums.loss += step_loss<true>(next - before, dkw, L, xi_loss_) -
-                       step_loss<true>(unloaded, dkw, L, xi_loss_);
-          load_work_ += force_[node] * 0.5 * (next - before);
-          force_[node] = 0;
+          const double before = down[node], unloaded = up[node] - before;
+          up[node] += g_[node] * f[node];
+          const double dkw = with_xi ? kw_now[node] - kw_before[node] : 0.0;
+          const double L   = c_[node] * rate;
+          loss += step_loss<true>(up[node] - before, dkw, L, x) - step_loss<true>(unloaded, dkw, L, x);
+          work += f[node] * 0.5 * (up[node] - before);
+          f[node] = 0;
         }
     loaded_.clear();
+    sums.loss += loss;
+    load_work_ += work;
     if (xi_ratio_ > 0)
       std::swap(kw_previous_, kw_current_);
     dissipated_ += sums.loss;

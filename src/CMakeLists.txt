@@ -23,6 +23,7 @@ add_library(graindamp_core OBJECT
   scene.cc
   sensors.cc
   spectra.cc
+  stopwatch.cc
   text.cc
   tsuji_damping.cc
   time_step.cc)

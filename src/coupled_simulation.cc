@@ -1,5 +1,7 @@
 #include "src/coupled_simulation.h"
 
+#include "src/stopwatch.h"
+
 #include "src/errors.h"
 #include "src/particle_arrangement.h"
 #include "src/progress.h"
@@ -91,29 +93,29 @@ namespace graindamp
 
   void CoupledSimulation::step(const double t, const bool record, RunResult &result)
   {
-    auto start = Clock::now();
+    auto start = stopwatch::now();
     loads_.clear();
     if (dem_)
       dem_->compute_forces(*plate_, loads_);
     const double force = excitation_applied_ ? scene_.excitation.force_N(t) : 0.0;
     if (force != 0)
       loads_.push_back({scene_.excitation.position().x_m, scene_.excitation.position().y_m, force});
-    result.timings.dem_s += seconds_since(start);
+    result.timings.dem_s += stopwatch::seconds_since(start);
 
-    start = Clock::now();
+    start = stopwatch::now();
     plate_->advance(loads_);
-    result.timings.plate_s += seconds_since(start);
+    result.timings.plate_s += stopwatch::seconds_since(start);
 
     if (dem_)
       {
-        start = Clock::now();
+        start = stopwatch::now();
         dem_->advance(*plate_);
-        result.timings.dem_s += seconds_since(start);
+        result.timings.dem_s += stopwatch::seconds_since(start);
       }
     if (!record)
       return;
 
-    start = Clock::now();
+    start = stopwatch::now();
     plate_->response(probe_points_, probe_samples_);
     const double dt = step_.time_step_s;
     // The hammer's work: force times the plate's (centred) velocity where it acts.
@@ -129,7 +131,7 @@ namespace graindamp
         for (std::size_t k = 0; k + 1 < probe_points_.size(); ++k)
           r.samples[k].push_back(probe_samples_[k]);
       }
-    result.timings.output_s += seconds_since(start);
+    result.timings.output_s += stopwatch::seconds_since(start);
   }
 
   RunResult CoupledSimulation::simulate(const std::string &particles_csv)
@@ -206,9 +208,9 @@ namespace graindamp
             t = step_index_ * dt;
             if (particle_stride > 0 && step_index_ % particle_stride == 0)
               {
-                const auto out_start = Clock::now();
+                const auto out_start = stopwatch::now();
                 write_particle_rows(particles, t, dem_->particles());
-                result.timings.output_s += seconds_since(out_start);
+                result.timings.output_s += stopwatch::seconds_since(out_start);
               }
             step(t, true, result);
             ++result.steps;

@@ -1,7 +1,8 @@
 #include "src/dem.h"
 
+#include "src/stopwatch.h"
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <limits>
 
@@ -9,11 +10,7 @@ namespace graindamp
 {
   namespace
   {
-    using Clock = std::chrono::steady_clock;
-    double seconds_since(const Clock::time_point start)
-    {
-      return std::chrono::duration<double>(Clock::now() - start).count();
-    }
+    using stopwatch::seconds_since;
 
     // A particle this far below the plate's mid-surface has fallen off the scene.
     constexpr double lost_below_m = -1.0;
@@ -84,11 +81,11 @@ namespace graindamp
 
   void DemModel::compute_forces(const PlateModel &plate, std::vector<PointLoad> &loads)
   {
-    auto start = Clock::now();
+    auto start = stopwatch::now();
     update_neighbours();
     timings_.neighbour_s += seconds_since(start);
 
-    start = Clock::now();
+    start = stopwatch::now();
     estimate_velocities();
     add_body_forces();
     particle_particle_contacts();
@@ -317,7 +314,7 @@ namespace graindamp
             floor_index_.push_back(static_cast<int>(i));
           }
       }
-    auto sampling = Clock::now();
+    auto sampling = stopwatch::now();
     plate.surface(floor_points_, floor_states_);
     timings_.coupling_s += seconds_since(sampling);
     for (std::size_t k = 0; k < floor_index_.size(); ++k)
@@ -358,7 +355,7 @@ namespace graindamp
             if (to_y_max > 0)
               walls_.push_back({i, wall_y_max, 0, -1, to_y_max}), foot_points_.push_back({x, container_.y_max_m});
           }
-        sampling = Clock::now();
+        sampling = stopwatch::now();
         plate.surface(foot_points_, foot_states_);
         timings_.coupling_s += seconds_since(sampling);
         for (std::size_t k = 0; k < walls_.size(); ++k)
@@ -408,7 +405,7 @@ namespace graindamp
 
   void DemModel::advance(const PlateModel &plate)
   {
-    const auto        start = Clock::now();
+    const auto        start = stopwatch::now();
     const std::size_t n     = p_.size();
     const double      dt = dt_, inv_m = 1.0 / mass_, inv_i = 1.0 / inertia_;
     double            speed2 = 0, spin2 = 0, height = 0, drag_work = 0;
@@ -441,7 +438,7 @@ namespace graindamp
     dissipated_ += settling_damping_ * drag_work * dt;
     timings_.integration_s += seconds_since(start);
 
-    const auto accounting = Clock::now();
+    const auto accounting = stopwatch::now();
     account_contact_work(plate);
     timings_.contacts_s += seconds_since(accounting);
   }

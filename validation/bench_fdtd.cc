@@ -1,7 +1,8 @@
 // FDTD benchmark: the paper's scene on the `fdtd` backend at 5 mm.
 //
 // 1. The bare plate update over the scene's grid and time step: grid-point updates per
-//    second (median of --repeat runs of --steps steps). Target: >= 1e9 on one core.
+//    second (median of --repeat runs of --steps steps, before and after the coupled run:
+//    the machine may be shared). Target: >= 1e9 on one core.
 // 2. The coupled scene (settling, then the run) through the coupling driver: wall time of
 //    the run after settling and its split (plate, DEM, coupling, output), and its ratio to
 //    the bare plate update over the same grid and number of steps. Target: <= 2.
@@ -57,33 +58,41 @@ int main(int argc, char **argv)
     parameters.apply_override(o);
   const Scene scene = Scene::parse(parameters, file);
 
-  // 2 first: the coupled scene fixes the time step and the number of steps.
-  CoupledSimulation simulation(scene, parameters);
-  const auto        start  = std::chrono::steady_clock::now();
-  const RunResult   result = plate_only ? RunResult() : simulation.simulate();
-  const double      total  = seconds(start);
-  const double      dt     = simulation.time_step().time_step_s;
-  const int         points = dynamic_cast<const FdtdPlate &>(simulation.plate()).grid().size();
+  // The bare plate update, same grid and step, no loads: `repeat` runs of `steps` steps.
+  const double spacing = parameters.get_double("Backend/FDTD/Grid spacing");
+  auto bare_rates = [&](const double dt, std::vector<double> &rates) {
+    for (int r = 0; r < repeat; ++r)
+      {
+        FdtdPlate plate(scene.plate, spacing);
+        plate.initialize(dt, 0);
+        plate.advance({{0.25, 0.25, 1.0}});
+        const auto t0 = std::chrono::steady_clock::now();
+        for (long n = 0; n < steps; ++n)
+          plate.advance({});
+        rates.push_back(double(plate.grid().size()) * steps / seconds(t0));
+      }
+  };
 
-  // 1. The bare plate update, same grid and step, no loads.
+  // The coupled scene fixes the time step and the number of steps. The machine is shared:
+  // the bare update is timed both before and after the coupled run, and the ratio uses
+  // the median of all those runs.
+  CoupledSimulation   simulation(scene, parameters);
+  const double        dt     = simulation.time_step().time_step_s;
+  const int           points = dynamic_cast<const FdtdPlate &>(simulation.plate()).grid().size();
   std::vector<double> rates;
-  for (int r = 0; r < repeat; ++r)
-    {
-      FdtdPlate plate(scene.plate, parameters.get_double("Backend/FDTD/Grid spacing"));
-      plate.initialize(dt, 0);
-      plate.advance({{0.25, 0.25, 1.0}});
-      const auto t0 = std::chrono::steady_clock::now();
-      for (long n = 0; n < steps; ++n)
-        plate.advance({});
-      rates.push_back(double(points) * steps / seconds(t0));
-    }
+  bare_rates(dt, rates);
+  const auto      start  = std::chrono::steady_clock::now();
+  const RunResult result = plate_only ? RunResult() : simulation.simulate();
+  const double    total  = seconds(start);
+  if (!plate_only)
+    bare_rates(dt, rates);
   std::sort(rates.begin(), rates.end());
   const double rate       = rates[rates.size() / 2];
   const double bare_run_s = double(points) * result.steps / rate;
 
   std::printf("grid %d points, dt %.4g s\n", points, dt);
-  std::printf("bare plate update: median %.4g grid-point updates/s over %d runs of %ld steps "
-              "(target 1e9); min %.4g, max %.4g\n", rate, repeat, steps, rates.front(), rates.back());
+  std::printf("bare plate update: median %.4g grid-point updates/s over %zu runs of %ld steps "
+              "(target 1e9); min %.4g, max %.4g\n", rate, rates.size(), steps, rates.front(), rates.back());
   if (plate_only)
     return rate >= 1e9 ? 0 : 1;
   std::printf("coupled scene: %ld steps after settling in %.3f s (settling %ld steps in %.3f s; "
