@@ -48,15 +48,21 @@ namespace
     return std::pow(0.3 * omega1, 2);
   }
 
-  // The three rigid-body modes, then the first 8 elastic ones.
-  std::vector<double> free_plate_lambdas(const PlateDescription &p, const int intervals)
+  // The `count` lowest lambda on an nx x ny grid (from 3 rigid-body modes on a free plate).
+  std::vector<double> lambdas(const PlateDescription &p, const int nx, const int ny, const int count)
   {
-    const KirchhoffGridOperator grid(p, intervals, intervals);
-    const PlateModes            modes = lowest_modes(grid, 11, shift_for(p));
+    const KirchhoffGridOperator grid(p, nx, ny);
+    const PlateModes            modes = lowest_modes(grid, count, shift_for(p));
     std::vector<double>         lambda;
     for (const double e : modes.eigenvalues_1_s2)
       lambda.push_back(dimensionless(p, e));
     return lambda;
+  }
+
+  // The three rigid-body modes, then the first 8 elastic ones.
+  std::vector<double> free_plate_lambdas(const PlateDescription &p, const int intervals)
+  {
+    return lambdas(p, intervals, intervals, 11);
   }
 } // namespace
 
@@ -120,21 +126,13 @@ TEST(FdtdModes, RectangularPlateIsSymmetricAndConvergesAtSecondOrder)
   PlateDescription wide = free_plate(0.3), tall = free_plate(0.3);
   wide.length_x_m = tall.length_y_m = 0.5;
   wide.length_y_m = tall.length_x_m = 0.31;
-  auto lambdas = [](const PlateDescription &p, const int nx, const int ny) {
-    const KirchhoffGridOperator grid(p, nx, ny);
-    const PlateModes            modes = lowest_modes(grid, 9, shift_for(p));
-    std::vector<double>         lambda;
-    for (const double e : modes.eigenvalues_1_s2)
-      lambda.push_back(dimensionless(p, e));
-    return lambda;
-  };
   // hx = 5 mm, hy = 4.92 mm, and turned.
-  const std::vector<double> a = lambdas(wide, 100, 63), b = lambdas(tall, 63, 100);
+  const std::vector<double> a = lambdas(wide, 100, 63, 9), b = lambdas(tall, 63, 100, 9);
   for (int k = 3; k < 9; ++k)
     EXPECT_NEAR(b[k] * std::pow(0.5 / 0.31, 2) / a[k], 1.0, 1e-8) << "elastic mode " << k - 2;
 
-  const std::vector<double> coarse = lambdas(wide, 50, 31), medium = lambdas(wide, 100, 62),
-                            fine = lambdas(wide, 200, 124);
+  const std::vector<double> coarse = lambdas(wide, 50, 31, 9), medium = lambdas(wide, 100, 62, 9),
+                            fine = lambdas(wide, 200, 124, 9);
   for (int k = 3; k < 9; ++k)
     {
       const double order = std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
