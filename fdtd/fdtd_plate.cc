@@ -63,12 +63,15 @@ namespace graindamp
 
   double FdtdPlate::feasible_spacing(const ParameterSection &own, const PlateDescription &plate)
   {
-    // Set-up and stepping need about 2 kB per node (measured: the operator, its assembly
-    // and the nodal arrays); refuse a grid that would not fit in half of this machine's memory.
+    // Set-up and stepping need about 2.6 kB per node (measured at 160 801 nodes: the
+    // operator, its assembly and the nodal arrays); refuse a grid that would not fit in half
+    // of this machine's memory. Counted in floating point: an absurd spacing must not wrap.
     const double spacing = own.get_double("Grid spacing");
-    const double nodes   = (intervals(plate.length_x_m, spacing) + 1.0) *
-                         (intervals(plate.length_y_m, spacing) + 1.0);
-    const double bytes_per_node = 2048;
+    auto         nodes_along = [spacing](const double length) {
+      return std::max(4.0, std::round(length / spacing)) + 1;
+    };
+    const double nodes          = nodes_along(plate.length_x_m) * nodes_along(plate.length_y_m);
+    const double bytes_per_node = 2600;
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     if (memory > 0 && nodes * bytes_per_node > 0.5 * memory)
       {

@@ -76,9 +76,12 @@ namespace graindamp
     {
       std::error_code error;
       std::filesystem::create_directories(folder, error);
-      if (error || !std::filesystem::is_directory(folder))
-        throw InputError(source, folder,
-                         "a folder that can be created and written (" + error.message() + ")");
+      // Writable: a probe file, made and removed before anything runs.
+      const auto probe    = std::filesystem::path(folder) / ".graindamp-write-test";
+      const bool writable = !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
+      std::filesystem::remove(probe, error);
+      if (!writable)
+        throw InputError(source, folder, "a folder that can be created and written");
     }
 
     int run(const Options &o, ParameterSet &parameters)

@@ -36,8 +36,8 @@ namespace graindamp
     const double residual = input_J() - stored_change_J() - dissipated_J() - lost_J;
     // Terms below the round-off of the stored energy itself carry no information.
     const double scale    = std::max({std::abs(input_J()), std::abs(stored_change_J()),
-                                      std::abs(dissipated_J()), std::abs(lost_J), std::abs(moving_start_J),
-                                      std::abs(moving_end_J), 1e-12 * std::abs(stored_start_J), 1e-300});
+                                      std::abs(dissipated_J()), std::abs(lost_J), std::abs(kinetic_start_J),
+                                      std::abs(kinetic_end_J), 1e-12 * std::abs(stored_start_J), 1e-300});
     return std::abs(residual) / scale;
   }
 
@@ -67,18 +67,16 @@ namespace graindamp
     excitation_status_  = !scene.excitation.active() ? "none"
                           : excitation_applied_     ? "applied"
                                                     : "ignored: the " + plate_->name() + " backend takes no loads";
+    stopwatch::seconds_per_tick(); // calibrated now, not inside the timed run
     // Faster than this is a blow-up, not physics.
     speed_limit_m_s_ = 1000 * std::max(step_.impact_speed_m_s, 1.0);
   }
 
   CoupledSimulation::~CoupledSimulation() = default;
 
-  double CoupledSimulation::moving_energy() const
+  double CoupledSimulation::kinetic_energy() const
   {
-    double e = plate_->energies().stored_J();
-    if (dem_)
-      e += dem_->energies().kinetic_J + dem_->energies().contact_J;
-    return e;
+    return plate_->energies().kinetic_J + (dem_ ? dem_->energies().kinetic_J : 0.0);
   }
 
   void CoupledSimulation::check_sanity(const double t) const
@@ -191,7 +189,7 @@ namespace graindamp
           }
         result.energy.stored_start_J =
           plate_->energies().stored_J() + (dem_ ? dem_->energies().stored_J() : 0.0);
-        result.energy.moving_start_J = moving_energy();
+        result.energy.kinetic_start_J = kinetic_energy();
 
         std::ofstream particles;
         long          particle_stride = 0;
@@ -232,7 +230,7 @@ namespace graindamp
     result.energy.supplied_J          = plate_energy.supplied_J;
     result.energy.dissipated_plate_J  = plate_energy.dissipated_J;
     result.energy.stored_end_J        = plate_energy.stored_J();
-    result.energy.moving_end_J        = moving_energy();
+    result.energy.kinetic_end_J       = kinetic_energy();
     if (dem_)
       {
         const DemEnergies e = dem_->energies();

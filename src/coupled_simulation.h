@@ -43,9 +43,9 @@ namespace graindamp
     double excitation_work_J = 0; // done by the hammer on the plate
     double supplied_J = 0;        // done by a prescribed floor motion
     double stored_start_J = 0, stored_end_J = 0;
-    // The stored energy without the gravitational part (whose zero is arbitrary): kinetic
-    // and elastic, of plate and particles, at the start and at the end.
-    double moving_start_J = 0, moving_end_J = 0;
+    // The kinetic energy of plate and particles at the start and at the end (the stored
+    // energy's other parts have arbitrary zeros: gravity, and the weight the plate carries).
+    double kinetic_start_J = 0, kinetic_end_J = 0;
     double dissipated_plate_J = 0, dissipated_particles_J = 0;
     double lost_J = 0;            // carried off by particles that left the scene
 
@@ -53,8 +53,8 @@ namespace graindamp
     double stored_change_J() const { return stored_end_J - stored_start_J; }
     double dissipated_J() const { return dissipated_plate_J + dissipated_particles_J; }
     // |input - stored change - dissipated - lost| relative to the largest of the terms and
-    // of the kinetic and elastic energy at the start and the end (so that a scene with no
-    // input is measured against the energy that moves in it).
+    // of the kinetic energy at the start and the end (so that a scene with no input is
+    // measured against the energy that moves in it).
     double balance_error() const;
   };
 
@@ -102,8 +102,8 @@ namespace graindamp
   private:
     void step(double t, bool record, RunResult &result);
     void check_sanity(double t) const;
-    // Kinetic and elastic energy of plate and particles now (J).
-    double moving_energy() const;
+    // Kinetic energy of plate and particles now (J).
+    double kinetic_energy() const;
 
     Scene                       scene_;
     std::unique_ptr<PlateModel> plate_;

@@ -306,7 +306,8 @@ namespace graindamp
     floor_points_.clear(), floor_index_.clear();
     for (std::size_t i = 0; i < n; ++i)
       {
-        const bool near_floor = p_.z[i] - r < highest;
+        // (A margin of one radius: the contact is with the tilted surface.)
+        const bool near_floor = p_.z[i] - 2 * r < highest;
         const bool near_lid   = container_.present && p_.z[i] + r > lowest + container_.height_m;
         if (near_floor || near_lid)
           {

@@ -217,7 +217,7 @@ namespace graindamp
                          const std::string &parameter, const std::string &value)
   {
     auto name = [](const std::size_t k) {
-      return "particle " + std::to_string(k) + " (line " + std::to_string(k + 2) + " of a CSV file)";
+      return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) + " of a CSV file)";
     };
     const Region region = region_of(plate, container);
     const double tolerance = 1e-9 * r;

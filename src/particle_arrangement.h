@@ -22,7 +22,7 @@ namespace graindamp
                                       const std::string        &scene_folder);
 
   // Throws an input error of `parameter` (given as `value`) if two particles overlap or
-  // one leaves the region; particle k is named with line k + 2 of a CSV file.
+  // one leaves the region; particle k is named with data row k + 1 of a CSV file.
   void check_arrangement(const std::vector<Vec3> &positions, double radius,
                          const PlateDescription &plate, const ContainerGeometry &container,
                          const std::string &parameter, const std::string &value);

@@ -17,7 +17,7 @@ namespace graindamp
     const double fall    = scene.container.present ? scene.container.height_m
                                                    : std::max(0.0, highest_particle_m - surface);
     const double shaker = plate.prescribed_speed_m_s();
-    const double drive = scene.excitation.active()
+    const double drive = scene.excitation.active() && plate.takes_loads()
                            ? std::abs(scene.excitation.peak_force_N()) /
                                (8 * std::sqrt(scene.plate.flexural_rigidity_N_m() *
                                               scene.plate.mass_per_area_kg_m2()))

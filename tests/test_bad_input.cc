@@ -1,6 +1,8 @@
 // Bad input never runs: every kind of error in a scene or on the command line gives exit
 // status 2 and one message that names the parameter path, the value given and what is
 // accepted. Each case runs the graindamp program on a small scene.
+#include "tests/cli_harness.h"
+
 #include <gtest/gtest.h>
 
 #include <array>
@@ -29,25 +31,13 @@ namespace
     return path.string();
   }
 
-  struct Outcome
-  {
-    int         status;
-    std::string output;
-  };
+  using graindamp::testing::Outcome;
 
   // Each test writes into its own folder, so that tests may run in parallel.
   Outcome run(const std::string &arguments)
   {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    const std::string command = std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " --output " +
-                                (folder / ("out_" + name)).string() + " 2>&1";
-    FILE                 *pipe = popen(command.c_str(), "r");
-    std::string           output;
-    std::array<char, 512> buffer;
-    while (pipe && fgets(buffer.data(), buffer.size(), pipe))
-      output += buffer.data();
-    const int status = pipe ? pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+    return graindamp::testing::run_graindamp(arguments + " --output " + (folder / ("out_" + name)).string());
   }
 
   void expect_refused(const Outcome &o, const std::string &parameter, const std::string &value)
@@ -186,4 +176,11 @@ TEST(BadInput, GridThatDoesNotFitInMemory)
                                                      "  subsection FDTD\n    set Grid spacing = 1e-5\n  end\nend\n"));
   expect_refused(o, "Backend/FDTD/Grid spacing", "1e-05");
   EXPECT_NE(o.output.find("at least"), std::string::npos) << "gives the smallest spacing";
+}
+
+TEST(BadInput, UnknownContactModel)
+{
+  const Outcome o = run("run " + write_scene("contact", "subsection Particles\n  set Normal force = linear\nend\n"));
+  expect_refused(o, "Particles/Normal force", "linear");
+  EXPECT_NE(o.output.find("hertz"), std::string::npos) << "lists the known models";
 }

@@ -1,0 +1,84 @@
+// What `graindamp run` writes, on the two backends:
+// - fdtd, bare plate: the grid and the stable step at the top of summary.json, the
+//   excitation applied, the columns of timeseries.csv and accelerance.csv as documented;
+// - rigid floor with the default hammer: the excitation is not applied (the floor takes no
+//   loads) and said so, no accelerance is written, and a run with no input at all still
+//   has a meaningful energy balance (particles falling: measured against their kinetic
+//   energy, not reported as 100 % error).
+#include "tests/cli_harness.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <string>
+
+using graindamp::testing::read_text;
+using graindamp::testing::run_graindamp;
+
+namespace
+{
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "graindamp_run_outputs";
+
+  // The number after "key": in a summary.json.
+  double json_number(const std::string &json, const std::string &key)
+  {
+    std::smatch match;
+    if (!std::regex_search(json, match, std::regex("\"" + key + "\": ([-+0-9.eE]+)")))
+      return std::nan("");
+    return std::stod(match[1]);
+  }
+
+  std::string first_line(const std::string &path)
+  {
+    std::ifstream in(path);
+    std::string   line;
+    std::getline(in, line);
+    return line;
+  }
+} // namespace
+
+TEST(RunOutputs, FdtdBarePlate)
+{
+  const auto out = folder / "fdtd";
+  std::filesystem::remove_all(out);
+  const auto o = run_graindamp(std::string("run ") + GRAINDAMP_SOURCE_DIR + "/validation/scenes/paper.prm" +
+                               " --set Particles/Count=0 --set \"Simulation/End time=0.002\"" +
+                               " --set Output/Plots=false --output " + out.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::string summary = read_text((out / "summary.json").string());
+  EXPECT_EQ(json_number(summary, "grid_nx"), 101);
+  EXPECT_EQ(json_number(summary, "grid_ny"), 101);
+  EXPECT_DOUBLE_EQ(json_number(summary, "grid_spacing_m"), 0.005);
+  EXPECT_NEAR(json_number(summary, "stable_time_step_s"), 5.825e-7, 1e-10);
+  EXPECT_NE(summary.find("\"excitation\": \"applied\""), std::string::npos);
+  EXPECT_LT(json_number(summary, "balance_error"), 1e-9);
+  EXPECT_EQ(first_line((out / "timeseries.csv").string()), "time_s,force_N,center_w_m,center_v_m_s,center_a_m_s2");
+  EXPECT_EQ(first_line((out / "accelerance.csv").string()),
+            "frequency_Hz,center_mag_m_s2_N,center_dB,center_phase_rad");
+}
+
+TEST(RunOutputs, RigidFloorTakesNoExcitation)
+{
+  const auto out   = folder / "rigid";
+  const auto scene = folder / "rigid.prm";
+  std::filesystem::create_directories(folder);
+  std::filesystem::remove_all(out);
+  // Particles falling onto the floor; the default half-sine hammer is left in the scene.
+  std::ofstream(scene) << "subsection Backend\n  set Type = rigid\nend\n"
+                          "subsection Particles\n  set Count = 20\nend\n"
+                          "subsection Simulation\n  set End time = 0.002\n  set Settling time = 0.002\nend\n"
+                          "subsection Output\n  set Plots = false\nend\n";
+  const auto o = run_graindamp("run " + scene.string() + " --output " + out.string());
+  ASSERT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("the excitation is ignored"), std::string::npos) << o.output;
+  const std::string summary = read_text((out / "summary.json").string());
+  EXPECT_NE(summary.find("\"excitation\": \"ignored: the rigid backend takes no loads\""), std::string::npos);
+  EXPECT_EQ(json_number(summary, "input_J"), 0);
+  EXPECT_EQ(json_number(summary, "motion_amplitude_m"), 0);
+  EXPECT_LT(json_number(summary, "balance_error"), 1e-3);
+  EXPECT_FALSE(std::filesystem::exists(out / "accelerance.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "timeseries.csv"));
+}
