@@ -16,9 +16,16 @@ namespace graindamp
 {
   namespace
   {
+    // Cells along a side (at least 4), counted in floating point so that an absurd spacing
+    // can be judged before it becomes an int.
+    double interval_count(const double length, const double spacing)
+    {
+      return std::max(4.0, std::round(length / spacing));
+    }
+
     int intervals(const double length, const double spacing)
     {
-      return std::max(4, static_cast<int>(std::lround(length / spacing)));
+      return static_cast<int>(interval_count(length, spacing));
     }
 
     // K w at one node, w pointing at it, with the 13 coefficients c in the order of
@@ -65,12 +72,10 @@ namespace graindamp
   {
     // Set-up and stepping need about 2.6 kB per node (measured at 160 801 nodes: the
     // operator, its assembly and the nodal arrays); refuse a grid that would not fit in half
-    // of this machine's memory. Counted in floating point: an absurd spacing must not wrap.
+    // of this machine's memory.
     const double spacing = own.get_double("Grid spacing");
-    auto         nodes_along = [spacing](const double length) {
-      return std::max(4.0, std::round(length / spacing)) + 1;
-    };
-    const double nodes          = nodes_along(plate.length_x_m) * nodes_along(plate.length_y_m);
+    const double nodes   = (interval_count(plate.length_x_m, spacing) + 1) *
+                         (interval_count(plate.length_y_m, spacing) + 1);
     const double bytes_per_node = 2600;
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     if (memory > 0 && nodes * bytes_per_node > 0.5 * memory)
@@ -266,30 +271,27 @@ namespace graindamp
   // costs no extra pass over the grid. No kernel adds the loads: the update is linear in
   // f, and advance() adds g f at the few loaded nodes afterwards.
   template <bool with_xi>
-  void FdtdPlate::update_interior(double *const __restrict next, StepSums &sums)
+  void FdtdPlate::update_interior(double *const __restrict next, double &loss)
   {
-    // Rows in pairs: the two rows share four of the six rows their stencils read, so the
-    // pair loads each value once for both. The edge-column nodes of a row follow it while
-    // its neighbourhood is in the cache.
+    // Rows in pairs (a single row at the end if their number is odd): the two rows share
+    // four of the six rows their stencils read, so the pair loads each value once for both.
+    // The edge-column nodes of the rows follow them while their neighbourhood is in the cache.
     const int last = grid_.intervals_y() - 2;
-    int       j    = 2;
-    for (; j + 1 <= last; j += 2)
+    for (int j = 2; j <= last;)
       {
-        update_row_block<with_xi, 2>(j, next, sums);
-        for (const int jj : {j, j + 1})
+        const int rows = j + 1 <= last ? 2 : 1;
+        if (rows == 2)
+          update_row_block<with_xi, 2>(j, next, loss);
+        else
+          update_row_block<with_xi, 1>(j, next, loss);
+        for (const int end = j + rows; j < end; ++j)
           for (int e = 0; e < 4; e += 2)
-            update_node_pair<with_xi>(at(edge_columns_[e], jj), &column_stencils_[e * terms], next, sums);
-      }
-    for (; j <= last; ++j)
-      {
-        update_row_block<with_xi, 1>(j, next, sums);
-        for (int e = 0; e < 4; e += 2)
-          update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, sums);
+            update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, loss);
       }
   }
 
   template <bool with_xi, int rows>
-  void FdtdPlate::update_row_block(const int j, double *const __restrict next, StepSums &sums)
+  void FdtdPlate::update_row_block(const int j, double *const __restrict next, double &loss)
   {
     const int    count = grid_.intervals_x() - 3, stride = stride_, first = at(2, j);
     const auto  &s     = grid_.stencil();
@@ -329,12 +331,12 @@ namespace graindamp
           if constexpr (with_xi)
             dk += d * dkw;
         }
-    sums.loss += L * dd + X * dk;
+    loss += L * dd + X * dk;
   }
 
   template <bool with_xi>
   inline void FdtdPlate::update_node_pair(const int q, const double *const __restrict c,
-                                          double *const __restrict next, StepSums &sums)
+                                          double *const __restrict next, double &loss)
   {
     // Two adjacent nodes as one 2-wide vector (GCC/Clang vector extension; the compiler
     // does not vectorise a loop of two by itself): stencil13 on interleaved coefficients.
@@ -360,12 +362,12 @@ namespace graindamp
     if constexpr (with_xi)
       std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
     std::memcpy(next + q, &wn, sizeof wn);
-    const Pair loss = step_loss<with_xi>(wn - wo, dkw, load(c_.data() + q) * loss_rate_, xi_loss_);
-    sums.loss += loss[0] + loss[1];
+    const Pair pair_loss = step_loss<with_xi>(wn - wo, dkw, load(c_.data() + q) * loss_rate_, xi_loss_);
+    loss += pair_loss[0] + pair_loss[1];
   }
 
   template <bool with_xi>
-  void FdtdPlate::update_edge_rows(double *const __restrict next, StepSums &sums)
+  void FdtdPlate::update_edge_rows(double *const __restrict next, double &loss)
   {
     const int count = grid_.intervals_x() - 3, stride = stride_;
     const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
@@ -395,11 +397,11 @@ namespace graindamp
             if constexpr (with_xi)
               dk += d * dkw;
           }
-        sums.loss += L * dd + X * dk;
+        loss += L * dd + X * dk;
         // The four nodes near the corners, each with its own row of K, in two pairs.
         for (int e = 0; e < 4; e += 2)
           update_node_pair<with_xi>(at(edge_columns_[e], edge_rows_[row]),
-                                    &corner_stencils_[(row * 4 + e) * terms], next, sums);
+                                    &corner_stencils_[(row * 4 + e) * terms], next, loss);
       }
   }
 
@@ -426,28 +428,29 @@ namespace graindamp
             loaded_.push_back(s.node[k]);
           }
       }
-    StepSums sums;
+    // The losses of the step (J), gathered by the kernels and the loaded nodes; local,
+    // as the other sums below: a member would be stored and reloaded at every node.
+    double loss = 0;
     if (xi_ratio_ > 0)
       {
-        update_interior<true>(spare_->data(), sums);
-        update_edge_rows<true>(spare_->data(), sums);
+        update_interior<true>(spare_->data(), loss);
+        update_edge_rows<true>(spare_->data(), loss);
       }
     else
       {
-        update_interior<false>(spare_->data(), sums);
-        update_edge_rows<false>(spare_->data(), sums);
+        update_interior<false>(spare_->data(), loss);
+        update_edge_rows<false>(spare_->data(), loss);
       }
     // The update is linear in f: the kernels leave the loads out and they are added here,
     // g f at each loaded node, with the change this makes to the node's loss. Then the loads'
     // work over the step, f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed
     // twice counts once).
-    // (The sums are local: members would be stored and reloaded at every node.)
     double *const       f = force_.data(), *const up = spare_->data();
     const double *const down = previous_->data(), *const kw_now = kw_current_->data(),
                         *const kw_before = kw_previous_->data();
     const double rate = loss_rate_, x = xi_loss_;
     const bool   with_xi = xi_ratio_ > 0;
-    double       loss = 0, work = 0;
+    double       work = 0;
     for (const int node : loaded_)
       if (f[node] != 0)
         {
@@ -460,11 +463,10 @@ namespace graindamp
           f[node] = 0;
         }
     loaded_.clear();
-    sums.loss += loss;
     load_work_ += work;
     if (xi_ratio_ > 0)
       std::swap(kw_previous_, kw_current_);
-    dissipated_ += sums.loss;
+    dissipated_ += loss;
 
     NodalArray *oldest = previous_;
     previous_ = current_, current_ = spare_, spare_ = oldest;

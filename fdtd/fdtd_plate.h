@@ -107,22 +107,18 @@ namespace graindamp
     // time, then the two nodes next to each edge x = const with their own stencil), and the
     // two rows along each edge y = const (one stencil per row, vectorised, and the nodes
     // near the corners with their own).
-    // What the kernels gather over a step: its losses (J), as
+    // Each kernel adds the losses of its nodes over the step (J) to `loss`:
     //   sum c d^2 loss_rate_ + xi_loss_ sum (K w^n - K w^{n-1}) d,  d = w^{n+1} - w^{n-1};
-    // in the kernels with one c for all their nodes, the two sums apart.
-    struct StepSums
-    {
-      double loss = 0;
-    };
+    // the kernels with one c for all their nodes keep the two sums apart.
     template <bool with_xi>
-    void update_interior(double *next, StepSums &sums);
+    void update_interior(double *next, double &loss);
     template <bool with_xi, int rows>
-    void update_row_block(int j, double *next, StepSums &sums);
+    void update_row_block(int j, double *next, double &loss);
     template <bool with_xi>
-    void update_edge_rows(double *next, StepSums &sums);
+    void update_edge_rows(double *next, double &loss);
     // The nodes q and q+1 with their own rows of K (interleaved in c).
     template <bool with_xi>
-    void update_node_pair(int q, const double *c, double *next, StepSums &sums);
+    void update_node_pair(int q, const double *c, double *next, double &loss);
     void compute_previous_kw();
     // Padded index of node (i, j), and of the grid's node number.
     int at(const int i, const int j) const { return (j + 2) * stride_ + i + column_offset; }

@@ -2,7 +2,7 @@
 //
 // Contacts: particle-particle (Verlet list from linked cells), particle-wall and
 // particle-lid (the container), particle-plate through the PlateModel interface. The
-// forces come from a ContactLaw chosen by name. Time integration is leapfrog (velocity
+// forces come from a ContactLaw composed of parts chosen by name (src/contact_parts.h). Time integration is leapfrog (velocity
 // Verlet with the velocities kept at half steps), symplectic for the elastic forces:
 //     v^{n+1/2} = v^{n-1/2} + dt F^n / m,     x^{n+1} = x^n + dt v^{n+1/2},
 // where F^n is computed from x^n. Its velocity-dependent parts (dashpots, drag) see the
