@@ -97,7 +97,7 @@ namespace graindamp
                           : (!scene.output.directory.empty() ? scene.output.directory
                                                              : "results/" + scene.name);
       CoupledSimulation simulation(scene, parameters);
-      if (simulation.excitation_status().rfind("ignored", 0) == 0)
+      if (simulation.excitation_ignored())
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status() << "\n";
       create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
       const RunResult result = simulation.simulate(folder + "/particles.csv");

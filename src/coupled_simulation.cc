@@ -136,9 +136,8 @@ namespace graindamp
   {
     RunResult    result;
     const double dt = step_.time_step_s;
-    result.time_step  = step_;
-    result.excitation = excitation_status_;
-    result.particles  = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
+    result.time_step = step_;
+    result.particles = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
     result.settle_steps = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
     const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
     RunRecord &record    = result.record;

@@ -75,8 +75,6 @@ namespace graindamp
     RunTimings        timings;
     ContactStatistics contacts;
     long              particles = 0, particles_lost = 0;
-    // "applied", "none", or why it was not (a backend that takes no loads).
-    std::string       excitation = "applied";
     RunRecord         record;
   };
 
@@ -96,7 +94,10 @@ namespace graindamp
     PlateModel           &plate() { return *plate_; }
     DemModel             *dem() { return dem_.get(); }
     const TimeStepChoice &time_step() const { return step_; }
-    // "applied", "none", or why the excitation is not applied.
+    // Whether the excitation acts on the plate; ignored: the scene has one, but the backend
+    // takes no loads. The status in words: "applied", "none", or why it is ignored.
+    bool               excitation_applied() const { return excitation_applied_; }
+    bool               excitation_ignored() const { return scene_.excitation.active() && !excitation_applied_; }
     const std::string &excitation_status() const { return excitation_status_; }
 
   private:

@@ -135,7 +135,7 @@ namespace graindamp
     json.field("backend", simulation.plate().name());
     // The backend's own facts (fdtd: grid_nx, grid_ny, grid_spacing_m, stable_time_step_s, ...).
     simulation.plate().describe(json);
-    json.field("excitation", r.excitation);
+    json.field("excitation", simulation.excitation_status());
 
     json.field("time_step_s", r.time_step.time_step_s);
     json.key("time_step_limits").begin_object();
@@ -249,7 +249,7 @@ namespace graindamp
     std::filesystem::create_directories(folder);
     write_timeseries(folder + "/timeseries.csv", result.record, scene.sensors);
     // The accelerance A/F needs a force: none without an applied excitation.
-    const bool excited = result.excitation == "applied";
+    const bool excited = simulation.excitation_applied();
     std::filesystem::remove(folder + "/accelerance.csv");
     std::filesystem::remove(folder + "/accelerance.png");
     if (excited)
