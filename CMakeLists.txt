@@ -64,7 +64,7 @@ function(graindamp_link target)
   target_link_libraries(${target} PRIVATE graindamp_core graindamp_fdtd graindamp_flags)
 endfunction()
 
-add_executable(graindamp src/main.cc)
+add_executable(graindamp src/app/main.cc)
 graindamp_link(graindamp)
 
 enable_testing()

@@ -1,8 +1,9 @@
 #include "fdtd/fdtd_plate.h"
 
-#include "src/errors.h"
-#include "src/json_writer.h"
-#include "src/text.h"
+#include "src/base/binary_io.h"
+#include "src/base/errors.h"
+#include "src/io/json_writer.h"
+#include "src/base/text.h"
 
 #include <unistd.h>
 
@@ -11,6 +12,8 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+
+#include <Eigen/SparseCholesky>
 
 namespace graindamp
 {
@@ -104,9 +107,13 @@ namespace graindamp
         if (!grid_.is_standard_row(grid_.index(i, j)))
           throw std::logic_error("FdtdPlate: an interior row of K is not the standard stencil");
     build_edge_stencils();
-    lambda_max_ = grid_.largest_eigenvalue();
-    const double xi = plate.stiffness_damping_s;
-    stable_step_ = std::sqrt(xi * xi + 4 / lambda_max_) - xi;
+    // The stable step of the header: k^2 lambda + 2 xi k lambda_b <= 4.
+    lambda_max_         = grid_.largest_eigenvalue();
+    lambda_bending_max_ = plate.corner_stiffness_N_m > 0
+                            ? grid_.largest_eigenvalue(grid_.bending_stiffness())
+                            : lambda_max_;
+    const double xi_lambda = plate.stiffness_damping_s * lambda_bending_max_;
+    stable_step_ = (std::sqrt(xi_lambda * xi_lambda + 4 * lambda_max_) - xi_lambda) / lambda_max_;
 
     for (auto *level : {&level_a_, &level_b_, &level_c_})
       level->assign(padded_size_, 0.0);
@@ -118,7 +125,8 @@ namespace graindamp
 
   void FdtdPlate::build_edge_stencils()
   {
-    const auto &K  = grid_.stiffness();
+    // K_b: the corner springs enter the update through the nodes' coefficient a.
+    const auto &K  = grid_.bending_stiffness();
     const int   nx = grid_.intervals_x(), ny = grid_.intervals_y(), width = grid_.nodes_x();
     // The coefficients of row (i, j) of K by offset; every entry must have one.
     auto row_of = [&](const int i, const int j, double *coefficients) {
@@ -190,6 +198,24 @@ namespace graindamp
                 "4 intervals per side).");
   }
 
+  TimeStepNeeds FdtdPlate::time_step_needs(const double) const
+  {
+    TimeStepNeeds needs;
+    needs.stable_s = stable_step_;
+    return needs;
+  }
+
+  void FdtdPlate::prepare(const RunPlan &plan)
+  {
+    plan_ = plan;
+    initialize(plan.time_step_s, plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s);
+  }
+
+  void FdtdPlate::enter_phase(const std::size_t phase)
+  {
+    set_settling_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
+  }
+
   void FdtdPlate::initialize(const double dt, const double start_time)
   {
     if (!(dt > 0 && dt <= stable_step_))
@@ -214,25 +240,32 @@ namespace graindamp
   void FdtdPlate::update_coefficients()
   {
     // Per node: (m/k^2 + c/(2k)) w^{n+1} = 2m/k^2 w^n - (m/k^2 - c/(2k)) w^{n-1} + f - K u.
+    // The dashpots' telescoped impulse so far, with the old c, before c changes.
+    if (!damping_.empty())
+      closed_drag_impulse_ -= drag_half_sum() - drag_half_sum_at_start_;
     const double k  = dt_, mu = plate_.mass_damping_1_s + settling_damping_;
     const auto  &m  = grid_.mass();
-    c_.assign(padded_size_, 0.0), a_.assign(padded_size_, 0.0), b_.assign(padded_size_, 0.0);
-    g_.assign(padded_size_, 0.0);
+    damping_.assign(padded_size_, 0.0), coefficient_now_.assign(padded_size_, 0.0), coefficient_before_.assign(padded_size_, 0.0);
+    coefficient_force_.assign(padded_size_, 0.0);
     for (int node = 0; node < grid_.size(); ++node)
-      c_[at(node)] = mu * m[node];
+      damping_[at(node)] = mu * m[node];
     for (const int corner : grid_.corners())
-      c_[at(corner)] += plate_.corner_damping_N_s_m;
+      damping_[at(corner)] += plate_.corner_damping_N_s_m;
     for (int node = 0; node < grid_.size(); ++node)
       {
         const int p = at(node);
-        g_[p] = 1 / (m[node] / (k * k) + c_[p] / (2 * k));
-        a_[p] = 2 * m[node] / (k * k) * g_[p];
-        b_[p] = -(m[node] / (k * k) - c_[p] / (2 * k)) * g_[p];
+        coefficient_force_[p] = 1 / (m[node] / (k * k) + damping_[p] / (2 * k));
+        coefficient_now_[p] = 2 * m[node] / (k * k) * coefficient_force_[p];
+        coefficient_before_[p] = -(m[node] / (k * k) - damping_[p] / (2 * k)) * coefficient_force_[p];
       }
+    // The corner springs' K_s w^n, which the kernels (K_b) leave out.
+    for (const int corner : grid_.corners())
+      coefficient_now_[at(corner)] -= coefficient_force_[at(corner)] * plate_.corner_stiffness_N_m;
+    drag_half_sum_at_start_ = drag_half_sum();
     const int centre = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
-    interior_a_ = a_[centre], interior_b_ = b_[centre], interior_g_ = g_[centre];
+    interior_now_ = coefficient_now_[centre], interior_before_ = coefficient_before_[centre], interior_force_ = coefficient_force_[centre];
     loss_rate_     = 1 / (4 * k);
-    interior_loss_ = c_[centre] * loss_rate_;
+    interior_loss_ = damping_[centre] * loss_rate_;
     xi_loss_       = plate_.stiffness_damping_s / (2 * k);
   }
 
@@ -295,7 +328,7 @@ namespace graindamp
   {
     const int    count = grid_.intervals_x() - 3, stride = stride_, first = at(2, j);
     const auto  &s     = grid_.stencil();
-    const double A = interior_a_, B = interior_b_, G = interior_g_, r = xi_ratio_;
+    const double A = interior_now_, B = interior_before_, G = interior_force_, r = xi_ratio_;
     const double L = interior_loss_, X = xi_loss_;
     const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
     // w on the rows j-2 .. j+rows+1, from column 2 on.
@@ -357,12 +390,12 @@ namespace graindamp
        (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
     const Pair dkw = with_xi ? kw - load(kw_previous_->data() + q) : Pair{0, 0};
     const Pair wo  = load(previous_->data() + q);
-    const Pair wn  = next_level<with_xi>(kw, dkw, load(w), wo, load(a_.data() + q),
-                                        load(b_.data() + q), load(g_.data() + q), xi_ratio_);
+    const Pair wn  = next_level<with_xi>(kw, dkw, load(w), wo, load(coefficient_now_.data() + q),
+                                        load(coefficient_before_.data() + q), load(coefficient_force_.data() + q), xi_ratio_);
     if constexpr (with_xi)
       std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
     std::memcpy(next + q, &wn, sizeof wn);
-    const Pair pair_loss = step_loss<with_xi>(wn - wo, dkw, load(c_.data() + q) * loss_rate_, xi_loss_);
+    const Pair pair_loss = step_loss<with_xi>(wn - wo, dkw, load(damping_.data() + q) * loss_rate_, xi_loss_);
     loss += pair_loss[0] + pair_loss[1];
   }
 
@@ -378,7 +411,7 @@ namespace graindamp
       {
         // Columns 2 .. Nx-2: one stencil and one mass along the row, vectorised.
         const int    first = at(2, edge_rows_[row]);
-        const double A = a_[first], B = b_[first], G = g_[first], L = c_[first] * loss_rate_;
+        const double A = coefficient_now_[first], B = coefficient_before_[first], G = coefficient_force_[first], L = damping_[first] * loss_rate_;
         double       c[terms];
         std::copy_n(&row_stencils_[row * terms], terms, c);
         double dd = 0, dk = 0;
@@ -407,27 +440,30 @@ namespace graindamp
 
   void FdtdPlate::compute_previous_kw()
   {
-    // K w^{n-1} for the first step after the state was set.
-    const Eigen::VectorXd kw = grid_.stiffness() * unpadded(*previous_);
+    // K_b w^{n-1} for the first step after the state was set.
+    const Eigen::VectorXd kw = grid_.bending_stiffness() * unpadded(*previous_);
     std::fill(kw_previous_->begin(), kw_previous_->end(), 0.0);
     for (int node = 0; node < grid_.size(); ++node)
       (*kw_previous_)[at(node)] = kw[node];
   }
 
-  void FdtdPlate::advance(const std::vector<PointLoad> &loads)
+  void FdtdPlate::spread_loads(const PlateLoads &loads)
   {
-    // Spread the loads over their four nodes.
-    for (const PointLoad &load : loads)
-      {
-        Stencil4 s;
-        if (!stencil_at(load.x_m, load.y_m, s))
-          continue;
-        for (int k = 0; k < 4; ++k)
+    // Each load over its four nodes, with its bilinear weights.
+    const LocatedPoints &where = loads.where();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        for (int c = 0; c < 4; ++c)
           {
-            force_[s.node[k]] += load.force_N * s.weight[k];
-            loaded_.push_back(s.node[k]);
+            const int node = where.indices(k)[c];
+            force_[node] += loads.force_N(k) * where.values(k)[c];
+            loaded_.push_back(node);
           }
-      }
+  }
+
+  void FdtdPlate::advance(const PlateLoads &loads)
+  {
+    spread_loads(loads);
     // The losses of the step (J), gathered by the kernels and the loaded nodes; local,
     // as the other sums below: a member would be stored and reloaded at every node.
     double loss = 0;
@@ -442,28 +478,27 @@ namespace graindamp
         update_edge_rows<false>(spare_->data(), loss);
       }
     // The update is linear in f: the kernels leave the loads out and they are added here,
-    // g f at each loaded node, with the change this makes to the node's loss. Then the loads'
-    // work over the step, f^n (w^{n+1} - w^{n-1}) / 2, before they are cleared (a node listed
-    // twice counts once).
+    // g f at each loaded node, with the change this makes to the node's loss (a node
+    // listed twice is loaded once: its force is cleared when it is first met).
     double *const       f = force_.data(), *const up = spare_->data();
     const double *const down = previous_->data(), *const kw_now = kw_current_->data(),
                         *const kw_before = kw_previous_->data();
     const double rate = loss_rate_, x = xi_loss_;
     const bool   with_xi = xi_ratio_ > 0;
-    double       work = 0;
     for (const int node : loaded_)
       if (f[node] != 0)
         {
           const double before = down[node], unloaded = up[node] - before;
-          up[node] += g_[node] * f[node];
+          up[node] += coefficient_force_[node] * f[node];
           const double dkw = with_xi ? kw_now[node] - kw_before[node] : 0.0;
-          const double L   = c_[node] * rate;
+          const double L   = damping_[node] * rate;
           loss += step_loss<true>(up[node] - before, dkw, L, x) - step_loss<true>(unloaded, dkw, L, x);
-          work += f[node] * 0.5 * (up[node] - before);
           f[node] = 0;
         }
     loaded_.clear();
-    load_work_ += work;
+    account_load_work(loads);
+    for (const int corner : grid_.corners())
+      spring_impulse_ -= plate_.corner_stiffness_N_m * (*current_)[at(corner)] * dt_;
     if (xi_ratio_ > 0)
       std::swap(kw_previous_, kw_current_);
     dissipated_ += loss;
@@ -473,72 +508,127 @@ namespace graindamp
     ++steps_;
   }
 
+  void FdtdPlate::account_load_work(const PlateLoads &loads)
+  {
+    // Before the levels rotate: spare_ = w^{n+1}, previous_ = w^{n-1}.
+    const LocatedPoints &where = loads.where();
+    const double *const  up = spare_->data(), *const down = previous_->data();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        {
+          double half_change = 0;
+          for (int c = 0; c < 4; ++c)
+            {
+              const int node = where.indices(k)[c];
+              half_change += where.values(k)[c] * 0.5 * (up[node] - down[node]);
+            }
+          const double work = loads.force_N(k) * half_change;
+          (loads.source(k) == LoadSource::hammer ? hammer_work_ : contact_work_) += work;
+        }
+  }
+
+  void FdtdPlate::solve_static(const PlateLoads &loads)
+  {
+    if (!(plate_.corner_stiffness_N_m > 0))
+      throw std::invalid_argument("FdtdPlate: a free plate (no corner springs) has no static "
+                                  "equilibrium under loads");
+    spread_loads(loads);
+    Eigen::VectorXd f = unpadded(force_);
+    std::fill(force_.begin(), force_.end(), 0.0);
+    loaded_.clear();
+    const Eigen::SparseMatrix<double> K = grid_.stiffness();
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky(K);
+    if (cholesky.info() != Eigen::Success)
+      throw std::runtime_error("FdtdPlate: the factorisation of K failed");
+    const Eigen::VectorXd w = cholesky.solve(f);
+    const std::vector<double> level(w.data(), w.data() + w.size());
+    set_displacement(level, level);
+  }
+
   // ------------------------------------------------------------------- reading
 
-  bool FdtdPlate::stencil_at(const double x, const double y, Stencil4 &s) const
+  bool FdtdPlate::stencil_at(const double x, const double y, int *const node, double *const v) const
   {
     if (!plate_.contains(x, y))
       return false;
-    const double u = x * inverse_spacing_x_, v = y * inverse_spacing_y_;
+    const double u = x * inverse_spacing_x_, w = y * inverse_spacing_y_;
     const int    i = std::min(grid_.intervals_x() - 1, static_cast<int>(u));
-    const int    j = std::min(grid_.intervals_y() - 1, static_cast<int>(v));
-    const double a = u - i, b = v - j, rx = inverse_spacing_x_, ry = inverse_spacing_y_;
-    s.node[0] = at(i, j), s.node[1] = at(i + 1, j);
-    s.node[2] = at(i, j + 1), s.node[3] = at(i + 1, j + 1);
-    s.weight[0] = (1 - a) * (1 - b), s.weight[1] = a * (1 - b);
-    s.weight[2] = (1 - a) * b, s.weight[3] = a * b;
-    s.dx[0] = -(1 - b) * rx, s.dx[1] = (1 - b) * rx, s.dx[2] = -b * rx, s.dx[3] = b * rx;
-    s.dy[0] = -(1 - a) * ry, s.dy[1] = -a * ry, s.dy[2] = (1 - a) * ry, s.dy[3] = a * ry;
+    const int    j = std::min(grid_.intervals_y() - 1, static_cast<int>(w));
+    const double a = u - i, b = w - j, rx = inverse_spacing_x_, ry = inverse_spacing_y_;
+    node[0] = at(i, j), node[1] = at(i + 1, j), node[2] = at(i, j + 1), node[3] = at(i + 1, j + 1);
+    double *const weight = v, *const dx = v + 4, *const dy = v + 8;
+    weight[0] = (1 - a) * (1 - b), weight[1] = a * (1 - b);
+    weight[2] = (1 - a) * b, weight[3] = a * b;
+    dx[0] = -(1 - b) * rx, dx[1] = (1 - b) * rx, dx[2] = -b * rx, dx[3] = b * rx;
+    dy[0] = -(1 - a) * ry, dy[1] = -a * ry, dy[2] = (1 - a) * ry, dy[3] = a * ry;
     return true;
   }
 
-  void FdtdPlate::surface(const std::vector<SurfacePoint> &points,
-                          std::vector<SurfaceState>       &states) const
+  void FdtdPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
-    states.resize(points.size());
-    const NodalArray &w = *current_, &wo = *previous_, &woo = *spare_;
-    const double               top = 0.5 * plate_.thickness_m, half_rate = 0.5 / dt_;
-    for (std::size_t q = 0; q < points.size(); ++q)
+    located.reset(4, located_values);
+    int    nodes[4];
+    double values[located_values];
+    for (const SurfacePoint &p : points)
       {
-        Stencil4 s;
-        if (!stencil_at(points[q].x_m, points[q].y_m, s))
+        const bool        inside = stencil_at(p.x_m, p.y_m, nodes, values);
+        const std::size_t k      = located.append(p, inside);
+        if (inside)
+          {
+            std::copy_n(nodes, 4, located.indices(k));
+            std::copy_n(values, located_values, located.values(k));
+          }
+      }
+  }
+
+  void FdtdPlate::surface(const LocatedPoints &located, const double lead_s,
+                          std::vector<SurfaceState> &states) const
+  {
+    states.resize(located.size());
+    const NodalArray &w = *current_, &wo = *previous_, &woo = *spare_;
+    const double      top = 0.5 * plate_.thickness_m, half_rate = 0.5 / dt_;
+    for (std::size_t q = 0; q < located.size(); ++q)
+      {
+        if (!located.on_plate(q))
           {
             states[q] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
             continue;
           }
-        double height = 0, velocity = 0, sx = 0, sy = 0;
+        const int    *node = located.indices(q);
+        const double *weight = located.values(q), *dx = weight + 4, *dy = weight + 8;
+        double        height = 0, velocity = 0, sx = 0, sy = 0;
         for (int c = 0; c < 4; ++c)
           {
-            const int p = s.node[c];
-            height += s.weight[c] * w[p];
+            const int p = node[c];
+            height += weight[c] * w[p];
             // Second-order estimate of the velocity at t_n from w^n, w^{n-1}, w^{n-2}.
-            velocity += s.weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
-            sx += s.dx[c] * w[p];
-            sy += s.dy[c] * w[p];
+            velocity += weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
+            sx += dx[c] * w[p];
+            sy += dy[c] * w[p];
           }
-        states[q] = {top + height, velocity, sx, sy};
+        states[q] = {top + height + velocity * lead_s, velocity, sx, sy};
       }
   }
 
-  void FdtdPlate::response(const std::vector<SurfacePoint> &points,
-                           std::vector<ResponseSample>     &samples) const
+  void FdtdPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
   {
     // After a step: previous_ = w^n, current_ = w^{n+1}, spare_ = w^{n-1}.
-    samples.resize(points.size());
+    samples.resize(located.size());
     const NodalArray &wn = *previous_, &up = *current_, &down = *spare_;
-    const double               half_rate = 0.5 / dt_, rate2 = 1 / (dt_ * dt_);
-    for (std::size_t q = 0; q < points.size(); ++q)
+    const double      half_rate = 0.5 / dt_, rate2 = 1 / (dt_ * dt_);
+    for (std::size_t q = 0; q < located.size(); ++q)
       {
-        Stencil4 s;
         samples[q] = {0, 0, 0};
-        if (!stencil_at(points[q].x_m, points[q].y_m, s))
+        if (!located.on_plate(q))
           continue;
+        const int    *node   = located.indices(q);
+        const double *weight = located.values(q);
         for (int c = 0; c < 4; ++c)
           {
-            const int p = s.node[c];
-            samples[q].displacement_m += s.weight[c] * wn[p];
-            samples[q].velocity_m_s += s.weight[c] * (up[p] - down[p]) * half_rate;
-            samples[q].acceleration_m_s2 += s.weight[c] * (up[p] - 2 * wn[p] + down[p]) * rate2;
+            const int p = node[c];
+            samples[q].displacement_m += weight[c] * wn[p];
+            samples[q].velocity_m_s += weight[c] * (up[p] - down[p]) * half_rate;
+            samples[q].acceleration_m_s2 += weight[c] * (up[p] - 2 * wn[p] + down[p]) * rate2;
           }
       }
   }
@@ -585,20 +675,39 @@ namespace graindamp
     e.strain_J  = potential;
     // The losses summed step by step; by the scheme's energy identity (see the header) they
     // equal the loads' work minus the change of H, to round-off, when the update is right.
-    e.dissipated_J = dissipated_;
+    e.dissipated_J   = dissipated_;
+    e.contact_work_J = contact_work_;
+    e.hammer_work_J  = hammer_work_;
     return e;
   }
 
-  double FdtdPlate::vertical_momentum() const
+  double FdtdPlate::drag_half_sum() const
   {
+    double sum = 0;
+    for (int node = 0; node < grid_.size(); ++node)
+      {
+        const int p = at(node);
+        sum += damping_[p] * 0.5 * ((*current_)[p] + (*previous_)[p]);
+      }
+    return sum;
+  }
+
+  PlateMomentum FdtdPlate::momentum() const
+  {
+    // sum m (w^{n+1} - w^n) / k after the last step.
     const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
-    return m.dot(unpadded(*current_) - unpadded(*previous_)) / dt_;
+    PlateMomentum result;
+    result.momentum_N_s        = m.dot(unpadded(*current_) - unpadded(*previous_)) / dt_;
+    result.support_impulse_N_s =
+      spring_impulse_ + closed_drag_impulse_ - (drag_half_sum() - drag_half_sum_at_start_);
+    return result;
   }
 
   void FdtdPlate::reset_energy_accounts()
   {
-    load_work_ = dissipated_ = 0;
-    stored_at_reset_         = energies().stored_J();
+    contact_work_ = hammer_work_ = dissipated_ = 0;
+    spring_impulse_ = closed_drag_impulse_ = 0;
+    drag_half_sum_at_start_ = damping_.empty() ? 0.0 : drag_half_sum();
   }
 
   bool FdtdPlate::state_is_sane() const
@@ -610,6 +719,45 @@ namespace graindamp
     return true;
   }
 
+  void FdtdPlate::make_state_non_finite()
+  {
+    std::fill(current_->begin(), current_->end(), std::numeric_limits<double>::quiet_NaN());
+  }
+
+  void FdtdPlate::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "fdtd");
+    binary::write<int>(out, grid_.size());
+    for (const double v : {dt_, start_time_, settling_damping_, contact_work_, hammer_work_, dissipated_,
+                           spring_impulse_, closed_drag_impulse_, drag_half_sum_at_start_})
+      binary::write(out, v);
+    binary::write(out, steps_);
+    // The levels and K_b products by their role, not by the buffer that holds them.
+    for (const NodalArray *field : {previous_, current_, spare_, kw_previous_, kw_current_})
+      binary::write_vector(out, *field);
+  }
+
+  void FdtdPlate::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "fdtd");
+    if (binary::read<int>(in) != grid_.size())
+      throw std::runtime_error("fdtd state file: another grid");
+    const double dt = binary::read<double>(in);
+    if (dt != dt_)
+      throw std::runtime_error("fdtd state file: another time step");
+    for (double *v : {&start_time_, &settling_damping_, &contact_work_, &hammer_work_, &dissipated_,
+                      &spring_impulse_, &closed_drag_impulse_, &drag_half_sum_at_start_})
+      *v = binary::read<double>(in);
+    steps_ = binary::read<long>(in);
+    previous_ = &level_a_, current_ = &level_b_, spare_ = &level_c_;
+    kw_previous_ = &kw_a_, kw_current_ = &kw_b_;
+    for (NodalArray *field : {previous_, current_, spare_, kw_previous_, kw_current_})
+      binary::read_vector(in, *field);
+    const double closed = closed_drag_impulse_, start = drag_half_sum_at_start_;
+    update_coefficients();
+    closed_drag_impulse_ = closed, drag_half_sum_at_start_ = start;
+  }
+
   void FdtdPlate::describe(JsonWriter &json) const
   {
     json.field("grid_nx", grid_.nodes_x());
@@ -619,8 +767,9 @@ namespace graindamp
     json.field("grid_points", grid_.size());
     json.field("stable_time_step_s", stable_step_);
     json.field("largest_eigenvalue_1_s2", lambda_max_);
-    json.field("stable_step_rule", "k <= sqrt(xi^2 + 4/lambda_max) - xi, lambda_max of M^-1 K "
-                                   "with the corner springs");
+    json.field("largest_bending_eigenvalue_1_s2", lambda_bending_max_);
+    json.field("stable_step_rule", "k^2 lambda + 2 xi k lambda_b <= 4, lambda and lambda_b the "
+                                   "largest eigenvalues of M^-1 K (springs included) and M^-1 K_b");
   }
 
   GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD",

@@ -4,28 +4,36 @@
 //
 // Time stepping (k = dt, w^n at t_n), explicit, two-step:
 //     M (w^{n+1} - 2 w^n + w^{n-1}) / k^2 + C (w^{n+1} - w^{n-1}) / (2k)
-//       + K (w^n + xi (w^n - w^{n-1}) / k) = f^n,
-// K and M from KirchhoffGridOperator, C = mu M + the corner dashpots (both diagonal, so
-// the update stays explicit). The scheme conserves, in the undamped case exactly, the
-// discrete energy
+//       + K w^n + xi K_b (w^n - w^{n-1}) / k = f^n,
+// K = K_b + K_s and M from KirchhoffGridOperator (K_b the bending stiffness, K_s the corner
+// springs), C = mu M + the corner dashpots (both diagonal, so the update stays explicit).
+// The loss xi acts on the bending stiffness alone, as in Eq. (1): the springs have their own
+// dashpots. The scheme conserves, in the undamped case exactly, the discrete energy
 //     H^{n+1/2} = 1/2 |(w^{n+1} - w^n)/k|_M^2 + 1/2 <K w^{n+1}, w^n>,
-// which is positive, and the scheme stable, iff  lambda_max (k^2 + 2 xi k) < 4 with
-// lambda_max the largest eigenvalue of M^{-1} K (springs included); C, centred, only
-// dissipates. So the stable step is k_max = sqrt(xi^2 + 4/lambda_max) - xi.
+// which is positive, and the scheme stable, iff M/k^2 - (K + 2 xi K_b / k)/4 is positive
+// definite. With lambda and lambda_b the largest eigenvalues of M^{-1} K and M^{-1} K_b,
+// lambda_max(M^{-1}(K + beta K_b)) <= lambda + beta lambda_b, so the step
+//     k_max = (sqrt(xi^2 lambda_b^2 + 4 lambda) - xi lambda_b) / lambda
+// is stable (k^2 lambda + 2 xi k lambda_b <= 4); without springs lambda = lambda_b and it is
+// the exact limit sqrt(xi^2 + 4/lambda) - xi. C, centred, only dissipates.
 // Summing the scheme times (w^{n+1} - w^{n-1})/2 gives the identity
 //     H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - k |dw/dt|_C^2
-//                             - xi k <K (w^n - w^{n-1})/k, (w^{n+1} - w^{n-1})/(2k)>,
+//                             - xi k <K_b (w^n - w^{n-1})/k, (w^{n+1} - w^{n-1})/(2k)>,
 // exact to round-off. The plate's dissipation is summed from the two loss terms, node by
 // node and step by step, so that the energy balance (loads' work = change of H + losses)
-// checks the update itself.
+// checks the update itself. The loads' work is summed per source (contacts, hammer).
 //
 // Point loads are spread over the four surrounding nodes with bilinear weights (total
 // force and moment kept); height, velocity, slope and acceleration at a point are read
-// with the same weights (the slope is the gradient of that bilinear interpolant).
+// with the same weights (the slope is the gradient of that bilinear interpolant). A point
+// is located once (its four nodes, weights and slope weights: a LocatedPoints entry of 4
+// indices and 12 values) and reused for the surface, the loads and the response.
 #pragma once
 
 #include "fdtd/kirchhoff_grid_operator.h"
-#include "src/plate_model.h"
+#include "src/plate/plate_model.h"
+
+#include <iosfwd>
 
 #include <Eigen/Dense>
 
@@ -58,49 +66,60 @@ namespace graindamp
   {
   public:
     FdtdPlate(const ParameterSection &own, const PlateDescription &plate);
+    FdtdPlate(const FdtdPlate &) = delete; // previous_, current_, ... point into itself
     // Directly from a grid resolution (tests, benchmarks).
     FdtdPlate(const PlateDescription &plate, double grid_spacing_m);
     static void declare_parameters(const ParameterSection &own);
     // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory.
     static double feasible_spacing(const ParameterSection &own, const PlateDescription &plate);
 
-    std::string name() const override { return "fdtd"; }
-    double      stable_time_step() const override { return stable_step_; }
-    void        initialize(double time_step_s, double start_time_s) override;
-    double      time() const override { return start_time_ + steps_ * dt_; }
-    void        surface(const std::vector<SurfacePoint> &points,
-                        std::vector<SurfaceState>       &states) const override;
-    void        advance(const std::vector<PointLoad> &loads) override;
+    std::string   name() const override { return "fdtd"; }
+    // Explicit: its stable step sets the common step, no subcycling, no preferred step.
+    TimeStepNeeds time_step_needs(double frequency_band_Hz) const override;
+    void          prepare(const RunPlan &plan) override;
+    void          enter_phase(std::size_t phase) override;
+    double        time_step() const override { return dt_; }
+    void locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
+    void surface(const LocatedPoints &located, double lead_s,
+                 std::vector<SurfaceState> &states) const override;
     std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
-    void        response(const std::vector<SurfacePoint> &points,
-                         std::vector<ResponseSample>     &samples) const override;
+    void advance(const PlateLoads &loads) override;
+    void response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
+    void solve_static(const PlateLoads &loads) override;
     PlateEnergies energies() const override;
+    PlateMomentum momentum() const override;
     void          reset_energy_accounts() override;
-    void          set_settling_damping(double mass_damping_1_s) override;
+    // The paper's scene closes to about 1e-6 over 0.5 s and 1.2e-4 over its first 20 ms,
+    // while the particles still move after a short settling.
+    double        energy_balance_tolerance() const override { return 1e-3; }
     bool          state_is_sane() const override;
+    void          make_state_non_finite() override;
+    void          save_state(std::ostream &out) const override;
+    void          load_state(std::istream &in) override;
     void          describe(JsonWriter &json) const override;
 
+    double stable_time_step() const { return stable_step_; }
+    // Fixes the step and starts at rest at `start_time_s` (prepare() with one phase).
+    void initialize(double time_step_s, double start_time_s);
     const KirchhoffGridOperator &grid() const { return grid_; }
     // Nodal displacements at the current level t_n (and the one before), for tests.
     std::vector<double> displacement() const;
     // Replaces the state (and restarts the energy accounts from it).
     void set_displacement(const std::vector<double> &now, const std::vector<double> &before);
-    // The work of the loads since the energy accounts were last reset (J).
-    double load_work() const { return load_work_; }
-    // Total vertical momentum sum m (w^{n+1} - w^n) / k after the last step (kg m/s).
-    double vertical_momentum() const;
-    // The largest eigenvalue of M^{-1} K behind the stable step (1/s^2).
+    // The largest eigenvalues of M^{-1} K and M^{-1} K_b behind the stable step (1/s^2).
     double largest_eigenvalue() const { return lambda_max_; }
+    double largest_bending_eigenvalue() const { return lambda_bending_max_; }
 
   private:
-    // Bilinear interpolation: the four nodes around (x, y) (padded indices) and weights.
-    struct Stencil4
-    {
-      int    node[4];
-      double weight[4];
-      double dx[4], dy[4]; // weights of the x- and y-derivative of the interpolant
-    };
-    bool stencil_at(double x, double y, Stencil4 &s) const;
+    // Bilinear interpolation at (x, y): the four nodes around it (padded indices) and, in
+    // `values`, their weights, then the weights of the x- and of the y-derivative of the
+    // interpolant (4 + 4 + 4). False off the plate.
+    static constexpr int located_values = 12;
+    bool stencil_at(double x, double y, int *nodes, double *values) const;
+    void set_settling_damping(double mass_damping_1_s);
+    void spread_loads(const PlateLoads &loads);
+    // The work of the loads of the step just taken, per source, f (w^{n+1} - w^{n-1}) / 2.
+    void account_load_work(const PlateLoads &loads);
     void build_edge_stencils();
     void update_coefficients();
     // The kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, two rows at a
@@ -128,7 +147,8 @@ namespace graindamp
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
-    double                lambda_max_, stable_step_;
+    double                lambda_max_, lambda_bending_max_, stable_step_;
+    RunPlan               plan_;
     double                dt_ = 0, start_time_ = 0;
     long                  steps_ = 0;
     double                settling_damping_ = 0;
@@ -146,14 +166,17 @@ namespace graindamp
     NodalArray  level_a_, level_b_, level_c_;
     NodalArray *previous_, *current_, *spare_;
     NodalArray  force_; // nodal loads of this step
-    // K w^n of this step and K w^{n-1} of the last, for K u = (1 + r) K w^n - r K w^{n-1}.
+    // K_b w^n of this step and K_b w^{n-1} of the last, for
+    // K_b u = (1 + r) K_b w^n - r K_b w^{n-1}.
     NodalArray  kw_a_, kw_b_;
     NodalArray *kw_previous_, *kw_current_;
     double               xi_ratio_ = 0; // r = xi / k
     std::vector<int>     loaded_;    // padded nodes with a load this step
-    // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K u); c is the damping.
-    NodalArray a_, b_, g_, c_;
-    double              interior_a_ = 0, interior_b_ = 0, interior_g_ = 0;
+    // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K_b u), with a = coefficient_now_
+    // (the corner springs are in it), b = coefficient_before_, g = coefficient_force_; c =
+    // damping_, the node's dashpot (N s/m). The interior's a, b, g are the same everywhere.
+    NodalArray coefficient_now_, coefficient_before_, coefficient_force_, damping_;
+    double     interior_now_ = 0, interior_before_ = 0, interior_force_ = 0;
     // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
     double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
     // Edge stencils: the 13 offsets (di, dj) of a biharmonic row, in the order of their
@@ -168,7 +191,12 @@ namespace graindamp
     std::vector<int>     edge_columns_; // i of the four edge columns
     std::vector<double>  column_stencils_, row_stencils_, corner_stencils_;
 
-    // Energy accounts since the last reset: the work of the loads, the losses, and H then.
-    double load_work_ = 0, dissipated_ = 0, stored_at_reset_ = 0;
+    // Energy accounts since the last reset: the work of the loads by source, the losses.
+    double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0;
+    // The support impulse: the springs' -k_s w^n dt summed step by step; the dashpots'
+    // -c (w^{n+1} - w^{n-1})/2 telescopes to -c (w^N + w^{N-1} - w^0 - w^{-1})/2, kept as
+    // the part closed so far and the half-sum at its start.
+    double spring_impulse_ = 0, closed_drag_impulse_ = 0, drag_half_sum_at_start_ = 0;
+    double drag_half_sum() const; // sum c (w^{n+1} + w^n) / 2 now
   };
 } // namespace graindamp

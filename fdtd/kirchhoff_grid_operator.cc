@@ -87,9 +87,11 @@ namespace graindamp
     for (int j = 0; j < ny_; ++j)
       for (int i = 0; i < nx_; ++i) // D/2 W 2 (1 - nu) Z^2
         add_product(t, d_xy(i, j), d_xy(i, j), D * area * 2 * (1 - nu));
+    bending_.resize(size(), size());
+    bending_.setFromTriplets(t.begin(), t.end());
+    bending_.makeCompressed();
     for (const int c : corners())
       t.emplace_back(c, c, plate.corner_stiffness_N_m);
-
     stiffness_.resize(size(), size());
     stiffness_.setFromTriplets(t.begin(), t.end());
     stiffness_.makeCompressed();
@@ -138,7 +140,7 @@ namespace graindamp
         }
   }
 
-  double KirchhoffGridOperator::largest_eigenvalue() const
+  double KirchhoffGridOperator::largest_eigenvalue(const SparseMatrix &stiffness) const
   {
     // Lanczos on S = M^{-1/2} K M^{-1/2} (symmetric) by the three-term recurrence, until the
     // largest Ritz value has settled to 1e-12 (checked every 10 steps). Only two Lanczos
@@ -152,7 +154,7 @@ namespace graindamp
     for (int k = 0; k < n; ++k)
       inv_sqrt_m[k] = 1 / std::sqrt(mass_[k]);
     auto apply = [&](const Eigen::VectorXd &v) -> Eigen::VectorXd {
-      return inv_sqrt_m.cwiseProduct(stiffness_ * inv_sqrt_m.cwiseProduct(v));
+      return inv_sqrt_m.cwiseProduct(stiffness * inv_sqrt_m.cwiseProduct(v));
     };
     using Tridiagonal = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
     auto tridiagonal = [](const std::vector<double> &alpha, const std::vector<double> &beta,

@@ -19,7 +19,7 @@
 // The mass is lumped: M = rho h hx hy, halved on edges and quartered at corners.
 #pragma once
 
-#include "src/plate_model.h"
+#include "src/plate/plate_description.h"
 
 #include <Eigen/Sparse>
 
@@ -45,6 +45,8 @@ namespace graindamp
 
     // K (N/m per node displacement), including the corner springs.
     const SparseMatrix        &stiffness() const { return stiffness_; }
+    // K_b, the bending stiffness alone (K without the corner springs).
+    const SparseMatrix        &bending_stiffness() const { return bending_; }
     // Diagonal of the lumped mass (kg).
     const std::vector<double> &mass() const { return mass_; }
     // Nodes carrying a corner spring.
@@ -59,9 +61,10 @@ namespace graindamp
     };
     const Stencil &stencil() const { return stencil_; }
 
-    // Largest eigenvalue of M^{-1} K (1/s^2), by Lanczos on M^{-1/2} K M^{-1/2} with full
-    // reorthogonalisation, plus its residual bound (an upper estimate).
-    double largest_eigenvalue() const;
+    // Largest eigenvalue of M^{-1} K (1/s^2), by Lanczos on M^{-1/2} K M^{-1/2}, plus its
+    // residual bound (an upper estimate); of M^{-1} K_b with bending_stiffness().
+    double largest_eigenvalue() const { return largest_eigenvalue(stiffness_); }
+    double largest_eigenvalue(const SparseMatrix &stiffness) const;
 
   private:
     void assemble(const PlateDescription &plate);
@@ -69,7 +72,7 @@ namespace graindamp
 
     int                 nx_, ny_;
     double              hx_, hy_;
-    SparseMatrix        stiffness_;
+    SparseMatrix        stiffness_, bending_;
     std::vector<double> mass_;
     std::vector<bool>   standard_;
     Stencil             stencil_;

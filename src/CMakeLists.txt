@@ -1,31 +1,12 @@
-# Core: scene and parameters, DEM, plate interface and the rigid floor, coupling driver,
-# excitation, sensors, spectra, output, command line.
-add_library(graindamp_core OBJECT
-  cli.cc
-  container.cc
-  contact_law.cc
-  coupled_simulation.cc
-  csv_table.cc
-  dem.cc
-  excitation.cc
-  hertz_normal_force.cc
-  json_writer.cc
-  mindlin_tangential_force.cc
-  neighbour_list.cc
-  parameters.cc
-  particle_arrangement.cc
-  particle_parameters.cc
-  plate_model.cc
-  progress.cc
-  restitution.cc
-  results_writer.cc
-  rigid_floor.cc
-  scene.cc
-  sensors.cc
-  spectra.cc
-  stopwatch.cc
-  text.cc
-  tsuji_damping.cc
-  time_step.cc)
+# The core of graindamp, one object library assembled from the parts below, each folder
+# a part of the program (see its CMakeLists.txt for what it holds). A backend lives in its
+# own top-level folder (fdtd/, fem/, modal/) and registers itself by name.
+add_library(graindamp_core OBJECT)
+add_subdirectory(base)
+add_subdirectory(dem)
+add_subdirectory(plate)
+add_subdirectory(coupling)
+add_subdirectory(io)
+add_subdirectory(app)
 target_link_libraries(graindamp_core PUBLIC graindamp_flags graindamp_eigen FFTW3::fftw3)
 graindamp_use_deal_ii(graindamp_core)

@@ -7,7 +7,12 @@ function(graindamp_test name)
   target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
   target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>")
   add_dependencies(${name} graindamp)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+  # Labels: a test whose name starts with "Slow" is `slow` (a long run: a coupled scene, a
+  # settled pack), every other one `fast`.  scripts/test -L fast  runs the fast ones only.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-*.Slow*:*/*.Slow*"
+                       PROPERTIES TIMEOUT 900 LABELS fast)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "*.Slow*:*/*.Slow*"
+                       PROPERTIES TIMEOUT 900 LABELS slow)
 endfunction()
 
 graindamp_test(test_hertz)
@@ -22,4 +27,8 @@ graindamp_test(test_fdtd_modes)
 graindamp_test(test_fdtd_stability)
 graindamp_test(test_fdtd_coupling)
 graindamp_test(test_fdtd_interpolation)
-graindamp_test(test_blow_up)
+graindamp_test(test_plate_contract)
+graindamp_test(test_subcycling)
+graindamp_test(test_state)
+graindamp_test(test_contact_laws)
+graindamp_test(test_static_pack)

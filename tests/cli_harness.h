@@ -16,9 +16,12 @@ namespace graindamp::testing
     std::string output; // stdout and stderr
   };
 
-  inline Outcome run_graindamp(const std::string &arguments)
+  // `environment`: "NAME=value ..." set for this run only.
+  inline Outcome run_graindamp(const std::string &arguments, const std::string &environment = "")
   {
-    const std::string     command = std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " 2>&1";
+    const std::string command =
+      (environment.empty() ? "" : "env " + environment + " ") + std::string(GRAINDAMP_EXECUTABLE) + " " +
+      arguments + " 2>&1";
     FILE                 *pipe    = popen(command.c_str(), "r");
     std::string           output;
     std::array<char, 512> buffer;

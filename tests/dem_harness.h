@@ -1,10 +1,15 @@
 // A DEM on a rigid floor without the scene machinery, for tests of the contact physics.
+// It steps through the Coupler, the one step sequence of the program.
 #pragma once
 
-#include "src/dem.h"
-#include "src/contact_law.h"
-#include "src/parameters.h"
-#include "src/rigid_floor.h"
+#include "src/base/parameters.h"
+#include "src/coupling/coupler.h"
+#include "src/dem/contact/contact_law.h"
+#include "src/dem/contact/mindlin_tangential_force.h"
+#include "src/dem/contact/tsuji_damping.h"
+#include "src/dem/contact/pair_properties.h"
+#include "src/dem/dem.h"
+#include "src/plate/rigid_floor.h"
 
 #include <memory>
 #include <vector>
@@ -17,8 +22,8 @@ namespace graindamp::testing
     PlateDescription            plate;
     std::unique_ptr<RigidFloor> floor;
     std::unique_ptr<DemModel>   dem;
-    std::vector<PointLoad>      loads;
-    double                      dt = 0;
+    std::unique_ptr<Coupler>    coupler;
+    double                      dt = 0, t = 0;
 
     // `boundary` defaults to the plate's material.
     DemHarness(const ParticleParameters &species, const std::vector<Vec3> &positions, double dt_s,
@@ -32,19 +37,24 @@ namespace graindamp::testing
       BoundaryMaterial plate_material{E, nu, E / (2 * (1 + nu))};
       dem = std::make_unique<DemModel>(species, boundary ? *boundary : plate_material, container,
                                        gravity, positions);
-      dem->set_time_step(dt);
-      floor->initialize(dt, 0);
+      floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
+      coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);
     }
 
     void step()
     {
-      loads.clear();
-      dem->compute_forces(*floor, loads);
-      floor->advance(loads);
-      dem->advance(*floor);
+      coupler->advance(t);
+      t += dt;
     }
 
     ParticleArrays &p() { return dem->particles(); }
+    // The vertical force of the first contact on the floor at the last step (N, downward
+    // positive), 0 without one.
+    double floor_force() const
+    {
+      const PlateLoads &loads = coupler->loads();
+      return loads.size() == 0 ? 0.0 : -loads.force_N(0);
+    }
     // Height of the floor's top surface.
     double floor_top() const { return 0.5 * plate.thickness_m; }
   };

@@ -47,8 +47,8 @@ namespace
 TEST(Energy, UndampedFrictionlessBoxConservesEnergy)
 {
   ParticleParameters species;
-  species.damping_pp = species.damping_boundary = 0;
-  species.friction = 0;
+  species.contact.coefficients<TsujiDamping>().damping_pp = species.contact.coefficients<TsujiDamping>().damping_boundary = 0;
+  species.contact.coefficients<MindlinTangentialForce>().friction = 0;
   auto holder = bouncing_box(species, 1e-6);
   DemHarness &h = *holder;
   h.step();

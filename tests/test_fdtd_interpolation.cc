@@ -38,7 +38,7 @@ TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
       const double k = 0.5 * plate.stable_time_step();
       plate.initialize(k, 0);
       const double force = 7.0;
-      plate.advance({{x, y, force}});
+      plate.advance(plate.loads_at({{x, y}}, {force}));
       const KirchhoffGridOperator &grid = plate.grid();
       const std::vector<double>     w1   = plate.displacement();
       double total = 0, moment_x = 0, moment_y = 0;
@@ -74,13 +74,13 @@ TEST(FdtdInterpolation, ReadingUsesTheWeightsOfTheLoads)
       FdtdPlate plate(p, 0.005);
       const double k = 0.5 * plate.stable_time_step();
       plate.initialize(k, 0);
-      plate.advance({{x, y, 1.0}});
+      plate.advance(plate.loads_at({{x, y}}, {1.0}));
       const std::vector<double> w1 = plate.displacement();
       double expected = 0;
       for (int node = 0; node < n; ++node)
         expected += plate.grid().mass()[node] / (k * k) * w1[node] * field[node];
       std::vector<SurfaceState> s;
-      reader.surface({{x, y}}, s);
+      reader.surface_at({{x, y}}, s);
       EXPECT_NEAR(s[0].height_m - 0.5 * p.thickness_m, expected, 1e-12 * 1e-4) << x << ", " << y;
     }
 }
@@ -100,7 +100,7 @@ TEST(FdtdInterpolation, SlopeIsTheDerivativeOfTheHeight)
     {
       const double              e = 1e-4;
       std::vector<SurfaceState> s;
-      plate.surface({{x, y}, {x - e, y}, {x + e, y}, {x, y - e}, {x, y + e}}, s);
+      plate.surface_at({{x, y}, {x - e, y}, {x + e, y}, {x, y - e}, {x, y + e}}, s);
       EXPECT_NEAR(s[0].slope_x, (s[2].height_m - s[1].height_m) / (2 * e), 1e-9 * std::abs(s[0].slope_x) + 1e-12);
       EXPECT_NEAR(s[0].slope_y, (s[4].height_m - s[3].height_m) / (2 * e), 1e-9 * std::abs(s[0].slope_y) + 1e-12);
     }

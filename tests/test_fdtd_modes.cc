@@ -173,7 +173,7 @@ TEST(FdtdModes, ModesDecayAtTheRatesOfMassAndStiffnessDamping)
           long         samples = 0;
           for (long n = 0; n < steps; ++n)
             {
-              plate.advance({});
+              plate.advance(PlateLoads());
               if (n % 64 == 0)
                 {
                   const double t = (n + 0.5) * dt, y = std::log(plate.energies().stored_J());

@@ -75,12 +75,12 @@ TEST(FdtdStability, UndampedEnergyConservedToRoundOff)
   FdtdPlate              plate(p, 0.005);
   plate.initialize(0.99 * plate.stable_time_step(), 0);
   excite_all_modes(plate, 1);
-  plate.advance({});
+  plate.advance(PlateLoads());
   const double e0    = plate.energies().stored_J();
   double       worst = 0;
   for (int n = 1; n < 100000; ++n)
     {
-      plate.advance({});
+      plate.advance(PlateLoads());
       if (n % 100 == 0)
         worst = std::max(worst, std::abs(plate.energies().stored_J() - e0) / e0);
     }
@@ -110,18 +110,22 @@ TEST(FdtdStability, LossesCloseTheEnergyIdentity)
       const double points[][2] = {{0.2, 0.3}, {0.0, 0.25}, {0.25, 0.5}, {0.003, 0.002}, {0.5, 0.5}, {0.4987, 0.0}};
       for (int n = 0; n < 20000; ++n)
         {
-          std::vector<PointLoad> loads;
+          std::vector<SurfacePoint> where;
+          std::vector<double>       forces;
           for (int k = 0; k < 6; ++k)
-            loads.push_back({points[k][0], points[k][1], 10 * std::sin(2e3 * (k + 1) * n * 5e-7)});
-          plate.advance(loads);
+            {
+              where.push_back({points[k][0], points[k][1]});
+              forces.push_back(10 * std::sin(2e3 * (k + 1) * n * 5e-7));
+            }
+          plate.advance(plate.loads_at(where, forces));
         }
       const PlateEnergies e        = plate.energies();
-      const double        residual = plate.load_work() - (e.stored_J() - h0) - e.dissipated_J;
-      const double        scale    = std::max(std::abs(plate.load_work()), e.dissipated_J);
+      const double        residual = plate.energies().contact_work_J - (e.stored_J() - h0) - e.dissipated_J;
+      const double        scale    = std::max(std::abs(plate.energies().contact_work_J), e.dissipated_J);
       EXPECT_GT(e.dissipated_J, 0);
       EXPECT_LT(std::abs(residual) / scale, 1e-9) << "xi = " << xi;
       std::printf("xi %.1e: load work %.6e J, change of H %.6e J, losses %.6e J, residual %.2e\n", xi,
-                  plate.load_work(), e.stored_J() - h0, e.dissipated_J, residual / scale);
+                  plate.energies().contact_work_J, e.stored_J() - h0, e.dissipated_J, residual / scale);
     }
 }
 
@@ -137,10 +141,10 @@ TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
       plate.initialize(0.99 * plate.stable_time_step(), 0);
       excite_all_modes(plate, 2);
       const double start = largest_displacement(plate);
-      plate.advance({});
+      plate.advance(PlateLoads());
       const double e0 = plate.energies().stored_J();
       for (int n = 1; n < 1000000; ++n)
-        plate.advance({});
+        plate.advance(PlateLoads());
       EXPECT_TRUE(plate.state_is_sane());
       EXPECT_LT(largest_displacement(plate), 10 * start);
       EXPECT_LE(plate.energies().stored_J(), e0 * (1 + 1e-9)) << "energy never grows";

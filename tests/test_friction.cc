@@ -13,7 +13,7 @@ using graindamp::testing::DemHarness;
 TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths)
 {
   ParticleParameters species; // Table 1 lead
-  species.friction = 0.3;
+  species.contact.coefficients<MindlinTangentialForce>().friction = 0.3;
   const double r = species.radius_m, v0 = 1.0;
   // Resting overlap under its own weight, so the sphere starts in contact.
   DemHarness h(species, {{0.1, 0.25, 0.005 + r - 1.8e-7}}, 1e-6);
@@ -26,9 +26,9 @@ TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths)
       h.step();
       // The last floor load is the normal reaction; the tangential part is in the DEM force.
       const double fx = h.p().fx[0], fy = h.p().fy[0];
-      const double fn = h.loads.empty() ? 0 : -h.loads[0].force_N;
+      const double fn = h.floor_force();
       if (fn > 0)
-        max_ratio = std::max(max_ratio, std::hypot(fx, fy) / (species.friction * fn));
+        max_ratio = std::max(max_ratio, std::hypot(fx, fy) / (species.contact.coefficients<MindlinTangentialForce>().friction * fn));
     }
   const double v = h.p().vx[0], spin = h.p().wy[0] * r;
   EXPECT_NEAR(v / v0, 5.0 / 7.0, 1e-3);

@@ -58,8 +58,8 @@ namespace
     ParticleParameters s;
     s.radius_m = radius, s.youngs_modulus_Pa = E, s.poissons_ratio = nu, s.density_kg_m3 = density;
     s.shear_modulus_Pa = E / (2 * (1 + nu));
-    s.damping_pp = s.damping_boundary = 0;
-    s.friction = 0;
+    s.contact.coefficients<TsujiDamping>().damping_pp = s.contact.coefficients<TsujiDamping>().damping_boundary = 0;
+    s.contact.coefficients<MindlinTangentialForce>().friction = 0;
     return s;
   }
 } // namespace
@@ -100,7 +100,7 @@ TEST(Hertz, ChungOoiTest2AluminiumSphereOnRigidFlat)
 
   const Impact impact = record_impact(
     h, [&] { return 0.1 - (h.p().z[0] - top); },
-    [&] { return h.loads.empty() ? 0.0 : -h.loads[0].force_N; }, 100000);
+    [&] { return h.floor_force(); }, 100000);
   EXPECT_NEAR(impact.contact_time_s / 0.732e-3, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_force_N / 11.4e3, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_overlap_m / 49.7e-6, 1.0, 0.01);

@@ -2,7 +2,7 @@
 // search finds, on random packings of several densities and shapes (and with a particle
 // far away, which stretches the cell grid); while no particle has moved more than half
 // the skin it still holds every touching pair; a rebuild carries the history over.
-#include "src/neighbour_list.h"
+#include "src/dem/neighbour_list.h"
 
 #include <gtest/gtest.h>
 

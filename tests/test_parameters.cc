@@ -1,8 +1,8 @@
 // The parameter template: every parameter is documented with what it accepts, and the
 // template that `graindamp parameters` prints is itself a scene file that reads back to
 // the same values (so a user can start from it), in both the .prm and the .json style.
-#include "src/parameters.h"
-#include "src/scene.h"
+#include "src/base/parameters.h"
+#include "src/coupling/scene.h"
 
 #include <gtest/gtest.h>
 

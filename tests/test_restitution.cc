@@ -3,8 +3,8 @@
 // the DEM must then reproduce e within 1 % at impact speeds from 0.1 to 5 m/s, for
 // particle-particle and particle-plate contacts, at the automatic time step of a scene
 // whose largest impact speed is 5 m/s.
-#include "src/restitution.h"
-#include "src/time_step.h"
+#include "src/dem/contact/restitution.h"
+#include "src/coupling/time_step.h"
 #include "tests/dem_harness.h"
 
 #include <gtest/gtest.h>
@@ -19,8 +19,8 @@ namespace
   ParticleParameters lead_with_restitution(const double e)
   {
     ParticleParameters s; // Table 1 lead
-    s.restitution_pp = s.restitution_boundary = e;
-    s.friction                                = 0;
+    s.contact.coefficients<TsujiDamping>().restitution_pp = s.contact.coefficients<TsujiDamping>().restitution_boundary = e;
+    s.contact.coefficients<MindlinTangentialForce>().friction = 0;
     return s;
   }
 

@@ -14,6 +14,7 @@
 #include <fstream>
 #include <regex>
 #include <string>
+#include <vector>
 
 using graindamp::testing::read_text;
 using graindamp::testing::run_graindamp;
@@ -75,10 +76,39 @@ TEST(RunOutputs, RigidFloorTakesNoExcitation)
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_NE(o.output.find("the excitation is ignored"), std::string::npos) << o.output;
   const std::string summary = read_text((out / "summary.json").string());
-  EXPECT_NE(summary.find("\"excitation\": \"ignored: the rigid backend takes no loads\""), std::string::npos);
+  EXPECT_NE(summary.find("\"excitation\": \"ignored: the rigid backend does not deform\""), std::string::npos);
   EXPECT_EQ(json_number(summary, "input_J"), 0);
   EXPECT_EQ(json_number(summary, "motion_amplitude_m"), 0);
   EXPECT_LT(json_number(summary, "balance_error"), 1e-3);
   EXPECT_FALSE(std::filesystem::exists(out / "accelerance.csv"));
   EXPECT_TRUE(std::filesystem::exists(out / "timeseries.csv"));
+}
+
+// 50 undamped, frictionless spheres falling in a closed box on the rigid floor: whatever
+// the settling time, the balance is right from the first step (with no settling the
+// stored energy at the start was once read before any force had been evaluated, as 0).
+TEST(RunOutputs, EnergyBalanceIsRightWithoutSettling)
+{
+  std::vector<double> errors;
+  for (const std::string settling : {"0", "1e-6"})
+    {
+      const std::string out = (folder / ("no_settling_" + settling)).string();
+      const auto        run = run_graindamp(
+        "run " + std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/shaken_bed.prm"
+        " --set Particles/Count=50 --set \"Backend/Rigid/Motion amplitude=0\""
+        " --set \"Particles/Tsuji/Damping coefficient=0\" --set \"Particles/Tsuji/Plate damping coefficient=0\""
+        " --set \"Particles/Mindlin/Friction coefficient=0\" --set \"Simulation/Settling time=" + settling + "\""
+        " --set \"Simulation/End time=0.1\" --output " + out);
+      ASSERT_EQ(run.status, 0) << run.output;
+      const std::string summary = read_text(out + "/summary.json");
+      EXPECT_GT(json_number(summary, "stored_at_start_J"), 0) << "gravity's energy of the start";
+      EXPECT_LT(json_number(summary, "dissipated_J"), 1e-15);
+      // The leapfrog's own error over these 0.1 s of bouncing: 4.0e-6 (measured).
+      EXPECT_LT(json_number(summary, "balance_error"), 1e-5) << "settling time " << settling;
+      errors.push_back(json_number(summary, "balance_error"));
+      std::printf("settling %s s: stored at start %.6g J, at end %.6g J, balance error %.2e\n",
+                  settling.c_str(), json_number(summary, "stored_at_start_J"),
+                  json_number(summary, "stored_at_end_J"), json_number(summary, "balance_error"));
+    }
+  EXPECT_NEAR(errors[0] / errors[1], 1.0, 0.1) << "the same with and without a settling step";
 }

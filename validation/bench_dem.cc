@@ -7,10 +7,11 @@
 // median, and the time split (neighbour search, contacts, integration).
 //
 //   build/validation/bench_dem [--repeat 5] [--steps 20000] [--settle 0.5] [--set "A/B=v"]...
-#include "src/dem.h"
-#include "src/particle_arrangement.h"
-#include "src/parameters.h"
-#include "src/scene.h"
+#include "src/coupling/coupler.h"
+#include "src/coupling/scene.h"
+#include "src/dem/contact/pair_properties.h"
+#include "src/dem/dem.h"
+#include "src/dem/particle_arrangement.h"
 
 #include <algorithm>
 #include <chrono>
@@ -31,20 +32,16 @@ namespace
     double contacts_per_step = 0;
   };
 
-  // Steps DEM and plate together exactly as the coupling driver does.
-  Phase run(DemModel &dem, PlateModel &plate, const long steps)
+  // Steps DEM and floor through the coupler, one DEM step per floor step, from t0.
+  Phase run(DemModel &dem, PlateModel &plate, const double dt, const double t0, const long steps)
   {
-    std::vector<PointLoad> loads;
-    const DemTimings       before = dem.timings();
-    const auto             stats  = dem.statistics();
-    const auto             start  = std::chrono::steady_clock::now();
+    plate.prepare({dt, {{"bench", t0, steps, 0.0}}});
+    Coupler          coupler(plate, &dem, nullptr, dt, 1);
+    const DemTimings before = dem.timings();
+    const auto       stats  = dem.statistics();
+    const auto       start  = std::chrono::steady_clock::now();
     for (long n = 0; n < steps; ++n)
-      {
-        loads.clear();
-        dem.compute_forces(plate, loads);
-        plate.advance(loads);
-        dem.advance(plate);
-      }
+      coupler.advance(t0 + n * dt);
     Phase p;
     p.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     p.parts   = dem.timings() - before;
@@ -74,25 +71,18 @@ int main(int argc, char **argv)
     }
 
   // 1. The scene, through the same parameter code as `graindamp run`.
-  ParameterSet parameters;
-  Scene::declare_parameters(parameters);
   const std::string file = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/shaken_bed.prm";
-  parameters.read_file(file);
-  for (const auto &o : overrides)
-    parameters.apply_override(o);
-  const Scene scene = Scene::parse(parameters, file);
-  const double dt   = scene.simulation.time_step_s;
+  const Scene       scene = Scene::load(file, overrides);
+  const double      dt    = scene.simulation.time_step_s;
 
   // 2. Settle on the motionless floor, with the scene's settling damping.
   const double     E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
   DemModel         dem(scene.particles, {E, nu, E / (2 * (1 + nu))}, scene.container,
                        scene.simulation.gravity_m_s2,
                        arrange_particles(scene.particles, scene.plate, scene.container, scene.folder));
-  auto             shaker = create_plate(parameters.section("Backend"), scene.plate);
-  dem.set_time_step(dt);
-  shaker->initialize(dt, -settle);
+  auto             shaker = create_plate(scene.parameters->section("Backend"), scene.plate);
   dem.set_settling_damping(scene.simulation.settling_damping_1_s);
-  run(dem, *shaker, static_cast<long>(settle / dt));
+  run(dem, *shaker, dt, -settle, static_cast<long>(settle / dt));
   dem.set_settling_damping(0);
   std::printf("settled %zu particles for %.2f s: %.0f particle-particle contacts\n",
               dem.particles().size(), settle, dem.statistics().particle_particle /
@@ -104,9 +94,8 @@ int main(int argc, char **argv)
   for (int r = 0; r < repeat; ++r)
     {
       DemModel copy  = dem;
-      auto     floor = create_plate(parameters.section("Backend"), scene.plate);
-      floor->initialize(dt, 0.0);
-      last = run(copy, *floor, steps);
+      auto     floor = create_plate(scene.parameters->section("Backend"), scene.plate);
+      last = run(copy, *floor, dt, 0.0, steps);
       rates.push_back(copy.particles().size() * steps / last.seconds);
       std::printf("repetition %d: %.4g particle-steps/s (%.3f s, %.0f contacts/step)\n", r + 1,
                   rates.back(), last.seconds, last.contacts_per_step);

@@ -9,9 +9,9 @@
 //
 //   build/validation/bench_fdtd [--repeat 5] [--steps 20000] [--plate-only] [--set "A/B=v"]...
 #include "fdtd/fdtd_plate.h"
-#include "src/coupled_simulation.h"
-#include "src/parameters.h"
-#include "src/scene.h"
+#include "src/coupling/coupled_simulation.h"
+#include "src/base/parameters.h"
+#include "src/coupling/scene.h"
 
 #include <algorithm>
 #include <chrono>
@@ -50,25 +50,21 @@ int main(int argc, char **argv)
           return 2;
         }
     }
-  ParameterSet parameters;
-  Scene::declare_parameters(parameters);
-  const std::string file = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
-  parameters.read_file(file);
-  for (const auto &o : overrides)
-    parameters.apply_override(o);
-  const Scene scene = Scene::parse(parameters, file);
+  const std::string file  = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  const Scene       scene = Scene::load(file, overrides);
 
   // The bare plate update, same grid and step, no loads: `repeat` runs of `steps` steps.
-  const double spacing = parameters.get_double("Backend/FDTD/Grid spacing");
+  const double spacing = scene.parameters->get_double("Backend/FDTD/Grid spacing");
   auto bare_rates = [&](const double dt, std::vector<double> &rates) {
     for (int r = 0; r < repeat; ++r)
       {
         FdtdPlate plate(scene.plate, spacing);
         plate.initialize(dt, 0);
-        plate.advance({{0.25, 0.25, 1.0}});
-        const auto t0 = std::chrono::steady_clock::now();
+        plate.advance(plate.loads_at({{0.25, 0.25}}, {1.0}));
+        const PlateLoads none;
+        const auto       t0 = std::chrono::steady_clock::now();
         for (long n = 0; n < steps; ++n)
-          plate.advance({});
+          plate.advance(none);
         rates.push_back(double(plate.grid().size()) * steps / seconds(t0));
       }
   };
@@ -76,7 +72,7 @@ int main(int argc, char **argv)
   // The coupled scene fixes the time step and the number of steps. The machine is shared:
   // the bare update is timed both before and after the coupled run, and the ratio uses
   // the median of all those runs.
-  CoupledSimulation   simulation(scene, parameters);
+  CoupledSimulation   simulation(scene);
   const double        dt     = simulation.time_step().time_step_s;
   const int           points = dynamic_cast<const FdtdPlate &>(simulation.plate()).grid().size();
   std::vector<double> rates;

@@ -5,8 +5,8 @@
 //   build/validation/plate_modes [SCENE] [COUNT]
 #include "fdtd/fdtd_modes.h"
 #include "fdtd/kirchhoff_grid_operator.h"
-#include "src/parameters.h"
-#include "src/scene.h"
+#include "src/base/parameters.h"
+#include "src/coupling/scene.h"
 
 #include <cmath>
 #include <cstdio>
@@ -19,11 +19,8 @@ int main(int argc, char **argv)
 {
   const std::string file  = argc > 1 ? argv[1] : std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
   const int         count = argc > 2 ? std::atoi(argv[2]) : 30;
-  ParameterSet      parameters;
-  Scene::declare_parameters(parameters);
-  parameters.read_file(file);
-  const Scene  scene   = Scene::parse(parameters, file);
-  const double spacing = parameters.get_double("Backend/FDTD/Grid spacing");
+  const Scene  scene   = Scene::load(file);
+  const double spacing = scene.parameters->get_double("Backend/FDTD/Grid spacing");
   const KirchhoffGridOperator grid(scene.plate, std::lround(scene.plate.length_x_m / spacing),
                                    std::lround(scene.plate.length_y_m / spacing));
   const double     omega1 = std::sqrt(scene.plate.flexural_rigidity_N_m() / scene.plate.mass_per_area_kg_m2()) /

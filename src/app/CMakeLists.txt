@@ -1,0 +1,4 @@
+# app: the command line (`graindamp run`, `graindamp parameters`); main.cc is the
+# executable's entry point, built by the top-level CMakeLists.txt.
+target_sources(graindamp_core PRIVATE
+  cli.cc)

@@ -1,0 +1,158 @@
+#include "src/app/cli.h"
+
+#include "src/coupling/coupled_simulation.h"
+#include "src/base/errors.h"
+#include "src/base/parameters.h"
+#include "src/io/results_writer.h"
+#include "src/coupling/scene.h"
+
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  namespace
+  {
+    constexpr int exit_input_error = 2;
+    constexpr int exit_blow_up     = 3;
+
+    const char *usage =
+      "usage:\n"
+      "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
+      "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
+      "  graindamp parameters [SCENE] [--json] [--set ...] [--output DIR]\n"
+      "      print the documented template of every scene parameter, with the values of\n"
+      "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
+      "      DIR/parameters.prm (.json)\n"
+      "exit status: 0 success, 2 input not accepted, 3 numerical blow-up\n";
+
+    struct Options
+    {
+      std::string              command, scene, output;
+      std::vector<std::string> overrides;
+      bool                     json = false;
+    };
+
+    Options parse_options(int argc, char **argv)
+    {
+      Options o;
+      std::vector<std::string> args(argv + 1, argv + argc);
+      if (args.empty())
+        throw InputError("command", "", "run or parameters\n" + std::string(usage));
+      o.command = args[0];
+      for (std::size_t k = 1; k < args.size(); ++k)
+        {
+          const std::string &a = args[k];
+          auto               next = [&](const std::string &option) {
+            if (k + 1 >= args.size())
+              throw InputError(option, "", "a value after " + option);
+            return args[++k];
+          };
+          if (a == "--set")
+            o.overrides.push_back(next(a));
+          else if (a.rfind("--set=", 0) == 0)
+            o.overrides.push_back(a.substr(6));
+          else if (a == "--output")
+            o.output = next(a);
+          else if (a.rfind("--output=", 0) == 0)
+            o.output = a.substr(9);
+          else if (a == "--json")
+            o.json = true;
+          else if (!a.empty() && a[0] != '-' && o.scene.empty())
+            o.scene = a;
+          else
+            throw InputError("option", a, "SCENE, --set \"Section/Name=value\", --output DIR or --json");
+        }
+      return o;
+    }
+
+    // `source` names where the folder came from: --output, or Output/Directory.
+    void create_output_folder(const std::string &folder, const std::string &source = "--output")
+    {
+      std::error_code error;
+      std::filesystem::create_directories(folder, error);
+      // Writable: a probe file, made and removed before anything runs.
+      const auto probe    = std::filesystem::path(folder) / ".graindamp-write-test";
+      const bool writable = !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
+      std::filesystem::remove(probe, error);
+      if (!writable)
+        throw InputError(source, folder, "a folder that can be created and written");
+    }
+
+    int run(const Options &o)
+    {
+      if (o.scene.empty())
+        throw InputError("SCENE", "", "a scene file (.prm or .json) after 'run'");
+      const Scene       scene = Scene::load(o.scene, o.overrides);
+      const std::string folder =
+        !o.output.empty() ? o.output
+                          : (!scene.output.directory.empty() ? scene.output.directory
+                                                             : "results/" + scene.name);
+      CoupledSimulation simulation(scene);
+      if (simulation.excitation_ignored())
+        std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status() << "\n";
+      create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
+      const RunResult result = simulation.simulate(folder + "/particles.csv");
+      write_results(folder, scene, result, simulation.plate());
+      if (result.status != "ok")
+        {
+          std::cerr << "graindamp: numerical blow-up: " << result.message
+                    << "\ngraindamp: the results up to then are in " << folder << "\n";
+          return exit_blow_up;
+        }
+      std::cerr << "graindamp: " << result.steps << " plate steps of " << result.time_step.plate_step_s
+                << " s in " << result.wall_time_s << " s (after " << result.settle_steps
+                << " settling steps); energy balance error " << result.energy.balance_error()
+                << "; results in " << folder << "\n";
+      return 0;
+    }
+  } // namespace
+
+  int run_command_line(int argc, char **argv)
+  {
+    try
+      {
+        const Options o = parse_options(argc, argv);
+        if (o.command == "run")
+          return run(o);
+        if (o.command == "parameters")
+          {
+            const ParameterSet &parameters = *Scene::read_parameters(o.scene, o.overrides);
+            if (o.output.empty())
+              {
+                parameters.print_template(std::cout, o.json);
+                return 0;
+              }
+            create_output_folder(o.output);
+            const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
+            std::ofstream     out(file);
+            parameters.print_template(out, o.json);
+            if (!out)
+              throw InputError("--output", o.output, "a folder where " + file + " can be written");
+            std::cerr << "graindamp: parameters written to " << file << "\n";
+            return 0;
+          }
+        if (o.command == "help" || o.command == "--help" || o.command == "-h")
+          {
+            std::cout << usage;
+            return 0;
+          }
+        throw InputError("command", o.command, "run or parameters\n" + std::string(usage));
+      }
+    catch (const InputError &e)
+      {
+        std::cerr << "graindamp: error: " << e.what() << "\n";
+        return exit_input_error;
+      }
+    catch (const std::exception &e)
+      {
+        std::cerr << "graindamp: internal error: " << e.what() << "\n";
+        return 1;
+      }
+  }
+} // namespace graindamp

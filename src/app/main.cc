@@ -1,0 +1,10 @@
+// graindamp: granular damping of plate bending vibration.
+//
+//   graindamp run SCENE [--set "Section/Name=value"]... [--output DIR]
+//   graindamp parameters [--json] [--set ...]
+//
+// Exit status: 0 success, 2 input not accepted, 3 numerical blow-up (partial results
+// are written), 1 anything else.
+#include "src/app/cli.h"
+
+int main(int argc, char **argv) { return graindamp::run_command_line(argc, argv); }

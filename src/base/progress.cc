@@ -1,0 +1,36 @@
+#include "src/base/progress.h"
+
+#include <cstdio>
+#include <unistd.h>
+
+namespace graindamp
+{
+  Progress::Progress(const long total_steps)
+    : enabled_(isatty(fileno(stderr)) != 0)
+    , total_(total_steps)
+    , start_(Clock::now())
+    , last_print_(start_)
+  {}
+
+  void Progress::print(const long step, const char *phase, const double t)
+  {
+    const auto   now     = Clock::now();
+    const double elapsed = std::chrono::duration<double>(now - last_print_).count();
+    if (elapsed < 0.5)
+      return;
+    const double rate = (step - last_step_) / elapsed;
+    const double left = rate > 0 ? (total_ - step) / rate : 0;
+    std::fprintf(stderr, "\rgraindamp: %-8s t = %+.4f s  %.3g steps/s  %.0f s left   ", phase, t,
+                 rate, left);
+    std::fflush(stderr);
+    last_print_ = now;
+    last_step_  = step;
+    printed_    = true;
+  }
+
+  void Progress::finish()
+  {
+    if (printed_)
+      std::fprintf(stderr, "\n");
+  }
+} // namespace graindamp

@@ -1,0 +1,71 @@
+#include "src/base/text.h"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+namespace graindamp
+{
+  std::string format_number(const double value)
+  {
+    char buffer[32];
+    for (int precision = 6; precision <= 17; ++precision)
+      {
+        std::snprintf(buffer, sizeof(buffer), "%.*g", precision, value);
+        if (std::strtod(buffer, nullptr) == value || !std::isfinite(value))
+          break;
+      }
+    return buffer;
+  }
+
+  std::string format_display(const double value)
+  {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.6g", value);
+    return buffer;
+  }
+
+  std::string format_limit(const double value)
+  {
+    if (!std::isfinite(value) || value == 0)
+      return format_display(value);
+    const double scale = std::pow(10.0, std::floor(std::log10(std::abs(value))) - 5);
+    return format_display(std::trunc(value / scale) * scale);
+  }
+
+  std::string trim(const std::string &s)
+  {
+    const auto first = s.find_first_not_of(" \t\r\n");
+    if (first == std::string::npos)
+      return "";
+    const auto last = s.find_last_not_of(" \t\r\n");
+    return s.substr(first, last - first + 1);
+  }
+
+  std::vector<std::string> split(const std::string &s, const char separator)
+  {
+    std::vector<std::string> pieces;
+    std::string::size_type   start = 0;
+    while (true)
+      {
+        const auto end = s.find(separator, start);
+        pieces.push_back(trim(s.substr(start, end - start)));
+        if (end == std::string::npos)
+          break;
+        start = end + 1;
+      }
+    return pieces;
+  }
+
+  bool parse_double(const std::string &s, double &value)
+  {
+    const std::string t = trim(s);
+    if (t.empty())
+      return false;
+    char *end = nullptr;
+    errno     = 0;
+    value     = std::strtod(t.c_str(), &end);
+    return errno == 0 && end == t.c_str() + t.size();
+  }
+} // namespace graindamp

@@ -1,0 +1,289 @@
+#include "src/coupling/coupled_simulation.h"
+
+#include "src/base/errors.h"
+#include "src/base/progress.h"
+#include "src/base/stopwatch.h"
+#include "src/base/text.h"
+#include "src/dem/contact/pair_properties.h"
+#include "src/dem/particle_arrangement.h"
+#include "src/io/results_writer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+
+namespace graindamp
+{
+  namespace
+  {
+    using Clock = std::chrono::steady_clock;
+    double seconds_since(const Clock::time_point start)
+    {
+      return std::chrono::duration<double>(Clock::now() - start).count();
+    }
+
+    constexpr long sanity_check_interval = 1024;
+
+    long steps_for(const double duration, const double dt)
+    {
+      return static_cast<long>(std::ceil(duration / dt - 1e-9));
+    }
+
+    std::unique_ptr<DemModel> make_particles(const Scene &scene)
+    {
+      const bool from_file =
+        scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
+      if (scene.particles.count == 0 && !from_file)
+        return nullptr;
+      const std::vector<Vec3> positions =
+        arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
+      const double     E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
+      BoundaryMaterial boundary{E, nu, E / (2 * (1 + nu))};
+      return std::make_unique<DemModel>(scene.particles, boundary, scene.container,
+                                        scene.simulation.gravity_m_s2, positions);
+    }
+  } // namespace
+
+  double EnergyBalance::balance_error() const
+  {
+    const double residual = input_J() - stored_change_J() - dissipated_J() - lost_J - coupling_defect_J;
+    // Terms below the round-off of the stored energy itself carry no information.
+    const double scale =
+      std::max({std::abs(input_J()), std::abs(stored_change_J()), std::abs(dissipated_J()),
+                std::abs(lost_J), std::abs(coupling_defect_J), std::abs(kinetic_start_J),
+                std::abs(kinetic_end_J), 1e-12 * std::abs(stored_start_J), 1e-300});
+    return std::abs(residual) / scale;
+  }
+
+  CoupledSimulation::CoupledSimulation(const Scene &scene)
+    : scene_(scene)
+    , plate_(create_plate(scene.parameters->section("Backend"), scene.plate))
+    , dem_(make_particles(scene))
+  {
+    step_               = choose_time_step(scene, dem_.get(), *plate_);
+    excitation_applied_ = scene.excitation.active() && plate_->deforms();
+    excitation_status_  = !scene.excitation.active() ? "none"
+                          : excitation_applied_     ? "applied"
+                                                    : "ignored: the " + plate_->name() + " backend does not deform";
+    coupler_ = std::make_unique<Coupler>(*plate_, dem_.get(), excitation_applied_ ? &scene_.excitation : nullptr,
+                                         step_.time_step_s, step_.substeps);
+    std::vector<SurfacePoint> sensors;
+    for (const auto &sensor : scene.sensors)
+      sensors.push_back(sensor.position);
+    plate_->locate(sensors, sensor_points_);
+    stopwatch::seconds_per_tick(); // calibrated now, not inside the timed run
+    // Faster than this is a blow-up, not physics.
+    speed_limit_m_s_ = 1000 * std::max(step_.impact_speed_m_s, 1.0);
+    if (const char *hook = std::getenv("GRAINDAMP_TEST_BLOW_UP_AT_STEP"))
+      blow_up_step_ = std::atol(hook);
+  }
+
+  CoupledSimulation::~CoupledSimulation() = default;
+
+  double CoupledSimulation::kinetic_energy() const
+  {
+    return plate_->energies().kinetic_J + (dem_ ? dem_->energies().kinetic_J : 0.0);
+  }
+
+  double CoupledSimulation::stored_energy() const
+  {
+    return plate_->energies().stored_J() + (dem_ ? dem_->energies().stored_J() : 0.0);
+  }
+
+  void CoupledSimulation::check_sanity(const double t) const
+  {
+    if (!plate_->state_is_sane())
+      throw BlowUpError("the " + plate_->name() + " plate's state became non-finite or unbounded at t = " +
+                        format_number(t) + " s");
+    if (dem_ && !dem_->state_is_sane(speed_limit_m_s_))
+      throw BlowUpError("a particle's state became non-finite or faster than " +
+                        format_number(speed_limit_m_s_) + " m/s at t = " + format_number(t) + " s");
+  }
+
+  RunPlan CoupledSimulation::plan(const long settle_steps, const long run_steps) const
+  {
+    const double dt = step_.plate_step_s;
+    RunPlan      p;
+    p.time_step_s = dt;
+    if (settle_steps > 0)
+      p.phases.push_back({"settling", -settle_steps * dt, settle_steps, scene_.simulation.settling_damping_1_s});
+    p.phases.push_back({"run", 0.0, run_steps, 0.0});
+    return p;
+  }
+
+  void CoupledSimulation::settle(const long steps, RunResult &result)
+  {
+    // The particles fall and come to rest on the plate, which carries their weight; extra
+    // damping removes the kinetic energy of the drop.
+    const double dt    = step_.plate_step_s;
+    const auto   start = Clock::now();
+    plate_->enter_phase(0);
+    dem_->set_settling_damping(scene_.simulation.settling_damping_1_s);
+    Progress progress(steps);
+    for (long n = 0; n < steps; ++n)
+      {
+        const double t = (n - steps) * dt;
+        coupler_->advance(t);
+        if (n % sanity_check_interval == 0)
+          check_sanity(t);
+        progress.update(n, "settling", t);
+      }
+    progress.finish();
+    dem_->set_settling_damping(0);
+    result.settle_wall_time_s = seconds_since(start);
+  }
+
+  void CoupledSimulation::start_energy_accounts(RunResult &result)
+  {
+    // From t = 0 only the physical parameters act; the energy accounts start here.
+    plate_->enter_phase(result.settle_steps > 0 ? 1 : 0);
+    coupler_->reset_timings();
+    plate_->reset_energy_accounts();
+    if (dem_)
+      {
+        dem_->reset_energy_accounts();
+        dem_->reset_statistics();
+        dem_timings_at_start_ = dem_->timings();
+      }
+    result.energy.stored_start_J  = stored_energy();
+    result.energy.kinetic_start_J = kinetic_energy();
+  }
+
+  void CoupledSimulation::record(const double t, const double force, const long step, RunResult &result)
+  {
+    plate_->response(sensor_points_, sensor_samples_);
+    RunRecord &r = result.record;
+    r.force_N.push_back(force);
+    for (std::size_t k = 0; k < sensor_samples_.size(); ++k)
+      r.acceleration_m_s2[k].push_back(sensor_samples_[k].acceleration_m_s2);
+    if (step % r.stride == 0)
+      {
+        r.sample_time_s.push_back(t);
+        r.sample_force_N.push_back(force);
+        for (std::size_t k = 0; k < sensor_samples_.size(); ++k)
+          r.samples[k].push_back(sensor_samples_[k]);
+      }
+  }
+
+  void CoupledSimulation::run(const long steps, const std::string &particles_csv, RunResult &result)
+  {
+    const double  dt = step_.plate_step_s;
+    std::ofstream particles;
+    long          particle_stride = 0;
+    if (dem_ && scene_.output.particle_interval_s > 0 && !particles_csv.empty())
+      {
+        particles.open(particles_csv);
+        particles << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n";
+        particle_stride = std::max(1L, std::lround(scene_.output.particle_interval_s / dt));
+      }
+    Progress   progress(steps);
+    const auto start = Clock::now();
+    double     t     = 0;
+    for (long n = 0; n < steps; ++n)
+      {
+        t                   = n * dt;
+        const auto out_start = stopwatch::now();
+        if (particle_stride > 0 && n % particle_stride == 0)
+          write_particle_rows(particles, t, dem_->particles());
+        result.timings.output_s += stopwatch::seconds_since(out_start);
+        const double force = coupler_->advance(t);
+        if (n == blow_up_step_)
+          plate_->make_state_non_finite();
+        const auto record_start = stopwatch::now();
+        record(t, force, n, result);
+        result.timings.output_s += stopwatch::seconds_since(record_start);
+        ++result.steps;
+        if (n % sanity_check_interval == 0)
+          check_sanity(t);
+        progress.update(n, "running", t);
+      }
+    check_sanity(t);
+    progress.finish();
+    result.wall_time_s = seconds_since(start);
+  }
+
+  RunResult CoupledSimulation::simulate(const std::string &particles_csv)
+  {
+    RunResult    result;
+    const double dt     = step_.plate_step_s;
+    result.time_step    = step_;
+    result.facts        = facts();
+    result.particles    = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
+    result.settle_steps = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
+    const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
+    RunRecord &record    = result.record;
+    record.dt_s          = dt;
+    record.stride = scene_.output.sample_interval_s > 0
+                      ? std::max(1L, std::lround(scene_.output.sample_interval_s / dt))
+                      : 1L;
+    record.acceleration_m_s2.assign(scene_.sensors.size(), {});
+    record.samples.assign(scene_.sensors.size(), {});
+    record.force_N.reserve(run_steps);
+    for (auto &a : record.acceleration_m_s2)
+      a.reserve(run_steps);
+
+    plate_->prepare(plan(result.settle_steps, run_steps));
+    try
+      {
+        if (result.settle_steps > 0)
+          settle(result.settle_steps, result);
+        start_energy_accounts(result);
+        run(run_steps, particles_csv, result);
+      }
+    catch (const BlowUpError &e)
+      {
+        result.status  = "blow-up";
+        result.message = e.what();
+      }
+    finish(result);
+    return result;
+  }
+
+  void CoupledSimulation::finish(RunResult &result)
+  {
+    const PlateEnergies plate_energy = plate_->energies();
+    EnergyBalance      &energy       = result.energy;
+    energy.excitation_work_J  = plate_energy.hammer_work_J;
+    energy.supplied_J         = plate_energy.supplied_J;
+    energy.dissipated_plate_J = plate_energy.dissipated_J;
+    energy.stored_end_J       = stored_energy();
+    energy.kinetic_end_J      = kinetic_energy();
+    energy.coupling_defect_J  = coupler_->coupling_defect_J();
+    const RunTimings output   = result.timings;
+    result.timings            = coupler_->timings();
+    result.timings.output_s   = output.output_s;
+    if (dem_)
+      {
+        const DemEnergies e = dem_->energies();
+        energy.dissipated_particles_J = e.dissipated_J;
+        energy.lost_J                 = e.lost_J;
+        result.contacts               = dem_->statistics();
+        result.particles_lost         = dem_->lost_particles();
+        // The DEM's time includes reading the plate's surface: report that as coupling.
+        result.timings.dem_parts  = dem_->timings() - dem_timings_at_start_;
+        result.timings.coupling_s = result.timings.dem_parts.coupling_s;
+        result.timings.dem_s -= result.timings.coupling_s;
+        result.timings.dem_parts.contacts_s -= result.timings.coupling_s;
+        result.facts.neighbour_list_builds = dem_->neighbour_builds();
+      }
+  }
+
+  RunFacts CoupledSimulation::facts() const
+  {
+    RunFacts f;
+    f.backend            = plate_->name();
+    f.excitation_status  = excitation_status_;
+    f.excitation_applied = excitation_applied_;
+    if (dem_)
+      {
+        f.has_particles          = true;
+        f.particle_radius_m      = dem_->radius();
+        f.damping_coefficient_pp = dem_->particle_law().damping_coefficient();
+        f.damping_coefficient_pb = dem_->boundary_law().damping_coefficient();
+        f.restitution_pp         = dem_->particle_law().restitution();
+        f.restitution_pb         = dem_->boundary_law().restitution();
+      }
+    return f;
+  }
+} // namespace graindamp

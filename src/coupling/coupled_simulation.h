@@ -1,0 +1,80 @@
+// The run driver: builds the plate and the particles of a scene, chooses the steps, and
+// runs the plan through the Coupler, recording the sensors.
+//
+// The run is one plan of two phases, told to the plate in advance (a backend with a
+// factorised matrix factors it once per phase):
+//   settling   from t = -Settling time to 0, with the extra settling damping on plate and
+//              particles, while the particles fall and come to rest on the plate;
+//   run        from t = 0 to End time, only the physical parameters, the hammer from t = 0.
+// The energy accounts start at t = 0; the balance is
+//     input = stored change + dissipated + lost + coupling defect   (run_result.h).
+// A state that becomes non-finite or unbounded is a blow-up: the run stops, and the
+// result says so and keeps what was recorded until then.
+#pragma once
+
+#include "src/coupling/coupler.h"
+#include "src/coupling/run_result.h"
+#include "src/coupling/scene.h"
+#include "src/coupling/time_step.h"
+#include "src/dem/dem.h"
+#include "src/plate/plate_model.h"
+
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  class CoupledSimulation
+  {
+  public:
+    // Builds the plate (Backend/Type), the particles (if there are any), and chooses the
+    // steps. Input errors are thrown here, before anything runs.
+    explicit CoupledSimulation(const Scene &scene);
+    ~CoupledSimulation();
+
+    // Settles and runs to the end time. Particle snapshots go to `particles_csv` when
+    // Output/Particle interval > 0 and the path is not empty.
+    RunResult simulate(const std::string &particles_csv = "");
+
+    const PlateModel     &plate() const { return *plate_; }
+    const DemModel       *dem() const { return dem_.get(); }
+    const TimeStepChoice &time_step() const { return step_; }
+    // The excitation acts on the plate; ignored: the scene has one, but the plate does not
+    // deform under loads. The status in words: "applied", "none", or why it is ignored.
+    bool               excitation_applied() const { return excitation_applied_; }
+    bool               excitation_ignored() const { return scene_.excitation.active() && !excitation_applied_; }
+    const std::string &excitation_status() const { return excitation_status_; }
+
+    // Test hook: the plate's state is made non-finite after this many plate steps of the
+    // run (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
+    void set_blow_up_step_for_testing(long step) { blow_up_step_ = step; }
+
+  private:
+    RunPlan plan(long settle_steps, long run_steps) const;
+    void    settle(long steps, RunResult &result);
+    void    run(long steps, const std::string &particles_csv, RunResult &result);
+    void    start_energy_accounts(RunResult &result);
+    void    record(double t, double force, long step, RunResult &result);
+    void    finish(RunResult &result);
+    void    check_sanity(double t) const;
+    // Kinetic and stored energy of plate and particles now (J).
+    double kinetic_energy() const;
+    double stored_energy() const;
+    RunFacts facts() const;
+
+    Scene                       scene_;
+    std::unique_ptr<PlateModel> plate_;
+    std::unique_ptr<DemModel>   dem_;
+    TimeStepChoice              step_;
+    std::unique_ptr<Coupler>    coupler_;
+    LocatedPoints               sensor_points_;
+    std::vector<ResponseSample> sensor_samples_;
+    double                      speed_limit_m_s_ = 0;
+    DemTimings                  dem_timings_at_start_;
+    bool                        excitation_applied_ = true;
+    std::string                 excitation_status_;
+    long                        blow_up_step_ = -1;
+  };
+} // namespace graindamp

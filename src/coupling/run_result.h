@@ -1,0 +1,85 @@
+// What a run produced: its records, its energy balance, its timings and counts. The
+// results folder is written from a const RunResult (src/io/results_writer.h).
+#pragma once
+
+#include "src/coupling/time_step.h"
+#include "src/dem/dem.h"
+#include "src/plate/plate_model.h"
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  // What the sensors and the hammer recorded from t = 0, once per plate step.
+  struct RunRecord
+  {
+    double dt_s = 0; // the plate step
+    // Every plate step (the spectra need the full rate): the hammer's average force over
+    // the step, and each sensor's acceleration at the step's start.
+    std::vector<double>              force_N;
+    std::vector<std::vector<double>> acceleration_m_s2; // per sensor
+    // Every `stride` plate steps, for timeseries.csv.
+    long                                     stride = 1;
+    std::vector<double>                      sample_time_s, sample_force_N;
+    std::vector<std::vector<ResponseSample>> samples; // per sensor
+  };
+
+  // From t = 0:  input = stored change + dissipated + lost + coupling defect.
+  struct EnergyBalance
+  {
+    double excitation_work_J = 0; // done by the hammer on the plate (the plate's account)
+    double supplied_J = 0;        // done by a prescribed floor motion
+    double stored_start_J = 0, stored_end_J = 0;
+    // The kinetic energy of plate and particles at the start and at the end (the stored
+    // energy's other parts have arbitrary zeros: gravity, and the weight the plate carries).
+    double kinetic_start_J = 0, kinetic_end_J = 0;
+    double dissipated_plate_J = 0, dissipated_particles_J = 0;
+    double lost_J = 0; // carried off by particles that left the scene
+    // The work the contacts did on the plate as the particles saw it (F v_seen dt) minus the
+    // work the plate received: zero for an exact coupling; the subcycled coupling's error.
+    double coupling_defect_J = 0;
+
+    double input_J() const { return excitation_work_J + supplied_J; }
+    double stored_change_J() const { return stored_end_J - stored_start_J; }
+    double dissipated_J() const { return dissipated_plate_J + dissipated_particles_J; }
+    // |input - stored change - dissipated - lost - defect| relative to the largest of the
+    // terms and of the kinetic energy at the start and the end (so that a scene with no
+    // input is measured against the energy that moves in it).
+    double balance_error() const;
+  };
+
+  struct RunTimings
+  {
+    double     plate_s = 0, dem_s = 0, coupling_s = 0, output_s = 0;
+    DemTimings dem_parts; // neighbour search, contacts, integration (coupling is apart)
+  };
+
+  // The backend's facts and the run's settings, gathered for the results writer.
+  struct RunFacts
+  {
+    std::string backend;
+    std::string excitation_status; // "applied", "none", or why it is ignored
+    bool        excitation_applied = false;
+    double      particle_radius_m  = 0;
+    double      damping_coefficient_pp = 0, damping_coefficient_pb = 0;
+    double      restitution_pp = 0, restitution_pb = 0;
+    long        neighbour_list_builds = 0;
+    bool        has_particles = false;
+  };
+
+  struct RunResult
+  {
+    std::string       status = "ok"; // or "blow-up"
+    std::string       message;
+    long              settle_steps = 0, steps = 0; // plate steps
+    double            settle_wall_time_s = 0, wall_time_s = 0;
+    TimeStepChoice    time_step;
+    EnergyBalance     energy;
+    RunTimings        timings;
+    ContactStatistics contacts;
+    long              particles = 0, particles_lost = 0;
+    RunRecord         record;
+    RunFacts          facts;
+  };
+} // namespace graindamp

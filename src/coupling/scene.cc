@@ -1,0 +1,123 @@
+#include "src/coupling/scene.h"
+
+#include <filesystem>
+
+namespace graindamp
+{
+  void SimulationParameters::declare_parameters(const ParameterSection &s)
+  {
+    s.declare("End time", "0.5", ValueSpec::positive("s", 1e4),
+              "Simulated time after the excitation starts at t = 0.");
+    s.declare("Settling time", "0.3", ValueSpec::non_negative("s", 1e4),
+              "Time the particles settle under gravity before t = 0.");
+    s.declare("Time step", "0", ValueSpec::non_negative("s", 1),
+              "Step of the DEM (and of an explicit plate); 0 = automatic: 1/100 of the Hertz "
+              "contact time at the largest impact speed, at most 0.9 of an explicit plate's "
+              "stable step. A plate that subcycles takes the largest multiple of it within its "
+              "own limits (stability, accuracy, the frequency band).");
+    s.declare("Frequency band", "5000", ValueSpec::positive("Hz", 1e9),
+              "The highest frequency the scene must resolve: the plate step resolves it with at "
+              "least 10 steps a period, and resolutions and mode counts are chosen for it.");
+    s.declare("Gravity", "9.81", ValueSpec::non_negative("m/s^2", 1000),
+              "Gravitational acceleration, acting along -z on the particles.");
+    s.declare("Settling damping", "20", ValueSpec::non_negative("1/s", 1e6),
+              "Extra viscous damping during settling only: drag on the particles' velocity "
+              "and spin, and mass-proportional damping of the plate.");
+  }
+
+  SimulationParameters SimulationParameters::parse_parameters(const ParameterSection &s)
+  {
+    SimulationParameters p;
+    p.end_time_s           = s.get_double("End time");
+    p.settling_time_s      = s.get_double("Settling time");
+    p.time_step_s          = s.get_double("Time step");
+    p.gravity_m_s2         = s.get_double("Gravity");
+    p.settling_damping_1_s = s.get_double("Settling damping");
+    p.frequency_band_Hz    = s.get_double("Frequency band");
+    return p;
+  }
+
+  void OutputParameters::declare_parameters(const ParameterSection &s)
+  {
+    s.declare("Directory", "", ValueSpec::text("a folder path, or empty"),
+              "Results folder; empty = results/<scene file name>; --output overrides it.");
+    s.declare("Particle interval", "0", ValueSpec::non_negative("s", 1e4),
+              "Time between particle snapshots in particles.csv; 0 = no particle output.");
+    s.declare("Sample interval", "1e-5", ValueSpec::non_negative("s", 1e4),
+              "Time between rows of timeseries.csv; 0 = every step. (Spectra always use "
+              "every step.)");
+    s.declare("Maximum frequency", "0", ValueSpec::non_negative("Hz", 1e9),
+              "Highest frequency written to accelerance.csv (it only crops the output, up to "
+              "the Nyquist frequency of the records); 0 = Simulation/Frequency band.");
+    s.declare("Exponential window", "0", ValueSpec::non_negative("s", 1e4),
+              "Decay time tau of the window exp(-t/tau) applied to force and response before "
+              "the transform, as in impact testing; 0 = no window.");
+    s.declare("Plots", "true", ValueSpec::boolean(),
+              "Draw accelerance.png and acceleration.png (needs Python with matplotlib).");
+  }
+
+  OutputParameters OutputParameters::parse_parameters(const ParameterSection &s)
+  {
+    OutputParameters p;
+    p.directory            = s.get("Directory");
+    p.particle_interval_s  = s.get_double("Particle interval");
+    p.sample_interval_s    = s.get_double("Sample interval");
+    p.maximum_frequency_Hz = s.get_double("Maximum frequency");
+    p.exponential_window_s = s.get_double("Exponential window");
+    p.plots                = s.get_bool("Plots");
+    return p;
+  }
+
+  void Scene::declare_parameters(ParameterSet &parameters)
+  {
+    PlateDescription::declare_parameters(parameters.section("Plate"));
+    ParticleParameters::declare_parameters(parameters.section("Particles"));
+    ContainerGeometry::declare_parameters(parameters.section("Container"));
+    Excitation::declare_parameters(parameters.section("Excitation"));
+    declare_sensor_parameters(parameters.section("Sensors"));
+    declare_backend_parameters(parameters.section("Backend"));
+    SimulationParameters::declare_parameters(parameters.section("Simulation"));
+    OutputParameters::declare_parameters(parameters.section("Output"));
+  }
+
+  std::shared_ptr<ParameterSet> Scene::read_parameters(const std::string              &scene_file,
+                                                       const std::vector<std::string> &overrides)
+  {
+    auto parameters = std::make_shared<ParameterSet>();
+    declare_parameters(*parameters);
+    if (!scene_file.empty())
+      parameters->read_file(scene_file);
+    for (const auto &assignment : overrides)
+      parameters->apply_override(assignment);
+    return parameters;
+  }
+
+  Scene Scene::load(const std::string &scene_file, const std::vector<std::string> &overrides)
+  {
+    return parse(read_parameters(scene_file, overrides), scene_file);
+  }
+
+  Scene Scene::parse(std::shared_ptr<const ParameterSet> parameter_set, const std::string &scene_file)
+  {
+    const ParameterSet &parameters = *parameter_set;
+    Scene scene;
+    scene.parameters = parameter_set;
+    if (!scene_file.empty())
+      {
+        const std::filesystem::path path(scene_file);
+        scene.name   = path.stem().string();
+        scene.folder = path.parent_path().string();
+      }
+    else
+      scene.name = "scene";
+    scene.plate      = PlateDescription::parse_parameters(parameters.section("Plate"));
+    scene.particles  = ParticleParameters::parse_parameters(parameters.section("Particles"));
+    scene.container  = ContainerGeometry::parse_parameters(parameters.section("Container"), scene.plate);
+    scene.excitation = Excitation::parse_parameters(parameters.section("Excitation"), scene.plate,
+                                                    scene.folder);
+    scene.sensors    = parse_sensor_parameters(parameters.section("Sensors"), scene.plate);
+    scene.simulation = SimulationParameters::parse_parameters(parameters.section("Simulation"));
+    scene.output     = OutputParameters::parse_parameters(parameters.section("Output"));
+    return scene;
+  }
+} // namespace graindamp

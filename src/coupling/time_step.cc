@@ -1,0 +1,116 @@
+#include "src/coupling/time_step.h"
+
+#include "src/base/errors.h"
+#include "src/base/text.h"
+#include "src/dem/dem.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graindamp
+{
+  namespace
+  {
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+
+    // The contact time and stability limit of the stiffest pair type at v_max.
+    void contact_limits(const Scene &scene, const DemModel &dem, const PlateModel &plate,
+                        TimeStepChoice &c)
+    {
+      double highest = -infinity;
+      for (const double z : dem.particles().z)
+        highest = std::max(highest, z + dem.radius());
+      c.impact_speed_m_s = largest_impact_speed(scene, plate, highest);
+      for (const ContactLaw *law : {&dem.particle_law(), &dem.boundary_law()})
+        {
+          c.contact_time_s    = std::min(c.contact_time_s, law->contact_time(c.impact_speed_m_s));
+          c.dem_stable_step_s = std::min(c.dem_stable_step_s, law->stable_time_step(c.impact_speed_m_s));
+        }
+    }
+
+    // The plate's own limit: 0.9 of its stable step, its preferred step, the band.
+    double plate_limit(const TimeStepChoice &c, std::string &limited_by)
+    {
+      const double stable = plate_step_fraction * c.plate_stable_step_s;
+      double       limit  = c.band_step_s;
+      limited_by          = "band";
+      if (c.plate_preferred_step_s < limit)
+        limit = c.plate_preferred_step_s, limited_by = "plate accuracy: " + c.plate_preferred_reason;
+      if (stable < limit)
+        limit = stable, limited_by = "plate stability";
+      return limit;
+    }
+
+    void check_user_step(const double user, const TimeStepChoice &c, const PlateModel &plate,
+                         const bool subcycles)
+    {
+      if (!subcycles && user > c.plate_stable_step_s)
+        throw InputError("Simulation/Time step", format_number(user),
+                         "0 (automatic) or at most " + format_limit(c.plate_stable_step_s) +
+                           " s, the stable step of the " + plate.name() + " plate");
+      if (user > c.dem_stable_step_s)
+        throw InputError("Simulation/Time step", format_number(user),
+                         "0 (automatic) or at most " + format_limit(c.dem_stable_step_s) +
+                           " s, the stability limit of the stiffest contact at the largest "
+                           "impact speed of the scene (" +
+                           format_display(c.impact_speed_m_s) + " m/s)");
+    }
+  } // namespace
+
+  double largest_impact_speed(const Scene &scene, const PlateModel &plate,
+                              const double highest_particle_m)
+  {
+    const double surface = 0.5 * scene.plate.thickness_m;
+    const double fall    = scene.container.present ? scene.container.height_m
+                                                   : std::max(0.0, highest_particle_m - surface);
+    const double shaker = plate.prescribed_speed_m_s();
+    const double drive = scene.excitation.active() && plate.deforms()
+                           ? std::abs(scene.excitation.peak_force_N()) /
+                               (8 * std::sqrt(scene.plate.flexural_rigidity_N_m() *
+                                              scene.plate.mass_per_area_kg_m2()))
+                           : 0;
+    const double v = std::sqrt(2 * scene.simulation.gravity_m_s2 * fall) + 2 * shaker + 2 * drive;
+    return std::max(v, 0.1);
+  }
+
+  TimeStepChoice choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
+  {
+    TimeStepChoice      c;
+    const TimeStepNeeds needs = plate.time_step_needs(scene.simulation.frequency_band_Hz);
+    c.plate_stable_step_s    = needs.stable_s;
+    c.plate_preferred_step_s = needs.preferred_s;
+    c.plate_preferred_reason = needs.preferred_reason;
+    c.band_step_s            = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
+    c.contact_time_s = c.dem_stable_step_s = infinity;
+    if (dem)
+      contact_limits(scene, *dem, plate, c);
+    const double limit = plate_limit(c, c.plate_limited_by);
+
+    const double user = scene.simulation.time_step_s;
+    if (user > 0)
+      {
+        check_user_step(user, c, plate, needs.subcycles);
+        c.time_step_s = user;
+        c.limited_by  = "user";
+      }
+    else if (dem)
+      {
+        c.time_step_s = c.contact_time_s / steps_per_contact_time;
+        c.limited_by  = "contact";
+        if (!needs.subcycles && limit < c.time_step_s)
+          c.time_step_s = limit, c.limited_by = c.plate_limited_by;
+      }
+    else
+      c.time_step_s = limit, c.limited_by = c.plate_limited_by;
+
+    // Subcycling: the largest multiple of the DEM step within the plate's limit.
+    c.substeps = dem && needs.subcycles ? std::max(1, static_cast<int>(std::floor(limit / c.time_step_s * (1 + 1e-12)))) : 1;
+    c.plate_step_s = c.substeps * c.time_step_s;
+    if (c.substeps == 1 && !dem)
+      c.plate_limited_by = c.limited_by;
+    else if (c.substeps == 1)
+      c.plate_limited_by = "the DEM step (" + c.limited_by + ")";
+    return c;
+  }
+} // namespace graindamp

@@ -1,0 +1,62 @@
+// The time steps of a run: the DEM's step dt and the plate's step Dt = m dt.
+//
+// The DEM step, automatic:  dt = t_c(v_max) / 100,
+//   t_c(v)   = 2.868 (m*^2 / (R* E*^2 v))^{1/5}, the Hertz contact time of the stiffest
+//              pair type (particle-particle or particle-boundary) at impact speed v;
+//   v_max    = sqrt(2 g H) + 2 (2 pi f A) + 2 P / (8 sqrt(D rho h)),
+//              the largest impact speed the scene can produce: a fall from the lid (or
+//              from the highest initial particle) plus twice the shaker's peak speed plus
+//              twice the plate's driving-point speed under the peak hammer force (the
+//              mobility of an infinite plate is 1/(8 sqrt(D rho h))); at least 0.1 m/s.
+// The plate step is limited by the plate's needs (PlateModel::time_step_needs): 0.9 of its
+// stable step, the step it prefers for accuracy, and the band: at least
+// `steps_per_band_period` steps per period of Simulation/Frequency band, so that the
+// records resolve it. Then
+//   - a plate that does not subcycle (an explicit plate) shares the DEM's step:
+//         dt = Dt = min(dt_DEM, plate limit);
+//   - a plate that subcycles takes the largest multiple of the DEM step within its limit:
+//         m = max(1, floor(plate limit / dt_DEM)),  Dt = m dt;
+//   - without particles the plate step is its limit (finite: the band bounds it).
+// A user step (Simulation/Time step) replaces dt_DEM; it is refused above the plate's
+// stable step (when the plate does not subcycle) or above the contact's explicit stability
+// limit at v_max (ContactLaw::stable_time_step).
+#pragma once
+
+#include "src/coupling/scene.h"
+
+#include <string>
+
+namespace graindamp
+{
+  class DemModel;
+  class PlateModel;
+
+  // The automatic step resolves the shortest contact with this many steps: enough for a
+  // requested restitution down to e = 0.1 to be met within 1 % (tests/test_restitution.cc).
+  constexpr double steps_per_contact_time = 100;
+  // The automatic step stays this far below the plate's stable step.
+  constexpr double plate_step_fraction = 0.9;
+  // The plate step resolves a period of the band with at least this many steps.
+  constexpr double steps_per_band_period = 10;
+
+  struct TimeStepChoice
+  {
+    double      time_step_s = 0;       // the DEM's step dt (the plate's too if substeps = 1)
+    int         substeps    = 1;       // DEM steps per plate step
+    double      plate_step_s = 0;      // substeps * time_step_s
+    double      impact_speed_m_s = 0;  // v_max
+    double      contact_time_s = 0;    // t_c(v_max) of the stiffest pair
+    double      dem_stable_step_s = 0; // explicit limit of the stiffest contact
+    double      plate_stable_step_s = 0;
+    double      plate_preferred_step_s = 0;
+    std::string plate_preferred_reason;
+    double      band_step_s = 0;       // 1 / (steps_per_band_period band)
+    std::string limited_by;            // what set dt: "user", "contact", "plate stability", ...
+    std::string plate_limited_by;      // what set the plate step
+  };
+
+  double largest_impact_speed(const Scene &scene, const PlateModel &plate, double highest_particle_m);
+
+  // Chooses (or checks the user's) steps. Throws InputError naming Simulation/Time step.
+  TimeStepChoice choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate);
+} // namespace graindamp

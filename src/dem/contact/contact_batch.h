@@ -1,0 +1,55 @@
+// What a contact law works on: the touching pairs of one pair type, as a struct of arrays.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace graindamp
+{
+  // Which bodies touch. A contact part may have coefficients of its own for each pair type
+  // (Tsuji's alpha: Particles/Tsuji/Damping coefficient and Plate damping coefficient).
+  enum class ContactPairType
+  {
+    particle_particle,
+    particle_boundary // the plate, the walls and the lid
+  };
+
+  // The two bodies of a pair type, reduced to what a contact law needs. The coefficients
+  // of the model (damping, friction) belong to the parts (ContactModel), not to the pair.
+  struct ContactPairProperties
+  {
+    ContactPairType pair_type;
+    double effective_modulus_Pa;       // E* = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2)
+    double effective_shear_modulus_Pa; // G* = 1/((2-nu1)/G1 + (2-nu2)/G2)
+    double effective_radius_m;         // R* = R1 R2/(R1+R2); R on a flat
+    double effective_mass_kg;          // m* = m1 m2/(m1+m2); m against a wall or plate
+  };
+
+  // Per-contact data. Inputs: unit normal n (pointing from the partner into the first
+  // body), overlap delta > 0, relative velocity of the first body's contact point with
+  // respect to the partner's, and the tangential history. Outputs: the force on the first
+  // body, its elastic normal part, and the updated history. In between, the parts of the
+  // law hand each other sqrt(delta), the dashpot coefficient and the normal force.
+  struct ContactBatch
+  {
+    std::size_t         size = 0;
+    std::vector<double> nx, ny, nz, overlap, vx, vy, vz;
+    // Tangential history: spring displacement (m) and its stored energy (J); `he` holds
+    // the stored energy of the last step on input and of this step on output.
+    std::vector<double> hx, hy, hz, he, he_before;
+    std::vector<double> fx, fy, fz;
+    std::vector<double> f_elastic; // magnitude of the conservative normal force (N)
+    // Between the parts: sqrt(delta) (m^1/2), the normal dashpot coefficient (N s/m) and
+    // the normal force magnitude after damping (N).
+    std::vector<double> root_overlap, damping, f_normal;
+    // Sums over the batch, written by the law.
+    double elastic_energy_J = 0; // stored in the contacts after the update
+    double max_overlap_m    = 0;
+
+    void clear() { size = 0; }
+    // Makes room for one more contact and returns its index.
+    std::size_t push();
+    // Sets the size to n (contents of new entries undefined until written).
+    void resize(std::size_t n);
+  };
+} // namespace graindamp

@@ -1,0 +1,105 @@
+#include "src/dem/contact/contact_law.h"
+
+#include "src/base/errors.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graindamp
+{
+  void ContactBatch::resize(const std::size_t n)
+  {
+    if (n > nx.size())
+      {
+        const std::size_t capacity = std::max<std::size_t>({64, n, 2 * nx.size()});
+        for (auto *array : {&nx, &ny, &nz, &overlap, &vx, &vy, &vz, &hx, &hy, &hz, &he, &he_before,
+                            &fx, &fy, &fz, &f_elastic, &root_overlap, &damping, &f_normal})
+          array->resize(capacity);
+      }
+    size = n;
+  }
+
+  std::size_t ContactBatch::push()
+  {
+    resize(size + 1);
+    return size - 1;
+  }
+
+  namespace
+  {
+    template <class Registry>
+    auto create(const std::string &name, const std::string &parameter, const ContactModel &model,
+                const ContactPairProperties &pair)
+    {
+      return Registry::instance().find(name, parameter).create(model, pair);
+    }
+  } // namespace
+
+  ContactLaw::ContactLaw(const ContactModel &m, const ContactPairProperties &pair)
+    : pair_(pair)
+    , normal_(create<NormalForceRegistry>(m.normal_force, "Particles/Normal force", m, pair))
+    , damping_(create<NormalDampingRegistry>(m.normal_damping, "Particles/Normal damping", m, pair))
+    , tangential_(create<TangentialForceRegistry>(m.tangential_force, "Particles/Tangential force", m, pair))
+  {
+    const std::string needed = damping_->requires_normal_force();
+    if (!needed.empty() && needed != m.normal_force)
+      throw InputError("Particles/Normal damping", m.normal_damping,
+                       "a damping defined for Particles/Normal force = " + m.normal_force +
+                         " (" + m.normal_damping + " is defined for " + needed + ")");
+  }
+
+  void ContactLaw::compute(ContactBatch &b, const double dt) const
+  {
+    double stored = normal_->compute(b);
+    damping_->compute(b);
+
+    // The normal force: elastic part and dashpot along n; the contact cannot pull.
+    const std::size_t n = b.size;
+    const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
+                                   *const __restrict nz = b.nz.data();
+    const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
+                                   *const __restrict vz = b.vz.data();
+    const double *const __restrict fe = b.f_elastic.data(), *const __restrict c = b.damping.data(),
+                                   *const __restrict overlap = b.overlap.data();
+    double *const __restrict fn = b.f_normal.data(), *const __restrict fx = b.fx.data(),
+                  *const __restrict fy = b.fy.data(), *const __restrict fz = b.fz.data();
+    double max_overlap = 0;
+#pragma omp simd reduction(max : max_overlap)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double vn = vx[i] * nx[i] + vy[i] * ny[i] + vz[i] * nz[i];
+        fn[i]           = std::max(0.0, fe[i] - c[i] * vn);
+        fx[i] = fn[i] * nx[i], fy[i] = fn[i] * ny[i], fz[i] = fn[i] * nz[i];
+        max_overlap = std::max(max_overlap, overlap[i]);
+      }
+
+    stored += tangential_->compute(b, dt);
+    b.elastic_energy_J = stored;
+    b.max_overlap_m    = max_overlap;
+  }
+
+  double ContactLaw::contact_time(const double v) const
+  {
+    return normal_->contact_time(v);
+  }
+
+  // The explicit (leapfrog) step is stable below 2/omega (sqrt(1+zeta^2) - zeta) for an
+  // oscillator of frequency omega and damping ratio zeta. The stiffest moment of an impact
+  // at speed v is its largest overlap: there the normal mode has the normal stiffness and
+  // mass m*, the tangential mode the tangential stiffness and mass 2/7 m* (the contact
+  // point of a sphere that also rolls), both with the normal dashpot. The smaller limit.
+  double ContactLaw::stable_time_step(const double v) const
+  {
+    const double m       = pair_.effective_mass_kg;
+    const double delta   = normal_->peak_overlap(v);
+    const double damping = damping_->coefficient(delta);
+    auto         limit   = [&](const double stiffness, const double mass) {
+      const double omega = std::sqrt(stiffness / mass);
+      const double zeta  = damping / (2.0 * std::sqrt(stiffness * mass));
+      return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
+    };
+    const double normal     = limit(normal_->stiffness(delta), m);
+    const double tangential = tangential_->stiffness(delta);
+    return tangential > 0 ? std::min(normal, limit(tangential, 2.0 / 7.0 * m)) : normal;
+  }
+} // namespace graindamp

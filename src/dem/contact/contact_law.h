@@ -1,0 +1,45 @@
+// A contact law: how two touching bodies push on each other, composed at run time of a
+// normal force, a normal damping and a tangential force chosen by name (contact_parts.h),
+// each with the coefficients the scene gave it (ContactModel, contact_model.h) for the
+// pair type of the law (ContactPairProperties::pair_type).
+//
+// The DEM finds the touching pairs and gathers their kinematics into a ContactBatch; the
+// law turns the batch into forces in one call: each part runs one short loop over the
+// contacts, and between them the law assembles the normal force
+//     F_n = max(0, F(delta) - c(delta) d(delta)/dt)   (a contact cannot pull).
+#pragma once
+
+#include "src/dem/contact/contact_batch.h"
+#include "src/dem/contact/contact_model.h"
+#include "src/dem/contact/contact_parts.h"
+
+#include <memory>
+#include <string>
+
+namespace graindamp
+{
+  class ContactLaw
+  {
+  public:
+    // The chosen parts for one pair type, each with its coefficients of that pair type.
+    // Unknown or incompatible names are input errors of their parameter.
+    ContactLaw(const ContactModel &model, const ContactPairProperties &pair);
+
+    // Forces and history for every contact of the batch over a step dt.
+    void compute(ContactBatch &batch, double dt) const;
+    // Duration of an elastic binary impact at normal speed v (s).
+    double contact_time(double impact_speed_m_s) const;
+    // Largest stable explicit step for an impact at speed v (s).
+    double stable_time_step(double impact_speed_m_s) const;
+    // The damping coefficient in use (after any restitution conversion), and the
+    // restitution of a binary impact that it gives.
+    double damping_coefficient() const { return damping_->damping_coefficient(); }
+    double restitution() const { return damping_->restitution(); }
+
+  private:
+    ContactPairProperties            pair_;
+    std::unique_ptr<NormalForce>     normal_;
+    std::unique_ptr<NormalDamping>   damping_;
+    std::unique_ptr<TangentialForce> tangential_;
+  };
+} // namespace graindamp

@@ -1,0 +1,99 @@
+// The three parts of a contact law, each a family of small classes chosen by name
+// (Particles/Normal force, Particles/Normal damping, Particles/Tangential force) and
+// composed at run time by ContactLaw, as LAMMPS's granular sub-models are. Each part
+// works on a whole ContactBatch in one call (a short, vectorisable loop over the
+// contacts). A new model is a new file that registers itself in one line.
+//
+// A part class has
+//   - a nested `Coefficients` struct: its parameters (defaults as member initialisers),
+//     with static declare_parameters / parse_parameters of its own subsection
+//     (Particles/<Subsection>); NoCoefficients for a part without any;
+//   - a constructor (const Coefficients &, const ContactPairProperties &): the part for one
+//     pair type, which takes the coefficients of that pair type.
+// and registers with
+//   GRAINDAMP_REGISTER_CONTACT_PART(TangentialForceRegistry, MindlinTangentialForce,
+//                                   "mindlin", "Mindlin", "description")
+#pragma once
+
+#include "src/base/registry.h"
+#include "src/dem/contact/contact_batch.h"
+#include "src/dem/contact/contact_model.h"
+
+#include <any>
+#include <memory>
+#include <string>
+
+namespace graindamp
+{
+  // The conservative normal force F(delta).
+  class NormalForce
+  {
+  public:
+    virtual ~NormalForce() = default;
+    // f_elastic and root_overlap of every contact; returns the elastic energy stored (J),
+    // the potential whose derivative f_elastic is.
+    virtual double compute(ContactBatch &batch) const = 0;
+    // dF/d(delta) at an overlap (N/m).
+    virtual double stiffness(double overlap_m) const = 0;
+    // Largest overlap and duration of an elastic binary impact at normal speed v.
+    virtual double peak_overlap(double impact_speed_m_s) const = 0;
+    virtual double contact_time(double impact_speed_m_s) const = 0;
+  };
+
+  // The normal dashpot: F_d = -c(delta) d(delta)/dt.
+  class NormalDamping
+  {
+  public:
+    virtual ~NormalDamping() = default;
+    // The coefficient c (N s/m) of every contact, into batch.damping.
+    virtual void compute(ContactBatch &batch) const = 0;
+    virtual double coefficient(double overlap_m) const = 0;
+    // The normal force this damping is defined for ("" = any).
+    virtual std::string requires_normal_force() const { return ""; }
+    // Its dimensionless coefficient alpha, and the restitution of a binary impact with it.
+    virtual double damping_coefficient() const = 0;
+    virtual double restitution() const = 0;
+  };
+
+  // The tangential force, with its history and the Coulomb limit on batch.f_normal.
+  class TangentialForce
+  {
+  public:
+    virtual ~TangentialForce() = default;
+    // Adds the tangential force to batch.fx, fy, fz and updates the history; returns the
+    // elastic energy the tangential springs store (J).
+    virtual double compute(ContactBatch &batch, double dt) const = 0;
+    // Stiffness of the tangential spring at an overlap (N/m; 0 = no spring).
+    virtual double stiffness(double overlap_m) const = 0;
+  };
+
+  // The coefficients of a part that has none (and no subsection).
+  struct NoCoefficients
+  {
+    static void           declare_parameters(const ParameterSection &) {}
+    static NoCoefficients parse_parameters(const ParameterSection &) { return {}; }
+  };
+
+  // Each part is built from the ContactModel (its coefficients) and the pair's properties.
+  using NormalForceRegistry =
+    PreparsedPluginRegistry<NormalForce, const ContactModel &, const ContactPairProperties &>;
+  using NormalDampingRegistry =
+    PreparsedPluginRegistry<NormalDamping, const ContactModel &, const ContactPairProperties &>;
+  using TangentialForceRegistry =
+    PreparsedPluginRegistry<TangentialForce, const ContactModel &, const ContactPairProperties &>;
+} // namespace graindamp
+
+// Registers Class in Registry by name; its coefficients live in Particles/<subsection>
+// ("" = none: the part has no parameters).
+#define GRAINDAMP_REGISTER_CONTACT_PART(Registry, Class, name, subsection, description)       \
+  namespace                                                                                   \
+  {                                                                                           \
+    const bool Class##_registered = ::graindamp::Registry::instance().add(                    \
+      {name, subsection, description, &Class::Coefficients::declare_parameters,               \
+       [](const ::graindamp::ParameterSection &own) {                                         \
+         return std::any(Class::Coefficients::parse_parameters(own));                         \
+       },                                                                                     \
+       [](const ::graindamp::ContactModel &model, const ::graindamp::ContactPairProperties &p) { \
+         return std::make_unique<Class>(model.coefficients<Class>(), p);                      \
+       }});                                                                                   \
+  }

@@ -1,0 +1,226 @@
+#include "src/dem/neighbour_list.h"
+
+#include "src/base/binary_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graindamp
+{
+  void NeighbourList::build(const ParticleArrays &p, const double cutoff, const double skin)
+  {
+    const int n = static_cast<int>(p.size());
+    ++builds_;
+    half_skin2_ = 0.25 * skin * skin;
+    x0_ = p.x, y0_ = p.y, z0_ = p.z;
+
+    // Keep the old list to carry the history of persisting pairs over.
+    NeighbourList old;
+    old.start.swap(start), old.partner.swap(partner);
+    old.history.swap(history), old.touching.swap(touching);
+    start.assign(n + 1, 0);
+    if (n == 0)
+      return;
+    size_cells(p, cutoff);
+    sort_into_cells(p);
+    list_pairs(p, cutoff);
+    carry_history(old);
+  }
+
+  void NeighbourList::size_cells(const ParticleArrays &p, const double cutoff)
+  {
+    // Cells over the particles' bounding box, at most ~4 per particle.
+    const int n = static_cast<int>(p.size());
+    for (int d = 0; d < 3; ++d)
+      cells_.lo[d] = std::numeric_limits<double>::max();
+    double hi[3] = {-cells_.lo[0], -cells_.lo[1], -cells_.lo[2]};
+    for (int i = 0; i < n; ++i)
+      {
+        const double c[3] = {p.x[i], p.y[i], p.z[i]};
+        for (int d = 0; d < 3; ++d)
+          cells_.lo[d] = std::min(cells_.lo[d], c[d]), hi[d] = std::max(hi[d], c[d]);
+      }
+    cells_.side = cutoff;
+    auto count_cells = [&] {
+      long total = 1;
+      for (int d = 0; d < 3; ++d)
+        {
+          cells_.dims[d] = std::max(1, static_cast<int>((hi[d] - cells_.lo[d]) / cells_.side) + 1);
+          total *= cells_.dims[d];
+        }
+      return total;
+    };
+    while (count_cells() > 4L * n + 64)
+      cells_.side *= 1.5;
+  }
+
+  void NeighbourList::CellGrid::cell_of(const ParticleArrays &p, const int i, int c[3]) const
+  {
+    const double r[3] = {p.x[i], p.y[i], p.z[i]};
+    for (int d = 0; d < 3; ++d)
+      c[d] = std::min(dims[d] - 1, static_cast<int>((r[d] - lo[d]) / side));
+  }
+
+  void NeighbourList::sort_into_cells(const ParticleArrays &p)
+  {
+    // Counting sort of the particles into cells.
+    const int  n     = static_cast<int>(p.size());
+    const long cells = cells_.count();
+    cell_start_.assign(cells + 1, 0);
+    cell_particles_.resize(n);
+    home_cell_.resize(n);
+    for (int i = 0; i < n; ++i)
+      {
+        int c[3];
+        cells_.cell_of(p, i, c);
+        home_cell_[i] = cells_.index_of(c);
+        ++cell_start_[home_cell_[i] + 1];
+      }
+    for (long c = 0; c < cells; ++c)
+      cell_start_[c + 1] += cell_start_[c];
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i)
+      cell_particles_[fill[home_cell_[i]]++] = i;
+  }
+
+  void NeighbourList::list_pairs(const ParticleArrays &p, const double cutoff)
+  {
+    // Every partner j > i in the 27 cells around i's cell, closer than the cutoff.
+    const int    n = static_cast<int>(p.size());
+    const double cutoff2 = cutoff * cutoff;
+    const int   *dims    = cells_.dims;
+    for (int i = 0; i < n; ++i)
+      {
+        int c[3];
+        cells_.cell_of(p, i, c);
+        const std::size_t row_begin = partner.size();
+        for (int dz = -1; dz <= 1; ++dz)
+          for (int dy = -1; dy <= 1; ++dy)
+            for (int dx = -1; dx <= 1; ++dx)
+              {
+                const int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+                if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] ||
+                    nc[1] >= dims[1] || nc[2] >= dims[2])
+                  continue;
+                const long k = cells_.index_of(nc);
+                for (int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
+                  {
+                    const int j = cell_particles_[s];
+                    if (j <= i)
+                      continue;
+                    const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j],
+                                 ddz = p.z[i] - p.z[j];
+                    if (ddx * ddx + ddy * ddy + ddz * ddz < cutoff2)
+                      partner.push_back(j);
+                  }
+              }
+        // Ascending partners make the list independent of the cell layout.
+        std::sort(partner.begin() + row_begin, partner.end());
+        start[i + 1] = static_cast<int>(partner.size());
+      }
+  }
+
+  void NeighbourList::carry_history(const NeighbourList &old)
+  {
+    // Both lists have ascending partners per particle: merge each row.
+    history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
+    touching.assign(partner.size(), 0);
+    const int n = static_cast<int>(start.size()) - 1;
+    if (old.start.size() != start.size())
+      return;
+    for (int i = 0; i < n; ++i)
+      {
+        int o = old.start[i];
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          {
+            while (o < old.start[i + 1] && old.partner[o] < partner[s])
+              ++o;
+            if (o < old.start[i + 1] && old.partner[o] == partner[s])
+              history[s] = old.history[o], touching[s] = old.touching[o];
+          }
+      }
+  }
+
+  void NeighbourList::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "neighbours");
+    binary::write_vector(out, start);
+    binary::write_vector(out, partner);
+    binary::write_vector(out, history);
+    binary::write_vector(out, touching);
+    binary::write_vector(out, x0_);
+    binary::write_vector(out, y0_);
+    binary::write_vector(out, z0_);
+    binary::write(out, half_skin2_);
+    binary::write(out, builds_);
+  }
+
+  void NeighbourList::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "neighbours");
+    binary::read_vector(in, start);
+    binary::read_vector(in, partner);
+    binary::read_vector(in, history);
+    binary::read_vector(in, touching);
+    binary::read_vector(in, x0_);
+    binary::read_vector(in, y0_);
+    binary::read_vector(in, z0_);
+    half_skin2_ = binary::read<double>(in);
+    builds_     = binary::read<long>(in);
+  }
+
+  void NeighbourList::renumber(const std::vector<int> &new_index)
+  {
+    std::vector<int>            new_start{0}, new_partner;
+    std::vector<ContactHistory> new_history;
+    std::vector<unsigned char>  new_touching;
+    for (std::size_t i = 0; i + 1 < start.size(); ++i)
+      {
+        if (new_index[i] < 0)
+          continue;
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          if (new_index[partner[s]] >= 0)
+            {
+              new_partner.push_back(new_index[partner[s]]);
+              new_history.push_back(history[s]);
+              new_touching.push_back(touching[s]);
+            }
+        new_start.push_back(static_cast<int>(new_partner.size()));
+      }
+    start   = std::move(new_start);
+    partner = std::move(new_partner);
+    history  = std::move(new_history);
+    touching = std::move(new_touching);
+    x0_.clear(); // forces the next build
+  }
+
+  bool NeighbourList::needs_rebuild(const ParticleArrays &p) const
+  {
+    const std::size_t n = p.size();
+    if (x0_.size() != n)
+      return true;
+    double max2 = 0;
+#pragma omp simd reduction(max : max2)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+        max2 = std::max(max2, dx * dx + dy * dy + dz * dz);
+      }
+    return max2 > half_skin2_;
+  }
+
+  std::vector<std::array<int, 2>> all_pairs_within(const ParticleArrays &p, const double cutoff)
+  {
+    std::vector<std::array<int, 2>> pairs;
+    const int                       n = static_cast<int>(p.size());
+    for (int i = 0; i < n; ++i)
+      for (int j = i + 1; j < n; ++j)
+        {
+          const double dx = p.x[i] - p.x[j], dy = p.y[i] - p.y[j], dz = p.z[i] - p.z[j];
+          if (dx * dx + dy * dy + dz * dz < cutoff * cutoff)
+            pairs.push_back({i, j});
+        }
+    return pairs;
+  }
+} // namespace graindamp

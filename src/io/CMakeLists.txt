@@ -1,0 +1,7 @@
+# io: what a run writes. CSV tables (read and written), JSON, spectra (accelerance), the
+# results folder and its plots (plot_results.py, run with the Python that has matplotlib).
+target_sources(graindamp_core PRIVATE
+  csv_table.cc
+  json_writer.cc
+  results_writer.cc
+  spectra.cc)

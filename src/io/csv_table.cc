@@ -1,0 +1,70 @@
+#include "src/io/csv_table.h"
+
+#include "src/base/errors.h"
+#include "src/base/text.h"
+
+#include <filesystem>
+#include <fstream>
+
+namespace graindamp
+{
+  std::string resolve_path(const std::string &path, const std::string &folder)
+  {
+    const std::filesystem::path p(path);
+    if (p.is_absolute() || folder.empty())
+      return path;
+    const std::filesystem::path in_folder = std::filesystem::path(folder) / p;
+    return std::filesystem::exists(in_folder) ? in_folder.string() : path;
+  }
+
+  CsvTable read_csv_table(const std::string              &path,
+                          const std::string              &folder,
+                          const std::string              &parameter,
+                          const std::vector<std::string> &names)
+  {
+    std::string header;
+    for (const auto &n : names)
+      header += (header.empty() ? "" : ",") + n;
+    const std::string accepted = "a readable CSV file with columns " + header;
+    const std::string file     = resolve_path(path, folder);
+    std::ifstream     input(file);
+    if (!input)
+      throw InputError(parameter, path, accepted + " (no such file" +
+                                          (folder.empty() ? "" : " here or in " + folder) + ")");
+
+    CsvTable    table;
+    auto       &columns = table.columns();
+    columns.assign(names.size(), {});
+    std::string line;
+    int         line_number = 0;
+    while (std::getline(input, line))
+      {
+        ++line_number;
+        if (trim(line).empty() || trim(line)[0] == '#')
+          continue;
+        const auto fields = split(line, ',');
+        std::vector<double> values(fields.size());
+        bool                numeric = fields.size() == names.size();
+        for (std::size_t k = 0; k < fields.size() && numeric; ++k)
+          numeric = parse_double(fields[k], values[k]);
+        if (!numeric && line_number == 1 && fields.size() == names.size())
+          {
+            for (std::size_t k = 0; k < names.size(); ++k)
+              if (fields[k] != names[k])
+                throw InputError(parameter, path,
+                                 accepted + " (line 1 names '" + fields[k] + "' where '" +
+                                   names[k] + "' is expected)");
+            continue;
+          }
+        if (!numeric)
+          throw InputError(parameter, path,
+                           accepted + " (line " + std::to_string(line_number) + " is '" +
+                             trim(line) + "')");
+        for (std::size_t k = 0; k < names.size(); ++k)
+          columns[k].push_back(values[k]);
+      }
+    if (table.rows() == 0)
+      throw InputError(parameter, path, accepted + " (it has no data rows)");
+    return table;
+  }
+} // namespace graindamp

@@ -1,0 +1,304 @@
+#include "src/io/results_writer.h"
+
+#include "src/io/json_writer.h"
+#include "src/base/text.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace graindamp
+{
+  namespace
+  {
+    std::ofstream open_for_writing(const std::string &path)
+    {
+      std::ofstream out(path);
+      if (!out)
+        throw std::runtime_error("cannot write " + path);
+      return out;
+    }
+
+    void put(std::ostream &out, const double x, const char separator)
+    {
+      char buffer[32];
+      std::snprintf(buffer, sizeof(buffer), "%.10g%c", x, separator);
+      out << buffer;
+    }
+
+    std::string shell_quote(const std::string &s)
+    {
+      std::string q = "'";
+      for (const char c : s)
+        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+      return q + "'";
+    }
+  } // namespace
+
+  void write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
+  {
+    for (std::size_t i = 0; i < p.size(); ++i)
+      {
+        put(out, t, ',');
+        out << p.id[i] << ',';
+        for (const double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i]})
+          put(out, v, ',');
+        put(out, p.wz[i], '\n');
+      }
+  }
+
+  void write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
+  {
+    std::ofstream out = open_for_writing(path);
+    out << "time_s,force_N";
+    for (const auto &s : sensors)
+      out << ',' << s.name << "_w_m," << s.name << "_v_m_s," << s.name << "_a_m_s2";
+    out << '\n';
+    for (std::size_t n = 0; n < r.sample_time_s.size(); ++n)
+      {
+        put(out, r.sample_time_s[n], ',');
+        put(out, r.sample_force_N[n], sensors.empty() ? '\n' : ',');
+        for (std::size_t k = 0; k < sensors.size(); ++k)
+          {
+            const ResponseSample &x = r.samples[k][n];
+            put(out, x.displacement_m, ',');
+            put(out, x.velocity_m_s, ',');
+            put(out, x.acceleration_m_s2, k + 1 == sensors.size() ? '\n' : ',');
+          }
+      }
+  }
+
+  void write_accelerance(const std::string &path, const Accelerance &a, const std::vector<Sensor> &sensors)
+  {
+    std::ofstream out = open_for_writing(path);
+    out << "frequency_Hz";
+    for (const auto &s : sensors)
+      out << ',' << s.name << "_mag_m_s2_N," << s.name << "_dB," << s.name << "_phase_rad";
+    out << '\n';
+    for (std::size_t k = 0; k < a.frequency_Hz.size(); ++k)
+      {
+        put(out, a.frequency_Hz[k], sensors.empty() ? '\n' : ',');
+        for (std::size_t s = 0; s < sensors.size(); ++s)
+          {
+            const auto h = a.accelerance[s][k];
+            put(out, std::abs(h), ',');
+            put(out, decibels(h), ',');
+            put(out, std::arg(h), s + 1 == sensors.size() ? '\n' : ',');
+          }
+      }
+  }
+
+  void write_parameters(JsonWriter &json, const ParameterSet &parameters)
+  {
+    // Paths come grouped by section (declaration order); open and close objects as the
+    // section path changes.
+    std::vector<std::string> open;
+    json.begin_object();
+    for (const auto &[path, value] : parameters.values())
+      {
+        std::vector<std::string> parts = split(path, '/');
+        const std::string        name  = parts.back();
+        parts.pop_back();
+        std::size_t common = 0;
+        while (common < open.size() && common < parts.size() && open[common] == parts[common])
+          ++common;
+        while (open.size() > common)
+          json.end_object(), open.pop_back();
+        while (open.size() < parts.size())
+          {
+            json.key(parts[open.size()]).begin_object();
+            open.push_back(parts[open.size()]);
+          }
+        double number;
+        if (parse_double(value, number))
+          json.field(name, number);
+        else
+          json.field(name, value);
+      }
+    while (!open.empty())
+      json.end_object(), open.pop_back();
+    json.end_object();
+  }
+
+  namespace
+  {
+    void write_time_step(JsonWriter &json, const TimeStepChoice &c)
+    {
+      json.field("time_step_s", c.time_step_s);
+      json.field("plate_time_step_s", c.plate_step_s);
+      json.field("substeps", c.substeps);
+      json.key("time_step_limits").begin_object();
+      json.field("limited_by", c.limited_by);
+      json.field("plate_limited_by", c.plate_limited_by);
+      json.field("largest_impact_speed_m_s", c.impact_speed_m_s);
+      json.field("contact_time_s", c.contact_time_s);
+      json.field("contact_stable_step_s", c.dem_stable_step_s);
+      json.field("plate_stable_step_s", c.plate_stable_step_s);
+      json.field("plate_preferred_step_s", c.plate_preferred_step_s);
+      json.field("band_step_s", c.band_step_s);
+      json.end_object();
+    }
+
+    void write_contacts(JsonWriter &json, const RunResult &r)
+    {
+      json.key("contacts").begin_object();
+      const double steps = std::max<double>(1, r.contacts.steps);
+      json.field("particle_particle_mean", r.contacts.particle_particle / steps);
+      json.field("particle_wall_mean", r.contacts.particle_wall / steps);
+      json.field("particle_plate_mean", r.contacts.particle_plate / steps);
+      json.field("particle_particle_max", r.contacts.max_particle_particle);
+      json.field("particle_wall_max", r.contacts.max_particle_wall);
+      json.field("particle_plate_max", r.contacts.max_particle_plate);
+      json.field("max_overlap_m", r.contacts.max_overlap_m);
+      json.field("max_approach_speed_m_s", r.contacts.max_approach_speed_m_s);
+      if (r.facts.has_particles)
+        {
+          json.field("max_overlap_over_radius", r.contacts.max_overlap_m / r.facts.particle_radius_m);
+          json.field("damping_coefficient_particle_particle", r.facts.damping_coefficient_pp);
+          json.field("damping_coefficient_particle_boundary", r.facts.damping_coefficient_pb);
+          json.field("restitution_particle_particle", r.facts.restitution_pp);
+          json.field("restitution_particle_boundary", r.facts.restitution_pb);
+          json.field("neighbour_list_builds", r.facts.neighbour_list_builds);
+        }
+      json.end_object();
+    }
+
+    void write_energy(JsonWriter &json, const EnergyBalance &e)
+    {
+      json.key("energy").begin_object();
+      json.field("input_J", e.input_J());
+      json.field("excitation_work_J", e.excitation_work_J);
+      json.field("supplied_by_floor_J", e.supplied_J);
+      json.field("stored_J", e.stored_change_J());
+      json.field("stored_at_start_J", e.stored_start_J);
+      json.field("stored_at_end_J", e.stored_end_J);
+      json.field("dissipated_J", e.dissipated_J());
+      json.field("dissipated_plate_J", e.dissipated_plate_J);
+      json.field("dissipated_particles_J", e.dissipated_particles_J);
+      json.field("lost_J", e.lost_J);
+      json.field("coupling_defect_J", e.coupling_defect_J);
+      json.field("balance_error", e.balance_error());
+      json.field("note", "from t = 0: input = stored (change) + dissipated + lost + coupling defect, "
+                         "up to balance_error");
+      json.end_object();
+    }
+
+    void write_timings(JsonWriter &json, const RunResult &r)
+    {
+      json.key("timings_s").begin_object();
+      json.field("plate", r.timings.plate_s);
+      json.field("dem", r.timings.dem_s);
+      json.field("coupling", r.timings.coupling_s);
+      json.field("output", r.timings.output_s);
+      if (r.facts.has_particles)
+        {
+          json.field("dem_neighbour_search", r.timings.dem_parts.neighbour_s);
+          json.field("dem_contacts", r.timings.dem_parts.contacts_s);
+          json.field("dem_integration", r.timings.dem_parts.integration_s);
+        }
+      json.field("note", "after settling (t >= 0); dem_* split the dem time");
+      json.end_object();
+    }
+
+    void write_run_counts(JsonWriter &json, const Scene &scene, const RunResult &r)
+    {
+      json.field("steps", r.steps);
+      json.field("wall_time_s", r.wall_time_s);
+      json.field("steps_per_second", r.wall_time_s > 0 ? r.steps / r.wall_time_s : 0.0);
+      json.field("settle_steps", r.settle_steps);
+      json.field("settle_wall_time_s", r.settle_wall_time_s);
+      json.key("settling").begin_object();
+      const double damping = r.settle_steps > 0 ? scene.simulation.settling_damping_1_s : 0.0;
+      json.field("time_s", r.settle_steps * r.time_step.plate_step_s);
+      json.field("particle_drag_1_s", damping);
+      json.field("plate_mass_damping_1_s", damping);
+      json.field("note", "extra damping acts only before t = 0");
+      json.end_object();
+      json.field("particles", r.particles);
+      json.field("particles_lost", r.particles_lost);
+    }
+  } // namespace
+
+  void write_summary(const std::string &path, const Scene &scene, const RunResult &r,
+                     const PlateModel &backend)
+  {
+    std::ofstream out = open_for_writing(path);
+    JsonWriter    json(out);
+    json.begin_object();
+    json.field("scene_name", scene.name);
+    json.field("status", r.status);
+    json.field("message", r.message);
+    json.field("backend", r.facts.backend);
+    // The backend's own facts (fdtd: grid_nx, grid_ny, grid_spacing_m, stable_time_step_s, ...).
+    backend.describe(json);
+    json.field("excitation", r.facts.excitation_status);
+    json.field("frequency_band_Hz", scene.simulation.frequency_band_Hz);
+    write_time_step(json, r.time_step);
+    write_run_counts(json, scene, r);
+    write_contacts(json, r);
+    write_energy(json, r.energy);
+    write_timings(json, r);
+    json.key("sensors").begin_array();
+    for (const auto &s : scene.sensors)
+      {
+        json.begin_object();
+        json.field("name", s.name).field("x_m", s.position.x_m).field("y_m", s.position.y_m);
+        json.end_object();
+      }
+    json.end_array();
+    json.key("scene");
+    write_parameters(json, *scene.parameters);
+    json.end_object();
+  }
+
+  bool draw_plots(const std::string &folder, const std::string &title)
+  {
+    const std::string python = GRAINDAMP_PYTHON;
+    const std::string script = std::string(GRAINDAMP_SOURCE_DIR) + "/src/io/plot_results.py";
+    if (python.empty())
+      {
+        std::cerr << "graindamp: no Python with matplotlib was found at configure time; "
+                     "skipping plots\n";
+        return false;
+      }
+    const std::string command =
+      shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(folder) + " " + shell_quote(title);
+    if (std::system(command.c_str()) != 0)
+      {
+        std::cerr << "graindamp: plotting failed (" << command << ")\n";
+        return false;
+      }
+    return true;
+  }
+
+  void write_results(const std::string &folder, const Scene &scene, const RunResult &result,
+                     const PlateModel &backend)
+  {
+    std::filesystem::create_directories(folder);
+    write_timeseries(folder + "/timeseries.csv", result.record, scene.sensors);
+    // The accelerance A/F needs a force: none without an applied excitation.
+    const bool excited = result.facts.excitation_applied;
+    std::filesystem::remove(folder + "/accelerance.csv");
+    std::filesystem::remove(folder + "/accelerance.png");
+    if (excited)
+      {
+        const Accelerance accelerance =
+          compute_accelerance(result.record.force_N, result.record.acceleration_m_s2, result.record.dt_s,
+                              scene.output.exponential_window_s, scene.maximum_output_frequency_Hz());
+        write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
+      }
+    write_summary(folder + "/summary.json", scene, result, backend);
+    if (scene.output.plots)
+      {
+        std::string title = scene.name + ": " + result.facts.backend + ", " +
+                            std::to_string(result.particles) + " particles";
+        if (excited)
+          title += ", " + scene.excitation.shape() + " " +
+                   format_number(scene.excitation.peak_force_N()) + " N";
+        draw_plots(folder, title);
+      }
+  }
+} // namespace graindamp

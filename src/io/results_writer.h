@@ -1,0 +1,36 @@
+// The results folder of a run:
+//   timeseries.csv   time_s,force_N, then NAME_w_m,NAME_v_m_s,NAME_a_m_s2 per sensor
+//   accelerance.csv  frequency_Hz, then NAME_mag_m_s2_N,NAME_dB,NAME_phase_rad per sensor
+//   particles.csv    time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s
+//   summary.json     backend, steps, timings, contacts, energy balance, the parsed scene
+//   accelerance.png, acceleration.png (matplotlib)
+#pragma once
+
+#include "src/base/parameters.h"
+#include "src/coupling/run_result.h"
+#include "src/dem/particle_arrays.h"
+#include "src/coupling/scene.h"
+#include "src/io/spectra.h"
+
+#include <ostream>
+#include <string>
+
+namespace graindamp
+{
+  void write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
+  void write_timeseries(const std::string &path, const RunRecord &record,
+                        const std::vector<Sensor> &sensors);
+  void write_accelerance(const std::string &path, const Accelerance &accelerance,
+                         const std::vector<Sensor> &sensors);
+  // `backend` gives its own facts (describe()).
+  void write_summary(const std::string &path, const Scene &scene, const RunResult &result,
+                     const PlateModel &backend);
+  // Every parameter as nested JSON objects (numbers as numbers).
+  void write_parameters(class JsonWriter &json, const ParameterSet &parameters);
+  // Runs src/plot_results.py; false (with a note on stderr) if it cannot.
+  bool draw_plots(const std::string &folder, const std::string &title);
+
+  // All of the above into `folder`.
+  void write_results(const std::string &folder, const Scene &scene, const RunResult &result,
+                     const PlateModel &backend);
+} // namespace graindamp

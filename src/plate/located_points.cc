@@ -1,0 +1,60 @@
+#include "src/plate/located_points.h"
+
+#include <algorithm>
+
+namespace graindamp
+{
+  void LocatedPoints::reset(const int indices_per_point, const int values_per_point)
+  {
+    if (indices_per_point != indices_per_point_ || values_per_point != values_per_point_)
+      {
+        points_.clear(), on_plate_.clear(), index_data_.clear(), value_data_.clear();
+        indices_per_point_ = indices_per_point;
+        values_per_point_  = values_per_point;
+      }
+    size_ = 0;
+  }
+
+  void LocatedPoints::grow()
+  {
+    const std::size_t room = std::max<std::size_t>(16, 2 * points_.size());
+    points_.resize(room);
+    on_plate_.resize(room);
+    index_data_.resize(room * indices_per_point_);
+    value_data_.resize(room * values_per_point_);
+  }
+
+  std::size_t LocatedPoints::append(const SurfacePoint &point, const bool on_plate)
+  {
+    const std::size_t k = size_++;
+    if (k == points_.size())
+      grow();
+    points_[k]   = point;
+    on_plate_[k] = on_plate ? 1 : 0;
+    return k;
+  }
+
+  void LocatedPoints::append_copy(const LocatedPoints &other, const std::size_t k)
+  {
+    const std::size_t q = append(other.point(k), other.on_plate(k));
+    std::copy_n(other.indices(k), indices_per_point_, indices(q));
+    std::copy_n(other.values(k), values_per_point_, values(q));
+  }
+
+  void PlateLoads::clear()
+  {
+    where_.reset(where_.indices_per_point(), where_.values_per_point());
+    force_.clear();
+    source_.clear();
+  }
+
+  void PlateLoads::add(const LocatedPoints &at, const std::size_t k, const double force_N,
+                       const LoadSource source)
+  {
+    if (where_.size() == 0)
+      where_.reset(at.indices_per_point(), at.values_per_point());
+    where_.append_copy(at, k);
+    force_.push_back(force_N);
+    source_.push_back(source);
+  }
+} // namespace graindamp

@@ -1,0 +1,87 @@
+// Points of the plate's plane located once, and loads at located points.
+//
+// Finding where a point lies (a grid cell and its interpolation weights, a finite element
+// and its reference coordinates, the mode shapes' values there) is the expensive part of
+// reading or loading a plate at a point. A backend's PlateModel::locate() does it once per
+// step for a set of points and stores the result here; surface(), response() and the
+// loads then reuse it. The contents are the backend's own: per point a flag (on the plate
+// or not), `indices_per_point` integers and `values_per_point` reals, in flat arrays (a
+// struct of arrays, no allocation once the arrays have grown).
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace graindamp
+{
+  struct SurfacePoint
+  {
+    double x_m, y_m;
+  };
+
+  class LocatedPoints
+  {
+  public:
+    // Empties the set and fixes the layout of the backend's data per point.
+    void reset(int indices_per_point, int values_per_point);
+    // Appends a point; returns its position k. The backend then fills index(k, .) and
+    // value(k, .) (or leaves it off the plate).
+    std::size_t append(const SurfacePoint &point, bool on_plate);
+    // Appends point k of `other` (same layout), with its located data.
+    void append_copy(const LocatedPoints &other, std::size_t k);
+
+    std::size_t         size() const { return size_; }
+    const SurfacePoint &point(const std::size_t k) const { return points_[k]; }
+    bool                on_plate(const std::size_t k) const { return on_plate_[k] != 0; }
+    int                 indices_per_point() const { return indices_per_point_; }
+    int                 values_per_point() const { return values_per_point_; }
+
+    int       *indices(const std::size_t k) { return index_data_.data() + k * indices_per_point_; }
+    const int *indices(const std::size_t k) const
+    {
+      return index_data_.data() + k * indices_per_point_;
+    }
+    double       *values(const std::size_t k) { return value_data_.data() + k * values_per_point_; }
+    const double *values(const std::size_t k) const
+    {
+      return value_data_.data() + k * values_per_point_;
+    }
+
+  private:
+    void grow(); // doubles the room, keeping the contents
+
+    int                        indices_per_point_ = 0, values_per_point_ = 0;
+    std::size_t                size_ = 0; // the arrays hold room for more: they never shrink
+    std::vector<SurfacePoint>  points_;
+    std::vector<unsigned char> on_plate_;
+    std::vector<int>           index_data_;
+    std::vector<double>        value_data_;
+  };
+
+  // Who applies a load: a contact of the DEM or the hammer (the backend reports the
+  // hammer's work apart from the contacts').
+  enum class LoadSource : unsigned char
+  {
+    contact,
+    hammer
+  };
+
+  // Vertical point loads (N, +z up) on the plate over one plate step, at located points.
+  class PlateLoads
+  {
+  public:
+    void clear();
+    // A load at point k of `at` (located by this plate).
+    void add(const LocatedPoints &at, std::size_t k, double force_N, LoadSource source);
+
+    std::size_t          size() const { return force_.size(); }
+    const LocatedPoints &where() const { return where_; }
+    double               force_N(const std::size_t k) const { return force_[k]; }
+    LoadSource           source(const std::size_t k) const { return source_[k]; }
+
+  private:
+    LocatedPoints           where_;
+    std::vector<double>     force_;
+    std::vector<LoadSource> source_;
+  };
+} // namespace graindamp

@@ -1,0 +1,48 @@
+#include "src/plate/plate_description.h"
+
+#include <cmath>
+
+namespace graindamp
+{
+  double PlateDescription::flexural_rigidity_N_m() const
+  {
+    return youngs_modulus_Pa * std::pow(thickness_m, 3) /
+           (12.0 * (1.0 - poissons_ratio * poissons_ratio));
+  }
+
+  void PlateDescription::declare_parameters(const ParameterSection &s)
+  {
+    s.declare("Length x", "0.5", ValueSpec::positive("m", 100), "Plate side along x.");
+    s.declare("Length y", "0.5", ValueSpec::positive("m", 100), "Plate side along y.");
+    s.declare("Thickness", "0.01", ValueSpec::positive("m", 1), "Plate thickness h.");
+    s.declare("Young's modulus", "4.97e9", ValueSpec::positive("Pa"), "Plate Young's modulus E.");
+    s.declare("Density", "1150", ValueSpec::positive("kg/m^3"), "Plate density rho.");
+    s.declare("Poisson's ratio", "0.388", ValueSpec::real(-1, 0.5, "", true, true),
+              "Plate Poisson's ratio nu.");
+    s.declare("Mass damping", "0", ValueSpec::non_negative("1/s"),
+              "Mass-proportional loss mu of the paper's Eq. (1): rho h mu dw/dt.");
+    s.declare("Stiffness damping", "0", ValueSpec::non_negative("s", 1),
+              "Stiffness-proportional loss xi of the paper's Eq. (1): xi D d/dt del^4 w, on the "
+              "bending stiffness alone (the corner springs have their own dashpots).");
+    s.declare("Corner spring stiffness", "0", ValueSpec::non_negative("N/m"),
+              "Vertical spring under each of the four corners; 0 = free corners.");
+    s.declare("Corner spring damping", "0", ValueSpec::non_negative("N s/m"),
+              "Vertical dashpot beside each corner spring.");
+  }
+
+  PlateDescription PlateDescription::parse_parameters(const ParameterSection &s)
+  {
+    PlateDescription p;
+    p.length_x_m           = s.get_double("Length x");
+    p.length_y_m           = s.get_double("Length y");
+    p.thickness_m          = s.get_double("Thickness");
+    p.youngs_modulus_Pa    = s.get_double("Young's modulus");
+    p.density_kg_m3        = s.get_double("Density");
+    p.poissons_ratio       = s.get_double("Poisson's ratio");
+    p.mass_damping_1_s     = s.get_double("Mass damping");
+    p.stiffness_damping_s  = s.get_double("Stiffness damping");
+    p.corner_stiffness_N_m = s.get_double("Corner spring stiffness");
+    p.corner_damping_N_s_m = s.get_double("Corner spring damping");
+    return p;
+  }
+} // namespace graindamp

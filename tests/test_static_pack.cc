@@ -1,0 +1,131 @@
+// A settled pack stays where it settled.
+//
+// The bed of validation/scenes/shaken_bed.prm -- 1000 lead spheres (Table 1, r = 4 mm) on
+// a 10 x 10 x 10 lattice at 10 mm in a 100 x 100 x 100 mm box on the rigid floor -- settles
+// under gravity with the scenes' default settling damping (20 1/s): at least 0.5 s, then
+// until its kinetic energy is below 1e-21 J (a single sphere at 0.8 nm/s) at two checks
+// 0.05 s apart. Then it is left alone for 1 s: no settling damping, the floor at rest,
+// only the contact laws acting. No particle may move more than 1e-9 m over that second.
+//
+// The lattice jitter is the largest, 0.5 of the gap (the scene has 0.1): the stacked
+// columns of a nearly regular lattice topple one by one for a long while, and jittered
+// they collapse within the first second. The step, 5 us, is 1/20 of the lead-lead contact
+// time at the settling impacts (< 0.5 m/s), below the contact's stability limit there.
+//
+// What this guards: a tangential spring whose stored energy changes with the normal
+// overlap without work (the Mindlin stiffness 8 G* sqrt(R* delta) applied to an unchanged
+// displacement) is not passive; the small vibrations of a pack then pump energy into it and
+// the pack never comes to rest (mindlin_tangential_force.h). A slow test: about 45 s.
+#include "src/base/parameters.h"
+#include "src/coupling/coupler.h"
+#include "src/dem/container.h"
+#include "src/dem/dem.h"
+#include "src/dem/particle_arrangement.h"
+#include "src/plate/rigid_floor.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+using namespace graindamp;
+
+namespace
+{
+  // The bed of shaken_bed.prm on its 0.5 x 0.5 m plate.
+  struct Bed
+  {
+    ParticleParameters species;
+    PlateDescription   plate;
+    ContainerGeometry  box;
+
+    Bed()
+    {
+      species.count             = 1000;
+      species.arrangement       = "lattice";
+      species.lattice_spacing_m = 0.01;
+      species.lattice_jitter    = 0.5;
+      const double half = 0.05, cx = 0.5 * plate.length_x_m, cy = 0.5 * plate.length_y_m;
+      box.present = true;
+      box.x_min_m = cx - half, box.x_max_m = cx + half;
+      box.y_min_m = cy - half, box.y_max_m = cy + half;
+      box.height_m = 0.1;
+    }
+  };
+
+  // Steps the DEM on the floor from time t for a duration (s), as the program does.
+  void run(Coupler &coupler, double &t, const double duration_s)
+  {
+    const long steps = std::lround(duration_s / coupler.dem_step_s());
+    for (long n = 0; n < steps; ++n, t += coupler.dem_step_s())
+      coupler.advance(t);
+  }
+
+  double largest_displacement(const ParticleArrays &p, const std::vector<Vec3> &before)
+  {
+    double largest = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      largest = std::max(largest, std::sqrt(std::pow(p.x[i] - before[i].x, 2) +
+                                            std::pow(p.y[i] - before[i].y, 2) +
+                                            std::pow(p.z[i] - before[i].z, 2)));
+    return largest;
+  }
+
+  std::vector<Vec3> positions(const ParticleArrays &p)
+  {
+    std::vector<Vec3> x(p.size());
+    for (std::size_t i = 0; i < p.size(); ++i)
+      x[i] = {p.x[i], p.y[i], p.z[i]};
+    return x;
+  }
+} // namespace
+
+TEST(StaticPack, SlowSettledBedDoesNotCreep)
+{
+  const auto   start = std::chrono::steady_clock::now();
+  const Bed    bed;
+  const double dt = 5e-6;
+  // At rest: a sphere alone with this kinetic energy moves at 0.8 nm/s (a rattler, held by
+  // nothing but the floor, rolls on freely when the drag stops).
+  const double settled_J = 1e-21;
+  ParameterSet parameters;
+  RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
+  RigidFloor   floor(parameters.section("Rigid"), bed.plate);
+  const double E = bed.plate.youngs_modulus_Pa, nu = bed.plate.poissons_ratio;
+  DemModel     dem(bed.species, {E, nu, E / (2 * (1 + nu))}, bed.box, 9.81,
+                   arrange_particles(bed.species, bed.plate, bed.box, ""));
+  ASSERT_LT(dt, std::min(dem.particle_law().stable_time_step(0.5), dem.boundary_law().stable_time_step(0.5)));
+  floor.prepare({dt, {{"run", 0.0, 0, 0.0}}});
+  Coupler coupler(floor, &dem, nullptr, dt, 1);
+
+  // 1. Settle, with the drag, until at rest.
+  double t = 0;
+  dem.set_settling_damping(20);
+  run(coupler, t, 0.5);
+  for (int quiet_checks = 0; quiet_checks < 2 && t < 4.0;)
+    {
+      run(coupler, t, 0.05);
+      quiet_checks = dem.energies().kinetic_J < settled_J ? quiet_checks + 1 : 0;
+    }
+  const double settled_kinetic_J = dem.energies().kinetic_J, settle_s = t;
+  EXPECT_LT(settled_kinetic_J, settled_J) << "the bed did not come to rest in 4 s";
+  dem.set_settling_damping(0);
+
+  // 2. A second alone.
+  const std::vector<Vec3> before = positions(dem.particles());
+  run(coupler, t, 0.5);
+  const double half_way_m = largest_displacement(dem.particles(), before);
+  run(coupler, t, 0.5);
+  const double drift_m = largest_displacement(dem.particles(), before);
+
+  ASSERT_EQ(dem.particles().size(), 1000u) << "no particle was lost";
+  EXPECT_LT(drift_m, 1e-9);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  std::printf("settled in %.2f s to a kinetic energy of %.3g J; largest displacement over the "
+              "quiet second %.3g m (%.3g m after half of it), kinetic energy at its end %.3g J; "
+              "%.1f s\n",
+              settle_s, settled_kinetic_J, drift_m, half_way_m, dem.energies().kinetic_J, seconds);
+}
