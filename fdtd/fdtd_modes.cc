@@ -7,14 +7,17 @@
 
 namespace graindamp
 {
-  PlateModes lowest_modes(const KirchhoffGridOperator &grid, const int count, const double shift,
-                          const double tolerance)
+  PlateModes
+  lowest_modes(const KirchhoffGridOperator &grid,
+               const int                    count,
+               const double                 shift,
+               const double                 tolerance)
   {
-    using ColumnMatrix = Eigen::SparseMatrix<double>;
-    const int    n     = grid.size();
-    const int    block = std::min(n, count + std::max(8, count / 2));
-    ColumnMatrix K     = grid.stiffness();
-    Eigen::VectorXd m  = Eigen::Map<const Eigen::VectorXd>(grid.mass().data(), n);
+    using ColumnMatrix      = Eigen::SparseMatrix<double>;
+    const int       n       = grid.size();
+    const int       block   = std::min(n, count + std::max(8, count / 2));
+    ColumnMatrix    K       = grid.stiffness();
+    Eigen::VectorXd m       = Eigen::Map<const Eigen::VectorXd>(grid.mass().data(), n);
     ColumnMatrix    shifted = K;
     for (int p = 0; p < n; ++p)
       shifted.coeffRef(p, p) += shift * m[p];

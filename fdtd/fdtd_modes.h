@@ -25,6 +25,9 @@ namespace graindamp
 
   // The `count` lowest eigenpairs; `shift` (1/s^2) should lie below the first one sought
   // and be positive.
-  PlateModes lowest_modes(const KirchhoffGridOperator &grid, int count, double shift,
-                          double tolerance = 1e-11);
+  PlateModes
+  lowest_modes(const KirchhoffGridOperator &grid,
+               int                          count,
+               double                       shift,
+               double                       tolerance = 1e-11);
 } // namespace graindamp

@@ -2,8 +2,10 @@
 
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
-#include "src/io/json_writer.h"
 #include "src/base/text.h"
+#include "src/io/json_writer.h"
+
+#include <Eigen/SparseCholesky>
 
 #include <unistd.h>
 
@@ -13,28 +15,30 @@
 #include <limits>
 #include <stdexcept>
 
-#include <Eigen/SparseCholesky>
-
 namespace graindamp
 {
   namespace
   {
     // Cells along a side (at least 4), counted in floating point so that an absurd spacing
     // can be judged before it becomes an int.
-    double interval_count(const double length, const double spacing)
+    double
+    interval_count(const double length, const double spacing)
     {
       return std::max(4.0, std::round(length / spacing));
     }
 
-    int intervals(const double length, const double spacing)
+    int
+    intervals(const double length, const double spacing)
     {
       return static_cast<int>(interval_count(length, spacing));
     }
 
     // K w at one node, w pointing at it, with the 13 coefficients c in the order of
     // FdtdPlate's stencil offsets (di, dj) and the padded row stride s.
-    inline double stencil13(const double *const __restrict c, const double *const __restrict w,
-                            const std::ptrdiff_t s)
+    inline double
+    stencil13(const double *const __restrict c,
+              const double *const __restrict w,
+              const std::ptrdiff_t s)
     {
       return ((c[0] * w[0] + (c[1] * w[-1] + c[2] * w[1])) + (c[3] * w[-s] + c[4] * w[s])) +
              ((c[5] * w[-s - 1] + c[6] * w[-s + 1]) + (c[7] * w[s - 1] + c[8] * w[s + 1])) +
@@ -44,8 +48,15 @@ namespace graindamp
     // The time update of one node (or a vector of nodes), dkw = K w^n - K w^{n-1}:
     //     w^{n+1} = a w^n + b w^{n-1} - g K u^n,   K u^n = K w^n + r dkw.
     template <bool with_xi, class V>
-    inline V next_level(const V kw, const V dkw, const V w, const V wo, const V a, const V b,
-                        const V g, const double r)
+    inline V
+    next_level(const V      kw,
+               const V      dkw,
+               const V      w,
+               const V      wo,
+               const V      a,
+               const V      b,
+               const V      g,
+               const double r)
     {
       V ku = kw;
       if constexpr (with_xi)
@@ -58,7 +69,8 @@ namespace graindamp
     // with l = c / (4k) and x = xi / (2k). Computed from c and xi directly, not from the
     // update's coefficients, so the energy balance checks the update.
     template <bool with_xi, class V>
-    inline V step_loss(const V d, const V dkw, const V l, const double x)
+    inline V
+    step_loss(const V d, const V dkw, const V l, const double x)
     {
       if constexpr (with_xi)
         return d * (l * d + x * dkw);
@@ -71,7 +83,8 @@ namespace graindamp
     : FdtdPlate(plate, feasible_spacing(own, plate))
   {}
 
-  double FdtdPlate::feasible_spacing(const ParameterSection &own, const PlateDescription &plate)
+  double
+  FdtdPlate::feasible_spacing(const ParameterSection &own, const PlateDescription &plate)
   {
     // Set-up and stepping need about 2.6 kB per node (measured at 160 801 nodes: the
     // operator, its assembly and the nodal arrays); refuse a grid that would not fit in half
@@ -83,11 +96,14 @@ namespace graindamp
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     if (memory > 0 && nodes * bytes_per_node > 0.5 * memory)
       {
-        const double smallest = std::sqrt(plate.length_x_m * plate.length_y_m * bytes_per_node / (0.5 * memory));
-        throw InputError(own.path("Grid spacing"), format_display(spacing),
-                         "a spacing of at least " + format_display(smallest) + " m on this machine: " +
-                           format_display(spacing) + " m gives " + format_display(nodes) +
-                           " nodes, about " + format_display(nodes * bytes_per_node / 1e9) +
+        const double smallest =
+          std::sqrt(plate.length_x_m * plate.length_y_m * bytes_per_node / (0.5 * memory));
+        throw InputError(own.path("Grid spacing"),
+                         format_display(spacing),
+                         "a spacing of at least " + format_display(smallest) +
+                           " m on this machine: " + format_display(spacing) + " m gives " +
+                           format_display(nodes) + " nodes, about " +
+                           format_display(nodes * bytes_per_node / 1e9) +
                            " GB, more than half of its " + format_display(memory / 1e9) + " GB");
       }
     return spacing;
@@ -108,10 +124,10 @@ namespace graindamp
           throw std::logic_error("FdtdPlate: an interior row of K is not the standard stencil");
     build_edge_stencils();
     // The stable step of the header: k^2 lambda + 2 xi k lambda_b <= 4.
-    lambda_max_         = grid_.largest_eigenvalue();
-    lambda_bending_max_ = plate.corner_stiffness_N_m > 0
-                            ? grid_.largest_eigenvalue(grid_.bending_stiffness())
-                            : lambda_max_;
+    lambda_max_            = grid_.largest_eigenvalue();
+    lambda_bending_max_    = plate.corner_stiffness_N_m > 0 ?
+                               grid_.largest_eigenvalue(grid_.bending_stiffness()) :
+                               lambda_max_;
     const double xi_lambda = plate.stiffness_damping_s * lambda_bending_max_;
     stable_step_ = (std::sqrt(xi_lambda * xi_lambda + 4 * lambda_max_) - xi_lambda) / lambda_max_;
 
@@ -123,7 +139,8 @@ namespace graindamp
     force_.assign(padded_size_, 0.0);
   }
 
-  void FdtdPlate::build_edge_stencils()
+  void
+  FdtdPlate::build_edge_stencils()
   {
     // K_b: the corner springs enter the update through the nodes' coefficient a.
     const auto &K  = grid_.bending_stiffness();
@@ -133,8 +150,9 @@ namespace graindamp
       std::fill(coefficients, coefficients + terms, 0.0);
       for (KirchhoffGridOperator::SparseMatrix::InnerIterator it(K, grid_.index(i, j)); it; ++it)
         {
-          const int ci = static_cast<int>(it.col()) % width, cj = static_cast<int>(it.col()) / width;
-          int       k  = 0;
+          const int ci = static_cast<int>(it.col()) % width,
+                    cj = static_cast<int>(it.col()) / width;
+          int k        = 0;
           while (k < terms && (ci - i != di[k] || cj - j != dj[k]))
             ++k;
           if (k == terms)
@@ -191,32 +209,39 @@ namespace graindamp
       }
   }
 
-  void FdtdPlate::declare_parameters(const ParameterSection &own)
+  void
+  FdtdPlate::declare_parameters(const ParameterSection &own)
   {
-    own.declare("Grid spacing", "0.005", ValueSpec::positive("m", 1),
+    own.declare("Grid spacing",
+                "0.005",
+                ValueSpec::positive("m", 1),
                 "Node spacing of the FDTD grid (adjusted to divide each side evenly; at least "
                 "4 intervals per side).");
   }
 
-  TimeStepNeeds FdtdPlate::time_step_needs(const double) const
+  TimeStepNeeds
+  FdtdPlate::time_step_needs(const double) const
   {
     TimeStepNeeds needs;
     needs.stable_s = stable_step_;
     return needs;
   }
 
-  void FdtdPlate::prepare(const RunPlan &plan)
+  void
+  FdtdPlate::prepare(const RunPlan &plan)
   {
     plan_ = plan;
     initialize(plan.time_step_s, plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s);
   }
 
-  void FdtdPlate::enter_phase(const std::size_t phase)
+  void
+  FdtdPlate::enter_phase(const std::size_t phase)
   {
     set_settling_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
   }
 
-  void FdtdPlate::initialize(const double dt, const double start_time)
+  void
+  FdtdPlate::initialize(const double dt, const double start_time)
   {
     if (!(dt > 0 && dt <= stable_step_))
       throw std::invalid_argument("FdtdPlate: time step " + format_number(dt) +
@@ -231,21 +256,24 @@ namespace graindamp
     reset_energy_accounts();
   }
 
-  void FdtdPlate::set_settling_damping(const double mass_damping)
+  void
+  FdtdPlate::set_settling_damping(const double mass_damping)
   {
     settling_damping_ = mass_damping;
     update_coefficients();
   }
 
-  void FdtdPlate::update_coefficients()
+  void
+  FdtdPlate::update_coefficients()
   {
     // Per node: (m/k^2 + c/(2k)) w^{n+1} = 2m/k^2 w^n - (m/k^2 - c/(2k)) w^{n-1} + f - K u.
     // The dashpots' telescoped impulse so far, with the old c, before c changes.
     if (!damping_.empty())
       closed_drag_impulse_ -= drag_half_sum() - drag_half_sum_at_start_;
-    const double k  = dt_, mu = plate_.mass_damping_1_s + settling_damping_;
-    const auto  &m  = grid_.mass();
-    damping_.assign(padded_size_, 0.0), coefficient_now_.assign(padded_size_, 0.0), coefficient_before_.assign(padded_size_, 0.0);
+    const double k = dt_, mu = plate_.mass_damping_1_s + settling_damping_;
+    const auto  &m = grid_.mass();
+    damping_.assign(padded_size_, 0.0), coefficient_now_.assign(padded_size_, 0.0),
+      coefficient_before_.assign(padded_size_, 0.0);
     coefficient_force_.assign(padded_size_, 0.0);
     for (int node = 0; node < grid_.size(); ++node)
       damping_[at(node)] = mu * m[node];
@@ -253,27 +281,30 @@ namespace graindamp
       damping_[at(corner)] += plate_.corner_damping_N_s_m;
     for (int node = 0; node < grid_.size(); ++node)
       {
-        const int p = at(node);
+        const int p           = at(node);
         coefficient_force_[p] = 1 / (m[node] / (k * k) + damping_[p] / (2 * k));
-        coefficient_now_[p] = 2 * m[node] / (k * k) * coefficient_force_[p];
-        coefficient_before_[p] = -(m[node] / (k * k) - damping_[p] / (2 * k)) * coefficient_force_[p];
+        coefficient_now_[p]   = 2 * m[node] / (k * k) * coefficient_force_[p];
+        coefficient_before_[p] =
+          -(m[node] / (k * k) - damping_[p] / (2 * k)) * coefficient_force_[p];
       }
     // The corner springs' K_s w^n, which the kernels (K_b) leave out.
     for (const int corner : grid_.corners())
       coefficient_now_[at(corner)] -= coefficient_force_[at(corner)] * plate_.corner_stiffness_N_m;
     drag_half_sum_at_start_ = drag_half_sum();
-    const int centre = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
-    interior_now_ = coefficient_now_[centre], interior_before_ = coefficient_before_[centre], interior_force_ = coefficient_force_[centre];
-    loss_rate_     = 1 / (4 * k);
-    interior_loss_ = damping_[centre] * loss_rate_;
-    xi_loss_       = plate_.stiffness_damping_s / (2 * k);
+    const int centre        = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
+    interior_now_ = coefficient_now_[centre], interior_before_ = coefficient_before_[centre],
+    interior_force_ = coefficient_force_[centre];
+    loss_rate_      = 1 / (4 * k);
+    interior_loss_  = damping_[centre] * loss_rate_;
+    xi_loss_        = plate_.stiffness_damping_s / (2 * k);
   }
 
-  void FdtdPlate::set_displacement(const std::vector<double> &now, const std::vector<double> &before)
+  void
+  FdtdPlate::set_displacement(const std::vector<double> &now, const std::vector<double> &before)
   {
     for (int node = 0; node < grid_.size(); ++node)
       {
-        const int p = at(node);
+        const int p     = at(node);
         (*current_)[p]  = now[node];
         (*previous_)[p] = before[node];
         // w^{n-2} by linear extrapolation, for the velocity estimate of the first step.
@@ -283,13 +314,15 @@ namespace graindamp
     reset_energy_accounts();
   }
 
-  std::vector<double> FdtdPlate::displacement() const
+  std::vector<double>
+  FdtdPlate::displacement() const
   {
     const Eigen::VectorXd w = unpadded(*current_);
     return std::vector<double>(w.data(), w.data() + w.size());
   }
 
-  Eigen::VectorXd FdtdPlate::unpadded(const NodalArray &field) const
+  Eigen::VectorXd
+  FdtdPlate::unpadded(const NodalArray &field) const
   {
     Eigen::VectorXd v(grid_.size());
     for (int node = 0; node < grid_.size(); ++node)
@@ -304,7 +337,8 @@ namespace graindamp
   // costs no extra pass over the grid. No kernel adds the loads: the update is linear in
   // f, and advance() adds g f at the few loaded nodes afterwards.
   template <bool with_xi>
-  void FdtdPlate::update_interior(double *const __restrict next, double &loss)
+  void
+  FdtdPlate::update_interior(double *const __restrict next, double &loss)
   {
     // Rows in pairs (a single row at the end if their number is odd): the two rows share
     // four of the six rows their stencils read, so the pair loads each value once for both.
@@ -319,15 +353,19 @@ namespace graindamp
           update_row_block<with_xi, 1>(j, next, loss);
         for (const int end = j + rows; j < end; ++j)
           for (int e = 0; e < 4; e += 2)
-            update_node_pair<with_xi>(at(edge_columns_[e], j), &column_stencils_[e * terms], next, loss);
+            update_node_pair<with_xi>(at(edge_columns_[e], j),
+                                      &column_stencils_[e * terms],
+                                      next,
+                                      loss);
       }
   }
 
   template <bool with_xi, int rows>
-  void FdtdPlate::update_row_block(const int j, double *const __restrict next, double &loss)
+  void
+  FdtdPlate::update_row_block(const int j, double *const __restrict next, double &loss)
   {
     const int    count = grid_.intervals_x() - 3, stride = stride_, first = at(2, j);
-    const auto  &s     = grid_.stencil();
+    const auto  &s = grid_.stencil();
     const double A = interior_now_, B = interior_before_, G = interior_force_, r = xi_ratio_;
     const double L = interior_loss_, X = xi_loss_;
     const double c0 = s.centre, cx1 = s.x1, cy1 = s.y1, cd = s.diagonal, cx2 = s.x2, cy2 = s.y2;
@@ -335,10 +373,10 @@ namespace graindamp
     const double *__restrict row[rows + 4];
     for (int q = 0; q < rows + 4; ++q)
       row[q] = current_->data() + first + (q - 2) * stride;
-    const double *const __restrict wo  = previous_->data() + first;
-    const double *const __restrict kb  = kw_previous_->data() + first;
-    double *const __restrict       kn  = kw_current_->data() + first;
-    double *const __restrict       out = next + first;
+    const double *const __restrict wo = previous_->data() + first;
+    const double *const __restrict kb = kw_previous_->data() + first;
+    double *const __restrict kn       = kw_current_->data() + first;
+    double *const __restrict out      = next + first;
     double dd = 0, dk = 0;
 #pragma omp simd reduction(+ : dd, dk)
     for (int i = 0; i < count; ++i)
@@ -348,12 +386,12 @@ namespace graindamp
                                          *const __restrict r0 = row[m + 2],
                                          *const __restrict s1 = row[m + 3],
                                          *const __restrict s2 = row[m + 4];
-          const int p = m * stride + i;
+          const int p                                         = m * stride + i;
           // The standard biharmonic row, summed as a balanced tree (short dependency chains).
-          const double kw = (c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1])) +
-                            (cy1 * (n1[i] + s1[i]) +
-                             cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
-                            (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
+          const double kw =
+            (c0 * r0[i] + cx1 * (r0[i - 1] + r0[i + 1])) +
+            (cy1 * (n1[i] + s1[i]) + cd * ((n1[i - 1] + n1[i + 1]) + (s1[i - 1] + s1[i + 1]))) +
+            (cx2 * (r0[i - 2] + r0[i + 2]) + cy2 * (n2[i] + s2[i]));
           const double dkw = with_xi ? kw - kb[p] : 0.0;
           const double wn  = next_level<with_xi>(kw, dkw, r0[i], wo[p], A, B, G, r);
           if constexpr (with_xi)
@@ -368,58 +406,69 @@ namespace graindamp
   }
 
   template <bool with_xi>
-  inline void FdtdPlate::update_node_pair(const int q, const double *const __restrict c,
-                                          double *const __restrict next, double &loss)
+  inline void
+  FdtdPlate::update_node_pair(const int q,
+                              const double *const __restrict c,
+                              double *const __restrict next,
+                              double &loss)
   {
     // Two adjacent nodes as one 2-wide vector (GCC/Clang vector extension; the compiler
     // does not vectorise a loop of two by itself): stencil13 on interleaved coefficients.
     typedef double Pair __attribute__((vector_size(16)));
-    auto load = [](const double *p) {
+    auto           load = [](const double *p) {
       Pair v;
       std::memcpy(&v, p, sizeof v);
       return v;
     };
     const double *const w = current_->data() + q;
     const int           s = stride_;
-    const Pair          kw =
-      ((load(c) * load(w) + (load(c + 2) * load(w - 1) + load(c + 4) * load(w + 1))) +
-       (load(c + 6) * load(w - s) + load(c + 8) * load(w + s))) +
-      ((load(c + 10) * load(w - s - 1) + load(c + 12) * load(w - s + 1)) +
-       (load(c + 14) * load(w + s - 1) + load(c + 16) * load(w + s + 1))) +
-      ((load(c + 18) * load(w - 2) + load(c + 20) * load(w + 2)) +
-       (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
+    const Pair kw = ((load(c) * load(w) + (load(c + 2) * load(w - 1) + load(c + 4) * load(w + 1))) +
+                     (load(c + 6) * load(w - s) + load(c + 8) * load(w + s))) +
+                    ((load(c + 10) * load(w - s - 1) + load(c + 12) * load(w - s + 1)) +
+                     (load(c + 14) * load(w + s - 1) + load(c + 16) * load(w + s + 1))) +
+                    ((load(c + 18) * load(w - 2) + load(c + 20) * load(w + 2)) +
+                     (load(c + 22) * load(w - 2 * s) + load(c + 24) * load(w + 2 * s)));
     const Pair dkw = with_xi ? kw - load(kw_previous_->data() + q) : Pair{0, 0};
     const Pair wo  = load(previous_->data() + q);
-    const Pair wn  = next_level<with_xi>(kw, dkw, load(w), wo, load(coefficient_now_.data() + q),
-                                        load(coefficient_before_.data() + q), load(coefficient_force_.data() + q), xi_ratio_);
+    const Pair wn  = next_level<with_xi>(kw,
+                                        dkw,
+                                        load(w),
+                                        wo,
+                                        load(coefficient_now_.data() + q),
+                                        load(coefficient_before_.data() + q),
+                                        load(coefficient_force_.data() + q),
+                                        xi_ratio_);
     if constexpr (with_xi)
       std::memcpy(kw_current_->data() + q, &kw, sizeof kw);
     std::memcpy(next + q, &wn, sizeof wn);
-    const Pair pair_loss = step_loss<with_xi>(wn - wo, dkw, load(damping_.data() + q) * loss_rate_, xi_loss_);
+    const Pair pair_loss =
+      step_loss<with_xi>(wn - wo, dkw, load(damping_.data() + q) * loss_rate_, xi_loss_);
     loss += pair_loss[0] + pair_loss[1];
   }
 
   template <bool with_xi>
-  void FdtdPlate::update_edge_rows(double *const __restrict next, double &loss)
+  void
+  FdtdPlate::update_edge_rows(double *const __restrict next, double &loss)
   {
     const int count = grid_.intervals_x() - 3, stride = stride_;
     const double *const __restrict w = current_->data(), *const __restrict wo = previous_->data();
     const double *const __restrict kw_before = kw_previous_->data();
-    double *const __restrict       kw_now    = kw_current_->data();
-    const double                   r = xi_ratio_, X = xi_loss_;
+    double *const __restrict kw_now          = kw_current_->data();
+    const double r = xi_ratio_, X = xi_loss_;
     for (std::size_t row = 0; row < edge_rows_.size(); ++row)
       {
         // Columns 2 .. Nx-2: one stencil and one mass along the row, vectorised.
         const int    first = at(2, edge_rows_[row]);
-        const double A = coefficient_now_[first], B = coefficient_before_[first], G = coefficient_force_[first], L = damping_[first] * loss_rate_;
-        double       c[terms];
+        const double A = coefficient_now_[first], B = coefficient_before_[first],
+                     G = coefficient_force_[first], L = damping_[first] * loss_rate_;
+        double c[terms];
         std::copy_n(&row_stencils_[row * terms], terms, c);
         double dd = 0, dk = 0;
 #pragma omp simd reduction(+ : dd, dk)
         for (int i = 0; i < count; ++i)
           {
-            const int    p  = first + i;
-            const double kw = stencil13(c, w + p, stride);
+            const int    p   = first + i;
+            const double kw  = stencil13(c, w + p, stride);
             const double dkw = with_xi ? kw - kw_before[p] : 0.0;
             const double wn  = next_level<with_xi>(kw, dkw, w[p], wo[p], A, B, G, r);
             if constexpr (with_xi)
@@ -434,11 +483,14 @@ namespace graindamp
         // The four nodes near the corners, each with its own row of K, in two pairs.
         for (int e = 0; e < 4; e += 2)
           update_node_pair<with_xi>(at(edge_columns_[e], edge_rows_[row]),
-                                    &corner_stencils_[(row * 4 + e) * terms], next, loss);
+                                    &corner_stencils_[(row * 4 + e) * terms],
+                                    next,
+                                    loss);
       }
   }
 
-  void FdtdPlate::compute_previous_kw()
+  void
+  FdtdPlate::compute_previous_kw()
   {
     // K_b w^{n-1} for the first step after the state was set.
     const Eigen::VectorXd kw = grid_.bending_stiffness() * unpadded(*previous_);
@@ -447,7 +499,8 @@ namespace graindamp
       (*kw_previous_)[at(node)] = kw[node];
   }
 
-  void FdtdPlate::spread_loads(const PlateLoads &loads)
+  void
+  FdtdPlate::spread_loads(const PlateLoads &loads)
   {
     // Each load over its four nodes, with its bilinear weights.
     const LocatedPoints &where = loads.where();
@@ -461,7 +514,8 @@ namespace graindamp
           }
   }
 
-  void FdtdPlate::advance(const PlateLoads &loads)
+  void
+  FdtdPlate::advance(const PlateLoads &loads)
   {
     spread_loads(loads);
     // The losses of the step (J), gathered by the kernels and the loaded nodes; local,
@@ -480,11 +534,11 @@ namespace graindamp
     // The update is linear in f: the kernels leave the loads out and they are added here,
     // g f at each loaded node, with the change this makes to the node's loss (a node
     // listed twice is loaded once: its force is cleared when it is first met).
-    double *const       f = force_.data(), *const up = spare_->data();
+    double *const f = force_.data(), *const up = spare_->data();
     const double *const down = previous_->data(), *const kw_now = kw_current_->data(),
                         *const kw_before = kw_previous_->data();
-    const double rate = loss_rate_, x = xi_loss_;
-    const bool   with_xi = xi_ratio_ > 0;
+    const double               rate = loss_rate_, x = xi_loss_;
+    const bool                 with_xi = xi_ratio_ > 0;
     for (const int node : loaded_)
       if (f[node] != 0)
         {
@@ -492,7 +546,8 @@ namespace graindamp
           up[node] += coefficient_force_[node] * f[node];
           const double dkw = with_xi ? kw_now[node] - kw_before[node] : 0.0;
           const double L   = damping_[node] * rate;
-          loss += step_loss<true>(up[node] - before, dkw, L, x) - step_loss<true>(unloaded, dkw, L, x);
+          loss +=
+            step_loss<true>(up[node] - before, dkw, L, x) - step_loss<true>(unloaded, dkw, L, x);
           f[node] = 0;
         }
     loaded_.clear();
@@ -508,11 +563,12 @@ namespace graindamp
     ++steps_;
   }
 
-  void FdtdPlate::account_load_work(const PlateLoads &loads)
+  void
+  FdtdPlate::account_load_work(const PlateLoads &loads)
   {
     // Before the levels rotate: spare_ = w^{n+1}, previous_ = w^{n-1}.
     const LocatedPoints &where = loads.where();
-    const double *const  up = spare_->data(), *const down = previous_->data();
+    const double *const up = spare_->data(), *const down = previous_->data();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
@@ -527,7 +583,8 @@ namespace graindamp
         }
   }
 
-  void FdtdPlate::solve_static(const PlateLoads &loads)
+  void
+  FdtdPlate::solve_static(const PlateLoads &loads)
   {
     if (!(plate_.corner_stiffness_N_m > 0))
       throw std::invalid_argument("FdtdPlate: a free plate (no corner springs) has no static "
@@ -536,18 +593,19 @@ namespace graindamp
     Eigen::VectorXd f = unpadded(force_);
     std::fill(force_.begin(), force_.end(), 0.0);
     loaded_.clear();
-    const Eigen::SparseMatrix<double> K = grid_.stiffness();
+    const Eigen::SparseMatrix<double>                  K = grid_.stiffness();
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky(K);
     if (cholesky.info() != Eigen::Success)
       throw std::runtime_error("FdtdPlate: the factorisation of K failed");
-    const Eigen::VectorXd w = cholesky.solve(f);
+    const Eigen::VectorXd     w = cholesky.solve(f);
     const std::vector<double> level(w.data(), w.data() + w.size());
     set_displacement(level, level);
   }
 
   // ------------------------------------------------------------------- reading
 
-  bool FdtdPlate::stencil_at(const double x, const double y, int *const node, double *const v) const
+  bool
+  FdtdPlate::stencil_at(const double x, const double y, int *const node, double *const v) const
   {
     if (!plate_.contains(x, y))
       return false;
@@ -564,7 +622,8 @@ namespace graindamp
     return true;
   }
 
-  void FdtdPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
+  void
+  FdtdPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
     located.reset(4, located_values);
     int    nodes[4];
@@ -581,8 +640,10 @@ namespace graindamp
       }
   }
 
-  void FdtdPlate::surface(const LocatedPoints &located, const double lead_s,
-                          std::vector<SurfaceState> &states) const
+  void
+  FdtdPlate::surface(const LocatedPoints       &located,
+                     const double               lead_s,
+                     std::vector<SurfaceState> &states) const
   {
     states.resize(located.size());
     const NodalArray &w = *current_, &wo = *previous_, &woo = *spare_;
@@ -594,7 +655,7 @@ namespace graindamp
             states[q] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
             continue;
           }
-        const int    *node = located.indices(q);
+        const int    *node   = located.indices(q);
         const double *weight = located.values(q), *dx = weight + 4, *dy = weight + 8;
         double        height = 0, velocity = 0, sx = 0, sy = 0;
         for (int c = 0; c < 4; ++c)
@@ -610,7 +671,8 @@ namespace graindamp
       }
   }
 
-  void FdtdPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
+  void
+  FdtdPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
   {
     // After a step: previous_ = w^n, current_ = w^{n+1}, spare_ = w^{n-1}.
     samples.resize(located.size());
@@ -633,7 +695,8 @@ namespace graindamp
       }
   }
 
-  std::pair<double, double> FdtdPlate::surface_height_range(const SurfaceBox &box) const
+  std::pair<double, double>
+  FdtdPlate::surface_height_range(const SurfaceBox &box) const
   {
     // The bilinear surface over a cell lies between its four nodes: the range over the
     // nodes of the cells that the box touches.
@@ -642,12 +705,13 @@ namespace graindamp
     auto         first_node = [](const double u, const int n) {
       return std::clamp(static_cast<int>(std::floor(u)), 0, n);
     };
-    if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m || box.y0_m > plate_.length_y_m)
+    if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
+        box.y0_m > plate_.length_y_m)
       return {inf, -inf};
-    const int i0 = first_node(box.x0_m * inverse_spacing_x_, nx);
-    const int i1 = std::min(nx, first_node(box.x1_m * inverse_spacing_x_, nx) + 1);
-    const int j0 = first_node(box.y0_m * inverse_spacing_y_, ny);
-    const int j1 = std::min(ny, first_node(box.y1_m * inverse_spacing_y_, ny) + 1);
+    const int           i0 = first_node(box.x0_m * inverse_spacing_x_, nx);
+    const int           i1 = std::min(nx, first_node(box.x1_m * inverse_spacing_x_, nx) + 1);
+    const int           j0 = first_node(box.y0_m * inverse_spacing_y_, ny);
+    const int           j1 = std::min(ny, first_node(box.y1_m * inverse_spacing_y_, ny) + 1);
     const double *const w  = current_->data();
     double              lo = inf, hi = -inf;
     for (int j = j0; j <= j1; ++j)
@@ -663,13 +727,14 @@ namespace graindamp
 
   // ------------------------------------------------------------------ energies
 
-  PlateEnergies FdtdPlate::energies() const
+  PlateEnergies
+  FdtdPlate::energies() const
   {
     // After a step, current_ = w^{n+1} and previous_ = w^n: the energy at t_{n+1/2}.
-    const Eigen::VectorXd up = unpadded(*current_), wn = unpadded(*previous_);
+    const Eigen::VectorXd                   up = unpadded(*current_), wn = unpadded(*previous_);
     const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
-    const double kinetic   = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
-    const double potential = 0.5 * up.dot(grid_.stiffness() * wn);
+    const double  kinetic   = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
+    const double  potential = 0.5 * up.dot(grid_.stiffness() * wn);
     PlateEnergies e;
     e.kinetic_J = kinetic;
     e.strain_J  = potential;
@@ -681,7 +746,8 @@ namespace graindamp
     return e;
   }
 
-  double FdtdPlate::drag_half_sum() const
+  double
+  FdtdPlate::drag_half_sum() const
   {
     double sum = 0;
     for (int node = 0; node < grid_.size(); ++node)
@@ -692,25 +758,28 @@ namespace graindamp
     return sum;
   }
 
-  PlateMomentum FdtdPlate::momentum() const
+  PlateMomentum
+  FdtdPlate::momentum() const
   {
     // sum m (w^{n+1} - w^n) / k after the last step.
     const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
-    PlateMomentum result;
-    result.momentum_N_s        = m.dot(unpadded(*current_) - unpadded(*previous_)) / dt_;
+    PlateMomentum                           result;
+    result.momentum_N_s = m.dot(unpadded(*current_) - unpadded(*previous_)) / dt_;
     result.support_impulse_N_s =
       spring_impulse_ + closed_drag_impulse_ - (drag_half_sum() - drag_half_sum_at_start_);
     return result;
   }
 
-  void FdtdPlate::reset_energy_accounts()
+  void
+  FdtdPlate::reset_energy_accounts()
   {
     contact_work_ = hammer_work_ = dissipated_ = 0;
     spring_impulse_ = closed_drag_impulse_ = 0;
-    drag_half_sum_at_start_ = damping_.empty() ? 0.0 : drag_half_sum();
+    drag_half_sum_at_start_                = damping_.empty() ? 0.0 : drag_half_sum();
   }
 
-  bool FdtdPlate::state_is_sane() const
+  bool
+  FdtdPlate::state_is_sane() const
   {
     const double bound = 10 * std::max(plate_.length_x_m, plate_.length_y_m);
     for (const double w : *current_)
@@ -719,17 +788,26 @@ namespace graindamp
     return true;
   }
 
-  void FdtdPlate::make_state_non_finite()
+  void
+  FdtdPlate::make_state_non_finite()
   {
     std::fill(current_->begin(), current_->end(), std::numeric_limits<double>::quiet_NaN());
   }
 
-  void FdtdPlate::save_state(std::ostream &out) const
+  void
+  FdtdPlate::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "fdtd");
     binary::write<int>(out, grid_.size());
-    for (const double v : {dt_, start_time_, settling_damping_, contact_work_, hammer_work_, dissipated_,
-                           spring_impulse_, closed_drag_impulse_, drag_half_sum_at_start_})
+    for (const double v : {dt_,
+                           start_time_,
+                           settling_damping_,
+                           contact_work_,
+                           hammer_work_,
+                           dissipated_,
+                           spring_impulse_,
+                           closed_drag_impulse_,
+                           drag_half_sum_at_start_})
       binary::write(out, v);
     binary::write(out, steps_);
     // The levels and K_b products by their role, not by the buffer that holds them.
@@ -737,7 +815,8 @@ namespace graindamp
       binary::write_vector(out, *field);
   }
 
-  void FdtdPlate::load_state(std::istream &in)
+  void
+  FdtdPlate::load_state(std::istream &in)
   {
     binary::expect_tag(in, "fdtd");
     if (binary::read<int>(in) != grid_.size())
@@ -745,10 +824,16 @@ namespace graindamp
     const double dt = binary::read<double>(in);
     if (dt != dt_)
       throw std::runtime_error("fdtd state file: another time step");
-    for (double *v : {&start_time_, &settling_damping_, &contact_work_, &hammer_work_, &dissipated_,
-                      &spring_impulse_, &closed_drag_impulse_, &drag_half_sum_at_start_})
+    for (double *v : {&start_time_,
+                      &settling_damping_,
+                      &contact_work_,
+                      &hammer_work_,
+                      &dissipated_,
+                      &spring_impulse_,
+                      &closed_drag_impulse_,
+                      &drag_half_sum_at_start_})
       *v = binary::read<double>(in);
-    steps_ = binary::read<long>(in);
+    steps_    = binary::read<long>(in);
     previous_ = &level_a_, current_ = &level_b_, spare_ = &level_c_;
     kw_previous_ = &kw_a_, kw_current_ = &kw_b_;
     for (NodalArray *field : {previous_, current_, spare_, kw_previous_, kw_current_})
@@ -758,7 +843,8 @@ namespace graindamp
     closed_drag_impulse_ = closed, drag_half_sum_at_start_ = start;
   }
 
-  void FdtdPlate::describe(JsonWriter &json) const
+  void
+  FdtdPlate::describe(JsonWriter &json) const
   {
     json.field("grid_nx", grid_.nodes_x());
     json.field("grid_ny", grid_.nodes_y());
@@ -768,10 +854,13 @@ namespace graindamp
     json.field("stable_time_step_s", stable_step_);
     json.field("largest_eigenvalue_1_s2", lambda_max_);
     json.field("largest_bending_eigenvalue_1_s2", lambda_bending_max_);
-    json.field("stable_step_rule", "k^2 lambda + 2 xi k lambda_b <= 4, lambda and lambda_b the "
-                                   "largest eigenvalues of M^-1 K (springs included) and M^-1 K_b");
+    json.field("stable_step_rule",
+               "k^2 lambda + 2 xi k lambda_b <= 4, lambda and lambda_b the "
+               "largest eigenvalues of M^-1 K (springs included) and M^-1 K_b");
   }
 
-  GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD",
+  GRAINDAMP_REGISTER_PLATE(FdtdPlate,
+                           "fdtd",
+                           "FDTD",
                            "the paper's finite-difference Kirchhoff plate (Grid spacing)")
 } // namespace graindamp

@@ -31,13 +31,13 @@
 #pragma once
 
 #include "fdtd/kirchhoff_grid_operator.h"
-#include "src/plate/plate_model.h"
 
-#include <iosfwd>
+#include "src/plate/plate_model.h"
 
 #include <Eigen/Dense>
 
 #include <cstddef>
+#include <iosfwd>
 #include <limits>
 #include <new>
 #include <vector>
@@ -49,16 +49,32 @@ namespace graindamp
   template <class T>
   struct CacheAlignedAllocator
   {
-    using value_type                      = T;
+    using value_type = T;
     static constexpr std::align_val_t line{64};
-    CacheAlignedAllocator()               = default;
+    CacheAlignedAllocator() = default;
     template <class U>
     CacheAlignedAllocator(const CacheAlignedAllocator<U> &)
     {}
-    T   *allocate(const std::size_t n) { return static_cast<T *>(::operator new(n * sizeof(T), line)); }
-    void deallocate(T *p, std::size_t) { ::operator delete(p, line); }
-    bool operator==(const CacheAlignedAllocator &) const { return true; }
-    bool operator!=(const CacheAlignedAllocator &) const { return false; }
+    T *
+    allocate(const std::size_t n)
+    {
+      return static_cast<T *>(::operator new(n * sizeof(T), line));
+    }
+    void
+    deallocate(T *p, std::size_t)
+    {
+      ::operator delete(p, line);
+    }
+    bool
+    operator==(const CacheAlignedAllocator &) const
+    {
+      return true;
+    }
+    bool
+    operator!=(const CacheAlignedAllocator &) const
+    {
+      return false;
+    }
   };
   using NodalArray = std::vector<double, CacheAlignedAllocator<double>>;
 
@@ -69,59 +85,116 @@ namespace graindamp
     FdtdPlate(const FdtdPlate &) = delete; // previous_, current_, ... point into itself
     // Directly from a grid resolution (tests, benchmarks).
     FdtdPlate(const PlateDescription &plate, double grid_spacing_m);
-    static void declare_parameters(const ParameterSection &own);
+    static void
+    declare_parameters(const ParameterSection &own);
     // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory.
-    static double feasible_spacing(const ParameterSection &own, const PlateDescription &plate);
+    static double
+    feasible_spacing(const ParameterSection &own, const PlateDescription &plate);
 
-    std::string   name() const override { return "fdtd"; }
+    std::string
+    name() const override
+    {
+      return "fdtd";
+    }
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
-    TimeStepNeeds time_step_needs(double frequency_band_Hz) const override;
-    void          prepare(const RunPlan &plan) override;
-    void          enter_phase(std::size_t phase) override;
-    double        time_step() const override { return dt_; }
-    void locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
-    void surface(const LocatedPoints &located, double lead_s,
-                 std::vector<SurfaceState> &states) const override;
-    std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
-    void advance(const PlateLoads &loads) override;
-    void response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
-    void solve_static(const PlateLoads &loads) override;
-    PlateEnergies energies() const override;
-    PlateMomentum momentum() const override;
-    void          reset_energy_accounts() override;
+    TimeStepNeeds
+    time_step_needs(double frequency_band_Hz) const override;
+    void
+    prepare(const RunPlan &plan) override;
+    void
+    enter_phase(std::size_t phase) override;
+    double
+    time_step() const override
+    {
+      return dt_;
+    }
+    void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
+    void
+    surface(const LocatedPoints       &located,
+            double                     lead_s,
+            std::vector<SurfaceState> &states) const override;
+    std::pair<double, double>
+    surface_height_range(const SurfaceBox &box) const override;
+    void
+    advance(const PlateLoads &loads) override;
+    void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
+    void
+    solve_static(const PlateLoads &loads) override;
+    PlateEnergies
+    energies() const override;
+    PlateMomentum
+    momentum() const override;
+    void
+    reset_energy_accounts() override;
     // The paper's scene closes to about 1e-6 over 0.5 s and 1.2e-4 over its first 20 ms,
     // while the particles still move after a short settling.
-    double        energy_balance_tolerance() const override { return 1e-3; }
-    bool          state_is_sane() const override;
-    void          make_state_non_finite() override;
-    void          save_state(std::ostream &out) const override;
-    void          load_state(std::istream &in) override;
-    void          describe(JsonWriter &json) const override;
+    double
+    energy_balance_tolerance() const override
+    {
+      return 1e-3;
+    }
+    bool
+    state_is_sane() const override;
+    void
+    make_state_non_finite() override;
+    void
+    save_state(std::ostream &out) const override;
+    void
+    load_state(std::istream &in) override;
+    void
+    describe(JsonWriter &json) const override;
 
-    double stable_time_step() const { return stable_step_; }
+    double
+    stable_time_step() const
+    {
+      return stable_step_;
+    }
     // Fixes the step and starts at rest at `start_time_s` (prepare() with one phase).
-    void initialize(double time_step_s, double start_time_s);
-    const KirchhoffGridOperator &grid() const { return grid_; }
+    void
+    initialize(double time_step_s, double start_time_s);
+    const KirchhoffGridOperator &
+    grid() const
+    {
+      return grid_;
+    }
     // Nodal displacements at the current level t_n (and the one before), for tests.
-    std::vector<double> displacement() const;
+    std::vector<double>
+    displacement() const;
     // Replaces the state (and restarts the energy accounts from it).
-    void set_displacement(const std::vector<double> &now, const std::vector<double> &before);
+    void
+    set_displacement(const std::vector<double> &now, const std::vector<double> &before);
     // The largest eigenvalues of M^{-1} K and M^{-1} K_b behind the stable step (1/s^2).
-    double largest_eigenvalue() const { return lambda_max_; }
-    double largest_bending_eigenvalue() const { return lambda_bending_max_; }
+    double
+    largest_eigenvalue() const
+    {
+      return lambda_max_;
+    }
+    double
+    largest_bending_eigenvalue() const
+    {
+      return lambda_bending_max_;
+    }
 
   private:
     // Bilinear interpolation at (x, y): the four nodes around it (padded indices) and, in
     // `values`, their weights, then the weights of the x- and of the y-derivative of the
     // interpolant (4 + 4 + 4). False off the plate.
     static constexpr int located_values = 12;
-    bool stencil_at(double x, double y, int *nodes, double *values) const;
-    void set_settling_damping(double mass_damping_1_s);
-    void spread_loads(const PlateLoads &loads);
+    bool
+    stencil_at(double x, double y, int *nodes, double *values) const;
+    void
+    set_settling_damping(double mass_damping_1_s);
+    void
+    spread_loads(const PlateLoads &loads);
     // The work of the loads of the step just taken, per source, f (w^{n+1} - w^{n-1}) / 2.
-    void account_load_work(const PlateLoads &loads);
-    void build_edge_stencils();
-    void update_coefficients();
+    void
+    account_load_work(const PlateLoads &loads);
+    void
+    build_edge_stencils();
+    void
+    update_coefficients();
     // The kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, two rows at a
     // time, then the two nodes next to each edge x = const with their own stencil), and the
     // two rows along each edge y = const (one stencil per row, vectorised, and the nodes
@@ -130,27 +203,41 @@ namespace graindamp
     //   sum c d^2 loss_rate_ + xi_loss_ sum (K w^n - K w^{n-1}) d,  d = w^{n+1} - w^{n-1};
     // the kernels with one c for all their nodes keep the two sums apart.
     template <bool with_xi>
-    void update_interior(double *next, double &loss);
+    void
+    update_interior(double *next, double &loss);
     template <bool with_xi, int rows>
-    void update_row_block(int j, double *next, double &loss);
+    void
+    update_row_block(int j, double *next, double &loss);
     template <bool with_xi>
-    void update_edge_rows(double *next, double &loss);
+    void
+    update_edge_rows(double *next, double &loss);
     // The nodes q and q+1 with their own rows of K (interleaved in c).
     template <bool with_xi>
-    void update_node_pair(int q, const double *c, double *next, double &loss);
-    void compute_previous_kw();
+    void
+    update_node_pair(int q, const double *c, double *next, double &loss);
+    void
+    compute_previous_kw();
     // Padded index of node (i, j), and of the grid's node number.
-    int at(const int i, const int j) const { return (j + 2) * stride_ + i + column_offset; }
-    int at(const int node) const { return at(node % grid_.nodes_x(), node / grid_.nodes_x()); }
+    int
+    at(const int i, const int j) const
+    {
+      return (j + 2) * stride_ + i + column_offset;
+    }
+    int
+    at(const int node) const
+    {
+      return at(node % grid_.nodes_x(), node / grid_.nodes_x());
+    }
     // A padded nodal array as the grid's unpadded vector.
-    Eigen::VectorXd unpadded(const NodalArray &field) const;
+    Eigen::VectorXd
+    unpadded(const NodalArray &field) const;
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
     double                lambda_max_, lambda_bending_max_, stable_step_;
     RunPlan               plan_;
     double                dt_ = 0, start_time_ = 0;
-    long                  steps_ = 0;
+    long                  steps_            = 0;
     double                settling_damping_ = 0;
 
     // Nodal arrays are padded with rows and columns of zeros (at least two on every side),
@@ -159,8 +246,8 @@ namespace graindamp
     // column 2, where the interior kernel starts, at a multiple of 8: every row of the
     // interior begins on a cache line.
     static constexpr int column_offset = 6;
-    int    stride_, padded_size_;
-    double inverse_spacing_x_, inverse_spacing_y_; // 1/m
+    int                  stride_, padded_size_;
+    double               inverse_spacing_x_, inverse_spacing_y_; // 1/m
     // Three time levels, rotated each step: previous_ = w^{n-1}, current_ = w^n, and
     // spare_ = w^{n-2} before a step (w^{n+1} after it).
     NodalArray  level_a_, level_b_, level_c_;
@@ -168,10 +255,10 @@ namespace graindamp
     NodalArray  force_; // nodal loads of this step
     // K_b w^n of this step and K_b w^{n-1} of the last, for
     // K_b u = (1 + r) K_b w^n - r K_b w^{n-1}.
-    NodalArray  kw_a_, kw_b_;
-    NodalArray *kw_previous_, *kw_current_;
-    double               xi_ratio_ = 0; // r = xi / k
-    std::vector<int>     loaded_;    // padded nodes with a load this step
+    NodalArray       kw_a_, kw_b_;
+    NodalArray      *kw_previous_, *kw_current_;
+    double           xi_ratio_ = 0; // r = xi / k
+    std::vector<int> loaded_;       // padded nodes with a load this step
     // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K_b u), with a = coefficient_now_
     // (the corner springs are in it), b = coefficient_before_, g = coefficient_force_; c =
     // damping_, the node's dashpot (N s/m). The interior's a, b, g are the same everywhere.
@@ -182,11 +269,12 @@ namespace graindamp
     // Edge stencils: the 13 offsets (di, dj) of a biharmonic row, in the order of their
     // coefficients; the rows of K along the edges x = const ([column][offset], the same on
     // every row 2 <= j <= Ny-2), along the edges y = const ([row][offset], the same on every
-    // column 2 <= i <= Nx-2) and at the 16 nodes near the corners ([row][column][offset]); the stencils of the column pairs (0, 1) and (Nx-1, Nx)
-    // are interleaved, coefficient k of the pair's member m at 2 k + m.
-    static constexpr int terms         = 13;
-    static constexpr int di[terms]     = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
-    static constexpr int dj[terms]     = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
+    // column 2 <= i <= Nx-2) and at the 16 nodes near the corners ([row][column][offset]); the
+    // stencils of the column pairs (0, 1) and (Nx-1, Nx) are interleaved, coefficient k of the
+    // pair's member m at 2 k + m.
+    static constexpr int terms     = 13;
+    static constexpr int di[terms] = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
+    static constexpr int dj[terms] = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
     std::vector<int>     edge_rows_;    // j of the four edge rows
     std::vector<int>     edge_columns_; // i of the four edge columns
     std::vector<double>  column_stencils_, row_stencils_, corner_stencils_;
@@ -197,6 +285,7 @@ namespace graindamp
     // -c (w^{n+1} - w^{n-1})/2 telescopes to -c (w^N + w^{N-1} - w^0 - w^{-1})/2, kept as
     // the part closed so far and the half-sum at its start.
     double spring_impulse_ = 0, closed_drag_impulse_ = 0, drag_half_sum_at_start_ = 0;
-    double drag_half_sum() const; // sum c (w^{n+1} + w^n) / 2 now
+    double
+    drag_half_sum() const; // sum c (w^{n+1} + w^n) / 2 now
   };
 } // namespace graindamp

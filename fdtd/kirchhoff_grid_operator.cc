@@ -20,8 +20,11 @@ namespace graindamp
 
     // Adds weight * (a b^T + b a^T) / 2 ... as weight * a_i b_j for all i, j (the caller
     // passes both orders for mixed terms, so the result is symmetric).
-    void add_product(std::vector<Eigen::Triplet<double>> &triplets, const Functional &a,
-                     const Functional &b, const double weight)
+    void
+    add_product(std::vector<Eigen::Triplet<double>> &triplets,
+                const Functional                    &a,
+                const Functional                    &b,
+                const double                         weight)
     {
       for (int r = 0; r < a.size; ++r)
         for (int c = 0; c < b.size; ++c)
@@ -30,7 +33,8 @@ namespace graindamp
   } // namespace
 
   KirchhoffGridOperator::KirchhoffGridOperator(const PlateDescription &plate,
-                                               const int intervals_x, const int intervals_y)
+                                               const int               intervals_x,
+                                               const int               intervals_y)
     : nx_(intervals_x)
     , ny_(intervals_y)
     , hx_(plate.length_x_m / intervals_x)
@@ -40,28 +44,33 @@ namespace graindamp
     mark_standard_rows();
   }
 
-  std::vector<int> KirchhoffGridOperator::corners() const
+  std::vector<int>
+  KirchhoffGridOperator::corners() const
   {
     return {index(0, 0), index(nx_, 0), index(0, ny_), index(nx_, ny_)};
   }
 
-  void KirchhoffGridOperator::assemble(const PlateDescription &plate)
+  void
+  KirchhoffGridOperator::assemble(const PlateDescription &plate)
   {
     const double D = plate.flexural_rigidity_N_m(), nu = plate.poissons_ratio;
     const double area = hx_ * hy_;
-    auto d_xx = [&](const int i, const int j) {
+    auto         d_xx = [&](const int i, const int j) {
       return Functional{{index(i - 1, j), index(i, j), index(i + 1, j)},
-                        {1 / (hx_ * hx_), -2 / (hx_ * hx_), 1 / (hx_ * hx_)}, 3};
+                        {1 / (hx_ * hx_), -2 / (hx_ * hx_), 1 / (hx_ * hx_)},
+                        3};
     };
     auto d_yy = [&](const int i, const int j) {
       return Functional{{index(i, j - 1), index(i, j), index(i, j + 1)},
-                        {1 / (hy_ * hy_), -2 / (hy_ * hy_), 1 / (hy_ * hy_)}, 3};
+                        {1 / (hy_ * hy_), -2 / (hy_ * hy_), 1 / (hy_ * hy_)},
+                        3};
     };
     // w_xy at the centre of the cell with lower-left node (i, j).
     auto d_xy = [&](const int i, const int j) {
       const double c = 1 / area;
       return Functional{{index(i, j), index(i + 1, j), index(i, j + 1), index(i + 1, j + 1)},
-                        {c, -c, -c, c}, 4};
+                        {c, -c, -c, c},
+                        4};
     };
 
     std::vector<Eigen::Triplet<double>> t;
@@ -69,7 +78,7 @@ namespace graindamp
     for (int j = 0; j <= ny_; ++j)
       for (int i = 0; i <= nx_; ++i)
         {
-          const bool inner_x = i > 0 && i < nx_, inner_y = j > 0 && j < ny_;
+          const bool inner_x = i > 0 && i<nx_, inner_y = j> 0 && j < ny_;
           if (inner_x && inner_y)
             {
               // D/2 W (X^2 + Y^2 + 2 nu X Y)
@@ -103,13 +112,18 @@ namespace graindamp
                              (j == 0 || j == ny_ ? 0.5 : 1);
 
     // D hx hy (d_xxxx + d_yyyy + 2 d_xxyy)
-    const double a = 1 / std::pow(hx_, 4), b = 1 / std::pow(hy_, 4), c = 1 / (hx_ * hx_ * hy_ * hy_);
-    stencil_ = {D * area * (6 * a + 6 * b + 8 * c), D * area * (-4 * a - 4 * c),
-                D * area * (-4 * b - 4 * c),        D * area * 2 * c,
-                D * area * a,                       D * area * b};
+    const double a = 1 / std::pow(hx_, 4), b = 1 / std::pow(hy_, 4),
+                 c = 1 / (hx_ * hx_ * hy_ * hy_);
+    stencil_       = {D * area * (6 * a + 6 * b + 8 * c),
+                      D * area * (-4 * a - 4 * c),
+                      D * area * (-4 * b - 4 * c),
+                      D * area * 2 * c,
+                      D * area * a,
+                      D * area * b};
   }
 
-  void KirchhoffGridOperator::mark_standard_rows()
+  void
+  KirchhoffGridOperator::mark_standard_rows()
   {
     standard_.assign(size(), false);
     const Stencil &s = stencil_;
@@ -118,16 +132,21 @@ namespace graindamp
         {
           const int row = index(i, j);
           // The expected row, then compare with what was assembled.
-          const std::pair<int, double> expected[13] = {
-            {index(i, j), s.centre},          {index(i - 1, j), s.x1},
-            {index(i + 1, j), s.x1},          {index(i, j - 1), s.y1},
-            {index(i, j + 1), s.y1},          {index(i - 1, j - 1), s.diagonal},
-            {index(i + 1, j - 1), s.diagonal}, {index(i - 1, j + 1), s.diagonal},
-            {index(i + 1, j + 1), s.diagonal}, {index(i - 2, j), s.x2},
-            {index(i + 2, j), s.x2},          {index(i, j - 2), s.y2},
-            {index(i, j + 2), s.y2}};
-          double matched = 0, total = 0;
-          int    entries = 0;
+          const std::pair<int, double> expected[13] = {{index(i, j), s.centre},
+                                                       {index(i - 1, j), s.x1},
+                                                       {index(i + 1, j), s.x1},
+                                                       {index(i, j - 1), s.y1},
+                                                       {index(i, j + 1), s.y1},
+                                                       {index(i - 1, j - 1), s.diagonal},
+                                                       {index(i + 1, j - 1), s.diagonal},
+                                                       {index(i - 1, j + 1), s.diagonal},
+                                                       {index(i + 1, j + 1), s.diagonal},
+                                                       {index(i - 2, j), s.x2},
+                                                       {index(i + 2, j), s.x2},
+                                                       {index(i, j - 2), s.y2},
+                                                       {index(i, j + 2), s.y2}};
+          double                       matched = 0, total = 0;
+          int                          entries = 0;
           for (SparseMatrix::InnerIterator it(stiffness_, row); it; ++it)
             {
               total += std::abs(it.value());
@@ -140,7 +159,8 @@ namespace graindamp
         }
   }
 
-  double KirchhoffGridOperator::largest_eigenvalue(const SparseMatrix &stiffness) const
+  double
+  KirchhoffGridOperator::largest_eigenvalue(const SparseMatrix &stiffness) const
   {
     // Lanczos on S = M^{-1/2} K M^{-1/2} (symmetric) by the three-term recurrence, until the
     // largest Ritz value has settled to 1e-12 (checked every 10 steps). Only two Lanczos
@@ -157,8 +177,10 @@ namespace graindamp
       return inv_sqrt_m.cwiseProduct(stiffness * inv_sqrt_m.cwiseProduct(v));
     };
     using Tridiagonal = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>;
-    auto tridiagonal = [](const std::vector<double> &alpha, const std::vector<double> &beta,
-                          const int m, const int options) {
+    auto tridiagonal  = [](const std::vector<double> &alpha,
+                          const std::vector<double> &beta,
+                          const int                  m,
+                          const int                  options) {
       Eigen::VectorXd diagonal = Eigen::Map<const Eigen::VectorXd>(alpha.data(), m);
       Eigen::VectorXd off      = Eigen::Map<const Eigen::VectorXd>(beta.data(), std::max(m - 1, 0));
       Tridiagonal     eigen;
@@ -184,7 +206,8 @@ namespace graindamp
         const bool ended = beta[m] <= 1e-14 * std::abs(alpha[m]) || m + 1 == max_steps;
         if ((m + 1) % 10 == 0 || ended)
           {
-            const double top = tridiagonal(alpha, beta, m + 1, Eigen::EigenvaluesOnly).eigenvalues()[m];
+            const double top =
+              tridiagonal(alpha, beta, m + 1, Eigen::EigenvaluesOnly).eigenvalues()[m];
             if (ended || std::abs(top - last) <= 1e-12 * top)
               break;
             last = top;

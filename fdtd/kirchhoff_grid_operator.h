@@ -34,41 +34,101 @@ namespace graindamp
 
     KirchhoffGridOperator(const PlateDescription &plate, int intervals_x, int intervals_y);
 
-    int    intervals_x() const { return nx_; }
-    int    intervals_y() const { return ny_; }
-    int    nodes_x() const { return nx_ + 1; }
-    int    nodes_y() const { return ny_ + 1; }
-    int    size() const { return (nx_ + 1) * (ny_ + 1); }
-    double spacing_x() const { return hx_; }
-    double spacing_y() const { return hy_; }
-    int    index(const int i, const int j) const { return j * (nx_ + 1) + i; }
+    int
+    intervals_x() const
+    {
+      return nx_;
+    }
+    int
+    intervals_y() const
+    {
+      return ny_;
+    }
+    int
+    nodes_x() const
+    {
+      return nx_ + 1;
+    }
+    int
+    nodes_y() const
+    {
+      return ny_ + 1;
+    }
+    int
+    size() const
+    {
+      return (nx_ + 1) * (ny_ + 1);
+    }
+    double
+    spacing_x() const
+    {
+      return hx_;
+    }
+    double
+    spacing_y() const
+    {
+      return hy_;
+    }
+    int
+    index(const int i, const int j) const
+    {
+      return j * (nx_ + 1) + i;
+    }
 
     // K (N/m per node displacement), including the corner springs.
-    const SparseMatrix        &stiffness() const { return stiffness_; }
+    const SparseMatrix &
+    stiffness() const
+    {
+      return stiffness_;
+    }
     // K_b, the bending stiffness alone (K without the corner springs).
-    const SparseMatrix        &bending_stiffness() const { return bending_; }
+    const SparseMatrix &
+    bending_stiffness() const
+    {
+      return bending_;
+    }
     // Diagonal of the lumped mass (kg).
-    const std::vector<double> &mass() const { return mass_; }
+    const std::vector<double> &
+    mass() const
+    {
+      return mass_;
+    }
     // Nodes carrying a corner spring.
-    std::vector<int>           corners() const;
+    std::vector<int>
+    corners() const;
 
     // True for rows that equal the standard interior stencil (checked entry by entry).
-    bool is_standard_row(int row) const { return standard_[row]; }
+    bool
+    is_standard_row(int row) const
+    {
+      return standard_[row];
+    }
     // Coefficients of the standard stencil of K: centre, +-x, +-y, diagonals, +-2x, +-2y.
     struct Stencil
     {
       double centre, x1, y1, diagonal, x2, y2;
     };
-    const Stencil &stencil() const { return stencil_; }
+    const Stencil &
+    stencil() const
+    {
+      return stencil_;
+    }
 
     // Largest eigenvalue of M^{-1} K (1/s^2), by Lanczos on M^{-1/2} K M^{-1/2}, plus its
     // residual bound (an upper estimate); of M^{-1} K_b with bending_stiffness().
-    double largest_eigenvalue() const { return largest_eigenvalue(stiffness_); }
-    double largest_eigenvalue(const SparseMatrix &stiffness) const;
+    double
+    largest_eigenvalue() const
+    {
+      return largest_eigenvalue(stiffness_);
+    }
+    double
+    largest_eigenvalue(const SparseMatrix &stiffness) const;
 
   private:
-    void assemble(const PlateDescription &plate);
-    void mark_standard_rows();
+    void
+    assemble(const PlateDescription &plate);
+    void
+    mark_standard_rows();
 
     int                 nx_, ny_;
     double              hx_, hy_;

@@ -32,3 +32,13 @@ graindamp_test(test_subcycling)
 graindamp_test(test_state)
 graindamp_test(test_contact_laws)
 graindamp_test(test_static_pack)
+
+# The style: every C++ file of the tree as .clang-format (deal.II 9.4's style, 100 columns)
+# formats it, checked with Debian's clang-format-14.
+find_program(GRAINDAMP_CLANG_FORMAT clang-format-14)
+if(GRAINDAMP_CLANG_FORMAT)
+  add_test(NAME Style.ClangFormat
+           COMMAND sh -c "git ls-files '*.h' '*.cc' | xargs ${GRAINDAMP_CLANG_FORMAT} --dry-run -Werror"
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(Style.ClangFormat PROPERTIES LABELS fast)
+endif()

@@ -6,8 +6,8 @@
 #include "src/coupling/coupler.h"
 #include "src/dem/contact/contact_law.h"
 #include "src/dem/contact/mindlin_tangential_force.h"
-#include "src/dem/contact/tsuji_damping.h"
 #include "src/dem/contact/pair_properties.h"
+#include "src/dem/contact/tsuji_damping.h"
 #include "src/dem/dem.h"
 #include "src/plate/rigid_floor.h"
 
@@ -26,36 +26,49 @@ namespace graindamp::testing
     double                      dt = 0, t = 0;
 
     // `boundary` defaults to the plate's material.
-    DemHarness(const ParticleParameters &species, const std::vector<Vec3> &positions, double dt_s,
-               double gravity = 9.81, const ContainerGeometry &container = ContainerGeometry(),
-               const BoundaryMaterial *boundary = nullptr)
+    DemHarness(const ParticleParameters &species,
+               const std::vector<Vec3>  &positions,
+               double                    dt_s,
+               double                    gravity   = 9.81,
+               const ContainerGeometry  &container = ContainerGeometry(),
+               const BoundaryMaterial   *boundary  = nullptr)
       : dt(dt_s)
     {
       RigidFloor::declare_parameters(ps.section("Rigid"));
-      floor = std::make_unique<RigidFloor>(ps.section("Rigid"), plate);
+      floor              = std::make_unique<RigidFloor>(ps.section("Rigid"), plate);
       const double     E = plate.youngs_modulus_Pa, nu = plate.poissons_ratio;
       BoundaryMaterial plate_material{E, nu, E / (2 * (1 + nu))};
-      dem = std::make_unique<DemModel>(species, boundary ? *boundary : plate_material, container,
-                                       gravity, positions);
+      dem = std::make_unique<DemModel>(
+        species, boundary ? *boundary : plate_material, container, gravity, positions);
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
       coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);
     }
 
-    void step()
+    void
+    step()
     {
       coupler->advance(t);
       t += dt;
     }
 
-    ParticleArrays &p() { return dem->particles(); }
+    ParticleArrays &
+    p()
+    {
+      return dem->particles();
+    }
     // The vertical force of the first contact on the floor at the last step (N, downward
     // positive), 0 without one.
-    double floor_force() const
+    double
+    floor_force() const
     {
       const PlateLoads &loads = coupler->loads();
       return loads.size() == 0 ? 0.0 : -loads.force_N(0);
     }
     // Height of the floor's top surface.
-    double floor_top() const { return 0.5 * plate.thickness_m; }
+    double
+    floor_top() const
+    {
+      return 0.5 * plate.thickness_m;
+    }
   };
 } // namespace graindamp::testing

@@ -12,10 +12,12 @@
 
 namespace
 {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "graindamp_bad_input";
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / "graindamp_bad_input";
 
   // A valid DEM-only scene on the rigid floor, with `extra` lines appended.
-  std::string write_scene(const std::string &name, const std::string &extra)
+  std::string
+  write_scene(const std::string &name, const std::string &extra)
   {
     std::filesystem::create_directories(folder);
     const auto    path = folder / (name + ".prm");
@@ -32,19 +34,26 @@ namespace
   using graindamp::testing::Outcome;
 
   // Each test writes into its own folder, so that tests may run in parallel.
-  Outcome run(const std::string &arguments)
+  Outcome
+  run(const std::string &arguments)
   {
     const std::string name = ::testing::UnitTest::GetInstance()->current_test_info()->name();
-    return graindamp::testing::run_graindamp(arguments + " --output " + (folder / ("out_" + name)).string());
+    return graindamp::testing::run_graindamp(arguments + " --output " +
+                                             (folder / ("out_" + name)).string());
   }
 
-  void expect_refused(const Outcome &o, const std::string &parameter, const std::string &value)
+  void
+  expect_refused(const Outcome &o, const std::string &parameter, const std::string &value)
   {
     EXPECT_EQ(o.status, 2) << o.output;
-    EXPECT_NE(o.output.find(parameter), std::string::npos) << "names " << parameter << ":\n" << o.output;
-    EXPECT_NE(o.output.find(value), std::string::npos) << "gives the value " << value << ":\n" << o.output;
-    EXPECT_NE(o.output.find("expected"), std::string::npos) << "says what is accepted:\n" << o.output;
-    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << "one message:\n" << o.output;
+    EXPECT_NE(o.output.find(parameter), std::string::npos) << "names " << parameter << ":\n"
+                                                           << o.output;
+    EXPECT_NE(o.output.find(value), std::string::npos) << "gives the value " << value << ":\n"
+                                                       << o.output;
+    EXPECT_NE(o.output.find("expected"), std::string::npos) << "says what is accepted:\n"
+                                                            << o.output;
+    EXPECT_EQ(std::count(o.output.begin(), o.output.end(), '\n'), 1) << "one message:\n"
+                                                                     << o.output;
   }
 } // namespace
 
@@ -56,98 +65,126 @@ TEST(BadInput, TheValidSceneRuns)
 
 TEST(BadInput, UnknownParameter)
 {
-  expect_refused(run("run " + write_scene("unknown", "subsection Plate\n  set Lenght x = 0.5\nend\n")),
-                 "Plate/Lenght x", "0.5");
+  expect_refused(run("run " +
+                     write_scene("unknown", "subsection Plate\n  set Lenght x = 0.5\nend\n")),
+                 "Plate/Lenght x",
+                 "0.5");
 }
 
 TEST(BadInput, UnknownSubsection)
 {
-  expect_refused(run("run " + write_scene("subsection", "subsection Plat\n  set Thickness = 0.01\nend\n")),
-                 "subsection", "Plat");
+  expect_refused(run("run " +
+                     write_scene("subsection", "subsection Plat\n  set Thickness = 0.01\nend\n")),
+                 "subsection",
+                 "Plat");
 }
 
 TEST(BadInput, WrongType)
 {
-  expect_refused(run("run " + write_scene("type", "subsection Plate\n  set Thickness = thin\nend\n")),
-                 "Plate/Thickness", "thin");
+  expect_refused(run("run " +
+                     write_scene("type", "subsection Plate\n  set Thickness = thin\nend\n")),
+                 "Plate/Thickness",
+                 "thin");
 }
 
 TEST(BadInput, OutOfRange)
 {
-  expect_refused(run("run " + write_scene("range", "subsection Plate\n  set Poisson's ratio = 0.7\nend\n")),
-                 "Plate/Poisson's ratio", "0.7");
+  expect_refused(run("run " +
+                     write_scene("range", "subsection Plate\n  set Poisson's ratio = 0.7\nend\n")),
+                 "Plate/Poisson's ratio",
+                 "0.7");
 }
 
 TEST(BadInput, OverrideOnTheCommandLine)
 {
   expect_refused(run("run " + write_scene("override", "") + " --set 'Particles/Radius=-1'"),
-                 "Particles/Radius", "-1");
+                 "Particles/Radius",
+                 "-1");
   expect_refused(run("run " + write_scene("override2", "") + " --set 'Particles/Colour=red'"),
-                 "Particles/Colour", "red");
+                 "Particles/Colour",
+                 "red");
 }
 
 TEST(BadInput, ParticlesDoNotFitInTheContainer)
 {
-  expect_refused(run("run " + write_scene("fit", "subsection Particles\n  set Count = 20000\nend\n")),
-                 "Particles/Count", "20000");
+  expect_refused(run("run " +
+                     write_scene("fit", "subsection Particles\n  set Count = 20000\nend\n")),
+                 "Particles/Count",
+                 "20000");
 }
 
 TEST(BadInput, InitialParticlesOverlap)
 {
   std::ofstream(folder / "overlap.csv") << "x_m,y_m,z_m\n0.25,0.25,0.02\n0.253,0.25,0.02\n";
-  expect_refused(run("run " + write_scene("overlap", "subsection Particles\n  set Count = 0\n"
-                                                     "  set Arrangement = overlap.csv\nend\n")),
-                 "Particles/Arrangement", "overlap.csv");
+  expect_refused(run("run " + write_scene("overlap",
+                                          "subsection Particles\n  set Count = 0\n"
+                                          "  set Arrangement = overlap.csv\nend\n")),
+                 "Particles/Arrangement",
+                 "overlap.csv");
 }
 
 TEST(BadInput, ParticleOutsideTheContainer)
 {
   std::ofstream(folder / "outside.csv") << "x_m,y_m,z_m\n0.25,0.25,0.02\n0.1,0.1,0.02\n";
-  expect_refused(run("run " + write_scene("outside", "subsection Particles\n  set Count = 0\n"
-                                                     "  set Arrangement = outside.csv\nend\n")),
-                 "Particles/Arrangement", "outside.csv");
+  expect_refused(run("run " + write_scene("outside",
+                                          "subsection Particles\n  set Count = 0\n"
+                                          "  set Arrangement = outside.csv\nend\n")),
+                 "Particles/Arrangement",
+                 "outside.csv");
 }
 
 TEST(BadInput, MissingCsvFile)
 {
-  expect_refused(run("run " + write_scene("missing", "subsection Particles\n"
-                                                     "  set Arrangement = nowhere.csv\nend\n")),
-                 "Particles/Arrangement", "nowhere.csv");
-  expect_refused(run("run " + write_scene("missing2", "subsection Excitation\n"
-                                                      "  set Shape = hammer.csv\nend\n")),
-                 "Excitation/Shape", "hammer.csv");
+  expect_refused(run("run " + write_scene("missing",
+                                          "subsection Particles\n"
+                                          "  set Arrangement = nowhere.csv\nend\n")),
+                 "Particles/Arrangement",
+                 "nowhere.csv");
+  expect_refused(run("run " + write_scene("missing2",
+                                          "subsection Excitation\n"
+                                          "  set Shape = hammer.csv\nend\n")),
+                 "Excitation/Shape",
+                 "hammer.csv");
 }
 
 TEST(BadInput, SensorOutsideThePlate)
 {
-  expect_refused(run("run " + write_scene("sensor", "subsection Sensors\n"
-                                                    "  set Points = a:0.1,0.1;b:0.6,0.2\nend\n")),
-                 "Sensors/Points", "b:0.6,0.2");
+  expect_refused(run("run " + write_scene("sensor",
+                                          "subsection Sensors\n"
+                                          "  set Points = a:0.1,0.1;b:0.6,0.2\nend\n")),
+                 "Sensors/Points",
+                 "b:0.6,0.2");
 }
 
 TEST(BadInput, ExcitationOutsideThePlate)
 {
-  expect_refused(run("run " + write_scene("hammer", "subsection Excitation\n"
-                                                    "  set Position x = 0.7\nend\n")),
-                 "Excitation/Position x", "0.7");
+  expect_refused(run("run " + write_scene("hammer",
+                                          "subsection Excitation\n"
+                                          "  set Position x = 0.7\nend\n")),
+                 "Excitation/Position x",
+                 "0.7");
 }
 
 TEST(BadInput, ContainerLargerThanThePlate)
 {
-  expect_refused(run("run " + write_scene("box", "subsection Container\n  set Size x = 0.8\nend\n")),
-                 "Container/Size x", "0.8");
+  expect_refused(run("run " +
+                     write_scene("box", "subsection Container\n  set Size x = 0.8\nend\n")),
+                 "Container/Size x",
+                 "0.8");
 }
 
 TEST(BadInput, UnknownBackend)
 {
-  const Outcome o = run("run " + write_scene("backend", "subsection Backend\n  set Type = spectral\nend\n"));
+  const Outcome o =
+    run("run " + write_scene("backend", "subsection Backend\n  set Type = spectral\nend\n"));
   expect_refused(o, "Backend/Type", "spectral");
   EXPECT_NE(o.output.find("rigid"), std::string::npos) << "lists the known backends";
 }
 
 TEST(BadInput, TimeStepAboveTheStableLimit)
 {
-  const Outcome o = run("run " + write_scene("step", "subsection Simulation\n  set Time step = 1e-4\nend\n"));
+  const Outcome o =
+    run("run " + write_scene("step", "subsection Simulation\n  set Time step = 1e-4\nend\n"));
   expect_refused(o, "Simulation/Time step", "0.0001");
   EXPECT_NE(o.output.find("at most"), std::string::npos) << "gives the limit";
 }
@@ -170,15 +207,18 @@ TEST(BadInput, OutputFolderCannotBeCreated)
 TEST(BadInput, GridThatDoesNotFitInMemory)
 {
   // 10 um on a 0.5 m plate: 2.5e9 nodes, terabytes.
-  const Outcome o = run("run " + write_scene("fine", "subsection Backend\n  set Type = fdtd\n"
-                                                     "  subsection FDTD\n    set Grid spacing = 1e-5\n  end\nend\n"));
+  const Outcome o =
+    run("run " + write_scene("fine",
+                             "subsection Backend\n  set Type = fdtd\n"
+                             "  subsection FDTD\n    set Grid spacing = 1e-5\n  end\nend\n"));
   expect_refused(o, "Backend/FDTD/Grid spacing", "1e-05");
   EXPECT_NE(o.output.find("at least"), std::string::npos) << "gives the smallest spacing";
 }
 
 TEST(BadInput, UnknownContactModel)
 {
-  const Outcome o = run("run " + write_scene("contact", "subsection Particles\n  set Normal force = linear\nend\n"));
+  const Outcome o = run(
+    "run " + write_scene("contact", "subsection Particles\n  set Normal force = linear\nend\n"));
   expect_refused(o, "Particles/Normal force", "linear");
   EXPECT_NE(o.output.find("hertz"), std::string::npos) << "lists the known models";
 }

@@ -49,29 +49,33 @@ using namespace graindamp;
 namespace
 {
   // The pair properties of Table 1 lead against itself or against the plate.
-  ContactPairProperties lead_pair(const ContactPairType type)
+  ContactPairProperties
+  lead_pair(const ContactPairType type)
   {
     const ParticleParameters lead;
     const double             E = 4.97e9, nu = 0.388; // the plate's polycarbonate
-    return type == ContactPairType::particle_particle
-             ? particle_pair_properties(lead)
-             : boundary_pair_properties(lead, {E, nu, E / (2 * (1 + nu))});
+    return type == ContactPairType::particle_particle ?
+             particle_pair_properties(lead) :
+             boundary_pair_properties(lead, {E, nu, E / (2 * (1 + nu))});
   }
 
-  std::string pair_name(const ContactPairType type)
+  std::string
+  pair_name(const ContactPairType type)
   {
     return type == ContactPairType::particle_particle ? "ParticleParticle" : "ParticleBoundary";
   }
 
   // One contact in a batch: normal n, overlap, relative velocity u; the history is kept.
-  void set_contact(ContactBatch &b, const double n[3], const double overlap, const double u[3])
+  void
+  set_contact(ContactBatch &b, const double n[3], const double overlap, const double u[3])
   {
     b.resize(1);
     b.nx[0] = n[0], b.ny[0] = n[1], b.nz[0] = n[2], b.overlap[0] = overlap;
     b.vx[0] = u[0], b.vy[0] = u[1], b.vz[0] = u[2];
   }
 
-  ContactBatch empty_batch()
+  ContactBatch
+  empty_batch()
   {
     ContactBatch b;
     b.resize(1);
@@ -85,7 +89,8 @@ namespace
     double force_N, energy_J, root;
   };
 
-  NormalSample sample(const NormalForce &part, const double overlap)
+  NormalSample
+  sample(const NormalForce &part, const double overlap)
   {
     ContactBatch b    = empty_batch();
     const double n[3] = {0, 0, 1}, u[3] = {0, 0, 0};
@@ -94,9 +99,12 @@ namespace
     return {b.f_elastic[0], energy, b.root_overlap[0]};
   }
 
-  std::unique_ptr<NormalForce> normal_part(const std::string &name, const ContactPairType type)
+  std::unique_ptr<NormalForce>
+  normal_part(const std::string &name, const ContactPairType type)
   {
-    return NormalForceRegistry::instance().find(name, "test").create(ContactModel(), lead_pair(type));
+    return NormalForceRegistry::instance()
+      .find(name, "test")
+      .create(ContactModel(), lead_pair(type));
   }
 } // namespace
 
@@ -123,8 +131,8 @@ TEST(Registry, RefusesANameRegisteredTwice)
   catch (const std::logic_error &e)
     {
       const std::string message = e.what();
-      EXPECT_NE(message.find("Widget"), std::string::npos) << message;      // the family
-      EXPECT_NE(message.find("'plain'"), std::string::npos) << message;    // the name
+      EXPECT_NE(message.find("Widget"), std::string::npos) << message;  // the family
+      EXPECT_NE(message.find("'plain'"), std::string::npos) << message; // the name
       EXPECT_NE(message.find("registered twice"), std::string::npos) << message;
     }
   EXPECT_EQ(registry.entries().at("plain").description, "the first");
@@ -135,7 +143,8 @@ TEST(Registry, TheContactPartFamiliesRefuseTheirNamesAgain)
 {
   auto &forces = NormalForceRegistry::instance();
   EXPECT_THROW(forces.add({"hertz", "", "again", nullptr, nullptr, nullptr}), std::logic_error);
-  EXPECT_THROW(TangentialForceRegistry::instance().add({"mindlin", "", "again", nullptr, nullptr, nullptr}),
+  EXPECT_THROW(TangentialForceRegistry::instance().add(
+                 {"mindlin", "", "again", nullptr, nullptr, nullptr}),
                std::logic_error);
   EXPECT_EQ(forces.entries().at("hertz").description.find("again"), std::string::npos);
 }
@@ -147,11 +156,19 @@ namespace
   struct Particles
   {
     ParameterSet set;
-    Particles() { ParticleParameters::declare_parameters(set.section("Particles")); }
-    ParticleParameters parse() const { return ParticleParameters::parse_parameters(set.section("Particles")); }
+    Particles()
+    {
+      ParticleParameters::declare_parameters(set.section("Particles"));
+    }
+    ParticleParameters
+    parse() const
+    {
+      return ParticleParameters::parse_parameters(set.section("Particles"));
+    }
   };
 
-  void read_prm(ParameterSet &set, const std::string &text)
+  void
+  read_prm(ParameterSet &set, const std::string &text)
   {
     std::istringstream in(text);
     set.read_prm(in, "scene.prm");
@@ -160,9 +177,9 @@ namespace
 
 TEST(ContactParameters, DefaultsAreTheTableOneValues)
 {
-  Particles                 p;
-  const ParticleParameters  species = p.parse();
-  const auto               &tsuji   = species.contact.coefficients<TsujiDamping>();
+  Particles                p;
+  const ParticleParameters species = p.parse();
+  const auto              &tsuji   = species.contact.coefficients<TsujiDamping>();
   EXPECT_EQ(species.contact.normal_force, "hertz");
   EXPECT_EQ(species.contact.normal_damping, "tsuji");
   EXPECT_EQ(species.contact.tangential_force, "mindlin");
@@ -181,15 +198,16 @@ TEST(ContactParameters, DefaultsAreTheTableOneValues)
 TEST(ContactParameters, EachPartReadsItsOwnSubsection)
 {
   Particles p;
-  read_prm(p.set, "subsection Particles\n"
-                  "  subsection Tsuji\n"
-                  "    set Damping coefficient = 0.5\n"
-                  "    set Plate restitution   = 0.4\n"
-                  "  end\n"
-                  "  subsection Mindlin\n"
-                  "    set Friction coefficient = 0.2\n"
-                  "  end\n"
-                  "end\n");
+  read_prm(p.set,
+           "subsection Particles\n"
+           "  subsection Tsuji\n"
+           "    set Damping coefficient = 0.5\n"
+           "    set Plate restitution   = 0.4\n"
+           "  end\n"
+           "  subsection Mindlin\n"
+           "    set Friction coefficient = 0.2\n"
+           "  end\n"
+           "end\n");
   const ParticleParameters species = p.parse();
   const auto              &tsuji   = species.contact.coefficients<TsujiDamping>();
   EXPECT_EQ(tsuji.damping_pp, 0.5);
@@ -204,11 +222,12 @@ TEST(ContactParameters, OldPathsAreReadWithANote)
 {
   Particles p;
   ::testing::internal::CaptureStderr();
-  read_prm(p.set, "subsection Particles\n"
-                  "  set Damping coefficient = 0.5\n"
-                  "  set Plate damping coefficient = 0.6\n"
-                  "  set Restitution = 0.7\n"
-                  "end\n");
+  read_prm(p.set,
+           "subsection Particles\n"
+           "  set Damping coefficient = 0.5\n"
+           "  set Plate damping coefficient = 0.6\n"
+           "  set Restitution = 0.7\n"
+           "end\n");
   p.set.apply_override("Particles/Friction coefficient=0.1");
   std::istringstream json(R"({"Particles": {"Plate restitution": {"value": "0.3"}}})");
   p.set.read_json(json, "scene.json");
@@ -282,7 +301,8 @@ TEST(ContactParameters, ValuesOutOfRangeAreRefusedUnderEitherPath)
 namespace
 {
   // gtest names: letters, digits and '_' only.
-  std::string test_name(std::string s)
+  std::string
+  test_name(std::string s)
   {
     for (char &c : s)
       if (!std::isalnum(static_cast<unsigned char>(c)))
@@ -291,10 +311,15 @@ namespace
   }
 
   // Duration of an elastic impact at speed v: m* delta'' = -F(delta), RK4 with h.
-  double integrated_contact_time(const NormalForce &part, const double mass, const double v,
-                                 const double h)
+  double
+  integrated_contact_time(const NormalForce &part,
+                          const double       mass,
+                          const double       v,
+                          const double       h)
   {
-    auto   acceleration = [&](const double d) { return d > 0 ? -sample(part, d).force_N / mass : 0.0; };
+    auto acceleration = [&](const double d) {
+      return d > 0 ? -sample(part, d).force_N / mass : 0.0;
+    };
     double d = 0, w = v, t = 0;
     while (t == 0 || d > 0)
       {
@@ -322,20 +347,25 @@ TEST_P(NormalForceContract, ForceIsTheDerivativeOfTheEnergyAndStiffnessOfTheForc
       double     worst = 0;
       for (const double delta : {1e-9, 1e-8, 1e-7, 1e-6, 1e-5, 1e-4})
         {
-          const double       h = 1e-4 * delta;
+          const double       h  = 1e-4 * delta;
           const NormalSample at = sample(*part, delta), up = sample(*part, delta + h),
-                             down = sample(*part, delta - h);
+                             down   = sample(*part, delta - h);
           const double energy_slope = (up.energy_J - down.energy_J) / (2 * h);
           const double force_slope  = (up.force_N - down.force_N) / (2 * h);
-          EXPECT_NEAR(energy_slope / at.force_N, 1.0, 1e-6) << pair_name(type) << " delta " << delta;
-          EXPECT_NEAR(force_slope / part->stiffness(delta), 1.0, 1e-6) << pair_name(type) << " delta " << delta;
+          EXPECT_NEAR(energy_slope / at.force_N, 1.0, 1e-6)
+            << pair_name(type) << " delta " << delta;
+          EXPECT_NEAR(force_slope / part->stiffness(delta), 1.0, 1e-6)
+            << pair_name(type) << " delta " << delta;
           EXPECT_NEAR(at.root, std::sqrt(delta), 1e-15 * std::sqrt(delta));
           EXPECT_GT(at.energy_J, 0);
-          worst = std::max({worst, std::abs(energy_slope / at.force_N - 1),
+          worst = std::max({worst,
+                            std::abs(energy_slope / at.force_N - 1),
                             std::abs(force_slope / part->stiffness(delta) - 1)});
         }
       std::printf("%s %s: largest relative error of dE/d(delta) and dF/d(delta) %.2g\n",
-                  GetParam().c_str(), pair_name(type).c_str(), worst);
+                  GetParam().c_str(),
+                  pair_name(type).c_str(),
+                  worst);
     }
 }
 
@@ -353,12 +383,17 @@ TEST_P(NormalForceContract, ElasticImpactStoresItsEnergyAndLastsTheContactTime)
           const double measured = integrated_contact_time(*part, mass, v, t_c / 5000);
           EXPECT_NEAR(measured / t_c, 1.0, 0.01) << pair_name(type) << " at " << v << " m/s";
           std::printf("%s %s at %.1f m/s: contact time %.5g s, integrated %.5g s\n",
-                      GetParam().c_str(), pair_name(type).c_str(), v, t_c, measured);
+                      GetParam().c_str(),
+                      pair_name(type).c_str(),
+                      v,
+                      t_c,
+                      measured);
         }
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, NormalForceContract,
+INSTANTIATE_TEST_SUITE_P(Registered,
+                         NormalForceContract,
                          ::testing::ValuesIn(NormalForceRegistry::instance().names()),
                          [](const auto &param) { return test_name(param.param); });
 
@@ -372,20 +407,23 @@ namespace
     ContactPairType type;
   };
 
-  std::string law_name(const ContactModel &m)
+  std::string
+  law_name(const ContactModel &m)
   {
     return test_name(m.normal_force + "_" + m.normal_damping + "_" + m.tangential_force);
   }
 
   // Every combination of registered parts that makes a law (a damping may require a
   // normal force), for both pair types.
-  std::vector<LawCase> every_law()
+  std::vector<LawCase>
+  every_law()
   {
     std::vector<LawCase> cases;
     for (const auto &normal : NormalForceRegistry::instance().names())
       for (const auto &damping : NormalDampingRegistry::instance().names())
         for (const auto &tangential : TangentialForceRegistry::instance().names())
-          for (const auto type : {ContactPairType::particle_particle, ContactPairType::particle_boundary})
+          for (const auto type :
+               {ContactPairType::particle_particle, ContactPairType::particle_boundary})
             {
               ContactModel m;
               m.normal_force = normal, m.normal_damping = damping, m.tangential_force = tangential;
@@ -401,12 +439,14 @@ namespace
   }
 
   // For gtest's messages.
-  void PrintTo(const LawCase &c, std::ostream *out)
+  void
+  PrintTo(const LawCase &c, std::ostream *out)
   {
     *out << law_name(c.model) << " " << pair_name(c.type);
   }
 
-  std::string case_name(const ::testing::TestParamInfo<LawCase> &info)
+  std::string
+  case_name(const ::testing::TestParamInfo<LawCase> &info)
   {
     return law_name(info.param.model) + "_" + pair_name(info.param.type);
   }
@@ -423,17 +463,31 @@ namespace
   {
     double T_s, delta_ref_m, shear_m;
 
-    double window(const double t) const { return std::pow(std::sin(M_PI * t / T_s), 2); }
-    double overlap(const double t) const
+    double
+    window(const double t) const
+    {
+      return std::pow(std::sin(M_PI * t / T_s), 2);
+    }
+    double
+    overlap(const double t) const
     {
       return delta_ref_m * (1 + 0.6 * window(t) * std::sin(2 * M_PI * 1300 * t));
     }
-    double shear_1(const double t) const { return shear_m * window(t) * std::sin(2 * M_PI * 700 * t); }
-    double shear_2(const double t) const
+    double
+    shear_1(const double t) const
+    {
+      return shear_m * window(t) * std::sin(2 * M_PI * 700 * t);
+    }
+    double
+    shear_2(const double t) const
     {
       return 0.5 * shear_m * window(t) * std::sin(2 * M_PI * 1100 * t + 1);
     }
-    double turn_rad(const double t) const { return 0.3 * window(t) * std::sin(2 * M_PI * 400 * t); }
+    double
+    turn_rad(const double t) const
+    {
+      return 0.3 * window(t) * std::sin(2 * M_PI * 400 * t);
+    }
   };
 
   struct StepLedger
@@ -443,32 +497,43 @@ namespace
 
   // The normal, the overlap and the centred relative velocity at t (the motion over
   // [t - dt/2, t + dt/2], so the work of the step is F . u dt to second order).
-  void prescribe(const ScriptedHistory &s, const double t, const double dt, double n[3],
-                 double &overlap, double u[3])
+  void
+  prescribe(const ScriptedHistory &s,
+            const double           t,
+            const double           dt,
+            double                 n[3],
+            double                &overlap,
+            double                 u[3])
   {
     const double a = s.turn_rad(t);
     n[0] = 0, n[1] = std::sin(a), n[2] = std::cos(a);
     const double e2[3] = {0, std::cos(a), -std::sin(a)}; // e1 = x
     const double t0 = t - 0.5 * dt, t1 = t + 0.5 * dt;
     const double vn = -(s.overlap(t1) - s.overlap(t0)) / dt;
-    const double w1 = (s.shear_1(t1) - s.shear_1(t0)) / dt, w2 = (s.shear_2(t1) - s.shear_2(t0)) / dt;
-    overlap = s.overlap(t);
+    const double w1 = (s.shear_1(t1) - s.shear_1(t0)) / dt,
+                 w2 = (s.shear_2(t1) - s.shear_2(t0)) / dt;
+    overlap         = s.overlap(t);
     for (int k = 0; k < 3; ++k)
       u[k] = vn * n[k] + w2 * e2[k];
     u[0] += w1;
   }
 
   // One step of the law on the contact; the work done on it and its dissipations.
-  StepLedger law_step(const ContactLaw &law, ContactBatch &b, const double n[3],
-                      const double overlap, const double u[3], const double dt)
+  StepLedger
+  law_step(const ContactLaw &law,
+           ContactBatch     &b,
+           const double      n[3],
+           const double      overlap,
+           const double      u[3],
+           const double      dt)
   {
     set_contact(b, n, overlap, u);
     law.compute(b, dt);
-    const double f[3] = {b.fx[0], b.fy[0], b.fz[0]};
-    const double fn = f[0] * n[0] + f[1] * n[1] + f[2] * n[2];
-    const double un = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
-    const double work = -(f[0] * u[0] + f[1] * u[1] + f[2] * u[2]) * dt;
-    const double dashpot = -(fn - b.f_elastic[0]) * un * dt;
+    const double f[3]       = {b.fx[0], b.fy[0], b.fz[0]};
+    const double fn         = f[0] * n[0] + f[1] * n[1] + f[2] * n[2];
+    const double un         = u[0] * n[0] + u[1] * n[1] + u[2] * n[2];
+    const double work       = -(f[0] * u[0] + f[1] * u[1] + f[2] * u[2]) * dt;
+    const double dashpot    = -(fn - b.f_elastic[0]) * un * dt;
     const double tangential = work + fn * un * dt - (b.he[0] - b.he_before[0]);
     return {work, dashpot, tangential};
   }
@@ -476,21 +541,24 @@ namespace
   struct HistorySummary
   {
     double work_J = 0, throughput_J = 0, dissipated_J = 0, stored_start_J = 0, stored_end_J = 0;
-    double worst_step = 0; // most negative step dissipation / the step's energy scale
-    double negative_J = 0; // the sum of the negative step dissipations
+    double worst_step          = 0; // most negative step dissipation / the step's energy scale
+    double negative_J          = 0; // the sum of the negative step dissipations
     long   first_negative_step = -1;
     long   steps = 0, sliding_steps = 0; // at the largest ratio |F_t| / F_n of the history
   };
 
   // Runs the scripted history of one contact through `law` and sums its ledger.
-  HistorySummary run_history(const ContactLaw &law, const ScriptedHistory &history,
-                             const double initial_energy_J, const long steps)
+  HistorySummary
+  run_history(const ContactLaw      &law,
+              const ScriptedHistory &history,
+              const double           initial_energy_J,
+              const long             steps)
   {
     HistorySummary r;
-    r.steps          = steps;
-    r.stored_start_J = initial_energy_J;
-    const double dt  = history.T_s / steps;
-    ContactBatch b   = empty_batch();
+    r.steps                = steps;
+    r.stored_start_J       = initial_energy_J;
+    const double        dt = history.T_s / steps;
+    ContactBatch        b  = empty_batch();
     std::vector<double> ratio(steps, 0.0);
     for (long k = 1; k < steps; ++k)
       {
@@ -507,12 +575,13 @@ namespace
         r.work_J += step.work_J, r.throughput_J += std::abs(step.work_J);
         r.dissipated_J += step.dashpot_J + step.tangential_J;
         const double f2 = b.fx[0] * b.fx[0] + b.fy[0] * b.fy[0] + b.fz[0] * b.fz[0];
-        ratio[k] = std::sqrt(std::max(0.0, f2 / (b.f_normal[0] * b.f_normal[0]) - 1));
+        ratio[k]        = std::sqrt(std::max(0.0, f2 / (b.f_normal[0] * b.f_normal[0]) - 1));
       }
     r.stored_end_J   = b.elastic_energy_J;
     const double top = *std::max_element(ratio.begin(), ratio.end());
-    r.sliding_steps  = std::count_if(ratio.begin(), ratio.end(),
-                                     [&](const double q) { return q > top * (1 - 1e-9); });
+    r.sliding_steps  = std::count_if(ratio.begin(), ratio.end(), [&](const double q) {
+      return q > top * (1 - 1e-9);
+    });
     return r;
   }
 } // namespace
@@ -522,22 +591,26 @@ class EnergyClosure : public ::testing::TestWithParam<LawCase>
 
 TEST_P(EnergyClosure, WorkIsStoredOrDissipatedAndDissipationIsNeverNegative)
 {
-  const LawCase              &c    = GetParam();
-  const ContactPairProperties pair = lead_pair(c.type);
-  const auto                  normal = normal_part(c.model.normal_force, c.type);
-  const auto tangential =
-    TangentialForceRegistry::instance().find(c.model.tangential_force, "test").create(c.model, pair);
+  const LawCase              &c          = GetParam();
+  const ContactPairProperties pair       = lead_pair(c.type);
+  const auto                  normal     = normal_part(c.model.normal_force, c.type);
+  const auto                  tangential = TangentialForceRegistry::instance()
+                            .find(c.model.tangential_force, "test")
+                            .create(c.model, pair);
   // About 1 um of overlap; shear to twice the displacement at which the tangential spring
   // holds 0.3 of the normal force, so that the contact sticks, slides and reverses.
   const double          delta = 1e-6, k_t = tangential->stiffness(delta);
-  const double          slip  = k_t > 0 ? 0.3 * sample(*normal, delta).force_N / k_t : delta;
+  const double          slip = k_t > 0 ? 0.3 * sample(*normal, delta).force_N / k_t : delta;
   const ScriptedHistory history{0.01, delta, 2 * slip};
-  const HistorySummary  r = run_history(ContactLaw(c.model, pair), history,
-                                        sample(*normal, history.overlap(0)).energy_J, 100000);
+  const HistorySummary  r = run_history(ContactLaw(c.model, pair),
+                                       history,
+                                       sample(*normal, history.overlap(0)).energy_J,
+                                       100000);
 
   const double residual = r.work_J - (r.stored_end_J - r.stored_start_J) - r.dissipated_J;
   EXPECT_LT(std::abs(residual) / r.throughput_J, 1e-10);
-  EXPECT_GE(r.worst_step, -1e-12) << "negative dissipation, first at step " << r.first_negative_step;
+  EXPECT_GE(r.worst_step, -1e-12) << "negative dissipation, first at step "
+                                  << r.first_negative_step;
   EXPECT_GT(r.dissipated_J, 0);
   if (k_t > 0)
     {
@@ -547,9 +620,18 @@ TEST_P(EnergyClosure, WorkIsStoredOrDissipatedAndDissipationIsNeverNegative)
               "closure %.2g of the throughput; most negative step dissipation %.2g of the step's "
               "energy scale, negative steps sum to %.2g of the dissipation; %ld of %ld steps "
               "sliding\n",
-              law_name(c.model).c_str(), pair_name(c.type).c_str(), r.work_J, r.throughput_J,
-              r.dissipated_J, r.stored_start_J, r.stored_end_J, residual / r.throughput_J,
-              r.worst_step, r.negative_J / r.dissipated_J, r.sliding_steps, r.steps);
+              law_name(c.model).c_str(),
+              pair_name(c.type).c_str(),
+              r.work_J,
+              r.throughput_J,
+              r.dissipated_J,
+              r.stored_start_J,
+              r.stored_end_J,
+              residual / r.throughput_J,
+              r.worst_step,
+              r.negative_J / r.dissipated_J,
+              r.sliding_steps,
+              r.steps);
 }
 
 INSTANTIATE_TEST_SUITE_P(Registered, EnergyClosure, ::testing::ValuesIn(every_law()), case_name);
@@ -560,7 +642,8 @@ namespace
 {
   // How to ask each damping part for a restitution e (of both pair types). A damping part
   // that is registered without a line here fails the suite: add its line.
-  const std::map<std::string, std::function<void(ContactModel &, double)>> &restitution_recipes()
+  const std::map<std::string, std::function<void(ContactModel &, double)>> &
+  restitution_recipes()
   {
     static const std::map<std::string, std::function<void(ContactModel &, double)>> recipes = {
       {"tsuji", [](ContactModel &m, const double e) {
@@ -572,10 +655,11 @@ namespace
 
   // A binary impact at closing speed v under the law's normal force: m* delta'' = -F_n,
   // RK4 with h; returns the separation speed over v.
-  double integrated_restitution(const ContactLaw &law, const double mass, const double v, const double h)
+  double
+  integrated_restitution(const ContactLaw &law, const double mass, const double v, const double h)
   {
-    ContactBatch b = empty_batch();
-    auto acceleration = [&](const double d, const double w) {
+    ContactBatch b            = empty_batch();
+    auto         acceleration = [&](const double d, const double w) {
       if (d <= 0)
         return 0.0;
       const double n[3] = {0, 0, 1}, u[3] = {0, 0, -w}; // closing: the first body moves against n
@@ -603,13 +687,15 @@ namespace
     double  restitution;
   };
 
-  void PrintTo(const RestitutionCase &c, std::ostream *out)
+  void
+  PrintTo(const RestitutionCase &c, std::ostream *out)
   {
     PrintTo(c.law, out);
     *out << " e = " << c.restitution;
   }
 
-  std::vector<RestitutionCase> every_restitution_case()
+  std::vector<RestitutionCase>
+  every_restitution_case()
   {
     std::vector<RestitutionCase> cases;
     for (const LawCase &law : every_law())
@@ -636,16 +722,23 @@ TEST_P(Restitution, BinaryImpactReboundsAtTheRequestedRestitution)
   double worst = 0;
   for (const double v : {0.1, 1.0, 5.0})
     {
-      const double e = integrated_restitution(law, pair.effective_mass_kg, v, law.contact_time(v) / 5000);
+      const double e =
+        integrated_restitution(law, pair.effective_mass_kg, v, law.contact_time(v) / 5000);
       EXPECT_NEAR(e / c.restitution, 1.0, 0.01) << "at " << v << " m/s: e = " << e;
       worst = std::max(worst, std::abs(e / c.restitution - 1));
     }
   std::printf("%s %s e = %.1f: largest relative error at 0.1-5 m/s %.2g\n",
-              law_name(c.law.model).c_str(), pair_name(c.law.type).c_str(), c.restitution, worst);
+              law_name(c.law.model).c_str(),
+              pair_name(c.law.type).c_str(),
+              c.restitution,
+              worst);
 }
 
-INSTANTIATE_TEST_SUITE_P(Registered, Restitution, ::testing::ValuesIn(every_restitution_case()),
+INSTANTIATE_TEST_SUITE_P(Registered,
+                         Restitution,
+                         ::testing::ValuesIn(every_restitution_case()),
                          [](const auto &param) {
                            return case_name({param.param.law, param.index}) + "_e" +
-                                  std::to_string(static_cast<int>(std::lround(10 * param.param.restitution)));
+                                  std::to_string(
+                                    static_cast<int>(std::lround(10 * param.param.restitution)));
                          });

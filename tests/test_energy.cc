@@ -13,7 +13,8 @@ using graindamp::testing::DemHarness;
 
 namespace
 {
-  ContainerGeometry box(const PlateDescription &plate, const double size, const double height)
+  ContainerGeometry
+  box(const PlateDescription &plate, const double size, const double height)
   {
     ContainerGeometry c;
     c.present = true;
@@ -24,12 +25,13 @@ namespace
   }
 
   // 64 spheres on a jittered 4 x 4 x 4 lattice with random velocities of ~1 m/s.
-  std::unique_ptr<DemHarness> bouncing_box(const ParticleParameters &species, const double dt)
+  std::unique_ptr<DemHarness>
+  bouncing_box(const ParticleParameters &species, const double dt)
   {
-    PlateDescription  plate;
-    const double      size = 0.06;
-    std::vector<Vec3> positions;
-    std::mt19937      random(7);
+    PlateDescription                       plate;
+    const double                           size = 0.06;
+    std::vector<Vec3>                      positions;
+    std::mt19937                           random(7);
     std::uniform_real_distribution<double> u(-1, 1);
     for (int k = 0; k < 64; ++k)
       positions.push_back({0.25 - 0.0225 + 0.015 * (k % 4) + 0.001 * u(random),
@@ -41,19 +43,24 @@ namespace
     return h;
   }
 
-  double total(const DemEnergies &e) { return e.stored_J() + e.dissipated_J; }
+  double
+  total(const DemEnergies &e)
+  {
+    return e.stored_J() + e.dissipated_J;
+  }
 } // namespace
 
 TEST(Energy, UndampedFrictionlessBoxConservesEnergy)
 {
   ParticleParameters species;
-  species.contact.coefficients<TsujiDamping>().damping_pp = species.contact.coefficients<TsujiDamping>().damping_boundary = 0;
+  species.contact.coefficients<TsujiDamping>().damping_pp =
+    species.contact.coefficients<TsujiDamping>().damping_boundary = 0;
   species.contact.coefficients<MindlinTangentialForce>().friction = 0;
-  auto holder = bouncing_box(species, 1e-6);
-  DemHarness &h = *holder;
+  auto        holder                                              = bouncing_box(species, 1e-6);
+  DemHarness &h                                                   = *holder;
   h.step();
-  const double e0 = h.dem->energies().stored_J();
-  double       worst = 0;
+  const double e0       = h.dem->energies().stored_J();
+  double       worst    = 0;
   long         contacts = 0;
   for (int n = 1; n < 1000000; ++n)
     {
@@ -61,7 +68,8 @@ TEST(Energy, UndampedFrictionlessBoxConservesEnergy)
       if (n % 1000 == 0)
         worst = std::max(worst, std::abs(h.dem->energies().stored_J() - e0) / e0);
     }
-  contacts = static_cast<long>(h.dem->statistics().particle_particle + h.dem->statistics().particle_wall);
+  contacts =
+    static_cast<long>(h.dem->statistics().particle_particle + h.dem->statistics().particle_wall);
   EXPECT_LT(worst, 1e-4);
   EXPECT_GT(contacts, 10000) << "the spheres collided with each other and the walls";
   std::printf("largest relative energy drift over 1 s: %.3g\n", worst);
@@ -70,13 +78,13 @@ TEST(Energy, UndampedFrictionlessBoxConservesEnergy)
 TEST(Energy, DissipationClosesTheBalanceWithFrictionAndDamping)
 {
   ParticleParameters species; // Table 1: alpha 0.912 / 0.799, mu 0.3
-  auto holder = bouncing_box(species, 1e-6);
-  DemHarness &h = *holder;
+  auto               holder = bouncing_box(species, 1e-6);
+  DemHarness        &h      = *holder;
   h.step();
   const double e0 = total(h.dem->energies());
   for (int n = 1; n < 300000; ++n)
     h.step();
-  const DemEnergies e = h.dem->energies();
+  const DemEnergies e    = h.dem->energies();
   const double      lost = e0 - e.stored_J();
   EXPECT_GT(lost, 0.5 * e0) << "most of the energy was dissipated";
   EXPECT_NEAR(e.dissipated_J / lost, 1.0, 1e-3);

@@ -7,10 +7,11 @@
 // - A CSV excitation acts as given (or scaled to Peak force on request).
 // - The coupled paper scene closes its energy balance within 1 %.
 #include "fdtd/fdtd_plate.h"
-#include "src/coupling/coupled_simulation.h"
-#include "src/dem/dem.h"
+
 #include "src/base/parameters.h"
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
+#include "src/dem/dem.h"
 #include "src/io/spectra.h"
 
 #include <gtest/gtest.h>
@@ -18,9 +19,9 @@
 #include <Eigen/SparseCholesky>
 
 #include <cmath>
+#include <complex>
 #include <filesystem>
 #include <fstream>
-#include <complex>
 #include <string>
 #include <vector>
 
@@ -29,9 +30,11 @@ using namespace graindamp;
 namespace
 {
   // A scene from the paper's file with overrides.
-  Scene paper_scene(const std::vector<std::string> &overrides)
+  Scene
+  paper_scene(const std::vector<std::string> &overrides)
   {
-    return Scene::load(std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm", overrides);
+    return Scene::load(std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm",
+                       overrides);
   }
 } // namespace
 
@@ -41,7 +44,8 @@ namespace
 // step, and the centre's displacement.
 TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
 {
-  const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_hammer.csv").string();
+  const std::string csv =
+    (std::filesystem::temp_directory_path() / "graindamp_hammer.csv").string();
   {
     std::ofstream out(csv);
     out.precision(17);
@@ -54,7 +58,8 @@ TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
     std::vector<double> force, displacement;
   };
   auto run = [](const std::vector<std::string> &overrides) {
-    std::vector<std::string> all = {"Particles/Count=0", "Simulation/End time=0.004",
+    std::vector<std::string> all = {"Particles/Count=0",
+                                    "Simulation/End time=0.004",
                                     "Simulation/Time step=5e-7"};
     all.insert(all.end(), overrides.begin(), overrides.end());
     CoupledSimulation simulation(paper_scene(all));
@@ -67,38 +72,47 @@ TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
   };
   const Records built_in = run({"Excitation/Peak force=40"});
   const Records as_given = run({"Excitation/Shape=" + csv, "Excitation/Peak force=1"});
-  const Records doubled  = run({"Excitation/Shape=" + csv, "Excitation/Peak force=80",
-                                "Excitation/Scale to peak force=true"});
+  const Records doubled  = run(
+    {"Excitation/Shape=" + csv, "Excitation/Peak force=80", "Excitation/Scale to peak force=true"});
   ASSERT_EQ(built_in.force.size(), as_given.force.size());
   ASSERT_EQ(built_in.displacement.size(), as_given.displacement.size());
   // Relative to the peak of a, the largest |a - factor b|.
-  auto difference = [](const std::vector<double> &a, const std::vector<double> &b, const double factor) {
-    double peak = 0, worst = 0;
-    for (std::size_t n = 0; n < a.size(); ++n)
-      peak = std::max(peak, std::abs(factor * b[n])), worst = std::max(worst, std::abs(a[n] - factor * b[n]));
-    return worst / peak;
-  };
+  auto difference =
+    [](const std::vector<double> &a, const std::vector<double> &b, const double factor) {
+      double peak = 0, worst = 0;
+      for (std::size_t n = 0; n < a.size(); ++n)
+        peak  = std::max(peak, std::abs(factor * b[n])),
+        worst = std::max(worst, std::abs(a[n] - factor * b[n]));
+      return worst / peak;
+    };
   // Linear interpolation of 200 samples per pulse: 3e-5 of the peak force.
-  const double force_given = difference(as_given.force, built_in.force, 1);
+  const double force_given   = difference(as_given.force, built_in.force, 1);
   const double force_doubled = difference(doubled.force, built_in.force, 2);
-  const double w_given = difference(as_given.displacement, built_in.displacement, 1);
-  const double w_doubled = difference(doubled.displacement, built_in.displacement, 2);
+  const double w_given       = difference(as_given.displacement, built_in.displacement, 1);
+  const double w_doubled     = difference(doubled.displacement, built_in.displacement, 2);
   EXPECT_LT(force_given, 1e-4);
   EXPECT_LT(force_doubled, 1e-4);
   EXPECT_LT(w_given, 1e-4);
   EXPECT_LT(w_doubled, 1e-4);
   std::printf("CSV half-sine against the built-in one, of the peak: force %.1e, displacement %.1e; "
-              "scaled x2: %.1e, %.1e\n", force_given, w_given, force_doubled, w_doubled);
+              "scaled x2: %.1e, %.1e\n",
+              force_given,
+              w_given,
+              force_doubled,
+              w_doubled);
 }
 
 TEST(FdtdCoupling, ParticleAtRestDeflectsThePlateByItsWeight)
 {
   // One lead sphere at the centre of a plate on stiff corner springs, settled with strong
   // damping; then its plate's deflection against the static solution.
-  CoupledSimulation simulation(
-    paper_scene({"Particles/Count=1", "Plate/Corner spring stiffness=1e5", "Backend/FDTD/Grid spacing=0.01",
-                 "Excitation/Shape=none", "Simulation/Settling time=0.4", "Simulation/Settling damping=200",
-                 "Simulation/End time=0.001"}));
+  CoupledSimulation simulation(paper_scene({"Particles/Count=1",
+                                            "Plate/Corner spring stiffness=1e5",
+                                            "Backend/FDTD/Grid spacing=0.01",
+                                            "Excitation/Shape=none",
+                                            "Simulation/Settling time=0.4",
+                                            "Simulation/Settling damping=200",
+                                            "Simulation/End time=0.001"}));
   const RunResult   r = simulation.simulate();
   ASSERT_EQ(r.status, "ok");
   const auto &plate = dynamic_cast<const FdtdPlate &>(simulation.plate());
@@ -114,16 +128,19 @@ TEST(FdtdCoupling, ParticleAtRestDeflectsThePlateByItsWeight)
   force[grid.index(i + 1, j)] += weight * a * (1 - b);
   force[grid.index(i, j + 1)] += weight * (1 - a) * b;
   force[grid.index(i + 1, j + 1)] += weight * a * b;
-  Eigen::SparseMatrix<double>                        K = grid.stiffness();
+  Eigen::SparseMatrix<double>                              K = grid.stiffness();
   const Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(K);
-  const Eigen::VectorXd static_w = solver.solve(force);
+  const Eigen::VectorXd                                    static_w = solver.solve(force);
 
   const std::vector<double>               now = plate.displacement();
   const Eigen::Map<const Eigen::VectorXd> w(now.data(), grid.size());
-  const double error = (w - static_w).norm() / static_w.norm();
+  const double                            error = (w - static_w).norm() / static_w.norm();
   EXPECT_LT(error, 1e-3);
   std::printf("static deflection under the particle: %.6g m (plate) vs %.6g m (K w = m g), "
-              "field error %.2e\n", w[grid.index(i, j)], static_w[grid.index(i, j)], error);
+              "field error %.2e\n",
+              w[grid.index(i, j)],
+              static_w[grid.index(i, j)],
+              error);
 }
 
 TEST(FdtdCoupling, SlowPaperSceneClosesItsEnergyBalance)
@@ -136,7 +153,12 @@ TEST(FdtdCoupling, SlowPaperSceneClosesItsEnergyBalance)
   EXPECT_GT(r.energy.excitation_work_J, 0);
   EXPECT_LT(r.energy.balance_error(), 0.01);
   std::printf("paper scene: input %.6g J, stored change %.6g J, dissipated %.6g J (plate %.6g, "
-              "particles %.6g), coupling defect %.3g J, balance error %.2e\n", r.energy.input_J(),
-              r.energy.stored_change_J(), r.energy.dissipated_J(), r.energy.dissipated_plate_J,
-              r.energy.dissipated_particles_J, r.energy.coupling_defect_J, r.energy.balance_error());
+              "particles %.6g), coupling defect %.3g J, balance error %.2e\n",
+              r.energy.input_J(),
+              r.energy.stored_change_J(),
+              r.energy.dissipated_J(),
+              r.energy.dissipated_plate_J,
+              r.energy.dissipated_particles_J,
+              r.energy.coupling_defect_J,
+              r.energy.balance_error());
 }

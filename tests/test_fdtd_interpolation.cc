@@ -18,15 +18,21 @@ using namespace graindamp;
 
 namespace
 {
-  PlateDescription plate_on_a_rectangle()
+  PlateDescription
+  plate_on_a_rectangle()
   {
     PlateDescription p;
     p.length_x_m = 0.5, p.length_y_m = 0.312; // at 5 mm: 100 x 62 cells, hx = 5 mm, hy = 5.03 mm
     return p;
   }
 
-  const std::vector<std::pair<double, double>> points = {
-    {0.2512, 0.1733}, {0.25, 0.1509677}, {0.005, 0.0050323}, {0.0, 0.1}, {0.5, 0.312}, {0.4999, 0.0001}, {0.123, 0.312}};
+  const std::vector<std::pair<double, double>> points = {{0.2512, 0.1733},
+                                                         {0.25, 0.1509677},
+                                                         {0.005, 0.0050323},
+                                                         {0.0, 0.1},
+                                                         {0.5, 0.312},
+                                                         {0.4999, 0.0001},
+                                                         {0.123, 0.312}};
 } // namespace
 
 TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
@@ -34,14 +40,14 @@ TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
   const PlateDescription p = plate_on_a_rectangle();
   for (const auto &[x, y] : points)
     {
-      FdtdPlate plate(p, 0.005);
+      FdtdPlate    plate(p, 0.005);
       const double k = 0.5 * plate.stable_time_step();
       plate.initialize(k, 0);
       const double force = 7.0;
       plate.advance(plate.loads_at({{x, y}}, {force}));
-      const KirchhoffGridOperator &grid = plate.grid();
-      const std::vector<double>     w1   = plate.displacement();
-      double total = 0, moment_x = 0, moment_y = 0;
+      const KirchhoffGridOperator &grid  = plate.grid();
+      const std::vector<double>    w1    = plate.displacement();
+      double                       total = 0, moment_x = 0, moment_y = 0;
       for (int node = 0; node < grid.size(); ++node)
         {
           const double f = grid.mass()[node] / (k * k) * w1[node]; // undamped plate
@@ -57,10 +63,10 @@ TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
 
 TEST(FdtdInterpolation, ReadingUsesTheWeightsOfTheLoads)
 {
-  const PlateDescription p = plate_on_a_rectangle();
-  FdtdPlate              probe(p, 0.005);
-  const int              n = probe.grid().size();
-  std::mt19937           random(3);
+  const PlateDescription                 p = plate_on_a_rectangle();
+  FdtdPlate                              probe(p, 0.005);
+  const int                              n = probe.grid().size();
+  std::mt19937                           random(3);
   std::uniform_real_distribution<double> u(-1e-4, 1e-4);
   std::vector<double>                    field(n);
   for (double &w : field)
@@ -71,12 +77,12 @@ TEST(FdtdInterpolation, ReadingUsesTheWeightsOfTheLoads)
   for (const auto &[x, y] : points)
     {
       // The weights: the nodal loads of a unit load, as in the first test.
-      FdtdPlate plate(p, 0.005);
+      FdtdPlate    plate(p, 0.005);
       const double k = 0.5 * plate.stable_time_step();
       plate.initialize(k, 0);
       plate.advance(plate.loads_at({{x, y}}, {1.0}));
-      const std::vector<double> w1 = plate.displacement();
-      double expected = 0;
+      const std::vector<double> w1       = plate.displacement();
+      double                    expected = 0;
       for (int node = 0; node < n; ++node)
         expected += plate.grid().mass()[node] / (k * k) * w1[node] * field[node];
       std::vector<SurfaceState> s;
@@ -96,12 +102,17 @@ TEST(FdtdInterpolation, SlopeIsTheDerivativeOfTheHeight)
   plate.set_displacement(field, field);
   // Inside cells (the bilinear height is linear in x along a line of constant y within a
   // cell, so a centred difference there is exact).
-  for (const auto &[x, y] : {std::pair{0.2512, 0.1733}, std::pair{0.0731, 0.2802}, std::pair{0.4412, 0.0123}})
+  for (const auto &[x, y] :
+       {std::pair{0.2512, 0.1733}, std::pair{0.0731, 0.2802}, std::pair{0.4412, 0.0123}})
     {
       const double              e = 1e-4;
       std::vector<SurfaceState> s;
       plate.surface_at({{x, y}, {x - e, y}, {x + e, y}, {x, y - e}, {x, y + e}}, s);
-      EXPECT_NEAR(s[0].slope_x, (s[2].height_m - s[1].height_m) / (2 * e), 1e-9 * std::abs(s[0].slope_x) + 1e-12);
-      EXPECT_NEAR(s[0].slope_y, (s[4].height_m - s[3].height_m) / (2 * e), 1e-9 * std::abs(s[0].slope_y) + 1e-12);
+      EXPECT_NEAR(s[0].slope_x,
+                  (s[2].height_m - s[1].height_m) / (2 * e),
+                  1e-9 * std::abs(s[0].slope_x) + 1e-12);
+      EXPECT_NEAR(s[0].slope_y,
+                  (s[4].height_m - s[3].height_m) / (2 * e),
+                  1e-9 * std::abs(s[0].slope_y) + 1e-12);
     }
 }

@@ -24,9 +24,11 @@ using namespace graindamp;
 
 namespace
 {
-  const std::vector<double> leissa = {13.468, 19.596, 24.270, 34.801, 34.801, 61.093, 61.093, 63.686};
+  const std::vector<double> leissa =
+    {13.468, 19.596, 24.270, 34.801, 34.801, 61.093, 61.093, 63.686};
 
-  PlateDescription free_plate(const double nu)
+  PlateDescription
+  free_plate(const double nu)
   {
     PlateDescription p; // 0.5 m x 0.5 m x 10 mm acrylic
     p.poissons_ratio = nu;
@@ -34,13 +36,15 @@ namespace
   }
 
   // omega^2 -> lambda
-  double dimensionless(const PlateDescription &p, const double eigenvalue)
+  double
+  dimensionless(const PlateDescription &p, const double eigenvalue)
   {
     return std::sqrt(std::max(eigenvalue, 0.0)) * p.length_x_m * p.length_x_m *
            std::sqrt(p.mass_per_area_kg_m2() / p.flexural_rigidity_N_m());
   }
 
-  double shift_for(const PlateDescription &p)
+  double
+  shift_for(const PlateDescription &p)
   {
     // Well below the first elastic mode: (0.3 omega_1)^2.
     const double omega1 = 13.468 / (p.length_x_m * p.length_x_m) *
@@ -49,7 +53,8 @@ namespace
   }
 
   // The `count` lowest lambda on an nx x ny grid (from 3 rigid-body modes on a free plate).
-  std::vector<double> lambdas(const PlateDescription &p, const int nx, const int ny, const int count)
+  std::vector<double>
+  lambdas(const PlateDescription &p, const int nx, const int ny, const int count)
   {
     const KirchhoffGridOperator grid(p, nx, ny);
     const PlateModes            modes = lowest_modes(grid, count, shift_for(p));
@@ -60,7 +65,8 @@ namespace
   }
 
   // The three rigid-body modes, then the first 8 elastic ones.
-  std::vector<double> free_plate_lambdas(const PlateDescription &p, const int intervals)
+  std::vector<double>
+  free_plate_lambdas(const PlateDescription &p, const int intervals)
   {
     return lambdas(p, intervals, intervals, 11);
   }
@@ -75,7 +81,10 @@ TEST(FdtdModes, FreePlateMatchesLeissaAtFiveMillimetres)
   for (int k = 0; k < 8; ++k)
     {
       EXPECT_NEAR(lambda[3 + k] / leissa[k], 1.0, 0.01) << "elastic mode " << k + 1;
-      std::printf("mode %d: lambda %.4f (Leissa %.3f, %+.3f %%)\n", k + 1, lambda[3 + k], leissa[k],
+      std::printf("mode %d: lambda %.4f (Leissa %.3f, %+.3f %%)\n",
+                  k + 1,
+                  lambda[3 + k],
+                  leissa[k],
                   100 * (lambda[3 + k] / leissa[k] - 1));
     }
   // Degenerate pairs come out as pairs.
@@ -91,18 +100,24 @@ TEST(FdtdModes, SecondOrderConvergenceOnThreeGrids)
   const std::vector<double> fine   = free_plate_lambdas(p, 200); // 2.5 mm
   for (int k = 3; k < 11; ++k)
     {
-      const double order = std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
+      const double order =
+        std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
       const double extrapolated = fine[k] + (fine[k] - medium[k]) / 3; // Richardson, order 2
       EXPECT_NEAR(order, 2.0, 0.15) << "elastic mode " << k - 2;
       EXPECT_NEAR(extrapolated / leissa[k - 3], 1.0, 2e-4) << "elastic mode " << k - 2;
-      std::printf("mode %d: %.5f %.5f %.5f  order %.3f  extrapolated %.4f\n", k - 2, coarse[k],
-                  medium[k], fine[k], order, extrapolated);
+      std::printf("mode %d: %.5f %.5f %.5f  order %.3f  extrapolated %.4f\n",
+                  k - 2,
+                  coarse[k],
+                  medium[k],
+                  fine[k],
+                  order,
+                  extrapolated);
     }
 }
 
 TEST(FdtdModes, CornerNodeModeIgnoresCornerSprings)
 {
-  PlateDescription p = free_plate(0.3);
+  PlateDescription          p    = free_plate(0.3);
   const std::vector<double> free = free_plate_lambdas(p, 100);
   p.corner_stiffness_N_m         = 1e7; // far stiffer than the plate near a corner
   const KirchhoffGridOperator grid(p, 100, 100);
@@ -135,10 +150,15 @@ TEST(FdtdModes, RectangularPlateIsSymmetricAndConvergesAtSecondOrder)
                             fine = lambdas(wide, 200, 124, 9);
   for (int k = 3; k < 9; ++k)
     {
-      const double order = std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
+      const double order =
+        std::log2(std::abs(coarse[k] - medium[k]) / std::abs(medium[k] - fine[k]));
       EXPECT_NEAR(order, 2.0, 0.15) << "elastic mode " << k - 2;
-      std::printf("0.5 x 0.31 m, mode %d: %.5f %.5f %.5f  order %.3f\n", k - 2, coarse[k], medium[k],
-                  fine[k], order);
+      std::printf("0.5 x 0.31 m, mode %d: %.5f %.5f %.5f  order %.3f\n",
+                  k - 2,
+                  coarse[k],
+                  medium[k],
+                  fine[k],
+                  order);
     }
 }
 
@@ -150,9 +170,9 @@ TEST(FdtdModes, ModesDecayAtTheRatesOfMassAndStiffnessDamping)
 {
   for (const auto &[mu, xi] : {std::pair{20.0, 0.0}, std::pair{0.0, 1e-5}})
     {
-      PlateDescription p      = free_plate(0.3);
-      p.mass_damping_1_s      = mu;
-      p.stiffness_damping_s   = xi;
+      PlateDescription p                    = free_plate(0.3);
+      p.mass_damping_1_s                    = mu;
+      p.stiffness_damping_s                 = xi;
       const int                   intervals = 50; // 10 mm
       const KirchhoffGridOperator grid(p, intervals, intervals);
       const PlateModes            modes = lowest_modes(grid, 11, shift_for(p));
@@ -168,9 +188,9 @@ TEST(FdtdModes, ModesDecayAtTheRatesOfMassAndStiffnessDamping)
             shape[i] = 1e-6 * modes.shapes(i, k) / modes.shapes.col(k).cwiseAbs().maxCoeff();
           plate.set_displacement(shape, shape);
           // ln H against t over about two decay times (at most 0.25 s), fitted by least squares.
-          const long   steps = std::lround(std::min(1.0 / sigma, 0.25) / dt);
-          double       st = 0, sy = 0, stt = 0, sty = 0;
-          long         samples = 0;
+          const long steps = std::lround(std::min(1.0 / sigma, 0.25) / dt);
+          double     st = 0, sy = 0, stt = 0, sty = 0;
+          long       samples = 0;
           for (long n = 0; n < steps; ++n)
             {
               plate.advance(PlateLoads());
@@ -181,9 +201,16 @@ TEST(FdtdModes, ModesDecayAtTheRatesOfMassAndStiffnessDamping)
                 }
             }
           const double slope = (samples * sty - st * sy) / (samples * stt - st * st);
-          EXPECT_NEAR(-slope / (2 * sigma), 1.0, 0.01) << "mu " << mu << ", xi " << xi << ", mode " << k - 2;
-          std::printf("mu %g 1/s, xi %g s, mode %d (%.1f Hz): energy decay rate %.4f 1/s, 2 sigma %.4f 1/s\n",
-                      mu, xi, k - 2, omega / (2 * M_PI), -slope, 2 * sigma);
+          EXPECT_NEAR(-slope / (2 * sigma), 1.0, 0.01)
+            << "mu " << mu << ", xi " << xi << ", mode " << k - 2;
+          std::printf(
+            "mu %g 1/s, xi %g s, mode %d (%.1f Hz): energy decay rate %.4f 1/s, 2 sigma %.4f 1/s\n",
+            mu,
+            xi,
+            k - 2,
+            omega / (2 * M_PI),
+            -slope,
+            2 * sigma);
         }
     }
 }

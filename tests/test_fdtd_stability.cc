@@ -13,20 +13,22 @@
 
 #include <Eigen/Dense>
 
+#include <sys/wait.h>
+
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
-#include <sys/wait.h>
 
 using namespace graindamp;
 
 namespace
 {
   // Random nodal displacements: every mode of the grid is excited.
-  void excite_all_modes(FdtdPlate &plate, const unsigned seed)
+  void
+  excite_all_modes(FdtdPlate &plate, const unsigned seed)
   {
     std::mt19937                           random(seed);
     std::uniform_real_distribution<double> u(-1e-6, 1e-6);
@@ -36,7 +38,8 @@ namespace
     plate.set_displacement(w, w);
   }
 
-  double largest_displacement(const FdtdPlate &plate)
+  double
+  largest_displacement(const FdtdPlate &plate)
   {
     double m = 0;
     for (const double w : plate.displacement())
@@ -44,7 +47,8 @@ namespace
     return m;
   }
 
-  PlateDescription plate_on_springs()
+  PlateDescription
+  plate_on_springs()
   {
     PlateDescription p; // Table 1 acrylic plate
     p.corner_stiffness_N_m = 5e6;
@@ -64,7 +68,8 @@ TEST(FdtdStability, LanczosMatchesDenseLargestEigenvalue)
       for (int r = 0; r < grid.size(); ++r)
         for (int c = 0; c < grid.size(); ++c)
           S(r, c) /= std::sqrt(grid.mass()[r] * grid.mass()[c]);
-      const double dense = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff();
+      const double dense =
+        Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff();
       EXPECT_NEAR(grid.largest_eigenvalue() / dense, 1.0, 1e-9) << "springs " << stiffness;
     }
 }
@@ -95,19 +100,20 @@ TEST(FdtdStability, UndampedEnergyConservedToRoundOff)
 // wrong loss term in any of the kernels, or in the correction at loaded nodes, breaks it.
 TEST(FdtdStability, LossesCloseTheEnergyIdentity)
 {
-  PlateDescription p       = plate_on_springs();
-  p.mass_damping_1_s       = 20;
-  p.stiffness_damping_s    = 5e-7;
-  p.corner_stiffness_N_m   = 500;
-  p.corner_damping_N_s_m   = 50;
+  PlateDescription p     = plate_on_springs();
+  p.mass_damping_1_s     = 20;
+  p.stiffness_damping_s  = 5e-7;
+  p.corner_stiffness_N_m = 500;
+  p.corner_damping_N_s_m = 50;
   for (const double xi : {0.0, 5e-7})
     {
       p.stiffness_damping_s = xi;
       FdtdPlate plate(p, 0.005);
       plate.initialize(0.9 * plate.stable_time_step(), 0);
       excite_all_modes(plate, 2);
-      const double h0 = plate.energies().stored_J();
-      const double points[][2] = {{0.2, 0.3}, {0.0, 0.25}, {0.25, 0.5}, {0.003, 0.002}, {0.5, 0.5}, {0.4987, 0.0}};
+      const double h0          = plate.energies().stored_J();
+      const double points[][2] = {
+        {0.2, 0.3}, {0.0, 0.25}, {0.25, 0.5}, {0.003, 0.002}, {0.5, 0.5}, {0.4987, 0.0}};
       for (int n = 0; n < 20000; ++n)
         {
           std::vector<SurfacePoint> where;
@@ -119,19 +125,24 @@ TEST(FdtdStability, LossesCloseTheEnergyIdentity)
             }
           plate.advance(plate.loads_at(where, forces));
         }
-      const PlateEnergies e        = plate.energies();
-      const double        residual = plate.energies().contact_work_J - (e.stored_J() - h0) - e.dissipated_J;
-      const double        scale    = std::max(std::abs(plate.energies().contact_work_J), e.dissipated_J);
+      const PlateEnergies e = plate.energies();
+      const double        residual =
+        plate.energies().contact_work_J - (e.stored_J() - h0) - e.dissipated_J;
+      const double scale = std::max(std::abs(plate.energies().contact_work_J), e.dissipated_J);
       EXPECT_GT(e.dissipated_J, 0);
       EXPECT_LT(std::abs(residual) / scale, 1e-9) << "xi = " << xi;
-      std::printf("xi %.1e: load work %.6e J, change of H %.6e J, losses %.6e J, residual %.2e\n", xi,
-                  plate.energies().contact_work_J, e.stored_J() - h0, e.dissipated_J, residual / scale);
+      std::printf("xi %.1e: load work %.6e J, change of H %.6e J, losses %.6e J, residual %.2e\n",
+                  xi,
+                  plate.energies().contact_work_J,
+                  e.stored_J() - h0,
+                  e.dissipated_J,
+                  residual / scale);
     }
 }
 
 TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
 {
-  PlateDescription lossy = plate_on_springs();
+  PlateDescription lossy     = plate_on_springs();
   lossy.stiffness_damping_s  = 2e-6; // here the xi term dominates the bound
   lossy.mass_damping_1_s     = 10;
   lossy.corner_damping_N_s_m = 5;
@@ -149,7 +160,9 @@ TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
       EXPECT_LT(largest_displacement(plate), 10 * start);
       EXPECT_LE(plate.energies().stored_J(), e0 * (1 + 1e-9)) << "energy never grows";
       std::printf("xi = %g s: stable step %.4g s, energy after 1e6 steps %.3g of the start\n",
-                  p.stiffness_damping_s, plate.stable_time_step(), plate.energies().stored_J() / e0);
+                  p.stiffness_damping_s,
+                  plate.stable_time_step(),
+                  plate.energies().stored_J() / e0);
     }
 }
 
@@ -157,7 +170,7 @@ TEST(FdtdStability, UserStepAboveTheBoundIsRefused)
 {
   const auto folder = std::filesystem::temp_directory_path() / "graindamp_fdtd_step";
   std::filesystem::create_directories(folder);
-  FdtdPlate plate(PlateDescription(), 0.005); // the scene's plate
+  FdtdPlate    plate(PlateDescription(), 0.005); // the scene's plate
   const double bound = plate.stable_time_step();
   {
     std::ofstream scene(folder / "scene.prm");
@@ -165,8 +178,9 @@ TEST(FdtdStability, UserStepAboveTheBoundIsRefused)
              "subsection Simulation\n  set End time = 0.001\n  set Time step = "
           << 1.05 * bound << "\nend\nsubsection Output\n  set Plots = false\nend\n";
   }
-  const std::string command = std::string(GRAINDAMP_EXECUTABLE) + " run " + (folder / "scene.prm").string() +
-                              " --output " + (folder / "out").string() + " 2>&1";
+  const std::string command = std::string(GRAINDAMP_EXECUTABLE) + " run " +
+                              (folder / "scene.prm").string() + " --output " +
+                              (folder / "out").string() + " 2>&1";
   FILE                 *pipe = popen(command.c_str(), "r");
   std::string           output;
   std::array<char, 512> buffer;

@@ -28,7 +28,10 @@ TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths)
       const double fx = h.p().fx[0], fy = h.p().fy[0];
       const double fn = h.floor_force();
       if (fn > 0)
-        max_ratio = std::max(max_ratio, std::hypot(fx, fy) / (species.contact.coefficients<MindlinTangentialForce>().friction * fn));
+        max_ratio =
+          std::max(max_ratio,
+                   std::hypot(fx, fy) /
+                     (species.contact.coefficients<MindlinTangentialForce>().friction * fn));
     }
   const double v = h.p().vx[0], spin = h.p().wy[0] * r;
   EXPECT_NEAR(v / v0, 5.0 / 7.0, 1e-3);
@@ -39,5 +42,8 @@ TEST(Friction, SlidingSphereEndsRollingAtFiveSevenths)
   // The kinetic energy lost (2/7 of it) is what the contact reports as dissipated.
   const DemEnergies e = h.dem->energies();
   EXPECT_NEAR(e.kinetic_J / e0, 5.0 / 7.0, 2e-3);
-  std::printf("KE %.6g  dissipated %.6g  2/7 KE0 %.6g\n", e.kinetic_J, e.dissipated_J, 2.0 / 7.0 * e0);
+  std::printf("KE %.6g  dissipated %.6g  2/7 KE0 %.6g\n",
+              e.kinetic_J,
+              e.dissipated_J,
+              2.0 / 7.0 * e0);
 }

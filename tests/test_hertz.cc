@@ -25,7 +25,8 @@ namespace
 
   // Records one impact: `overlap` and `force` read the harness after each step.
   template <typename Overlap, typename Force>
-  Impact record_impact(DemHarness &h, Overlap overlap, Force force, const long max_steps)
+  Impact
+  record_impact(DemHarness &h, Overlap overlap, Force force, const long max_steps)
   {
     Impact result;
     double previous = overlap(), start = NAN;
@@ -52,13 +53,14 @@ namespace
     return result;
   }
 
-  ParticleParameters elastic_species(const double radius, const double E, const double nu,
-                                     const double density)
+  ParticleParameters
+  elastic_species(const double radius, const double E, const double nu, const double density)
   {
     ParticleParameters s;
     s.radius_m = radius, s.youngs_modulus_Pa = E, s.poissons_ratio = nu, s.density_kg_m3 = density;
     s.shear_modulus_Pa = E / (2 * (1 + nu));
-    s.contact.coefficients<TsujiDamping>().damping_pp = s.contact.coefficients<TsujiDamping>().damping_boundary = 0;
+    s.contact.coefficients<TsujiDamping>().damping_pp =
+      s.contact.coefficients<TsujiDamping>().damping_boundary = 0;
     s.contact.coefficients<MindlinTangentialForce>().friction = 0;
     return s;
   }
@@ -70,41 +72,46 @@ TEST(Hertz, ChungOoiTest1TwoGlassSpheres)
   const double             v = 10, gap = 1e-5;
   // Coarser than the automatic step: 1/50 of the contact time at the impact speed 2 v.
   const double dt = ContactLaw({}, particle_pair_properties(glass)).contact_time(2 * v) / 50;
-  DemHarness   h(glass, {{0.25 - 0.010 - gap, 0.25, 0.5}, {0.25 + 0.010 + gap, 0.25, 0.5}}, dt, 0.0);
+  DemHarness h(glass, {{0.25 - 0.010 - gap, 0.25, 0.5}, {0.25 + 0.010 + gap, 0.25, 0.5}}, dt, 0.0);
   h.p().vx[0] = v, h.p().vx[1] = -v;
 
   const Impact impact = record_impact(
-    h, [&] { return 0.020 - std::abs(h.p().x[1] - h.p().x[0]); },
-    [&] { return std::abs(h.p().fx[0]); }, 100000);
+    h,
+    [&] { return 0.020 - std::abs(h.p().x[1] - h.p().x[0]); },
+    [&] { return std::abs(h.p().fx[0]); },
+    100000);
   EXPECT_NEAR(impact.contact_time_s / 40.3e-6, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_force_N / 10.7e3, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_overlap_m / 274e-6, 1.0, 0.01);
   // Elastic: the spheres leave at their impact speed, to the leapfrog's O((dt/t_c)^2).
   EXPECT_NEAR(h.p().vx[0], -v, 1e-3 * v);
-  std::printf("t_c %.4g us  F_max %.4g kN  delta_max %.4g um\n", 1e6 * impact.contact_time_s,
-              1e-3 * impact.peak_force_N, 1e6 * impact.peak_overlap_m);
+  std::printf("t_c %.4g us  F_max %.4g kN  delta_max %.4g um\n",
+              1e6 * impact.contact_time_s,
+              1e-3 * impact.peak_force_N,
+              1e6 * impact.peak_overlap_m);
 }
 
 TEST(Hertz, ChungOoiTest2AluminiumSphereOnRigidFlat)
 {
   const ParticleParameters aluminium = elastic_species(0.1, 70e9, 0.30, 2699);
-  const BoundaryMaterial   rigid{std::numeric_limits<double>::infinity(), 0.3,
-                                 std::numeric_limits<double>::infinity()};
+  const BoundaryMaterial   rigid{std::numeric_limits<double>::infinity(),
+                               0.3,
+                               std::numeric_limits<double>::infinity()};
   const double             v = 0.2, gap = 1e-6;
-  const double dt =
-    ContactLaw({}, boundary_pair_properties(aluminium, rigid)).contact_time(v) / 50;
+  const double dt = ContactLaw({}, boundary_pair_properties(aluminium, rigid)).contact_time(v) / 50;
   PlateDescription plate;
   const double     top = 0.5 * plate.thickness_m;
-  DemHarness       h(aluminium, {{0.25, 0.25, top + 0.1 + gap}}, dt, 0.0, ContainerGeometry(), &rigid);
+  DemHarness h(aluminium, {{0.25, 0.25, top + 0.1 + gap}}, dt, 0.0, ContainerGeometry(), &rigid);
   h.p().vz[0] = -v;
 
   const Impact impact = record_impact(
-    h, [&] { return 0.1 - (h.p().z[0] - top); },
-    [&] { return h.floor_force(); }, 100000);
+    h, [&] { return 0.1 - (h.p().z[0] - top); }, [&] { return h.floor_force(); }, 100000);
   EXPECT_NEAR(impact.contact_time_s / 0.732e-3, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_force_N / 11.4e3, 1.0, 0.01);
   EXPECT_NEAR(impact.peak_overlap_m / 49.7e-6, 1.0, 0.01);
   EXPECT_NEAR(h.p().vz[0], v, 1e-3 * v);
-  std::printf("t_c %.4g ms  F_max %.4g kN  delta_max %.4g um\n", 1e3 * impact.contact_time_s,
-              1e-3 * impact.peak_force_N, 1e6 * impact.peak_overlap_m);
+  std::printf("t_c %.4g ms  F_max %.4g kN  delta_max %.4g um\n",
+              1e3 * impact.contact_time_s,
+              1e-3 * impact.peak_force_N,
+              1e6 * impact.peak_overlap_m);
 }

@@ -14,8 +14,12 @@ using namespace graindamp;
 
 namespace
 {
-  ParticleArrays random_packing(const int n, const double lx, const double ly, const double lz,
-                                const unsigned seed)
+  ParticleArrays
+  random_packing(const int      n,
+                 const double   lx,
+                 const double   ly,
+                 const double   lz,
+                 const unsigned seed)
   {
     ParticleArrays p;
     p.resize(n);
@@ -26,7 +30,8 @@ namespace
     return p;
   }
 
-  std::set<std::pair<int, int>> listed_pairs(const NeighbourList &list)
+  std::set<std::pair<int, int>>
+  listed_pairs(const NeighbourList &list)
   {
     std::set<std::pair<int, int>> pairs;
     for (std::size_t i = 0; i + 1 < list.start.size(); ++i)
@@ -35,7 +40,8 @@ namespace
     return pairs;
   }
 
-  std::set<std::pair<int, int>> brute_force(const ParticleArrays &p, const double cutoff)
+  std::set<std::pair<int, int>>
+  brute_force(const ParticleArrays &p, const double cutoff)
   {
     std::set<std::pair<int, int>> pairs;
     for (const auto &pair : all_pairs_within(p, cutoff))
@@ -53,8 +59,10 @@ TEST(NeighbourList, SamePairsAsAllPairsSearch)
     double lx, ly, lz;
   };
   // Dense and dilute boxes, a flat layer, a long column.
-  for (const Case c : {Case{500, 0.06, 0.06, 0.06}, Case{2000, 0.1, 0.1, 0.05},
-                       Case{300, 0.3, 0.3, 0.001}, Case{400, 0.01, 0.01, 0.5}})
+  for (const Case c : {Case{500, 0.06, 0.06, 0.06},
+                       Case{2000, 0.1, 0.1, 0.05},
+                       Case{300, 0.3, 0.3, 0.001},
+                       Case{400, 0.01, 0.01, 0.5}})
     for (unsigned seed = 1; seed <= 3; ++seed)
       {
         ParticleArrays p = random_packing(c.n, c.lx, c.ly, c.lz, seed);
@@ -88,7 +96,7 @@ TEST(NeighbourList, ValidUntilHalfTheSkinIsUsedUp)
   std::uniform_real_distribution<double> u(-1, 1);
   for (std::size_t i = 0; i < p.size(); ++i)
     {
-      double d[3] = {u(random), u(random), u(random)};
+      double       d[3] = {u(random), u(random), u(random)};
       const double norm = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
       const double step = 0.49 * skin * std::abs(u(random)) / norm;
       p.x[i] += step * d[0], p.y[i] += step * d[1], p.z[i] += step * d[2];
@@ -96,7 +104,8 @@ TEST(NeighbourList, ValidUntilHalfTheSkinIsUsedUp)
   ASSERT_FALSE(list.needs_rebuild(p));
   const auto listed = listed_pairs(list);
   for (const auto &pair : brute_force(p, 2 * r))
-    EXPECT_TRUE(listed.count(pair)) << "touching pair " << pair.first << "," << pair.second << " missing";
+    EXPECT_TRUE(listed.count(pair))
+      << "touching pair " << pair.first << "," << pair.second << " missing";
   p.x[3] = at_build.x[3] + 0.51 * skin, p.y[3] = at_build.y[3], p.z[3] = at_build.z[3];
   EXPECT_TRUE(list.needs_rebuild(p));
 }

@@ -13,9 +13,14 @@ using namespace graindamp;
 
 namespace
 {
-  const std::string paper_scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  const std::string paper_scene =
+    std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
 
-  void declare(ParameterSet &p) { Scene::declare_parameters(p); }
+  void
+  declare(ParameterSet &p)
+  {
+    Scene::declare_parameters(p);
+  }
 } // namespace
 
 TEST(Parameters, EveryParameterIsDocumentedWithWhatItAccepts)
@@ -26,9 +31,11 @@ TEST(Parameters, EveryParameterIsDocumentedWithWhatItAccepts)
   p.print_template(out, false);
   const std::string text = out.str();
   std::size_t       sets = 0, accepted = 0;
-  for (std::size_t at = text.find("  set "); at != std::string::npos; at = text.find("  set ", at + 1))
+  for (std::size_t at = text.find("  set "); at != std::string::npos;
+       at             = text.find("  set ", at + 1))
     ++sets;
-  for (std::size_t at = text.find("Accepted:"); at != std::string::npos; at = text.find("Accepted:", at + 1))
+  for (std::size_t at = text.find("Accepted:"); at != std::string::npos;
+       at             = text.find("Accepted:", at + 1))
     ++accepted;
   EXPECT_EQ(sets, p.values().size());
   EXPECT_EQ(accepted, sets) << text;

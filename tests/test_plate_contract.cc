@@ -22,6 +22,7 @@
 #include "src/dem/dem.h"
 #include "src/io/spectra.h"
 #include "src/plate/plate_model.h"
+
 #include "tests/cli_harness.h"
 
 #include <gtest/gtest.h>
@@ -39,25 +40,29 @@ using namespace graindamp;
 
 namespace
 {
-  const std::string paper_scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  const std::string paper_scene =
+    std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
 
   class PlateContract : public ::testing::TestWithParam<std::string>
   {
   protected:
     // The paper's scene on this backend, with overrides.
-    Scene scene(std::vector<std::string> overrides) const
+    Scene
+    scene(std::vector<std::string> overrides) const
     {
       overrides.push_back("Backend/Type=" + GetParam());
       return Scene::load(paper_scene, overrides);
     }
 
-    std::unique_ptr<PlateModel> plate(const Scene &s) const
+    std::unique_ptr<PlateModel>
+    plate(const Scene &s) const
     {
       return create_plate(s.parameters->section("Backend"), s.plate);
     }
 
     // A plate at rest, prepared for `steps` steps of its own automatic step.
-    std::unique_ptr<PlateModel> prepared_plate(const Scene &s, const long steps, double &dt) const
+    std::unique_ptr<PlateModel>
+    prepared_plate(const Scene &s, const long steps, double &dt) const
     {
       auto p = plate(s);
       dt     = choose_time_step(s, nullptr, *p).plate_step_s;
@@ -67,12 +72,16 @@ namespace
     }
   };
 
-  Accelerance bare_accelerance(const Scene &s)
+  Accelerance
+  bare_accelerance(const Scene &s)
   {
     CoupledSimulation simulation(s);
     const RunResult   r = simulation.simulate();
     EXPECT_EQ(r.status, "ok");
-    return compute_accelerance(r.record.force_N, r.record.acceleration_m_s2, r.record.dt_s, 0,
+    return compute_accelerance(r.record.force_N,
+                               r.record.acceleration_m_s2,
+                               r.record.dt_s,
+                               0,
                                s.simulation.frequency_band_Hz);
   }
 } // namespace
@@ -80,7 +89,7 @@ namespace
 TEST_P(PlateContract, Linearity)
 {
   const std::vector<std::string> bare = {"Particles/Count=0", "Simulation/End time=0.05"};
-  auto at = [&](const double force) {
+  auto                           at   = [&](const double force) {
     std::vector<std::string> o = bare;
     o.push_back("Excitation/Peak force=" + std::to_string(force));
     return bare_accelerance(scene(o));
@@ -90,21 +99,23 @@ TEST_P(PlateContract, Linearity)
   ASSERT_GT(low.frequency_Hz.size(), 20u);
   double worst = 0;
   for (std::size_t k = 1; k < low.frequency_Hz.size(); ++k)
-    worst = std::max(worst, std::abs(low.accelerance[0][k] - high.accelerance[0][k]) /
-                              std::abs(high.accelerance[0][k]));
+    worst = std::max(worst,
+                     std::abs(low.accelerance[0][k] - high.accelerance[0][k]) /
+                       std::abs(high.accelerance[0][k]));
   EXPECT_LT(worst, 1e-9);
   std::printf("%s: accelerance at 10 N vs 100 N, largest relative difference %.2e\n",
-              GetParam().c_str(), worst);
+              GetParam().c_str(),
+              worst);
 }
 
 TEST_P(PlateContract, Reciprocity)
 {
   // A short pulse at A, the displacement at B over 2000 steps; then the other way round.
-  const Scene               s = scene({});
-  const SurfacePoint        a{0.13, 0.21}, b{0.37, 0.41};
-  auto history = [&](const SurfacePoint &from, const SurfacePoint &to) {
+  const Scene        s = scene({});
+  const SurfacePoint a{0.13, 0.21}, b{0.37, 0.41};
+  auto               history = [&](const SurfacePoint &from, const SurfacePoint &to) {
     double                      dt;
-    auto                        p = prepared_plate(s, 2000, dt);
+    auto                        p     = prepared_plate(s, 2000, dt);
     const PlateLoads            pulse = p->loads_at({from}, {1.0}), none;
     LocatedPoints               reader;
     std::vector<ResponseSample> sample;
@@ -119,22 +130,27 @@ TEST_P(PlateContract, Reciprocity)
     return w;
   };
   const std::vector<double> ab = history(a, b), ba = history(b, a);
-  double peak = 0, worst = 0;
+  double                    peak = 0, worst = 0;
   for (std::size_t n = 0; n < ab.size(); ++n)
     peak = std::max(peak, std::abs(ab[n])), worst = std::max(worst, std::abs(ab[n] - ba[n]));
   ASSERT_GT(peak, 0);
   EXPECT_LT(worst / peak, 1e-8);
-  std::printf("%s: reciprocity, largest difference %.2e of the peak %.3e m\n", GetParam().c_str(),
-              worst / peak, peak);
+  std::printf("%s: reciprocity, largest difference %.2e of the peak %.3e m\n",
+              GetParam().c_str(),
+              worst / peak,
+              peak);
 }
 
 TEST_P(PlateContract, SlowStaticDeflection)
 {
   // One lead sphere off-centre on a plate on stiff corner springs, settled with strong
   // damping; its plate's deflection against the backend's static solve under m g.
-  const Scene s = scene({"Particles/Count=1", "Plate/Corner spring stiffness=1e5", "Excitation/Shape=none",
-                         "Simulation/Settling time=0.4", "Simulation/Settling damping=200",
-                         "Simulation/End time=0.001"});
+  const Scene       s = scene({"Particles/Count=1",
+                               "Plate/Corner spring stiffness=1e5",
+                               "Excitation/Shape=none",
+                               "Simulation/Settling time=0.4",
+                               "Simulation/Settling damping=200",
+                               "Simulation/End time=0.001"});
   CoupledSimulation simulation(s);
   ASSERT_EQ(simulation.simulate().status, "ok");
   const ParticleArrays     &p = simulation.dem()->particles();
@@ -147,7 +163,9 @@ TEST_P(PlateContract, SlowStaticDeflection)
 
   double dt;
   auto   reference = prepared_plate(s, 1, dt);
-  reference->solve_static(reference->loads_at({{p.x[0], p.y[0]}}, {-simulation.dem()->mass() * s.simulation.gravity_m_s2}));
+  reference->solve_static(
+    reference->loads_at({{p.x[0], p.y[0]}},
+                        {-simulation.dem()->mass() * s.simulation.gravity_m_s2}));
   reference->advance(PlateLoads()); // response() reads the start of the last step
   reference->response_at(points, solved);
   double norm = 0, error = 0;
@@ -159,7 +177,10 @@ TEST_P(PlateContract, SlowStaticDeflection)
   ASSERT_GT(norm, 0);
   EXPECT_LT(std::sqrt(error / norm), 1e-3);
   std::printf("%s: deflection under a resting particle vs the static solve: %.2e (at (0.1, 0.1): "
-              "%.6g vs %.6g m)\n", GetParam().c_str(), std::sqrt(error / norm), settled[0].displacement_m,
+              "%.6g vs %.6g m)\n",
+              GetParam().c_str(),
+              std::sqrt(error / norm),
+              settled[0].displacement_m,
               solved[0].displacement_m);
 }
 
@@ -167,15 +188,18 @@ TEST_P(PlateContract, Impulse)
 {
   // No gravity: a sphere falls on the plate at 1 m/s and bounces off; the corner springs,
   // dashpots and the plate's mass damping act (their impulse is counted).
-  const Scene s = scene({"Particles/Count=1", "Excitation/Shape=none", "Simulation/Gravity=0",
-                         "Plate/Corner spring stiffness=1e4", "Container/Height=0"});
-  const double     E = s.plate.youngs_modulus_Pa, nu = s.plate.poissons_ratio;
-  DemModel         dem(s.particles, {E, nu, E / (2 * (1 + nu))}, s.container, 0.0,
-                       {{0.2, 0.3, 0.005 + 0.004 + 1e-5}});
-  dem.particles().vz[0] = -1.0;
-  auto                 p      = plate(s);
-  const TimeStepChoice c      = choose_time_step(s, &dem, *p);
-  const long           steps  = static_cast<long>(0.002 / c.plate_step_s);
+  const Scene  s = scene({"Particles/Count=1",
+                          "Excitation/Shape=none",
+                          "Simulation/Gravity=0",
+                          "Plate/Corner spring stiffness=1e4",
+                          "Container/Height=0"});
+  const double E = s.plate.youngs_modulus_Pa, nu = s.plate.poissons_ratio;
+  DemModel     dem(
+    s.particles, {E, nu, E / (2 * (1 + nu))}, s.container, 0.0, {{0.2, 0.3, 0.005 + 0.004 + 1e-5}});
+  dem.particles().vz[0]      = -1.0;
+  auto                 p     = plate(s);
+  const TimeStepChoice c     = choose_time_step(s, &dem, *p);
+  const long           steps = static_cast<long>(0.002 / c.plate_step_s);
   p->prepare({c.plate_step_s, {{"run", 0.0, steps, 0.0}}});
   p->enter_phase(0);
   Coupler      coupler(*p, &dem, nullptr, c.time_step_s, c.substeps);
@@ -189,8 +213,12 @@ TEST_P(PlateContract, Impulse)
   EXPECT_GT(particle_gain, 0.5 * dem.mass());
   EXPECT_NEAR(from_loads / -particle_gain, 1.0, 1e-9);
   std::printf("%s: impulse lost by the particle %.12g N s, gained by the plate %.12g N s "
-              "(momentum %.6g, supports %.6g)\n", GetParam().c_str(), particle_gain, from_loads,
-              m.momentum_N_s, m.support_impulse_N_s);
+              "(momentum %.6g, supports %.6g)\n",
+              GetParam().c_str(),
+              particle_gain,
+              from_loads,
+              m.momentum_N_s,
+              m.support_impulse_N_s);
 }
 
 TEST_P(PlateContract, BarePlateEnergyClosesWithEachLoss)
@@ -202,23 +230,32 @@ TEST_P(PlateContract, BarePlateEnergyClosesWithEachLoss)
     {"Plate/Mass damping=0", "Plate/Stiffness damping=0", "Plate/Corner spring damping=50"}};
   for (auto overrides : losses)
     {
-      overrides.insert(overrides.end(), {"Particles/Count=0", "Simulation/End time=0.01",
-                                         "Plate/Corner spring stiffness=1e4", "Output/Plots=false"});
+      overrides.insert(overrides.end(),
+                       {"Particles/Count=0",
+                        "Simulation/End time=0.01",
+                        "Plate/Corner spring stiffness=1e4",
+                        "Output/Plots=false"});
       CoupledSimulation simulation(scene(overrides));
       const RunResult   r = simulation.simulate();
       ASSERT_EQ(r.status, "ok");
       EXPECT_GT(r.energy.excitation_work_J, 0);
-      EXPECT_LT(r.energy.balance_error(), 1e-9) << overrides[0] << ", " << overrides[1] << ", " << overrides[2];
+      EXPECT_LT(r.energy.balance_error(), 1e-9)
+        << overrides[0] << ", " << overrides[1] << ", " << overrides[2];
       std::printf("%s: bare plate, %s %s %s: input %.6e J, dissipated %.6e J, balance error %.2e\n",
-                  GetParam().c_str(), overrides[0].c_str(), overrides[1].c_str(), overrides[2].c_str(),
-                  r.energy.input_J(), r.energy.dissipated_plate_J, r.energy.balance_error());
+                  GetParam().c_str(),
+                  overrides[0].c_str(),
+                  overrides[1].c_str(),
+                  overrides[2].c_str(),
+                  r.energy.input_J(),
+                  r.energy.dissipated_plate_J,
+                  r.energy.balance_error());
     }
 }
 
 TEST_P(PlateContract, SlowCoupledEnergyClosesToTheStatedTolerance)
 {
-  const Scene       s = scene({"Simulation/Settling time=0.3", "Simulation/End time=0.05",
-                               "Output/Particle interval=0"});
+  const Scene s = scene(
+    {"Simulation/Settling time=0.3", "Simulation/End time=0.05", "Output/Particle interval=0"});
   CoupledSimulation simulation(s);
   const RunResult   r = simulation.simulate();
   ASSERT_EQ(r.status, "ok");
@@ -228,8 +265,13 @@ TEST_P(PlateContract, SlowCoupledEnergyClosesToTheStatedTolerance)
   EXPECT_LT(r.energy.balance_error(), tolerance);
   std::printf("%s: paper scene 50 ms: input %.6g J, stored change %.6g J, dissipated %.6g J, "
               "coupling defect %.3g J, balance error %.2e (stated tolerance %.1e)\n",
-              GetParam().c_str(), r.energy.input_J(), r.energy.stored_change_J(), r.energy.dissipated_J(),
-              r.energy.coupling_defect_J, r.energy.balance_error(), tolerance);
+              GetParam().c_str(),
+              r.energy.input_J(),
+              r.energy.stored_change_J(),
+              r.energy.dissipated_J(),
+              r.energy.coupling_defect_J,
+              r.energy.balance_error(),
+              tolerance);
 }
 
 TEST_P(PlateContract, DecayRate)
@@ -239,7 +281,7 @@ TEST_P(PlateContract, DecayRate)
   // so that little else is excited: no net impulse, a narrow band. After the burst the
   // mode rings down; its energy decays at 2 sigma = mu + xi omega^2, omega from the zero
   // crossings of the centre's displacement.
-  const double mu = 0.5, xi = 5e-7, f0 = 102, cycles = 10, burst = cycles / f0;
+  const double      mu = 0.5, xi = 5e-7, f0 = 102, cycles = 10, burst = cycles / f0;
   const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_burst.csv").string();
   {
     std::ofstream out(csv);
@@ -248,7 +290,8 @@ TEST_P(PlateContract, DecayRate)
     for (int k = 0; k <= 4000; ++k)
       {
         const double t = burst * k / 4000;
-        out << t << "," << std::pow(std::sin(M_PI * t / burst), 2) * std::sin(2 * M_PI * f0 * t) << "\n";
+        out << t << "," << std::pow(std::sin(M_PI * t / burst), 2) * std::sin(2 * M_PI * f0 * t)
+            << "\n";
       }
   }
   std::ostringstream rates;
@@ -257,13 +300,18 @@ TEST_P(PlateContract, DecayRate)
   std::ostringstream stiffness;
   stiffness.precision(17);
   stiffness << "Plate/Stiffness damping=" << xi;
-  const Scene s = scene({"Particles/Count=0", "Plate/Corner spring stiffness=0", "Plate/Corner spring damping=0",
-                         rates.str(), stiffness.str(), "Excitation/Shape=" + csv, "Excitation/Peak force=1"});
-  const double t1 = burst + 0.02, t2 = t1 + 0.1;
-  double       dt;
-  auto         p     = prepared_plate(s, 1, dt);
-  const long   steps = static_cast<long>(t2 / dt) + 1;
-  Coupler      coupler(*p, nullptr, &s.excitation, dt, 1);
+  const Scene                 s  = scene({"Particles/Count=0",
+                                          "Plate/Corner spring stiffness=0",
+                                          "Plate/Corner spring damping=0",
+                                          rates.str(),
+                                          stiffness.str(),
+                                          "Excitation/Shape=" + csv,
+                                          "Excitation/Peak force=1"});
+  const double                t1 = burst + 0.02, t2 = t1 + 0.1;
+  double                      dt;
+  auto                        p     = prepared_plate(s, 1, dt);
+  const long                  steps = static_cast<long>(t2 / dt) + 1;
+  Coupler                     coupler(*p, nullptr, &s.excitation, dt, 1);
   LocatedPoints               centre;
   std::vector<ResponseSample> sample;
   p->locate({{0.25, 0.25}}, centre);
@@ -289,22 +337,27 @@ TEST_P(PlateContract, DecayRate)
   const double expected = mu + xi * omega * omega;
   EXPECT_NEAR(measured / expected, 1.0, 0.01);
   std::printf("%s: mode at %.3f Hz decays at 2 sigma = %.5f 1/s, mu + xi omega^2 = %.5f 1/s "
-              "(mu %.2f, xi omega^2 %.5f)\n", GetParam().c_str(), omega / (2 * M_PI), measured, expected, mu,
+              "(mu %.2f, xi omega^2 %.5f)\n",
+              GetParam().c_str(),
+              omega / (2 * M_PI),
+              measured,
+              expected,
+              mu,
               xi * omega * omega);
 }
 
 TEST_P(PlateContract, StateRoundTripIsBitIdentical)
 {
-  double dt;
-  const Scene s = scene({});
-  auto        a = prepared_plate(s, 400, dt), b = prepared_plate(s, 400, dt);
+  double           dt;
+  const Scene      s = scene({});
+  auto             a = prepared_plate(s, 400, dt), b = prepared_plate(s, 400, dt);
   const PlateLoads pulse = a->loads_at({{0.11, 0.31}, {0.4, 0.2}}, {3.0, -1.5});
   for (int n = 0; n < 200; ++n)
     a->advance(n % 3 ? pulse : PlateLoads());
   std::stringstream state;
   a->save_state(state);
   b->load_state(state);
-  std::vector<ResponseSample> ra, rb;
+  std::vector<ResponseSample>     ra, rb;
   const std::vector<SurfacePoint> at = {{0.25, 0.25}, {0.0, 0.5}, {0.41, 0.07}};
   for (int n = 0; n < 200; ++n)
     {
@@ -325,11 +378,13 @@ TEST_P(PlateContract, StateRoundTripIsBitIdentical)
 
 TEST_P(PlateContract, UnknownParameterIsRefused)
 {
-  const auto &entry = PlateRegistry::instance().find(GetParam(), "Backend/Type");
-  const std::string path = "Backend/" + (entry.subsection.empty() ? std::string("") : entry.subsection + "/") +
+  const auto       &entry = PlateRegistry::instance().find(GetParam(), "Backend/Type");
+  const std::string path  = "Backend/" +
+                           (entry.subsection.empty() ? std::string("") : entry.subsection + "/") +
                            "No such parameter";
-  const auto outcome = graindamp::testing::run_graindamp("run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
-                                              "\" --set \"" + path + "=1\" --output /tmp/graindamp_unknown");
+  const auto outcome = graindamp::testing::run_graindamp(
+    "run " + paper_scene + " --set \"Backend/Type=" + GetParam() + "\" --set \"" + path +
+    "=1\" --output /tmp/graindamp_unknown");
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("No such parameter"), std::string::npos) << outcome.output;
 }
@@ -340,8 +395,9 @@ TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
   std::filesystem::remove_all(folder);
   const auto outcome = graindamp::testing::run_graindamp(
     "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
-    "\" --set Particles/Count=0 --set \"Simulation/End time=0.01\" --set Output/Plots=false "
-    "--output " + folder.string(),
+      "\" --set Particles/Count=0 --set \"Simulation/End time=0.01\" --set Output/Plots=false "
+      "--output " +
+      folder.string(),
     "GRAINDAMP_TEST_BLOW_UP_AT_STEP=2000");
   EXPECT_EQ(outcome.status, 3) << outcome.output;
   EXPECT_NE(outcome.output.find("blow-up"), std::string::npos) << outcome.output;
@@ -354,5 +410,9 @@ TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
   EXPECT_GT(rows, 10) << "the records until the blow-up are kept";
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryDeformingBackend, PlateContract, ::testing::ValuesIn(deforming_backends()),
-                         [](const ::testing::TestParamInfo<std::string> &param) { return param.param; });
+INSTANTIATE_TEST_SUITE_P(EveryDeformingBackend,
+                         PlateContract,
+                         ::testing::ValuesIn(deforming_backends()),
+                         [](const ::testing::TestParamInfo<std::string> &param) {
+                           return param.param;
+                         });

@@ -21,10 +21,12 @@ using graindamp::testing::run_graindamp;
 
 namespace
 {
-  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "graindamp_run_outputs";
+  const std::filesystem::path folder =
+    std::filesystem::temp_directory_path() / "graindamp_run_outputs";
 
   // The number after "key": in a summary.json.
-  double json_number(const std::string &json, const std::string &key)
+  double
+  json_number(const std::string &json, const std::string &key)
   {
     std::smatch match;
     if (!std::regex_search(json, match, std::regex("\"" + key + "\": ([-+0-9.eE]+)")))
@@ -32,7 +34,8 @@ namespace
     return std::stod(match[1]);
   }
 
-  std::string first_line(const std::string &path)
+  std::string
+  first_line(const std::string &path)
   {
     std::ifstream in(path);
     std::string   line;
@@ -45,9 +48,10 @@ TEST(RunOutputs, FdtdBarePlate)
 {
   const auto out = folder / "fdtd";
   std::filesystem::remove_all(out);
-  const auto o = run_graindamp(std::string("run ") + GRAINDAMP_SOURCE_DIR + "/validation/scenes/paper.prm" +
-                               " --set Particles/Count=0 --set \"Simulation/End time=0.002\"" +
-                               " --set Output/Plots=false --output " + out.string());
+  const auto o =
+    run_graindamp(std::string("run ") + GRAINDAMP_SOURCE_DIR + "/validation/scenes/paper.prm" +
+                  " --set Particles/Count=0 --set \"Simulation/End time=0.002\"" +
+                  " --set Output/Plots=false --output " + out.string());
   ASSERT_EQ(o.status, 0) << o.output;
   const std::string summary = read_text((out / "summary.json").string());
   EXPECT_EQ(json_number(summary, "grid_nx"), 101);
@@ -56,7 +60,8 @@ TEST(RunOutputs, FdtdBarePlate)
   EXPECT_NEAR(json_number(summary, "stable_time_step_s"), 5.825e-7, 1e-10);
   EXPECT_NE(summary.find("\"excitation\": \"applied\""), std::string::npos);
   EXPECT_LT(json_number(summary, "balance_error"), 1e-9);
-  EXPECT_EQ(first_line((out / "timeseries.csv").string()), "time_s,force_N,center_w_m,center_v_m_s,center_a_m_s2");
+  EXPECT_EQ(first_line((out / "timeseries.csv").string()),
+            "time_s,force_N,center_w_m,center_v_m_s,center_a_m_s2");
   EXPECT_EQ(first_line((out / "accelerance.csv").string()),
             "frequency_Hz,center_mag_m_s2_N,center_dB,center_phase_rad");
 }
@@ -68,15 +73,17 @@ TEST(RunOutputs, RigidFloorTakesNoExcitation)
   std::filesystem::create_directories(folder);
   std::filesystem::remove_all(out);
   // Particles falling onto the floor; the default half-sine hammer is left in the scene.
-  std::ofstream(scene) << "subsection Backend\n  set Type = rigid\nend\n"
-                          "subsection Particles\n  set Count = 20\nend\n"
-                          "subsection Simulation\n  set End time = 0.002\n  set Settling time = 0.002\nend\n"
-                          "subsection Output\n  set Plots = false\nend\n";
+  std::ofstream(scene)
+    << "subsection Backend\n  set Type = rigid\nend\n"
+       "subsection Particles\n  set Count = 20\nend\n"
+       "subsection Simulation\n  set End time = 0.002\n  set Settling time = 0.002\nend\n"
+       "subsection Output\n  set Plots = false\nend\n";
   const auto o = run_graindamp("run " + scene.string() + " --output " + out.string());
   ASSERT_EQ(o.status, 0) << o.output;
   EXPECT_NE(o.output.find("the excitation is ignored"), std::string::npos) << o.output;
   const std::string summary = read_text((out / "summary.json").string());
-  EXPECT_NE(summary.find("\"excitation\": \"ignored: the rigid backend does not deform\""), std::string::npos);
+  EXPECT_NE(summary.find("\"excitation\": \"ignored: the rigid backend does not deform\""),
+            std::string::npos);
   EXPECT_EQ(json_number(summary, "input_J"), 0);
   EXPECT_EQ(json_number(summary, "motion_amplitude_m"), 0);
   EXPECT_LT(json_number(summary, "balance_error"), 1e-3);
@@ -94,11 +101,15 @@ TEST(RunOutputs, EnergyBalanceIsRightWithoutSettling)
     {
       const std::string out = (folder / ("no_settling_" + settling)).string();
       const auto        run = run_graindamp(
-        "run " + std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/shaken_bed.prm"
-        " --set Particles/Count=50 --set \"Backend/Rigid/Motion amplitude=0\""
-        " --set \"Particles/Tsuji/Damping coefficient=0\" --set \"Particles/Tsuji/Plate damping coefficient=0\""
-        " --set \"Particles/Mindlin/Friction coefficient=0\" --set \"Simulation/Settling time=" + settling + "\""
-        " --set \"Simulation/End time=0.1\" --output " + out);
+        "run " + std::string(GRAINDAMP_SOURCE_DIR) +
+        "/validation/scenes/shaken_bed.prm"
+               " --set Particles/Count=50 --set \"Backend/Rigid/Motion amplitude=0\""
+               " --set \"Particles/Tsuji/Damping coefficient=0\" --set \"Particles/Tsuji/Plate damping coefficient=0\""
+               " --set \"Particles/Mindlin/Friction coefficient=0\" --set \"Simulation/Settling time=" +
+        settling +
+        "\""
+               " --set \"Simulation/End time=0.1\" --output " +
+        out);
       ASSERT_EQ(run.status, 0) << run.output;
       const std::string summary = read_text(out + "/summary.json");
       EXPECT_GT(json_number(summary, "stored_at_start_J"), 0) << "gravity's energy of the start";
@@ -107,8 +118,10 @@ TEST(RunOutputs, EnergyBalanceIsRightWithoutSettling)
       EXPECT_LT(json_number(summary, "balance_error"), 1e-5) << "settling time " << settling;
       errors.push_back(json_number(summary, "balance_error"));
       std::printf("settling %s s: stored at start %.6g J, at end %.6g J, balance error %.2e\n",
-                  settling.c_str(), json_number(summary, "stored_at_start_J"),
-                  json_number(summary, "stored_at_end_J"), json_number(summary, "balance_error"));
+                  settling.c_str(),
+                  json_number(summary, "stored_at_start_J"),
+                  json_number(summary, "stored_at_end_J"),
+                  json_number(summary, "balance_error"));
     }
   EXPECT_NEAR(errors[0] / errors[1], 1.0, 0.1) << "the same with and without a settling step";
 }

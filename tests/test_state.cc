@@ -32,15 +32,19 @@ namespace
       , dt(scene.simulation.time_step_s)
     {
       const double E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
-      dem   = std::make_unique<DemModel>(scene.particles, BoundaryMaterial{E, nu, E / (2 * (1 + nu))},
-                                       scene.container, scene.simulation.gravity_m_s2,
-                                       arrange_particles(scene.particles, scene.plate, scene.container, ""));
+      dem = std::make_unique<DemModel>(
+        scene.particles,
+        BoundaryMaterial{E, nu, E / (2 * (1 + nu))},
+        scene.container,
+        scene.simulation.gravity_m_s2,
+        arrange_particles(scene.particles, scene.plate, scene.container, ""));
       floor = create_plate(scene.parameters->section("Backend"), scene.plate);
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
       coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);
     }
 
-    void run(const long from, const long steps)
+    void
+    run(const long from, const long steps)
     {
       for (long n = from; n < from + steps; ++n)
         coupler->advance(n * dt);

@@ -57,24 +57,28 @@ namespace
   };
 
   // Steps the DEM on the floor from time t for a duration (s), as the program does.
-  void run(Coupler &coupler, double &t, const double duration_s)
+  void
+  run(Coupler &coupler, double &t, const double duration_s)
   {
     const long steps = std::lround(duration_s / coupler.dem_step_s());
     for (long n = 0; n < steps; ++n, t += coupler.dem_step_s())
       coupler.advance(t);
   }
 
-  double largest_displacement(const ParticleArrays &p, const std::vector<Vec3> &before)
+  double
+  largest_displacement(const ParticleArrays &p, const std::vector<Vec3> &before)
   {
     double largest = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      largest = std::max(largest, std::sqrt(std::pow(p.x[i] - before[i].x, 2) +
-                                            std::pow(p.y[i] - before[i].y, 2) +
-                                            std::pow(p.z[i] - before[i].z, 2)));
+      largest =
+        std::max(largest,
+                 std::sqrt(std::pow(p.x[i] - before[i].x, 2) + std::pow(p.y[i] - before[i].y, 2) +
+                           std::pow(p.z[i] - before[i].z, 2)));
     return largest;
   }
 
-  std::vector<Vec3> positions(const ParticleArrays &p)
+  std::vector<Vec3>
+  positions(const ParticleArrays &p)
   {
     std::vector<Vec3> x(p.size());
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -95,9 +99,14 @@ TEST(StaticPack, SlowSettledBedDoesNotCreep)
   RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
   RigidFloor   floor(parameters.section("Rigid"), bed.plate);
   const double E = bed.plate.youngs_modulus_Pa, nu = bed.plate.poissons_ratio;
-  DemModel     dem(bed.species, {E, nu, E / (2 * (1 + nu))}, bed.box, 9.81,
-                   arrange_particles(bed.species, bed.plate, bed.box, ""));
-  ASSERT_LT(dt, std::min(dem.particle_law().stable_time_step(0.5), dem.boundary_law().stable_time_step(0.5)));
+  DemModel     dem(bed.species,
+               {E, nu, E / (2 * (1 + nu))},
+               bed.box,
+               9.81,
+               arrange_particles(bed.species, bed.plate, bed.box, ""));
+  ASSERT_LT(dt,
+            std::min(dem.particle_law().stable_time_step(0.5),
+                     dem.boundary_law().stable_time_step(0.5)));
   floor.prepare({dt, {{"run", 0.0, 0, 0.0}}});
   Coupler coupler(floor, &dem, nullptr, dt, 1);
 
@@ -123,9 +132,15 @@ TEST(StaticPack, SlowSettledBedDoesNotCreep)
 
   ASSERT_EQ(dem.particles().size(), 1000u) << "no particle was lost";
   EXPECT_LT(drift_m, 1e-9);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::printf("settled in %.2f s to a kinetic energy of %.3g J; largest displacement over the "
               "quiet second %.3g m (%.3g m after half of it), kinetic energy at its end %.3g J; "
               "%.1f s\n",
-              settle_s, settled_kinetic_J, drift_m, half_way_m, dem.energies().kinetic_J, seconds);
+              settle_s,
+              settled_kinetic_J,
+              drift_m,
+              half_way_m,
+              dem.energies().kinetic_J,
+              seconds);
 }

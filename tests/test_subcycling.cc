@@ -39,49 +39,71 @@ namespace
       , mass_(plate.mass_kg())
       , stiffness_(4 * plate.corner_stiffness_N_m)
     {}
-    static void declare_parameters(const ParameterSection &) {}
+    static void
+    declare_parameters(const ParameterSection &)
+    {}
 
-    std::string   name() const override { return "piston"; }
-    TimeStepNeeds time_step_needs(double) const override
+    std::string
+    name() const override
+    {
+      return "piston";
+    }
+    TimeStepNeeds
+    time_step_needs(double) const override
     {
       TimeStepNeeds needs;
       needs.subcycles = true;
       return needs;
     }
-    void prepare(const RunPlan &plan) override
+    void
+    prepare(const RunPlan &plan) override
     {
       dt_ = plan.time_step_s;
       w_ = v_ = a_ = 0;
       reset_energy_accounts();
     }
-    void   enter_phase(std::size_t) override {}
-    double time_step() const override { return dt_; }
-    void   locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override
+    void
+    enter_phase(std::size_t) override
+    {}
+    double
+    time_step() const override
+    {
+      return dt_;
+    }
+    void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override
     {
       located.reset(0, 0);
       for (const auto &p : points)
         located.append(p, plate_.contains(p.x_m, p.y_m));
     }
-    void surface(const LocatedPoints &located, double lead, std::vector<SurfaceState> &s) const override
+    void
+    surface(const LocatedPoints &located, double lead, std::vector<SurfaceState> &s) const override
     {
       s.resize(located.size());
       for (std::size_t k = 0; k < located.size(); ++k)
-        s[k] = {located.on_plate(k) ? 0.5 * plate_.thickness_m + w_ + (v_ + 0.5 * a_ * lead) * lead
-                                    : -std::numeric_limits<double>::infinity(),
-                v_ + a_ * lead, 0, 0};
+        s[k] = {located.on_plate(k) ?
+                  0.5 * plate_.thickness_m + w_ + (v_ + 0.5 * a_ * lead) * lead :
+                  -std::numeric_limits<double>::infinity(),
+                v_ + a_ * lead,
+                0,
+                0};
     }
-    std::pair<double, double> surface_height_range(const SurfaceBox &) const override
+    std::pair<double, double>
+    surface_height_range(const SurfaceBox &) const override
     {
       const double top = 0.5 * plate_.thickness_m + w_;
       return {top - std::abs(v_) * dt_, top + std::abs(v_) * dt_};
     }
-    void advance(const PlateLoads &loads) override
+    void
+    advance(const PlateLoads &loads) override
     {
       double force = 0;
       for (std::size_t k = 0; k < loads.size(); ++k)
         force += loads.force_N(k);
       // u = w - F/K oscillates at omega; its integral gives the spring's impulse.
-      const double omega = std::sqrt(stiffness_ / mass_), c = std::cos(omega * dt_), s = std::sin(omega * dt_);
+      const double omega = std::sqrt(stiffness_ / mass_), c = std::cos(omega * dt_),
+                   s    = std::sin(omega * dt_);
       const double rest = force / stiffness_, u = w_ - rest;
       const double w_next = rest + u * c + v_ / omega * s, v_next = -u * omega * s + v_ * c;
       spring_impulse_ -= stiffness_ * (rest * dt_ + u * s / omega + v_ * (1 - c) / (omega * omega));
@@ -90,12 +112,16 @@ namespace
       w_ = w_next, v_ = v_next;
       a_ = (force - stiffness_ * w_) / mass_;
     }
-    void response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override
+    void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override
     {
       samples.assign(located.size(), before_);
     }
-    void          solve_static(const PlateLoads &) override {}
-    PlateEnergies energies() const override
+    void
+    solve_static(const PlateLoads &) override
+    {}
+    PlateEnergies
+    energies() const override
     {
       PlateEnergies e;
       e.kinetic_J      = 0.5 * mass_ * v_ * v_;
@@ -103,30 +129,57 @@ namespace
       e.contact_work_J = work_;
       return e;
     }
-    PlateMomentum momentum() const override { return {mass_ * v_, spring_impulse_}; }
-    void          reset_energy_accounts() override { work_ = spring_impulse_ = 0; }
-    double        energy_balance_tolerance() const override { return 1e-4; }
-    bool          state_is_sane() const override { return std::isfinite(w_ + v_); }
-    void          make_state_non_finite() override { w_ = std::nan(""); }
-    void          save_state(std::ostream &out) const override
+    PlateMomentum
+    momentum() const override
+    {
+      return {mass_ * v_, spring_impulse_};
+    }
+    void
+    reset_energy_accounts() override
+    {
+      work_ = spring_impulse_ = 0;
+    }
+    double
+    energy_balance_tolerance() const override
+    {
+      return 1e-4;
+    }
+    bool
+    state_is_sane() const override
+    {
+      return std::isfinite(w_ + v_);
+    }
+    void
+    make_state_non_finite() override
+    {
+      w_ = std::nan("");
+    }
+    void
+    save_state(std::ostream &out) const override
     {
       for (const double x : {w_, v_, a_, work_, spring_impulse_})
         binary::write(out, x);
     }
-    void load_state(std::istream &in) override
+    void
+    load_state(std::istream &in) override
     {
       for (double *x : {&w_, &v_, &a_, &work_, &spring_impulse_})
         *x = binary::read<double>(in);
     }
-    void describe(JsonWriter &) const override {}
+    void
+    describe(JsonWriter &) const override
+    {}
 
   private:
     PlateDescription plate_;
-    double           mass_, stiffness_, dt_ = 0, w_ = 0, v_ = 0, a_ = 0, work_ = 0, spring_impulse_ = 0;
-    ResponseSample   before_{0, 0, 0};
+    double mass_, stiffness_, dt_ = 0, w_ = 0, v_ = 0, a_ = 0, work_ = 0, spring_impulse_ = 0;
+    ResponseSample before_{0, 0, 0};
   };
 
-  GRAINDAMP_REGISTER_PLATE(PistonPlate, "piston", "", "a rigid piston on springs, for the subcycling test")
+  GRAINDAMP_REGISTER_PLATE(PistonPlate,
+                           "piston",
+                           "",
+                           "a rigid piston on springs, for the subcycling test")
 
   const std::string paper = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
 
@@ -136,11 +189,16 @@ namespace
     double particle_gain_N_s, plate_gain_N_s, balance_error, defect_J, dissipated_J;
   };
 
-  Drop drop(const int substeps)
+  Drop
+  drop(const int substeps)
   {
-    const Scene s = Scene::load(paper, {"Backend/Type=piston", "Particles/Count=10", "Simulation/Gravity=0",
-                                        "Plate/Corner spring stiffness=2e4", "Container/Height=0",
-                                        "Particles/Tsuji/Damping coefficient=0.3"});
+    const Scene       s = Scene::load(paper,
+                                {"Backend/Type=piston",
+                                       "Particles/Count=10",
+                                       "Simulation/Gravity=0",
+                                       "Plate/Corner spring stiffness=2e4",
+                                       "Container/Height=0",
+                                       "Particles/Tsuji/Damping coefficient=0.3"});
     const double      E = s.plate.youngs_modulus_Pa, nu = s.plate.poissons_ratio;
     std::vector<Vec3> positions;
     for (int k = 0; k < 10; ++k)
@@ -155,22 +213,26 @@ namespace
     double  before = 0;
     for (const double v : dem.particles().vz)
       before += dem.mass() * v;
-    const double stored_before = dem.energies().stored_J() + 0.5 * dem.mass() * 10; // moving at 1 m/s
-    const long   windows       = static_cast<long>(0.003 / (substeps * dt));
+    const double stored_before =
+      dem.energies().stored_J() + 0.5 * dem.mass() * 10; // moving at 1 m/s
+    const long windows = static_cast<long>(0.003 / (substeps * dt));
     for (long n = 0; n < windows; ++n)
       coupler.advance(n * substeps * dt);
     double after = 0;
     for (const double v : dem.particles().vz)
       after += dem.mass() * v;
-    const PlateMomentum m      = plate->momentum();
+    const PlateMomentum m = plate->momentum();
     EnergyBalance       energy;
     energy.stored_start_J         = stored_before;
     energy.stored_end_J           = dem.energies().stored_J() + plate->energies().stored_J();
     energy.dissipated_particles_J = dem.energies().dissipated_J;
     energy.coupling_defect_J      = coupler.coupling_defect_J();
     energy.kinetic_start_J        = 0.5 * dem.mass() * 10;
-    return {after - before, m.momentum_N_s - m.support_impulse_N_s, energy.balance_error(),
-            energy.coupling_defect_J, energy.dissipated_particles_J};
+    return {after - before,
+            m.momentum_N_s - m.support_impulse_N_s,
+            energy.balance_error(),
+            energy.coupling_defect_J,
+            energy.dissipated_particles_J};
   }
 } // namespace
 
@@ -191,8 +253,13 @@ TEST(Subcycling, PistonKeepsTheImpulseAndClosesTheBalanceWithTheDefect)
       else
         EXPECT_GT(std::abs(d.defect_J), defect_at_one) << "the defect grows with the window";
       std::printf("m = %2d: impulse particles %.12g, piston %.12g N s; dissipated %.4e J, coupling "
-                  "defect %.3e J, balance error %.2e\n", m, d.particle_gain_N_s, d.plate_gain_N_s,
-                  d.dissipated_J, d.defect_J, d.balance_error);
+                  "defect %.3e J, balance error %.2e\n",
+                  m,
+                  d.particle_gain_N_s,
+                  d.plate_gain_N_s,
+                  d.dissipated_J,
+                  d.defect_J,
+                  d.balance_error);
     }
 }
 
@@ -202,19 +269,26 @@ TEST(Subcycling, RigidFloorRatioFollowsTheBandAndTheBalanceCloses)
   const std::string bed = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/shaken_bed.prm";
   for (const double band : {5000.0, 100000.0})
     {
-      const Scene s = Scene::load(bed, {"Particles/Count=200", "Simulation/Settling time=0.1",
-                                        "Simulation/End time=0.02",
-                                        "Simulation/Frequency band=" + std::to_string(band)});
+      const Scene       s = Scene::load(bed,
+                                  {"Particles/Count=200",
+                                         "Simulation/Settling time=0.1",
+                                         "Simulation/End time=0.02",
+                                         "Simulation/Frequency band=" + std::to_string(band)});
       CoupledSimulation simulation(s);
-      const int         expected = std::max(1, static_cast<int>(std::floor(1 / (10 * band) / 1e-6 * (1 + 1e-12))));
+      const int         expected =
+        std::max(1, static_cast<int>(std::floor(1 / (10 * band) / 1e-6 * (1 + 1e-12))));
       EXPECT_EQ(simulation.time_step().substeps, expected);
       const RunResult r = simulation.simulate();
       ASSERT_EQ(r.status, "ok");
       EXPECT_GT(r.energy.supplied_J, 0);
       EXPECT_LT(r.energy.balance_error(), 1e-3) << "band " << band;
       std::printf("band %.0f Hz: %d DEM steps per floor step; supplied %.4e J, dissipated %.4e J, "
-                  "coupling defect %.3e J, balance error %.2e\n", band, simulation.time_step().substeps,
-                  r.energy.supplied_J, r.energy.dissipated_J(), r.energy.coupling_defect_J,
+                  "coupling defect %.3e J, balance error %.2e\n",
+                  band,
+                  simulation.time_step().substeps,
+                  r.energy.supplied_J,
+                  r.energy.dissipated_J(),
+                  r.energy.coupling_defect_J,
                   r.energy.balance_error());
     }
 }
@@ -222,8 +296,11 @@ TEST(Subcycling, RigidFloorRatioFollowsTheBandAndTheBalanceCloses)
 TEST(Subcycling, BarePlateOnAnUnconditionallyStablePlateGetsAFiniteStep)
 {
   // No particles, a plate with no stability limit: the band sets the step, and says so.
-  const Scene       s = Scene::load(paper, {"Backend/Type=piston", "Particles/Count=0",
-                                            "Plate/Corner spring stiffness=1e4", "Simulation/Frequency band=1000"});
+  const Scene       s = Scene::load(paper,
+                              {"Backend/Type=piston",
+                                     "Particles/Count=0",
+                                     "Plate/Corner spring stiffness=1e4",
+                                     "Simulation/Frequency band=1000"});
   CoupledSimulation simulation(s);
   EXPECT_NEAR(simulation.time_step().plate_step_s, 1e-4, 1e-15);
   EXPECT_EQ(simulation.time_step().plate_limited_by, "band");

@@ -9,8 +9,9 @@
 //
 //   build/validation/bench_fdtd [--repeat 5] [--steps 20000] [--plate-only] [--set "A/B=v"]...
 #include "fdtd/fdtd_plate.h"
-#include "src/coupling/coupled_simulation.h"
+
 #include "src/base/parameters.h"
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 
 #include <algorithm>
@@ -25,13 +26,15 @@ using namespace graindamp;
 
 namespace
 {
-  double seconds(const std::chrono::steady_clock::time_point start)
+  double
+  seconds(const std::chrono::steady_clock::time_point start)
   {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
 } // namespace
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
   int                      repeat = 5;
   long                     steps  = 20000;
@@ -40,13 +43,18 @@ int main(int argc, char **argv)
   for (int k = 1; k < argc; ++k)
     {
       const bool has_value = k + 1 < argc;
-      if (!std::strcmp(argv[k], "--plate-only")) plate_only = true;
-      else if (!std::strcmp(argv[k], "--repeat") && has_value) repeat = std::atoi(argv[++k]);
-      else if (!std::strcmp(argv[k], "--steps") && has_value) steps = std::atol(argv[++k]);
-      else if (!std::strcmp(argv[k], "--set") && has_value) overrides.push_back(argv[++k]);
+      if (!std::strcmp(argv[k], "--plate-only"))
+        plate_only = true;
+      else if (!std::strcmp(argv[k], "--repeat") && has_value)
+        repeat = std::atoi(argv[++k]);
+      else if (!std::strcmp(argv[k], "--steps") && has_value)
+        steps = std::atol(argv[++k]);
+      else if (!std::strcmp(argv[k], "--set") && has_value)
+        overrides.push_back(argv[++k]);
       else
         {
-          std::fprintf(stderr, "usage: bench_fdtd [--repeat N] [--steps N] [--plate-only] [--set A/B=v]...\n");
+          std::fprintf(
+            stderr, "usage: bench_fdtd [--repeat N] [--steps N] [--plate-only] [--set A/B=v]...\n");
           return 2;
         }
     }
@@ -54,8 +62,8 @@ int main(int argc, char **argv)
   const Scene       scene = Scene::load(file, overrides);
 
   // The bare plate update, same grid and step, no loads: `repeat` runs of `steps` steps.
-  const double spacing = scene.parameters->get_double("Backend/FDTD/Grid spacing");
-  auto bare_rates = [&](const double dt, std::vector<double> &rates) {
+  const double spacing    = scene.parameters->get_double("Backend/FDTD/Grid spacing");
+  auto         bare_rates = [&](const double dt, std::vector<double> &rates) {
     for (int r = 0; r < repeat; ++r)
       {
         FdtdPlate plate(scene.plate, spacing);
@@ -88,17 +96,32 @@ int main(int argc, char **argv)
 
   std::printf("grid %d points, dt %.4g s\n", points, dt);
   std::printf("bare plate update: median %.4g grid-point updates/s over %zu runs of %ld steps "
-              "(target 1e9); min %.4g, max %.4g\n", rate, rates.size(), steps, rates.front(), rates.back());
+              "(target 1e9); min %.4g, max %.4g\n",
+              rate,
+              rates.size(),
+              steps,
+              rates.front(),
+              rates.back());
   if (plate_only)
     return rate >= 1e9 ? 0 : 1;
   std::printf("coupled scene: %ld steps after settling in %.3f s (settling %ld steps in %.3f s; "
-              "whole simulate() %.3f s)\n", result.steps, result.wall_time_s, result.settle_steps,
-              result.settle_wall_time_s, total);
+              "whole simulate() %.3f s)\n",
+              result.steps,
+              result.wall_time_s,
+              result.settle_steps,
+              result.settle_wall_time_s,
+              total);
   const RunTimings &t = result.timings;
   std::printf("  split: plate %.3f s (%.1f%%), DEM %.3f s (%.1f%%), coupling %.3f s (%.1f%%), "
-              "output %.3f s (%.1f%%)\n", t.plate_s, 100 * t.plate_s / result.wall_time_s, t.dem_s,
-              100 * t.dem_s / result.wall_time_s, t.coupling_s, 100 * t.coupling_s / result.wall_time_s,
-              t.output_s, 100 * t.output_s / result.wall_time_s);
+              "output %.3f s (%.1f%%)\n",
+              t.plate_s,
+              100 * t.plate_s / result.wall_time_s,
+              t.dem_s,
+              100 * t.dem_s / result.wall_time_s,
+              t.coupling_s,
+              100 * t.coupling_s / result.wall_time_s,
+              t.output_s,
+              100 * t.output_s / result.wall_time_s);
   std::printf("  ratio to the bare plate update over the same steps: %.3f (target <= 2)\n",
               result.wall_time_s / bare_run_s);
   std::printf("  energy balance error %.3g\n", result.energy.balance_error());

@@ -5,6 +5,7 @@
 //   build/validation/plate_modes [SCENE] [COUNT]
 #include "fdtd/fdtd_modes.h"
 #include "fdtd/kirchhoff_grid_operator.h"
+
 #include "src/base/parameters.h"
 #include "src/coupling/scene.h"
 
@@ -15,23 +16,30 @@
 
 using namespace graindamp;
 
-int main(int argc, char **argv)
+int
+main(int argc, char **argv)
 {
-  const std::string file  = argc > 1 ? argv[1] : std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
-  const int         count = argc > 2 ? std::atoi(argv[2]) : 30;
-  const Scene  scene   = Scene::load(file);
-  const double spacing = scene.parameters->get_double("Backend/FDTD/Grid spacing");
-  const KirchhoffGridOperator grid(scene.plate, std::lround(scene.plate.length_x_m / spacing),
+  const std::string file =
+    argc > 1 ? argv[1] : std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  const int                   count   = argc > 2 ? std::atoi(argv[2]) : 30;
+  const Scene                 scene   = Scene::load(file);
+  const double                spacing = scene.parameters->get_double("Backend/FDTD/Grid spacing");
+  const KirchhoffGridOperator grid(scene.plate,
+                                   std::lround(scene.plate.length_x_m / spacing),
                                    std::lround(scene.plate.length_y_m / spacing));
-  const double     omega1 = std::sqrt(scene.plate.flexural_rigidity_N_m() / scene.plate.mass_per_area_kg_m2()) /
-                        (scene.plate.length_x_m * scene.plate.length_y_m);
-  const PlateModes modes  = lowest_modes(grid, count, std::pow(0.5 * omega1, 2));
-  const SurfacePoint hammer = scene.excitation.position();
-  auto nearest = [&](const SurfacePoint &p) {
+  const double                omega1 =
+    std::sqrt(scene.plate.flexural_rigidity_N_m() / scene.plate.mass_per_area_kg_m2()) /
+    (scene.plate.length_x_m * scene.plate.length_y_m);
+  const PlateModes   modes   = lowest_modes(grid, count, std::pow(0.5 * omega1, 2));
+  const SurfacePoint hammer  = scene.excitation.position();
+  auto               nearest = [&](const SurfacePoint &p) {
     return grid.index(std::lround(p.x_m / grid.spacing_x()), std::lround(p.y_m / grid.spacing_y()));
   };
-  std::printf("# %s: %d modes of the %dx%d grid\n# mode  frequency_Hz  lambda  hammer_amplitude", file.c_str(),
-              count, grid.nodes_x(), grid.nodes_y());
+  std::printf("# %s: %d modes of the %dx%d grid\n# mode  frequency_Hz  lambda  hammer_amplitude",
+              file.c_str(),
+              count,
+              grid.nodes_x(),
+              grid.nodes_y());
   for (const auto &s : scene.sensors)
     std::printf("  %s_amplitude", s.name.c_str());
   std::printf("\n");
@@ -39,7 +47,10 @@ int main(int argc, char **argv)
     {
       const double omega = std::sqrt(std::max(0.0, modes.eigenvalues_1_s2[k]));
       const double peak  = modes.shapes.col(k).cwiseAbs().maxCoeff();
-      std::printf("%5d  %12.3f  %7.3f  %8.3f", k + 1, omega / (2 * M_PI), omega / omega1,
+      std::printf("%5d  %12.3f  %7.3f  %8.3f",
+                  k + 1,
+                  omega / (2 * M_PI),
+                  omega / omega1,
                   modes.shapes(nearest(hammer), k) / peak);
       for (const auto &s : scene.sensors)
         std::printf("  %8.3f", modes.shapes(nearest(s.position), k) / peak);

@@ -1,10 +1,10 @@
 #include "src/app/cli.h"
 
-#include "src/coupling/coupled_simulation.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
-#include "src/io/results_writer.h"
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
+#include "src/io/results_writer.h"
 
 #include <exception>
 #include <filesystem>
@@ -38,16 +38,17 @@ namespace graindamp
       bool                     json = false;
     };
 
-    Options parse_options(int argc, char **argv)
+    Options
+    parse_options(int argc, char **argv)
     {
-      Options o;
+      Options                  o;
       std::vector<std::string> args(argv + 1, argv + argc);
       if (args.empty())
         throw InputError("command", "", "run or parameters\n" + std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
         {
-          const std::string &a = args[k];
+          const std::string &a    = args[k];
           auto               next = [&](const std::string &option) {
             if (k + 1 >= args.size())
               throw InputError(option, "", "a value after " + option);
@@ -66,36 +67,42 @@ namespace graindamp
           else if (!a.empty() && a[0] != '-' && o.scene.empty())
             o.scene = a;
           else
-            throw InputError("option", a, "SCENE, --set \"Section/Name=value\", --output DIR or --json");
+            throw InputError("option",
+                             a,
+                             "SCENE, --set \"Section/Name=value\", --output DIR or --json");
         }
       return o;
     }
 
     // `source` names where the folder came from: --output, or Output/Directory.
-    void create_output_folder(const std::string &folder, const std::string &source = "--output")
+    void
+    create_output_folder(const std::string &folder, const std::string &source = "--output")
     {
       std::error_code error;
       std::filesystem::create_directories(folder, error);
       // Writable: a probe file, made and removed before anything runs.
-      const auto probe    = std::filesystem::path(folder) / ".graindamp-write-test";
-      const bool writable = !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
+      const auto probe = std::filesystem::path(folder) / ".graindamp-write-test";
+      const bool writable =
+        !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
       std::filesystem::remove(probe, error);
       if (!writable)
         throw InputError(source, folder, "a folder that can be created and written");
     }
 
-    int run(const Options &o)
+    int
+    run(const Options &o)
     {
       if (o.scene.empty())
         throw InputError("SCENE", "", "a scene file (.prm or .json) after 'run'");
       const Scene       scene = Scene::load(o.scene, o.overrides);
       const std::string folder =
-        !o.output.empty() ? o.output
-                          : (!scene.output.directory.empty() ? scene.output.directory
-                                                             : "results/" + scene.name);
+        !o.output.empty() ?
+          o.output :
+          (!scene.output.directory.empty() ? scene.output.directory : "results/" + scene.name);
       CoupledSimulation simulation(scene);
       if (simulation.excitation_ignored())
-        std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status() << "\n";
+        std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
+                  << "\n";
       create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
       const RunResult result = simulation.simulate(folder + "/particles.csv");
       write_results(folder, scene, result, simulation.plate());
@@ -105,15 +112,16 @@ namespace graindamp
                     << "\ngraindamp: the results up to then are in " << folder << "\n";
           return exit_blow_up;
         }
-      std::cerr << "graindamp: " << result.steps << " plate steps of " << result.time_step.plate_step_s
-                << " s in " << result.wall_time_s << " s (after " << result.settle_steps
-                << " settling steps); energy balance error " << result.energy.balance_error()
-                << "; results in " << folder << "\n";
+      std::cerr << "graindamp: " << result.steps << " plate steps of "
+                << result.time_step.plate_step_s << " s in " << result.wall_time_s << " s (after "
+                << result.settle_steps << " settling steps); energy balance error "
+                << result.energy.balance_error() << "; results in " << folder << "\n";
       return 0;
     }
   } // namespace
 
-  int run_command_line(int argc, char **argv)
+  int
+  run_command_line(int argc, char **argv)
   {
     try
       {

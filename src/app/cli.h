@@ -3,5 +3,6 @@
 
 namespace graindamp
 {
-  int run_command_line(int argc, char **argv);
+  int
+  run_command_line(int argc, char **argv);
 } // namespace graindamp

@@ -7,4 +7,8 @@
 // are written), 1 anything else.
 #include "src/app/cli.h"
 
-int main(int argc, char **argv) { return graindamp::run_command_line(argc, argv); }
+int
+main(int argc, char **argv)
+{
+  return graindamp::run_command_line(argc, argv);
+}

@@ -16,14 +16,16 @@
 namespace graindamp::binary
 {
   template <class T>
-  void write(std::ostream &out, const T &value)
+  void
+  write(std::ostream &out, const T &value)
   {
     static_assert(std::is_trivially_copyable_v<T>);
     out.write(reinterpret_cast<const char *>(&value), sizeof(T));
   }
 
   template <class T>
-  T read(std::istream &in)
+  T
+  read(std::istream &in)
   {
     static_assert(std::is_trivially_copyable_v<T>);
     T value;
@@ -34,14 +36,16 @@ namespace graindamp::binary
   }
 
   template <class T, class Allocator>
-  void write_vector(std::ostream &out, const std::vector<T, Allocator> &v)
+  void
+  write_vector(std::ostream &out, const std::vector<T, Allocator> &v)
   {
     write<std::size_t>(out, v.size());
     out.write(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(T));
   }
 
   template <class T, class Allocator>
-  void read_vector(std::istream &in, std::vector<T, Allocator> &v)
+  void
+  read_vector(std::istream &in, std::vector<T, Allocator> &v)
   {
     v.resize(read<std::size_t>(in));
     in.read(reinterpret_cast<char *>(v.data()), v.size() * sizeof(T));
@@ -49,14 +53,16 @@ namespace graindamp::binary
       throw std::runtime_error("state file ends early");
   }
 
-  inline void write_tag(std::ostream &out, const std::string &tag)
+  inline void
+  write_tag(std::ostream &out, const std::string &tag)
   {
     write<std::size_t>(out, tag.size());
     out.write(tag.data(), tag.size());
   }
 
   // Refuses a block whose tag is not `tag`.
-  inline void expect_tag(std::istream &in, const std::string &tag)
+  inline void
+  expect_tag(std::istream &in, const std::string &tag)
   {
     const std::size_t n = read<std::size_t>(in);
     std::string       found(n < 256 ? n : 0, '\0');

@@ -26,12 +26,16 @@ namespace graindamp
                const std::string &value,
                const std::string &accepted,
                const std::string &where = "")
-      : std::runtime_error(where + parameter + " = '" + value +
-                           "' is not accepted: expected " + accepted)
+      : std::runtime_error(where + parameter + " = '" + value + "' is not accepted: expected " +
+                           accepted)
       , parameter_(parameter)
     {}
 
-    const std::string &parameter() const { return parameter_; }
+    const std::string &
+    parameter() const
+    {
+      return parameter_;
+    }
 
   private:
     std::string parameter_;

@@ -19,11 +19,12 @@ namespace graindamp
 {
   // ---------------------------------------------------------------- ValueSpec
 
-  ValueSpec ValueSpec::real(const double       lower,
-                            const double       upper,
-                            const std::string &unit,
-                            const bool         lower_open,
-                            const bool         upper_open)
+  ValueSpec
+  ValueSpec::real(const double       lower,
+                  const double       upper,
+                  const std::string &unit,
+                  const bool         lower_open,
+                  const bool         upper_open)
   {
     ValueSpec spec;
     spec.kind_       = Kind::real;
@@ -35,17 +36,20 @@ namespace graindamp
     return spec;
   }
 
-  ValueSpec ValueSpec::positive(const std::string &unit, const double upper)
+  ValueSpec
+  ValueSpec::positive(const std::string &unit, const double upper)
   {
     return real(0, upper, unit, true, false);
   }
 
-  ValueSpec ValueSpec::non_negative(const std::string &unit, const double upper)
+  ValueSpec
+  ValueSpec::non_negative(const std::string &unit, const double upper)
   {
     return real(0, upper, unit, false, false);
   }
 
-  ValueSpec ValueSpec::integer(const long lower, const long upper)
+  ValueSpec
+  ValueSpec::integer(const long lower, const long upper)
   {
     ValueSpec spec;
     spec.kind_  = Kind::integer;
@@ -54,14 +58,16 @@ namespace graindamp
     return spec;
   }
 
-  ValueSpec ValueSpec::boolean()
+  ValueSpec
+  ValueSpec::boolean()
   {
     ValueSpec spec;
     spec.kind_ = Kind::boolean;
     return spec;
   }
 
-  ValueSpec ValueSpec::selection(const std::vector<std::string> &options)
+  ValueSpec
+  ValueSpec::selection(const std::vector<std::string> &options)
   {
     ValueSpec spec;
     spec.kind_    = Kind::selection;
@@ -69,7 +75,8 @@ namespace graindamp
     return spec;
   }
 
-  ValueSpec ValueSpec::text(const std::string &what)
+  ValueSpec
+  ValueSpec::text(const std::string &what)
   {
     ValueSpec spec;
     spec.kind_ = Kind::text;
@@ -77,7 +84,8 @@ namespace graindamp
     return spec;
   }
 
-  bool ValueSpec::accepts(const std::string &raw) const
+  bool
+  ValueSpec::accepts(const std::string &raw) const
   {
     const std::string value = trim(raw);
     switch (kind_)
@@ -112,18 +120,18 @@ namespace graindamp
     return false;
   }
 
-  std::string ValueSpec::describe() const
+  std::string
+  ValueSpec::describe() const
   {
     const std::string unit = unit_.empty() ? "" : " (" + unit_ + ")";
     switch (kind_)
       {
         case Kind::real:
           if (std::isinf(upper_))
-            return std::string("a number ") + (lower_open_ ? "> " : ">= ") +
-                   format_number(lower_) + unit;
-          return "a number in " + std::string(lower_open_ ? "(" : "[") +
-                 format_number(lower_) + ", " + format_number(upper_) +
-                 (upper_open_ ? ")" : "]") + unit;
+            return std::string("a number ") + (lower_open_ ? "> " : ">= ") + format_number(lower_) +
+                   unit;
+          return "a number in " + std::string(lower_open_ ? "(" : "[") + format_number(lower_) +
+                 ", " + format_number(upper_) + (upper_open_ ? ")" : "]") + unit;
         case Kind::integer:
           return "an integer in [" + std::to_string(static_cast<long>(lower_)) + ", " +
                  std::to_string(static_cast<long>(upper_)) + "]";
@@ -153,12 +161,18 @@ namespace graindamp
       explicit SpecPattern(ValueSpec spec)
         : spec_(std::move(spec))
       {}
-      bool match(const std::string &value) const override { return spec_.accepts(value); }
-      std::string description(const OutputStyle) const override
+      bool
+      match(const std::string &value) const override
+      {
+        return spec_.accepts(value);
+      }
+      std::string
+      description(const OutputStyle) const override
       {
         return "[" + spec_.describe() + "]";
       }
-      std::unique_ptr<dealii::Patterns::PatternBase> clone() const override
+      std::unique_ptr<dealii::Patterns::PatternBase>
+      clone() const override
       {
         return std::make_unique<SpecPattern>(spec_);
       }
@@ -167,19 +181,22 @@ namespace graindamp
       ValueSpec spec_;
     };
 
-    std::string parent_of(const std::string &path)
+    std::string
+    parent_of(const std::string &path)
     {
       const auto slash = path.rfind('/');
       return slash == std::string::npos ? "" : path.substr(0, slash);
     }
 
-    std::string leaf_of(const std::string &path)
+    std::string
+    leaf_of(const std::string &path)
     {
       const auto slash = path.rfind('/');
       return slash == std::string::npos ? path : path.substr(slash + 1);
     }
 
-    std::string join(const std::vector<std::string> &sections)
+    std::string
+    join(const std::vector<std::string> &sections)
     {
       std::string path;
       for (const auto &s : sections)
@@ -189,7 +206,8 @@ namespace graindamp
 
     // deal.II writes names with characters other than [a-zA-Z0-9] as _XX (hex) in XML
     // and JSON; accept both spellings.
-    std::string demangle(const std::string &name)
+    std::string
+    demangle(const std::string &name)
     {
       std::string out;
       for (std::size_t i = 0; i < name.size(); ++i)
@@ -208,10 +226,11 @@ namespace graindamp
   ParameterSet::ParameterSet()  = default;
   ParameterSet::~ParameterSet() = default;
 
-  void ParameterSet::declare(const std::string &path,
-                             const std::string &default_value,
-                             const ValueSpec   &spec,
-                             const std::string &documentation)
+  void
+  ParameterSet::declare(const std::string &path,
+                        const std::string &default_value,
+                        const ValueSpec   &spec,
+                        const std::string &documentation)
   {
     if (index_.count(path))
       throw std::logic_error("parameter declared twice: " + path);
@@ -221,9 +240,14 @@ namespace graindamp
     entries_.push_back({path, default_value, default_value, documentation, spec, false});
   }
 
-  bool ParameterSet::is_declared(const std::string &path) const { return index_.count(path) > 0; }
+  bool
+  ParameterSet::is_declared(const std::string &path) const
+  {
+    return index_.count(path) > 0;
+  }
 
-  void ParameterSet::declare_alias(const std::string &old_path, const std::string &new_path)
+  void
+  ParameterSet::declare_alias(const std::string &old_path, const std::string &new_path)
   {
     if (index_.count(old_path) || aliases_.count(old_path))
       throw std::logic_error("alias " + old_path + " is already a parameter or an alias");
@@ -232,9 +256,14 @@ namespace graindamp
     aliases_[old_path] = new_path;
   }
 
-  bool ParameterSet::is_alias(const std::string &path) const { return aliases_.count(path) > 0; }
+  bool
+  ParameterSet::is_alias(const std::string &path) const
+  {
+    return aliases_.count(path) > 0;
+  }
 
-  std::string ParameterSet::resolve_alias(const std::string &path, const std::string &where) const
+  std::string
+  ParameterSet::resolve_alias(const std::string &path, const std::string &where) const
   {
     const auto it = aliases_.find(path);
     if (it == aliases_.end())
@@ -244,11 +273,14 @@ namespace graindamp
     return it->second;
   }
 
-  bool ParameterSet::is_section(const std::string &path) const
+  bool
+  ParameterSet::is_section(const std::string &path) const
   {
     if (path.empty())
       return true;
-    auto below = [&](const std::string &p) { return p.compare(0, path.size() + 1, path + "/") == 0; };
+    auto below = [&](const std::string &p) {
+      return p.compare(0, path.size() + 1, path + "/") == 0;
+    };
     for (const auto &e : entries_)
       if (below(e.path))
         return true;
@@ -258,7 +290,8 @@ namespace graindamp
     return false;
   }
 
-  std::string ParameterSet::accepted_names(const std::string &section) const
+  std::string
+  ParameterSet::accepted_names(const std::string &section) const
   {
     std::vector<std::string> names;
     std::set<std::string>    seen;
@@ -267,7 +300,7 @@ namespace graindamp
         if (!section.empty() && e.path.compare(0, section.size() + 1, section + "/") != 0)
           continue;
         // The next name below `section`: a parameter or a subsection.
-        const std::string rest = section.empty() ? e.path : e.path.substr(section.size() + 1);
+        const std::string rest  = section.empty() ? e.path : e.path.substr(section.size() + 1);
         const auto        slash = rest.find('/');
         const std::string name =
           slash == std::string::npos ? rest : "subsection " + rest.substr(0, slash);
@@ -280,7 +313,8 @@ namespace graindamp
     return list;
   }
 
-  const ParameterSet::Entry &ParameterSet::entry(const std::string &path) const
+  const ParameterSet::Entry &
+  ParameterSet::entry(const std::string &path) const
   {
     const auto it = index_.find(path);
     if (it == index_.end())
@@ -288,9 +322,10 @@ namespace graindamp
     return entries_[it->second];
   }
 
-  void ParameterSet::set(const std::string &given_path,
-                         const std::string &raw_value,
-                         const std::string &where)
+  void
+  ParameterSet::set(const std::string &given_path,
+                    const std::string &raw_value,
+                    const std::string &where)
   {
     const std::string value = trim(raw_value);
     const std::string path  = resolve_alias(given_path, where);
@@ -299,10 +334,13 @@ namespace graindamp
       {
         const std::string section = parent_of(path);
         if (!is_section(section))
-          throw InputError(path, value, "a declared parameter; there is no subsection '" +
-                                          section + "' (top level has: " + accepted_names("") + ")",
+          throw InputError(path,
+                           value,
+                           "a declared parameter; there is no subsection '" + section +
+                             "' (top level has: " + accepted_names("") + ")",
                            where);
-        throw InputError(path, value,
+        throw InputError(path,
+                         value,
                          "a declared parameter; '" + leaf_of(path) + "' is not one. " +
                            (section.empty() ? std::string("Top level") : section) +
                            " has: " + accepted_names(section),
@@ -315,7 +353,8 @@ namespace graindamp
     e.set_by_user = true;
   }
 
-  void ParameterSet::read_file(const std::string &filename)
+  void
+  ParameterSet::read_file(const std::string &filename)
   {
     std::ifstream input(filename);
     if (!input)
@@ -329,7 +368,8 @@ namespace graindamp
 
   // The .prm grammar of deal.II's ParameterHandler: "subsection NAME", "end",
   // "set NAME = VALUE", '#' comments and '\' line continuation.
-  void ParameterSet::read_prm(std::istream &input, const std::string &source_name)
+  void
+  ParameterSet::read_prm(std::istream &input, const std::string &source_name)
   {
     std::vector<std::string> sections;
     std::string              raw_line, line;
@@ -355,7 +395,7 @@ namespace graindamp
         if (statement.empty())
           continue;
 
-        const std::string where = source_name + ":" + std::to_string(statement_line) + ": ";
+        const std::string  where = source_name + ":" + std::to_string(statement_line) + ": ";
         std::istringstream words(statement);
         std::string        keyword;
         words >> keyword;
@@ -366,10 +406,11 @@ namespace graindamp
             if (!is_section(join(sections)))
               {
                 sections.pop_back();
-                throw InputError("subsection", name,
+                throw InputError("subsection",
+                                 name,
                                  "a declared subsection of " +
-                                   (sections.empty() ? std::string("the top level")
-                                                     : join(sections)) +
+                                   (sections.empty() ? std::string("the top level") :
+                                                       join(sections)) +
                                    ": " + accepted_names(join(sections)),
                                  where);
               }
@@ -391,17 +432,22 @@ namespace graindamp
             set(join(path), rest.substr(eq + 1), where);
           }
         else
-          throw InputError("line", statement,
-                           "'subsection NAME', 'set NAME = VALUE' or 'end'", where);
+          throw InputError("line",
+                           statement,
+                           "'subsection NAME', 'set NAME = VALUE' or 'end'",
+                           where);
       }
     if (!sections.empty())
-      throw InputError("subsection", join(sections), "an 'end' for every 'subsection'",
+      throw InputError("subsection",
+                       join(sections),
+                       "an 'end' for every 'subsection'",
                        source_name + ": ");
   }
 
   // JSON as written by deal.II's ParameterHandler: nested objects whose leaves are either
   // values or objects with a "value" member.
-  void ParameterSet::read_json(std::istream &input, const std::string &source_name)
+  void
+  ParameterSet::read_json(std::istream &input, const std::string &source_name)
   {
     boost::property_tree::ptree tree;
     try
@@ -410,8 +456,10 @@ namespace graindamp
       }
     catch (const boost::property_tree::json_parser_error &e)
       {
-        throw InputError("scene file", source_name,
-                         "valid JSON (" + e.message() + " at line " + std::to_string(e.line()) + ")");
+        throw InputError("scene file",
+                         source_name,
+                         "valid JSON (" + e.message() + " at line " + std::to_string(e.line()) +
+                           ")");
       }
     const std::string where = source_name + ": ";
     std::function<void(const boost::property_tree::ptree &, const std::string &)> walk =
@@ -420,8 +468,9 @@ namespace graindamp
           {
             const std::string raw_path = prefix + raw_key;
             const std::string key =
-              is_declared(raw_path) || is_alias(raw_path) || is_section(raw_path) ? raw_key
-                                                                                  : demangle(raw_key);
+              is_declared(raw_path) || is_alias(raw_path) || is_section(raw_path) ?
+                raw_key :
+                demangle(raw_key);
             const std::string path = prefix + key;
             if (child.empty())
               set(path, child.data(), where);
@@ -436,7 +485,8 @@ namespace graindamp
     walk(tree, "");
   }
 
-  void ParameterSet::apply_override(const std::string &assignment)
+  void
+  ParameterSet::apply_override(const std::string &assignment)
   {
     const auto eq = assignment.find('=');
     if (eq == std::string::npos)
@@ -444,9 +494,14 @@ namespace graindamp
     set(trim(assignment.substr(0, eq)), assignment.substr(eq + 1), "--set: ");
   }
 
-  std::string ParameterSet::get(const std::string &path) const { return entry(path).value; }
+  std::string
+  ParameterSet::get(const std::string &path) const
+  {
+    return entry(path).value;
+  }
 
-  double ParameterSet::get_double(const std::string &path) const
+  double
+  ParameterSet::get_double(const std::string &path) const
   {
     double x = 0;
     if (!parse_double(get(path), x))
@@ -454,20 +509,27 @@ namespace graindamp
     return x;
   }
 
-  long ParameterSet::get_integer(const std::string &path) const
+  long
+  ParameterSet::get_integer(const std::string &path) const
   {
     return std::strtol(get(path).c_str(), nullptr, 10);
   }
 
-  bool ParameterSet::get_bool(const std::string &path) const
+  bool
+  ParameterSet::get_bool(const std::string &path) const
   {
     const std::string v = get(path);
     return v == "true" || v == "yes";
   }
 
-  bool ParameterSet::was_set(const std::string &path) const { return entry(path).set_by_user; }
+  bool
+  ParameterSet::was_set(const std::string &path) const
+  {
+    return entry(path).set_by_user;
+  }
 
-  std::vector<std::pair<std::string, std::string>> ParameterSet::values() const
+  std::vector<std::pair<std::string, std::string>>
+  ParameterSet::values() const
   {
     std::vector<std::pair<std::string, std::string>> result;
     for (const auto &e : entries_)
@@ -475,7 +537,8 @@ namespace graindamp
     return result;
   }
 
-  void ParameterSet::print_template(std::ostream &out, const bool json) const
+  void
+  ParameterSet::print_template(std::ostream &out, const bool json) const
   {
     dealii::ParameterHandler prm;
     for (const auto &e : entries_)
@@ -484,7 +547,9 @@ namespace graindamp
         if (!parent_of(e.path).empty())
           for (const auto &s : sections)
             prm.enter_subsection(s);
-        prm.declare_entry(leaf_of(e.path), e.value, SpecPattern(e.spec),
+        prm.declare_entry(leaf_of(e.path),
+                          e.value,
+                          SpecPattern(e.spec),
                           e.documentation + " Accepted: " + e.spec.describe() + ".");
         if (!parent_of(e.path).empty())
           for (std::size_t i = 0; i < sections.size(); ++i)
@@ -494,12 +559,14 @@ namespace graindamp
     prm.print_parameters(out, style | dealii::ParameterHandler::KeepDeclarationOrder);
   }
 
-  ParameterSection ParameterSet::section(const std::string &path)
+  ParameterSection
+  ParameterSet::section(const std::string &path)
   {
     return ParameterSection(this, path);
   }
 
-  ParameterSection ParameterSet::section(const std::string &path) const
+  ParameterSection
+  ParameterSet::section(const std::string &path) const
   {
     // Read-only use: declare() through this view is a logic error caught by declare().
     return ParameterSection(const_cast<ParameterSet *>(this), path);
@@ -512,43 +579,55 @@ namespace graindamp
     , path_(std::move(path))
   {}
 
-  ParameterSection ParameterSection::subsection(const std::string &name) const
+  ParameterSection
+  ParameterSection::subsection(const std::string &name) const
   {
     return ParameterSection(set_, path(name));
   }
 
-  std::string ParameterSection::path(const std::string &name) const
+  std::string
+  ParameterSection::path(const std::string &name) const
   {
     return path_.empty() ? name : path_ + "/" + name;
   }
 
-  void ParameterSection::declare(const std::string &name,
-                                 const std::string &default_value,
-                                 const ValueSpec   &spec,
-                                 const std::string &documentation) const
+  void
+  ParameterSection::declare(const std::string &name,
+                            const std::string &default_value,
+                            const ValueSpec   &spec,
+                            const std::string &documentation) const
   {
     set_->declare(path(name), default_value, spec, documentation);
   }
 
-  void ParameterSection::declare_alias(const std::string &old_name, const std::string &new_name) const
+  void
+  ParameterSection::declare_alias(const std::string &old_name, const std::string &new_name) const
   {
     set_->declare_alias(path(old_name), path(new_name));
   }
 
-  std::string ParameterSection::get(const std::string &name) const { return set_->get(path(name)); }
-  double ParameterSection::get_double(const std::string &name) const
+  std::string
+  ParameterSection::get(const std::string &name) const
+  {
+    return set_->get(path(name));
+  }
+  double
+  ParameterSection::get_double(const std::string &name) const
   {
     return set_->get_double(path(name));
   }
-  long ParameterSection::get_integer(const std::string &name) const
+  long
+  ParameterSection::get_integer(const std::string &name) const
   {
     return set_->get_integer(path(name));
   }
-  bool ParameterSection::get_bool(const std::string &name) const
+  bool
+  ParameterSection::get_bool(const std::string &name) const
   {
     return set_->get_bool(path(name));
   }
-  bool ParameterSection::was_set(const std::string &name) const
+  bool
+  ParameterSection::was_set(const std::string &name) const
   {
     return set_->was_set(path(name));
   }

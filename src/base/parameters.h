@@ -38,29 +38,40 @@ namespace graindamp
     };
 
     // A real number in the interval from `lower` to `upper`; each end open or closed.
-    static ValueSpec real(double             lower,
-                          double             upper,
-                          const std::string &unit,
-                          bool               lower_open = false,
-                          bool               upper_open = false);
+    static ValueSpec
+    real(double             lower,
+         double             upper,
+         const std::string &unit,
+         bool               lower_open = false,
+         bool               upper_open = false);
     // (0, upper]
-    static ValueSpec positive(const std::string &unit,
-                              double upper = std::numeric_limits<double>::infinity());
+    static ValueSpec
+    positive(const std::string &unit, double upper = std::numeric_limits<double>::infinity());
     // [0, upper]
-    static ValueSpec non_negative(const std::string &unit,
-                                  double upper = std::numeric_limits<double>::infinity());
-    static ValueSpec integer(long lower, long upper);
-    static ValueSpec boolean();
-    static ValueSpec selection(const std::vector<std::string> &options);
+    static ValueSpec
+    non_negative(const std::string &unit, double upper = std::numeric_limits<double>::infinity());
+    static ValueSpec
+    integer(long lower, long upper);
+    static ValueSpec
+    boolean();
+    static ValueSpec
+    selection(const std::vector<std::string> &options);
     // Free text; `what` says what it must be (the consumer checks it).
-    static ValueSpec text(const std::string &what);
+    static ValueSpec
+    text(const std::string &what);
 
-    bool        accepts(const std::string &value) const;
-    std::string describe() const;
-    Kind        kind() const { return kind_; }
+    bool
+    accepts(const std::string &value) const;
+    std::string
+    describe() const;
+    Kind
+    kind() const
+    {
+      return kind_;
+    }
 
   private:
-    Kind                     kind_ = Kind::text;
+    Kind                     kind_  = Kind::text;
     double                   lower_ = 0, upper_ = 0;
     bool                     lower_open_ = false, upper_open_ = false;
     std::string              unit_, what_;
@@ -75,42 +86,61 @@ namespace graindamp
     ParameterSet();
     ~ParameterSet();
     ParameterSet(const ParameterSet &) = delete;
-    ParameterSet &operator=(const ParameterSet &) = delete;
+    ParameterSet &
+    operator=(const ParameterSet &) = delete;
 
-    void declare(const std::string &path,
-                 const std::string &default_value,
-                 const ValueSpec   &spec,
-                 const std::string &documentation);
-    bool is_declared(const std::string &path) const;
+    void
+    declare(const std::string &path,
+            const std::string &default_value,
+            const ValueSpec   &spec,
+            const std::string &documentation);
+    bool
+    is_declared(const std::string &path) const;
     // `old_path` (no longer a parameter) is read as the declared `new_path`.
-    void declare_alias(const std::string &old_path, const std::string &new_path);
-    bool is_alias(const std::string &path) const;
+    void
+    declare_alias(const std::string &old_path, const std::string &new_path);
+    bool
+    is_alias(const std::string &path) const;
 
     // Reads a scene file (.prm or .json). Unknown names and values that are not
     // accepted are input errors that give the file, the line, the path and the value.
-    void read_file(const std::string &filename);
-    void read_prm(std::istream &input, const std::string &source_name);
-    void read_json(std::istream &input, const std::string &source_name);
+    void
+    read_file(const std::string &filename);
+    void
+    read_prm(std::istream &input, const std::string &source_name);
+    void
+    read_json(std::istream &input, const std::string &source_name);
     // "Section/Name=value" from the command line.
-    void apply_override(const std::string &assignment);
+    void
+    apply_override(const std::string &assignment);
     // Sets one value after checking it; `where` prefixes error messages.
-    void set(const std::string &path, const std::string &value, const std::string &where = "");
+    void
+    set(const std::string &path, const std::string &value, const std::string &where = "");
 
-    std::string get(const std::string &path) const;
-    double      get_double(const std::string &path) const;
-    long        get_integer(const std::string &path) const;
-    bool        get_bool(const std::string &path) const;
+    std::string
+    get(const std::string &path) const;
+    double
+    get_double(const std::string &path) const;
+    long
+    get_integer(const std::string &path) const;
+    bool
+    get_bool(const std::string &path) const;
     // True when the scene file or the command line gave this parameter a value.
-    bool was_set(const std::string &path) const;
+    bool
+    was_set(const std::string &path) const;
 
     // The documented template of every parameter with its current value (the default
     // unless read or set), through deal.II's ParameterHandler.
-    void print_template(std::ostream &out, bool json) const;
+    void
+    print_template(std::ostream &out, bool json) const;
     // (path, value) of every parameter, in declaration order.
-    std::vector<std::pair<std::string, std::string>> values() const;
+    std::vector<std::pair<std::string, std::string>>
+    values() const;
 
-    ParameterSection section(const std::string &path);
-    ParameterSection section(const std::string &path) const;
+    ParameterSection
+    section(const std::string &path);
+    ParameterSection
+    section(const std::string &path) const;
 
   private:
     struct Entry
@@ -119,11 +149,15 @@ namespace graindamp
       ValueSpec   spec;
       bool        set_by_user = false;
     };
-    const Entry &entry(const std::string &path) const;
-    std::string  accepted_names(const std::string &section) const;
-    bool         is_section(const std::string &path) const;
+    const Entry &
+    entry(const std::string &path) const;
+    std::string
+    accepted_names(const std::string &section) const;
+    bool
+    is_section(const std::string &path) const;
     // The declared path an alias stands for (with a note on stderr); other paths unchanged.
-    std::string resolve_alias(const std::string &path, const std::string &where) const;
+    std::string
+    resolve_alias(const std::string &path, const std::string &where) const;
 
     std::vector<Entry>                 entries_;
     std::map<std::string, std::size_t> index_;
@@ -136,24 +170,37 @@ namespace graindamp
   public:
     ParameterSection(ParameterSet *set, std::string path);
 
-    ParameterSection subsection(const std::string &name) const;
-    const std::string &path() const { return path_; }
+    ParameterSection
+    subsection(const std::string &name) const;
+    const std::string &
+    path() const
+    {
+      return path_;
+    }
     // The full path of a parameter of this section: "Plate/Thickness".
-    std::string path(const std::string &name) const;
+    std::string
+    path(const std::string &name) const;
 
-    void declare(const std::string &name,
-                 const std::string &default_value,
-                 const ValueSpec   &spec,
-                 const std::string &documentation) const;
+    void
+    declare(const std::string &name,
+            const std::string &default_value,
+            const ValueSpec   &spec,
+            const std::string &documentation) const;
     // Both names relative to this section: declare_alias("Friction coefficient",
     // "Mindlin/Friction coefficient").
-    void declare_alias(const std::string &old_name, const std::string &new_name) const;
+    void
+    declare_alias(const std::string &old_name, const std::string &new_name) const;
 
-    std::string get(const std::string &name) const;
-    double      get_double(const std::string &name) const;
-    long        get_integer(const std::string &name) const;
-    bool        get_bool(const std::string &name) const;
-    bool        was_set(const std::string &name) const;
+    std::string
+    get(const std::string &name) const;
+    double
+    get_double(const std::string &name) const;
+    long
+    get_integer(const std::string &name) const;
+    bool
+    get_bool(const std::string &name) const;
+    bool
+    was_set(const std::string &name) const;
 
   private:
     ParameterSet *set_;

@@ -1,7 +1,8 @@
 #include "src/base/progress.h"
 
-#include <cstdio>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace graindamp
 {
@@ -12,7 +13,8 @@ namespace graindamp
     , last_print_(start_)
   {}
 
-  void Progress::print(const long step, const char *phase, const double t)
+  void
+  Progress::print(const long step, const char *phase, const double t)
   {
     const auto   now     = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - last_print_).count();
@@ -20,15 +22,16 @@ namespace graindamp
       return;
     const double rate = (step - last_step_) / elapsed;
     const double left = rate > 0 ? (total_ - step) / rate : 0;
-    std::fprintf(stderr, "\rgraindamp: %-8s t = %+.4f s  %.3g steps/s  %.0f s left   ", phase, t,
-                 rate, left);
+    std::fprintf(
+      stderr, "\rgraindamp: %-8s t = %+.4f s  %.3g steps/s  %.0f s left   ", phase, t, rate, left);
     std::fflush(stderr);
     last_print_ = now;
     last_step_  = step;
     printed_    = true;
   }
 
-  void Progress::finish()
+  void
+  Progress::finish()
   {
     if (printed_)
       std::fprintf(stderr, "\n");

@@ -11,15 +11,18 @@ namespace graindamp
   public:
     explicit Progress(long total_steps);
     // Cheap enough to call every step: looks at the clock every few thousand steps.
-    void update(long step, const char *phase, double simulated_time_s)
+    void
+    update(long step, const char *phase, double simulated_time_s)
     {
       if (enabled_ && (step & 4095) == 0)
         print(step, phase, simulated_time_s);
     }
-    void finish();
+    void
+    finish();
 
   private:
-    void print(long step, const char *phase, double simulated_time_s);
+    void
+    print(long step, const char *phase, double simulated_time_s);
 
     using Clock = std::chrono::steady_clock;
     bool              enabled_;

@@ -18,9 +18,10 @@
 
 #include "src/base/errors.h"
 
+#include <cxxabi.h>
+
 #include <any>
 #include <cstdlib>
-#include <cxxabi.h>
 #include <functional>
 #include <map>
 #include <memory>
@@ -35,7 +36,8 @@ namespace graindamp
   class ParameterSection;
 
   // "graindamp::PlateModel" for typeid(PlateModel): the name of a family in messages.
-  inline std::string family_name(const std::type_info &type)
+  inline std::string
+  family_name(const std::type_info &type)
   {
     int         status    = 0;
     char *const demangled = abi::__cxa_demangle(type.name(), nullptr, nullptr, &status);
@@ -56,7 +58,8 @@ namespace graindamp
     {}
 
     // Adds a plugin; a name that is already registered is refused (std::logic_error).
-    bool add(Entry entry)
+    bool
+    add(Entry entry)
     {
       const std::string name = entry.name;
       if (!entries_.emplace(name, std::move(entry)).second)
@@ -66,7 +69,8 @@ namespace graindamp
     }
 
     // The entry called `name`; an unknown name is an input error of `parameter`.
-    const Entry &find(const std::string &name, const std::string &parameter) const
+    const Entry &
+    find(const std::string &name, const std::string &parameter) const
     {
       const auto it = entries_.find(name);
       if (it == entries_.end())
@@ -74,7 +78,8 @@ namespace graindamp
       return it->second;
     }
 
-    std::vector<std::string> names() const
+    std::vector<std::string>
+    names() const
     {
       std::vector<std::string> result;
       for (const auto &[name, entry] : entries_)
@@ -83,7 +88,8 @@ namespace graindamp
     }
 
     // "a, b or c"
-    std::string name_list() const
+    std::string
+    name_list() const
     {
       std::string list;
       const auto  all = names();
@@ -93,7 +99,8 @@ namespace graindamp
     }
 
     // "a: description; b: description"
-    std::string documentation() const
+    std::string
+    documentation() const
     {
       std::string doc;
       for (const auto &[name, entry] : entries_)
@@ -101,8 +108,16 @@ namespace graindamp
       return doc;
     }
 
-    const std::map<std::string, Entry> &entries() const { return entries_; }
-    const std::string                  &family() const { return family_; }
+    const std::map<std::string, Entry> &
+    entries() const
+    {
+      return entries_;
+    }
+    const std::string &
+    family() const
+    {
+      return family_;
+    }
 
   private:
     std::string                  family_;
@@ -131,7 +146,8 @@ namespace graindamp
     using Creator  = typename PluginEntry<Interface, CreateArgs...>::Creator;
 
     // The family's registry. Other instances (tests) start empty.
-    static PluginRegistry &instance()
+    static PluginRegistry &
+    instance()
     {
       static PluginRegistry registry;
       return registry;
@@ -162,14 +178,16 @@ namespace graindamp
     : public NamedRegistry<PreparsedPluginEntry<Interface, CreateArgs...>>
   {
   public:
-    static PreparsedPluginRegistry &instance()
+    static PreparsedPluginRegistry &
+    instance()
     {
       static PreparsedPluginRegistry registry;
       return registry;
     }
 
     PreparsedPluginRegistry()
-      : NamedRegistry<PreparsedPluginEntry<Interface, CreateArgs...>>(family_name(typeid(Interface)))
+      : NamedRegistry<PreparsedPluginEntry<Interface, CreateArgs...>>(
+          family_name(typeid(Interface)))
     {}
   };
 } // namespace graindamp

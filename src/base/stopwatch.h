@@ -16,7 +16,8 @@ namespace graindamp::stopwatch
 {
   using Ticks = std::uint64_t;
 
-  inline Ticks now()
+  inline Ticks
+  now()
   {
 #if defined(__x86_64__) || defined(__i386__)
     return __rdtsc();
@@ -28,9 +29,11 @@ namespace graindamp::stopwatch
   }
 
   // Seconds per tick, measured on first use (over about 20 ms).
-  double seconds_per_tick();
+  double
+  seconds_per_tick();
 
-  inline double seconds_since(const Ticks start)
+  inline double
+  seconds_since(const Ticks start)
   {
     return static_cast<double>(now() - start) * seconds_per_tick();
   }

@@ -7,7 +7,8 @@
 
 namespace graindamp
 {
-  std::string format_number(const double value)
+  std::string
+  format_number(const double value)
   {
     char buffer[32];
     for (int precision = 6; precision <= 17; ++precision)
@@ -19,14 +20,16 @@ namespace graindamp
     return buffer;
   }
 
-  std::string format_display(const double value)
+  std::string
+  format_display(const double value)
   {
     char buffer[32];
     std::snprintf(buffer, sizeof(buffer), "%.6g", value);
     return buffer;
   }
 
-  std::string format_limit(const double value)
+  std::string
+  format_limit(const double value)
   {
     if (!std::isfinite(value) || value == 0)
       return format_display(value);
@@ -34,7 +37,8 @@ namespace graindamp
     return format_display(std::trunc(value / scale) * scale);
   }
 
-  std::string trim(const std::string &s)
+  std::string
+  trim(const std::string &s)
   {
     const auto first = s.find_first_not_of(" \t\r\n");
     if (first == std::string::npos)
@@ -43,7 +47,8 @@ namespace graindamp
     return s.substr(first, last - first + 1);
   }
 
-  std::vector<std::string> split(const std::string &s, const char separator)
+  std::vector<std::string>
+  split(const std::string &s, const char separator)
   {
     std::vector<std::string> pieces;
     std::string::size_type   start = 0;
@@ -58,7 +63,8 @@ namespace graindamp
     return pieces;
   }
 
-  bool parse_double(const std::string &s, double &value)
+  bool
+  parse_double(const std::string &s, double &value)
   {
     const std::string t = trim(s);
     if (t.empty())

@@ -7,16 +7,22 @@
 namespace graindamp
 {
   // Shortest form that reads back to the same double ("0.5", "1e-06").
-  std::string format_number(double value);
+  std::string
+  format_number(double value);
   // Six significant digits, for messages ("0.204", "1.01078e-05").
-  std::string format_display(double value);
+  std::string
+  format_display(double value);
   // Six significant digits rounded towards zero: a limit shown this way is never exceeded
   // by a user who types it back in.
-  std::string format_limit(double value);
+  std::string
+  format_limit(double value);
   // Strips spaces and tabs at both ends.
-  std::string trim(const std::string &s);
+  std::string
+  trim(const std::string &s);
   // Splits at every `separator`; pieces are trimmed.
-  std::vector<std::string> split(const std::string &s, char separator);
+  std::vector<std::string>
+  split(const std::string &s, char separator);
   // Parses the whole string as a double; false if it is not one.
-  bool parse_double(const std::string &s, double &value);
+  bool
+  parse_double(const std::string &s, double &value);
 } // namespace graindamp

@@ -18,19 +18,22 @@ namespace graindamp
   namespace
   {
     using Clock = std::chrono::steady_clock;
-    double seconds_since(const Clock::time_point start)
+    double
+    seconds_since(const Clock::time_point start)
     {
       return std::chrono::duration<double>(Clock::now() - start).count();
     }
 
     constexpr long sanity_check_interval = 1024;
 
-    long steps_for(const double duration, const double dt)
+    long
+    steps_for(const double duration, const double dt)
     {
       return static_cast<long>(std::ceil(duration / dt - 1e-9));
     }
 
-    std::unique_ptr<DemModel> make_particles(const Scene &scene)
+    std::unique_ptr<DemModel>
+    make_particles(const Scene &scene)
     {
       const bool from_file =
         scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
@@ -40,19 +43,26 @@ namespace graindamp
         arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
       const double     E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
       BoundaryMaterial boundary{E, nu, E / (2 * (1 + nu))};
-      return std::make_unique<DemModel>(scene.particles, boundary, scene.container,
-                                        scene.simulation.gravity_m_s2, positions);
+      return std::make_unique<DemModel>(
+        scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, positions);
     }
   } // namespace
 
-  double EnergyBalance::balance_error() const
+  double
+  EnergyBalance::balance_error() const
   {
-    const double residual = input_J() - stored_change_J() - dissipated_J() - lost_J - coupling_defect_J;
+    const double residual =
+      input_J() - stored_change_J() - dissipated_J() - lost_J - coupling_defect_J;
     // Terms below the round-off of the stored energy itself carry no information.
-    const double scale =
-      std::max({std::abs(input_J()), std::abs(stored_change_J()), std::abs(dissipated_J()),
-                std::abs(lost_J), std::abs(coupling_defect_J), std::abs(kinetic_start_J),
-                std::abs(kinetic_end_J), 1e-12 * std::abs(stored_start_J), 1e-300});
+    const double scale = std::max({std::abs(input_J()),
+                                   std::abs(stored_change_J()),
+                                   std::abs(dissipated_J()),
+                                   std::abs(lost_J),
+                                   std::abs(coupling_defect_J),
+                                   std::abs(kinetic_start_J),
+                                   std::abs(kinetic_end_J),
+                                   1e-12 * std::abs(stored_start_J),
+                                   1e-300});
     return std::abs(residual) / scale;
   }
 
@@ -63,11 +73,15 @@ namespace graindamp
   {
     step_               = choose_time_step(scene, dem_.get(), *plate_);
     excitation_applied_ = scene.excitation.active() && plate_->deforms();
-    excitation_status_  = !scene.excitation.active() ? "none"
-                          : excitation_applied_     ? "applied"
-                                                    : "ignored: the " + plate_->name() + " backend does not deform";
-    coupler_ = std::make_unique<Coupler>(*plate_, dem_.get(), excitation_applied_ ? &scene_.excitation : nullptr,
-                                         step_.time_step_s, step_.substeps);
+    excitation_status_ =
+      !scene.excitation.active() ? "none" :
+      excitation_applied_        ? "applied" :
+                                   "ignored: the " + plate_->name() + " backend does not deform";
+    coupler_ = std::make_unique<Coupler>(*plate_,
+                                         dem_.get(),
+                                         excitation_applied_ ? &scene_.excitation : nullptr,
+                                         step_.time_step_s,
+                                         step_.substeps);
     std::vector<SurfacePoint> sensors;
     for (const auto &sensor : scene.sensors)
       sensors.push_back(sensor.position);
@@ -81,38 +95,45 @@ namespace graindamp
 
   CoupledSimulation::~CoupledSimulation() = default;
 
-  double CoupledSimulation::kinetic_energy() const
+  double
+  CoupledSimulation::kinetic_energy() const
   {
     return plate_->energies().kinetic_J + (dem_ ? dem_->energies().kinetic_J : 0.0);
   }
 
-  double CoupledSimulation::stored_energy() const
+  double
+  CoupledSimulation::stored_energy() const
   {
     return plate_->energies().stored_J() + (dem_ ? dem_->energies().stored_J() : 0.0);
   }
 
-  void CoupledSimulation::check_sanity(const double t) const
+  void
+  CoupledSimulation::check_sanity(const double t) const
   {
     if (!plate_->state_is_sane())
-      throw BlowUpError("the " + plate_->name() + " plate's state became non-finite or unbounded at t = " +
-                        format_number(t) + " s");
+      throw BlowUpError("the " + plate_->name() +
+                        " plate's state became non-finite or unbounded at t = " + format_number(t) +
+                        " s");
     if (dem_ && !dem_->state_is_sane(speed_limit_m_s_))
       throw BlowUpError("a particle's state became non-finite or faster than " +
                         format_number(speed_limit_m_s_) + " m/s at t = " + format_number(t) + " s");
   }
 
-  RunPlan CoupledSimulation::plan(const long settle_steps, const long run_steps) const
+  RunPlan
+  CoupledSimulation::plan(const long settle_steps, const long run_steps) const
   {
     const double dt = step_.plate_step_s;
     RunPlan      p;
     p.time_step_s = dt;
     if (settle_steps > 0)
-      p.phases.push_back({"settling", -settle_steps * dt, settle_steps, scene_.simulation.settling_damping_1_s});
+      p.phases.push_back(
+        {"settling", -settle_steps * dt, settle_steps, scene_.simulation.settling_damping_1_s});
     p.phases.push_back({"run", 0.0, run_steps, 0.0});
     return p;
   }
 
-  void CoupledSimulation::settle(const long steps, RunResult &result)
+  void
+  CoupledSimulation::settle(const long steps, RunResult &result)
   {
     // The particles fall and come to rest on the plate, which carries their weight; extra
     // damping removes the kinetic energy of the drop.
@@ -134,7 +155,8 @@ namespace graindamp
     result.settle_wall_time_s = seconds_since(start);
   }
 
-  void CoupledSimulation::start_energy_accounts(RunResult &result)
+  void
+  CoupledSimulation::start_energy_accounts(RunResult &result)
   {
     // From t = 0 only the physical parameters act; the energy accounts start here.
     plate_->enter_phase(result.settle_steps > 0 ? 1 : 0);
@@ -150,7 +172,8 @@ namespace graindamp
     result.energy.kinetic_start_J = kinetic_energy();
   }
 
-  void CoupledSimulation::record(const double t, const double force, const long step, RunResult &result)
+  void
+  CoupledSimulation::record(const double t, const double force, const long step, RunResult &result)
   {
     plate_->response(sensor_points_, sensor_samples_);
     RunRecord &r = result.record;
@@ -166,7 +189,8 @@ namespace graindamp
       }
   }
 
-  void CoupledSimulation::run(const long steps, const std::string &particles_csv, RunResult &result)
+  void
+  CoupledSimulation::run(const long steps, const std::string &particles_csv, RunResult &result)
   {
     const double  dt = step_.plate_step_s;
     std::ofstream particles;
@@ -182,7 +206,7 @@ namespace graindamp
     double     t     = 0;
     for (long n = 0; n < steps; ++n)
       {
-        t                   = n * dt;
+        t                    = n * dt;
         const auto out_start = stopwatch::now();
         if (particle_stride > 0 && n % particle_stride == 0)
           write_particle_rows(particles, t, dem_->particles());
@@ -203,20 +227,21 @@ namespace graindamp
     result.wall_time_s = seconds_since(start);
   }
 
-  RunResult CoupledSimulation::simulate(const std::string &particles_csv)
+  RunResult
+  CoupledSimulation::simulate(const std::string &particles_csv)
   {
     RunResult    result;
-    const double dt     = step_.plate_step_s;
-    result.time_step    = step_;
-    result.facts        = facts();
-    result.particles    = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
-    result.settle_steps = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
+    const double dt      = step_.plate_step_s;
+    result.time_step     = step_;
+    result.facts         = facts();
+    result.particles     = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
+    result.settle_steps  = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
     const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
     RunRecord &record    = result.record;
     record.dt_s          = dt;
-    record.stride = scene_.output.sample_interval_s > 0
-                      ? std::max(1L, std::lround(scene_.output.sample_interval_s / dt))
-                      : 1L;
+    record.stride        = scene_.output.sample_interval_s > 0 ?
+                             std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
+                             1L;
     record.acceleration_m_s2.assign(scene_.sensors.size(), {});
     record.samples.assign(scene_.sensors.size(), {});
     record.force_N.reserve(run_steps);
@@ -240,22 +265,23 @@ namespace graindamp
     return result;
   }
 
-  void CoupledSimulation::finish(RunResult &result)
+  void
+  CoupledSimulation::finish(RunResult &result)
   {
     const PlateEnergies plate_energy = plate_->energies();
     EnergyBalance      &energy       = result.energy;
-    energy.excitation_work_J  = plate_energy.hammer_work_J;
-    energy.supplied_J         = plate_energy.supplied_J;
-    energy.dissipated_plate_J = plate_energy.dissipated_J;
-    energy.stored_end_J       = stored_energy();
-    energy.kinetic_end_J      = kinetic_energy();
-    energy.coupling_defect_J  = coupler_->coupling_defect_J();
-    const RunTimings output   = result.timings;
-    result.timings            = coupler_->timings();
-    result.timings.output_s   = output.output_s;
+    energy.excitation_work_J         = plate_energy.hammer_work_J;
+    energy.supplied_J                = plate_energy.supplied_J;
+    energy.dissipated_plate_J        = plate_energy.dissipated_J;
+    energy.stored_end_J              = stored_energy();
+    energy.kinetic_end_J             = kinetic_energy();
+    energy.coupling_defect_J         = coupler_->coupling_defect_J();
+    const RunTimings output          = result.timings;
+    result.timings                   = coupler_->timings();
+    result.timings.output_s          = output.output_s;
     if (dem_)
       {
-        const DemEnergies e = dem_->energies();
+        const DemEnergies e           = dem_->energies();
         energy.dissipated_particles_J = e.dissipated_J;
         energy.lost_J                 = e.lost_J;
         result.contacts               = dem_->statistics();
@@ -269,7 +295,8 @@ namespace graindamp
       }
   }
 
-  RunFacts CoupledSimulation::facts() const
+  RunFacts
+  CoupledSimulation::facts() const
   {
     RunFacts f;
     f.backend            = plate_->name();

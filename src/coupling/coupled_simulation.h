@@ -36,33 +36,72 @@ namespace graindamp
 
     // Settles and runs to the end time. Particle snapshots go to `particles_csv` when
     // Output/Particle interval > 0 and the path is not empty.
-    RunResult simulate(const std::string &particles_csv = "");
+    RunResult
+    simulate(const std::string &particles_csv = "");
 
-    const PlateModel     &plate() const { return *plate_; }
-    const DemModel       *dem() const { return dem_.get(); }
-    const TimeStepChoice &time_step() const { return step_; }
+    const PlateModel &
+    plate() const
+    {
+      return *plate_;
+    }
+    const DemModel *
+    dem() const
+    {
+      return dem_.get();
+    }
+    const TimeStepChoice &
+    time_step() const
+    {
+      return step_;
+    }
     // The excitation acts on the plate; ignored: the scene has one, but the plate does not
     // deform under loads. The status in words: "applied", "none", or why it is ignored.
-    bool               excitation_applied() const { return excitation_applied_; }
-    bool               excitation_ignored() const { return scene_.excitation.active() && !excitation_applied_; }
-    const std::string &excitation_status() const { return excitation_status_; }
+    bool
+    excitation_applied() const
+    {
+      return excitation_applied_;
+    }
+    bool
+    excitation_ignored() const
+    {
+      return scene_.excitation.active() && !excitation_applied_;
+    }
+    const std::string &
+    excitation_status() const
+    {
+      return excitation_status_;
+    }
 
     // Test hook: the plate's state is made non-finite after this many plate steps of the
     // run (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
-    void set_blow_up_step_for_testing(long step) { blow_up_step_ = step; }
+    void
+    set_blow_up_step_for_testing(long step)
+    {
+      blow_up_step_ = step;
+    }
 
   private:
-    RunPlan plan(long settle_steps, long run_steps) const;
-    void    settle(long steps, RunResult &result);
-    void    run(long steps, const std::string &particles_csv, RunResult &result);
-    void    start_energy_accounts(RunResult &result);
-    void    record(double t, double force, long step, RunResult &result);
-    void    finish(RunResult &result);
-    void    check_sanity(double t) const;
+    RunPlan
+    plan(long settle_steps, long run_steps) const;
+    void
+    settle(long steps, RunResult &result);
+    void
+    run(long steps, const std::string &particles_csv, RunResult &result);
+    void
+    start_energy_accounts(RunResult &result);
+    void
+    record(double t, double force, long step, RunResult &result);
+    void
+    finish(RunResult &result);
+    void
+    check_sanity(double t) const;
     // Kinetic and stored energy of plate and particles now (J).
-    double kinetic_energy() const;
-    double stored_energy() const;
-    RunFacts facts() const;
+    double
+    kinetic_energy() const;
+    double
+    stored_energy() const;
+    RunFacts
+    facts() const;
 
     Scene                       scene_;
     std::unique_ptr<PlateModel> plate_;

@@ -6,8 +6,11 @@
 
 namespace graindamp
 {
-  Coupler::Coupler(PlateModel &plate, DemModel *dem, const Excitation *hammer,
-                   const double dem_step_s, const int substeps)
+  Coupler::Coupler(PlateModel       &plate,
+                   DemModel         *dem,
+                   const Excitation *hammer,
+                   const double      dem_step_s,
+                   const int         substeps)
     : plate_(plate)
     , dem_(dem)
     , hammer_(hammer)
@@ -15,14 +18,16 @@ namespace graindamp
     , substeps_(substeps)
   {
     if (!(dem_step_s > 0) || substeps < 1)
-      throw std::invalid_argument("Coupler: the DEM step must be positive, the substeps at least 1");
+      throw std::invalid_argument(
+        "Coupler: the DEM step must be positive, the substeps at least 1");
     if (dem_)
       dem_->set_time_step(dem_step_s);
     if (hammer_)
       plate_.locate({hammer_->position()}, hammer_point_);
   }
 
-  double Coupler::advance(const double t)
+  double
+  Coupler::advance(const double t)
   {
     loads_.clear();
     if (dem_)
@@ -37,7 +42,7 @@ namespace graindamp
         timings_.dem_s += stopwatch::seconds_since(start);
       }
     const double plate_step = plate_step_s();
-    const double force = hammer_ ? hammer_->average_force_N(t, t + plate_step) : 0.0;
+    const double force      = hammer_ ? hammer_->average_force_N(t, t + plate_step) : 0.0;
     if (force != 0)
       loads_.add(hammer_point_, 0, force, LoadSource::hammer);
 
@@ -47,7 +52,8 @@ namespace graindamp
     return force;
   }
 
-  double Coupler::coupling_defect_J() const
+  double
+  Coupler::coupling_defect_J() const
   {
     const double seen = dem_ ? dem_->energies().surface_work_J : 0.0;
     return seen - plate_.energies().contact_work_J;

@@ -41,28 +41,69 @@ namespace graindamp
   public:
     // `dem` may be null (no particles), `hammer` null (no excitation applied). The plate,
     // the DEM and the hammer outlive the coupler. The DEM's step is set here.
-    Coupler(PlateModel &plate, DemModel *dem, const Excitation *hammer, double dem_step_s,
-            int substeps);
+    Coupler(PlateModel       &plate,
+            DemModel         *dem,
+            const Excitation *hammer,
+            double            dem_step_s,
+            int               substeps);
 
     // One plate step from the plate's level t (s); returns the hammer's average force (N).
-    double advance(double t);
+    double
+    advance(double t);
 
-    int    substeps() const { return substeps_; }
-    double dem_step_s() const { return dem_step_; }
-    double plate_step_s() const { return dem_step_ * substeps_; }
+    int
+    substeps() const
+    {
+      return substeps_;
+    }
+    double
+    dem_step_s() const
+    {
+      return dem_step_;
+    }
+    double
+    plate_step_s() const
+    {
+      return dem_step_ * substeps_;
+    }
 
     // Work the contacts did on the plate as the particles saw it, minus what the plate
     // received, since the energy accounts of both were reset (J).
-    double coupling_defect_J() const;
+    double
+    coupling_defect_J() const;
     // Time spent in the plate's and the DEM's updates (s) since the last reset.
-    const RunTimings &timings() const { return timings_; }
-    void              reset_timings() { timings_ = RunTimings(); }
+    const RunTimings &
+    timings() const
+    {
+      return timings_;
+    }
+    void
+    reset_timings()
+    {
+      timings_ = RunTimings();
+    }
 
     // The loads the plate received in the last window.
-    const PlateLoads &loads() const { return loads_; }
-    PlateModel       &plate() { return plate_; }
-    const PlateModel &plate() const { return plate_; }
-    DemModel         *dem() { return dem_; }
+    const PlateLoads &
+    loads() const
+    {
+      return loads_;
+    }
+    PlateModel &
+    plate()
+    {
+      return plate_;
+    }
+    const PlateModel &
+    plate() const
+    {
+      return plate_;
+    }
+    DemModel *
+    dem()
+    {
+      return dem_;
+    }
 
   private:
     PlateModel       &plate_;

@@ -1,52 +1,69 @@
 #include "src/coupling/excitation.h"
 
-#include "src/io/csv_table.h"
 #include "src/base/errors.h"
 #include "src/base/text.h"
+#include "src/io/csv_table.h"
 
 #include <algorithm>
 #include <cmath>
 
 namespace graindamp
 {
-  double plate_coordinate(const ParameterSection &s, const std::string &name,
-                          const double length, const std::string &length_parameter)
+  double
+  plate_coordinate(const ParameterSection &s,
+                   const std::string      &name,
+                   const double            length,
+                   const std::string      &length_parameter)
   {
     const std::string raw = s.get(name);
     if (raw == "center")
       return 0.5 * length;
     double x;
     if (!parse_double(raw, x) || !(x >= 0 && x <= length))
-      throw InputError(s.path(name), raw,
+      throw InputError(s.path(name),
+                       raw,
                        "center or a number in [0, " + format_display(length) + "] m (" +
                          length_parameter + "), measured from the plate's corner at the origin");
     return x;
   }
 
-  void Excitation::declare_parameters(const ParameterSection &s)
+  void
+  Excitation::declare_parameters(const ParameterSection &s)
   {
-    s.declare("Shape", "half-sine",
+    s.declare("Shape",
+              "half-sine",
               ValueSpec::text("half-sine, hann, none, or the path of a CSV file with "
                               "columns time_s,force_N"),
               "Time history of the force from t = 0 (a CSV record is linearly interpolated and "
               "zero outside its times).");
-    s.declare("Peak force", "100", ValueSpec::real(-1e9, 1e9, "N"),
+    s.declare("Peak force",
+              "100",
+              ValueSpec::real(-1e9, 1e9, "N"),
               "Largest force of the half-sine or Hann pulse (or of a scaled CSV record); "
               "positive pushes the plate up.");
-    s.declare("Scale to peak force", "false", ValueSpec::boolean(),
+    s.declare("Scale to peak force",
+              "false",
+              ValueSpec::boolean(),
               "For a CSV record: true scales it so that its largest |force| is Peak force; "
               "false uses its force_N as it is (N).");
-    s.declare("Duration", "0.0002", ValueSpec::positive("s", 10),
+    s.declare("Duration",
+              "0.0002",
+              ValueSpec::positive("s", 10),
               "Duration T of the half-sine or Hann pulse.");
-    s.declare("Position x", "center", ValueSpec::text("center or a number in [0, Length x] (m)"),
+    s.declare("Position x",
+              "center",
+              ValueSpec::text("center or a number in [0, Length x] (m)"),
               "Where the force acts, x from the plate's corner at the origin.");
-    s.declare("Position y", "center", ValueSpec::text("center or a number in [0, Length y] (m)"),
+    s.declare("Position y",
+              "center",
+              ValueSpec::text("center or a number in [0, Length y] (m)"),
               "Where the force acts, y from the plate's corner at the origin.");
   }
 
-  Excitation Excitation::parse_parameters(const ParameterSection &s,
-                                          const PlateDescription &plate,
-                                          const std::string      &scene_folder)
+  Excitation
+  Excitation::parse_parameters(const ParameterSection &s,
+                               const PlateDescription &plate,
+                               const std::string      &scene_folder)
   {
     Excitation e;
     e.shape_      = s.get("Shape");
@@ -57,15 +74,16 @@ namespace graindamp
     if (e.shape_ == "half-sine" || e.shape_ == "hann" || e.shape_ == "none")
       return e;
 
-    const CsvTable table = read_csv_table(e.shape_, scene_folder, s.path("Shape"),
-                                          {"time_s", "force_N"});
-    e.table_t_ = table.column(0);
-    e.table_f_ = table.column(1);
+    const CsvTable table =
+      read_csv_table(e.shape_, scene_folder, s.path("Shape"), {"time_s", "force_N"});
+    e.table_t_     = table.column(0);
+    e.table_f_     = table.column(1);
     double largest = 0;
     for (std::size_t k = 0; k < e.table_t_.size(); ++k)
       {
         if (k > 0 && !(e.table_t_[k] > e.table_t_[k - 1]))
-          throw InputError(s.path("Shape"), e.shape_,
+          throw InputError(s.path("Shape"),
+                           e.shape_,
                            "a CSV file whose times increase (row " + std::to_string(k + 1) + ")");
         largest = std::max(largest, std::abs(e.table_f_[k]));
       }
@@ -75,8 +93,10 @@ namespace graindamp
       for (auto &f : e.table_f_)
         f *= e.peak_N_ / largest;
     // The peak of the record as used: the force of largest magnitude, with its sign.
-    e.peak_N_ = *std::max_element(e.table_f_.begin(), e.table_f_.end(),
-                                  [](const double a, const double b) { return std::abs(a) < std::abs(b); });
+    e.peak_N_ =
+      *std::max_element(e.table_f_.begin(), e.table_f_.end(), [](const double a, const double b) {
+        return std::abs(a) < std::abs(b);
+      });
     e.duration_s_ = e.table_t_.back();
     e.table_impulse_.assign(e.table_t_.size(), 0.0);
     for (std::size_t k = 1; k < e.table_t_.size(); ++k)
@@ -85,7 +105,8 @@ namespace graindamp
     return e;
   }
 
-  double Excitation::force_N(const double t) const
+  double
+  Excitation::force_N(const double t) const
   {
     if (shape_ == "none" || t < 0)
       return 0;
@@ -103,7 +124,8 @@ namespace graindamp
     return (1 - s) * table_f_[k - 1] + s * table_f_[k];
   }
 
-  double Excitation::impulse_N_s(const double t) const
+  double
+  Excitation::impulse_N_s(const double t) const
   {
     // The integral of F from 0 to t, in closed form for the built-in shapes and exactly
     // for the piecewise-linear CSV record (trapezoids).
@@ -126,12 +148,14 @@ namespace graindamp
     return table_impulse_[k - 1] + 0.5 * (table_f_[k - 1] + force_N(t)) * (t - table_t_[k - 1]);
   }
 
-  double Excitation::average_force_N(const double t0, const double t1) const
+  double
+  Excitation::average_force_N(const double t0, const double t1) const
   {
     return (impulse_N_s(t1) - impulse_N_s(t0)) / (t1 - t0);
   }
 
-  double Excitation::end_time_s() const
+  double
+  Excitation::end_time_s() const
   {
     if (shape_ == "none")
       return 0;

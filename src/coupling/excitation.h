@@ -21,26 +21,52 @@ namespace graindamp
   class Excitation
   {
   public:
-    static void       declare_parameters(const ParameterSection &section);
-    static Excitation parse_parameters(const ParameterSection &section,
-                                       const PlateDescription &plate,
-                                       const std::string      &scene_folder);
+    static void
+    declare_parameters(const ParameterSection &section);
+    static Excitation
+    parse_parameters(const ParameterSection &section,
+                     const PlateDescription &plate,
+                     const std::string      &scene_folder);
 
-    double force_N(double t) const;
+    double
+    force_N(double t) const;
     // The impulse from t = 0 to t (N s), and the exact average force over [t0, t1] (N): what
     // a plate step of that length receives.
-    double impulse_N_s(double t) const;
-    double average_force_N(double t0, double t1) const;
-    bool   active() const { return shape_ != "none" && peak_N_ != 0; }
+    double
+    impulse_N_s(double t) const;
+    double
+    average_force_N(double t0, double t1) const;
+    bool
+    active() const
+    {
+      return shape_ != "none" && peak_N_ != 0;
+    }
     // Time after which the force is zero for good.
-    double end_time_s() const;
-    const std::string &shape() const { return shape_; }
-    double             peak_force_N() const { return peak_N_; }
-    double             duration_s() const { return duration_s_; }
-    SurfacePoint       position() const { return position_; }
+    double
+    end_time_s() const;
+    const std::string &
+    shape() const
+    {
+      return shape_;
+    }
+    double
+    peak_force_N() const
+    {
+      return peak_N_;
+    }
+    double
+    duration_s() const
+    {
+      return duration_s_;
+    }
+    SurfacePoint
+    position() const
+    {
+      return position_;
+    }
 
   private:
-    std::string         shape_ = "none";
+    std::string         shape_  = "none";
     double              peak_N_ = 0, duration_s_ = 0;
     SurfacePoint        position_{0, 0};
     std::vector<double> table_t_, table_f_;
@@ -48,6 +74,9 @@ namespace graindamp
   };
 
   // A coordinate on the plate given as a number (m) or "center"; must lie in [0, length].
-  double plate_coordinate(const ParameterSection &section, const std::string &name,
-                          double length_m, const std::string &length_parameter);
+  double
+  plate_coordinate(const ParameterSection &section,
+                   const std::string      &name,
+                   double                  length_m,
+                   const std::string      &length_parameter);
 } // namespace graindamp

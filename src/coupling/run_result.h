@@ -29,7 +29,7 @@ namespace graindamp
   struct EnergyBalance
   {
     double excitation_work_J = 0; // done by the hammer on the plate (the plate's account)
-    double supplied_J = 0;        // done by a prescribed floor motion
+    double supplied_J        = 0; // done by a prescribed floor motion
     double stored_start_J = 0, stored_end_J = 0;
     // The kinetic energy of plate and particles at the start and at the end (the stored
     // energy's other parts have arbitrary zeros: gravity, and the weight the plate carries).
@@ -40,13 +40,26 @@ namespace graindamp
     // work the plate received: zero for an exact coupling; the subcycled coupling's error.
     double coupling_defect_J = 0;
 
-    double input_J() const { return excitation_work_J + supplied_J; }
-    double stored_change_J() const { return stored_end_J - stored_start_J; }
-    double dissipated_J() const { return dissipated_plate_J + dissipated_particles_J; }
+    double
+    input_J() const
+    {
+      return excitation_work_J + supplied_J;
+    }
+    double
+    stored_change_J() const
+    {
+      return stored_end_J - stored_start_J;
+    }
+    double
+    dissipated_J() const
+    {
+      return dissipated_plate_J + dissipated_particles_J;
+    }
     // |input - stored change - dissipated - lost - defect| relative to the largest of the
     // terms and of the kinetic energy at the start and the end (so that a scene with no
     // input is measured against the energy that moves in it).
-    double balance_error() const;
+    double
+    balance_error() const;
   };
 
   struct RunTimings
@@ -60,12 +73,12 @@ namespace graindamp
   {
     std::string backend;
     std::string excitation_status; // "applied", "none", or why it is ignored
-    bool        excitation_applied = false;
-    double      particle_radius_m  = 0;
+    bool        excitation_applied     = false;
+    double      particle_radius_m      = 0;
     double      damping_coefficient_pp = 0, damping_coefficient_pb = 0;
     double      restitution_pp = 0, restitution_pb = 0;
     long        neighbour_list_builds = 0;
-    bool        has_particles = false;
+    bool        has_particles         = false;
   };
 
   struct RunResult

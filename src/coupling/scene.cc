@@ -4,28 +4,42 @@
 
 namespace graindamp
 {
-  void SimulationParameters::declare_parameters(const ParameterSection &s)
+  void
+  SimulationParameters::declare_parameters(const ParameterSection &s)
   {
-    s.declare("End time", "0.5", ValueSpec::positive("s", 1e4),
+    s.declare("End time",
+              "0.5",
+              ValueSpec::positive("s", 1e4),
               "Simulated time after the excitation starts at t = 0.");
-    s.declare("Settling time", "0.3", ValueSpec::non_negative("s", 1e4),
+    s.declare("Settling time",
+              "0.3",
+              ValueSpec::non_negative("s", 1e4),
               "Time the particles settle under gravity before t = 0.");
-    s.declare("Time step", "0", ValueSpec::non_negative("s", 1),
+    s.declare("Time step",
+              "0",
+              ValueSpec::non_negative("s", 1),
               "Step of the DEM (and of an explicit plate); 0 = automatic: 1/100 of the Hertz "
               "contact time at the largest impact speed, at most 0.9 of an explicit plate's "
               "stable step. A plate that subcycles takes the largest multiple of it within its "
               "own limits (stability, accuracy, the frequency band).");
-    s.declare("Frequency band", "5000", ValueSpec::positive("Hz", 1e9),
+    s.declare("Frequency band",
+              "5000",
+              ValueSpec::positive("Hz", 1e9),
               "The highest frequency the scene must resolve: the plate step resolves it with at "
               "least 10 steps a period, and resolutions and mode counts are chosen for it.");
-    s.declare("Gravity", "9.81", ValueSpec::non_negative("m/s^2", 1000),
+    s.declare("Gravity",
+              "9.81",
+              ValueSpec::non_negative("m/s^2", 1000),
               "Gravitational acceleration, acting along -z on the particles.");
-    s.declare("Settling damping", "20", ValueSpec::non_negative("1/s", 1e6),
+    s.declare("Settling damping",
+              "20",
+              ValueSpec::non_negative("1/s", 1e6),
               "Extra viscous damping during settling only: drag on the particles' velocity "
               "and spin, and mass-proportional damping of the plate.");
   }
 
-  SimulationParameters SimulationParameters::parse_parameters(const ParameterSection &s)
+  SimulationParameters
+  SimulationParameters::parse_parameters(const ParameterSection &s)
   {
     SimulationParameters p;
     p.end_time_s           = s.get_double("End time");
@@ -37,26 +51,40 @@ namespace graindamp
     return p;
   }
 
-  void OutputParameters::declare_parameters(const ParameterSection &s)
+  void
+  OutputParameters::declare_parameters(const ParameterSection &s)
   {
-    s.declare("Directory", "", ValueSpec::text("a folder path, or empty"),
+    s.declare("Directory",
+              "",
+              ValueSpec::text("a folder path, or empty"),
               "Results folder; empty = results/<scene file name>; --output overrides it.");
-    s.declare("Particle interval", "0", ValueSpec::non_negative("s", 1e4),
+    s.declare("Particle interval",
+              "0",
+              ValueSpec::non_negative("s", 1e4),
               "Time between particle snapshots in particles.csv; 0 = no particle output.");
-    s.declare("Sample interval", "1e-5", ValueSpec::non_negative("s", 1e4),
+    s.declare("Sample interval",
+              "1e-5",
+              ValueSpec::non_negative("s", 1e4),
               "Time between rows of timeseries.csv; 0 = every step. (Spectra always use "
               "every step.)");
-    s.declare("Maximum frequency", "0", ValueSpec::non_negative("Hz", 1e9),
+    s.declare("Maximum frequency",
+              "0",
+              ValueSpec::non_negative("Hz", 1e9),
               "Highest frequency written to accelerance.csv (it only crops the output, up to "
               "the Nyquist frequency of the records); 0 = Simulation/Frequency band.");
-    s.declare("Exponential window", "0", ValueSpec::non_negative("s", 1e4),
+    s.declare("Exponential window",
+              "0",
+              ValueSpec::non_negative("s", 1e4),
               "Decay time tau of the window exp(-t/tau) applied to force and response before "
               "the transform, as in impact testing; 0 = no window.");
-    s.declare("Plots", "true", ValueSpec::boolean(),
+    s.declare("Plots",
+              "true",
+              ValueSpec::boolean(),
               "Draw accelerance.png and acceleration.png (needs Python with matplotlib).");
   }
 
-  OutputParameters OutputParameters::parse_parameters(const ParameterSection &s)
+  OutputParameters
+  OutputParameters::parse_parameters(const ParameterSection &s)
   {
     OutputParameters p;
     p.directory            = s.get("Directory");
@@ -68,7 +96,8 @@ namespace graindamp
     return p;
   }
 
-  void Scene::declare_parameters(ParameterSet &parameters)
+  void
+  Scene::declare_parameters(ParameterSet &parameters)
   {
     PlateDescription::declare_parameters(parameters.section("Plate"));
     ParticleParameters::declare_parameters(parameters.section("Particles"));
@@ -80,8 +109,8 @@ namespace graindamp
     OutputParameters::declare_parameters(parameters.section("Output"));
   }
 
-  std::shared_ptr<ParameterSet> Scene::read_parameters(const std::string              &scene_file,
-                                                       const std::vector<std::string> &overrides)
+  std::shared_ptr<ParameterSet>
+  Scene::read_parameters(const std::string &scene_file, const std::vector<std::string> &overrides)
   {
     auto parameters = std::make_shared<ParameterSet>();
     declare_parameters(*parameters);
@@ -92,15 +121,17 @@ namespace graindamp
     return parameters;
   }
 
-  Scene Scene::load(const std::string &scene_file, const std::vector<std::string> &overrides)
+  Scene
+  Scene::load(const std::string &scene_file, const std::vector<std::string> &overrides)
   {
     return parse(read_parameters(scene_file, overrides), scene_file);
   }
 
-  Scene Scene::parse(std::shared_ptr<const ParameterSet> parameter_set, const std::string &scene_file)
+  Scene
+  Scene::parse(std::shared_ptr<const ParameterSet> parameter_set, const std::string &scene_file)
   {
     const ParameterSet &parameters = *parameter_set;
-    Scene scene;
+    Scene               scene;
     scene.parameters = parameter_set;
     if (!scene_file.empty())
       {
@@ -110,11 +141,12 @@ namespace graindamp
       }
     else
       scene.name = "scene";
-    scene.plate      = PlateDescription::parse_parameters(parameters.section("Plate"));
-    scene.particles  = ParticleParameters::parse_parameters(parameters.section("Particles"));
-    scene.container  = ContainerGeometry::parse_parameters(parameters.section("Container"), scene.plate);
-    scene.excitation = Excitation::parse_parameters(parameters.section("Excitation"), scene.plate,
-                                                    scene.folder);
+    scene.plate     = PlateDescription::parse_parameters(parameters.section("Plate"));
+    scene.particles = ParticleParameters::parse_parameters(parameters.section("Particles"));
+    scene.container =
+      ContainerGeometry::parse_parameters(parameters.section("Container"), scene.plate);
+    scene.excitation =
+      Excitation::parse_parameters(parameters.section("Excitation"), scene.plate, scene.folder);
     scene.sensors    = parse_sensor_parameters(parameters.section("Sensors"), scene.plate);
     scene.simulation = SimulationParameters::parse_parameters(parameters.section("Simulation"));
     scene.output     = OutputParameters::parse_parameters(parameters.section("Output"));

@@ -5,12 +5,12 @@
 // Scene::load is the one way to read a scene: the CLI, the tests and the benchmarks use it.
 #pragma once
 
-#include "src/dem/container.h"
-#include "src/coupling/excitation.h"
 #include "src/base/parameters.h"
+#include "src/coupling/excitation.h"
+#include "src/coupling/sensors.h"
+#include "src/dem/container.h"
 #include "src/dem/particle_parameters.h"
 #include "src/plate/plate_model.h"
-#include "src/coupling/sensors.h"
 
 #include <memory>
 #include <string>
@@ -26,21 +26,25 @@ namespace graindamp
     // counts are chosen for it.
     double frequency_band_Hz = 5000;
 
-    static void                 declare_parameters(const ParameterSection &section);
-    static SimulationParameters parse_parameters(const ParameterSection &section);
+    static void
+    declare_parameters(const ParameterSection &section);
+    static SimulationParameters
+    parse_parameters(const ParameterSection &section);
   };
 
   struct OutputParameters
   {
-    std::string directory;              // "" = results/<scene name>
-    double      particle_interval_s = 0; // 0 = no particles.csv
-    double      sample_interval_s = 1e-5; // timeseries.csv rows; 0 = every step
-    double      maximum_frequency_Hz = 0; // crops accelerance.csv; 0 = the frequency band
-    double      exponential_window_s = 0; // decay time; 0 = none
-    bool        plots = true;
+    std::string directory;                   // "" = results/<scene name>
+    double      particle_interval_s  = 0;    // 0 = no particles.csv
+    double      sample_interval_s    = 1e-5; // timeseries.csv rows; 0 = every step
+    double      maximum_frequency_Hz = 0;    // crops accelerance.csv; 0 = the frequency band
+    double      exponential_window_s = 0;    // decay time; 0 = none
+    bool        plots                = true;
 
-    static void             declare_parameters(const ParameterSection &section);
-    static OutputParameters parse_parameters(const ParameterSection &section);
+    static void
+    declare_parameters(const ParameterSection &section);
+    static OutputParameters
+    parse_parameters(const ParameterSection &section);
   };
 
   struct Scene
@@ -60,20 +64,25 @@ namespace graindamp
 
     // Reads a scene file (.prm or .json) and the "Section/Name=value" overrides, declares,
     // checks and parses everything. Input errors name the parameter.
-    static Scene load(const std::string &scene_file, const std::vector<std::string> &overrides = {});
+    static Scene
+    load(const std::string &scene_file, const std::vector<std::string> &overrides = {});
     // The parameters of a scene file with its overrides, declared and checked, not parsed
     // ("" = the defaults).
-    static std::shared_ptr<ParameterSet> read_parameters(const std::string &scene_file,
-                                                         const std::vector<std::string> &overrides);
+    static std::shared_ptr<ParameterSet>
+    read_parameters(const std::string &scene_file, const std::vector<std::string> &overrides);
     // The value of the frequency band's Output/Maximum frequency (0 = the band).
-    double maximum_output_frequency_Hz() const
+    double
+    maximum_output_frequency_Hz() const
     {
-      return output.maximum_frequency_Hz > 0 ? output.maximum_frequency_Hz : simulation.frequency_band_Hz;
+      return output.maximum_frequency_Hz > 0 ? output.maximum_frequency_Hz :
+                                               simulation.frequency_band_Hz;
     }
 
     // Declares every parameter of every section (backends included) in `parameters`.
-    static void  declare_parameters(ParameterSet &parameters);
+    static void
+    declare_parameters(ParameterSet &parameters);
     // Parses and cross-checks; `scene_file` gives the name and the folder ("" = none).
-    static Scene parse(std::shared_ptr<const ParameterSet> parameters, const std::string &scene_file);
+    static Scene
+    parse(std::shared_ptr<const ParameterSet> parameters, const std::string &scene_file);
   };
 } // namespace graindamp

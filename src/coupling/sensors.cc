@@ -8,23 +8,25 @@
 
 namespace graindamp
 {
-  void declare_sensor_parameters(const ParameterSection &s)
+  void
+  declare_sensor_parameters(const ParameterSection &s)
   {
-    s.declare("Points", "center",
+    s.declare("Points",
+              "center",
               ValueSpec::text("name:x,y;name:x,y (m), or center"),
               "Where the plate's displacement, velocity and acceleration are recorded; "
               "'center' is the plate centre.");
   }
 
-  std::vector<Sensor> parse_sensor_parameters(const ParameterSection &s,
-                                              const PlateDescription &plate)
+  std::vector<Sensor>
+  parse_sensor_parameters(const ParameterSection &s, const PlateDescription &plate)
   {
-    const std::string   raw      = s.get("Points");
-    const std::string   accepted = "name:x,y;name:x,y with names of letters, digits, _ or - and "
-                                   "points on the plate, x in [0, " +
-                                   format_display(plate.length_x_m) + "], y in [0, " +
-                                   format_display(plate.length_y_m) + "] m, or center";
-    std::vector<Sensor> sensors;
+    const std::string raw      = s.get("Points");
+    const std::string accepted = "name:x,y;name:x,y with names of letters, digits, _ or - and "
+                                 "points on the plate, x in [0, " +
+                                 format_display(plate.length_x_m) + "], y in [0, " +
+                                 format_display(plate.length_y_m) + "] m, or center";
+    std::vector<Sensor>   sensors;
     std::set<std::string> names;
     for (const auto &item : split(raw, ';'))
       {
@@ -38,22 +40,29 @@ namespace graindamp
             const auto colon = item.find(':');
             if (colon == std::string::npos)
               throw InputError(s.path("Points"), raw, accepted + " ('" + item + "' has no ':')");
-            sensor.name = trim(item.substr(0, colon));
+            sensor.name   = trim(item.substr(0, colon));
             const auto xy = split(item.substr(colon + 1), ',');
             if (xy.size() != 2 || !parse_double(xy[0], sensor.position.x_m) ||
                 !parse_double(xy[1], sensor.position.y_m))
-              throw InputError(s.path("Points"), raw, accepted + " ('" + item + "' is not name:x,y)");
+              throw InputError(s.path("Points"),
+                               raw,
+                               accepted + " ('" + item + "' is not name:x,y)");
           }
         bool valid_name = !sensor.name.empty();
         for (const char c : sensor.name)
-          valid_name = valid_name && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
+          valid_name =
+            valid_name && (std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-');
         if (!valid_name)
-          throw InputError(s.path("Points"), raw, accepted + " ('" + sensor.name + "' is not a name)");
+          throw InputError(s.path("Points"),
+                           raw,
+                           accepted + " ('" + sensor.name + "' is not a name)");
         if (!names.insert(sensor.name).second)
-          throw InputError(s.path("Points"), raw, accepted + " (the name '" + sensor.name +
-                                                    "' is used twice)");
+          throw InputError(s.path("Points"),
+                           raw,
+                           accepted + " (the name '" + sensor.name + "' is used twice)");
         if (!plate.contains(sensor.position.x_m, sensor.position.y_m))
-          throw InputError(s.path("Points"), raw,
+          throw InputError(s.path("Points"),
+                           raw,
                            accepted + " ('" + sensor.name + "' is outside the plate)");
         sensors.push_back(sensor);
       }

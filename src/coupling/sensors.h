@@ -18,7 +18,8 @@ namespace graindamp
     SurfacePoint position;
   };
 
-  void                declare_sensor_parameters(const ParameterSection &section);
-  std::vector<Sensor> parse_sensor_parameters(const ParameterSection &section,
-                                              const PlateDescription &plate);
+  void
+  declare_sensor_parameters(const ParameterSection &section);
+  std::vector<Sensor>
+  parse_sensor_parameters(const ParameterSection &section, const PlateDescription &plate);
 } // namespace graindamp

@@ -15,8 +15,11 @@ namespace graindamp
     constexpr double infinity = std::numeric_limits<double>::infinity();
 
     // The contact time and stability limit of the stiffest pair type at v_max.
-    void contact_limits(const Scene &scene, const DemModel &dem, const PlateModel &plate,
-                        TimeStepChoice &c)
+    void
+    contact_limits(const Scene      &scene,
+                   const DemModel   &dem,
+                   const PlateModel &plate,
+                   TimeStepChoice   &c)
     {
       double highest = -infinity;
       for (const double z : dem.particles().z)
@@ -24,33 +27,41 @@ namespace graindamp
       c.impact_speed_m_s = largest_impact_speed(scene, plate, highest);
       for (const ContactLaw *law : {&dem.particle_law(), &dem.boundary_law()})
         {
-          c.contact_time_s    = std::min(c.contact_time_s, law->contact_time(c.impact_speed_m_s));
-          c.dem_stable_step_s = std::min(c.dem_stable_step_s, law->stable_time_step(c.impact_speed_m_s));
+          c.contact_time_s = std::min(c.contact_time_s, law->contact_time(c.impact_speed_m_s));
+          c.dem_stable_step_s =
+            std::min(c.dem_stable_step_s, law->stable_time_step(c.impact_speed_m_s));
         }
     }
 
     // The plate's own limit: 0.9 of its stable step, its preferred step, the band.
-    double plate_limit(const TimeStepChoice &c, std::string &limited_by)
+    double
+    plate_limit(const TimeStepChoice &c, std::string &limited_by)
     {
       const double stable = plate_step_fraction * c.plate_stable_step_s;
       double       limit  = c.band_step_s;
       limited_by          = "band";
       if (c.plate_preferred_step_s < limit)
-        limit = c.plate_preferred_step_s, limited_by = "plate accuracy: " + c.plate_preferred_reason;
+        limit      = c.plate_preferred_step_s,
+        limited_by = "plate accuracy: " + c.plate_preferred_reason;
       if (stable < limit)
         limit = stable, limited_by = "plate stability";
       return limit;
     }
 
-    void check_user_step(const double user, const TimeStepChoice &c, const PlateModel &plate,
-                         const bool subcycles)
+    void
+    check_user_step(const double          user,
+                    const TimeStepChoice &c,
+                    const PlateModel     &plate,
+                    const bool            subcycles)
     {
       if (!subcycles && user > c.plate_stable_step_s)
-        throw InputError("Simulation/Time step", format_number(user),
+        throw InputError("Simulation/Time step",
+                         format_number(user),
                          "0 (automatic) or at most " + format_limit(c.plate_stable_step_s) +
                            " s, the stable step of the " + plate.name() + " plate");
       if (user > c.dem_stable_step_s)
-        throw InputError("Simulation/Time step", format_number(user),
+        throw InputError("Simulation/Time step",
+                         format_number(user),
                          "0 (automatic) or at most " + format_limit(c.dem_stable_step_s) +
                            " s, the stability limit of the stiffest contact at the largest "
                            "impact speed of the scene (" +
@@ -58,30 +69,31 @@ namespace graindamp
     }
   } // namespace
 
-  double largest_impact_speed(const Scene &scene, const PlateModel &plate,
-                              const double highest_particle_m)
+  double
+  largest_impact_speed(const Scene &scene, const PlateModel &plate, const double highest_particle_m)
   {
     const double surface = 0.5 * scene.plate.thickness_m;
-    const double fall    = scene.container.present ? scene.container.height_m
-                                                   : std::max(0.0, highest_particle_m - surface);
-    const double shaker = plate.prescribed_speed_m_s();
-    const double drive = scene.excitation.active() && plate.deforms()
-                           ? std::abs(scene.excitation.peak_force_N()) /
-                               (8 * std::sqrt(scene.plate.flexural_rigidity_N_m() *
-                                              scene.plate.mass_per_area_kg_m2()))
-                           : 0;
+    const double fall    = scene.container.present ? scene.container.height_m :
+                                                     std::max(0.0, highest_particle_m - surface);
+    const double shaker  = plate.prescribed_speed_m_s();
+    const double drive =
+      scene.excitation.active() && plate.deforms() ?
+        std::abs(scene.excitation.peak_force_N()) /
+          (8 * std::sqrt(scene.plate.flexural_rigidity_N_m() * scene.plate.mass_per_area_kg_m2())) :
+        0;
     const double v = std::sqrt(2 * scene.simulation.gravity_m_s2 * fall) + 2 * shaker + 2 * drive;
     return std::max(v, 0.1);
   }
 
-  TimeStepChoice choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
+  TimeStepChoice
+  choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
   {
     TimeStepChoice      c;
     const TimeStepNeeds needs = plate.time_step_needs(scene.simulation.frequency_band_Hz);
-    c.plate_stable_step_s    = needs.stable_s;
-    c.plate_preferred_step_s = needs.preferred_s;
-    c.plate_preferred_reason = needs.preferred_reason;
-    c.band_step_s            = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
+    c.plate_stable_step_s     = needs.stable_s;
+    c.plate_preferred_step_s  = needs.preferred_s;
+    c.plate_preferred_reason  = needs.preferred_reason;
+    c.band_step_s             = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
     c.contact_time_s = c.dem_stable_step_s = infinity;
     if (dem)
       contact_limits(scene, *dem, plate, c);
@@ -105,7 +117,9 @@ namespace graindamp
       c.time_step_s = limit, c.limited_by = c.plate_limited_by;
 
     // Subcycling: the largest multiple of the DEM step within the plate's limit.
-    c.substeps = dem && needs.subcycles ? std::max(1, static_cast<int>(std::floor(limit / c.time_step_s * (1 + 1e-12)))) : 1;
+    c.substeps     = dem && needs.subcycles ?
+                       std::max(1, static_cast<int>(std::floor(limit / c.time_step_s * (1 + 1e-12)))) :
+                       1;
     c.plate_step_s = c.substeps * c.time_step_s;
     if (c.substeps == 1 && !dem)
       c.plate_limited_by = c.limited_by;

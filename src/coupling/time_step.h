@@ -41,22 +41,24 @@ namespace graindamp
 
   struct TimeStepChoice
   {
-    double      time_step_s = 0;       // the DEM's step dt (the plate's too if substeps = 1)
-    int         substeps    = 1;       // DEM steps per plate step
-    double      plate_step_s = 0;      // substeps * time_step_s
-    double      impact_speed_m_s = 0;  // v_max
-    double      contact_time_s = 0;    // t_c(v_max) of the stiffest pair
-    double      dem_stable_step_s = 0; // explicit limit of the stiffest contact
-    double      plate_stable_step_s = 0;
+    double      time_step_s            = 0; // the DEM's step dt (the plate's too if substeps = 1)
+    int         substeps               = 1; // DEM steps per plate step
+    double      plate_step_s           = 0; // substeps * time_step_s
+    double      impact_speed_m_s       = 0; // v_max
+    double      contact_time_s         = 0; // t_c(v_max) of the stiffest pair
+    double      dem_stable_step_s      = 0; // explicit limit of the stiffest contact
+    double      plate_stable_step_s    = 0;
     double      plate_preferred_step_s = 0;
     std::string plate_preferred_reason;
-    double      band_step_s = 0;       // 1 / (steps_per_band_period band)
-    std::string limited_by;            // what set dt: "user", "contact", "plate stability", ...
-    std::string plate_limited_by;      // what set the plate step
+    double      band_step_s = 0;  // 1 / (steps_per_band_period band)
+    std::string limited_by;       // what set dt: "user", "contact", "plate stability", ...
+    std::string plate_limited_by; // what set the plate step
   };
 
-  double largest_impact_speed(const Scene &scene, const PlateModel &plate, double highest_particle_m);
+  double
+  largest_impact_speed(const Scene &scene, const PlateModel &plate, double highest_particle_m);
 
   // Chooses (or checks the user's) steps. Throws InputError naming Simulation/Time step.
-  TimeStepChoice choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate);
+  TimeStepChoice
+  choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate);
 } // namespace graindamp

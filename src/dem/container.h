@@ -17,9 +17,10 @@ namespace graindamp
     double x_min_m = 0, x_max_m = 0, y_min_m = 0, y_max_m = 0;
     double height_m = 0; // of the lid above the plate's top surface
 
-    static void              declare_parameters(const ParameterSection &section);
+    static void
+    declare_parameters(const ParameterSection &section);
     // The sizes are checked against the plate: the box must stand on it.
-    static ContainerGeometry parse_parameters(const ParameterSection &section,
-                                              const PlateDescription &plate);
+    static ContainerGeometry
+    parse_parameters(const ParameterSection &section, const PlateDescription &plate);
   };
 } // namespace graindamp

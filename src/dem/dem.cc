@@ -28,8 +28,10 @@ namespace graindamp
     , radius_(species.radius_m)
     , mass_(species.mass_kg())
     , inertia_(species.moment_of_inertia_kg_m2())
-    , particle_law_(std::make_shared<const ContactLaw>(species.contact, particle_pair_properties(species)))
-    , boundary_law_(std::make_shared<const ContactLaw>(species.contact, boundary_pair_properties(species, boundary)))
+    , particle_law_(
+        std::make_shared<const ContactLaw>(species.contact, particle_pair_properties(species)))
+    , boundary_law_(std::make_shared<const ContactLaw>(species.contact,
+                                                       boundary_pair_properties(species, boundary)))
     , skin_(0.2 * species.radius_m)
   {
     p_.resize(positions.size());
@@ -49,8 +51,11 @@ namespace graindamp
 
   // ------------------------------------------------------------------ forces
 
-  void DemModel::compute_forces(const PlateModel &plate, const double lead_s,
-                                const double load_weight, PlateLoads &loads)
+  void
+  DemModel::compute_forces(const PlateModel &plate,
+                           const double      lead_s,
+                           const double      load_weight,
+                           PlateLoads       &loads)
   {
     auto start = stopwatch::now();
     update_neighbours();
@@ -65,7 +70,8 @@ namespace graindamp
     timings_.contacts_s += seconds_since(start);
   }
 
-  void DemModel::update_neighbours()
+  void
+  DemModel::update_neighbours()
   {
     if (!neighbours_.needs_rebuild(p_))
       return;
@@ -73,7 +79,8 @@ namespace graindamp
     neighbours_.build(p_, 2 * radius_ + skin_, skin_);
   }
 
-  void DemModel::drop_lost_particles()
+  void
+  DemModel::drop_lost_particles()
   {
     const std::size_t n = p_.size();
     std::vector<int>  new_index(n, -1);
@@ -104,7 +111,8 @@ namespace graindamp
     neighbours_.renumber(new_index);
   }
 
-  void DemModel::estimate_velocities()
+  void
+  DemModel::estimate_velocities()
   {
     // The force arrays still hold F^{n-1}: v^n ~ v^{n-1/2} + dt/2 F^{n-1}/m.
     const std::size_t n = p_.size();
@@ -115,14 +123,17 @@ namespace graindamp
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       {
-        e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i], e.vz[i] = p_.vz[i] + a * p_.fz[i];
-        e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i], e.wz[i] = p_.wz[i] + b * p_.tz[i];
+        e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i],
+        e.vz[i] = p_.vz[i] + a * p_.fz[i];
+        e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i],
+        e.wz[i] = p_.wz[i] + b * p_.tz[i];
       }
   }
 
-  void DemModel::add_body_forces()
+  void
+  DemModel::add_body_forces()
   {
-    const std::size_t n = p_.size();
+    const std::size_t n      = p_.size();
     const double      weight = mass_ * gravity_;
     const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
 #pragma omp simd
@@ -137,7 +148,8 @@ namespace graindamp
       }
   }
 
-  void DemModel::particle_particle_contacts()
+  void
+  DemModel::particle_particle_contacts()
   {
     const std::size_t count = find_touching_pairs();
     gather_pair_kinematics(count);
@@ -146,25 +158,27 @@ namespace graindamp
     contact_energy_ = pair_batch_.elastic_energy_J;
     stats_.particle_particle += static_cast<double>(count);
     stats_.max_particle_particle = std::max(stats_.max_particle_particle, static_cast<long>(count));
-    stats_.max_overlap_m = std::max(stats_.max_overlap_m, pair_batch_.max_overlap_m);
+    stats_.max_overlap_m         = std::max(stats_.max_overlap_m, pair_batch_.max_overlap_m);
   }
 
-  std::size_t DemModel::find_touching_pairs()
+  std::size_t
+  DemModel::find_touching_pairs()
   {
     // Which listed pairs touch, in a compact list; the history of pairs that stopped
     // touching goes, and what it still held is dissipated.
     const double touch = 2 * radius_, touch2 = touch * touch;
-    const int *__restrict partner = neighbours_.partner.data();
-    const int *__restrict start   = neighbours_.start.data();
-    ContactHistory *__restrict hist = neighbours_.history.data();
+    const int *__restrict partner      = neighbours_.partner.data();
+    const int *__restrict start        = neighbours_.start.data();
+    ContactHistory *__restrict hist    = neighbours_.history.data();
     unsigned char *__restrict touching = neighbours_.touching.data();
-    const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
-    const int         n      = static_cast<int>(p_.size());
-    const std::size_t listed = neighbours_.partner.size();
+    const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(),
+                             *__restrict z = p_.z.data();
+    const int         n                    = static_cast<int>(p_.size());
+    const std::size_t listed               = neighbours_.partner.size();
     pair_first_.resize(listed), pair_second_.resize(listed), pair_slot_.resize(listed);
     int *__restrict first = pair_first_.data(), *__restrict second = pair_second_.data(),
                     *__restrict slot = pair_slot_.data();
-    std::size_t count = 0;
+    std::size_t count                = 0;
     for (int i = 0; i < n; ++i)
       for (int s = start[i]; s < start[i + 1]; ++s)
         {
@@ -188,23 +202,29 @@ namespace graindamp
     return count;
   }
 
-  void DemModel::gather_pair_kinematics(const std::size_t count)
+  void
+  DemModel::gather_pair_kinematics(const std::size_t count)
   {
     // The geometry of each pair and the relative velocity of the contact points,
     //     v_i - v_j - lever (w_i + w_j) x n,   lever = r - delta/2.
-    ContactBatch &b = pair_batch_;
+    ContactBatch &b          = pair_batch_;
     const int *__restrict ci = pair_first_.data(), *__restrict cj = pair_second_.data(),
-                          *__restrict cs = pair_slot_.data();
+                          *__restrict cs  = pair_slot_.data();
     const ContactHistory *__restrict hist = neighbours_.history.data();
-    const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
-    const Velocities &e = estimate_;
-    const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(), *__restrict vz = e.vz.data();
-    const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(), *__restrict wz = e.wz.data();
-    double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(), *__restrict bnz = b.nz.data();
-    double *__restrict bvx = b.vx.data(), *__restrict bvy = b.vy.data(), *__restrict bvz = b.vz.data();
-    double *__restrict bov = b.overlap.data();
-    double *__restrict bhx = b.hx.data(), *__restrict bhy = b.hy.data(), *__restrict bhz = b.hz.data(),
-                       *__restrict bhe = b.he.data();
+    const double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(),
+                             *__restrict z = p_.z.data();
+    const Velocities &e                    = estimate_;
+    const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(),
+                             *__restrict vz = e.vz.data();
+    const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(),
+                             *__restrict wz = e.wz.data();
+    double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(),
+                       *__restrict bnz = b.nz.data();
+    double *__restrict bvx = b.vx.data(), *__restrict bvy = b.vy.data(),
+                       *__restrict bvz = b.vz.data();
+    double *__restrict bov             = b.overlap.data();
+    double *__restrict bhx = b.hx.data(), *__restrict bhy = b.hy.data(),
+                       *__restrict bhz = b.hz.data(), *__restrict bhe = b.he.data();
     const double radius = radius_, touch = 2 * radius_;
     double       max_approach = stats_.max_approach_speed_m_s;
 #pragma omp simd reduction(max : max_approach)
@@ -221,34 +241,39 @@ namespace graindamp
         const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
         bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
         bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
-        max_approach = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
+        max_approach            = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
         const ContactHistory &h = hist[cs[k]];
         bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
       }
     stats_.max_approach_speed_m_s = max_approach;
   }
 
-  void DemModel::apply_pair_forces(const std::size_t count)
+  void
+  DemModel::apply_pair_forces(const std::size_t count)
   {
     // Equal and opposite forces; both spheres feel the torque -lever n x f.
-    const ContactBatch &b = pair_batch_;
+    const ContactBatch &b    = pair_batch_;
     const int *__restrict ci = pair_first_.data(), *__restrict cj = pair_second_.data(),
                           *__restrict cs = pair_slot_.data();
-    ContactHistory *__restrict hist = neighbours_.history.data();
-    double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(), *__restrict fz = p_.fz.data();
-    double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(), *__restrict tz = p_.tz.data();
-    const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(), *__restrict bfz = b.fz.data();
-    const double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(), *__restrict bnz = b.nz.data();
-    const double *__restrict bov = b.overlap.data();
-    const double radius = radius_;
+    ContactHistory *__restrict hist      = neighbours_.history.data();
+    double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(),
+                       *__restrict fz = p_.fz.data();
+    double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
+                       *__restrict tz = p_.tz.data();
+    const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
+                             *__restrict bfz = b.fz.data();
+    const double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(),
+                             *__restrict bnz = b.nz.data();
+    const double *__restrict bov             = b.overlap.data();
+    const double radius                      = radius_;
     for (std::size_t k = 0; k < count; ++k)
       {
         const int    i = ci[k], j = cj[k];
         const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
         const double lever = radius - 0.5 * bov[k];
-        const double qx = -lever * (bny[k] * gz - bnz[k] * gy);
-        const double qy = -lever * (bnz[k] * gx - bnx[k] * gz);
-        const double qz = -lever * (bnx[k] * gy - bny[k] * gx);
+        const double qx    = -lever * (bny[k] * gz - bnz[k] * gy);
+        const double qy    = -lever * (bnz[k] * gx - bnx[k] * gz);
+        const double qz    = -lever * (bnx[k] * gy - bny[k] * gx);
         fx[i] += gx, fy[i] += gy, fz[i] += gz;
         fx[j] -= gx, fy[j] -= gy, fz[j] -= gz;
         tx[i] += qx, ty[i] += qy, tz[i] += qz;
@@ -257,10 +282,16 @@ namespace graindamp
       }
   }
 
-  void DemModel::push_boundary_contact(const std::size_t i, const int boundary, const double nx,
-                                       const double ny, const double nz, const double overlap,
-                                       const double surface_velocity, const LocatedSet set,
-                                       const std::size_t point)
+  void
+  DemModel::push_boundary_contact(const std::size_t i,
+                                  const int         boundary,
+                                  const double      nx,
+                                  const double      ny,
+                                  const double      nz,
+                                  const double      overlap,
+                                  const double      surface_velocity,
+                                  const LocatedSet  set,
+                                  const std::size_t point)
   {
     touched_now_[i] |= static_cast<unsigned char>(1u << boundary);
     ContactBatch     &b     = boundary_batch_;
@@ -284,12 +315,16 @@ namespace graindamp
     boundary_load_point_.push_back(point);
   }
 
-  void DemModel::boundary_contacts(const PlateModel &plate, const double lead_s,
-                                   const double load_weight, PlateLoads &loads)
+  void
+  DemModel::boundary_contacts(const PlateModel &plate,
+                              const double      lead_s,
+                              const double      load_weight,
+                              PlateLoads       &loads)
   {
     boundary_batch_.clear();
     boundary_particle_.clear(), boundary_kind_.clear(), boundary_lever_m_.clear();
-    boundary_surface_velocity_m_s_.clear(), boundary_load_set_.clear(), boundary_load_point_.clear();
+    boundary_surface_velocity_m_s_.clear(), boundary_load_set_.clear(),
+      boundary_load_point_.clear();
     touched_now_.assign(p_.size(), 0);
     floor_and_lid_contacts(plate, lead_s);
     if (container_.present)
@@ -299,7 +334,8 @@ namespace graindamp
     apply_boundary_forces(load_weight, loads);
   }
 
-  void DemModel::floor_and_lid_contacts(const PlateModel &plate, const double lead_s)
+  void
+  DemModel::floor_and_lid_contacts(const PlateModel &plate, const double lead_s)
   {
     // Only particles that can reach the surface (or the lid above it) need the plate's
     // surface under them, and only the surface under the particles counts.
@@ -339,20 +375,28 @@ namespace graindamp
         const double norm    = 1.0 / std::sqrt(1.0 + s.slope_x * s.slope_x + s.slope_y * s.slope_y);
         const double overlap = r - (p_.z[i] - s.height_m) * norm;
         if (overlap > 0)
-          push_boundary_contact(i, floor, -s.slope_x * norm, -s.slope_y * norm, norm, overlap,
-                                s.velocity_m_s, floor_set, k);
+          push_boundary_contact(i,
+                                floor,
+                                -s.slope_x * norm,
+                                -s.slope_y * norm,
+                                norm,
+                                overlap,
+                                s.velocity_m_s,
+                                floor_set,
+                                k);
         const double lid_overlap = r - (s.height_m + container_.height_m - p_.z[i]);
         if (container_.present && lid_overlap > 0)
           push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_set, k);
       }
   }
 
-  void DemModel::wall_contacts(const PlateModel &plate, const double lead_s)
+  void
+  DemModel::wall_contacts(const PlateModel &plate, const double lead_s)
   {
     // The walls ride on the plate at their foot, below the contact.
-    const std::size_t first_wall_contact = boundary_batch_.size;
-    const double      r                  = radius_;
-    const ContainerGeometry &c           = container_;
+    const std::size_t        first_wall_contact = boundary_batch_.size;
+    const double             r                  = radius_;
+    const ContainerGeometry &c                  = container_;
     foot_points_.clear(), walls_.clear();
     for (std::size_t i = 0; i < p_.size(); ++i)
       {
@@ -364,25 +408,35 @@ namespace graindamp
         if (to_x_min > 0)
           walls_.push_back({i, wall_x_min, 1, 0, to_x_min}), foot_points_.push_back({c.x_min_m, y});
         if (to_x_max > 0)
-          walls_.push_back({i, wall_x_max, -1, 0, to_x_max}), foot_points_.push_back({c.x_max_m, y});
+          walls_.push_back({i, wall_x_max, -1, 0, to_x_max}),
+            foot_points_.push_back({c.x_max_m, y});
         if (to_y_min > 0)
           walls_.push_back({i, wall_y_min, 0, 1, to_y_min}), foot_points_.push_back({x, c.y_min_m});
         if (to_y_max > 0)
-          walls_.push_back({i, wall_y_max, 0, -1, to_y_max}), foot_points_.push_back({x, c.y_max_m});
+          walls_.push_back({i, wall_y_max, 0, -1, to_y_max}),
+            foot_points_.push_back({x, c.y_max_m});
       }
     const auto sampling = stopwatch::now();
     plate.locate(foot_points_, foot_located_);
     plate.surface(foot_located_, lead_s, foot_states_);
     timings_.coupling_s += seconds_since(sampling);
     for (std::size_t k = 0; k < walls_.size(); ++k)
-      push_boundary_contact(walls_[k].i, walls_[k].wall, walls_[k].nx, walls_[k].ny, 0,
-                            walls_[k].overlap, foot_states_[k].velocity_m_s, foot_set, k);
+      push_boundary_contact(walls_[k].i,
+                            walls_[k].wall,
+                            walls_[k].nx,
+                            walls_[k].ny,
+                            0,
+                            walls_[k].overlap,
+                            foot_states_[k].velocity_m_s,
+                            foot_set,
+                            k);
     const std::size_t count = boundary_batch_.size - first_wall_contact;
     stats_.particle_wall += static_cast<double>(count);
     stats_.max_particle_wall = std::max(stats_.max_particle_wall, static_cast<long>(count));
   }
 
-  void DemModel::end_released_boundary_contacts()
+  void
+  DemModel::end_released_boundary_contacts()
   {
     // Contacts that ended since the last step: their history goes, with what it stored.
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -397,14 +451,15 @@ namespace graindamp
     touched_before_.swap(touched_now_);
   }
 
-  void DemModel::apply_boundary_forces(const double load_weight, PlateLoads &loads)
+  void
+  DemModel::apply_boundary_forces(const double load_weight, PlateLoads &loads)
   {
     const ContactBatch &b              = boundary_batch_;
     long                floor_contacts = 0;
     double              surface_power  = 0; // sum F v_seen on the boundaries
     for (std::size_t k = 0; k < b.size; ++k)
       {
-        const int    i = boundary_particle_[k];
+        const int    i  = boundary_particle_[k];
         const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k], lever = boundary_lever_m_[k];
         p_.fx[i] += fx, p_.fy[i] += fy, p_.fz[i] += fz;
         p_.tx[i] += -lever * (b.ny[k] * fz - b.nz[k] * fy);
@@ -413,7 +468,8 @@ namespace graindamp
         boundary_history_[i * boundary_count + boundary_kind_[k]] =
           ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
         // The plate carries the vertical reaction where the contact stands on it.
-        const LocatedPoints &set = boundary_load_set_[k] == floor_set ? floor_located_ : foot_located_;
+        const LocatedPoints &set =
+          boundary_load_set_[k] == floor_set ? floor_located_ : foot_located_;
         loads.add(set, boundary_load_point_[k], -fz * load_weight, LoadSource::contact);
         surface_power += -fz * boundary_surface_velocity_m_s_[k];
         floor_contacts += boundary_kind_[k] == floor;
@@ -422,25 +478,32 @@ namespace graindamp
     contact_energy_ += b.elastic_energy_J;
     stats_.particle_plate += static_cast<double>(floor_contacts);
     stats_.max_particle_plate = std::max(stats_.max_particle_plate, floor_contacts);
-    stats_.max_overlap_m = std::max(stats_.max_overlap_m, b.max_overlap_m);
+    stats_.max_overlap_m      = std::max(stats_.max_overlap_m, b.max_overlap_m);
   }
 
   // ------------------------------------------------------------- integration
 
-  void DemModel::advance()
+  void
+  DemModel::advance()
   {
     const auto        start = stopwatch::now();
     const std::size_t n     = p_.size();
     const double      dt = dt_, inv_m = 1.0 / mass_, inv_i = 1.0 / inertia_;
     double            speed2 = 0, spin2 = 0, height = 0, drag_work = 0;
     double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
-    double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(), *__restrict vz = p_.vz.data();
-    double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(), *__restrict wz = p_.wz.data();
-    const double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(), *__restrict fz = p_.fz.data();
-    const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(), *__restrict tz = p_.tz.data();
-    const Velocities &e = estimate_;
-    const double *__restrict ex = e.vx.data(), *__restrict ey = e.vy.data(), *__restrict ez = e.vz.data();
-    const double *__restrict gx = e.wx.data(), *__restrict gy = e.wy.data(), *__restrict gz = e.wz.data();
+    double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(),
+                       *__restrict vz = p_.vz.data();
+    double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(),
+                       *__restrict wz = p_.wz.data();
+    const double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(),
+                             *__restrict fz = p_.fz.data();
+    const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
+                             *__restrict tz = p_.tz.data();
+    const Velocities &e                     = estimate_;
+    const double *__restrict ex = e.vx.data(), *__restrict ey = e.vy.data(),
+                             *__restrict ez = e.vz.data();
+    const double *__restrict gx = e.wx.data(), *__restrict gy = e.wy.data(),
+                             *__restrict gz = e.wz.data();
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_work)
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -468,7 +531,8 @@ namespace graindamp
     timings_.contacts_s += seconds_since(accounting);
   }
 
-  void DemModel::account_contact_work()
+  void
+  DemModel::account_contact_work()
   {
     // The centred velocities v^n = v^{n+1/2} - dt/2 F^n/m (the estimate arrays are free now).
     const std::size_t n = p_.size();
@@ -477,30 +541,37 @@ namespace graindamp
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       {
-        e.vx[i] = p_.vx[i] - a * p_.fx[i], e.vy[i] = p_.vy[i] - a * p_.fy[i], e.vz[i] = p_.vz[i] - a * p_.fz[i];
-        e.wx[i] = p_.wx[i] - c * p_.tx[i], e.wy[i] = p_.wy[i] - c * p_.ty[i], e.wz[i] = p_.wz[i] - c * p_.tz[i];
+        e.vx[i] = p_.vx[i] - a * p_.fx[i], e.vy[i] = p_.vy[i] - a * p_.fy[i],
+        e.vz[i] = p_.vz[i] - a * p_.fz[i];
+        e.wx[i] = p_.wx[i] - c * p_.tx[i], e.wy[i] = p_.wy[i] - c * p_.ty[i],
+        e.wz[i] = p_.wz[i] - c * p_.tz[i];
       }
 
     // The dissipation of one contact over the step, from the centred relative velocity
     // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
     // tangential work that the tangential element did not store.
-    const double dt = dt_;
-    auto dissipation = [dt](const ContactBatch &b, const std::size_t k, const double vx,
-                            const double vy, const double vz) {
+    const double dt          = dt_;
+    auto         dissipation = [dt](const ContactBatch &b,
+                            const std::size_t   k,
+                            const double        vx,
+                            const double        vy,
+                            const double        vz) {
       const double nx = b.nx[k], ny = b.ny[k], nz = b.nz[k];
-      const double vn = vx * nx + vy * ny + vz * nz;
-      const double fn = b.fx[k] * nx + b.fy[k] * ny + b.fz[k] * nz;
+      const double vn  = vx * nx + vy * ny + vz * nz;
+      const double fn  = b.fx[k] * nx + b.fy[k] * ny + b.fz[k] * nz;
       const double ftx = b.fx[k] - fn * nx, fty = b.fy[k] - fn * ny, ftz = b.fz[k] - fn * nz;
       const double tangential_work = -(ftx * vx + fty * vy + ftz * vz) * dt; // f_t . v_n = 0
       return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
     };
 
-    double             dissipated = 0;
-    const ContactBatch &pp        = pair_batch_;
+    double              dissipated = 0;
+    const ContactBatch &pp         = pair_batch_;
     const int *__restrict ci = pair_first_.data(), *__restrict cj = pair_second_.data();
-    const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(), *__restrict vz = e.vz.data();
-    const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(), *__restrict wz = e.wz.data();
-    const double radius = radius_;
+    const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(),
+                             *__restrict vz = e.vz.data();
+    const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(),
+                             *__restrict wz = e.wz.data();
+    const double radius                     = radius_;
 #pragma omp simd reduction(+ : dissipated)
     for (std::size_t k = 0; k < pp.size; ++k)
       {
@@ -508,7 +579,9 @@ namespace graindamp
         const double lever = radius - 0.5 * pp.overlap[k];
         const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
         const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-        dissipated += dissipation(pp, k, vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+        dissipated += dissipation(pp,
+                                  k,
+                                  vx[i] - vx[j] - lever * (sy * nz - sz * ny),
                                   vy[i] - vy[j] - lever * (sz * nx - sx * nz),
                                   vz[i] - vz[j] - lever * (sx * ny - sy * nx));
       }
@@ -518,19 +591,23 @@ namespace graindamp
     const ContactBatch &bd = boundary_batch_;
     for (std::size_t k = 0; k < bd.size; ++k)
       {
-        const int    i = boundary_particle_[k];
+        const int    i     = boundary_particle_[k];
         const double lever = boundary_lever_m_[k];
         const double nx = bd.nx[k], ny = bd.ny[k], nz = bd.nz[k];
-        dissipated += dissipation(bd, k, vx[i] - lever * (wy[i] * nz - wz[i] * ny),
+        dissipated += dissipation(bd,
+                                  k,
+                                  vx[i] - lever * (wy[i] * nz - wz[i] * ny),
                                   vy[i] - lever * (wz[i] * nx - wx[i] * nz),
-                                  vz[i] - lever * (wx[i] * ny - wy[i] * nx) - boundary_surface_velocity_m_s_[k]);
+                                  vz[i] - lever * (wx[i] * ny - wy[i] * nx) -
+                                    boundary_surface_velocity_m_s_[k]);
       }
     dissipated_ += dissipated;
   }
 
   // ----------------------------------------------------------------- energies
 
-  DemEnergies DemModel::energies() const
+  DemEnergies
+  DemModel::energies() const
   {
     DemEnergies e;
     e.kinetic_J       = kinetic_;
@@ -542,14 +619,16 @@ namespace graindamp
     return e;
   }
 
-  void DemModel::reset_energy_accounts()
+  void
+  DemModel::reset_energy_accounts()
   {
     dissipated_   = 0;
     lost_energy_  = 0;
     surface_work_ = 0;
   }
 
-  bool DemModel::state_is_sane(const double speed_limit) const
+  bool
+  DemModel::state_is_sane(const double speed_limit) const
   {
     const double limit2 = speed_limit * speed_limit;
     for (std::size_t i = 0; i < p_.size(); ++i)
@@ -563,11 +642,18 @@ namespace graindamp
 
   // -------------------------------------------------------------------- state
 
-  void DemModel::save_state(std::ostream &out) const
+  void
+  DemModel::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "dem");
-    for (const double v : {dt_, settling_damping_, kinetic_, gravitational_, contact_energy_,
-                           dissipated_, lost_energy_, surface_work_})
+    for (const double v : {dt_,
+                           settling_damping_,
+                           kinetic_,
+                           gravitational_,
+                           contact_energy_,
+                           dissipated_,
+                           lost_energy_,
+                           surface_work_})
       binary::write(out, v);
     binary::write(out, lost_count_);
     binary::write(out, stats_);
@@ -580,11 +666,18 @@ namespace graindamp
     neighbours_.save_state(out);
   }
 
-  void DemModel::load_state(std::istream &in)
+  void
+  DemModel::load_state(std::istream &in)
   {
     binary::expect_tag(in, "dem");
-    for (double *v : {&dt_, &settling_damping_, &kinetic_, &gravitational_, &contact_energy_,
-                      &dissipated_, &lost_energy_, &surface_work_})
+    for (double *v : {&dt_,
+                      &settling_damping_,
+                      &kinetic_,
+                      &gravitational_,
+                      &contact_energy_,
+                      &dissipated_,
+                      &lost_energy_,
+                      &surface_work_})
       *v = binary::read<double>(in);
     lost_count_ = binary::read<long>(in);
     stats_      = binary::read<ContactStatistics>(in);

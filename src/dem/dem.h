@@ -2,8 +2,9 @@
 //
 // Contacts: particle-particle (Verlet list from linked cells), particle-wall and
 // particle-lid (the container), particle-plate through the PlateModel interface. The
-// forces come from a ContactLaw composed of parts chosen by name (src/contact_parts.h). Time integration is leapfrog (velocity
-// Verlet with the velocities kept at half steps), symplectic for the elastic forces:
+// forces come from a ContactLaw composed of parts chosen by name (src/contact_parts.h). Time
+// integration is leapfrog (velocity Verlet with the velocities kept at half steps), symplectic for
+// the elastic forces:
 //     v^{n+1/2} = v^{n-1/2} + dt F^n / m,     x^{n+1} = x^n + dt v^{n+1/2},
 // where F^n is computed from x^n. Its velocity-dependent parts (dashpots, drag) see the
 // second-order estimate v^n ~ v^{n-1/2} + dt/2 F^{n-1}/m: with the half-step velocity
@@ -27,9 +28,9 @@
 // balance. What is left in a run's energy balance is the error of the time integration.
 #pragma once
 
-#include "src/dem/container.h"
 #include "src/dem/contact/contact_law.h"
 #include "src/dem/contact/pair_properties.h"
+#include "src/dem/container.h"
 #include "src/dem/neighbour_list.h"
 #include "src/dem/particle_arrays.h"
 #include "src/dem/particle_parameters.h"
@@ -43,21 +44,25 @@ namespace graindamp
 {
   struct DemEnergies
   {
-    double kinetic_J = 0;      // translation and rotation, at the integer time level
+    double kinetic_J       = 0; // translation and rotation, at the integer time level
     double gravitational_J = 0; // m g z
-    double contact_J = 0;      // elastic energy stored in the contacts
-    double dissipated_J = 0;   // contacts (dashpots, sliding) and settling damping
-    double lost_J = 0;         // carried away by particles that fell off the scene
-    double surface_work_J = 0; // done on the plate and walls by the contacts, F v_seen dt
-    double stored_J() const { return kinetic_J + gravitational_J + contact_J; }
+    double contact_J       = 0; // elastic energy stored in the contacts
+    double dissipated_J    = 0; // contacts (dashpots, sliding) and settling damping
+    double lost_J          = 0; // carried away by particles that fell off the scene
+    double surface_work_J  = 0; // done on the plate and walls by the contacts, F v_seen dt
+    double
+    stored_J() const
+    {
+      return kinetic_J + gravitational_J + contact_J;
+    }
   };
 
   struct ContactStatistics
   {
-    long   steps = 0;
+    long   steps             = 0;
     double particle_particle = 0, particle_wall = 0, particle_plate = 0; // summed over steps
     long   max_particle_particle = 0, max_particle_wall = 0, max_particle_plate = 0;
-    double max_overlap_m = 0;
+    double max_overlap_m          = 0;
     double max_approach_speed_m_s = 0; // largest normal speed of a contact
   };
 
@@ -66,50 +71,114 @@ namespace graindamp
     double neighbour_s = 0, contacts_s = 0, integration_s = 0;
     double coupling_s = 0; // reading the plate's surface (part of contacts_s)
 
-    DemTimings operator-(const DemTimings &o) const
+    DemTimings
+    operator-(const DemTimings &o) const
     {
-      return {neighbour_s - o.neighbour_s, contacts_s - o.contacts_s,
-              integration_s - o.integration_s, coupling_s - o.coupling_s};
+      return {neighbour_s - o.neighbour_s,
+              contacts_s - o.contacts_s,
+              integration_s - o.integration_s,
+              coupling_s - o.coupling_s};
     }
   };
 
   class DemModel
   {
   public:
-    DemModel(const ParticleParameters  &species,
-             const BoundaryMaterial    &boundary,
-             const ContainerGeometry   &container,
-             double                     gravity_m_s2,
-             const std::vector<Vec3>   &positions);
+    DemModel(const ParticleParameters &species,
+             const BoundaryMaterial   &boundary,
+             const ContainerGeometry  &container,
+             double                    gravity_m_s2,
+             const std::vector<Vec3>  &positions);
 
-    void set_time_step(double dt) { dt_ = dt; }
+    void
+    set_time_step(double dt)
+    {
+      dt_ = dt;
+    }
     // Viscous drag (1/s) on every particle's velocity and spin, for settling; 0 = none.
-    void set_settling_damping(double rate_1_s) { settling_damping_ = rate_1_s; }
+    void
+    set_settling_damping(double rate_1_s)
+    {
+      settling_damping_ = rate_1_s;
+    }
 
-    void compute_forces(const PlateModel &plate, double lead_s, double load_weight,
-                        PlateLoads &plate_loads);
+    void
+    compute_forces(const PlateModel &plate,
+                   double            lead_s,
+                   double            load_weight,
+                   PlateLoads       &plate_loads);
     // Leapfrog update and the energy accounts of the step.
-    void advance();
+    void
+    advance();
 
-    DemEnergies energies() const;
-    void        reset_energy_accounts();
+    DemEnergies
+    energies() const;
+    void
+    reset_energy_accounts();
     // False if a particle has a non-finite state or moves faster than `speed_limit`.
-    bool state_is_sane(double speed_limit_m_s) const;
+    bool
+    state_is_sane(double speed_limit_m_s) const;
     // The whole state (particles, neighbour list, contact histories, accounts), bit for bit.
-    void save_state(std::ostream &out) const;
-    void load_state(std::istream &in);
+    void
+    save_state(std::ostream &out) const;
+    void
+    load_state(std::istream &in);
 
-    const ParticleArrays    &particles() const { return p_; }
-    ParticleArrays          &particles() { return p_; }
-    const ContactStatistics &statistics() const { return stats_; }
-    void                     reset_statistics() { stats_ = ContactStatistics(); }
-    const DemTimings        &timings() const { return timings_; }
-    const ContactLaw        &particle_law() const { return *particle_law_; }
-    const ContactLaw        &boundary_law() const { return *boundary_law_; }
-    double                   radius() const { return radius_; }
-    double                   mass() const { return mass_; }
-    long                     neighbour_builds() const { return neighbours_.builds(); }
-    long                     lost_particles() const { return lost_count_; }
+    const ParticleArrays &
+    particles() const
+    {
+      return p_;
+    }
+    ParticleArrays &
+    particles()
+    {
+      return p_;
+    }
+    const ContactStatistics &
+    statistics() const
+    {
+      return stats_;
+    }
+    void
+    reset_statistics()
+    {
+      stats_ = ContactStatistics();
+    }
+    const DemTimings &
+    timings() const
+    {
+      return timings_;
+    }
+    const ContactLaw &
+    particle_law() const
+    {
+      return *particle_law_;
+    }
+    const ContactLaw &
+    boundary_law() const
+    {
+      return *boundary_law_;
+    }
+    double
+    radius() const
+    {
+      return radius_;
+    }
+    double
+    mass() const
+    {
+      return mass_;
+    }
+    long
+    neighbour_builds() const
+    {
+      return neighbours_.builds();
+    }
+    long
+    lost_particles() const
+    {
+      return lost_count_;
+    }
 
   private:
     // Boundaries a particle can touch, for its per-particle contact history.
@@ -124,24 +193,40 @@ namespace graindamp
       boundary_count
     };
 
-    void update_neighbours();
-    void drop_lost_particles();
-    void estimate_velocities();
-    void add_body_forces();
+    void
+    update_neighbours();
+    void
+    drop_lost_particles();
+    void
+    estimate_velocities();
+    void
+    add_body_forces();
     // Particle-particle contacts: which listed pairs touch, their kinematics, the law, and
     // the equal and opposite forces.
-    void particle_particle_contacts();
-    std::size_t find_touching_pairs();
-    void        gather_pair_kinematics(std::size_t count);
-    void        apply_pair_forces(std::size_t count);
+    void
+    particle_particle_contacts();
+    std::size_t
+    find_touching_pairs();
+    void
+    gather_pair_kinematics(std::size_t count);
+    void
+    apply_pair_forces(std::size_t count);
     // Boundary contacts (floor and lid, walls), the law, the forces and the plate's loads.
-    void boundary_contacts(const PlateModel &plate, double lead_s, double load_weight,
-                           PlateLoads &loads);
-    void floor_and_lid_contacts(const PlateModel &plate, double lead_s);
-    void wall_contacts(const PlateModel &plate, double lead_s);
-    void end_released_boundary_contacts();
-    void apply_boundary_forces(double load_weight, PlateLoads &loads);
-    void account_contact_work();
+    void
+    boundary_contacts(const PlateModel &plate,
+                      double            lead_s,
+                      double            load_weight,
+                      PlateLoads       &loads);
+    void
+    floor_and_lid_contacts(const PlateModel &plate, double lead_s);
+    void
+    wall_contacts(const PlateModel &plate, double lead_s);
+    void
+    end_released_boundary_contacts();
+    void
+    apply_boundary_forces(double load_weight, PlateLoads &loads);
+    void
+    account_contact_work();
     // Adds a contact against a boundary (no rotation, vertical velocity `surface_velocity`)
     // to the batch; it loads the plate at point `point` of the located set `set`.
     enum LocatedSet : unsigned char
@@ -149,29 +234,36 @@ namespace graindamp
       floor_set,
       foot_set
     };
-    void push_boundary_contact(std::size_t i, int boundary, double nx, double ny, double nz,
-                               double overlap, double surface_velocity, LocatedSet set,
-                               std::size_t point);
+    void
+    push_boundary_contact(std::size_t i,
+                          int         boundary,
+                          double      nx,
+                          double      ny,
+                          double      nz,
+                          double      overlap,
+                          double      surface_velocity,
+                          LocatedSet  set,
+                          std::size_t point);
 
-    ParticleParameters                  species_;
-    ContainerGeometry                   container_;
-    double                              gravity_, radius_, mass_, inertia_;
-    double                              dt_ = 0, settling_damping_ = 0;
+    ParticleParameters species_;
+    ContainerGeometry  container_;
+    double             gravity_, radius_, mass_, inertia_;
+    double             dt_ = 0, settling_damping_ = 0;
     // Laws are immutable: copies of the model share them.
-    std::shared_ptr<const ContactLaw>   particle_law_, boundary_law_;
-    ParticleArrays                      p_;
+    std::shared_ptr<const ContactLaw> particle_law_, boundary_law_;
+    ParticleArrays                    p_;
     // Velocity and spin estimated at the current integer level, for velocity-dependent
     // forces (and, after the update, the centred velocities for the energy accounts).
     struct Velocities
     {
       std::vector<double> vx, vy, vz, wx, wy, wz;
     };
-    Velocities                          estimate_;
-    NeighbourList                       neighbours_;
-    double                              skin_;
-    std::vector<ContactHistory>         boundary_history_; // boundary_count per particle
+    Velocities                  estimate_;
+    NeighbourList               neighbours_;
+    double                      skin_;
+    std::vector<ContactHistory> boundary_history_; // boundary_count per particle
     // Bit b: the particle touched boundary b at the last step, and at this one.
-    std::vector<unsigned char>          touched_before_, touched_now_;
+    std::vector<unsigned char> touched_before_, touched_now_;
 
     // The touching pairs of this step: the two particles and the pair's slot in the
     // neighbour list (where its history is kept).
@@ -179,11 +271,11 @@ namespace graindamp
     std::vector<int> pair_first_, pair_second_, pair_slot_;
     // The boundary contacts of this step: the particle, the boundary it touches, the lever
     // arm of its contact point, the surface velocity it saw, and where it loads the plate.
-    ContactBatch                        boundary_batch_;
-    std::vector<int>                    boundary_particle_, boundary_kind_;
-    std::vector<double>                 boundary_lever_m_, boundary_surface_velocity_m_s_;
-    std::vector<LocatedSet>             boundary_load_set_;
-    std::vector<std::size_t>            boundary_load_point_;
+    ContactBatch             boundary_batch_;
+    std::vector<int>         boundary_particle_, boundary_kind_;
+    std::vector<double>      boundary_lever_m_, boundary_surface_velocity_m_s_;
+    std::vector<LocatedSet>  boundary_load_set_;
+    std::vector<std::size_t> boundary_load_point_;
     // The points the step reads on the plate, located once: under the particles near the
     // floor or the lid, and at the foot of the walls.
     std::vector<SurfacePoint> floor_points_, foot_points_;
@@ -199,9 +291,9 @@ namespace graindamp
     std::vector<WallContact> walls_;
 
     // Energy accounts.
-    double kinetic_ = 0, gravitational_ = 0, contact_energy_ = 0;
-    double dissipated_ = 0, lost_energy_ = 0, surface_work_ = 0;
-    long   lost_count_ = 0;
+    double            kinetic_ = 0, gravitational_ = 0, contact_energy_ = 0;
+    double            dissipated_ = 0, lost_energy_ = 0, surface_work_ = 0;
+    long              lost_count_ = 0;
     ContactStatistics stats_;
     DemTimings        timings_;
   };

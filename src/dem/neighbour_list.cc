@@ -8,7 +8,8 @@
 
 namespace graindamp
 {
-  void NeighbourList::build(const ParticleArrays &p, const double cutoff, const double skin)
+  void
+  NeighbourList::build(const ParticleArrays &p, const double cutoff, const double skin)
   {
     const int n = static_cast<int>(p.size());
     ++builds_;
@@ -28,7 +29,8 @@ namespace graindamp
     carry_history(old);
   }
 
-  void NeighbourList::size_cells(const ParticleArrays &p, const double cutoff)
+  void
+  NeighbourList::size_cells(const ParticleArrays &p, const double cutoff)
   {
     // Cells over the particles' bounding box, at most ~4 per particle.
     const int n = static_cast<int>(p.size());
@@ -41,7 +43,7 @@ namespace graindamp
         for (int d = 0; d < 3; ++d)
           cells_.lo[d] = std::min(cells_.lo[d], c[d]), hi[d] = std::max(hi[d], c[d]);
       }
-    cells_.side = cutoff;
+    cells_.side      = cutoff;
     auto count_cells = [&] {
       long total = 1;
       for (int d = 0; d < 3; ++d)
@@ -55,14 +57,16 @@ namespace graindamp
       cells_.side *= 1.5;
   }
 
-  void NeighbourList::CellGrid::cell_of(const ParticleArrays &p, const int i, int c[3]) const
+  void
+  NeighbourList::CellGrid::cell_of(const ParticleArrays &p, const int i, int c[3]) const
   {
     const double r[3] = {p.x[i], p.y[i], p.z[i]};
     for (int d = 0; d < 3; ++d)
       c[d] = std::min(dims[d] - 1, static_cast<int>((r[d] - lo[d]) / side));
   }
 
-  void NeighbourList::sort_into_cells(const ParticleArrays &p)
+  void
+  NeighbourList::sort_into_cells(const ParticleArrays &p)
   {
     // Counting sort of the particles into cells.
     const int  n     = static_cast<int>(p.size());
@@ -84,10 +88,11 @@ namespace graindamp
       cell_particles_[fill[home_cell_[i]]++] = i;
   }
 
-  void NeighbourList::list_pairs(const ParticleArrays &p, const double cutoff)
+  void
+  NeighbourList::list_pairs(const ParticleArrays &p, const double cutoff)
   {
     // Every partner j > i in the 27 cells around i's cell, closer than the cutoff.
-    const int    n = static_cast<int>(p.size());
+    const int    n       = static_cast<int>(p.size());
     const double cutoff2 = cutoff * cutoff;
     const int   *dims    = cells_.dims;
     for (int i = 0; i < n; ++i)
@@ -100,8 +105,8 @@ namespace graindamp
             for (int dx = -1; dx <= 1; ++dx)
               {
                 const int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-                if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] ||
-                    nc[1] >= dims[1] || nc[2] >= dims[2])
+                if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] || nc[1] >= dims[1] ||
+                    nc[2] >= dims[2])
                   continue;
                 const long k = cells_.index_of(nc);
                 for (int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
@@ -121,7 +126,8 @@ namespace graindamp
       }
   }
 
-  void NeighbourList::carry_history(const NeighbourList &old)
+  void
+  NeighbourList::carry_history(const NeighbourList &old)
   {
     // Both lists have ascending partners per particle: merge each row.
     history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
@@ -142,7 +148,8 @@ namespace graindamp
       }
   }
 
-  void NeighbourList::save_state(std::ostream &out) const
+  void
+  NeighbourList::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "neighbours");
     binary::write_vector(out, start);
@@ -156,7 +163,8 @@ namespace graindamp
     binary::write(out, builds_);
   }
 
-  void NeighbourList::load_state(std::istream &in)
+  void
+  NeighbourList::load_state(std::istream &in)
   {
     binary::expect_tag(in, "neighbours");
     binary::read_vector(in, start);
@@ -170,7 +178,8 @@ namespace graindamp
     builds_     = binary::read<long>(in);
   }
 
-  void NeighbourList::renumber(const std::vector<int> &new_index)
+  void
+  NeighbourList::renumber(const std::vector<int> &new_index)
   {
     std::vector<int>            new_start{0}, new_partner;
     std::vector<ContactHistory> new_history;
@@ -188,14 +197,15 @@ namespace graindamp
             }
         new_start.push_back(static_cast<int>(new_partner.size()));
       }
-    start   = std::move(new_start);
-    partner = std::move(new_partner);
+    start    = std::move(new_start);
+    partner  = std::move(new_partner);
     history  = std::move(new_history);
     touching = std::move(new_touching);
     x0_.clear(); // forces the next build
   }
 
-  bool NeighbourList::needs_rebuild(const ParticleArrays &p) const
+  bool
+  NeighbourList::needs_rebuild(const ParticleArrays &p) const
   {
     const std::size_t n = p.size();
     if (x0_.size() != n)
@@ -210,7 +220,8 @@ namespace graindamp
     return max2 > half_skin2_;
   }
 
-  std::vector<std::array<int, 2>> all_pairs_within(const ParticleArrays &p, const double cutoff)
+  std::vector<std::array<int, 2>>
+  all_pairs_within(const ParticleArrays &p, const double cutoff)
   {
     std::vector<std::array<int, 2>> pairs;
     const int                       n = static_cast<int>(p.size());

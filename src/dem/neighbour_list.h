@@ -21,23 +21,32 @@ namespace graindamp
   class NeighbourList
   {
   public:
-    void build(const ParticleArrays &particles, double cutoff_m, double skin_m);
-    bool needs_rebuild(const ParticleArrays &particles) const;
+    void
+    build(const ParticleArrays &particles, double cutoff_m, double skin_m);
+    bool
+    needs_rebuild(const ParticleArrays &particles) const;
     // After particles were dropped: new_index[i] is the new index of old particle i, or
     // -1 if it is gone (the order of the rest is kept). The next build() then carries
     // the history over as usual.
-    void renumber(const std::vector<int> &new_index);
+    void
+    renumber(const std::vector<int> &new_index);
 
-    std::vector<int>            start;   // size n + 1
-    std::vector<int>            partner; // j of each pair
+    std::vector<int>            start;    // size n + 1
+    std::vector<int>            partner;  // j of each pair
     std::vector<ContactHistory> history;  // one per pair
     std::vector<unsigned char>  touching; // one per pair: in contact at the last step
 
-    long builds() const { return builds_; }
+    long
+    builds() const
+    {
+      return builds_;
+    }
 
     // The whole list with its histories, bit for bit.
-    void save_state(std::ostream &out) const;
-    void load_state(std::istream &in);
+    void
+    save_state(std::ostream &out) const;
+    void
+    load_state(std::istream &in);
 
   private:
     // The linked cells of a build: cubes of side >= cutoff over the particles' box.
@@ -45,17 +54,27 @@ namespace graindamp
     {
       double lo[3] = {0, 0, 0}, side = 0;
       int    dims[3] = {1, 1, 1};
-      long   count() const { return static_cast<long>(dims[0]) * dims[1] * dims[2]; }
-      long   index_of(const int c[3]) const
+      long
+      count() const
+      {
+        return static_cast<long>(dims[0]) * dims[1] * dims[2];
+      }
+      long
+      index_of(const int c[3]) const
       {
         return (static_cast<long>(c[2]) * dims[1] + c[1]) * dims[0] + c[0];
       }
-      void cell_of(const ParticleArrays &p, int i, int c[3]) const;
+      void
+      cell_of(const ParticleArrays &p, int i, int c[3]) const;
     };
-    void size_cells(const ParticleArrays &p, double cutoff_m);
-    void sort_into_cells(const ParticleArrays &p);
-    void list_pairs(const ParticleArrays &p, double cutoff_m);
-    void carry_history(const NeighbourList &old);
+    void
+    size_cells(const ParticleArrays &p, double cutoff_m);
+    void
+    sort_into_cells(const ParticleArrays &p);
+    void
+    list_pairs(const ParticleArrays &p, double cutoff_m);
+    void
+    carry_history(const NeighbourList &old);
 
     std::vector<double> x0_, y0_, z0_; // positions at the last build
     double              half_skin2_ = 0;
@@ -66,6 +85,6 @@ namespace graindamp
   };
 
   // Every pair closer than `cutoff` by comparing all pairs (a reference for tests).
-  std::vector<std::array<int, 2>> all_pairs_within(const ParticleArrays &particles,
-                                                   double                cutoff_m);
+  std::vector<std::array<int, 2>>
+  all_pairs_within(const ParticleArrays &particles, double cutoff_m);
 } // namespace graindamp

@@ -1,8 +1,8 @@
 #include "src/dem/particle_arrangement.h"
 
-#include "src/io/csv_table.h"
 #include "src/base/errors.h"
 #include "src/base/text.h"
+#include "src/io/csv_table.h"
 
 #include <algorithm>
 #include <cmath>
@@ -20,7 +20,8 @@ namespace graindamp
       double x0, x1, y0, y1, z0, z1; // z1 may be infinite (no lid)
     };
 
-    Region region_of(const PlateDescription &plate, const ContainerGeometry &c)
+    Region
+    region_of(const PlateDescription &plate, const ContainerGeometry &c)
     {
       const double top = 0.5 * plate.thickness_m;
       if (c.present)
@@ -37,7 +38,8 @@ namespace graindamp
         , radius_(radius)
       {}
       // The first particle closer than 2r to p, or -1.
-      long overlapping(const Vec3 &p, const std::vector<Vec3> &all) const
+      long
+      overlapping(const Vec3 &p, const std::vector<Vec3> &all) const
       {
         const long cx = key(p.x), cy = key(p.y), cz = key(p.z);
         for (long dx = -1; dx <= 1; ++dx)
@@ -56,24 +58,34 @@ namespace graindamp
               }
         return -1;
       }
-      void insert(const Vec3 &p, const long index)
+      void
+      insert(const Vec3 &p, const long index)
       {
         cells_[hash(key(p.x), key(p.y), key(p.z))].push_back(index);
       }
 
     private:
-      long key(const double x) const { return static_cast<long>(std::floor(x / cell_)); }
-      static long hash(const long i, const long j, const long k)
+      long
+      key(const double x) const
+      {
+        return static_cast<long>(std::floor(x / cell_));
+      }
+      static long
+      hash(const long i, const long j, const long k)
       {
         return (i * 73856093L) ^ (j * 19349663L) ^ (k * 83492791L);
       }
-      double                                   cell_, radius_;
+      double                                      cell_, radius_;
       std::unordered_map<long, std::vector<long>> cells_;
     };
 
     // Horizontal jitter in [-1, 1] x amplitude, reproducible from the seed.
-    void jitter(std::vector<Vec3> &sites, const double amplitude, const Region &region,
-                const double radius, const long seed)
+    void
+    jitter(std::vector<Vec3> &sites,
+           const double       amplitude,
+           const Region      &region,
+           const double       radius,
+           const long         seed)
     {
       if (amplitude <= 0)
         return;
@@ -87,11 +99,11 @@ namespace graindamp
     }
 
     // Lattice sites; `pitch` receives the smallest horizontal distance between sites.
-    std::vector<Vec3> lattice(const ParticleParameters &p, const Region &region,
-                              const bool has_lid, double &pitch)
+    std::vector<Vec3>
+    lattice(const ParticleParameters &p, const Region &region, const bool has_lid, double &pitch)
     {
-      const double r = p.radius_m, sx = region.x1 - region.x0, sy = region.y1 - region.y0;
-      const long   n = p.count;
+      const double      r = p.radius_m, sx = region.x1 - region.x0, sy = region.y1 - region.y0;
+      const long        n = p.count;
       std::vector<Vec3> sites;
       if (p.lattice_spacing_m > 0)
         {
@@ -99,16 +111,20 @@ namespace graindamp
           const double s = p.lattice_spacing_m;
           pitch          = s;
           if (s < 2 * r)
-            throw InputError("Particles/Lattice spacing", format_display(s),
+            throw InputError("Particles/Lattice spacing",
+                             format_display(s),
                              "0 (automatic) or at least 2 r = " + format_display(2 * r) +
                                " m, so that lattice sites do not overlap");
           const long nx = std::max(0L, static_cast<long>(std::floor((sx - 2 * r) / s + 1e-9)) + 1);
           const long ny = std::max(0L, static_cast<long>(std::floor((sy - 2 * r) / s + 1e-9)) + 1);
-          const long nz = has_lid ? std::max(0L, static_cast<long>(std::floor(
-                                                   (region.z1 - region.z0 - 0.5 * s - r) / s + 1e-9)) + 1)
-                                  : n;
+          const long nz = has_lid ? std::max(0L,
+                                             static_cast<long>(std::floor(
+                                               (region.z1 - region.z0 - 0.5 * s - r) / s + 1e-9)) +
+                                               1) :
+                                    n;
           if (nx * ny * nz < n || sx < 2 * r || sy < 2 * r)
-            throw InputError("Particles/Count", std::to_string(n),
+            throw InputError("Particles/Count",
+                             std::to_string(n),
                              "at most " + std::to_string(std::max(0L, nx * ny * nz)) +
                                " particles: the lattice at Particles/Lattice spacing = " +
                                format_display(s) + " m has " + std::to_string(nx) + " x " +
@@ -116,7 +132,8 @@ namespace graindamp
           const double x0 = 0.5 * (region.x0 + region.x1) - 0.5 * (nx - 1) * s;
           const double y0 = 0.5 * (region.y0 + region.y1) - 0.5 * (ny - 1) * s;
           for (long k = 0; k < n; ++k)
-            sites.push_back({x0 + (k % nx) * s, y0 + ((k / nx) % ny) * s,
+            sites.push_back({x0 + (k % nx) * s,
+                             y0 + ((k / nx) % ny) * s,
                              region.z0 + 0.5 * s + (k / (nx * ny)) * s});
           return sites;
         }
@@ -130,13 +147,15 @@ namespace graindamp
             {
               const long per_layer = static_cast<long>(std::floor(sx / min_pitch)) *
                                      static_cast<long>(std::floor(sy / min_pitch));
-              throw InputError("Particles/Count", std::to_string(n),
+              throw InputError("Particles/Count",
+                               std::to_string(n),
                                "at most " + std::to_string(per_layer * (layers - 1)) +
                                  " particles in the container (" + std::to_string(layers - 1) +
                                  " layers of " + std::to_string(per_layer) + ")");
             }
-          const long   per_layer = (n + layers - 1) / layers;
-          const long   nx = std::max(1L, static_cast<long>(std::ceil(std::sqrt(per_layer * sx / sy))));
+          const long per_layer = (n + layers - 1) / layers;
+          const long nx =
+            std::max(1L, static_cast<long>(std::ceil(std::sqrt(per_layer * sx / sy))));
           const long   ny = (per_layer + nx - 1) / nx;
           const double dx = sx / nx, dy = sy / ny;
           if (dx < min_pitch || dy < min_pitch)
@@ -153,8 +172,8 @@ namespace graindamp
         }
     }
 
-    std::vector<Vec3> random_packing(const ParticleParameters &p, Region region,
-                                     const bool has_lid)
+    std::vector<Vec3>
+    random_packing(const ParticleParameters &p, Region region, const bool has_lid)
     {
       const double r = p.radius_m;
       const long   n = p.count;
@@ -163,14 +182,15 @@ namespace graindamp
           // A layer just thick enough for a volume fraction of 0.3, at least one particle high.
           const double volume = n * 4.0 / 3.0 * M_PI * r * r * r;
           const double area   = (region.x1 - region.x0) * (region.y1 - region.y0);
-          region.z1 = region.z0 + std::max(2.2 * r, volume / (0.3 * area));
+          region.z1           = region.z0 + std::max(2.2 * r, volume / (0.3 * area));
         }
       std::mt19937_64                        random(static_cast<unsigned long>(p.seed));
       std::uniform_real_distribution<double> ux(region.x0 + r, region.x1 - r),
         uy(region.y0 + r, region.y1 - r), uz(region.z0 + r, region.z1 - r);
       if (region.x1 - region.x0 < 2 * r || region.y1 - region.y0 < 2 * r ||
           region.z1 - region.z0 < 2 * r)
-        throw InputError("Particles/Radius", format_display(r),
+        throw InputError("Particles/Radius",
+                         format_display(r),
                          "a radius whose particle fits in the container");
       OccupancyGrid     grid(r);
       std::vector<Vec3> sites;
@@ -188,7 +208,8 @@ namespace graindamp
                 }
             }
           if (!placed)
-            throw InputError("Particles/Count", std::to_string(n),
+            throw InputError("Particles/Count",
+                             std::to_string(n),
                              "at most about " + std::to_string(k) +
                                " particles for Particles/Arrangement = random here (random "
                                "placement stalls near a volume fraction of 0.35); use lattice");
@@ -196,13 +217,15 @@ namespace graindamp
       return sites;
     }
 
-    std::vector<Vec3> from_csv(const ParticleParameters &p, const std::string &scene_folder)
+    std::vector<Vec3>
+    from_csv(const ParticleParameters &p, const std::string &scene_folder)
     {
       const std::string parameter = "Particles/Arrangement";
-      const CsvTable    table     = read_csv_table(p.arrangement, scene_folder, parameter,
-                                                   {"x_m", "y_m", "z_m"});
+      const CsvTable    table =
+        read_csv_table(p.arrangement, scene_folder, parameter, {"x_m", "y_m", "z_m"});
       if (p.count != 0 && p.count != static_cast<long>(table.rows()))
-        throw InputError("Particles/Count", std::to_string(p.count),
+        throw InputError("Particles/Count",
+                         std::to_string(p.count),
                          "0 or the number of rows of " + p.arrangement + " (" +
                            std::to_string(table.rows()) + ")");
       std::vector<Vec3> sites;
@@ -212,30 +235,37 @@ namespace graindamp
     }
   } // namespace
 
-  void check_arrangement(const std::vector<Vec3> &sites, const double r,
-                         const PlateDescription &plate, const ContainerGeometry &container,
-                         const std::string &parameter, const std::string &value)
+  void
+  check_arrangement(const std::vector<Vec3> &sites,
+                    const double             r,
+                    const PlateDescription  &plate,
+                    const ContainerGeometry &container,
+                    const std::string       &parameter,
+                    const std::string       &value)
   {
     auto name = [](const std::size_t k) {
-      return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) + " of a CSV file)";
+      return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) +
+             " of a CSV file)";
     };
-    const Region region = region_of(plate, container);
+    const Region region    = region_of(plate, container);
     const double tolerance = 1e-9 * r;
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
-        const Vec3 &s = sites[k];
-        const bool inside = s.x >= region.x0 + r - tolerance && s.x <= region.x1 - r + tolerance &&
+        const Vec3 &s      = sites[k];
+        const bool  inside = s.x >= region.x0 + r - tolerance && s.x <= region.x1 - r + tolerance &&
                             s.y >= region.y0 + r - tolerance && s.y <= region.y1 - r + tolerance &&
                             s.z >= region.z0 + r - tolerance && s.z <= region.z1 - r + tolerance;
         if (!inside)
-          throw InputError(parameter, value,
+          throw InputError(parameter,
+                           value,
                            std::string("particles whose spheres lie ") +
                              (container.present ? "inside the container" : "above the plate") +
                              ", x in [" + format_display(region.x0 + r) + ", " +
                              format_display(region.x1 - r) + "], y in [" +
                              format_display(region.y0 + r) + ", " + format_display(region.y1 - r) +
                              "], z >= " + format_display(region.z0 + r) +
-                             (container.present ? " and z <= " + format_display(region.z1 - r) : "") +
+                             (container.present ? " and z <= " + format_display(region.z1 - r) :
+                                                  "") +
                              ", but " + name(k) + " is at (" + format_display(s.x) + ", " +
                              format_display(s.y) + ", " + format_display(s.z) + ") m");
       }
@@ -248,7 +278,8 @@ namespace graindamp
             const double d = std::sqrt(std::pow(sites[k].x - sites[other].x, 2) +
                                        std::pow(sites[k].y - sites[other].y, 2) +
                                        std::pow(sites[k].z - sites[other].z, 2));
-            throw InputError(parameter, value,
+            throw InputError(parameter,
+                             value,
                              "particles that do not overlap (centres at least 2 r = " +
                                format_display(2 * r) + " m apart), but " + name(other) + " and " +
                                name(k) + " are " + format_display(d) + " m apart");
@@ -257,20 +288,21 @@ namespace graindamp
       }
   }
 
-  std::vector<Vec3> arrange_particles(const ParticleParameters &p,
-                                      const PlateDescription   &plate,
-                                      const ContainerGeometry  &container,
-                                      const std::string        &scene_folder)
+  std::vector<Vec3>
+  arrange_particles(const ParticleParameters &p,
+                    const PlateDescription   &plate,
+                    const ContainerGeometry  &container,
+                    const std::string        &scene_folder)
   {
-    const Region region = region_of(plate, container);
+    const Region      region = region_of(plate, container);
     std::vector<Vec3> sites;
     if (p.arrangement == "lattice")
       {
         double pitch = 0;
         sites        = lattice(p, region, container.present, pitch);
         // Each site moves by at most a fraction of half the free gap between neighbours.
-        jitter(sites, p.lattice_jitter * 0.5 * (pitch - 2 * p.radius_m), region, p.radius_m,
-               p.seed);
+        jitter(
+          sites, p.lattice_jitter * 0.5 * (pitch - 2 * p.radius_m), region, p.radius_m, p.seed);
       }
     else if (p.arrangement == "random")
       sites = random_packing(p, region, container.present);

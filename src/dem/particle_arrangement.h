@@ -16,14 +16,19 @@
 namespace graindamp
 {
   // `scene_folder` resolves a relative CSV path.
-  std::vector<Vec3> arrange_particles(const ParticleParameters &particles,
-                                      const PlateDescription   &plate,
-                                      const ContainerGeometry  &container,
-                                      const std::string        &scene_folder);
+  std::vector<Vec3>
+  arrange_particles(const ParticleParameters &particles,
+                    const PlateDescription   &plate,
+                    const ContainerGeometry  &container,
+                    const std::string        &scene_folder);
 
   // Throws an input error of `parameter` (given as `value`) if two particles overlap or
   // one leaves the region; particle k is named with data row k + 1 of a CSV file.
-  void check_arrangement(const std::vector<Vec3> &positions, double radius,
-                         const PlateDescription &plate, const ContainerGeometry &container,
-                         const std::string &parameter, const std::string &value);
+  void
+  check_arrangement(const std::vector<Vec3> &positions,
+                    double                   radius,
+                    const PlateDescription  &plate,
+                    const ContainerGeometry &container,
+                    const std::string       &parameter,
+                    const std::string       &value);
 } // namespace graindamp

@@ -13,16 +13,21 @@ namespace graindamp
 
   struct ParticleArrays
   {
-    std::vector<long>   id;                    // stable identity (output column `id`)
-    std::vector<double> x, y, z;               // centre (m)
-    std::vector<double> vx, vy, vz;            // velocity at the last half step (m/s)
-    std::vector<double> wx, wy, wz;            // angular velocity at the last half step (rad/s)
-    std::vector<double> fx, fy, fz;            // force of the current step (N)
-    std::vector<double> tx, ty, tz;            // torque of the current step (N m)
+    std::vector<long>   id;         // stable identity (output column `id`)
+    std::vector<double> x, y, z;    // centre (m)
+    std::vector<double> vx, vy, vz; // velocity at the last half step (m/s)
+    std::vector<double> wx, wy, wz; // angular velocity at the last half step (rad/s)
+    std::vector<double> fx, fy, fz; // force of the current step (N)
+    std::vector<double> tx, ty, tz; // torque of the current step (N m)
 
-    std::size_t size() const { return x.size(); }
+    std::size_t
+    size() const
+    {
+      return x.size();
+    }
 
-    void resize(std::size_t n)
+    void
+    resize(std::size_t n)
     {
       id.resize(n);
       for (auto *a : all_doubles())
@@ -30,18 +35,21 @@ namespace graindamp
     }
 
     // Moves particle `from` into slot `to` (used to drop particles that left the scene).
-    void move(std::size_t from, std::size_t to)
+    void
+    move(std::size_t from, std::size_t to)
     {
       id[to] = id[from];
       for (auto *a : all_doubles())
         (*a)[to] = (*a)[from];
     }
 
-    std::vector<std::vector<double> *> all_doubles()
+    std::vector<std::vector<double> *>
+    all_doubles()
     {
       return {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz};
     }
-    std::vector<const std::vector<double> *> all_doubles() const
+    std::vector<const std::vector<double> *>
+    all_doubles() const
     {
       return {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz};
     }

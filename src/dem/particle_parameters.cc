@@ -4,37 +4,54 @@
 
 namespace graindamp
 {
-  double ParticleParameters::mass_kg() const
+  double
+  ParticleParameters::mass_kg() const
   {
     return density_kg_m3 * 4.0 / 3.0 * M_PI * radius_m * radius_m * radius_m;
   }
 
-  double ParticleParameters::moment_of_inertia_kg_m2() const
+  double
+  ParticleParameters::moment_of_inertia_kg_m2() const
   {
     return 0.4 * mass_kg() * radius_m * radius_m;
   }
 
-  void ParticleParameters::declare_parameters(const ParameterSection &s)
+  void
+  ParticleParameters::declare_parameters(const ParameterSection &s)
   {
-    s.declare("Count", "80", ValueSpec::integer(0, 10000000),
+    s.declare("Count",
+              "80",
+              ValueSpec::integer(0, 10000000),
               "Number of particles; 0 = a bare plate (no DEM).");
     s.declare("Radius", "0.004", ValueSpec::positive("m", 1), "Particle radius r.");
     s.declare("Density", "11337", ValueSpec::positive("kg/m^3"), "Particle density.");
-    s.declare("Young's modulus", "17.2e9", ValueSpec::positive("Pa"), "Particle Young's modulus E.");
+    s.declare("Young's modulus",
+              "17.2e9",
+              ValueSpec::positive("Pa"),
+              "Particle Young's modulus E.");
     s.declare("Shear modulus", "5.6e9", ValueSpec::positive("Pa"), "Particle shear modulus G.");
-    s.declare("Poisson's ratio", "0.44", ValueSpec::real(-1, 0.5, "", true, true),
+    s.declare("Poisson's ratio",
+              "0.44",
+              ValueSpec::real(-1, 0.5, "", true, true),
               "Particle Poisson's ratio.");
-    s.declare("Arrangement", "lattice",
+    s.declare("Arrangement",
+              "lattice",
               ValueSpec::text("lattice, random, or the path of a CSV file with columns "
                               "x_m,y_m,z_m"),
               "Initial positions: a lattice, random without overlap, or read from a CSV file "
               "(relative paths are taken from the scene file's folder).");
-    s.declare("Seed", "1", ValueSpec::integer(0, 2147483647),
+    s.declare("Seed",
+              "1",
+              ValueSpec::integer(0, 2147483647),
               "Seed of the random arrangement and of the lattice jitter.");
-    s.declare("Lattice spacing", "0", ValueSpec::non_negative("m", 1),
+    s.declare("Lattice spacing",
+              "0",
+              ValueSpec::non_negative("m", 1),
               "Centre distance of the lattice; 0 = spread the particles evenly over the "
               "fewest layers that hold them.");
-    s.declare("Lattice jitter", "0.1", ValueSpec::real(0, 0.5, ""),
+    s.declare("Lattice jitter",
+              "0.1",
+              ValueSpec::real(0, 0.5, ""),
               "Random horizontal offset of lattice sites, as a fraction of the free gap "
               "between neighbours (breaks the symmetry of stacked columns).");
     // The contact law, part by part, each part's coefficients in its own subsection.
@@ -47,20 +64,21 @@ namespace graindamp
     s.declare_alias("Friction coefficient", "Mindlin/Friction coefficient");
   }
 
-  ParticleParameters ParticleParameters::parse_parameters(const ParameterSection &s)
+  ParticleParameters
+  ParticleParameters::parse_parameters(const ParameterSection &s)
   {
     ParticleParameters p;
-    p.count                = s.get_integer("Count");
-    p.radius_m             = s.get_double("Radius");
-    p.density_kg_m3        = s.get_double("Density");
-    p.youngs_modulus_Pa    = s.get_double("Young's modulus");
-    p.shear_modulus_Pa     = s.get_double("Shear modulus");
-    p.poissons_ratio       = s.get_double("Poisson's ratio");
-    p.arrangement          = s.get("Arrangement");
-    p.seed                 = s.get_integer("Seed");
-    p.lattice_spacing_m    = s.get_double("Lattice spacing");
-    p.lattice_jitter       = s.get_double("Lattice jitter");
-    p.contact              = ContactModel::parse_parameters(s);
+    p.count             = s.get_integer("Count");
+    p.radius_m          = s.get_double("Radius");
+    p.density_kg_m3     = s.get_double("Density");
+    p.youngs_modulus_Pa = s.get_double("Young's modulus");
+    p.shear_modulus_Pa  = s.get_double("Shear modulus");
+    p.poissons_ratio    = s.get_double("Poisson's ratio");
+    p.arrangement       = s.get("Arrangement");
+    p.seed              = s.get_integer("Seed");
+    p.lattice_spacing_m = s.get_double("Lattice spacing");
+    p.lattice_jitter    = s.get_double("Lattice jitter");
+    p.contact           = ContactModel::parse_parameters(s);
     return p;
   }
 } // namespace graindamp

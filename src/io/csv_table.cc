@@ -8,7 +8,8 @@
 
 namespace graindamp
 {
-  std::string resolve_path(const std::string &path, const std::string &folder)
+  std::string
+  resolve_path(const std::string &path, const std::string &folder)
   {
     const std::filesystem::path p(path);
     if (p.is_absolute() || folder.empty())
@@ -17,10 +18,11 @@ namespace graindamp
     return std::filesystem::exists(in_folder) ? in_folder.string() : path;
   }
 
-  CsvTable read_csv_table(const std::string              &path,
-                          const std::string              &folder,
-                          const std::string              &parameter,
-                          const std::vector<std::string> &names)
+  CsvTable
+  read_csv_table(const std::string              &path,
+                 const std::string              &folder,
+                 const std::string              &parameter,
+                 const std::vector<std::string> &names)
   {
     std::string header;
     for (const auto &n : names)
@@ -29,11 +31,13 @@ namespace graindamp
     const std::string file     = resolve_path(path, folder);
     std::ifstream     input(file);
     if (!input)
-      throw InputError(parameter, path, accepted + " (no such file" +
-                                          (folder.empty() ? "" : " here or in " + folder) + ")");
+      throw InputError(parameter,
+                       path,
+                       accepted + " (no such file" +
+                         (folder.empty() ? "" : " here or in " + folder) + ")");
 
-    CsvTable    table;
-    auto       &columns = table.columns();
+    CsvTable table;
+    auto    &columns = table.columns();
     columns.assign(names.size(), {});
     std::string line;
     int         line_number = 0;
@@ -42,7 +46,7 @@ namespace graindamp
         ++line_number;
         if (trim(line).empty() || trim(line)[0] == '#')
           continue;
-        const auto fields = split(line, ',');
+        const auto          fields = split(line, ',');
         std::vector<double> values(fields.size());
         bool                numeric = fields.size() == names.size();
         for (std::size_t k = 0; k < fields.size() && numeric; ++k)
@@ -51,13 +55,15 @@ namespace graindamp
           {
             for (std::size_t k = 0; k < names.size(); ++k)
               if (fields[k] != names[k])
-                throw InputError(parameter, path,
+                throw InputError(parameter,
+                                 path,
                                  accepted + " (line 1 names '" + fields[k] + "' where '" +
                                    names[k] + "' is expected)");
             continue;
           }
         if (!numeric)
-          throw InputError(parameter, path,
+          throw InputError(parameter,
+                           path,
                            accepted + " (line " + std::to_string(line_number) + " is '" +
                              trim(line) + "')");
         for (std::size_t k = 0; k < names.size(); ++k)

@@ -7,17 +7,28 @@
 
 namespace graindamp
 {
-  std::string json_escape(const std::string &text)
+  std::string
+  json_escape(const std::string &text)
   {
     std::string out = "\"";
     for (const char c : text)
       switch (c)
         {
-          case '"': out += "\\\""; break;
-          case '\\': out += "\\\\"; break;
-          case '\n': out += "\\n"; break;
-          case '\t': out += "\\t"; break;
-          case '\r': out += "\\r"; break;
+          case '"':
+            out += "\\\"";
+            break;
+          case '\\':
+            out += "\\\\";
+            break;
+          case '\n':
+            out += "\\n";
+            break;
+          case '\t':
+            out += "\\t";
+            break;
+          case '\r':
+            out += "\\r";
+            break;
           default:
             if (static_cast<unsigned char>(c) < 0x20)
               {
@@ -35,12 +46,14 @@ namespace graindamp
     : out_(out)
   {}
 
-  void JsonWriter::newline()
+  void
+  JsonWriter::newline()
   {
     out_ << '\n' << std::string(2 * first_in_level_.size(), ' ');
   }
 
-  void JsonWriter::before_value()
+  void
+  JsonWriter::before_value()
   {
     if (after_key_)
       {
@@ -56,7 +69,8 @@ namespace graindamp
       }
   }
 
-  JsonWriter &JsonWriter::begin_object()
+  JsonWriter &
+  JsonWriter::begin_object()
   {
     before_value();
     out_ << '{';
@@ -64,7 +78,8 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::end_object()
+  JsonWriter &
+  JsonWriter::end_object()
   {
     const bool empty = first_in_level_.back();
     first_in_level_.pop_back();
@@ -76,7 +91,8 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::begin_array()
+  JsonWriter &
+  JsonWriter::begin_array()
   {
     before_value();
     out_ << '[';
@@ -84,7 +100,8 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::end_array()
+  JsonWriter &
+  JsonWriter::end_array()
   {
     const bool empty = first_in_level_.back();
     first_in_level_.pop_back();
@@ -94,7 +111,8 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::key(const std::string &name)
+  JsonWriter &
+  JsonWriter::key(const std::string &name)
   {
     before_value();
     out_ << json_escape(name) << ": ";
@@ -102,16 +120,22 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::value(const std::string &text)
+  JsonWriter &
+  JsonWriter::value(const std::string &text)
   {
     before_value();
     out_ << json_escape(text);
     return *this;
   }
 
-  JsonWriter &JsonWriter::value(const char *text) { return value(std::string(text)); }
+  JsonWriter &
+  JsonWriter::value(const char *text)
+  {
+    return value(std::string(text));
+  }
 
-  JsonWriter &JsonWriter::value(const double number)
+  JsonWriter &
+  JsonWriter::value(const double number)
   {
     before_value();
     if (std::isfinite(number))
@@ -121,21 +145,24 @@ namespace graindamp
     return *this;
   }
 
-  JsonWriter &JsonWriter::value(const long number)
+  JsonWriter &
+  JsonWriter::value(const long number)
   {
     before_value();
     out_ << number;
     return *this;
   }
 
-  JsonWriter &JsonWriter::value(const bool flag)
+  JsonWriter &
+  JsonWriter::value(const bool flag)
   {
     before_value();
     out_ << (flag ? "true" : "false");
     return *this;
   }
 
-  JsonWriter &JsonWriter::null()
+  JsonWriter &
+  JsonWriter::null()
   {
     before_value();
     out_ << "null";

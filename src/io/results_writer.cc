@@ -1,7 +1,7 @@
 #include "src/io/results_writer.h"
 
-#include "src/io/json_writer.h"
 #include "src/base/text.h"
+#include "src/io/json_writer.h"
 
 #include <cmath>
 #include <cstdio>
@@ -14,7 +14,8 @@ namespace graindamp
 {
   namespace
   {
-    std::ofstream open_for_writing(const std::string &path)
+    std::ofstream
+    open_for_writing(const std::string &path)
     {
       std::ofstream out(path);
       if (!out)
@@ -22,14 +23,16 @@ namespace graindamp
       return out;
     }
 
-    void put(std::ostream &out, const double x, const char separator)
+    void
+    put(std::ostream &out, const double x, const char separator)
     {
       char buffer[32];
       std::snprintf(buffer, sizeof(buffer), "%.10g%c", x, separator);
       out << buffer;
     }
 
-    std::string shell_quote(const std::string &s)
+    std::string
+    shell_quote(const std::string &s)
     {
       std::string q = "'";
       for (const char c : s)
@@ -38,7 +41,8 @@ namespace graindamp
     }
   } // namespace
 
-  void write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
+  void
+  write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
   {
     for (std::size_t i = 0; i < p.size(); ++i)
       {
@@ -50,7 +54,8 @@ namespace graindamp
       }
   }
 
-  void write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
+  void
+  write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
   {
     std::ofstream out = open_for_writing(path);
     out << "time_s,force_N";
@@ -71,7 +76,10 @@ namespace graindamp
       }
   }
 
-  void write_accelerance(const std::string &path, const Accelerance &a, const std::vector<Sensor> &sensors)
+  void
+  write_accelerance(const std::string         &path,
+                    const Accelerance         &a,
+                    const std::vector<Sensor> &sensors)
   {
     std::ofstream out = open_for_writing(path);
     out << "frequency_Hz";
@@ -91,7 +99,8 @@ namespace graindamp
       }
   }
 
-  void write_parameters(JsonWriter &json, const ParameterSet &parameters)
+  void
+  write_parameters(JsonWriter &json, const ParameterSet &parameters)
   {
     // Paths come grouped by section (declaration order); open and close objects as the
     // section path changes.
@@ -125,7 +134,8 @@ namespace graindamp
 
   namespace
   {
-    void write_time_step(JsonWriter &json, const TimeStepChoice &c)
+    void
+    write_time_step(JsonWriter &json, const TimeStepChoice &c)
     {
       json.field("time_step_s", c.time_step_s);
       json.field("plate_time_step_s", c.plate_step_s);
@@ -142,7 +152,8 @@ namespace graindamp
       json.end_object();
     }
 
-    void write_contacts(JsonWriter &json, const RunResult &r)
+    void
+    write_contacts(JsonWriter &json, const RunResult &r)
     {
       json.key("contacts").begin_object();
       const double steps = std::max<double>(1, r.contacts.steps);
@@ -156,7 +167,8 @@ namespace graindamp
       json.field("max_approach_speed_m_s", r.contacts.max_approach_speed_m_s);
       if (r.facts.has_particles)
         {
-          json.field("max_overlap_over_radius", r.contacts.max_overlap_m / r.facts.particle_radius_m);
+          json.field("max_overlap_over_radius",
+                     r.contacts.max_overlap_m / r.facts.particle_radius_m);
           json.field("damping_coefficient_particle_particle", r.facts.damping_coefficient_pp);
           json.field("damping_coefficient_particle_boundary", r.facts.damping_coefficient_pb);
           json.field("restitution_particle_particle", r.facts.restitution_pp);
@@ -166,7 +178,8 @@ namespace graindamp
       json.end_object();
     }
 
-    void write_energy(JsonWriter &json, const EnergyBalance &e)
+    void
+    write_energy(JsonWriter &json, const EnergyBalance &e)
     {
       json.key("energy").begin_object();
       json.field("input_J", e.input_J());
@@ -181,12 +194,14 @@ namespace graindamp
       json.field("lost_J", e.lost_J);
       json.field("coupling_defect_J", e.coupling_defect_J);
       json.field("balance_error", e.balance_error());
-      json.field("note", "from t = 0: input = stored (change) + dissipated + lost + coupling defect, "
-                         "up to balance_error");
+      json.field("note",
+                 "from t = 0: input = stored (change) + dissipated + lost + coupling defect, "
+                 "up to balance_error");
       json.end_object();
     }
 
-    void write_timings(JsonWriter &json, const RunResult &r)
+    void
+    write_timings(JsonWriter &json, const RunResult &r)
     {
       json.key("timings_s").begin_object();
       json.field("plate", r.timings.plate_s);
@@ -203,7 +218,8 @@ namespace graindamp
       json.end_object();
     }
 
-    void write_run_counts(JsonWriter &json, const Scene &scene, const RunResult &r)
+    void
+    write_run_counts(JsonWriter &json, const Scene &scene, const RunResult &r)
     {
       json.field("steps", r.steps);
       json.field("wall_time_s", r.wall_time_s);
@@ -222,8 +238,11 @@ namespace graindamp
     }
   } // namespace
 
-  void write_summary(const std::string &path, const Scene &scene, const RunResult &r,
-                     const PlateModel &backend)
+  void
+  write_summary(const std::string &path,
+                const Scene       &scene,
+                const RunResult   &r,
+                const PlateModel  &backend)
   {
     std::ofstream out = open_for_writing(path);
     JsonWriter    json(out);
@@ -254,7 +273,8 @@ namespace graindamp
     json.end_object();
   }
 
-  bool draw_plots(const std::string &folder, const std::string &title)
+  bool
+  draw_plots(const std::string &folder, const std::string &title)
   {
     const std::string python = GRAINDAMP_PYTHON;
     const std::string script = std::string(GRAINDAMP_SOURCE_DIR) + "/src/io/plot_results.py";
@@ -264,8 +284,8 @@ namespace graindamp
                      "skipping plots\n";
         return false;
       }
-    const std::string command =
-      shell_quote(python) + " " + shell_quote(script) + " " + shell_quote(folder) + " " + shell_quote(title);
+    const std::string command = shell_quote(python) + " " + shell_quote(script) + " " +
+                                shell_quote(folder) + " " + shell_quote(title);
     if (std::system(command.c_str()) != 0)
       {
         std::cerr << "graindamp: plotting failed (" << command << ")\n";
@@ -274,8 +294,11 @@ namespace graindamp
     return true;
   }
 
-  void write_results(const std::string &folder, const Scene &scene, const RunResult &result,
-                     const PlateModel &backend)
+  void
+  write_results(const std::string &folder,
+                const Scene       &scene,
+                const RunResult   &result,
+                const PlateModel  &backend)
   {
     std::filesystem::create_directories(folder);
     write_timeseries(folder + "/timeseries.csv", result.record, scene.sensors);
@@ -285,9 +308,11 @@ namespace graindamp
     std::filesystem::remove(folder + "/accelerance.png");
     if (excited)
       {
-        const Accelerance accelerance =
-          compute_accelerance(result.record.force_N, result.record.acceleration_m_s2, result.record.dt_s,
-                              scene.output.exponential_window_s, scene.maximum_output_frequency_Hz());
+        const Accelerance accelerance = compute_accelerance(result.record.force_N,
+                                                            result.record.acceleration_m_s2,
+                                                            result.record.dt_s,
+                                                            scene.output.exponential_window_s,
+                                                            scene.maximum_output_frequency_Hz());
         write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
       }
     write_summary(folder + "/summary.json", scene, result, backend);

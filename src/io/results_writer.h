@@ -8,8 +8,8 @@
 
 #include "src/base/parameters.h"
 #include "src/coupling/run_result.h"
-#include "src/dem/particle_arrays.h"
 #include "src/coupling/scene.h"
+#include "src/dem/particle_arrays.h"
 #include "src/io/spectra.h"
 
 #include <ostream>
@@ -17,20 +17,33 @@
 
 namespace graindamp
 {
-  void write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
-  void write_timeseries(const std::string &path, const RunRecord &record,
-                        const std::vector<Sensor> &sensors);
-  void write_accelerance(const std::string &path, const Accelerance &accelerance,
-                         const std::vector<Sensor> &sensors);
+  void
+  write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
+  void
+  write_timeseries(const std::string         &path,
+                   const RunRecord           &record,
+                   const std::vector<Sensor> &sensors);
+  void
+  write_accelerance(const std::string         &path,
+                    const Accelerance         &accelerance,
+                    const std::vector<Sensor> &sensors);
   // `backend` gives its own facts (describe()).
-  void write_summary(const std::string &path, const Scene &scene, const RunResult &result,
-                     const PlateModel &backend);
+  void
+  write_summary(const std::string &path,
+                const Scene       &scene,
+                const RunResult   &result,
+                const PlateModel  &backend);
   // Every parameter as nested JSON objects (numbers as numbers).
-  void write_parameters(class JsonWriter &json, const ParameterSet &parameters);
+  void
+  write_parameters(class JsonWriter &json, const ParameterSet &parameters);
   // Runs src/plot_results.py; false (with a note on stderr) if it cannot.
-  bool draw_plots(const std::string &folder, const std::string &title);
+  bool
+  draw_plots(const std::string &folder, const std::string &title);
 
   // All of the above into `folder`.
-  void write_results(const std::string &folder, const Scene &scene, const RunResult &result,
-                     const PlateModel &backend);
+  void
+  write_results(const std::string &folder,
+                const Scene       &scene,
+                const RunResult   &result,
+                const PlateModel  &backend);
 } // namespace graindamp

@@ -9,17 +9,21 @@
 
 namespace graindamp
 {
-  std::vector<std::complex<double>> real_spectrum(const std::vector<double> &x, const double dt,
-                                                  const double window_decay_s, const std::size_t bins)
+  std::vector<std::complex<double>>
+  real_spectrum(const std::vector<double> &x,
+                const double               dt,
+                const double               window_decay_s,
+                const std::size_t          bins)
   {
-    const std::size_t n = x.size();
-    double       *in  = fftw_alloc_real(n);
-    fftw_complex *out = fftw_alloc_complex(n / 2 + 1);
+    const std::size_t n   = x.size();
+    double           *in  = fftw_alloc_real(n);
+    fftw_complex     *out = fftw_alloc_complex(n / 2 + 1);
     if (!in || !out)
       throw std::bad_alloc();
     fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE);
     for (std::size_t k = 0; k < n; ++k)
-      in[k] = x[k] * (window_decay_s > 0 ? std::exp(-static_cast<double>(k) * dt / window_decay_s) : 1.0);
+      in[k] =
+        x[k] * (window_decay_s > 0 ? std::exp(-static_cast<double>(k) * dt / window_decay_s) : 1.0);
     fftw_execute(plan);
     std::vector<std::complex<double>> spectrum(std::min(bins, n / 2 + 1));
     for (std::size_t k = 0; k < spectrum.size(); ++k)
@@ -30,25 +34,27 @@ namespace graindamp
     return spectrum;
   }
 
-  Accelerance compute_accelerance(const std::vector<double>              &force,
-                                  const std::vector<std::vector<double>> &acceleration,
-                                  const double dt, const double window_decay_s,
-                                  const double max_frequency)
+  Accelerance
+  compute_accelerance(const std::vector<double>              &force,
+                      const std::vector<std::vector<double>> &acceleration,
+                      const double                            dt,
+                      const double                            window_decay_s,
+                      const double                            max_frequency)
   {
     Accelerance       result;
     const std::size_t n = force.size();
     if (n < 2)
       return result;
-    const double      df   = 1.0 / (static_cast<double>(n) * dt);
-    const std::size_t bins = max_frequency > 0
-                               ? std::min(n / 2 + 1, static_cast<std::size_t>(max_frequency / df) + 1)
-                               : n / 2 + 1;
+    const double      df = 1.0 / (static_cast<double>(n) * dt);
+    const std::size_t bins =
+      max_frequency > 0 ? std::min(n / 2 + 1, static_cast<std::size_t>(max_frequency / df) + 1) :
+                          n / 2 + 1;
     for (std::size_t k = 0; k < bins; ++k)
       result.frequency_Hz.push_back(static_cast<double>(k) * df);
     result.force_spectrum_N_s = real_spectrum(force, dt, window_decay_s, bins);
     for (const auto &a : acceleration)
       {
-        const auto spectrum = real_spectrum(a, dt, window_decay_s, bins);
+        const auto                        spectrum = real_spectrum(a, dt, window_decay_s, bins);
         std::vector<std::complex<double>> h(bins);
         for (std::size_t k = 0; k < bins; ++k)
           h[k] = spectrum[k] / result.force_spectrum_N_s[k];
@@ -57,5 +63,9 @@ namespace graindamp
     return result;
   }
 
-  double decibels(const std::complex<double> h) { return 20.0 * std::log10(std::abs(h)); }
+  double
+  decibels(const std::complex<double> h)
+  {
+    return 20.0 * std::log10(std::abs(h));
+  }
 } // namespace graindamp

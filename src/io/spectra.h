@@ -18,13 +18,17 @@ namespace graindamp
   };
 
   // The one-sided spectrum of x (length N) up to and including `max_frequency` (0 = Nyquist).
-  std::vector<std::complex<double>> real_spectrum(const std::vector<double> &x, double dt,
-                                                  double window_decay_s, std::size_t bins);
+  std::vector<std::complex<double>>
+  real_spectrum(const std::vector<double> &x, double dt, double window_decay_s, std::size_t bins);
 
-  Accelerance compute_accelerance(const std::vector<double>              &force_N,
-                                  const std::vector<std::vector<double>> &acceleration_m_s2,
-                                  double dt, double window_decay_s, double max_frequency_Hz);
+  Accelerance
+  compute_accelerance(const std::vector<double>              &force_N,
+                      const std::vector<std::vector<double>> &acceleration_m_s2,
+                      double                                  dt,
+                      double                                  window_decay_s,
+                      double                                  max_frequency_Hz);
 
   // 20 log10 |H| re 1 (m/s^2)/N.
-  double decibels(std::complex<double> h);
+  double
+  decibels(std::complex<double> h);
 } // namespace graindamp

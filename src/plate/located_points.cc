@@ -4,7 +4,8 @@
 
 namespace graindamp
 {
-  void LocatedPoints::reset(const int indices_per_point, const int values_per_point)
+  void
+  LocatedPoints::reset(const int indices_per_point, const int values_per_point)
   {
     if (indices_per_point != indices_per_point_ || values_per_point != values_per_point_)
       {
@@ -15,7 +16,8 @@ namespace graindamp
     size_ = 0;
   }
 
-  void LocatedPoints::grow()
+  void
+  LocatedPoints::grow()
   {
     const std::size_t room = std::max<std::size_t>(16, 2 * points_.size());
     points_.resize(room);
@@ -24,7 +26,8 @@ namespace graindamp
     value_data_.resize(room * values_per_point_);
   }
 
-  std::size_t LocatedPoints::append(const SurfacePoint &point, const bool on_plate)
+  std::size_t
+  LocatedPoints::append(const SurfacePoint &point, const bool on_plate)
   {
     const std::size_t k = size_++;
     if (k == points_.size())
@@ -34,22 +37,27 @@ namespace graindamp
     return k;
   }
 
-  void LocatedPoints::append_copy(const LocatedPoints &other, const std::size_t k)
+  void
+  LocatedPoints::append_copy(const LocatedPoints &other, const std::size_t k)
   {
     const std::size_t q = append(other.point(k), other.on_plate(k));
     std::copy_n(other.indices(k), indices_per_point_, indices(q));
     std::copy_n(other.values(k), values_per_point_, values(q));
   }
 
-  void PlateLoads::clear()
+  void
+  PlateLoads::clear()
   {
     where_.reset(where_.indices_per_point(), where_.values_per_point());
     force_.clear();
     source_.clear();
   }
 
-  void PlateLoads::add(const LocatedPoints &at, const std::size_t k, const double force_N,
-                       const LoadSource source)
+  void
+  PlateLoads::add(const LocatedPoints &at,
+                  const std::size_t    k,
+                  const double         force_N,
+                  const LoadSource     source)
   {
     if (where_.size() == 0)
       where_.reset(at.indices_per_point(), at.values_per_point());

@@ -23,32 +23,66 @@ namespace graindamp
   {
   public:
     // Empties the set and fixes the layout of the backend's data per point.
-    void reset(int indices_per_point, int values_per_point);
+    void
+    reset(int indices_per_point, int values_per_point);
     // Appends a point; returns its position k. The backend then fills index(k, .) and
     // value(k, .) (or leaves it off the plate).
-    std::size_t append(const SurfacePoint &point, bool on_plate);
+    std::size_t
+    append(const SurfacePoint &point, bool on_plate);
     // Appends point k of `other` (same layout), with its located data.
-    void append_copy(const LocatedPoints &other, std::size_t k);
+    void
+    append_copy(const LocatedPoints &other, std::size_t k);
 
-    std::size_t         size() const { return size_; }
-    const SurfacePoint &point(const std::size_t k) const { return points_[k]; }
-    bool                on_plate(const std::size_t k) const { return on_plate_[k] != 0; }
-    int                 indices_per_point() const { return indices_per_point_; }
-    int                 values_per_point() const { return values_per_point_; }
+    std::size_t
+    size() const
+    {
+      return size_;
+    }
+    const SurfacePoint &
+    point(const std::size_t k) const
+    {
+      return points_[k];
+    }
+    bool
+    on_plate(const std::size_t k) const
+    {
+      return on_plate_[k] != 0;
+    }
+    int
+    indices_per_point() const
+    {
+      return indices_per_point_;
+    }
+    int
+    values_per_point() const
+    {
+      return values_per_point_;
+    }
 
-    int       *indices(const std::size_t k) { return index_data_.data() + k * indices_per_point_; }
-    const int *indices(const std::size_t k) const
+    int *
+    indices(const std::size_t k)
     {
       return index_data_.data() + k * indices_per_point_;
     }
-    double       *values(const std::size_t k) { return value_data_.data() + k * values_per_point_; }
-    const double *values(const std::size_t k) const
+    const int *
+    indices(const std::size_t k) const
+    {
+      return index_data_.data() + k * indices_per_point_;
+    }
+    double *
+    values(const std::size_t k)
+    {
+      return value_data_.data() + k * values_per_point_;
+    }
+    const double *
+    values(const std::size_t k) const
     {
       return value_data_.data() + k * values_per_point_;
     }
 
   private:
-    void grow(); // doubles the room, keeping the contents
+    void
+    grow(); // doubles the room, keeping the contents
 
     int                        indices_per_point_ = 0, values_per_point_ = 0;
     std::size_t                size_ = 0; // the arrays hold room for more: they never shrink
@@ -70,14 +104,32 @@ namespace graindamp
   class PlateLoads
   {
   public:
-    void clear();
+    void
+    clear();
     // A load at point k of `at` (located by this plate).
-    void add(const LocatedPoints &at, std::size_t k, double force_N, LoadSource source);
+    void
+    add(const LocatedPoints &at, std::size_t k, double force_N, LoadSource source);
 
-    std::size_t          size() const { return force_.size(); }
-    const LocatedPoints &where() const { return where_; }
-    double               force_N(const std::size_t k) const { return force_[k]; }
-    LoadSource           source(const std::size_t k) const { return source_[k]; }
+    std::size_t
+    size() const
+    {
+      return force_.size();
+    }
+    const LocatedPoints &
+    where() const
+    {
+      return where_;
+    }
+    double
+    force_N(const std::size_t k) const
+    {
+      return force_[k];
+    }
+    LoadSource
+    source(const std::size_t k) const
+    {
+      return source_[k];
+    }
 
   private:
     LocatedPoints           where_;

@@ -4,33 +4,46 @@
 
 namespace graindamp
 {
-  double PlateDescription::flexural_rigidity_N_m() const
+  double
+  PlateDescription::flexural_rigidity_N_m() const
   {
     return youngs_modulus_Pa * std::pow(thickness_m, 3) /
            (12.0 * (1.0 - poissons_ratio * poissons_ratio));
   }
 
-  void PlateDescription::declare_parameters(const ParameterSection &s)
+  void
+  PlateDescription::declare_parameters(const ParameterSection &s)
   {
     s.declare("Length x", "0.5", ValueSpec::positive("m", 100), "Plate side along x.");
     s.declare("Length y", "0.5", ValueSpec::positive("m", 100), "Plate side along y.");
     s.declare("Thickness", "0.01", ValueSpec::positive("m", 1), "Plate thickness h.");
     s.declare("Young's modulus", "4.97e9", ValueSpec::positive("Pa"), "Plate Young's modulus E.");
     s.declare("Density", "1150", ValueSpec::positive("kg/m^3"), "Plate density rho.");
-    s.declare("Poisson's ratio", "0.388", ValueSpec::real(-1, 0.5, "", true, true),
+    s.declare("Poisson's ratio",
+              "0.388",
+              ValueSpec::real(-1, 0.5, "", true, true),
               "Plate Poisson's ratio nu.");
-    s.declare("Mass damping", "0", ValueSpec::non_negative("1/s"),
+    s.declare("Mass damping",
+              "0",
+              ValueSpec::non_negative("1/s"),
               "Mass-proportional loss mu of the paper's Eq. (1): rho h mu dw/dt.");
-    s.declare("Stiffness damping", "0", ValueSpec::non_negative("s", 1),
+    s.declare("Stiffness damping",
+              "0",
+              ValueSpec::non_negative("s", 1),
               "Stiffness-proportional loss xi of the paper's Eq. (1): xi D d/dt del^4 w, on the "
               "bending stiffness alone (the corner springs have their own dashpots).");
-    s.declare("Corner spring stiffness", "0", ValueSpec::non_negative("N/m"),
+    s.declare("Corner spring stiffness",
+              "0",
+              ValueSpec::non_negative("N/m"),
               "Vertical spring under each of the four corners; 0 = free corners.");
-    s.declare("Corner spring damping", "0", ValueSpec::non_negative("N s/m"),
+    s.declare("Corner spring damping",
+              "0",
+              ValueSpec::non_negative("N s/m"),
               "Vertical dashpot beside each corner spring.");
   }
 
-  PlateDescription PlateDescription::parse_parameters(const ParameterSection &s)
+  PlateDescription
+  PlateDescription::parse_parameters(const ParameterSection &s)
   {
     PlateDescription p;
     p.length_x_m           = s.get_double("Length x");

@@ -4,25 +4,28 @@
 
 namespace graindamp
 {
-  void declare_backend_parameters(const ParameterSection &backend)
+  void
+  declare_backend_parameters(const ParameterSection &backend)
   {
     const auto &registry = PlateRegistry::instance();
-    backend.declare("Type", "fdtd", ValueSpec::selection(registry.names()),
+    backend.declare("Type",
+                    "fdtd",
+                    ValueSpec::selection(registry.names()),
                     "Plate backend: " + registry.documentation() + ".");
     for (const auto &[name, entry] : registry.entries())
       if (!entry.subsection.empty())
         entry.declare(backend.subsection(entry.subsection));
   }
 
-  std::unique_ptr<PlateModel> create_plate(const ParameterSection &backend,
-                                           const PlateDescription &plate)
+  std::unique_ptr<PlateModel>
+  create_plate(const ParameterSection &backend, const PlateDescription &plate)
   {
-    const auto &entry =
-      PlateRegistry::instance().find(backend.get("Type"), backend.path("Type"));
+    const auto &entry = PlateRegistry::instance().find(backend.get("Type"), backend.path("Type"));
     return entry.create(backend.subsection(entry.subsection), plate);
   }
 
-  std::vector<std::string> deforming_backends()
+  std::vector<std::string>
+  deforming_backends()
   {
     ParameterSet parameters;
     declare_backend_parameters(parameters.section("Backend"));
@@ -34,24 +37,28 @@ namespace graindamp
     return names;
   }
 
-  void PlateModel::surface_at(const std::vector<SurfacePoint> &points,
-                              std::vector<SurfaceState>       &states) const
+  void
+  PlateModel::surface_at(const std::vector<SurfacePoint> &points,
+                         std::vector<SurfaceState>       &states) const
   {
     LocatedPoints located;
     locate(points, located);
     surface(located, 0.0, states);
   }
 
-  void PlateModel::response_at(const std::vector<SurfacePoint> &points,
-                               std::vector<ResponseSample>     &samples) const
+  void
+  PlateModel::response_at(const std::vector<SurfacePoint> &points,
+                          std::vector<ResponseSample>     &samples) const
   {
     LocatedPoints located;
     locate(points, located);
     response(located, samples);
   }
 
-  PlateLoads PlateModel::loads_at(const std::vector<SurfacePoint> &points,
-                                  const std::vector<double> &forces, const LoadSource source) const
+  PlateLoads
+  PlateModel::loads_at(const std::vector<SurfacePoint> &points,
+                       const std::vector<double>       &forces,
+                       const LoadSource                 source) const
   {
     LocatedPoints located;
     locate(points, located);

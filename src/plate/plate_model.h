@@ -70,12 +70,16 @@ namespace graindamp
   struct PlateEnergies
   {
     double kinetic_J = 0, strain_J = 0;
-    double dissipated_J = 0;    // by mu, xi and the corner dashpots (and settling damping)
-    double contact_work_J = 0;  // done on the plate by the contact loads
-    double hammer_work_J = 0;   // done on the plate by the hammer
-    double supplied_J = 0;      // done by a prescribed motion (a shaker floor) on what
-                                // touches it: input of the coupled system
-    double stored_J() const { return kinetic_J + strain_J; }
+    double dissipated_J   = 0; // by mu, xi and the corner dashpots (and settling damping)
+    double contact_work_J = 0; // done on the plate by the contact loads
+    double hammer_work_J  = 0; // done on the plate by the hammer
+    double supplied_J     = 0; // done by a prescribed motion (a shaker floor) on what
+                               // touches it: input of the coupled system
+    double
+    stored_J() const
+    {
+      return kinetic_J + strain_J;
+    }
   };
 
   // The plate's vertical momentum (N s) and the impulse its supports gave it since
@@ -91,9 +95,9 @@ namespace graindamp
   struct TimeStepNeeds
   {
     static constexpr double none = std::numeric_limits<double>::infinity();
-    double      stable_s    = none; // largest stable step; infinite if unconditionally stable
-    double      preferred_s = none; // the step it prefers for accuracy; infinite if none
-    std::string preferred_reason;   // why (for summary.json)
+    double      stable_s         = none; // largest stable step; infinite if unconditionally stable
+    double      preferred_s      = none; // the step it prefers for accuracy; infinite if none
+    std::string preferred_reason;        // why (for summary.json)
     // True if the plate may advance with its own step, an integer multiple of the DEM's
     // (the coupler then subcycles the DEM inside each plate step).
     bool subcycles = false;
@@ -103,8 +107,8 @@ namespace graindamp
   struct RunPhase
   {
     std::string name;
-    double      start_time_s = 0;
-    long        plate_steps  = 0;
+    double      start_time_s           = 0;
+    long        plate_steps            = 0;
     double      extra_mass_damping_1_s = 0; // added to mu during this phase
   };
 
@@ -120,86 +124,126 @@ namespace graindamp
     PlateModel() = default;
     // A plate is never copied by accident: several hold pointers into themselves.
     PlateModel(const PlateModel &) = delete;
-    PlateModel &operator=(const PlateModel &) = delete;
-    virtual ~PlateModel() = default;
+    PlateModel &
+    operator=(const PlateModel &) = delete;
+    virtual ~PlateModel()         = default;
 
-    virtual std::string name() const = 0;
+    virtual std::string
+    name() const = 0;
     // False for a surface that no force moves (the rigid floor): the driver then applies
     // no excitation and computes no accelerance.
-    virtual bool deforms() const { return true; }
+    virtual bool
+    deforms() const
+    {
+      return true;
+    }
 
-    virtual TimeStepNeeds time_step_needs(double frequency_band_Hz) const = 0;
+    virtual TimeStepNeeds
+    time_step_needs(double frequency_band_Hz) const = 0;
     // Fixes the step (refused above the stable step) and puts the plate at rest at
     // plan.phases.front().start_time_s, with its energy accounts at zero.
-    virtual void prepare(const RunPlan &plan) = 0;
-    virtual void enter_phase(std::size_t phase) = 0;
-    virtual double time_step() const = 0;
+    virtual void
+    prepare(const RunPlan &plan) = 0;
+    virtual void
+    enter_phase(std::size_t phase) = 0;
+    virtual double
+    time_step() const = 0;
 
     // Locates `points` (replacing the contents of `located`).
-    virtual void locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const = 0;
-    virtual void surface(const LocatedPoints &located, double lead_s,
-                         std::vector<SurfaceState> &states) const = 0;
+    virtual void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const = 0;
+    virtual void
+    surface(const LocatedPoints       &located,
+            double                     lead_s,
+            std::vector<SurfaceState> &states) const = 0;
     // Lowest and highest top-surface height now at the points of the box (bounds suffice);
     // {+inf, -inf} if the box misses the plate.
-    virtual std::pair<double, double> surface_height_range(const SurfaceBox &box) const = 0;
-    virtual void advance(const PlateLoads &loads) = 0;
-    virtual void response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const = 0;
+    virtual std::pair<double, double>
+    surface_height_range(const SurfaceBox &box) const = 0;
+    virtual void
+    advance(const PlateLoads &loads) = 0;
+    virtual void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const = 0;
 
     // Puts the plate at rest in its static equilibrium K w = f under `loads` (K with the
     // corner springs); refused (std::invalid_argument) where K is singular (free corners).
-    virtual void solve_static(const PlateLoads &loads) = 0;
+    virtual void
+    solve_static(const PlateLoads &loads) = 0;
 
-    virtual PlateEnergies energies() const = 0;
-    virtual PlateMomentum momentum() const = 0;
-    virtual void          reset_energy_accounts() = 0;
+    virtual PlateEnergies
+    energies() const = 0;
+    virtual PlateMomentum
+    momentum() const = 0;
+    virtual void
+    reset_energy_accounts() = 0;
 
     // Peak speed of a prescribed motion of the surface (a shaker floor); 0 if none.
-    virtual double prescribed_speed_m_s() const { return 0; }
+    virtual double
+    prescribed_speed_m_s() const
+    {
+      return 0;
+    }
 
     // The balance error a coupled run on this backend closes to (its coupling defect
     // counted), as measured on the paper's scene; the contract suite holds it to it.
-    virtual double energy_balance_tolerance() const = 0;
+    virtual double
+    energy_balance_tolerance() const = 0;
 
     // False if the state is no longer finite or bounded (a numerical blow-up).
-    virtual bool state_is_sane() const = 0;
+    virtual bool
+    state_is_sane() const = 0;
     // Test hook: makes the state non-finite, so that the detection of a blow-up can be
     // tested on every backend, unconditionally stable ones too.
-    virtual void make_state_non_finite() = 0;
+    virtual void
+    make_state_non_finite() = 0;
 
     // The whole state (after prepare() with the same plan), bit for bit.
-    virtual void save_state(std::ostream &out) const = 0;
-    virtual void load_state(std::istream &in) = 0;
+    virtual void
+    save_state(std::ostream &out) const = 0;
+    virtual void
+    load_state(std::istream &in) = 0;
 
     // Backend facts for summary.json, written at its top level (grid, modes, ...): keys
     // that name the backend's own quantities, with their units.
-    virtual void describe(JsonWriter &json) const = 0;
+    virtual void
+    describe(JsonWriter &json) const = 0;
 
     // Convenience for a few points (tests, sensors): locate, then read.
-    void surface_at(const std::vector<SurfacePoint> &points, std::vector<SurfaceState> &states) const;
-    void response_at(const std::vector<SurfacePoint> &points, std::vector<ResponseSample> &samples) const;
+    void
+    surface_at(const std::vector<SurfacePoint> &points, std::vector<SurfaceState> &states) const;
+    void
+    response_at(const std::vector<SurfacePoint> &points,
+                std::vector<ResponseSample>     &samples) const;
     // Loads at points located by this plate.
-    PlateLoads loads_at(const std::vector<SurfacePoint> &points, const std::vector<double> &forces_N,
-                        LoadSource source = LoadSource::contact) const;
+    PlateLoads
+    loads_at(const std::vector<SurfacePoint> &points,
+             const std::vector<double>       &forces_N,
+             LoadSource                       source = LoadSource::contact) const;
   };
 
   // Plate backends register here by name; each is built from its own subsection of
   // `Backend` and the scene's plate.
   using PlateRegistry = PluginRegistry<PlateModel, const PlateDescription &>;
 
-  void declare_backend_parameters(const ParameterSection &backend_section);
-  std::unique_ptr<PlateModel> create_plate(const ParameterSection &backend_section,
-                                           const PlateDescription &plate);
+  void
+  declare_backend_parameters(const ParameterSection &backend_section);
+  std::unique_ptr<PlateModel>
+  create_plate(const ParameterSection &backend_section, const PlateDescription &plate);
   // The names of the registered backends whose surface deforms (the contract suite's list).
-  std::vector<std::string> deforming_backends();
+  std::vector<std::string>
+  deforming_backends();
 } // namespace graindamp
 
 // One line at the bottom of a backend's file:
 //   GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD", "the paper's finite-difference plate")
-#define GRAINDAMP_REGISTER_PLATE(Class, name, subsection, description)                   \
-  namespace                                                                               \
-  {                                                                                       \
-    const bool Class##_registered = ::graindamp::PlateRegistry::instance().add(           \
-      {name, subsection, description, &Class::declare_parameters,                         \
-       [](const ::graindamp::ParameterSection &p, const ::graindamp::PlateDescription &d) \
+#define GRAINDAMP_REGISTER_PLATE(Class, name, subsection, description)                            \
+  namespace                                                                                       \
+  {                                                                                               \
+    const bool Class##_registered = ::graindamp::PlateRegistry::instance().add(                   \
+      {name,                                                                                      \
+       subsection,                                                                                \
+       description,                                                                               \
+       &Class::declare_parameters,                                                                \
+       [](const ::graindamp::ParameterSection &p, const ::graindamp::PlateDescription &d)         \
          -> std::unique_ptr<::graindamp::PlateModel> { return std::make_unique<Class>(p, d); }}); \
   }

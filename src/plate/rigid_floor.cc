@@ -14,15 +14,22 @@ namespace graindamp
     , omega_rad_s_(2 * M_PI * own.get_double("Motion frequency"))
   {}
 
-  void RigidFloor::declare_parameters(const ParameterSection &own)
+  void
+  RigidFloor::declare_parameters(const ParameterSection &own)
   {
-    own.declare("Motion amplitude", "0", ValueSpec::non_negative("m", 1),
-                "Amplitude A of the floor's vertical motion A sin(2 pi f t) from t = 0; 0 = immovable.");
-    own.declare("Motion frequency", "0", ValueSpec::non_negative("Hz", 1e6),
+    own.declare(
+      "Motion amplitude",
+      "0",
+      ValueSpec::non_negative("m", 1),
+      "Amplitude A of the floor's vertical motion A sin(2 pi f t) from t = 0; 0 = immovable.");
+    own.declare("Motion frequency",
+                "0",
+                ValueSpec::non_negative("Hz", 1e6),
                 "Frequency f of the floor's vertical motion.");
   }
 
-  TimeStepNeeds RigidFloor::time_step_needs(const double) const
+  TimeStepNeeds
+  RigidFloor::time_step_needs(const double) const
   {
     // Unconditionally stable; a moving floor resolves its own motion with 50 steps a period
     // (its supplied work is summed with the velocity at the start of each step).
@@ -36,23 +43,27 @@ namespace graindamp
     return needs;
   }
 
-  void RigidFloor::prepare(const RunPlan &plan)
+  void
+  RigidFloor::prepare(const RunPlan &plan)
   {
     dt_     = plan.time_step_s;
     time_s_ = plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s;
     reset_energy_accounts();
   }
 
-  ResponseSample RigidFloor::motion(const double t) const
+  ResponseSample
+  RigidFloor::motion(const double t) const
   {
     if (t < 0 || amplitude_m_ == 0)
       return {0, 0, 0};
     const double s = std::sin(omega_rad_s_ * t), c = std::cos(omega_rad_s_ * t);
-    return {amplitude_m_ * s, amplitude_m_ * omega_rad_s_ * c,
+    return {amplitude_m_ * s,
+            amplitude_m_ * omega_rad_s_ * c,
             -amplitude_m_ * omega_rad_s_ * omega_rad_s_ * s};
   }
 
-  void RigidFloor::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
+  void
+  RigidFloor::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
     // Nothing to find: a point is on the floor or not.
     located.reset(0, 0);
@@ -60,8 +71,10 @@ namespace graindamp
       located.append(p, plate_.contains(p.x_m, p.y_m));
   }
 
-  void RigidFloor::surface(const LocatedPoints &located, const double lead_s,
-                           std::vector<SurfaceState> &states) const
+  void
+  RigidFloor::surface(const LocatedPoints       &located,
+                      const double               lead_s,
+                      std::vector<SurfaceState> &states) const
   {
     const ResponseSample m   = motion(time_s_ + lead_s);
     const double         top = 0.5 * plate_.thickness_m + m.displacement_m;
@@ -71,7 +84,8 @@ namespace graindamp
       states[k] = {located.on_plate(k) ? top : off, m.velocity_m_s, 0, 0};
   }
 
-  std::pair<double, double> RigidFloor::surface_height_range(const SurfaceBox &) const
+  std::pair<double, double>
+  RigidFloor::surface_height_range(const SurfaceBox &) const
   {
     // Over the whole floor step (the DEM substeps read it at t_n + s).
     const double top = 0.5 * plate_.thickness_m;
@@ -80,7 +94,8 @@ namespace graindamp
     return {top - amplitude_m_, top + amplitude_m_};
   }
 
-  void RigidFloor::advance(const PlateLoads &loads)
+  void
+  RigidFloor::advance(const PlateLoads &loads)
   {
     // What pushes on the floor with force F receives -F v from it.
     const double v = motion(time_s_).velocity_m_s;
@@ -95,12 +110,14 @@ namespace graindamp
     time_s_ += dt_;
   }
 
-  void RigidFloor::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
+  void
+  RigidFloor::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
   {
     samples.assign(located.size(), motion(time_s_ - dt_));
   }
 
-  PlateEnergies RigidFloor::energies() const
+  PlateEnergies
+  RigidFloor::energies() const
   {
     PlateEnergies e;
     e.supplied_J     = supplied_J_;
@@ -108,31 +125,44 @@ namespace graindamp
     return e;
   }
 
-  void RigidFloor::reset_energy_accounts() { supplied_J_ = contact_work_J_ = load_impulse_N_s_ = 0; }
+  void
+  RigidFloor::reset_energy_accounts()
+  {
+    supplied_J_ = contact_work_J_ = load_impulse_N_s_ = 0;
+  }
 
-  void RigidFloor::make_state_non_finite() { time_s_ = std::numeric_limits<double>::quiet_NaN(); }
+  void
+  RigidFloor::make_state_non_finite()
+  {
+    time_s_ = std::numeric_limits<double>::quiet_NaN();
+  }
 
-  void RigidFloor::save_state(std::ostream &out) const
+  void
+  RigidFloor::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "rigid");
     for (const double v : {dt_, time_s_, supplied_J_, contact_work_J_, load_impulse_N_s_})
       binary::write(out, v);
   }
 
-  void RigidFloor::load_state(std::istream &in)
+  void
+  RigidFloor::load_state(std::istream &in)
   {
     binary::expect_tag(in, "rigid");
     for (double *v : {&dt_, &time_s_, &supplied_J_, &contact_work_J_, &load_impulse_N_s_})
       *v = binary::read<double>(in);
   }
 
-  void RigidFloor::describe(JsonWriter &json) const
+  void
+  RigidFloor::describe(JsonWriter &json) const
   {
     json.field("motion_amplitude_m", amplitude_m_);
     json.field("motion_frequency_Hz", omega_rad_s_ / (2 * M_PI));
   }
 
-  GRAINDAMP_REGISTER_PLATE(RigidFloor, "rigid", "Rigid",
+  GRAINDAMP_REGISTER_PLATE(RigidFloor,
+                           "rigid",
+                           "Rigid",
                            "an immovable floor, or one shaken vertically (Motion amplitude, "
                            "Motion frequency)")
 } // namespace graindamp

@@ -19,36 +19,84 @@ namespace graindamp
   {
   public:
     RigidFloor(const ParameterSection &own, const PlateDescription &plate);
-    static void declare_parameters(const ParameterSection &own);
+    static void
+    declare_parameters(const ParameterSection &own);
 
-    std::string   name() const override { return "rigid"; }
-    bool          deforms() const override { return false; }
-    TimeStepNeeds time_step_needs(double frequency_band_Hz) const override;
-    void          prepare(const RunPlan &plan) override;
-    void          enter_phase(std::size_t) override {} // nothing to damp: the motion is prescribed
-    double        time_step() const override { return dt_; }
-    void locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
-    void surface(const LocatedPoints &located, double lead_s,
-                 std::vector<SurfaceState> &states) const override;
-    std::pair<double, double> surface_height_range(const SurfaceBox &box) const override;
-    void advance(const PlateLoads &loads) override;
-    void response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
+    std::string
+    name() const override
+    {
+      return "rigid";
+    }
+    bool
+    deforms() const override
+    {
+      return false;
+    }
+    TimeStepNeeds
+    time_step_needs(double frequency_band_Hz) const override;
+    void
+    prepare(const RunPlan &plan) override;
+    void
+    enter_phase(std::size_t) override
+    {} // nothing to damp: the motion is prescribed
+    double
+    time_step() const override
+    {
+      return dt_;
+    }
+    void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
+    void
+    surface(const LocatedPoints       &located,
+            double                     lead_s,
+            std::vector<SurfaceState> &states) const override;
+    std::pair<double, double>
+    surface_height_range(const SurfaceBox &box) const override;
+    void
+    advance(const PlateLoads &loads) override;
+    void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
     // The floor does not deflect: its static state is its rest position.
-    void          solve_static(const PlateLoads &) override {}
-    PlateEnergies energies() const override;
+    void
+    solve_static(const PlateLoads &) override
+    {}
+    PlateEnergies
+    energies() const override;
     // Immovable in momentum: its support takes every load's impulse.
-    PlateMomentum momentum() const override { return {0.0, -load_impulse_N_s_}; }
-    void          reset_energy_accounts() override;
-    double        prescribed_speed_m_s() const override { return amplitude_m_ * omega_rad_s_; }
-    double        energy_balance_tolerance() const override { return 1e-4; }
-    bool          state_is_sane() const override { return std::isfinite(time_s_); }
-    void          make_state_non_finite() override;
-    void          save_state(std::ostream &out) const override;
-    void          load_state(std::istream &in) override;
-    void          describe(JsonWriter &json) const override;
+    PlateMomentum
+    momentum() const override
+    {
+      return {0.0, -load_impulse_N_s_};
+    }
+    void
+    reset_energy_accounts() override;
+    double
+    prescribed_speed_m_s() const override
+    {
+      return amplitude_m_ * omega_rad_s_;
+    }
+    double
+    energy_balance_tolerance() const override
+    {
+      return 1e-4;
+    }
+    bool
+    state_is_sane() const override
+    {
+      return std::isfinite(time_s_);
+    }
+    void
+    make_state_non_finite() override;
+    void
+    save_state(std::ostream &out) const override;
+    void
+    load_state(std::istream &in) override;
+    void
+    describe(JsonWriter &json) const override;
 
     // Displacement, velocity and acceleration of the floor at time t.
-    ResponseSample motion(double t) const;
+    ResponseSample
+    motion(double t) const;
 
   private:
     PlateDescription plate_;

@@ -19,10 +19,10 @@ namespace graindamp
   struct ContactPairProperties
   {
     ContactPairType pair_type;
-    double effective_modulus_Pa;       // E* = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2)
-    double effective_shear_modulus_Pa; // G* = 1/((2-nu1)/G1 + (2-nu2)/G2)
-    double effective_radius_m;         // R* = R1 R2/(R1+R2); R on a flat
-    double effective_mass_kg;          // m* = m1 m2/(m1+m2); m against a wall or plate
+    double          effective_modulus_Pa;       // E* = 1/((1-nu1^2)/E1 + (1-nu2^2)/E2)
+    double          effective_shear_modulus_Pa; // G* = 1/((2-nu1)/G1 + (2-nu2)/G2)
+    double          effective_radius_m;         // R* = R1 R2/(R1+R2); R on a flat
+    double          effective_mass_kg;          // m* = m1 m2/(m1+m2); m against a wall or plate
   };
 
   // Per-contact data. Inputs: unit normal n (pointing from the partner into the first
@@ -46,10 +46,16 @@ namespace graindamp
     double elastic_energy_J = 0; // stored in the contacts after the update
     double max_overlap_m    = 0;
 
-    void clear() { size = 0; }
+    void
+    clear()
+    {
+      size = 0;
+    }
     // Makes room for one more contact and returns its index.
-    std::size_t push();
+    std::size_t
+    push();
     // Sets the size to n (contents of new entries undefined until written).
-    void resize(std::size_t n);
+    void
+    resize(std::size_t n);
   };
 } // namespace graindamp

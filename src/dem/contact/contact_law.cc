@@ -7,19 +7,38 @@
 
 namespace graindamp
 {
-  void ContactBatch::resize(const std::size_t n)
+  void
+  ContactBatch::resize(const std::size_t n)
   {
     if (n > nx.size())
       {
         const std::size_t capacity = std::max<std::size_t>({64, n, 2 * nx.size()});
-        for (auto *array : {&nx, &ny, &nz, &overlap, &vx, &vy, &vz, &hx, &hy, &hz, &he, &he_before,
-                            &fx, &fy, &fz, &f_elastic, &root_overlap, &damping, &f_normal})
+        for (auto *array : {&nx,
+                            &ny,
+                            &nz,
+                            &overlap,
+                            &vx,
+                            &vy,
+                            &vz,
+                            &hx,
+                            &hy,
+                            &hz,
+                            &he,
+                            &he_before,
+                            &fx,
+                            &fy,
+                            &fz,
+                            &f_elastic,
+                            &root_overlap,
+                            &damping,
+                            &f_normal})
           array->resize(capacity);
       }
     size = n;
   }
 
-  std::size_t ContactBatch::push()
+  std::size_t
+  ContactBatch::push()
   {
     resize(size + 1);
     return size - 1;
@@ -28,8 +47,11 @@ namespace graindamp
   namespace
   {
     template <class Registry>
-    auto create(const std::string &name, const std::string &parameter, const ContactModel &model,
-                const ContactPairProperties &pair)
+    auto
+    create(const std::string           &name,
+           const std::string           &parameter,
+           const ContactModel          &model,
+           const ContactPairProperties &pair)
     {
       return Registry::instance().find(name, parameter).create(model, pair);
     }
@@ -39,22 +61,25 @@ namespace graindamp
     : pair_(pair)
     , normal_(create<NormalForceRegistry>(m.normal_force, "Particles/Normal force", m, pair))
     , damping_(create<NormalDampingRegistry>(m.normal_damping, "Particles/Normal damping", m, pair))
-    , tangential_(create<TangentialForceRegistry>(m.tangential_force, "Particles/Tangential force", m, pair))
+    , tangential_(
+        create<TangentialForceRegistry>(m.tangential_force, "Particles/Tangential force", m, pair))
   {
     const std::string needed = damping_->requires_normal_force();
     if (!needed.empty() && needed != m.normal_force)
-      throw InputError("Particles/Normal damping", m.normal_damping,
-                       "a damping defined for Particles/Normal force = " + m.normal_force +
-                         " (" + m.normal_damping + " is defined for " + needed + ")");
+      throw InputError("Particles/Normal damping",
+                       m.normal_damping,
+                       "a damping defined for Particles/Normal force = " + m.normal_force + " (" +
+                         m.normal_damping + " is defined for " + needed + ")");
   }
 
-  void ContactLaw::compute(ContactBatch &b, const double dt) const
+  void
+  ContactLaw::compute(ContactBatch &b, const double dt) const
   {
     double stored = normal_->compute(b);
     damping_->compute(b);
 
     // The normal force: elastic part and dashpot along n; the contact cannot pull.
-    const std::size_t n = b.size;
+    const std::size_t n               = b.size;
     const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
                                    *const __restrict nz = b.nz.data();
     const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
@@ -62,7 +87,7 @@ namespace graindamp
     const double *const __restrict fe = b.f_elastic.data(), *const __restrict c = b.damping.data(),
                                    *const __restrict overlap = b.overlap.data();
     double *const __restrict fn = b.f_normal.data(), *const __restrict fx = b.fx.data(),
-                  *const __restrict fy = b.fy.data(), *const __restrict fz = b.fz.data();
+                             *const __restrict fy = b.fy.data(), *const __restrict fz = b.fz.data();
     double max_overlap = 0;
 #pragma omp simd reduction(max : max_overlap)
     for (std::size_t i = 0; i < n; ++i)
@@ -78,7 +103,8 @@ namespace graindamp
     b.max_overlap_m    = max_overlap;
   }
 
-  double ContactLaw::contact_time(const double v) const
+  double
+  ContactLaw::contact_time(const double v) const
   {
     return normal_->contact_time(v);
   }
@@ -88,7 +114,8 @@ namespace graindamp
   // at speed v is its largest overlap: there the normal mode has the normal stiffness and
   // mass m*, the tangential mode the tangential stiffness and mass 2/7 m* (the contact
   // point of a sphere that also rolls), both with the normal dashpot. The smaller limit.
-  double ContactLaw::stable_time_step(const double v) const
+  double
+  ContactLaw::stable_time_step(const double v) const
   {
     const double m       = pair_.effective_mass_kg;
     const double delta   = normal_->peak_overlap(v);

@@ -26,15 +26,26 @@ namespace graindamp
     ContactLaw(const ContactModel &model, const ContactPairProperties &pair);
 
     // Forces and history for every contact of the batch over a step dt.
-    void compute(ContactBatch &batch, double dt) const;
+    void
+    compute(ContactBatch &batch, double dt) const;
     // Duration of an elastic binary impact at normal speed v (s).
-    double contact_time(double impact_speed_m_s) const;
+    double
+    contact_time(double impact_speed_m_s) const;
     // Largest stable explicit step for an impact at speed v (s).
-    double stable_time_step(double impact_speed_m_s) const;
+    double
+    stable_time_step(double impact_speed_m_s) const;
     // The damping coefficient in use (after any restitution conversion), and the
     // restitution of a binary impact that it gives.
-    double damping_coefficient() const { return damping_->damping_coefficient(); }
-    double restitution() const { return damping_->restitution(); }
+    double
+    damping_coefficient() const
+    {
+      return damping_->damping_coefficient();
+    }
+    double
+    restitution() const
+    {
+      return damping_->restitution();
+    }
 
   private:
     ContactPairProperties            pair_;

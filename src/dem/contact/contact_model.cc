@@ -9,11 +9,16 @@ namespace graindamp
   {
     // The parameter choosing a part of `registry`, and the subsection of every registered part.
     template <class Registry>
-    void declare_family(const ParameterSection &particles, const std::string &parameter,
-                        const std::string &default_name, const std::string &what)
+    void
+    declare_family(const ParameterSection &particles,
+                   const std::string      &parameter,
+                   const std::string      &default_name,
+                   const std::string      &what)
     {
       const auto &registry = Registry::instance();
-      particles.declare(parameter, default_name, ValueSpec::selection(registry.names()),
+      particles.declare(parameter,
+                        default_name,
+                        ValueSpec::selection(registry.names()),
                         what + ": " + registry.documentation() + ".");
       for (const auto &[name, entry] : registry.entries())
         if (!entry.subsection.empty())
@@ -22,8 +27,10 @@ namespace graindamp
 
     // The chosen name of a family, and the coefficients of the chosen part.
     template <class Registry>
-    std::string parse_family(const ParameterSection &particles, const std::string &parameter,
-                             std::map<std::type_index, std::any> &coefficients)
+    std::string
+    parse_family(const ParameterSection              &particles,
+                 const std::string                   &parameter,
+                 std::map<std::type_index, std::any> &coefficients)
     {
       const std::string name  = particles.get(parameter);
       const auto       &entry = Registry::instance().find(name, particles.path(parameter));
@@ -36,24 +43,33 @@ namespace graindamp
     }
   } // namespace
 
-  void ContactModel::declare_parameters(const ParameterSection &particles)
+  void
+  ContactModel::declare_parameters(const ParameterSection &particles)
   {
     const ContactModel defaults;
-    declare_family<NormalForceRegistry>(particles, "Normal force", defaults.normal_force,
+    declare_family<NormalForceRegistry>(particles,
+                                        "Normal force",
+                                        defaults.normal_force,
                                         "Normal contact force");
-    declare_family<NormalDampingRegistry>(particles, "Normal damping", defaults.normal_damping,
+    declare_family<NormalDampingRegistry>(particles,
+                                          "Normal damping",
+                                          defaults.normal_damping,
                                           "Normal dashpot");
-    declare_family<TangentialForceRegistry>(particles, "Tangential force",
-                                            defaults.tangential_force, "Tangential contact force");
+    declare_family<TangentialForceRegistry>(particles,
+                                            "Tangential force",
+                                            defaults.tangential_force,
+                                            "Tangential contact force");
   }
 
-  ContactModel ContactModel::parse_parameters(const ParameterSection &particles)
+  ContactModel
+  ContactModel::parse_parameters(const ParameterSection &particles)
   {
     ContactModel model;
-    auto        &c         = model.coefficients_;
-    model.normal_force     = parse_family<NormalForceRegistry>(particles, "Normal force", c);
-    model.normal_damping   = parse_family<NormalDampingRegistry>(particles, "Normal damping", c);
-    model.tangential_force = parse_family<TangentialForceRegistry>(particles, "Tangential force", c);
+    auto        &c       = model.coefficients_;
+    model.normal_force   = parse_family<NormalForceRegistry>(particles, "Normal force", c);
+    model.normal_damping = parse_family<NormalDampingRegistry>(particles, "Normal damping", c);
+    model.tangential_force =
+      parse_family<TangentialForceRegistry>(particles, "Tangential force", c);
     return model;
   }
 } // namespace graindamp

@@ -45,14 +45,18 @@ namespace graindamp
     // The coefficients of part class Part: as parsed, or Part's defaults if none were
     // parsed or set (a part that is not chosen keeps its values but does not act).
     template <class Part>
-    const typename Part::Coefficients &coefficients() const;
+    const typename Part::Coefficients &
+    coefficients() const;
     template <class Part>
-    typename Part::Coefficients &coefficients();
+    typename Part::Coefficients &
+    coefficients();
 
     // The choosing parameters in `particles`, and every registered part's own subsection.
-    static void declare_parameters(const ParameterSection &particles);
+    static void
+    declare_parameters(const ParameterSection &particles);
     // The chosen names, and the coefficients of the chosen parts from their subsections.
-    static ContactModel parse_parameters(const ParameterSection &particles);
+    static ContactModel
+    parse_parameters(const ParameterSection &particles);
 
   private:
     // Part::Coefficients by its type.
@@ -60,7 +64,8 @@ namespace graindamp
   };
 
   template <class Part>
-  const typename Part::Coefficients &ContactModel::coefficients() const
+  const typename Part::Coefficients &
+  ContactModel::coefficients() const
   {
     using Coefficients = typename Part::Coefficients;
     const auto it      = coefficients_.find(std::type_index(typeid(Coefficients)));
@@ -73,7 +78,8 @@ namespace graindamp
   }
 
   template <class Part>
-  typename Part::Coefficients &ContactModel::coefficients()
+  typename Part::Coefficients &
+  ContactModel::coefficients()
   {
     using Coefficients = typename Part::Coefficients;
     std::any &stored   = coefficients_[std::type_index(typeid(Coefficients))];

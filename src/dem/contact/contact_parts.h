@@ -32,12 +32,16 @@ namespace graindamp
     virtual ~NormalForce() = default;
     // f_elastic and root_overlap of every contact; returns the elastic energy stored (J),
     // the potential whose derivative f_elastic is.
-    virtual double compute(ContactBatch &batch) const = 0;
+    virtual double
+    compute(ContactBatch &batch) const = 0;
     // dF/d(delta) at an overlap (N/m).
-    virtual double stiffness(double overlap_m) const = 0;
+    virtual double
+    stiffness(double overlap_m) const = 0;
     // Largest overlap and duration of an elastic binary impact at normal speed v.
-    virtual double peak_overlap(double impact_speed_m_s) const = 0;
-    virtual double contact_time(double impact_speed_m_s) const = 0;
+    virtual double
+    peak_overlap(double impact_speed_m_s) const = 0;
+    virtual double
+    contact_time(double impact_speed_m_s) const = 0;
   };
 
   // The normal dashpot: F_d = -c(delta) d(delta)/dt.
@@ -46,13 +50,21 @@ namespace graindamp
   public:
     virtual ~NormalDamping() = default;
     // The coefficient c (N s/m) of every contact, into batch.damping.
-    virtual void compute(ContactBatch &batch) const = 0;
-    virtual double coefficient(double overlap_m) const = 0;
+    virtual void
+    compute(ContactBatch &batch) const = 0;
+    virtual double
+    coefficient(double overlap_m) const = 0;
     // The normal force this damping is defined for ("" = any).
-    virtual std::string requires_normal_force() const { return ""; }
+    virtual std::string
+    requires_normal_force() const
+    {
+      return "";
+    }
     // Its dimensionless coefficient alpha, and the restitution of a binary impact with it.
-    virtual double damping_coefficient() const = 0;
-    virtual double restitution() const = 0;
+    virtual double
+    damping_coefficient() const = 0;
+    virtual double
+    restitution() const = 0;
   };
 
   // The tangential force, with its history and the Coulomb limit on batch.f_normal.
@@ -62,16 +74,24 @@ namespace graindamp
     virtual ~TangentialForce() = default;
     // Adds the tangential force to batch.fx, fy, fz and updates the history; returns the
     // elastic energy the tangential springs store (J).
-    virtual double compute(ContactBatch &batch, double dt) const = 0;
+    virtual double
+    compute(ContactBatch &batch, double dt) const = 0;
     // Stiffness of the tangential spring at an overlap (N/m; 0 = no spring).
-    virtual double stiffness(double overlap_m) const = 0;
+    virtual double
+    stiffness(double overlap_m) const = 0;
   };
 
   // The coefficients of a part that has none (and no subsection).
   struct NoCoefficients
   {
-    static void           declare_parameters(const ParameterSection &) {}
-    static NoCoefficients parse_parameters(const ParameterSection &) { return {}; }
+    static void
+    declare_parameters(const ParameterSection &)
+    {}
+    static NoCoefficients
+    parse_parameters(const ParameterSection &)
+    {
+      return {};
+    }
   };
 
   // Each part is built from the ContactModel (its coefficients) and the pair's properties.
@@ -85,15 +105,18 @@ namespace graindamp
 
 // Registers Class in Registry by name; its coefficients live in Particles/<subsection>
 // ("" = none: the part has no parameters).
-#define GRAINDAMP_REGISTER_CONTACT_PART(Registry, Class, name, subsection, description)       \
-  namespace                                                                                   \
-  {                                                                                           \
-    const bool Class##_registered = ::graindamp::Registry::instance().add(                    \
-      {name, subsection, description, &Class::Coefficients::declare_parameters,               \
-       [](const ::graindamp::ParameterSection &own) {                                         \
-         return std::any(Class::Coefficients::parse_parameters(own));                         \
-       },                                                                                     \
+#define GRAINDAMP_REGISTER_CONTACT_PART(Registry, Class, name, subsection, description)          \
+  namespace                                                                                      \
+  {                                                                                              \
+    const bool Class##_registered = ::graindamp::Registry::instance().add(                       \
+      {name,                                                                                     \
+       subsection,                                                                               \
+       description,                                                                              \
+       &Class::Coefficients::declare_parameters,                                                 \
+       [](const ::graindamp::ParameterSection &own) {                                            \
+         return std::any(Class::Coefficients::parse_parameters(own));                            \
+       },                                                                                        \
        [](const ::graindamp::ContactModel &model, const ::graindamp::ContactPairProperties &p) { \
-         return std::make_unique<Class>(model.coefficients<Class>(), p);                      \
-       }});                                                                                   \
+         return std::make_unique<Class>(model.coefficients<Class>(), p);                         \
+       }});                                                                                      \
   }

@@ -13,10 +13,14 @@ namespace graindamp
 
     HertzNormalForce(const Coefficients &, const ContactPairProperties &pair);
 
-    double compute(ContactBatch &batch) const override;
-    double stiffness(double overlap_m) const override;
-    double peak_overlap(double impact_speed_m_s) const override;
-    double contact_time(double impact_speed_m_s) const override;
+    double
+    compute(ContactBatch &batch) const override;
+    double
+    stiffness(double overlap_m) const override;
+    double
+    peak_overlap(double impact_speed_m_s) const override;
+    double
+    contact_time(double impact_speed_m_s) const override;
 
   private:
     ContactPairProperties pair_;

@@ -7,10 +7,13 @@
 
 namespace graindamp
 {
-  void MindlinTangentialForce::Coefficients::declare_parameters(const ParameterSection &own)
+  void
+  MindlinTangentialForce::Coefficients::declare_parameters(const ParameterSection &own)
   {
-    own.declare("Friction coefficient", format_number(Coefficients().friction),
-                ValueSpec::non_negative("", 10), "Coulomb friction coefficient mu of every contact.");
+    own.declare("Friction coefficient",
+                format_number(Coefficients().friction),
+                ValueSpec::non_negative("", 10),
+                "Coulomb friction coefficient mu of every contact.");
   }
 
   MindlinTangentialForce::Coefficients
@@ -28,20 +31,22 @@ namespace graindamp
   {}
 
   // The steps of the header, one contact per iteration, without branches.
-  double MindlinTangentialForce::compute(ContactBatch &b, const double dt) const
+  double
+  MindlinTangentialForce::compute(ContactBatch &b, const double dt) const
   {
-    const std::size_t n = b.size;
+    const std::size_t n               = b.size;
     const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
                                    *const __restrict nz = b.nz.data();
     const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
                                    *const __restrict vz = b.vz.data();
-    const double *const __restrict root = b.root_overlap.data(), *const __restrict c = b.damping.data(),
+    const double *const __restrict root                 = b.root_overlap.data(),
+                                   *const __restrict c  = b.damping.data(),
                                    *const __restrict fn = b.f_normal.data();
     double *const __restrict hx = b.hx.data(), *const __restrict hy = b.hy.data(),
-                  *const __restrict hz = b.hz.data(), *const __restrict he = b.he.data(),
-                  *const __restrict he_before = b.he_before.data();
+                             *const __restrict hz = b.hz.data(), *const __restrict he = b.he.data(),
+                             *const __restrict he_before = b.he_before.data();
     double *const __restrict fx = b.fx.data(), *const __restrict fy = b.fy.data(),
-                  *const __restrict fz = b.fz.data();
+                             *const __restrict fz = b.fz.data();
     const double k_t = k_t_, mu = mu_;
     double       stored = 0;
 #pragma omp simd reduction(+ : stored)
@@ -54,8 +59,8 @@ namespace graindamp
 
         // 1. The history in the current contact plane, at the length that keeps its
         //    energy at the current stiffness: |xi|^2 = 2 E_t / k_t(delta).
-        const double xn   = hx[i] * nx[i] + hy[i] * ny[i] + hz[i] * nz[i];
-        double       px   = hx[i] - xn * nx[i], py = hy[i] - xn * ny[i], pz = hz[i] - xn * nz[i];
+        const double xn = hx[i] * nx[i] + hy[i] * ny[i] + hz[i] * nz[i];
+        double       px = hx[i] - xn * nx[i], py = hy[i] - xn * ny[i], pz = hz[i] - xn * nz[i];
         const double new2 = px * px + py * py + pz * pz;
         const double keep = new2 > 0 ? std::sqrt(2.0 * he[i] / (stiffness * new2)) : 0.0;
         // 2. Stretched by this step's tangential displacement.
@@ -83,12 +88,15 @@ namespace graindamp
     return stored;
   }
 
-  double MindlinTangentialForce::stiffness(const double delta) const
+  double
+  MindlinTangentialForce::stiffness(const double delta) const
   {
     return mu_ > 0 ? k_t_ * std::sqrt(delta) : 0.0;
   }
 
-  GRAINDAMP_REGISTER_CONTACT_PART(TangentialForceRegistry, MindlinTangentialForce, "mindlin",
+  GRAINDAMP_REGISTER_CONTACT_PART(TangentialForceRegistry,
+                                  MindlinTangentialForce,
+                                  "mindlin",
                                   "Mindlin",
                                   "Mindlin spring 8 G* sqrt(R* delta) with history (rescaled to "
                                   "keep its energy when delta changes), the normal dashpot, and "

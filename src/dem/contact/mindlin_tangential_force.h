@@ -55,14 +55,18 @@ namespace graindamp
     {
       double friction = 0.3; // Coulomb mu of every contact
 
-      static void         declare_parameters(const ParameterSection &own);
-      static Coefficients parse_parameters(const ParameterSection &own);
+      static void
+      declare_parameters(const ParameterSection &own);
+      static Coefficients
+      parse_parameters(const ParameterSection &own);
     };
 
     MindlinTangentialForce(const Coefficients &coefficients, const ContactPairProperties &pair);
 
-    double compute(ContactBatch &batch, double dt) const override;
-    double stiffness(double overlap_m) const override;
+    double
+    compute(ContactBatch &batch, double dt) const override;
+    double
+    stiffness(double overlap_m) const override;
 
   private:
     double k_t_; // N/m^{3/2}

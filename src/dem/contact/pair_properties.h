@@ -12,13 +12,14 @@ namespace graindamp
   {
     double youngs_modulus_Pa; // infinity = rigid
     double poissons_ratio;
-    double shear_modulus_Pa;  // infinity = rigid
+    double shear_modulus_Pa; // infinity = rigid
   };
 
   // The contact-pair properties of the particle species against itself and against a
   // boundary of the given material (the pair type says which; the law's parts take their
   // coefficients of that pair type from the species' ContactModel).
-  ContactPairProperties particle_pair_properties(const ParticleParameters &species);
-  ContactPairProperties boundary_pair_properties(const ParticleParameters &species,
-                                                 const BoundaryMaterial   &boundary);
+  ContactPairProperties
+  particle_pair_properties(const ParticleParameters &species);
+  ContactPairProperties
+  boundary_pair_properties(const ParticleParameters &species, const BoundaryMaterial &boundary);
 } // namespace graindamp

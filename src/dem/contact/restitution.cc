@@ -8,7 +8,8 @@ namespace graindamp
   namespace
   {
     // Dimensionless contact force (the right-hand side without its sign).
-    double force(const double s, const double ds, const double alpha)
+    double
+    force(const double s, const double ds, const double alpha)
     {
       if (s <= 0)
         return 0;
@@ -17,14 +18,15 @@ namespace graindamp
     }
   } // namespace
 
-  double hertz_tsuji_restitution(const double alpha)
+  double
+  hertz_tsuji_restitution(const double alpha)
   {
     if (!(alpha >= 0))
       throw std::invalid_argument("hertz_tsuji_restitution: alpha must be >= 0");
     // The elastic contact lasts tau = 3.218; 2e4 RK4 steps per unit resolve the
     // delta^{1/4} start to better than 1e-7 in e.
-    const double h  = 5e-5;
-    double       s  = 0, ds = 1;
+    const double h = 5e-5;
+    double       s = 0, ds = 1;
     for (long step = 0; step < 10000000; ++step)
       {
         const double k1s = ds, k1v = -force(s, ds, alpha);
@@ -41,7 +43,8 @@ namespace graindamp
     throw std::runtime_error("hertz_tsuji_restitution: impact did not end");
   }
 
-  double hertz_tsuji_alpha_for_restitution(const double e)
+  double
+  hertz_tsuji_alpha_for_restitution(const double e)
   {
     if (!(e > 0 && e <= 1))
       throw std::invalid_argument("hertz_tsuji_alpha_for_restitution: need 0 < e <= 1");

@@ -11,7 +11,9 @@
 namespace graindamp
 {
   // Restitution of a binary impact for damping coefficient alpha >= 0.
-  double hertz_tsuji_restitution(double alpha);
+  double
+  hertz_tsuji_restitution(double alpha);
   // The alpha >= 0 for which hertz_tsuji_restitution(alpha) = e, 0 < e <= 1.
-  double hertz_tsuji_alpha_for_restitution(double e);
+  double
+  hertz_tsuji_alpha_for_restitution(double e);
 } // namespace graindamp

@@ -8,22 +8,31 @@
 
 namespace graindamp
 {
-  void TsujiDamping::Coefficients::declare_parameters(const ParameterSection &own)
+  void
+  TsujiDamping::Coefficients::declare_parameters(const ParameterSection &own)
   {
     const Coefficients d;
-    own.declare("Damping coefficient", format_number(d.damping_pp), ValueSpec::non_negative("", 100),
+    own.declare("Damping coefficient",
+                format_number(d.damping_pp),
+                ValueSpec::non_negative("", 100),
                 "Tsuji damping coefficient alpha of particle-particle contacts (Eqs. 6-7).");
-    own.declare("Plate damping coefficient", format_number(d.damping_boundary),
+    own.declare("Plate damping coefficient",
+                format_number(d.damping_boundary),
                 ValueSpec::non_negative("", 100),
                 "Tsuji damping coefficient alpha of particle-plate and particle-wall contacts.");
-    own.declare("Restitution", format_number(d.restitution_pp), ValueSpec::real(0, 1, ""),
+    own.declare("Restitution",
+                format_number(d.restitution_pp),
+                ValueSpec::real(0, 1, ""),
                 "If > 0, replaces Damping coefficient: alpha is derived so that a "
                 "particle-particle impact has this restitution.");
-    own.declare("Plate restitution", format_number(d.restitution_boundary), ValueSpec::real(0, 1, ""),
+    own.declare("Plate restitution",
+                format_number(d.restitution_boundary),
+                ValueSpec::real(0, 1, ""),
                 "If > 0, replaces Plate damping coefficient in the same way.");
   }
 
-  TsujiDamping::Coefficients TsujiDamping::Coefficients::parse_parameters(const ParameterSection &own)
+  TsujiDamping::Coefficients
+  TsujiDamping::Coefficients::parse_parameters(const ParameterSection &own)
   {
     Coefficients c;
     c.damping_pp           = own.get_double("Damping coefficient");
@@ -35,32 +44,38 @@ namespace graindamp
 
   TsujiDamping::TsujiDamping(const Coefficients &coefficients, const ContactPairProperties &pair)
   {
-    const bool   particles   = pair.pair_type == ContactPairType::particle_particle;
-    const double alpha       = particles ? coefficients.damping_pp : coefficients.damping_boundary;
-    const double restitution = particles ? coefficients.restitution_pp : coefficients.restitution_boundary;
-    alpha_       = restitution > 0 ? hertz_tsuji_alpha_for_restitution(restitution) : alpha;
-    restitution_ = restitution > 0 ? restitution : hertz_tsuji_restitution(alpha_);
+    const bool   particles = pair.pair_type == ContactPairType::particle_particle;
+    const double alpha     = particles ? coefficients.damping_pp : coefficients.damping_boundary;
+    const double restitution =
+      particles ? coefficients.restitution_pp : coefficients.restitution_boundary;
+    alpha_           = restitution > 0 ? hertz_tsuji_alpha_for_restitution(restitution) : alpha;
+    restitution_     = restitution > 0 ? restitution : hertz_tsuji_restitution(alpha_);
     const double k_n = 4.0 / 3.0 * pair.effective_modulus_Pa * std::sqrt(pair.effective_radius_m);
     c_               = alpha_ * std::sqrt(pair.effective_mass_kg * k_n);
   }
 
-  void TsujiDamping::compute(ContactBatch &b) const
+  void
+  TsujiDamping::compute(ContactBatch &b) const
   {
-    const std::size_t n = b.size;
+    const std::size_t n                 = b.size;
     const double *const __restrict root = b.root_overlap.data();
-    double *const __restrict       damping = b.damping.data();
-    const double                   c = c_;
+    double *const __restrict damping    = b.damping.data();
+    const double c                      = c_;
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       damping[i] = c * std::sqrt(root[i]); // c delta^{1/4}
   }
 
-  double TsujiDamping::coefficient(const double delta) const
+  double
+  TsujiDamping::coefficient(const double delta) const
   {
     return c_ * std::pow(delta, 0.25);
   }
 
-  GRAINDAMP_REGISTER_CONTACT_PART(NormalDampingRegistry, TsujiDamping, "tsuji", "Tsuji",
+  GRAINDAMP_REGISTER_CONTACT_PART(NormalDampingRegistry,
+                                  TsujiDamping,
+                                  "tsuji",
+                                  "Tsuji",
                                   "Tsuji, F_d = -alpha sqrt(m* k_n) delta^{1/4} d(delta)/dt "
                                   "(coefficients in Particles/Tsuji)")
 } // namespace graindamp

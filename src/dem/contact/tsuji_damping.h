@@ -24,17 +24,33 @@ namespace graindamp
       double damping_pp = 0.912, damping_boundary = 0.799; // alpha (Table 1 lead)
       double restitution_pp = 0, restitution_boundary = 0; // > 0 replaces alpha
 
-      static void         declare_parameters(const ParameterSection &own);
-      static Coefficients parse_parameters(const ParameterSection &own);
+      static void
+      declare_parameters(const ParameterSection &own);
+      static Coefficients
+      parse_parameters(const ParameterSection &own);
     };
 
     TsujiDamping(const Coefficients &coefficients, const ContactPairProperties &pair);
 
-    void        compute(ContactBatch &batch) const override;
-    double      coefficient(double overlap_m) const override;
-    std::string requires_normal_force() const override { return "hertz"; }
-    double      damping_coefficient() const override { return alpha_; }
-    double      restitution() const override { return restitution_; }
+    void
+    compute(ContactBatch &batch) const override;
+    double
+    coefficient(double overlap_m) const override;
+    std::string
+    requires_normal_force() const override
+    {
+      return "hertz";
+    }
+    double
+    damping_coefficient() const override
+    {
+      return alpha_;
+    }
+    double
+    restitution() const override
+    {
+      return restitution_;
+    }
 
   private:
     double alpha_, restitution_;
