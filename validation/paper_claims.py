@@ -5,7 +5,7 @@ Runs graindamp on validation/scenes/paper.prm:
   - with 80 particles at 20, 50, 80, 120 and 200 N (Fig. 6),
 and reports
   1. linearity without particles: the largest relative spread of the accelerance between
-     force levels (20 Hz - 3 kHz);
+     force levels (20 Hz - 1 kHz, the scene's frequency band);
   2. nonlinearity with particles: the same spread;
   3. the (1,1) resonance (the strongest peak between 60 and 150 Hz) with and without
      particles at 100 N: frequency and level;
@@ -55,7 +55,7 @@ def accelerance(folder):
     return a["frequency_Hz"], a["center_mag_m_s2_N"]
 
 
-def spread(curves, low=20.0, high=3000.0):
+def spread(curves, low=20.0, high=1000.0):
     """Largest relative difference between any curve and the first, over [low, high] Hz."""
     f, reference = curves[0]
     worst = 0.0
@@ -155,7 +155,7 @@ def main():
     ax0.set_title("no particles (paper Fig. 5)")
     ax1.set_title("80 particles (paper Fig. 6)")
     for ax in (ax0, ax1):
-        ax.set_xlim(20, 5000)
+        ax.set_xlim(20, max(bare[0][0]))  # to the highest frequency written: the scene's band
         ax.set_xlabel("frequency (Hz)")
         ax.grid(True, which="both", lw=0.3)
         ax.legend()
