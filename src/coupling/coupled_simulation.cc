@@ -95,16 +95,18 @@ namespace graindamp
 
   CoupledSimulation::~CoupledSimulation() = default;
 
-  double
-  CoupledSimulation::kinetic_energy() const
+  CoupledSimulation::EnergyNow
+  CoupledSimulation::energy_now() const
   {
-    return plate_->energies().kinetic_J + (dem_ ? dem_->energies().kinetic_J : 0.0);
-  }
-
-  double
-  CoupledSimulation::stored_energy() const
-  {
-    return plate_->energies().stored_J() + (dem_ ? dem_->energies().stored_J() : 0.0);
+    const PlateEnergies plate = plate_->energies();
+    EnergyNow           now{plate.stored_J(), plate.kinetic_J};
+    if (dem_)
+      {
+        const DemEnergies particles = dem_->energies();
+        now.stored_J += particles.stored_J();
+        now.kinetic_J += particles.kinetic_J;
+      }
+    return now;
   }
 
   void
@@ -168,8 +170,9 @@ namespace graindamp
         dem_->reset_statistics();
         dem_timings_at_start_ = dem_->timings();
       }
-    result.energy.stored_start_J  = stored_energy();
-    result.energy.kinetic_start_J = kinetic_energy();
+    const EnergyNow start         = energy_now();
+    result.energy.stored_start_J  = start.stored_J;
+    result.energy.kinetic_start_J = start.kinetic_J;
   }
 
   void
@@ -206,11 +209,13 @@ namespace graindamp
     double     t     = 0;
     for (long n = 0; n < steps; ++n)
       {
-        t                    = n * dt;
-        const auto out_start = stopwatch::now();
+        t = n * dt;
         if (particle_stride > 0 && n % particle_stride == 0)
-          write_particle_rows(particles, t, dem_->particles());
-        result.timings.output_s += stopwatch::seconds_since(out_start);
+          {
+            const auto out_start = stopwatch::now();
+            write_particle_rows(particles, t, dem_->particles());
+            result.timings.output_s += stopwatch::seconds_since(out_start);
+          }
         const double force = coupler_->advance(t);
         if (n == blow_up_step_)
           plate_->make_state_non_finite();
@@ -273,8 +278,9 @@ namespace graindamp
     energy.excitation_work_J         = plate_energy.hammer_work_J;
     energy.supplied_J                = plate_energy.supplied_J;
     energy.dissipated_plate_J        = plate_energy.dissipated_J;
-    energy.stored_end_J              = stored_energy();
-    energy.kinetic_end_J             = kinetic_energy();
+    const EnergyNow end              = energy_now();
+    energy.stored_end_J              = end.stored_J;
+    energy.kinetic_end_J             = end.kinetic_J;
     energy.coupling_defect_J         = coupler_->coupling_defect_J();
     const RunTimings output          = result.timings;
     result.timings                   = coupler_->timings();

@@ -72,13 +72,6 @@ namespace graindamp
       return excitation_status_;
     }
 
-    // Test hook: the plate's state is made non-finite after this many plate steps of the
-    // run (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
-    void
-    set_blow_up_step_for_testing(long step)
-    {
-      blow_up_step_ = step;
-    }
 
   private:
     RunPlan
@@ -95,11 +88,14 @@ namespace graindamp
     finish(RunResult &result);
     void
     check_sanity(double t) const;
-    // Kinetic and stored energy of plate and particles now (J).
-    double
-    kinetic_energy() const;
-    double
-    stored_energy() const;
+    // The stored and the kinetic energy of plate and particles now (J), each model's
+    // energies computed once.
+    struct EnergyNow
+    {
+      double stored_J, kinetic_J;
+    };
+    EnergyNow
+    energy_now() const;
     RunFacts
     facts() const;
 
@@ -114,6 +110,8 @@ namespace graindamp
     DemTimings                  dem_timings_at_start_;
     bool                        excitation_applied_ = true;
     std::string                 excitation_status_;
-    long                        blow_up_step_ = -1;
+    // Test hook: the plate's state is made non-finite after this many plate steps of the run
+    // (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
+    long blow_up_step_ = -1;
   };
 } // namespace graindamp

@@ -145,7 +145,9 @@ namespace graindamp
       return table_impulse_.back();
     // The whole segments before t (cumulative trapezoids), then the part of t's segment.
     const std::size_t k = std::upper_bound(table_t_.begin(), table_t_.end(), t) - table_t_.begin();
-    return table_impulse_[k - 1] + 0.5 * (table_f_[k - 1] + force_N(t)) * (t - table_t_[k - 1]);
+    const double      s = (t - table_t_[k - 1]) / (table_t_[k] - table_t_[k - 1]);
+    const double      f = (1 - s) * table_f_[k - 1] + s * table_f_[k]; // force_N(t), found here
+    return table_impulse_[k - 1] + 0.5 * (table_f_[k - 1] + f) * (t - table_t_[k - 1]);
   }
 
   double

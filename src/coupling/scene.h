@@ -70,7 +70,7 @@ namespace graindamp
     // ("" = the defaults).
     static std::shared_ptr<ParameterSet>
     read_parameters(const std::string &scene_file, const std::vector<std::string> &overrides);
-    // The value of the frequency band's Output/Maximum frequency (0 = the band).
+    // The highest frequency of the outputs: Output/Maximum frequency, or the band if it is 0.
     double
     maximum_output_frequency_Hz() const
     {
