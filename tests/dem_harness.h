@@ -35,9 +35,9 @@ namespace graindamp::testing
       : dt(dt_s)
     {
       RigidFloor::declare_parameters(ps.section("Rigid"));
-      floor              = std::make_unique<RigidFloor>(ps.section("Rigid"), plate);
-      const double     E = plate.youngs_modulus_Pa, nu = plate.poissons_ratio;
-      BoundaryMaterial plate_material{E, nu, E / (2 * (1 + nu))};
+      floor = std::make_unique<RigidFloor>(ps.section("Rigid"), plate);
+      const BoundaryMaterial plate_material =
+        BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio);
       dem = std::make_unique<DemModel>(
         species, boundary ? *boundary : plate_material, container, gravity, positions);
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});

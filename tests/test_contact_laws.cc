@@ -56,7 +56,7 @@ namespace
     const double             E = 4.97e9, nu = 0.388; // the plate's polycarbonate
     return type == ContactPairType::particle_particle ?
              particle_pair_properties(lead) :
-             boundary_pair_properties(lead, {E, nu, E / (2 * (1 + nu))});
+             boundary_pair_properties(lead, BoundaryMaterial::isotropic(E, nu));
   }
 
   std::string

@@ -188,14 +188,16 @@ TEST_P(PlateContract, Impulse)
 {
   // No gravity: a sphere falls on the plate at 1 m/s and bounces off; the corner springs,
   // dashpots and the plate's mass damping act (their impulse is counted).
-  const Scene  s = scene({"Particles/Count=1",
-                          "Excitation/Shape=none",
-                          "Simulation/Gravity=0",
-                          "Plate/Corner spring stiffness=1e4",
-                          "Container/Height=0"});
-  const double E = s.plate.youngs_modulus_Pa, nu = s.plate.poissons_ratio;
-  DemModel     dem(
-    s.particles, {E, nu, E / (2 * (1 + nu))}, s.container, 0.0, {{0.2, 0.3, 0.005 + 0.004 + 1e-5}});
+  const Scene s = scene({"Particles/Count=1",
+                         "Excitation/Shape=none",
+                         "Simulation/Gravity=0",
+                         "Plate/Corner spring stiffness=1e4",
+                         "Container/Height=0"});
+  DemModel    dem(s.particles,
+               BoundaryMaterial::isotropic(s.plate.youngs_modulus_Pa, s.plate.poissons_ratio),
+               s.container,
+               0.0,
+               {{0.2, 0.3, 0.005 + 0.004 + 1e-5}});
   dem.particles().vz[0]      = -1.0;
   auto                 p     = plate(s);
   const TimeStepChoice c     = choose_time_step(s, &dem, *p);

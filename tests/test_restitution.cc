@@ -32,8 +32,8 @@ namespace
   double
   scene_step(const ParticleParameters &s, const PlateDescription &plate)
   {
-    const double           E = plate.youngs_modulus_Pa, nu = plate.poissons_ratio;
-    const BoundaryMaterial b{E, nu, E / (2 * (1 + nu))};
+    const BoundaryMaterial b =
+      BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio);
     return std::min(ContactLaw({}, particle_pair_properties(s)).contact_time(5.0),
                     ContactLaw({}, boundary_pair_properties(s, b)).contact_time(5.0)) /
            steps_per_contact_time;

@@ -31,10 +31,9 @@ namespace
       : scene(Scene::load(bed, {"Particles/Count=300"}))
       , dt(scene.simulation.time_step_s)
     {
-      const double E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
       dem = std::make_unique<DemModel>(
         scene.particles,
-        BoundaryMaterial{E, nu, E / (2 * (1 + nu))},
+        BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio),
         scene.container,
         scene.simulation.gravity_m_s2,
         arrange_particles(scene.particles, scene.plate, scene.container, ""));

@@ -97,10 +97,9 @@ TEST(StaticPack, SlowSettledBedDoesNotCreep)
   const double settled_J = 1e-21;
   ParameterSet parameters;
   RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
-  RigidFloor   floor(parameters.section("Rigid"), bed.plate);
-  const double E = bed.plate.youngs_modulus_Pa, nu = bed.plate.poissons_ratio;
-  DemModel     dem(bed.species,
-               {E, nu, E / (2 * (1 + nu))},
+  RigidFloor floor(parameters.section("Rigid"), bed.plate);
+  DemModel   dem(bed.species,
+               BoundaryMaterial::isotropic(bed.plate.youngs_modulus_Pa, bed.plate.poissons_ratio),
                bed.box,
                9.81,
                arrange_particles(bed.species, bed.plate, bed.box, ""));

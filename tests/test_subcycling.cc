@@ -199,11 +199,14 @@ namespace
                                        "Plate/Corner spring stiffness=2e4",
                                        "Container/Height=0",
                                        "Particles/Tsuji/Damping coefficient=0.3"});
-    const double      E = s.plate.youngs_modulus_Pa, nu = s.plate.poissons_ratio;
     std::vector<Vec3> positions;
     for (int k = 0; k < 10; ++k)
       positions.push_back({0.1 + 0.03 * k, 0.2 + 0.01 * k, 0.009 + 1e-4 * (k + 1)});
-    DemModel dem(s.particles, {E, nu, E / (2 * (1 + nu))}, s.container, 0.0, positions);
+    DemModel dem(s.particles,
+                 BoundaryMaterial::isotropic(s.plate.youngs_modulus_Pa, s.plate.poissons_ratio),
+                 s.container,
+                 0.0,
+                 positions);
     for (auto &v : dem.particles().vz)
       v = -1.0;
     auto         plate = create_plate(s.parameters->section("Backend"), s.plate);

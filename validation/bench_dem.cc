@@ -83,13 +83,13 @@ main(int argc, char **argv)
   const double      dt    = scene.simulation.time_step_s;
 
   // 2. Settle on the motionless floor, with the scene's settling damping.
-  const double E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
-  DemModel     dem(scene.particles,
-               {E, nu, E / (2 * (1 + nu))},
+  DemModel dem(scene.particles,
+               BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa,
+                                           scene.plate.poissons_ratio),
                scene.container,
                scene.simulation.gravity_m_s2,
                arrange_particles(scene.particles, scene.plate, scene.container, scene.folder));
-  auto         shaker = create_plate(scene.parameters->section("Backend"), scene.plate);
+  auto     shaker = create_plate(scene.parameters->section("Backend"), scene.plate);
   dem.set_settling_damping(scene.simulation.settling_damping_1_s);
   run(dem, *shaker, dt, -settle, static_cast<long>(settle / dt));
   dem.set_settling_damping(0);

@@ -41,8 +41,8 @@ namespace graindamp
         return nullptr;
       const std::vector<Vec3> positions =
         arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
-      const double     E = scene.plate.youngs_modulus_Pa, nu = scene.plate.poissons_ratio;
-      BoundaryMaterial boundary{E, nu, E / (2 * (1 + nu))};
+      const BoundaryMaterial boundary =
+        BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio);
       return std::make_unique<DemModel>(
         scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, positions);
     }

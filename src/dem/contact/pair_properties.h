@@ -13,6 +13,13 @@ namespace graindamp
     double youngs_modulus_Pa; // infinity = rigid
     double poissons_ratio;
     double shear_modulus_Pa; // infinity = rigid
+
+    // An isotropic material: G = E / (2 (1 + nu)).
+    static BoundaryMaterial
+    isotropic(const double youngs_modulus_Pa, const double poissons_ratio)
+    {
+      return {youngs_modulus_Pa, poissons_ratio, youngs_modulus_Pa / (2 * (1 + poissons_ratio))};
+    }
   };
 
   // The contact-pair properties of the particle species against itself and against a
