@@ -2,11 +2,10 @@
 // its contact histories, boundary histories, energy accounts) and the rigid floor. A run
 // continued from a loaded state is bit-identical to the run that saved it. (Every plate
 // backend's round trip is in the contract suite, tests/test_plate_contract.cc.)
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/scene.h"
-#include "src/dem/contact/pair_properties.h"
 #include "src/dem/dem.h"
-#include "src/dem/particle_arrangement.h"
 
 #include <gtest/gtest.h>
 
@@ -31,12 +30,7 @@ namespace
       : scene(Scene::load(bed, {"Particles/Count=300"}))
       , dt(scene.simulation.time_step_s)
     {
-      dem = std::make_unique<DemModel>(
-        scene.particles,
-        BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio),
-        scene.container,
-        scene.simulation.gravity_m_s2,
-        arrange_particles(scene.particles, scene.plate, scene.container, ""));
+      dem   = create_particles(scene);
       floor = create_plate(scene.parameters->section("Backend"), scene.plate);
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
       coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);

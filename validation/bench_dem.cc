@@ -7,11 +7,10 @@
 // median, and the time split (neighbour search, contacts, integration).
 //
 //   build/validation/bench_dem [--repeat 5] [--steps 20000] [--settle 0.5] [--set "A/B=v"]...
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/scene.h"
-#include "src/dem/contact/pair_properties.h"
 #include "src/dem/dem.h"
-#include "src/dem/particle_arrangement.h"
 
 #include <algorithm>
 #include <chrono>
@@ -83,12 +82,7 @@ main(int argc, char **argv)
   const double      dt    = scene.simulation.time_step_s;
 
   // 2. Settle on the motionless floor, with the scene's settling damping.
-  DemModel dem(scene.particles,
-               BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa,
-                                           scene.plate.poissons_ratio),
-               scene.container,
-               scene.simulation.gravity_m_s2,
-               arrange_particles(scene.particles, scene.plate, scene.container, scene.folder));
+  DemModel dem    = *create_particles(scene);
   auto     shaker = create_plate(scene.parameters->section("Backend"), scene.plate);
   dem.set_settling_damping(scene.simulation.settling_damping_1_s);
   run(dem, *shaker, dt, -settle, static_cast<long>(settle / dt));

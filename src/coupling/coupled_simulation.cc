@@ -31,22 +31,22 @@ namespace graindamp
     {
       return static_cast<long>(std::ceil(duration / dt - 1e-9));
     }
-
-    std::unique_ptr<DemModel>
-    make_particles(const Scene &scene)
-    {
-      const bool from_file =
-        scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
-      if (scene.particles.count == 0 && !from_file)
-        return nullptr;
-      const std::vector<Vec3> positions =
-        arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
-      const BoundaryMaterial boundary =
-        BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio);
-      return std::make_unique<DemModel>(
-        scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, positions);
-    }
   } // namespace
+
+  std::unique_ptr<DemModel>
+  create_particles(const Scene &scene)
+  {
+    const bool from_file =
+      scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
+    if (scene.particles.count == 0 && !from_file)
+      return nullptr;
+    const std::vector<Vec3> positions =
+      arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
+    const BoundaryMaterial boundary =
+      BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio);
+    return std::make_unique<DemModel>(
+      scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, positions);
+  }
 
   double
   EnergyBalance::balance_error() const
@@ -69,7 +69,7 @@ namespace graindamp
   CoupledSimulation::CoupledSimulation(const Scene &scene)
     : scene_(scene)
     , plate_(create_plate(scene.parameters->section("Backend"), scene.plate))
-    , dem_(make_particles(scene))
+    , dem_(create_particles(scene))
   {
     step_               = choose_time_step(scene, dem_.get(), *plate_);
     excitation_applied_ = scene.excitation.active() && plate_->deforms();

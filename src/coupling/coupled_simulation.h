@@ -26,6 +26,11 @@
 
 namespace graindamp
 {
+  // The scene's particles, arranged, against the plate's material; null without particles
+  // (no DEM at all).
+  std::unique_ptr<DemModel>
+  create_particles(const Scene &scene);
+
   class CoupledSimulation
   {
   public:
