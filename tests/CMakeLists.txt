@@ -1,10 +1,14 @@
 # GoogleTest unit and integration tests, registered with ctest.
 include(GoogleTest)
 
+# The one test main: GoogleTest inside the process's MPI session.
+add_library(graindamp_test_main OBJECT test_main.cc)
+target_link_libraries(graindamp_test_main PUBLIC graindamp_flags GTest::gtest)
+
 function(graindamp_test name)
   add_executable(${name} ${name}.cc)
   graindamp_link(${name})
-  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main)
+  target_link_libraries(${name} PRIVATE GTest::gtest graindamp_test_main)
   target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>")
   add_dependencies(${name} graindamp)
   # Labels: a test whose name starts with "Slow" is `slow` (a long run: a coupled scene, a

@@ -6,9 +6,11 @@
 // Exit status: 0 success, 2 input not accepted, 3 numerical blow-up (partial results
 // are written), 1 anything else.
 #include "src/app/cli.h"
+#include "src/base/mpi_session.h"
 
 int
 main(int argc, char **argv)
 {
+  const graindamp::MpiSession mpi(argc, argv);
   return graindamp::run_command_line(argc, argv);
 }
