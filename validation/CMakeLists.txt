@@ -16,3 +16,4 @@ add_custom_target(paper-claims
   DEPENDS graindamp
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   USES_TERMINAL)
+add_subdirectory(ritz)
