@@ -46,3 +46,10 @@ if(GRAINDAMP_CLANG_FORMAT)
            WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
   set_tests_properties(Style.ClangFormat PROPERTIES LABELS fast)
 endif()
+
+# The Rayleigh-Ritz reference (validation/ritz) on its own: it links none of the project's
+# core, since it is the independent method the plate backends are checked against.
+add_executable(test_ritz_reference test_ritz_reference.cc)
+target_link_libraries(test_ritz_reference PRIVATE graindamp_ritz graindamp_flags GTest::gtest
+                      GTest::gtest_main)
+gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS fast)
