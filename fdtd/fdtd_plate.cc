@@ -79,7 +79,9 @@ namespace graindamp
     }
   } // namespace
 
-  FdtdPlate::FdtdPlate(const ParameterSection &own, const PlateDescription &plate)
+  FdtdPlate::FdtdPlate(const ParameterSection &own,
+                       const PlateDescription &plate,
+                       const ModellingNeeds &)
     : FdtdPlate(plate, feasible_spacing(own, plate))
   {}
 

@@ -81,7 +81,7 @@ namespace graindamp
   class FdtdPlate : public PlateModel
   {
   public:
-    FdtdPlate(const ParameterSection &own, const PlateDescription &plate);
+    FdtdPlate(const ParameterSection &own, const PlateDescription &plate, const ModellingNeeds &);
     FdtdPlate(const FdtdPlate &) = delete; // previous_, current_, ... point into itself
     // Directly from a grid resolution (tests, benchmarks).
     FdtdPlate(const PlateDescription &plate, double grid_spacing_m);

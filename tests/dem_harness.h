@@ -35,7 +35,7 @@ namespace graindamp::testing
       : dt(dt_s)
     {
       RigidFloor::declare_parameters(ps.section("Rigid"));
-      floor = std::make_unique<RigidFloor>(ps.section("Rigid"), plate);
+      floor = std::make_unique<RigidFloor>(ps.section("Rigid"), plate, ModellingNeeds());
       const BoundaryMaterial plate_material =
         BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio);
       dem = std::make_unique<DemModel>(

@@ -57,7 +57,7 @@ namespace
     std::unique_ptr<PlateModel>
     plate(const Scene &s) const
     {
-      return create_plate(s.parameters->section("Backend"), s.plate);
+      return s.make_plate();
     }
 
     // A plate at rest, prepared for `steps` steps of its own automatic step.
@@ -400,7 +400,7 @@ TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
       "\" --set Particles/Count=0 --set \"Simulation/End time=0.01\" --set Output/Plots=false "
       "--output " +
       folder.string(),
-    "GRAINDAMP_TEST_BLOW_UP_AT_STEP=2000");
+    "GRAINDAMP_TEST_BLOW_UP_AT_STEP=400");
   EXPECT_EQ(outcome.status, 3) << outcome.output;
   EXPECT_NE(outcome.output.find("blow-up"), std::string::npos) << outcome.output;
   const std::string summary = graindamp::testing::read_text((folder / "summary.json").string());

@@ -31,7 +31,7 @@ namespace
       , dt(scene.simulation.time_step_s)
     {
       dem   = create_particles(scene);
-      floor = create_plate(scene.parameters->section("Backend"), scene.plate);
+      floor = scene.make_plate();
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
       coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);
     }

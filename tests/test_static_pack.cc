@@ -97,7 +97,7 @@ TEST(StaticPack, SlowSettledBedDoesNotCreep)
   const double settled_J = 1e-21;
   ParameterSet parameters;
   RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
-  RigidFloor floor(parameters.section("Rigid"), bed.plate);
+  RigidFloor floor(parameters.section("Rigid"), bed.plate, ModellingNeeds());
   DemModel   dem(bed.species,
                BoundaryMaterial::isotropic(bed.plate.youngs_modulus_Pa, bed.plate.poissons_ratio),
                bed.box,

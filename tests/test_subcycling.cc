@@ -34,7 +34,7 @@ namespace
   class PistonPlate : public PlateModel
   {
   public:
-    PistonPlate(const ParameterSection &, const PlateDescription &plate)
+    PistonPlate(const ParameterSection &, const PlateDescription &plate, const ModellingNeeds &)
       : plate_(plate)
       , mass_(plate.mass_kg())
       , stiffness_(4 * plate.corner_stiffness_N_m)
@@ -209,7 +209,7 @@ namespace
                  positions);
     for (auto &v : dem.particles().vz)
       v = -1.0;
-    auto         plate = create_plate(s.parameters->section("Backend"), s.plate);
+    auto         plate = s.make_plate();
     const double dt    = choose_time_step(s, &dem, *plate).time_step_s;
     plate->prepare({substeps * dt, {{"run", 0.0, 0, 0.0}}});
     Coupler coupler(*plate, &dem, nullptr, dt, substeps);

@@ -83,7 +83,7 @@ main(int argc, char **argv)
 
   // 2. Settle on the motionless floor, with the scene's settling damping.
   DemModel dem    = *create_particles(scene);
-  auto     shaker = create_plate(scene.parameters->section("Backend"), scene.plate);
+  auto     shaker = scene.make_plate();
   dem.set_settling_damping(scene.simulation.settling_damping_1_s);
   run(dem, *shaker, dt, -settle, static_cast<long>(settle / dt));
   dem.set_settling_damping(0);
@@ -98,7 +98,7 @@ main(int argc, char **argv)
   for (int r = 0; r < repeat; ++r)
     {
       DemModel copy  = dem;
-      auto     floor = create_plate(scene.parameters->section("Backend"), scene.plate);
+      auto     floor = scene.make_plate();
       last           = run(copy, *floor, dt, 0.0, steps);
       rates.push_back(copy.particles().size() * steps / last.seconds);
       std::printf("repetition %d: %.4g particle-steps/s (%.3f s, %.0f contacts/step)\n",

@@ -68,7 +68,7 @@ namespace graindamp
 
   CoupledSimulation::CoupledSimulation(const Scene &scene)
     : scene_(scene)
-    , plate_(create_plate(scene.parameters->section("Backend"), scene.plate))
+    , plate_(scene.make_plate())
     , dem_(create_particles(scene))
   {
     step_               = choose_time_step(scene, dem_.get(), *plate_);

@@ -96,6 +96,12 @@ namespace graindamp
     return p;
   }
 
+  std::unique_ptr<PlateModel>
+  Scene::make_plate() const
+  {
+    return create_plate(parameters->section("Backend"), plate, {simulation.frequency_band_Hz});
+  }
+
   void
   Scene::declare_parameters(ParameterSet &parameters)
   {

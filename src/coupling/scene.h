@@ -78,6 +78,10 @@ namespace graindamp
                                                simulation.frequency_band_Hz;
     }
 
+    // The scene's plate on its chosen backend (Backend/Type), discretised for its band.
+    std::unique_ptr<PlateModel>
+    make_plate() const;
+
     // Declares every parameter of every section (backends included) in `parameters`.
     static void
     declare_parameters(ParameterSet &parameters);

@@ -33,13 +33,22 @@ namespace graindamp
         }
     }
 
-    // The plate's own limit: 0.9 of its stable step, its preferred step, the band.
+    // The plate's own limit: 0.9 of its stable step, its preferred step, the band, and
+    // for a subcycling plate with particles the contacts' resolution.
     double
     plate_limit(const TimeStepChoice &c, std::string &limited_by)
     {
       const double stable = plate_step_fraction * c.plate_stable_step_s;
-      double       limit  = c.band_step_s;
-      limited_by          = "band";
+      if (c.plate_preferred_is_explicit)
+        {
+          limited_by = c.plate_preferred_reason;
+          return std::min(stable, c.plate_preferred_step_s);
+        }
+      double limit = c.band_step_s;
+      limited_by   = "band";
+      if (c.contact_step_s < limit)
+        limit      = c.contact_step_s,
+        limited_by = "contact resolution: t_c / " + format_display(plate_steps_per_contact_time);
       if (c.plate_preferred_step_s < limit)
         limit      = c.plate_preferred_step_s,
         limited_by = "plate accuracy: " + c.plate_preferred_reason;
@@ -89,14 +98,17 @@ namespace graindamp
   choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
   {
     TimeStepChoice      c;
-    const TimeStepNeeds needs = plate.time_step_needs(scene.simulation.frequency_band_Hz);
-    c.plate_stable_step_s     = needs.stable_s;
-    c.plate_preferred_step_s  = needs.preferred_s;
-    c.plate_preferred_reason  = needs.preferred_reason;
-    c.band_step_s             = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
+    const TimeStepNeeds needs     = plate.time_step_needs(scene.simulation.frequency_band_Hz);
+    c.plate_stable_step_s         = needs.stable_s;
+    c.plate_preferred_step_s      = needs.preferred_s;
+    c.plate_preferred_reason      = needs.preferred_reason;
+    c.plate_preferred_is_explicit = needs.preferred_is_explicit;
+    c.band_step_s    = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
     c.contact_time_s = c.dem_stable_step_s = infinity;
     if (dem)
       contact_limits(scene, *dem, plate, c);
+    c.contact_step_s =
+      needs.subcycles && dem ? c.contact_time_s / plate_steps_per_contact_time : infinity;
     const double limit = plate_limit(c, c.plate_limited_by);
 
     const double user = scene.simulation.time_step_s;

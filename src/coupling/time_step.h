@@ -38,6 +38,14 @@ namespace graindamp
   constexpr double plate_step_fraction = 0.9;
   // The plate step resolves a period of the band with at least this many steps.
   constexpr double steps_per_band_period = 10;
+  // With particles, a subcycling plate's step resolves the shortest contact with at least
+  // this many steps: the surface the DEM sees inside a plate step is extrapolated, and the
+  // coupling's error grows with the step. Measured on the paper's scene on `fem` (50 ms
+  // after settling; coupling defect and balance error relative to the input) at 1, 2, 4, 8
+  // and 19 DEM steps per plate step (t_c / 100 to t_c / 5): defect 2.5e-4, 1.6e-4, -2.6e-4,
+  // -2.1e-3, -2.9e-2; balance error 1e-5, 7e-5, 3.7e-4, 1.7e-3, 1.3e-2. 25 keeps both
+  // below 1e-3.
+  constexpr double plate_steps_per_contact_time = 25;
 
   struct TimeStepChoice
   {
@@ -50,9 +58,11 @@ namespace graindamp
     double      plate_stable_step_s    = 0;
     double      plate_preferred_step_s = 0;
     std::string plate_preferred_reason;
-    double      band_step_s = 0;  // 1 / (steps_per_band_period band)
-    std::string limited_by;       // what set dt: "user", "contact", "plate stability", ...
-    std::string plate_limited_by; // what set the plate step
+    bool        plate_preferred_is_explicit = false;
+    double      band_step_s                 = 0; // 1 / (steps_per_band_period band)
+    double      contact_step_s = 0; // t_c / plate_steps_per_contact_time (a subcycling plate)
+    std::string limited_by;         // what set dt: "user", "contact", "plate stability", ...
+    std::string plate_limited_by;   // what set the plate step
   };
 
   double

@@ -149,6 +149,8 @@ namespace graindamp
       json.field("plate_stable_step_s", c.plate_stable_step_s);
       json.field("plate_preferred_step_s", c.plate_preferred_step_s);
       json.field("band_step_s", c.band_step_s);
+      if (std::isfinite(c.contact_step_s))
+        json.field("contact_resolution_step_s", c.contact_step_s);
       json.end_object();
     }
 

@@ -18,10 +18,12 @@ namespace graindamp
   }
 
   std::unique_ptr<PlateModel>
-  create_plate(const ParameterSection &backend, const PlateDescription &plate)
+  create_plate(const ParameterSection &backend,
+               const PlateDescription &plate,
+               const ModellingNeeds   &needs)
   {
     const auto &entry = PlateRegistry::instance().find(backend.get("Type"), backend.path("Type"));
-    return entry.create(backend.subsection(entry.subsection), plate);
+    return entry.create(backend.subsection(entry.subsection), plate, needs);
   }
 
   std::vector<std::string>
@@ -32,7 +34,8 @@ namespace graindamp
     const ParameterSection   backend = parameters.section("Backend");
     std::vector<std::string> names;
     for (const auto &[name, entry] : PlateRegistry::instance().entries())
-      if (entry.create(backend.subsection(entry.subsection), PlateDescription())->deforms())
+      if (entry.create(backend.subsection(entry.subsection), PlateDescription(), ModellingNeeds())
+            ->deforms())
         names.push_back(name);
     return names;
   }

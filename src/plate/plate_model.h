@@ -98,6 +98,9 @@ namespace graindamp
     double      stable_s         = none; // largest stable step; infinite if unconditionally stable
     double      preferred_s      = none; // the step it prefers for accuracy; infinite if none
     std::string preferred_reason;        // why (for summary.json)
+    // True if the preferred step is the user's own choice (a backend parameter): it then
+    // replaces the band's and the contacts' limits, not only the stable step's.
+    bool preferred_is_explicit = false;
     // True if the plate may advance with its own step, an integer multiple of the DEM's
     // (the coupler then subcycles the DEM inside each plate step).
     bool subcycles = false;
@@ -110,6 +113,13 @@ namespace graindamp
     double      start_time_s           = 0;
     long        plate_steps            = 0;
     double      extra_mass_damping_1_s = 0; // added to mu during this phase
+  };
+
+  // What the scene asks of a plate's discretisation: the band it must resolve (its
+  // resolution and mode count follow from it where a backend chooses them itself).
+  struct ModellingNeeds
+  {
+    double frequency_band_Hz = 5000;
   };
 
   struct RunPlan
@@ -222,13 +232,16 @@ namespace graindamp
   };
 
   // Plate backends register here by name; each is built from its own subsection of
-  // `Backend` and the scene's plate.
-  using PlateRegistry = PluginRegistry<PlateModel, const PlateDescription &>;
+  // `Backend`, the scene's plate and what the scene needs of it.
+  using PlateRegistry =
+    PluginRegistry<PlateModel, const PlateDescription &, const ModellingNeeds &>;
 
   void
   declare_backend_parameters(const ParameterSection &backend_section);
   std::unique_ptr<PlateModel>
-  create_plate(const ParameterSection &backend_section, const PlateDescription &plate);
+  create_plate(const ParameterSection &backend_section,
+               const PlateDescription &plate,
+               const ModellingNeeds   &needs);
   // The names of the registered backends whose surface deforms (the contract suite's list).
   std::vector<std::string>
   deforming_backends();
@@ -236,14 +249,17 @@ namespace graindamp
 
 // One line at the bottom of a backend's file:
 //   GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD", "the paper's finite-difference plate")
-#define GRAINDAMP_REGISTER_PLATE(Class, name, subsection, description)                            \
-  namespace                                                                                       \
-  {                                                                                               \
-    const bool Class##_registered = ::graindamp::PlateRegistry::instance().add(                   \
-      {name,                                                                                      \
-       subsection,                                                                                \
-       description,                                                                               \
-       &Class::declare_parameters,                                                                \
-       [](const ::graindamp::ParameterSection &p, const ::graindamp::PlateDescription &d)         \
-         -> std::unique_ptr<::graindamp::PlateModel> { return std::make_unique<Class>(p, d); }}); \
+#define GRAINDAMP_REGISTER_PLATE(Class, name, subsection, description)                        \
+  namespace                                                                                   \
+  {                                                                                           \
+    const bool Class##_registered = ::graindamp::PlateRegistry::instance().add(               \
+      {name,                                                                                  \
+       subsection,                                                                            \
+       description,                                                                           \
+       &Class::declare_parameters,                                                            \
+       [](const ::graindamp::ParameterSection &p,                                             \
+          const ::graindamp::PlateDescription &d,                                             \
+          const ::graindamp::ModellingNeeds   &n) -> std::unique_ptr<::graindamp::PlateModel> { \
+         return std::make_unique<Class>(p, d, n);                                             \
+       }});                                                                                   \
   }

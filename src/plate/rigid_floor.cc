@@ -8,7 +8,9 @@
 
 namespace graindamp
 {
-  RigidFloor::RigidFloor(const ParameterSection &own, const PlateDescription &plate)
+  RigidFloor::RigidFloor(const ParameterSection &own,
+                         const PlateDescription &plate,
+                         const ModellingNeeds &)
     : plate_(plate)
     , amplitude_m_(own.get_double("Motion amplitude"))
     , omega_rad_s_(2 * M_PI * own.get_double("Motion frequency"))

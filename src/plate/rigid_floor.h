@@ -18,7 +18,7 @@ namespace graindamp
   class RigidFloor : public PlateModel
   {
   public:
-    RigidFloor(const ParameterSection &own, const PlateDescription &plate);
+    RigidFloor(const ParameterSection &own, const PlateDescription &plate, const ModellingNeeds &);
     static void
     declare_parameters(const ParameterSection &own);
 

@@ -1,0 +1,499 @@
+#include "fem/fem_plate.h"
+
+#include "src/base/binary_io.h"
+#include "src/base/errors.h"
+#include "src/base/text.h"
+#include "src/io/json_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace graindamp
+{
+  namespace
+  {
+    // The automatic resolution: cells per bending wavelength at the band's top frequency,
+    // for the first modes of the band to be within 0.1 % of the converged values
+    // (measured on the paper's plate, see the README), by degree 2, 3, 4.
+    constexpr double cells_per_wavelength[] = {0, 0, 9.0, 5.0, 3.5};
+    constexpr int    fewest_cells           = 4;
+    // The automatic plate step: omega_band dt at which Newmark's period error,
+    // (omega dt)^2 / 12, is 0.05 % at the band's top.
+    constexpr double automatic_period_error = 5e-4;
+
+    int
+    cells_along(const double length_m, const double cell_size_m)
+    {
+      return std::max(fewest_cells, static_cast<int>(std::lround(length_m / cell_size_m)));
+    }
+
+    C0ipResolution
+    parse_resolution(const ParameterSection &own,
+                     const PlateDescription &plate,
+                     const ModellingNeeds   &needs)
+    {
+      const int      degree = static_cast<int>(own.get_integer("Degree"));
+      C0ipResolution r  = FemPlate::automatic_resolution(plate, needs.frequency_band_Hz, degree);
+      r.penalty_factor  = own.get_double("Penalty factor");
+      const double size = own.get_double("Cell size");
+      if (size > 0)
+        {
+          r.cells_x = cells_along(plate.length_x_m, size);
+          r.cells_y = cells_along(plate.length_y_m, size);
+        }
+      // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
+      const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
+      if (dofs > 2e6)
+        throw InputError(own.path("Cell size"),
+                         format_display(size),
+                         "a cell size that gives at most 2e6 dofs (this one gives " +
+                           format_display(dofs) + ")");
+      return r;
+    }
+  } // namespace
+
+  void
+  FemPlate::declare_parameters(const ParameterSection &own)
+  {
+    own.declare("Degree",
+                "3",
+                ValueSpec::integer(2, 4),
+                "Polynomial degree p of the FE_Q(p) elements (2 to 4). The eigenvalues converge "
+                "as h^(2(p-1)).");
+    own.declare("Cell size",
+                "0",
+                ValueSpec::non_negative("m", 1),
+                "Side of the square cells of the uniform mesh (adjusted to divide each side "
+                "evenly; at least 4 cells per side). 0 = automatic: the cells per bending "
+                "wavelength at Simulation/Frequency band that put the band's modes within "
+                "0.1 % of the converged ones (9, 5 and 3.5 for degree 2, 3, 4).");
+    own.declare("Penalty factor",
+                "1",
+                ValueSpec::positive("", 1e6),
+                "c in the interior penalty gamma = c p (p + 1) D / h_e on the jump of the "
+                "normal slope across cell faces, as in deal.II's step-47. The stiffness turns "
+                "indefinite below c = 0.25 to 0.4 (measured for p = 2 to 4; refused), so 1 "
+                "leaves a margin of 2.5 or more; a larger c stiffens the plate slightly.");
+    own.declare("Time step",
+                "0",
+                ValueSpec::non_negative("s", 1),
+                "The plate's own step (rounded down to a multiple of the DEM step, which "
+                "subcycles inside it). 0 = automatic: Newmark's period error (omega dt)^2/12 "
+                "at Simulation/Frequency band is 0.05 %.");
+  }
+
+  C0ipResolution
+  FemPlate::automatic_resolution(const PlateDescription &plate,
+                                 const double            frequency_band_Hz,
+                                 const int               degree)
+  {
+    // Bending wavelength 2 pi / k at omega, k^4 = omega^2 rho h / D.
+    const double omega = 2 * M_PI * frequency_band_Hz;
+    const double k =
+      std::pow(omega * omega * plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m(), 0.25);
+    const double   cell = 2 * M_PI / k / cells_per_wavelength[degree];
+    C0ipResolution r;
+    r.degree  = degree;
+    r.cells_x = cells_along(plate.length_x_m, cell);
+    r.cells_y = cells_along(plate.length_y_m, cell);
+    return r;
+  }
+
+  double
+  FemPlate::automatic_time_step(const double frequency_band_Hz)
+  {
+    return std::sqrt(12 * automatic_period_error) / (2 * M_PI * frequency_band_Hz);
+  }
+
+  FemPlate::FemPlate(const ParameterSection &own,
+                     const PlateDescription &plate,
+                     const ModellingNeeds   &needs)
+    : FemPlate(plate, parse_resolution(own, plate, needs), own.get_double("Time step"))
+  {}
+
+  FemPlate::FemPlate(const PlateDescription &plate,
+                     const C0ipResolution   &resolution,
+                     const double            time_step_s)
+    : plate_(plate)
+    , c0ip_(plate, resolution)
+    , basis_(c0ip_.support_points_1d())
+    , user_time_step_(time_step_s)
+  {
+    load_.setZero(c0ip_.n_dofs());
+    // K must be positive semi-definite (zero only on the rigid motions of a free plate):
+    // K + sigma M with a small sigma > 0 then has a Cholesky factor. Too small a penalty
+    // makes K indefinite, with large negative eigenvalues.
+    const double sigma = 1e-6 * plate.flexural_rigidity_N_m() / plate.mass_per_area_kg_m2() /
+                         std::pow(plate.length_x_m * plate.length_y_m, 2);
+    const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip_.stiffness() + sigma * c0ip_.mass();
+    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check(shifted);
+    if (check.info() != Eigen::Success)
+      throw InputError("Backend/FEM/Penalty factor",
+                       format_display(resolution.penalty_factor),
+                       "a larger factor: with this one the C0IP stiffness is indefinite");
+  }
+
+  TimeStepNeeds
+  FemPlate::time_step_needs(const double frequency_band_Hz) const
+  {
+    TimeStepNeeds needs;
+    needs.subcycles = true;
+    if (user_time_step_ > 0)
+      {
+        needs.preferred_s           = user_time_step_;
+        needs.preferred_reason      = "Backend/FEM/Time step";
+        needs.preferred_is_explicit = true;
+      }
+    else
+      {
+        needs.preferred_s      = automatic_time_step(frequency_band_Hz);
+        needs.preferred_reason = "Newmark period error (omega dt)^2/12 of 0.05 % at the band";
+      }
+    return needs;
+  }
+
+  void
+  FemPlate::prepare(const RunPlan &plan)
+  {
+    if (!(plan.time_step_s > 0))
+      throw std::invalid_argument("FemPlate: the time step must be positive");
+    plan_                      = plan;
+    dt_                        = plan.time_step_s;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c0ip_.n_dofs());
+    build_damping(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
+    newmark_.set_system(c0ip_.mass(), damping_, c0ip_.stiffness(), dt_);
+    set_state(zero, zero);
+  }
+
+  void
+  FemPlate::enter_phase(const std::size_t phase)
+  {
+    build_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
+    newmark_.set_system(c0ip_.mass(), damping_, c0ip_.stiffness(), dt_);
+  }
+
+  // C = (mu + extra) M + xi K_b + the corner dashpots, and C 1, K 1 for the supports'
+  // impulse.
+  void
+  FemPlate::build_damping(const double extra_mass_damping_1_s)
+  {
+    damping_ = (plate_.mass_damping_1_s + extra_mass_damping_1_s) * c0ip_.mass() +
+               plate_.stiffness_damping_s * c0ip_.bending_stiffness();
+    for (const int dof : c0ip_.corner_dofs())
+      damping_.coeffRef(dof, dof) += plate_.corner_damping_N_s_m;
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(c0ip_.n_dofs());
+    damping_of_unit_motion_    = damping_ * ones;
+    stiffness_of_unit_motion_  = c0ip_.stiffness() * ones;
+  }
+
+  void
+  FemPlate::set_state(const Eigen::VectorXd &displacement, const Eigen::VectorXd &velocity)
+  {
+    newmark_.set_state(displacement, velocity);
+    w_before_ = displacement;
+    v_before_ = v_older_ = velocity;
+    extrapolate_surface();
+    reset_energy_accounts();
+  }
+
+  // ------------------------------------------------------------------- points
+
+  void
+  FemPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
+  {
+    const int n = c0ip_.dofs_per_cell(), nx = c0ip_.resolution().cells_x,
+              ny    = c0ip_.resolution().cells_y;
+    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    located.reset(n, values_per_point());
+    for (const SurfacePoint &p : points)
+      {
+        const bool        inside = plate_.contains(p.x_m, p.y_m);
+        const std::size_t k      = located.append(p, inside);
+        if (!inside)
+          continue;
+        const double u = p.x_m / hx, v = p.y_m / hy;
+        const int    i = std::min(nx - 1, static_cast<int>(u));
+        const int    j = std::min(ny - 1, static_cast<int>(v));
+        std::copy_n(c0ip_.cell_dofs(i, j), n, located.indices(k));
+        double *value = located.values(k), *dx = value + n, *dy = value + 2 * n;
+        basis_.evaluate(u - i, v - j, value, dx, dy);
+        for (int a = 0; a < n; ++a)
+          dx[a] /= hx, dy[a] /= hy;
+      }
+  }
+
+  double
+  FemPlate::value_at(const LocatedPoints   &located,
+                     const std::size_t      k,
+                     const Eigen::VectorXd &u,
+                     const int              part) const
+  {
+    const int     n      = c0ip_.dofs_per_cell();
+    const int    *dof    = located.indices(k);
+    const double *weight = located.values(k) + part * n;
+    double        sum    = 0;
+    for (int a = 0; a < n; ++a)
+      sum += weight[a] * u[dof[a]];
+    return sum;
+  }
+
+  // The window's surface from the state now (t_n): w^(s) = P0 + s P1 + s^2 P2 with
+  // P0 = w_n, P1 = v_n, P2 = a_n / 2.
+  void
+  FemPlate::extrapolate_surface()
+  {
+    surface_0_ = newmark_.displacement();
+    surface_1_ = newmark_.velocity();
+    surface_2_ = (0.5 / dt_) * (newmark_.velocity() - v_before_);
+  }
+
+  void
+  FemPlate::surface(const LocatedPoints       &located,
+                    const double               s,
+                    std::vector<SurfaceState> &states) const
+  {
+    states.resize(located.size());
+    const double top = 0.5 * plate_.thickness_m;
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        if (!located.on_plate(k))
+          {
+            states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
+            continue;
+          }
+        double field[3][3]; // [part: value, d/dx, d/dy][P0, P1, P2]
+        for (int part = 0; part < 3; ++part)
+          {
+            field[part][0] = value_at(located, k, surface_0_, part);
+            field[part][1] = value_at(located, k, surface_1_, part);
+            field[part][2] = value_at(located, k, surface_2_, part);
+          }
+        auto at_s = [s](const double *p) { return p[0] + s * (p[1] + s * p[2]); };
+        states[k] = {top + at_s(field[0]),
+                     field[0][1] + 2 * s * field[0][2],
+                     at_s(field[1]),
+                     at_s(field[2])};
+      }
+  }
+
+  void
+  FemPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
+  {
+    samples.resize(located.size());
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        samples[k] = {0, 0, 0};
+        if (!located.on_plate(k))
+          continue;
+        samples[k].displacement_m = value_at(located, k, w_before_);
+        samples[k].velocity_m_s   = value_at(located, k, v_before_);
+        samples[k].acceleration_m_s2 =
+          (value_at(located, k, newmark_.velocity()) - value_at(located, k, v_older_)) / (2 * dt_);
+      }
+  }
+
+  std::pair<double, double>
+  FemPlate::surface_height_range(const SurfaceBox &box) const
+  {
+    // Bounds: the nodal values of the cells the box touches, widened by the largest
+    // overshoot of a Lagrange interpolant between its nodes (its Lebesgue constant: below
+    // 2 in 2D for p <= 4 on Gauss-Lobatto points) about their mean.
+    const double inf = std::numeric_limits<double>::infinity();
+    if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
+        box.y0_m > plate_.length_y_m)
+      return {inf, -inf};
+    const int    nx = c0ip_.resolution().cells_x, ny = c0ip_.resolution().cells_y;
+    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    auto         cell = [](const double u, const int n) {
+      return std::clamp(static_cast<int>(std::floor(u)), 0, n - 1);
+    };
+    const Eigen::VectorXd &w  = newmark_.displacement();
+    double                 lo = inf, hi = -inf;
+    for (int j = cell(box.y0_m / hy, ny); j <= cell(box.y1_m / hy, ny); ++j)
+      for (int i = cell(box.x0_m / hx, nx); i <= cell(box.x1_m / hx, nx); ++i)
+        {
+          const int *dof = c0ip_.cell_dofs(i, j);
+          double     a = inf, b = -inf;
+          for (int k = 0; k < c0ip_.dofs_per_cell(); ++k)
+            a = std::min(a, w[dof[k]]), b = std::max(b, w[dof[k]]);
+          const double mid = 0.5 * (a + b), half = 0.5 * (b - a) * 2;
+          lo = std::min(lo, mid - half), hi = std::max(hi, mid + half);
+        }
+    const double top = 0.5 * plate_.thickness_m;
+    return {top + lo, top + hi};
+  }
+
+  // ------------------------------------------------------------------- stepping
+
+  void
+  FemPlate::advance(const PlateLoads &loads)
+  {
+    const int            n     = c0ip_.dofs_per_cell();
+    const LocatedPoints &where = loads.where();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        {
+          const int    *dof    = where.indices(k);
+          const double *weight = where.values(k);
+          for (int a = 0; a < n; ++a)
+            load_[dof[a]] += loads.force_N(k) * weight[a];
+        }
+    v_older_  = v_before_;
+    v_before_ = newmark_.velocity();
+    w_before_ = newmark_.displacement();
+    newmark_.step(load_);
+    account_step(loads);
+    extrapolate_surface();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        for (int a = 0; a < n; ++a)
+          load_[where.indices(k)[a]] = 0;
+  }
+
+  // The loads' work F phi(x).d by source, the scheme's dissipation, and the supports'
+  // impulse -(C 1).d - dt (K 1).(w_n + w_{n+1})/2 of the step (1^T of the scheme).
+  void
+  FemPlate::account_step(const PlateLoads &loads)
+  {
+    const Eigen::VectorXd &d     = newmark_.increment();
+    const LocatedPoints   &where = loads.where();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        {
+          const double work = loads.force_N(k) * value_at(where, k, d);
+          (loads.source(k) == LoadSource::hammer ? hammer_work_ : contact_work_) += work;
+        }
+    dissipated_ += newmark_.step_dissipation_J();
+    support_impulse_ -=
+      damping_of_unit_motion_.dot(d) +
+      0.5 * dt_ * stiffness_of_unit_motion_.dot(w_before_ + newmark_.displacement());
+  }
+
+  void
+  FemPlate::solve_static(const PlateLoads &loads)
+  {
+    if (!(plate_.corner_stiffness_N_m > 0))
+      throw std::invalid_argument("FemPlate: a free plate (no corner springs) has no static "
+                                  "equilibrium under loads");
+    Eigen::VectorXd      f     = Eigen::VectorXd::Zero(c0ip_.n_dofs());
+    const LocatedPoints &where = loads.where();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        for (int a = 0; a < c0ip_.dofs_per_cell(); ++a)
+          f[where.indices(k)[a]] += loads.force_N(k) * where.values(k)[a];
+    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> cholesky(
+      c0ip_.stiffness());
+    if (cholesky.info() != Eigen::Success)
+      throw std::runtime_error("FemPlate: the factorisation of K failed");
+    set_state(cholesky.solve(f), Eigen::VectorXd::Zero(c0ip_.n_dofs()));
+  }
+
+  // ------------------------------------------------------------------- accounts
+
+  PlateEnergies
+  FemPlate::energies() const
+  {
+    const Eigen::VectorXd &w = newmark_.displacement(), &v = newmark_.velocity();
+    PlateEnergies          e;
+    e.kinetic_J      = 0.5 * v.dot(c0ip_.mass() * v);
+    e.strain_J       = 0.5 * w.dot(newmark_.stiffness_times_displacement());
+    e.dissipated_J   = dissipated_;
+    e.contact_work_J = contact_work_;
+    e.hammer_work_J  = hammer_work_;
+    return e;
+  }
+
+  PlateMomentum
+  FemPlate::momentum() const
+  {
+    return {c0ip_.mass_of_unit_motion().dot(newmark_.velocity()), support_impulse_};
+  }
+
+  void
+  FemPlate::reset_energy_accounts()
+  {
+    contact_work_ = hammer_work_ = dissipated_ = support_impulse_ = 0;
+  }
+
+  bool
+  FemPlate::state_is_sane() const
+  {
+    const double           bound = 10 * std::max(plate_.length_x_m, plate_.length_y_m);
+    const Eigen::VectorXd &w     = newmark_.displacement();
+    for (Eigen::Index k = 0; k < w.size(); ++k)
+      if (!(std::abs(w[k]) < bound))
+        return false;
+    return true;
+  }
+
+  void
+  FemPlate::make_state_non_finite()
+  {
+    Eigen::VectorXd nan =
+      Eigen::VectorXd::Constant(c0ip_.n_dofs(), std::numeric_limits<double>::quiet_NaN());
+    newmark_.set_state(nan, nan);
+  }
+
+  void
+  FemPlate::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "fem");
+    binary::write<int>(out, c0ip_.n_dofs());
+    binary::write(out, dt_);
+    for (const double v : {contact_work_, hammer_work_, dissipated_, support_impulse_})
+      binary::write(out, v);
+    for (const Eigen::VectorXd *v :
+         {&w_before_, &v_before_, &v_older_, &surface_0_, &surface_1_, &surface_2_})
+      {
+        binary::write<Eigen::Index>(out, v->size());
+        out.write(reinterpret_cast<const char *>(v->data()), v->size() * sizeof(double));
+      }
+    newmark_.save_state(out);
+  }
+
+  void
+  FemPlate::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "fem");
+    if (binary::read<int>(in) != c0ip_.n_dofs())
+      throw std::runtime_error("fem state file: another discretisation");
+    if (binary::read<double>(in) != dt_)
+      throw std::runtime_error("fem state file: another time step");
+    for (double *v : {&contact_work_, &hammer_work_, &dissipated_, &support_impulse_})
+      *v = binary::read<double>(in);
+    for (Eigen::VectorXd *v :
+         {&w_before_, &v_before_, &v_older_, &surface_0_, &surface_1_, &surface_2_})
+      {
+        if (binary::read<Eigen::Index>(in) != c0ip_.n_dofs())
+          throw std::runtime_error("fem state file: another discretisation");
+        in.read(reinterpret_cast<char *>(v->data()), v->size() * sizeof(double));
+      }
+    newmark_.load_state(in);
+  }
+
+  void
+  FemPlate::describe(JsonWriter &json) const
+  {
+    const C0ipResolution &r = c0ip_.resolution();
+    json.field("fem_discretisation", c0ip_.description());
+    json.field("fem_degree", r.degree);
+    json.field("fem_cells_x", r.cells_x);
+    json.field("fem_cells_y", r.cells_y);
+    json.field("fem_cell_size_m", c0ip_.cell_size_x());
+    json.field("fem_dofs", c0ip_.n_dofs());
+    json.field("fem_penalty_factor", r.penalty_factor);
+    json.field("fem_plate_time_step_s", dt_);
+    json.field("fem_integrator", "Newmark average acceleration (beta 1/4, gamma 1/2)");
+    json.field("fem_factorisation", "CHOLMOD supernodal Cholesky of 4M/dt^2 + 2C/dt + K");
+    json.field("fem_factorisation_time_s", newmark_.factorisation_time_s());
+    json.field("fem_factor_nonzeros", newmark_.factor_nonzeros());
+    json.field("fem_assembly_time_s", c0ip_.assembly_time_s());
+  }
+
+  GRAINDAMP_REGISTER_PLATE(FemPlate,
+                           "fem",
+                           "FEM",
+                           "the deal.II Kirchhoff-Love plate (C0 interior penalty, Newmark)")
+} // namespace graindamp

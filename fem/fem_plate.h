@@ -1,0 +1,178 @@
+// The `fem` backend: the Kirchhoff–Love plate of KirchhoffLoveC0ip (C0 interior penalty on
+// FE_Q(p), free edges, corner springs), stepped by Newmark's average-acceleration scheme.
+//
+// The paper's Eq. (1) in matrix form,
+//     M w'' + C w' + K w = f,   C = mu M + xi K_b + c_d sum_corners e_c e_c^T,
+// with M the consistent mass (rho h in it), K = K_b + the corner springs, and the
+// settling phase's extra mass damping added to mu while it lasts. The integrator
+// (NewmarkAverageAcceleration) is unconditionally stable and factorises its effective
+// matrix once per run phase; each plate step is then one back-substitution.
+//
+// Time step. The plate steps at its own step, an integer multiple of the DEM's, and the
+// coupler subcycles the DEM inside it (TimeStepNeeds::subcycles). Newmark lengthens a
+// mode's period by (omega dt)^2 / 12, so `Time step` = 0 picks the step at which the
+// band's top frequency is off by `automatic_period_error` (see time_step_needs).
+//
+// Points. On the uniform mesh a point's cell is (floor(x / h_x), floor(y / h_y)); its
+// reference coordinates give the values and gradients of the cell's (p + 1)^2 shape
+// functions (LagrangeCellBasis), stored once per point in the LocatedPoints: the surface
+// (height, velocity, slope), the point loads (f_i += F phi_i(x)) and the sensors' response
+// all use the same weights, so that a load's work and the surface it moves agree.
+//
+// The surface a contact sees at t_n + s, 0 <= s < dt, is extrapolated from the state at t_n
+// (the DEM moves first, the plate then takes its step under the DEM's loads):
+//     w^(s) = w_n + s v_n + s^2 a_n / 2,   a_n = (v_n - v_{n-1}) / dt,
+// kept as three nodal vectors per window, w^ = P0 + s P1 + s^2 P2; the particles see the
+// velocity dw^/ds and the slopes of w^. The work they see the plate do, against what the
+// plate received, is the coupling defect. At the next window the surface jumps from
+// w^(dt) to w_{n+1}, and the contacts' elastic energy with it: both errors grow with the
+// step, which is why a plate step with particles resolves the contacts (time_step.h).
+// (Tried and measured on the paper's scene: a gap term that makes w^ continuous across
+// windows feeds the trapezoidal rule's undamped Nyquist oscillation of the mesh's stiff
+// modes, (-1)^n under point loads, into the velocity the particles see; it made the
+// defect ten times larger.)
+// The response at t_n, after the step to t_{n+1}: w_n, v_n and the centred acceleration
+// (v_{n+1} - v_{n-1}) / (2 dt).
+//
+// Energies: kinetic 1/2 v.M v and strain 1/2 w.K w (springs included) at t_{n+1}; the
+// dissipation is the scheme's own, d.C d / dt per step; a load's work over a step is
+// F phi(x).d, exact for the scheme (the load is constant over the step).
+#pragma once
+
+#include "fem/kirchhoff_love_c0ip.h"
+#include "fem/lagrange_cell_basis.h"
+#include "fem/newmark_integrator.h"
+
+#include "src/plate/plate_model.h"
+
+#include <Eigen/Dense>
+
+#include <memory>
+
+namespace graindamp
+{
+  class FemPlate : public PlateModel
+  {
+  public:
+    FemPlate(const ParameterSection &own,
+             const PlateDescription &plate,
+             const ModellingNeeds   &needs);
+    // Directly from a resolution and a plate step (0 = automatic) (tests, benchmarks).
+    FemPlate(const PlateDescription &plate,
+             const C0ipResolution   &resolution,
+             double                  time_step_s = 0);
+    static void
+    declare_parameters(const ParameterSection &own);
+
+    // The resolution that `Cell size` = 0 picks for a band: cells per bending wavelength.
+    static C0ipResolution
+    automatic_resolution(const PlateDescription &plate, double frequency_band_Hz, int degree);
+    // The plate step that `Time step` = 0 picks for a band.
+    static double
+    automatic_time_step(double frequency_band_Hz);
+
+    std::string
+    name() const override
+    {
+      return "fem";
+    }
+    TimeStepNeeds
+    time_step_needs(double frequency_band_Hz) const override;
+    void
+    prepare(const RunPlan &plan) override;
+    void
+    enter_phase(std::size_t phase) override;
+    double
+    time_step() const override
+    {
+      return dt_;
+    }
+    void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
+    void
+    surface(const LocatedPoints       &located,
+            double                     lead_s,
+            std::vector<SurfaceState> &states) const override;
+    std::pair<double, double>
+    surface_height_range(const SurfaceBox &box) const override;
+    void
+    advance(const PlateLoads &loads) override;
+    void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
+    void
+    solve_static(const PlateLoads &loads) override;
+    PlateEnergies
+    energies() const override;
+    PlateMomentum
+    momentum() const override;
+    void
+    reset_energy_accounts() override;
+    double
+    energy_balance_tolerance() const override
+    {
+      return 1e-3;
+    }
+    bool
+    state_is_sane() const override;
+    void
+    make_state_non_finite() override;
+    void
+    save_state(std::ostream &out) const override;
+    void
+    load_state(std::istream &in) override;
+    void
+    describe(JsonWriter &json) const override;
+
+    const KirchhoffLoveC0ip &
+    discretisation() const
+    {
+      return c0ip_;
+    }
+    const NewmarkAverageAcceleration &
+    integrator() const
+    {
+      return newmark_;
+    }
+    // Replaces the state by (w, v) at rest history (tests).
+    void
+    set_state(const Eigen::VectorXd &displacement, const Eigen::VectorXd &velocity);
+
+  private:
+    // Values per located point: the shape functions' values, x- and y-derivatives.
+    int
+    values_per_point() const
+    {
+      return 3 * c0ip_.dofs_per_cell();
+    }
+    void
+    build_damping(double extra_mass_damping_1_s);
+    void
+    account_step(const PlateLoads &loads);
+    // sum_i phi_i(x) u_i at located point k (and the slopes with the derivative weights).
+    double
+    value_at(const LocatedPoints   &located,
+             std::size_t            k,
+             const Eigen::VectorXd &u,
+             int                    part = 0) const;
+
+    PlateDescription                plate_;
+    KirchhoffLoveC0ip               c0ip_;
+    LagrangeCellBasis               basis_;
+    double                          user_time_step_ = 0;
+    RunPlan                         plan_;
+    double                          dt_ = 0;
+    KirchhoffLoveC0ip::SparseMatrix damping_;
+    NewmarkAverageAcceleration      newmark_;
+    // The state before the last step (w_n, v_n) and the velocity before that (v_{n-1});
+    // the integrator holds w_{n+1}, v_{n+1}.
+    Eigen::VectorXd w_before_, v_before_, v_older_;
+    // The surface of the window: w^(s) = P0 + s P1 + s^2 P2 (see the header).
+    Eigen::VectorXd surface_0_, surface_1_, surface_2_;
+    void
+                    extrapolate_surface();
+    Eigen::VectorXd load_;                   // nodal loads of the step
+    Eigen::VectorXd damping_of_unit_motion_; // C 1, K 1: the supports' share
+    Eigen::VectorXd stiffness_of_unit_motion_;
+    double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
+  };
+} // namespace graindamp
