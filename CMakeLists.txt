@@ -57,11 +57,12 @@ endfunction()
 
 add_subdirectory(src)
 add_subdirectory(fdtd)
+add_subdirectory(modal)
 
 # Every executable links the object libraries directly (objects are not passed on
 # transitively), so every backend and contact law registers itself.
 function(graindamp_link target)
-  target_link_libraries(${target} PRIVATE graindamp_core graindamp_fdtd graindamp_flags)
+  target_link_libraries(${target} PRIVATE graindamp_core graindamp_fdtd graindamp_modal graindamp_flags)
 endfunction()
 
 add_executable(graindamp src/app/main.cc)
