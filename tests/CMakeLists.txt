@@ -36,6 +36,9 @@ graindamp_test(test_subcycling)
 graindamp_test(test_state)
 graindamp_test(test_contact_laws)
 graindamp_test(test_static_pack)
+graindamp_test(test_slepc_eigensolver)
+# It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
+graindamp_use_deal_ii(test_slepc_eigensolver)
 
 # The style: every C++ file of the tree as .clang-format (deal.II 9.4's style, 100 columns)
 # formats it, checked with Debian's clang-format-14.
