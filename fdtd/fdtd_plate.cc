@@ -861,6 +861,46 @@ namespace graindamp
                "largest eigenvalues of M^-1 K (springs included) and M^-1 K_b");
   }
 
+  DiscreteOperators
+  FdtdPlate::discrete_operators() const
+  {
+    DiscreteOperators o;
+    o.stiffness         = grid_.stiffness();
+    o.bending_stiffness = grid_.bending_stiffness();
+    o.mass.resize(grid_.size(), grid_.size());
+    std::vector<Eigen::Triplet<double>> diagonal;
+    for (int k = 0; k < grid_.size(); ++k)
+      diagonal.emplace_back(k, k, grid_.mass()[k]);
+    o.mass.setFromTriplets(diagonal.begin(), diagonal.end());
+    o.description = "FDTD grid " + std::to_string(grid_.nodes_x()) + " x " +
+                    std::to_string(grid_.nodes_y()) + " nodes";
+    return o;
+  }
+
+  // The located stencils hold padded node indices; nodal fields are unpadded.
+  void
+  FdtdPlate::read_field(const LocatedPoints &located,
+                        const double        *nodal,
+                        std::vector<double> &value,
+                        std::vector<double> &slope_x,
+                        std::vector<double> &slope_y) const
+  {
+    value.assign(located.size(), 0.0);
+    slope_x.assign(located.size(), 0.0);
+    slope_y.assign(located.size(), 0.0);
+    for (std::size_t k = 0; k < located.size(); ++k)
+      if (located.on_plate(k))
+        for (int c = 0; c < 4; ++c)
+          {
+            const int    p    = located.indices(k)[c] - column_offset - 2 * stride_;
+            const double u    = nodal[(p / stride_) * grid_.nodes_x() + p % stride_];
+            const double *w   = located.values(k);
+            value[k] += w[c] * u;
+            slope_x[k] += w[4 + c] * u;
+            slope_y[k] += w[8 + c] * u;
+          }
+  }
+
   GRAINDAMP_REGISTER_PLATE(FdtdPlate,
                            "fdtd",
                            "FDTD",

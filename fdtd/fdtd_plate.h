@@ -32,6 +32,7 @@
 
 #include "fdtd/kirchhoff_grid_operator.h"
 
+#include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
 
 #include <Eigen/Dense>
@@ -78,7 +79,7 @@ namespace graindamp
   };
   using NodalArray = std::vector<double, CacheAlignedAllocator<double>>;
 
-  class FdtdPlate : public PlateModel
+  class FdtdPlate : public PlateModel, public DiscretePlate
   {
   public:
     FdtdPlate(const ParameterSection &own, const PlateDescription &plate, const ModellingNeeds &);
@@ -145,6 +146,15 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    // DiscretePlate: the matrices and nodal fields at points.
+    DiscreteOperators
+    discrete_operators() const override;
+    void
+    read_field(const LocatedPoints &located,
+               const double        *nodal,
+               std::vector<double> &value,
+               std::vector<double> &slope_x,
+               std::vector<double> &slope_y) const override;
 
     double
     stable_time_step() const

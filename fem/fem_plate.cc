@@ -492,6 +492,38 @@ namespace graindamp
     json.field("fem_assembly_time_s", c0ip_.assembly_time_s());
   }
 
+  DiscreteOperators
+  FemPlate::discrete_operators() const
+  {
+    return {c0ip_.mass(), c0ip_.stiffness(), c0ip_.bending_stiffness(), c0ip_.description()};
+  }
+
+  void
+  FemPlate::read_field(const LocatedPoints &located,
+                       const double        *nodal,
+                       std::vector<double> &value,
+                       std::vector<double> &slope_x,
+                       std::vector<double> &slope_y) const
+  {
+    const Eigen::Map<const Eigen::VectorXd> u(nodal, c0ip_.n_dofs());
+    value.assign(located.size(), 0.0);
+    slope_x.assign(located.size(), 0.0);
+    slope_y.assign(located.size(), 0.0);
+    for (std::size_t k = 0; k < located.size(); ++k)
+      if (located.on_plate(k))
+        {
+          const int     n      = c0ip_.dofs_per_cell();
+          const int    *dof    = located.indices(k);
+          const double *weight = located.values(k);
+          for (int a = 0; a < n; ++a)
+            {
+              value[k] += weight[a] * u[dof[a]];
+              slope_x[k] += weight[n + a] * u[dof[a]];
+              slope_y[k] += weight[2 * n + a] * u[dof[a]];
+            }
+        }
+  }
+
   GRAINDAMP_REGISTER_PLATE(FemPlate,
                            "fem",
                            "FEM",

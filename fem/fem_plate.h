@@ -43,6 +43,7 @@
 #include "fem/lagrange_cell_basis.h"
 #include "fem/newmark_integrator.h"
 
+#include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
 
 #include <Eigen/Dense>
@@ -51,7 +52,7 @@
 
 namespace graindamp
 {
-  class FemPlate : public PlateModel
+  class FemPlate : public PlateModel, public DiscretePlate
   {
   public:
     FemPlate(const ParameterSection &own,
@@ -122,6 +123,15 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    // DiscretePlate: the matrices and nodal fields at points.
+    DiscreteOperators
+    discrete_operators() const override;
+    void
+    read_field(const LocatedPoints &located,
+               const double        *nodal,
+               std::vector<double> &value,
+               std::vector<double> &slope_x,
+               std::vector<double> &slope_y) const override;
 
     const KirchhoffLoveC0ip &
     discretisation() const

@@ -1,6 +1,7 @@
 # The SLEPc eigen-solver and the modal-reduced plate backend: the lowest eigenpairs of
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
+  plate_modes.cc
   slepc_eigensolver.cc)
 target_link_libraries(graindamp_modal PUBLIC graindamp_flags graindamp_eigen)
 # PETSc's and SLEPc's headers and libraries come with deal.II's.

@@ -1,4 +1,5 @@
-# app: the command line (`graindamp run`, `graindamp parameters`); main.cc is the
+# app: the command line (`graindamp run`, `modes`, `parameters`); main.cc is the
 # executable's entry point, built by the top-level CMakeLists.txt.
 target_sources(graindamp_core PRIVATE
-  cli.cc)
+  cli.cc
+  modes_command.cc)

@@ -1,11 +1,14 @@
 #include "src/app/cli.h"
 
+#include "src/app/modes_command.h"
+
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 #include "src/io/results_writer.h"
 
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -25,6 +28,11 @@ namespace graindamp
       "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
       "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
       "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
+      "  graindamp modes SCENE [--count N] [--backend fem|fdtd] [--sensors] [--set ...]\n"
+      "                        [--output DIR]\n"
+      "      the lowest eigenmodes of the scene's plate on its corner springs (SLEPc): modes.csv,\n"
+      "      mode_shapes.csv, modes.vtu (ParaView), modes.png, modes.bin, summary.json; N\n"
+      "      defaults to the modes below Simulation/Frequency band, at least 20\n"
       "  graindamp parameters [SCENE] [--json] [--set ...] [--output DIR]\n"
       "      print the documented template of every scene parameter, with the values of\n"
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
@@ -35,7 +43,9 @@ namespace graindamp
     {
       std::string              command, scene, output;
       std::vector<std::string> overrides;
-      bool                     json = false;
+      bool                     json = false, sensors = false;
+      std::string              backend;
+      int                      count = 0;
     };
 
     Options
@@ -44,7 +54,7 @@ namespace graindamp
       Options                  o;
       std::vector<std::string> args(argv + 1, argv + argc);
       if (args.empty())
-        throw InputError("command", "", "run or parameters\n" + std::string(usage));
+        throw InputError("command", "", "run, modes or parameters\n" + std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
         {
@@ -64,12 +74,26 @@ namespace graindamp
             o.output = a.substr(9);
           else if (a == "--json")
             o.json = true;
+          else if (a == "--sensors")
+            o.sensors = true;
+          else if (a == "--backend")
+            o.backend = next(a);
+          else if (a == "--count")
+            {
+              const std::string value = next(a);
+              char             *end   = nullptr;
+              const long        n     = std::strtol(value.c_str(), &end, 10);
+              if (end == value.c_str() || *end != '\0' || n < 1 || n > 100000)
+                throw InputError("--count", value, "a whole number of modes from 1 to 100000");
+              o.count = static_cast<int>(n);
+            }
           else if (!a.empty() && a[0] != '-' && o.scene.empty())
             o.scene = a;
           else
             throw InputError("option",
                              a,
-                             "SCENE, --set \"Section/Name=value\", --output DIR or --json");
+                             "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
+                             "modes --count N, --backend NAME, --sensors");
         }
       return o;
     }
@@ -128,6 +152,8 @@ namespace graindamp
         const Options o = parse_options(argc, argv);
         if (o.command == "run")
           return run(o);
+        if (o.command == "modes")
+          return run_modes_command({o.scene, o.output, o.backend, o.overrides, o.count, o.sensors});
         if (o.command == "parameters")
           {
             const ParameterSet &parameters = *Scene::read_parameters(o.scene, o.overrides);
@@ -150,7 +176,7 @@ namespace graindamp
             std::cout << usage;
             return 0;
           }
-        throw InputError("command", o.command, "run or parameters\n" + std::string(usage));
+        throw InputError("command", o.command, "run, modes or parameters\n" + std::string(usage));
       }
     catch (const InputError &e)
       {

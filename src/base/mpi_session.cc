@@ -2,6 +2,8 @@
 
 #include <deal.II/base/mpi.h>
 
+#include <omp.h>
+
 #include <cstdlib>
 
 namespace graindamp
@@ -26,6 +28,13 @@ namespace graindamp
     quiet_singleton();
     // One thread per process (deal.II's task scheduler included).
     mpi_ = std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(argc, argv, 1);
+    // Debian's CHOLMOD runs parts of its factorisation on a team of 4 OpenMP threads (a
+    // num_threads clause compiled in, which OMP_NUM_THREADS does not limit); with no active
+    // parallel level allowed, every OpenMP region runs on one thread. A user who sets
+    // OMP_NUM_THREADS above 1 asks for threads and gets them.
+    const char *threads = std::getenv("OMP_NUM_THREADS");
+    if (!threads || std::atoi(threads) <= 1)
+      omp_set_max_active_levels(0);
   }
 
   MpiSession::~MpiSession() = default;

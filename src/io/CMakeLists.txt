@@ -4,4 +4,5 @@ target_sources(graindamp_core PRIVATE
   csv_table.cc
   json_writer.cc
   results_writer.cc
+  vtu_writer.cc
   spectra.cc)

@@ -278,8 +278,16 @@ namespace graindamp
   bool
   draw_plots(const std::string &folder, const std::string &title)
   {
+    return run_plot_script("plot_results.py", folder, title);
+  }
+
+  bool
+  run_plot_script(const std::string &script_name,
+                  const std::string &folder,
+                  const std::string &title)
+  {
     const std::string python = GRAINDAMP_PYTHON;
-    const std::string script = std::string(GRAINDAMP_SOURCE_DIR) + "/src/io/plot_results.py";
+    const std::string script = std::string(GRAINDAMP_SOURCE_DIR) + "/src/io/" + script_name;
     if (python.empty())
       {
         std::cerr << "graindamp: no Python with matplotlib was found at configure time; "

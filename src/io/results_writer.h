@@ -39,6 +39,12 @@ namespace graindamp
   // Runs src/plot_results.py; false (with a note on stderr) if it cannot.
   bool
   draw_plots(const std::string &folder, const std::string &title);
+  // Runs src/io/SCRIPT with the matplotlib Python found at configure time on the folder;
+  // false (with a note on stderr) if there is none or it fails.
+  bool
+  run_plot_script(const std::string &script_name,
+                  const std::string &folder,
+                  const std::string &title);
 
   // All of the above into `folder`.
   void

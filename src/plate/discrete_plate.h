@@ -1,0 +1,43 @@
+// A capability of plate backends that discretise the plate with nodal unknowns (`fdtd`,
+// `fem`): their matrices and a reader of nodal fields at points. `graindamp modes` and the
+// modal backend build the plate's eigenmodes from them, on any such backend.
+//
+// A backend implements it beside PlateModel; a caller asks with
+//   dynamic_cast<const DiscretePlate *>(&plate).
+#pragma once
+
+#include "src/plate/located_points.h"
+
+#include <Eigen/Sparse>
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  struct DiscreteOperators
+  {
+    using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>; // both triangles stored
+    Matrix mass;              // M (kg), consistent or lumped
+    Matrix stiffness;         // K = K_b + the corner springs (N/m)
+    Matrix bending_stiffness; // K_b
+    // Identifies the discretisation (backend, resolution, element), for a mode set's hash.
+    std::string description;
+  };
+
+  class DiscretePlate
+  {
+  public:
+    virtual ~DiscretePlate() = default;
+    virtual DiscreteOperators
+    discrete_operators() const = 0;
+    // The field with nodal values `nodal` at the points `located` (located by this plate):
+    // its value and slopes there.
+    virtual void
+    read_field(const LocatedPoints &located,
+               const double        *nodal,
+               std::vector<double> &value,
+               std::vector<double> &slope_x,
+               std::vector<double> &slope_y) const = 0;
+  };
+} // namespace graindamp
