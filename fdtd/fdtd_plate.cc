@@ -892,9 +892,9 @@ namespace graindamp
       if (located.on_plate(k))
         for (int c = 0; c < 4; ++c)
           {
-            const int    p    = located.indices(k)[c] - column_offset - 2 * stride_;
-            const double u    = nodal[(p / stride_) * grid_.nodes_x() + p % stride_];
-            const double *w   = located.values(k);
+            const int     p = located.indices(k)[c] - column_offset - 2 * stride_;
+            const double  u = nodal[(p / stride_) * grid_.nodes_x() + p % stride_];
+            const double *w = located.values(k);
             value[k] += w[c] * u;
             slope_x[k] += w[4 + c] * u;
             slope_y[k] += w[8 + c] * u;

@@ -128,7 +128,9 @@ namespace graindamp
     const double sigma = 1e-6 * plate.flexural_rigidity_N_m() / plate.mass_per_area_kg_m2() /
                          std::pow(plate.length_x_m * plate.length_y_m, 2);
     const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip_.stiffness() + sigma * c0ip_.mass();
-    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check(shifted);
+    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check;
+    check.cholmod().print = 0; // the refusal below says it
+    check.compute(shifted);
     if (check.info() != Eigen::Success)
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),
@@ -139,7 +141,8 @@ namespace graindamp
   FemPlate::time_step_needs(const double frequency_band_Hz) const
   {
     TimeStepNeeds needs;
-    needs.subcycles = true;
+    needs.subcycles            = true;
+    needs.extrapolates_surface = true;
     if (user_time_step_ > 0)
       {
         needs.preferred_s           = user_time_step_;

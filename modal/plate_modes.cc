@@ -2,6 +2,8 @@
 
 #include "src/base/binary_io.h"
 
+#include <unistd.h>
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -9,13 +11,12 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
-#include <unistd.h>
 
 namespace graindamp
 {
   namespace
   {
-    constexpr char     magic[]       = "graindamp-modes";
+    constexpr char     magic[]        = "graindamp-modes";
     constexpr uint32_t format_version = 1;
 
     // FNV-1a, 64 bits.
@@ -72,10 +73,21 @@ namespace graindamp
   {
     const DiscreteOperators o = plate.discrete_operators();
     EigenRequest            request;
-    request.count        = std::min<int>(count, o.mass.rows());
+    // A few more than wanted: when the last wanted mode is one of a degenerate pair, the
+    // Krylov-Schur iteration may stop with one member converged and return the next mode
+    // instead of its partner (seen on a free square plate asked for 11 modes).
+    const int wanted     = std::min<int>(count, o.mass.rows());
+    request.count        = std::min<int>(wanted + std::max(4, wanted / 5), o.mass.rows());
     request.target_1_s2  = mode_shift_1_s2(description);
     request.inner_solver = inner_solver;
     solve                = lowest_eigenpairs(o.stiffness, o.mass, request);
+    const int kept       = std::min(wanted, solve.converged);
+    solve.eigenvalues_1_s2.resize(kept);
+    solve.residuals.resize(kept);
+    solve.residual_floors.resize(kept);
+    solve.vectors.conservativeResize(Eigen::NoChange, kept);
+    solve.requested = wanted;
+    solve.converged = kept;
 
     ModeSet modes;
     modes.discretisation   = o.description;

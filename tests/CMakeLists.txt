@@ -56,3 +56,5 @@ add_executable(test_ritz_reference test_ritz_reference.cc)
 target_link_libraries(test_ritz_reference PRIVATE graindamp_ritz graindamp_flags GTest::gtest
                       GTest::gtest_main)
 gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS fast)
+graindamp_test(test_fem_plate)
+target_link_libraries(test_fem_plate PRIVATE graindamp_ritz)

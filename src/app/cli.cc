@@ -1,7 +1,6 @@
 #include "src/app/cli.h"
 
 #include "src/app/modes_command.h"
-
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
 #include "src/coupling/coupled_simulation.h"

@@ -31,10 +31,10 @@ namespace graindamp
     {
       if (asked > 0)
         return asked;
-      const PlateDescription &p     = scene.plate;
-      const double            kappa = std::sqrt(p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2());
-      const double            omega = 2 * M_PI * scene.simulation.frequency_band_Hz;
-      const double weyl = p.length_x_m * p.length_y_m * omega / (4 * M_PI * kappa);
+      const PlateDescription &p = scene.plate;
+      const double kappa        = std::sqrt(p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2());
+      const double omega        = 2 * M_PI * scene.simulation.frequency_band_Hz;
+      const double weyl         = p.length_x_m * p.length_y_m * omega / (4 * M_PI * kappa);
       return std::max(20, static_cast<int>(1.3 * weyl) + 13);
     }
 
@@ -46,8 +46,11 @@ namespace graindamp
     };
 
     SampledShapes
-    sample(const PlateModel &plate, const DiscretePlate &discrete, const ModeSet &modes,
-           const PlateDescription &p, const std::vector<SurfacePoint> &extra,
+    sample(const PlateModel                 &plate,
+           const DiscretePlate              &discrete,
+           const ModeSet                    &modes,
+           const PlateDescription           &p,
+           const std::vector<SurfacePoint>  &extra,
            std::vector<std::vector<double>> &at_extra)
     {
       SampledShapes             s;
@@ -71,10 +74,10 @@ namespace graindamp
           for (const double v : value)
             peak = std::max(peak, std::abs(v));
           // The sign: the largest sample positive.
-          const auto   largest = std::max_element(value.begin(), value.end(), [](double a, double b) {
+          const auto largest = std::max_element(value.begin(), value.end(), [](double a, double b) {
             return std::abs(a) < std::abs(b);
           });
-          const double scale   = peak > 0 ? (*largest > 0 ? 1 : -1) / peak : 0;
+          const double scale = peak > 0 ? (*largest > 0 ? 1 : -1) / peak : 0;
           for (double &v : value)
             v *= scale;
           s.values.push_back(value);
@@ -88,7 +91,9 @@ namespace graindamp
     }
 
     void
-    write_modes_csv(const std::string &file, const ModeSet &modes, const EigenPairs &solve,
+    write_modes_csv(const std::string   &file,
+                    const ModeSet       &modes,
+                    const EigenPairs    &solve,
                     const SampledShapes &shapes)
     {
       std::ofstream out(file);
@@ -98,8 +103,13 @@ namespace graindamp
           // phi.M phi for the shape scaled to a largest |w| of 1: 1 / peak^2.
           const double modal_mass = 1 / (shapes.peak[m] * shapes.peak[m]);
           char         line[200];
-          std::snprintf(line, sizeof line, "%d,%.9g,%s,%.9g,%.3e\n", m + 1,
-                        modes.frequency_Hz(m), modes.kinds[m].c_str(), modal_mass,
+          std::snprintf(line,
+                        sizeof line,
+                        "%d,%.9g,%s,%.9g,%.3e\n",
+                        m + 1,
+                        modes.frequency_Hz(m),
+                        modes.kinds[m].c_str(),
+                        modal_mass,
                         solve.residuals[m]);
           out << line;
         }
@@ -132,7 +142,9 @@ namespace graindamp
     }
 
     void
-    write_at_sensors(const std::string &file, const Scene &scene, const ModeSet &modes,
+    write_at_sensors(const std::string                      &file,
+                     const Scene                            &scene,
+                     const ModeSet                          &modes,
                      const std::vector<std::vector<double>> &at)
     {
       std::ofstream out(file);
@@ -150,9 +162,14 @@ namespace graindamp
     }
 
     void
-    write_summary(const std::string &file, const std::string &backend, const ModeSet &modes,
-                  const EigenPairs &solve, const double assembly_s, const double wall_s,
-                  const int below_band, const Scene &scene)
+    write_summary(const std::string &file,
+                  const std::string &backend,
+                  const ModeSet     &modes,
+                  const EigenPairs  &solve,
+                  const double       assembly_s,
+                  const double       wall_s,
+                  const int          below_band,
+                  const Scene       &scene)
     {
       std::ofstream out(file);
       JsonWriter    json(out);
@@ -168,7 +185,8 @@ namespace graindamp
       json.field("converged", solve.converged);
       json.field("modes_below_band", below_band);
       json.field("frequency_band_Hz", scene.simulation.frequency_band_Hz);
-      json.field("largest_residual", *std::max_element(solve.residuals.begin(), solve.residuals.end()));
+      json.field("largest_residual",
+                 *std::max_element(solve.residuals.begin(), solve.residuals.end()));
       json.field("orthonormality_error", solve.orthonormality_error);
       json.field("restarts", solve.iterations);
       json.key("wall_time_s").begin_object();
@@ -193,12 +211,13 @@ namespace graindamp
     std::vector<std::string> overrides = o.overrides;
     if (!o.backend.empty())
       overrides.push_back("Backend/Type=" + o.backend);
-    const Scene scene = Scene::load(o.scene, overrides);
-    const std::string backend = scene.parameters->get("Backend/Type");
-    const auto        plate   = scene.make_plate();
+    const Scene       scene    = Scene::load(o.scene, overrides);
+    const std::string backend  = scene.parameters->get("Backend/Type");
+    const auto        plate    = scene.make_plate();
     const auto       *discrete = dynamic_cast<const DiscretePlate *>(plate.get());
     if (!discrete)
-      throw InputError(o.backend.empty() ? "Backend/Type" : "--backend", backend,
+      throw InputError(o.backend.empty() ? "Backend/Type" : "--backend",
+                       backend,
                        "fem or fdtd (a backend with a discretised plate)");
     const double assembly_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -206,8 +225,8 @@ namespace graindamp
     std::filesystem::create_directories(folder);
 
     EigenPairs solve;
-    ModeSet modes = compute_plate_modes(*discrete, scene.plate, modes_to_request(scene, o.count),
-                                        "mumps", solve);
+    ModeSet    modes =
+      compute_plate_modes(*discrete, scene.plate, modes_to_request(scene, o.count), "mumps", solve);
     int below_band = 0;
     while (below_band < modes.count() &&
            modes.frequency_Hz(below_band) <= scene.simulation.frequency_band_Hz)
@@ -230,8 +249,8 @@ namespace graindamp
     save_mode_set(modes, folder + "/modes.bin");
     const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_summary(folder + "/summary.json", backend, modes, solve, assembly_s, wall_s, below_band,
-                  scene);
+    write_summary(
+      folder + "/summary.json", backend, modes, solve, assembly_s, wall_s, below_band, scene);
     if (scene.output.plots)
       run_plot_script("plot_modes.py", folder, scene.name + " on " + backend);
     std::cerr << "graindamp: " << solve.converged << " modes of " << modes.discretisation << " ("

@@ -107,8 +107,9 @@ namespace graindamp
     c.contact_time_s = c.dem_stable_step_s = infinity;
     if (dem)
       contact_limits(scene, *dem, plate, c);
-    c.contact_step_s =
-      needs.subcycles && dem ? c.contact_time_s / plate_steps_per_contact_time : infinity;
+    c.contact_step_s   = needs.subcycles && needs.extrapolates_surface && dem ?
+                           c.contact_time_s / plate_steps_per_contact_time :
+                           infinity;
     const double limit = plate_limit(c, c.plate_limited_by);
 
     const double user = scene.simulation.time_step_s;

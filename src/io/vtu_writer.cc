@@ -6,9 +6,9 @@
 namespace graindamp
 {
   void
-  write_vtu_grid(const std::string                                             &file,
-                 const std::vector<double>                                     &x,
-                 const std::vector<double>                                     &y,
+  write_vtu_grid(const std::string                                              &file,
+                 const std::vector<double>                                      &x,
+                 const std::vector<double>                                      &y,
                  const std::vector<std::pair<std::string, std::vector<double>>> &fields)
   {
     const std::size_t nx = x.size(), ny = y.size(), cells = (nx - 1) * (ny - 1);

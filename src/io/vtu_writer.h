@@ -10,8 +10,8 @@ namespace graindamp
 {
   // Points (x[i], y[j]) at z = 0, numbered i + nx j; each field one value per point.
   void
-  write_vtu_grid(const std::string                                             &file,
-                 const std::vector<double>                                     &x,
-                 const std::vector<double>                                     &y,
+  write_vtu_grid(const std::string                                              &file,
+                 const std::vector<double>                                      &x,
+                 const std::vector<double>                                      &y,
                  const std::vector<std::pair<std::string, std::vector<double>>> &fields);
 } // namespace graindamp

@@ -18,7 +18,7 @@ namespace graindamp
   struct DiscreteOperators
   {
     using Matrix = Eigen::SparseMatrix<double, Eigen::RowMajor>; // both triangles stored
-    Matrix mass;              // M (kg), consistent or lumped
+    Matrix mass;                                                 // M (kg), consistent or lumped
     Matrix stiffness;         // K = K_b + the corner springs (N/m)
     Matrix bending_stiffness; // K_b
     // Identifies the discretisation (backend, resolution, element), for a mode set's hash.

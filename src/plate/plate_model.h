@@ -104,6 +104,10 @@ namespace graindamp
     // True if the plate may advance with its own step, an integer multiple of the DEM's
     // (the coupler then subcycles the DEM inside each plate step).
     bool subcycles = false;
+    // True if, subcycling, the plate's surface inside its step is extrapolated (not known
+    // exactly, as a prescribed floor's is): with particles its step must then resolve the
+    // contacts (time_step.h, plate_steps_per_contact_time).
+    bool extrapolates_surface = false;
   };
 
   // A phase of a run: settling, then the run proper.
