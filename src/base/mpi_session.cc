@@ -3,8 +3,11 @@
 #include <deal.II/base/mpi.h>
 
 #include <omp.h>
+#include <unistd.h>
 
 #include <cstdlib>
+#include <filesystem>
+#include <string>
 
 namespace graindamp
 {
@@ -12,20 +15,35 @@ namespace graindamp
   {
     // Open MPI's settings for a singleton (a process not started by mpirun), each only if
     // the environment does not set it already.
-    void
+    // Open MPI keeps a singleton's session files under /tmp/ompi.<host>.<uid>/, shared by
+    // every process of the user: singletons started at the same moment (ctest -j, the
+    // tests' discovery during a parallel build) race there, one removing the folder the
+    // other is creating (seen: "A call to mkdir was unable to create ... jf.0"). Each
+    // singleton gets a folder of its own, removed when the session ends.
+    std::string
     quiet_singleton()
     {
       if (std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK"))
-        return; // started by mpirun: its settings hold
+        return ""; // started by mpirun: its settings hold
       setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
       setenv("OMPI_MCA_pml", "ob1", 0);
       setenv("OMPI_MCA_btl", "self,vader", 0);
+      if (std::getenv("OMPI_MCA_orte_tmpdir_base"))
+        return "";
+      const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / ("graindamp-mpi-" + std::to_string(getpid()));
+      std::error_code error;
+      std::filesystem::create_directories(folder, error);
+      if (error)
+        return "";
+      setenv("OMPI_MCA_orte_tmpdir_base", folder.c_str(), 1);
+      return folder.string();
     }
   } // namespace
 
   MpiSession::MpiSession(int &argc, char **&argv)
   {
-    quiet_singleton();
+    session_folder_ = quiet_singleton();
     // One thread per process (deal.II's task scheduler included).
     mpi_ = std::make_unique<dealii::Utilities::MPI::MPI_InitFinalize>(argc, argv, 1);
     // Debian's CHOLMOD runs parts of its factorisation on a team of 4 OpenMP threads (a
@@ -37,5 +55,13 @@ namespace graindamp
       omp_set_max_active_levels(0);
   }
 
-  MpiSession::~MpiSession() = default;
+  MpiSession::~MpiSession()
+  {
+    mpi_.reset(); // MPI_Finalize, then the session folder can go
+    if (!session_folder_.empty())
+      {
+        std::error_code error;
+        std::filesystem::remove_all(session_folder_, error);
+      }
+  }
 } // namespace graindamp

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <memory>
+#include <string>
 
 namespace dealii::Utilities::MPI
 {
@@ -32,5 +33,6 @@ namespace graindamp
 
   private:
     std::unique_ptr<dealii::Utilities::MPI::MPI_InitFinalize> mpi_;
+    std::string                                               session_folder_; // "" if none
   };
 } // namespace graindamp
