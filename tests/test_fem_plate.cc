@@ -11,6 +11,7 @@
 //                    SLEPc against a dense solve; undamped Newmark conserves energy;
 //   ModeSet          saved and reloaded bit for bit, a stale or corrupt file refused;
 //   ModesCommand     `graindamp modes` writes its files; a rigid backend is refused.
+#include "fdtd/fdtd_plate.h"
 #include "fem/fem_plate.h"
 #include "fem/lagrange_cell_basis.h"
 #include "modal/plate_modes.h"
@@ -373,4 +374,59 @@ TEST(FemModesCommand, WritesItsFilesAndRefusesARigidBackend)
   const auto refused = graindamp::testing::run_graindamp("modes " + scene + " --backend rigid");
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.output.find("--backend"), std::string::npos) << refused.output;
+}
+
+TEST(FemModes, AgreesWithFdtdExtrapolatedFromThreeGrids)
+{
+  // The paper's plate on its springs (nu = 0.388, 500 N/m), first 20 modes: `fdtd` on
+  // grids of 10, 5 and 2.5 mm, extrapolated (Richardson, with the order observed on the
+  // three grids), against `fem` converged (Q4, 16 x 16 cells); and `fdtd` at 5 mm against
+  // `fem` at its defaults for a 1 kHz band.
+  PlateDescription p;
+  p.corner_stiffness_N_m = 500;
+  auto fdtd              = [&](const double spacing) {
+    const FdtdPlate plate(p, spacing);
+    EigenPairs      solve;
+    return compute_plate_modes(plate, p, 20, "mumps", solve).eigenvalues_1_s2;
+  };
+  const auto     coarse = fdtd(0.01), middle = fdtd(0.005), fine = fdtd(0.0025);
+  C0ipResolution converged;
+  converged.degree  = 4;
+  converged.cells_x = converged.cells_y = 16;
+  const auto fem                        = fem_eigenvalues(p, converged, 20);
+  const auto defaults = fem_eigenvalues(p, FemPlate::automatic_resolution(p, 1000, 3), 20);
+  double     worst = 0, worst_5mm = 0, lowest_order = 1e9, highest_order = 0;
+  std::printf("mode  fdtd 10/5/2.5 mm (Hz)           order  Richardson  fem (Q4 16x16)  diff\n");
+  for (int k = 3; k < 20; ++k) // the elastic modes (the rigid ones are at 4 and 7 Hz)
+    {
+      auto         hz = [](const double l) { return std::sqrt(l) / (2 * M_PI); };
+      const double order =
+        std::log2((hz(coarse[k]) - hz(middle[k])) / (hz(middle[k]) - hz(fine[k])));
+      const double extrapolated =
+        hz(fine[k]) + (hz(fine[k]) - hz(middle[k])) / (std::pow(2.0, order) - 1);
+      const double difference = extrapolated / hz(fem[k]) - 1;
+      worst                   = std::max(worst, std::abs(difference));
+      worst_5mm               = std::max(worst_5mm, std::abs(hz(middle[k]) / hz(defaults[k]) - 1));
+      lowest_order            = std::min(lowest_order, order);
+      highest_order           = std::max(highest_order, order);
+      std::printf("%3d  %9.4f %9.4f %9.4f  %5.2f  %10.4f  %10.4f  %+.4f %%\n",
+                  k + 1,
+                  hz(coarse[k]),
+                  hz(middle[k]),
+                  hz(fine[k]),
+                  order,
+                  extrapolated,
+                  hz(fem[k]),
+                  100 * difference);
+    }
+  std::printf("Richardson-extrapolated fdtd against converged fem: largest difference %.4f %% "
+              "(observed orders %.2f to %.2f); fdtd at 5 mm against fem at its 1 kHz defaults: "
+              "%.3f %%\n",
+              100 * worst,
+              lowest_order,
+              highest_order,
+              100 * worst_5mm);
+  EXPECT_LT(worst, 2e-4);
+  EXPECT_GT(lowest_order, 1.5);
+  EXPECT_LT(highest_order, 2.5);
 }

@@ -27,8 +27,8 @@ namespace graindamp
       "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
       "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
       "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
-      "  graindamp modes SCENE [--count N] [--backend fem|fdtd] [--sensors] [--set ...]\n"
-      "                        [--output DIR]\n"
+      "  graindamp modes SCENE [--count N] [--backend fem|fdtd] [--solver mumps|cholmod|petsc]\n"
+      "                        [--sensors] [--set ...] [--output DIR]\n"
       "      the lowest eigenmodes of the scene's plate on its corner springs (SLEPc): modes.csv,\n"
       "      mode_shapes.csv, modes.vtu (ParaView), modes.png, modes.bin, summary.json; N\n"
       "      defaults to the modes below Simulation/Frequency band, at least 20\n"
@@ -43,7 +43,7 @@ namespace graindamp
       std::string              command, scene, output;
       std::vector<std::string> overrides;
       bool                     json = false, sensors = false;
-      std::string              backend;
+      std::string              backend, solver       = "mumps";
       int                      count = 0;
     };
 
@@ -77,6 +77,8 @@ namespace graindamp
             o.sensors = true;
           else if (a == "--backend")
             o.backend = next(a);
+          else if (a == "--solver")
+            o.solver = next(a);
           else if (a == "--count")
             {
               const std::string value = next(a);
@@ -92,7 +94,7 @@ namespace graindamp
             throw InputError("option",
                              a,
                              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
-                             "modes --count N, --backend NAME, --sensors");
+                             "modes --count N, --backend NAME, --solver NAME, --sensors");
         }
       return o;
     }
@@ -152,7 +154,8 @@ namespace graindamp
         if (o.command == "run")
           return run(o);
         if (o.command == "modes")
-          return run_modes_command({o.scene, o.output, o.backend, o.overrides, o.count, o.sensors});
+          return run_modes_command(
+            {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
         if (o.command == "parameters")
           {
             const ParameterSet &parameters = *Scene::read_parameters(o.scene, o.overrides);

@@ -211,6 +211,8 @@ namespace graindamp
     std::vector<std::string> overrides = o.overrides;
     if (!o.backend.empty())
       overrides.push_back("Backend/Type=" + o.backend);
+    if (o.solver != "mumps" && o.solver != "cholmod" && o.solver != "petsc")
+      throw InputError("--solver", o.solver, "mumps, cholmod or petsc");
     const Scene       scene    = Scene::load(o.scene, overrides);
     const std::string backend  = scene.parameters->get("Backend/Type");
     const auto        plate    = scene.make_plate();
@@ -225,8 +227,8 @@ namespace graindamp
     std::filesystem::create_directories(folder);
 
     EigenPairs solve;
-    ModeSet    modes =
-      compute_plate_modes(*discrete, scene.plate, modes_to_request(scene, o.count), "mumps", solve);
+    ModeSet    modes = compute_plate_modes(
+      *discrete, scene.plate, modes_to_request(scene, o.count), o.solver, solve);
     int below_band = 0;
     while (below_band < modes.count() &&
            modes.frequency_Hz(below_band) <= scene.simulation.frequency_band_Hz)

@@ -1,4 +1,5 @@
-// `graindamp modes SCENE [--count N] [--backend fem|fdtd] [--sensors] [--set ...] [--output DIR]`:
+// `graindamp modes SCENE [--count N] [--backend fem|fdtd] [--solver mumps|cholmod|petsc]
+//                  [--sensors] [--set ...] [--output DIR]`:
 // the lowest eigenmodes of the scene's plate on its corner springs.
 #pragma once
 
@@ -11,7 +12,8 @@ namespace graindamp
   {
     std::string              scene, output, backend; // backend "" = the scene's
     std::vector<std::string> overrides;
-    int                      count   = 0; // 0: those below the band, at least 20
+    int                      count   = 0;       // 0: those below the band, at least 20
+    std::string              solver  = "mumps"; // the direct solver of shift-and-invert
     bool                     sensors = false;
   };
 
