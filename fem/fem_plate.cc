@@ -19,9 +19,12 @@ namespace graindamp
     // (measured on the paper's plate, see the README), by degree 2, 3, 4.
     constexpr double cells_per_wavelength[] = {0, 0, 9.0, 5.0, 3.5};
     constexpr int    fewest_cells           = 4;
-    // The automatic plate step: omega_band dt at which Newmark's period error,
-    // (omega dt)^2 / 12, is 0.05 % at the band's top.
-    constexpr double automatic_period_error = 5e-4;
+    // The automatic plate step: the step at which Newmark's period error, (omega dt)^2/12,
+    // is 1e-4 at the band's top. Measured on the bare paper plate (validation/
+    // fem_time_step.py, 0.25 s records, 1 kHz band) against the DEM step: at 5e-4 (12.3 us)
+    // the peaks were within 0.02 % but the accelerance differed by 0.39 dB near 925 Hz
+    // (the phase drift of the record's ringing tail); 1e-4 is the bound's margin.
+    constexpr double automatic_period_error = 1e-4;
 
     int
     cells_along(const double length_m, const double cell_size_m)
@@ -52,6 +55,42 @@ namespace graindamp
                            format_display(dofs) + ")");
       return r;
     }
+
+    // The check of the penalty: K must be positive semi-definite (zero only on the rigid
+    // motions of a free plate), so that K + sigma M with a small sigma > 0 has a Cholesky
+    // factor; too small a penalty makes K indefinite, with large negative eigenvalues.
+    // Coercivity is a property of the cells (their shape, p, c, nu), not of their number:
+    // a mesh above `largest_checked_dofs` is checked on 8 x 8 cells of its own shape.
+    constexpr int largest_checked_dofs = 20000;
+
+    bool
+    stiffness_is_semi_definite(const KirchhoffLoveC0ip &c0ip)
+    {
+      const PlateDescription &p     = c0ip.plate();
+      const double            sigma = 1e-6 * p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2() /
+                           std::pow(p.length_x_m * p.length_y_m, 2);
+      const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip.stiffness() + sigma * c0ip.mass();
+      Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check;
+      check.cholmod().print = 0; // the refusal says it
+      check.compute(shifted);
+      return check.info() == Eigen::Success;
+    }
+
+    C0ipResolution
+    reference_resolution(C0ipResolution r)
+    {
+      r.cells_x = r.cells_y = 8;
+      return r;
+    }
+
+    PlateDescription
+    reference_plate(PlateDescription p, const C0ipResolution &r)
+    {
+      const double hx = p.length_x_m / r.cells_x, hy = p.length_y_m / r.cells_y;
+      p.length_x_m = 8 * hx;
+      p.length_y_m = 8 * hy;
+      return p;
+    }
   } // namespace
 
   void
@@ -81,7 +120,7 @@ namespace graindamp
                 ValueSpec::non_negative("s", 1),
                 "The plate's own step (rounded down to a multiple of the DEM step, which "
                 "subcycles inside it). 0 = automatic: Newmark's period error (omega dt)^2/12 "
-                "at Simulation/Frequency band is 0.05 %.");
+                "at Simulation/Frequency band is 0.01 %.");
   }
 
   C0ipResolution
@@ -122,16 +161,10 @@ namespace graindamp
     , user_time_step_(time_step_s)
   {
     load_.setZero(c0ip_.n_dofs());
-    // K must be positive semi-definite (zero only on the rigid motions of a free plate):
-    // K + sigma M with a small sigma > 0 then has a Cholesky factor. Too small a penalty
-    // makes K indefinite, with large negative eigenvalues.
-    const double sigma = 1e-6 * plate.flexural_rigidity_N_m() / plate.mass_per_area_kg_m2() /
-                         std::pow(plate.length_x_m * plate.length_y_m, 2);
-    const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip_.stiffness() + sigma * c0ip_.mass();
-    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check;
-    check.cholmod().print = 0; // the refusal below says it
-    check.compute(shifted);
-    if (check.info() != Eigen::Success)
+    if (!stiffness_is_semi_definite(c0ip_.n_dofs() <= largest_checked_dofs ?
+                                      c0ip_ :
+                                      KirchhoffLoveC0ip(reference_plate(plate, resolution),
+                                                        reference_resolution(resolution))))
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),
                        "a larger factor: with this one the C0IP stiffness is indefinite");
@@ -152,7 +185,7 @@ namespace graindamp
     else
       {
         needs.preferred_s      = automatic_time_step(frequency_band_Hz);
-        needs.preferred_reason = "Newmark period error (omega dt)^2/12 of 0.05 % at the band";
+        needs.preferred_reason = "Newmark period error (omega dt)^2/12 of 0.01 % at the band";
       }
     return needs;
   }

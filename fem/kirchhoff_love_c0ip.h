@@ -65,6 +65,11 @@ namespace graindamp
     {
       return resolution_;
     }
+    const PlateDescription &
+    plate() const
+    {
+      return plate_;
+    }
     int
     n_dofs() const
     {

@@ -41,12 +41,20 @@ namespace graindamp
     stiffness_                   = &stiffness;
     dt_                          = time_step_s;
     const SparseMatrix effective = (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping + stiffness;
-    factor_ = std::make_unique<Eigen::CholmodSupernodalLLT<SparseMatrix, Eigen::Lower>>();
+    factor_ = std::make_unique<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>>();
     factor_->compute(effective);
     if (factor_->info() != Eigen::Success)
       throw std::runtime_error("Newmark: the effective matrix 4 M/dt^2 + 2 C/dt + K is not "
                                "positive definite");
     factor_nonzeros_ = factor_->cholmod().lnz;
+    // The common pattern: sums of sparse matrices keep the union of their patterns, in
+    // the same order.
+    const Eigen::SparseMatrix<double, Eigen::RowMajor> c = damping + 0.0 * stiffness,
+                                                       k = 0.0 * damping + stiffness;
+    row_start_.assign(c.outerIndexPtr(), c.outerIndexPtr() + c.rows() + 1);
+    column_.assign(c.innerIndexPtr(), c.innerIndexPtr() + c.nonZeros());
+    damping_values_.assign(c.valuePtr(), c.valuePtr() + c.nonZeros());
+    stiffness_values_.assign(k.valuePtr(), k.valuePtr() + k.nonZeros());
     factorisation_time_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Eigen::Index n = mass.rows();
@@ -75,18 +83,44 @@ namespace graindamp
   }
 
   void
+  NewmarkAverageAcceleration::multiply_damping_and_stiffness(const Eigen::VectorXd &x,
+                                                             Eigen::VectorXd       &cx,
+                                                             Eigen::VectorXd       &kx) const
+  {
+    const Eigen::Index n = x.size();
+    cx.resize(n), kx.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i)
+      {
+        double c = 0, k = 0;
+        for (int e = row_start_[i]; e < row_start_[i + 1]; ++e)
+          {
+            const double xj = x[column_[e]];
+            c += damping_values_[e] * xj;
+            k += stiffness_values_[e] * xj;
+          }
+        cx[i] = c, kx[i] = k;
+      }
+  }
+
+  void
   NewmarkAverageAcceleration::step(const Eigen::VectorXd &load)
   {
-    rhs_              = 2 * load + z_;
-    d_                = factor_->solve(rhs_);
-    cd_.noalias()     = *damping_ * d_;
-    kd_.noalias()     = *stiffness_ * d_;
-    step_dissipation_ = d_.dot(cd_) / dt_;
-    kw_ += kd_;
-    z_ += 4 * load - (4 / dt_) * cd_ - 4 * kw_;
-    // v_{n+1} = 2 d / dt - v_n, w_{n+1} = w_n + d.
-    v_ = (2 / dt_) * d_ - v_;
-    w_ += d_;
+    rhs_ = 2 * load + z_;
+    d_   = factor_->solve(rhs_);
+    multiply_damping_and_stiffness(d_, cd_, kd_);
+    // One pass: the dissipation d.C d / dt, K w_{n+1} = K w_n + K d, the history z_{n+1},
+    // v_{n+1} = 2 d / dt - v_n and w_{n+1} = w_n + d.
+    const double rate        = 1 / dt_;
+    double       dissipation = 0;
+    for (Eigen::Index i = 0; i < d_.size(); ++i)
+      {
+        dissipation += d_[i] * cd_[i];
+        kw_[i] += kd_[i];
+        z_[i] += 4 * (load[i] - rate * cd_[i] - kw_[i]);
+        v_[i] = 2 * rate * d_[i] - v_[i];
+        w_[i] += d_[i];
+      }
+    step_dissipation_ = dissipation * rate;
   }
 
   void

@@ -6,6 +6,8 @@
 // PETSc's own message.
 #include "modal/slepc_eigensolver.h"
 
+#include <Eigen/CholmodSupport>
+
 #include <petscmat.h>
 #include <slepceps.h>
 
@@ -255,6 +257,60 @@ namespace graindamp
 
 
 
+  namespace
+  {
+    // (K - sigma M)^{-1} by CHOLMOD's supernodal Cholesky with METIS nested dissection,
+    // applied to SLEPc's vectors as a shell preconditioner of the shift-and-invert KSP
+    // (KSPPREONLY: the application is the solve). PETSc's own interface to CHOLMOD orders
+    // with AMD and solves more slowly (measured on a 101 761-dof Q3 plate: 80 s against
+    // MUMPS' 46 s for 50 modes).
+    class ShellCholesky
+    {
+    public:
+      void
+      factorise(const SparseMatrixRows &K, const SparseMatrixRows &M, const double sigma)
+      {
+        const Eigen::SparseMatrix<double> shifted = K - sigma * M;
+        cholmod_common &common                    = factor_.cholmod();
+        common.nmethods                           = 1;
+        common.method[0].ordering                 = CHOLMOD_METIS;
+        common.postorder                          = 1;
+        common.print                              = 0;
+        factor_.compute(shifted);
+        if (factor_.info() != Eigen::Success)
+          throw std::runtime_error("SLEPc eigen-solver: CHOLMOD found K - sigma M not positive "
+                                   "definite (is K positive semi-definite?)");
+        nonzeros_ = common.lnz;
+        in_.resize(K.rows());
+      }
+      double
+      factor_nonzeros() const
+      {
+        return nonzeros_;
+      }
+      static PetscErrorCode
+      apply(PC pc, Vec x, Vec y)
+      {
+        ShellCholesky *self;
+        PetscCall(PCShellGetContext(pc, &self));
+        const PetscScalar *from;
+        PetscScalar       *to;
+        PetscCall(VecGetArrayRead(x, &from));
+        self->in_ = Eigen::Map<const Eigen::VectorXd>(from, self->in_.size());
+        PetscCall(VecRestoreArrayRead(x, &from));
+        PetscCall(VecGetArray(y, &to));
+        Eigen::Map<Eigen::VectorXd>(to, self->in_.size()) = self->factor_.solve(self->in_);
+        PetscCall(VecRestoreArray(y, &to));
+        return 0;
+      }
+
+    private:
+      Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> factor_;
+      Eigen::VectorXd                                                        in_;
+      double                                                                 nonzeros_ = 0;
+    };
+  } // namespace
+
   EigenPairs
   lowest_eigenpairs(const SparseMatrixRows &K,
                     const SparseMatrixRows &M,
@@ -319,12 +375,21 @@ namespace graindamp
     PETSC_CALL(STGetKSP(st, &ksp));
     PETSC_CALL(KSPSetType(ksp, KSPPREONLY)); // one application of the factorisation: exact
     PETSC_CALL(KSPGetPC(ksp, &pc));
-    PETSC_CALL(PCSetType(pc, PCCHOLESKY)); // K - sigma M is symmetric positive definite
     const std::string &inner = request.inner_solver;
+    // K - sigma M is symmetric positive definite: a Cholesky factor, PETSc's (MUMPS or its
+    // own) or CHOLMOD's with METIS ordering applied through a shell (built below, timed as
+    // the factorisation).
+    PETSC_CALL(PCSetType(pc, inner == "cholmod" ? PCSHELL : PCCHOLESKY));
+    ShellCholesky shell;
+    if (inner == "cholmod")
+      {
+        PETSC_CALL(PCShellSetContext(pc, &shell));
+        PETSC_CALL(PCShellSetApply(pc, &ShellCholesky::apply));
+      }
     if (inner == "mumps")
       PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
     else if (inner == "cholmod")
-      PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERCHOLMOD));
+      ; // graindamp's own factor, applied as a shell preconditioner (below)
     else
       {
         PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERPETSC));
@@ -339,7 +404,8 @@ namespace graindamp
     Mat shifted;
     PETSC_CALL(KSPGetOperators(ksp, nullptr, &shifted));
     PETSC_CALL(MatSetOption(shifted, MAT_SPD, PETSC_TRUE));
-    PETSC_CALL(PCFactorSetUpMatSolverType(pc));
+    if (inner != "cholmod")
+      PETSC_CALL(PCFactorSetUpMatSolverType(pc));
     if (inner == "mumps")
       {
         Mat factor;
@@ -355,6 +421,8 @@ namespace graindamp
 
     // ---- Factorisation: EPSSetUp sets up the ST, whose KSP factorises K - sigma M.
     start = Clock::now();
+    if (inner == "cholmod")
+      shell.factorise(K, M, sigma);
     PETSC_CALL(EPSSetUp(eps));
     result.factorisation_s = seconds_since(start);
     if (inner == "mumps")
@@ -478,7 +546,8 @@ namespace graindamp
                << " ordering)";
       }
     else if (inner == "cholmod")
-      solver << "CHOLMOD supernodal Cholesky (CHOLMOD's ordering)";
+      solver << "CHOLMOD supernodal Cholesky (METIS ordering), " << shell.factor_nonzeros()
+             << " nonzeros in the factor";
     else
       solver << "PETSc Cholesky (nested-dissection ordering)";
     result.solver         = solver.str();

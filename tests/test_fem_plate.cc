@@ -235,6 +235,10 @@ TEST(FemModes, TooSmallAPenaltyIsRefused)
   EXPECT_THROW(FemPlate(square_plate(0.3), r), InputError);
   r.penalty_factor = 1;
   EXPECT_NO_THROW(FemPlate(square_plate(0.3), r));
+  // A mesh above 20 000 dofs is checked on 8 x 8 cells of its own shape (coercivity is a
+  // property of the cells): 56 x 48 cells, 24 505 dofs.
+  r.cells_x = 56, r.cells_y = 48, r.penalty_factor = 0.1;
+  EXPECT_THROW(FemPlate(square_plate(0.3), r), InputError);
   const auto outcome = graindamp::testing::run_graindamp(
     "modes " + std::string(GRAINDAMP_SOURCE_DIR) +
     "/validation/scenes/paper.prm --backend fem --set \"Backend/FEM/Penalty factor=0.1\" "

@@ -2,8 +2,8 @@
 at the automatic `Backend/FEM/Time step` against the same plate stepped at the DEM step
 of the paper's scene (0.647 us), over the band.
 
-The automatic step puts Newmark's period error (omega dt)^2/12 at 0.05 % at the band's top
-(12.3 us at 1 kHz). The acceptance (the issue's section 3): the accelerance within 0.1 dB
+The automatic step puts Newmark's period error (omega dt)^2/12 at 0.01 % at the band's top
+(5.5 us at 1 kHz). The acceptance (the issue's section 3): the accelerance within 0.1 dB
 over the band and the peak frequencies within 0.05 %. Peaks are located on a 0.25 s record
 (4 Hz bins) by fitting a parabola to the dB curve at the three bins around each maximum.
 
@@ -24,12 +24,13 @@ SCENE = os.path.join(HERE, "scenes", "paper.prm")
 DEM_STEP_S = 6.472167205786768e-07  # the paper scene's contact-limited DEM step
 
 
-def run(graindamp, folder, band, end, step):
+def run(graindamp, folder, band, end, step, reuse=False):
     settings = ["--set", "Backend/Type=fem", "--set", "Particles/Count=0",
                 "--set", f"Simulation/Frequency band={band}", "--set", f"Simulation/End time={end}",
                 "--set", "Output/Plots=false", "--set", f"Backend/FEM/Time step={step}"]
-    subprocess.run([graindamp, "run", SCENE, "--output", folder] + settings, check=True,
-                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    if not reuse:
+        subprocess.run([graindamp, "run", SCENE, "--output", folder] + settings, check=True,
+                       stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(os.path.join(folder, "accelerance.csv"), newline="") as f:
         rows = list(csv.DictReader(f))
     with open(os.path.join(folder, "summary.json")) as f:
@@ -55,11 +56,13 @@ def main():
     p.add_argument("--band", type=float, default=1000)
     p.add_argument("--end", type=float, default=0.25)
     p.add_argument("--output", default=os.path.join(HERE, "..", "results", "fem_time_step"))
+    p.add_argument("--reuse-reference", action="store_true",
+                   help="read the DEM-step run of an earlier call from OUTPUT/dem_step")
     a = p.parse_args()
     os.makedirs(a.output, exist_ok=True)
     f, automatic, s_auto = run(a.graindamp, os.path.join(a.output, "automatic"), a.band, a.end, 0)
     g, reference, s_ref = run(a.graindamp, os.path.join(a.output, "dem_step"), a.band, a.end,
-                              DEM_STEP_S * (1 + 1e-9))
+                              DEM_STEP_S * (1 + 1e-9), a.reuse_reference)
     assert len(f) == len(g)
     band = [k for k in range(len(f)) if 20 <= f[k] <= a.band]
     worst_db = max(abs(automatic[k] - reference[k]) for k in band)

@@ -1,4 +1,5 @@
-"""The paper's claims (shared/REFERENCES.md), checked on its scene with the fdtd backend.
+"""The paper's claims (shared/REFERENCES.md), checked on its scene on a plate backend
+(`--backend`, default fdtd).
 
 Runs graindamp on validation/scenes/paper.prm:
   - without particles at 10, 50 and 100 N (paper Fig. 5),
@@ -13,8 +14,8 @@ and reports
      particles.
 Writes OUTPUT/paper_claims.json, OUTPUT/paper_claims.md and two plots.
 
-usage: python3 validation/paper_claims.py [--graindamp build/graindamp] [--output results/paper_claims]
-       [--jobs 2]
+usage: python3 validation/paper_claims.py [--graindamp build/graindamp] [--backend fdtd|fem]
+       [--output results/paper_claims] [--jobs 2]
 """
 import argparse
 import concurrent.futures
@@ -34,9 +35,9 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.join(HERE, "scenes", "paper.prm")
 
 
-def run(graindamp, folder, force, particles):
+def run(graindamp, folder, force, particles, backend):
     settings = ["--set", f"Excitation/Peak force={force}", "--set", "Output/Plots=false",
-                "--set", "Output/Particle interval=0"]
+                "--set", "Output/Particle interval=0", "--set", f"Backend/Type={backend}"]
     if particles == 0:
         settings += ["--set", "Particles/Count=0"]
     subprocess.run([graindamp, "run", SCENE, "--output", folder] + settings, check=True,
@@ -88,6 +89,7 @@ def main():
     parser.add_argument("--graindamp", default=os.path.join(HERE, "..", "build", "graindamp"))
     parser.add_argument("--output", default=os.path.join("results", "paper_claims"))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    parser.add_argument("--backend", default="fdtd")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
 
@@ -95,7 +97,7 @@ def main():
     folders = {}
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         futures = {pool.submit(run, args.graindamp, os.path.join(args.output, f"p{n}_F{force}"),
-                               force, n): (n, force) for n, force in cases}
+                               force, n, args.backend): (n, force) for n, force in cases}
         for future in concurrent.futures.as_completed(futures):
             folders[futures[future]] = future.result()
 
@@ -111,6 +113,7 @@ def main():
               for n, force in cases}
 
     report = {
+        "backend": args.backend,
         "linearity_without_particles_max_relative_spread": spread(bare),
         "nonlinearity_with_particles_max_relative_spread": spread(loaded),
         "resonance_11_without_particles": {"frequency_Hz": f_bare, "level_dB": db_bare},
@@ -152,8 +155,8 @@ def main():
         ax0.semilogx(f[1:], [20 * math.log10(x) for x in h[1:]], lw=0.8, label=f"{force} N")
     for (f, h), force in zip(loaded, (20, 50, 80, 120, 200)):
         ax1.semilogx(f[1:], [20 * math.log10(x) for x in h[1:]], lw=0.8, label=f"{force} N")
-    ax0.set_title("no particles (paper Fig. 5)")
-    ax1.set_title("80 particles (paper Fig. 6)")
+    ax0.set_title(f"no particles (paper Fig. 5), {args.backend}")
+    ax1.set_title(f"80 particles (paper Fig. 6), {args.backend}")
     for ax in (ax0, ax1):
         ax.set_xlim(20, max(bare[0][0]))  # to the highest frequency written: the scene's band
         ax.set_xlabel("frequency (Hz)")

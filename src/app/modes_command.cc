@@ -169,7 +169,8 @@ namespace graindamp
                   const double       assembly_s,
                   const double       wall_s,
                   const int          below_band,
-                  const Scene       &scene)
+                  const Scene       &scene,
+                  const PlateModel  &plate)
     {
       std::ofstream out(file);
       JsonWriter    json(out);
@@ -190,12 +191,15 @@ namespace graindamp
       json.field("orthonormality_error", solve.orthonormality_error);
       json.field("restarts", solve.iterations);
       json.key("wall_time_s").begin_object();
-      json.field("assembly", assembly_s);
+      json.field("assembly", assembly_s); // reading the scene, building the plate
       json.field("setup", solve.setup_s);
       json.field("factorisation", solve.factorisation_s);
       json.field("iterations", solve.iteration_s);
       json.field("verification", solve.verification_s);
       json.field("total", wall_s);
+      json.end_object();
+      json.key("plate").begin_object(); // the backend's own facts (its assembly time among them)
+      plate.describe(json);
       json.end_object();
       json.end_object();
       out << "\n";
@@ -251,8 +255,15 @@ namespace graindamp
     save_mode_set(modes, folder + "/modes.bin");
     const double wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    write_summary(
-      folder + "/summary.json", backend, modes, solve, assembly_s, wall_s, below_band, scene);
+    write_summary(folder + "/summary.json",
+                  backend,
+                  modes,
+                  solve,
+                  assembly_s,
+                  wall_s,
+                  below_band,
+                  scene,
+                  *plate);
     if (scene.output.plots)
       run_plot_script("plot_modes.py", folder, scene.name + " on " + backend);
     std::cerr << "graindamp: " << solve.converged << " modes of " << modes.discretisation << " ("
