@@ -7,7 +7,6 @@
 #include "modal/slepc_eigensolver.h"
 
 #include <Eigen/CholmodSupport>
-
 #include <petscmat.h>
 #include <slepceps.h>
 
@@ -271,7 +270,7 @@ namespace graindamp
       factorise(const SparseMatrixRows &K, const SparseMatrixRows &M, const double sigma)
       {
         const Eigen::SparseMatrix<double> shifted = K - sigma * M;
-        cholmod_common &common                    = factor_.cholmod();
+        cholmod_common                   &common  = factor_.cholmod();
         common.nmethods                           = 1;
         common.method[0].ordering                 = CHOLMOD_METIS;
         common.postorder                          = 1;
