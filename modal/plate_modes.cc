@@ -77,7 +77,7 @@ namespace graindamp
     // Krylov-Schur iteration may stop with one member converged and return the next mode
     // instead of its partner (seen on a free square plate asked for 11 modes).
     const int wanted     = std::min<int>(count, o.mass.rows());
-    request.count        = std::min<int>(wanted + std::max(4, wanted / 5), o.mass.rows());
+    request.count        = std::min<int>(wanted + std::max(3, wanted / 10), o.mass.rows());
     request.target_1_s2  = mode_shift_1_s2(description);
     request.inner_solver = inner_solver;
     solve                = lowest_eigenpairs(o.stiffness, o.mass, request);

@@ -1,8 +1,9 @@
 """`graindamp modes` on the paper's plate, timed (the issue's section 6):
   1. the 50 lowest modes at the coarsest Q3 mesh that gives them to 0.01 % against a
      converged reference (Q4, 40 x 40 cells), searched over meshes of 12 to 40 cells a side;
-  2. the 50 lowest modes of a Q3 discretisation of at least 100 000 dofs (106 x 106 cells,
-     101 761 dofs), with each direct solver (mumps, petsc, cholmod).
+  2. the 50 lowest modes of a discretisation of at least 100 000 dofs: Q3 on 106 x 106 cells
+     (101 761 dofs) with each direct solver (mumps, petsc, cholmod), and Q2 on 159 x 159
+     cells (101 761 dofs, a sparser matrix) with mumps.
 Each figure is the wall time split as summary.json gives it (assembly, factorisation,
 iterations); run it on an idle core (taskset -c 0) for comparable figures.
 
@@ -58,6 +59,9 @@ def main():
         _, s = modes(a.graindamp, os.path.join(a.output, f"large_{solver}"), 3, 106, solver)
         print(line(f"50 modes, Q3 106 x 106, {solver}", s))
         report[f"large_{solver}"] = s
+    _, s = modes(a.graindamp, os.path.join(a.output, "large_q2"), 2, 159)
+    print(line("50 modes, Q2 159 x 159, mumps", s))
+    report["large_q2_mumps"] = s
     with open(os.path.join(a.output, "bench_modes.json"), "w") as out:
         json.dump(report, out, indent=2)
 
