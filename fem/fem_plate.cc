@@ -280,9 +280,14 @@ namespace graindamp
   void
   FemPlate::extrapolate_surface()
   {
-    surface_0_ = newmark_.displacement();
-    surface_1_ = newmark_.velocity();
-    surface_2_ = (0.5 / dt_) * (newmark_.velocity() - v_before_);
+    const Eigen::VectorXd &w = newmark_.displacement(), &v = newmark_.velocity();
+    window_surface_.resize(3 * w.size());
+    for (Eigen::Index i = 0; i < w.size(); ++i)
+      {
+        window_surface_[3 * i]     = w[i];
+        window_surface_[3 * i + 1] = v[i];
+        window_surface_[3 * i + 2] = (0.5 / dt_) * (v[i] - v_before_[i]);
+      }
   }
 
   void
@@ -299,12 +304,17 @@ namespace graindamp
             states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
             continue;
           }
-        double field[3][3]; // [part: value, d/dx, d/dy][P0, P1, P2]
-        for (int part = 0; part < 3; ++part)
+        // field[part][j]: P_j's value (part 0), x- and y-derivative (1, 2) at the point.
+        const int     n           = c0ip_.dofs_per_cell();
+        const int    *dof         = located.indices(k);
+        const double *weight      = located.values(k);
+        double        field[3][3] = {};
+        for (int a = 0; a < n; ++a)
           {
-            field[part][0] = value_at(located, k, surface_0_, part);
-            field[part][1] = value_at(located, k, surface_1_, part);
-            field[part][2] = value_at(located, k, surface_2_, part);
+            const double *p = window_surface_.data() + 3 * dof[a];
+            for (int part = 0; part < 3; ++part)
+              for (int j = 0; j < 3; ++j)
+                field[part][j] += weight[part * n + a] * p[j];
           }
         auto at_s = [s](const double *p) { return p[0] + s * (p[1] + s * p[2]); };
         states[k] = {top + at_s(field[0]),
@@ -480,8 +490,7 @@ namespace graindamp
     binary::write(out, dt_);
     for (const double v : {contact_work_, hammer_work_, dissipated_, support_impulse_})
       binary::write(out, v);
-    for (const Eigen::VectorXd *v :
-         {&w_before_, &v_before_, &v_older_, &surface_0_, &surface_1_, &surface_2_})
+    for (const Eigen::VectorXd *v : {&w_before_, &v_before_, &v_older_})
       {
         binary::write<Eigen::Index>(out, v->size());
         out.write(reinterpret_cast<const char *>(v->data()), v->size() * sizeof(double));
@@ -499,14 +508,14 @@ namespace graindamp
       throw std::runtime_error("fem state file: another time step");
     for (double *v : {&contact_work_, &hammer_work_, &dissipated_, &support_impulse_})
       *v = binary::read<double>(in);
-    for (Eigen::VectorXd *v :
-         {&w_before_, &v_before_, &v_older_, &surface_0_, &surface_1_, &surface_2_})
+    for (Eigen::VectorXd *v : {&w_before_, &v_before_, &v_older_})
       {
         if (binary::read<Eigen::Index>(in) != c0ip_.n_dofs())
           throw std::runtime_error("fem state file: another discretisation");
         in.read(reinterpret_cast<char *>(v->data()), v->size() * sizeof(double));
       }
     newmark_.load_state(in);
+    extrapolate_surface();
   }
 
   void

@@ -176,8 +176,10 @@ namespace graindamp
     // The state before the last step (w_n, v_n) and the velocity before that (v_{n-1});
     // the integrator holds w_{n+1}, v_{n+1}.
     Eigen::VectorXd w_before_, v_before_, v_older_;
-    // The surface of the window: w^(s) = P0 + s P1 + s^2 P2 (see the header).
-    Eigen::VectorXd surface_0_, surface_1_, surface_2_;
+    // The surface of the window, w^(s) = P0 + s P1 + s^2 P2 (see the header), interleaved
+    // by dof (P0, P1, P2 of dof i at 3 i), so that a contact reads its cell's dofs once.
+    // Derived from the state: not saved, recomputed on loading.
+    std::vector<double> window_surface_;
     void
                     extrapolate_surface();
     Eigen::VectorXd load_;                   // nodal loads of the step
