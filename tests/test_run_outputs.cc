@@ -1,10 +1,11 @@
-// What `graindamp run` writes, on the two backends:
+// What `graindamp run` (and `graindamp parameters`) write, on the two backends:
 // - fdtd, bare plate: the grid and the stable step at the top of summary.json, the
 //   excitation applied, the columns of timeseries.csv and accelerance.csv as documented;
 // - rigid floor with the default hammer: the excitation is not applied (the floor takes no
 //   loads) and said so, no accelerance is written, and a run with no input at all still
 //   has a meaningful energy balance (particles falling: measured against their kinetic
-//   energy, not reported as 100 % error).
+//   energy, not reported as 100 % error);
+// - `graindamp parameters`, with and without a scene, and to a folder as JSON.
 #include "tests/cli_harness.h"
 
 #include <gtest/gtest.h>
@@ -124,4 +125,23 @@ TEST(RunOutputs, EnergyBalanceIsRightWithoutSettling)
                   json_number(summary, "balance_error"));
     }
   EXPECT_NEAR(errors[0] / errors[1], 1.0, 0.1) << "the same with and without a settling step";
+}
+
+TEST(RunOutputs, ParametersCommandPrintsTheTemplateWithAndWithoutAScene)
+{
+  // The template holds every backend's subsection; with a scene, the scene's values.
+  const auto defaults = run_graindamp("parameters");
+  EXPECT_EQ(defaults.status, 0) << defaults.output;
+  EXPECT_NE(defaults.output.find("subsection FEM"), std::string::npos);
+  EXPECT_NE(defaults.output.find("Penalty factor"), std::string::npos);
+  const auto scene = run_graindamp(std::string("parameters ") + GRAINDAMP_SOURCE_DIR +
+                                   "/validation/scenes/paper.prm --set \"Backend/Type=fem\"");
+  EXPECT_EQ(scene.status, 0) << scene.output;
+  EXPECT_NE(scene.output.find("set Type"), std::string::npos);
+  EXPECT_NE(scene.output.find("= fem"), std::string::npos) << scene.output.substr(0, 2000);
+  const std::string folder = "/tmp/graindamp_parameters_json";
+  std::filesystem::remove_all(folder);
+  const auto json = run_graindamp("parameters --json --output " + folder);
+  EXPECT_EQ(json.status, 0) << json.output;
+  EXPECT_TRUE(std::filesystem::exists(folder + "/parameters.json"));
 }

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -158,16 +159,18 @@ namespace graindamp
             {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
         if (o.command == "parameters")
           {
-            const ParameterSet &parameters = *Scene::read_parameters(o.scene, o.overrides);
+            // Held by value: a reference to *read_parameters(...) would outlive the pointer.
+            const std::shared_ptr<const ParameterSet> parameters =
+              Scene::read_parameters(o.scene, o.overrides);
             if (o.output.empty())
               {
-                parameters.print_template(std::cout, o.json);
+                parameters->print_template(std::cout, o.json);
                 return 0;
               }
             create_output_folder(o.output);
             const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
             std::ofstream     out(file);
-            parameters.print_template(out, o.json);
+            parameters->print_template(out, o.json);
             if (!out)
               throw InputError("--output", o.output, "a folder where " + file + " can be written");
             std::cerr << "graindamp: parameters written to " << file << "\n";
