@@ -531,7 +531,7 @@ namespace graindamp
     json.field("fem_penalty_factor", r.penalty_factor);
     json.field("fem_plate_time_step_s", dt_);
     json.field("fem_integrator", "Newmark average acceleration (beta 1/4, gamma 1/2)");
-    json.field("fem_factorisation", "CHOLMOD supernodal Cholesky of 4M/dt^2 + 2C/dt + K");
+    json.field("fem_factorisation", "CHOLMOD simplicial Cholesky of 4M/dt^2 + 2C/dt + K");
     json.field("fem_factorisation_time_s", newmark_.factorisation_time_s());
     json.field("fem_factor_nonzeros", newmark_.factor_nonzeros());
     json.field("fem_assembly_time_s", c0ip_.assembly_time_s());
