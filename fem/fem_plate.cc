@@ -261,10 +261,10 @@ namespace graindamp
   }
 
   double
-  FemPlate::value_at(const LocatedPoints   &located,
-                     const std::size_t      k,
-                     const Eigen::VectorXd &u,
-                     const int              part) const
+  FemPlate::value_at(const LocatedPoints &located,
+                     const std::size_t    k,
+                     const double        *u,
+                     const int            part) const
   {
     const int     n      = c0ip_.dofs_per_cell();
     const int    *dof    = located.indices(k);
@@ -346,7 +346,8 @@ namespace graindamp
     // Bounds: the nodal values of the cells the box touches, widened by the largest
     // overshoot of a Lagrange interpolant between its nodes (its Lebesgue constant: below
     // 2 in 2D for p <= 4 on Gauss-Lobatto points) about their mean.
-    const double inf = std::numeric_limits<double>::infinity();
+    constexpr double lebesgue_bound = 2;
+    const double     inf            = std::numeric_limits<double>::infinity();
     if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
         box.y0_m > plate_.length_y_m)
       return {inf, -inf};
@@ -364,8 +365,8 @@ namespace graindamp
           double     a = inf, b = -inf;
           for (int k = 0; k < c0ip_.dofs_per_cell(); ++k)
             a = std::min(a, w[dof[k]]), b = std::max(b, w[dof[k]]);
-          const double mid = 0.5 * (a + b), half = 0.5 * (b - a) * 2;
-          lo = std::min(lo, mid - half), hi = std::max(hi, mid + half);
+          const double mid = 0.5 * (a + b), reach = lebesgue_bound * 0.5 * (b - a);
+          lo = std::min(lo, mid - reach), hi = std::max(hi, mid + reach);
         }
     const double top = 0.5 * plate_.thickness_m;
     return {top + lo, top + hi};
@@ -374,7 +375,7 @@ namespace graindamp
   // ------------------------------------------------------------------- stepping
 
   void
-  FemPlate::advance(const PlateLoads &loads)
+  FemPlate::add_loads(const PlateLoads &loads, Eigen::VectorXd &f) const
   {
     const int            n     = c0ip_.dofs_per_cell();
     const LocatedPoints &where = loads.where();
@@ -384,17 +385,24 @@ namespace graindamp
           const int    *dof    = where.indices(k);
           const double *weight = where.values(k);
           for (int a = 0; a < n; ++a)
-            load_[dof[a]] += loads.force_N(k) * weight[a];
+            f[dof[a]] += loads.force_N(k) * weight[a];
         }
+  }
+
+  void
+  FemPlate::advance(const PlateLoads &loads)
+  {
+    add_loads(loads, load_);
     v_older_  = v_before_;
     v_before_ = newmark_.velocity();
     w_before_ = newmark_.displacement();
     newmark_.step(load_);
     account_step(loads);
     extrapolate_surface();
+    const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
-        for (int a = 0; a < n; ++a)
+        for (int a = 0; a < c0ip_.dofs_per_cell(); ++a)
           load_[where.indices(k)[a]] = 0;
   }
 
@@ -423,12 +431,8 @@ namespace graindamp
     if (!(plate_.corner_stiffness_N_m > 0))
       throw std::invalid_argument("FemPlate: a free plate (no corner springs) has no static "
                                   "equilibrium under loads");
-    Eigen::VectorXd      f     = Eigen::VectorXd::Zero(c0ip_.n_dofs());
-    const LocatedPoints &where = loads.where();
-    for (std::size_t k = 0; k < loads.size(); ++k)
-      if (where.on_plate(k))
-        for (int a = 0; a < c0ip_.dofs_per_cell(); ++a)
-          f[where.indices(k)[a]] += loads.force_N(k) * where.values(k)[a];
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(c0ip_.n_dofs());
+    add_loads(loads, f);
     Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> cholesky(
       c0ip_.stiffness());
     if (cholesky.info() != Eigen::Success)
@@ -491,10 +495,7 @@ namespace graindamp
     for (const double v : {contact_work_, hammer_work_, dissipated_, support_impulse_})
       binary::write(out, v);
     for (const Eigen::VectorXd *v : {&w_before_, &v_before_, &v_older_})
-      {
-        binary::write<Eigen::Index>(out, v->size());
-        out.write(reinterpret_cast<const char *>(v->data()), v->size() * sizeof(double));
-      }
+      binary::write_vector(out, *v);
     newmark_.save_state(out);
   }
 
@@ -509,11 +510,7 @@ namespace graindamp
     for (double *v : {&contact_work_, &hammer_work_, &dissipated_, &support_impulse_})
       *v = binary::read<double>(in);
     for (Eigen::VectorXd *v : {&w_before_, &v_before_, &v_older_})
-      {
-        if (binary::read<Eigen::Index>(in) != c0ip_.n_dofs())
-          throw std::runtime_error("fem state file: another discretisation");
-        in.read(reinterpret_cast<char *>(v->data()), v->size() * sizeof(double));
-      }
+      binary::read_vector(in, *v, c0ip_.n_dofs());
     newmark_.load_state(in);
     extrapolate_surface();
   }
@@ -550,22 +547,15 @@ namespace graindamp
                        std::vector<double> &slope_x,
                        std::vector<double> &slope_y) const
   {
-    const Eigen::Map<const Eigen::VectorXd> u(nodal, c0ip_.n_dofs());
     value.assign(located.size(), 0.0);
     slope_x.assign(located.size(), 0.0);
     slope_y.assign(located.size(), 0.0);
     for (std::size_t k = 0; k < located.size(); ++k)
       if (located.on_plate(k))
         {
-          const int     n      = c0ip_.dofs_per_cell();
-          const int    *dof    = located.indices(k);
-          const double *weight = located.values(k);
-          for (int a = 0; a < n; ++a)
-            {
-              value[k] += weight[a] * u[dof[a]];
-              slope_x[k] += weight[n + a] * u[dof[a]];
-              slope_y[k] += weight[2 * n + a] * u[dof[a]];
-            }
+          value[k]   = value_at(located, k, nodal, 0);
+          slope_x[k] = value_at(located, k, nodal, 1);
+          slope_y[k] = value_at(located, k, nodal, 2);
         }
   }
 

@@ -158,12 +158,21 @@ namespace graindamp
     build_damping(double extra_mass_damping_1_s);
     void
     account_step(const PlateLoads &loads);
-    // sum_i phi_i(x) u_i at located point k (and the slopes with the derivative weights).
+    // f_i += F phi_i(x) for every load on the plate.
+    void
+    add_loads(const PlateLoads &loads, Eigen::VectorXd &f) const;
+    // sum_i phi_i(x) u_i at located point k of the nodal field u (part 0), or its x- or
+    // y-derivative (part 1, 2).
+    double
+    value_at(const LocatedPoints &located, std::size_t k, const double *u, int part = 0) const;
     double
     value_at(const LocatedPoints   &located,
              std::size_t            k,
              const Eigen::VectorXd &u,
-             int                    part = 0) const;
+             int                    part = 0) const
+    {
+      return value_at(located, k, u.data(), part);
+    }
 
     PlateDescription                plate_;
     KirchhoffLoveC0ip               c0ip_;

@@ -7,28 +7,6 @@
 
 namespace graindamp
 {
-  namespace
-  {
-    void
-    write_vector(std::ostream &out, const Eigen::VectorXd &v)
-    {
-      binary::write<Eigen::Index>(out, v.size());
-      out.write(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(double));
-    }
-
-    void
-    read_vector(std::istream &in, Eigen::VectorXd &v)
-    {
-      const auto n = binary::read<Eigen::Index>(in);
-      if (n != v.size())
-        throw std::runtime_error("state file: a vector of " + std::to_string(n) + " values where " +
-                                 std::to_string(v.size()) + " were expected");
-      in.read(reinterpret_cast<char *>(v.data()), n * sizeof(double));
-      if (!in)
-        throw std::runtime_error("state file ends early");
-    }
-  } // namespace
-
   void
   NewmarkAverageAcceleration::set_system(const SparseMatrix &mass,
                                          const SparseMatrix &damping,
@@ -37,7 +15,6 @@ namespace graindamp
   {
     const auto start             = std::chrono::steady_clock::now();
     mass_                        = &mass;
-    damping_                     = &damping;
     stiffness_                   = &stiffness;
     dt_                          = time_step_s;
     const SparseMatrix effective = (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping + stiffness;
@@ -128,7 +105,7 @@ namespace graindamp
   {
     binary::write_tag(out, "newmark");
     for (const Eigen::VectorXd *v : {&w_, &v_, &z_, &kw_, &d_})
-      write_vector(out, *v);
+      binary::write_vector(out, *v);
     binary::write(out, step_dissipation_);
   }
 
@@ -137,7 +114,7 @@ namespace graindamp
   {
     binary::expect_tag(in, "newmark");
     for (Eigen::VectorXd *v : {&w_, &v_, &z_, &kw_, &d_})
-      read_vector(in, *v);
+      binary::read_vector(in, *v, v->size());
     step_dissipation_ = binary::read<double>(in);
   }
 } // namespace graindamp

@@ -107,7 +107,7 @@ namespace graindamp
     void
     update_history();
 
-    const SparseMatrix *mass_ = nullptr, *damping_ = nullptr, *stiffness_ = nullptr;
+    const SparseMatrix *mass_ = nullptr, *stiffness_ = nullptr;
     double              dt_ = 0;
     std::unique_ptr<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>> factor_;
     // C and K on their common pattern (compressed rows; both symmetric), for the fused

@@ -35,19 +35,29 @@ namespace graindamp::binary
     return value;
   }
 
-  template <class T, class Allocator>
+  // A contiguous array of trivially copyable values with data(), size() and resize(n):
+  // std::vector (any allocator) or an Eigen vector. Written as its size, then its values.
+  template <class Array>
   void
-  write_vector(std::ostream &out, const std::vector<T, Allocator> &v)
+  write_vector(std::ostream &out, const Array &v)
   {
-    write<std::size_t>(out, v.size());
+    using T = std::remove_cv_t<std::remove_pointer_t<decltype(v.data())>>;
+    static_assert(std::is_trivially_copyable_v<T>);
+    write<std::size_t>(out, static_cast<std::size_t>(v.size()));
     out.write(reinterpret_cast<const char *>(v.data()), v.size() * sizeof(T));
   }
 
-  template <class T, class Allocator>
+  // Reads what write_vector wrote; with `expected_size`, refuses another size.
+  template <class Array>
   void
-  read_vector(std::istream &in, std::vector<T, Allocator> &v)
+  read_vector(std::istream &in, Array &v, const long expected_size = -1)
   {
-    v.resize(read<std::size_t>(in));
+    using T                = std::remove_pointer_t<decltype(v.data())>;
+    const std::size_t size = read<std::size_t>(in);
+    if (expected_size >= 0 && size != static_cast<std::size_t>(expected_size))
+      throw std::runtime_error("state file: a vector of " + std::to_string(size) +
+                               " values where " + std::to_string(expected_size) + " were expected");
+    v.resize(size);
     in.read(reinterpret_cast<char *>(v.data()), v.size() * sizeof(T));
     if (!in)
       throw std::runtime_error("state file ends early");
