@@ -100,21 +100,6 @@ namespace graindamp
       return o;
     }
 
-    // `source` names where the folder came from: --output, or Output/Directory.
-    void
-    create_output_folder(const std::string &folder, const std::string &source = "--output")
-    {
-      std::error_code error;
-      std::filesystem::create_directories(folder, error);
-      // Writable: a probe file, made and removed before anything runs.
-      const auto probe = std::filesystem::path(folder) / ".graindamp-write-test";
-      const bool writable =
-        !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
-      std::filesystem::remove(probe, error);
-      if (!writable)
-        throw InputError(source, folder, "a folder that can be created and written");
-    }
-
     int
     run(const Options &o)
     {
@@ -145,6 +130,20 @@ namespace graindamp
       return 0;
     }
   } // namespace
+
+  void
+  create_output_folder(const std::string &folder, const std::string &source)
+  {
+    std::error_code error;
+    std::filesystem::create_directories(folder, error);
+    // Writable: a probe file, made and removed before anything runs.
+    const auto probe = std::filesystem::path(folder) / ".graindamp-write-test";
+    const bool writable =
+      !error && std::filesystem::is_directory(folder) && std::ofstream(probe).good();
+    std::filesystem::remove(probe, error);
+    if (!writable)
+      throw InputError(source, folder, "a folder that can be created and written");
+  }
 
   int
   run_command_line(int argc, char **argv)

@@ -2,6 +2,7 @@
 
 #include "modal/plate_modes.h"
 
+#include "src/app/cli.h"
 #include "src/base/errors.h"
 #include "src/coupling/scene.h"
 #include "src/io/json_writer.h"
@@ -13,7 +14,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -70,14 +70,13 @@ namespace graindamp
       for (int m = 0; m < modes.count(); ++m)
         {
           discrete.read_field(grid, modes.shapes.col(m).data(), value, sx, sy);
-          double peak = 0;
-          for (const double v : value)
-            peak = std::max(peak, std::abs(v));
-          // The sign: the largest sample positive.
-          const auto largest = std::max_element(value.begin(), value.end(), [](double a, double b) {
-            return std::abs(a) < std::abs(b);
-          });
-          const double scale = peak > 0 ? (*largest > 0 ? 1 : -1) / peak : 0;
+          // Scaled to a largest |w| of 1, the largest sample positive.
+          const double largest =
+            *std::max_element(value.begin(), value.end(), [](double a, double b) {
+              return std::abs(a) < std::abs(b);
+            });
+          const double peak  = std::abs(largest);
+          const double scale = peak > 0 ? 1 / largest : 0;
           for (double &v : value)
             v *= scale;
           s.values.push_back(value);
@@ -228,7 +227,7 @@ namespace graindamp
     const double assembly_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const std::string folder = !o.output.empty() ? o.output : "results/" + scene.name + "-modes";
-    std::filesystem::create_directories(folder);
+    create_output_folder(folder);
 
     EigenPairs solve;
     ModeSet    modes = compute_plate_modes(
