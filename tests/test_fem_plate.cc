@@ -356,7 +356,7 @@ TEST(FemModeSet, RoundTripsAndRefusesStaleOrCorruptFiles)
   EXPECT_THROW(load_mode_set(file, modes.key), std::runtime_error);
 }
 
-TEST(FemModesCommand, WritesItsFilesAndRefusesARigidBackend)
+TEST(FemModesCommand, WritesItsFilesAndRefusesARigidBackendOrAnUnwritableFolder)
 {
   const std::string folder = "/tmp/graindamp_modes_command";
   std::filesystem::remove_all(folder);
@@ -378,6 +378,10 @@ TEST(FemModesCommand, WritesItsFilesAndRefusesARigidBackend)
   const auto refused = graindamp::testing::run_graindamp("modes " + scene + " --backend rigid");
   EXPECT_EQ(refused.status, 2);
   EXPECT_NE(refused.output.find("--backend"), std::string::npos) << refused.output;
+  const auto unwritable =
+    graindamp::testing::run_graindamp("modes " + scene + " --backend fem --output /proc/graindamp");
+  EXPECT_EQ(unwritable.status, 2) << unwritable.output;
+  EXPECT_NE(unwritable.output.find("--output"), std::string::npos) << unwritable.output;
 }
 
 TEST(FemModes, AgreesWithFdtdExtrapolatedFromThreeGrids)
