@@ -33,8 +33,12 @@ namespace graindamp
     declare_backend_parameters(parameters.section("Backend"));
     const ParameterSection   backend = parameters.section("Backend");
     std::vector<std::string> names;
+    // Only deforms() is asked of each: a 1 Hz band gives the coarsest discretisation a
+    // backend that follows the band builds (every test program of the contract suite pays
+    // for this at its start).
+    const ModellingNeeds coarsest{1.0};
     for (const auto &[name, entry] : PlateRegistry::instance().entries())
-      if (entry.create(backend.subsection(entry.subsection), PlateDescription(), ModellingNeeds())
+      if (entry.create(backend.subsection(entry.subsection), PlateDescription(), coarsest)
             ->deforms())
         names.push_back(name);
     return names;
