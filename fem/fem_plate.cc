@@ -199,7 +199,7 @@ namespace graindamp
     dt_                        = plan.time_step_s;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c0ip_.n_dofs());
     build_damping(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
-    newmark_.set_system(c0ip_.mass(), damping_, c0ip_.stiffness(), dt_);
+    newmark_.set_system(c0ip_.mass(), c0ip_.stiffness(), damping_, dt_);
     set_state(zero, zero);
   }
 
@@ -207,21 +207,25 @@ namespace graindamp
   FemPlate::enter_phase(const std::size_t phase)
   {
     build_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
-    newmark_.set_system(c0ip_.mass(), damping_, c0ip_.stiffness(), dt_);
+    newmark_.set_system(c0ip_.mass(), c0ip_.stiffness(), damping_, dt_);
   }
 
-  // C = (mu + extra) M + xi K_b + the corner dashpots, and C 1, K 1 for the supports'
-  // impulse.
+  // C = (mu + extra) M + xi K_b + the corner dashpots, with K_b = K - the corner springs:
+  // Rayleigh damping (mu + extra) M + xi K plus the diagonal c - xi k at the corners. And
+  // C 1, K 1 for the supports' impulse.
   void
   FemPlate::build_damping(const double extra_mass_damping_1_s)
   {
-    damping_ = (plate_.mass_damping_1_s + extra_mass_damping_1_s) * c0ip_.mass() +
-               plate_.stiffness_damping_s * c0ip_.bending_stiffness();
+    damping_ = {plate_.mass_damping_1_s + extra_mass_damping_1_s, plate_.stiffness_damping_s, {}};
     for (const int dof : c0ip_.corner_dofs())
-      damping_.coeffRef(dof, dof) += plate_.corner_damping_N_s_m;
+      damping_.diagonal_N_s_m.emplace_back(
+        dof, plate_.corner_damping_N_s_m - plate_.stiffness_damping_s * plate_.corner_stiffness_N_m);
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(c0ip_.n_dofs());
-    damping_of_unit_motion_    = damping_ * ones;
     stiffness_of_unit_motion_  = c0ip_.stiffness() * ones;
+    damping_of_unit_motion_    = damping_.mass_coefficient_1_s * c0ip_.mass_of_unit_motion() +
+                              damping_.stiffness_coefficient_s * stiffness_of_unit_motion_;
+    for (const auto &[dof, value] : damping_.diagonal_N_s_m)
+      damping_of_unit_motion_[dof] += value;
   }
 
   void
@@ -448,7 +452,7 @@ namespace graindamp
     const Eigen::VectorXd &w = newmark_.displacement(), &v = newmark_.velocity();
     PlateEnergies          e;
     e.kinetic_J      = 0.5 * v.dot(c0ip_.mass() * v);
-    e.strain_J       = 0.5 * w.dot(newmark_.stiffness_times_displacement());
+    e.strain_J       = 0.5 * w.dot(c0ip_.stiffness() * w);
     e.dissipated_J   = dissipated_;
     e.contact_work_J = contact_work_;
     e.hammer_work_J  = hammer_work_;

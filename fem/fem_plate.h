@@ -180,7 +180,7 @@ namespace graindamp
     double                          user_time_step_ = 0;
     RunPlan                         plan_;
     double                          dt_ = 0;
-    KirchhoffLoveC0ip::SparseMatrix damping_;
+    RayleighDamping                 damping_;
     NewmarkAverageAcceleration      newmark_;
     // The state before the last step (w_n, v_n) and the velocity before that (v_{n-1});
     // the integrator holds w_{n+1}, v_{n+1}.

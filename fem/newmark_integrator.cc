@@ -8,30 +8,27 @@
 namespace graindamp
 {
   void
-  NewmarkAverageAcceleration::set_system(const SparseMatrix &mass,
-                                         const SparseMatrix &damping,
-                                         const SparseMatrix &stiffness,
-                                         const double        time_step_s)
+  NewmarkAverageAcceleration::set_system(const SparseMatrix    &mass,
+                                         const SparseMatrix    &stiffness,
+                                         const RayleighDamping &damping,
+                                         const double           time_step_s)
   {
-    const auto start             = std::chrono::steady_clock::now();
-    mass_                        = &mass;
-    stiffness_                   = &stiffness;
-    dt_                          = time_step_s;
-    const SparseMatrix effective = (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping + stiffness;
+    const auto start = std::chrono::steady_clock::now();
+    mass_            = &mass;
+    stiffness_       = &stiffness;
+    damping_         = damping;
+    dt_              = time_step_s;
+    const SparseMatrix effective = (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping_matrix() + stiffness;
     factor_ = std::make_unique<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>>();
     factor_->compute(effective);
     if (factor_->info() != Eigen::Success)
       throw std::runtime_error("Newmark: the effective matrix 4 M/dt^2 + 2 C/dt + K is not "
                                "positive definite");
     factor_nonzeros_ = factor_->cholmod().lnz;
-    // The common pattern: sums of sparse matrices keep the union of their patterns, in
-    // the same order.
-    const Eigen::SparseMatrix<double, Eigen::RowMajor> c = damping + 0.0 * stiffness,
-                                                       k = 0.0 * damping + stiffness;
-    row_start_.assign(c.outerIndexPtr(), c.outerIndexPtr() + c.rows() + 1);
-    column_.assign(c.innerIndexPtr(), c.innerIndexPtr() + c.nonZeros());
-    damping_values_.assign(c.valuePtr(), c.valuePtr() + c.nonZeros());
-    stiffness_values_.assign(k.valuePtr(), k.valuePtr() + k.nonZeros());
+    // Without the entries that are structurally zero (a plate may store M on the pattern
+    // of K).
+    mass_rows_ = mass;
+    mass_rows_.prune(0.0);
     factorisation_time_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const Eigen::Index n = mass.rows();
@@ -39,6 +36,16 @@ namespace graindamp
       set_state(Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(n));
     else
       update_history();
+  }
+
+  NewmarkAverageAcceleration::SparseMatrix
+  NewmarkAverageAcceleration::damping_matrix() const
+  {
+    SparseMatrix c = damping_.mass_coefficient_1_s * *mass_ +
+                     damping_.stiffness_coefficient_s * *stiffness_;
+    for (const auto &[dof, value] : damping_.diagonal_N_s_m)
+      c.coeffRef(dof, dof) += value;
+    return c;
   }
 
   void
@@ -55,49 +62,44 @@ namespace graindamp
   void
   NewmarkAverageAcceleration::update_history()
   {
-    kw_ = *stiffness_ * w_;
-    z_  = (4 / dt_) * (*mass_ * v_) - 2 * kw_;
-  }
-
-  void
-  NewmarkAverageAcceleration::multiply_damping_and_stiffness(const Eigen::VectorXd &x,
-                                                             Eigen::VectorXd       &cx,
-                                                             Eigen::VectorXd       &kx) const
-  {
-    const Eigen::Index n = x.size();
-    cx.resize(n), kx.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i)
-      {
-        double c = 0, k = 0;
-        for (int e = row_start_[i]; e < row_start_[i + 1]; ++e)
-          {
-            const double xj = x[column_[e]];
-            c += damping_values_[e] * xj;
-            k += stiffness_values_[e] * xj;
-          }
-        cx[i] = c, kx[i] = k;
-      }
+    kw_                  = *stiffness_ * w_;
+    z_                   = (4 / dt_) * (*mass_ * v_) - 2 * kw_;
+    steps_since_refresh_ = 0;
   }
 
   void
   NewmarkAverageAcceleration::step(const Eigen::VectorXd &load)
   {
+    const double rate = 1 / dt_, a = damping_.mass_coefficient_1_s,
+                 b = damping_.stiffness_coefficient_s;
     rhs_ = 2 * load + z_;
     d_   = factor_->solve(rhs_);
-    multiply_damping_and_stiffness(d_, cd_, kd_);
+    md_.noalias() = mass_rows_ * d_;
+    // K d from the solved equation (see the header), then C d = a M d + b K d + D d.
+    kd_ = (rhs_ - (4 * rate * rate + 2 * a * rate) * md_) / (1 + 2 * b * rate);
+    double diagonal_dissipation = 0;
+    for (const auto &[dof, value] : damping_.diagonal_N_s_m)
+      {
+        kd_[dof] -= 2 * rate * value * d_[dof] / (1 + 2 * b * rate);
+        diagonal_dissipation += value * d_[dof] * d_[dof];
+      }
     // One pass: the dissipation d.C d / dt, K w_{n+1} = K w_n + K d, the history z_{n+1},
     // v_{n+1} = 2 d / dt - v_n and w_{n+1} = w_n + d.
-    const double rate        = 1 / dt_;
-    double       dissipation = 0;
+    double dissipation = diagonal_dissipation;
     for (Eigen::Index i = 0; i < d_.size(); ++i)
       {
-        dissipation += d_[i] * cd_[i];
+        const double cd = a * md_[i] + b * kd_[i];
+        dissipation += d_[i] * cd;
         kw_[i] += kd_[i];
-        z_[i] += 4 * (load[i] - rate * cd_[i] - kw_[i]);
+        z_[i] += 4 * (load[i] - rate * cd - kw_[i]);
         v_[i] = 2 * rate * d_[i] - v_[i];
         w_[i] += d_[i];
       }
+    for (const auto &[dof, value] : damping_.diagonal_N_s_m)
+      z_[dof] -= 4 * rate * value * d_[dof];
     step_dissipation_ = dissipation * rate;
+    if (++steps_since_refresh_ == refresh_interval)
+      update_history();
   }
 
   void
@@ -107,6 +109,7 @@ namespace graindamp
     for (const Eigen::VectorXd *v : {&w_, &v_, &z_, &kw_, &d_})
       binary::write_vector(out, *v);
     binary::write(out, step_dissipation_);
+    binary::write(out, steps_since_refresh_);
   }
 
   void
@@ -115,6 +118,7 @@ namespace graindamp
     binary::expect_tag(in, "newmark");
     for (Eigen::VectorXd *v : {&w_, &v_, &z_, &kw_, &d_})
       binary::read_vector(in, *v, v->size());
-    step_dissipation_ = binary::read<double>(in);
+    step_dissipation_    = binary::read<double>(in);
+    steps_since_refresh_ = binary::read<long>(in);
   }
 } // namespace graindamp

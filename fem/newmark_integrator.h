@@ -1,8 +1,10 @@
 // Newmark's average-acceleration scheme (beta = 1/4, gamma = 1/2) for a linear
 // second-order system
 //     M w'' + C w' + K w = f,
-// with M, C, K symmetric (M and K + 2 C / dt + 4 M / dt^2 positive definite), and the load
-// held constant over each step, f = f_{n+1/2} (the coupler's average of the window).
+// with M, K symmetric (M and K + 2 C / dt + 4 M / dt^2 positive definite), Rayleigh
+// damping plus a diagonal part, C = a M + b K + D (a plate's Eq. (1) losses and its point
+// dashpots), and the load held constant over each step, f = f_{n+1/2} (the coupler's
+// average of the window).
 //
 // The scheme. With d = w_{n+1} - w_n,
 //     w_{n+1} = w_n + dt (v_n + v_{n+1}) / 2,
@@ -14,17 +16,28 @@
 // times faster than the supernodal ones, 87 against 157 us at 1369 dofs and 1.2 against
 // 2.1 ms at 7225, with Debian's reference BLAS), and a step is one back-substitution.
 // The history vector follows from the scheme itself,
-//     z_{n+1} = z_n + 4 f - 4 C d / dt - 4 K w_{n+1},   K w_{n+1} = K w_n + K d,
-// so a step costs one solve and one pass over the common pattern of C and K that forms
-// C d and K d together (the energy accounts need both anyway).
+//     z_{n+1} = z_n + 4 f - 4 C d / dt - 4 K w_{n+1},   K w_{n+1} = K w_n + K d.
+// K d needs no product with K: with C = a M + b K + D the solved equation itself reads
+//     (4 / dt^2 + 2 a / dt) M d + (1 + 2 b / dt) K d + 2 D d / dt = 2 f + z_n,
+// so a step costs one solve and one product with M, whose pattern holds only each cell's
+// own dofs (K's interior-penalty faces also couple neighbouring cells). At 1369 dofs and
+// a 2.6 us step a plate step took 159 us, against 250 us with the products C d and K d
+// and 228 us with K d alone (medians of three, one core).
+// The recovered K d carries the solve's own residual, about eps (4 / dt^2) |M d|: no
+// error of the scheme, but round-off that no longer cancels from one step to the next.
+// K w and z are recomputed from the state every refresh_interval steps so that it
+// cannot accumulate. Undamped, the energy then drifts by about 10 eps per step (1.6e-10
+// over 2e4 steps, where exact products gave 1e-13): on the paper's plate a force error of
+// order 1e-11 N.
 //
 // Energy. Multiplying the second equation by d = dt (v_{n+1} + v_n) / 2 gives, exactly,
 //     E_{n+1} - E_n = f . d - d . C d / dt,   E = 1/2 v.M v + 1/2 w.K w:
 // unconditionally stable, no numerical damping, and the scheme's dissipation over the
-// step is d . C d / dt, summed here from C d. Undamped, E is conserved to round-off.
+// step is d . C d / dt. Undamped, E is conserved to round-off (see above).
 // Accuracy: the period of a mode is lengthened by (omega dt)^2 / 12 (relative).
 //
-// The integrator knows nothing of what it steps (MFEM's way): the plate hands it M, C, K.
+// The integrator knows nothing of what it steps (MFEM's way): the plate hands it M, K
+// and the damping's coefficients.
 #pragma once
 
 #include <Eigen/CholmodSupport>
@@ -32,10 +45,19 @@
 
 #include <iosfwd>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace graindamp
 {
+  // C = a M + b K + D, D diagonal (given at the dofs where it is not zero).
+  struct RayleighDamping
+  {
+    double                            mass_coefficient_1_s      = 0;
+    double                            stiffness_coefficient_s   = 0;
+    std::vector<std::pair<int, double>> diagonal_N_s_m;
+  };
+
   class NewmarkAverageAcceleration
   {
   public:
@@ -44,10 +66,13 @@ namespace graindamp
     // Forms and factorises A for the step dt; refused (std::runtime_error) if A is not
     // positive definite. The state is kept (z is recomputed for the new C and dt).
     void
-    set_system(const SparseMatrix &mass,
-               const SparseMatrix &damping,
-               const SparseMatrix &stiffness,
-               double              time_step_s);
+    set_system(const SparseMatrix    &mass,
+               const SparseMatrix    &stiffness,
+               const RayleighDamping &damping,
+               double                 time_step_s);
+    // C as a matrix (for the supports' share of the damping force).
+    SparseMatrix
+    damping_matrix() const;
 
     // Puts the system at (w, v).
     void
@@ -78,13 +103,6 @@ namespace graindamp
     {
       return step_dissipation_;
     }
-    // K w (kept with the state: the strain energy is w . K w / 2).
-    const Eigen::VectorXd &
-    stiffness_times_displacement() const
-    {
-      return kw_;
-    }
-
     // Cost and size of the factorisation.
     double
     factorisation_time_s() const
@@ -107,18 +125,16 @@ namespace graindamp
     void
     update_history();
 
+    static constexpr long refresh_interval = 256;
+
     const SparseMatrix *mass_ = nullptr, *stiffness_ = nullptr;
+    RayleighDamping     damping_;
     double              dt_ = 0;
     std::unique_ptr<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>> factor_;
-    // C and K on their common pattern (compressed rows; both symmetric), for the fused
-    // product.
-    std::vector<int>    row_start_, column_;
-    std::vector<double> damping_values_, stiffness_values_;
-    void
-                    multiply_damping_and_stiffness(const Eigen::VectorXd &x,
-                                                   Eigen::VectorXd       &cx,
-                                                   Eigen::VectorXd       &kx) const;
-    Eigen::VectorXd w_, v_, z_, kw_, d_, cd_, kd_, rhs_;
+    // M in compressed rows, for its product with d.
+    Eigen::SparseMatrix<double, Eigen::RowMajor> mass_rows_;
+    Eigen::VectorXd w_, v_, z_, kw_, d_, md_, kd_, rhs_;
     double          step_dissipation_ = 0, factorisation_time_ = 0, factor_nonzeros_ = 0;
+    long            steps_since_refresh_ = 0;
   };
 } // namespace graindamp

@@ -319,7 +319,9 @@ TEST(FemNewmark, UndampedEnergyIsConservedToRoundOff)
       drift = std::max(drift, std::abs(plate.energies().stored_J() - start));
     }
   EXPECT_NEAR(start / input, 1.0, 1e-12) << "the loads' work is what is stored";
-  EXPECT_LT(drift / start, 1e-12);
+  // Round-off only: the integrator recovers K d from its solve, whose residual no longer
+  // cancels between steps (newmark_integrator.h): about 10 eps per step, 1.6e-10 here.
+  EXPECT_LT(drift / start, 1e-9);
   std::printf("undamped Newmark: energy %.9e J after the pulse (work %.9e J), largest drift "
               "over 2e4 steps %.1e relative\n",
               start,
