@@ -5,10 +5,13 @@
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
 
+#include <Eigen/Dense>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 namespace graindamp
 {
@@ -91,6 +94,41 @@ namespace graindamp
       p.length_y_m = 8 * hy;
       return p;
     }
+
+    // The smallest mass a point load sees over a short time, 1 / max_x phi(x)^T M^-1 phi(x)
+    // (a load f at x accelerates the plate there by f phi^T M^-1 phi before the stiffness
+    // acts). M^-1 decays fast away from a point, so it is found on `patch`, 8 x 8 cells of
+    // the plate's own: at points of a corner, an edge and an interior cell. The corner's
+    // is the smallest.
+    double
+    smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis)
+    {
+      const Eigen::MatrixXd inverse =
+        Eigen::MatrixXd(patch.mass())
+          .llt()
+          .solve(Eigen::MatrixXd::Identity(patch.n_dofs(), patch.n_dofs()));
+      const int           n = patch.dofs_per_cell(), middle = patch.resolution().cells_x / 2;
+      constexpr int       samples = 8;
+      std::vector<double> phi(3 * n);
+      double              largest = 0;
+      for (const auto &[i, j] : {std::pair{0, 0}, std::pair{middle, 0}, std::pair{middle, middle}})
+        for (int a = 0; a <= samples; ++a)
+          for (int b = 0; b <= samples; ++b)
+            {
+              basis.evaluate(double(a) / samples,
+                             double(b) / samples,
+                             phi.data(),
+                             phi.data() + n,
+                             phi.data() + 2 * n);
+              const int *dof = patch.cell_dofs(i, j);
+              double     q   = 0;
+              for (int r = 0; r < n; ++r)
+                for (int c = 0; c < n; ++c)
+                  q += phi[r] * inverse(dof[r], dof[c]) * phi[c];
+              largest = std::max(largest, q);
+            }
+      return 1 / largest;
+    }
   } // namespace
 
   void
@@ -168,6 +206,9 @@ namespace graindamp
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),
                        "a larger factor: with this one the C0IP stiffness is indefinite");
+    point_mass_kg_ = smallest_point_mass(KirchhoffLoveC0ip(reference_plate(plate, resolution),
+                                                           reference_resolution(resolution)),
+                                         basis_);
   }
 
   TimeStepNeeds
@@ -176,6 +217,7 @@ namespace graindamp
     TimeStepNeeds needs;
     needs.subcycles            = true;
     needs.extrapolates_surface = true;
+    needs.point_mass_kg        = point_mass_kg_;
     if (user_time_step_ > 0)
       {
         needs.preferred_s           = user_time_step_;
@@ -218,8 +260,10 @@ namespace graindamp
   {
     damping_ = {plate_.mass_damping_1_s + extra_mass_damping_1_s, plate_.stiffness_damping_s, {}};
     for (const int dof : c0ip_.corner_dofs())
-      damping_.diagonal_N_s_m.emplace_back(
-        dof, plate_.corner_damping_N_s_m - plate_.stiffness_damping_s * plate_.corner_stiffness_N_m);
+      damping_.diagonal_N_s_m.emplace_back(dof,
+                                           plate_.corner_damping_N_s_m -
+                                             plate_.stiffness_damping_s *
+                                               plate_.corner_stiffness_N_m);
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(c0ip_.n_dofs());
     stiffness_of_unit_motion_  = c0ip_.stiffness() * ones;
     damping_of_unit_motion_    = damping_.mass_coefficient_1_s * c0ip_.mass_of_unit_motion() +
@@ -536,6 +580,7 @@ namespace graindamp
     json.field("fem_factorisation_time_s", newmark_.factorisation_time_s());
     json.field("fem_factor_nonzeros", newmark_.factor_nonzeros());
     json.field("fem_assembly_time_s", c0ip_.assembly_time_s());
+    json.field("fem_smallest_point_mass_kg", point_mass_kg_);
   }
 
   DiscreteOperators

@@ -174,14 +174,15 @@ namespace graindamp
       return value_at(located, k, u.data(), part);
     }
 
-    PlateDescription                plate_;
-    KirchhoffLoveC0ip               c0ip_;
-    LagrangeCellBasis               basis_;
-    double                          user_time_step_ = 0;
-    RunPlan                         plan_;
-    double                          dt_ = 0;
-    RayleighDamping                 damping_;
-    NewmarkAverageAcceleration      newmark_;
+    PlateDescription           plate_;
+    KirchhoffLoveC0ip          c0ip_;
+    LagrangeCellBasis          basis_;
+    double                     point_mass_kg_  = 0;
+    double                     user_time_step_ = 0;
+    RunPlan                    plan_;
+    double                     dt_ = 0;
+    RayleighDamping            damping_;
+    NewmarkAverageAcceleration newmark_;
     // The state before the last step (w_n, v_n) and the velocity before that (v_{n-1});
     // the integrator holds w_{n+1}, v_{n+1}.
     Eigen::VectorXd w_before_, v_before_, v_older_;

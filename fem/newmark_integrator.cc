@@ -18,7 +18,8 @@ namespace graindamp
     stiffness_       = &stiffness;
     damping_         = damping;
     dt_              = time_step_s;
-    const SparseMatrix effective = (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping_matrix() + stiffness;
+    const SparseMatrix effective =
+      (4 / (dt_ * dt_)) * mass + (2 / dt_) * damping_matrix() + stiffness;
     factor_ = std::make_unique<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>>();
     factor_->compute(effective);
     if (factor_->info() != Eigen::Success)
@@ -41,8 +42,8 @@ namespace graindamp
   NewmarkAverageAcceleration::SparseMatrix
   NewmarkAverageAcceleration::damping_matrix() const
   {
-    SparseMatrix c = damping_.mass_coefficient_1_s * *mass_ +
-                     damping_.stiffness_coefficient_s * *stiffness_;
+    SparseMatrix c =
+      damping_.mass_coefficient_1_s * *mass_ + damping_.stiffness_coefficient_s * *stiffness_;
     for (const auto &[dof, value] : damping_.diagonal_N_s_m)
       c.coeffRef(dof, dof) += value;
     return c;
@@ -72,9 +73,9 @@ namespace graindamp
   {
     const double rate = 1 / dt_, a = damping_.mass_coefficient_1_s,
                  b = damping_.stiffness_coefficient_s;
-    rhs_ = 2 * load + z_;
-    d_   = factor_->solve(rhs_);
-    md_.noalias() = mass_rows_ * d_;
+    rhs_           = 2 * load + z_;
+    d_             = factor_->solve(rhs_);
+    md_.noalias()  = mass_rows_ * d_;
     // K d from the solved equation (see the header), then C d = a M d + b K d + D d.
     kd_ = (rhs_ - (4 * rate * rate + 2 * a * rate) * md_) / (1 + 2 * b * rate);
     double diagonal_dissipation = 0;

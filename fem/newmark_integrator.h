@@ -53,8 +53,8 @@ namespace graindamp
   // C = a M + b K + D, D diagonal (given at the dofs where it is not zero).
   struct RayleighDamping
   {
-    double                            mass_coefficient_1_s      = 0;
-    double                            stiffness_coefficient_s   = 0;
+    double                              mass_coefficient_1_s    = 0;
+    double                              stiffness_coefficient_s = 0;
     std::vector<std::pair<int, double>> diagonal_N_s_m;
   };
 
@@ -133,8 +133,8 @@ namespace graindamp
     std::unique_ptr<Eigen::CholmodSimplicialLLT<SparseMatrix, Eigen::Lower>> factor_;
     // M in compressed rows, for its product with d.
     Eigen::SparseMatrix<double, Eigen::RowMajor> mass_rows_;
-    Eigen::VectorXd w_, v_, z_, kw_, d_, md_, kd_, rhs_;
-    double          step_dissipation_ = 0, factorisation_time_ = 0, factor_nonzeros_ = 0;
-    long            steps_since_refresh_ = 0;
+    Eigen::VectorXd                              w_, v_, z_, kw_, d_, md_, kd_, rhs_;
+    double step_dissipation_ = 0, factorisation_time_ = 0, factor_nonzeros_ = 0;
+    long   steps_since_refresh_ = 0;
   };
 } // namespace graindamp

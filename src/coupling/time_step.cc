@@ -34,7 +34,8 @@ namespace graindamp
     }
 
     // The plate's own limit: 0.9 of its stable step, its preferred step, the band, and
-    // for a subcycling plate with particles the contacts' resolution.
+    // for a subcycling plate with particles the contacts' resolution and the coupling's
+    // stability.
     double
     plate_limit(const TimeStepChoice &c, std::string &limited_by)
     {
@@ -49,6 +50,9 @@ namespace graindamp
       if (c.contact_step_s < limit)
         limit      = c.contact_step_s,
         limited_by = "contact resolution: t_c / " + format_display(plate_steps_per_contact_time);
+      if (c.coupling_step_s < limit)
+        limit      = c.coupling_step_s,
+        limited_by = "coupling stability: the contact's oscillation on the plate's point mass";
       if (c.plate_preferred_step_s < limit)
         limit      = c.plate_preferred_step_s,
         limited_by = "plate accuracy: " + c.plate_preferred_reason;
@@ -107,9 +111,13 @@ namespace graindamp
     c.contact_time_s = c.dem_stable_step_s = infinity;
     if (dem)
       contact_limits(scene, *dem, plate, c);
-    c.contact_step_s   = needs.subcycles && needs.extrapolates_surface && dem ?
-                           c.contact_time_s / plate_steps_per_contact_time :
-                           infinity;
+    const bool extrapolated = needs.subcycles && needs.extrapolates_surface && dem;
+    c.contact_step_s = extrapolated ? c.contact_time_s / plate_steps_per_contact_time : infinity;
+    c.coupling_step_s =
+      extrapolated ?
+        coupling_radians_per_plate_step /
+          (M_PI / c.contact_time_s * std::sqrt(1 + dem->mass() / needs.point_mass_kg)) :
+        infinity;
     const double limit = plate_limit(c, c.plate_limited_by);
 
     const double user = scene.simulation.time_step_s;

@@ -46,6 +46,14 @@ namespace graindamp
   // -2.1e-3, -2.9e-2; balance error 1e-5, 7e-5, 3.7e-4, 1.7e-3, 1.3e-2. 25 keeps both
   // below 1e-3.
   constexpr double plate_steps_per_contact_time = 25;
+  // And it resolves the contact's own oscillation on the plate: the contact spring,
+  // k = m_p (pi / t_c)^2, between the particle and the plate's smallest point mass m_pt
+  // rings at omega = (pi / t_c) sqrt(1 + m_p / m_pt), and the plate's step keeps
+  // omega dt_plate at most this. Measured on `fem` (the paper's scene, 50 ms after settling,
+  // m_pt at the plate's corner; defect relative to the input): a 10 mm plate (m_p / m_pt =
+  // 37) coupled well at omega dt = 0.77 and 1.5 (defect -2.6e-4, -2.1e-3); a 2 mm plate
+  // (m_p / m_pt = 990) at 1.0 (6.8e-4), and blew up at 2.0 and 4.0 (defect -1.6 and -6.8).
+  constexpr double coupling_radians_per_plate_step = 1;
 
   struct TimeStepChoice
   {
@@ -60,9 +68,10 @@ namespace graindamp
     std::string plate_preferred_reason;
     bool        plate_preferred_is_explicit = false;
     double      band_step_s                 = 0; // 1 / (steps_per_band_period band)
-    double      contact_step_s = 0; // t_c / plate_steps_per_contact_time (a subcycling plate)
-    std::string limited_by;         // what set dt: "user", "contact", "plate stability", ...
-    std::string plate_limited_by;   // what set the plate step
+    double      contact_step_s  = 0; // t_c / plate_steps_per_contact_time (a subcycling plate)
+    double      coupling_step_s = 0; // coupling_radians_per_plate_step / omega (the same)
+    std::string limited_by;          // what set dt: "user", "contact", "plate stability", ...
+    std::string plate_limited_by;    // what set the plate step
   };
 
   double

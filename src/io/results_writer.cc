@@ -151,6 +151,8 @@ namespace graindamp
       json.field("band_step_s", c.band_step_s);
       if (std::isfinite(c.contact_step_s))
         json.field("contact_resolution_step_s", c.contact_step_s);
+      if (std::isfinite(c.coupling_step_s))
+        json.field("coupling_stability_step_s", c.coupling_step_s);
       json.end_object();
     }
 

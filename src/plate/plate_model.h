@@ -108,6 +108,10 @@ namespace graindamp
     // exactly, as a prescribed floor's is): with particles its step must then resolve the
     // contacts (time_step.h, plate_steps_per_contact_time).
     bool extrapolates_surface = false;
+    // Such a plate's smallest mass under a point load over a short time (kg): with the
+    // contact's stiffness it sets the fastest oscillation its step must resolve
+    // (time_step.h, coupling_steps_per_radian). Infinite if the plate does not say.
+    double point_mass_kg = none;
   };
 
   // A phase of a run: settling, then the run proper.
