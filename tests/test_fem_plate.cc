@@ -17,6 +17,8 @@
 #include "modal/plate_modes.h"
 
 #include "src/base/errors.h"
+#include "src/coupling/coupled_simulation.h"
+#include "src/coupling/scene.h"
 
 #include "tests/cli_harness.h"
 
@@ -327,6 +329,48 @@ TEST(FemNewmark, UndampedEnergyIsConservedToRoundOff)
               start,
               input,
               drift / start);
+}
+
+TEST(FemCoupling, PointMassScalesWithTheCellAndBindsTheStepOfALightPlate)
+{
+  // The smallest point mass, 1 / max phi^T M^-1 phi, scales as rho h times the cell's area.
+  PlateDescription p = square_plate(0.3, 500);
+  C0ipResolution   r;
+  r.cells_x = r.cells_y = 10;
+  const double thin     = FemPlate(p, r).time_step_needs(1000).point_mass_kg;
+  r.cells_x = r.cells_y = 20;
+  const double fine     = FemPlate(p, r).time_step_needs(1000).point_mass_kg;
+  p.thickness_m *= 2;
+  r.cells_x = r.cells_y = 10;
+  const double thick    = FemPlate(p, r).time_step_needs(1000).point_mass_kg;
+  EXPECT_NEAR(thick / thin, 2, 1e-9);
+  EXPECT_NEAR(thin / fine, 4, 1e-9);
+  EXPECT_LT(thin, p.mass_per_area_kg_m2() / 4 * std::pow(p.length_x_m / 10, 2))
+    << "below a quarter of a cell's mass (the corner's share)";
+
+  // The paper's scene: on its 10 mm plate the contacts' resolution sets the plate step; on a
+  // 2 mm plate (m_p / m_pt near 1000) the coupling's stability does, and the DEM step is
+  // the plate's.
+  const std::string scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  for (const char *thickness : {"0.01", "0.002"})
+    {
+      const Scene s =
+        Scene::load(scene, {"Backend/Type=fem", std::string("Plate/Thickness=") + thickness});
+      CoupledSimulation    simulation(s);
+      const TimeStepChoice c = simulation.time_step();
+      EXPECT_LE(c.plate_step_s, c.coupling_step_s * (1 + 1e-12));
+      if (std::string(thickness) == "0.01")
+        EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 25");
+      else
+        EXPECT_EQ(c.substeps, 1);
+      std::printf("%s m plate: coupling step %.3g s, contact resolution %.3g s, DEM step %.3g s, "
+                  "%d DEM steps per plate step\n",
+                  thickness,
+                  c.coupling_step_s,
+                  c.contact_step_s,
+                  c.time_step_s,
+                  c.substeps);
+    }
 }
 
 TEST(FemModeSet, RoundTripsAndRefusesStaleOrCorruptFiles)
