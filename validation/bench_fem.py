@@ -5,13 +5,18 @@ reaches beside its time (the issue's section 6):
   - the accuracy of each: the bare plate's mode frequencies in the band (the peaks of its
     accelerance) against converged `fem` (Q4, 32 x 32 cells), largest relative error.
 
+Each scene is timed --repeat times, the backends alternating, on one core (taskset -c 0
+where it exists); the medians are compared.
+
 usage: python3 validation/bench_fem.py [--graindamp build/graindamp] [--end 0.05]
-       [--output results/bench_fem]
+       [--bands 1000 5000] [--repeat 3] [--output results/bench_fem]
 """
 import argparse
 import csv
 import json
 import os
+import shutil
+import statistics
 import subprocess
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -30,9 +35,11 @@ def frequencies(exe, folder, backend, band, extra=()):
 
 
 def scene_time(exe, folder, backend, band, end):
-    graindamp(exe, ["run", SCENE, "--output", folder, "--set", f"Backend/Type={backend}",
+    one_core = ["taskset", "-c", "0"] if shutil.which("taskset") else []
+    subprocess.run(one_core + [exe, "run", SCENE, "--output", folder, "--set", f"Backend/Type={backend}",
                     "--set", f"Simulation/Frequency band={band}", "--set", f"Simulation/End time={end}",
-                    "--set", "Output/Plots=false", "--set", "Output/Particle interval=0"])
+                    "--set", "Output/Plots=false", "--set", "Output/Particle interval=0"],
+                   check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     with open(os.path.join(folder, "summary.json")) as f:
         s = json.load(f)
     return s["wall_time_s"] + s["settle_wall_time_s"], s
@@ -42,27 +49,40 @@ def main():
     p = argparse.ArgumentParser()
     p.add_argument("--graindamp", default=os.path.join(HERE, "..", "build", "graindamp"))
     p.add_argument("--end", type=float, default=0.05)
+    p.add_argument("--bands", type=float, nargs="+", default=[1000, 5000])
+    p.add_argument("--repeat", type=int, default=3)
     p.add_argument("--output", default=os.path.join(HERE, "..", "results", "bench_fem"))
     a = p.parse_args()
     os.makedirs(a.output, exist_ok=True)
     report = {}
-    for band in (1000, 5000):
+    for band in a.bands:
+        band = int(band)
         converged = frequencies(a.graindamp, os.path.join(a.output, f"converged_{band}"), "fem",
                                 band, ["--set", "Backend/FEM/Degree=4", "--set", "Backend/FEM/Cell size=0.015625"])
+        in_band = len([x for x in converged if x <= band])
         row = {}
         for backend in ("fdtd", "fem"):
             f = frequencies(a.graindamp, os.path.join(a.output, f"modes_{backend}_{band}"), backend,
-                            band, ["--count", str(len([x for x in converged if x <= band]))])
-            error = max(abs(x / y - 1) for x, y in zip(f[3:], converged[3:]) if y <= band)
-            wall, s = scene_time(a.graindamp, os.path.join(a.output, f"scene_{backend}_{band}"),
-                                 backend, band, a.end)
-            row[backend] = {"wall_s": wall, "mode_error_in_band": error,
-                            "plate_step_s": s["plate_time_step_s"], "dem_step_s": s["time_step_s"],
-                            "balance_error": s["energy"]["balance_error"], "timings_s": s["timings_s"]}
-            print(f"{band} Hz band, {backend}: {wall:.1f} s for settling + {a.end} s "
-                  f"(plate step {s['plate_time_step_s']:.3g} s, DEM step {s['time_step_s']:.3g} s); "
-                  f"modes in the band within {100 * error:.3f} % of converged fem; "
-                  f"balance error {s['energy']['balance_error']:.1e}")
+                            band, ["--count", str(in_band)])
+            row[backend] = {"mode_error_in_band":
+                            max(abs(x / y - 1) for x, y in zip(f[3:], converged[3:]) if y <= band),
+                            "walls_s": []}
+        for _ in range(a.repeat):
+            for backend in ("fdtd", "fem"):
+                wall, s = scene_time(a.graindamp, os.path.join(a.output, f"scene_{backend}_{band}"),
+                                     backend, band, a.end)
+                r = row[backend]
+                r["walls_s"].append(wall)
+                r.update({"plate_step_s": s["plate_time_step_s"], "dem_step_s": s["time_step_s"],
+                          "balance_error": s["energy"]["balance_error"], "timings_s": s["timings_s"]})
+        for backend in ("fdtd", "fem"):
+            r = row[backend]
+            r["wall_s"] = statistics.median(r["walls_s"])
+            print(f"{band} Hz band, {backend}: {r['wall_s']:.1f} s (median of "
+                  f"{', '.join(f'{w:.1f}' for w in r['walls_s'])}) for settling + {a.end} s "
+                  f"(plate step {r['plate_step_s']:.3g} s, DEM step {r['dem_step_s']:.3g} s); "
+                  f"modes in the band within {100 * r['mode_error_in_band']:.3f} % of converged "
+                  f"fem; balance error {r['balance_error']:.1e}")
         row["time_ratio_fem_over_fdtd"] = row["fem"]["wall_s"] / row["fdtd"]["wall_s"]
         print(f"{band} Hz band: fem / fdtd wall time {row['time_ratio_fem_over_fdtd']:.2f}")
         report[str(band)] = row
