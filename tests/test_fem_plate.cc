@@ -360,7 +360,7 @@ TEST(FemCoupling, PointMassScalesWithTheCellAndBindsTheStepOfALightPlate)
       const TimeStepChoice c = simulation.time_step();
       EXPECT_LE(c.plate_step_s, c.coupling_step_s * (1 + 1e-12));
       if (std::string(thickness) == "0.01")
-        EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 25");
+        EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 20");
       else
         EXPECT_EQ(c.substeps, 1);
       std::printf("%s m plate: coupling step %.3g s, contact resolution %.3g s, DEM step %.3g s, "

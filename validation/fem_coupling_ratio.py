@@ -11,7 +11,8 @@ Fails (exit 1) unless, at the automatic step, peak frequency, level and dissipat
 within 1 % of m = 1 and |defect| <= 1e-3 of the input. Writes OUTPUT/fem_coupling_ratio.json.
 
 usage: python3 validation/fem_coupling_ratio.py [--graindamp build/graindamp]
-       [--end 0.5] [--jobs 2] [--output results/fem_coupling_ratio]
+       [--end 0.5] [--jobs 2] [--reuse] [--output results/fem_coupling_ratio]
+(--reuse keeps the runs at fixed m already in OUTPUT and runs only the automatic step.)
 """
 import argparse
 import concurrent.futures
@@ -59,6 +60,7 @@ def main():
     p.add_argument("--graindamp", default=os.path.join(HERE, "..", "build", "graindamp"))
     p.add_argument("--end", type=float, default=0.5)
     p.add_argument("--jobs", type=int, default=2)
+    p.add_argument("--reuse", action="store_true")
     p.add_argument("--output", default=os.path.join(HERE, "..", "results", "fem_coupling_ratio"))
     a = p.parse_args()
     os.makedirs(a.output, exist_ok=True)
@@ -67,9 +69,17 @@ def main():
     cases = {f"m{m}": m * dt * (1 + 1e-9) for m in RATIOS}
     cases["automatic"] = None
     with concurrent.futures.ThreadPoolExecutor(a.jobs) as pool:
-        futures = {name: pool.submit(run, a.graindamp, os.path.join(a.output, name), step, a.end)
-                   for name, step in cases.items()}
+        futures = {}
+        for name, step in cases.items():
+            summary = os.path.join(a.output, name, "summary.json")
+            if a.reuse and step is not None and os.path.exists(summary):
+                continue
+            futures[name] = pool.submit(run, a.graindamp, os.path.join(a.output, name), step, a.end)
         summaries = {name: f.result() for name, f in futures.items()}
+    for name in cases:
+        if name not in summaries:
+            with open(os.path.join(a.output, name, "summary.json")) as f:
+                summaries[name] = json.load(f)
 
     rows = {}
     for name, s in summaries.items():

@@ -41,11 +41,11 @@ namespace graindamp
   // With particles, a subcycling plate's step resolves the shortest contact with at least
   // this many steps: the surface the DEM sees inside a plate step is extrapolated, and the
   // coupling's error grows with the step. Measured on the paper's scene on `fem` (50 ms
-  // after settling; coupling defect and balance error relative to the input) at 1, 2, 4, 8
-  // and 19 DEM steps per plate step (t_c / 100 to t_c / 5): defect 2.5e-4, 1.6e-4, -2.6e-4,
-  // -2.1e-3, -2.9e-2; balance error 1e-5, 7e-5, 3.7e-4, 1.7e-3, 1.3e-2. 25 keeps both
-  // below 1e-3.
-  constexpr double plate_steps_per_contact_time = 25;
+  // after settling; coupling defect relative to the input) at 1, 2, 4, 5, 6, 8 and 19 DEM
+  // steps per plate step (t_c / 100 to t_c / 5): 2.5e-4, 1.6e-4, -2.6e-4, -5.9e-4, -1.0e-3,
+  // -2.1e-3, -2.9e-2 (validation/fem_coupling_ratio.py gives the 0.5 s runs). 20 keeps the
+  // defect within 1e-3.
+  constexpr double plate_steps_per_contact_time = 20;
   // And it resolves the contact's own oscillation on the plate: the contact spring,
   // k = m_p (pi / t_c)^2, between the particle and the plate's smallest point mass m_pt
   // rings at omega = (pi / t_c) sqrt(1 + m_p / m_pt), and the plate's step keeps
