@@ -158,7 +158,9 @@ namespace graindamp
                 ValueSpec::non_negative("s", 1),
                 "The plate's own step (rounded down to a multiple of the DEM step, which "
                 "subcycles inside it). 0 = automatic: Newmark's period error (omega dt)^2/12 "
-                "at Simulation/Frequency band is 0.01 %.");
+                "at Simulation/Frequency band is 0.01 %; with particles also at most t_c/20 "
+                "(the contacts' resolution) and 1/omega of the contact's oscillation on the "
+                "plate's smallest point mass (the coupling's stability).");
   }
 
   C0ipResolution

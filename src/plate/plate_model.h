@@ -110,7 +110,7 @@ namespace graindamp
     bool extrapolates_surface = false;
     // Such a plate's smallest mass under a point load over a short time (kg): with the
     // contact's stiffness it sets the fastest oscillation its step must resolve
-    // (time_step.h, coupling_steps_per_radian). Infinite if the plate does not say.
+    // (time_step.h, coupling_radians_per_plate_step). Infinite if the plate does not say.
     double point_mass_kg = none;
   };
 
