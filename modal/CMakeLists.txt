@@ -1,6 +1,7 @@
 # The SLEPc eigen-solver and the modal-reduced plate backend: the lowest eigenpairs of
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
+  exact_modal_step.cc
   plate_modes.cc
   slepc_eigensolver.cc)
 target_link_libraries(graindamp_modal PUBLIC graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})

@@ -58,3 +58,4 @@ target_link_libraries(test_ritz_reference PRIVATE graindamp_ritz graindamp_flags
 gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS fast)
 graindamp_test(test_fem_plate)
 target_link_libraries(test_fem_plate PRIVATE graindamp_ritz)
+graindamp_test(test_modal_step)

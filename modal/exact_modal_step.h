@@ -1,0 +1,41 @@
+// The exact one-step map of a damped modal oscillator
+//     q'' + c q' + k q = p,      c = 2 zeta omega = mu + xi omega^2,  k = omega^2,
+// (unit modal mass) under a load p held constant over the step dt:
+//     [q; v]_{n+1} = A [q; v]_n + b p.
+// A and b are the blocks of exp(dt S) for the augmented system y = (q, v, p),
+//     S = [0 1 0; -k -c 1; 0 0 0],
+// computed once per mode by scaling and squaring with a Pade approximant (Eigen's
+// MatrixFunctions). The textbook closed forms (Nigam & Jennings 1969; Chopra, Table
+// 5.2.1) lose digits when omega dt is small, the DEM's regime (a relative error near
+// 2.5e-5 at omega dt = 1e-4, shared/REFERENCES.md); the exponential does not, covers
+// omega = 0 (a rigid mode: free flight) and any damping, and is stable at any step.
+//
+// The increments are kept rather than the map itself, q_{n+1} = q + (A11 - 1) q + ...,
+// with A - I computed as such (exact_modal_step.cc): at small omega dt, A11 - 1 ~ -k dt^2/2
+// would otherwise be rounded next to 1 in every step, the same way, and drift.
+#pragma once
+
+namespace graindamp
+{
+  class ExactModalStep
+  {
+  public:
+    ExactModalStep() = default;
+    ExactModalStep(double stiffness_1_s2, double damping_1_s, double time_step_s);
+
+    // One step of (q, v) under the load p (per unit modal mass, m/s^2 for a mass-normalised
+    // mode).
+    void
+    advance(double &q, double &v, const double p) const
+    {
+      const double dq = qq_ * q + qv_ * v + qp_ * p;
+      const double dv = vq_ * q + vv_ * v + vp_ * p;
+      q += dq;
+      v += dv;
+    }
+
+  private:
+    // A - I and b, by rows: dq = qq q + qv v + qp p, dv = vq q + vv v + vp p.
+    double qq_ = 0, qv_ = 0, qp_ = 0, vq_ = 0, vv_ = 0, vp_ = 0;
+  };
+} // namespace graindamp

@@ -1,0 +1,102 @@
+// The exact modal step (modal/exact_modal_step.h), one mode q'' + c q' + k q = p:
+// - free decay against the analytic damped oscillation (in long double) after 1e4 steps,
+//   at omega dt from 1e-6 to 1: within 1e-12 of the amplitude (round-off grows as N eps);
+// - under a constant load the static deflection p / k is a fixed point, and the damped
+//   response settles onto it;
+// - a rigid mode (k = 0, c = 0) moves as a free mass: q0 + v0 t + p t^2 / 2.
+#include "modal/exact_modal_step.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+using namespace graindamp;
+
+namespace
+{
+  // The analytic free decay of an underdamped mode, in long double.
+  long double
+  free_decay(const long double omega,
+             const long double zeta,
+             const long double q0,
+             const long double v0,
+             const long double t)
+  {
+    const long double wd = omega * std::sqrt(1 - zeta * zeta);
+    return std::exp(-zeta * omega * t) *
+           (q0 * std::cos(wd * t) + (v0 + zeta * omega * q0) / wd * std::sin(wd * t));
+  }
+} // namespace
+
+TEST(ExactModalStep, FreeDecayMatchesTheAnalyticOscillation)
+{
+  const double omega = 2 * M_PI * 100;
+  for (const double omega_dt : {1e-6, 1e-4, 1e-2, 0.3, 1.0})
+    for (const double zeta : {0.0, 0.01, 0.3})
+      {
+        const double   dt = omega_dt / omega;
+        ExactModalStep step(omega * omega, 2 * zeta * omega, dt);
+        double         q = 1e-3, v = 0.2;
+        const double   amplitude = std::hypot(1e-3, 0.2 / omega);
+        double         worst     = 0;
+        for (int n = 1; n <= 10000; ++n)
+          {
+            step.advance(q, v, 0);
+            if (n % 100 == 0)
+              worst =
+                std::max(worst,
+                         static_cast<double>(std::abs(
+                           q -
+                           free_decay(omega, zeta, 1e-3, 0.2, n * static_cast<long double>(dt)))) /
+                           amplitude);
+          }
+        EXPECT_LT(worst, 1e-12) << "omega dt " << omega_dt << ", zeta " << zeta;
+        std::printf(
+          "omega dt %.0e, zeta %.2f: largest error over 1e4 steps %.1e of the amplitude\n",
+          omega_dt,
+          zeta,
+          worst);
+      }
+}
+
+TEST(ExactModalStep, ConstantLoadGivesTheStaticDeflection)
+{
+  const double omega = 2 * M_PI * 40, p = 3.0, k = omega * omega;
+  for (const double omega_dt : {1e-6, 1e-3, 1.0})
+    {
+      const double   dt = omega_dt / omega;
+      ExactModalStep undamped(k, 0, dt), damped(k, 0.5 * omega, dt);
+      double         q = p / k, v = 0;
+      for (int n = 0; n < 10000; ++n)
+        undamped.advance(q, v, p);
+      EXPECT_NEAR(q / (p / k), 1, 1e-13) << "a fixed point, omega dt " << omega_dt;
+      EXPECT_LT(std::abs(v) / (omega * p / k), 1e-13);
+      // Damped (zeta = 0.25), from rest: settled after 60 decay times.
+      double     r = 0, u = 0;
+      const long steps = static_cast<long>(std::ceil(60 / (0.25 * omega) / dt));
+      if (steps > 2e7)
+        continue;
+      for (long n = 0; n < steps; ++n)
+        damped.advance(r, u, p);
+      EXPECT_NEAR(r / (p / k), 1, 1e-12) << "omega dt " << omega_dt;
+    }
+}
+
+TEST(ExactModalStep, RigidModeMovesAsAFreeMass)
+{
+  const double   dt = 1e-6, p = 2.5;
+  ExactModalStep step(0, 0, dt);
+  double         q = 0.01, v = -0.3;
+  const int      n = 10000;
+  for (int k = 0; k < n; ++k)
+    step.advance(q, v, p);
+  // Round-off only, growing as N eps (each step's addition rounds the same way).
+  const double t = n * dt, q_exact = 0.01 - 0.3 * t + 0.5 * p * t * t, v_exact = -0.3 + p * t;
+  EXPECT_NEAR(q, q_exact, n * 1e-16 * std::abs(q_exact));
+  EXPECT_NEAR(v, v_exact, n * 1e-16 * std::abs(v_exact));
+  std::printf("rigid mode after %d steps: q off by %.1e, v by %.1e (relative)\n",
+              n,
+              std::abs(q / q_exact - 1),
+              std::abs(v / v_exact - 1));
+}
