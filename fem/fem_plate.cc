@@ -98,8 +98,7 @@ namespace graindamp
     // The smallest mass a point load sees over a short time, 1 / max_x phi(x)^T M^-1 phi(x)
     // (a load f at x accelerates the plate there by f phi^T M^-1 phi before the stiffness
     // acts). M^-1 decays fast away from a point, so it is found on `patch`, 8 x 8 cells of
-    // the plate's own: at points of a corner, an edge and an interior cell. The corner's
-    // is the smallest.
+    // the plate's own: the smallest over points of a corner, an edge and an interior cell.
     double
     smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis)
     {
