@@ -98,7 +98,8 @@ namespace graindamp
     // The smallest mass a point load sees over a short time, 1 / max_x phi(x)^T M^-1 phi(x)
     // (a load f at x accelerates the plate there by f phi^T M^-1 phi before the stiffness
     // acts). M^-1 decays fast away from a point, so it is found on `patch`, 8 x 8 cells of
-    // the plate's own: the smallest over points of a corner, an edge and an interior cell.
+    // the plate's own: the smallest over points of a corner, an edge and an interior cell
+    // (on the paper's plate at 1 kHz: 8.3e-5, 1.7e-4 and 3.3e-4 kg; the corner binds).
     double
     smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis)
     {
