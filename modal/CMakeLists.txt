@@ -2,6 +2,7 @@
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
   exact_modal_step.cc
+  modal_oscillators.cc
   plate_modes.cc
   slepc_eigensolver.cc)
 target_link_libraries(graindamp_modal PUBLIC graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})

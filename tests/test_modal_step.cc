@@ -3,13 +3,20 @@
 //   at omega dt from 1e-6 to 1: within 1e-12 of the amplitude (round-off grows as N eps);
 // - under a constant load the static deflection p / k is a fixed point, and the damped
 //   response settles onto it;
-// - a rigid mode (k = 0, c = 0) moves as a free mass: q0 + v0 t + p t^2 / 2.
+// - a rigid mode (k = 0, c = 0) moves as a free mass: q0 + v0 t + p t^2 / 2;
+// and the bank of modes with implicit point dashpots (modal/modal_oscillators.h):
+// - the dashpots never add energy, at any c and dt, and the step's energy change is the
+//   loads' work minus their dissipation, to round-off;
+// - one mode under one dashpot converges at order 2 in dt to the mode with that damping.
 #include "modal/exact_modal_step.h"
+#include "modal/modal_oscillators.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 
 using namespace graindamp;
 
@@ -99,4 +106,84 @@ TEST(ExactModalStep, RigidModeMovesAsAFreeMass)
               n,
               std::abs(q / q_exact - 1),
               std::abs(v / v_exact - 1));
+}
+
+TEST(ModalOscillators, DashpotsAreDissipativeAtAnyStepAndTheEnergyCloses)
+{
+  // 30 modes from rigid (omega = 0) to 5 kHz, random shapes at four corners, no modal
+  // damping; a random start, a random load for 100 steps, then free.
+  const int       modes = 30;
+  Eigen::VectorXd omega2(modes), none = Eigen::VectorXd::Zero(modes);
+  for (int r = 0; r < modes; ++r)
+    omega2[r] = std::pow(2 * M_PI * 5000.0 * r / (modes - 1), 2);
+  std::srand(7);
+  const Eigen::MatrixXd shapes = Eigen::MatrixXd::Random(4, modes);
+  const Eigen::VectorXd start  = Eigen::VectorXd::Random(modes),
+                        load   = Eigen::VectorXd::Random(modes);
+  for (const double c : {1.0, 1e4, 1e8})
+    for (const double dt : {1e-7, 1e-5, 1e-3})
+      {
+        ModalOscillators bank(omega2, none, shapes, c, dt);
+        bank.velocity()   = start;
+        double worst_gain = 0, worst_identity = 0;
+        for (int n = 0; n < 2000; ++n)
+          {
+            const Eigen::VectorXd p  = n < 100 ? load : Eigen::VectorXd::Zero(modes);
+            const Eigen::VectorXd q0 = bank.displacement();
+            const double          e0 = bank.energy_J();
+            bank.advance(p);
+            const double change = bank.energy_J() - e0;
+            const double work   = p.dot(bank.displacement() - q0);
+            EXPECT_GE(bank.dashpot_dissipation_J(), 0);
+            worst_identity = std::max(worst_identity,
+                                      std::abs(change - (work - bank.dashpot_dissipation_J())) /
+                                        std::max(e0, 1e-300));
+            if (n >= 100)
+              worst_gain = std::max(worst_gain, change / e0);
+          }
+        EXPECT_LT(worst_gain, 1e-12) << "c " << c << ", dt " << dt;
+        EXPECT_LT(worst_identity, 1e-10) << "c " << c << ", dt " << dt;
+        std::printf("c %.0e N s/m, dt %.0e s: largest free energy gain %.1e, energy identity "
+                    "%.1e (relative), energy left %.3e of %.3e J\n",
+                    c,
+                    dt,
+                    worst_gain,
+                    worst_identity,
+                    bank.energy_J(),
+                    0.5 * start.squaredNorm());
+      }
+}
+
+TEST(ModalOscillators, OneDashpotOnOneModeConvergesAtOrderTwo)
+{
+  // A dashpot c where the mode's shape is 1 is the modal damping c: the exact step with
+  // damping c is the reference.
+  const double omega = 2 * M_PI * 200, c = 300, end = 0.02;
+  double       previous = 0, order = 0;
+  for (const int n : {2000, 4000, 8000})
+    {
+      const double     dt = end / n;
+      ModalOscillators bank(Eigen::VectorXd::Constant(1, omega * omega),
+                            Eigen::VectorXd::Zero(1),
+                            Eigen::MatrixXd::Ones(1, 1),
+                            c,
+                            dt);
+      ExactModalStep   exact(omega * omega, c, dt);
+      bank.displacement()[0] = 1e-3;
+      double q = 1e-3, v = 0, worst = 0;
+      for (int k = 0; k < n; ++k)
+        {
+          bank.advance(Eigen::VectorXd::Zero(1));
+          exact.advance(q, v, 0);
+          worst = std::max(worst, std::abs(bank.displacement()[0] - q) / 1e-3);
+        }
+      if (previous > 0)
+        order = std::log2(previous / worst);
+      std::printf("dt %.2e s: largest difference %.3e of the amplitude%s\n",
+                  dt,
+                  worst,
+                  previous > 0 ? (", order " + std::to_string(order)).c_str() : "");
+      previous = worst;
+    }
+  EXPECT_NEAR(order, 2, 0.1);
 }

@@ -1,0 +1,60 @@
+#include "modal/modal_oscillators.h"
+
+namespace graindamp
+{
+  ModalOscillators::ModalOscillators(const Eigen::VectorXd &omega2,
+                                     const Eigen::VectorXd &damping,
+                                     const Eigen::MatrixXd &dashpot_shapes,
+                                     const double           dashpot_N_s_m,
+                                     const double           time_step_s)
+    : omega2_(omega2)
+    , shapes_(dashpot_shapes)
+    , dashpot_(dashpot_N_s_m)
+    , dt_(time_step_s)
+  {
+    const Eigen::Index modes = omega2.size();
+    displacement_coefficient_.resize(modes);
+    for (Eigen::Index r = 0; r < modes; ++r)
+      {
+        step_.emplace_back(omega2[r], damping[r], dt_);
+        // The displacement's response to a unit load over the step, from rest.
+        double q = 0, v = 0;
+        step_.back().advance(q, v, 1.0);
+        displacement_coefficient_[r] = q;
+      }
+    q_.setZero(modes), v_.setZero(modes), force_.setZero(shapes_.rows());
+    const Eigen::MatrixXd h =
+      shapes_ * displacement_coefficient_.asDiagonal() * shapes_.transpose();
+    dashpot_system_.compute(Eigen::MatrixXd::Identity(h.rows(), h.cols()) + (dashpot_ / dt_) * h);
+  }
+
+  void
+  ModalOscillators::advance(const Eigen::VectorXd &modal_load)
+  {
+    const Eigen::VectorXd q_before = q_;
+    for (Eigen::Index r = 0; r < q_.size(); ++r)
+      step_[r].advance(q_[r], v_[r], modal_load[r]);
+    dashpot_dissipation_ = 0;
+    if (shapes_.rows() == 0 || dashpot_ == 0)
+      return;
+    // The dashpots' forces from the step taken without them, then their linear response.
+    const Eigen::VectorXd free_increment = shapes_ * (q_ - q_before);
+    force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * free_increment);
+    const Eigen::VectorXd p = shapes_.transpose() * force_;
+    for (Eigen::Index r = 0; r < q_.size(); ++r)
+      {
+        // The step is linear in the load: add the response to p_r from (q, v) = 0.
+        double dq = 0, dv = 0;
+        step_[r].advance(dq, dv, p[r]);
+        q_[r] += dq, v_[r] += dv;
+      }
+    const Eigen::VectorXd increment = shapes_ * (q_ - q_before);
+    dashpot_dissipation_            = -force_.dot(increment);
+  }
+
+  double
+  ModalOscillators::energy_J() const
+  {
+    return 0.5 * v_.squaredNorm() + 0.5 * q_.dot(omega2_.cwiseProduct(q_));
+  }
+} // namespace graindamp

@@ -1,0 +1,73 @@
+// The kept modes of a plate, q_r'' + c_r q_r' + omega_r^2 q_r = p_r (mass-normalised,
+// c_r = mu + xi omega_r^2), each advanced exactly over the step under its modal load held
+// constant (ExactModalStep), plus point dashpots, which do not diagonalise: their modal
+// matrix c sum_j phi(x_j) phi(x_j)^T is full, of rank the number of dashpots.
+//
+// The dashpots are implicit. Over a step each exerts the constant force
+//     f_j = -c (w_j^{n+1} - w_j^n) / dt,
+// its velocity averaged over the step, with w_j = sum_r phi_r(x_j) q_r. The exact step is
+// linear in the load, Delta q_r = Delta q_r^free + b_r (p_r + sum_j phi_r(x_j) f_j), with
+// b_r its displacement coefficient, so f solves the small symmetric system
+//     (I + (c / dt) H) f = -(c / dt) Delta w^free,   H_jk = sum_r phi_r(x_j) b_r phi_r(x_k)
+// (4 x 4 for the corners; H is formed and factorised once). Why this form: a constant
+// force does the work f . Delta w over the step exactly, so the dashpots take
+// c |Delta w|^2 / dt >= 0 out of the modes in every step, at any c and any dt: unconditionally
+// stable. An explicit dashpot (the force from the velocity at t_n) is stable only while
+// c dt sum_r phi_r(x_j)^2 stays below about 1, which 1e4 N s/m already reaches.
+#pragma once
+
+#include "modal/exact_modal_step.h"
+
+#include <Eigen/Dense>
+
+#include <vector>
+
+namespace graindamp
+{
+  class ModalOscillators
+  {
+  public:
+    // omega2[r] = omega_r^2, damping[r] = c_r; dashpot_shapes(j, r) = phi_r(x_j).
+    ModalOscillators(const Eigen::VectorXd &omega2,
+                     const Eigen::VectorXd &damping,
+                     const Eigen::MatrixXd &dashpot_shapes,
+                     double                 dashpot_N_s_m,
+                     double                 time_step_s);
+
+    // One step under the modal loads p (N per unit modal mass).
+    void
+    advance(const Eigen::VectorXd &modal_load);
+
+    Eigen::VectorXd &
+    displacement()
+    {
+      return q_;
+    }
+    Eigen::VectorXd &
+    velocity()
+    {
+      return v_;
+    }
+    // 1/2 |v|^2 + 1/2 sum omega_r^2 q_r^2 (J, for mass-normalised modes).
+    double
+    energy_J() const;
+    // The dashpots' forces over the last step and the energy they took, c |Delta w|^2 / dt.
+    const Eigen::VectorXd &
+    dashpot_forces_N() const
+    {
+      return force_;
+    }
+    double
+    dashpot_dissipation_J() const
+    {
+      return dashpot_dissipation_;
+    }
+
+  private:
+    std::vector<ExactModalStep> step_;
+    Eigen::VectorXd             omega2_, displacement_coefficient_, q_, v_, force_;
+    Eigen::MatrixXd             shapes_;
+    Eigen::LLT<Eigen::MatrixXd> dashpot_system_;
+    double                      dashpot_ = 0, dt_ = 0, dashpot_dissipation_ = 0;
+  };
+} // namespace graindamp
