@@ -4,7 +4,8 @@ add_library(graindamp_modal OBJECT
   exact_modal_step.cc
   modal_oscillators.cc
   plate_modes.cc
-  slepc_eigensolver.cc)
+  slepc_eigensolver.cc
+  truncation_augmentation.cc)
 target_link_libraries(graindamp_modal PUBLIC graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})
 target_include_directories(graindamp_modal SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
 # PETSc's and SLEPc's headers and libraries come with deal.II's.

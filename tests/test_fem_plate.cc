@@ -15,6 +15,7 @@
 #include "fem/fem_plate.h"
 #include "fem/lagrange_cell_basis.h"
 #include "modal/plate_modes.h"
+#include "modal/truncation_augmentation.h"
 
 #include "src/base/errors.h"
 #include "src/coupling/coupled_simulation.h"
@@ -370,6 +371,65 @@ TEST(FemCoupling, PointMassScalesWithTheCellAndBindsTheStepOfALightPlate)
                   c.contact_step_s,
                   c.time_step_s,
                   c.substeps);
+    }
+}
+
+TEST(ModalAugmentation, GivesTruncatedModesTheFullStaticComplianceAtTheLoadPoints)
+{
+  // The paper's plate on 6 x 6 Q3 cells (361 dofs) on stiff corner springs (2e4 N/m), its
+  // 12 lowest modes by a dense solve, and four load points: the residual point compliance
+  // b^T K^-1 b - sum_r (phi_r^T b)^2 / omega_r^2, which the modes leave out, against what
+  // the augmentation vectors give.
+  PlateDescription p;
+  p.corner_stiffness_N_m = 2e4;
+  C0ipResolution r;
+  r.cells_x = r.cells_y = 6;
+  const FemPlate                                            plate(p, r);
+  const DiscreteOperators                                   o = plate.discrete_operators();
+  const Eigen::SparseMatrix<double>                         m = o.mass, k = o.stiffness;
+  Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> dense{Eigen::MatrixXd(k),
+                                                                  Eigen::MatrixXd(m)};
+  const int                                                 kept = 12;
+  const Eigen::MatrixXd modes  = dense.eigenvectors().leftCols(kept);
+  const Eigen::VectorXd omega2 = dense.eigenvalues().head(kept);
+  LocatedPoints         where;
+  plate.locate({{0.25, 0.25}, {0.27, 0.21}, {0.05, 0.4}, {0.49, 0.01}}, where);
+  Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(m.rows(), where.size());
+  for (std::size_t j = 0; j < where.size(); ++j)
+    for (int a = 0; a < where.values_per_point() / 3; ++a)
+      loads(where.indices(j)[a], j) += where.values(j)[a];
+  const AugmentationVectors aug = truncation_augmentation(m, k, modes, omega2, loads, 0.0);
+  ASSERT_EQ(aug.shapes.cols(), 4);
+
+  Eigen::MatrixXd basis(m.rows(), kept + 4);
+  basis << modes, aug.shapes;
+  const Eigen::MatrixXd mass_gram  = basis.transpose() * (m * basis);
+  const Eigen::MatrixXd stiff_gram = basis.transpose() * (k * basis);
+  EXPECT_LT((mass_gram - Eigen::MatrixXd::Identity(kept + 4, kept + 4)).cwiseAbs().maxCoeff(),
+            1e-10);
+  Eigen::MatrixXd off = stiff_gram;
+  off.diagonal().setZero();
+  EXPECT_LT(off.cwiseAbs().maxCoeff() / stiff_gram.diagonal().maxCoeff(), 1e-10);
+
+  const Eigen::MatrixXd full = loads.transpose() * Eigen::MatrixXd(k).llt().solve(loads);
+  for (int j = 0; j < 4; ++j)
+    {
+      const Eigen::VectorXd participation = basis.transpose() * loads.col(j);
+      double                truncated = 0, augmented = 0;
+      for (int b = 0; b < kept + 4; ++b)
+        {
+          const double w2 = b < kept ? omega2[b] : aug.omega2[b - kept];
+          (b < kept ? truncated : augmented) += participation[b] * participation[b] / w2;
+        }
+      const double residual = full(j, j) - truncated;
+      EXPECT_NEAR(augmented / residual, 1, 1e-6) << "point " << j;
+      EXPECT_GT(residual / full(j, j), 0.005) << "the modes alone miss a part, point " << j;
+      std::printf("point %d: compliance %.6e m/N, the 12 modes leave out %.2f %% of it; the 4 "
+                  "vectors give that part to %.1e\n",
+                  j,
+                  full(j, j),
+                  100 * residual / full(j, j),
+                  std::abs(augmented / residual - 1));
     }
 }
 

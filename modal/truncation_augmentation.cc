@@ -1,0 +1,44 @@
+#include "modal/truncation_augmentation.h"
+
+#include <Eigen/CholmodSupport>
+
+#include <stdexcept>
+
+namespace graindamp
+{
+  AugmentationVectors
+  truncation_augmentation(const Eigen::SparseMatrix<double> &mass,
+                          const Eigen::SparseMatrix<double> &stiffness,
+                          const Eigen::MatrixXd             &modes,
+                          const Eigen::VectorXd             &omega2,
+                          const Eigen::MatrixXd             &loads,
+                          const double                       shift_1_s2)
+  {
+    const Eigen::SparseMatrix<double> shifted = stiffness - shift_1_s2 * mass;
+    Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>, Eigen::Lower> factor(shifted);
+    if (factor.info() != Eigen::Success)
+      throw std::runtime_error("truncation_augmentation: K - sigma M is not positive definite");
+    // The residual static responses, outside the kept modes.
+    const Eigen::VectorXd gap = (omega2.array() - shift_1_s2).inverse().matrix();
+    Eigen::MatrixXd       u =
+      factor.solve(loads) - modes * (gap.asDiagonal() * (modes.transpose() * loads));
+    // u is M-orthogonal to the modes only as far as they are exact eigenvectors, and it is
+    // the small difference of two large parts: orthogonalise it explicitly, twice.
+    for (int pass = 0; pass < 2; ++pass)
+      u -= modes * (modes.transpose() * (mass * u));
+    // M-orthonormal basis of their span, without the nearly dependent directions.
+    const Eigen::MatrixXd                          gram = u.transpose() * (mass * u);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> g(gram);
+    const double                                   floor = 1e-12 * g.eigenvalues().maxCoeff();
+    int                                            first = 0;
+    while (first < gram.rows() && g.eigenvalues()[first] <= floor)
+      ++first;
+    const int             kept = static_cast<int>(gram.rows()) - first;
+    const Eigen::MatrixXd basis =
+      u * g.eigenvectors().rightCols(kept) *
+      g.eigenvalues().tail(kept).cwiseSqrt().cwiseInverse().asDiagonal();
+    // K diagonalised on that span.
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> k(basis.transpose() * (stiffness * basis));
+    return {basis * k.eigenvectors(), k.eigenvalues(), first};
+  }
+} // namespace graindamp
