@@ -201,16 +201,14 @@ namespace graindamp
     , user_time_step_(time_step_s)
   {
     load_.setZero(c0ip_.n_dofs());
-    if (!stiffness_is_semi_definite(c0ip_.n_dofs() <= largest_checked_dofs ?
-                                      c0ip_ :
-                                      KirchhoffLoveC0ip(reference_plate(plate, resolution),
-                                                        reference_resolution(resolution))))
+    // 8 x 8 cells of the plate's own, for the checks that are properties of the cells.
+    const KirchhoffLoveC0ip patch(reference_plate(plate, resolution),
+                                  reference_resolution(resolution));
+    if (!stiffness_is_semi_definite(c0ip_.n_dofs() <= largest_checked_dofs ? c0ip_ : patch))
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),
                        "a larger factor: with this one the C0IP stiffness is indefinite");
-    point_mass_kg_ = smallest_point_mass(KirchhoffLoveC0ip(reference_plate(plate, resolution),
-                                                           reference_resolution(resolution)),
-                                         basis_);
+    point_mass_kg_ = smallest_point_mass(patch, basis_);
   }
 
   TimeStepNeeds
