@@ -34,6 +34,13 @@ namespace graindamp
       v += dv;
     }
 
+    // The displacement a unit load gives over one step from rest (b's first entry).
+    double
+    displacement_per_load() const
+    {
+      return qp_;
+    }
+
   private:
     // A - I and b, by rows: dq = qq q + qv v + qp p, dv = vq q + vv v + vp p.
     double qq_ = 0, qv_ = 0, qp_ = 0, vq_ = 0, vv_ = 0, vp_ = 0;

@@ -17,10 +17,7 @@ namespace graindamp
     for (Eigen::Index r = 0; r < modes; ++r)
       {
         step_.emplace_back(omega2[r], damping[r], dt_);
-        // The displacement's response to a unit load over the step, from rest.
-        double q = 0, v = 0;
-        step_.back().advance(q, v, 1.0);
-        displacement_coefficient_[r] = q;
+        displacement_coefficient_[r] = step_.back().displacement_per_load();
       }
     q_.setZero(modes), v_.setZero(modes), force_.setZero(shapes_.rows());
     const Eigen::MatrixXd h =
