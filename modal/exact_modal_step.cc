@@ -46,5 +46,28 @@ namespace graindamp
     const Eigen::Matrix3d e = exponential_minus_identity(x);
     qq_ = e(0, 0), qv_ = e(0, 1) / w, qp_ = e(0, 2) / (w * w);
     vq_ = w * e(1, 0), vv_ = e(1, 1), vp_ = e(1, 2) / w;
+
+    // The integrals in the balanced variables y_b = D y, D = diag(1, 1/w, 1/w^2), over
+    // sigma = t / dt in [0, 1]; back in (q, v, p): int q dt = dt (phi1 D y)_0 and
+    // int v^2 dt = dt w^2 y^T D W_b D y.
+    using Matrix6d = Eigen::Matrix<double, 6, 6>;
+    Matrix6d a     = Matrix6d::Zero();
+    a.topLeftCorner<3, 3>()  = x;
+    a.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d phi1 = Matrix6d(a.exp()).topRightCorner<3, 3>();
+    Matrix6d              b    = Matrix6d::Zero();
+    b.topLeftCorner<3, 3>()    = -x.transpose();
+    b(1, 4)                    = 1; // e2 e2^T, e2 the (balanced) velocity
+    b.bottomRightCorner<3, 3>() = x;
+    const Matrix6d        eb    = b.exp();
+    const Eigen::Matrix3d gram  = eb.bottomRightCorner<3, 3>().transpose() * eb.topRightCorner<3, 3>();
+    const double          d[3]  = {1, 1 / w, 1 / (w * w)};
+    for (int j = 0; j < 3; ++j)
+      iq_[j] = dt * phi1(0, j) * d[j];
+    auto entry = [&](const int i, const int j) {
+      return dt * w * w * 0.5 * (gram(i, j) + gram(j, i)) * d[i] * d[j];
+    };
+    w_[0] = entry(0, 0), w_[1] = entry(1, 1), w_[2] = entry(2, 2);
+    w_[3] = entry(0, 1), w_[4] = entry(0, 2), w_[5] = entry(1, 2);
   }
 } // namespace graindamp

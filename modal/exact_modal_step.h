@@ -13,6 +13,16 @@
 // The increments are kept rather than the map itself, q_{n+1} = q + (A11 - 1) q + ...,
 // with A - I computed as such (exact_modal_step.cc): at small omega dt, A11 - 1 ~ -k dt^2/2
 // would otherwise be rounded next to 1 in every step, the same way, and drift.
+//
+// Two integrals over the step, for the plate's accounts, from the same exponentials (Van
+// Loan 1978, "Computing integrals involving the matrix exponential"):
+//     int q dt   = iq . (q, v, p)                     the support's impulse (k int q dt),
+//     int v^2 dt = (q, v, p) W (q, v, p)^T            the damping's dissipation (c int v^2),
+// with int_0^1 exp(sigma X) d sigma the upper right block of exp([X I; 0 0]) and
+// W_b = int_0^1 exp(sigma X^T) e2 e2^T exp(sigma X) d sigma = F^T G from
+// exp([-X^T e2 e2^T; 0 X]) = [. G; 0 F]. They make the energy identity
+//     Delta(v^2 + k q^2) / 2 = p Delta q - c int v^2 dt
+// a check of the step rather than a definition of the dissipation.
 #pragma once
 
 namespace graindamp
@@ -41,8 +51,24 @@ namespace graindamp
       return qp_;
     }
 
+    // int q dt over the step from (q, v) under p (m s).
+    double
+    displacement_integral(const double q, const double v, const double p) const
+    {
+      return iq_[0] * q + iq_[1] * v + iq_[2] * p;
+    }
+    // int v^2 dt over the step from (q, v) under p (m^2 / s).
+    double
+    velocity_square_integral(const double q, const double v, const double p) const
+    {
+      return w_[0] * q * q + w_[1] * v * v + w_[2] * p * p +
+             2 * (w_[3] * q * v + w_[4] * q * p + w_[5] * v * p);
+    }
+
   private:
     // A - I and b, by rows: dq = qq q + qv v + qp p, dv = vq q + vv v + vp p.
     double qq_ = 0, qv_ = 0, qp_ = 0, vq_ = 0, vv_ = 0, vp_ = 0;
+    // int q dt by (q, v, p); W's entries qq, vv, pp, qv, qp, vp.
+    double iq_[3] = {}, w_[6] = {};
   };
 } // namespace graindamp

@@ -8,6 +8,7 @@ namespace graindamp
                                      const double           dashpot_N_s_m,
                                      const double           time_step_s)
     : omega2_(omega2)
+    , damping_(damping)
     , shapes_(dashpot_shapes)
     , dashpot_(dashpot_N_s_m)
     , dt_(time_step_s)
@@ -19,7 +20,8 @@ namespace graindamp
         step_.emplace_back(omega2[r], damping[r], dt_);
         displacement_coefficient_[r] = step_.back().displacement_per_load();
       }
-    q_.setZero(modes), v_.setZero(modes), force_.setZero(shapes_.rows());
+    q_.setZero(modes), v_.setZero(modes), increment_.setZero(modes);
+    force_.setZero(shapes_.rows());
     const Eigen::MatrixXd h =
       shapes_ * displacement_coefficient_.asDiagonal() * shapes_.transpose();
     dashpot_system_.compute(Eigen::MatrixXd::Identity(h.rows(), h.cols()) + (dashpot_ / dt_) * h);
@@ -28,25 +30,39 @@ namespace graindamp
   void
   ModalOscillators::advance(const Eigen::VectorXd &modal_load)
   {
-    const Eigen::VectorXd q_before = q_;
+    const Eigen::VectorXd q_before = q_, v_before = v_;
     for (Eigen::Index r = 0; r < q_.size(); ++r)
       step_[r].advance(q_[r], v_[r], modal_load[r]);
     dashpot_dissipation_ = 0;
-    if (shapes_.rows() == 0 || dashpot_ == 0)
-      return;
-    // The dashpots' forces from the step taken without them, then their linear response.
-    const Eigen::VectorXd free_increment = shapes_ * (q_ - q_before);
-    force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * free_increment);
-    const Eigen::VectorXd p = shapes_.transpose() * force_;
+    Eigen::VectorXd load = modal_load;
+    if (shapes_.rows() > 0 && dashpot_ != 0)
+      {
+        // The dashpots' forces from the step taken without them, then their linear response.
+        const Eigen::VectorXd free_increment = shapes_ * (q_ - q_before);
+        force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * free_increment);
+        const Eigen::VectorXd p = shapes_.transpose() * force_;
+        for (Eigen::Index r = 0; r < q_.size(); ++r)
+          {
+            // The step is linear in the load: add the response to p_r from (q, v) = 0.
+            double dq = 0, dv = 0;
+            step_[r].advance(dq, dv, p[r]);
+            q_[r] += dq, v_[r] += dv;
+          }
+        load += p;
+        dashpot_dissipation_ = -force_.dot(shapes_ * (q_ - q_before));
+      }
+    increment_         = q_ - q_before;
+    modal_dissipation_ = 0;
+    support_impulse_   = momentum_weights_.size() > 0 ? force_.sum() * dt_ : 0;
     for (Eigen::Index r = 0; r < q_.size(); ++r)
       {
-        // The step is linear in the load: add the response to p_r from (q, v) = 0.
-        double dq = 0, dv = 0;
-        step_[r].advance(dq, dv, p[r]);
-        q_[r] += dq, v_[r] += dv;
+        const double q = q_before[r], v = v_before[r], p = load[r];
+        modal_dissipation_ += damping_[r] * step_[r].velocity_square_integral(q, v, p);
+        if (momentum_weights_.size() > 0)
+          support_impulse_ -=
+            momentum_weights_[r] *
+            (damping_[r] * increment_[r] + omega2_[r] * step_[r].displacement_integral(q, v, p));
       }
-    const Eigen::VectorXd increment = shapes_ * (q_ - q_before);
-    dashpot_dissipation_            = -force_.dot(increment);
   }
 
   double

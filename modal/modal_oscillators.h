@@ -13,7 +13,14 @@
 // force does the work f . Delta w over the step exactly, so the dashpots take
 // c |Delta w|^2 / dt >= 0 out of the modes in every step, at any c and any dt: unconditionally
 // stable. An explicit dashpot (the force from the velocity at t_n) is stable only while
-// c dt sum_r phi_r(x_j)^2 stays below about 1, which 1e4 N s/m already reaches.
+// c dt sum_r phi_r(x_j)^2 stays below about 1, which 1e4 N s/m already reaches. (A
+// coefficient c < 0 is accepted: the `fem` plate's C = mu M + xi K + (c_d - xi k) at the
+// corners, projected, gives c = c_d - xi k, which the modes' own xi omega^2 outweighs.)
+//
+// The accounts of a step, each from the step's exact integrals (ExactModalStep): the
+// modes' dissipation sum_r c_r int v_r^2 dt plus the dashpots' -f . Delta w, and the
+// impulse of the forces that are not loads, -sum_r m_r (c_r Delta q_r + omega_r^2 int q_r dt)
+// + sum_j f_j dt, with m_r = 1^T M phi_r (the plate's momentum is m . v).
 #pragma once
 
 #include "modal/exact_modal_step.h"
@@ -33,6 +40,14 @@ namespace graindamp
                      const Eigen::MatrixXd &dashpot_shapes,
                      double                 dashpot_N_s_m,
                      double                 time_step_s);
+
+    // The momentum of mode r per unit modal velocity, 1^T M phi_r (kg), for the supports'
+    // impulse (zero if never set).
+    void
+    set_momentum_weights(const Eigen::VectorXd &weights)
+    {
+      momentum_weights_ = weights;
+    }
 
     // One step under the modal loads p (N per unit modal mass).
     void
@@ -62,12 +77,32 @@ namespace graindamp
     {
       return dashpot_dissipation_;
     }
+    // The last step's dissipation by the modes' damping, sum_r c_r int v_r^2 dt (J).
+    double
+    modal_dissipation_J() const
+    {
+      return modal_dissipation_;
+    }
+    // The last step's impulse of the supports and the damping on the plate (N s).
+    double
+    support_impulse_N_s() const
+    {
+      return support_impulse_;
+    }
+    // The last step's increment of q.
+    const Eigen::VectorXd &
+    increment() const
+    {
+      return increment_;
+    }
 
   private:
-    std::vector<ExactModalStep> step_;
-    Eigen::VectorXd             omega2_, displacement_coefficient_, q_, v_, force_;
-    Eigen::MatrixXd             shapes_;
-    Eigen::LLT<Eigen::MatrixXd> dashpot_system_;
-    double                      dashpot_ = 0, dt_ = 0, dashpot_dissipation_ = 0;
+    std::vector<ExactModalStep>  step_;
+    Eigen::VectorXd              omega2_, damping_, displacement_coefficient_, q_, v_, force_;
+    Eigen::VectorXd              momentum_weights_, increment_;
+    Eigen::MatrixXd              shapes_;
+    Eigen::LDLT<Eigen::MatrixXd> dashpot_system_;
+    double                       dashpot_ = 0, dt_ = 0, dashpot_dissipation_ = 0;
+    double                       modal_dissipation_ = 0, support_impulse_ = 0;
   };
 } // namespace graindamp

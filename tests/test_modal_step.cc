@@ -7,7 +7,10 @@
 // and the bank of modes with implicit point dashpots (modal/modal_oscillators.h):
 // - the dashpots never add energy, at any c and dt, and the step's energy change is the
 //   loads' work minus their dissipation, to round-off;
-// - one mode under one dashpot converges at order 2 in dt to the mode with that damping.
+// - one mode under one dashpot converges at order 2 in dt to the mode with that damping;
+// - the step's integrals (int q dt, int v^2 dt) against Simpson's rule on 1e4 exact
+//   sub-steps, and the energy identity Delta E = p Delta q - c int v^2 dt they give, for a
+//   bank with modal damping and dashpots of either sign.
 #include "modal/exact_modal_step.h"
 #include "modal/modal_oscillators.h"
 
@@ -186,4 +189,91 @@ TEST(ModalOscillators, OneDashpotOnOneModeConvergesAtOrderTwo)
       previous = worst;
     }
   EXPECT_NEAR(order, 2, 0.1);
+}
+
+TEST(ExactModalStep, StepIntegralsMatchAFineQuadratureAndCloseTheEnergy)
+{
+  const double omega = 2 * M_PI * 150;
+  for (const double omega_dt : {1e-6, 1e-3, 0.3, 1.0, 3.0})
+    for (const double zeta : {0.0, 0.05, 2.0})
+      {
+        const double   dt = omega_dt / omega, k = omega * omega, c = 2 * zeta * omega;
+        const double   q0 = 2e-4, v0 = -0.07, p = 40.0;
+        ExactModalStep step(k, c, dt);
+        // Simpson on 1e4 sub-steps of the same exact map (their values are exact).
+        const int      parts = 10000;
+        ExactModalStep fine(k, c, dt / parts);
+        double         q = q0, v = v0, int_q = 0, int_v2 = 0;
+        for (int j = 0; j <= parts; ++j)
+          {
+            const double weight = (j == 0 || j == parts) ? 1 : (j % 2 ? 4 : 2);
+            int_q += weight * q, int_v2 += weight * v * v;
+            if (j < parts)
+              fine.advance(q, v, p);
+          }
+        int_q *= dt / parts / 3, int_v2 *= dt / parts / 3;
+        const double iq = step.displacement_integral(q0, v0, p);
+        const double iv = step.velocity_square_integral(q0, v0, p);
+        EXPECT_NEAR(iq / int_q, 1, 1e-10) << "omega dt " << omega_dt << ", zeta " << zeta;
+        EXPECT_NEAR(iv / int_v2, 1, 1e-10) << "omega dt " << omega_dt << ", zeta " << zeta;
+        double qe = q0, ve = v0;
+        step.advance(qe, ve, p);
+        const double e0 = 0.5 * (v0 * v0 + k * q0 * q0), e1 = 0.5 * (ve * ve + k * qe * qe);
+        const double identity = e1 - e0 - (p * (qe - q0) - c * iv);
+        // (At c dt = 12, the worst case here, Van Loan's exp(-X^T) block grows as e^{c dt}
+        // and leaves 1.7e-12.)
+        EXPECT_LT(std::abs(identity), 1e-11 * (e0 + std::abs(p * (qe - q0))))
+          << "omega dt " << omega_dt << ", zeta " << zeta;
+        std::printf("omega dt %.0e, zeta %.2f: int q dt off by %.1e, int v^2 dt by %.1e, "
+                    "energy identity %.1e\n",
+                    omega_dt,
+                    zeta,
+                    std::abs(iq / int_q - 1),
+                    std::abs(iv / int_v2 - 1),
+                    std::abs(identity) / (e0 + std::abs(p * (qe - q0))));
+      }
+}
+
+TEST(ModalOscillators, TheEnergyClosesWithModalDampingAndDashpotsOfEitherSign)
+{
+  // 20 modes with c_r = mu + xi omega_r^2 (the paper's mu and xi), dashpots at four points
+  // with c = 50 and with the small negative c = c_d - xi k of a stiff spring; a load for
+  // 200 steps, then free: energy change = work - modal dissipation - dashpot dissipation.
+  const int       modes = 20;
+  Eigen::VectorXd omega2(modes), damping(modes);
+  for (int r = 0; r < modes; ++r)
+    {
+      omega2[r]  = std::pow(2 * M_PI * 3000.0 * r / (modes - 1), 2);
+      damping[r] = 20 + 5e-7 * omega2[r];
+    }
+  std::srand(11);
+  const Eigen::MatrixXd shapes = Eigen::MatrixXd::Random(4, modes);
+  const Eigen::VectorXd load   = Eigen::VectorXd::Random(modes);
+  for (const double c : {50.0, -0.05})
+    {
+      ModalOscillators bank(omega2, damping, shapes, c, 1e-5);
+      double           worst = 0, dissipated = 0;
+      for (int n = 0; n < 3000; ++n)
+        {
+          const Eigen::VectorXd p  = n < 200 ? load : Eigen::VectorXd::Zero(modes);
+          const Eigen::VectorXd q0 = bank.displacement();
+          const double          e0 = bank.energy_J();
+          bank.advance(p);
+          const double loss = bank.modal_dissipation_J() + bank.dashpot_dissipation_J();
+          const double work = p.dot(bank.displacement() - q0);
+          EXPECT_GE(bank.modal_dissipation_J(), 0);
+          worst = std::max(worst,
+                           std::abs(bank.energy_J() - e0 - (work - loss)) /
+                             std::max(e0, std::abs(work)));
+          dissipated += loss;
+        }
+      EXPECT_LT(worst, 1e-11) << "c " << c;
+      EXPECT_GT(dissipated, 0);
+      std::printf("dashpots c %.2f N s/m: energy identity within %.1e per step, dissipated "
+                  "%.4e J, left %.3e J\n",
+                  c,
+                  worst,
+                  dissipated,
+                  bank.energy_J());
+    }
 }
