@@ -888,17 +888,36 @@ namespace graindamp
     value.assign(located.size(), 0.0);
     slope_x.assign(located.size(), 0.0);
     slope_y.assign(located.size(), 0.0);
+    PointWeights weights;
     for (std::size_t k = 0; k < located.size(); ++k)
       if (located.on_plate(k))
-        for (int c = 0; c < 4; ++c)
-          {
-            const int     p = located.indices(k)[c] - column_offset - 2 * stride_;
-            const double  u = nodal[(p / stride_) * grid_.nodes_x() + p % stride_];
-            const double *w = located.values(k);
-            value[k] += w[c] * u;
-            slope_x[k] += w[4 + c] * u;
-            slope_y[k] += w[8 + c] * u;
-          }
+        {
+          point_weights(located, k, weights);
+          for (int c = 0; c < 4; ++c)
+            {
+              const double u = nodal[weights.nodes[c]];
+              value[k] += weights.value[c] * u;
+              slope_x[k] += weights.slope_x[c] * u;
+              slope_y[k] += weights.slope_y[c] * u;
+            }
+        }
+  }
+
+  void
+  FdtdPlate::point_weights(const LocatedPoints &located,
+                           const std::size_t    k,
+                           PointWeights        &weights) const
+  {
+    const double *w = located.values(k);
+    weights.nodes.resize(4);
+    for (int c = 0; c < 4; ++c)
+      {
+        const int p      = located.indices(k)[c] - column_offset - 2 * stride_;
+        weights.nodes[c] = (p / stride_) * grid_.nodes_x() + p % stride_;
+      }
+    weights.value.assign(w, w + 4);
+    weights.slope_x.assign(w + 4, w + 8);
+    weights.slope_y.assign(w + 8, w + 12);
   }
 
   GRAINDAMP_REGISTER_PLATE(FdtdPlate,

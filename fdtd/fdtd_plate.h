@@ -155,6 +155,10 @@ namespace graindamp
                std::vector<double> &value,
                std::vector<double> &slope_x,
                std::vector<double> &slope_y) const override;
+    void
+    point_weights(const LocatedPoints &located,
+                  std::size_t          k,
+                  PointWeights        &weights) const override;
 
     double
     stable_time_step() const

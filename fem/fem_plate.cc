@@ -608,6 +608,19 @@ namespace graindamp
         }
   }
 
+  void
+  FemPlate::point_weights(const LocatedPoints &located,
+                          const std::size_t    k,
+                          PointWeights        &weights) const
+  {
+    const int     n = c0ip_.dofs_per_cell();
+    const double *w = located.values(k);
+    weights.nodes.assign(located.indices(k), located.indices(k) + n);
+    weights.value.assign(w, w + n);
+    weights.slope_x.assign(w + n, w + 2 * n);
+    weights.slope_y.assign(w + 2 * n, w + 3 * n);
+  }
+
   GRAINDAMP_REGISTER_PLATE(FemPlate,
                            "fem",
                            "FEM",

@@ -132,6 +132,10 @@ namespace graindamp
                std::vector<double> &value,
                std::vector<double> &slope_x,
                std::vector<double> &slope_y) const override;
+    void
+    point_weights(const LocatedPoints &located,
+                  std::size_t          k,
+                  PointWeights        &weights) const override;
 
     const KirchhoffLoveC0ip &
     discretisation() const

@@ -3,6 +3,8 @@
 add_library(graindamp_modal OBJECT
   exact_modal_step.cc
   modal_oscillators.cc
+  modal_plate.cc
+  mode_cache.cc
   plate_modes.cc
   slepc_eigensolver.cc
   truncation_augmentation.cc)

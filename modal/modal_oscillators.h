@@ -34,6 +34,7 @@ namespace graindamp
   class ModalOscillators
   {
   public:
+    ModalOscillators() = default;
     // omega2[r] = omega_r^2, damping[r] = c_r; dashpot_shapes(j, r) = phi_r(x_j).
     ModalOscillators(const Eigen::VectorXd &omega2,
                      const Eigen::VectorXd &damping,
@@ -60,6 +61,16 @@ namespace graindamp
     }
     Eigen::VectorXd &
     velocity()
+    {
+      return v_;
+    }
+    const Eigen::VectorXd &
+    displacement() const
+    {
+      return q_;
+    }
+    const Eigen::VectorXd &
+    velocity() const
     {
       return v_;
     }

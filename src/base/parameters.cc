@@ -585,6 +585,14 @@ namespace graindamp
     return ParameterSection(set_, path(name));
   }
 
+  ParameterSection
+  ParameterSection::sibling(const std::string &name) const
+  {
+    const std::size_t slash = path_.rfind('/');
+    return ParameterSection(set_,
+                            slash == std::string::npos ? name : path_.substr(0, slash + 1) + name);
+  }
+
   std::string
   ParameterSection::path(const std::string &name) const
   {

@@ -172,6 +172,9 @@ namespace graindamp
 
     ParameterSection
     subsection(const std::string &name) const;
+    // The subsection `name` of this section's parent: Backend/FEM from Backend/Modal.
+    ParameterSection
+    sibling(const std::string &name) const;
     const std::string &
     path() const
     {

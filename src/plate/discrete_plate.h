@@ -25,10 +25,22 @@ namespace graindamp
     std::string description;
   };
 
+  // A located point's nodal weights: a nodal field u has the value sum_a value[a] u[node[a]]
+  // there, and the slopes likewise; a unit point load there is the load vector with
+  // value[a] at node[a]. (The fields are nodal: the vector of ones is the constant field.)
+  struct PointWeights
+  {
+    std::vector<int>    nodes;
+    std::vector<double> value, slope_x, slope_y;
+  };
+
   class DiscretePlate
   {
   public:
     virtual ~DiscretePlate() = default;
+    // The weights of point k of `located` (located by this plate, on it).
+    virtual void
+    point_weights(const LocatedPoints &located, std::size_t k, PointWeights &weights) const = 0;
     virtual DiscreteOperators
     discrete_operators() const = 0;
     // The field with nodal values `nodal` at the points `located` (located by this plate):

@@ -128,6 +128,13 @@ namespace graindamp
   struct ModellingNeeds
   {
     double frequency_band_Hz = 5000;
+    // Where point loads can act: the region the particles can reach (the container's
+    // footprint, or the whole plate without one) and the fixed load points (the hammer).
+    // A backend that corrects a truncated basis for the compliance under the loads (modal)
+    // covers these and nothing else.
+    bool                      has_particle_region = false;
+    SurfaceBox                particle_region{0, 0, 0, 0};
+    std::vector<SurfacePoint> load_points;
   };
 
   struct RunPlan

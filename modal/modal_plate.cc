@@ -1,0 +1,718 @@
+#include "modal/modal_plate.h"
+
+#include "modal/truncation_augmentation.h"
+
+#include "src/base/binary_io.h"
+#include "src/base/errors.h"
+#include "src/base/parameters.h"
+#include "src/base/stopwatch.h"
+#include "src/base/text.h"
+#include "src/io/json_writer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+#include <stdexcept>
+
+namespace graindamp
+{
+  namespace
+  {
+    // The automatic plate step without particles: a load held over the step responds as
+    // the continuous load delayed by dt/2, with the magnitude error (omega dt)^2 / 24 of
+    // the hold; 1e-5 at the band's top (2.5 us at 1 kHz). With particles the DEM's step,
+    // far shorter, is the plate's.
+    constexpr double automatic_hold_error = 1e-5;
+    // Static-correction points per bending wavelength at the highest kept mode, over the
+    // region the particles reach (measured in tests/test_modal_plate.cc: between the
+    // points the compliance is then within ... of the full discretisation's).
+    constexpr double static_points_per_wavelength = 4;
+    // A cached shape entry is reused within this fraction of 1 / k_max, k_max the bending
+    // wavenumber of the highest basis frequency that bends (the first-order error is then
+    // about (k_max dx)^2 / 2 = 1e-8 of the shape).
+    constexpr double shape_reuse_k_dx = 1.4e-4;
+    // Entries unused for this many plate steps are freed.
+    constexpr long entry_lifetime_steps = 64;
+
+    // a . q, ax . q, ay . q, a . u, ax . u, ay . u, four terms at a time in vector
+    // registers (GCC's vector extension). Measured for 77 contacts of 70 basis vectors:
+    // 3.5 us per step, against 4.9 us with plain loops (whose single running sums must be
+    // added in order, one lane at a time), 8.3 us with four-lane arrays and ten times as
+    // much with an Eigen product of small dynamic matrices.
+    using Lanes = double __attribute__((vector_size(32)));
+
+    inline Lanes
+    load_lanes(const double *p)
+    {
+      Lanes x;
+      __builtin_memcpy(&x, p, sizeof x);
+      return x;
+    }
+
+    void
+    six_dot_products(const double *a,
+                     const double *ax,
+                     const double *ay,
+                     const double *q,
+                     const double *u,
+                     const long    n,
+                     double        out[6])
+    {
+      Lanes s0 = {}, s1 = {}, s2 = {}, s3 = {}, s4 = {}, s5 = {};
+      long  r  = 0;
+      for (; r + 4 <= n; r += 4)
+        {
+          const Lanes qq = load_lanes(q + r), uu = load_lanes(u + r);
+          const Lanes b = load_lanes(a + r), bx = load_lanes(ax + r), by = load_lanes(ay + r);
+          s0 += b * qq, s1 += bx * qq, s2 += by * qq;
+          s3 += b * uu, s4 += bx * uu, s5 += by * uu;
+        }
+      const Lanes sums[6] = {s0, s1, s2, s3, s4, s5};
+      for (int i = 0; i < 6; ++i)
+        out[i] = (sums[i][0] + sums[i][1]) + (sums[i][2] + sums[i][3]);
+      for (; r < n; ++r)
+        {
+          out[0] += a[r] * q[r], out[1] += ax[r] * q[r], out[2] += ay[r] * q[r];
+          out[3] += a[r] * u[r], out[4] += ax[r] * u[r], out[5] += ay[r] * u[r];
+        }
+    }
+
+    double
+    wavenumber(const PlateDescription &p, const double omega)
+    {
+      return std::pow(omega * omega * p.mass_per_area_kg_m2() / p.flexural_rigidity_N_m(), 0.25);
+    }
+
+    ModalOptions
+    parse_options(const ParameterSection &own)
+    {
+      ModalOptions o;
+      o.modes             = static_cast<int>(own.get_integer("Modes"));
+      o.cutoff_factor     = own.get_double("Cutoff factor");
+      o.static_correction = own.get_bool("Static correction");
+      const std::string cache = own.get("Cache");
+      o.cache_folder = cache == "none" ? "" : cache == "default" ? ModalPlate::default_cache_folder() :
+                                                                  cache;
+      o.time_step_s  = own.get_double("Time step");
+      return o;
+    }
+
+    std::unique_ptr<PlateModel>
+    make_source(const ParameterSection &own,
+                const PlateDescription &plate,
+                const ModellingNeeds   &needs)
+    {
+      const std::string name  = own.get("Source");
+      const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
+      return entry.create(own.sibling(entry.subsection), plate, needs);
+    }
+  } // namespace
+
+  void
+  ModalPlate::declare_parameters(const ParameterSection &own)
+  {
+    own.declare("Modes",
+                "0",
+                ValueSpec::integer(0, 100000),
+                "Eigenmodes kept. 0 = automatic: every mode below Cutoff factor x "
+                "Simulation/Frequency band.");
+    own.declare("Cutoff factor",
+                "2",
+                ValueSpec::real(1, 100, ""),
+                "With Modes = 0, the modes below this multiple of Simulation/Frequency band "
+                "are kept (the rigid and near-rigid ones included).");
+    own.declare("Source",
+                "fem",
+                ValueSpec::selection({"fem", "fdtd"}),
+                "The discretisation the modes are computed from, with its own Backend "
+                "subsection (FEM or FDTD) and the scene's band.");
+    own.declare("Static correction",
+                "true",
+                ValueSpec::boolean(),
+                "Add the truncated modes' static compliance under the loads: residual static "
+                "responses to unit loads on a grid over the region the particles reach and at "
+                "the hammer (modal truncation augmentation), stepped with the modes.");
+    own.declare("Cache",
+                "default",
+                ValueSpec::text("a folder, 'default' or 'none'"),
+                "Folder where computed mode sets are kept and looked up (one file per plate, "
+                "springs and discretisation). default = $XDG_CACHE_HOME/graindamp/modes, else "
+                "$HOME/.cache/graindamp/modes; none = compute every time.");
+    own.declare("Time step",
+                "0",
+                ValueSpec::non_negative("s", 1),
+                "The plate's step. 0 = automatic: with particles the DEM's step; without, the "
+                "step whose load hold errs by (omega dt)^2/24 = 1e-5 at the band.");
+  }
+
+  std::string
+  ModalPlate::default_cache_folder()
+  {
+    if (const char *xdg = std::getenv("XDG_CACHE_HOME"); xdg && *xdg)
+      return std::string(xdg) + "/graindamp/modes";
+    if (const char *home = std::getenv("HOME"); home && *home)
+      return std::string(home) + "/.cache/graindamp/modes";
+    return "";
+  }
+
+  ModalPlate::ModalPlate(const ParameterSection &own,
+                         const PlateDescription &plate,
+                         const ModellingNeeds   &needs)
+    : ModalPlate(make_source(own, plate, needs), plate, needs, parse_options(own))
+  {}
+
+  ModalPlate::ModalPlate(std::unique_ptr<PlateModel> source,
+                         const PlateDescription     &plate,
+                         const ModellingNeeds       &needs,
+                         const ModalOptions         &options)
+    : plate_(plate)
+    , options_(options)
+    , source_(std::move(source))
+    , band_Hz_(needs.frequency_band_Hz)
+  {
+    discrete_ = dynamic_cast<const DiscretePlate *>(source_.get());
+    if (!discrete_)
+      throw InputError("Backend/Modal/Source",
+                       source_->name(),
+                       "a discretised plate (fem or fdtd)");
+    build_basis(plate, needs);
+  }
+
+  // ------------------------------------------------------------------- the basis
+
+  std::vector<SurfacePoint>
+  ModalPlate::static_correction_points(const ModellingNeeds &needs) const
+  {
+    std::vector<SurfacePoint> points = needs.load_points;
+    if (!needs.has_particle_region)
+      return points;
+    const double top   = std::sqrt(std::max(0.0, omega2_.maxCoeff()));
+    const double pitch = 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) /
+                         static_points_per_wavelength;
+    const SurfaceBox &r  = needs.particle_region;
+    const int         nx = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
+    const int         ny = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        points.push_back({r.x0_m + (r.x1_m - r.x0_m) * i / std::max(1, nx - 1),
+                          r.y0_m + (r.y1_m - r.y0_m) * j / std::max(1, ny - 1)});
+    return points;
+  }
+
+  void
+  ModalPlate::build_basis(const PlateDescription &plate, const ModellingNeeds &needs)
+  {
+    ModeRequest request;
+    request.count     = options_.modes;
+    request.cutoff_Hz = options_.cutoff_factor * needs.frequency_band_Hz;
+    obtained_         = obtain_modes(*discrete_, plate, request, options_.cache_folder);
+    const ModeSet &modes = obtained_.modes;
+    kept_modes_          = modes.count();
+    if (kept_modes_ == 0)
+      throw InputError("Backend/Modal/Cutoff factor",
+                       format_display(options_.cutoff_factor),
+                       "a cut-off above the plate's lowest mode (no mode lies below it)");
+    omega2_.resize(kept_modes_);
+    for (int r = 0; r < kept_modes_; ++r)
+      omega2_[r] = std::max(0.0, modes.eigenvalues_1_s2[r]);
+
+    // The heave and the static-correction vectors.
+    const auto              start = stopwatch::now();
+    const DiscreteOperators o     = discrete_->discrete_operators();
+    const long              n     = o.mass.rows();
+    std::vector<SurfacePoint> points;
+    if (options_.static_correction)
+      points = static_correction_points(needs);
+    Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
+    source_->locate(points, source_located_);
+    for (std::size_t j = 0; j < points.size(); ++j)
+      if (source_located_.on_plate(j))
+        {
+          discrete_->point_weights(source_located_, j, weights_);
+          for (std::size_t a = 0; a < weights_.nodes.size(); ++a)
+            loads(weights_.nodes[a], static_cast<long>(j)) += weights_.value[a];
+        }
+    const Eigen::SparseMatrix<double> mass = o.mass, stiffness = o.stiffness;
+    const AugmentationVectors         aug  = truncation_augmentation(mass,
+                                                            stiffness,
+                                                            modes.shapes,
+                                                            omega2_,
+                                                            loads,
+                                                            mode_shift_1_s2(plate),
+                                                            Eigen::VectorXd::Ones(n));
+    augmentation_s_ = stopwatch::seconds_since(start);
+    static_points_  = static_cast<int>(points.size());
+    const int extra = static_cast<int>(aug.shapes.cols());
+    // The heave is in the span unless the modes spanned it (then it was dropped).
+    const Eigen::VectorXd heave_left = Eigen::VectorXd::Ones(n) -
+                                       modes.shapes * (modes.shapes.transpose() *
+                                                       (o.mass * Eigen::VectorXd::Ones(n)));
+    heave_added_    = std::sqrt(heave_left.dot(o.mass * heave_left) /
+                             Eigen::VectorXd::Ones(n).dot(o.mass * Eigen::VectorXd::Ones(n))) >
+                   1e-8;
+    static_vectors_ = extra - (heave_added_ ? 1 : 0);
+
+    const int N = kept_modes_ + extra;
+    rows_.resize(n, N);
+    rows_.leftCols(kept_modes_) = modes.shapes;
+    if (extra > 0)
+      rows_.rightCols(extra) = aug.shapes;
+    Eigen::VectorXd all(N);
+    all << omega2_, aug.omega2.cwiseMax(0.0);
+    omega2_ = all;
+    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
+    momentum_weights_          = rows_.transpose() * (o.mass * ones);
+    // |w| <= sum_r |q_r| bound_r: the largest nodal value, twice (an interpolant between
+    // nodes overshoots them by less than its Lebesgue constant, below 2 for p <= 4).
+    amplitude_bound_ = 2 * rows_.cwiseAbs().colwise().maxCoeff().transpose();
+
+    // The corners' shapes, for the dashpots.
+    const std::vector<SurfacePoint> corners = {
+      {0, 0}, {plate.length_x_m, 0}, {0, plate.length_y_m}, {plate.length_x_m, plate.length_y_m}};
+    corner_shapes_.resize(4, N);
+    for (int c = 0; c < 4; ++c)
+      corner_shapes_.row(c) = Eigen::Map<const Eigen::RowVectorXd>(shapes_at(corners[c]).data(), N);
+    dashpot_N_s_m_ = plate.corner_damping_N_s_m - plate.stiffness_damping_s * plate.corner_stiffness_N_m;
+
+    // The reuse radius of a cached shape, from the highest kept mode (the static vectors
+    // are smoother than their omega suggests: point loads filtered by the modes left out;
+    // the test measures their error too).
+    const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
+    shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
+    state_.setZero(N, 2);
+    contact_load_.setZero(N), hammer_load_.setZero(N);
+    q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
+  }
+
+  std::vector<double>
+  ModalPlate::shapes_at(const SurfacePoint &point) const
+  {
+    std::vector<double> out(3 * rows_.cols(), 0.0);
+    evaluate(point, out.data());
+    return out;
+  }
+
+  // B, dB/dx, dB/dy at a point: its nodes' rows of B, weighted by the source's shape
+  // functions there.
+  void
+  ModalPlate::evaluate(const SurfacePoint &point, double *out) const
+  {
+    const long N = rows_.cols();
+    std::fill(out, out + 3 * N, 0.0);
+    source_->locate({point}, source_located_);
+    ++shape_evaluations_;
+    if (!source_located_.on_plate(0))
+      return;
+    discrete_->point_weights(source_located_, 0, weights_);
+    Eigen::Map<Eigen::VectorXd> value(out, N), dx(out + N, N), dy(out + 2 * N, N);
+    for (std::size_t a = 0; a < weights_.nodes.size(); ++a)
+      {
+        const auto row = rows_.row(weights_.nodes[a]).transpose();
+        value += weights_.value[a] * row;
+        dx += weights_.slope_x[a] * row;
+        dy += weights_.slope_y[a] * row;
+      }
+  }
+
+  // ------------------------------------------------------------------- the shape cache
+
+  int
+  ModalPlate::new_entry(const SurfacePoint &point) const
+  {
+    const std::size_t width = 3 * rows_.cols();
+    int               e;
+    if (!free_entries_.empty())
+      {
+        e = free_entries_.back();
+        free_entries_.pop_back();
+      }
+    else
+      {
+        e = static_cast<int>(entry_x_.size());
+        entry_x_.push_back(0), entry_y_.push_back(0);
+        entry_generation_.push_back(0), entry_last_used_.push_back(0);
+        entry_shapes_.resize(entry_shapes_.size() + width);
+      }
+    entry_x_[e] = point.x_m, entry_y_[e] = point.y_m;
+    ++entry_generation_[e];
+    evaluate(point, entry_shapes_.data() + e * width);
+    return e;
+  }
+
+  void
+  ModalPlate::evict_unused_entries()
+  {
+    for (std::size_t e = 0; e < entry_x_.size(); ++e)
+      if (entry_last_used_[e] >= 0 && entry_last_used_[e] < window_ - entry_lifetime_steps)
+        {
+          entry_last_used_[e] = -1; // free
+          ++entry_generation_[e];
+          free_entries_.push_back(static_cast<int>(e));
+        }
+  }
+
+  void
+  ModalPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
+  {
+    // The entries this set used last time, by position: a contact list keeps its order
+    // from step to step, so point k usually finds its entry at k (or next to it).
+    previous_entries_.clear();
+    if (located.indices_per_point() == 2 && located.values_per_point() == 2)
+      for (std::size_t k = 0; k < located.size(); ++k)
+        previous_entries_.push_back(located.on_plate(k) ? located.indices(k)[0] : -1);
+    located.reset(2, 2);
+    const double tolerance2 = shape_tolerance_m_ * shape_tolerance_m_;
+    const long   previous   = static_cast<long>(previous_entries_.size());
+    for (const SurfacePoint &p : points)
+      {
+        const bool        inside = plate_.contains(p.x_m, p.y_m);
+        const std::size_t k      = located.append(p, inside);
+        if (!inside)
+          continue;
+        int e = -1;
+        for (const long j : {0L, 1L, -1L, 2L, -2L})
+          {
+            const long at = static_cast<long>(k) + j;
+            if (at < 0 || at >= previous)
+              continue;
+            const int c = previous_entries_[at];
+            if (c >= 0 && c < static_cast<int>(entry_x_.size()) && entry_last_used_[c] >= 0 &&
+                std::pow(p.x_m - entry_x_[c], 2) + std::pow(p.y_m - entry_y_[c], 2) < tolerance2)
+              {
+                e = c;
+                break;
+              }
+          }
+        if (e < 0)
+          e = new_entry(p);
+        entry_last_used_[e]    = window_;
+        located.indices(k)[0] = e;
+        located.indices(k)[1] = entry_generation_[e];
+        located.values(k)[0]  = p.x_m - entry_x_[e];
+        located.values(k)[1]  = p.y_m - entry_y_[e];
+      }
+  }
+
+  const double *
+  ModalPlate::shapes_of(const LocatedPoints &located,
+                        const std::size_t    k,
+                        double              &dx,
+                        double              &dy) const
+  {
+    const int e = located.indices(k)[0];
+    if (e < static_cast<int>(entry_x_.size()) && entry_generation_[e] == located.indices(k)[1])
+      {
+        entry_last_used_[e] = window_;
+        dx                  = located.values(k)[0];
+        dy                  = located.values(k)[1];
+        return entry_shapes_.data() + e * 3 * rows_.cols();
+      }
+    // Freed since it was located (a point located once and left unused for a while, as the
+    // hammer's during settling): it gets a new entry, found again through `forwarded_`.
+    const long long stale = (static_cast<long long>(e) << 32) | located.indices(k)[1];
+    auto            it    = forwarded_.find(stale);
+    if (it == forwarded_.end() || entry_generation_[it->second.first] != it->second.second)
+      {
+        if (forwarded_.size() > 4096)
+          forwarded_.clear();
+        const int fresh   = new_entry(located.point(k));
+        it                = forwarded_.insert_or_assign(stale, std::pair{fresh, entry_generation_[fresh]}).first;
+      }
+    const int fresh         = it->second.first;
+    entry_last_used_[fresh] = window_;
+    dx = located.point(k).x_m - entry_x_[fresh];
+    dy = located.point(k).y_m - entry_y_[fresh];
+    return entry_shapes_.data() + fresh * 3 * rows_.cols();
+  }
+
+  // ------------------------------------------------------------------- time stepping
+
+  TimeStepNeeds
+  ModalPlate::time_step_needs(const double frequency_band_Hz) const
+  {
+    TimeStepNeeds needs; // stable at any step, not subcycling: it steps with the DEM
+    if (options_.time_step_s > 0)
+      {
+        needs.preferred_s           = options_.time_step_s;
+        needs.preferred_reason      = "Backend/Modal/Time step";
+        needs.preferred_is_explicit = true;
+      }
+    else
+      {
+        needs.preferred_s      = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
+        needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-5 at the band";
+      }
+    return needs;
+  }
+
+  void
+  ModalPlate::build_oscillators(const double extra_mass_damping_1_s)
+  {
+    const Eigen::VectorXd damping =
+      (plate_.mass_damping_1_s + extra_mass_damping_1_s) +
+      plate_.stiffness_damping_s * omega2_.array();
+    Eigen::VectorXd q = oscillators_.displacement(), v = oscillators_.velocity();
+    oscillators_      = ModalOscillators(omega2_, damping, corner_shapes_, dashpot_N_s_m_, dt_);
+    oscillators_.set_momentum_weights(momentum_weights_);
+    if (q.size() == omega2_.size())
+      oscillators_.displacement() = q, oscillators_.velocity() = v;
+  }
+
+  void
+  ModalPlate::prepare(const RunPlan &plan)
+  {
+    if (!(plan.time_step_s > 0))
+      throw std::invalid_argument("ModalPlate: the time step must be positive");
+    plan_ = plan;
+    dt_   = plan.time_step_s;
+    oscillators_ = ModalOscillators();
+    build_oscillators(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
+    q_before_.setZero(basis_size()), v_before_.setZero(basis_size()), v_older_.setZero(basis_size());
+    state_.setZero();
+    reset_energy_accounts();
+  }
+
+  void
+  ModalPlate::enter_phase(const std::size_t phase)
+  {
+    build_oscillators(plan_.phases.at(phase).extra_mass_damping_1_s);
+  }
+
+  void
+  ModalPlate::surface(const LocatedPoints       &located,
+                      const double               s,
+                      std::vector<SurfaceState> &states) const
+  {
+    states.resize(located.size());
+    const double top = 0.5 * plate_.thickness_m;
+    const long   N   = basis_size();
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        if (!located.on_plate(k))
+          {
+            states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
+            continue;
+          }
+        double        dx, dy;
+        const double *b = shapes_of(located, k, dx, dy), *bx = b + N, *by = b + 2 * N;
+        const double *q = state_.data(), *u = q + N;
+        // Value, x- and y-slope of w (w0, wx, wy) and of the velocity (v0, vx, vy).
+        double d[6];
+        six_dot_products(b, bx, by, q, u, N, d);
+        const double w0 = d[0], wx = d[1], wy = d[2], v0 = d[3], vx = d[4], vy = d[5];
+        const double w = w0 + dx * wx + dy * wy;
+        const double v = v0 + dx * vx + dy * vy;
+        states[k]      = {top + w + s * v, v, wx + s * vx, wy + s * vy};
+      }
+  }
+
+  std::pair<double, double>
+  ModalPlate::surface_height_range(const SurfaceBox &box) const
+  {
+    const double inf = std::numeric_limits<double>::infinity();
+    if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
+        box.y0_m > plate_.length_y_m)
+      return {inf, -inf};
+    const double reach = oscillators_.displacement().cwiseAbs().dot(amplitude_bound_);
+    const double top   = 0.5 * plate_.thickness_m;
+    return {top - reach, top + reach};
+  }
+
+  void
+  ModalPlate::advance(const PlateLoads &loads)
+  {
+    const long N = basis_size();
+    contact_load_.setZero(), hammer_load_.setZero();
+    const LocatedPoints &where = loads.where();
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (where.on_plate(k))
+        {
+          double        dx, dy;
+          const double *b = shapes_of(where, k, dx, dy), *bx = b + N, *by = b + 2 * N;
+          const double  f = loads.force_N(k), fx = f * dx, fy = f * dy;
+          double       *p =
+            (loads.source(k) == LoadSource::hammer ? hammer_load_ : contact_load_).data();
+          for (long r = 0; r < N; ++r)
+            p[r] += f * b[r] + fx * bx[r] + fy * by[r];
+        }
+    v_older_  = v_before_;
+    q_before_ = oscillators_.displacement();
+    v_before_ = oscillators_.velocity();
+    oscillators_.advance(contact_load_ + hammer_load_);
+    const Eigen::VectorXd &increment = oscillators_.increment();
+    contact_work_ += contact_load_.dot(increment);
+    hammer_work_ += hammer_load_.dot(increment);
+    dissipated_ += oscillators_.modal_dissipation_J() + oscillators_.dashpot_dissipation_J();
+    support_impulse_ += oscillators_.support_impulse_N_s();
+    state_.col(0) = oscillators_.displacement();
+    state_.col(1) = oscillators_.velocity();
+    if (++window_ % entry_lifetime_steps == 0)
+      evict_unused_entries();
+  }
+
+  void
+  ModalPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
+  {
+    samples.resize(located.size());
+    const long N = basis_size();
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        samples[k] = {0, 0, 0};
+        if (!located.on_plate(k))
+          continue;
+        double                                  dx, dy;
+        const Eigen::Map<const Eigen::MatrixXd> shapes(shapes_of(located, k, dx, dy), N, 3);
+        const Eigen::VectorXd phi = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
+        samples[k] = {phi.dot(q_before_),
+                      phi.dot(v_before_),
+                      phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
+      }
+  }
+
+  void
+  ModalPlate::solve_static(const PlateLoads &loads)
+  {
+    if (!(plate_.corner_stiffness_N_m > 0))
+      throw std::invalid_argument("ModalPlate: a free plate (no corner springs) has no static "
+                                  "equilibrium under loads");
+    const long      N = basis_size();
+    Eigen::VectorXd p = Eigen::VectorXd::Zero(N);
+    for (std::size_t k = 0; k < loads.size(); ++k)
+      if (loads.where().on_plate(k))
+        {
+          double                                  dx, dy;
+          const Eigen::Map<const Eigen::MatrixXd> shapes(shapes_of(loads.where(), k, dx, dy), N, 3);
+          p += loads.force_N(k) * (shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2));
+        }
+    // B^T K B is diagonal: q_r = p_r / omega_r^2.
+    oscillators_.displacement() = p.cwiseQuotient(omega2_);
+    oscillators_.velocity().setZero();
+    q_before_ = oscillators_.displacement();
+    v_before_.setZero(), v_older_.setZero();
+    state_.col(0) = q_before_;
+    state_.col(1).setZero();
+    reset_energy_accounts();
+  }
+
+  // ------------------------------------------------------------------- accounts
+
+  PlateEnergies
+  ModalPlate::energies() const
+  {
+    const Eigen::VectorXd &q = oscillators_.displacement(), &v = oscillators_.velocity();
+    PlateEnergies          e;
+    e.kinetic_J      = 0.5 * v.squaredNorm();
+    e.strain_J       = 0.5 * q.dot(omega2_.cwiseProduct(q));
+    e.dissipated_J   = dissipated_;
+    e.contact_work_J = contact_work_;
+    e.hammer_work_J  = hammer_work_;
+    return e;
+  }
+
+  double
+  ModalPlate::static_correction_energy_J() const
+  {
+    const long             first = kept_modes_ + (heave_added_ ? 1 : 0);
+    const Eigen::VectorXd &q     = oscillators_.displacement();
+    const long             count = basis_size() - first;
+    return 0.5 * q.tail(count).dot(omega2_.tail(count).cwiseProduct(q.tail(count)));
+  }
+
+  PlateMomentum
+  ModalPlate::momentum() const
+  {
+    return {momentum_weights_.dot(oscillators_.velocity()), support_impulse_};
+  }
+
+  void
+  ModalPlate::reset_energy_accounts()
+  {
+    contact_work_ = hammer_work_ = dissipated_ = support_impulse_ = 0;
+  }
+
+  bool
+  ModalPlate::state_is_sane() const
+  {
+    const double reach = oscillators_.displacement().cwiseAbs().dot(amplitude_bound_);
+    return std::isfinite(oscillators_.velocity().sum()) &&
+           reach < 10 * std::max(plate_.length_x_m, plate_.length_y_m);
+  }
+
+  void
+  ModalPlate::make_state_non_finite()
+  {
+    oscillators_.displacement().setConstant(std::numeric_limits<double>::quiet_NaN());
+    oscillators_.velocity().setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+
+  void
+  ModalPlate::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "modal");
+    binary::write<int>(out, basis_size());
+    binary::write(out, dt_);
+    for (const double v : {contact_work_, hammer_work_, dissipated_, support_impulse_})
+      binary::write(out, v);
+    for (const Eigen::VectorXd *v : {&oscillators_.displacement(),
+                                     &oscillators_.velocity(),
+                                     &q_before_,
+                                     &v_before_,
+                                     &v_older_})
+      binary::write_vector(out, *v);
+  }
+
+  void
+  ModalPlate::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "modal");
+    if (binary::read<int>(in) != basis_size())
+      throw std::runtime_error("modal state file: another basis");
+    if (binary::read<double>(in) != dt_)
+      throw std::runtime_error("modal state file: another time step");
+    for (double *v : {&contact_work_, &hammer_work_, &dissipated_, &support_impulse_})
+      *v = binary::read<double>(in);
+    for (Eigen::VectorXd *v : {&oscillators_.displacement(),
+                               &oscillators_.velocity(),
+                               &q_before_,
+                               &v_before_,
+                               &v_older_})
+      binary::read_vector(in, *v, basis_size());
+    state_.col(0) = oscillators_.displacement();
+    state_.col(1) = oscillators_.velocity();
+  }
+
+  void
+  ModalPlate::describe(JsonWriter &json) const
+  {
+    const ModeSet &m = obtained_.modes;
+    json.field("modal_source", source_->name());
+    json.field("modal_discretisation", m.discretisation);
+    json.field("modal_modes", kept_modes_);
+    if (options_.modes == 0)
+      json.field("modal_cutoff_Hz", options_.cutoff_factor * band_Hz_);
+    json.field("modal_highest_kept_frequency_Hz", m.frequency_Hz(kept_modes_ - 1));
+    json.field("modal_static_correction", options_.static_correction);
+    json.field("modal_static_points", static_points_);
+    json.field("modal_static_vectors", static_vectors_);
+    json.field("modal_heave_vector", heave_added_);
+    json.field("modal_basis_size", basis_size());
+    json.field("modal_cache_file", obtained_.file);
+    json.field("modal_cache_hit", obtained_.cache_hit);
+    if (!obtained_.note.empty())
+      json.field("modal_cache_note", obtained_.note);
+    json.field("modal_mode_solve_s", obtained_.solve_s);
+    if (!obtained_.solver.empty())
+      json.field("modal_mode_solver", obtained_.solver);
+    json.field("modal_augmentation_s", augmentation_s_);
+    json.field("modal_plate_time_step_s", dt_);
+    json.field("modal_integrator", "exact per mode under the step's load held constant");
+    json.field("modal_shape_reuse_radius_m", shape_tolerance_m_);
+    json.field("modal_shape_evaluations", shape_evaluations_);
+  }
+
+  GRAINDAMP_REGISTER_PLATE(ModalPlate,
+                           "modal",
+                           "Modal",
+                           "the plate reduced to its eigenmodes (SLEPc), stepped exactly")
+} // namespace graindamp

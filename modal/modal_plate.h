@@ -1,0 +1,243 @@
+// The `modal` backend: the plate reduced to its eigenmodes, each mode advanced exactly over
+// the step, with a static correction for the modes it leaves out.
+//
+// The basis. The modes come from a source discretisation (`Source`: the `fem` or `fdtd`
+// plate of the same scene, built from its own Backend subsection), by SLEPc, M-orthonormal,
+// rigid and near-rigid ones included, loaded from the cache when the same plate was solved
+// before (ModeRequest, obtain_modes). Kept: `Modes`, or every mode below `Cutoff factor` x
+// Simulation/Frequency band. To them are added, M-orthogonalised and with K diagonalised on
+// their span (truncation_augmentation):
+//   - the rigid heave w = 1 (unless the modes span it), so that the loads' impulse and the
+//     plate's momentum 1^T M w agree exactly;
+//   - with `Static correction`, the residual static responses to unit loads on a grid over
+//     the region the particles can reach and at the hammer: modal truncation augmentation.
+//     A contact then feels the plate's full local compliance at the grid's points, however
+//     few modes are kept. These vectors are stepped as modes are, at the same time level
+//     (not lagged), so no k_Hertz G_res < 1 limit applies; their energy is part of the
+//     modal energy (static_correction_energy_J reports it: 1/2 F^T G_res F when they respond
+//     quasi-statically).
+// Together: w = B q, B = [Phi Psi] (n x N), B^T M B = I, B^T K B = diag(omega^2).
+//
+// Equations. The paper's Eq. (1), C = mu M + xi K_b + c_d sum_corners e_c e_c^T, projected:
+//     q_r'' + (mu + xi omega_r^2) q_r' + omega_r^2 q_r = b_r . f
+//                                 - (c_d - xi k) sum_c B_r(x_c) B(x_c) . q'
+// exactly (K_b = K - the springs; B^T K B is diagonal). Each basis vector is a damped
+// oscillator stepped exactly under the step's load held constant (ExactModalStep); the
+// corner dashpots' rank-4 term is implicit (ModalOscillators). The plate steps with the
+// DEM (no subcycling: a step costs a few N per contact), so the surface a contact reads is
+// the exact state at t_n.
+//
+// Shapes at the contacts. A point's 3N values (B, dB/dx, dB/dy at it) come from the
+// source's located cell: sum over the cell's nodes of its shape functions times B's rows
+// (48 N multiply-adds for a Q3 cell). They are cached per point, in an entry, and reused
+// while the point stays within `shape_tolerance_m` of the entry's centre x0, to first
+// order: B(x) ~ B(x0) + grad B(x0) . (x - x0). A particle at rest on the plate reuses its
+// entry for the whole run; one that rolls makes a new entry every few micrometres. The
+// surface reading is then 6 dot products of length N (value, slopes, velocity) and a load
+// 3 N. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2, below 1e-8
+// of the largest shape value (measured in tests/test_modal_plate.cc).
+//
+// Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
+// dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
+// -f . Delta w; a load's work F B(x) . Delta q (exact: the load is constant over the step);
+// the momentum m . v, m = B^T M 1, and the supports' impulse from int q_r dt.
+#pragma once
+
+#include "modal/mode_cache.h"
+#include "modal/modal_oscillators.h"
+
+#include "src/plate/discrete_plate.h"
+#include "src/plate/plate_model.h"
+
+#include <Eigen/Dense>
+
+#include <memory>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace graindamp
+{
+  struct ModalOptions
+  {
+    int         modes             = 0; // 0 = every mode below cutoff_factor x band
+    double      cutoff_factor     = 2;
+    bool        static_correction = true;
+    std::string cache_folder; // "" = no cache
+    double      time_step_s = 0; // 0 = automatic
+  };
+
+  class ModalPlate : public PlateModel
+  {
+  public:
+    ModalPlate(const ParameterSection &own,
+               const PlateDescription &plate,
+               const ModellingNeeds   &needs);
+    // From a source plate (a DiscretePlate) directly (tests, benchmarks).
+    ModalPlate(std::unique_ptr<PlateModel> source,
+               const PlateDescription     &plate,
+               const ModellingNeeds       &needs,
+               const ModalOptions         &options);
+    static void
+    declare_parameters(const ParameterSection &own);
+    // The cache folder that `Cache = default` names: $XDG_CACHE_HOME/graindamp/modes, else
+    // $HOME/.cache/graindamp/modes.
+    static std::string
+    default_cache_folder();
+
+    std::string
+    name() const override
+    {
+      return "modal";
+    }
+    TimeStepNeeds
+    time_step_needs(double frequency_band_Hz) const override;
+    void
+    prepare(const RunPlan &plan) override;
+    void
+    enter_phase(std::size_t phase) override;
+    double
+    time_step() const override
+    {
+      return dt_;
+    }
+    void
+    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
+    void
+    surface(const LocatedPoints       &located,
+            double                     lead_s,
+            std::vector<SurfaceState> &states) const override;
+    std::pair<double, double>
+    surface_height_range(const SurfaceBox &box) const override;
+    void
+    advance(const PlateLoads &loads) override;
+    void
+    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
+    void
+    solve_static(const PlateLoads &loads) override;
+    PlateEnergies
+    energies() const override;
+    PlateMomentum
+    momentum() const override;
+    void
+    reset_energy_accounts() override;
+    double
+    energy_balance_tolerance() const override
+    {
+      return 1e-3;
+    }
+    bool
+    state_is_sane() const override;
+    void
+    make_state_non_finite() override;
+    void
+    save_state(std::ostream &out) const override;
+    void
+    load_state(std::istream &in) override;
+    void
+    describe(JsonWriter &json) const override;
+
+    // The basis: N vectors, the first kept_modes() of them eigenmodes.
+    int
+    basis_size() const
+    {
+      return static_cast<int>(omega2_.size());
+    }
+    int
+    kept_modes() const
+    {
+      return kept_modes_;
+    }
+    const Eigen::VectorXd &
+    omega2() const
+    {
+      return omega2_;
+    }
+    const ObtainedModes &
+    mode_source() const
+    {
+      return obtained_;
+    }
+    // Modal coordinates now (t_{n+1}) and the source plate (tests).
+    const Eigen::VectorXd &
+    modal_displacement() const
+    {
+      return oscillators_.displacement();
+    }
+    const PlateModel &
+    source() const
+    {
+      return *source_;
+    }
+    // The strain energy in the static-correction vectors (J).
+    double
+    static_correction_energy_J() const;
+    // The reuse radius of a cached shape entry (m) and how many entries were evaluated.
+    double
+    shape_tolerance_m() const
+    {
+      return shape_tolerance_m_;
+    }
+    long
+    shape_evaluations() const
+    {
+      return shape_evaluations_;
+    }
+    // B, dB/dx, dB/dy at a point, evaluated exactly (3N values; tests).
+    std::vector<double>
+    shapes_at(const SurfacePoint &point) const;
+
+  private:
+    void
+    build_basis(const PlateDescription &plate, const ModellingNeeds &needs);
+    std::vector<SurfacePoint>
+    static_correction_points(const ModellingNeeds &needs) const;
+    void
+    build_oscillators(double extra_mass_damping_1_s);
+    // The entry's 3N values for located point k and its offset from the entry's centre.
+    const double *
+    shapes_of(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
+    int
+    new_entry(const SurfacePoint &point) const;
+    void
+    evaluate(const SurfacePoint &point, double *out) const;
+    void
+    evict_unused_entries();
+
+    PlateDescription               plate_;
+    ModalOptions                   options_;
+    std::unique_ptr<PlateModel>    source_;
+    const DiscretePlate           *discrete_ = nullptr;
+    double                         band_Hz_  = 0;
+    ObtainedModes                  obtained_;
+    int                            kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
+    bool                           heave_added_ = false;
+    double                         augmentation_s_ = 0;
+    Eigen::VectorXd                omega2_, momentum_weights_, amplitude_bound_;
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; // B, by node
+    Eigen::MatrixXd                corner_shapes_; // 4 x N
+    double                         dashpot_N_s_m_ = 0;
+    RunPlan                        plan_;
+    double                         dt_ = 0;
+    ModalOscillators               oscillators_;
+    Eigen::VectorXd                q_before_, v_before_, v_older_;
+    Eigen::MatrixXd                state_; // N x 2: [q v] now, for the contacts' reading
+    Eigen::VectorXd                contact_load_, hammer_load_;
+    double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
+
+    // The shape cache (mutable: locate() and the readers are const).
+    double                      shape_tolerance_m_ = 0;
+    mutable std::vector<double> entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
+    mutable std::vector<double> entry_x_, entry_y_;
+    mutable std::vector<int>    entry_generation_, free_entries_;
+    mutable std::vector<long>   entry_last_used_;
+    mutable std::vector<int>    previous_entries_;
+    // (freed entry, its generation) -> (the entry that replaced it, its generation)
+    mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
+    mutable LocatedPoints       source_located_;
+    mutable PointWeights        weights_;
+    mutable long                shape_evaluations_ = 0;
+    long                        window_            = 0;
+  };
+} // namespace graindamp
