@@ -19,11 +19,11 @@ namespace graindamp
 {
   namespace
   {
-    // The automatic plate step without particles: a load held over the step responds as
-    // the continuous load delayed by dt/2, with the magnitude error (omega dt)^2 / 24 of
-    // the hold; 1e-5 at the band's top (2.5 us at 1 kHz). With particles the DEM's step,
-    // far shorter, is the plate's.
-    constexpr double automatic_hold_error = 1e-5;
+    // The automatic plate step: a load held over the step responds as the continuous load
+    // delayed by dt/2, with the magnitude error (omega dt)^2 / 24 of the hold; 1e-4 at the
+    // band's top (7.8 us at 1 kHz, 9e-4 dB). With particles the contacts' rules of
+    // time_step.h shorten it.
+    constexpr double automatic_hold_error = 1e-4;
     // Static-correction points per bending wavelength at the highest kept mode, over the
     // region the particles reach (measured in tests/test_modal_plate.cc: between the
     // points the compliance is then within ... of the full discretisation's).
@@ -35,11 +35,11 @@ namespace graindamp
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
-    // a . q, ax . q, ay . q, a . u, ax . u, ay . u, four terms at a time in vector
-    // registers (GCC's vector extension). Measured for 77 contacts of 70 basis vectors:
-    // 3.5 us per step, against 4.9 us with plain loops (whose single running sums must be
-    // added in order, one lane at a time), 8.3 us with four-lane arrays and ten times as
-    // much with an Eigen product of small dynamic matrices.
+    // Dot products four terms at a time in vector registers (GCC's vector extension).
+    // Measured for six of them, 77 contacts of 70 basis vectors: 3.5 us per step, against
+    // 4.9 us with plain loops (whose single running sums must be added in order, one lane at
+    // a time), 8.3 us with four-lane arrays, and ten times as much with an Eigen product of
+    // small dynamic matrices.
     using Lanes = double __attribute__((vector_size(32)));
 
     inline Lanes
@@ -50,32 +50,31 @@ namespace graindamp
       return x;
     }
 
+    // b . P_j, bx . P_j, by . P_j for the window's three columns P_j (9 dot products).
     void
-    six_dot_products(const double *a,
-                     const double *ax,
-                     const double *ay,
-                     const double *q,
-                     const double *u,
-                     const long    n,
-                     double        out[6])
+    nine_dot_products(const double *b, const double *p, const long n, double out[9])
     {
-      Lanes s0 = {}, s1 = {}, s2 = {}, s3 = {}, s4 = {}, s5 = {};
-      long  r  = 0;
+      const double *shape[3] = {b, b + n, b + 2 * n}, *column[3] = {p, p + n, p + 2 * n};
+      Lanes         sum[9]   = {};
+      long          r        = 0;
       for (; r + 4 <= n; r += 4)
         {
-          const Lanes qq = load_lanes(q + r), uu = load_lanes(u + r);
-          const Lanes b = load_lanes(a + r), bx = load_lanes(ax + r), by = load_lanes(ay + r);
-          s0 += b * qq, s1 += bx * qq, s2 += by * qq;
-          s3 += b * uu, s4 += bx * uu, s5 += by * uu;
+          const Lanes c[3] = {load_lanes(column[0] + r),
+                              load_lanes(column[1] + r),
+                              load_lanes(column[2] + r)};
+          for (int i = 0; i < 3; ++i)
+            {
+              const Lanes x = load_lanes(shape[i] + r);
+              for (int j = 0; j < 3; ++j)
+                sum[3 * i + j] += x * c[j];
+            }
         }
-      const Lanes sums[6] = {s0, s1, s2, s3, s4, s5};
-      for (int i = 0; i < 6; ++i)
-        out[i] = (sums[i][0] + sums[i][1]) + (sums[i][2] + sums[i][3]);
+      for (int k = 0; k < 9; ++k)
+        out[k] = (sum[k][0] + sum[k][1]) + (sum[k][2] + sum[k][3]);
       for (; r < n; ++r)
-        {
-          out[0] += a[r] * q[r], out[1] += ax[r] * q[r], out[2] += ay[r] * q[r];
-          out[3] += a[r] * u[r], out[4] += ax[r] * u[r], out[5] += ay[r] * u[r];
-        }
+        for (int i = 0; i < 3; ++i)
+          for (int j = 0; j < 3; ++j)
+            out[3 * i + j] += shape[i][r] * column[j][r];
     }
 
     double
@@ -221,9 +220,10 @@ namespace graindamp
     const auto              start = stopwatch::now();
     const DiscreteOperators o     = discrete_->discrete_operators();
     const long              n     = o.mass.rows();
-    std::vector<SurfacePoint> points;
+    const std::vector<SurfacePoint> region = static_correction_points(needs);
+    std::vector<SurfacePoint>       points;
     if (options_.static_correction)
-      points = static_correction_points(needs);
+      points = region;
     Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
     source_->locate(points, source_located_);
     for (std::size_t j = 0; j < points.size(); ++j)
@@ -273,6 +273,15 @@ namespace graindamp
     corner_shapes_.resize(4, N);
     for (int c = 0; c < 4; ++c)
       corner_shapes_.row(c) = Eigen::Map<const Eigen::RowVectorXd>(shapes_at(corners[c]).data(), N);
+    // The smallest mass a point load sees over a short time, 1 / max_x sum_r B_r(x)^2, over
+    // the corners and the points of the load region (for the coupling's step, time_step.h).
+    double largest = 0;
+    for (int c = 0; c < 4; ++c)
+      largest = std::max(largest, corner_shapes_.row(c).squaredNorm());
+    for (const SurfacePoint &x : region)
+      largest = std::max(largest,
+                         Eigen::Map<const Eigen::VectorXd>(shapes_at(x).data(), N).squaredNorm());
+    point_mass_kg_ = 1 / largest;
     dashpot_N_s_m_ = plate.corner_damping_N_s_m - plate.stiffness_damping_s * plate.corner_stiffness_N_m;
 
     // The reuse radius of a cached shape, from the highest kept mode (the static vectors
@@ -280,7 +289,7 @@ namespace graindamp
     // the test measures their error too).
     const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
     shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
-    state_.setZero(N, 2);
+    window_surface_.setZero(N, 3);
     contact_load_.setZero(N), hammer_load_.setZero(N);
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
@@ -333,9 +342,14 @@ namespace graindamp
         entry_x_.push_back(0), entry_y_.push_back(0);
         entry_generation_.push_back(0), entry_last_used_.push_back(0);
         entry_shapes_.resize(entry_shapes_.size() + width);
+        entry_projection_.resize(entry_projection_.size() + 9);
+        entry_projection_window_.push_back(-1);
+        entry_moments_.resize(entry_moments_.size() + 6);
+        entry_moment_window_.push_back(-1);
       }
     entry_x_[e] = point.x_m, entry_y_[e] = point.y_m;
     ++entry_generation_[e];
+    entry_projection_window_[e] = entry_moment_window_[e] = -1;
     evaluate(point, entry_shapes_.data() + e * width);
     return e;
   }
@@ -394,36 +408,46 @@ namespace graindamp
       }
   }
 
-  const double *
-  ModalPlate::shapes_of(const LocatedPoints &located,
-                        const std::size_t    k,
-                        double              &dx,
-                        double              &dy) const
+  int
+  ModalPlate::entry_of(const LocatedPoints &located,
+                       const std::size_t    k,
+                       double              &dx,
+                       double              &dy) const
   {
-    const int e = located.indices(k)[0];
-    if (e < static_cast<int>(entry_x_.size()) && entry_generation_[e] == located.indices(k)[1])
+    int e = located.indices(k)[0];
+    if (!(e < static_cast<int>(entry_x_.size()) && entry_generation_[e] == located.indices(k)[1]))
       {
-        entry_last_used_[e] = window_;
-        dx                  = located.values(k)[0];
-        dy                  = located.values(k)[1];
-        return entry_shapes_.data() + e * 3 * rows_.cols();
+        // Freed since it was located (a point located once and left unused for a while, as
+        // the hammer's during settling): it gets a new entry, found again through
+        // `forwarded_`.
+        const long long stale = (static_cast<long long>(e) << 32) | located.indices(k)[1];
+        auto            it    = forwarded_.find(stale);
+        if (it == forwarded_.end() || entry_generation_[it->second.first] != it->second.second)
+          {
+            if (forwarded_.size() > 4096)
+              forwarded_.clear();
+            const int fresh = new_entry(located.point(k));
+            it = forwarded_.insert_or_assign(stale, std::pair{fresh, entry_generation_[fresh]})
+                   .first;
+          }
+        e = it->second.first;
       }
-    // Freed since it was located (a point located once and left unused for a while, as the
-    // hammer's during settling): it gets a new entry, found again through `forwarded_`.
-    const long long stale = (static_cast<long long>(e) << 32) | located.indices(k)[1];
-    auto            it    = forwarded_.find(stale);
-    if (it == forwarded_.end() || entry_generation_[it->second.first] != it->second.second)
+    entry_last_used_[e] = window_;
+    dx                  = located.point(k).x_m - entry_x_[e];
+    dy                  = located.point(k).y_m - entry_y_[e];
+    return e;
+  }
+
+  const double *
+  ModalPlate::entry_projection(const int e) const
+  {
+    double *projection = entry_projection_.data() + 9 * e;
+    if (entry_projection_window_[e] != window_)
       {
-        if (forwarded_.size() > 4096)
-          forwarded_.clear();
-        const int fresh   = new_entry(located.point(k));
-        it                = forwarded_.insert_or_assign(stale, std::pair{fresh, entry_generation_[fresh]}).first;
+        nine_dot_products(entry_shapes(e), window_surface_.data(), basis_size(), projection);
+        entry_projection_window_[e] = window_;
       }
-    const int fresh         = it->second.first;
-    entry_last_used_[fresh] = window_;
-    dx = located.point(k).x_m - entry_x_[fresh];
-    dy = located.point(k).y_m - entry_y_[fresh];
-    return entry_shapes_.data() + fresh * 3 * rows_.cols();
+    return projection;
   }
 
   // ------------------------------------------------------------------- time stepping
@@ -431,7 +455,10 @@ namespace graindamp
   TimeStepNeeds
   ModalPlate::time_step_needs(const double frequency_band_Hz) const
   {
-    TimeStepNeeds needs; // stable at any step, not subcycling: it steps with the DEM
+    TimeStepNeeds needs; // stable at any step
+    needs.subcycles            = true;
+    needs.extrapolates_surface = true;
+    needs.point_mass_kg        = point_mass_kg_;
     if (options_.time_step_s > 0)
       {
         needs.preferred_s           = options_.time_step_s;
@@ -441,7 +468,7 @@ namespace graindamp
     else
       {
         needs.preferred_s      = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
-        needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-5 at the band";
+        needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-4 at the band";
       }
     return needs;
   }
@@ -469,7 +496,7 @@ namespace graindamp
     oscillators_ = ModalOscillators();
     build_oscillators(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
     q_before_.setZero(basis_size()), v_before_.setZero(basis_size()), v_older_.setZero(basis_size());
-    state_.setZero();
+    extrapolate_surface();
     reset_energy_accounts();
   }
 
@@ -479,6 +506,18 @@ namespace graindamp
     build_oscillators(plan_.phases.at(phase).extra_mass_damping_1_s);
   }
 
+  // The window's surface w^(s) = B (P0 + s P1 + s^2 P2), P0 = q_n, P1 = v_n,
+  // P2 = (v_n - v_{n-1}) / (2 dt), as the `fem` plate extrapolates its nodes. Each entry's
+  // nine projections B . P_j are computed once per window, so a contact's reading at each
+  // DEM step inside it costs a few operations.
+  void
+  ModalPlate::extrapolate_surface()
+  {
+    window_surface_.col(0) = oscillators_.displacement();
+    window_surface_.col(1) = oscillators_.velocity();
+    window_surface_.col(2) = (0.5 / dt_) * (oscillators_.velocity() - v_before_);
+  }
+
   void
   ModalPlate::surface(const LocatedPoints       &located,
                       const double               s,
@@ -486,7 +525,6 @@ namespace graindamp
   {
     states.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
-    const long   N   = basis_size();
     for (std::size_t k = 0; k < located.size(); ++k)
       {
         if (!located.on_plate(k))
@@ -495,15 +533,15 @@ namespace graindamp
             continue;
           }
         double        dx, dy;
-        const double *b = shapes_of(located, k, dx, dy), *bx = b + N, *by = b + 2 * N;
-        const double *q = state_.data(), *u = q + N;
-        // Value, x- and y-slope of w (w0, wx, wy) and of the velocity (v0, vx, vy).
-        double d[6];
-        six_dot_products(b, bx, by, q, u, N, d);
-        const double w0 = d[0], wx = d[1], wy = d[2], v0 = d[3], vx = d[4], vy = d[5];
-        const double w = w0 + dx * wx + dy * wy;
-        const double v = v0 + dx * vx + dy * vy;
-        states[k]      = {top + w + s * v, v, wx + s * vx, wy + s * vy};
+        const double *p = entry_projection(entry_of(located, k, dx, dy));
+        // p[3 i + j]: B_i . P_j, i = value, x-slope, y-slope.
+        auto at_s  = [s](const double *c) { return c[0] + s * (c[1] + s * c[2]); };
+        auto rate  = [s](const double *c) { return c[1] + 2 * s * c[2]; };
+        const double slope_x = at_s(p + 3), slope_y = at_s(p + 6);
+        states[k] = {top + at_s(p) + dx * slope_x + dy * slope_y,
+                     rate(p) + dx * rate(p + 3) + dy * rate(p + 6),
+                     slope_x,
+                     slope_y};
       }
   }
 
@@ -522,20 +560,39 @@ namespace graindamp
   void
   ModalPlate::advance(const PlateLoads &loads)
   {
-    const long N = basis_size();
-    contact_load_.setZero(), hammer_load_.setZero();
+    // Each load adds its force moments (F, F dx, F dy) to its entry, by source; then each
+    // loaded entry adds B F + dB/dx F dx + dB/dy F dy to the modal loads, once per window.
+    loaded_entries_.clear();
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
-          double        dx, dy;
-          const double *b = shapes_of(where, k, dx, dy), *bx = b + N, *by = b + 2 * N;
-          const double  f = loads.force_N(k), fx = f * dx, fy = f * dy;
-          double       *p =
-            (loads.source(k) == LoadSource::hammer ? hammer_load_ : contact_load_).data();
-          for (long r = 0; r < N; ++r)
-            p[r] += f * b[r] + fx * bx[r] + fy * by[r];
+          double    dx, dy;
+          const int e = entry_of(where, k, dx, dy);
+          double   *m = entry_moments_.data() + 6 * e;
+          if (entry_moment_window_[e] != window_)
+            {
+              std::fill(m, m + 6, 0.0);
+              entry_moment_window_[e] = window_;
+              loaded_entries_.push_back(e);
+            }
+          const double f = loads.force_N(k);
+          double      *own = m + (loads.source(k) == LoadSource::hammer ? 3 : 0);
+          own[0] += f, own[1] += f * dx, own[2] += f * dy;
         }
+    const long N = basis_size();
+    contact_load_.setZero(), hammer_load_.setZero();
+    for (const int e : loaded_entries_)
+      {
+        const double *b = entry_shapes(e), *bx = b + N, *by = b + 2 * N;
+        const double *m = entry_moments_.data() + 6 * e;
+        double       *c = contact_load_.data(), *h = hammer_load_.data();
+        for (long r = 0; r < N; ++r)
+          {
+            c[r] += m[0] * b[r] + m[1] * bx[r] + m[2] * by[r];
+            h[r] += m[3] * b[r] + m[4] * bx[r] + m[5] * by[r];
+          }
+      }
     v_older_  = v_before_;
     q_before_ = oscillators_.displacement();
     v_before_ = oscillators_.velocity();
@@ -545,9 +602,9 @@ namespace graindamp
     hammer_work_ += hammer_load_.dot(increment);
     dissipated_ += oscillators_.modal_dissipation_J() + oscillators_.dashpot_dissipation_J();
     support_impulse_ += oscillators_.support_impulse_N_s();
-    state_.col(0) = oscillators_.displacement();
-    state_.col(1) = oscillators_.velocity();
-    if (++window_ % entry_lifetime_steps == 0)
+    ++window_;
+    extrapolate_surface();
+    if (window_ % entry_lifetime_steps == 0)
       evict_unused_entries();
   }
 
@@ -562,7 +619,9 @@ namespace graindamp
         if (!located.on_plate(k))
           continue;
         double                                  dx, dy;
-        const Eigen::Map<const Eigen::MatrixXd> shapes(shapes_of(located, k, dx, dy), N, 3);
+        const Eigen::Map<const Eigen::MatrixXd> shapes(entry_shapes(entry_of(located, k, dx, dy)),
+                                                       N,
+                                                       3);
         const Eigen::VectorXd phi = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
         samples[k] = {phi.dot(q_before_),
                       phi.dot(v_before_),
@@ -582,7 +641,8 @@ namespace graindamp
       if (loads.where().on_plate(k))
         {
           double                                  dx, dy;
-          const Eigen::Map<const Eigen::MatrixXd> shapes(shapes_of(loads.where(), k, dx, dy), N, 3);
+          const Eigen::Map<const Eigen::MatrixXd> shapes(
+            entry_shapes(entry_of(loads.where(), k, dx, dy)), N, 3);
           p += loads.force_N(k) * (shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2));
         }
     // B^T K B is diagonal: q_r = p_r / omega_r^2.
@@ -590,8 +650,8 @@ namespace graindamp
     oscillators_.velocity().setZero();
     q_before_ = oscillators_.displacement();
     v_before_.setZero(), v_older_.setZero();
-    state_.col(0) = q_before_;
-    state_.col(1).setZero();
+    ++window_; // the entries' projections are of the old state
+    extrapolate_surface();
     reset_energy_accounts();
   }
 
@@ -678,8 +738,8 @@ namespace graindamp
                                &v_before_,
                                &v_older_})
       binary::read_vector(in, *v, basis_size());
-    state_.col(0) = oscillators_.displacement();
-    state_.col(1) = oscillators_.velocity();
+    ++window_;
+    extrapolate_surface();
   }
 
   void
@@ -709,6 +769,7 @@ namespace graindamp
     json.field("modal_integrator", "exact per mode under the step's load held constant");
     json.field("modal_shape_reuse_radius_m", shape_tolerance_m_);
     json.field("modal_shape_evaluations", shape_evaluations_);
+    json.field("modal_smallest_point_mass_kg", point_mass_kg_);
   }
 
   GRAINDAMP_REGISTER_PLATE(ModalPlate,

@@ -195,9 +195,20 @@ namespace graindamp
     static_correction_points(const ModellingNeeds &needs) const;
     void
     build_oscillators(double extra_mass_damping_1_s);
-    // The entry's 3N values for located point k and its offset from the entry's centre.
+    // The entry of located point k and the point's offset from the entry's centre.
+    int
+    entry_of(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
+    // Its 3N values B, dB/dx, dB/dy.
     const double *
-    shapes_of(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
+    entry_shapes(const int e) const
+    {
+      return entry_shapes_.data() + e * 3 * rows_.cols();
+    }
+    // Its nine projections on the window's surface, B_i . P_j (computed once per window).
+    const double *
+    entry_projection(int e) const;
+    void
+    extrapolate_surface();
     int
     new_entry(const SurfacePoint &point) const;
     void
@@ -213,6 +224,7 @@ namespace graindamp
     ObtainedModes                  obtained_;
     int                            kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
     bool                           heave_added_ = false;
+    double                         point_mass_kg_ = 0;
     double                         augmentation_s_ = 0;
     Eigen::VectorXd                omega2_, momentum_weights_, amplitude_bound_;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; // B, by node
@@ -222,7 +234,8 @@ namespace graindamp
     double                         dt_ = 0;
     ModalOscillators               oscillators_;
     Eigen::VectorXd                q_before_, v_before_, v_older_;
-    Eigen::MatrixXd                state_; // N x 2: [q v] now, for the contacts' reading
+    // The window's surface in modal coordinates, N x 3: P0, P1, P2 (see surface()).
+    Eigen::MatrixXd                window_surface_;
     Eigen::VectorXd                contact_load_, hammer_load_;
     double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
 
@@ -232,6 +245,11 @@ namespace graindamp
     mutable std::vector<double> entry_x_, entry_y_;
     mutable std::vector<int>    entry_generation_, free_entries_;
     mutable std::vector<long>   entry_last_used_;
+    mutable std::vector<double> entry_projection_; // 9 per entry
+    mutable std::vector<long>   entry_projection_window_;
+    mutable std::vector<double> entry_moments_; // 6 per entry: the window's load moments
+    mutable std::vector<long>   entry_moment_window_;
+    std::vector<int>            loaded_entries_;
     mutable std::vector<int>    previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
