@@ -159,6 +159,8 @@ namespace graindamp
     point_weights(const LocatedPoints &located,
                   std::size_t          k,
                   PointWeights        &weights) const override;
+    SurfaceBox
+    cell_around(const SurfacePoint &point) const override;
 
     double
     stable_time_step() const

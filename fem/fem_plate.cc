@@ -621,6 +621,16 @@ namespace graindamp
     weights.slope_y.assign(w + 2 * n, w + 3 * n);
   }
 
+  SurfaceBox
+  FemPlate::cell_around(const SurfacePoint &point) const
+  {
+    const int    nx = c0ip_.resolution().cells_x, ny = c0ip_.resolution().cells_y;
+    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    const int    i = std::min(nx - 1, static_cast<int>(point.x_m / hx));
+    const int    j = std::min(ny - 1, static_cast<int>(point.y_m / hy));
+    return {i * hx, (i + 1) * hx, j * hy, (j + 1) * hy};
+  }
+
   GRAINDAMP_REGISTER_PLATE(FemPlate,
                            "fem",
                            "FEM",

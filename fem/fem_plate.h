@@ -136,6 +136,8 @@ namespace graindamp
     point_weights(const LocatedPoints &located,
                   std::size_t          k,
                   PointWeights        &weights) const override;
+    SurfaceBox
+    cell_around(const SurfacePoint &point) const override;
 
     const KirchhoffLoveC0ip &
     discretisation() const

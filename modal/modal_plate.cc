@@ -24,14 +24,12 @@ namespace graindamp
     // band's top (7.8 us at 1 kHz, 9e-4 dB). With particles the contacts' rules of
     // time_step.h shorten it.
     constexpr double automatic_hold_error = 1e-4;
-    // Static-correction points per bending wavelength at the highest kept mode, over the
-    // region the particles reach (measured in tests/test_modal_plate.cc: between the
-    // points the compliance is then within ... of the full discretisation's).
-    constexpr double static_points_per_wavelength = 4;
-    // A cached shape entry is reused within this fraction of 1 / k_max, k_max the bending
-    // wavenumber of the highest basis frequency that bends (the first-order error is then
-    // about (k_max dx)^2 / 2 = 1e-8 of the shape).
-    constexpr double shape_reuse_k_dx = 1.4e-4;
+    // A cached shape entry is reused within this fraction of 1 / k, k the bending
+    // wavenumber of the highest kept mode, and inside its cell. The first-order error is
+    // then within 1e-8 of the largest shape value (tests/test_modal_plate.cc measured
+    // 2.1e-8 at 1.4e-4 on the paper's plate, and 1.2e-8 at 9e-5, the static vectors next
+    // to the hammer's point the worst).
+    constexpr double shape_reuse_k_dx = 8e-5;
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
@@ -77,6 +75,14 @@ namespace graindamp
             out[3 * i + j] += shape[i][r] * column[j][r];
     }
 
+    // On the box or its faces: a nodal field's slopes jump across a cell's faces (C0
+    // elements, bilinear stencils), so a cached shape is reused only inside its own cell.
+    bool
+    in_cell(const SurfaceBox &cell, const SurfacePoint &p)
+    {
+      return p.x_m >= cell.x0_m && p.x_m <= cell.x1_m && p.y_m >= cell.y0_m && p.y_m <= cell.y1_m;
+    }
+
     double
     wavenumber(const PlateDescription &p, const double omega)
     {
@@ -90,6 +96,7 @@ namespace graindamp
       o.modes             = static_cast<int>(own.get_integer("Modes"));
       o.cutoff_factor     = own.get_double("Cutoff factor");
       o.static_correction = own.get_bool("Static correction");
+      o.static_points_per_wavelength = own.get_double("Static points per wavelength");
       const std::string cache = own.get("Cache");
       o.cache_folder = cache == "none" ? "" : cache == "default" ? ModalPlate::default_cache_folder() :
                                                                   cache;
@@ -132,6 +139,13 @@ namespace graindamp
                 "Add the truncated modes' static compliance under the loads: residual static "
                 "responses to unit loads on a grid over the region the particles reach and at "
                 "the hammer (modal truncation augmentation), stepped with the modes.");
+    own.declare("Static points per wavelength",
+                "4",
+                ValueSpec::real(0.5, 64, ""),
+                "The static correction's load points: a grid over the region the particles "
+                "reach, this many per bending wavelength at the highest kept mode. At the "
+                "points the plate's compliance is the full discretisation's; between them "
+                "part of the modes' residual (tests/test_modal_plate.cc measures it).");
     own.declare("Cache",
                 "default",
                 ValueSpec::text("a folder, 'default' or 'none'"),
@@ -188,7 +202,7 @@ namespace graindamp
       return points;
     const double top   = std::sqrt(std::max(0.0, omega2_.maxCoeff()));
     const double pitch = 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) /
-                         static_points_per_wavelength;
+                         options_.static_points_per_wavelength;
     const SurfaceBox &r  = needs.particle_region;
     const int         nx = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
     const int         ny = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
@@ -234,12 +248,16 @@ namespace graindamp
             loads(weights_.nodes[a], static_cast<long>(j)) += weights_.value[a];
         }
     const Eigen::SparseMatrix<double> mass = o.mass, stiffness = o.stiffness;
+    // On springs K is positive definite: the residual responses are then K^-1 b exactly
+    // (the static compliance at the points is the full discretisation's); a free plate
+    // needs the shift below zero, which leaves a relative error of sigma / omega_cut^2.
+    const double shift = plate.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate);
     const AugmentationVectors         aug  = truncation_augmentation(mass,
                                                             stiffness,
                                                             modes.shapes,
                                                             omega2_,
                                                             loads,
-                                                            mode_shift_1_s2(plate),
+                                                            shift,
                                                             Eigen::VectorXd::Ones(n));
     augmentation_s_ = stopwatch::seconds_since(start);
     static_points_  = static_cast<int>(points.size());
@@ -339,7 +357,7 @@ namespace graindamp
     else
       {
         e = static_cast<int>(entry_x_.size());
-        entry_x_.push_back(0), entry_y_.push_back(0);
+        entry_x_.push_back(0), entry_y_.push_back(0), entry_cell_.push_back({0, 0, 0, 0});
         entry_generation_.push_back(0), entry_last_used_.push_back(0);
         entry_shapes_.resize(entry_shapes_.size() + width);
         entry_projection_.resize(entry_projection_.size() + 9);
@@ -348,6 +366,7 @@ namespace graindamp
         entry_moment_window_.push_back(-1);
       }
     entry_x_[e] = point.x_m, entry_y_[e] = point.y_m;
+    entry_cell_[e] = discrete_->cell_around(point);
     ++entry_generation_[e];
     entry_projection_window_[e] = entry_moment_window_[e] = -1;
     evaluate(point, entry_shapes_.data() + e * width);
@@ -392,7 +411,8 @@ namespace graindamp
               continue;
             const int c = previous_entries_[at];
             if (c >= 0 && c < static_cast<int>(entry_x_.size()) && entry_last_used_[c] >= 0 &&
-                std::pow(p.x_m - entry_x_[c], 2) + std::pow(p.y_m - entry_y_[c], 2) < tolerance2)
+                std::pow(p.x_m - entry_x_[c], 2) + std::pow(p.y_m - entry_y_[c], 2) < tolerance2 &&
+                in_cell(entry_cell_[c], p))
               {
                 e = c;
                 break;

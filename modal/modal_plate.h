@@ -30,8 +30,9 @@
 // Shapes at the contacts. A point's 3N values (B, dB/dx, dB/dy at it) come from the
 // source's located cell: sum over the cell's nodes of its shape functions times B's rows
 // (48 N multiply-adds for a Q3 cell). They are cached per point, in an entry, and reused
-// while the point stays within `shape_tolerance_m` of the entry's centre x0, to first
-// order: B(x) ~ B(x0) + grad B(x0) . (x - x0). A particle at rest on the plate reuses its
+// while the point stays in the same cell within `shape_tolerance_m` of the entry's centre
+// x0, to first order: B(x) ~ B(x0) + grad B(x0) . (x - x0) (across a cell face the slopes
+// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate reuses its
 // entry for the whole run; one that rolls makes a new entry every few micrometres. The
 // surface reading is then 6 dot products of length N (value, slopes, velocity) and a load
 // 3 N. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2, below 1e-8
@@ -64,6 +65,7 @@ namespace graindamp
     int         modes             = 0; // 0 = every mode below cutoff_factor x band
     double      cutoff_factor     = 2;
     bool        static_correction = true;
+    double      static_points_per_wavelength = 4;
     std::string cache_folder; // "" = no cache
     double      time_step_s = 0; // 0 = automatic
   };
@@ -242,7 +244,8 @@ namespace graindamp
     // The shape cache (mutable: locate() and the readers are const).
     double                      shape_tolerance_m_ = 0;
     mutable std::vector<double> entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
-    mutable std::vector<double> entry_x_, entry_y_;
+    mutable std::vector<double>     entry_x_, entry_y_;
+    mutable std::vector<SurfaceBox> entry_cell_; // the source's cell of the centre
     mutable std::vector<int>    entry_generation_, free_entries_;
     mutable std::vector<long>   entry_last_used_;
     mutable std::vector<double> entry_projection_; // 9 per entry

@@ -23,7 +23,9 @@ namespace graindamp
     // The residual static responses, outside the kept modes.
     const Eigen::VectorXd gap = (omega2.array() - shift_1_s2).inverse().matrix();
     Eigen::MatrixXd       u(loads.rows(), loads.cols() + extra.cols());
-    u << factor.solve(loads), extra;
+    if (loads.cols() > 0)
+      u.leftCols(loads.cols()) = factor.solve(loads);
+    u.rightCols(extra.cols()) = extra;
     const Eigen::VectorXd norm = (u.transpose() * (mass * u)).diagonal().cwiseSqrt();
     u.leftCols(loads.cols()) -= modes * (gap.asDiagonal() * (modes.transpose() * loads));
     // u is M-orthogonal to the modes only as far as they are exact eigenvectors, and it is

@@ -59,3 +59,4 @@ gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT
 graindamp_test(test_fem_plate)
 target_link_libraries(test_fem_plate PRIVATE graindamp_ritz)
 graindamp_test(test_modal_step)
+graindamp_test(test_modal_plate)

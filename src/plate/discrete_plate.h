@@ -7,6 +7,7 @@
 #pragma once
 
 #include "src/plate/located_points.h"
+#include "src/plate/plate_model.h"
 
 #include <Eigen/Sparse>
 
@@ -41,6 +42,10 @@ namespace graindamp
     // The weights of point k of `located` (located by this plate, on it).
     virtual void
     point_weights(const LocatedPoints &located, std::size_t k, PointWeights &weights) const = 0;
+    // The cell whose shape functions read a point on the plate: inside it a nodal field is
+    // smooth; across its faces its slopes may jump (a C0 element, a bilinear stencil).
+    virtual SurfaceBox
+    cell_around(const SurfacePoint &point) const = 0;
     virtual DiscreteOperators
     discrete_operators() const = 0;
     // The field with nodal values `nodal` at the points `located` (located by this plate):
