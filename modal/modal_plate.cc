@@ -140,7 +140,7 @@ namespace graindamp
                 "responses to unit loads on a grid over the region the particles reach and at "
                 "the hammer (modal truncation augmentation), stepped with the modes.");
     own.declare("Static points per wavelength",
-                "4",
+                "6",
                 ValueSpec::real(0.5, 64, ""),
                 "The static correction's load points: a grid over the region the particles "
                 "reach, this many per bending wavelength at the highest kept mode. At the "
@@ -261,6 +261,7 @@ namespace graindamp
                                                             Eigen::VectorXd::Ones(n));
     augmentation_s_ = stopwatch::seconds_since(start);
     static_points_  = static_cast<int>(points.size());
+    static_points_list_ = points;
     const int extra = static_cast<int>(aug.shapes.cols());
     // The heave is in the span unless the modes spanned it (then it was dropped).
     const Eigen::VectorXd heave_left = Eigen::VectorXd::Ones(n) -
@@ -347,8 +348,7 @@ namespace graindamp
   int
   ModalPlate::new_entry(const SurfacePoint &point) const
   {
-    const std::size_t width = 3 * rows_.cols();
-    int               e;
+    int e;
     if (!free_entries_.empty())
       {
         e = free_entries_.back();
@@ -356,31 +356,28 @@ namespace graindamp
       }
     else
       {
-        e = static_cast<int>(entry_x_.size());
-        entry_x_.push_back(0), entry_y_.push_back(0), entry_cell_.push_back({0, 0, 0, 0});
-        entry_generation_.push_back(0), entry_last_used_.push_back(0);
-        entry_shapes_.resize(entry_shapes_.size() + width);
-        entry_projection_.resize(entry_projection_.size() + 9);
-        entry_projection_window_.push_back(-1);
-        entry_moments_.resize(entry_moments_.size() + 6);
-        entry_moment_window_.push_back(-1);
+        e = static_cast<int>(entries_.size());
+        entries_.emplace_back();
+        entry_shapes_.resize(entry_shapes_.size() + 3 * rows_.cols());
       }
-    entry_x_[e] = point.x_m, entry_y_[e] = point.y_m;
-    entry_cell_[e] = discrete_->cell_around(point);
-    ++entry_generation_[e];
-    entry_projection_window_[e] = entry_moment_window_[e] = -1;
-    evaluate(point, entry_shapes_.data() + e * width);
+    ShapeEntry &entry       = entries_[e];
+    entry.x                 = point.x_m;
+    entry.y                 = point.y_m;
+    entry.cell              = discrete_->cell_around(point);
+    entry.projection_window = entry.moment_window = -1;
+    ++entry.generation;
+    evaluate(point, entry_shapes_.data() + e * 3 * rows_.cols());
     return e;
   }
 
   void
   ModalPlate::evict_unused_entries()
   {
-    for (std::size_t e = 0; e < entry_x_.size(); ++e)
-      if (entry_last_used_[e] >= 0 && entry_last_used_[e] < window_ - entry_lifetime_steps)
+    for (std::size_t e = 0; e < entries_.size(); ++e)
+      if (entries_[e].last_used >= 0 && entries_[e].last_used < window_ - entry_lifetime_steps)
         {
-          entry_last_used_[e] = -1; // free
-          ++entry_generation_[e];
+          entries_[e].last_used = -1; // free
+          ++entries_[e].generation;
           free_entries_.push_back(static_cast<int>(e));
         }
   }
@@ -410,9 +407,9 @@ namespace graindamp
             if (at < 0 || at >= previous)
               continue;
             const int c = previous_entries_[at];
-            if (c >= 0 && c < static_cast<int>(entry_x_.size()) && entry_last_used_[c] >= 0 &&
-                std::pow(p.x_m - entry_x_[c], 2) + std::pow(p.y_m - entry_y_[c], 2) < tolerance2 &&
-                in_cell(entry_cell_[c], p))
+            if (c >= 0 && c < static_cast<int>(entries_.size()) && entries_[c].last_used >= 0 &&
+                std::pow(p.x_m - entries_[c].x, 2) + std::pow(p.y_m - entries_[c].y, 2) < tolerance2 &&
+                in_cell(entries_[c].cell, p))
               {
                 e = c;
                 break;
@@ -420,11 +417,11 @@ namespace graindamp
           }
         if (e < 0)
           e = new_entry(p);
-        entry_last_used_[e]    = window_;
+        entries_[e].last_used    = window_;
         located.indices(k)[0] = e;
-        located.indices(k)[1] = entry_generation_[e];
-        located.values(k)[0]  = p.x_m - entry_x_[e];
-        located.values(k)[1]  = p.y_m - entry_y_[e];
+        located.indices(k)[1] = entries_[e].generation;
+        located.values(k)[0]  = p.x_m - entries_[e].x;
+        located.values(k)[1]  = p.y_m - entries_[e].y;
       }
   }
 
@@ -435,37 +432,37 @@ namespace graindamp
                        double              &dy) const
   {
     int e = located.indices(k)[0];
-    if (!(e < static_cast<int>(entry_x_.size()) && entry_generation_[e] == located.indices(k)[1]))
+    if (!(e < static_cast<int>(entries_.size()) && entries_[e].generation == located.indices(k)[1]))
       {
         // Freed since it was located (a point located once and left unused for a while, as
         // the hammer's during settling): it gets a new entry, found again through
         // `forwarded_`.
         const long long stale = (static_cast<long long>(e) << 32) | located.indices(k)[1];
         auto            it    = forwarded_.find(stale);
-        if (it == forwarded_.end() || entry_generation_[it->second.first] != it->second.second)
+        if (it == forwarded_.end() || entries_[it->second.first].generation != it->second.second)
           {
             if (forwarded_.size() > 4096)
               forwarded_.clear();
             const int fresh = new_entry(located.point(k));
-            it = forwarded_.insert_or_assign(stale, std::pair{fresh, entry_generation_[fresh]})
+            it = forwarded_.insert_or_assign(stale, std::pair{fresh, entries_[fresh].generation})
                    .first;
           }
         e = it->second.first;
       }
-    entry_last_used_[e] = window_;
-    dx                  = located.point(k).x_m - entry_x_[e];
-    dy                  = located.point(k).y_m - entry_y_[e];
+    entries_[e].last_used = window_;
+    dx                  = located.point(k).x_m - entries_[e].x;
+    dy                  = located.point(k).y_m - entries_[e].y;
     return e;
   }
 
   const double *
   ModalPlate::entry_projection(const int e) const
   {
-    double *projection = entry_projection_.data() + 9 * e;
-    if (entry_projection_window_[e] != window_)
+    double *projection = entries_[e].projection;
+    if (entries_[e].projection_window != window_)
       {
         nine_dot_products(entry_shapes(e), window_surface_.data(), basis_size(), projection);
-        entry_projection_window_[e] = window_;
+        entries_[e].projection_window = window_;
       }
     return projection;
   }
@@ -589,11 +586,11 @@ namespace graindamp
         {
           double    dx, dy;
           const int e = entry_of(where, k, dx, dy);
-          double   *m = entry_moments_.data() + 6 * e;
-          if (entry_moment_window_[e] != window_)
+          double   *m = entries_[e].moments;
+          if (entries_[e].moment_window != window_)
             {
               std::fill(m, m + 6, 0.0);
-              entry_moment_window_[e] = window_;
+              entries_[e].moment_window = window_;
               loaded_entries_.push_back(e);
             }
           const double f = loads.force_N(k);
@@ -605,7 +602,7 @@ namespace graindamp
     for (const int e : loaded_entries_)
       {
         const double *b = entry_shapes(e), *bx = b + N, *by = b + 2 * N;
-        const double *m = entry_moments_.data() + 6 * e;
+        const double *m = entries_[e].moments;
         double       *c = contact_load_.data(), *h = hammer_load_.data();
         for (long r = 0; r < N; ++r)
           {
@@ -623,9 +620,9 @@ namespace graindamp
     dissipated_ += oscillators_.modal_dissipation_J() + oscillators_.dashpot_dissipation_J();
     support_impulse_ += oscillators_.support_impulse_N_s();
     ++window_;
-    extrapolate_surface();
     if (window_ % entry_lifetime_steps == 0)
       evict_unused_entries();
+    extrapolate_surface();
   }
 
   void
@@ -789,6 +786,8 @@ namespace graindamp
     json.field("modal_integrator", "exact per mode under the step's load held constant");
     json.field("modal_shape_reuse_radius_m", shape_tolerance_m_);
     json.field("modal_shape_evaluations", shape_evaluations_);
+    json.field("modal_shape_entries", static_cast<long>(entries_.size() - free_entries_.size()));
+    json.field("modal_shape_entry_pool", static_cast<long>(entries_.size()));
     json.field("modal_smallest_point_mass_kg", point_mass_kg_);
   }
 

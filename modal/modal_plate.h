@@ -65,7 +65,7 @@ namespace graindamp
     int         modes             = 0; // 0 = every mode below cutoff_factor x band
     double      cutoff_factor     = 2;
     bool        static_correction = true;
-    double      static_points_per_wavelength = 4;
+    double      static_points_per_wavelength = 6;
     std::string cache_folder; // "" = no cache
     double      time_step_s = 0; // 0 = automatic
   };
@@ -175,6 +175,12 @@ namespace graindamp
     // The strain energy in the static-correction vectors (J).
     double
     static_correction_energy_J() const;
+    // The static correction's load points (the hammer's first, then the region's grid).
+    const std::vector<SurfacePoint> &
+    static_points() const
+    {
+      return static_points_list_;
+    }
     // The reuse radius of a cached shape entry (m) and how many entries were evaluated.
     double
     shape_tolerance_m() const
@@ -226,6 +232,7 @@ namespace graindamp
     ObtainedModes                  obtained_;
     int                            kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
     bool                           heave_added_ = false;
+    std::vector<SurfacePoint>      static_points_list_;
     double                         point_mass_kg_ = 0;
     double                         augmentation_s_ = 0;
     Eigen::VectorXd                omega2_, momentum_weights_, amplitude_bound_;
@@ -243,16 +250,22 @@ namespace graindamp
 
     // The shape cache (mutable: locate() and the readers are const).
     double                      shape_tolerance_m_ = 0;
-    mutable std::vector<double> entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
-    mutable std::vector<double>     entry_x_, entry_y_;
-    mutable std::vector<SurfaceBox> entry_cell_; // the source's cell of the centre
-    mutable std::vector<int>    entry_generation_, free_entries_;
-    mutable std::vector<long>   entry_last_used_;
-    mutable std::vector<double> entry_projection_; // 9 per entry
-    mutable std::vector<long>   entry_projection_window_;
-    mutable std::vector<double> entry_moments_; // 6 per entry: the window's load moments
-    mutable std::vector<long>   entry_moment_window_;
-    std::vector<int>            loaded_entries_;
+    // An entry: where its shapes were evaluated, in which cell, and its per-window data,
+    // together (a contact's reading touches one or two cache lines of it).
+    struct ShapeEntry
+    {
+      double     x = 0, y = 0;
+      SurfaceBox cell{0, 0, 0, 0};
+      int        generation = 0;
+      long       last_used = 0; // the plate step it was last used in; -1 = free
+      long       projection_window = -1, moment_window = -1;
+      double     projection[9] = {}; // B_i . P_j (see surface())
+      double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
+    };
+    mutable std::vector<ShapeEntry> entries_;
+    mutable std::vector<double>     entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
+    mutable std::vector<int>        free_entries_;
+    std::vector<int>                loaded_entries_; // of the current window
     mutable std::vector<int>    previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;

@@ -16,9 +16,12 @@
 #include "fem/fem_plate.h"
 #include "modal/modal_plate.h"
 
+#include "src/coupling/coupled_simulation.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/scene.h"
 #include "src/coupling/time_step.h"
+#include "src/dem/dem.h"
+#include "src/io/spectra.h"
 
 #include <gtest/gtest.h>
 
@@ -30,6 +33,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+
+#include "validation/ritz/ritz_plate.h"
 
 using namespace graindamp;
 
@@ -244,7 +250,7 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
                               {"Backend/Type=modal",
                                "Backend/Modal/Cache=none",
                                std::string("Backend/Modal/Static points per wavelength=") +
-                                 (density ? density : "4")});
+                                 (density ? density : "6")});
   const Scene bare = Scene::load(paper_scene,
                                  {"Backend/Type=modal",
                                   "Backend/Modal/Cache=none",
@@ -284,24 +290,29 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
               g_full,
               modal.basis_size() - modal.kept_modes(),
               std::abs((g_modal - g_modes) / residual - 1));
-  double least = 1;
-  for (const SurfacePoint &x : {SurfacePoint{0.2167, 0.2167},
-                                SurfacePoint{0.25, 0.2333},
-                                SurfacePoint{0.2833, 0.2},
-                                SurfacePoint{0.26, 0.27}})
+  // Between the points, at the centres of the grid's squares (the farthest from every
+  // point), and at the middle of their sides.
+  const std::vector<SurfacePoint> &grid  = modal.static_points();
+  const double                     pitch = grid[2].x_m - grid[1].x_m; // [0] is the hammer's
+  double                           least = 1;
+  for (const SurfacePoint &x : {SurfacePoint{grid[1].x_m + pitch / 2, grid[1].y_m + pitch / 2},
+                                SurfacePoint{grid[2].x_m + pitch / 2, grid[2].y_m + pitch / 2},
+                                SurfacePoint{grid[2].x_m + pitch / 2, grid[2].y_m},
+                                SurfacePoint{grid[1].x_m + pitch / 3, grid[1].y_m + pitch / 4}})
     {
       const double full = full_compliance(x);
       const double modes = modal_compliance(dynamic_cast<ModalPlate &>(*truncated), x);
       const double captured = (modal_compliance(modal, x) - modes) / (full - modes);
       least = std::min(least, captured);
-      std::printf("  between points (%.4f, %.4f): the static vectors give %.1f %% of the "
-                  "residual %.3e m/N\n",
+      std::printf("  between points (%.4f, %.4f), pitch %.4f m: the static vectors give %.2f %% "
+                  "of the residual %.3e m/N\n",
                   x.x_m,
                   x.y_m,
+                  pitch,
                   100 * captured,
                   full - modes);
     }
-  EXPECT_GT(least, 0.5);
+  EXPECT_GT(least, 0.98);
 }
 
 TEST(ModalPlate, ModeCacheHitsAndRecomputesACorruptFile)
@@ -345,3 +356,245 @@ TEST(ModalPlate, ModeCacheHitsAndRecomputesACorruptFile)
               800.0,
               third.mode_source().note.c_str());
 }
+
+namespace
+{
+  // The largest local maximum of |A| (linear) within +-2 % of `expected`, by a parabola
+  // through its bin and the neighbours; NaN if there is none (a mode that the sensor or the
+  // hammer hardly sees shows no peak of its own).
+  double
+  peak_near(const Accelerance &a, const double expected)
+  {
+    const std::vector<std::complex<double>> &v    = a.accelerance[0];
+    std::size_t                              best = 0;
+    for (std::size_t k = 1; k + 1 < v.size(); ++k)
+      if (std::abs(a.frequency_Hz[k] / expected - 1) < 0.02 &&
+          std::abs(v[k]) > std::abs(v[k - 1]) && std::abs(v[k]) > std::abs(v[k + 1]) &&
+          (best == 0 || std::abs(v[k]) > std::abs(v[best])))
+        best = k;
+    if (best == 0)
+      {
+        return std::numeric_limits<double>::quiet_NaN();
+      }
+    const double l = std::abs(v[best - 1]), c = std::abs(v[best]), r = std::abs(v[best + 1]);
+    const double shift = 0.5 * (l - r) / (l - 2 * c + r);
+    return a.frequency_Hz[best] + shift * (a.frequency_Hz[1] - a.frequency_Hz[0]);
+  }
+} // namespace
+
+TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
+{
+  // One lead sphere, r = 20 mm, at rest at the centre of the paper's plate (a container of
+  // 6 cm around it gives the static correction its region), a light contact damping, the
+  // paper's plate losses; a gentle hammer (0.02 N: the dynamic overlap stays within 1 % of
+  // the static one), 2 s recorded. The reference: the Ritz solver (validation/ritz) with
+  // the sphere as a mass on its Hertz spring linearised at its weight,
+  // k = 3/2 m g / delta_0, extrapolated in the basis size (a point load converges as N^-2).
+  // The sphere stands where the static correction is least exact: at the centre of a
+  // square of its grid of points (next to the plate's centre).
+  const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_sphere.csv").string();
+  std::vector<std::string> scene_overrides = {"Backend/Type=modal",
+                               "Particles/Count=1",
+                               "Particles/Radius=0.02",
+                               "Particles/Arrangement=" + csv,
+                               "Particles/Tsuji/Plate damping coefficient=0.02",
+                               "Container/Size x=0.06",
+                               "Container/Size y=0.06",
+                               "Excitation/Peak force=0.02",
+                               "Excitation/Position x=0.13",
+                               "Excitation/Position y=0.21",
+                               "Sensors/Points=s:0.37,0.41",
+                               "Simulation/Settling time=1",
+                               "Simulation/End time=2",
+                               "Output/Plots=false"};
+  if (const char *density = std::getenv("GRAINDAMP_STATIC_POINTS"))
+    scene_overrides.push_back(std::string("Backend/Modal/Static points per wavelength=") + density);
+  {
+    std::ofstream out(csv);
+    out << "x_m,y_m,z_m\n0.25,0.25,0.0251\n";
+  }
+  {
+    const auto                       probe = Scene::load(paper_scene, scene_overrides).make_plate();
+    const std::vector<SurfacePoint> &grid  = dynamic_cast<const ModalPlate &>(*probe).static_points();
+    SurfacePoint                     at    = grid[1];
+    for (const SurfacePoint &g : grid)
+      if (g.x_m <= 0.25 && g.y_m <= 0.25 && g.x_m >= at.x_m && g.y_m >= at.y_m)
+        at = g;
+    const double  pitch = grid[2].x_m - grid[1].x_m;
+    std::ofstream out(csv);
+    out.precision(17);
+    out << "x_m,y_m,z_m\n" << at.x_m + pitch / 2 << "," << at.y_m + pitch / 2 << ",0.0251\n";
+  }
+  struct Run
+  {
+    Accelerance accelerance;
+    double      max_overlap_m, x_m, y_m, mass_kg, wall_s;
+    int         basis;
+  };
+  auto run = [&](const std::vector<std::string> &extra) {
+    std::vector<std::string> o = scene_overrides;
+    o.insert(o.end(), extra.begin(), extra.end());
+    CoupledSimulation simulation(Scene::load(paper_scene, o));
+    const RunResult   result = simulation.simulate();
+    EXPECT_EQ(result.status, "ok");
+    const ParticleArrays &p = simulation.dem()->particles();
+    return Run{compute_accelerance(result.record.force_N,
+                                   result.record.acceleration_m_s2,
+                                   result.record.dt_s,
+                                   0,
+                                   1000),
+               result.contacts.max_overlap_m,
+               p.x[0],
+               p.y[0],
+               simulation.dem()->mass(),
+               result.wall_time_s,
+               dynamic_cast<const ModalPlate &>(simulation.plate()).basis_size()};
+  };
+  const Scene       s   = Scene::load(paper_scene, scene_overrides);
+  const Run         def = run({});
+  const Accelerance a   = def.accelerance;
+  // The linearised contact.
+  const double          m     = def.mass_kg;
+  const double          weight = m * s.simulation.gravity_m_s2;
+  const double          e_star = 1 / ((1 - std::pow(s.particles.poissons_ratio, 2)) / s.particles.youngs_modulus_Pa +
+                                      (1 - std::pow(s.plate.poissons_ratio, 2)) / s.plate.youngs_modulus_Pa);
+  const double          delta0 = std::pow(3 * weight / (4 * e_star * std::sqrt(0.02)), 2.0 / 3);
+  const double          k      = 1.5 * weight / delta0;
+  EXPECT_LT(def.max_overlap_m / delta0, 1.01) << "a gentle excitation";
+  // Ritz: plate alone and with the sphere, N = 24 and 28, extrapolated as N^-2.
+  const ritz::RectangularPlate plate{s.plate.length_x_m,
+                                     s.plate.length_y_m,
+                                     s.plate.thickness_m,
+                                     s.plate.youngs_modulus_Pa,
+                                     s.plate.density_kg_m3,
+                                     s.plate.poissons_ratio,
+                                     s.plate.corner_stiffness_N_m};
+  const std::vector<ritz::AttachedOscillator> sphere = {{def.x_m, def.y_m, m, k}};
+  const ritz::RitzModes bare = ritz::solve_free_plate_on_corner_springs(plate, 24);
+  const ritz::RitzModes r20  = ritz::solve_free_plate_on_corner_springs(plate, 20, sphere);
+  const ritz::RitzModes r24  = ritz::solve_free_plate_on_corner_springs(plate, 24, sphere);
+  const ritz::RitzModes r28  = ritz::solve_free_plate_on_corner_springs(plate, 28, sphere);
+  // The reference accelerance at the record's bins, from the N = 24 modes at the
+  // extrapolated frequencies, each with the damping of Eq. (1) by its energy shares:
+  // c_j = mu (1 - m u_j^2) + xi (omega_j^2 - k (u_j - w_j)^2 - k_s sum_c w_c^2)
+  //       + c_d sum_c w_c^2,
+  // (u_j: the sphere's displacement, w_j the plate's under it; M-normalised modes), read
+  // at its peaks as the record is: by a parabola through the largest bin.
+  const SurfacePoint sensor = s.sensors[0].position, hammer = s.excitation.position();
+  const std::vector<SurfacePoint> corners = {{0, 0}, {0.5, 0}, {0, 0.5}, {0.5, 0.5}};
+  std::vector<double> omega, damping, shape_sensor, shape_hammer;
+  for (int j = 0; j < r20.mode_count(); ++j)
+    {
+      // (Extrapolated only where the two bases order the modes alike: well below their
+      // highest modes.)
+      const double f =
+        r28.frequencies_Hz[j] < 3000 ?
+          (28.0 * 28 * r28.frequencies_Hz[j] - 24.0 * 24 * r24.frequencies_Hz[j]) /
+            (28.0 * 28 - 24.0 * 24) :
+          r28.frequencies_Hz[j];
+      const double w2 = std::pow(2 * M_PI * f, 2);
+      const double u = r28.oscillator_displacement(j, 0);
+      const double w = r28.evaluate(j, def.x_m, def.y_m).displacement;
+      double       corner = 0;
+      for (const SurfacePoint &c : corners)
+        corner += std::pow(r28.evaluate(j, c.x_m, c.y_m).displacement, 2);
+      omega.push_back(2 * M_PI * f);
+      damping.push_back(s.plate.mass_damping_1_s * (1 - m * u * u) +
+                        s.plate.stiffness_damping_s *
+                          std::max(0.0, w2 - k * (u - w) * (u - w) - s.plate.corner_stiffness_N_m * corner) +
+                        s.plate.corner_damping_N_s_m * corner);
+      shape_sensor.push_back(r28.evaluate(j, sensor.x_m, sensor.y_m).displacement);
+      shape_hammer.push_back(r28.evaluate(j, hammer.x_m, hammer.y_m).displacement);
+    }
+  Accelerance reference = a;
+  for (std::size_t b = 0; b < a.frequency_Hz.size(); ++b)
+    {
+      const double         x = 2 * M_PI * a.frequency_Hz[b];
+      std::complex<double> sum = 0;
+      for (std::size_t j = 0; j < omega.size(); ++j)
+        sum += shape_sensor[j] * shape_hammer[j] /
+               std::complex<double>(omega[j] * omega[j] - x * x, x * damping[j]);
+      reference.accelerance[0][b] = -x * x * sum;
+    }
+  double                                 worst = 0;
+  int                                    compared = 0;
+  std::vector<std::pair<double, double>> expected_peaks; // (natural, peak)
+  for (std::size_t j = 3; j < omega.size() && omega[j] < 2 * M_PI * 900; ++j)
+    {
+      const double natural = omega[j] / (2 * M_PI);
+      // The modes the sphere shifts: more than 1 % from every bare-plate mode, and not
+      // within 3 % of another mode (their peaks merge).
+      double nearest = 1, neighbour = 1;
+      for (const double f : bare.frequencies_Hz)
+        nearest = std::min(nearest, std::abs(natural / f - 1));
+      for (std::size_t i = 3; i < omega.size(); ++i)
+        if (i != j)
+          neighbour = std::min(neighbour, std::abs(omega[i] / omega[j] - 1));
+      if (nearest < 0.01 || neighbour < 0.03)
+        continue;
+      const double expected = peak_near(reference, natural);
+      if (std::isnan(expected))
+        continue;
+      const double measured = peak_near(a, natural);
+      expected_peaks.push_back({natural, expected});
+      worst = std::isnan(measured) ? 1.0 : std::max(worst, std::abs(measured / expected - 1));
+      ++compared;
+      const double from_20 =
+        (24.0 * 24 * r24.frequencies_Hz[j] - 20.0 * 20 * r20.frequencies_Hz[j]) /
+        (24.0 * 24 - 20.0 * 20);
+      std::printf("sphere-shifted mode: Ritz %.3f Hz (N = 28: %.3f; extrapolated from 20 and "
+                  "24: %+.3f %%), its accelerance peak %.3f Hz, modal peak %.3f Hz: %+.3f %%\n",
+                  natural,
+                  r28.frequencies_Hz[j],
+                  100 * (from_20 / natural - 1),
+                  expected,
+                  measured,
+                  100 * (measured / expected - 1));
+    }
+  EXPECT_GE(compared, 2);
+  EXPECT_LT(worst, 0.003);
+  std::printf("resting sphere at (%.4f, %.4f) (k = %.4g N/m, delta_0 = %.3g m, largest overlap %.4f delta_0): "
+              "worst of %d shifted modes %.3f %%\n",
+              def.x_m,
+              def.y_m,
+              k,
+              delta0,
+              def.max_overlap_m / delta0,
+              compared,
+              100 * worst);
+  // How the worst converges with the cut-off, with and without the static correction.
+  std::printf("cut-off factor | basis (with / without) | worst shifted peak, with | without | "
+              "wall s (with)\n");
+  for (const double factor : {1.25, 1.5, 2.0, 3.0, 4.0})
+    {
+      double    worst_of[2] = {0, 0}, wall = 0;
+      std::string each;
+      int       basis[2]    = {0, 0};
+      const int sides[2]    = {1, 0};
+      for (const int with : sides)
+        {
+          const Run r = run({"Backend/Modal/Cutoff factor=" + std::to_string(factor),
+                             std::string("Backend/Modal/Static correction=") +
+                               (with ? "true" : "false")});
+          for (const auto &[natural, e] : expected_peaks)
+            {
+              const double error = peak_near(r.accelerance, natural) / e - 1;
+              worst_of[with]     = std::max(worst_of[with], std::abs(error));
+              each += " " + std::to_string(100 * error);
+            }
+          basis[with] = r.basis;
+          if (with)
+            wall = r.wall_s;
+        }
+      std::printf("%.2f | %d / %d | %.3f %% | %.3f %% | %.2f  (each, with and without:%s)\n",
+                  factor,
+                  basis[1],
+                  basis[0],
+                  100 * worst_of[1],
+                  100 * worst_of[0],
+                  wall,
+                  each.c_str());
+    }
+}
+
+
