@@ -27,9 +27,9 @@ namespace graindamp
     // A cached shape entry is reused within this fraction of 1 / k, k the bending
     // wavenumber of the highest kept mode, and inside its cell. The first-order error is
     // then within 1e-8 of the largest shape value (tests/test_modal_plate.cc measured
-    // 2.1e-8 at 1.4e-4 on the paper's plate, and 1.2e-8 at 9e-5, the static vectors next
-    // to the hammer's point the worst).
-    constexpr double shape_reuse_k_dx = 8e-5;
+    // 6.9e-8 at 8e-5 on the paper's plate with 10 static points per wavelength, the static
+    // vectors next to their own points the worst; the error goes as the radius squared).
+    constexpr double shape_reuse_k_dx = 3e-5;
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
@@ -140,12 +140,13 @@ namespace graindamp
                 "responses to unit loads on a grid over the region the particles reach and at "
                 "the hammer (modal truncation augmentation), stepped with the modes.");
     own.declare("Static points per wavelength",
-                "6",
+                "10",
                 ValueSpec::real(0.5, 64, ""),
                 "The static correction's load points: a grid over the region the particles "
                 "reach, this many per bending wavelength at the highest kept mode. At the "
                 "points the plate's compliance is the full discretisation's; between them "
-                "part of the modes' residual (tests/test_modal_plate.cc measures it).");
+                "at least 98 % of the part the modes leave out (93 % at 6, 66 % at 4; "
+                "tests/test_modal_plate.cc).");
     own.declare("Cache",
                 "default",
                 ValueSpec::text("a folder, 'default' or 'none'"),
@@ -194,15 +195,20 @@ namespace graindamp
 
   // ------------------------------------------------------------------- the basis
 
+  double
+  ModalPlate::static_pitch_target() const
+  {
+    const double top = std::sqrt(std::max(0.0, omega2_.maxCoeff()));
+    return 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) / options_.static_points_per_wavelength;
+  }
+
   std::vector<SurfacePoint>
   ModalPlate::static_correction_points(const ModellingNeeds &needs) const
   {
     std::vector<SurfacePoint> points = needs.load_points;
     if (!needs.has_particle_region)
       return points;
-    const double top   = std::sqrt(std::max(0.0, omega2_.maxCoeff()));
-    const double pitch = 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) /
-                         options_.static_points_per_wavelength;
+    const double pitch = static_pitch_target();
     const SurfaceBox &r  = needs.particle_region;
     const int         nx = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
     const int         ny = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
@@ -235,6 +241,7 @@ namespace graindamp
     const DiscreteOperators o     = discrete_->discrete_operators();
     const long              n     = o.mass.rows();
     const std::vector<SurfacePoint> region = static_correction_points(needs);
+    static_pitch_m_                        = static_pitch_target();
     std::vector<SurfacePoint>       points;
     if (options_.static_correction)
       points = region;

@@ -65,7 +65,7 @@ namespace graindamp
     int         modes             = 0; // 0 = every mode below cutoff_factor x band
     double      cutoff_factor     = 2;
     bool        static_correction = true;
-    double      static_points_per_wavelength = 6;
+    double      static_points_per_wavelength = 10;
     std::string cache_folder; // "" = no cache
     double      time_step_s = 0; // 0 = automatic
   };
@@ -175,6 +175,13 @@ namespace graindamp
     // The strain energy in the static-correction vectors (J).
     double
     static_correction_energy_J() const;
+    // The static correction's grid pitch asked for (m): a wavelength / Static points per
+    // wavelength (the grid divides the region evenly at most this far apart).
+    double
+    static_pitch_m() const
+    {
+      return static_pitch_m_;
+    }
     // The static correction's load points (the hammer's first, then the region's grid).
     const std::vector<SurfacePoint> &
     static_points() const
@@ -201,6 +208,8 @@ namespace graindamp
     build_basis(const PlateDescription &plate, const ModellingNeeds &needs);
     std::vector<SurfacePoint>
     static_correction_points(const ModellingNeeds &needs) const;
+    double
+    static_pitch_target() const;
     void
     build_oscillators(double extra_mass_damping_1_s);
     // The entry of located point k and the point's offset from the entry's centre.
@@ -233,6 +242,7 @@ namespace graindamp
     int                            kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
     bool                           heave_added_ = false;
     std::vector<SurfacePoint>      static_points_list_;
+    double                         static_pitch_m_ = 0;
     double                         point_mass_kg_ = 0;
     double                         augmentation_s_ = 0;
     Eigen::VectorXd                omega2_, momentum_weights_, amplitude_bound_;

@@ -250,7 +250,7 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
                               {"Backend/Type=modal",
                                "Backend/Modal/Cache=none",
                                std::string("Backend/Modal/Static points per wavelength=") +
-                                 (density ? density : "6")});
+                                 (density ? density : "10")});
   const Scene bare = Scene::load(paper_scene,
                                  {"Backend/Type=modal",
                                   "Backend/Modal/Cache=none",
@@ -384,46 +384,44 @@ namespace
 
 TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
 {
-  // One lead sphere, r = 20 mm, at rest at the centre of the paper's plate (a container of
-  // 6 cm around it gives the static correction its region), a light contact damping, the
+  // One lead sphere, r = 20 mm, at rest at the centre of the paper's plate, a light contact
+  // damping, the
   // paper's plate losses; a gentle hammer (0.02 N: the dynamic overlap stays within 1 % of
   // the static one), 2 s recorded. The reference: the Ritz solver (validation/ritz) with
   // the sphere as a mass on its Hertz spring linearised at its weight,
   // k = 3/2 m g / delta_0, extrapolated in the basis size (a point load converges as N^-2).
-  // The sphere stands where the static correction is least exact: at the centre of a
-  // square of its grid of points (next to the plate's centre).
+  // The sphere rests at the plate's centre (anywhere else the sagging plate would roll it),
+  // and the container around it, the static correction's region, is sized so that its grid
+  // has an odd number of squares: the centre is then the middle of a square, where the
+  // correction is least exact.
   const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_sphere.csv").string();
-  std::vector<std::string> scene_overrides = {"Backend/Type=modal",
-                               "Particles/Count=1",
-                               "Particles/Radius=0.02",
-                               "Particles/Arrangement=" + csv,
-                               "Particles/Tsuji/Plate damping coefficient=0.02",
-                               "Container/Size x=0.06",
-                               "Container/Size y=0.06",
-                               "Excitation/Peak force=0.02",
-                               "Excitation/Position x=0.13",
-                               "Excitation/Position y=0.21",
-                               "Sensors/Points=s:0.37,0.41",
-                               "Simulation/Settling time=1",
-                               "Simulation/End time=2",
-                               "Output/Plots=false"};
-  if (const char *density = std::getenv("GRAINDAMP_STATIC_POINTS"))
-    scene_overrides.push_back(std::string("Backend/Modal/Static points per wavelength=") + density);
   {
     std::ofstream out(csv);
     out << "x_m,y_m,z_m\n0.25,0.25,0.0251\n";
   }
+  std::vector<std::string> scene_overrides = {"Backend/Type=modal",
+                                              "Particles/Count=1",
+                                              "Particles/Radius=0.02",
+                                              "Particles/Arrangement=" + csv,
+                                              "Particles/Tsuji/Plate damping coefficient=0.02",
+                                              "Excitation/Peak force=0.02",
+                                              "Excitation/Position x=0.13",
+                                              "Excitation/Position y=0.21",
+                                              "Sensors/Points=s:0.37,0.41",
+                                              "Simulation/Settling time=1",
+                                              "Simulation/End time=2",
+                                              "Output/Plots=false"};
+  if (const char *density = std::getenv("GRAINDAMP_STATIC_POINTS"))
+    scene_overrides.push_back(std::string("Backend/Modal/Static points per wavelength=") + density);
   {
-    const auto                       probe = Scene::load(paper_scene, scene_overrides).make_plate();
-    const std::vector<SurfacePoint> &grid  = dynamic_cast<const ModalPlate &>(*probe).static_points();
-    SurfacePoint                     at    = grid[1];
-    for (const SurfacePoint &g : grid)
-      if (g.x_m <= 0.25 && g.y_m <= 0.25 && g.x_m >= at.x_m && g.y_m >= at.y_m)
-        at = g;
-    const double  pitch = grid[2].x_m - grid[1].x_m;
-    std::ofstream out(csv);
-    out.precision(17);
-    out << "x_m,y_m,z_m\n" << at.x_m + pitch / 2 << "," << at.y_m + pitch / 2 << ",0.0251\n";
+    const auto   probe   = Scene::load(paper_scene, scene_overrides).make_plate();
+    const double pitch   = dynamic_cast<const ModalPlate &>(*probe).static_pitch_m();
+    int          squares = 1;
+    while (squares * pitch < 0.05) // room for the sphere, 4 cm across
+      squares += 2;
+    const std::string size = std::to_string(0.99999 * squares * pitch);
+    scene_overrides.push_back("Container/Size x=" + size);
+    scene_overrides.push_back("Container/Size y=" + size);
   }
   struct Run
   {
