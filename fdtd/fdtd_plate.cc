@@ -923,8 +923,10 @@ namespace graindamp
   SurfaceBox
   FdtdPlate::cell_around(const SurfacePoint &point) const
   {
-    const int    i = std::min(grid_.intervals_x() - 1, static_cast<int>(point.x_m * inverse_spacing_x_));
-    const int    j = std::min(grid_.intervals_y() - 1, static_cast<int>(point.y_m * inverse_spacing_y_));
+    const int i =
+      std::min(grid_.intervals_x() - 1, static_cast<int>(point.x_m * inverse_spacing_x_));
+    const int j =
+      std::min(grid_.intervals_y() - 1, static_cast<int>(point.y_m * inverse_spacing_y_));
     const double hx = 1 / inverse_spacing_x_, hy = 1 / inverse_spacing_y_;
     return {i * hx, (i + 1) * hx, j * hy, (j + 1) * hy};
   }

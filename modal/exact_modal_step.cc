@@ -50,18 +50,19 @@ namespace graindamp
     // The integrals in the balanced variables y_b = D y, D = diag(1, 1/w, 1/w^2), over
     // sigma = t / dt in [0, 1]; back in (q, v, p): int q dt = dt (phi1 D y)_0 and
     // int v^2 dt = dt w^2 y^T D W_b D y.
-    using Matrix6d = Eigen::Matrix<double, 6, 6>;
-    Matrix6d a     = Matrix6d::Zero();
-    a.topLeftCorner<3, 3>()  = x;
-    a.topRightCorner<3, 3>() = Eigen::Matrix3d::Identity();
-    const Eigen::Matrix3d phi1 = Matrix6d(a.exp()).topRightCorner<3, 3>();
-    Matrix6d              b    = Matrix6d::Zero();
-    b.topLeftCorner<3, 3>()    = -x.transpose();
-    b(1, 4)                    = 1; // e2 e2^T, e2 the (balanced) velocity
+    using Matrix6d              = Eigen::Matrix<double, 6, 6>;
+    Matrix6d a                  = Matrix6d::Zero();
+    a.topLeftCorner<3, 3>()     = x;
+    a.topRightCorner<3, 3>()    = Eigen::Matrix3d::Identity();
+    const Eigen::Matrix3d phi1  = Matrix6d(a.exp()).topRightCorner<3, 3>();
+    Matrix6d              b     = Matrix6d::Zero();
+    b.topLeftCorner<3, 3>()     = -x.transpose();
+    b(1, 4)                     = 1; // e2 e2^T, e2 the (balanced) velocity
     b.bottomRightCorner<3, 3>() = x;
     const Matrix6d        eb    = b.exp();
-    const Eigen::Matrix3d gram  = eb.bottomRightCorner<3, 3>().transpose() * eb.topRightCorner<3, 3>();
-    const double          d[3]  = {1, 1 / w, 1 / (w * w)};
+    const Eigen::Matrix3d gram =
+      eb.bottomRightCorner<3, 3>().transpose() * eb.topRightCorner<3, 3>();
+    const double d[3] = {1, 1 / w, 1 / (w * w)};
     for (int j = 0; j < 3; ++j)
       iq_[j] = dt * phi1(0, j) * d[j];
     auto entry = [&](const int i, const int j) {

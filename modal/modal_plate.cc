@@ -53,8 +53,8 @@ namespace graindamp
     nine_dot_products(const double *b, const double *p, const long n, double out[9])
     {
       const double *shape[3] = {b, b + n, b + 2 * n}, *column[3] = {p, p + n, p + 2 * n};
-      Lanes         sum[9]   = {};
-      long          r        = 0;
+      Lanes         sum[9] = {};
+      long          r      = 0;
       for (; r + 4 <= n; r += 4)
         {
           const Lanes c[3] = {load_lanes(column[0] + r),
@@ -93,14 +93,15 @@ namespace graindamp
     parse_options(const ParameterSection &own)
     {
       ModalOptions o;
-      o.modes             = static_cast<int>(own.get_integer("Modes"));
-      o.cutoff_factor     = own.get_double("Cutoff factor");
-      o.static_correction = own.get_bool("Static correction");
+      o.modes                        = static_cast<int>(own.get_integer("Modes"));
+      o.cutoff_factor                = own.get_double("Cutoff factor");
+      o.static_correction            = own.get_bool("Static correction");
       o.static_points_per_wavelength = own.get_double("Static points per wavelength");
-      const std::string cache = own.get("Cache");
-      o.cache_folder = cache == "none" ? "" : cache == "default" ? ModalPlate::default_cache_folder() :
-                                                                  cache;
-      o.time_step_s  = own.get_double("Time step");
+      const std::string cache        = own.get("Cache");
+      o.cache_folder                 = cache == "none"    ? "" :
+                                       cache == "default" ? ModalPlate::default_cache_folder() :
+                                                            cache;
+      o.time_step_s                  = own.get_double("Time step");
       return o;
     }
 
@@ -199,7 +200,8 @@ namespace graindamp
   ModalPlate::static_pitch_target() const
   {
     const double top = std::sqrt(std::max(0.0, omega2_.maxCoeff()));
-    return 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) / options_.static_points_per_wavelength;
+    return 2 * M_PI / wavenumber(plate_, std::max(top, 1.0)) /
+           options_.static_points_per_wavelength;
   }
 
   std::vector<SurfacePoint>
@@ -208,10 +210,10 @@ namespace graindamp
     std::vector<SurfacePoint> points = needs.load_points;
     if (!needs.has_particle_region)
       return points;
-    const double pitch = static_pitch_target();
-    const SurfaceBox &r  = needs.particle_region;
-    const int         nx = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
-    const int         ny = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
+    const double      pitch = static_pitch_target();
+    const SurfaceBox &r     = needs.particle_region;
+    const int         nx    = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
+    const int         ny    = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         points.push_back({r.x0_m + (r.x1_m - r.x0_m) * i / std::max(1, nx - 1),
@@ -223,9 +225,9 @@ namespace graindamp
   ModalPlate::build_basis(const PlateDescription &plate, const ModellingNeeds &needs)
   {
     ModeRequest request;
-    request.count     = options_.modes;
-    request.cutoff_Hz = options_.cutoff_factor * needs.frequency_band_Hz;
-    obtained_         = obtain_modes(*discrete_, plate, request, options_.cache_folder);
+    request.count        = options_.modes;
+    request.cutoff_Hz    = options_.cutoff_factor * needs.frequency_band_Hz;
+    obtained_            = obtain_modes(*discrete_, plate, request, options_.cache_folder);
     const ModeSet &modes = obtained_.modes;
     kept_modes_          = modes.count();
     if (kept_modes_ == 0)
@@ -237,12 +239,12 @@ namespace graindamp
       omega2_[r] = std::max(0.0, modes.eigenvalues_1_s2[r]);
 
     // The heave and the static-correction vectors.
-    const auto              start = stopwatch::now();
-    const DiscreteOperators o     = discrete_->discrete_operators();
-    const long              n     = o.mass.rows();
+    const auto                      start  = stopwatch::now();
+    const DiscreteOperators         o      = discrete_->discrete_operators();
+    const long                      n      = o.mass.rows();
     const std::vector<SurfacePoint> region = static_correction_points(needs);
     static_pitch_m_                        = static_pitch_target();
-    std::vector<SurfacePoint>       points;
+    std::vector<SurfacePoint> points;
     if (options_.static_correction)
       points = region;
     Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
@@ -258,25 +260,20 @@ namespace graindamp
     // On springs K is positive definite: the residual responses are then K^-1 b exactly
     // (the static compliance at the points is the full discretisation's); a free plate
     // needs the shift below zero, which leaves a relative error of sigma / omega_cut^2.
-    const double shift = plate.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate);
-    const AugmentationVectors         aug  = truncation_augmentation(mass,
-                                                            stiffness,
-                                                            modes.shapes,
-                                                            omega2_,
-                                                            loads,
-                                                            shift,
-                                                            Eigen::VectorXd::Ones(n));
-    augmentation_s_ = stopwatch::seconds_since(start);
-    static_points_  = static_cast<int>(points.size());
+    const double              shift = plate.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate);
+    const AugmentationVectors aug   = truncation_augmentation(
+      mass, stiffness, modes.shapes, omega2_, loads, shift, Eigen::VectorXd::Ones(n));
+    augmentation_s_     = stopwatch::seconds_since(start);
+    static_points_      = static_cast<int>(points.size());
     static_points_list_ = points;
-    const int extra = static_cast<int>(aug.shapes.cols());
+    const int extra     = static_cast<int>(aug.shapes.cols());
     // The heave is in the span unless the modes spanned it (then it was dropped).
-    const Eigen::VectorXd heave_left = Eigen::VectorXd::Ones(n) -
-                                       modes.shapes * (modes.shapes.transpose() *
-                                                       (o.mass * Eigen::VectorXd::Ones(n)));
-    heave_added_    = std::sqrt(heave_left.dot(o.mass * heave_left) /
-                             Eigen::VectorXd::Ones(n).dot(o.mass * Eigen::VectorXd::Ones(n))) >
-                   1e-8;
+    const Eigen::VectorXd heave_left =
+      Eigen::VectorXd::Ones(n) -
+      modes.shapes * (modes.shapes.transpose() * (o.mass * Eigen::VectorXd::Ones(n)));
+    heave_added_ =
+      std::sqrt(heave_left.dot(o.mass * heave_left) /
+                Eigen::VectorXd::Ones(n).dot(o.mass * Eigen::VectorXd::Ones(n))) > 1e-8;
     static_vectors_ = extra - (heave_added_ ? 1 : 0);
 
     const int N = kept_modes_ + extra;
@@ -286,7 +283,7 @@ namespace graindamp
       rows_.rightCols(extra) = aug.shapes;
     Eigen::VectorXd all(N);
     all << omega2_, aug.omega2.cwiseMax(0.0);
-    omega2_ = all;
+    omega2_                    = all;
     const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
     momentum_weights_          = rows_.transpose() * (o.mass * ones);
     // |w| <= sum_r |q_r| bound_r: the largest nodal value, twice (an interpolant between
@@ -294,8 +291,10 @@ namespace graindamp
     amplitude_bound_ = 2 * rows_.cwiseAbs().colwise().maxCoeff().transpose();
 
     // The corners' shapes, for the dashpots.
-    const std::vector<SurfacePoint> corners = {
-      {0, 0}, {plate.length_x_m, 0}, {0, plate.length_y_m}, {plate.length_x_m, plate.length_y_m}};
+    const std::vector<SurfacePoint> corners = {{0, 0},
+                                               {plate.length_x_m, 0},
+                                               {0, plate.length_y_m},
+                                               {plate.length_x_m, plate.length_y_m}};
     corner_shapes_.resize(4, N);
     for (int c = 0; c < 4; ++c)
       corner_shapes_.row(c) = Eigen::Map<const Eigen::RowVectorXd>(shapes_at(corners[c]).data(), N);
@@ -305,10 +304,11 @@ namespace graindamp
     for (int c = 0; c < 4; ++c)
       largest = std::max(largest, corner_shapes_.row(c).squaredNorm());
     for (const SurfacePoint &x : region)
-      largest = std::max(largest,
-                         Eigen::Map<const Eigen::VectorXd>(shapes_at(x).data(), N).squaredNorm());
+      largest =
+        std::max(largest, Eigen::Map<const Eigen::VectorXd>(shapes_at(x).data(), N).squaredNorm());
     point_mass_kg_ = 1 / largest;
-    dashpot_N_s_m_ = plate.corner_damping_N_s_m - plate.stiffness_damping_s * plate.corner_stiffness_N_m;
+    dashpot_N_s_m_ =
+      plate.corner_damping_N_s_m - plate.stiffness_damping_s * plate.corner_stiffness_N_m;
 
     // The reuse radius of a cached shape, from the highest kept mode (the static vectors
     // are smoother than their omega suggests: point loads filtered by the modes left out;
@@ -415,7 +415,8 @@ namespace graindamp
               continue;
             const int c = previous_entries_[at];
             if (c >= 0 && c < static_cast<int>(entries_.size()) && entries_[c].last_used >= 0 &&
-                std::pow(p.x_m - entries_[c].x, 2) + std::pow(p.y_m - entries_[c].y, 2) < tolerance2 &&
+                std::pow(p.x_m - entries_[c].x, 2) + std::pow(p.y_m - entries_[c].y, 2) <
+                  tolerance2 &&
                 in_cell(entries_[c].cell, p))
               {
                 e = c;
@@ -424,7 +425,7 @@ namespace graindamp
           }
         if (e < 0)
           e = new_entry(p);
-        entries_[e].last_used    = window_;
+        entries_[e].last_used = window_;
         located.indices(k)[0] = e;
         located.indices(k)[1] = entries_[e].generation;
         located.values(k)[0]  = p.x_m - entries_[e].x;
@@ -457,8 +458,8 @@ namespace graindamp
         e = it->second.first;
       }
     entries_[e].last_used = window_;
-    dx                  = located.point(k).x_m - entries_[e].x;
-    dy                  = located.point(k).y_m - entries_[e].y;
+    dx                    = located.point(k).x_m - entries_[e].x;
+    dy                    = located.point(k).y_m - entries_[e].y;
     return e;
   }
 
@@ -491,7 +492,7 @@ namespace graindamp
       }
     else
       {
-        needs.preferred_s      = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
+        needs.preferred_s = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
         needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-4 at the band";
       }
     return needs;
@@ -500,11 +501,10 @@ namespace graindamp
   void
   ModalPlate::build_oscillators(const double extra_mass_damping_1_s)
   {
-    const Eigen::VectorXd damping =
-      (plate_.mass_damping_1_s + extra_mass_damping_1_s) +
-      plate_.stiffness_damping_s * omega2_.array();
+    const Eigen::VectorXd damping = (plate_.mass_damping_1_s + extra_mass_damping_1_s) +
+                                    plate_.stiffness_damping_s * omega2_.array();
     Eigen::VectorXd q = oscillators_.displacement(), v = oscillators_.velocity();
-    oscillators_      = ModalOscillators(omega2_, damping, corner_shapes_, dashpot_N_s_m_, dt_);
+    oscillators_ = ModalOscillators(omega2_, damping, corner_shapes_, dashpot_N_s_m_, dt_);
     oscillators_.set_momentum_weights(momentum_weights_);
     if (q.size() == omega2_.size())
       oscillators_.displacement() = q, oscillators_.velocity() = v;
@@ -515,11 +515,12 @@ namespace graindamp
   {
     if (!(plan.time_step_s > 0))
       throw std::invalid_argument("ModalPlate: the time step must be positive");
-    plan_ = plan;
-    dt_   = plan.time_step_s;
+    plan_        = plan;
+    dt_          = plan.time_step_s;
     oscillators_ = ModalOscillators();
     build_oscillators(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
-    q_before_.setZero(basis_size()), v_before_.setZero(basis_size()), v_older_.setZero(basis_size());
+    q_before_.setZero(basis_size()), v_before_.setZero(basis_size()),
+      v_older_.setZero(basis_size());
     extrapolate_surface();
     reset_energy_accounts();
   }
@@ -559,8 +560,8 @@ namespace graindamp
         double        dx, dy;
         const double *p = entry_projection(entry_of(located, k, dx, dy));
         // p[3 i + j]: B_i . P_j, i = value, x-slope, y-slope.
-        auto at_s  = [s](const double *c) { return c[0] + s * (c[1] + s * c[2]); };
-        auto rate  = [s](const double *c) { return c[1] + 2 * s * c[2]; };
+        auto         at_s    = [s](const double *c) { return c[0] + s * (c[1] + s * c[2]); };
+        auto         rate    = [s](const double *c) { return c[1] + 2 * s * c[2]; };
         const double slope_x = at_s(p + 3), slope_y = at_s(p + 6);
         states[k] = {top + at_s(p) + dx * slope_x + dy * slope_y,
                      rate(p) + dx * rate(p + 3) + dy * rate(p + 6),
@@ -600,7 +601,7 @@ namespace graindamp
               entries_[e].moment_window = window_;
               loaded_entries_.push_back(e);
             }
-          const double f = loads.force_N(k);
+          const double f   = loads.force_N(k);
           double      *own = m + (loads.source(k) == LoadSource::hammer ? 3 : 0);
           own[0] += f, own[1] += f * dx, own[2] += f * dy;
         }
@@ -647,9 +648,9 @@ namespace graindamp
                                                        N,
                                                        3);
         const Eigen::VectorXd phi = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
-        samples[k] = {phi.dot(q_before_),
-                      phi.dot(v_before_),
-                      phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
+        samples[k]                = {phi.dot(q_before_),
+                                     phi.dot(v_before_),
+                                     phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
       }
   }
 
@@ -697,7 +698,9 @@ namespace graindamp
   double
   ModalPlate::static_correction_energy_J() const
   {
-    const long             first = kept_modes_ + (heave_added_ ? 1 : 0);
+    // Every augmentation vector (the heave's remainder, 1e-3 of the heave on the paper's
+    // springs, is mixed into them by the diagonalisation of K).
+    const long             first = kept_modes_;
     const Eigen::VectorXd &q     = oscillators_.displacement();
     const long             count = basis_size() - first;
     return 0.5 * q.tail(count).dot(omega2_.tail(count).cwiseProduct(q.tail(count)));

@@ -32,11 +32,11 @@
 // (48 N multiply-adds for a Q3 cell). They are cached per point, in an entry, and reused
 // while the point stays in the same cell within `shape_tolerance_m` of the entry's centre
 // x0, to first order: B(x) ~ B(x0) + grad B(x0) . (x - x0) (across a cell face the slopes
-// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate reuses its
-// entry for the whole run; one that rolls makes a new entry every few micrometres. The
-// surface reading is then 6 dot products of length N (value, slopes, velocity) and a load
-// 3 N. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2, below 1e-8
-// of the largest shape value (measured in tests/test_modal_plate.cc).
+// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate reuses
+// its entry for the whole run; one that rolls makes a new entry every few micrometres. The surface
+// reading is then 6 dot products of length N (value, slopes, velocity) and a load 3 N. The
+// tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2, below 1e-8 of the largest
+// shape value (measured in tests/test_modal_plate.cc).
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
 // dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
@@ -44,8 +44,8 @@
 // the momentum m . v, m = B^T M 1, and the supports' impulse from int q_r dt.
 #pragma once
 
-#include "modal/mode_cache.h"
 #include "modal/modal_oscillators.h"
+#include "modal/mode_cache.h"
 
 #include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
@@ -62,11 +62,11 @@ namespace graindamp
 {
   struct ModalOptions
   {
-    int         modes             = 0; // 0 = every mode below cutoff_factor x band
-    double      cutoff_factor     = 2;
-    bool        static_correction = true;
+    int         modes                        = 0; // 0 = every mode below cutoff_factor x band
+    double      cutoff_factor                = 2;
+    bool        static_correction            = true;
     double      static_points_per_wavelength = 10;
-    std::string cache_folder; // "" = no cache
+    std::string cache_folder;    // "" = no cache
     double      time_step_s = 0; // 0 = automatic
   };
 
@@ -233,41 +233,41 @@ namespace graindamp
     void
     evict_unused_entries();
 
-    PlateDescription               plate_;
-    ModalOptions                   options_;
-    std::unique_ptr<PlateModel>    source_;
-    const DiscretePlate           *discrete_ = nullptr;
-    double                         band_Hz_  = 0;
-    ObtainedModes                  obtained_;
-    int                            kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
-    bool                           heave_added_ = false;
-    std::vector<SurfacePoint>      static_points_list_;
-    double                         static_pitch_m_ = 0;
-    double                         point_mass_kg_ = 0;
-    double                         augmentation_s_ = 0;
-    Eigen::VectorXd                omega2_, momentum_weights_, amplitude_bound_;
+    PlateDescription            plate_;
+    ModalOptions                options_;
+    std::unique_ptr<PlateModel> source_;
+    const DiscretePlate        *discrete_ = nullptr;
+    double                      band_Hz_  = 0;
+    ObtainedModes               obtained_;
+    int                         kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
+    bool                        heave_added_ = false;
+    std::vector<SurfacePoint>   static_points_list_;
+    double                      static_pitch_m_ = 0;
+    double                      point_mass_kg_  = 0;
+    double                      augmentation_s_ = 0;
+    Eigen::VectorXd             omega2_, momentum_weights_, amplitude_bound_;
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; // B, by node
-    Eigen::MatrixXd                corner_shapes_; // 4 x N
-    double                         dashpot_N_s_m_ = 0;
-    RunPlan                        plan_;
-    double                         dt_ = 0;
-    ModalOscillators               oscillators_;
-    Eigen::VectorXd                q_before_, v_before_, v_older_;
+    Eigen::MatrixXd                                                        corner_shapes_; // 4 x N
+    double                                                                 dashpot_N_s_m_ = 0;
+    RunPlan                                                                plan_;
+    double                                                                 dt_ = 0;
+    ModalOscillators                                                       oscillators_;
+    Eigen::VectorXd q_before_, v_before_, v_older_;
     // The window's surface in modal coordinates, N x 3: P0, P1, P2 (see surface()).
-    Eigen::MatrixXd                window_surface_;
-    Eigen::VectorXd                contact_load_, hammer_load_;
-    double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
+    Eigen::MatrixXd window_surface_;
+    Eigen::VectorXd contact_load_, hammer_load_;
+    double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
 
     // The shape cache (mutable: locate() and the readers are const).
-    double                      shape_tolerance_m_ = 0;
+    double shape_tolerance_m_ = 0;
     // An entry: where its shapes were evaluated, in which cell, and its per-window data,
     // together (a contact's reading touches one or two cache lines of it).
     struct ShapeEntry
     {
       double     x = 0, y = 0;
       SurfaceBox cell{0, 0, 0, 0};
-      int        generation = 0;
-      long       last_used = 0; // the plate step it was last used in; -1 = free
+      int        generation        = 0;
+      long       last_used         = 0; // the plate step it was last used in; -1 = free
       long       projection_window = -1, moment_window = -1;
       double     projection[9] = {}; // B_i . P_j (see surface())
       double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
@@ -276,12 +276,12 @@ namespace graindamp
     mutable std::vector<double>     entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
     mutable std::vector<int>        free_entries_;
     std::vector<int>                loaded_entries_; // of the current window
-    mutable std::vector<int>    previous_entries_;
+    mutable std::vector<int>        previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
-    mutable LocatedPoints       source_located_;
-    mutable PointWeights        weights_;
-    mutable long                shape_evaluations_ = 0;
-    long                        window_            = 0;
+    mutable LocatedPoints                                      source_located_;
+    mutable PointWeights                                       weights_;
+    mutable long                                               shape_evaluations_ = 0;
+    long                                                       window_            = 0;
   };
 } // namespace graindamp

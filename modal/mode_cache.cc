@@ -77,12 +77,13 @@ namespace graindamp
             }
       }
     const auto start = stopwatch::now();
-    int        count = request.count > 0 ? request.count : modes_below(description, request.cutoff_Hz);
-    ModeSet    modes;
+    int     count = request.count > 0 ? request.count : modes_below(description, request.cutoff_Hz);
+    ModeSet modes;
     for (;;)
       {
         EigenPairs solve;
-        modes         = compute_plate_modes(plate, description, std::min<long>(count, dofs), "mumps", solve);
+        modes =
+          compute_plate_modes(plate, description, std::min<long>(count, dofs), "mumps", solve);
         result.solver = solve.solver;
         if (holds(modes, request, dofs) || count >= dofs)
           break;

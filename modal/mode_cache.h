@@ -27,10 +27,10 @@ namespace graindamp
 
   struct ObtainedModes
   {
-    ModeSet     modes;     // exactly the requested ones
+    ModeSet     modes; // exactly the requested ones
     bool        cache_hit = false;
-    std::string file;      // the cache file ("" without a cache)
-    std::string note;      // why a cache file was not used, if one was there
+    std::string file; // the cache file ("" without a cache)
+    std::string note; // why a cache file was not used, if one was there
     double      solve_s = 0;
     std::string solver;
   };

@@ -25,7 +25,7 @@ namespace graindamp
     Eigen::MatrixXd       u(loads.rows(), loads.cols() + extra.cols());
     if (loads.cols() > 0)
       u.leftCols(loads.cols()) = factor.solve(loads);
-    u.rightCols(extra.cols()) = extra;
+    u.rightCols(extra.cols())  = extra;
     const Eigen::VectorXd norm = (u.transpose() * (mass * u)).diagonal().cwiseSqrt();
     u.leftCols(loads.cols()) -= modes * (gap.asDiagonal() * (modes.transpose() * loads));
     // u is M-orthogonal to the modes only as far as they are exact eigenvectors, and it is

@@ -29,8 +29,8 @@
 
 #include <cmath>
 #include <complex>
-#include <cstdlib>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -57,12 +57,15 @@ namespace
   long double
   step_response(const long double k, const long double c, const long double t)
   {
-    using Complex          = std::complex<long double>;
-    const Complex root     = std::sqrt(Complex(c * c / 4 - k));
-    const Complex l1       = -c / 2 + root, l2 = -c / 2 - root;
+    using Complex      = std::complex<long double>;
+    const Complex root = std::sqrt(Complex(c * c / 4 - k));
+    const Complex l1 = -c / 2 + root, l2 = -c / 2 - root;
     const Complex response = (l2 * std::exp(l1 * t) - l1 * std::exp(l2 * t)) / (k * (l1 - l2));
     return 1 / k + response.real();
   }
+
+  double
+  peak_near(const Accelerance &a, double expected);
 
   ModalPlate
   coarse_modal(const PlateDescription &p,
@@ -78,14 +81,14 @@ TEST(ModalPlate, ExactModalResponse)
 {
   // The paper's bare plate with c_d = xi k, so that the corner dashpots' coupling term
   // (c_d - xi k) vanishes and the basis vectors are independent oscillators.
-  const Scene s = Scene::load(paper_scene,
+  const Scene  s     = Scene::load(paper_scene,
                               {"Backend/Type=modal",
-                               "Backend/Modal/Cache=none",
-                               "Particles/Count=0",
-                               "Plate/Corner spring damping=2.5e-4"});
-  auto        plate = s.make_plate();
-  auto       &modal = dynamic_cast<ModalPlate &>(*plate);
-  const double dt   = choose_time_step(s, nullptr, *plate).plate_step_s;
+                                    "Backend/Modal/Cache=none",
+                                    "Particles/Count=0",
+                                    "Plate/Corner spring damping=2.5e-4"});
+  auto         plate = s.make_plate();
+  auto        &modal = dynamic_cast<ModalPlate &>(*plate);
+  const double dt    = choose_time_step(s, nullptr, *plate).plate_step_s;
   const long   steps = static_cast<long>(0.02 / dt);
   plate->prepare({dt, {{"run", 0.0, steps, 0.0}}});
   plate->enter_phase(0);
@@ -105,8 +108,8 @@ TEST(ModalPlate, ExactModalResponse)
     }
   // Duhamel's sum for each basis vector r under the held loads F_k B_r(x_h) over
   // [t_k, t_k+1]: q_r(t_n) = sum_{k < n} F_k B_r(x_h) (g(t_n - t_k) - g(t_n - t_{k+1})).
-  const int                 N      = modal.basis_size();
-  const std::vector<double> hammer = modal.shapes_at(s.excitation.position());
+  const int                        N      = modal.basis_size();
+  const std::vector<double>        hammer = modal.shapes_at(s.excitation.position());
   std::vector<std::vector<double>> shape(at.size());
   for (std::size_t j = 0; j < at.size(); ++j)
     shape[j] = modal.shapes_at(at[j]);
@@ -163,7 +166,7 @@ TEST(ModalPlate, AllModesOfACoarseFemMeshAreTheLimitOfFem)
   ModalPlate modal      = coarse_modal(p, r, all);
   ASSERT_EQ(modal.kept_modes(), 169);
   const SurfacePoint a{0.13, 0.21}, b{0.37, 0.41};
-  const double       dt = 2e-5;
+  const double       dt      = 2e-5;
   auto               history = [&](PlateModel &plate, const int per_step) {
     plate.prepare({dt / per_step, {{"run", 0.0, 2000L * per_step, 0.0}}});
     plate.enter_phase(0);
@@ -203,12 +206,59 @@ TEST(ModalPlate, AllModesOfACoarseFemMeshAreTheLimitOfFem)
               order);
 }
 
+TEST(ModalPlate, SlowAgreesWithFemOnTheSameMeshAtTheDefaults)
+{
+  // The bare paper plate, 1.5 s recorded (every half-power band spans at least 4 bins), on
+  // fem and on modal built from the same mesh: dB RMS over [20 Hz, 1 kHz] (the hammer's
+  // spectrum is within 0.33 dB of its peak there) and the peak frequencies (parabolic).
+  auto run = [](const std::string &backend) {
+    const Scene       s = Scene::load(paper_scene,
+                                {"Backend/Type=" + backend,
+                                       "Particles/Count=0",
+                                       "Simulation/End time=1.5",
+                                       "Output/Plots=false"});
+    CoupledSimulation simulation(s);
+    const RunResult   r = simulation.simulate();
+    EXPECT_EQ(r.status, "ok");
+    return compute_accelerance(
+      r.record.force_N, r.record.acceleration_m_s2, r.record.dt_s, 0, 1000);
+  };
+  const Accelerance fem = run("fem"), modal = run("modal");
+  ASSERT_EQ(fem.frequency_Hz.size(), modal.frequency_Hz.size());
+  double sum = 0, worst_peak = 0;
+  int    bins = 0, peaks = 0;
+  for (std::size_t k = 1; k + 1 < fem.frequency_Hz.size(); ++k)
+    {
+      if (fem.frequency_Hz[k] < 20)
+        continue;
+      const double a = std::abs(fem.accelerance[0][k]), b = std::abs(modal.accelerance[0][k]);
+      sum += std::pow(20 * std::log10(b / a), 2);
+      ++bins;
+      if (a > std::abs(fem.accelerance[0][k - 1]) && a > std::abs(fem.accelerance[0][k + 1]))
+        {
+          const double f = peak_near(fem, fem.frequency_Hz[k]), g = peak_near(modal, f);
+          worst_peak = std::max(worst_peak, std::isnan(g) ? 1.0 : std::abs(g / f - 1));
+          ++peaks;
+        }
+    }
+  const double rms = std::sqrt(sum / bins);
+  EXPECT_GE(peaks, 4); // the centre excites and sees the doubly symmetric modes only
+  EXPECT_LT(rms, 0.1);
+  EXPECT_LT(worst_peak, 2e-4);
+  std::printf("modal against fem on the same mesh, bare plate: %.4f dB RMS over %d bins, worst of "
+              "%d peaks %.4f %%\n",
+              rms,
+              bins,
+              peaks,
+              100 * worst_peak);
+}
+
 TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
 {
-  const Scene s     = Scene::load(paper_scene, {"Backend/Type=modal", "Backend/Modal/Cache=none"});
-  auto        plate = s.make_plate();
-  auto       &modal = dynamic_cast<ModalPlate &>(*plate);
-  const int   N     = modal.basis_size();
+  const Scene  s     = Scene::load(paper_scene, {"Backend/Type=modal", "Backend/Modal/Cache=none"});
+  auto         plate = s.make_plate();
+  auto        &modal = dynamic_cast<ModalPlate &>(*plate);
+  const int    N     = modal.basis_size();
   const double radius = modal.shape_tolerance_m();
   std::srand(3);
   double worst = 0, worst_face = 0, largest = 0;
@@ -225,10 +275,11 @@ TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
       double       dx = radius * std::cos(angle), dy = radius * std::sin(angle);
       if (trial % 4 == 0)
         dx = std::abs(dx); // into the cell
-      const std::vector<double> at = modal.shapes_at({x, y}), moved = modal.shapes_at({x + dx, y + dy});
+      const std::vector<double> at    = modal.shapes_at({x, y}),
+                                moved = modal.shapes_at({x + dx, y + dy});
       for (int r = 0; r < N; ++r)
         {
-          largest = std::max(largest, std::abs(at[r]));
+          largest        = std::max(largest, std::abs(at[r]));
           const double e = std::abs(moved[r] - (at[r] + dx * at[N + r] + dy * at[2 * N + r]));
           (trial % 4 == 0 ? worst_face : worst) = std::max(trial % 4 == 0 ? worst_face : worst, e);
         }
@@ -248,13 +299,13 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
   const char *density = std::getenv("GRAINDAMP_STATIC_POINTS");
   const Scene s       = Scene::load(paper_scene,
                               {"Backend/Type=modal",
-                               "Backend/Modal/Cache=none",
-                               std::string("Backend/Modal/Static points per wavelength=") +
-                                 (density ? density : "10")});
-  const Scene bare = Scene::load(paper_scene,
+                                     "Backend/Modal/Cache=none",
+                                     std::string("Backend/Modal/Static points per wavelength=") +
+                                       (density ? density : "10")});
+  const Scene bare    = Scene::load(paper_scene,
                                  {"Backend/Type=modal",
-                                  "Backend/Modal/Cache=none",
-                                  "Backend/Modal/Static correction=false"});
+                                     "Backend/Modal/Cache=none",
+                                     "Backend/Modal/Static correction=false"});
   auto        plate = s.make_plate(), truncated = bare.make_plate();
   auto       &modal = dynamic_cast<ModalPlate &>(*plate);
   FemPlate    fem(s.plate, FemPlate::automatic_resolution(s.plate, 1000, 3));
@@ -277,8 +328,8 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
   };
   // A grid point of the static correction (the container's corner), and points between.
   const SurfacePoint on{0.2, 0.2};
-  const double g_full = full_compliance(on), g_modal = modal_compliance(modal, on);
-  const double g_modes = modal_compliance(dynamic_cast<ModalPlate &>(*truncated), on);
+  const double       g_full = full_compliance(on), g_modal = modal_compliance(modal, on);
+  const double       g_modes = modal_compliance(dynamic_cast<ModalPlate &>(*truncated), on);
   // The part the modes leave out (on soft springs most of the compliance is the springs').
   const double residual = g_full - g_modes;
   EXPECT_GT(residual, 0);
@@ -290,6 +341,16 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
               g_full,
               modal.basis_size() - modal.kept_modes(),
               std::abs((g_modal - g_modes) / residual - 1));
+  // Its energy: under a unit load at the point, at rest, the static vectors hold
+  // 1/2 F^T G_res F, G_res the part of the compliance the modes leave out.
+  {
+    modal.prepare({1e-6, {{"run", 0.0, 1L, 0.0}}});
+    modal.solve_static(modal.loads_at({on}, {1.0}));
+    EXPECT_NEAR(modal.static_correction_energy_J() / (0.5 * residual), 1, 1e-3);
+    std::printf("  its energy under 1 N there: %.6e J, 1/2 F^2 G_res = %.6e J\n",
+                modal.static_correction_energy_J(),
+                0.5 * residual);
+  }
   // Between the points, at the centres of the grid's squares (the farthest from every
   // point), and at the middle of their sides.
   const std::vector<SurfacePoint> &grid  = modal.static_points();
@@ -300,10 +361,10 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
                                 SurfacePoint{grid[2].x_m + pitch / 2, grid[2].y_m},
                                 SurfacePoint{grid[1].x_m + pitch / 3, grid[1].y_m + pitch / 4}})
     {
-      const double full = full_compliance(x);
-      const double modes = modal_compliance(dynamic_cast<ModalPlate &>(*truncated), x);
+      const double full     = full_compliance(x);
+      const double modes    = modal_compliance(dynamic_cast<ModalPlate &>(*truncated), x);
       const double captured = (modal_compliance(modal, x) - modes) / (full - modes);
-      least = std::min(least, captured);
+      least                 = std::min(least, captured);
       std::printf("  between points (%.4f, %.4f), pitch %.4f m: the static vectors give %.2f %% "
                   "of the residual %.3e m/N\n",
                   x.x_m,
@@ -394,7 +455,8 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
   // and the container around it, the static correction's region, is sized so that its grid
   // has an odd number of squares: the centre is then the middle of a square, where the
   // correction is least exact.
-  const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_sphere.csv").string();
+  const std::string csv =
+    (std::filesystem::temp_directory_path() / "graindamp_sphere.csv").string();
   {
     std::ofstream out(csv);
     out << "x_m,y_m,z_m\n0.25,0.25,0.0251\n";
@@ -452,15 +514,16 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
   const Run         def = run({});
   const Accelerance a   = def.accelerance;
   // The linearised contact.
-  const double          m     = def.mass_kg;
-  const double          weight = m * s.simulation.gravity_m_s2;
-  const double          e_star = 1 / ((1 - std::pow(s.particles.poissons_ratio, 2)) / s.particles.youngs_modulus_Pa +
-                                      (1 - std::pow(s.plate.poissons_ratio, 2)) / s.plate.youngs_modulus_Pa);
-  const double          delta0 = std::pow(3 * weight / (4 * e_star * std::sqrt(0.02)), 2.0 / 3);
-  const double          k      = 1.5 * weight / delta0;
+  const double m      = def.mass_kg;
+  const double weight = m * s.simulation.gravity_m_s2;
+  const double e_star =
+    1 / ((1 - std::pow(s.particles.poissons_ratio, 2)) / s.particles.youngs_modulus_Pa +
+         (1 - std::pow(s.plate.poissons_ratio, 2)) / s.plate.youngs_modulus_Pa);
+  const double delta0 = std::pow(3 * weight / (4 * e_star * std::sqrt(0.02)), 2.0 / 3);
+  const double k      = 1.5 * weight / delta0;
   EXPECT_LT(def.max_overlap_m / delta0, 1.01) << "a gentle excitation";
   // Ritz: plate alone and with the sphere, N = 24 and 28, extrapolated as N^-2.
-  const ritz::RectangularPlate plate{s.plate.length_x_m,
+  const ritz::RectangularPlate                plate{s.plate.length_x_m,
                                      s.plate.length_y_m,
                                      s.plate.thickness_m,
                                      s.plate.youngs_modulus_Pa,
@@ -478,43 +541,43 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
   //       + c_d sum_c w_c^2,
   // (u_j: the sphere's displacement, w_j the plate's under it; M-normalised modes), read
   // at its peaks as the record is: by a parabola through the largest bin.
-  const SurfacePoint sensor = s.sensors[0].position, hammer = s.excitation.position();
+  const SurfacePoint              sensor = s.sensors[0].position, hammer = s.excitation.position();
   const std::vector<SurfacePoint> corners = {{0, 0}, {0.5, 0}, {0, 0.5}, {0.5, 0.5}};
-  std::vector<double> omega, damping, shape_sensor, shape_hammer;
+  std::vector<double>             omega, damping, shape_sensor, shape_hammer;
   for (int j = 0; j < r20.mode_count(); ++j)
     {
       // (Extrapolated only where the two bases order the modes alike: well below their
       // highest modes.)
-      const double f =
-        r28.frequencies_Hz[j] < 3000 ?
-          (28.0 * 28 * r28.frequencies_Hz[j] - 24.0 * 24 * r24.frequencies_Hz[j]) /
-            (28.0 * 28 - 24.0 * 24) :
-          r28.frequencies_Hz[j];
-      const double w2 = std::pow(2 * M_PI * f, 2);
-      const double u = r28.oscillator_displacement(j, 0);
-      const double w = r28.evaluate(j, def.x_m, def.y_m).displacement;
+      const double f      = r28.frequencies_Hz[j] < 3000 ?
+                              (28.0 * 28 * r28.frequencies_Hz[j] - 24.0 * 24 * r24.frequencies_Hz[j]) /
+                           (28.0 * 28 - 24.0 * 24) :
+                              r28.frequencies_Hz[j];
+      const double w2     = std::pow(2 * M_PI * f, 2);
+      const double u      = r28.oscillator_displacement(j, 0);
+      const double w      = r28.evaluate(j, def.x_m, def.y_m).displacement;
       double       corner = 0;
       for (const SurfacePoint &c : corners)
         corner += std::pow(r28.evaluate(j, c.x_m, c.y_m).displacement, 2);
       omega.push_back(2 * M_PI * f);
-      damping.push_back(s.plate.mass_damping_1_s * (1 - m * u * u) +
-                        s.plate.stiffness_damping_s *
-                          std::max(0.0, w2 - k * (u - w) * (u - w) - s.plate.corner_stiffness_N_m * corner) +
-                        s.plate.corner_damping_N_s_m * corner);
+      damping.push_back(
+        s.plate.mass_damping_1_s * (1 - m * u * u) +
+        s.plate.stiffness_damping_s *
+          std::max(0.0, w2 - k * (u - w) * (u - w) - s.plate.corner_stiffness_N_m * corner) +
+        s.plate.corner_damping_N_s_m * corner);
       shape_sensor.push_back(r28.evaluate(j, sensor.x_m, sensor.y_m).displacement);
       shape_hammer.push_back(r28.evaluate(j, hammer.x_m, hammer.y_m).displacement);
     }
   Accelerance reference = a;
   for (std::size_t b = 0; b < a.frequency_Hz.size(); ++b)
     {
-      const double         x = 2 * M_PI * a.frequency_Hz[b];
+      const double         x   = 2 * M_PI * a.frequency_Hz[b];
       std::complex<double> sum = 0;
       for (std::size_t j = 0; j < omega.size(); ++j)
         sum += shape_sensor[j] * shape_hammer[j] /
                std::complex<double>(omega[j] * omega[j] - x * x, x * damping[j]);
       reference.accelerance[0][b] = -x * x * sum;
     }
-  double                                 worst = 0;
+  double                                 worst    = 0;
   int                                    compared = 0;
   std::vector<std::pair<double, double>> expected_peaks; // (natural, peak)
   for (std::size_t j = 3; j < omega.size() && omega[j] < 2 * M_PI * 900; ++j)
@@ -551,29 +614,30 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
     }
   EXPECT_GE(compared, 2);
   EXPECT_LT(worst, 0.003);
-  std::printf("resting sphere at (%.4f, %.4f) (k = %.4g N/m, delta_0 = %.3g m, largest overlap %.4f delta_0): "
-              "worst of %d shifted modes %.3f %%\n",
-              def.x_m,
-              def.y_m,
-              k,
-              delta0,
-              def.max_overlap_m / delta0,
-              compared,
-              100 * worst);
+  std::printf(
+    "resting sphere at (%.4f, %.4f) (k = %.4g N/m, delta_0 = %.3g m, largest overlap %.4f delta_0): "
+    "worst of %d shifted modes %.3f %%\n",
+    def.x_m,
+    def.y_m,
+    k,
+    delta0,
+    def.max_overlap_m / delta0,
+    compared,
+    100 * worst);
   // How the worst converges with the cut-off, with and without the static correction.
   std::printf("cut-off factor | basis (with / without) | worst shifted peak, with | without | "
               "wall s (with)\n");
   for (const double factor : {1.25, 1.5, 2.0, 3.0, 4.0})
     {
-      double    worst_of[2] = {0, 0}, wall = 0;
+      double      worst_of[2] = {0, 0}, wall = 0;
       std::string each;
-      int       basis[2]    = {0, 0};
-      const int sides[2]    = {1, 0};
+      int         basis[2] = {0, 0};
+      const int   sides[2] = {1, 0};
       for (const int with : sides)
         {
-          const Run r = run({"Backend/Modal/Cutoff factor=" + std::to_string(factor),
-                             std::string("Backend/Modal/Static correction=") +
-                               (with ? "true" : "false")});
+          const Run r =
+            run({"Backend/Modal/Cutoff factor=" + std::to_string(factor),
+                 std::string("Backend/Modal/Static correction=") + (with ? "true" : "false")});
           for (const auto &[natural, e] : expected_peaks)
             {
               const double error = peak_near(r.accelerance, natural) / e - 1;
@@ -594,5 +658,3 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
                   each.c_str());
     }
 }
-
-

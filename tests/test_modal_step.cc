@@ -262,9 +262,9 @@ TEST(ModalOscillators, TheEnergyClosesWithModalDampingAndDashpotsOfEitherSign)
           const double loss = bank.modal_dissipation_J() + bank.dashpot_dissipation_J();
           const double work = p.dot(bank.displacement() - q0);
           EXPECT_GE(bank.modal_dissipation_J(), 0);
-          worst = std::max(worst,
-                           std::abs(bank.energy_J() - e0 - (work - loss)) /
-                             std::max(e0, std::abs(work)));
+          worst =
+            std::max(worst,
+                     std::abs(bank.energy_J() - e0 - (work - loss)) / std::max(e0, std::abs(work)));
           dissipated += loss;
         }
       EXPECT_LT(worst, 1e-11) << "c " << c;

@@ -1,6 +1,6 @@
 // The contract every plate backend whose surface deforms passes (TEST_P over the names in
-// the plate registry): today `fdtd` and `fem`; `modal` passes the same suite on the day it
-// registers. Each check is an invariant of a linear plate coupled to the DEM:
+// the plate registry): `fdtd`, `fem` and `modal`. Each check is an invariant of a linear
+// plate coupled to the DEM:
 //   Linearity       the bare plate's accelerance at 10 N and 100 N agree to 1e-9;
 //   Reciprocity     the response at B to a load at A equals that at A to a load at B (1e-8);
 //   StaticDeflection a particle at rest deflects the plate as the backend's own static

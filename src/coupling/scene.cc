@@ -102,12 +102,10 @@ namespace graindamp
     ModellingNeeds needs;
     needs.frequency_band_Hz   = simulation.frequency_band_Hz;
     needs.has_particle_region = particles.count > 0;
-    needs.particle_region     = container.present ?
-                                  SurfaceBox{container.x_min_m,
-                                         container.x_max_m,
-                                         container.y_min_m,
-                                         container.y_max_m} :
-                                  SurfaceBox{0, plate.length_x_m, 0, plate.length_y_m};
+    needs.particle_region =
+      container.present ?
+        SurfaceBox{container.x_min_m, container.x_max_m, container.y_min_m, container.y_max_m} :
+        SurfaceBox{0, plate.length_x_m, 0, plate.length_y_m};
     if (excitation.active())
       needs.load_points.push_back(excitation.position());
     return create_plate(parameters->section("Backend"), plate, needs);
