@@ -224,6 +224,24 @@ namespace graindamp
   void
   ModalPlate::build_basis(const PlateDescription &plate, const ModellingNeeds &needs)
   {
+    keep_modes(plate, needs);
+    const std::vector<SurfacePoint> region = static_correction_points(needs);
+    static_pitch_m_                        = static_pitch_target();
+    add_augmentation(plate, options_.static_correction ? region : std::vector<SurfacePoint>());
+    read_supports_and_point_mass(plate, region);
+    // The reuse radius of a cached shape, from the highest kept mode (the test measures the
+    // static vectors' error at it too).
+    const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
+    shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
+    const long N          = basis_size();
+    window_surface_.setZero(N, 3);
+    contact_load_.setZero(N), hammer_load_.setZero(N);
+    q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
+  }
+
+  void
+  ModalPlate::keep_modes(const PlateDescription &plate, const ModellingNeeds &needs)
+  {
     ModeRequest request;
     request.count        = options_.modes;
     request.cutoff_Hz    = options_.cutoff_factor * needs.frequency_band_Hz;
@@ -237,17 +255,18 @@ namespace graindamp
     omega2_.resize(kept_modes_);
     for (int r = 0; r < kept_modes_; ++r)
       omega2_[r] = std::max(0.0, modes.eigenvalues_1_s2[r]);
+  }
 
-    // The heave and the static-correction vectors.
-    const auto                      start  = stopwatch::now();
-    const DiscreteOperators         o      = discrete_->discrete_operators();
-    const long                      n      = o.mass.rows();
-    const std::vector<SurfacePoint> region = static_correction_points(needs);
-    static_pitch_m_                        = static_pitch_target();
-    std::vector<SurfacePoint> points;
-    if (options_.static_correction)
-      points = region;
-    Eigen::MatrixXd loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
+  // The heave and the static-correction vectors at `points` join the kept modes: B = [Phi Psi].
+  void
+  ModalPlate::add_augmentation(const PlateDescription          &plate,
+                               const std::vector<SurfacePoint> &points)
+  {
+    const auto              start = stopwatch::now();
+    const ModeSet          &modes = obtained_.modes;
+    const DiscreteOperators o     = discrete_->discrete_operators();
+    const long              n     = o.mass.rows();
+    Eigen::MatrixXd         loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
     source_->locate(points, source_located_);
     for (std::size_t j = 0; j < points.size(); ++j)
       if (source_located_.on_plate(j))
@@ -256,24 +275,21 @@ namespace graindamp
           for (std::size_t a = 0; a < weights_.nodes.size(); ++a)
             loads(weights_.nodes[a], static_cast<long>(j)) += weights_.value[a];
         }
-    const Eigen::SparseMatrix<double> mass = o.mass, stiffness = o.stiffness;
     // On springs K is positive definite: the residual responses are then K^-1 b exactly
     // (the static compliance at the points is the full discretisation's); a free plate
     // needs the shift below zero, which leaves a relative error of sigma / omega_cut^2.
     const double              shift = plate.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate);
-    const AugmentationVectors aug   = truncation_augmentation(
-      mass, stiffness, modes.shapes, omega2_, loads, shift, Eigen::VectorXd::Ones(n));
+    const Eigen::VectorXd     ones  = Eigen::VectorXd::Ones(n);
+    const AugmentationVectors aug =
+      truncation_augmentation(o.mass, o.stiffness, modes.shapes, omega2_, loads, shift, ones);
     augmentation_s_     = stopwatch::seconds_since(start);
     static_points_      = static_cast<int>(points.size());
     static_points_list_ = points;
-    const int extra     = static_cast<int>(aug.shapes.cols());
     // The heave is in the span unless the modes spanned it (then it was dropped).
     const Eigen::VectorXd heave_left =
-      Eigen::VectorXd::Ones(n) -
-      modes.shapes * (modes.shapes.transpose() * (o.mass * Eigen::VectorXd::Ones(n)));
-    heave_added_ =
-      std::sqrt(heave_left.dot(o.mass * heave_left) /
-                Eigen::VectorXd::Ones(n).dot(o.mass * Eigen::VectorXd::Ones(n))) > 1e-8;
+      ones - modes.shapes * (modes.shapes.transpose() * (o.mass * ones));
+    heave_added_ = std::sqrt(heave_left.dot(o.mass * heave_left) / ones.dot(o.mass * ones)) > 1e-8;
+    const int extra = static_cast<int>(aug.shapes.cols());
     static_vectors_ = extra - (heave_added_ ? 1 : 0);
 
     const int N = kept_modes_ + extra;
@@ -283,41 +299,39 @@ namespace graindamp
       rows_.rightCols(extra) = aug.shapes;
     Eigen::VectorXd all(N);
     all << omega2_, aug.omega2.cwiseMax(0.0);
-    omega2_                    = all;
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(n);
-    momentum_weights_          = rows_.transpose() * (o.mass * ones);
+    omega2_           = all;
+    momentum_weights_ = rows_.transpose() * (o.mass * ones);
     // |w| <= sum_r |q_r| bound_r: the largest nodal value, twice (an interpolant between
     // nodes overshoots them by less than its Lebesgue constant, below 2 for p <= 4).
     amplitude_bound_ = 2 * rows_.cwiseAbs().colwise().maxCoeff().transpose();
+  }
 
-    // The corners' shapes, for the dashpots.
+  // The corners' shapes (the dashpots' rank-4 term) and the smallest mass a point load sees
+  // over a short time, 1 / max_x sum_r B_r(x)^2, over the corners and the load region (for
+  // the coupling's step, time_step.h).
+  void
+  ModalPlate::read_supports_and_point_mass(const PlateDescription          &plate,
+                                           const std::vector<SurfacePoint> &region)
+  {
+    const long                      N       = basis_size();
     const std::vector<SurfacePoint> corners = {{0, 0},
                                                {plate.length_x_m, 0},
                                                {0, plate.length_y_m},
                                                {plate.length_x_m, plate.length_y_m}};
     corner_shapes_.resize(4, N);
-    for (int c = 0; c < 4; ++c)
-      corner_shapes_.row(c) = Eigen::Map<const Eigen::RowVectorXd>(shapes_at(corners[c]).data(), N);
-    // The smallest mass a point load sees over a short time, 1 / max_x sum_r B_r(x)^2, over
-    // the corners and the points of the load region (for the coupling's step, time_step.h).
     double largest = 0;
     for (int c = 0; c < 4; ++c)
-      largest = std::max(largest, corner_shapes_.row(c).squaredNorm());
+      {
+        corner_shapes_.row(c) =
+          Eigen::Map<const Eigen::RowVectorXd>(shapes_at(corners[c]).data(), N);
+        largest = std::max(largest, corner_shapes_.row(c).squaredNorm());
+      }
     for (const SurfacePoint &x : region)
       largest =
         std::max(largest, Eigen::Map<const Eigen::VectorXd>(shapes_at(x).data(), N).squaredNorm());
     point_mass_kg_ = 1 / largest;
     dashpot_N_s_m_ =
       plate.corner_damping_N_s_m - plate.stiffness_damping_s * plate.corner_stiffness_N_m;
-
-    // The reuse radius of a cached shape, from the highest kept mode (the static vectors
-    // are smoother than their omega suggests: point loads filtered by the modes left out;
-    // the test measures their error too).
-    const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
-    shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
-    window_surface_.setZero(N, 3);
-    contact_load_.setZero(N), hammer_load_.setZero(N);
-    q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
   std::vector<double>

@@ -206,6 +206,13 @@ namespace graindamp
   private:
     void
     build_basis(const PlateDescription &plate, const ModellingNeeds &needs);
+    void
+    keep_modes(const PlateDescription &plate, const ModellingNeeds &needs);
+    void
+    add_augmentation(const PlateDescription &plate, const std::vector<SurfacePoint> &points);
+    void
+    read_supports_and_point_mass(const PlateDescription          &plate,
+                                 const std::vector<SurfacePoint> &region);
     std::vector<SurfacePoint>
     static_correction_points(const ModellingNeeds &needs) const;
     double
