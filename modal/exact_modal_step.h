@@ -14,8 +14,9 @@
 // with A - I computed as such (exact_modal_step.cc): at small omega dt, A11 - 1 ~ -k dt^2/2
 // would otherwise be rounded next to 1 in every step, the same way, and drift.
 //
-// Two integrals over the step, for the plate's accounts, from the same exponentials (Van
-// Loan 1978, "Computing integrals involving the matrix exponential"):
+// Two integrals over the step, for the plate's accounts, from block exponentials (Van
+// Loan 1978, "Computing integrals involving the matrix exponential") over a sub-step short
+// enough for them (omega h, c h <= 1), doubled up to the step:
 //     int q dt   = iq . (q, v, p)                     the support's impulse (k int q dt),
 //     int v^2 dt = (q, v, p) W (q, v, p)^T            the damping's dissipation (c int v^2),
 // with int_0^1 exp(sigma X) d sigma the upper right block of exp([X I; 0 0]) and

@@ -194,14 +194,18 @@ TEST(ModalOscillators, OneDashpotOnOneModeConvergesAtOrderTwo)
 TEST(ExactModalStep, StepIntegralsMatchAFineQuadratureAndCloseTheEnergy)
 {
   const double omega = 2 * M_PI * 150;
+  // (zeta = 500 at omega dt = 1 is c dt = 1000, a pseudo-mode on stiff corner springs: the
+  // block exponential over the whole step overflowed there, so the integrals are taken over
+  // sub-steps of c h <= 1 and doubled.)
   for (const double omega_dt : {1e-6, 1e-3, 0.3, 1.0, 3.0})
-    for (const double zeta : {0.0, 0.05, 2.0})
+    for (const double zeta : {0.0, 0.05, 2.0, 500.0})
       {
         const double   dt = omega_dt / omega, k = omega * omega, c = 2 * zeta * omega;
         const double   q0 = 2e-4, v0 = -0.07, p = 40.0;
         ExactModalStep step(k, c, dt);
-        // Simpson on 1e4 sub-steps of the same exact map (their values are exact).
-        const int      parts = 10000;
+        // Simpson on 1e4 sub-steps of the same exact map (their values are exact), more
+        // where the damping's transient is short (at most c h = 1e-3).
+        const int      parts = 2 * static_cast<int>(std::ceil(std::max(5000.0, 500 * c * dt)));
         ExactModalStep fine(k, c, dt / parts);
         double         q = q0, v = v0, int_q = 0, int_v2 = 0;
         for (int j = 0; j <= parts; ++j)
@@ -220,9 +224,7 @@ TEST(ExactModalStep, StepIntegralsMatchAFineQuadratureAndCloseTheEnergy)
         step.advance(qe, ve, p);
         const double e0 = 0.5 * (v0 * v0 + k * q0 * q0), e1 = 0.5 * (ve * ve + k * qe * qe);
         const double identity = e1 - e0 - (p * (qe - q0) - c * iv);
-        // (At c dt = 12, the worst case here, Van Loan's exp(-X^T) block grows as e^{c dt}
-        // and leaves 1.7e-12.)
-        EXPECT_LT(std::abs(identity), 1e-11 * (e0 + std::abs(p * (qe - q0))))
+        EXPECT_LT(std::abs(identity), 1e-12 * (e0 + std::abs(p * (qe - q0))))
           << "omega dt " << omega_dt << ", zeta " << zeta;
         std::printf("omega dt %.0e, zeta %.2f: int q dt off by %.1e, int v^2 dt by %.1e, "
                     "energy identity %.1e\n",
