@@ -30,6 +30,12 @@ namespace graindamp
     // 6.9e-8 at 8e-5 on the paper's plate with 10 static points per wavelength, the static
     // vectors next to their own points the worst; the error goes as the radius squared).
     constexpr double shape_reuse_k_dx = 3e-5;
+    // The coupling's oscillation on the basis's point mass is held to omega Dt <= 0.5, half
+    // the `fem` plate's bound (time_step.h): measured on the paper's scene with a 2 mm plate
+    // (50 ms after settling), `modal` at omega Dt = 0.99 (2 DEM steps per plate step) had a
+    // coupling defect of -1.6 times the input, at 0.5 (1 DEM step) 2e-4. The paper's 10 mm
+    // plate is bound by the contacts' resolution either way.
+    constexpr double coupling_radians_per_step = 0.5;
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
@@ -495,9 +501,10 @@ namespace graindamp
   ModalPlate::time_step_needs(const double frequency_band_Hz) const
   {
     TimeStepNeeds needs; // stable at any step
-    needs.subcycles            = true;
-    needs.extrapolates_surface = true;
-    needs.point_mass_kg        = point_mass_kg_;
+    needs.subcycles                 = true;
+    needs.extrapolates_surface      = true;
+    needs.point_mass_kg             = point_mass_kg_;
+    needs.coupling_radians_per_step = coupling_radians_per_step;
     if (options_.time_step_s > 0)
       {
         needs.preferred_s           = options_.time_step_s;

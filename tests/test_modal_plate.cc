@@ -253,6 +253,36 @@ TEST(ModalPlate, SlowAgreesWithFemOnTheSameMeshAtTheDefaults)
               100 * worst_peak);
 }
 
+TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
+{
+  // On the paper's 10 mm plate the contacts' resolution sets the plate step (5 DEM steps);
+  // on a 2 mm plate the coupling's oscillation on the basis's point mass does, at
+  // omega Dt <= 0.5 (at 0.99, 2 DEM steps, the coupling defect was -1.6 times the input).
+  for (const char *thickness : {"0.01", "0.002"})
+    {
+      const Scene s =
+        Scene::load(paper_scene,
+                    {"Backend/Type=modal", std::string("Plate/Thickness=") + thickness});
+      CoupledSimulation    simulation(s);
+      const TimeStepChoice c    = simulation.time_step();
+      const double         m_pt = simulation.plate().time_step_needs(1000).point_mass_kg;
+      const double omega = M_PI / c.contact_time_s * std::sqrt(1 + simulation.dem()->mass() / m_pt);
+      if (std::string(thickness) == "0.01")
+        EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 20");
+      EXPECT_LE(omega * c.plate_step_s, 0.5 * (1 + 1e-9) + (c.substeps == 1 ? 1.0 : 0.0))
+        << "at one DEM step per plate step the DEM's own step binds";
+      if (std::string(thickness) == "0.002")
+        EXPECT_EQ(c.substeps, 1);
+      std::printf("modal, %s m plate: point mass %.3g kg, omega Dt %.2f, %d DEM steps per plate "
+                  "step (%s)\n",
+                  thickness,
+                  m_pt,
+                  omega * c.plate_step_s,
+                  c.substeps,
+                  c.plate_limited_by.c_str());
+    }
+}
+
 TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
 {
   const Scene  s     = Scene::load(paper_scene, {"Backend/Type=modal", "Backend/Modal/Cache=none"});

@@ -115,7 +115,8 @@ namespace graindamp
     c.contact_step_s = extrapolated ? c.contact_time_s / plate_steps_per_contact_time : infinity;
     c.coupling_step_s =
       extrapolated ?
-        coupling_radians_per_plate_step /
+        (needs.coupling_radians_per_step > 0 ? needs.coupling_radians_per_step :
+                                               coupling_radians_per_plate_step) /
           (M_PI / c.contact_time_s * std::sqrt(1 + dem->mass() / needs.point_mass_kg)) :
         infinity;
     const double limit = plate_limit(c, c.plate_limited_by);

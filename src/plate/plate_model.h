@@ -112,6 +112,9 @@ namespace graindamp
     // contact's stiffness it sets the fastest oscillation its step must resolve
     // (time_step.h, coupling_radians_per_plate_step). Infinite if the plate does not say.
     double point_mass_kg = none;
+    // The bound on omega Dt of that oscillation, if the plate needs a tighter one than
+    // coupling_radians_per_plate_step (0 = that default).
+    double coupling_radians_per_step = 0;
   };
 
   // A phase of a run: settling, then the run proper.
