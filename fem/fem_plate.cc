@@ -364,11 +364,7 @@ namespace graindamp
               for (int j = 0; j < 3; ++j)
                 field[part][j] += weight[part * n + a] * p[j];
           }
-        auto at_s = [s](const double *p) { return p[0] + s * (p[1] + s * p[2]); };
-        states[k] = {top + at_s(field[0]),
-                     field[0][1] + 2 * s * field[0][2],
-                     at_s(field[1]),
-                     at_s(field[2])};
+        states[k] = window_surface_state(field[0], field[1], field[2], s, top);
       }
   }
 

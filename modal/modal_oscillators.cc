@@ -30,33 +30,36 @@ namespace graindamp
   void
   ModalOscillators::advance(const Eigen::VectorXd &modal_load)
   {
-    const Eigen::VectorXd q_before = q_, v_before = v_;
+    // The step's start and the total load are kept in members: no N-sized allocation in a
+    // plate step.
+    q_start_ = q_, v_start_ = v_, load_ = modal_load;
     for (Eigen::Index r = 0; r < q_.size(); ++r)
       step_[r].advance(q_[r], v_[r], modal_load[r]);
+    const bool dashpots  = shapes_.rows() > 0 && dashpot_ != 0;
     dashpot_dissipation_ = 0;
-    Eigen::VectorXd load = modal_load;
-    if (shapes_.rows() > 0 && dashpot_ != 0)
+    if (dashpots)
       {
         // The dashpots' forces from the step taken without them, then their linear response.
-        const Eigen::VectorXd free_increment = shapes_ * (q_ - q_before);
-        force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * free_increment);
-        const Eigen::VectorXd p = shapes_.transpose() * force_;
+        increment_              = q_ - q_start_;
+        force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * (shapes_ * increment_));
+        dashpot_load_.noalias() = shapes_.transpose() * force_;
         for (Eigen::Index r = 0; r < q_.size(); ++r)
           {
             // The step is linear in the load: add the response to p_r from (q, v) = 0.
             double dq = 0, dv = 0;
-            step_[r].advance(dq, dv, p[r]);
+            step_[r].advance(dq, dv, dashpot_load_[r]);
             q_[r] += dq, v_[r] += dv;
           }
-        load += p;
-        dashpot_dissipation_ = -force_.dot(shapes_ * (q_ - q_before));
+        load_ += dashpot_load_;
       }
-    increment_         = q_ - q_before;
+    increment_ = q_ - q_start_;
+    if (dashpots)
+      dashpot_dissipation_ = -force_.dot(shapes_ * increment_);
     modal_dissipation_ = 0;
     support_impulse_   = momentum_weights_.size() > 0 ? force_.sum() * dt_ : 0;
     for (Eigen::Index r = 0; r < q_.size(); ++r)
       {
-        const double q = q_before[r], v = v_before[r], p = load[r];
+        const double q = q_start_[r], v = v_start_[r], p = load_[r];
         modal_dissipation_ += damping_[r] * step_[r].velocity_square_integral(q, v, p);
         if (momentum_weights_.size() > 0)
           support_impulse_ -=

@@ -111,6 +111,7 @@ namespace graindamp
     std::vector<ExactModalStep>  step_;
     Eigen::VectorXd              omega2_, damping_, displacement_coefficient_, q_, v_, force_;
     Eigen::VectorXd              momentum_weights_, increment_;
+    Eigen::VectorXd              q_start_, v_start_, load_, dashpot_load_; // step buffers
     Eigen::MatrixXd              shapes_;
     Eigen::LDLT<Eigen::MatrixXd> dashpot_system_;
     double                       dashpot_ = 0, dt_ = 0, dashpot_dissipation_ = 0;

@@ -289,7 +289,6 @@ namespace graindamp
     const AugmentationVectors aug =
       truncation_augmentation(o.mass, o.stiffness, modes.shapes, omega2_, loads, shift, ones);
     augmentation_s_     = stopwatch::seconds_since(start);
-    static_points_      = static_cast<int>(points.size());
     static_points_list_ = points;
     // The heave is in the span unless the modes spanned it (then it was dropped).
     const Eigen::VectorXd heave_left =
@@ -580,14 +579,12 @@ namespace graindamp
           }
         double        dx, dy;
         const double *p = entry_projection(entry_of(located, k, dx, dy));
-        // p[3 i + j]: B_i . P_j, i = value, x-slope, y-slope.
-        auto         at_s    = [s](const double *c) { return c[0] + s * (c[1] + s * c[2]); };
-        auto         rate    = [s](const double *c) { return c[1] + 2 * s * c[2]; };
-        const double slope_x = at_s(p + 3), slope_y = at_s(p + 6);
-        states[k] = {top + at_s(p) + dx * slope_x + dy * slope_y,
-                     rate(p) + dx * rate(p + 3) + dy * rate(p + 6),
-                     slope_x,
-                     slope_y};
+        // p[3 i + j]: B_i . P_j, i = value, x-slope, y-slope; the value at the point is
+        // the entry's, moved to first order by the offset.
+        double value[3];
+        for (int j = 0; j < 3; ++j)
+          value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
+        states[k] = window_surface_state(value, p + 3, p + 6, s, top);
       }
   }
 
@@ -639,10 +636,11 @@ namespace graindamp
             h[r] += m[3] * b[r] + m[4] * bx[r] + m[5] * by[r];
           }
       }
-    v_older_  = v_before_;
-    q_before_ = oscillators_.displacement();
-    v_before_ = oscillators_.velocity();
-    oscillators_.advance(contact_load_ + hammer_load_);
+    v_older_    = v_before_;
+    q_before_   = oscillators_.displacement();
+    v_before_   = oscillators_.velocity();
+    total_load_ = contact_load_ + hammer_load_;
+    oscillators_.advance(total_load_);
     const Eigen::VectorXd &increment = oscillators_.increment();
     contact_work_ += contact_load_.dot(increment);
     hammer_work_ += hammer_load_.dot(increment);
@@ -801,7 +799,7 @@ namespace graindamp
       json.field("modal_cutoff_Hz", options_.cutoff_factor * band_Hz_);
     json.field("modal_highest_kept_frequency_Hz", m.frequency_Hz(kept_modes_ - 1));
     json.field("modal_static_correction", options_.static_correction);
-    json.field("modal_static_points", static_points_);
+    json.field("modal_static_points", static_cast<long>(static_points_list_.size()));
     json.field("modal_static_vectors", static_vectors_);
     json.field("modal_heave_vector", heave_added_);
     json.field("modal_basis_size", basis_size());

@@ -246,7 +246,7 @@ namespace graindamp
     const DiscretePlate        *discrete_ = nullptr;
     double                      band_Hz_  = 0;
     ObtainedModes               obtained_;
-    int                         kept_modes_ = 0, static_vectors_ = 0, static_points_ = 0;
+    int                         kept_modes_ = 0, static_vectors_ = 0;
     bool                        heave_added_ = false;
     std::vector<SurfacePoint>   static_points_list_;
     double                      static_pitch_m_ = 0;
@@ -262,7 +262,7 @@ namespace graindamp
     Eigen::VectorXd q_before_, v_before_, v_older_;
     // The window's surface in modal coordinates, N x 3: P0, P1, P2 (see surface()).
     Eigen::MatrixXd window_surface_;
-    Eigen::VectorXd contact_load_, hammer_load_;
+    Eigen::VectorXd contact_load_, hammer_load_, total_load_;
     double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
 
     // The shape cache (mutable: locate() and the readers are const).

@@ -36,7 +36,8 @@ namespace graindamp
     // Only deforms() is asked of each: a 1 Hz band gives the coarsest discretisation a
     // backend that follows the band builds (every test program of the contract suite pays
     // for this at its start).
-    const ModellingNeeds coarsest{1.0};
+    ModellingNeeds coarsest;
+    coarsest.frequency_band_Hz = 1.0;
     for (const auto &[name, entry] : PlateRegistry::instance().entries())
       if (entry.create(backend.subsection(entry.subsection), PlateDescription(), coarsest)
             ->deforms())

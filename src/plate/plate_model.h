@@ -61,6 +61,20 @@ namespace graindamp
     double slope_x, slope_y; // dw/dx, dw/dy
   };
 
+  // The surface at lead s in a plate step whose displacement the backend extrapolates as
+  // a quadratic in s, w(s) = c0 + s c1 + s^2 c2 (`fem`, `modal`): the coefficients of the
+  // value and of the x- and y-slopes at the point; the velocity is dw/ds.
+  inline SurfaceState
+  window_surface_state(const double value[3],
+                       const double slope_x[3],
+                       const double slope_y[3],
+                       const double lead_s,
+                       const double top_m)
+  {
+    auto at_s = [lead_s](const double *c) { return c[0] + lead_s * (c[1] + lead_s * c[2]); };
+    return {top_m + at_s(value), value[1] + 2 * lead_s * value[2], at_s(slope_x), at_s(slope_y)};
+  }
+
   struct ResponseSample
   {
     double displacement_m, velocity_m_s, acceleration_m_s2;
