@@ -10,6 +10,7 @@
 #include "src/io/json_writer.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -39,12 +40,15 @@ namespace graindamp
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
-    // Dot products four terms at a time in vector registers (GCC's vector extension).
-    // Measured for six of them, 77 contacts of 70 basis vectors: 3.5 us per step, against
-    // 4.9 us with plain loops (whose single running sums must be added in order, one lane at
-    // a time), 8.3 us with four-lane arrays, and ten times as much with an Eigen product of
-    // small dynamic matrices.
-    using Lanes = double __attribute__((vector_size(32)));
+    // Dot products eight terms at a time in vector registers (GCC's vector extension; on a
+    // CPU without 512-bit registers, two 256-bit halves), over rows padded with zeros to a
+    // multiple of eight (ModalPlate::shape_stride_): no scalar tail. Measured earlier for
+    // six products, 77 contacts of 70 basis vectors: plain loops (whose single running sums
+    // must be added in order, one lane at a time) took 1.4 times as long as four-lane
+    // vectors, four-lane arrays 2.4 times, an Eigen product of small dynamic matrices ten
+    // times.
+    constexpr long lanes = 8;
+    using Lanes          = double __attribute__((vector_size(lanes * sizeof(double))));
 
     inline Lanes
     load_lanes(const double *p)
@@ -54,31 +58,28 @@ namespace graindamp
       return x;
     }
 
-    // b . P_j, bx . P_j, by . P_j for the window's three columns P_j (9 dot products).
+    // out[k] = rows[k] . vectors[k] for k < Count, in one pass over n terms (a multiple of
+    // `lanes`). Each product is summed in the same order whatever the others are, so it is
+    // the same to the bit alone or in company (a restarted run reads the same surface as
+    // the run it continues).
+    template <int Count>
     void
-    nine_dot_products(const double *b, const double *p, const long n, double out[9])
+    dot_products(const std::array<const double *, Count> &rows,
+                 const std::array<const double *, Count> &vectors,
+                 const long                               n,
+                 double                                  *out)
     {
-      const double *shape[3] = {b, b + n, b + 2 * n}, *column[3] = {p, p + n, p + 2 * n};
-      Lanes         sum[9] = {};
-      long          r      = 0;
-      for (; r + 4 <= n; r += 4)
+      Lanes sum[Count] = {};
+      for (long r = 0; r < n; r += lanes)
+        for (int k = 0; k < Count; ++k)
+          sum[k] += load_lanes(rows[k] + r) * load_lanes(vectors[k] + r);
+      for (int k = 0; k < Count; ++k)
         {
-          const Lanes c[3] = {load_lanes(column[0] + r),
-                              load_lanes(column[1] + r),
-                              load_lanes(column[2] + r)};
-          for (int i = 0; i < 3; ++i)
-            {
-              const Lanes x = load_lanes(shape[i] + r);
-              for (int j = 0; j < 3; ++j)
-                sum[3 * i + j] += x * c[j];
-            }
+          double total = 0;
+          for (long j = 0; j < lanes; ++j)
+            total += sum[k][j];
+          out[k] = total;
         }
-      for (int k = 0; k < 9; ++k)
-        out[k] = (sum[k][0] + sum[k][1]) + (sum[k][2] + sum[k][3]);
-      for (; r < n; ++r)
-        for (int i = 0; i < 3; ++i)
-          for (int j = 0; j < 3; ++j)
-            out[3 * i + j] += shape[i][r] * column[j][r];
     }
 
     // On the box or its faces: a nodal field's slopes jump across a cell's faces (C0
@@ -239,9 +240,11 @@ namespace graindamp
     // static vectors' error at it too).
     const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
     shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
+    shape_tolerance2_m2_  = shape_tolerance_m_ * shape_tolerance_m_;
     const long N          = basis_size();
-    window_surface_.setZero(N, 3);
     contact_load_.setZero(N), hammer_load_.setZero(N);
+    shape_stride_ = (N + lanes - 1) / lanes * lanes;
+    window_state_.assign(4 * shape_stride_, 0.0);
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
@@ -343,23 +346,23 @@ namespace graindamp
   ModalPlate::shapes_at(const SurfacePoint &point) const
   {
     std::vector<double> out(3 * rows_.cols(), 0.0);
-    evaluate(point, out.data());
+    evaluate(point, out.data(), rows_.cols());
     return out;
   }
 
   // B, dB/dx, dB/dy at a point: its nodes' rows of B, weighted by the source's shape
   // functions there.
   void
-  ModalPlate::evaluate(const SurfacePoint &point, double *out) const
+  ModalPlate::evaluate(const SurfacePoint &point, double *out, const long stride) const
   {
     const long N = rows_.cols();
-    std::fill(out, out + 3 * N, 0.0);
+    std::fill(out, out + 3 * stride, 0.0);
     source_->locate({point}, source_located_);
     ++shape_evaluations_;
     if (!source_located_.on_plate(0))
       return;
     discrete_->point_weights(source_located_, 0, weights_);
-    Eigen::Map<Eigen::VectorXd> value(out, N), dx(out + N, N), dy(out + 2 * N, N);
+    Eigen::Map<Eigen::VectorXd> value(out, N), dx(out + stride, N), dy(out + 2 * stride, N);
     for (std::size_t a = 0; a < weights_.nodes.size(); ++a)
       {
         const auto row = rows_.row(weights_.nodes[a]).transpose();
@@ -384,7 +387,7 @@ namespace graindamp
       {
         e = static_cast<int>(entries_.size());
         entries_.emplace_back();
-        entry_shapes_.resize(entry_shapes_.size() + 3 * rows_.cols());
+        entry_shapes_.resize(entry_shapes_.size() + 3 * shape_stride_);
       }
     ShapeEntry &entry       = entries_[e];
     entry.x                 = point.x_m;
@@ -392,7 +395,7 @@ namespace graindamp
     entry.cell              = discrete_->cell_around(point);
     entry.projection_window = entry.moment_window = -1;
     ++entry.generation;
-    evaluate(point, entry_shapes_.data() + e * 3 * rows_.cols());
+    evaluate(point, entry_shapes_.data() + e * 3 * shape_stride_, shape_stride_);
     return e;
   }
 
@@ -408,90 +411,135 @@ namespace graindamp
         }
   }
 
+  inline bool
+  ModalPlate::reusable(const int e, const SurfacePoint &p) const
+  {
+    if (e < 0 || e >= static_cast<int>(entries_.size()))
+      return false;
+    const ShapeEntry &entry = entries_[e];
+    const double      dx = p.x_m - entry.x, dy = p.y_m - entry.y;
+    return entry.last_used >= 0 && dx * dx + dy * dy < shape_tolerance2_m2_ &&
+           in_cell(entry.cell, p);
+  }
+
   void
   ModalPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
     // The entries this set used last time, by position: a contact list keeps its order
     // from step to step, so point k usually finds its entry at k (or next to it).
-    previous_entries_.clear();
-    if (located.indices_per_point() == 2 && located.values_per_point() == 2)
-      for (std::size_t k = 0; k < located.size(); ++k)
-        previous_entries_.push_back(located.on_plate(k) ? located.indices(k)[0] : -1);
+    const long previous = located.indices_per_point() == 2 && located.values_per_point() == 2 ?
+                            static_cast<long>(located.size()) :
+                            0;
+    previous_entries_.resize(previous);
+    for (long k = 0; k < previous; ++k)
+      previous_entries_[k] = located.on_plate(k) ? located.indices(k)[0] : -1;
     located.reset(2, 2);
-    const double tolerance2 = shape_tolerance_m_ * shape_tolerance_m_;
-    const long   previous   = static_cast<long>(previous_entries_.size());
     for (const SurfacePoint &p : points)
       {
-        const bool        inside = plate_.contains(p.x_m, p.y_m);
-        const std::size_t k      = located.append(p, inside);
+        const bool inside = plate_.contains(p.x_m, p.y_m);
+        const long k      = static_cast<long>(located.append(p, inside));
         if (!inside)
           continue;
-        int e = -1;
-        for (const long j : {0L, 1L, -1L, 2L, -2L})
+        int e = k < previous ? previous_entries_[k] : -1;
+        if (!reusable(e, p))
           {
-            const long at = static_cast<long>(k) + j;
-            if (at < 0 || at >= previous)
-              continue;
-            const int c = previous_entries_[at];
-            if (c >= 0 && c < static_cast<int>(entries_.size()) && entries_[c].last_used >= 0 &&
-                std::pow(p.x_m - entries_[c].x, 2) + std::pow(p.y_m - entries_[c].y, 2) <
-                  tolerance2 &&
-                in_cell(entries_[c].cell, p))
-              {
-                e = c;
-                break;
-              }
+            e = -1;
+            for (const long at : {k + 1, k - 1, k + 2, k - 2})
+              if (at >= 0 && at < previous && reusable(previous_entries_[at], p))
+                {
+                  e = previous_entries_[at];
+                  break;
+                }
+            if (e < 0)
+              e = new_entry(p);
           }
-        if (e < 0)
-          e = new_entry(p);
-        entries_[e].last_used = window_;
+        ShapeEntry &entry     = entries_[e];
+        entry.last_used       = window_;
         located.indices(k)[0] = e;
-        located.indices(k)[1] = entries_[e].generation;
-        located.values(k)[0]  = p.x_m - entries_[e].x;
-        located.values(k)[1]  = p.y_m - entries_[e].y;
+        located.indices(k)[1] = entry.generation;
+        located.values(k)[0]  = p.x_m - entry.x;
+        located.values(k)[1]  = p.y_m - entry.y;
       }
   }
 
-  int
+  inline int
   ModalPlate::entry_of(const LocatedPoints &located,
                        const std::size_t    k,
                        double              &dx,
                        double              &dy) const
   {
-    int e = located.indices(k)[0];
-    if (!(e < static_cast<int>(entries_.size()) && entries_[e].generation == located.indices(k)[1]))
+    const int *index = located.indices(k);
+    const int  e     = index[0];
+    if (e < static_cast<int>(entries_.size()) && entries_[e].generation == index[1])
       {
-        // Freed since it was located (a point located once and left unused for a while, as
-        // the hammer's during settling): it gets a new entry, found again through
-        // `forwarded_`.
-        const long long stale = (static_cast<long long>(e) << 32) | located.indices(k)[1];
-        auto            it    = forwarded_.find(stale);
-        if (it == forwarded_.end() || entries_[it->second.first].generation != it->second.second)
-          {
-            if (forwarded_.size() > 4096)
-              forwarded_.clear();
-            const int fresh = new_entry(located.point(k));
-            it = forwarded_.insert_or_assign(stale, std::pair{fresh, entries_[fresh].generation})
-                   .first;
-          }
-        e = it->second.first;
+        // As located (the offset is the entry's still).
+        entries_[e].last_used = window_;
+        dx = located.values(k)[0], dy = located.values(k)[1];
+        return e;
       }
+    return forwarded_entry(located, k, dx, dy);
+  }
+
+  int
+  ModalPlate::forwarded_entry(const LocatedPoints &located,
+                              const std::size_t    k,
+                              double              &dx,
+                              double              &dy) const
+  {
+    // Freed since it was located (a point located once and left unused for a while, as the
+    // hammer's during settling): it gets a new entry, found again through `forwarded_`.
+    const int      *index = located.indices(k);
+    const long long stale = (static_cast<long long>(index[0]) << 32) | index[1];
+    auto            it    = forwarded_.find(stale);
+    if (it == forwarded_.end() || entries_[it->second.first].generation != it->second.second)
+      {
+        if (forwarded_.size() > 4096)
+          forwarded_.clear();
+        const int fresh = new_entry(located.point(k));
+        it = forwarded_.insert_or_assign(stale, std::pair{fresh, entries_[fresh].generation}).first;
+      }
+    const int e           = it->second.first;
     entries_[e].last_used = window_;
     dx                    = located.point(k).x_m - entries_[e].x;
     dy                    = located.point(k).y_m - entries_[e].y;
     return e;
   }
 
-  const double *
+  // The window's surface at an entry, as a quadratic in the lead s (window_surface_state):
+  //   value  B . q_n + s B . v_n + s^2 B . (v_n - v_{n-1}) / (2 Dt),
+  //   slopes dB . q_n + s dB . (q_n - q_{n-1}) / Dt,
+  // the value extrapolated as the `fem` plate extrapolates its nodes, the slopes (which only
+  // tilt the contact's normal, by ~1e-4 here) to first order. Four products of length N per
+  // entry and window: B . q_n, B . v_n, dB/dx . q_n, dB/dy . q_n; the window before's are
+  // kept, and recomputed only for an entry that was not read then (or after a jump of the
+  // state: prepare, solve_static, load_state).
+  inline const double *
   ModalPlate::entry_projection(const int e) const
   {
-    double *projection = entries_[e].projection;
-    if (entries_[e].projection_window != window_)
-      {
-        nine_dot_products(entry_shapes(e), window_surface_.data(), basis_size(), projection);
-        entries_[e].projection_window = window_;
-      }
-    return projection;
+    const ShapeEntry &entry = entries_[e];
+    return entry.projection_window == window_ ? entry.projection : project_entry(e);
+  }
+
+  const double *
+  ModalPlate::project_entry(const int e) const
+  {
+    ShapeEntry   &entry = entries_[e];
+    const long    n     = shape_stride_;
+    const double *b = entry_shapes(e), *bx = b + n, *by = b + 2 * n;
+    const double *q = window_state_.data(), *v = q + n, *q_before = v + n, *v_before = q_before + n;
+    double        before[3]; // B . v_{n-1}, dB/dx . q_{n-1}, dB/dy . q_{n-1}
+    if (entry.projection_window == window_ - 1 && entry.projection_window >= continuous_since_)
+      std::copy(entry.state_dots + 1, entry.state_dots + 4, before);
+    else
+      dot_products<3>({b, bx, by}, {v_before, q_before, q_before}, n, before);
+    double *d = entry.state_dots; // B . q_n, B . v_n, dB/dx . q_n, dB/dy . q_n
+    dot_products<4>({b, b, bx, by}, {q, v, q, q}, n, d);
+    double *p = entry.projection;
+    p[0] = d[0], p[1] = d[1], p[2] = (0.5 / dt_) * (d[1] - before[0]);
+    p[3] = d[2], p[4] = (d[2] - before[1]) / dt_, p[5] = 0;
+    p[6] = d[3], p[7] = (d[3] - before[2]) / dt_, p[8] = 0;
+    entry.projection_window = window_;
+    return p;
   }
 
   // ------------------------------------------------------------------- time stepping
@@ -541,7 +589,7 @@ namespace graindamp
     build_oscillators(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
     q_before_.setZero(basis_size()), v_before_.setZero(basis_size()),
       v_older_.setZero(basis_size());
-    extrapolate_surface();
+    start_new_history();
     reset_energy_accounts();
   }
 
@@ -551,16 +599,28 @@ namespace graindamp
     build_oscillators(plan_.phases.at(phase).extra_mass_damping_1_s);
   }
 
-  // The window's surface w^(s) = B (P0 + s P1 + s^2 P2), P0 = q_n, P1 = v_n,
-  // P2 = (v_n - v_{n-1}) / (2 dt), as the `fem` plate extrapolates its nodes. Each entry's
-  // nine projections B . P_j are computed once per window, so a contact's reading at each
-  // DEM step inside it costs a few operations.
   void
-  ModalPlate::extrapolate_surface()
+  ModalPlate::start_new_history()
   {
-    window_surface_.col(0) = oscillators_.displacement();
-    window_surface_.col(1) = oscillators_.velocity();
-    window_surface_.col(2) = (0.5 / dt_) * (oscillators_.velocity() - v_before_);
+    // The entries' projections are of the state before: none is read again, nor used as
+    // the window before's.
+    ++window_;
+    continuous_since_ = window_;
+    refresh_window_state();
+  }
+
+  void
+  ModalPlate::refresh_window_state()
+  {
+    // q_n, v_n, q_{n-1}, v_{n-1}, each padded with zeros to shape_stride_.
+    const long N = basis_size();
+    double    *w = window_state_.data();
+    for (const Eigen::VectorXd *x :
+         {&oscillators_.displacement(), &oscillators_.velocity(), &q_before_, &v_before_})
+      {
+        std::copy(x->data(), x->data() + N, w);
+        w += shape_stride_;
+      }
   }
 
   void
@@ -623,18 +683,13 @@ namespace graindamp
           double      *own = m + (loads.source(k) == LoadSource::hammer ? 3 : 0);
           own[0] += f, own[1] += f * dx, own[2] += f * dy;
         }
-    const long N = basis_size();
     contact_load_.setZero(), hammer_load_.setZero();
     for (const int e : loaded_entries_)
       {
-        const double *b = entry_shapes(e), *bx = b + N, *by = b + 2 * N;
         const double *m = entries_[e].moments;
-        double       *c = contact_load_.data(), *h = hammer_load_.data();
-        for (long r = 0; r < N; ++r)
-          {
-            c[r] += m[0] * b[r] + m[1] * bx[r] + m[2] * by[r];
-            h[r] += m[3] * b[r] + m[4] * bx[r] + m[5] * by[r];
-          }
+        add_entry_load(e, m, contact_load_);
+        if (m[3] != 0 || m[4] != 0 || m[5] != 0) // the hammer's entry
+          add_entry_load(e, m + 3, hammer_load_);
       }
     v_older_    = v_before_;
     q_before_   = oscillators_.displacement();
@@ -649,27 +704,36 @@ namespace graindamp
     ++window_;
     if (window_ % entry_lifetime_steps == 0)
       evict_unused_entries();
-    extrapolate_surface();
+    refresh_window_state();
+  }
+
+  void
+  ModalPlate::add_entry_load(const int e, const double moments[3], Eigen::VectorXd &load) const
+  {
+    // F B + F dx dB/dx + F dy dB/dy at the entry's centre: the load at its points to first
+    // order in their offsets.
+    const long    N = basis_size();
+    const double *b = entry_shapes(e), *bx = b + shape_stride_, *by = b + 2 * shape_stride_;
+    double       *l = load.data();
+    for (long r = 0; r < N; ++r)
+      l[r] += moments[0] * b[r] + moments[1] * bx[r] + moments[2] * by[r];
   }
 
   void
   ModalPlate::response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const
   {
     samples.resize(located.size());
-    const long N = basis_size();
     for (std::size_t k = 0; k < located.size(); ++k)
       {
         samples[k] = {0, 0, 0};
         if (!located.on_plate(k))
           continue;
-        double                                  dx, dy;
-        const Eigen::Map<const Eigen::MatrixXd> shapes(entry_shapes(entry_of(located, k, dx, dy)),
-                                                       N,
-                                                       3);
-        const Eigen::VectorXd phi = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
-        samples[k]                = {phi.dot(q_before_),
-                                     phi.dot(v_before_),
-                                     phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
+        double                dx, dy;
+        const ShapeColumns    shapes = entry_columns(entry_of(located, k, dx, dy));
+        const Eigen::VectorXd phi    = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
+        samples[k]                   = {phi.dot(q_before_),
+                                        phi.dot(v_before_),
+                                        phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
       }
   }
 
@@ -684,9 +748,8 @@ namespace graindamp
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (loads.where().on_plate(k))
         {
-          double                                  dx, dy;
-          const Eigen::Map<const Eigen::MatrixXd> shapes(
-            entry_shapes(entry_of(loads.where(), k, dx, dy)), N, 3);
+          double             dx, dy;
+          const ShapeColumns shapes = entry_columns(entry_of(loads.where(), k, dx, dy));
           p += loads.force_N(k) * (shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2));
         }
     // B^T K B is diagonal: q_r = p_r / omega_r^2.
@@ -694,8 +757,7 @@ namespace graindamp
     oscillators_.velocity().setZero();
     q_before_ = oscillators_.displacement();
     v_before_.setZero(), v_older_.setZero();
-    ++window_; // the entries' projections are of the old state
-    extrapolate_surface();
+    start_new_history();
     reset_energy_accounts();
   }
 
@@ -784,8 +846,7 @@ namespace graindamp
                                &v_before_,
                                &v_older_})
       binary::read_vector(in, *v, basis_size());
-    ++window_;
-    extrapolate_surface();
+    start_new_history();
   }
 
   void

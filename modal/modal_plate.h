@@ -23,20 +23,21 @@
 //                                 - (c_d - xi k) sum_c B_r(x_c) B(x_c) . q'
 // exactly (K_b = K - the springs; B^T K B is diagonal). Each basis vector is a damped
 // oscillator stepped exactly under the step's load held constant (ExactModalStep); the
-// corner dashpots' rank-4 term is implicit (ModalOscillators). The plate steps with the
-// DEM (no subcycling: a step costs a few N per contact), so the surface a contact reads is
-// the exact state at t_n.
+// corner dashpots' rank-4 term is implicit (ModalOscillators). The plate subcycles as `fem`
+// does (TimeStepNeeds): a contact reads the surface extrapolated from t_n over the window.
 //
 // Shapes at the contacts. A point's 3N values (B, dB/dx, dB/dy at it) come from the
 // source's located cell: sum over the cell's nodes of its shape functions times B's rows
 // (48 N multiply-adds for a Q3 cell). They are cached per point, in an entry, and reused
 // while the point stays in the same cell within `shape_tolerance_m` of the entry's centre
 // x0, to first order: B(x) ~ B(x0) + grad B(x0) . (x - x0) (across a cell face the slopes
-// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate reuses
-// its entry for the whole run; one that rolls makes a new entry every few micrometres. The surface
-// reading is then 6 dot products of length N (value, slopes, velocity) and a load 3 N. The
-// tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2, below 1e-8 of the largest
-// shape value (measured in tests/test_modal_plate.cc).
+// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate
+// reuses its entry for the whole run; one that rolls makes a new entry every few
+// micrometres. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2,
+// below 1e-8 of the largest shape value (measured in tests/test_modal_plate.cc). Per window
+// an entry costs 4 dot products of length N (its surface, project_entry()) and, loaded,
+// 3N multiply-adds (its load, add_entry_load()); a contact's reading and load at each DEM
+// step are then a few operations.
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
 // dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
@@ -219,24 +220,47 @@ namespace graindamp
     static_pitch_target() const;
     void
     build_oscillators(double extra_mass_damping_1_s);
+    // True if entry e may serve point p (alive, near its centre, in its cell).
+    bool
+    reusable(int e, const SurfacePoint &p) const;
     // The entry of located point k and the point's offset from the entry's centre.
     int
     entry_of(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
+    // The same for a point whose entry was freed since it was located.
+    int
+    forwarded_entry(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
     // Its 3N values B, dB/dx, dB/dy.
     const double *
     entry_shapes(const int e) const
     {
-      return entry_shapes_.data() + e * 3 * rows_.cols();
+      return entry_shapes_.data() + e * 3 * shape_stride_;
     }
-    // Its nine projections on the window's surface, B_i . P_j (computed once per window).
+    // The same as an N x 3 matrix.
+    using ShapeColumns = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
+    ShapeColumns
+    entry_columns(const int e) const
+    {
+      return ShapeColumns(entry_shapes(e), basis_size(), 3, Eigen::OuterStride<>(shape_stride_));
+    }
+    // Its window's surface: the coefficients of value, x- and y-slope, as quadratics in the
+    // lead (computed once per window, by project_entry()).
     const double *
     entry_projection(int e) const;
+    const double *
+    project_entry(int e) const;
+    // Adds the loads of an entry's window moments (F, F dx, F dy) to `load`.
     void
-    extrapolate_surface();
+    add_entry_load(int e, const double moments[3], Eigen::VectorXd &load) const;
+    // After a jump of the state (prepare, solve_static, load_state).
+    void
+    start_new_history();
+    // Copies the window's start (q_n, v_n, q_{n-1}, v_{n-1}) into window_state_.
+    void
+    refresh_window_state();
     int
     new_entry(const SurfacePoint &point) const;
     void
-    evaluate(const SurfacePoint &point, double *out) const;
+    evaluate(const SurfacePoint &point, double *out, long stride) const;
     void
     evict_unused_entries();
 
@@ -260,13 +284,11 @@ namespace graindamp
     double                                                                 dt_ = 0;
     ModalOscillators                                                       oscillators_;
     Eigen::VectorXd q_before_, v_before_, v_older_;
-    // The window's surface in modal coordinates, N x 3: P0, P1, P2 (see surface()).
-    Eigen::MatrixXd window_surface_;
     Eigen::VectorXd contact_load_, hammer_load_, total_load_;
     double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
 
     // The shape cache (mutable: locate() and the readers are const).
-    double shape_tolerance_m_ = 0;
+    double shape_tolerance_m_ = 0, shape_tolerance2_m2_ = 0;
     // An entry: where its shapes were evaluated, in which cell, and its per-window data,
     // together (a contact's reading touches one or two cache lines of it).
     struct ShapeEntry
@@ -276,11 +298,14 @@ namespace graindamp
       int        generation        = 0;
       long       last_used         = 0; // the plate step it was last used in; -1 = free
       long       projection_window = -1, moment_window = -1;
-      double     projection[9] = {}; // B_i . P_j (see surface())
+      double     projection[9] = {}; // the window's surface (see project_entry())
+      double     state_dots[4] = {}; // B . q, B . v, dB/dx . q, dB/dy . q of that window
       double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
     };
     mutable std::vector<ShapeEntry> entries_;
-    mutable std::vector<double>     entry_shapes_; // 3N per entry: B, dB/dx, dB/dy
+    mutable std::vector<double>     entry_shapes_;     // per entry B, dB/dx, dB/dy, each padded
+    long                            shape_stride_ = 0; // N rounded up to the dot products' lanes
+    std::vector<double>             window_state_;     // q_n, v_n, q_{n-1}, v_{n-1}, padded
     mutable std::vector<int>        free_entries_;
     std::vector<int>                loaded_entries_; // of the current window
     mutable std::vector<int>        previous_entries_;
@@ -290,5 +315,6 @@ namespace graindamp
     mutable PointWeights                                       weights_;
     mutable long                                               shape_evaluations_ = 0;
     long                                                       window_            = 0;
+    long continuous_since_ = 0; // the first window whose predecessor's state is q_before_
   };
 } // namespace graindamp
