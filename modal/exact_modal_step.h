@@ -66,6 +66,32 @@ namespace graindamp
              2 * (w_[3] * q * v + w_[4] * q * p + w_[5] * v * p);
     }
 
+    // The coefficients in the order qq, qv, qp, vq, vv, vp (A - I and b, by rows), int q dt
+    // by (q, v, p), W's qq, vv, pp, qv, qp, vp: for a caller that steps many modes at once,
+    // by kind of coefficient (ModalOscillators).
+    static constexpr int coefficient_count = 15;
+    void
+    coefficients(double out[coefficient_count]) const
+    {
+      const double all[coefficient_count] = {qq_,
+                                             qv_,
+                                             qp_,
+                                             vq_,
+                                             vv_,
+                                             vp_,
+                                             iq_[0],
+                                             iq_[1],
+                                             iq_[2],
+                                             w_[0],
+                                             w_[1],
+                                             w_[2],
+                                             w_[3],
+                                             w_[4],
+                                             w_[5]};
+      for (int j = 0; j < coefficient_count; ++j)
+        out[j] = all[j];
+    }
+
   private:
     // A - I and b, by rows: dq = qq q + qv v + qp p, dv = vq q + vv v + vp p.
     double qq_ = 0, qv_ = 0, qp_ = 0, vq_ = 0, vv_ = 0, vp_ = 0;

@@ -14,12 +14,15 @@ namespace graindamp
     , dt_(time_step_s)
   {
     const Eigen::Index modes = omega2.size();
-    displacement_coefficient_.resize(modes);
+    coefficients_.resize(modes, ExactModalStep::coefficient_count);
     for (Eigen::Index r = 0; r < modes; ++r)
       {
-        step_.emplace_back(omega2[r], damping[r], dt_);
-        displacement_coefficient_[r] = step_.back().displacement_per_load();
+        double c[ExactModalStep::coefficient_count];
+        ExactModalStep(omega2[r], damping[r], dt_).coefficients(c);
+        for (int j = 0; j < ExactModalStep::coefficient_count; ++j)
+          coefficients_(r, j) = c[j];
       }
+    displacement_coefficient_ = coefficients_.col(qp);
     q_.setZero(modes), v_.setZero(modes), increment_.setZero(modes);
     force_.setZero(shapes_.rows());
     const Eigen::MatrixXd h =
@@ -31,41 +34,41 @@ namespace graindamp
   ModalOscillators::advance(const Eigen::VectorXd &modal_load)
   {
     // The step's start and the total load are kept in members: no N-sized allocation in a
-    // plate step.
+    // plate step. Each line below runs over all modes, a kind of coefficient at a time (the
+    // columns of coefficients_), in vector registers.
     q_start_ = q_, v_start_ = v_, load_ = modal_load;
-    for (Eigen::Index r = 0; r < q_.size(); ++r)
-      step_[r].advance(q_[r], v_[r], modal_load[r]);
+    const auto c = [this](const int kind) { return coefficients_.col(kind).array(); };
+    q_.array() += c(qq) * q_start_.array() + c(qv) * v_start_.array() + c(qp) * load_.array();
+    v_.array() += c(vq) * q_start_.array() + c(vv) * v_start_.array() + c(vp) * load_.array();
     const bool dashpots  = shapes_.rows() > 0 && dashpot_ != 0;
     dashpot_dissipation_ = 0;
     if (dashpots)
       {
-        // The dashpots' forces from the step taken without them, then their linear response.
+        // The dashpots' forces from the step taken without them, then their linear response
+        // (the step's response to a load from (q, v) = 0).
         increment_              = q_ - q_start_;
         force_                  = dashpot_system_.solve(-(dashpot_ / dt_) * (shapes_ * increment_));
         dashpot_load_.noalias() = shapes_.transpose() * force_;
-        for (Eigen::Index r = 0; r < q_.size(); ++r)
-          {
-            // The step is linear in the load: add the response to p_r from (q, v) = 0.
-            double dq = 0, dv = 0;
-            step_[r].advance(dq, dv, dashpot_load_[r]);
-            q_[r] += dq, v_[r] += dv;
-          }
+        q_.array() += c(qp) * dashpot_load_.array();
+        v_.array() += c(vp) * dashpot_load_.array();
         load_ += dashpot_load_;
       }
     increment_ = q_ - q_start_;
     if (dashpots)
       dashpot_dissipation_ = -force_.dot(shapes_ * increment_);
-    modal_dissipation_ = 0;
-    support_impulse_   = momentum_weights_.size() > 0 ? force_.sum() * dt_ : 0;
-    for (Eigen::Index r = 0; r < q_.size(); ++r)
-      {
-        const double q = q_start_[r], v = v_start_[r], p = load_[r];
-        modal_dissipation_ += damping_[r] * step_[r].velocity_square_integral(q, v, p);
-        if (momentum_weights_.size() > 0)
-          support_impulse_ -=
-            momentum_weights_[r] *
-            (damping_[r] * increment_[r] + omega2_[r] * step_[r].displacement_integral(q, v, p));
-      }
+    // c_r int v_r^2 dt and int q_r dt from the step's start and load.
+    const auto q = q_start_.array(), v = v_start_.array(), p = load_.array();
+    modal_dissipation_ =
+      (damping_.array() * (c(w_qq) * q * q + c(w_vv) * v * v + c(w_pp) * p * p +
+                           2 * (c(w_qv) * q * v + c(w_qp) * q * p + c(w_vp) * v * p)))
+        .sum();
+    support_impulse_ = 0;
+    if (momentum_weights_.size() > 0)
+      support_impulse_ =
+        force_.sum() * dt_ -
+        (momentum_weights_.array() * (damping_.array() * increment_.array() +
+                                      omega2_.array() * (c(iq_q) * q + c(iq_v) * v + c(iq_p) * p)))
+          .sum();
   }
 
   double

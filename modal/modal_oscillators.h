@@ -108,7 +108,26 @@ namespace graindamp
     }
 
   private:
-    std::vector<ExactModalStep>  step_;
+    // Each mode's ExactModalStep coefficients, a row per mode, a column per kind.
+    enum Coefficient
+    {
+      qq,
+      qv,
+      qp,
+      vq,
+      vv,
+      vp,
+      iq_q,
+      iq_v,
+      iq_p,
+      w_qq,
+      w_vv,
+      w_pp,
+      w_qv,
+      w_qp,
+      w_vp
+    };
+    Eigen::Matrix<double, Eigen::Dynamic, ExactModalStep::coefficient_count> coefficients_;
     Eigen::VectorXd              omega2_, damping_, displacement_coefficient_, q_, v_, force_;
     Eigen::VectorXd              momentum_weights_, increment_;
     Eigen::VectorXd              q_start_, v_start_, load_, dashpot_load_; // step buffers

@@ -505,7 +505,7 @@ namespace graindamp
     return e;
   }
 
-  // The window's surface at an entry, as a quadratic in the lead s (window_surface_state):
+  // The window's surface at an entry, as quadratics in the lead s (its SurfacePatch):
   //   value  B . q_n + s B . v_n + s^2 B . (v_n - v_{n-1}) / (2 Dt),
   //   slopes dB . q_n + s dB . (q_n - q_{n-1}) / Dt,
   // the value extrapolated as the `fem` plate extrapolates its nodes, the slopes (which only
@@ -612,6 +612,7 @@ namespace graindamp
   void
   ModalPlate::refresh_window_state()
   {
+    height_bound_m_ = oscillators_.displacement().cwiseAbs().dot(amplitude_bound_);
     // q_n, v_n, q_{n-1}, v_{n-1}, each padded with zeros to shape_stride_.
     const long N = basis_size();
     double    *w = window_state_.data();
@@ -624,10 +625,52 @@ namespace graindamp
   }
 
   void
+  ModalPlate::surface_patches(const LocatedPoints &located,
+                              double /*lead_s: a patch covers the whole window*/,
+                              std::vector<SurfacePatch> &patches) const
+  {
+    patches.resize(located.size());
+    const double top = 0.5 * plate_.thickness_m;
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        SurfacePatch &patch = patches[k];
+        patch.lead_s        = 0; // the coefficients are in the lead from the window's start
+        patch.x_m           = located.point(k).x_m;
+        patch.y_m           = located.point(k).y_m;
+        if (!located.on_plate(k))
+          {
+            patch             = SurfacePatch();
+            patch.x_m         = located.point(k).x_m;
+            patch.y_m         = located.point(k).y_m;
+            patch.height_m[0] = -std::numeric_limits<double>::infinity();
+            continue;
+          }
+        double            dx, dy;
+        const int         e     = entry_of(located, k, dx, dy);
+        const ShapeEntry &entry = entries_[e];
+        const double     *p     = entry_projection(e);
+        // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the
+        // entry's centre; the value at the point is moved to first order by its offset.
+        for (int j = 0; j < 3; ++j)
+          {
+            patch.height_m[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
+            patch.slope_x[j]  = p[3 + j];
+            patch.slope_y[j]  = p[6 + j];
+          }
+        patch.height_m[0] += top;
+        patch.centre_x_m = entry.x, patch.centre_y_m = entry.y;
+        patch.reach2_m2 = shape_tolerance2_m2_;
+        patch.cell      = entry.cell;
+      }
+  }
+
+  void
   ModalPlate::surface(const LocatedPoints       &located,
                       const double               s,
                       std::vector<SurfaceState> &states) const
   {
+    // As a patch reads it at its own point (surface_patches(); the contract suite holds
+    // the two to round-off).
     states.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
     for (std::size_t k = 0; k < located.size(); ++k)
@@ -639,9 +682,7 @@ namespace graindamp
           }
         double        dx, dy;
         const double *p = entry_projection(entry_of(located, k, dx, dy));
-        // p[3 i + j]: B_i . P_j, i = value, x-slope, y-slope; the value at the point is
-        // the entry's, moved to first order by the offset.
-        double value[3];
+        double        value[3];
         for (int j = 0; j < 3; ++j)
           value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
         states[k] = window_surface_state(value, p + 3, p + 6, s, top);
@@ -655,9 +696,8 @@ namespace graindamp
     if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
         box.y0_m > plate_.length_y_m)
       return {inf, -inf};
-    const double reach = oscillators_.displacement().cwiseAbs().dot(amplitude_bound_);
-    const double top   = 0.5 * plate_.thickness_m;
-    return {top - reach, top + reach};
+    const double top = 0.5 * plate_.thickness_m;
+    return {top - height_bound_m_, top + height_bound_m_};
   }
 
   void
@@ -681,13 +721,14 @@ namespace graindamp
             }
           const double f   = loads.force_N(k);
           double      *own = m + (loads.source(k) == LoadSource::hammer ? 3 : 0);
-          own[0] += f, own[1] += f * dx, own[2] += f * dy;
+          own[0] += f, own[1] += f * dx + loads.moment_x_N_m(k),
+            own[2] += f * dy + loads.moment_y_N_m(k);
         }
-    contact_load_.setZero(), hammer_load_.setZero();
+    gather_contact_load();
+    hammer_load_.setZero();
     for (const int e : loaded_entries_)
       {
         const double *m = entries_[e].moments;
-        add_entry_load(e, m, contact_load_);
         if (m[3] != 0 || m[4] != 0 || m[5] != 0) // the hammer's entry
           add_entry_load(e, m + 3, hammer_load_);
       }
@@ -705,6 +746,32 @@ namespace graindamp
     if (window_ % entry_lifetime_steps == 0)
       evict_unused_entries();
     refresh_window_state();
+  }
+
+  void
+  ModalPlate::gather_contact_load()
+  {
+    // sum over the loaded entries of F B + F dx dB/dx + F dy dB/dy, eight rows at a time
+    // in registers (three sums, one per shape, so that consecutive entries' multiply-adds
+    // do not wait on each other); the result is stored once per block of rows.
+    const long    n      = shape_stride_;
+    const double *shapes = entry_shapes_.data();
+    double        block[lanes];
+    for (long r = 0; r < n; r += lanes)
+      {
+        Lanes sum[3] = {};
+        for (const int e : loaded_entries_)
+          {
+            const double *b = shapes + e * 3 * n + r, *m = entries_[e].moments;
+            sum[0] += m[0] * load_lanes(b);
+            sum[1] += m[1] * load_lanes(b + n);
+            sum[2] += m[2] * load_lanes(b + 2 * n);
+          }
+        const Lanes total = sum[0] + sum[1] + sum[2];
+        __builtin_memcpy(block, &total, sizeof block);
+        for (long j = 0; j < lanes && r + j < basis_size(); ++j)
+          contact_load_[r + j] = block[j];
+      }
   }
 
   void

@@ -111,6 +111,16 @@ namespace graindamp
     surface(const LocatedPoints       &located,
             double                     lead_s,
             std::vector<SurfaceState> &states) const override;
+    // Each patch covers the window: the entry's reach and cell (shape_tolerance_m).
+    void
+    surface_patches(const LocatedPoints       &located,
+                    double                     lead_s,
+                    std::vector<SurfacePatch> &patches) const override;
+    bool
+    patches_have_reach() const override
+    {
+      return true;
+    }
     std::pair<double, double>
     surface_height_range(const SurfaceBox &box) const override;
     void
@@ -248,6 +258,9 @@ namespace graindamp
     entry_projection(int e) const;
     const double *
     project_entry(int e) const;
+    // contact_load_ from the loaded entries' contact moments.
+    void
+    gather_contact_load();
     // Adds the loads of an entry's window moments (F, F dx, F dy) to `load`.
     void
     add_entry_load(int e, const double moments[3], Eigen::VectorXd &load) const;
@@ -306,9 +319,10 @@ namespace graindamp
     mutable std::vector<double>     entry_shapes_;     // per entry B, dB/dx, dB/dy, each padded
     long                            shape_stride_ = 0; // N rounded up to the dot products' lanes
     std::vector<double>             window_state_;     // q_n, v_n, q_{n-1}, v_{n-1}, padded
-    mutable std::vector<int>        free_entries_;
-    std::vector<int>                loaded_entries_; // of the current window
-    mutable std::vector<int>        previous_entries_;
+    double                   height_bound_m_ = 0;      // |w| <= this at t_n (surface_height_range)
+    mutable std::vector<int> free_entries_;
+    std::vector<int>         loaded_entries_; // of the current window
+    mutable std::vector<int> previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
     mutable LocatedPoints                                      source_located_;

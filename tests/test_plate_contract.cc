@@ -12,6 +12,8 @@
 //                   backend's stated tolerance;
 //   DecayRate       a free-plate mode decays at 2 sigma = mu + xi omega^2;
 //   StateRoundTrip  save, step, and load, step again: bit-identical;
+//   SurfacePatches  a patch reads what surface() reads, at its point and inside its reach;
+//   LoadMoments     a load's moments about its point act as the load moved by the offset;
 //   UnknownParameter an unknown parameter in its subsection: exit status 2;
 //   BlowUp          a state made non-finite (test hook) is detected: exit status 3, with the
 //                   results until then kept.
@@ -376,6 +378,181 @@ TEST_P(PlateContract, StateRoundTripIsBitIdentical)
     }
   EXPECT_EQ(a->energies().dissipated_J, b->energies().dissipated_J);
   EXPECT_EQ(a->energies().contact_work_J, b->energies().contact_work_J);
+}
+
+namespace
+{
+  // |a - b| / scale, scale the largest |value| of the kind over the points.
+  struct Worst
+  {
+    double height = 0, velocity = 0, slope = 0;
+  };
+
+  Worst
+  compare_states(const std::vector<SurfaceState> &a,
+                 const std::vector<SurfaceState> &b,
+                 const double                     top_m)
+  {
+    double h = 0, v = 0, g = 0;
+    for (const SurfaceState &s : b)
+      if (std::isfinite(s.height_m))
+        h = std::max(h, std::abs(s.height_m - top_m)), v = std::max(v, std::abs(s.velocity_m_s)),
+        g = std::max({g, std::abs(s.slope_x), std::abs(s.slope_y)});
+    Worst worst;
+    for (std::size_t k = 0; k < a.size(); ++k)
+      {
+        if (!std::isfinite(b[k].height_m))
+          {
+            EXPECT_EQ(a[k].height_m, b[k].height_m) << "off the plate at point " << k;
+            continue;
+          }
+        worst.height = std::max(worst.height, std::abs(a[k].height_m - b[k].height_m) / h);
+        worst.velocity =
+          std::max(worst.velocity, std::abs(a[k].velocity_m_s - b[k].velocity_m_s) / v);
+        worst.slope = std::max({worst.slope,
+                                std::abs(a[k].slope_x - b[k].slope_x) / g,
+                                std::abs(a[k].slope_y - b[k].slope_y) / g});
+      }
+    return worst;
+  }
+} // namespace
+
+// A patch (SurfacePatch) reads what surface() reads at its own point and lead, and, where it
+// has reach, what a fresh locate reads at a point inside its reach, at leads through the
+// plate step, to first order in the offset: 1e-7 of the height; 1e-6 of the velocity (a
+// patch may take the slopes' rate in its offset term from the last step's difference:
+// `modal` does, 3e-7); 1e-4 of the slopes, which a patch does not move with the offset.
+TEST_P(PlateContract, SurfacePatchesReadTheSurface)
+{
+  double           dt;
+  const Scene      s     = scene({});
+  auto             p     = prepared_plate(s, 400, dt);
+  const PlateLoads pulse = p->loads_at({{0.11, 0.31}, {0.4, 0.2}}, {3.0, -1.5});
+  for (int n = 0; n < 300; ++n)
+    p->advance(n % 3 || n > 150 ? PlateLoads() : pulse);
+  const std::vector<SurfacePoint> points = {{0.13, 0.21}, {0.25, 0.25}, {0.37, 0.41}, {-0.1, 0.2}};
+  LocatedPoints                   located;
+  p->locate(points, located);
+  std::vector<SurfacePatch> patches;
+  std::vector<SurfaceState> direct, read(points.size());
+  const double              top = 0.5 * s.plate.thickness_m;
+  p->surface_patches(located, 0, patches);
+  p->surface(located, 0, direct);
+  for (std::size_t k = 0; k < points.size(); ++k)
+    read[k] = patches[k].at(points[k].x_m, points[k].y_m, 0);
+  const Worst own = compare_states(read, direct, top);
+  EXPECT_LT(own.height, 1e-12);
+  EXPECT_LT(own.velocity, 1e-12);
+  EXPECT_LT(own.slope, 1e-12);
+  EXPECT_EQ(p->patches_have_reach(), patches[0].reach2_m2 > 0);
+  if (patches[0].reach2_m2 == 0)
+    {
+      // A patch without reach serves where and when it was read only.
+      for (const SurfacePatch &patch : patches)
+        EXPECT_EQ(patch.reach2_m2, 0);
+      std::printf("%s: patches without reach; at their points %.1e of the height\n",
+                  GetParam().c_str(),
+                  own.height);
+      return;
+    }
+  // Inside the reach: a point moved by 0.6 of it, read at leads through the step.
+  std::vector<SurfacePoint> moved;
+  for (std::size_t k = 0; k + 1 < points.size(); ++k)
+    {
+      // (Each coordinate moved towards the inside of the patch's cell.)
+      const double       d    = 0.6 * std::sqrt(patches[k].reach2_m2 / 2);
+      const SurfaceBox  &cell = patches[k].cell;
+      const SurfacePoint x{points[k].x_m + (points[k].x_m + d <= cell.x1_m ? d : -d),
+                           points[k].y_m + (points[k].y_m + d <= cell.y1_m ? d : -d)};
+      ASSERT_TRUE(patches[k].serves(x.x_m, x.y_m)) << "point " << k;
+      moved.push_back(x);
+    }
+  Worst worst;
+  for (const double lead : {0.0, 0.4 * p->time_step(), 0.9 * p->time_step()})
+    {
+      LocatedPoints fresh;
+      p->locate(moved, fresh);
+      p->surface(fresh, lead, direct);
+      read.resize(moved.size());
+      for (std::size_t k = 0; k < moved.size(); ++k)
+        read[k] = patches[k].at(moved[k].x_m, moved[k].y_m, lead);
+      const Worst w  = compare_states(read, direct, top);
+      worst.height   = std::max(worst.height, w.height);
+      worst.velocity = std::max(worst.velocity, w.velocity);
+      worst.slope    = std::max(worst.slope, w.slope);
+    }
+  EXPECT_LT(worst.height, 1e-7);
+  EXPECT_LT(worst.velocity, 1e-6);
+  EXPECT_LT(worst.slope, 1e-4);
+  std::printf("%s: patches at their points %.1e; inside their reach (%.2e m) height %.1e, "
+              "velocity %.1e, slopes %.1e\n",
+              GetParam().c_str(),
+              own.height,
+              std::sqrt(patches[0].reach2_m2),
+              worst.height,
+              worst.velocity,
+              worst.slope);
+}
+
+// A load with its moments about its point (PlateLoads), as the DEM applies a contact's load
+// through a patch, acts as the load at the offset point, to first order; without the
+// moments it would not. Backends whose patches have no reach never receive moments.
+TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
+{
+  double       dt;
+  const Scene  s = scene({});
+  SurfacePoint at{0.19, 0.27};
+  auto         probe = prepared_plate(s, 10, dt);
+  {
+    LocatedPoints             located;
+    std::vector<SurfacePatch> patches;
+    probe->locate({at}, located);
+    probe->surface_patches(located, 0, patches);
+    // The DEM gives moments only to a plate that says its patches have reach (and they
+    // have): a plate without reach has nothing to check here beyond that.
+    EXPECT_EQ(probe->patches_have_reach(), patches[0].reach2_m2 > 0);
+    if (!probe->patches_have_reach())
+      {
+        std::printf("%s: patches without reach: its loads carry no moments\n", GetParam().c_str());
+        return;
+      }
+  }
+  // Three plates: F at x with the moments of the offset d, F at x + d, F at x alone.
+  const double       d = 0.5e-6, force = 2.0;
+  const SurfacePoint offset{at.x_m + d, at.y_m + d};
+  auto               history = [&](const int kind) {
+    auto          p = prepared_plate(s, 200, dt);
+    LocatedPoints located;
+    p->locate({kind == 1 ? offset : at}, located);
+    PlateLoads pulse;
+    pulse.add(
+      located, 0, force, LoadSource::contact, kind == 0 ? force * d : 0, kind == 0 ? force * d : 0);
+    std::vector<ResponseSample> sample;
+    std::vector<double>         w;
+    for (int n = 0; n < 200; ++n)
+      {
+        p->advance(n < 5 ? pulse : PlateLoads());
+        p->response_at({{0.41, 0.12}, {0.2, 0.28}}, sample);
+        w.push_back(sample[0].displacement_m), w.push_back(sample[1].displacement_m);
+      }
+    return w;
+  };
+  const std::vector<double> with_moments = history(0), moved = history(1), without = history(2);
+  double                    peak = 0, error = 0, effect = 0;
+  for (std::size_t n = 0; n < moved.size(); ++n)
+    {
+      peak   = std::max(peak, std::abs(moved[n]));
+      error  = std::max(error, std::abs(with_moments[n] - moved[n]));
+      effect = std::max(effect, std::abs(without[n] - moved[n]));
+    }
+  EXPECT_LT(error, 0.01 * effect);
+  EXPECT_LT(error / peak, 1e-9);
+  std::printf("%s: a load with the moments of a %.1e m offset against the moved load: %.1e of "
+              "the peak; without them %.1e\n",
+              GetParam().c_str(),
+              d,
+              error / peak,
+              effect / peak);
 }
 
 TEST_P(PlateContract, UnknownParameterIsRefused)

@@ -349,21 +349,17 @@ namespace graindamp
         box.y0_m = std::min(box.y0_m, p_.y[i]), box.y1_m = std::max(box.y1_m, p_.y[i]);
       }
     const auto [lowest, highest] = plate.surface_height_range(box);
-    floor_points_.clear(), floor_particle_.clear();
+    floor_particle_.clear();
     for (std::size_t i = 0; i < n; ++i)
       {
         // (A margin of one radius: the contact is with the tilted surface.)
         const bool near_floor = p_.z[i] - 2 * r < highest;
         const bool near_lid   = container_.present && p_.z[i] + r > lowest + container_.height_m;
         if (near_floor || near_lid)
-          {
-            floor_points_.push_back({p_.x[i], p_.y[i]});
-            floor_particle_.push_back(static_cast<int>(i));
-          }
+          floor_particle_.push_back(static_cast<int>(i));
       }
     const auto sampling = stopwatch::now();
-    plate.locate(floor_points_, floor_located_);
-    plate.surface(floor_located_, lead_s, floor_states_);
+    read_floor_surface(plate, lead_s);
     timings_.coupling_s += seconds_since(sampling);
     for (std::size_t k = 0; k < floor_particle_.size(); ++k)
       {
@@ -374,6 +370,7 @@ namespace graindamp
         // Distance of the centre from the tangent plane, normal (-w_x, -w_y, 1)/|.|.
         const double norm    = 1.0 / std::sqrt(1.0 + s.slope_x * s.slope_x + s.slope_y * s.slope_y);
         const double overlap = r - (p_.z[i] - s.height_m) * norm;
+        const int    patch   = floor_patch_of_[i];
         if (overlap > 0)
           push_boundary_contact(i,
                                 floor,
@@ -383,10 +380,87 @@ namespace graindamp
                                 overlap,
                                 s.velocity_m_s,
                                 floor_set,
-                                k);
+                                patch);
         const double lid_overlap = r - (s.height_m + container_.height_m - p_.z[i]);
         if (container_.present && lid_overlap > 0)
-          push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_set, k);
+          push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_set, patch);
+      }
+  }
+
+  void
+  DemModel::read_floor_surface(const PlateModel &plate, const double lead_s)
+  {
+    floor_states_.resize(floor_particle_.size());
+    if (!plate.patches_have_reach())
+      {
+        // Read where and when needed: point k under particle k, a load of its own.
+        floor_points_.clear();
+        for (const int i : floor_particle_)
+          floor_points_.push_back({p_.x[i], p_.y[i]});
+        plate.locate(floor_points_, floor_located_);
+        plate.surface(floor_located_, lead_s, floor_states_);
+        floor_patch_of_.resize(p_.size());
+        for (std::size_t k = 0; k < floor_particle_.size(); ++k)
+          floor_patch_of_[floor_particle_[k]] = static_cast<int>(k);
+        floor_patch_load_.assign(floor_particle_.size(), -1);
+        return;
+      }
+    // A new plate step (lead 0) makes every patch stale; so does a renumbering of the
+    // particles (one was lost).
+    if (lead_s == 0 || floor_patch_of_.size() != p_.size())
+      {
+        floor_patch_of_.assign(p_.size(), -1);
+        floor_points_.clear();
+        for (const int i : floor_particle_)
+          floor_points_.push_back({p_.x[i], p_.y[i]});
+        // Located in place: a plate may find last step's points in the set as hints.
+        plate.locate(floor_points_, floor_located_);
+        plate.surface_patches(floor_located_, lead_s, floor_patches_);
+        floor_patch_load_.assign(floor_patches_.size(), -1);
+        for (std::size_t k = 0; k < floor_particle_.size(); ++k)
+          {
+            const int i        = floor_particle_[k];
+            floor_patch_of_[i] = static_cast<int>(k);
+            floor_states_[k]   = floor_patches_[k].at(p_.x[i], p_.y[i], lead_s);
+          }
+        return;
+      }
+    // Inside the step: read the patches that still serve; the particles whose patch does
+    // not serve where they are now get a new one.
+    floor_points_.clear(), missing_.clear();
+    for (std::size_t k = 0; k < floor_particle_.size(); ++k)
+      {
+        const int i = floor_particle_[k], patch = floor_patch_of_[i];
+        if (patch >= 0 && floor_patches_[patch].serves(p_.x[i], p_.y[i]))
+          floor_states_[k] = floor_patches_[patch].at(p_.x[i], p_.y[i], lead_s);
+        else
+          floor_points_.push_back({p_.x[i], p_.y[i]}), missing_.push_back(static_cast<int>(k));
+      }
+    if (missing_.empty())
+      return;
+    plate.locate(floor_points_, missing_located_);
+    plate.surface_patches(missing_located_, lead_s, missing_patches_);
+    for (std::size_t m = 0; m < missing_.size(); ++m)
+      {
+        // A particle keeps its slot (so that the next plate step's locate finds its latest
+        // point where it looks for it, in the same place); one new near the floor gets one.
+        // Its load so far stays in the plate's loads at the old point.
+        const int k = missing_[m], i = floor_particle_[k];
+        int      &patch = floor_patch_of_[i];
+        if (patch < 0)
+          {
+            patch = static_cast<int>(floor_patches_.size());
+            floor_located_.append_copy(missing_located_, m);
+            floor_patches_.push_back(missing_patches_[m]);
+            floor_patch_load_.push_back(-1);
+          }
+        else
+          {
+            floor_located_.assign_copy(patch, missing_located_, m);
+            floor_patches_[patch]    = missing_patches_[m];
+            floor_patch_load_[patch] = -1;
+          }
+        floor_states_[k] = floor_patches_[patch].at(p_.x[i], p_.y[i], lead_s);
       }
   }
 
@@ -416,6 +490,8 @@ namespace graindamp
           walls_.push_back({i, wall_y_max, 0, -1, to_y_max}),
             foot_points_.push_back({x, c.y_max_m});
       }
+    if (walls_.empty())
+      return;
     const auto sampling = stopwatch::now();
     plate.locate(foot_points_, foot_located_);
     plate.surface(foot_located_, lead_s, foot_states_);
@@ -467,10 +543,24 @@ namespace graindamp
         p_.tz[i] += -lever * (b.nx[k] * fy - b.ny[k] * fx);
         boundary_history_[i * boundary_count + boundary_kind_[k]] =
           ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
-        // The plate carries the vertical reaction where the contact stands on it.
-        const LocatedPoints &set =
-          boundary_load_set_[k] == floor_set ? floor_located_ : foot_located_;
-        loads.add(set, boundary_load_point_[k], -fz * load_weight, LoadSource::contact);
+        // The plate carries the vertical reaction where the contact stands on it: a floor
+        // or lid contact through its particle's patch (one load per patch and plate step,
+        // with its moment about the patch's point), a wall contact at the wall's foot.
+        const double force = -fz * load_weight;
+        if (boundary_load_set_[k] == floor_set)
+          {
+            const std::size_t   patch = boundary_load_point_[k];
+            const SurfacePoint &at    = floor_located_.point(patch);
+            const double        mx = force * (p_.x[i] - at.x_m), my = force * (p_.y[i] - at.y_m);
+            long               &load = floor_patch_load_[patch];
+            if (load < 0)
+              load = static_cast<long>(
+                loads.add(floor_located_, patch, force, LoadSource::contact, mx, my));
+            else
+              loads.accumulate(static_cast<std::size_t>(load), force, mx, my);
+          }
+        else
+          loads.add(foot_located_, boundary_load_point_[k], force, LoadSource::contact);
         surface_power += -fz * boundary_surface_velocity_m_s_[k];
         floor_contacts += boundary_kind_[k] == floor;
       }

@@ -11,11 +11,13 @@
 // alone a strongly damped impact would lose an O(dt / t_c) part of its restitution.
 //
 // A step is compute_forces(plate, lead, weight, loads), then advance(). compute_forces
-// locates the points it touches on the plate once (under the particles near the floor or
-// the lid, and at the foot of the walls), reads the surface there at t + lead (the coupler
-// subcycles the DEM inside a plate step: lead is the time since the plate's level), and
-// appends the vertical reactions (floor contacts at the particle's position, wall contacts
-// at the foot of the wall), times `weight`, to the plate's loads.
+// reads the surface at t + lead (the coupler subcycles the DEM inside a plate step: lead is
+// the time since the plate's level; lead 0 starts a plate step) under the particles near
+// the floor or the lid, and at the foot of the walls, and appends the vertical reactions
+// (floor contacts at the particle's position, wall contacts at the foot of the wall), times
+// `weight`, to the plate's loads. Under the particles it reads the plate's surface patches:
+// located and read once per plate step, and again only for a particle that moved out of
+// its patch (at every DEM step on a plate whose patches have no reach).
 //
 // Energy accounts, all at the integer time level n: kinetic energy from the centred
 // velocity v^n = (v^{n-1/2} + v^{n+1/2})/2, gravity m g z^n, the elastic energy of the
@@ -219,6 +221,10 @@ namespace graindamp
                       PlateLoads       &loads);
     void
     floor_and_lid_contacts(const PlateModel &plate, double lead_s);
+    // The surface under each particle near the floor (floor_states_), from a patch that
+    // serves where it is now.
+    void
+    read_floor_surface(const PlateModel &plate, double lead_s);
     void
     wall_contacts(const PlateModel &plate, double lead_s);
     void
@@ -276,12 +282,19 @@ namespace graindamp
     std::vector<double>      boundary_lever_m_, boundary_surface_velocity_m_s_;
     std::vector<LocatedSet>  boundary_load_set_;
     std::vector<std::size_t> boundary_load_point_;
-    // The points the step reads on the plate, located once: under the particles near the
-    // floor or the lid, and at the foot of the walls.
+    // The points the step reads on the plate: under the particles near the floor or the lid,
+    // and at the foot of the walls. Under the particles the surface comes from patches
+    // (SurfacePatch), located and read at the plate step's first DEM step and kept through
+    // it while they serve: floor_located_'s point k is patch k's, and floor_patch_of_ gives
+    // each particle's patch (-1: none), floor_patch_load_ the load it put in the plate's
+    // loads (-1: none yet).
     std::vector<SurfacePoint> floor_points_, foot_points_;
-    LocatedPoints             floor_located_, foot_located_;
+    LocatedPoints             floor_located_, foot_located_, missing_located_;
+    std::vector<SurfacePatch> floor_patches_, missing_patches_;
+    std::vector<int>          floor_patch_of_, missing_; // missing_: positions in floor_particle_
+    std::vector<long>         floor_patch_load_;
     std::vector<SurfaceState> floor_states_, foot_states_;
-    std::vector<int>          floor_particle_; // particle of each floor point
+    std::vector<int>          floor_particle_; // the particles near the floor or the lid
     struct WallContact
     {
       std::size_t i;

@@ -46,23 +46,37 @@ namespace graindamp
   }
 
   void
-  PlateLoads::clear()
+  LocatedPoints::assign_copy(const std::size_t j, const LocatedPoints &other, const std::size_t k)
   {
-    where_.reset(where_.indices_per_point(), where_.values_per_point());
-    force_.clear();
-    source_.clear();
+    points_[j]   = other.point(k);
+    on_plate_[j] = other.on_plate(k) ? 1 : 0;
+    std::copy_n(other.indices(k), indices_per_point_, indices(j));
+    std::copy_n(other.values(k), values_per_point_, values(j));
   }
 
   void
+  PlateLoads::clear()
+  {
+    where_.reset(where_.indices_per_point(), where_.values_per_point());
+    force_.clear(), moment_x_.clear(), moment_y_.clear();
+    source_.clear();
+  }
+
+  std::size_t
   PlateLoads::add(const LocatedPoints &at,
                   const std::size_t    k,
                   const double         force_N,
-                  const LoadSource     source)
+                  const LoadSource     source,
+                  const double         moment_x_N_m,
+                  const double         moment_y_N_m)
   {
     if (where_.size() == 0)
       where_.reset(at.indices_per_point(), at.values_per_point());
     where_.append_copy(at, k);
     force_.push_back(force_N);
+    moment_x_.push_back(moment_x_N_m);
+    moment_y_.push_back(moment_y_N_m);
     source_.push_back(source);
+    return force_.size() - 1;
   }
 } // namespace graindamp

@@ -32,6 +32,9 @@ namespace graindamp
     // Appends point k of `other` (same layout), with its located data.
     void
     append_copy(const LocatedPoints &other, std::size_t k);
+    // Replaces point j by point k of `other` (same layout), with its located data.
+    void
+    assign_copy(std::size_t j, const LocatedPoints &other, std::size_t k);
 
     std::size_t
     size() const
@@ -101,14 +104,31 @@ namespace graindamp
   };
 
   // Vertical point loads (N, +z up) on the plate over one plate step, at located points.
+  // A load may carry its first moments about its point, sum F dx and sum F dy (N m): the
+  // loads a contact applied through a SurfacePatch (plate_model.h) at small offsets (dx, dy)
+  // from the point, to first order; zero unless the plate's patches have reach.
   class PlateLoads
   {
   public:
     void
     clear();
-    // A load at point k of `at` (located by this plate).
+    // A load at point k of `at` (located by this plate); returns its index in the set.
+    std::size_t
+    add(const LocatedPoints &at,
+        std::size_t          k,
+        double               force_N,
+        LoadSource           source,
+        double               moment_x_N_m = 0,
+        double               moment_y_N_m = 0);
+    // Adds to load j (the same point).
     void
-    add(const LocatedPoints &at, std::size_t k, double force_N, LoadSource source);
+    accumulate(const std::size_t j,
+               const double      force_N,
+               const double      moment_x_N_m,
+               const double      moment_y_N_m)
+    {
+      force_[j] += force_N, moment_x_[j] += moment_x_N_m, moment_y_[j] += moment_y_N_m;
+    }
 
     std::size_t
     size() const
@@ -130,10 +150,20 @@ namespace graindamp
     {
       return source_[k];
     }
+    double
+    moment_x_N_m(const std::size_t k) const
+    {
+      return moment_x_[k];
+    }
+    double
+    moment_y_N_m(const std::size_t k) const
+    {
+      return moment_y_[k];
+    }
 
   private:
     LocatedPoints           where_;
-    std::vector<double>     force_;
+    std::vector<double>     force_, moment_x_, moment_y_;
     std::vector<LoadSource> source_;
   };
 } // namespace graindamp

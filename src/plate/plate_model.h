@@ -20,6 +20,8 @@
 //     surface(located, s)   the surface as a contact sees it at t_n + s (0 <= s < dt),
 //                           extrapolated from the state at t_n: height, vertical velocity
 //                           and slope (an explicit plate: the best estimate it has at t_n);
+//     surface_patches(located, s)  the same as patches a contact can carry over the rest
+//                           of the step (SurfacePatch), which the DEM reads;
 //     advance(loads)        applies the loads, held over [t_n, t_{n+1}], and moves to
 //                           t_{n+1};
 //     response(located)     displacement, velocity and acceleration at t_n, the START of
@@ -74,6 +76,47 @@ namespace graindamp
     auto at_s = [lead_s](const double *c) { return c[0] + lead_s * (c[1] + lead_s * c[2]); };
     return {top_m + at_s(value), value[1] + 2 * lead_s * value[2], at_s(slope_x), at_s(slope_y)};
   }
+
+  // The surface near a located point over the rest of the current plate step, for a
+  // contact to read at each of its DEM steps without asking the plate again (the DEM keeps
+  // one per particle near the floor). At the lead s and at (x, y) = the located point +
+  // (dx, dy), with c(s) = c[0] + (s - s0) c[1] + (s - s0)^2 c[2] for each of the three:
+  //   slopes   slope_x(s), slope_y(s),
+  //   height   height(s) + dx slope_x(s) + dy slope_y(s),
+  //   velocity d height/ds + dx d slope_x/ds + dy d slope_y/ds
+  // (to first order in the offset). It serves while (x, y) stays within sqrt(reach2) of
+  // `centre` and inside `cell`, until the plate advances. A backend that does not
+  // extrapolate in position gives reach2 = 0: the patch serves only where and when it was
+  // read. A load the DEM applies through a patch carries its moment about the located
+  // point (PlateLoads), nonzero only where reach2 > 0.
+  struct SurfacePatch
+  {
+    double     height_m[3] = {}, slope_x[3] = {}, slope_y[3] = {};
+    double     lead_s = 0; // s0
+    double     x_m = 0, y_m = 0;
+    double     centre_x_m = 0, centre_y_m = 0, reach2_m2 = 0;
+    SurfaceBox cell{0, 0, 0, 0};
+
+    bool
+    serves(const double x, const double y) const
+    {
+      const double dx = x - centre_x_m, dy = y - centre_y_m;
+      return dx * dx + dy * dy < reach2_m2 && x >= cell.x0_m && x <= cell.x1_m && y >= cell.y0_m &&
+             y <= cell.y1_m;
+    }
+    SurfaceState
+    at(const double x, const double y, const double lead) const
+    {
+      const double s = lead - lead_s, dx = x - x_m, dy = y - y_m;
+      auto         value = [s](const double *c) { return c[0] + s * (c[1] + s * c[2]); };
+      auto         rate  = [s](const double *c) { return c[1] + 2 * s * c[2]; };
+      const double sx = value(slope_x), sy = value(slope_y);
+      return {value(height_m) + dx * sx + dy * sy,
+              rate(height_m) + dx * rate(slope_x) + dy * rate(slope_y),
+              sx,
+              sy};
+    }
+  };
 
   struct ResponseSample
   {
@@ -198,6 +241,20 @@ namespace graindamp
     surface(const LocatedPoints       &located,
             double                     lead_s,
             std::vector<SurfaceState> &states) const = 0;
+    // The patches at `located` (read at lead_s). By default: surface() at lead_s, with no
+    // reach.
+    virtual void
+    surface_patches(const LocatedPoints       &located,
+                    double                     lead_s,
+                    std::vector<SurfacePatch> &patches) const;
+    // True if its patches have reach: the DEM then carries them through the plate step.
+    // False (the default): the DEM reads surface() at every DEM step, as a patch without
+    // reach would serve.
+    virtual bool
+    patches_have_reach() const
+    {
+      return false;
+    }
     // Lowest and highest top-surface height now at the points of the box (bounds suffice);
     // {+inf, -inf} if the box misses the plate.
     virtual std::pair<double, double>
@@ -261,6 +318,9 @@ namespace graindamp
     loads_at(const std::vector<SurfacePoint> &points,
              const std::vector<double>       &forces_N,
              LoadSource                       source = LoadSource::contact) const;
+
+  private:
+    mutable std::vector<SurfaceState> patch_states_; // surface_patches()' buffer
   };
 
   // Plate backends register here by name; each is built from its own subsection of
