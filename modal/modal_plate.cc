@@ -751,25 +751,38 @@ namespace graindamp
   void
   ModalPlate::gather_contact_load()
   {
-    // sum over the loaded entries of F B + F dx dB/dx + F dy dB/dy, eight rows at a time
-    // in registers (three sums, one per shape, so that consecutive entries' multiply-adds
-    // do not wait on each other); the result is stored once per block of rows.
-    const long    n      = shape_stride_;
-    const double *shapes = entry_shapes_.data();
-    double        block[lanes];
-    for (long r = 0; r < n; r += lanes)
+    // The sum over the loaded entries of F B + F dx dB/dx + F dy dB/dy, in registers, two
+    // blocks of eight rows at a time with a sum per block and shape: six chains of
+    // multiply-adds in flight (with one block and three, the sums waited on each other).
+    // The result is stored once per block.
+    const long n = shape_stride_, count = static_cast<long>(loaded_entries_.size());
+    gather_shapes_.resize(count), gather_moments_.resize(3 * count);
+    for (long k = 0; k < count; ++k)
       {
-        Lanes sum[3] = {};
-        for (const int e : loaded_entries_)
+        const int e       = loaded_entries_[k];
+        gather_shapes_[k] = entry_shapes(e);
+        const double *m   = entries_[e].moments;
+        std::copy(m, m + 3, gather_moments_.data() + 3 * k);
+      }
+    double block[2 * lanes];
+    for (long r = 0; r < n; r += 2 * lanes)
+      {
+        const bool two    = r + lanes < n;
+        Lanes      sum[6] = {};
+        for (long k = 0; k < count; ++k)
           {
-            const double *b = shapes + e * 3 * n + r, *m = entries_[e].moments;
-            sum[0] += m[0] * load_lanes(b);
-            sum[1] += m[1] * load_lanes(b + n);
-            sum[2] += m[2] * load_lanes(b + 2 * n);
+            const double *b = gather_shapes_[k] + r, *m = gather_moments_.data() + 3 * k;
+            for (int i = 0; i < 3; ++i)
+              {
+                sum[i] += m[i] * load_lanes(b + i * n);
+                if (two)
+                  sum[3 + i] += m[i] * load_lanes(b + i * n + lanes);
+              }
           }
-        const Lanes total = sum[0] + sum[1] + sum[2];
-        __builtin_memcpy(block, &total, sizeof block);
-        for (long j = 0; j < lanes && r + j < basis_size(); ++j)
+        const Lanes first = sum[0] + sum[1] + sum[2], second = sum[3] + sum[4] + sum[5];
+        __builtin_memcpy(block, &first, sizeof first);
+        __builtin_memcpy(block + lanes, &second, sizeof second);
+        for (long j = 0; j < 2 * lanes && r + j < basis_size(); ++j)
           contact_load_[r + j] = block[j];
       }
   }

@@ -319,10 +319,12 @@ namespace graindamp
     mutable std::vector<double>     entry_shapes_;     // per entry B, dB/dx, dB/dy, each padded
     long                            shape_stride_ = 0; // N rounded up to the dot products' lanes
     std::vector<double>             window_state_;     // q_n, v_n, q_{n-1}, v_{n-1}, padded
-    double                   height_bound_m_ = 0;      // |w| <= this at t_n (surface_height_range)
-    mutable std::vector<int> free_entries_;
-    std::vector<int>         loaded_entries_; // of the current window
-    mutable std::vector<int> previous_entries_;
+    double                      height_bound_m_ = 0;   // |w| <= this at t_n (surface_height_range)
+    mutable std::vector<int>    free_entries_;
+    std::vector<int>            loaded_entries_; // of the current window
+    std::vector<const double *> gather_shapes_;  // gather_contact_load()'s, by entry
+    std::vector<double>         gather_moments_;
+    mutable std::vector<int>    previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
     mutable LocatedPoints                                      source_located_;

@@ -8,8 +8,9 @@
   2. speed: the paper's scene (80 particles, settling 0.3 s, then --end s) on `fdtd` at 5 mm,
      `fem` and `modal` at their defaults, for a 1 kHz and a 5 kHz band; each --repeat times,
      the backends alternating, on one core (taskset -c 0); medians and ratios. The split of
-     each coupled step: plate (mode updates and loads), coupling (reading the surface at the
-     contacts) and DEM, from summary.json's timings.
+     each coupled step: plate (mode updates and loads), coupling (locating the contacts and
+     reading the surface there) and DEM, from summary.json's timings, medians over the
+     repeats (the share is the median of the runs' own shares).
 
 Every accelerance comparison reads the bins in [20 Hz, band]; the hammer's spectrum is
 within 0.33 dB of its peak there (validation/scenes/paper.prm), so every bin counts.
@@ -114,7 +115,7 @@ def speed(a):
         band = int(band)
         backends = ["fdtd", "modal"] + (["fem"] if band in [int(b) for b in a.fem_bands] else [])
         times = {b: [] for b in backends}
-        last = {}
+        last, splits = {}, {}
         for k in range(a.repeat):
             for b in backends:
                 if b == "fem" and k > 0:
@@ -123,6 +124,7 @@ def speed(a):
                         ["--set", f"Backend/Type={b}", "--set", f"Simulation/Frequency band={band}",
                          "--set", f"Simulation/End time={a.end}"])
                 times[b].append(s["wall_time_s"] + s["settle_wall_time_s"])
+                splits.setdefault(b, []).append(split(s))
                 last[b] = s
         results[band] = {}
         print(f"\nPaper's scene, {band} Hz band, settling 0.3 s + {a.end} s, one core "
@@ -132,12 +134,16 @@ def speed(a):
         print("|---|---|---|---|---|---|---|---|")
         for b in backends:
             median = statistics.median(times[b])
-            plate, coupling, dem = split(last[b])
+            # Each part's median over the repeats, and the median of the runs' shares.
+            plate, coupling, dem = (statistics.median(x[i] for x in splits[b]) for i in range(3))
+            share = statistics.median((x[0] + x[1]) / x[2] for x in splits[b])
             size = last[b].get("modal_basis_size", last[b].get("fem_dofs", last[b].get("grid_points")))
             results[band][b] = {"wall_s": median, "all_s": times[b], "plate_s": plate,
-                                "coupling_s": coupling, "dem_s": dem, "size": size}
+                                "coupling_s": coupling, "dem_s": dem, "share": share,
+                                "all_shares": [(x[0] + x[1]) / x[2] for x in splits[b]],
+                                "size": size}
             print(f"| {b} | {median:.2f} | {median / statistics.median(times['fdtd']):.3f} | "
-                  f"{plate:.2f} | {coupling:.2f} | {dem:.2f} | {(plate + coupling) / dem:.2f} | {size} |")
+                  f"{plate:.2f} | {coupling:.2f} | {dem:.2f} | {share:.2f} | {size} |")
     return results
 
 
