@@ -72,8 +72,10 @@ def compare(reference, other, band):
 
 
 def split(s):
+    """plate, coupling, DEM (s), and of the coupling the part in the plate's own calls
+    (locate, surface, surface_patches; the rest is the DEM reading the patches it holds)."""
     t = s["timings_s"]
-    return t["plate"], t["coupling"], t["dem"]
+    return t["plate"], t["coupling"], t["dem"], t.get("coupling_plate_calls", t["coupling"])
 
 
 def cutoff_table(a):
@@ -91,7 +93,7 @@ def cutoff_table(a):
         coupled = run(a.graindamp, os.path.join(a.output, f"paper_modal_{factor}"),
                       ["--set", "Backend/Type=modal", "--set", f"Backend/Modal/Cutoff factor={factor}",
                        "--set", f"Simulation/End time={a.end}"])
-        plate, coupling, dem = split(coupled)
+        plate, coupling, dem, _ = split(coupled)
         rows.append({"cutoff_factor": factor, "modes": s["modal_modes"],
                      "basis_coupled": coupled["modal_basis_size"], "dB_rms": rms,
                      "worst_peak_frequency": worst,
@@ -129,21 +131,24 @@ def speed(a):
         results[band] = {}
         print(f"\nPaper's scene, {band} Hz band, settling 0.3 s + {a.end} s, one core "
               f"(medians of {a.repeat}; fem once):")
-        print("| backend | wall s | vs fdtd | plate s | coupling s | DEM s | (plate + coupling) / DEM | "
-              "basis / grid |")
-        print("|---|---|---|---|---|---|---|---|")
+        print("| backend | wall s | vs fdtd | plate s | coupling s (in the plate's calls) | DEM s | "
+              "(plate + coupling) / DEM | (plate + its calls) / DEM | basis / grid |")
+        print("|---|---|---|---|---|---|---|---|---|")
         for b in backends:
             median = statistics.median(times[b])
             # Each part's median over the repeats, and the median of the runs' shares.
-            plate, coupling, dem = (statistics.median(x[i] for x in splits[b]) for i in range(3))
+            plate, coupling, dem, calls = (statistics.median(x[i] for x in splits[b]) for i in range(4))
             share = statistics.median((x[0] + x[1]) / x[2] for x in splits[b])
+            share_calls = statistics.median((x[0] + x[3]) / x[2] for x in splits[b])
             size = last[b].get("modal_basis_size", last[b].get("fem_dofs", last[b].get("grid_points")))
             results[band][b] = {"wall_s": median, "all_s": times[b], "plate_s": plate,
-                                "coupling_s": coupling, "dem_s": dem, "share": share,
+                                "coupling_s": coupling, "coupling_plate_calls_s": calls,
+                                "dem_s": dem, "share": share, "share_plate_calls": share_calls,
                                 "all_shares": [(x[0] + x[1]) / x[2] for x in splits[b]],
                                 "size": size}
             print(f"| {b} | {median:.2f} | {median / statistics.median(times['fdtd']):.3f} | "
-                  f"{plate:.2f} | {coupling:.2f} | {dem:.2f} | {share:.2f} | {size} |")
+                  f"{plate:.2f} | {coupling:.2f} ({calls:.2f}) | {dem:.2f} | {share:.2f} | "
+                  f"{share_calls:.2f} | {size} |")
     return results
 
 

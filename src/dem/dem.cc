@@ -397,8 +397,10 @@ namespace graindamp
         floor_points_.clear();
         for (const int i : floor_particle_)
           floor_points_.push_back({p_.x[i], p_.y[i]});
+        const auto calls = stopwatch::now();
         plate.locate(floor_points_, floor_located_);
         plate.surface(floor_located_, lead_s, floor_states_);
+        timings_.plate_calls_s += seconds_since(calls);
         floor_patch_of_.resize(p_.size());
         for (std::size_t k = 0; k < floor_particle_.size(); ++k)
           floor_patch_of_[floor_particle_[k]] = static_cast<int>(k);
@@ -414,8 +416,10 @@ namespace graindamp
         for (const int i : floor_particle_)
           floor_points_.push_back({p_.x[i], p_.y[i]});
         // Located in place: a plate may find last step's points in the set as hints.
+        const auto calls = stopwatch::now();
         plate.locate(floor_points_, floor_located_);
         plate.surface_patches(floor_located_, lead_s, floor_patches_);
+        timings_.plate_calls_s += seconds_since(calls);
         floor_patch_load_.assign(floor_patches_.size(), -1);
         for (std::size_t k = 0; k < floor_particle_.size(); ++k)
           {
@@ -438,8 +442,10 @@ namespace graindamp
       }
     if (missing_.empty())
       return;
+    const auto calls = stopwatch::now();
     plate.locate(floor_points_, missing_located_);
     plate.surface_patches(missing_located_, lead_s, missing_patches_);
+    timings_.plate_calls_s += seconds_since(calls);
     for (std::size_t m = 0; m < missing_.size(); ++m)
       {
         // A particle keeps its slot (so that the next plate step's locate finds its latest
@@ -496,6 +502,7 @@ namespace graindamp
     plate.locate(foot_points_, foot_located_);
     plate.surface(foot_located_, lead_s, foot_states_);
     timings_.coupling_s += seconds_since(sampling);
+    timings_.plate_calls_s += seconds_since(sampling);
     for (std::size_t k = 0; k < walls_.size(); ++k)
       push_boundary_contact(walls_[k].i,
                             walls_[k].wall,

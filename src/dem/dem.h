@@ -72,6 +72,9 @@ namespace graindamp
   {
     double neighbour_s = 0, contacts_s = 0, integration_s = 0;
     double coupling_s = 0; // reading the plate's surface (part of contacts_s)
+    // The part of coupling_s spent in the plate's calls (locate, surface, surface_patches);
+    // the rest is the DEM reading the patches it holds.
+    double plate_calls_s = 0;
 
     DemTimings
     operator-(const DemTimings &o) const
@@ -79,7 +82,8 @@ namespace graindamp
       return {neighbour_s - o.neighbour_s,
               contacts_s - o.contacts_s,
               integration_s - o.integration_s,
-              coupling_s - o.coupling_s};
+              coupling_s - o.coupling_s,
+              plate_calls_s - o.plate_calls_s};
     }
   };
 

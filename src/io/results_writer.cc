@@ -211,6 +211,8 @@ namespace graindamp
       json.field("plate", r.timings.plate_s);
       json.field("dem", r.timings.dem_s);
       json.field("coupling", r.timings.coupling_s);
+      if (r.facts.has_particles)
+        json.field("coupling_plate_calls", r.timings.dem_parts.plate_calls_s);
       json.field("output", r.timings.output_s);
       if (r.facts.has_particles)
         {
@@ -218,7 +220,10 @@ namespace graindamp
           json.field("dem_contacts", r.timings.dem_parts.contacts_s);
           json.field("dem_integration", r.timings.dem_parts.integration_s);
         }
-      json.field("note", "after settling (t >= 0); dem_* split the dem time");
+      json.field("note",
+                 "after settling (t >= 0); dem_* split the dem time; coupling_plate_calls is "
+                 "the part of coupling in the plate's locate and surface calls, the rest the "
+                 "DEM reading the surface patches it holds");
       json.end_object();
     }
 
