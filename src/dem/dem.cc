@@ -560,7 +560,7 @@ namespace graindamp
             const SurfacePoint &at    = floor_located_.point(patch);
             const double        mx = force * (p_.x[i] - at.x_m), my = force * (p_.y[i] - at.y_m);
             long               &load = floor_patch_load_[patch];
-            if (load < 0)
+            if (load < 0 || static_cast<std::size_t>(load) >= loads.size())
               load = static_cast<long>(
                 loads.add(floor_located_, patch, force, LoadSource::contact, mx, my));
             else

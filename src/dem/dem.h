@@ -17,7 +17,9 @@
 // (floor contacts at the particle's position, wall contacts at the foot of the wall), times
 // `weight`, to the plate's loads. Under the particles it reads the plate's surface patches:
 // located and read once per plate step, and again only for a particle that moved out of
-// its patch (at every DEM step on a plate whose patches have no reach).
+// its patch (at every DEM step on a plate whose patches have no reach). A patch loads the
+// plate once per plate step, adding to its load at the later DEM steps: the DEM steps of a
+// plate step share one PlateLoads, cleared by the caller before lead 0 (as the Coupler does).
 //
 // Energy accounts, all at the integer time level n: kinetic energy from the centred
 // velocity v^n = (v^{n-1/2} + v^{n+1/2})/2, gravity m g z^n, the elastic energy of the
