@@ -633,15 +633,13 @@ namespace graindamp
     const double top = 0.5 * plate_.thickness_m;
     for (std::size_t k = 0; k < located.size(); ++k)
       {
+        // The coefficients are in the lead from the window's start (lead_s = 0).
         SurfacePatch &patch = patches[k];
-        patch.lead_s        = 0; // the coefficients are in the lead from the window's start
+        patch               = SurfacePatch();
         patch.x_m           = located.point(k).x_m;
         patch.y_m           = located.point(k).y_m;
         if (!located.on_plate(k))
           {
-            patch             = SurfacePatch();
-            patch.x_m         = located.point(k).x_m;
-            patch.y_m         = located.point(k).y_m;
             patch.height_m[0] = -std::numeric_limits<double>::infinity();
             continue;
           }
@@ -705,7 +703,7 @@ namespace graindamp
   {
     // Each load adds its force moments (F, F dx, F dy) to its entry, by source; then each
     // loaded entry adds B F + dB/dx F dx + dB/dy F dy to the modal loads, once per window.
-    loaded_entries_.clear();
+    loaded_entries_.clear(), hammer_entries_.clear();
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
@@ -719,19 +717,17 @@ namespace graindamp
               entries_[e].moment_window = window_;
               loaded_entries_.push_back(e);
             }
-          const double f   = loads.force_N(k);
-          double      *own = m + (loads.source(k) == LoadSource::hammer ? 3 : 0);
+          const double f      = loads.force_N(k);
+          const bool   hammer = loads.source(k) == LoadSource::hammer;
+          double      *own    = m + (hammer ? 3 : 0);
+          if (hammer &&
+              std::find(hammer_entries_.begin(), hammer_entries_.end(), e) == hammer_entries_.end())
+            hammer_entries_.push_back(e);
           own[0] += f, own[1] += f * dx + loads.moment_x_N_m(k),
             own[2] += f * dy + loads.moment_y_N_m(k);
         }
-    gather_contact_load();
-    hammer_load_.setZero();
-    for (const int e : loaded_entries_)
-      {
-        const double *m = entries_[e].moments;
-        if (m[3] != 0 || m[4] != 0 || m[5] != 0) // the hammer's entry
-          add_entry_load(e, m + 3, hammer_load_);
-      }
+    gather_load(loaded_entries_, 0, contact_load_);
+    gather_load(hammer_entries_, 3, hammer_load_);
     v_older_    = v_before_;
     q_before_   = oscillators_.displacement();
     v_before_   = oscillators_.velocity();
@@ -749,19 +745,21 @@ namespace graindamp
   }
 
   void
-  ModalPlate::gather_contact_load()
+  ModalPlate::gather_load(const std::vector<int> &entries,
+                          const int               first_moment,
+                          Eigen::VectorXd        &load) const
   {
-    // The sum over the loaded entries of F B + F dx dB/dx + F dy dB/dy, in registers, two
-    // blocks of eight rows at a time with a sum per block and shape: six chains of
-    // multiply-adds in flight (with one block and three, the sums waited on each other).
-    // The result is stored once per block.
-    const long n = shape_stride_, count = static_cast<long>(loaded_entries_.size());
+    // The sum over the entries of F B + F dx dB/dx + F dy dB/dy (their moments from
+    // first_moment on: the contacts' or the hammer's) at the entry's centre: the loads at
+    // their points to first order in their offsets. In registers, two blocks of eight rows
+    // at a time with a sum per block and shape: six chains of multiply-adds in flight (with
+    // one block and three, the sums waited on each other). Stored once per block.
+    const long n = shape_stride_, count = static_cast<long>(entries.size());
     gather_shapes_.resize(count), gather_moments_.resize(3 * count);
     for (long k = 0; k < count; ++k)
       {
-        const int e       = loaded_entries_[k];
-        gather_shapes_[k] = entry_shapes(e);
-        const double *m   = entries_[e].moments;
+        gather_shapes_[k] = entry_shapes(entries[k]);
+        const double *m   = entries_[entries[k]].moments + first_moment;
         std::copy(m, m + 3, gather_moments_.data() + 3 * k);
       }
     double block[2 * lanes];
@@ -783,20 +781,8 @@ namespace graindamp
         __builtin_memcpy(block, &first, sizeof first);
         __builtin_memcpy(block + lanes, &second, sizeof second);
         for (long j = 0; j < 2 * lanes && r + j < basis_size(); ++j)
-          contact_load_[r + j] = block[j];
+          load[r + j] = block[j];
       }
-  }
-
-  void
-  ModalPlate::add_entry_load(const int e, const double moments[3], Eigen::VectorXd &load) const
-  {
-    // F B + F dx dB/dx + F dy dB/dy at the entry's centre: the load at its points to first
-    // order in their offsets.
-    const long    N = basis_size();
-    const double *b = entry_shapes(e), *bx = b + shape_stride_, *by = b + 2 * shape_stride_;
-    double       *l = load.data();
-    for (long r = 0; r < N; ++r)
-      l[r] += moments[0] * b[r] + moments[1] * bx[r] + moments[2] * by[r];
   }
 
   void

@@ -36,7 +36,7 @@
 // micrometres. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2,
 // below 1e-8 of the largest shape value (measured in tests/test_modal_plate.cc). Per window
 // an entry costs 4 dot products of length N (its surface, project_entry()) and, loaded,
-// 3N multiply-adds (its load, add_entry_load()); a contact's reading and load at each DEM
+// 3N multiply-adds (its load, gather_load()); a contact's reading and load at each DEM
 // step are then a few operations.
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
@@ -258,12 +258,10 @@ namespace graindamp
     entry_projection(int e) const;
     const double *
     project_entry(int e) const;
-    // contact_load_ from the loaded entries' contact moments.
+    // `load` from these entries' window moments (F, F dx, F dy) from first_moment on (0: the
+    // contacts', 3: the hammer's).
     void
-    gather_contact_load();
-    // Adds the loads of an entry's window moments (F, F dx, F dy) to `load`.
-    void
-    add_entry_load(int e, const double moments[3], Eigen::VectorXd &load) const;
+    gather_load(const std::vector<int> &entries, int first_moment, Eigen::VectorXd &load) const;
     // After a jump of the state (prepare, solve_static, load_state).
     void
     start_new_history();
@@ -319,12 +317,12 @@ namespace graindamp
     mutable std::vector<double>     entry_shapes_;     // per entry B, dB/dx, dB/dy, each padded
     long                            shape_stride_ = 0; // N rounded up to the dot products' lanes
     std::vector<double>             window_state_;     // q_n, v_n, q_{n-1}, v_{n-1}, padded
-    double                      height_bound_m_ = 0;   // |w| <= this at t_n (surface_height_range)
-    mutable std::vector<int>    free_entries_;
-    std::vector<int>            loaded_entries_; // of the current window
-    std::vector<const double *> gather_shapes_;  // gather_contact_load()'s, by entry
-    std::vector<double>         gather_moments_;
-    mutable std::vector<int>    previous_entries_;
+    double                   height_bound_m_ = 0;      // |w| <= this at t_n (surface_height_range)
+    mutable std::vector<int> free_entries_;
+    std::vector<int>         loaded_entries_, hammer_entries_; // of the current window
+    mutable std::vector<const double *> gather_shapes_;        // gather_load()'s, by entry
+    mutable std::vector<double>         gather_moments_;
+    mutable std::vector<int>            previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
     mutable LocatedPoints                                      source_located_;

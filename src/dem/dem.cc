@@ -394,38 +394,18 @@ namespace graindamp
     if (!plate.patches_have_reach())
       {
         // Read where and when needed: point k under particle k, a load of its own.
-        floor_points_.clear();
-        for (const int i : floor_particle_)
-          floor_points_.push_back({p_.x[i], p_.y[i]});
-        const auto calls = stopwatch::now();
-        plate.locate(floor_points_, floor_located_);
-        plate.surface(floor_located_, lead_s, floor_states_);
-        timings_.plate_calls_s += seconds_since(calls);
-        floor_patch_of_.resize(p_.size());
-        for (std::size_t k = 0; k < floor_particle_.size(); ++k)
-          floor_patch_of_[floor_particle_[k]] = static_cast<int>(k);
-        floor_patch_load_.assign(floor_particle_.size(), -1);
+        read_all_floor_points(plate, lead_s);
         return;
       }
     // A new plate step (lead 0) makes every patch stale; so does a renumbering of the
     // particles (one was lost).
     if (lead_s == 0 || floor_patch_of_.size() != p_.size())
       {
-        floor_patch_of_.assign(p_.size(), -1);
-        floor_points_.clear();
-        for (const int i : floor_particle_)
-          floor_points_.push_back({p_.x[i], p_.y[i]});
-        // Located in place: a plate may find last step's points in the set as hints.
-        const auto calls = stopwatch::now();
-        plate.locate(floor_points_, floor_located_);
-        plate.surface_patches(floor_located_, lead_s, floor_patches_);
-        timings_.plate_calls_s += seconds_since(calls);
-        floor_patch_load_.assign(floor_patches_.size(), -1);
+        read_all_floor_points(plate, lead_s);
         for (std::size_t k = 0; k < floor_particle_.size(); ++k)
           {
-            const int i        = floor_particle_[k];
-            floor_patch_of_[i] = static_cast<int>(k);
-            floor_states_[k]   = floor_patches_[k].at(p_.x[i], p_.y[i], lead_s);
+            const int i      = floor_particle_[k];
+            floor_states_[k] = floor_patches_[k].at(p_.x[i], p_.y[i], lead_s);
           }
         return;
       }
@@ -468,6 +448,30 @@ namespace graindamp
           }
         floor_states_[k] = floor_patches_[patch].at(p_.x[i], p_.y[i], lead_s);
       }
+  }
+
+  void
+  DemModel::read_all_floor_points(const PlateModel &plate, const double lead_s)
+  {
+    // Point k under particle floor_particle_[k], no load yet; located in place (a plate may
+    // find last step's points in the set as hints), then read: the patches, or the surface
+    // itself on a plate whose patches have no reach.
+    floor_points_.clear();
+    floor_patch_of_.assign(p_.size(), -1);
+    for (std::size_t k = 0; k < floor_particle_.size(); ++k)
+      {
+        const int i = floor_particle_[k];
+        floor_points_.push_back({p_.x[i], p_.y[i]});
+        floor_patch_of_[i] = static_cast<int>(k);
+      }
+    floor_patch_load_.assign(floor_particle_.size(), -1);
+    const auto calls = stopwatch::now();
+    plate.locate(floor_points_, floor_located_);
+    if (plate.patches_have_reach())
+      plate.surface_patches(floor_located_, lead_s, floor_patches_);
+    else
+      plate.surface(floor_located_, lead_s, floor_states_);
+    timings_.plate_calls_s += seconds_since(calls);
   }
 
   void

@@ -231,6 +231,9 @@ namespace graindamp
     // serves where it is now.
     void
     read_floor_surface(const PlateModel &plate, double lead_s);
+    // Locates the points under all of them afresh and reads the plate there.
+    void
+    read_all_floor_points(const PlateModel &plate, double lead_s);
     void
     wall_contacts(const PlateModel &plate, double lead_s);
     void

@@ -40,9 +40,7 @@ namespace graindamp
   void
   LocatedPoints::append_copy(const LocatedPoints &other, const std::size_t k)
   {
-    const std::size_t q = append(other.point(k), other.on_plate(k));
-    std::copy_n(other.indices(k), indices_per_point_, indices(q));
-    std::copy_n(other.values(k), values_per_point_, values(q));
+    assign_copy(append(other.point(k), other.on_plate(k)), other, k);
   }
 
   void
