@@ -2,6 +2,7 @@
 // status 2 and one message that names the parameter path, the value given and what is
 // accepted. Each case runs the graindamp program on a small scene.
 #include "tests/cli_harness.h"
+#include "tests/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -12,8 +13,7 @@
 
 namespace
 {
-  const std::filesystem::path folder =
-    std::filesystem::temp_directory_path() / "graindamp_bad_input";
+  const std::filesystem::path folder = graindamp::testing::scratch_folder() / "bad_input";
 
   // A valid DEM-only scene on the rigid floor, with `extra` lines appended.
   std::string

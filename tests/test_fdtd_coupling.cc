@@ -14,6 +14,8 @@
 #include "src/dem/dem.h"
 #include "src/io/spectra.h"
 
+#include "tests/scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/SparseCholesky>
@@ -44,8 +46,7 @@ namespace
 // step, and the centre's displacement.
 TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
 {
-  const std::string csv =
-    (std::filesystem::temp_directory_path() / "graindamp_hammer.csv").string();
+  const std::string csv = graindamp::testing::scratch_path("hammer.csv");
   {
     std::ofstream out(csv);
     out.precision(17);

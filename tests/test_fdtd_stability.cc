@@ -9,6 +9,8 @@
 // - A user step of 1.05 times the bound is refused by `graindamp run`.
 #include "fdtd/fdtd_plate.h"
 
+#include "tests/scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -168,7 +170,7 @@ TEST(FdtdStability, BoundedAtNinetyNinePercentOfTheStableStep)
 
 TEST(FdtdStability, UserStepAboveTheBoundIsRefused)
 {
-  const auto folder = std::filesystem::temp_directory_path() / "graindamp_fdtd_step";
+  const auto folder = graindamp::testing::scratch_folder() / "fdtd_step";
   std::filesystem::create_directories(folder);
   FdtdPlate    plate(PlateDescription(), 0.005); // the scene's plate
   const double bound = plate.stable_time_step();

@@ -22,6 +22,7 @@
 #include "src/coupling/scene.h"
 
 #include "tests/cli_harness.h"
+#include "tests/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -245,7 +246,8 @@ TEST(FemModes, TooSmallAPenaltyIsRefused)
   const auto outcome = graindamp::testing::run_graindamp(
     "modes " + std::string(GRAINDAMP_SOURCE_DIR) +
     "/validation/scenes/paper.prm --backend fem --set \"Backend/FEM/Penalty factor=0.1\" "
-    "--output /tmp/graindamp_penalty");
+    "--output " +
+    graindamp::testing::scratch_path("penalty"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("Penalty factor"), std::string::npos) << outcome.output;
 }
@@ -441,8 +443,7 @@ TEST(FemModeSet, RoundTripsAndRefusesStaleOrCorruptFiles)
   const FemPlate    plate(p, r);
   EigenPairs        solve;
   const ModeSet     modes = compute_plate_modes(plate, p, 8, "mumps", solve);
-  const std::string file =
-    (std::filesystem::temp_directory_path() / "graindamp_modes.bin").string();
+  const std::string file  = graindamp::testing::scratch_path("modes.bin");
   save_mode_set(modes, file);
   const ModeSet back = load_mode_set(file, modes.key);
   EXPECT_EQ(back.eigenvalues_1_s2, modes.eigenvalues_1_s2);
@@ -464,7 +465,7 @@ TEST(FemModeSet, RoundTripsAndRefusesStaleOrCorruptFiles)
 
 TEST(FemModesCommand, WritesItsFilesAndRefusesARigidBackendOrAnUnwritableFolder)
 {
-  const std::string folder = "/tmp/graindamp_modes_command";
+  const std::string folder = graindamp::testing::scratch_path("modes_command");
   std::filesystem::remove_all(folder);
   const std::string scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
   const auto        ok    = graindamp::testing::run_graindamp(

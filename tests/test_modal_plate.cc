@@ -23,6 +23,8 @@
 #include "src/dem/dem.h"
 #include "src/io/spectra.h"
 
+#include "tests/scratch.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
@@ -47,7 +49,7 @@ namespace
   std::string
   fresh_folder(const std::string &name)
   {
-    const auto folder = std::filesystem::temp_directory_path() / name;
+    const auto folder = graindamp::testing::scratch_folder() / name;
     std::filesystem::remove_all(folder);
     return folder.string();
   }
@@ -489,8 +491,7 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
   // and the container around it, the static correction's region, is sized so that its grid
   // has an odd number of squares: the centre is then the middle of a square, where the
   // correction is least exact.
-  const std::string csv =
-    (std::filesystem::temp_directory_path() / "graindamp_sphere.csv").string();
+  const std::string csv = graindamp::testing::scratch_path("sphere.csv");
   {
     std::ofstream out(csv);
     out << "x_m,y_m,z_m\n0.25,0.25,0.0251\n";

@@ -26,6 +26,7 @@
 #include "src/plate/plate_model.h"
 
 #include "tests/cli_harness.h"
+#include "tests/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -286,7 +287,7 @@ TEST_P(PlateContract, DecayRate)
   // mode rings down; its energy decays at 2 sigma = mu + xi omega^2, omega from the zero
   // crossings of the centre's displacement.
   const double      mu = 0.5, xi = 5e-7, f0 = 102, cycles = 10, burst = cycles / f0;
-  const std::string csv = (std::filesystem::temp_directory_path() / "graindamp_burst.csv").string();
+  const std::string csv = graindamp::testing::scratch_path("burst.csv");
   {
     std::ofstream out(csv);
     out.precision(17);
@@ -563,14 +564,15 @@ TEST_P(PlateContract, UnknownParameterIsRefused)
                            "No such parameter";
   const auto outcome = graindamp::testing::run_graindamp(
     "run " + paper_scene + " --set \"Backend/Type=" + GetParam() + "\" --set \"" + path +
-    "=1\" --output /tmp/graindamp_unknown");
+    "=1\" --output " + graindamp::testing::scratch_path("unknown"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("No such parameter"), std::string::npos) << outcome.output;
 }
 
 TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
 {
-  const auto folder = std::filesystem::temp_directory_path() / ("graindamp_blow_up_" + GetParam());
+  const auto folder =
+    std::filesystem::path(graindamp::testing::scratch_path("blow_up_" + GetParam()));
   std::filesystem::remove_all(folder);
   const auto outcome = graindamp::testing::run_graindamp(
     "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +

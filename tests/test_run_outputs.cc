@@ -7,6 +7,7 @@
 //   energy, not reported as 100 % error);
 // - `graindamp parameters`, with and without a scene, and to a folder as JSON.
 #include "tests/cli_harness.h"
+#include "tests/scratch.h"
 
 #include <gtest/gtest.h>
 
@@ -22,8 +23,7 @@ using graindamp::testing::run_graindamp;
 
 namespace
 {
-  const std::filesystem::path folder =
-    std::filesystem::temp_directory_path() / "graindamp_run_outputs";
+  const std::filesystem::path folder = graindamp::testing::scratch_folder() / "run_outputs";
 
   // The number after "key": in a summary.json.
   double
@@ -139,7 +139,7 @@ TEST(RunOutputs, ParametersCommandPrintsTheTemplateWithAndWithoutAScene)
   EXPECT_EQ(scene.status, 0) << scene.output;
   EXPECT_NE(scene.output.find("set Type"), std::string::npos);
   EXPECT_NE(scene.output.find("= fem"), std::string::npos) << scene.output.substr(0, 2000);
-  const std::string folder = "/tmp/graindamp_parameters_json";
+  const std::string folder = graindamp::testing::scratch_path("parameters_json");
   std::filesystem::remove_all(folder);
   const auto json = run_graindamp("parameters --json --output " + folder);
   EXPECT_EQ(json.status, 0) << json.output;
