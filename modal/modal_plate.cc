@@ -58,6 +58,19 @@ namespace graindamp
       return x;
     }
 
+    // The sum of the eight lanes as a tree, ((0+1)+(2+3))+((4+5)+(6+7)), in registers:
+    // three swaps and adds, where adding lane by lane went through memory (5 % of the
+    // coupling's time on the paper's scene).
+    inline double
+    lane_total(Lanes s)
+    {
+      using Mask = long long __attribute__((vector_size(lanes * sizeof(long long))));
+      s += __builtin_shuffle(s, Mask{1, 0, 3, 2, 5, 4, 7, 6});
+      s += __builtin_shuffle(s, Mask{2, 3, 0, 1, 6, 7, 4, 5});
+      s += __builtin_shuffle(s, Mask{4, 5, 6, 7, 0, 1, 2, 3});
+      return s[0];
+    }
+
     // out[k] = rows[k] . vectors[k] for k < Count, in one pass over n terms (a multiple of
     // `lanes`). Each product is summed in the same order whatever the others are, so it is
     // the same to the bit alone or in company (a restarted run reads the same surface as
@@ -74,12 +87,7 @@ namespace graindamp
         for (int k = 0; k < Count; ++k)
           sum[k] += load_lanes(rows[k] + r) * load_lanes(vectors[k] + r);
       for (int k = 0; k < Count; ++k)
-        {
-          double total = 0;
-          for (long j = 0; j < lanes; ++j)
-            total += sum[k][j];
-          out[k] = total;
-        }
+        out[k] = lane_total(sum[k]);
     }
 
     // On the box or its faces: a nodal field's slopes jump across a cell's faces (C0
