@@ -37,6 +37,7 @@ graindamp_test(test_state)
 graindamp_test(test_contact_laws)
 graindamp_test(test_static_pack)
 graindamp_test(test_slepc_eigensolver)
+graindamp_test(test_compare)
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 

@@ -64,7 +64,7 @@ TEST(RunOutputs, FdtdBarePlate)
   EXPECT_EQ(first_line((out / "timeseries.csv").string()),
             "time_s,force_N,center_w_m,center_v_m_s,center_a_m_s2");
   EXPECT_EQ(first_line((out / "accelerance.csv").string()),
-            "frequency_Hz,center_mag_m_s2_N,center_dB,center_phase_rad");
+            "frequency_Hz,center_mag_m_s2_N,center_dB,center_phase_rad,force_mag_N_s");
 }
 
 TEST(RunOutputs, RigidFloorTakesNoExcitation)

@@ -2,4 +2,5 @@
 # executable's entry point, built by the top-level CMakeLists.txt.
 target_sources(graindamp_core PRIVATE
   cli.cc
+  compare_command.cc
   modes_command.cc)

@@ -1,5 +1,6 @@
 #include "src/app/cli.h"
 
+#include "src/app/compare_command.h"
 #include "src/app/modes_command.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
@@ -33,6 +34,13 @@ namespace graindamp
       "      the lowest eigenmodes of the scene's plate on its corner springs (SLEPc): modes.csv,\n"
       "      mode_shapes.csv, modes.vtu (ParaView), modes.png, modes.bin, summary.json; N\n"
       "      defaults to the modes below Simulation/Frequency band, at least 20\n"
+      "  graindamp compare RESULT_DIR OTHER [--sensor NAME] [--curve NAME] [--band [LOW:]HIGH]\n"
+      "                    [--no-plots] [--output DIR]\n"
+      "      one accelerance of RESULT_DIR against OTHER (a results folder, a CSV of\n"
+      "      frequency_Hz with NAME_dB or NAME_mag_m_s2_N and NAME_phase_rad, or a UFF58\n"
+      "      file): dB RMS over the band (default: RESULT_DIR's frequency band), the peaks'\n"
+      "      frequencies and levels; comparison.json, comparison.csv, comparison.png in DIR\n"
+      "      (default RESULT_DIR/comparison)\n"
       "  graindamp parameters [SCENE] [--json] [--set ...] [--output DIR]\n"
       "      print the documented template of every scene parameter, with the values of\n"
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
@@ -41,10 +49,12 @@ namespace graindamp
 
     struct Options
     {
-      std::string              command, scene, output;
+      std::string              command, scene, second, output;
       std::vector<std::string> overrides;
       bool                     json = false, sensors = false;
       std::string              backend, solver       = "mumps";
+      std::string              sensor, curve, band;
+      bool                     plots = true;
       int                      count = 0;
     };
 
@@ -54,7 +64,7 @@ namespace graindamp
       Options                  o;
       std::vector<std::string> args(argv + 1, argv + argc);
       if (args.empty())
-        throw InputError("command", "", "run, modes or parameters\n" + std::string(usage));
+        throw InputError("command", "", "run, modes, compare or parameters\n" + std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
         {
@@ -89,13 +99,25 @@ namespace graindamp
                 throw InputError("--count", value, "a whole number of modes from 1 to 100000");
               o.count = static_cast<int>(n);
             }
+          else if (a == "--sensor")
+            o.sensor = next(a);
+          else if (a == "--curve")
+            o.curve = next(a);
+          else if (a == "--band")
+            o.band = next(a);
+          else if (a == "--no-plots")
+            o.plots = false;
           else if (!a.empty() && a[0] != '-' && o.scene.empty())
             o.scene = a;
+          else if (!a.empty() && a[0] != '-' && o.command == "compare" && o.second.empty())
+            o.second = a;
           else
             throw InputError("option",
                              a,
                              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
-                             "modes --count N, --backend NAME, --solver NAME, --sensors");
+                             "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
+                             "compare OTHER, --sensor NAME, --curve NAME, --band [LOW:]HIGH, "
+                             "--no-plots");
         }
       return o;
     }
@@ -156,6 +178,9 @@ namespace graindamp
         if (o.command == "modes")
           return run_modes_command(
             {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
+        if (o.command == "compare")
+          return run_compare_command(
+            {o.scene, o.second, o.output, o.sensor, o.curve, o.band, o.plots});
         if (o.command == "parameters")
           {
             // Held by value: a reference to *read_parameters(...) would outlive the pointer.
@@ -180,7 +205,9 @@ namespace graindamp
             std::cout << usage;
             return 0;
           }
-        throw InputError("command", o.command, "run, modes or parameters\n" + std::string(usage));
+        throw InputError("command",
+                         o.command,
+                         "run, modes, compare or parameters\n" + std::string(usage));
       }
     catch (const InputError &e)
       {

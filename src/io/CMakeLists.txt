@@ -5,4 +5,6 @@ target_sources(graindamp_core PRIVATE
   json_writer.cc
   results_writer.cc
   vtu_writer.cc
-  spectra.cc)
+  spectra.cc
+  spectral_metrics.cc
+  frequency_response_file.cc)

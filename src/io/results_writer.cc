@@ -85,17 +85,18 @@ namespace graindamp
     out << "frequency_Hz";
     for (const auto &s : sensors)
       out << ',' << s.name << "_mag_m_s2_N," << s.name << "_dB," << s.name << "_phase_rad";
-    out << '\n';
+    out << ",force_mag_N_s\n"; // |F(f)|: which bins a comparison can trust
     for (std::size_t k = 0; k < a.frequency_Hz.size(); ++k)
       {
-        put(out, a.frequency_Hz[k], sensors.empty() ? '\n' : ',');
+        put(out, a.frequency_Hz[k], ',');
         for (std::size_t s = 0; s < sensors.size(); ++s)
           {
             const auto h = a.accelerance[s][k];
             put(out, std::abs(h), ',');
             put(out, decibels(h), ',');
-            put(out, std::arg(h), s + 1 == sensors.size() ? '\n' : ',');
+            put(out, std::arg(h), ',');
           }
+        put(out, std::abs(a.force_spectrum_N_s[k]), '\n');
       }
   }
 

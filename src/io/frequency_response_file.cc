@@ -1,0 +1,454 @@
+#include "src/io/frequency_response_file.h"
+
+#include "src/base/errors.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+namespace graindamp
+{
+  namespace
+  {
+    constexpr double standard_gravity = 9.80665; // m/s^2 per g
+
+    std::string
+    lower(std::string s)
+    {
+      std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
+        return std::tolower(c);
+      });
+      return s;
+    }
+
+    std::string
+    trim(const std::string &s)
+    {
+      const auto first = s.find_first_not_of(" \t\r\n");
+      if (first == std::string::npos)
+        return "";
+      return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
+    }
+
+    bool
+    ends_with(const std::string &s, const std::string &tail)
+    {
+      return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
+    }
+
+    bool
+    parse_number(const std::string &text, double &value)
+    {
+      const std::string t = trim(text);
+      if (t.empty())
+        return false;
+      char *end = nullptr;
+      value     = std::strtod(t.c_str(), &end);
+      return *end == '\0' && std::isfinite(value);
+    }
+
+    // A table's cell: a number, or inf, -inf, nan (the dB of a zero, a missing value).
+    bool
+    parse_cell(const std::string &text, double &value)
+    {
+      const std::string t = trim(text);
+      if (t.empty())
+        return false;
+      char *end = nullptr;
+      value     = std::strtod(t.c_str(), &end);
+      return *end == '\0';
+    }
+
+    // ------------------------------------------------------------------------ CSV
+
+    struct Table
+    {
+      std::vector<std::string>         names;
+      std::vector<std::vector<double>> columns;
+      int
+      find(const std::string &name) const
+      {
+        const auto it = std::find(names.begin(), names.end(), name);
+        return it == names.end() ? -1 : static_cast<int>(it - names.begin());
+      }
+    };
+
+    Table
+    read_table(const std::string &path, const std::string &parameter)
+    {
+      std::ifstream in(path);
+      if (!in)
+        throw InputError(parameter, path, "a readable file");
+      Table       t;
+      std::string line;
+      if (!std::getline(in, line))
+        throw InputError(parameter, path, "a CSV file with a header line (it is empty)");
+      std::stringstream header(line);
+      for (std::string name; std::getline(header, name, ',');)
+        t.names.push_back(trim(name));
+      t.columns.resize(t.names.size());
+      for (int row = 2; std::getline(in, line); ++row)
+        {
+          if (trim(line).empty())
+            continue;
+          std::stringstream cells(line);
+          std::size_t       k = 0;
+          for (std::string cell; std::getline(cells, cell, ','); ++k)
+            {
+              double v;
+              if (k >= t.names.size() || !parse_cell(cell, v))
+                throw InputError(parameter,
+                                 path,
+                                 "a CSV table of numbers under its header (line " +
+                                   std::to_string(row) + ", column " + std::to_string(k + 1) +
+                                   " is '" + trim(cell) + "')");
+              t.columns[k].push_back(v);
+            }
+          if (k != t.names.size())
+            throw InputError(parameter,
+                             path,
+                             "a CSV table with " + std::to_string(t.names.size()) +
+                               " values on each line (line " + std::to_string(row) + " has " +
+                               std::to_string(k) + ")");
+        }
+      return t;
+    }
+
+    void
+    check_frequencies(const std::vector<double> &f,
+                      const std::string         &path,
+                      const std::string         &parameter)
+    {
+      if (f.size() < 3)
+        throw InputError(parameter, path, "at least 3 frequencies");
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (f[k] < 0 || (k > 0 && !(f[k] > f[k - 1])))
+          throw InputError(parameter,
+                           path,
+                           "frequencies that are >= 0 and increase (entry " +
+                             std::to_string(k + 1) + " is " + std::to_string(f[k]) + " Hz)");
+    }
+
+    // The magnitude column of curve `name` and its factor to (m/s^2)/N, or -1.
+    int
+    magnitude_column(const Table &t, const std::string &name, double &factor)
+    {
+      for (const auto &[suffix, f] :
+           {std::pair{"_mag_m_s2_N", 1.0}, {"_mag_g_N", standard_gravity}})
+        if (const int k = t.find(name + suffix); k >= 0)
+          {
+            factor = f;
+            return k;
+          }
+      return -1;
+    }
+  } // namespace
+
+  std::vector<FrequencyResponse>
+  read_frequency_response_csv(const std::string &path, const std::string &parameter)
+  {
+    const Table t     = read_table(path, parameter);
+    const int   f_col = t.find("frequency_Hz");
+    const int   force = t.find("force_mag_N_s");
+    if (f_col < 0)
+      throw InputError(parameter, path, "a CSV table with a frequency_Hz column");
+    check_frequencies(t.columns[f_col], path, parameter);
+    // The curves' names, in the order of their first column; every column must be known.
+    std::vector<std::string> names;
+    for (std::size_t k = 0; k < t.names.size(); ++k)
+      {
+        const std::string &c = t.names[k];
+        if (static_cast<int>(k) == f_col || static_cast<int>(k) == force)
+          continue;
+        std::string name;
+        for (const char *suffix : {"_dB", "_mag_m_s2_N", "_mag_g_N", "_phase_rad", "_phase_deg"})
+          if (ends_with(c, suffix))
+            name = c.substr(0, c.size() - std::string(suffix).size());
+        if (name.empty())
+          throw InputError(parameter,
+                           path,
+                           "columns frequency_Hz, force_mag_N_s and NAME_dB, NAME_mag_m_s2_N, "
+                           "NAME_mag_g_N, NAME_phase_rad or NAME_phase_deg (column '" +
+                             c + "' is none of these; magnitudes in other units are not read)");
+        if (std::find(names.begin(), names.end(), name) == names.end())
+          names.push_back(name);
+      }
+    if (names.empty())
+      throw InputError(parameter, path, "at least one curve column (NAME_dB or NAME_mag_m_s2_N)");
+    std::vector<FrequencyResponse> curves;
+    for (const std::string &name : names)
+      {
+        FrequencyResponse c;
+        c.name         = name;
+        c.frequency_Hz = t.columns[f_col];
+        if (force >= 0)
+          c.force_N_s = t.columns[force];
+        double    factor = 1;
+        const int mag = magnitude_column(t, name, factor), db = t.find(name + "_dB");
+        const int rad = t.find(name + "_phase_rad"), deg = t.find(name + "_phase_deg");
+        if (mag < 0 && db < 0)
+          throw InputError(parameter,
+                           path,
+                           "a magnitude column for curve '" + name + "' (" + name + "_dB or " +
+                             name + "_mag_m_s2_N)");
+        c.has_phase = rad >= 0 || deg >= 0;
+        for (std::size_t k = 0; k < c.frequency_Hz.size(); ++k)
+          {
+            const double m =
+              mag >= 0 ? factor * t.columns[mag][k] : std::pow(10, t.columns[db][k] / 20);
+            const double phase = rad >= 0 ? t.columns[rad][k] :
+                                 deg >= 0 ? t.columns[deg][k] * M_PI / 180 :
+                                            0;
+            if (!(m >= 0))
+              throw InputError(parameter,
+                               path,
+                               "magnitudes of 0 or more (curve '" + name + "', entry " +
+                                 std::to_string(k + 1) + ")");
+            c.accelerance.push_back(std::polar(m, phase));
+          }
+        curves.push_back(std::move(c));
+      }
+    return curves;
+  }
+
+  // ------------------------------------------------------------------------- UFF58
+
+  namespace
+  {
+    struct Uff58Header
+    {
+      std::string id1;
+      int         function_type = 0, response_node = 0, response_direction = 0;
+      int         ordinate_type = 0, points = 0, even = 0;
+      double      x0 = 0, dx = 0;
+      int         abscissa_kind = 0, numerator_kind = 0, denominator_kind = 0;
+      std::string abscissa_units, numerator_units, denominator_units;
+    };
+
+    // Fixed-width fields of a record line: the characters [from, from + width).
+    std::string
+    field(const std::string &line, const std::size_t from, const std::size_t width)
+    {
+      return from < line.size() ? line.substr(from, width) : "";
+    }
+
+    int
+    int_field(const std::string &line, std::size_t from, std::size_t width)
+    {
+      double v = 0;
+      return parse_number(field(line, from, width), v) ? static_cast<int>(v) : 0;
+    }
+
+    // The numerator's factor to an acceleration in m/s^2 at omega (i omega for a
+    // velocity, -omega^2 for a displacement), or refuses the kind or the units.
+    std::complex<double>
+    to_accelerance(const Uff58Header &h, const double omega, const std::string &where)
+    {
+      const std::string units     = lower(trim(h.numerator_units));
+      double            scale     = 1;
+      auto              units_are = [&](std::initializer_list<const char *> accepted) {
+        if (units.empty())
+          return true;
+        for (const char *a : accepted)
+          if (units == a)
+            return true;
+        return false;
+      };
+      switch (h.numerator_kind)
+        {
+          case 12:
+            if (units == "g" || units == "g/n")
+              scale = standard_gravity;
+            else if (!units_are({"m/s^2", "m/s2", "m/s**2", "m/s^2/n", "(m/s^2)/n", "m/s2/n"}))
+              break;
+            return scale;
+          case 11:
+            if (!units_are({"m/s", "m/s/n", "(m/s)/n"}))
+              break;
+            return {0, omega};
+          case 8:
+            if (!units_are({"m", "m/n"}))
+              break;
+            return -omega * omega;
+          default:
+            throw InputError(
+              "UFF58 ordinate",
+              std::to_string(h.numerator_kind),
+              "an acceleration (12), velocity (11) or displacement (8) over a force (13)",
+              where);
+        }
+      throw InputError(
+        "UFF58 ordinate units",
+        h.numerator_units,
+        "m/s^2 or g for an acceleration, m/s for a velocity, m for a displacement, or empty (SI)",
+        where);
+    }
+  } // namespace
+
+  std::vector<FrequencyResponse>
+  read_uff58(const std::string &path, const std::string &parameter)
+  {
+    std::ifstream in(path);
+    if (!in)
+      throw InputError(parameter, path, "a readable file");
+    std::vector<std::string> lines;
+    for (std::string line; std::getline(in, line);)
+      lines.push_back(line.substr(0, line.find_last_not_of("\r") + 1));
+    std::vector<FrequencyResponse> curves;
+    int                            skipped = 0;
+    for (std::size_t k = 0; k + 1 < lines.size(); ++k)
+      {
+        if (trim(lines[k]) != "-1")
+          continue;
+        const std::string kind = trim(lines[k + 1]);
+        if (kind.rfind("58b", 0) == 0)
+          throw InputError(parameter,
+                           path,
+                           "ASCII datasets 58 (the one at line " + std::to_string(k + 2) +
+                             " is binary, 58b: export it as ASCII)");
+        if (kind != "58")
+          continue;
+        const std::size_t start = k + 2; // records 1 to 11 on the next 11 lines
+        const std::string where = path + ":" + std::to_string(start + 1) + ": ";
+        if (start + 11 > lines.size())
+          throw InputError(parameter,
+                           path,
+                           "complete UFF58 datasets (the one at line " + std::to_string(k + 1) +
+                             " is cut short)");
+        Uff58Header h;
+        h.id1                 = trim(lines[start]);
+        const std::string &r6 = lines[start + 5];
+        h.function_type       = int_field(r6, 0, 5);
+        h.response_node       = int_field(r6, 41, 10); // I5 I10 I5 I10, 1X A10, I10 I4, ...
+        h.response_direction  = int_field(r6, 51, 4);
+        const std::string &r7 = lines[start + 6];
+        h.ordinate_type       = int_field(r7, 0, 10);
+        h.points              = int_field(r7, 10, 10);
+        h.even                = int_field(r7, 20, 10);
+        parse_number(field(r7, 30, 13), h.x0);
+        parse_number(field(r7, 43, 13), h.dx);
+        h.abscissa_kind     = int_field(lines[start + 7], 0, 10);
+        h.abscissa_units    = field(lines[start + 7], 46, 21); // I10 3I5, 1X A20, 1X A20
+        h.numerator_kind    = int_field(lines[start + 8], 0, 10);
+        h.numerator_units   = field(lines[start + 8], 46, 21);
+        h.denominator_kind  = int_field(lines[start + 9], 0, 10);
+        h.denominator_units = field(lines[start + 9], 46, 21);
+        if (h.function_type != 4)
+          {
+            ++skipped; // a time record or a spectrum: not a frequency response
+            continue;
+          }
+        if (h.abscissa_kind != 18 && h.abscissa_kind != 0)
+          throw InputError("UFF58 abscissa",
+                           std::to_string(h.abscissa_kind),
+                           "a frequency (18)",
+                           where);
+        if (const std::string u = lower(trim(h.abscissa_units)); !u.empty() && u != "hz")
+          throw InputError("UFF58 abscissa units", h.abscissa_units, "Hz", where);
+        if (h.denominator_kind != 13 && h.denominator_kind != 0)
+          throw InputError("UFF58 denominator",
+                           std::to_string(h.denominator_kind),
+                           "an excitation force (13)",
+                           where);
+        if (const std::string u = lower(trim(h.denominator_units)); !u.empty() && u != "n")
+          throw InputError("UFF58 denominator units", h.denominator_units, "N", where);
+        const bool complex = h.ordinate_type == 5 || h.ordinate_type == 6;
+        if (h.ordinate_type != 2 && h.ordinate_type != 4 && !complex)
+          throw InputError("UFF58 ordinate data type",
+                           std::to_string(h.ordinate_type),
+                           "2 or 4 (real) or 5 or 6 (complex)",
+                           where);
+        if (h.points < 3 || (h.even == 1 && !(h.dx > 0)))
+          throw InputError("UFF58 data",
+                           std::to_string(h.points) + " points",
+                           "at least 3 points on increasing frequencies",
+                           where);
+        // Record 12: the values in fixed-width fields up to the closing -1: 13 characters
+        // in single precision, 20 in double; uneven spacing puts each point's frequency
+        // first, always 13 wide.
+        const std::size_t        width = (h.ordinate_type == 2 || h.ordinate_type == 5) ? 13 : 20;
+        std::vector<std::size_t> widths(complex ? 2 : 1, width);
+        if (h.even != 1)
+          widths.insert(widths.begin(), 13);
+        const std::size_t   per_point = widths.size();
+        std::vector<double> values;
+        std::size_t         j = start + 11;
+        for (; j < lines.size() && trim(lines[j]) != "-1"; ++j)
+          for (std::size_t from = 0; from < lines[j].size();)
+            {
+              const std::size_t w    = widths[values.size() % per_point];
+              const std::string cell = field(lines[j], from, w);
+              from += w;
+              if (trim(cell).empty())
+                continue;
+              double v;
+              if (!parse_number(cell, v))
+                throw InputError(parameter,
+                                 path,
+                                 "numbers in the data of a UFF58 dataset (line " +
+                                   std::to_string(j + 1) + " has '" + trim(cell) + "')");
+              values.push_back(v);
+            }
+        if (values.size() != per_point * static_cast<std::size_t>(h.points))
+          throw InputError(parameter,
+                           path,
+                           std::to_string(h.points) + " data points in the UFF58 dataset at line " +
+                             std::to_string(k + 1) + " (it has " + std::to_string(values.size()) +
+                             " values for " + std::to_string(per_point) + " per point)");
+        FrequencyResponse c;
+        c.has_phase = complex;
+        c.name      = !h.id1.empty() && lower(h.id1) != "none" && lower(h.id1) != "nan" ?
+                        h.id1 :
+                        std::to_string(h.response_node) + ":" + (h.response_direction < 0 ? "-" : "+") +
+                     "XYZ"[std::clamp(std::abs(h.response_direction) - 1, 0, 2)];
+        for (int p = 0; p < h.points; ++p)
+          {
+            const double              *v = values.data() + per_point * p;
+            const double               f = h.even == 1 ? h.x0 + p * h.dx : v[0];
+            const double              *y = v + (h.even == 1 ? 0 : 1);
+            const std::complex<double> value =
+              complex ? std::complex<double>(y[0], y[1]) : std::complex<double>(y[0], 0);
+            c.frequency_Hz.push_back(f);
+            c.accelerance.push_back(value * to_accelerance(h, 2 * M_PI * f, where));
+          }
+        check_frequencies(c.frequency_Hz, path, parameter);
+        curves.push_back(std::move(c));
+        k = j;
+      }
+    if (curves.empty())
+      throw InputError(parameter,
+                       path,
+                       "a UFF58 file with a frequency response function (function type 4)" +
+                         std::string(skipped > 0 ? " (its " + std::to_string(skipped) +
+                                                     " datasets 58 are of other function types)" :
+                                                   " (no dataset 58 found)"));
+    return curves;
+  }
+
+  std::vector<FrequencyResponse>
+  read_frequency_responses(const std::string &path, const std::string &parameter)
+  {
+    if (std::filesystem::is_directory(path))
+      {
+        const std::string file = path + "/accelerance.csv";
+        if (!std::filesystem::exists(file))
+          throw InputError(
+            parameter,
+            path,
+            "a results folder with an accelerance.csv (a run with an applied excitation)");
+        return read_frequency_response_csv(file, parameter);
+      }
+    const std::string extension = lower(std::filesystem::path(path).extension().string());
+    if (extension == ".uff" || extension == ".unv" || extension == ".uf")
+      return read_uff58(path, parameter);
+    if (!std::filesystem::exists(path))
+      throw InputError(parameter,
+                       path,
+                       "an existing results folder, CSV file or UFF58 file (.uff, .unv)");
+    return read_frequency_response_csv(path, parameter);
+  }
+
+} // namespace graindamp
