@@ -933,6 +933,10 @@ namespace graindamp
     if (options_.modes == 0)
       json.field("modal_cutoff_Hz", options_.cutoff_factor * band_Hz_);
     json.field("modal_highest_kept_frequency_Hz", m.frequency_Hz(kept_modes_ - 1));
+    json.key("modal_kept_frequencies_Hz").begin_array();
+    for (int r = 0; r < kept_modes_; ++r)
+      json.value(m.frequency_Hz(r));
+    json.end_array();
     json.field("modal_static_correction", options_.static_correction);
     json.field("modal_static_points", static_cast<long>(static_points_list_.size()));
     json.field("modal_static_vectors", static_vectors_);

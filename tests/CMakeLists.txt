@@ -38,6 +38,13 @@ graindamp_test(test_contact_laws)
 graindamp_test(test_static_pack)
 graindamp_test(test_slepc_eigensolver)
 graindamp_test(test_compare)
+graindamp_test(test_validate)
+
+# The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
+# validation/cases/ must hold.
+add_test(NAME ValidateQuick
+         COMMAND graindamp validate --quick --jobs 2 --output ${CMAKE_BINARY_DIR}/validation-quick)
+set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow)
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 

@@ -3,4 +3,5 @@
 target_sources(graindamp_core PRIVATE
   cli.cc
   compare_command.cc
+  validate_command.cc
   modes_command.cc)

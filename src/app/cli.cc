@@ -2,6 +2,7 @@
 
 #include "src/app/compare_command.h"
 #include "src/app/modes_command.h"
+#include "src/app/validate_command.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
 #include "src/coupling/coupled_simulation.h"
@@ -41,11 +42,16 @@ namespace graindamp
       "      file): dB RMS over the band (default: RESULT_DIR's frequency band), the peaks'\n"
       "      frequencies and levels; comparison.json, comparison.csv, comparison.png in DIR\n"
       "      (default RESULT_DIR/comparison)\n"
+      "  graindamp validate [--quick | --full] [--only CASE...] [--output DIR] [--jobs N]\n"
+      "      the cross-method validation suite (validation/cases/): report.md, validation.json\n"
+      "      and plots in DIR (default results/validation); exit status 1 if a tolerance\n"
+      "      does not hold. --quick (the default) takes about 5 minutes on 2 cores\n"
       "  graindamp parameters [SCENE] [--json] [--set ...] [--output DIR]\n"
       "      print the documented template of every scene parameter, with the values of\n"
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
       "      DIR/parameters.prm (.json)\n"
-      "exit status: 0 success, 2 input not accepted, 3 numerical blow-up\n";
+      "exit status: 0 success, 1 a validation tolerance does not hold, 2 input not accepted,\n"
+      "3 numerical blow-up\n";
 
     struct Options
     {
@@ -64,7 +70,9 @@ namespace graindamp
       Options                  o;
       std::vector<std::string> args(argv + 1, argv + argc);
       if (args.empty())
-        throw InputError("command", "", "run, modes, compare or parameters\n" + std::string(usage));
+        throw InputError("command",
+                         "",
+                         "run, modes, compare, validate or parameters\n" + std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
         {
@@ -172,6 +180,9 @@ namespace graindamp
   {
     try
       {
+        // The suite parses its own options.
+        if (argc > 1 && std::string(argv[1]) == "validate")
+          return run_validate_command(std::vector<std::string>(argv + 2, argv + argc));
         const Options o = parse_options(argc, argv);
         if (o.command == "run")
           return run(o);
@@ -207,7 +218,7 @@ namespace graindamp
           }
         throw InputError("command",
                          o.command,
-                         "run, modes, compare or parameters\n" + std::string(usage));
+                         "run, modes, compare, validate or parameters\n" + std::string(usage));
       }
     catch (const InputError &e)
       {

@@ -63,6 +63,15 @@ namespace graindamp
     return pieces;
   }
 
+  std::string
+  shell_quote(const std::string &s)
+  {
+    std::string q = "'";
+    for (const char c : s)
+      q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+  }
+
   bool
   parse_double(const std::string &s, double &value)
   {

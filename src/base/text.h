@@ -22,6 +22,9 @@ namespace graindamp
   // Splits at every `separator`; pieces are trimmed.
   std::vector<std::string>
   split(const std::string &s, char separator);
+  // The string in single quotes for a POSIX shell.
+  std::string
+  shell_quote(const std::string &s);
   // Parses the whole string as a double; false if it is not one.
   bool
   parse_double(const std::string &s, double &value);

@@ -1,6 +1,7 @@
 #include "src/io/frequency_response_file.h"
 
 #include "src/base/errors.h"
+#include "src/base/text.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,42 +25,17 @@ namespace graindamp
       return s;
     }
 
-    std::string
-    trim(const std::string &s)
-    {
-      const auto first = s.find_first_not_of(" \t\r\n");
-      if (first == std::string::npos)
-        return "";
-      return s.substr(first, s.find_last_not_of(" \t\r\n") - first + 1);
-    }
-
     bool
     ends_with(const std::string &s, const std::string &tail)
     {
       return s.size() >= tail.size() && s.compare(s.size() - tail.size(), tail.size(), tail) == 0;
     }
 
+    // A header field or a value of the file's numbers: finite.
     bool
     parse_number(const std::string &text, double &value)
     {
-      const std::string t = trim(text);
-      if (t.empty())
-        return false;
-      char *end = nullptr;
-      value     = std::strtod(t.c_str(), &end);
-      return *end == '\0' && std::isfinite(value);
-    }
-
-    // A table's cell: a number, or inf, -inf, nan (the dB of a zero, a missing value).
-    bool
-    parse_cell(const std::string &text, double &value)
-    {
-      const std::string t = trim(text);
-      if (t.empty())
-        return false;
-      char *end = nullptr;
-      value     = std::strtod(t.c_str(), &end);
-      return *end == '\0';
+      return parse_double(text, value) && std::isfinite(value);
     }
 
     // ------------------------------------------------------------------------ CSV
@@ -99,7 +75,7 @@ namespace graindamp
           for (std::string cell; std::getline(cells, cell, ','); ++k)
             {
               double v;
-              if (k >= t.names.size() || !parse_cell(cell, v))
+              if (k >= t.names.size() || !parse_double(cell, v))
                 throw InputError(parameter,
                                  path,
                                  "a CSV table of numbers under its header (line " +

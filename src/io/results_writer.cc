@@ -30,15 +30,6 @@ namespace graindamp
       std::snprintf(buffer, sizeof(buffer), "%.10g%c", x, separator);
       out << buffer;
     }
-
-    std::string
-    shell_quote(const std::string &s)
-    {
-      std::string q = "'";
-      for (const char c : s)
-        q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-      return q + "'";
-    }
   } // namespace
 
   void

@@ -1,0 +1,496 @@
+"""The cross-method validation suite behind `graindamp validate`.
+
+Runs the cases in validation/cases/ (one JSON file each: a scene, the backends and
+resolutions to run it on, what it is compared with, and the tolerances), and writes into
+the output folder:
+  report.md        the tables and the plots, case by case, after a table of every figure;
+  *.png            the plots;
+  validation.json  every figure under its case: {"value", "tolerance", "holds"} (and the
+                   unit and what the tolerance bounds).
+A progress line on stderr says which case runs and how long is left. The exit status is
+0 when every tolerance holds, 1 when one does not (each failing figure is printed with
+its margin), 2 for bad input.
+
+The figures are graindamp's own: mode frequencies from `graindamp modes` (and the modal
+backend's kept modes from its summary.json), accelerance differences from
+`graindamp compare` (src/io/spectral_metrics.h: one definition of dB RMS and of the peaks),
+energy balances from each run's summary.json. The independent reference is the
+Rayleigh-Ritz solver of validation/ritz (it shares no code with the backends).
+
+usage (through the graindamp executable, which passes --graindamp and --ritz):
+  graindamp validate [--quick | --full] [--only CASE...] [--output DIR] [--cases DIR]
+                     [--jobs N]
+"""
+import argparse
+import concurrent.futures
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+import time
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+class InputProblem(Exception):
+    """Bad input to the suite: exit status 2."""
+
+
+# ----------------------------------------------------------------------------- figures
+
+class Figure:
+    """A value with its tolerance. sense 'max': value <= tolerance holds; 'min': >=."""
+
+    def __init__(self, value, tolerance, unit="", sense="max", note=""):
+        self.value, self.tolerance, self.unit, self.sense, self.note = (
+            value, tolerance, unit, sense, note)
+
+    @property
+    def holds(self):
+        if self.value is None or not math.isfinite(self.value):
+            return False
+        return self.value <= self.tolerance if self.sense == "max" else self.value >= self.tolerance
+
+    def margin(self):
+        """How far beyond the tolerance a failing value is, as text."""
+        if self.value is None or not math.isfinite(self.value):
+            return "no finite value"
+        excess = self.value - self.tolerance if self.sense == "max" else self.tolerance - self.value
+        ratio = abs(self.value / self.tolerance) if self.tolerance else float("inf")
+        return f"{excess:.3g} {self.unit} beyond (value/tolerance = {ratio:.3g})".replace("  ", " ")
+
+    def json(self):
+        return {"value": self.value, "tolerance": self.tolerance, "holds": self.holds,
+                "unit": self.unit, "bound": "at most" if self.sense == "max" else "at least",
+                **({"note": self.note} if self.note else {})}
+
+
+class CaseResult:
+    def __init__(self, name, spec):
+        self.name, self.title = name, spec.get("title", name)
+        self.description = spec.get("description", "")
+        self.figures, self.sections, self.plots = {}, [], []
+        self.wall_s = 0.0
+
+    def add(self, key, figure):
+        self.figures[key] = figure
+
+    def table(self, heading, header, rows):
+        lines = [f"**{heading}**", "", "| " + " | ".join(header) + " |",
+                 "|" + "---|" * len(header)]
+        lines += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
+        self.sections.append("\n".join(lines))
+
+
+# ------------------------------------------------------------------------------ running
+
+class Runner:
+    """Runs graindamp and the Ritz reference, several at once, with a progress line."""
+
+    def __init__(self, graindamp, ritz, output, jobs):
+        self.graindamp, self.ritz, self.output, self.jobs = graindamp, ritz, output, jobs
+        self.progress = ""
+        self.case_index = self.case_count = 0
+        self.started = time.monotonic()
+        self.predicted_total_s = 0.0
+
+    def say(self, text):
+        elapsed = time.monotonic() - self.started
+        line = (f"[{self.case_index}/{self.case_count}] {text}; {elapsed:5.0f} s elapsed, "
+                f"about {max(self.predicted_total_s - elapsed, 0):.0f} s left")
+        if sys.stderr.isatty():
+            sys.stderr.write("\r" + line[:150].ljust(150))
+        else:
+            sys.stderr.write(line + "\n")
+        sys.stderr.flush()
+
+    def graindamp_command(self, args, folder, allowed=(0,)):
+        """graindamp ARGS --output FOLDER; its output in FOLDER/log.txt. Returns the status."""
+        os.makedirs(folder, exist_ok=True)
+        with open(os.path.join(folder, "log.txt"), "w") as log:
+            status = subprocess.run([self.graindamp] + args + ["--output", folder],
+                                    stdout=log, stderr=subprocess.STDOUT).returncode
+        if status not in allowed:
+            with open(os.path.join(folder, "log.txt")) as log:
+                tail = log.read()[-1500:]
+            raise RuntimeError(f"graindamp {' '.join(args[:2])} exited with {status} "
+                               f"(in {folder}):\n{tail}")
+        return status
+
+    def parallel(self, jobs):
+        """Runs the callables in jobs (label -> callable) on self.jobs workers."""
+        results, done = {}, 0
+        with concurrent.futures.ThreadPoolExecutor(self.jobs) as pool:
+            futures = {pool.submit(f): label for label, f in jobs.items()}
+            for future in concurrent.futures.as_completed(futures):
+                done += 1
+                results[futures[future]] = future.result()
+                self.say(f"{self.progress}: {done} of {len(jobs)} runs done")
+        return results
+
+
+def settings(overrides):
+    args = []
+    for key, value in overrides.items():
+        args += ["--set", f"{key}={value}"]
+    return args
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def plate_of(runner, scene, overrides, folder):
+    """The scene's plate parameters (SI), as graindamp parses them."""
+    runner.graindamp_command(["parameters", scene, "--json"] + settings(overrides), folder)
+    p = read_json(os.path.join(folder, "parameters.json"))["Plate"]
+    value = lambda name: float(p[name]["value"])  # noqa: E731
+    return {"a": value("Length x"), "b": value("Length y"), "h": value("Thickness"),
+            "E": value("Young's modulus"), "rho": value("Density"), "nu": value("Poisson's ratio"),
+            "k": value("Corner spring stiffness")}
+
+
+def lambda_to_Hz(plate, lam):
+    """f = lambda / (2 pi a^2) sqrt(D / rho h), a the side along x."""
+    D = plate["E"] * plate["h"] ** 3 / (12 * (1 - plate["nu"] ** 2))
+    return lam / (2 * math.pi * plate["a"] ** 2) * math.sqrt(D / (plate["rho"] * plate["h"]))
+
+
+def ritz_frequencies(runner, plate, count, terms):
+    """The Ritz reference's converged estimates (Hz), all count modes, rigid ones first."""
+    out = subprocess.run(
+        [runner.ritz, "--lx", str(plate["a"]), "--ly", str(plate["b"]), "--h", str(plate["h"]),
+         "--E", str(plate["E"]), "--rho", str(plate["rho"]), "--nu", str(plate["nu"]),
+         "--k", str(plate["k"]), "--count", str(count), "--terms", str(terms)],
+        check=True, capture_output=True, text=True).stdout
+    rows = [line.split() for line in out.splitlines() if line and not line.startswith("#")]
+    return [float(r[-2]) for r in rows], [float(r[-1]) for r in rows]
+
+
+# ------------------------------------------------------------------------ the case kinds
+
+def modes_case(runner, name, spec, mode, folder, result):
+    """Mode frequencies on each backend and resolution against a published list or the
+    Ritz reference; the figure per backend: the worst relative error over the compared
+    modes at the backend's default resolution (the other resolutions show convergence)."""
+    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    base = spec.get("set", {})
+    plate = plate_of(runner, scene, base, os.path.join(folder, "parameters"))
+    skip, count = spec.get("rigid_modes", 3), spec["compare_modes"]
+    ref = spec["reference"]
+    if "lambda" in ref:
+        reference = [lambda_to_Hz(plate, lam) for lam in ref["lambda"]][:count]
+        source = ref["source"]
+    elif "frequencies_Hz" in ref:
+        reference, source = ref["frequencies_Hz"][:count], ref["source"]
+    else:
+        ritz, change = ritz_frequencies(runner, plate, skip + count, ref.get("ritz_terms", 20))
+        reference, source = ritz[skip:skip + count], (
+            f"Rayleigh-Ritz, {ref.get('ritz_terms', 20)} Legendre terms per direction "
+            f"(largest relative change from the terms before: "
+            f"{max(abs(c) for c in change[skip:skip + count]):.1e})")
+    if len(reference) < count:
+        raise InputProblem(f"case {name}: the reference has {len(reference)} modes, "
+                           f"compare_modes asks for {count}")
+
+    jobs = {}
+    for backend, b in spec["backends"].items():
+        for point in b["points"][mode] if isinstance(b["points"], dict) else b["points"]:
+            label = f"{backend} {point['label']}"
+            where = os.path.join(folder, label.replace(" ", "_").replace("/", "-"))
+            over = {**base, **point.get("set", {})}
+            if backend == "modal":
+                args = ["run", scene, "--set", "Backend/Type=modal", "--set", "Particles/Count=0",
+                        "--set", "Simulation/End time=0.001", "--set", "Output/Plots=false"]
+            else:
+                args = ["modes", scene, "--backend", backend, "--count", str(skip + count + 2),
+                        "--set", "Output/Plots=false"]
+            jobs[(backend, point["label"])] = (
+                lambda a=args + settings(over), w=where, be=backend: (be, w, runner.graindamp_command(a, w)))
+    runner.progress = f"{name}: {len(jobs)} mode solves"
+    done = runner.parallel(jobs)
+
+    rows, curves = [], {}
+    for (backend, label), (_, where, _) in sorted(done.items(), key=lambda kv: list(jobs).index(kv[0])):
+        if backend == "modal":
+            s = read_json(os.path.join(where, "summary.json"))
+            freqs = s["modal_kept_frequencies_Hz"]
+            size = f"{s['modal_basis_size']} basis vectors"
+        else:
+            with open(os.path.join(where, "modes.csv")) as f:
+                freqs = [float(line.split(",")[1]) for line in f.readlines()[1:]]
+            size = f"{read_json(os.path.join(where, 'summary.json'))['dofs']} dofs"
+        elastic = freqs[skip:skip + count]
+        if len(elastic) < count:
+            raise RuntimeError(f"case {name}: {backend} {label} gave {len(freqs)} modes")
+        errors = [e / r - 1 for e, r in zip(elastic, reference)]
+        worst = max(abs(e) for e in errors)
+        curves[(backend, label)] = errors
+        default = label == spec["backends"][backend].get("default")
+        rows.append([backend, label + (" (default)" if default else ""), size,
+                     f"{100 * worst:.3f} %"] + [f"{e:.4f}" for e in elastic[:6]])
+        if default:
+            result.add(f"{backend}_worst_frequency_error",
+                       Figure(worst, spec["tolerance"][backend], "", "max",
+                              f"modes {skip + 1}-{skip + count} against {source}"))
+    result.table(f"Frequencies (Hz) of the first elastic modes; reference: {source}",
+                 ["backend", "resolution", "size", f"worst error (modes 1-{count})"]
+                 + [f"mode {k + 1}" for k in range(6)],
+                 [["reference", "", "", ""] + [f"{r:.4f}" for r in reference[:6]]] + rows)
+    for figure in spec.get("extra_figures", []):
+        # A figure on one mode of one backend's default: e.g. the corner-supported limit.
+        backend, k = figure["backend"], figure["mode"]
+        label = spec["backends"][backend]["default"]
+        where = done[(backend, label)][1]
+        with open(os.path.join(where, "modes.csv")) as f:
+            freq = float(f.readlines()[1 + skip + k - 1].split(",")[1])
+        target = lambda_to_Hz(plate, figure["lambda"])
+        result.add(figure["key"], Figure(abs(freq / target - 1), figure["tolerance"], "", "max",
+                                         figure["note"]))
+        result.table(figure["note"], ["backend", "mode", "frequency Hz", "target Hz", "error"],
+                     [[backend, k, f"{freq:.4f}", f"{target:.4f}",
+                       f"{100 * (freq / target - 1):.3f} %"]])
+
+    fig, ax = plt.subplots(figsize=(7, 4))
+    style = {"fdtd": ("o", "-"), "fem": ("s", "-"), "modal": ("x", "--")}
+    for (backend, label), errors in curves.items():
+        marker, line = style.get(backend, ("o", "-"))
+        ax.semilogy(range(1, count + 1), [max(abs(e), 1e-7) for e in errors], marker=marker,
+                    ls=line, ms=4, lw=0.8, label=f"{backend} {label}")
+    ax.set_xlabel("mode" if skip == 0 else f"elastic mode (after {skip} rigid)")
+    ax.set_ylabel("|relative frequency error|")
+    ax.set_title(f"{result.title}\nreference: {source}"[:200], fontsize=8)
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    png = f"{name}.png"
+    fig.savefig(os.path.join(runner.output, png), dpi=110)
+    plt.close(fig)
+    result.plots.append(png)
+
+
+def accelerance_case(runner, name, spec, mode, folder, result):
+    """One scene's accelerance on each backend against a reference run (graindamp compare):
+    dB RMS over the band, the worst peak frequency error and level difference; and each
+    run's energy balance."""
+    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    base = {**spec.get("set", {}), **spec.get(mode, {}).get("set", {}), "Output/Plots": "false"}
+    runs = {"reference": spec["reference"]}
+    runs.update({k: v for k, v in spec["backends"].items()})
+    jobs = {}
+    for label, over in runs.items():
+        where = os.path.join(folder, label)
+        args = ["run", scene] + settings({**base, **over})
+        jobs[label] = (lambda a=args, w=where: runner.graindamp_command(a, w))
+    runner.progress = f"{name}: {len(jobs)} runs"
+    runner.parallel(jobs)
+    rows = []
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    for label in runs:
+        summary = read_json(os.path.join(folder, label, "summary.json"))
+        balance = summary["energy"]["balance_error"]
+        result.add(f"{label}_balance_error", Figure(balance, spec["balance_tolerance"], "", "max",
+                                                    "the run's energy balance_error"))
+        curve = read_curve(os.path.join(folder, label, "accelerance.csv"), spec.get("sensor", "center"))
+        ax.semilogx(curve[0], curve[1], lw=0.8, ls="-" if label == "reference" else "--",
+                    label=f"{label} ({summary['backend']})")
+        if label == "reference":
+            continue
+        out = os.path.join(folder, label, "comparison")
+        runner.graindamp_command(["compare", os.path.join(folder, "reference"),
+                                  os.path.join(folder, label), "--no-plots"], out)
+        c = read_json(os.path.join(out, "comparison.json"))
+        t = spec["tolerance"]
+        t = {k: v[label] if isinstance(v, dict) else v for k, v in t.items()}
+        uniform = shifted_db_rms(runner, os.path.join(folder, "reference"), t["peak_frequency"],
+                                 os.path.join(folder, label))
+        result.add(f"{label}_db_rms", Figure(c["db_rms"], t["db_rms"], "dB"))
+        result.add(f"{label}_worst_peak_frequency_error",
+                   Figure(c["worst_peak_frequency_error"], t["peak_frequency"]))
+        result.add(f"{label}_worst_peak_level_dB",
+                   Figure(c["worst_peak_level_difference_dB"], t["peak_level_dB"], "dB"))
+        result.add(f"{label}_unmatched_peaks", Figure(c["unmatched_peaks"], 0, "peaks"))
+        rows.append([label, summary["backend"], f"{c['db_rms']:.3f}", c["bins"],
+                     f"{100 * c['worst_peak_frequency_error']:.3f} %",
+                     f"{c['worst_peak_level_difference_dB']:.3f}", c["unmatched_peaks"],
+                     f"{uniform:.3f}",
+                     f"{summary['wall_time_s']:.1f}", f"{balance:.1e}"])
+        peaks = [[f"{p['reference_frequency_Hz']:.2f}", f"{p['reference_level_dB']:.2f}",
+                  "-" if p["other_frequency_Hz"] is None else f"{p['other_frequency_Hz']:.2f}",
+                  "-" if p["other_level_dB"] is None else f"{p['other_level_dB']:.2f}"]
+                 for p in c["peaks"]]
+        result.table(f"{label}: peaks against the reference", ["reference Hz", "dB", f"{label} Hz", "dB"], peaks)
+    result.sections.insert(0, "")
+    result.table(f"Against the reference ({spec['reference_label']}), over "
+                 f"[20 Hz, band], bins where |F| > 0.1 max |F|",
+                 ["run", "backend", "dB RMS", "bins", "worst peak frequency", "worst peak level dB",
+                  "unmatched peaks", "dB RMS of a uniform shift by the peak tolerance",
+                  "wall s", "balance error"], rows)
+    result.sections.insert(0, result.sections.pop())
+    ax.set_xlim(10, 1.05 * read_json(os.path.join(folder, "reference", "summary.json"))["frequency_band_Hz"])
+    ax.set_xlabel("frequency (Hz)")
+    ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
+    ax.set_title(result.title, fontsize=9)
+    ax.grid(True, which="both", lw=0.3)
+    ax.legend(fontsize=7)
+    fig.tight_layout()
+    png = f"{name}.png"
+    fig.savefig(os.path.join(runner.output, png), dpi=110)
+    plt.close(fig)
+    result.plots.append(png)
+
+
+def shifted_db_rms(runner, reference, error, folder):
+    """The dB RMS between the reference's accelerance and itself with every frequency
+    scaled by 1 + error: what a backend whose frequencies all err by the peak tolerance
+    would score. Antiresonances make this far larger than the error suggests."""
+    with open(os.path.join(reference, "accelerance.csv")) as f:
+        rows = [line.strip().split(",") for line in f]
+    shifted = os.path.join(folder, "reference_shifted.csv")
+    with open(shifted, "w") as f:
+        f.write(",".join(rows[0]) + "\n")
+        for r in rows[1:]:
+            f.write(",".join([repr(float(r[0]) * (1 + error))] + r[1:]) + "\n")
+    out = os.path.join(folder, "shifted_comparison")
+    runner.graindamp_command(["compare", reference, shifted, "--no-plots"], out)
+    return read_json(os.path.join(out, "comparison.json"))["db_rms"]
+
+
+def read_curve(path, sensor):
+    with open(path) as f:
+        rows = [line.strip().split(",") for line in f]
+    k = rows[0].index(f"{sensor}_dB")
+    pairs = [(float(r[0]), float(r[k])) for r in rows[1:] if float(r[0]) > 0]
+    return [p[0] for p in pairs], [p[1] for p in pairs]
+
+
+KINDS = {"modes": modes_case, "accelerance": accelerance_case}
+
+
+# ------------------------------------------------------------------------------- report
+
+def write_report(output, mode, results, wall_s):
+    holds = all(f.holds for r in results for f in r.figures.values())
+    data = {"mode": mode, "holds": holds, "wall_time_s": wall_s,
+            "cases": {r.name: {"title": r.title, "wall_time_s": r.wall_s,
+                               "holds": all(f.holds for f in r.figures.values()),
+                               "figures": {k: f.json() for k, f in r.figures.items()}}
+                      for r in results}}
+    with open(os.path.join(output, "validation.json"), "w") as f:
+        json.dump(data, f, indent=1)
+    lines = [f"# graindamp validate ({mode})", "",
+             f"{sum(len(r.figures) for r in results)} figures in {len(results)} cases, "
+             f"{'all hold' if holds else 'NOT ALL HOLD'}; {wall_s:.0f} s.", "",
+             "| case | figure | value | tolerance | holds |", "|---|---|---|---|---|"]
+    for r in results:
+        for key, f in r.figures.items():
+            bound = "≤" if f.sense == "max" else "≥"
+            lines.append(f"| {r.name} | {key} | {f.value:.4g} {f.unit} | {bound} {f.tolerance:g} "
+                         f"| {'yes' if f.holds else '**no**'} |")
+    for r in results:
+        lines += ["", f"## {r.name}: {r.title}", "", r.description, "",
+                  f"Wall time {r.wall_s:.0f} s.", ""]
+        lines += [s + "\n" for s in r.sections if s]
+        lines += [f"![{p}]({p})\n" for p in r.plots]
+    with open(os.path.join(output, "report.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return holds
+
+
+def estimate(spec, mode):
+    """A case's expected wall time (s) on 2 cores, from its file."""
+    return spec.get("estimate_s", {}).get(mode, 30)
+
+
+def load_cases(folder, only):
+    if not os.path.isdir(folder):
+        raise InputProblem(f"--cases = '{folder}' is not accepted: expected a folder of case files")
+    names = sorted(f[:-5] for f in os.listdir(folder) if f.endswith(".json"))
+    for o in only:
+        if o not in names:
+            raise InputProblem(f"--only = '{o}' is not accepted: expected one of {', '.join(names)}")
+    cases = []
+    for n in (only or names):
+        try:
+            spec = read_json(os.path.join(folder, n + ".json"))
+        except json.JSONDecodeError as e:
+            raise InputProblem(f"case file {n}.json is not accepted: expected JSON ({e})")
+        spec["_folder"] = os.path.abspath(folder)  # the scene's path is relative to it
+        if spec.get("kind") not in KINDS:
+            raise InputProblem(f"case {n}: kind = '{spec.get('kind')}' is not accepted: "
+                               f"expected one of {', '.join(KINDS)}")
+        cases.append((n, spec))
+    return cases
+
+
+def main():
+    p = argparse.ArgumentParser(prog="graindamp validate", description=__doc__.split("\n")[0])
+    p.add_argument("--graindamp", required=True)
+    p.add_argument("--ritz", required=True)
+    speed = p.add_mutually_exclusive_group()
+    speed.add_argument("--quick", action="store_true", help="the default: within 5 minutes")
+    speed.add_argument("--full", action="store_true", help="within 60 minutes")
+    p.add_argument("--only", nargs="+", default=[], metavar="CASE")
+    p.add_argument("--output", default="results/validation")
+    p.add_argument("--cases", default=os.path.join(HERE, "cases"))
+    p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    a = p.parse_args()
+    mode = "full" if a.full else "quick"
+    try:
+        cases = load_cases(a.cases, a.only)
+        os.makedirs(a.output, exist_ok=True)
+    except (InputProblem, OSError) as e:
+        print(f"graindamp: error: {e}", file=sys.stderr)
+        return 2
+    runner = Runner(a.graindamp, a.ritz, a.output, a.jobs)
+    runner.case_count = len(cases)
+    total = sum(estimate(s, mode) for _, s in cases)
+    runner.predicted_total_s = total
+    results = []
+    for i, (name, spec) in enumerate(cases):
+        runner.case_index = i + 1
+        result = CaseResult(name, spec)
+        folder = os.path.join(a.output, "runs", name)
+        shutil.rmtree(folder, ignore_errors=True)
+        start = time.monotonic()
+        runner.say(f"{name}: starting")
+        try:
+            KINDS[spec["kind"]](runner, name, spec, mode, folder, result)
+        except InputProblem as e:
+            print(f"\ngraindamp: error: {e}", file=sys.stderr)
+            return 2
+        except (RuntimeError, KeyError, ValueError, OSError) as e:
+            result.add("ran", Figure(float("nan"), 0, "", "max", f"the case did not run: {e}"))
+        result.wall_s = time.monotonic() - start
+        # The predicted total scales the estimates by how fast the cases have run so far.
+        done = sum(estimate(s, mode) for _, s in cases[:i + 1])
+        runner.predicted_total_s = (time.monotonic() - runner.started) * total / done
+        results.append(result)
+    wall = time.monotonic() - runner.started
+    holds = write_report(a.output, mode, results, wall)
+    if sys.stderr.isatty():
+        sys.stderr.write("\n")
+    for r in results:
+        for key, f in r.figures.items():
+            if not f.holds:
+                print(f"graindamp: validation: case {r.name}: {key} = {f.value:.4g} {f.unit} does not "
+                      f"hold ({'≤' if f.sense == 'max' else '≥'} {f.tolerance:g}): {f.margin()}"
+                      + (f"; {f.note}" if f.note else ""), file=sys.stderr)
+    count = sum(len(r.figures) for r in results)
+    failed = sum(not f.holds for r in results for f in r.figures.values())
+    print(f"graindamp: validation ({mode}): {count - failed} of {count} figures hold in "
+          f"{len(results)} cases, {wall:.0f} s; report in {os.path.join(a.output, 'report.md')}",
+          file=sys.stderr)
+    return 0 if holds else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
