@@ -3,5 +3,6 @@
 target_sources(graindamp_core PRIVATE
   cli.cc
   compare_command.cc
+  ensemble_command.cc
   validate_command.cc
   modes_command.cc)

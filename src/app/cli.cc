@@ -1,10 +1,12 @@
 #include "src/app/cli.h"
 
 #include "src/app/compare_command.h"
+#include "src/app/ensemble_command.h"
 #include "src/app/modes_command.h"
 #include "src/app/validate_command.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
+#include "src/base/text.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 #include "src/io/results_writer.h"
@@ -42,6 +44,12 @@ namespace graindamp
       "      file): dB RMS over the band (default: RESULT_DIR's frequency band), the peaks'\n"
       "      frequencies and levels; comparison.json, comparison.csv, comparison.png in DIR\n"
       "      (default RESULT_DIR/comparison)\n"
+      "  graindamp ensemble SCENE --members N [--set ...] [--peak-band LOW:HIGH]\n"
+      "                     [--rms-window S] [--output DIR]\n"
+      "      N runs that differ only in Particles/Seed (1 to N), in DIR/member-01, ...; each\n"
+      "      member's peak (the strongest in the peak band, default [20 Hz, band]), particle\n"
+      "      dissipation, peak and RMS acceleration, with their mean and spread, in\n"
+      "      DIR/ensemble.json and ensemble.csv\n"
       "  graindamp validate [--quick | --full] [--only CASE...] [--output DIR] [--jobs N]\n"
       "      the cross-method validation suite (validation/cases/): report.md, validation.json\n"
       "      and plots in DIR (default results/validation); exit status 1 if a tolerance\n"
@@ -60,8 +68,11 @@ namespace graindamp
       bool                     json = false, sensors = false;
       std::string              backend, solver       = "mumps";
       std::string              sensor, curve, band;
-      bool                     plots = true;
-      int                      count = 0;
+      bool                     plots   = true;
+      int                      members = 0;
+      std::string              peak_band;
+      double                   rms_window_s = 0.05;
+      int                      count        = 0;
     };
 
     Options
@@ -72,7 +83,8 @@ namespace graindamp
       if (args.empty())
         throw InputError("command",
                          "",
-                         "run, modes, compare, validate or parameters\n" + std::string(usage));
+                         "run, modes, ensemble, compare, validate or parameters\n" +
+                           std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
         {
@@ -113,6 +125,23 @@ namespace graindamp
             o.curve = next(a);
           else if (a == "--band")
             o.band = next(a);
+          else if (a == "--members")
+            {
+              const std::string value = next(a);
+              char             *end   = nullptr;
+              const long        n     = std::strtol(value.c_str(), &end, 10);
+              if (end == value.c_str() || *end != '\0' || n < 1 || n > 10000)
+                throw InputError("--members", value, "a whole number of runs from 1 to 10000");
+              o.members = static_cast<int>(n);
+            }
+          else if (a == "--peak-band")
+            o.peak_band = next(a);
+          else if (a == "--rms-window")
+            {
+              const std::string value = next(a);
+              if (!parse_double(value, o.rms_window_s) || !(o.rms_window_s > 0))
+                throw InputError("--rms-window", value, "a duration in s above 0");
+            }
           else if (a == "--no-plots")
             o.plots = false;
           else if (!a.empty() && a[0] != '-' && o.scene.empty())
@@ -124,8 +153,9 @@ namespace graindamp
                              a,
                              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
                              "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
-                             "compare OTHER, --sensor NAME, --curve NAME, --band [LOW:]HIGH, "
-                             "--no-plots");
+                             "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, or "
+                             "for compare OTHER, --sensor NAME, --curve NAME, "
+                             "--band [LOW:]HIGH, --no-plots");
         }
       return o;
     }
@@ -189,6 +219,9 @@ namespace graindamp
         if (o.command == "modes")
           return run_modes_command(
             {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
+        if (o.command == "ensemble")
+          return run_ensemble_command(
+            {o.scene, o.output, o.overrides, o.members, o.peak_band, o.rms_window_s});
         if (o.command == "compare")
           return run_compare_command(
             {o.scene, o.second, o.output, o.sensor, o.curve, o.band, o.plots});
@@ -218,7 +251,8 @@ namespace graindamp
           }
         throw InputError("command",
                          o.command,
-                         "run, modes, compare, validate or parameters\n" + std::string(usage));
+                         "run, modes, ensemble, compare, validate or parameters\n" +
+                           std::string(usage));
       }
     catch (const InputError &e)
       {
