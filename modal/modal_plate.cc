@@ -29,8 +29,9 @@ namespace graindamp
     // wavenumber of the highest kept mode, and inside its cell. The first-order error is
     // then within 1e-8 of the largest shape value (tests/test_modal_plate.cc measured
     // 6.9e-8 at 8e-5 on the paper's plate with 10 static points per wavelength, the static
-    // vectors next to their own points the worst; the error goes as the radius squared).
-    constexpr double shape_reuse_k_dx = 3e-5;
+    // vectors next to their own points the worst; the error goes as the radius squared;
+    // 1.3e-8 at 3e-5 next to a cell face with the modes below 3 times the band).
+    constexpr double shape_reuse_k_dx = 2.5e-5;
     // The coupling's oscillation on the basis's point mass is held to omega Dt <= 0.5, half
     // the `fem` plate's bound (time_step.h): measured on the paper's scene with a 2 mm plate
     // (50 ms after settling), `modal` at omega Dt = 0.99 (2 DEM steps per plate step) had a
@@ -140,10 +141,14 @@ namespace graindamp
                 "Eigenmodes kept. 0 = automatic: every mode below Cutoff factor x "
                 "Simulation/Frequency band.");
     own.declare("Cutoff factor",
-                "2",
+                "3",
                 ValueSpec::real(1, 100, ""),
                 "With Modes = 0, the modes below this multiple of Simulation/Frequency band "
-                "are kept (the rigid and near-rigid ones included).");
+                "are kept (the rigid and near-rigid ones included). 3: on the paper's scene "
+                "with particles the particles' dissipation and the (1,1) peak then agree with "
+                "fem and fdtd within 0.5 %; at 2 the dissipation was 5.5 % high (the contacts "
+                "excite the modes above the band, which the static correction holds without "
+                "their inertia), though the bare plate was already within 0.07 dB.");
     own.declare("Source",
                 "fem",
                 ValueSpec::selection({"fem", "fdtd"}),

@@ -364,6 +364,268 @@ def shifted_db_rms(runner, reference, error, folder):
     return read_json(os.path.join(out, "comparison.json"))["db_rms"]
 
 
+COUPLED_FIGURES = {"peak_frequency_Hz": ("(1,1) peak", "Hz"), "peak_level_dB": ("(1,1) level", "dB"),
+                   "dissipated_particles_J": ("particles' dissipation", "J"),
+                   "peak_acceleration_m_s2": ("peak |a| (band-limited)", "m/s²"),
+                   "rms_acceleration_m_s2": ("RMS a, first 50 ms (band-limited)", "m/s²")}
+
+
+def coupled_case(runner, name, spec, mode, folder, result):
+    """The scene with its particles on each backend at several hammer forces. Trajectories
+    diverge between methods, so the figures compared are those of `graindamp ensemble`: the
+    (1,1) peak's frequency and level, the particles' dissipation, the peak and RMS
+    acceleration. Each backend's run (seed 1) against an ensemble of random arrangements on
+    one backend: it holds if it lies within k standard deviations of the ensemble's mean plus
+    the plate models' own difference: a floor (the bare-plate tolerances of the peak) and the
+    difference of the same figure between the backend and the ensemble's on the bare plate."""
+    m = spec[mode]
+    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    base = {**spec.get("set", {}), **m.get("set", {}), "Output/Plots": "false",
+            "Output/Particle interval": "0"}
+    ensemble_backend, members = spec["ensemble_backend"], m["members"]
+    jobs = {}
+    for backend in [ensemble_backend] + m["backends"]:
+        # The bare plate on each backend: the plate models' own difference in each figure.
+        args = ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]] + settings(
+            {**base, "Particles/Count": "0", "Backend/Type": backend})
+        jobs[("bare", backend)] = (lambda a=args, w=os.path.join(folder, f"bare_{backend}"):
+                                   (w, runner.graindamp_command(a, w)))
+    for force in m["forces"]:
+        over = {**base, "Excitation/Peak force": force}
+        for backend in [None] + m["backends"]:
+            label = f"ensemble_{force}N" if backend is None else f"{backend}_{force}N"
+            args = ["ensemble", scene, "--members", str(members if backend is None else 1),
+                    "--peak-band", spec["peak_band"]] + settings(
+                {**over, "Backend/Type": backend or ensemble_backend})
+            jobs[(backend, force)] = (lambda a=args, w=os.path.join(folder, label):
+                                      (w, runner.graindamp_command(a, w)))
+    runner.progress = f"{name}: {len(jobs)} ensembles"
+    done = runner.parallel(jobs)
+    k, floors = spec["spread_factor"], spec["floor"]
+    bare = {b: read_json(os.path.join(done[("bare", b)][0], "ensemble.json"))["figures"]
+            for b in [ensemble_backend] + m["backends"]}
+    result.table("The bare plate on each backend (the floor's second part: the difference from "
+                 f"{ensemble_backend})", ["backend"] + [t for t, _ in COUPLED_FIGURES.values()],
+                 [[b] + [f"{bare[b][f]['mean']:.4g}" for f in COUPLED_FIGURES] for b in bare])
+    for force in m["forces"]:
+        ens = read_json(os.path.join(done[(None, force)][0], "ensemble.json"))["figures"]
+        rows = [[f"{ensemble_backend}, {members} arrangements"] +
+                [f"{ens[f]['mean']:.4g} ± {ens[f]['standard_deviation']:.2g}" for f in COUPLED_FIGURES]]
+        worst_balance = max(ens["balance_error"]["members"])
+        for backend in m["backends"]:
+            one = read_json(os.path.join(done[(backend, force)][0], "ensemble.json"))["figures"]
+            rows.append([backend] + [f"{one[f]['mean']:.4g}" for f in COUPLED_FIGURES])
+            worst_balance = max(worst_balance, one["balance_error"]["mean"])
+            for f, (title, unit) in COUPLED_FIGURES.items():
+                mean, sigma = ens[f]["mean"], ens[f]["standard_deviation"]
+                floor = floors[f][backend] if isinstance(floors[f], dict) else floors[f]
+                floor = (floor if unit == "dB" else floor * abs(mean))
+                plate = abs(bare[backend][f]["mean"] - bare[ensemble_backend][f]["mean"])
+                tolerance = k * sigma + floor + plate
+                result.add(f"{backend}_{force}N_{f}",
+                           Figure(abs(one[f]["mean"] - mean), tolerance, unit, "max",
+                                  f"|{title} - ensemble mean|; tolerance {k} sd ({sigma:.3g}) + "
+                                  f"floor ({floor:.3g}) + bare-plate difference ({plate:.3g})"))
+        result.add(f"{force}N_balance_error", Figure(worst_balance, spec["balance_tolerance"], "", "max",
+                                                     "the largest balance_error of the force's runs"))
+        result.table(f"{force} N: seed 1 on each backend against the ensemble (mean ± sd)",
+                     ["run"] + [t for t, _ in COUPLED_FIGURES.values()], rows)
+    fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
+    for ax, f in zip(axes, ["peak_frequency_Hz", "peak_level_dB"]):
+        ens = [read_json(os.path.join(done[(None, F)][0], "ensemble.json"))["figures"][f] for F in m["forces"]]
+        ax.errorbar(m["forces"], [e["mean"] for e in ens], yerr=[k * e["standard_deviation"] for e in ens],
+                    fmt="o", capsize=4, label=f"{ensemble_backend}: mean ± {k} sd")
+        for backend in m["backends"]:
+            ax.plot(m["forces"], [read_json(os.path.join(done[(backend, F)][0], "ensemble.json"))
+                                  ["figures"][f]["mean"] for F in m["forces"]], "x", ms=8, label=backend)
+        ax.set_xlabel("hammer peak force (N)")
+        ax.set_ylabel(COUPLED_FIGURES[f][0] + f" ({COUPLED_FIGURES[f][1]})")
+        ax.grid(True, lw=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle(result.title, fontsize=9)
+    fig.tight_layout()
+    png = f"{name}.png"
+    fig.savefig(os.path.join(runner.output, png), dpi=110)
+    plt.close(fig)
+    result.plots.append(png)
+
+
+def trade_case(runner, name, spec, mode, folder, result):
+    """The speed/accuracy trade: each backend's resolution knobs swept; for each point the
+    wall time of the bare plate's run and its errors against converged references: (a) the
+    worst of the first modes against the Rayleigh-Ritz solver, (b) the bare accelerance's dB
+    RMS against the finest fem, (c) with particles (at most 3 points per backend) the (1,1)
+    peak's frequency and level against the finest fem with particles."""
+    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    m = spec[mode]
+    base = {**spec.get("set", {}), **m.get("set", {}), "Output/Plots": "false", "Output/Particle interval": "0"}
+    bare = {**base, **spec["bare_set"], "Particles/Count": "0"}
+    loaded = {**base, **spec["coupled_set"]}
+    plate = plate_of(runner, scene, base, os.path.join(folder, "parameters"))
+    skip, count = 3, spec["compare_modes"]
+    ritz, _ = ritz_frequencies(runner, plate, skip + count, 20)
+    reference_modes = ritz[skip:skip + count]
+    jobs = {}
+
+    def add(key, args, where):
+        jobs[key] = (lambda a=args, w=os.path.join(folder, where): (w, runner.graindamp_command(a, w)))
+
+    add(("reference", "bare"), ["run", scene] + settings({**bare, **spec["reference"]}), "reference_bare")
+    coupled = m.get("coupled", False)
+    if coupled:
+        add(("reference", "coupled"), ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]]
+            + settings({**loaded, **spec["reference"]}), "reference_coupled")
+    points = []
+    for backend, b in spec["backends"].items():
+        for p in b["points"][mode]:
+            label = f"{backend} {p['label']}"
+            tag = label.replace(" ", "_").replace("/", "-").replace("×", "x")
+            over = {"Backend/Type": backend, **p.get("set", {})}
+            points.append((backend, p["label"], label == f"{backend} {b['default']}", p.get("coupled", False) and coupled))
+            add((label, "bare"), ["run", scene] + settings({**bare, **over}), tag + "_bare")
+            if backend == "modal":
+                add((label, "modes"), ["run", scene] + settings({**bare, **over, "Simulation/End time": "0.001"}), tag + "_modes")
+            else:
+                add((label, "modes"), ["modes", scene, "--backend", backend, "--count", str(skip + count + 2)]
+                    + settings({**bare, **p.get("set", {})}), tag + "_modes")
+            if points[-1][3]:
+                add((label, "coupled"), ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]]
+                    + settings({**loaded, **over}), tag + "_coupled")
+    runner.progress = f"{name}: {len(jobs)} runs"
+    done = runner.parallel(jobs)
+    ref_bare = done[("reference", "bare")][0]
+    ref_coupled = read_json(os.path.join(done[("reference", "coupled")][0], "ensemble.json"))["figures"] if coupled else None
+    rows, table = [], []
+    for backend, label, default, with_particles in points:
+        key = f"{backend} {label}"
+        where = done[(key, "bare")][0]
+        s = read_json(os.path.join(where, "summary.json"))
+        wall = s["wall_time_s"]
+        w_modes = done[(key, "modes")][0]
+        if backend == "modal":
+            freqs = read_json(os.path.join(w_modes, "summary.json"))["modal_kept_frequencies_Hz"]
+        else:
+            with open(os.path.join(w_modes, "modes.csv")) as f:
+                freqs = [float(line.split(",")[1]) for line in f.readlines()[1:]]
+        elastic = freqs[skip:skip + count]
+        mode_error = max(abs(e / r - 1) for e, r in zip(elastic, reference_modes)) if len(elastic) == count else float("nan")
+        out = os.path.join(where, "comparison")
+        runner.graindamp_command(["compare", ref_bare, where, "--no-plots"], out)
+        db_rms = read_json(os.path.join(out, "comparison.json"))["db_rms"]
+        row = {"backend": backend, "label": label, "default": default, "wall_s": wall,
+               "mode_error": mode_error, "db_rms": db_rms, "coupled_wall_s": None,
+               "peak_frequency_error": None, "peak_level_dB": None}
+        if with_particles:
+            c = read_json(os.path.join(done[(key, "coupled")][0], "ensemble.json"))["figures"]
+            row["coupled_wall_s"] = c["wall_time_s"]["mean"]
+            row["peak_frequency_error"] = abs(c["peak_frequency_Hz"]["mean"] / ref_coupled["peak_frequency_Hz"]["mean"] - 1)
+            row["peak_level_dB"] = abs(c["peak_level_dB"]["mean"] - ref_coupled["peak_level_dB"]["mean"])
+        rows.append(row)
+        fmt = lambda v, f: "-" if v is None else f.format(v)  # noqa: E731
+        table.append([backend, label + (" (default)" if default else ""), f"{wall:.2f}",
+                      f"{100 * mode_error:.3f} %", f"{db_rms:.3f}", fmt(row["coupled_wall_s"], "{:.1f}"),
+                      fmt(row["peak_frequency_error"] and 100 * row["peak_frequency_error"], "{:.3f} %"),
+                      fmt(row["peak_level_dB"], "{:.2f}")])
+        if default:
+            result.add(f"{backend}_default_mode_error", Figure(mode_error, spec["tolerance"]["mode_error"][backend]))
+            result.add(f"{backend}_default_db_rms", Figure(db_rms, spec["tolerance"]["db_rms"][backend], "dB"))
+    result.table(f"Each point: the bare plate's run ({bare.get('Simulation/End time', '')} s recorded, wall time of "
+                 "its steps) and its errors; with particles (80 at 100 N, seed 1) the (1,1) peak against "
+                 f"{spec['reference_label']} with particles",
+                 ["backend", "point", "bare wall s", f"worst of modes 1-{count} vs Ritz", "dB RMS vs reference",
+                  "coupled wall s", "(1,1) frequency error", "(1,1) level dB"], table)
+    result.sections.append(recommendation(rows, spec))
+    with open(os.path.join(runner.output, f"{name}.json"), "w") as f:
+        json.dump(rows, f, indent=1)
+    pareto_plot(runner, name, result, rows, coupled)
+
+
+def pareto_plot(runner, name, result, rows, coupled):
+    panels = [("wall_s", "mode_error", "worst relative error, first modes (vs Ritz)"),
+              ("wall_s", "db_rms", "bare accelerance, dB RMS (vs finest fem)")]
+    if coupled:
+        panels.append(("coupled_wall_s", "peak_frequency_error", "(1,1) peak frequency error with particles"))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4))
+    colours = {"fdtd": "C0", "fem": "C1", "modal": "C2"}
+    for ax, (x, y, title) in zip(axes, panels):
+        for backend in colours:
+            pts = sorted([(r[x], max(r[y], 1e-7), r["default"], r["label"]) for r in rows
+                          if r["backend"] == backend and r[x] is not None and r[y] is not None], key=lambda p: p[0])
+            if not pts:
+                continue
+            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", color=colours[backend], ms=4, lw=0.9, label=backend)
+            for p in pts:
+                ax.annotate(p[3], (p[0], p[1]), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                if p[2]:
+                    ax.plot(p[0], p[1], "*", color=colours[backend], ms=13, mec="k")
+        ax.set_xlabel("wall time (s)" + (" with particles" if x == "coupled_wall_s" else ", bare plate run"))
+        ax.set_title(title, fontsize=9)
+        ax.grid(True, which="both", lw=0.3)
+        ax.legend(fontsize=7)
+    fig.suptitle("Speed against accuracy (★ the defaults)", fontsize=10)
+    fig.tight_layout()
+    png = f"{name}.png"
+    fig.savefig(os.path.join(runner.output, png), dpi=110)
+    plt.close(fig)
+    result.plots.append(png)
+
+
+def recommendation(rows, spec):
+    """Which backend and resolution to use: for each accuracy level, the fastest point that
+    reaches it, from the measured rows."""
+    lines = ["**Recommendation (from the points above)**", ""]
+    for target in spec["recommendation_targets_dB"]:
+        ok = [r for r in rows if r["db_rms"] <= target]
+        if ok:
+            best = min(ok, key=lambda r: r["wall_s"])
+            lines.append(f"- bare-plate accelerance within {target} dB RMS: `{best['backend']}` "
+                         f"{best['label']} ({best['wall_s']:.2f} s, {best['db_rms']:.3f} dB)")
+        else:
+            lines.append(f"- within {target} dB RMS: no point reached it")
+    with_particles = [r for r in rows if r["peak_frequency_error"] is not None]
+    if with_particles:
+        best = min(with_particles, key=lambda r: r["peak_frequency_error"] + 1e-3 * r["coupled_wall_s"])
+        fastest = min(with_particles, key=lambda r: r["coupled_wall_s"])
+        lines.append(f"- with particles, the fastest point: `{fastest['backend']}` {fastest['label']} "
+                     f"({fastest['coupled_wall_s']:.1f} s, (1,1) within {100 * fastest['peak_frequency_error']:.2f} %); "
+                     f"the most accurate for its time: `{best['backend']}` {best['label']}")
+    lines += ["", spec.get("advice", "")]
+    return "\n".join(lines)
+
+
+def claims_case(runner, name, spec, mode, folder, result):
+    """The paper's five claims (validation/paper_claims.py) on each backend: each claim a
+    figure that holds (1) or not (0), and the largest energy balance error of its runs."""
+    jobs = {}
+    for backend in spec["backends"]:
+        where = os.path.join(folder, backend)
+        args = [sys.executable, os.path.join(HERE, "paper_claims.py"), "--graindamp", runner.graindamp,
+                "--backend", backend, "--output", where, "--jobs", "1"]
+
+        def job(a=args, w=where):
+            os.makedirs(w, exist_ok=True)
+            with open(os.path.join(w, "log.txt"), "w") as log:
+                subprocess.run(a, stdout=log, stderr=subprocess.STDOUT)
+            return w
+        jobs[backend] = job
+    runner.progress = f"{name}: the claims on {len(jobs)} backends"
+    done = runner.parallel(jobs)
+    rows = []
+    for backend in spec["backends"]:
+        report = read_json(os.path.join(done[backend], "paper_claims.json"))
+        for k, c in enumerate(report["claims"]):
+            result.add(f"{backend}_claim_{k + 1}", Figure(1.0 if c["holds"] else 0.0, 1.0, "", "min", c["claim"]))
+            rows.append([backend, k + 1, c["claim"], "yes" if c["holds"] else "**no**", c["measured"]])
+        worst = max(report["energy_balance_errors"].values())
+        result.add(f"{backend}_worst_balance_error", Figure(worst, spec["balance_tolerance"], "", "max",
+                                                            "the largest balance_error of the claims' 9 runs"))
+        png = f"{name}_{backend}.png"
+        shutil.copy(os.path.join(done[backend], "accelerance_by_force.png"), os.path.join(runner.output, png))
+        result.plots.append(png)
+    result.table("The paper's claims (0.5 s records, 80 particles at 20-200 N, none at 10-100 N)",
+                 ["backend", "claim", "", "holds", "measured"], rows)
+
+
 def read_curve(path, sensor):
     with open(path) as f:
         rows = [line.strip().split(",") for line in f]
@@ -372,7 +634,8 @@ def read_curve(path, sensor):
     return [p[0] for p in pairs], [p[1] for p in pairs]
 
 
-KINDS = {"modes": modes_case, "accelerance": accelerance_case}
+KINDS = {"modes": modes_case, "accelerance": accelerance_case, "coupled": coupled_case,
+         "trade": trade_case, "claims": claims_case}
 
 
 # ------------------------------------------------------------------------------- report
@@ -407,6 +670,8 @@ def write_report(output, mode, results, wall_s):
 
 def estimate(spec, mode):
     """A case's expected wall time (s) on 2 cores, from its file."""
+    if mode not in spec.get("modes", ["quick", "full"]):
+        return 0
     return spec.get("estimate_s", {}).get(mode, 30)
 
 
@@ -457,6 +722,8 @@ def main():
     results = []
     for i, (name, spec) in enumerate(cases):
         runner.case_index = i + 1
+        if mode not in spec.get("modes", ["quick", "full"]):
+            continue
         result = CaseResult(name, spec)
         folder = os.path.join(a.output, "runs", name)
         shutil.rmtree(folder, ignore_errors=True)

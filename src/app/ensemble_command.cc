@@ -58,12 +58,16 @@ namespace graindamp
                                                 scene.output.exponential_window_s,
                                                 scene.maximum_output_frequency_Hz());
       FrequencyResponse curve;
-      curve.frequency_Hz         = a.frequency_Hz;
-      curve.accelerance          = a.accelerance.at(0);
-      const SpectralPeak peak    = strongest_peak(curve, band.low_Hz, band.high_Hz);
-      const auto        &acc     = r.record.acceleration_m_s2.at(0);
-      double             largest = 0, sum = 0;
-      long               n = 0;
+      curve.frequency_Hz      = a.frequency_Hz;
+      curve.accelerance       = a.accelerance.at(0);
+      const SpectralPeak peak = strongest_peak(curve, band.low_Hz, band.high_Hz);
+      // In time, the acceleration as far as the band, what every backend resolves: a
+      // raised-cosine low-pass from half the band to the band.
+      const double              top = scene.simulation.frequency_band_Hz;
+      const std::vector<double> acc =
+        low_passed(r.record.acceleration_m_s2.at(0), r.record.dt_s, 0.5 * top, top);
+      double largest = 0, sum = 0;
+      long   n = 0;
       for (std::size_t k = 0; k < acc.size(); ++k)
         {
           largest = std::max(largest, std::abs(acc[k]));
@@ -141,7 +145,8 @@ namespace graindamp
       json.field("note",
                  "the first sensor: the strongest accelerance peak in the peak band (parabola "
                  "in dB), the particles' dissipated energy, the largest |a| and the RMS of a "
-                 "over [0, rms_window_s]; standard deviation over members (N - 1)");
+                 "over [0, rms_window_s], a low-passed to the frequency band (a raised cosine "
+                 "from half the band to the band); standard deviation over members (N - 1)");
       json.end_object();
       out << "\n";
     }

@@ -63,6 +63,44 @@ namespace graindamp
     return result;
   }
 
+  std::vector<double>
+  low_passed(const std::vector<double> &x,
+             const double               dt,
+             const double               pass_Hz,
+             const double               stop_Hz)
+  {
+    const std::size_t n = x.size();
+    if (n < 2)
+      return x;
+    double       *data     = fftw_alloc_real(n);
+    fftw_complex *spectrum = fftw_alloc_complex(n / 2 + 1);
+    if (!data || !spectrum)
+      throw std::bad_alloc();
+    fftw_plan forward  = fftw_plan_dft_r2c_1d(static_cast<int>(n), data, spectrum, FFTW_ESTIMATE);
+    fftw_plan backward = fftw_plan_dft_c2r_1d(static_cast<int>(n), spectrum, data, FFTW_ESTIMATE);
+    std::copy(x.begin(), x.end(), data);
+    fftw_execute(forward);
+    const double df = 1.0 / (static_cast<double>(n) * dt);
+    for (std::size_t k = 0; k < n / 2 + 1; ++k)
+      {
+        const double f = static_cast<double>(k) * df;
+        const double w =
+          f <= pass_Hz ? 1.0 :
+          f >= stop_Hz ? 0.0 :
+                         0.5 * (1 + std::cos(M_PI * (f - pass_Hz) / (stop_Hz - pass_Hz)));
+        spectrum[k][0] *= w, spectrum[k][1] *= w;
+      }
+    fftw_execute(backward); // unnormalised: n times the signal
+    std::vector<double> y(data, data + n);
+    for (double &v : y)
+      v /= static_cast<double>(n);
+    fftw_destroy_plan(forward);
+    fftw_destroy_plan(backward);
+    fftw_free(data);
+    fftw_free(spectrum);
+    return y;
+  }
+
   double
   decibels(const std::complex<double> h)
   {

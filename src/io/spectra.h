@@ -28,6 +28,13 @@ namespace graindamp
                       double                                  window_decay_s,
                       double                                  max_frequency_Hz);
 
+  // x (sampled every dt) low-passed in the Fourier domain: components below pass_Hz kept,
+  // above stop_Hz removed, a raised cosine between (so that a mode just below or above the
+  // band counts about the same in every backend). For figures in time that a backend
+  // resolves only up to its band.
+  std::vector<double>
+  low_passed(const std::vector<double> &x, double dt, double pass_Hz, double stop_Hz);
+
   // 20 log10 |H| re 1 (m/s^2)/N.
   double
   decibels(std::complex<double> h);
