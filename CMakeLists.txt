@@ -77,4 +77,4 @@ add_subdirectory(validation)
 # `graindamp validate` runs the Rayleigh-Ritz reference (validation/ritz).
 set_property(SOURCE src/app/validate_command.cc TARGET_DIRECTORY graindamp_core APPEND PROPERTY
   COMPILE_DEFINITIONS GRAINDAMP_RITZ_EXECUTABLE="$<TARGET_FILE:ritz_modes>")
-add_dependencies(graindamp ritz_modes)
+add_dependencies(graindamp ritz_modes ritz_accelerance)

@@ -38,6 +38,7 @@
 #include <limits>
 
 #include "validation/ritz/ritz_plate.h"
+#include "validation/ritz/ritz_response.h"
 
 using namespace graindamp;
 
@@ -569,49 +570,28 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
   const ritz::RitzModes bare = ritz::solve_free_plate_on_corner_springs(plate, 24);
   const ritz::RitzModes r20  = ritz::solve_free_plate_on_corner_springs(plate, 20, sphere);
   const ritz::RitzModes r24  = ritz::solve_free_plate_on_corner_springs(plate, 24, sphere);
-  const ritz::RitzModes r28  = ritz::solve_free_plate_on_corner_springs(plate, 28, sphere);
-  // The reference accelerance at the record's bins, from the N = 24 modes at the
-  // extrapolated frequencies, each with the damping of Eq. (1) by its energy shares:
-  // c_j = mu (1 - m u_j^2) + xi (omega_j^2 - k (u_j - w_j)^2 - k_s sum_c w_c^2)
-  //       + c_d sum_c w_c^2,
-  // (u_j: the sphere's displacement, w_j the plate's under it; M-normalised modes), read
-  // at its peaks as the record is: by a parabola through the largest bin.
-  const SurfacePoint              sensor = s.sensors[0].position, hammer = s.excitation.position();
-  const std::vector<SurfacePoint> corners = {{0, 0}, {0.5, 0}, {0, 0.5}, {0.5, 0.5}};
-  std::vector<double>             omega, damping, shape_sensor, shape_hammer;
-  for (int j = 0; j < r20.mode_count(); ++j)
-    {
-      // (Extrapolated only where the two bases order the modes alike: well below their
-      // highest modes.)
-      const double f      = r28.frequencies_Hz[j] < 3000 ?
-                              (28.0 * 28 * r28.frequencies_Hz[j] - 24.0 * 24 * r24.frequencies_Hz[j]) /
-                           (28.0 * 28 - 24.0 * 24) :
-                              r28.frequencies_Hz[j];
-      const double w2     = std::pow(2 * M_PI * f, 2);
-      const double u      = r28.oscillator_displacement(j, 0);
-      const double w      = r28.evaluate(j, def.x_m, def.y_m).displacement;
-      double       corner = 0;
-      for (const SurfacePoint &c : corners)
-        corner += std::pow(r28.evaluate(j, c.x_m, c.y_m).displacement, 2);
-      omega.push_back(2 * M_PI * f);
-      damping.push_back(
-        s.plate.mass_damping_1_s * (1 - m * u * u) +
-        s.plate.stiffness_damping_s *
-          std::max(0.0, w2 - k * (u - w) * (u - w) - s.plate.corner_stiffness_N_m * corner) +
-        s.plate.corner_damping_N_s_m * corner);
-      shape_sensor.push_back(r28.evaluate(j, sensor.x_m, sensor.y_m).displacement);
-      shape_hammer.push_back(r28.evaluate(j, hammer.x_m, hammer.y_m).displacement);
-    }
-  Accelerance reference = a;
-  for (std::size_t b = 0; b < a.frequency_Hz.size(); ++b)
-    {
-      const double         x   = 2 * M_PI * a.frequency_Hz[b];
-      std::complex<double> sum = 0;
-      for (std::size_t j = 0; j < omega.size(); ++j)
-        sum += shape_sensor[j] * shape_hammer[j] /
-               std::complex<double>(omega[j] * omega[j] - x * x, x * damping[j]);
-      reference.accelerance[0][b] = -x * x * sum;
-    }
+  // The reference accelerance at the record's bins (validation/ritz/ritz_response.h: the
+  // N = 24 and 28 frequencies extrapolated as N^-2, each mode damped by Eq. (1) by its
+  // energy shares), read at its peaks as the record is: by a parabola through the largest
+  // bin.
+  const SurfacePoint  sensor = s.sensors[0].position, hammer = s.excitation.position();
+  std::vector<double> natural_Hz;
+  Accelerance         reference = a;
+  reference.accelerance[0]      = ritz::point_accelerance(plate,
+                                                     sphere,
+                                                     {s.plate.mass_damping_1_s,
+                                                           s.plate.stiffness_damping_s,
+                                                           s.plate.corner_damping_N_s_m},
+                                                     sensor.x_m,
+                                                     sensor.y_m,
+                                                     hammer.x_m,
+                                                     hammer.y_m,
+                                                     a.frequency_Hz,
+                                                     {24, 28, 3000},
+                                                     &natural_Hz);
+  std::vector<double> omega;
+  for (const double f : natural_Hz)
+    omega.push_back(2 * M_PI * f);
   double                                 worst    = 0;
   int                                    compared = 0;
   std::vector<std::pair<double, double>> expected_peaks; // (natural, peak)
@@ -638,10 +618,10 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
       const double from_20 =
         (24.0 * 24 * r24.frequencies_Hz[j] - 20.0 * 20 * r20.frequencies_Hz[j]) /
         (24.0 * 24 - 20.0 * 20);
-      std::printf("sphere-shifted mode: Ritz %.3f Hz (N = 28: %.3f; extrapolated from 20 and "
+      std::printf("sphere-shifted mode: Ritz %.3f Hz (N = 24: %.3f; extrapolated from 20 and "
                   "24: %+.3f %%), its accelerance peak %.3f Hz, modal peak %.3f Hz: %+.3f %%\n",
                   natural,
-                  r28.frequencies_Hz[j],
+                  r24.frequencies_Hz[j],
                   100 * (from_20 / natural - 1),
                   expected,
                   measured,

@@ -172,6 +172,8 @@ def ritz_frequencies(runner, plate, count, terms):
          "--k", str(plate["k"]), "--count", str(count), "--terms", str(terms)],
         check=True, capture_output=True, text=True).stdout
     rows = [line.split() for line in out.splitlines() if line and not line.startswith("#")]
+    header = [line for line in out.splitlines() if line.startswith("# mode")][0].split()[2:-2]
+    ritz_frequencies.table = (header, [[float(x) for x in r[1:-2]] for r in rows])
     return [float(r[-2]) for r in rows], [float(r[-1]) for r in rows]
 
 
@@ -197,6 +199,11 @@ def modes_case(runner, name, spec, mode, folder, result):
             f"Rayleigh-Ritz, {ref.get('ritz_terms', 20)} Legendre terms per direction "
             f"(largest relative change from the terms before: "
             f"{max(abs(c) for c in change[skip:skip + count]):.1e})")
+        header, table = ritz_frequencies.table
+        result.table("The Rayleigh-Ritz reference's own convergence (Hz; N Legendre polynomials "
+                     "per direction: the spaces are nested, so each row decreases to its limit)",
+                     ["mode"] + header, [[k + 1] + [f"{v:.5f}" for v in row]
+                                         for k, row in enumerate(table) if skip <= k < skip + count])
     if len(reference) < count:
         raise InputProblem(f"case {name}: the reference has {len(reference)} modes, "
                            f"compare_modes asks for {count}")
@@ -626,6 +633,77 @@ def claims_case(runner, name, spec, mode, folder, result):
                  ["backend", "claim", "", "holds", "measured"], rows)
 
 
+def resting_sphere_case(runner, name, spec, mode, folder, result):
+    """A heavy sphere resting on the plate, gently excited: linear about its rest, so the
+    plate with a mass on the Hertz spring linearised at the sphere's weight,
+    k = 3/2 W / delta_0 with delta_0 = (3 W / (4 E* sqrt(R)))^(2/3), is its model; the
+    Rayleigh-Ritz solver gives that model's accelerance (validation/ritz/ritz_response.h),
+    and each backend's run is compared with it by `graindamp compare`."""
+    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    os.makedirs(folder, exist_ok=True)
+    csv = os.path.join(folder, "sphere.csv")
+    x, y, r = spec["sphere"]["x_m"], spec["sphere"]["y_m"], spec["sphere"]["radius_m"]
+    plate = plate_of(runner, scene, spec.get("set", {}), os.path.join(folder, "parameters"))
+    p = read_json(os.path.join(folder, "parameters", "parameters.json"))
+    value = lambda section, key: float(p[section][key]["value"])  # noqa: E731
+    with open(csv, "w") as f:
+        f.write(f"x_m,y_m,z_m\n{x},{y},{plate['h'] / 2 + r * 1.005}\n")
+    base = {**spec.get("set", {}), "Particles/Count": "1", "Particles/Radius": str(r),
+            "Particles/Arrangement": csv, "Output/Plots": "false", "Output/Particle interval": "0"}
+    rho, E, nu = value("Particles", "Density"), value("Particles", "Young's modulus"), value("Particles", "Poisson's ratio")
+    g = value("Simulation", "Gravity")
+    m = rho * 4 / 3 * math.pi * r ** 3
+    e_star = 1 / ((1 - nu ** 2) / E + (1 - plate["nu"] ** 2) / plate["E"])
+    delta0 = (3 * m * g / (4 * e_star * math.sqrt(r))) ** (2 / 3)
+    k = 1.5 * m * g / delta0
+    sensor = [float(v) for v in spec["sensor"].split(",")]
+    hammer = [float(spec["set"]["Excitation/Position x"]), float(spec["set"]["Excitation/Position y"])]
+    band = value("Simulation", "Frequency band")
+    record = float(spec["set"]["Simulation/End time"])
+    ritz_folder = os.path.join(folder, "ritz")
+    os.makedirs(ritz_folder, exist_ok=True)
+    ritz_accelerance = os.path.join(os.path.dirname(runner.ritz), "ritz_accelerance")
+    with open(os.path.join(ritz_folder, "accelerance.csv"), "w") as out, \
+            open(os.path.join(ritz_folder, "log.txt"), "w") as log:
+        subprocess.run([ritz_accelerance, "--lx", str(plate["a"]), "--ly", str(plate["b"]), "--h", str(plate["h"]),
+                        "--E", str(plate["E"]), "--rho", str(plate["rho"]), "--nu", str(plate["nu"]),
+                        "--k", str(plate["k"]), "--mu", str(value("Plate", "Mass damping")),
+                        "--xi", str(value("Plate", "Stiffness damping")),
+                        "--cd", str(value("Plate", "Corner spring damping")),
+                        "--oscillator", f"{x},{y},{m},{k}", "--sensor", f"{sensor[0]},{sensor[1]}",
+                        "--hammer", f"{hammer[0]},{hammer[1]}", "--df", str(1 / record), "--fmax", str(band)],
+                       stdout=out, stderr=log, check=True)
+    jobs = {}
+    for backend in spec["backends"]:
+        args = ["run", scene] + settings({**base, "Backend/Type": backend, "Sensors/Points": f"s:{spec['sensor']}"})
+        jobs[backend] = (lambda a=args, w=os.path.join(folder, backend): (w, runner.graindamp_command(a, w)))
+    runner.progress = f"{name}: {len(jobs)} runs"
+    done = runner.parallel(jobs)
+    rows = []
+    for backend in spec["backends"]:
+        where = done[backend][0]
+        summary = read_json(os.path.join(where, "summary.json"))
+        out = os.path.join(where, "comparison")
+        runner.graindamp_command(["compare", ritz_folder, where, "--curve", "s", "--no-plots",
+                                  "--band", f"20:{band}"], out)
+        c = read_json(os.path.join(out, "comparison.json"))
+        result.add(f"{backend}_worst_peak_frequency_error",
+                   Figure(c["worst_peak_frequency_error"], spec["tolerance"][backend], "", "max",
+                          "every prominent peak against the Ritz model's"))
+        result.add(f"{backend}_unmatched_peaks", Figure(c["unmatched_peaks"], 0, "peaks"))
+        result.add(f"{backend}_balance_error", Figure(summary["energy"]["balance_error"], spec["balance_tolerance"]))
+        overlap = summary["contacts"]["max_overlap_m"] / delta0
+        result.add(f"{backend}_overlap_over_static", Figure(abs(overlap - 1), 0.01, "", "max",
+                                                           "the largest overlap against delta_0: linear"))
+        rows.append([backend, f"{100 * c['worst_peak_frequency_error']:.3f} %", c["unmatched_peaks"],
+                     " ".join(f"{q['reference_frequency_Hz']:.2f}/{q['other_frequency_Hz']:.2f}" for q in c["peaks"]
+                              if q["other_frequency_Hz"] is not None), f"{overlap:.4f}", f"{summary['wall_time_s']:.1f}"])
+    result.table(f"Against the Ritz model (m = {1000 * m:.1f} g on k = {k:.4g} N/m, delta_0 = {1e6 * delta0:.3f} µm; "
+                 "bases of 24 and 28 Legendre terms, extrapolated as N^-2)",
+                 ["backend", "worst peak frequency", "unmatched", "peaks Hz (Ritz / backend)",
+                  "largest overlap / delta_0", "wall s"], rows)
+
+
 def read_curve(path, sensor):
     with open(path) as f:
         rows = [line.strip().split(",") for line in f]
@@ -635,7 +713,7 @@ def read_curve(path, sensor):
 
 
 KINDS = {"modes": modes_case, "accelerance": accelerance_case, "coupled": coupled_case,
-         "trade": trade_case, "claims": claims_case}
+         "trade": trade_case, "claims": claims_case, "resting_sphere": resting_sphere_case}
 
 
 # ------------------------------------------------------------------------------- report

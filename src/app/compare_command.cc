@@ -132,8 +132,8 @@ namespace graindamp
       json.field("note",
                  "dB RMS over the reference's bins in the band where |F| > 0.1 max |F| (every "
                  "bin of a curve without a force spectrum), the other read at the same "
-                 "frequencies (linear in log f and dB); peaks at least 3 dB prominent, refined "
-                 "by a parabola in dB, paired within 5 %");
+                 "frequencies (linear in log f and dB); peaks at least 3 dB prominent (the "
+                 "other's 0.5 dB), refined by a parabola in dB, paired within 5 %");
       json.end_object();
       out << "\n";
     }

@@ -161,10 +161,13 @@ namespace graindamp
         ++result.bins;
       }
     result.db_rms     = result.bins > 0 ? std::sqrt(sum / result.bins) : nan;
+    // The other's candidates need only a sixth of the prominence: a peak that a
+    // neighbour's shoulder half hides (784 Hz beside 816 Hz with a sphere on the plate)
+    // must still be found where it is, not replaced by the neighbour.
     const auto theirs = find_peaks(other,
                                    s.low_Hz / (1 + s.match_ratio),
                                    s.high_Hz * (1 + s.match_ratio),
-                                   s.prominence_dB);
+                                   s.prominence_dB / 6);
     for (const SpectralPeak &p : find_peaks(ref, s.low_Hz, s.high_Hz, s.prominence_dB))
       {
         PeakPair pair{p, {nan, nan}, nan, nan};

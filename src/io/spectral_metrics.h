@@ -9,7 +9,8 @@
 //     minima on either side within the band, refined by a parabola through the three bins'
 //     dB values (a peak's frequency to 5 % of a bin and its level to 0.05 dB when
 //     the half-power band spans 4 bins or more).
-//   - Peak pairs: each reference peak with the other's nearest peak within `match_ratio`.
+//   - Peak pairs: each reference peak with the other's nearest peak within `match_ratio`
+//     (the other's peaks need a sixth of the prominence: 0.5 dB).
 #pragma once
 
 #include <complex>

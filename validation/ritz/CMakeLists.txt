@@ -7,3 +7,9 @@ target_link_libraries(graindamp_ritz PUBLIC graindamp_flags graindamp_eigen)
 #   build/validation/ritz/ritz_modes --help
 add_executable(ritz_modes ritz_modes.cc)
 target_link_libraries(ritz_modes PRIVATE graindamp_ritz graindamp_flags)
+
+# The forced response with a resting particle (a point oscillator), for `graindamp validate`:
+#   build/validation/ritz/ritz_accelerance --oscillator X,Y,MASS,STIFFNESS ... > ritz.csv
+target_sources(graindamp_ritz PRIVATE ritz_response.cc)
+add_executable(ritz_accelerance ritz_accelerance.cc)
+target_link_libraries(ritz_accelerance PRIVATE graindamp_ritz graindamp_flags)
