@@ -488,7 +488,8 @@ def trade_case(runner, name, spec, mode, folder, result):
             label = f"{backend} {p['label']}"
             tag = label.replace(" ", "_").replace("/", "-").replace("×", "x")
             over = {"Backend/Type": backend, **p.get("set", {})}
-            points.append((backend, p["label"], label == f"{backend} {b['default']}", p.get("coupled", False) and coupled))
+            points.append((backend, p["label"], label == f"{backend} {b['default']}", p.get("coupled", False) and coupled,
+                           over == spec["reference"]))
             add((label, "bare"), ["run", scene] + settings({**bare, **over}), tag + "_bare")
             if backend == "modal":
                 add((label, "modes"), ["run", scene] + settings({**bare, **over, "Simulation/End time": "0.001"}), tag + "_modes")
@@ -503,7 +504,7 @@ def trade_case(runner, name, spec, mode, folder, result):
     ref_bare = done[("reference", "bare")][0]
     ref_coupled = read_json(os.path.join(done[("reference", "coupled")][0], "ensemble.json"))["figures"] if coupled else None
     rows, table = [], []
-    for backend, label, default, with_particles in points:
+    for backend, label, default, with_particles, is_reference in points:
         key = f"{backend} {label}"
         where = done[(key, "bare")][0]
         s = read_json(os.path.join(where, "summary.json"))
@@ -519,7 +520,7 @@ def trade_case(runner, name, spec, mode, folder, result):
         out = os.path.join(where, "comparison")
         runner.graindamp_command(["compare", ref_bare, where, "--no-plots"], out)
         db_rms = read_json(os.path.join(out, "comparison.json"))["db_rms"]
-        row = {"backend": backend, "label": label, "default": default, "wall_s": wall,
+        row = {"backend": backend, "label": label, "default": default, "reference": is_reference, "wall_s": wall,
                "mode_error": mode_error, "db_rms": db_rms, "coupled_wall_s": None,
                "peak_frequency_error": None, "peak_level_dB": None}
         if with_particles:
@@ -529,7 +530,8 @@ def trade_case(runner, name, spec, mode, folder, result):
             row["peak_level_dB"] = abs(c["peak_level_dB"]["mean"] - ref_coupled["peak_level_dB"]["mean"])
         rows.append(row)
         fmt = lambda v, f: "-" if v is None else f.format(v)  # noqa: E731
-        table.append([backend, label + (" (default)" if default else ""), f"{wall:.2f}",
+        table.append([backend, label + (" (default)" if default else "") + (" (the reference)" if is_reference else ""),
+                      f"{wall:.2f}",
                       f"{100 * mode_error:.3f} %", f"{db_rms:.3f}", fmt(row["coupled_wall_s"], "{:.1f}"),
                       fmt(row["peak_frequency_error"] and 100 * row["peak_frequency_error"], "{:.3f} %"),
                       fmt(row["peak_level_dB"], "{:.2f}")])
@@ -548,28 +550,40 @@ def trade_case(runner, name, spec, mode, folder, result):
 
 
 def pareto_plot(runner, name, result, rows, coupled):
-    panels = [("wall_s", "mode_error", "worst relative error, first modes (vs Ritz)"),
-              ("wall_s", "db_rms", "bare accelerance, dB RMS (vs finest fem)")]
+    """Error against wall time, log axes: every point of a backend as a marker, its Pareto
+    front (no faster point is as accurate) as a line, the defaults as stars. The reference
+    run is left out of the panels it is the reference of."""
+    panels = [("wall_s", "mode_error", "worst relative error, first 20 modes (vs Ritz)", False),
+              ("wall_s", "db_rms", "bare accelerance, dB RMS (vs fem Q4)", True)]
     if coupled:
-        panels.append(("coupled_wall_s", "peak_frequency_error", "(1,1) peak frequency error with particles"))
-    fig, axes = plt.subplots(1, len(panels), figsize=(5 * len(panels), 4))
+        panels.append(("coupled_wall_s", "peak_frequency_error",
+                       "(1,1) peak frequency error, 80 particles at 100 N (vs fem Q4)", True))
+    fig, axes = plt.subplots(1, len(panels), figsize=(5.2 * len(panels), 4.2))
     colours = {"fdtd": "C0", "fem": "C1", "modal": "C2"}
-    for ax, (x, y, title) in zip(axes, panels):
-        for backend in colours:
-            pts = sorted([(r[x], max(r[y], 1e-7), r["default"], r["label"]) for r in rows
-                          if r["backend"] == backend and r[x] is not None and r[y] is not None], key=lambda p: p[0])
+    for ax, (x, y, title, skip_reference) in zip(axes, panels):
+        for backend, colour in colours.items():
+            pts = sorted([(r[x], r[y], r["default"], r["label"]) for r in rows
+                          if r["backend"] == backend and r[x] is not None and r[y] is not None
+                          and not (skip_reference and r["reference"])], key=lambda p: p[0])
             if not pts:
                 continue
-            ax.loglog([p[0] for p in pts], [p[1] for p in pts], "o-", color=colours[backend], ms=4, lw=0.9, label=backend)
+            ax.loglog([p[0] for p in pts], [max(p[1], 1e-6) for p in pts], "o", color=colour, ms=4,
+                      label=backend)
+            front, best = [], float("inf")
             for p in pts:
-                ax.annotate(p[3], (p[0], p[1]), fontsize=6, xytext=(3, 3), textcoords="offset points")
+                if p[1] < best:
+                    front.append(p)
+                    best = p[1]
+            ax.loglog([p[0] for p in front], [max(p[1], 1e-6) for p in front], "-", color=colour, lw=1)
+            for p in pts:
+                ax.annotate(p[3], (p[0], max(p[1], 1e-6)), fontsize=6, xytext=(3, 3), textcoords="offset points")
                 if p[2]:
-                    ax.plot(p[0], p[1], "*", color=colours[backend], ms=13, mec="k")
-        ax.set_xlabel("wall time (s)" + (" with particles" if x == "coupled_wall_s" else ", bare plate run"))
-        ax.set_title(title, fontsize=9)
+                    ax.plot(p[0], max(p[1], 1e-6), "*", color=colour, ms=13, mec="k")
+        ax.set_xlabel("wall time of the run's steps (s)" + (", with particles" if x == "coupled_wall_s" else ", bare plate"))
+        ax.set_title(title, fontsize=8)
         ax.grid(True, which="both", lw=0.3)
         ax.legend(fontsize=7)
-    fig.suptitle("Speed against accuracy (★ the defaults)", fontsize=10)
+    fig.suptitle("Speed against accuracy: lines join each backend's Pareto front, ★ the defaults", fontsize=10)
     fig.tight_layout()
     png = f"{name}.png"
     fig.savefig(os.path.join(runner.output, png), dpi=110)
@@ -582,14 +596,14 @@ def recommendation(rows, spec):
     reaches it, from the measured rows."""
     lines = ["**Recommendation (from the points above)**", ""]
     for target in spec["recommendation_targets_dB"]:
-        ok = [r for r in rows if r["db_rms"] <= target]
+        ok = [r for r in rows if r["db_rms"] <= target and not r.get("reference")]
         if ok:
             best = min(ok, key=lambda r: r["wall_s"])
             lines.append(f"- bare-plate accelerance within {target} dB RMS: `{best['backend']}` "
                          f"{best['label']} ({best['wall_s']:.2f} s, {best['db_rms']:.3f} dB)")
         else:
             lines.append(f"- within {target} dB RMS: no point reached it")
-    with_particles = [r for r in rows if r["peak_frequency_error"] is not None]
+    with_particles = [r for r in rows if r["peak_frequency_error"] is not None and not r.get("reference")]
     if with_particles:
         best = min(with_particles, key=lambda r: r["peak_frequency_error"] + 1e-3 * r["coupled_wall_s"])
         fastest = min(with_particles, key=lambda r: r["coupled_wall_s"])
