@@ -160,7 +160,7 @@ namespace graindamp
         sum += d * d;
         ++result.bins;
       }
-    result.db_rms     = result.bins > 0 ? std::sqrt(sum / result.bins) : nan;
+    result.db_rms = result.bins > 0 ? std::sqrt(sum / result.bins) : nan;
     // The other's candidates need only a sixth of the prominence: a peak that a
     // neighbour's shoulder half hides (784 Hz beside 816 Hz with a sphere on the plate)
     // must still be found where it is, not replaced by the neighbour.
