@@ -124,6 +124,10 @@ class Runner:
                                f"(in {folder}):\n{tail}")
         return status
 
+    def job(self, args, folder):
+        """A job for parallel(): graindamp ARGS into FOLDER, returning FOLDER."""
+        return lambda: (self.graindamp_command(args, folder), folder)[1]
+
     def parallel(self, jobs):
         """Runs the callables in jobs (label -> callable) on self.jobs workers."""
         results, done = {}, 0
@@ -148,6 +152,39 @@ def read_json(path):
         return json.load(f)
 
 
+def scene_of(spec):
+    """The case's scene file: its path is relative to the case file's folder."""
+    return os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+
+
+def save_plot(runner, result, fig, name):
+    """Writes fig as NAME.png into the output folder and lists it under the case."""
+    fig.tight_layout()
+    png = f"{name}.png"
+    fig.savefig(os.path.join(runner.output, png), dpi=110)
+    plt.close(fig)
+    result.plots.append(png)
+
+
+def mode_solve_args(scene, backend, count, overrides):
+    """The run that gives a backend's mode frequencies (mode_frequencies reads them): the
+    modes command on a discretised plate, a moment's bare run on modal (its summary lists
+    the modes it keeps)."""
+    if backend == "modal":
+        return ["run", scene] + settings({**overrides, "Backend/Type": "modal", "Particles/Count": "0",
+                                          "Simulation/End time": "0.001", "Output/Plots": "false"})
+    return ["modes", scene, "--backend", backend, "--count", str(count)] + settings(
+        {**overrides, "Output/Plots": "false"})
+
+
+def mode_frequencies(backend, folder):
+    """The frequencies (Hz), lowest first, of a mode_solve_args run in folder."""
+    if backend == "modal":
+        return read_json(os.path.join(folder, "summary.json"))["modal_kept_frequencies_Hz"]
+    with open(os.path.join(folder, "modes.csv")) as f:
+        return [float(line.split(",")[1]) for line in f.readlines()[1:]]
+
+
 def plate_of(runner, scene, overrides, folder):
     """The scene's plate parameters (SI), as graindamp parses them."""
     runner.graindamp_command(["parameters", scene, "--json"] + settings(overrides), folder)
@@ -165,7 +202,8 @@ def lambda_to_Hz(plate, lam):
 
 
 def ritz_frequencies(runner, plate, count, terms):
-    """The Ritz reference's converged estimates (Hz), all count modes, rigid ones first."""
+    """The Ritz reference's converged estimates (Hz) and their last relative changes, all
+    count modes, rigid ones first, and its convergence table (the N columns, the rows)."""
     out = subprocess.run(
         [runner.ritz, "--lx", str(plate["a"]), "--ly", str(plate["b"]), "--h", str(plate["h"]),
          "--E", str(plate["E"]), "--rho", str(plate["rho"]), "--nu", str(plate["nu"]),
@@ -173,8 +211,8 @@ def ritz_frequencies(runner, plate, count, terms):
         check=True, capture_output=True, text=True).stdout
     rows = [line.split() for line in out.splitlines() if line and not line.startswith("#")]
     header = [line for line in out.splitlines() if line.startswith("# mode")][0].split()[2:-2]
-    ritz_frequencies.table = (header, [[float(x) for x in r[1:-2]] for r in rows])
-    return [float(r[-2]) for r in rows], [float(r[-1]) for r in rows]
+    table = (header, [[float(x) for x in r[1:-2]] for r in rows])
+    return [float(r[-2]) for r in rows], [float(r[-1]) for r in rows], table
 
 
 # ------------------------------------------------------------------------ the case kinds
@@ -183,7 +221,7 @@ def modes_case(runner, name, spec, mode, folder, result):
     """Mode frequencies on each backend and resolution against a published list or the
     Ritz reference; the figure per backend: the worst relative error over the compared
     modes at the backend's default resolution (the other resolutions show convergence)."""
-    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    scene = scene_of(spec)
     base = spec.get("set", {})
     plate = plate_of(runner, scene, base, os.path.join(folder, "parameters"))
     skip, count = spec.get("rigid_modes", 3), spec["compare_modes"]
@@ -194,12 +232,12 @@ def modes_case(runner, name, spec, mode, folder, result):
     elif "frequencies_Hz" in ref:
         reference, source = ref["frequencies_Hz"][:count], ref["source"]
     else:
-        ritz, change = ritz_frequencies(runner, plate, skip + count, ref.get("ritz_terms", 20))
+        ritz, change, (header, table) = ritz_frequencies(runner, plate, skip + count,
+                                                         ref.get("ritz_terms", 20))
         reference, source = ritz[skip:skip + count], (
             f"Rayleigh-Ritz, {ref.get('ritz_terms', 20)} Legendre terms per direction "
             f"(largest relative change from the terms before: "
             f"{max(abs(c) for c in change[skip:skip + count]):.1e})")
-        header, table = ritz_frequencies.table
         result.table("The Rayleigh-Ritz reference's own convergence (Hz; N Legendre polynomials "
                      "per direction: the spaces are nested, so each row decreases to its limit)",
                      ["mode"] + header, [[k + 1] + [f"{v:.5f}" for v in row]
@@ -213,28 +251,17 @@ def modes_case(runner, name, spec, mode, folder, result):
         for point in b["points"][mode] if isinstance(b["points"], dict) else b["points"]:
             label = f"{backend} {point['label']}"
             where = os.path.join(folder, label.replace(" ", "_").replace("/", "-"))
-            over = {**base, **point.get("set", {})}
-            if backend == "modal":
-                args = ["run", scene, "--set", "Backend/Type=modal", "--set", "Particles/Count=0",
-                        "--set", "Simulation/End time=0.001", "--set", "Output/Plots=false"]
-            else:
-                args = ["modes", scene, "--backend", backend, "--count", str(skip + count + 2),
-                        "--set", "Output/Plots=false"]
-            jobs[(backend, point["label"])] = (
-                lambda a=args + settings(over), w=where, be=backend: (be, w, runner.graindamp_command(a, w)))
+            args = mode_solve_args(scene, backend, skip + count + 2, {**base, **point.get("set", {})})
+            jobs[(backend, point["label"])] = runner.job(args, where)
     runner.progress = f"{name}: {len(jobs)} mode solves"
     done = runner.parallel(jobs)
 
     rows, curves = [], {}
-    for (backend, label), (_, where, _) in sorted(done.items(), key=lambda kv: list(jobs).index(kv[0])):
-        if backend == "modal":
-            s = read_json(os.path.join(where, "summary.json"))
-            freqs = s["modal_kept_frequencies_Hz"]
-            size = f"{s['modal_basis_size']} basis vectors"
-        else:
-            with open(os.path.join(where, "modes.csv")) as f:
-                freqs = [float(line.split(",")[1]) for line in f.readlines()[1:]]
-            size = f"{read_json(os.path.join(where, 'summary.json'))['dofs']} dofs"
+    for (backend, label), where in sorted(done.items(), key=lambda kv: list(jobs).index(kv[0])):
+        freqs = mode_frequencies(backend, where)
+        summary = read_json(os.path.join(where, "summary.json"))
+        size = (f"{summary['modal_basis_size']} basis vectors" if backend == "modal"
+                else f"{summary['dofs']} dofs")
         elastic = freqs[skip:skip + count]
         if len(elastic) < count:
             raise RuntimeError(f"case {name}: {backend} {label} gave {len(freqs)} modes")
@@ -256,9 +283,7 @@ def modes_case(runner, name, spec, mode, folder, result):
         # A figure on one mode of one backend's default: e.g. the corner-supported limit.
         backend, k = figure["backend"], figure["mode"]
         label = spec["backends"][backend]["default"]
-        where = done[(backend, label)][1]
-        with open(os.path.join(where, "modes.csv")) as f:
-            freq = float(f.readlines()[1 + skip + k - 1].split(",")[1])
+        freq = mode_frequencies(backend, done[(backend, label)])[skip + k - 1]
         target = lambda_to_Hz(plate, figure["lambda"])
         result.add(figure["key"], Figure(abs(freq / target - 1), figure["tolerance"], "", "max",
                                          figure["note"]))
@@ -277,18 +302,14 @@ def modes_case(runner, name, spec, mode, folder, result):
     ax.set_title(f"{result.title}\nreference: {source}"[:200], fontsize=8)
     ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    png = f"{name}.png"
-    fig.savefig(os.path.join(runner.output, png), dpi=110)
-    plt.close(fig)
-    result.plots.append(png)
+    save_plot(runner, result, fig, name)
 
 
 def accelerance_case(runner, name, spec, mode, folder, result):
     """One scene's accelerance on each backend against a reference run (graindamp compare):
     dB RMS over the band, the worst peak frequency error and level difference; and each
     run's energy balance."""
-    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    scene = scene_of(spec)
     base = {**spec.get("set", {}), **spec.get(mode, {}).get("set", {}), "Output/Plots": "false"}
     runs = {"reference": spec["reference"]}
     runs.update({k: v for k, v in spec["backends"].items()})
@@ -296,7 +317,7 @@ def accelerance_case(runner, name, spec, mode, folder, result):
     for label, over in runs.items():
         where = os.path.join(folder, label)
         args = ["run", scene] + settings({**base, **over})
-        jobs[label] = (lambda a=args, w=where: runner.graindamp_command(a, w))
+        jobs[label] = runner.job(args, where)
     runner.progress = f"{name}: {len(jobs)} runs"
     runner.parallel(jobs)
     rows = []
@@ -348,11 +369,7 @@ def accelerance_case(runner, name, spec, mode, folder, result):
     ax.set_title(result.title, fontsize=9)
     ax.grid(True, which="both", lw=0.3)
     ax.legend(fontsize=7)
-    fig.tight_layout()
-    png = f"{name}.png"
-    fig.savefig(os.path.join(runner.output, png), dpi=110)
-    plt.close(fig)
-    result.plots.append(png)
+    save_plot(runner, result, fig, name)
 
 
 def shifted_db_rms(runner, reference, error, folder):
@@ -386,7 +403,7 @@ def coupled_case(runner, name, spec, mode, folder, result):
     the plate models' own difference: a floor (the bare-plate tolerances of the peak) and the
     difference of the same figure between the backend and the ensemble's on the bare plate."""
     m = spec[mode]
-    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    scene = scene_of(spec)
     base = {**spec.get("set", {}), **m.get("set", {}), "Output/Plots": "false",
             "Output/Particle interval": "0"}
     ensemble_backend, members = spec["ensemble_backend"], m["members"]
@@ -395,8 +412,7 @@ def coupled_case(runner, name, spec, mode, folder, result):
         # The bare plate on each backend: the plate models' own difference in each figure.
         args = ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]] + settings(
             {**base, "Particles/Count": "0", "Backend/Type": backend})
-        jobs[("bare", backend)] = (lambda a=args, w=os.path.join(folder, f"bare_{backend}"):
-                                   (w, runner.graindamp_command(a, w)))
+        jobs[("bare", backend)] = runner.job(args, os.path.join(folder, f"bare_{backend}"))
     for force in m["forces"]:
         over = {**base, "Excitation/Peak force": force}
         for backend in [None] + m["backends"]:
@@ -404,23 +420,22 @@ def coupled_case(runner, name, spec, mode, folder, result):
             args = ["ensemble", scene, "--members", str(members if backend is None else 1),
                     "--peak-band", spec["peak_band"]] + settings(
                 {**over, "Backend/Type": backend or ensemble_backend})
-            jobs[(backend, force)] = (lambda a=args, w=os.path.join(folder, label):
-                                      (w, runner.graindamp_command(a, w)))
+            jobs[(backend, force)] = runner.job(args, os.path.join(folder, label))
     runner.progress = f"{name}: {len(jobs)} ensembles"
     done = runner.parallel(jobs)
     k, floors = spec["spread_factor"], spec["floor"]
-    bare = {b: read_json(os.path.join(done[("bare", b)][0], "ensemble.json"))["figures"]
+    bare = {b: read_json(os.path.join(done[("bare", b)], "ensemble.json"))["figures"]
             for b in [ensemble_backend] + m["backends"]}
     result.table("The bare plate on each backend (the floor's second part: the difference from "
                  f"{ensemble_backend})", ["backend"] + [t for t, _ in COUPLED_FIGURES.values()],
                  [[b] + [f"{bare[b][f]['mean']:.4g}" for f in COUPLED_FIGURES] for b in bare])
     for force in m["forces"]:
-        ens = read_json(os.path.join(done[(None, force)][0], "ensemble.json"))["figures"]
+        ens = read_json(os.path.join(done[(None, force)], "ensemble.json"))["figures"]
         rows = [[f"{ensemble_backend}, {members} arrangements"] +
                 [f"{ens[f]['mean']:.4g} ± {ens[f]['standard_deviation']:.2g}" for f in COUPLED_FIGURES]]
         worst_balance = max(ens["balance_error"]["members"])
         for backend in m["backends"]:
-            one = read_json(os.path.join(done[(backend, force)][0], "ensemble.json"))["figures"]
+            one = read_json(os.path.join(done[(backend, force)], "ensemble.json"))["figures"]
             rows.append([backend] + [f"{one[f]['mean']:.4g}" for f in COUPLED_FIGURES])
             worst_balance = max(worst_balance, one["balance_error"]["mean"])
             for f, (title, unit) in COUPLED_FIGURES.items():
@@ -439,22 +454,18 @@ def coupled_case(runner, name, spec, mode, folder, result):
                      ["run"] + [t for t, _ in COUPLED_FIGURES.values()], rows)
     fig, axes = plt.subplots(1, 2, figsize=(9, 3.8))
     for ax, f in zip(axes, ["peak_frequency_Hz", "peak_level_dB"]):
-        ens = [read_json(os.path.join(done[(None, F)][0], "ensemble.json"))["figures"][f] for F in m["forces"]]
+        ens = [read_json(os.path.join(done[(None, F)], "ensemble.json"))["figures"][f] for F in m["forces"]]
         ax.errorbar(m["forces"], [e["mean"] for e in ens], yerr=[k * e["standard_deviation"] for e in ens],
                     fmt="o", capsize=4, label=f"{ensemble_backend}: mean ± {k} sd")
         for backend in m["backends"]:
-            ax.plot(m["forces"], [read_json(os.path.join(done[(backend, F)][0], "ensemble.json"))
+            ax.plot(m["forces"], [read_json(os.path.join(done[(backend, F)], "ensemble.json"))
                                   ["figures"][f]["mean"] for F in m["forces"]], "x", ms=8, label=backend)
         ax.set_xlabel("hammer peak force (N)")
         ax.set_ylabel(COUPLED_FIGURES[f][0] + f" ({COUPLED_FIGURES[f][1]})")
         ax.grid(True, lw=0.3)
         ax.legend(fontsize=7)
     fig.suptitle(result.title, fontsize=9)
-    fig.tight_layout()
-    png = f"{name}.png"
-    fig.savefig(os.path.join(runner.output, png), dpi=110)
-    plt.close(fig)
-    result.plots.append(png)
+    save_plot(runner, result, fig, name)
 
 
 def trade_case(runner, name, spec, mode, folder, result):
@@ -463,19 +474,19 @@ def trade_case(runner, name, spec, mode, folder, result):
     worst of the first modes against the Rayleigh-Ritz solver, (b) the bare accelerance's dB
     RMS against the finest fem, (c) with particles (at most 3 points per backend) the (1,1)
     peak's frequency and level against the finest fem with particles."""
-    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    scene = scene_of(spec)
     m = spec[mode]
     base = {**spec.get("set", {}), **m.get("set", {}), "Output/Plots": "false", "Output/Particle interval": "0"}
     bare = {**base, **spec["bare_set"], "Particles/Count": "0"}
     loaded = {**base, **spec["coupled_set"]}
     plate = plate_of(runner, scene, base, os.path.join(folder, "parameters"))
     skip, count = 3, spec["compare_modes"]
-    ritz, _ = ritz_frequencies(runner, plate, skip + count, 20)
+    ritz, _, _ = ritz_frequencies(runner, plate, skip + count, 20)
     reference_modes = ritz[skip:skip + count]
     jobs = {}
 
     def add(key, args, where):
-        jobs[key] = (lambda a=args, w=os.path.join(folder, where): (w, runner.graindamp_command(a, w)))
+        jobs[key] = runner.job(args, os.path.join(folder, where))
 
     add(("reference", "bare"), ["run", scene] + settings({**bare, **spec["reference"]}), "reference_bare")
     coupled = m.get("coupled", False)
@@ -491,31 +502,23 @@ def trade_case(runner, name, spec, mode, folder, result):
             points.append((backend, p["label"], label == f"{backend} {b['default']}", p.get("coupled", False) and coupled,
                            over == spec["reference"]))
             add((label, "bare"), ["run", scene] + settings({**bare, **over}), tag + "_bare")
-            if backend == "modal":
-                add((label, "modes"), ["run", scene] + settings({**bare, **over, "Simulation/End time": "0.001"}), tag + "_modes")
-            else:
-                add((label, "modes"), ["modes", scene, "--backend", backend, "--count", str(skip + count + 2)]
-                    + settings({**bare, **p.get("set", {})}), tag + "_modes")
+            add((label, "modes"), mode_solve_args(scene, backend, skip + count + 2, {**bare, **p.get("set", {})}),
+                tag + "_modes")
             if points[-1][3]:
                 add((label, "coupled"), ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]]
                     + settings({**loaded, **over}), tag + "_coupled")
     runner.progress = f"{name}: {len(jobs)} runs"
     done = runner.parallel(jobs)
-    ref_bare = done[("reference", "bare")][0]
-    ref_coupled = read_json(os.path.join(done[("reference", "coupled")][0], "ensemble.json"))["figures"] if coupled else None
+    ref_bare = done[("reference", "bare")]
+    ref_coupled = read_json(os.path.join(done[("reference", "coupled")], "ensemble.json"))["figures"] if coupled else None
     rows, table = [], []
     for backend, label, default, with_particles, is_reference in points:
         key = f"{backend} {label}"
-        where = done[(key, "bare")][0]
+        where = done[(key, "bare")]
         s = read_json(os.path.join(where, "summary.json"))
         wall = s["wall_time_s"]
-        w_modes = done[(key, "modes")][0]
-        if backend == "modal":
-            freqs = read_json(os.path.join(w_modes, "summary.json"))["modal_kept_frequencies_Hz"]
-        else:
-            with open(os.path.join(w_modes, "modes.csv")) as f:
-                freqs = [float(line.split(",")[1]) for line in f.readlines()[1:]]
-        elastic = freqs[skip:skip + count]
+        w_modes = done[(key, "modes")]
+        elastic = mode_frequencies(backend, w_modes)[skip:skip + count]
         mode_error = max(abs(e / r - 1) for e, r in zip(elastic, reference_modes)) if len(elastic) == count else float("nan")
         out = os.path.join(where, "comparison")
         runner.graindamp_command(["compare", ref_bare, where, "--no-plots"], out)
@@ -524,7 +527,7 @@ def trade_case(runner, name, spec, mode, folder, result):
                "mode_error": mode_error, "db_rms": db_rms, "coupled_wall_s": None,
                "peak_frequency_error": None, "peak_level_dB": None}
         if with_particles:
-            c = read_json(os.path.join(done[(key, "coupled")][0], "ensemble.json"))["figures"]
+            c = read_json(os.path.join(done[(key, "coupled")], "ensemble.json"))["figures"]
             row["coupled_wall_s"] = c["wall_time_s"]["mean"]
             row["peak_frequency_error"] = abs(c["peak_frequency_Hz"]["mean"] / ref_coupled["peak_frequency_Hz"]["mean"] - 1)
             row["peak_level_dB"] = abs(c["peak_level_dB"]["mean"] - ref_coupled["peak_level_dB"]["mean"])
@@ -584,11 +587,7 @@ def pareto_plot(runner, name, result, rows, coupled):
         ax.grid(True, which="both", lw=0.3)
         ax.legend(fontsize=7)
     fig.suptitle("Speed against accuracy: lines join each backend's Pareto front, ★ the defaults", fontsize=10)
-    fig.tight_layout()
-    png = f"{name}.png"
-    fig.savefig(os.path.join(runner.output, png), dpi=110)
-    plt.close(fig)
-    result.plots.append(png)
+    save_plot(runner, result, fig, name)
 
 
 def recommendation(rows, spec):
@@ -653,7 +652,7 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
     k = 3/2 W / delta_0 with delta_0 = (3 W / (4 E* sqrt(R)))^(2/3), is its model; the
     Rayleigh-Ritz solver gives that model's accelerance (validation/ritz/ritz_response.h),
     and each backend's run is compared with it by `graindamp compare`."""
-    scene = os.path.normpath(os.path.join(spec["_folder"], spec["scene"]))
+    scene = scene_of(spec)
     os.makedirs(folder, exist_ok=True)
     csv = os.path.join(folder, "sphere.csv")
     x, y, r = spec["sphere"]["x_m"], spec["sphere"]["y_m"], spec["sphere"]["radius_m"]
@@ -690,12 +689,12 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
     jobs = {}
     for backend in spec["backends"]:
         args = ["run", scene] + settings({**base, "Backend/Type": backend, "Sensors/Points": f"s:{spec['sensor']}"})
-        jobs[backend] = (lambda a=args, w=os.path.join(folder, backend): (w, runner.graindamp_command(a, w)))
+        jobs[backend] = runner.job(args, os.path.join(folder, backend))
     runner.progress = f"{name}: {len(jobs)} runs"
     done = runner.parallel(jobs)
     rows = []
     for backend in spec["backends"]:
-        where = done[backend][0]
+        where = done[backend]
         summary = read_json(os.path.join(where, "summary.json"))
         out = os.path.join(where, "comparison")
         runner.graindamp_command(["compare", ritz_folder, where, "--curve", "s", "--no-plots",

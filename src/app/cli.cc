@@ -75,6 +75,22 @@ namespace graindamp
       int                      count        = 0;
     };
 
+    // The value of an option that counts something, from 1 to `largest`.
+    int
+    whole_number(const std::string &option,
+                 const std::string &value,
+                 const long         largest,
+                 const std::string &what)
+    {
+      char      *end = nullptr;
+      const long n   = std::strtol(value.c_str(), &end, 10);
+      if (end == value.c_str() || *end != '\0' || n < 1 || n > largest)
+        throw InputError(option,
+                         value,
+                         "a whole number of " + what + " from 1 to " + std::to_string(largest));
+      return static_cast<int>(n);
+    }
+
     Options
     parse_options(int argc, char **argv)
     {
@@ -111,14 +127,7 @@ namespace graindamp
           else if (a == "--solver")
             o.solver = next(a);
           else if (a == "--count")
-            {
-              const std::string value = next(a);
-              char             *end   = nullptr;
-              const long        n     = std::strtol(value.c_str(), &end, 10);
-              if (end == value.c_str() || *end != '\0' || n < 1 || n > 100000)
-                throw InputError("--count", value, "a whole number of modes from 1 to 100000");
-              o.count = static_cast<int>(n);
-            }
+            o.count = whole_number(a, next(a), 100000, "modes");
           else if (a == "--sensor")
             o.sensor = next(a);
           else if (a == "--curve")
@@ -126,14 +135,7 @@ namespace graindamp
           else if (a == "--band")
             o.band = next(a);
           else if (a == "--members")
-            {
-              const std::string value = next(a);
-              char             *end   = nullptr;
-              const long        n     = std::strtol(value.c_str(), &end, 10);
-              if (end == value.c_str() || *end != '\0' || n < 1 || n > 10000)
-                throw InputError("--members", value, "a whole number of runs from 1 to 10000");
-              o.members = static_cast<int>(n);
-            }
+            o.members = whole_number(a, next(a), 10000, "runs");
           else if (a == "--peak-band")
             o.peak_band = next(a);
           else if (a == "--rms-window")

@@ -194,14 +194,25 @@ namespace graindamp
 
   namespace
   {
+    // Records 8 to 10: an axis's specific data type and its units label.
+    struct Uff58Axis
+    {
+      int         kind = 0;
+      std::string units;
+    };
+
     struct Uff58Header
     {
       std::string id1;
       int         function_type = 0, response_node = 0, response_direction = 0;
       int         ordinate_type = 0, points = 0, even = 0;
       double      x0 = 0, dx = 0;
-      int         abscissa_kind = 0, numerator_kind = 0, denominator_kind = 0;
-      std::string abscissa_units, numerator_units, denominator_units;
+      Uff58Axis   abscissa, numerator, denominator;
+      bool
+      complex() const
+      {
+        return ordinate_type == 5 || ordinate_type == 6;
+      }
     };
 
     // Fixed-width fields of a record line: the characters [from, from + width).
@@ -218,12 +229,73 @@ namespace graindamp
       return parse_number(field(line, from, width), v) ? static_cast<int>(v) : 0;
     }
 
+    Uff58Axis
+    read_axis(const std::string &line)
+    {
+      return {int_field(line, 0, 10), field(line, 46, 21)}; // I10 3I5, 1X A20, 1X A20
+    }
+
+    // Records 1 to 11 from line `start` on.
+    Uff58Header
+    read_header(const std::vector<std::string> &lines, const std::size_t start)
+    {
+      Uff58Header h;
+      h.id1                 = trim(lines[start]);
+      const std::string &r6 = lines[start + 5];
+      h.function_type       = int_field(r6, 0, 5);
+      h.response_node       = int_field(r6, 41, 10); // I5 I10 I5 I10, 1X A10, I10 I4, ...
+      h.response_direction  = int_field(r6, 51, 4);
+      const std::string &r7 = lines[start + 6];
+      h.ordinate_type       = int_field(r7, 0, 10);
+      h.points              = int_field(r7, 10, 10);
+      h.even                = int_field(r7, 20, 10);
+      parse_number(field(r7, 30, 13), h.x0);
+      parse_number(field(r7, 43, 13), h.dx);
+      h.abscissa    = read_axis(lines[start + 7]);
+      h.numerator   = read_axis(lines[start + 8]);
+      h.denominator = read_axis(lines[start + 9]);
+      return h;
+    }
+
+    // An axis of the kind `kind` (or 0, unknown) in `units` (or none, read as SI).
+    void
+    require_axis(const Uff58Axis   &axis,
+                 const int          kind,
+                 const std::string &units,
+                 const std::string &name,
+                 const std::string &description,
+                 const std::string &where)
+    {
+      if (axis.kind != kind && axis.kind != 0)
+        throw InputError("UFF58 " + name, std::to_string(axis.kind), description, where);
+      if (const std::string u = lower(trim(axis.units)); !u.empty() && u != lower(units))
+        throw InputError("UFF58 " + name + " units", axis.units, units, where);
+    }
+
+    // A frequency response's header, or a refusal naming what it is not.
+    void
+    check_header(const Uff58Header &h, const std::string &where)
+    {
+      require_axis(h.abscissa, 18, "Hz", "abscissa", "a frequency (18)", where);
+      require_axis(h.denominator, 13, "N", "denominator", "an excitation force (13)", where);
+      if (h.ordinate_type != 2 && h.ordinate_type != 4 && !h.complex())
+        throw InputError("UFF58 ordinate data type",
+                         std::to_string(h.ordinate_type),
+                         "2 or 4 (real) or 5 or 6 (complex)",
+                         where);
+      if (h.points < 3 || (h.even == 1 && !(h.dx > 0)))
+        throw InputError("UFF58 data",
+                         std::to_string(h.points) + " points",
+                         "at least 3 points on increasing frequencies",
+                         where);
+    }
+
     // The numerator's factor to an acceleration in m/s^2 at omega (i omega for a
     // velocity, -omega^2 for a displacement), or refuses the kind or the units.
     std::complex<double>
     to_accelerance(const Uff58Header &h, const double omega, const std::string &where)
     {
-      const std::string units     = lower(trim(h.numerator_units));
+      const std::string units     = lower(trim(h.numerator.units));
       double            scale     = 1;
       auto              units_are = [&](std::initializer_list<const char *> accepted) {
         if (units.empty())
@@ -233,7 +305,7 @@ namespace graindamp
             return true;
         return false;
       };
-      switch (h.numerator_kind)
+      switch (h.numerator.kind)
         {
           case 12:
             if (units == "g" || units == "g/n")
@@ -252,15 +324,81 @@ namespace graindamp
           default:
             throw InputError(
               "UFF58 ordinate",
-              std::to_string(h.numerator_kind),
+              std::to_string(h.numerator.kind),
               "an acceleration (12), velocity (11) or displacement (8) over a force (13)",
               where);
         }
       throw InputError(
         "UFF58 ordinate units",
-        h.numerator_units,
+        h.numerator.units,
         "m/s^2 or g for an acceleration, m/s for a velocity, m for a displacement, or empty (SI)",
         where);
+    }
+
+    // Record 12's fields per point: uneven spacing puts each point's frequency first.
+    std::size_t
+    values_per_point(const Uff58Header &h)
+    {
+      return (h.complex() ? 2 : 1) + (h.even == 1 ? 0 : 1);
+    }
+
+    // Record 12: the values in fixed-width fields from line j up to the closing -1 (j is
+    // left there): 13 characters in single precision, 20 in double; a point's frequency,
+    // with uneven spacing, is always 13 wide.
+    std::vector<double>
+    read_values(const std::vector<std::string> &lines,
+                std::size_t                    &j,
+                const Uff58Header              &h,
+                const std::string              &path,
+                const std::string              &parameter)
+    {
+      const std::size_t        width = (h.ordinate_type == 2 || h.ordinate_type == 5) ? 13 : 20;
+      std::vector<std::size_t> widths(h.complex() ? 2 : 1, width);
+      if (h.even != 1)
+        widths.insert(widths.begin(), 13);
+      std::vector<double> values;
+      for (; j < lines.size() && trim(lines[j]) != "-1"; ++j)
+        for (std::size_t from = 0; from < lines[j].size();)
+          {
+            const std::size_t w    = widths[values.size() % widths.size()];
+            const std::string cell = field(lines[j], from, w);
+            from += w;
+            if (trim(cell).empty())
+              continue;
+            double v;
+            if (!parse_number(cell, v))
+              throw InputError(parameter,
+                               path,
+                               "numbers in the data of a UFF58 dataset (line " +
+                                 std::to_string(j + 1) + " has '" + trim(cell) + "')");
+            values.push_back(v);
+          }
+      return values;
+    }
+
+    // The accelerance of a checked dataset, named by ID line 1 or its response node and
+    // direction.
+    FrequencyResponse
+    curve_of(const Uff58Header &h, const std::vector<double> &values, const std::string &where)
+    {
+      const std::size_t per_point = values_per_point(h);
+      FrequencyResponse c;
+      c.has_phase = h.complex();
+      c.name      = !h.id1.empty() && lower(h.id1) != "none" && lower(h.id1) != "nan" ?
+                      h.id1 :
+                      std::to_string(h.response_node) + ":" + (h.response_direction < 0 ? "-" : "+") +
+                   "XYZ"[std::clamp(std::abs(h.response_direction) - 1, 0, 2)];
+      for (int p = 0; p < h.points; ++p)
+        {
+          const double              *v = values.data() + per_point * p;
+          const double               f = h.even == 1 ? h.x0 + p * h.dx : v[0];
+          const double              *y = v + (h.even == 1 ? 0 : 1);
+          const std::complex<double> value =
+            h.complex() ? std::complex<double>(y[0], y[1]) : std::complex<double>(y[0], 0);
+          c.frequency_Hz.push_back(f);
+          c.accelerance.push_back(value * to_accelerance(h, 2 * M_PI * f, where));
+        }
+      return c;
     }
   } // namespace
 
@@ -294,102 +432,22 @@ namespace graindamp
                            path,
                            "complete UFF58 datasets (the one at line " + std::to_string(k + 1) +
                              " is cut short)");
-        Uff58Header h;
-        h.id1                 = trim(lines[start]);
-        const std::string &r6 = lines[start + 5];
-        h.function_type       = int_field(r6, 0, 5);
-        h.response_node       = int_field(r6, 41, 10); // I5 I10 I5 I10, 1X A10, I10 I4, ...
-        h.response_direction  = int_field(r6, 51, 4);
-        const std::string &r7 = lines[start + 6];
-        h.ordinate_type       = int_field(r7, 0, 10);
-        h.points              = int_field(r7, 10, 10);
-        h.even                = int_field(r7, 20, 10);
-        parse_number(field(r7, 30, 13), h.x0);
-        parse_number(field(r7, 43, 13), h.dx);
-        h.abscissa_kind     = int_field(lines[start + 7], 0, 10);
-        h.abscissa_units    = field(lines[start + 7], 46, 21); // I10 3I5, 1X A20, 1X A20
-        h.numerator_kind    = int_field(lines[start + 8], 0, 10);
-        h.numerator_units   = field(lines[start + 8], 46, 21);
-        h.denominator_kind  = int_field(lines[start + 9], 0, 10);
-        h.denominator_units = field(lines[start + 9], 46, 21);
+        const Uff58Header h = read_header(lines, start);
         if (h.function_type != 4)
           {
             ++skipped; // a time record or a spectrum: not a frequency response
             continue;
           }
-        if (h.abscissa_kind != 18 && h.abscissa_kind != 0)
-          throw InputError("UFF58 abscissa",
-                           std::to_string(h.abscissa_kind),
-                           "a frequency (18)",
-                           where);
-        if (const std::string u = lower(trim(h.abscissa_units)); !u.empty() && u != "hz")
-          throw InputError("UFF58 abscissa units", h.abscissa_units, "Hz", where);
-        if (h.denominator_kind != 13 && h.denominator_kind != 0)
-          throw InputError("UFF58 denominator",
-                           std::to_string(h.denominator_kind),
-                           "an excitation force (13)",
-                           where);
-        if (const std::string u = lower(trim(h.denominator_units)); !u.empty() && u != "n")
-          throw InputError("UFF58 denominator units", h.denominator_units, "N", where);
-        const bool complex = h.ordinate_type == 5 || h.ordinate_type == 6;
-        if (h.ordinate_type != 2 && h.ordinate_type != 4 && !complex)
-          throw InputError("UFF58 ordinate data type",
-                           std::to_string(h.ordinate_type),
-                           "2 or 4 (real) or 5 or 6 (complex)",
-                           where);
-        if (h.points < 3 || (h.even == 1 && !(h.dx > 0)))
-          throw InputError("UFF58 data",
-                           std::to_string(h.points) + " points",
-                           "at least 3 points on increasing frequencies",
-                           where);
-        // Record 12: the values in fixed-width fields up to the closing -1: 13 characters
-        // in single precision, 20 in double; uneven spacing puts each point's frequency
-        // first, always 13 wide.
-        const std::size_t        width = (h.ordinate_type == 2 || h.ordinate_type == 5) ? 13 : 20;
-        std::vector<std::size_t> widths(complex ? 2 : 1, width);
-        if (h.even != 1)
-          widths.insert(widths.begin(), 13);
-        const std::size_t   per_point = widths.size();
-        std::vector<double> values;
-        std::size_t         j = start + 11;
-        for (; j < lines.size() && trim(lines[j]) != "-1"; ++j)
-          for (std::size_t from = 0; from < lines[j].size();)
-            {
-              const std::size_t w    = widths[values.size() % per_point];
-              const std::string cell = field(lines[j], from, w);
-              from += w;
-              if (trim(cell).empty())
-                continue;
-              double v;
-              if (!parse_number(cell, v))
-                throw InputError(parameter,
-                                 path,
-                                 "numbers in the data of a UFF58 dataset (line " +
-                                   std::to_string(j + 1) + " has '" + trim(cell) + "')");
-              values.push_back(v);
-            }
-        if (values.size() != per_point * static_cast<std::size_t>(h.points))
+        check_header(h, where);
+        std::size_t               j      = start + 11;
+        const std::vector<double> values = read_values(lines, j, h, path, parameter);
+        if (values.size() != values_per_point(h) * static_cast<std::size_t>(h.points))
           throw InputError(parameter,
                            path,
                            std::to_string(h.points) + " data points in the UFF58 dataset at line " +
                              std::to_string(k + 1) + " (it has " + std::to_string(values.size()) +
-                             " values for " + std::to_string(per_point) + " per point)");
-        FrequencyResponse c;
-        c.has_phase = complex;
-        c.name      = !h.id1.empty() && lower(h.id1) != "none" && lower(h.id1) != "nan" ?
-                        h.id1 :
-                        std::to_string(h.response_node) + ":" + (h.response_direction < 0 ? "-" : "+") +
-                     "XYZ"[std::clamp(std::abs(h.response_direction) - 1, 0, 2)];
-        for (int p = 0; p < h.points; ++p)
-          {
-            const double              *v = values.data() + per_point * p;
-            const double               f = h.even == 1 ? h.x0 + p * h.dx : v[0];
-            const double              *y = v + (h.even == 1 ? 0 : 1);
-            const std::complex<double> value =
-              complex ? std::complex<double>(y[0], y[1]) : std::complex<double>(y[0], 0);
-            c.frequency_Hz.push_back(f);
-            c.accelerance.push_back(value * to_accelerance(h, 2 * M_PI * f, where));
-          }
+                             " values for " + std::to_string(values_per_point(h)) + " per point)");
+        FrequencyResponse c = curve_of(h, values, where);
         check_frequencies(c.frequency_Hz, path, parameter);
         curves.push_back(std::move(c));
         k = j;

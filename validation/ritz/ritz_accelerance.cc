@@ -42,21 +42,9 @@ main(int argc, char **argv)
     {
       const std::string o = argv[i], v = argv[i + 1];
       const double      x = std::atof(v.c_str());
-      if (o == "--lx")
-        plate.length_x_m = x;
-      else if (o == "--ly")
-        plate.length_y_m = x;
-      else if (o == "--h")
-        plate.thickness_m = x;
-      else if (o == "--E")
-        plate.youngs_modulus_Pa = x;
-      else if (o == "--rho")
-        plate.density_kg_m3 = x;
-      else if (o == "--nu")
-        plate.poissons_ratio = x;
-      else if (o == "--k")
-        plate.corner_stiffness_N_m = x;
-      else if (o == "--mu")
+      if (set_plate_option(plate, o, x))
+        continue;
+      if (o == "--mu")
         losses.mass_damping_1_s = x;
       else if (o == "--xi")
         losses.stiffness_damping_s = x;

@@ -56,21 +56,9 @@ namespace
             std::exit(option == "--help" ? 0 : 1);
           }
         const double value = std::atof(argv[++i]);
-        if (option == "--lx")
-          p.length_x_m = value;
-        else if (option == "--ly")
-          p.length_y_m = value;
-        else if (option == "--h")
-          p.thickness_m = value;
-        else if (option == "--E")
-          p.youngs_modulus_Pa = value;
-        else if (option == "--rho")
-          p.density_kg_m3 = value;
-        else if (option == "--nu")
-          p.poissons_ratio = value;
-        else if (option == "--k")
-          p.corner_stiffness_N_m = value;
-        else if (option == "--count")
+        if (set_plate_option(p, option, value))
+          continue;
+        if (option == "--count")
           options.count = static_cast<int>(value);
         else if (option == "--terms")
           options.max_terms = static_cast<int>(value);

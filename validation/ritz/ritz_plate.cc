@@ -406,4 +406,20 @@ namespace graindamp::ritz
     return omega * plate.length_x_m * plate.length_x_m *
            std::sqrt(plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m());
   }
+
+  bool
+  set_plate_option(RectangularPlate &p, const std::string &option, const double value)
+  {
+    double *const target = option == "--lx"  ? &p.length_x_m :
+                           option == "--ly"  ? &p.length_y_m :
+                           option == "--h"   ? &p.thickness_m :
+                           option == "--E"   ? &p.youngs_modulus_Pa :
+                           option == "--rho" ? &p.density_kg_m3 :
+                           option == "--nu"  ? &p.poissons_ratio :
+                           option == "--k"   ? &p.corner_stiffness_N_m :
+                                               nullptr;
+    if (target)
+      *target = value;
+    return target != nullptr;
+  }
 } // namespace graindamp::ritz

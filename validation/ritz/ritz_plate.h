@@ -19,6 +19,7 @@
 
 #include <Eigen/Dense>
 
+#include <string>
 #include <vector>
 
 namespace graindamp::ritz
@@ -100,6 +101,11 @@ namespace graindamp::ritz
   solve_free_plate_on_corner_springs(const RectangularPlate                &plate,
                                      int                                    terms_per_direction,
                                      const std::vector<AttachedOscillator> &oscillators = {});
+
+  // The command-line options of the Ritz programs that set a plate's properties: --lx,
+  // --ly, --h (m), --E (Pa), --rho (kg/m^3), --nu, --k (N/m). False for any other option.
+  bool
+  set_plate_option(RectangularPlate &plate, const std::string &option, double value);
 
   // The frequency parameter lambda = omega a^2 sqrt(rho h / D) with a the plate's length
   // in x (the side of a square plate). A round-off negative omega^2 gives a negative lambda
