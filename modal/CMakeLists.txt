@@ -2,6 +2,7 @@
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
   exact_modal_step.cc
+  mixed_precision_shapes.cc
   modal_oscillators.cc
   modal_plate.cc
   mode_cache.cc

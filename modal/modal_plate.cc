@@ -41,56 +41,6 @@ namespace graindamp
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
-    // Dot products eight terms at a time in vector registers (GCC's vector extension; on a
-    // CPU without 512-bit registers, two 256-bit halves), over rows padded with zeros to a
-    // multiple of eight (ModalPlate::shape_stride_): no scalar tail. Measured earlier for
-    // six products, 77 contacts of 70 basis vectors: plain loops (whose single running sums
-    // must be added in order, one lane at a time) took 1.4 times as long as four-lane
-    // vectors, four-lane arrays 2.4 times, an Eigen product of small dynamic matrices ten
-    // times.
-    constexpr long lanes = 8;
-    using Lanes          = double __attribute__((vector_size(lanes * sizeof(double))));
-
-    inline Lanes
-    load_lanes(const double *p)
-    {
-      Lanes x;
-      __builtin_memcpy(&x, p, sizeof x);
-      return x;
-    }
-
-    // The sum of the eight lanes as a tree, ((0+1)+(2+3))+((4+5)+(6+7)), in registers:
-    // three swaps and adds, where adding lane by lane went through memory (5 % of the
-    // coupling's time on the paper's scene).
-    inline double
-    lane_total(Lanes s)
-    {
-      using Mask = long long __attribute__((vector_size(lanes * sizeof(long long))));
-      s += __builtin_shuffle(s, Mask{1, 0, 3, 2, 5, 4, 7, 6});
-      s += __builtin_shuffle(s, Mask{2, 3, 0, 1, 6, 7, 4, 5});
-      s += __builtin_shuffle(s, Mask{4, 5, 6, 7, 0, 1, 2, 3});
-      return s[0];
-    }
-
-    // out[k] = rows[k] . vectors[k] for k < Count, in one pass over n terms (a multiple of
-    // `lanes`). Each product is summed in the same order whatever the others are, so it is
-    // the same to the bit alone or in company (a restarted run reads the same surface as
-    // the run it continues).
-    template <int Count>
-    void
-    dot_products(const std::array<const double *, Count> &rows,
-                 const std::array<const double *, Count> &vectors,
-                 const long                               n,
-                 double                                  *out)
-    {
-      Lanes sum[Count] = {};
-      for (long r = 0; r < n; r += lanes)
-        for (int k = 0; k < Count; ++k)
-          sum[k] += load_lanes(rows[k] + r) * load_lanes(vectors[k] + r);
-      for (int k = 0; k < Count; ++k)
-        out[k] = lane_total(sum[k]);
-    }
-
     // On the box or its faces: a nodal field's slopes jump across a cell's faces (C0
     // elements, bilinear stencils), so a cached shape is reused only inside its own cell.
     bool
@@ -112,6 +62,7 @@ namespace graindamp
       o.modes                        = static_cast<int>(own.get_integer("Modes"));
       o.cutoff_factor                = own.get_double("Cutoff factor");
       o.static_correction            = own.get_bool("Static correction");
+      o.double_shapes                = own.get("Shape precision") == "double";
       o.static_points_per_wavelength = own.get_double("Static points per wavelength");
       const std::string cache        = own.get("Cache");
       o.cache_folder                 = cache == "none"    ? "" :
@@ -168,6 +119,15 @@ namespace graindamp
                 "points the plate's compliance is the full discretisation's; between them "
                 "at least 98 % of the part the modes leave out (93 % at 6, 66 % at 4; "
                 "tests/test_modal_plate.cc).");
+    own.declare("Shape precision",
+                "mixed",
+                ValueSpec::selection({"mixed", "double"}),
+                "How the mode shapes at the contacts are held and summed: mixed = the 8 "
+                "lowest basis vectors (rigid, near-rigid and first elastic modes, which carry "
+                "the large amplitudes) in double, the rest in float, which errs by about 1e-7 "
+                "of their part of the surface and the loads and takes 0.7 of the time "
+                "(modal/mixed_precision_shapes.h); double = all in double, for checks at "
+                "double round-off.");
     own.declare("Cache",
                 "default",
                 ValueSpec::text("a folder, 'default' or 'none'"),
@@ -177,8 +137,9 @@ namespace graindamp
     own.declare("Time step",
                 "0",
                 ValueSpec::non_negative("s", 1),
-                "The plate's step. 0 = automatic: with particles the DEM's step; without, the "
-                "step whose load hold errs by (omega dt)^2/24 = 1e-5 at the band.");
+                "The plate's step. 0 = automatic: without particles the step whose load hold "
+                "errs by (omega dt)^2/24 = 1e-4 at the band; with them also the contacts' "
+                "resolution and the coupling's stability (src/coupling/time_step.h).");
   }
 
   std::string
@@ -256,8 +217,8 @@ namespace graindamp
     shape_tolerance2_m2_  = shape_tolerance_m_ * shape_tolerance_m_;
     const long N          = basis_size();
     contact_load_.setZero(N), hammer_load_.setZero(N);
-    shape_stride_ = (N + lanes - 1) / lanes * lanes;
-    window_state_.assign(4 * shape_stride_, 0.0);
+    shapes_.reset(N, options_.double_shapes ? N : MixedPrecisionShapes::mixed_double_rows);
+    entries_.clear(), free_entries_.clear(), forwarded_.clear();
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
@@ -400,7 +361,7 @@ namespace graindamp
       {
         e = static_cast<int>(entries_.size());
         entries_.emplace_back();
-        entry_shapes_.resize(entry_shapes_.size() + 3 * shape_stride_);
+        shapes_.add_entry();
       }
     ShapeEntry &entry       = entries_[e];
     entry.x                 = point.x_m;
@@ -408,7 +369,10 @@ namespace graindamp
     entry.cell              = discrete_->cell_around(point);
     entry.projection_window = entry.moment_window = -1;
     ++entry.generation;
-    evaluate(point, entry_shapes_.data() + e * 3 * shape_stride_, shape_stride_);
+    const long N = basis_size();
+    evaluation_.resize(3 * N);
+    evaluate(point, evaluation_.data(), N);
+    shapes_.store(e, evaluation_.data(), N);
     return e;
   }
 
@@ -536,17 +500,14 @@ namespace graindamp
   const double *
   ModalPlate::project_entry(const int e) const
   {
-    ShapeEntry   &entry = entries_[e];
-    const long    n     = shape_stride_;
-    const double *b = entry_shapes(e), *bx = b + n, *by = b + 2 * n;
-    const double *q = window_state_.data(), *v = q + n, *q_before = v + n, *v_before = q_before + n;
-    double        before[3]; // B . v_{n-1}, dB/dx . q_{n-1}, dB/dy . q_{n-1}
+    ShapeEntry &entry = entries_[e];
+    double      before[3]; // B . v_{n-1}, dB/dx . q_{n-1}, dB/dy . q_{n-1}
     if (entry.projection_window == window_ - 1 && entry.projection_window >= continuous_since_)
       std::copy(entry.state_dots + 1, entry.state_dots + 4, before);
     else
-      dot_products<3>({b, bx, by}, {v_before, q_before, q_before}, n, before);
+      shapes_.products<3>(e, {0, 1, 2}, {3, 2, 2}, before);
     double *d = entry.state_dots; // B . q_n, B . v_n, dB/dx . q_n, dB/dy . q_n
-    dot_products<4>({b, b, bx, by}, {q, v, q, q}, n, d);
+    shapes_.products<4>(e, {0, 0, 1, 2}, {0, 1, 0, 0}, d);
     double *p = entry.projection;
     p[0] = d[0], p[1] = d[1], p[2] = (0.5 / dt_) * (d[1] - before[0]);
     p[3] = d[2], p[4] = (d[2] - before[1]) / dt_, p[5] = 0;
@@ -626,15 +587,11 @@ namespace graindamp
   ModalPlate::refresh_window_state()
   {
     height_bound_m_ = oscillators_.displacement().cwiseAbs().dot(amplitude_bound_);
-    // q_n, v_n, q_{n-1}, v_{n-1}, each padded with zeros to shape_stride_.
-    const long N = basis_size();
-    double    *w = window_state_.data();
-    for (const Eigen::VectorXd *x :
-         {&oscillators_.displacement(), &oscillators_.velocity(), &q_before_, &v_before_})
-      {
-        std::copy(x->data(), x->data() + N, w);
-        w += shape_stride_;
-      }
+    // q_n, v_n, q_{n-1}, v_{n-1}, as the entries' rows are held.
+    shapes_.set_state(0, oscillators_.displacement());
+    shapes_.set_state(1, oscillators_.velocity());
+    shapes_.set_state(2, q_before_);
+    shapes_.set_state(3, v_before_);
   }
 
   void
@@ -764,38 +721,14 @@ namespace graindamp
   {
     // The sum over the entries of F B + F dx dB/dx + F dy dB/dy (their moments from
     // first_moment on: the contacts' or the hammer's) at the entry's centre: the loads at
-    // their points to first order in their offsets. In registers, two blocks of eight rows
-    // at a time with a sum per block and shape: six chains of multiply-adds in flight (with
-    // one block and three, the sums waited on each other). Stored once per block.
-    const long n = shape_stride_, count = static_cast<long>(entries.size());
-    gather_shapes_.resize(count), gather_moments_.resize(3 * count);
-    for (long k = 0; k < count; ++k)
+    // their points to first order in their offsets.
+    gather_moments_.resize(3 * entries.size());
+    for (std::size_t k = 0; k < entries.size(); ++k)
       {
-        gather_shapes_[k] = entry_shapes(entries[k]);
-        const double *m   = entries_[entries[k]].moments + first_moment;
+        const double *m = entries_[entries[k]].moments + first_moment;
         std::copy(m, m + 3, gather_moments_.data() + 3 * k);
       }
-    double block[2 * lanes];
-    for (long r = 0; r < n; r += 2 * lanes)
-      {
-        const bool two    = r + lanes < n;
-        Lanes      sum[6] = {};
-        for (long k = 0; k < count; ++k)
-          {
-            const double *b = gather_shapes_[k] + r, *m = gather_moments_.data() + 3 * k;
-            for (int i = 0; i < 3; ++i)
-              {
-                sum[i] += m[i] * load_lanes(b + i * n);
-                if (two)
-                  sum[3 + i] += m[i] * load_lanes(b + i * n + lanes);
-              }
-          }
-        const Lanes first = sum[0] + sum[1] + sum[2], second = sum[3] + sum[4] + sum[5];
-        __builtin_memcpy(block, &first, sizeof first);
-        __builtin_memcpy(block + lanes, &second, sizeof second);
-        for (long j = 0; j < 2 * lanes && r + j < basis_size(); ++j)
-          load[r + j] = block[j];
-      }
+    shapes_.gather(entries, gather_moments_, load);
   }
 
   void
@@ -807,12 +740,13 @@ namespace graindamp
         samples[k] = {0, 0, 0};
         if (!located.on_plate(k))
           continue;
-        double                dx, dy;
-        const ShapeColumns    shapes = entry_columns(entry_of(located, k, dx, dy));
-        const Eigen::VectorXd phi    = shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2);
-        samples[k]                   = {phi.dot(q_before_),
-                                        phi.dot(v_before_),
-                                        phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
+        double    dx, dy;
+        const int e = entry_of(located, k, dx, dy);
+        shapes_.combination(e, dx, dy, combination_);
+        const Eigen::VectorXd &phi = combination_;
+        samples[k]                 = {phi.dot(q_before_),
+                                      phi.dot(v_before_),
+                                      phi.dot(oscillators_.velocity() - v_older_) / (2 * dt_)};
       }
   }
 
@@ -827,9 +761,10 @@ namespace graindamp
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (loads.where().on_plate(k))
         {
-          double             dx, dy;
-          const ShapeColumns shapes = entry_columns(entry_of(loads.where(), k, dx, dy));
-          p += loads.force_N(k) * (shapes.col(0) + dx * shapes.col(1) + dy * shapes.col(2));
+          double    dx, dy;
+          const int e = entry_of(loads.where(), k, dx, dy);
+          shapes_.combination(e, dx, dy, combination_);
+          p += loads.force_N(k) * combination_;
         }
     // B^T K B is diagonal: q_r = p_r / omega_r^2.
     oscillators_.displacement() = p.cwiseQuotient(omega2_);
@@ -944,6 +879,7 @@ namespace graindamp
     json.end_array();
     json.field("modal_static_correction", options_.static_correction);
     json.field("modal_static_points", static_cast<long>(static_points_list_.size()));
+    json.field("modal_shape_precision", std::string(options_.double_shapes ? "double" : "mixed"));
     json.field("modal_static_vectors", static_vectors_);
     json.field("modal_heave_vector", heave_added_);
     json.field("modal_basis_size", basis_size());

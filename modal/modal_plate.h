@@ -37,7 +37,8 @@
 // below 1e-8 of the largest shape value (measured in tests/test_modal_plate.cc). Per window
 // an entry costs 4 dot products of length N (its surface, project_entry()) and, loaded,
 // 3N multiply-adds (its load, gather_load()); a contact's reading and load at each DEM
-// step are then a few operations.
+// step are then a few operations. The entries' values are held with the 8 lowest basis
+// vectors in double and the rest in float (`Shape precision`, MixedPrecisionShapes).
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
 // dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
@@ -45,6 +46,7 @@
 // the momentum m . v, m = B^T M 1, and the supports' impulse from int q_r dt.
 #pragma once
 
+#include "modal/mixed_precision_shapes.h"
 #include "modal/modal_oscillators.h"
 #include "modal/mode_cache.h"
 
@@ -66,6 +68,7 @@ namespace graindamp
     int         modes                        = 0; // 0 = every mode below cutoff_factor x band
     double      cutoff_factor                = 2;
     bool        static_correction            = true;
+    bool        double_shapes                = false; // Shape precision = double
     double      static_points_per_wavelength = 10;
     std::string cache_folder;    // "" = no cache
     double      time_step_s = 0; // 0 = automatic
@@ -148,6 +151,11 @@ namespace graindamp
     save_state(std::ostream &out) const override;
     void
     load_state(std::istream &in) override;
+    double
+    unit_round_off() const override
+    {
+      return shapes_.unit_round_off();
+    }
     void
     describe(JsonWriter &json) const override;
 
@@ -239,19 +247,6 @@ namespace graindamp
     // The same for a point whose entry was freed since it was located.
     int
     forwarded_entry(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
-    // Its 3N values B, dB/dx, dB/dy.
-    const double *
-    entry_shapes(const int e) const
-    {
-      return entry_shapes_.data() + e * 3 * shape_stride_;
-    }
-    // The same as an N x 3 matrix.
-    using ShapeColumns = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>;
-    ShapeColumns
-    entry_columns(const int e) const
-    {
-      return ShapeColumns(entry_shapes(e), basis_size(), 3, Eigen::OuterStride<>(shape_stride_));
-    }
     // Its window's surface: the coefficients of value, x- and y-slope, as quadratics in the
     // lead (computed once per window, by project_entry()).
     const double *
@@ -314,15 +309,14 @@ namespace graindamp
       double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
     };
     mutable std::vector<ShapeEntry> entries_;
-    mutable std::vector<double>     entry_shapes_;     // per entry B, dB/dx, dB/dy, each padded
-    long                            shape_stride_ = 0; // N rounded up to the dot products' lanes
-    std::vector<double>             window_state_;     // q_n, v_n, q_{n-1}, v_{n-1}, padded
-    double                   height_bound_m_ = 0;      // |w| <= this at t_n (surface_height_range)
-    mutable std::vector<int> free_entries_;
-    std::vector<int>         loaded_entries_, hammer_entries_; // of the current window
-    mutable std::vector<const double *> gather_shapes_;        // gather_load()'s, by entry
-    mutable std::vector<double>         gather_moments_;
-    mutable std::vector<int>            previous_entries_;
+    mutable MixedPrecisionShapes    shapes_;      // per entry B, dB/dx, dB/dy; the window's state
+    mutable std::vector<double>     evaluation_;  // new_entry()'s
+    mutable Eigen::VectorXd         combination_; // response()'s and solve_static()'s
+    double                      height_bound_m_ = 0; // |w| <= this at t_n (surface_height_range)
+    mutable std::vector<int>    free_entries_;
+    std::vector<int>            loaded_entries_, hammer_entries_; // of the current window
+    mutable std::vector<double> gather_moments_;
+    mutable std::vector<int>    previous_entries_;
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
     mutable LocatedPoints                                      source_located_;

@@ -80,76 +80,94 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  void
+  exact_response_within(const Scene &s, const std::string &precision, const double tolerance)
+  {
+    // The bare plate's response to the hammer against Duhamel's sum, as a fraction of its peak.
+    auto         plate = s.make_plate();
+    auto        &modal = dynamic_cast<ModalPlate &>(*plate);
+    const double dt    = choose_time_step(s, nullptr, *plate).plate_step_s;
+    const long   steps = static_cast<long>(0.02 / dt);
+    plate->prepare({dt, {{"run", 0.0, steps, 0.0}}});
+    plate->enter_phase(0);
+    Coupler                         coupler(*plate, nullptr, &s.excitation, dt, 1);
+    const std::vector<SurfacePoint> at = {{0.25, 0.25}, {0.07, 0.41}};
+    LocatedPoints                   readers;
+    plate->locate(at, readers);
+    std::vector<std::vector<double>> simulated(at.size());
+    std::vector<double>              force; // the window averages the plate received
+    std::vector<ResponseSample>      sample;
+    for (long n = 0; n < steps; ++n)
+      {
+        force.push_back(coupler.advance(n * dt));
+        plate->response(readers, sample); // at t_n
+        for (std::size_t j = 0; j < at.size(); ++j)
+          simulated[j].push_back(sample[j].displacement_m);
+      }
+    // Duhamel's sum for each basis vector r under the held loads F_k B_r(x_h) over
+    // [t_k, t_k+1]: q_r(t_n) = sum_{k < n} F_k B_r(x_h) (g(t_n - t_k) - g(t_n - t_{k+1})).
+    const int                        N      = modal.basis_size();
+    const std::vector<double>        hammer = modal.shapes_at(s.excitation.position());
+    std::vector<std::vector<double>> shape(at.size());
+    for (std::size_t j = 0; j < at.size(); ++j)
+      shape[j] = modal.shapes_at(at[j]);
+    long loaded = 0;
+    while (loaded < steps && force[loaded] != 0)
+      ++loaded;
+    const PlateDescription &p     = s.plate;
+    double                  worst = 0, peak = 0;
+    for (long n = 1; n < steps; n += 7)
+      for (std::size_t j = 0; j < at.size(); ++j)
+        {
+          long double w = 0;
+          for (int r = 0; r < N; ++r)
+            {
+              const long double k = modal.omega2()[r];
+              const long double c = p.mass_damping_1_s + p.stiffness_damping_s * k;
+              long double       q = 0;
+              for (long i = 0; i < std::min(n, loaded); ++i)
+                q += force[i] * hammer[r] *
+                     (step_response(k, c, (n - i) * (long double)dt) -
+                      step_response(k, c, (n - i - 1) * (long double)dt));
+              w += shape[j][r] * q;
+            }
+          // response() after step n + 1 reads t_n: compare with simulated[n].
+          worst = std::max(worst, std::abs(static_cast<double>(w) - simulated[j][n]));
+          peak  = std::max(peak, std::abs(simulated[j][n]));
+        }
+    ASSERT_GT(peak, 0);
+    EXPECT_LT(worst / peak, tolerance);
+    std::printf(
+      "modal (shapes %s): %d basis vectors, %ld steps of %.3g s: the response at 2 points against "
+      "Duhamel's sum of the exact step responses, largest difference %.2e of the peak "
+      "%.3e m\n",
+      precision.c_str(),
+      N,
+      steps,
+      dt,
+      worst / peak,
+      peak);
+  }
+} // namespace
+
 TEST(ModalPlate, ExactModalResponse)
 {
   // The paper's bare plate with c_d = xi k, so that the corner dashpots' coupling term
-  // (c_d - xi k) vanishes and the basis vectors are independent oscillators.
-  const Scene  s     = Scene::load(paper_scene,
-                              {"Backend/Type=modal",
-                                    "Backend/Modal/Cache=none",
-                                    "Particles/Count=0",
-                                    "Plate/Corner spring damping=2.5e-4"});
-  auto         plate = s.make_plate();
-  auto        &modal = dynamic_cast<ModalPlate &>(*plate);
-  const double dt    = choose_time_step(s, nullptr, *plate).plate_step_s;
-  const long   steps = static_cast<long>(0.02 / dt);
-  plate->prepare({dt, {{"run", 0.0, steps, 0.0}}});
-  plate->enter_phase(0);
-  Coupler                         coupler(*plate, nullptr, &s.excitation, dt, 1);
-  const std::vector<SurfacePoint> at = {{0.25, 0.25}, {0.07, 0.41}};
-  LocatedPoints                   readers;
-  plate->locate(at, readers);
-  std::vector<std::vector<double>> simulated(at.size());
-  std::vector<double>              force; // the window averages the plate received
-  std::vector<ResponseSample>      sample;
-  for (long n = 0; n < steps; ++n)
-    {
-      force.push_back(coupler.advance(n * dt));
-      plate->response(readers, sample); // at t_n
-      for (std::size_t j = 0; j < at.size(); ++j)
-        simulated[j].push_back(sample[j].displacement_m);
-    }
-  // Duhamel's sum for each basis vector r under the held loads F_k B_r(x_h) over
-  // [t_k, t_k+1]: q_r(t_n) = sum_{k < n} F_k B_r(x_h) (g(t_n - t_k) - g(t_n - t_{k+1})).
-  const int                        N      = modal.basis_size();
-  const std::vector<double>        hammer = modal.shapes_at(s.excitation.position());
-  std::vector<std::vector<double>> shape(at.size());
-  for (std::size_t j = 0; j < at.size(); ++j)
-    shape[j] = modal.shapes_at(at[j]);
-  long loaded = 0;
-  while (loaded < steps && force[loaded] != 0)
-    ++loaded;
-  const PlateDescription &p     = s.plate;
-  double                  worst = 0, peak = 0;
-  for (long n = 1; n < steps; n += 7)
-    for (std::size_t j = 0; j < at.size(); ++j)
-      {
-        long double w = 0;
-        for (int r = 0; r < N; ++r)
-          {
-            const long double k = modal.omega2()[r];
-            const long double c = p.mass_damping_1_s + p.stiffness_damping_s * k;
-            long double       q = 0;
-            for (long i = 0; i < std::min(n, loaded); ++i)
-              q += force[i] * hammer[r] *
-                   (step_response(k, c, (n - i) * (long double)dt) -
-                    step_response(k, c, (n - i - 1) * (long double)dt));
-            w += shape[j][r] * q;
-          }
-        // response() after step n + 1 reads t_n: compare with simulated[n].
-        worst = std::max(worst, std::abs(static_cast<double>(w) - simulated[j][n]));
-        peak  = std::max(peak, std::abs(simulated[j][n]));
-      }
-  ASSERT_GT(peak, 0);
-  EXPECT_LT(worst / peak, 1e-9);
-  std::printf("modal: %d basis vectors, %ld steps of %.3g s: the response at 2 points against "
-              "Duhamel's sum of the exact step responses, largest difference %.2e of the peak "
-              "%.3e m\n",
-              N,
-              steps,
-              dt,
-              worst / peak,
-              peak);
+  // (c_d - xi k) vanishes and the basis vectors are independent oscillators. With the
+  // shapes in double the integrator is exact to round-off (1e-9); held mixed (the default)
+  // the float part's rounding adds at most 16 units of 2^-24.
+  const std::string cache = fresh_folder("exact_response_modes");
+  for (const std::string precision : {"double", "mixed"})
+    exact_response_within(Scene::load(paper_scene,
+                                      {"Backend/Type=modal",
+                                       "Backend/Modal/Cache=" + cache,
+                                       "Backend/Modal/Shape precision=" + precision,
+                                       "Particles/Count=0",
+                                       "Plate/Corner spring damping=2.5e-4"}),
+                          precision,
+                          precision == "double" ? 1e-9 : 16 * 0x1p-24);
 }
 
 TEST(ModalPlate, AllModesOfACoarseFemMeshAreTheLimitOfFem)

@@ -1,7 +1,9 @@
 // The contract every plate backend whose surface deforms passes (TEST_P over the names in
 // the plate registry): `fdtd`, `fem` and `modal`. Each check is an invariant of a linear
 // plate coupled to the DEM:
-//   Linearity       the bare plate's accelerance at 10 N and 100 N agree to 1e-9;
+//   Linearity       the bare plate's accelerance at 10 N and 100 N agree to 1e-9, or to
+//                   16 units of the plate's round-off if that is larger (`modal` holds
+//                   most of its shapes in float: PlateModel::unit_round_off);
 //   Reciprocity     the response at B to a load at A equals that at A to a load at B (1e-8);
 //   StaticDeflection a particle at rest deflects the plate as the backend's own static
 //                   solve under the particle's weight does;
@@ -13,7 +15,8 @@
 //   DecayRate       a free-plate mode decays at 2 sigma = mu + xi omega^2;
 //   StateRoundTrip  save, step, and load, step again: bit-identical;
 //   SurfacePatches  a patch reads what surface() reads, at its point and inside its reach;
-//   LoadMoments     a load's moments about its point act as the load moved by the offset;
+//   LoadMoments     a load's moments about its point act as the load moved by the offset
+//                   (to the round-off tolerance of Linearity);
 //   UnknownParameter an unknown parameter in its subsection: exit status 2;
 //   BlowUp          a state made non-finite (test hook) is detected: exit status 3, with the
 //                   results until then kept.
@@ -63,6 +66,13 @@ namespace
       return s.make_plate();
     }
 
+    // 1e-9, or 16 units of the plate's round-off if that is larger.
+    static double
+    round_off_tolerance(const PlateModel &p)
+    {
+      return std::max(1e-9, 16 * p.unit_round_off());
+    }
+
     // A plate at rest, prepared for `steps` steps of its own automatic step.
     std::unique_ptr<PlateModel>
     prepared_plate(const Scene &s, const long steps, double &dt) const
@@ -105,7 +115,7 @@ TEST_P(PlateContract, Linearity)
     worst = std::max(worst,
                      std::abs(low.accelerance[0][k] - high.accelerance[0][k]) /
                        std::abs(high.accelerance[0][k]));
-  EXPECT_LT(worst, 1e-9);
+  EXPECT_LT(worst, round_off_tolerance(*plate(scene(bare))));
   std::printf("%s: accelerance at 10 N vs 100 N, largest relative difference %.2e\n",
               GetParam().c_str(),
               worst);
@@ -547,7 +557,7 @@ TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
       effect = std::max(effect, std::abs(without[n] - moved[n]));
     }
   EXPECT_LT(error, 0.01 * effect);
-  EXPECT_LT(error / peak, 1e-9);
+  EXPECT_LT(error / peak, round_off_tolerance(*probe));
   std::printf("%s: a load with the moments of a %.1e m offset against the moved load: %.1e of "
               "the peak; without them %.1e\n",
               GetParam().c_str(),

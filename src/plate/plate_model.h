@@ -288,6 +288,15 @@ namespace graindamp
     virtual double
     energy_balance_tolerance() const = 0;
 
+    // The relative rounding of the arithmetic by which the plate reads its surface and
+    // takes its loads: 2^-53 in double; `modal` holds most of its shapes in float. The
+    // contract suite's round-off tolerances (linearity, ...) scale with it.
+    virtual double
+    unit_round_off() const
+    {
+      return 0x1p-53;
+    }
+
     // False if the state is no longer finite or bounded (a numerical blow-up).
     virtual bool
     state_is_sane() const = 0;
