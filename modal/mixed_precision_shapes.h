@@ -57,9 +57,8 @@ namespace graindamp
     inline Doubles
     widened_pairs(const Floats f)
     {
-      Halves low, high;
-      __builtin_memcpy(&low, &f, sizeof low);
-      __builtin_memcpy(&high, reinterpret_cast<const char *>(&f) + sizeof low, sizeof high);
+      const Halves low  = __builtin_shufflevector(f, f, 0, 1, 2, 3, 4, 5, 6, 7);
+      const Halves high = __builtin_shufflevector(f, f, 8, 9, 10, 11, 12, 13, 14, 15);
       return __builtin_convertvector(low, Doubles) + __builtin_convertvector(high, Doubles);
     }
     // The sum of the eight lanes as a tree, ((0+1)+(2+3))+((4+5)+(6+7)), in registers:
