@@ -61,6 +61,7 @@ namespace graindamp
                                    std::abs(coupling_defect_J),
                                    std::abs(kinetic_start_J),
                                    std::abs(kinetic_end_J),
+                                   largest_part_change_J,
                                    1e-12 * std::abs(stored_start_J),
                                    1e-300});
     return std::abs(residual) / scale;
@@ -99,12 +100,15 @@ namespace graindamp
   CoupledSimulation::energy_now() const
   {
     const PlateEnergies plate = plate_->energies();
-    EnergyNow           now{plate.stored_J(), plate.kinetic_J};
+    EnergyNow           now{plate.stored_J(), plate.kinetic_J, {plate.kinetic_J, plate.strain_J}};
     if (dem_)
       {
         const DemEnergies particles = dem_->energies();
         now.stored_J += particles.stored_J();
         now.kinetic_J += particles.kinetic_J;
+        now.parts[2] = particles.kinetic_J;
+        now.parts[3] = particles.gravitational_J;
+        now.parts[4] = particles.contact_J;
       }
     return now;
   }
@@ -173,6 +177,7 @@ namespace graindamp
     const EnergyNow start         = energy_now();
     result.energy.stored_start_J  = start.stored_J;
     result.energy.kinetic_start_J = start.kinetic_J;
+    start_parts_                  = start.parts;
   }
 
   void
@@ -281,10 +286,14 @@ namespace graindamp
     const EnergyNow end              = energy_now();
     energy.stored_end_J              = end.stored_J;
     energy.kinetic_end_J             = end.kinetic_J;
-    energy.coupling_defect_J         = coupler_->coupling_defect_J();
-    const RunTimings output          = result.timings;
-    result.timings                   = coupler_->timings();
-    result.timings.output_s          = output.output_s;
+    energy.largest_part_change_J     = 0;
+    for (std::size_t i = 0; i < end.parts.size(); ++i)
+      energy.largest_part_change_J =
+        std::max(energy.largest_part_change_J, std::abs(end.parts[i] - start_parts_[i]));
+    energy.coupling_defect_J = coupler_->coupling_defect_J();
+    const RunTimings output  = result.timings;
+    result.timings           = coupler_->timings();
+    result.timings.output_s  = output.output_s;
     if (dem_)
       {
         const DemEnergies e           = dem_->energies();

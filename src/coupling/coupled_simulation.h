@@ -19,6 +19,7 @@
 #include "src/dem/dem.h"
 #include "src/plate/plate_model.h"
 
+#include <array>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -95,9 +96,13 @@ namespace graindamp
     check_sanity(double t) const;
     // The stored and the kinetic energy of plate and particles now (J), each model's
     // energies computed once.
+    // The stored energy, its kinetic part, and its parts: the plate's kinetic and strain
+    // energy, the particles' kinetic, gravitational and contact energy.
+    using EnergyParts = std::array<double, 5>;
     struct EnergyNow
     {
-      double stored_J, kinetic_J;
+      double      stored_J, kinetic_J;
+      EnergyParts parts;
     };
     EnergyNow
     energy_now() const;
@@ -113,6 +118,7 @@ namespace graindamp
     std::vector<ResponseSample> sensor_samples_;
     double                      speed_limit_m_s_ = 0;
     DemTimings                  dem_timings_at_start_;
+    EnergyParts                 start_parts_{};
     bool                        excitation_applied_ = true;
     std::string                 excitation_status_;
     // Test hook: the plate's state is made non-finite after this many plate steps of the run

@@ -34,6 +34,11 @@ namespace graindamp
     // The kinetic energy of plate and particles at the start and at the end (the stored
     // energy's other parts have arbitrary zeros: gravity, and the weight the plate carries).
     double kinetic_start_J = 0, kinetic_end_J = 0;
+    // The largest change of one part of the stored energy from start to end (the plate's
+    // kinetic and strain energy, the particles' kinetic, gravitational and contact energy):
+    // energy that moved between the parts, as gravity's into the plate's strain when a
+    // heavy particle sinks with the plate, though their sum hardly changed.
+    double largest_part_change_J = 0;
     double dissipated_plate_J = 0, dissipated_particles_J = 0;
     double lost_J = 0; // carried off by particles that left the scene
     // The work the contacts did on the plate as the particles saw it (F v_seen dt) minus the
@@ -56,8 +61,9 @@ namespace graindamp
       return dissipated_plate_J + dissipated_particles_J;
     }
     // |input - stored change - dissipated - lost - defect| relative to the largest of the
-    // terms and of the kinetic energy at the start and the end (so that a scene with no
-    // input is measured against the energy that moves in it).
+    // terms, of the kinetic energy at the start and the end, and of the parts' changes (so
+    // that a scene with little or no input is measured against the energy that moves in
+    // it).
     double
     balance_error() const;
   };

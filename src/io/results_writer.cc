@@ -184,6 +184,7 @@ namespace graindamp
       json.field("stored_J", e.stored_change_J());
       json.field("stored_at_start_J", e.stored_start_J);
       json.field("stored_at_end_J", e.stored_end_J);
+      json.field("largest_part_change_J", e.largest_part_change_J);
       json.field("dissipated_J", e.dissipated_J());
       json.field("dissipated_plate_J", e.dissipated_plate_J);
       json.field("dissipated_particles_J", e.dissipated_particles_J);
