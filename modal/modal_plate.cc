@@ -92,14 +92,16 @@ namespace graindamp
                 "Eigenmodes kept. 0 = automatic: every mode below Cutoff factor x "
                 "Simulation/Frequency band.");
     own.declare("Cutoff factor",
-                "3",
+                "4",
                 ValueSpec::real(1, 100, ""),
                 "With Modes = 0, the modes below this multiple of Simulation/Frequency band "
-                "are kept (the rigid and near-rigid ones included). 3: on the paper's scene "
-                "with particles the particles' dissipation and the (1,1) peak then agree with "
-                "fem and fdtd within 0.5 %; at 2 the dissipation was 5.5 % high (the contacts "
-                "excite the modes above the band, which the static correction holds without "
-                "their inertia), though the bare plate was already within 0.07 dB.");
+                "are kept (the rigid and near-rigid ones included). The contacts excite the "
+                "modes above the band, which the static correction holds without their "
+                "inertia: on the paper's scene at 200 N the RMS acceleration of the first 50 ms "
+                "was 12.9 m/s^2 at a cut-off of 3, 15.9 at 4, 15.6 at 5 and 14.8 at 6 (fdtd "
+                "14.9 +- 0.7, fem 14.7), at 100 N the particles' dissipation 1.3 % high at 3; "
+                "the bare plate was already within 0.07 dB of fem at 2. 4 costs 5 % more "
+                "plate time than 3 (validation/bench_modal.py).");
     own.declare("Source",
                 "fem",
                 ValueSpec::selection({"fem", "fdtd"}),

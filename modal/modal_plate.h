@@ -66,7 +66,7 @@ namespace graindamp
   struct ModalOptions
   {
     int         modes                        = 0; // 0 = every mode below cutoff_factor x band
-    double      cutoff_factor                = 2;
+    double      cutoff_factor                = 4;
     bool        static_correction            = true;
     bool        double_shapes                = false; // Shape precision = double
     double      static_points_per_wavelength = 10;

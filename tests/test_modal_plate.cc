@@ -350,7 +350,7 @@ TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
 
 TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
 {
-  // The paper's scene: the modes below 2 kHz and the static vectors over the container.
+  // The paper's scene: the modes below 4 kHz and the static vectors over the container.
   const char *density = std::getenv("GRAINDAMP_STATIC_POINTS");
   const Scene s       = Scene::load(paper_scene,
                               {"Backend/Type=modal",
@@ -366,10 +366,11 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
   FemPlate    fem(s.plate, FemPlate::automatic_resolution(s.plate, 1000, 3));
   // The compliance w(x)/F of a unit load at x: modal sum_r B_r(x)^2 / omega_r^2, fem's
   // static solve.
-  auto modal_compliance = [](const ModalPlate &m, const SurfacePoint &x) {
+  // Over the first `count` basis vectors (all by default).
+  auto modal_compliance = [](const ModalPlate &m, const SurfacePoint &x, int count = -1) {
     const std::vector<double> b = m.shapes_at(x);
     double                    g = 0;
-    for (int r = 0; r < m.basis_size(); ++r)
+    for (int r = 0; r < (count < 0 ? m.basis_size() : count); ++r)
       g += b[r] * b[r] / m.omega2()[r];
     return g;
   };
@@ -396,15 +397,18 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
               g_full,
               modal.basis_size() - modal.kept_modes(),
               std::abs((g_modal - g_modes) / residual - 1));
-  // Its energy: under a unit load at the point, at rest, the static vectors hold
-  // 1/2 F^T G_res F, G_res the part of the compliance the modes leave out.
+  // Its energy: under a unit load at the point, at rest, the augmentation vectors hold
+  // 1/2 F^T G_res F, G_res the part of the compliance the kept modes leave out. (The
+  // truncated plate above keeps the heave's remainder as well, 0.3 % of that part at the
+  // default cut-off; here it is one of the augmentation vectors.)
   {
+    const double left_out = g_full - modal_compliance(modal, on, modal.kept_modes());
     modal.prepare({1e-6, {{"run", 0.0, 1L, 0.0}}});
     modal.solve_static(modal.loads_at({on}, {1.0}));
-    EXPECT_NEAR(modal.static_correction_energy_J() / (0.5 * residual), 1, 1e-3);
+    EXPECT_NEAR(modal.static_correction_energy_J() / (0.5 * left_out), 1, 1e-3);
     std::printf("  its energy under 1 N there: %.6e J, 1/2 F^2 G_res = %.6e J\n",
                 modal.static_correction_energy_J(),
-                0.5 * residual);
+                0.5 * left_out);
   }
   // Between the points, at the centres of the grid's squares (the farthest from every
   // point), and at the middle of their sides.

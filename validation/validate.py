@@ -394,6 +394,34 @@ COUPLED_FIGURES = {"peak_frequency_Hz": ("(1,1) peak", "Hz"), "peak_level_dB": (
                    "rms_acceleration_m_s2": ("RMS a, first 50 ms (band-limited)", "m/s²")}
 
 
+def student_t_quantile(p, dof):
+    """The p-quantile of Student's t with `dof` degrees of freedom (p > 0.5): the density
+    integrated by Simpson's rule from 0, the bound found by bisection (no SciPy here)."""
+    c = math.exp(math.lgamma((dof + 1) / 2) - math.lgamma(dof / 2)) / math.sqrt(dof * math.pi)
+    density = lambda t: c * (1 + t * t / dof) ** (-(dof + 1) / 2)  # noqa: E731
+
+    def cdf(x, n=2000):
+        h = x / n
+        s = density(0) + density(x) + sum((4 if i % 2 else 2) * density(i * h) for i in range(1, n))
+        return 0.5 + s * h / 3
+
+    low, high = 0.0, 1.0
+    while cdf(high) < p:
+        high *= 2
+    for _ in range(60):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if cdf(mid) < p else (low, mid)
+    return 0.5 * (low + high)
+
+
+def prediction_factor(members, coverage):
+    """How many of an ensemble's standard deviations from its mean one more arrangement may
+    lie at the given two-sided coverage: Student's prediction interval, t_{n-1} sqrt(1 + 1/n).
+    With a handful of members their standard deviation is itself uncertain (3 members: its
+    estimate is below half the true one 1 time in 9), which 3 sd alone would not allow for."""
+    return student_t_quantile(0.5 + coverage / 2, members - 1) * math.sqrt(1 + 1 / members)
+
+
 def coupled_case(runner, name, spec, mode, folder, result):
     """The scene with its particles on each backend at several hammer forces. Trajectories
     diverge between methods, so the figures compared are those of `graindamp ensemble`: the
@@ -406,32 +434,38 @@ def coupled_case(runner, name, spec, mode, folder, result):
     scene = scene_of(spec)
     base = {**spec.get("set", {}), **m.get("set", {}), "Output/Plots": "false",
             "Output/Particle interval": "0"}
+    # The reference: the ensemble backend with its own settings (a converged resolution),
+    # keyed None; each backend under test at its defaults.
     ensemble_backend, members = spec["ensemble_backend"], m["members"]
+    reference = {**spec.get("ensemble_set", {}), "Backend/Type": ensemble_backend}
+    described = ensemble_backend + "".join(f", {key.split('/')[-1]} {value}"
+                                           for key, value in spec.get("ensemble_set", {}).items())
     jobs = {}
-    for backend in [ensemble_backend] + m["backends"]:
-        # The bare plate on each backend: the plate models' own difference in each figure.
+    for backend in [None] + m["backends"]:
+        # The bare plate on each: the plate models' own difference in each figure.
+        own = reference if backend is None else {"Backend/Type": backend}
         args = ["ensemble", scene, "--members", "1", "--peak-band", spec["peak_band"]] + settings(
-            {**base, "Particles/Count": "0", "Backend/Type": backend})
-        jobs[("bare", backend)] = runner.job(args, os.path.join(folder, f"bare_{backend}"))
+            {**base, "Particles/Count": "0", **own})
+        jobs[("bare", backend)] = runner.job(args, os.path.join(folder, f"bare_{backend or 'reference'}"))
     for force in m["forces"]:
         over = {**base, "Excitation/Peak force": force}
         for backend in [None] + m["backends"]:
             label = f"ensemble_{force}N" if backend is None else f"{backend}_{force}N"
+            own = reference if backend is None else {"Backend/Type": backend}
             args = ["ensemble", scene, "--members", str(members if backend is None else 1),
-                    "--peak-band", spec["peak_band"]] + settings(
-                {**over, "Backend/Type": backend or ensemble_backend})
+                    "--peak-band", spec["peak_band"]] + settings({**over, **own})
             jobs[(backend, force)] = runner.job(args, os.path.join(folder, label))
     runner.progress = f"{name}: {len(jobs)} ensembles"
     done = runner.parallel(jobs)
-    k, floors = spec["spread_factor"], spec["floor"]
+    k, floors = prediction_factor(members, spec["coverage"]), spec["floor"]
     bare = {b: read_json(os.path.join(done[("bare", b)], "ensemble.json"))["figures"]
-            for b in [ensemble_backend] + m["backends"]}
+            for b in [None] + m["backends"]}
     result.table("The bare plate on each backend (the floor's second part: the difference from "
-                 f"{ensemble_backend})", ["backend"] + [t for t, _ in COUPLED_FIGURES.values()],
-                 [[b] + [f"{bare[b][f]['mean']:.4g}" for f in COUPLED_FIGURES] for b in bare])
+                 f"the reference, {described})", ["backend"] + [t for t, _ in COUPLED_FIGURES.values()],
+                 [[b or described] + [f"{bare[b][f]['mean']:.4g}" for f in COUPLED_FIGURES] for b in bare])
     for force in m["forces"]:
         ens = read_json(os.path.join(done[(None, force)], "ensemble.json"))["figures"]
-        rows = [[f"{ensemble_backend}, {members} arrangements"] +
+        rows = [[f"{described}, {members} arrangements"] +
                 [f"{ens[f]['mean']:.4g} ± {ens[f]['standard_deviation']:.2g}" for f in COUPLED_FIGURES]]
         worst_balance = max(ens["balance_error"]["members"])
         for backend in m["backends"]:
@@ -442,11 +476,11 @@ def coupled_case(runner, name, spec, mode, folder, result):
                 mean, sigma = ens[f]["mean"], ens[f]["standard_deviation"]
                 floor = floors[f][backend] if isinstance(floors[f], dict) else floors[f]
                 floor = (floor if unit == "dB" else floor * abs(mean))
-                plate = abs(bare[backend][f]["mean"] - bare[ensemble_backend][f]["mean"])
+                plate = abs(bare[backend][f]["mean"] - bare[None][f]["mean"])
                 tolerance = k * sigma + floor + plate
                 result.add(f"{backend}_{force}N_{f}",
                            Figure(abs(one[f]["mean"] - mean), tolerance, unit, "max",
-                                  f"|{title} - ensemble mean|; tolerance {k} sd ({sigma:.3g}) + "
+                                  f"|{title} - ensemble mean|; tolerance {k:.2f} sd ({sigma:.3g}) + "
                                   f"floor ({floor:.3g}) + bare-plate difference ({plate:.3g})"))
         result.add(f"{force}N_balance_error", Figure(worst_balance, spec["balance_tolerance"], "", "max",
                                                      "the largest balance_error of the force's runs"))
@@ -456,7 +490,7 @@ def coupled_case(runner, name, spec, mode, folder, result):
     for ax, f in zip(axes, ["peak_frequency_Hz", "peak_level_dB"]):
         ens = [read_json(os.path.join(done[(None, F)], "ensemble.json"))["figures"][f] for F in m["forces"]]
         ax.errorbar(m["forces"], [e["mean"] for e in ens], yerr=[k * e["standard_deviation"] for e in ens],
-                    fmt="o", capsize=4, label=f"{ensemble_backend}: mean ± {k} sd")
+                    fmt="o", capsize=4, label=f"{described}: mean ± {k:.2f} sd")
         for backend in m["backends"]:
             ax.plot(m["forces"], [read_json(os.path.join(done[(backend, F)], "ensemble.json"))
                                   ["figures"][f]["mean"] for F in m["forces"]], "x", ms=8, label=backend)
