@@ -486,13 +486,32 @@ namespace graindamp
 
   // ------------------------------------------------------------------- accounts
 
+  // x . A x summed in long double. Under a heavy static load the plate's deflection is
+  // mostly its bounce on the springs, which K nearly annihilates: the terms K_ij w_j are
+  // about 1e4 times their row sums on the paper's plate, and in double the strain energy
+  // then carried a round-off of about 3e-12 J (eps sum |w_i| |K_ij| |w_j|), as large as the
+  // energy a resting heavy sphere's creep moves (3e-11 J in 0.1 s). In long double 2e-15.
+  double
+  FemPlate::quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x)
+  {
+    long double sum = 0;
+    for (Eigen::Index j = 0; j < a.outerSize(); ++j)
+      {
+        long double column = 0;
+        for (KirchhoffLoveC0ip::SparseMatrix::InnerIterator it(a, j); it; ++it)
+          column += static_cast<long double>(it.value()) * x[it.row()];
+        sum += column * x[j];
+      }
+    return static_cast<double>(sum);
+  }
+
   PlateEnergies
   FemPlate::energies() const
   {
     const Eigen::VectorXd &w = newmark_.displacement(), &v = newmark_.velocity();
     PlateEnergies          e;
-    e.kinetic_J      = 0.5 * v.dot(c0ip_.mass() * v);
-    e.strain_J       = 0.5 * w.dot(c0ip_.stiffness() * w);
+    e.kinetic_J      = 0.5 * quadratic_form(c0ip_.mass(), v);
+    e.strain_J       = 0.5 * quadratic_form(c0ip_.stiffness(), w);
     e.dissipated_J   = dissipated_;
     e.contact_work_J = contact_work_;
     e.hammer_work_J  = hammer_work_;

@@ -154,6 +154,8 @@ namespace graindamp
     set_state(const Eigen::VectorXd &displacement, const Eigen::VectorXd &velocity);
 
   private:
+    static double
+    quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x);
     // Values per located point: the shape functions' values, x- and y-derivatives.
     int
     values_per_point() const
