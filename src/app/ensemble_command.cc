@@ -88,17 +88,23 @@ namespace graindamp
       double mean, standard_deviation, min, max;
     };
 
+    // About the first member (the shifted algorithm): members that agree to the bit give
+    // their value as the mean and a spread of exactly 0, where x/n summed n times need not.
     Spread
     spread_of(const std::vector<std::vector<double>> &members, const std::size_t figure)
     {
-      Spread s{0, 0, INFINITY, -INFINITY};
+      Spread       s{0, 0, INFINITY, -INFINITY};
+      const double n = static_cast<double>(members.size()), first = members.front()[figure];
+      double       sum = 0, squares = 0;
       for (const auto &m : members)
-        s.mean += m[figure] / members.size(), s.min = std::min(s.min, m[figure]),
-                                              s.max = std::max(s.max, m[figure]);
-      for (const auto &m : members)
-        s.standard_deviation += std::pow(m[figure] - s.mean, 2);
+        {
+          const double d = m[figure] - first;
+          sum += d, squares += d * d;
+          s.min = std::min(s.min, m[figure]), s.max = std::max(s.max, m[figure]);
+        }
+      s.mean = first + sum / n;
       s.standard_deviation =
-        members.size() > 1 ? std::sqrt(s.standard_deviation / (members.size() - 1)) : 0.0;
+        members.size() > 1 ? std::sqrt(std::max(0.0, (squares - sum * sum / n) / (n - 1))) : 0.0;
       return s;
     }
 
