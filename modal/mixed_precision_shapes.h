@@ -5,19 +5,21 @@
 //
 // Precision. The lowest `double_rows` basis vectors (8 for Backend/Modal/Shape precision =
 // mixed, all of them for double; the kept modes come first, in ascending frequency: rigid
-// and near-rigid modes first) are held and summed in double, the others in float. Under a load the
-// modal amplitudes scale as 1/omega_r^2, so the large amplitudes (a plate's heave on its springs, a
-// free plate's drift) are all in the double part, and the float part carries the elastic modes and
-// the static-correction vectors, whose amplitudes are small. Its rounding (2^-24 of each stored
-// value, summed in float) then errs by about 1e-7 of the float part's own contribution:
-// tests/test_mixed_precision_ shapes.cc measures it, and tests/test_modal_plate.cc the surface's
-// error on the paper's plate. Both directions of the coupling read the same stored rows, so the
-// work that the plate receives (load . Delta q) and the work that the DEM gives (F . surface
-// velocity) stay equal to round-off. The reason for float: both products are bound by the vector
-// units' multiply-adds (4 and 3 per basis vector and entry per window, 77 entries on the
-// paper's scene), and a float register holds twice as many terms. Measured on the paper's
-// scene (modal, cut-off 3, 156 basis vectors): the plate and its calls from 1.70 s to
-// 1.17 s of a 0.5 s run (bench_modal).
+// and near-rigid modes first) are held and summed in double, the others in float. Under a
+// load the modal amplitudes scale as 1/omega_r^2, so the large amplitudes (a plate's heave
+// on its springs, a free plate's drift) are all in the double part, and the float part
+// carries the elastic modes and the static-correction vectors, whose amplitudes are small.
+// Its rounding (2^-24 of each stored value, summed in float) then errs by about 1e-7 of the
+// float part's own contribution: tests/test_mixed_precision_shapes.cc measures it, and
+// tests/test_modal_plate.cc (ExactModalResponse) the response's error on the paper's plate.
+// Both directions of the coupling read the same stored rows, so the work that the plate
+// receives (load . Delta q) and the work that the DEM gives (F . surface velocity) stay
+// equal to round-off. The reason for float: both products are bound by the vector units'
+// multiply-adds (4 and 3 per basis vector and entry per window, 77 entries on the paper's
+// scene), and a float register holds twice as many terms (holding floats but summing in
+// double gained nothing). Measured on the paper's scene (modal, cut-off 3, 156 basis
+// vectors, 0.3 + 0.5 s, one core, alternating runs): the plate and its calls from 1.70 s
+// to 1.17 s.
 //
 // Layout: per entry, the double part's 3 rows of double_stride values (double_rows rounded
 // up to 8), the float part's 3 rows of float_stride values (N - double_rows rounded up to
@@ -87,19 +89,9 @@ namespace graindamp
     // The relative rounding of the stored rows: 2^-24 with a float part, else 2^-53.
     double
     unit_round_off() const;
-    long
-    basis_size() const
-    {
-      return basis_size_;
-    }
-    // One more entry (its rows zero), and how many there are.
+    // One more entry (its rows zero).
     void
     add_entry();
-    long
-    entries() const
-    {
-      return entries_;
-    }
     // Entry e's rows from B, dB/dx, dB/dy (each basis_size() values, `stride` apart).
     void
     store(int e, const double *rows, long stride);

@@ -78,10 +78,7 @@ namespace
   {
     return ModalPlate(std::make_unique<FemPlate>(p, r), p, needs, o);
   }
-} // namespace
 
-namespace
-{
   void
   exact_response_within(const Scene &s, const std::string &precision, const double tolerance)
   {

@@ -100,14 +100,12 @@ namespace graindamp
   CoupledSimulation::energy_now() const
   {
     const PlateEnergies plate = plate_->energies();
-    EnergyNow           now{plate.stored_J(), plate.kinetic_J, {plate.kinetic_J, plate.strain_J}};
+    EnergyNow           now;
+    now.parts[0] = plate.kinetic_J, now.parts[1] = plate.strain_J;
     if (dem_)
       {
         const DemEnergies particles = dem_->energies();
-        now.stored_J += particles.stored_J();
-        now.kinetic_J += particles.kinetic_J;
-        now.parts[2] = particles.kinetic_J;
-        now.parts[3] = particles.gravitational_J;
+        now.parts[2] = particles.kinetic_J, now.parts[3] = particles.gravitational_J,
         now.parts[4] = particles.contact_J;
       }
     return now;
@@ -174,10 +172,9 @@ namespace graindamp
         dem_->reset_statistics();
         dem_timings_at_start_ = dem_->timings();
       }
-    const EnergyNow start         = energy_now();
-    result.energy.stored_start_J  = start.stored_J;
-    result.energy.kinetic_start_J = start.kinetic_J;
-    start_parts_                  = start.parts;
+    start_energy_                 = energy_now();
+    result.energy.stored_start_J  = start_energy_.stored_J();
+    result.energy.kinetic_start_J = start_energy_.kinetic_J();
   }
 
   void
@@ -284,12 +281,12 @@ namespace graindamp
     energy.supplied_J                = plate_energy.supplied_J;
     energy.dissipated_plate_J        = plate_energy.dissipated_J;
     const EnergyNow end              = energy_now();
-    energy.stored_end_J              = end.stored_J;
-    energy.kinetic_end_J             = end.kinetic_J;
+    energy.stored_end_J              = end.stored_J();
+    energy.kinetic_end_J             = end.kinetic_J();
     energy.largest_part_change_J     = 0;
     for (std::size_t i = 0; i < end.parts.size(); ++i)
       energy.largest_part_change_J =
-        std::max(energy.largest_part_change_J, std::abs(end.parts[i] - start_parts_[i]));
+        std::max(energy.largest_part_change_J, std::abs(end.parts[i] - start_energy_.parts[i]));
     energy.coupling_defect_J = coupler_->coupling_defect_J();
     const RunTimings output  = result.timings;
     result.timings           = coupler_->timings();

@@ -94,15 +94,23 @@ namespace graindamp
     finish(RunResult &result);
     void
     check_sanity(double t) const;
-    // The stored and the kinetic energy of plate and particles now (J), each model's
-    // energies computed once.
-    // The stored energy, its kinetic part, and its parts: the plate's kinetic and strain
-    // energy, the particles' kinetic, gravitational and contact energy.
-    using EnergyParts = std::array<double, 5>;
+    // The parts of the stored energy of plate and particles now (J), each model's energies
+    // computed once: the plate's kinetic and strain energy, the particles' kinetic,
+    // gravitational and contact energy (zero without particles); their sum and its kinetic
+    // part, added as the models add them.
     struct EnergyNow
     {
-      double      stored_J, kinetic_J;
-      EnergyParts parts;
+      std::array<double, 5> parts{};
+      double
+      stored_J() const
+      {
+        return (parts[0] + parts[1]) + ((parts[2] + parts[3]) + parts[4]);
+      }
+      double
+      kinetic_J() const
+      {
+        return parts[0] + parts[2];
+      }
     };
     EnergyNow
     energy_now() const;
@@ -118,7 +126,7 @@ namespace graindamp
     std::vector<ResponseSample> sensor_samples_;
     double                      speed_limit_m_s_ = 0;
     DemTimings                  dem_timings_at_start_;
-    EnergyParts                 start_parts_{};
+    EnergyNow                   start_energy_;
     bool                        excitation_applied_ = true;
     std::string                 excitation_status_;
     // Test hook: the plate's state is made non-finite after this many plate steps of the run
