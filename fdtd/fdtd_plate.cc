@@ -125,13 +125,12 @@ namespace graindamp
         if (!grid_.is_standard_row(grid_.index(i, j)))
           throw std::logic_error("FdtdPlate: an interior row of K is not the standard stencil");
     build_edge_stencils();
-    // The stable step of the header: k^2 lambda + 2 xi k lambda_b <= 4.
-    lambda_max_            = grid_.largest_eigenvalue();
-    lambda_bending_max_    = plate.corner_stiffness_N_m > 0 ?
-                               grid_.largest_eigenvalue(grid_.bending_stiffness()) :
-                               lambda_max_;
-    const double xi_lambda = plate.stiffness_damping_s * lambda_bending_max_;
-    stable_step_ = (std::sqrt(xi_lambda * xi_lambda + 4 * lambda_max_) - xi_lambda) / lambda_max_;
+    // The stable step of the header: k^2 lambda_b + 2 xi k lambda_b <= 4 (the springs,
+    // stepped implicitly, do not enter it).
+    lambda_bending_max_    = grid_.largest_eigenvalue(grid_.bending_stiffness());
+    const double lambda    = lambda_bending_max_;
+    const double xi_lambda = plate.stiffness_damping_s * lambda;
+    stable_step_           = (std::sqrt(xi_lambda * xi_lambda + 4 * lambda) - xi_lambda) / lambda;
 
     for (auto *level : {&level_a_, &level_b_, &level_c_})
       level->assign(padded_size_, 0.0);
@@ -268,7 +267,8 @@ namespace graindamp
   void
   FdtdPlate::update_coefficients()
   {
-    // Per node: (m/k^2 + c/(2k)) w^{n+1} = 2m/k^2 w^n - (m/k^2 - c/(2k)) w^{n-1} + f - K u.
+    // Per node: (m/k^2 + c/(2k)) w^{n+1} = 2m/k^2 w^n - (m/k^2 - c/(2k)) w^{n-1} + f - K_b u;
+    // at a corner also the spring s (w^{n+1} + 2 w^n + w^{n-1}) / 4 (see the header).
     // The dashpots' telescoped impulse so far, with the old c, before c changes.
     if (!damping_.empty())
       closed_drag_impulse_ -= drag_half_sum() - drag_half_sum_at_start_;
@@ -281,17 +281,18 @@ namespace graindamp
       damping_[at(node)] = mu * m[node];
     for (const int corner : grid_.corners())
       damping_[at(corner)] += plate_.corner_damping_N_s_m;
+    std::vector<double> spring(grid_.size(), 0.0);
+    for (const int corner : grid_.corners())
+      spring[corner] = plate_.corner_stiffness_N_m;
     for (int node = 0; node < grid_.size(); ++node)
       {
-        const int p           = at(node);
-        coefficient_force_[p] = 1 / (m[node] / (k * k) + damping_[p] / (2 * k));
-        coefficient_now_[p]   = 2 * m[node] / (k * k) * coefficient_force_[p];
+        const int    p        = at(node);
+        const double s        = spring[node];
+        coefficient_force_[p] = 1 / (m[node] / (k * k) + damping_[p] / (2 * k) + s / 4);
+        coefficient_now_[p]   = (2 * m[node] / (k * k) - s / 2) * coefficient_force_[p];
         coefficient_before_[p] =
-          -(m[node] / (k * k) - damping_[p] / (2 * k)) * coefficient_force_[p];
+          -(m[node] / (k * k) - damping_[p] / (2 * k) + s / 4) * coefficient_force_[p];
       }
-    // The corner springs' K_s w^n, which the kernels (K_b) leave out.
-    for (const int corner : grid_.corners())
-      coefficient_now_[at(corner)] -= coefficient_force_[at(corner)] * plate_.corner_stiffness_N_m;
     drag_half_sum_at_start_ = drag_half_sum();
     const int centre        = at(grid_.intervals_x() / 2, grid_.intervals_y() / 2);
     interior_now_ = coefficient_now_[centre], interior_before_ = coefficient_before_[centre],
@@ -554,8 +555,13 @@ namespace graindamp
         }
     loaded_.clear();
     account_load_work(loads);
+    // The springs' impulse over the step, s (w^{n+1} + 2 w^n + w^{n-1}) / 4 k.
     for (const int corner : grid_.corners())
-      spring_impulse_ -= plate_.corner_stiffness_N_m * (*current_)[at(corner)] * dt_;
+      {
+        const int p = at(corner);
+        spring_impulse_ -= plate_.corner_stiffness_N_m *
+                           ((*spare_)[p] + 2 * (*current_)[p] + (*previous_)[p]) / 4 * dt_;
+      }
     if (xi_ratio_ > 0)
       std::swap(kw_previous_, kw_current_);
     dissipated_ += loss;
@@ -735,8 +741,14 @@ namespace graindamp
     // After a step, current_ = w^{n+1} and previous_ = w^n: the energy at t_{n+1/2}.
     const Eigen::VectorXd                   up = unpadded(*current_), wn = unpadded(*previous_);
     const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
-    const double  kinetic   = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
-    const double  potential = 0.5 * up.dot(grid_.stiffness() * wn);
+    const double kinetic = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
+    // The bending part 1/2 <K_b w^{n+1}, w^n>, the springs' 1/2 s ((w^{n+1} + w^n) / 2)^2.
+    double potential = 0.5 * up.dot(grid_.bending_stiffness() * wn);
+    for (const int corner : grid_.corners())
+      {
+        const double mean = 0.5 * (up[corner] + wn[corner]);
+        potential += 0.5 * plate_.corner_stiffness_N_m * mean * mean;
+      }
     PlateEnergies e;
     e.kinetic_J = kinetic;
     e.strain_J  = potential;
@@ -854,11 +866,10 @@ namespace graindamp
     json.field("grid_spacing_y_m", grid_.spacing_y());
     json.field("grid_points", grid_.size());
     json.field("stable_time_step_s", stable_step_);
-    json.field("largest_eigenvalue_1_s2", lambda_max_);
     json.field("largest_bending_eigenvalue_1_s2", lambda_bending_max_);
     json.field("stable_step_rule",
-               "k^2 lambda + 2 xi k lambda_b <= 4, lambda and lambda_b the "
-               "largest eigenvalues of M^-1 K (springs included) and M^-1 K_b");
+               "k^2 lambda_b + 2 xi k lambda_b <= 4, lambda_b the largest eigenvalue of "
+               "M^-1 K_b (the corner springs are stepped implicitly and do not limit it)");
   }
 
   DiscreteOperators

@@ -2,20 +2,23 @@
 //     D del^4 w + xi D d/dt del^4 w + rho h mu dw/dt + rho h d^2w/dt^2 = q,
 // with free edges and corners (or corner springs with dashpots), on a uniform grid.
 //
-// Time stepping (k = dt, w^n at t_n), explicit, two-step:
+// Time stepping (k = dt, w^n at t_n), explicit in the plate, implicit in the springs:
 //     M (w^{n+1} - 2 w^n + w^{n-1}) / k^2 + C (w^{n+1} - w^{n-1}) / (2k)
-//       + K w^n + xi K_b (w^n - w^{n-1}) / k = f^n,
-// K = K_b + K_s and M from KirchhoffGridOperator (K_b the bending stiffness, K_s the corner
-// springs), C = mu M + the corner dashpots (both diagonal, so the update stays explicit).
-// The loss xi acts on the bending stiffness alone, as in Eq. (1): the springs have their own
-// dashpots. The scheme conserves, in the undamped case exactly, the discrete energy
-//     H^{n+1/2} = 1/2 |(w^{n+1} - w^n)/k|_M^2 + 1/2 <K w^{n+1}, w^n>,
-// which is positive, and the scheme stable, iff M/k^2 - (K + 2 xi K_b / k)/4 is positive
-// definite. With lambda and lambda_b the largest eigenvalues of M^{-1} K and M^{-1} K_b,
-// lambda_max(M^{-1}(K + beta K_b)) <= lambda + beta lambda_b, so the step
-//     k_max = (sqrt(xi^2 lambda_b^2 + 4 lambda) - xi lambda_b) / lambda
-// is stable (k^2 lambda + 2 xi k lambda_b <= 4); without springs lambda = lambda_b and it is
-// the exact limit sqrt(xi^2 + 4/lambda) - xi. C, centred, only dissipates.
+//       + K_b w^n + xi K_b (w^n - w^{n-1}) / k + K_s (w^{n+1} + 2 w^n + w^{n-1}) / 4 = f^n,
+// K_b (the bending stiffness) and K_s (the corner springs) and M from KirchhoffGridOperator,
+// C = mu M + the corner dashpots. M, C and K_s are diagonal, so the update stays explicit:
+// the springs and dashpots, averaged over three levels as in Newmark's average
+// acceleration, make a 1 x 1 solve at each corner node. The loss xi acts on the bending
+// stiffness alone, as in Eq. (1): the springs have their own dashpots. The scheme
+// conserves, in the undamped case exactly, the discrete energy
+//     H^{n+1/2} = 1/2 |(w^{n+1} - w^n)/k|_M^2 + 1/2 <K_b w^{n+1}, w^n>
+//                 + 1/2 |(w^{n+1} + w^n)/2|_{K_s}^2,
+// which is positive, and the scheme stable, iff M/k^2 - (K_b + 2 xi K_b / k)/4 is positive
+// definite: the springs' term is positive at any step, so however stiff they are they do
+// not limit it (explicit springs would: 1.7e-8 s at 1e12 N/m on the paper's plate). With
+// lambda_b the largest eigenvalue of M^{-1} K_b the stable step is
+//     k_max = sqrt(xi^2 + 4 / lambda_b) - xi.
+// C, centred, only dissipates.
 // Summing the scheme times (w^{n+1} - w^{n-1})/2 gives the identity
 //     H^{n+1/2} - H^{n-1/2} = <f^n, (w^{n+1} - w^{n-1})/2> - k |dw/dt|_C^2
 //                             - xi k <K_b (w^n - w^{n-1})/k, (w^{n+1} - w^{n-1})/(2k)>,
@@ -181,12 +184,7 @@ namespace graindamp
     // Replaces the state (and restarts the energy accounts from it).
     void
     set_displacement(const std::vector<double> &now, const std::vector<double> &before);
-    // The largest eigenvalues of M^{-1} K and M^{-1} K_b behind the stable step (1/s^2).
-    double
-    largest_eigenvalue() const
-    {
-      return lambda_max_;
-    }
+    // The largest eigenvalue of M^{-1} K_b behind the stable step (1/s^2).
     double
     largest_bending_eigenvalue() const
     {
@@ -250,7 +248,7 @@ namespace graindamp
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
-    double                lambda_max_, lambda_bending_max_, stable_step_;
+    double                lambda_bending_max_, stable_step_;
     RunPlan               plan_;
     double                dt_ = 0, start_time_ = 0;
     long                  steps_            = 0;

@@ -7,6 +7,9 @@
 //   response with every mode in it stays bounded over 1e6 steps.
 // - Damped and loaded, the losses summed from the loss terms close the energy identity.
 // - A user step of 1.05 times the bound is refused by `graindamp run`.
+// - Corner springs of 1e12 N/m, stepped implicitly, leave the step as it is without them,
+//   and the plate started in its lowest mode keeps that mode's frequency and energy.
+#include "fdtd/fdtd_modes.h"
 #include "fdtd/fdtd_plate.h"
 
 #include "tests/scratch.h"
@@ -195,4 +198,74 @@ TEST(FdtdStability, UserStepAboveTheBoundIsRefused)
   std::snprintf(limit, sizeof(limit), "%.5g", bound);
   EXPECT_NE(output.find(std::string(limit).substr(0, 5)), std::string::npos)
     << "gives the bound " << limit << ": " << output;
+}
+
+// Springs of 1e12 N/m hold the corners still (the corner-supported plate). Stepped
+// explicitly, a spring on the corner node's mass m_c would need k < 2 sqrt(m_c / s), 1.7e-8 s
+// on this plate; stepped implicitly it does not enter the bound, which stays that of the
+// free plate. Started in the lowest discrete mode of K v = lambda M v (shift-and-invert,
+// an independent computation), the plate at 0.99 of that bound oscillates at
+// sqrt(lambda_1) (the central difference's own shift, lambda k^2 / 24, is 2e-8 here), keeps
+// its energy, and its corners stay still; lambda_1 a^2 sqrt(rho h / D) is the
+// corner-supported plate's 7.11 within the grid's error.
+TEST(FdtdStability, StiffCornerSpringsDoNotLimitTheStep)
+{
+  PlateDescription p     = plate_on_springs();
+  p.poissons_ratio       = 0.3;
+  p.corner_stiffness_N_m = 1e12;
+  p.corner_damping_N_s_m = p.mass_damping_1_s = p.stiffness_damping_s = 0;
+  PlateDescription free                                               = p;
+  free.corner_stiffness_N_m                                           = 0;
+  FdtdPlate plate(p, 0.005);
+  EXPECT_EQ(plate.stable_time_step(), FdtdPlate(free, 0.005).stable_time_step());
+  const double corner_mass   = plate.grid().mass()[plate.grid().corners()[0]];
+  const double explicit_step = 2 * std::sqrt(corner_mass / p.corner_stiffness_N_m);
+  EXPECT_GT(plate.stable_time_step(), 50 * explicit_step);
+
+  const PlateModes      modes  = lowest_modes(plate.grid(), 1, 1.0);
+  const double          lambda = modes.eigenvalues_1_s2[0];
+  const Eigen::VectorXd shape  = modes.shapes.col(0);
+  const double          D      = p.youngs_modulus_Pa * std::pow(p.thickness_m, 3) /
+                   (12 * (1 - p.poissons_ratio * p.poissons_ratio));
+  const double dimensionless =
+    std::sqrt(lambda) * p.length_x_m * p.length_x_m * std::sqrt(p.mass_per_area_kg_m2() / D);
+  EXPECT_NEAR(dimensionless / 7.11, 1.0, 5e-3);
+
+  const double k = 0.99 * plate.stable_time_step();
+  plate.initialize(k, 0);
+  const std::vector<double> start(shape.data(), shape.data() + shape.size());
+  plate.set_displacement(start, start);
+  const Eigen::Map<const Eigen::VectorXd> m(plate.grid().mass().data(), plate.grid().size());
+  auto                                    modal_coordinate = [&] {
+    const std::vector<double> w = plate.displacement();
+    return Eigen::Map<const Eigen::VectorXd>(w.data(), w.size()).dot(m.cwiseProduct(shape));
+  };
+  // Two periods; q^{n+1} + q^{n-1} = 2 cos(omega k) q^n, fitted by least squares.
+  const long          steps = std::lround(2 * 2 * M_PI / std::sqrt(lambda) / k);
+  std::vector<double> q{modal_coordinate()};
+  double              corner = 0;
+  plate.advance(PlateLoads());
+  const double e0 = plate.energies().stored_J();
+  for (long n = 1; n < steps; ++n)
+    {
+      q.push_back(modal_coordinate());
+      for (const int c : plate.grid().corners())
+        corner = std::max(corner, std::abs(plate.displacement()[c]));
+      plate.advance(PlateLoads());
+    }
+  double cross = 0, square = 0;
+  for (std::size_t n = 1; n + 1 < q.size(); ++n)
+    cross += q[n] * (q[n + 1] + q[n - 1]), square += 2 * q[n] * q[n];
+  const double omega = std::acos(cross / square) / k;
+  EXPECT_NEAR(omega / std::sqrt(lambda), 1.0, 1e-6);
+  EXPECT_NEAR(plate.energies().stored_J() / e0, 1.0, 1e-10);
+  EXPECT_LT(corner, 1e-6 * shape.cwiseAbs().maxCoeff());
+  std::printf("springs 1e12 N/m: step %.4g s (explicit springs: %.3g s); lambda_1 a^2 "
+              "sqrt(rho h / D) = %.5f; omega / sqrt(lambda_1) - 1 = %.2e; corners %.1e of the "
+              "largest\n",
+              plate.stable_time_step(),
+              explicit_step,
+              dimensionless,
+              omega / std::sqrt(lambda) - 1,
+              corner / shape.cwiseAbs().maxCoeff());
 }
