@@ -225,6 +225,12 @@ namespace graindamp
   {
     TimeStepNeeds needs;
     needs.stable_s = stable_step_;
+    // The xi term shrinks the step like h^4 on fine grids (h^2 without it).
+    const double undamped = 2 / std::sqrt(lambda_bending_max_);
+    if (stable_step_ < 0.9 * undamped)
+      needs.stable_reason = "stiffness damping (Plate/Stiffness damping = " +
+                            format_display(plate_.stiffness_damping_s) + " s) shortens it from " +
+                            format_display(undamped) + " s";
     return needs;
   }
 

@@ -103,6 +103,12 @@ namespace graindamp
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
+    // 1.1 to 1.8 ns per node and step (the paper's scene, 10 201 nodes, 5 mm).
+    double
+    step_cost_estimate_s() const override
+    {
+      return 1.8e-9 * grid_.size();
+    }
     void
     prepare(const RunPlan &plan) override;
     void

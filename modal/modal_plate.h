@@ -99,6 +99,12 @@ namespace graindamp
     }
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
+    // 24 ns per basis vector and step (the paper's scene, 177 vectors).
+    double
+    step_cost_estimate_s() const override
+    {
+      return 24e-9 * basis_size();
+    }
     void
     prepare(const RunPlan &plan) override;
     void

@@ -5,6 +5,10 @@ graindamp_link(bench_dem)
 add_executable(bench_fdtd bench_fdtd.cc)
 graindamp_link(bench_fdtd)
 
+# The semi-implicit stiffness damping's cost and gain on the fdtd plate (README).
+add_executable(bench_fdtd_xi bench_fdtd_xi.cc)
+graindamp_link(bench_fdtd_xi)
+
 # The paper's claims on its scene (about 2 minutes on two cores):
 #   cmake --build build --target paper-claims     (writes results/paper_claims/)
 add_custom_target(paper-claims

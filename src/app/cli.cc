@@ -162,6 +162,14 @@ namespace graindamp
       return o;
     }
 
+    void
+    print_warnings(const std::vector<RunWarning> &warnings, const std::size_t first = 0)
+    {
+      for (std::size_t k = first; k < warnings.size(); ++k)
+        std::cerr << "graindamp: warning (" << warnings[k].topic << "): " << warnings[k].message
+                  << "\n";
+    }
+
     int
     run(const Options &o)
     {
@@ -177,7 +185,9 @@ namespace graindamp
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
                   << "\n";
       create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
+      print_warnings(simulation.warnings());
       const RunResult result = simulation.simulate(folder + "/particles.csv");
+      print_warnings(result.warnings, simulation.warnings().size());
       write_results(folder, scene, result, simulation.plate());
       if (result.status != "ok")
         {

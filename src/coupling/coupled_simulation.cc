@@ -31,6 +31,30 @@ namespace graindamp
     {
       return static_cast<long>(std::ceil(duration / dt - 1e-9));
     }
+
+    // A free plate (no corner springs) under particles and gravity has no equilibrium: their
+    // weight, unopposed, drives plate and particles down together (w = -1.6 mm and falling at
+    // 2.7 cm/s after 0.05 s of the paper's scene). Modelled consistently, the whole system
+    // falls freely, and in its frame the particles weigh nothing and rest on nothing: the
+    // damping that the scene asks about (particles pressed on the plate by their weight)
+    // would not be there. A measured free plate hangs on soft supports, so the scene must say
+    // what holds it up: refused, with what would work.
+    void
+    refuse_free_plate_under_weight(const Scene      &scene,
+                                   const PlateModel &plate,
+                                   const bool        particles)
+    {
+      if (particles && plate.deforms() && !(scene.plate.corner_stiffness_N_m > 0) &&
+          scene.simulation.gravity_m_s2 != 0)
+        throw InputError(
+          "Plate/Corner spring stiffness",
+          format_number(scene.plate.corner_stiffness_N_m),
+          "a stiffness above 0 N/m when particles rest on the plate under gravity: a free plate "
+          "has no equilibrium under their weight, plate and particles would fall together and "
+          "the particles would press on nothing. Give the plate its supports (the paper's "
+          "rubber: 500 N/m at each corner), or set Simulation/Gravity = 0, or Particles/Count "
+          "= 0 for the bare free plate");
+    }
   } // namespace
 
   std::unique_ptr<DemModel>
@@ -72,7 +96,12 @@ namespace graindamp
     , plate_(scene.make_plate())
     , dem_(create_particles(scene))
   {
-    step_               = choose_time_step(scene, dem_.get(), *plate_);
+    refuse_free_plate_under_weight(scene, *plate_, dem_ != nullptr);
+    step_         = choose_time_step(scene, dem_.get(), *plate_);
+    settle_steps_ = dem_ ? steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
+    run_steps_    = steps_for(scene.simulation.end_time_s, step_.plate_step_s);
+    estimate_ = estimate_run(step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());
+    warnings_ = warnings_before_run(scene, step_, dem_.get(), estimate_);
     excitation_applied_ = scene.excitation.active() && plate_->deforms();
     excitation_status_ =
       !scene.excitation.active() ? "none" :
@@ -242,13 +271,13 @@ namespace graindamp
     result.time_step     = step_;
     result.facts         = facts();
     result.particles     = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
-    result.settle_steps  = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
-    const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
+    result.settle_steps  = settle_steps_;
+    const long run_steps = run_steps_;
+    result.estimate      = estimate_;
+    result.warnings      = warnings_;
     RunRecord &record    = result.record;
     record.dt_s          = dt;
-    record.stride        = scene_.output.sample_interval_s > 0 ?
-                             std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
-                             1L;
+    record.stride        = sample_stride();
     record.acceleration_m_s2.assign(scene_.sensors.size(), {});
     record.samples.assign(scene_.sensors.size(), {});
     record.force_N.reserve(run_steps);
@@ -269,7 +298,24 @@ namespace graindamp
         result.message = e.what();
       }
     finish(result);
+    add_warnings_after_run(result, result.warnings);
     return result;
+  }
+
+  long
+  CoupledSimulation::sample_stride() const
+  {
+    const double dt = step_.plate_step_s, interval = scene_.output.sample_interval_s;
+    return interval > 0 ? std::max(1L, std::lround(interval / dt)) : 1L;
+  }
+
+  double
+  CoupledSimulation::record_bytes() const
+  {
+    // Every plate step: the force and each sensor's acceleration; every stride: the time,
+    // the force and each sensor's sample (w, v, a).
+    const double sensors = static_cast<double>(scene_.sensors.size());
+    return 8.0 * run_steps_ * ((1 + sensors) + (2 + 3 * sensors) / sample_stride());
   }
 
   void

@@ -60,6 +60,17 @@ namespace graindamp
     {
       return step_;
     }
+    // The run's cost and the warnings known before it starts (run_warnings.h).
+    const RunEstimate &
+    estimate() const
+    {
+      return estimate_;
+    }
+    const std::vector<RunWarning> &
+    warnings() const
+    {
+      return warnings_;
+    }
     // The excitation acts on the plate; ignored: the scene has one, but the plate does not
     // deform under loads. The status in words: "applied", "none", or why it is ignored.
     bool
@@ -116,11 +127,19 @@ namespace graindamp
     energy_now() const;
     RunFacts
     facts() const;
+    long
+    sample_stride() const;
+    // The bytes the run's records will hold.
+    double
+    record_bytes() const;
 
     Scene                       scene_;
     std::unique_ptr<PlateModel> plate_;
     std::unique_ptr<DemModel>   dem_;
     TimeStepChoice              step_;
+    long                        settle_steps_ = 0, run_steps_ = 0;
+    RunEstimate                 estimate_;
+    std::vector<RunWarning>     warnings_;
     std::unique_ptr<Coupler>    coupler_;
     LocatedPoints               sensor_points_;
     std::vector<ResponseSample> sensor_samples_;

@@ -2,6 +2,7 @@
 // results folder is written from a const RunResult (src/io/results_writer.h).
 #pragma once
 
+#include "src/coupling/run_warnings.h"
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
 #include "src/plate/plate_model.h"
@@ -89,16 +90,18 @@ namespace graindamp
 
   struct RunResult
   {
-    std::string       status = "ok"; // or "blow-up"
-    std::string       message;
-    long              settle_steps = 0, steps = 0; // plate steps
-    double            settle_wall_time_s = 0, wall_time_s = 0;
-    TimeStepChoice    time_step;
-    EnergyBalance     energy;
-    RunTimings        timings;
-    ContactStatistics contacts;
-    long              particles = 0, particles_lost = 0;
-    RunRecord         record;
-    RunFacts          facts;
+    std::string             status = "ok"; // or "blow-up"
+    std::string             message;
+    long                    settle_steps = 0, steps = 0; // plate steps
+    double                  settle_wall_time_s = 0, wall_time_s = 0;
+    TimeStepChoice          time_step;
+    EnergyBalance           energy;
+    RunTimings              timings;
+    ContactStatistics       contacts;
+    long                    particles = 0, particles_lost = 0;
+    RunRecord               record;
+    RunFacts                facts;
+    RunEstimate             estimate;
+    std::vector<RunWarning> warnings; // before the run, then of its outcome
   };
 } // namespace graindamp

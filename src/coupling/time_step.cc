@@ -58,6 +58,8 @@ namespace graindamp
         limited_by = "plate accuracy: " + c.plate_preferred_reason;
       if (stable < limit)
         limit = stable, limited_by = "plate stability";
+      if (limited_by == "plate stability" && !c.plate_stable_reason.empty())
+        limited_by += ": " + c.plate_stable_reason;
       return limit;
     }
 
@@ -104,6 +106,7 @@ namespace graindamp
     TimeStepChoice      c;
     const TimeStepNeeds needs     = plate.time_step_needs(scene.simulation.frequency_band_Hz);
     c.plate_stable_step_s         = needs.stable_s;
+    c.plate_stable_reason         = needs.stable_reason;
     c.plate_preferred_step_s      = needs.preferred_s;
     c.plate_preferred_reason      = needs.preferred_reason;
     c.plate_preferred_is_explicit = needs.preferred_is_explicit;

@@ -57,13 +57,14 @@ namespace graindamp
 
   struct TimeStepChoice
   {
-    double      time_step_s            = 0; // the DEM's step dt (the plate's too if substeps = 1)
-    int         substeps               = 1; // DEM steps per plate step
-    double      plate_step_s           = 0; // substeps * time_step_s
-    double      impact_speed_m_s       = 0; // v_max
-    double      contact_time_s         = 0; // t_c(v_max) of the stiffest pair
-    double      dem_stable_step_s      = 0; // explicit limit of the stiffest contact
-    double      plate_stable_step_s    = 0;
+    double      time_step_s         = 0; // the DEM's step dt (the plate's too if substeps = 1)
+    int         substeps            = 1; // DEM steps per plate step
+    double      plate_step_s        = 0; // substeps * time_step_s
+    double      impact_speed_m_s    = 0; // v_max
+    double      contact_time_s      = 0; // t_c(v_max) of the stiffest pair
+    double      dem_stable_step_s   = 0; // explicit limit of the stiffest contact
+    double      plate_stable_step_s = 0;
+    std::string plate_stable_reason; // what sets the plate's stable step, if worth saying
     double      plate_preferred_step_s = 0;
     std::string plate_preferred_reason;
     bool        plate_preferred_is_explicit = false;

@@ -238,6 +238,26 @@ namespace graindamp
       json.field("particles", r.particles);
       json.field("particles_lost", r.particles_lost);
     }
+
+    // The estimate made before the run, and the warnings (run_warnings.h).
+    void
+    write_warnings(JsonWriter &json, const RunResult &r)
+    {
+      json.key("estimate").begin_object();
+      json.field("plate_steps", r.estimate.plate_steps);
+      json.field("wall_time_s", r.estimate.wall_s);
+      json.field("memory_B", r.estimate.memory_B);
+      json.field("cause", r.estimate.cause);
+      json.end_object();
+      json.key("warnings").begin_array();
+      for (const RunWarning &w : r.warnings)
+        {
+          json.begin_object();
+          json.field("topic", w.topic).field("message", w.message).field("figure", w.figure);
+          json.end_object();
+        }
+      json.end_array();
+    }
   } // namespace
 
   void
@@ -259,6 +279,7 @@ namespace graindamp
     json.field("frequency_band_Hz", scene.simulation.frequency_band_Hz);
     write_time_step(json, r.time_step);
     write_run_counts(json, scene, r);
+    write_warnings(json, r);
     write_contacts(json, r);
     write_energy(json, r.energy);
     write_timings(json, r);

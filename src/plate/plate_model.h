@@ -154,6 +154,7 @@ namespace graindamp
     static constexpr double none = std::numeric_limits<double>::infinity();
     double      stable_s         = none; // largest stable step; infinite if unconditionally stable
     double      preferred_s      = none; // the step it prefers for accuracy; infinite if none
+    std::string stable_reason;           // what sets the stable step, if worth saying
     std::string preferred_reason;        // why (for summary.json)
     // True if the preferred step is the user's own choice (a backend parameter): it then
     // replaces the band's and the contacts' limits, not only the stable step's.
@@ -225,6 +226,13 @@ namespace graindamp
 
     virtual TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const = 0;
+    // About the wall time of one advance() without loads (s), from the plate's size and a
+    // figure measured on a 2-core VM: for the warning before a long run only.
+    virtual double
+    step_cost_estimate_s() const
+    {
+      return 0;
+    }
     // Fixes the step (refused above the stable step) and puts the plate at rest at
     // plan.phases.front().start_time_s, with its energy accounts at zero.
     virtual void

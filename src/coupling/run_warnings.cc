@@ -1,0 +1,171 @@
+#include "src/coupling/run_warnings.h"
+
+#include "src/base/text.h"
+#include "src/coupling/run_result.h"
+#include "src/dem/dem.h"
+#include "src/plate/plate_model.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+namespace graindamp
+{
+  namespace
+  {
+    // Resident memory of this process now (B), 0 where /proc is not there.
+    double
+    resident_bytes()
+    {
+      std::ifstream statm("/proc/self/statm");
+      double        pages = 0, resident = 0;
+      if (!(statm >> pages >> resident))
+        return 0;
+      return resident * static_cast<double>(sysconf(_SC_PAGE_SIZE));
+    }
+
+    // Two significant digits: an estimate's figure.
+    std::string
+    rounded(const double x)
+    {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2g", x);
+      return text;
+    }
+
+    std::string
+    duration_in_words(const double s)
+    {
+      if (s < 120)
+        return format_display(std::round(s)) + " s";
+      if (s < 7200)
+        return format_display(std::round(s / 60)) + " min";
+      return format_display(std::round(s / 360) / 10) + " h";
+    }
+
+    void
+    warn_long_or_large(const RunEstimate &e, std::vector<RunWarning> &warnings)
+    {
+      if (e.wall_s > long_run_wall_s)
+        warnings.push_back({"long run",
+                            "this run will take about " + duration_in_words(e.wall_s) + " (" +
+                              format_display(e.plate_steps) + " plate steps; " + e.cause +
+                              "); graindamp check SCENE gives the estimate without running",
+                            e.wall_s});
+      if (e.machine_memory_B > 0 && e.memory_B > large_run_memory_share * e.machine_memory_B)
+        warnings.push_back({"large run",
+                            "this run will need about " + rounded(e.memory_B / 1e9) +
+                              " GB, more than a quarter of this machine's " +
+                              rounded(e.machine_memory_B / 1e9) + " GB (" + e.cause + ")",
+                            e.memory_B});
+    }
+
+    void
+    warn_thick_plate(const Scene &scene, std::vector<RunWarning> &warnings)
+    {
+      const PlateDescription &p     = scene.plate;
+      const double            ratio = p.thickness_m / std::min(p.length_x_m, p.length_y_m);
+      const double band_error = kirchhoff_frequency_error(p, scene.simulation.frequency_band_Hz);
+      if (ratio > thin_plate_thickness_ratio || band_error > thin_plate_frequency_error)
+        warnings.push_back(
+          {"thin plate",
+           "the plate is thick for Kirchhoff's thin-plate model: h / L = " + rounded(ratio) +
+             ", and at the band's " + format_display(scene.simulation.frequency_band_Hz) +
+             " Hz Mindlin's first correction (shear and rotary inertia) would lower the frequency "
+             "by about " +
+             rounded(100 * band_error) +
+             " %; the model holds for h / L below 0.1 and h well below the bending wavelength",
+           band_error});
+    }
+
+    void
+    warn_contact_resolution(const TimeStepChoice &c, std::vector<RunWarning> &warnings)
+    {
+      const double steps = c.contact_time_s / c.time_step_s;
+      if (std::isfinite(steps) && steps < fewest_steps_per_contact)
+        warnings.push_back({"contact resolution",
+                            "the shortest contact (" + format_display(c.contact_time_s) +
+                              " s) spans only " + rounded(steps) +
+                              " steps: its force and restitution are resolved poorly (the "
+                              "automatic step gives " +
+                              format_display(steps_per_contact_time) + ")",
+                            steps});
+    }
+
+    void
+    warn_damping_sets_step(const TimeStepChoice &c, std::vector<RunWarning> &warnings)
+    {
+      if (c.limited_by.find("stiffness damping") != std::string::npos)
+        warnings.push_back(
+          {"stiffness damping",
+           "the plate's step is set by " + c.limited_by +
+             ": explicit stiffness damping shrinks the step like h^4 on fine grids "
+             "(README, 'Stiffness damping and the fdtd step')",
+           c.time_step_s});
+    }
+  } // namespace
+
+  double
+  kirchhoff_frequency_error(const PlateDescription &p, const double frequency_Hz)
+  {
+    const double omega = 2 * M_PI * frequency_Hz;
+    const double k =
+      std::pow(omega * omega * p.mass_per_area_kg_m2() / p.flexural_rigidity_N_m(), 0.25);
+    const double kh = k * p.thickness_m, kappa = M_PI * M_PI / 12;
+    return kh * kh / 24 * (1 + 2 / (kappa * (1 - p.poissons_ratio)));
+  }
+
+  RunEstimate
+  estimate_run(const TimeStepChoice &step,
+               const PlateModel     &plate,
+               const DemModel       *dem,
+               const long            settle_steps,
+               const long            run_steps,
+               const double          record_bytes)
+  {
+    RunEstimate e;
+    e.plate_steps      = settle_steps + run_steps;
+    const double dem_s = dem ? dem_cost_per_particle_step_s * dem->particles().size() : 0;
+    e.wall_s           = e.plate_steps * (plate.step_cost_estimate_s() + step.substeps * dem_s);
+    e.memory_B         = resident_bytes() + record_bytes;
+    e.machine_memory_B = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
+    e.cause = "step " + format_display(step.time_step_s) + " s, set by " + step.limited_by;
+    if (step.substeps > 1)
+      e.cause += "; the plate's " + format_display(step.plate_step_s) + " s, set by " +
+                 step.plate_limited_by;
+    return e;
+  }
+
+  std::vector<RunWarning>
+  warnings_before_run(const Scene          &scene,
+                      const TimeStepChoice &step,
+                      const DemModel       *dem,
+                      const RunEstimate    &estimate)
+  {
+    std::vector<RunWarning> warnings;
+    warn_long_or_large(estimate, warnings);
+    warn_thick_plate(scene, warnings);
+    if (dem)
+      warn_contact_resolution(step, warnings);
+    warn_damping_sets_step(step, warnings);
+    return warnings;
+  }
+
+  void
+  add_warnings_after_run(const RunResult &result, std::vector<RunWarning> &warnings)
+  {
+    if (!result.facts.has_particles)
+      return;
+    const double share = result.contacts.max_overlap_m / result.facts.particle_radius_m;
+    if (share > largest_overlap_share)
+      warnings.push_back({"overlap",
+                          "the largest overlap was " + rounded(100 * share) +
+                            " % of the radius: Hertz's law assumes overlaps of a few per cent "
+                            "at most (stiffer particles, Particles/Young's modulus, or a "
+                            "smaller force would keep them small)",
+                          share});
+  }
+} // namespace graindamp

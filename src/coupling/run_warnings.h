@@ -1,0 +1,79 @@
+// Warnings about a scene that runs, but not as its user may expect: a run far longer or
+// larger than they might think, a plate outside the range of Kirchhoff's thin-plate model,
+// contacts resolved by too few steps, a step set by the plate's stiffness damping, and,
+// after the run, overlaps beyond the small overlaps that Hertz's law assumes. Each gives
+// its figure; `graindamp run` prints them before it starts (the overlap when it ends), and
+// summary.json repeats them.
+#pragma once
+
+#include "src/coupling/scene.h"
+#include "src/coupling/time_step.h"
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  class DemModel;
+  class PlateModel;
+  struct RunResult;
+
+  struct RunWarning
+  {
+    std::string topic;   // "long run", "thin plate", "contact resolution", ...
+    std::string message; // what, the figure, why it matters and what would help
+    double      figure = 0;
+  };
+
+  // What a run will cost, estimated before it starts.
+  struct RunEstimate
+  {
+    long        plate_steps      = 0; // settling and run
+    double      wall_s           = 0; // from the plate's step cost and the particles' count
+    double      memory_B         = 0; // resident now, and the records the run will keep
+    double      machine_memory_B = 0;
+    std::string cause; // the step and what set it
+  };
+
+  // Above these the run is long or large enough to say so before it starts.
+  constexpr double long_run_wall_s        = 600;
+  constexpr double large_run_memory_share = 0.25;
+  // The DEM's cost per particle and DEM step: 57 to 77 ns in the paper's settled bed (80
+  // lead spheres, 4 to 5 contacts each) on the 2-core VM.
+  constexpr double dem_cost_per_particle_step_s = 70e-9;
+  // Fewer DEM steps than this per shortest contact are warned (the automatic step takes
+  // steps_per_contact_time = 100).
+  constexpr double fewest_steps_per_contact = 20;
+  // Kirchhoff's model leaves out shear and rotary inertia: above this estimated error in the
+  // frequency at the top of the band it is warned.
+  constexpr double thin_plate_frequency_error = 0.05;
+  // Or when the plate is this thick against its shorter side.
+  constexpr double thin_plate_thickness_ratio = 0.1;
+  // Overlaps above this share of the radius are warned after the run.
+  constexpr double largest_overlap_share = 0.03;
+
+  // Mindlin's first correction to Kirchhoff's bending frequency at wavenumber k: the thin
+  // plate is too stiff by about (k h)^2 / 24 (1 + 2 / (kappa (1 - nu))), kappa = pi^2 / 12
+  // (shear and rotary inertia; Timoshenko's beam correction with E / (1 - nu^2)).
+  double
+  kirchhoff_frequency_error(const PlateDescription &plate, double frequency_Hz);
+
+  RunEstimate
+  estimate_run(const TimeStepChoice &step,
+               const PlateModel     &plate,
+               const DemModel       *dem,
+               long                  settle_steps,
+               long                  run_steps,
+               double                record_bytes);
+
+  // The warnings known before the run.
+  std::vector<RunWarning>
+  warnings_before_run(const Scene          &scene,
+                      const TimeStepChoice &step,
+                      const DemModel       *dem,
+                      const RunEstimate    &estimate);
+
+  // The warnings of the run's outcome, appended.
+  void
+  add_warnings_after_run(const RunResult &result, std::vector<RunWarning> &warnings);
+} // namespace graindamp
