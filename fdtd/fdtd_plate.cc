@@ -508,17 +508,26 @@ namespace graindamp
       (*kw_previous_)[at(node)] = kw[node];
   }
 
+  double
+  FdtdPlate::nodal_share(const PlateLoads &loads, const std::size_t k, const int c)
+  {
+    const double *v = loads.where().values(k);
+    return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[4 + c] +
+           loads.moment_y_N_m(k) * v[8 + c];
+  }
+
   void
   FdtdPlate::spread_loads(const PlateLoads &loads)
   {
-    // Each load over its four nodes, with its bilinear weights.
+    // Each load over its four nodes, with its bilinear weights; its moments (a load at a
+    // small offset from its point) with the weights' x- and y-derivatives.
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         for (int c = 0; c < 4; ++c)
           {
             const int node = where.indices(k)[c];
-            force_[node] += loads.force_N(k) * where.values(k)[c];
+            force_[node] += nodal_share(loads, k, c);
             loaded_.push_back(node);
           }
   }
@@ -586,13 +595,12 @@ namespace graindamp
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
-          double half_change = 0;
+          double work = 0;
           for (int c = 0; c < 4; ++c)
             {
               const int node = where.indices(k)[c];
-              half_change += where.values(k)[c] * 0.5 * (up[node] - down[node]);
+              work += nodal_share(loads, k, c) * 0.5 * (up[node] - down[node]);
             }
-          const double work = loads.force_N(k) * half_change;
           (loads.source(k) == LoadSource::hammer ? hammer_work_ : contact_work_) += work;
         }
   }
@@ -671,17 +679,18 @@ namespace graindamp
           }
         const int    *node   = located.indices(q);
         const double *weight = located.values(q), *dx = weight + 4, *dy = weight + 8;
-        double        height = 0, velocity = 0, sx = 0, sy = 0;
+        double        height = 0, velocity = 0, sx = 0, sy = 0, rx = 0, ry = 0;
         for (int c = 0; c < 4; ++c)
           {
             const int p = node[c];
             height += weight[c] * w[p];
             // Second-order estimate of the velocity at t_n from w^n, w^{n-1}, w^{n-2}.
-            velocity += weight[c] * (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
-            sx += dx[c] * w[p];
-            sy += dy[c] * w[p];
+            const double v = (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
+            velocity += weight[c] * v;
+            sx += dx[c] * w[p], sy += dy[c] * w[p];
+            rx += dx[c] * v, ry += dy[c] * v;
           }
-        states[q] = {top + height + velocity * lead_s, velocity, sx, sy};
+        states[q] = {top + height + velocity * lead_s, velocity, sx, sy, rx, ry};
       }
   }
 

@@ -208,6 +208,9 @@ namespace graindamp
     set_settling_damping(double mass_damping_1_s);
     void
     spread_loads(const PlateLoads &loads);
+    // Load k's share at its node c (0..3): F phi_c + M_x d phi_c/dx + M_y d phi_c/dy.
+    static double
+    nodal_share(const PlateLoads &loads, std::size_t k, int c);
     // The work of the loads of the step just taken, per source, f (w^{n+1} - w^{n-1}) / 2.
     void
     account_load_work(const PlateLoads &loads);

@@ -45,7 +45,14 @@ graindamp_test(test_ensemble)
 # validation/cases/ must hold.
 add_test(NAME ValidateQuick
          COMMAND graindamp validate --quick --jobs 2 --output ${CMAKE_BINARY_DIR}/validation-quick)
-set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow)
+set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow PROCESSORS 2)
+# The extremes matrix at small sizes (validation/extremes/; about 6 minutes on 2 cores):
+# every cell runs or is refused with a reason, on every backend.
+add_test(NAME ExtremesSmall
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/extremes/extremes.py
+                 --graindamp $<TARGET_FILE:graindamp> --size small --jobs 2
+                 --output ${CMAKE_BINARY_DIR}/extremes-small)
+set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSORS 2)
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 

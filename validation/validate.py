@@ -828,11 +828,18 @@ def main():
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--quick", action="store_true", help="the default: within 5 minutes")
     speed.add_argument("--full", action="store_true", help="within 60 minutes")
+    speed.add_argument("--extremes", action="store_true",
+                       help="the extremes matrix at full size (validation/extremes/)")
     p.add_argument("--only", nargs="+", default=[], metavar="CASE")
     p.add_argument("--output", default="results/validation")
     p.add_argument("--cases", default=os.path.join(HERE, "cases"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     a = p.parse_args()
+    if a.extremes:
+        return subprocess.call([sys.executable, os.path.join(HERE, "extremes", "extremes.py"),
+                                "--graindamp", a.graindamp, "--size", "full", "--jobs", str(a.jobs),
+                                "--output", os.path.join(a.output, "extremes")]
+                               + (["--only"] + a.only if a.only else []))
     mode = "full" if a.full else "quick"
     try:
         cases = load_cases(a.cases, a.only)

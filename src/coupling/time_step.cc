@@ -69,6 +69,13 @@ namespace graindamp
                     const PlateModel     &plate,
                     const bool            subcycles)
     {
+      if (user > c.coupling_step_s)
+        throw InputError("Simulation/Time step",
+                         format_number(user),
+                         "0 (automatic) or at most " + format_limit(c.coupling_step_s) +
+                           " s, the coupling's stability limit on the " + plate.name() +
+                           " plate: the contact's oscillation on the plate's smallest point "
+                           "mass must be resolved");
       if (!subcycles && user > c.plate_stable_step_s)
         throw InputError("Simulation/Time step",
                          format_number(user),
@@ -135,7 +142,10 @@ namespace graindamp
       {
         c.time_step_s = c.contact_time_s / steps_per_contact_time;
         c.limited_by  = "contact";
-        if (!needs.subcycles && limit < c.time_step_s)
+        // A plate that needs a shorter step than the DEM's (explicit, or a subcycling plate
+        // whose coupling with a heavy particle on a light plate rings fast: a 1 mm plate on
+        // `fem`) sets both.
+        if (limit < c.time_step_s)
           c.time_step_s = limit, c.limited_by = c.plate_limited_by;
       }
     else

@@ -15,11 +15,12 @@
 //   - a plate that does not subcycle (an explicit plate) shares the DEM's step:
 //         dt = Dt = min(dt_DEM, plate limit);
 //   - a plate that subcycles takes the largest multiple of the DEM step within its limit:
-//         m = max(1, floor(plate limit / dt_DEM)),  Dt = m dt;
+//         dt = min(dt_DEM, plate limit),  m = max(1, floor(plate limit / dt)),  Dt = m dt;
 //   - without particles the plate step is its limit (finite: the band bounds it).
 // A user step (Simulation/Time step) replaces dt_DEM; it is refused above the plate's
-// stable step (when the plate does not subcycle) or above the contact's explicit stability
-// limit at v_max (ContactLaw::stable_time_step).
+// stable step (when the plate does not subcycle), above the coupling's stability limit (a
+// subcycling plate with particles), or above the contact's explicit stability limit at
+// v_max (ContactLaw::stable_time_step).
 #pragma once
 
 #include "src/coupling/scene.h"

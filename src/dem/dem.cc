@@ -291,7 +291,9 @@ namespace graindamp
                                   const double      overlap,
                                   const double      surface_velocity,
                                   const LocatedSet  set,
-                                  const std::size_t point)
+                                  const std::size_t point,
+                                  const double      offset_x_m,
+                                  const double      offset_y_m)
   {
     touched_now_[i] |= static_cast<unsigned char>(1u << boundary);
     ContactBatch     &b     = boundary_batch_;
@@ -313,6 +315,8 @@ namespace graindamp
     boundary_surface_velocity_m_s_.push_back(surface_velocity);
     boundary_load_set_.push_back(set);
     boundary_load_point_.push_back(point);
+    boundary_offset_x_m_.push_back(offset_x_m);
+    boundary_offset_y_m_.push_back(offset_y_m);
   }
 
   void
@@ -323,6 +327,7 @@ namespace graindamp
   {
     boundary_batch_.clear();
     boundary_particle_.clear(), boundary_kind_.clear(), boundary_lever_m_.clear();
+    boundary_offset_x_m_.clear(), boundary_offset_y_m_.clear();
     boundary_surface_velocity_m_s_.clear(), boundary_load_set_.clear(),
       boundary_load_point_.clear();
     touched_now_.assign(p_.size(), 0);
@@ -372,15 +377,27 @@ namespace graindamp
         const double overlap = r - (p_.z[i] - s.height_m) * norm;
         const int    patch   = floor_patch_of_[i];
         if (overlap > 0)
-          push_boundary_contact(i,
-                                floor,
-                                -s.slope_x * norm,
-                                -s.slope_y * norm,
-                                norm,
-                                overlap,
-                                s.velocity_m_s,
-                                floor_set,
-                                patch);
+          {
+            // The contact point, centre - (r - overlap) n, stands off the centre by
+            // (r - overlap) (w_x, w_y) / |.| horizontally; the surface moves there with
+            // v + dx dw_x/dt + dy dw_y/dt. Read under the centre instead, the contact would
+            // miss the work of the surface's turning (F (r - overlap) slope d slope/dt, to
+            // first order), which the plate then never gives: 4.5 % of the input on a 1 mm
+            // plate whose hammer launches a particle.
+            const double lever = r - overlap;
+            const double dx = lever * s.slope_x * norm, dy = lever * s.slope_y * norm;
+            push_boundary_contact(i,
+                                  floor,
+                                  -s.slope_x * norm,
+                                  -s.slope_y * norm,
+                                  norm,
+                                  overlap,
+                                  s.velocity_m_s + dx * s.slope_rate_x + dy * s.slope_rate_y,
+                                  floor_set,
+                                  patch,
+                                  dx,
+                                  dy);
+          }
         const double lid_overlap = r - (s.height_m + container_.height_m - p_.z[i]);
         if (container_.present && lid_overlap > 0)
           push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_set, patch);
@@ -562,8 +579,9 @@ namespace graindamp
           {
             const std::size_t   patch = boundary_load_point_[k];
             const SurfacePoint &at    = floor_located_.point(patch);
-            const double        mx = force * (p_.x[i] - at.x_m), my = force * (p_.y[i] - at.y_m);
-            long               &load = floor_patch_load_[patch];
+            const double        mx    = force * (p_.x[i] + boundary_offset_x_m_[k] - at.x_m),
+                         my           = force * (p_.y[i] + boundary_offset_y_m_[k] - at.y_m);
+            long &load                = floor_patch_load_[patch];
             if (load < 0 || static_cast<std::size_t>(load) >= loads.size())
               load = static_cast<long>(
                 loads.add(floor_located_, patch, force, LoadSource::contact, mx, my));

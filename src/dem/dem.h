@@ -258,7 +258,9 @@ namespace graindamp
                           double      overlap,
                           double      surface_velocity,
                           LocatedSet  set,
-                          std::size_t point);
+                          std::size_t point,
+                          double      offset_x_m = 0,
+                          double      offset_y_m = 0);
 
     ParticleParameters species_;
     ContainerGeometry  container_;
@@ -291,6 +293,10 @@ namespace graindamp
     std::vector<double>      boundary_lever_m_, boundary_surface_velocity_m_s_;
     std::vector<LocatedSet>  boundary_load_set_;
     std::vector<std::size_t> boundary_load_point_;
+    // The horizontal offset of each boundary contact's point from its particle's centre
+    // (m): on the tilted floor the plate carries the reaction there, as a load with its
+    // moments about the load's point.
+    std::vector<double> boundary_offset_x_m_, boundary_offset_y_m_;
     // The points the step reads on the plate: under the particles near the floor or the lid,
     // and at the foot of the walls. Under the particles the surface comes from patches
     // (SurfacePatch), located and read at the plate step's first DEM step and kept through

@@ -55,12 +55,17 @@ namespace graindamp
     double x0_m, x1_m, y0_m, y1_m;
   };
 
-  // The top surface at a point, as a contact sees it.
+  // The top surface at a point, as a contact sees it. The slopes' rates give the surface's
+  // velocity at a small offset (dx, dy) from the point, velocity + dx slope_rate_x +
+  // dy slope_rate_y: a contact on the tilted surface stands off the point under the
+  // particle's centre, and there the surface moves at that velocity (the DEM's contact
+  // point, dem.cc).
   struct SurfaceState
   {
-    double height_m;         // z of the top surface; -infinity outside the plate
-    double velocity_m_s;     // vertical velocity of the surface
-    double slope_x, slope_y; // dw/dx, dw/dy
+    double height_m;                           // z of the top surface; -infinity outside the plate
+    double velocity_m_s;                       // vertical velocity of the surface
+    double slope_x, slope_y;                   // dw/dx, dw/dy
+    double slope_rate_x = 0, slope_rate_y = 0; // d/dt dw/dx, d/dt dw/dy (1/s)
   };
 
   // The surface at lead s in a plate step whose displacement the backend extrapolates as
@@ -73,8 +78,14 @@ namespace graindamp
                        const double lead_s,
                        const double top_m)
   {
-    auto at_s = [lead_s](const double *c) { return c[0] + lead_s * (c[1] + lead_s * c[2]); };
-    return {top_m + at_s(value), value[1] + 2 * lead_s * value[2], at_s(slope_x), at_s(slope_y)};
+    auto at_s   = [lead_s](const double *c) { return c[0] + lead_s * (c[1] + lead_s * c[2]); };
+    auto rate_s = [lead_s](const double *c) { return c[1] + 2 * lead_s * c[2]; };
+    return {top_m + at_s(value),
+            rate_s(value),
+            at_s(slope_x),
+            at_s(slope_y),
+            rate_s(slope_x),
+            rate_s(slope_y)};
   }
 
   // The surface near a located point over the rest of the current plate step, for a
@@ -114,7 +125,9 @@ namespace graindamp
       return {value(height_m) + dx * sx + dy * sy,
               rate(height_m) + dx * rate(slope_x) + dy * rate(slope_y),
               sx,
-              sy};
+              sy,
+              rate(slope_x),
+              rate(slope_y)};
     }
   };
 
