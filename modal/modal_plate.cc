@@ -38,6 +38,10 @@ namespace graindamp
     // coupling defect of -1.6 times the input, at 0.5 (1 DEM step) 2e-4. The paper's 10 mm
     // plate is bound by the contacts' resolution either way.
     constexpr double coupling_radians_per_step = 0.5;
+    // More modes than this are refused (refuse_too_many_modes).
+    constexpr double most_modes = 2500;
+    // Below this damping ratio a basis vector counts as lightly damped (time_step_needs).
+    constexpr double lightly_damped_ratio = 0.02;
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
 
@@ -224,12 +228,39 @@ namespace graindamp
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
+  // Weyl's law for a plate, N(omega) = A omega / (4 pi) sqrt(rho h / D), counts the modes
+  // below the cut-off (77 for the paper's plate at 4 kHz, which has 95; 768 for a 1 mm plate,
+  // which has 813 and took SLEPc 198 s). The eigen-solve's time grows about like N^2: above
+  // most_modes it would take hours, and the user should hear so before it starts.
+  void
+  ModalPlate::refuse_too_many_modes(const PlateDescription &plate, const ModeRequest &request) const
+  {
+    const double area  = plate.length_x_m * plate.length_y_m;
+    const double omega = 2 * M_PI * request.cutoff_Hz;
+    const double estimate =
+      request.count > 0 ? request.count :
+                          area * omega / (4 * M_PI) *
+                            std::sqrt(plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m());
+    if (estimate > most_modes)
+      throw InputError(request.count > 0 ? "Backend/Modal/Modes" : "Simulation/Frequency band",
+                       request.count > 0 ?
+                         std::to_string(request.count) :
+                         format_display(request.cutoff_Hz / options_.cutoff_factor),
+                       "a band whose modes `modal` can compute: this plate has about " +
+                         format_display(std::round(estimate)) + " modes below " +
+                         format_display(request.cutoff_Hz) + " Hz (Backend/Modal/Cutoff factor x " +
+                         "the band), more than " + format_display(most_modes) +
+                         ", whose eigen-solve would take hours; lower the band, or use "
+                         "Backend/Type = fem or fdtd");
+  }
+
   void
   ModalPlate::keep_modes(const PlateDescription &plate, const ModellingNeeds &needs)
   {
     ModeRequest request;
-    request.count        = options_.modes;
-    request.cutoff_Hz    = options_.cutoff_factor * needs.frequency_band_Hz;
+    request.count     = options_.modes;
+    request.cutoff_Hz = options_.cutoff_factor * needs.frequency_band_Hz;
+    refuse_too_many_modes(plate, request);
     obtained_            = obtain_modes(*discrete_, plate, request, options_.cache_folder);
     const ModeSet &modes = obtained_.modes;
     kept_modes_          = modes.count();
@@ -528,6 +559,30 @@ namespace graindamp
     needs.extrapolates_surface      = true;
     needs.point_mass_kg             = point_mass_kg_;
     needs.coupling_radians_per_step = coupling_radians_per_step;
+    // A contact reads the surface extrapolated over the plate step. A basis vector that
+    // rings far faster than the step and is hardly damped makes that extrapolation pump
+    // energy into the contacts (the paper's scene with xi = 0: 174 kHz static-correction
+    // vectors at omega Dt = 3.5, a coupling defect as large as the input; 1.6e-5 of it at
+    // omega Dt = 1.4): such vectors need omega Dt <= 1. Measured on that scene at
+    // omega Dt = 3.5, the defect grows once their damping ratio falls below about 0.01
+    // (xi = 1e-8: zeta 0.0055, defect 6e-3 of the input; 5e-8: 0.027, 1e-4); the paper's
+    // xi gives them 0.077 and more.
+    double fastest = 0;
+    for (Eigen::Index j = 0; j < omega2_.size(); ++j)
+      {
+        const double omega = std::sqrt(omega2_[j]);
+        const double zeta =
+          (plate_.mass_damping_1_s + plate_.stiffness_damping_s * omega2_[j]) / (2 * omega);
+        if (omega > 0 && zeta < lightly_damped_ratio)
+          fastest = std::max(fastest, omega);
+      }
+    if (fastest > 0)
+      {
+        needs.extrapolation_step_s = 1 / fastest;
+        needs.extrapolation_reason =
+          "a basis vector at " + format_display(fastest / (2 * M_PI)) + " Hz damped by less than " +
+          format_display(lightly_damped_ratio) + " of critical, omega Dt <= 1";
+      }
     if (options_.time_step_s > 0)
       {
         needs.preferred_s           = options_.time_step_s;
@@ -875,6 +930,7 @@ namespace graindamp
     if (options_.modes == 0)
       json.field("modal_cutoff_Hz", options_.cutoff_factor * band_Hz_);
     json.field("modal_highest_kept_frequency_Hz", m.frequency_Hz(kept_modes_ - 1));
+    json.field("modal_highest_basis_frequency_Hz", std::sqrt(omega2_.maxCoeff()) / (2 * M_PI));
     json.key("modal_kept_frequencies_Hz").begin_array();
     for (int r = 0; r < kept_modes_; ++r)
       json.value(m.frequency_Hz(r));

@@ -51,8 +51,7 @@ namespace graindamp
         limit      = c.contact_step_s,
         limited_by = "contact resolution: t_c / " + format_display(plate_steps_per_contact_time);
       if (c.coupling_step_s < limit)
-        limit      = c.coupling_step_s,
-        limited_by = "coupling stability: the contact's oscillation on the plate's point mass";
+        limit = c.coupling_step_s, limited_by = "coupling stability: " + c.coupling_reason;
       if (c.plate_preferred_step_s < limit)
         limit      = c.plate_preferred_step_s,
         limited_by = "plate accuracy: " + c.plate_preferred_reason;
@@ -74,8 +73,7 @@ namespace graindamp
                          format_number(user),
                          "0 (automatic) or at most " + format_limit(c.coupling_step_s) +
                            " s, the coupling's stability limit on the " + plate.name() +
-                           " plate: the contact's oscillation on the plate's smallest point "
-                           "mass must be resolved");
+                           " plate (" + c.coupling_reason + ")");
       if (!subcycles && user > c.plate_stable_step_s)
         throw InputError("Simulation/Time step",
                          format_number(user),
@@ -129,6 +127,10 @@ namespace graindamp
                                                coupling_radians_per_plate_step) /
           (M_PI / c.contact_time_s * std::sqrt(1 + dem->mass() / needs.point_mass_kg)) :
         infinity;
+    c.coupling_reason = "the contact's oscillation on the plate's point mass";
+    if (extrapolated && needs.extrapolation_step_s < c.coupling_step_s)
+      c.coupling_step_s = needs.extrapolation_step_s,
+      c.coupling_reason = needs.extrapolation_reason;
     const double limit = plate_limit(c, c.plate_limited_by);
 
     const double user = scene.simulation.time_step_s;

@@ -72,6 +72,7 @@ namespace graindamp
     double      band_step_s                 = 0; // 1 / (steps_per_band_period band)
     double      contact_step_s  = 0; // t_c / plate_steps_per_contact_time (a subcycling plate)
     double      coupling_step_s = 0; // coupling_radians_per_plate_step / omega (the same)
+    std::string coupling_reason;     // what sets coupling_step_s
     std::string limited_by;          // what set dt: "user", "contact", "plate stability", ...
     std::string plate_limited_by;    // what set the plate step
   };

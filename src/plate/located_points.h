@@ -105,8 +105,9 @@ namespace graindamp
 
   // Vertical point loads (N, +z up) on the plate over one plate step, at located points.
   // A load may carry its first moments about its point, sum F dx and sum F dy (N m): the
-  // loads a contact applied through a SurfacePatch (plate_model.h) at small offsets (dx, dy)
-  // from the point, to first order; zero unless the plate's patches have reach.
+  // loads a contact applied at small offsets (dx, dy) from the point, to first order: through
+  // a SurfacePatch (plate_model.h) within its reach, and on a tilted surface, whose contact
+  // point stands off the particle's centre (dem.cc).
   class PlateLoads
   {
   public:

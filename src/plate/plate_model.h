@@ -98,8 +98,9 @@ namespace graindamp
   // (to first order in the offset). It serves while (x, y) stays within sqrt(reach2) of
   // `centre` and inside `cell`, until the plate advances. A backend that does not
   // extrapolate in position gives reach2 = 0: the patch serves only where and when it was
-  // read. A load the DEM applies through a patch carries its moment about the located
-  // point (PlateLoads), nonzero only where reach2 > 0.
+  // read. A load the DEM applies carries its moment about the located point
+  // (PlateLoads): its contact point's offset from the point, within the patch's reach and,
+  // on a tilted surface, off the particle's centre.
   struct SurfacePatch
   {
     double     height_m[3] = {}, slope_x[3] = {}, slope_y[3] = {};
@@ -186,6 +187,11 @@ namespace graindamp
     // The bound on omega Dt of that oscillation, if the plate needs a tighter one than
     // coupling_radians_per_plate_step (0 = that default).
     double coupling_radians_per_step = 0;
+    // With particles, the longest step over which the surface it extrapolates stays a
+    // stable coupling, if the plate knows one (and why): `modal`'s lightly damped fast basis
+    // vectors.
+    double      extrapolation_step_s = none;
+    std::string extrapolation_reason;
   };
 
   // A phase of a run: settling, then the run proper.

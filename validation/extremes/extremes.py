@@ -166,8 +166,7 @@ def run_cell(args, spec, cell, backend, size):
     settings = dict(spec["sizes"][size]["set"])
     settings["Backend/Type"] = backend
     settings.update(cell["set"])
-    if size == "small":
-        settings.update(cell.get("small_set", {}))
+    settings.update(cell.get(size + "_set", {}))
     label = re.sub(r"[^A-Za-z0-9.]+", "_", cell["name"]) + "-" + backend
     folder = os.path.join(args.output, "runs", label)
     scene = os.path.join(HERE, spec["scene"])

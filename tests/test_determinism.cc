@@ -1,0 +1,80 @@
+// The same scene gives bit-identical outputs on every run, on every backend: the paper's
+// scene, shortened (20 ms of settling, 10 ms of run, a particle snapshot every 2 ms), run
+// twice. timeseries.csv, accelerance.csv and particles.csv must be equal byte for byte,
+// and so must the physical figures of summary.json (energy, steps, contacts: its wall
+// times and memory are the machine's, not the run's). The runs of a backend are in
+// separate processes, so that nothing carries over between them but the mode cache, and
+// `modal`'s second run reads the modes its first wrote (as a user's second run would).
+#include "tests/cli_harness.h"
+#include "tests/scratch.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <regex>
+#include <string>
+
+using graindamp::testing::read_text;
+using graindamp::testing::run_graindamp;
+
+namespace
+{
+  std::string
+  run_into(const std::string &backend, const std::filesystem::path &folder)
+  {
+    const auto outcome =
+      run_graindamp("run " + std::string(GRAINDAMP_SOURCE_DIR) +
+                      "/validation/scenes/paper.prm --output " + folder.string() +
+                      " --set Backend/Type=" + backend + " --set 'Simulation/Settling time=0.02'" +
+                      " --set 'Simulation/End time=0.01' --set 'Output/Particle interval=0.002'" +
+                      " --set Output/Plots=false",
+                    "XDG_CACHE_HOME=" + (folder.parent_path() / "cache").string());
+    EXPECT_EQ(outcome.status, 0) << outcome.output;
+    return outcome.output;
+  }
+
+  // The values of the summary's physical figures, in order.
+  std::string
+  physical_figures(const std::string &summary)
+  {
+    const std::regex figure("\"(steps|settle_steps|time_step_s|plate_time_step_s|\\w+_J|"
+                            "balance_error|particles_lost|max_overlap_m|"
+                            "particle_\\w+_(mean|max))\": ([^,\\n]+)");
+    std::string      figures;
+    for (auto m = std::sregex_iterator(summary.begin(), summary.end(), figure);
+         m != std::sregex_iterator();
+         ++m)
+      figures += (*m)[1].str() + "=" + (*m)[3].str() + "\n";
+    return figures;
+  }
+} // namespace
+
+class Determinism : public ::testing::TestWithParam<std::string>
+{};
+
+TEST_P(Determinism, TheSameSceneGivesBitIdenticalOutputs)
+{
+  const std::string backend = GetParam();
+  const auto        root    = graindamp::testing::scratch_folder() / ("determinism-" + backend);
+  std::filesystem::remove_all(root);
+  run_into(backend, root / "first");
+  run_into(backend, root / "second");
+  for (const char *file : {"timeseries.csv", "accelerance.csv", "particles.csv"})
+    {
+      const std::string a = read_text((root / "first" / file).string()),
+                        b = read_text((root / "second" / file).string());
+      if (backend == "rigid" && std::string(file) == "accelerance.csv")
+        continue; // the rigid floor writes none
+      EXPECT_FALSE(a.empty()) << file;
+      EXPECT_TRUE(a == b) << backend << ": " << file << " differs between two runs";
+    }
+  const std::string a = physical_figures(read_text((root / "first" / "summary.json").string()));
+  const std::string b = physical_figures(read_text((root / "second" / "summary.json").string()));
+  EXPECT_NE(a.find("balance_error="), std::string::npos) << a;
+  EXPECT_EQ(a, b);
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryBackend,
+                         Determinism,
+                         ::testing::Values("fdtd", "fem", "modal", "rigid"),
+                         [](const auto &info) { return info.param; });
