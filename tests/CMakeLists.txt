@@ -40,6 +40,7 @@ graindamp_test(test_slepc_eigensolver)
 graindamp_test(test_compare)
 graindamp_test(test_validate)
 graindamp_test(test_ensemble)
+graindamp_test(test_records)
 
 # The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
 # validation/cases/ must hold.

@@ -2,6 +2,7 @@
 # results folder and its plots (plot_results.py, run with the Python that has matplotlib).
 target_sources(graindamp_core PRIVATE
   csv_table.cc
+  decimating_filter.cc
   json_writer.cc
   results_writer.cc
   vtu_writer.cc

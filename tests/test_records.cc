@@ -1,0 +1,200 @@
+// The run's records (src/io/decimating_filter.h):
+// - the decimating filter's design meets its specification, measured apart from the
+//   design's own FFT (its response at random frequencies and densely past the edge), and
+//   it keeps sample times: a passband sine comes out where it was, a stopband sine does
+//   not come out;
+// - its outputs run from before the first input to after the last, the rest values
+//   outside;
+// - stopped, saved, loaded into another filter and continued, it gives bit for bit what an
+//   uninterrupted one gives, in the middle of the record and of its drain.
+#include "src/io/decimating_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+using namespace graindamp;
+
+namespace
+{
+  // The paper's fdtd plate step.
+  constexpr double paper_step_s = 5.242446633809042e-07;
+
+  // |H(f)| of the filter's taps (h_{-D..D}), f in Hz, summed directly.
+  double
+  response(const DecimatingFilter &filter, const double f_Hz)
+  {
+    const auto  &h   = filter.taps();
+    const long   D   = static_cast<long>(h.size() / 2);
+    const double dt  = filter.figures().specification.input_step_s;
+    double       sum = h[D];
+    for (long j = 1; j <= D; ++j)
+      sum += 2 * h[D + j] * std::cos(2 * M_PI * f_Hz * j * dt);
+    return std::abs(sum);
+  }
+
+  // Every output of the filter for the inputs x (one channel), drained: index and value.
+  std::vector<std::pair<long, double>>
+  filtered(DecimatingFilter &filter, const std::vector<double> &x)
+  {
+    std::vector<std::pair<long, double>> out;
+    for (const double v : x)
+      if (filter.push(&v))
+        out.emplace_back(filter.output_index(), filter.output()[0]);
+    while (filter.drain())
+      out.emplace_back(filter.output_index(), filter.output()[0]);
+    return out;
+  }
+} // namespace
+
+TEST(DecimatingFilter, DesignMeetsItsSpecification)
+{
+  for (const auto &spec : {DecimatingFilter::timeseries(19, paper_step_s),
+                           DecimatingFilter::spectra(1000, paper_step_s)})
+    {
+      const DecimatingFilter filter(spec, 1);
+      const auto            &f = filter.figures();
+      EXPECT_GE(f.stopband_attenuation_dB, 140);
+      EXPECT_LT(f.passband_ripple_dB, 1e-5);
+      EXPECT_LE(spec.stopband_edge_Hz, 0.5 / (spec.stride * spec.input_step_s) * (1 + 1e-12));
+      // Apart from the design's grid: the response at random frequencies.
+      std::mt19937                           random(7);
+      std::uniform_real_distribution<double> pass(0, spec.passband_edge_Hz);
+      std::uniform_real_distribution<double> stop(spec.stopband_edge_Hz, 0.5 / spec.input_step_s);
+      double                                 ripple = 0, leak = 0;
+      for (int i = 0; i < 1000; ++i)
+        {
+          ripple = std::max(ripple, std::abs(response(filter, pass(random)) - 1));
+          leak   = std::max(leak, response(filter, stop(random)));
+        }
+      // The first 20 lobes past the edge, where Kaiser's lobes are largest, 64 points each.
+      const double lobe_Hz = 1 / (f.taps * spec.input_step_s);
+      for (int i = 0; i <= 20 * 64; ++i)
+        leak = std::max(leak, response(filter, spec.stopband_edge_Hz + i * lobe_Hz / 64));
+      EXPECT_GE(-20 * std::log10(leak), 140 - 0.01);
+      EXPECT_NEAR(-20 * std::log10(leak), f.stopband_attenuation_dB, 0.02);
+      EXPECT_LT(20 * std::log10(1 + ripple), 1e-5);
+      std::printf("stride %ld: %ld taps, delay %.3g s, pass %.6g Hz, stop %.6g Hz; measured: "
+                  "ripple %.2e dB, attenuation %.2f dB (summed directly %.2f dB)\n",
+                  spec.stride,
+                  f.taps,
+                  f.group_delay_s(),
+                  spec.passband_edge_Hz,
+                  spec.stopband_edge_Hz,
+                  f.passband_ripple_dB,
+                  f.stopband_attenuation_dB,
+                  -20 * std::log10(leak));
+    }
+}
+
+TEST(DecimatingFilter, KeepsTheTimesOfThePassbandAndRemovesTheStopband)
+{
+  const auto       spec = DecimatingFilter::timeseries(19, paper_step_s);
+  const double     dt = spec.input_step_s, rate = 1 / (spec.stride * dt);
+  const long       n = 40000;
+  DecimatingFilter a(spec, 2), b(spec, 2);
+  const long       D = a.figures().delay;
+  // A passband sine (0.35 of the output rate) and one above the output's Nyquist
+  // frequency (0.62), which decimation without a filter would fold to 0.38.
+  const double f_pass = 0.35 * rate, f_stop = 0.62 * rate;
+  double       worst_pass = 0, worst_stop = 0;
+  for (long k = 0; k < n; ++k)
+    {
+      const double x[2] = {std::sin(2 * M_PI * f_pass * k * dt + 0.3),
+                           std::sin(2 * M_PI * f_stop * k * dt + 0.3)};
+      if (a.push(x))
+        {
+          const long m = a.output_index(), centre = m * spec.stride;
+          if (centre - D < 0 || centre + D >= n)
+            continue; // the window reaches outside the record
+          const double t = centre * dt;
+          worst_pass =
+            std::max(worst_pass, std::abs(a.output()[0] - std::sin(2 * M_PI * f_pass * t + 0.3)));
+          worst_stop = std::max(worst_stop, std::abs(a.output()[1]));
+        }
+    }
+  EXPECT_LT(worst_pass, 1e-6) << "the sample at m stride dt is the signal at that time";
+  EXPECT_LT(worst_stop, 1e-7) << "140 dB";
+  std::printf("passband sine: largest error %.2e; stopband sine: largest output %.2e\n",
+              worst_pass,
+              worst_stop);
+}
+
+TEST(DecimatingFilter, OutputsSpanTheFiltersWholeAnswerWithTheRestOutside)
+{
+  const auto       spec = DecimatingFilter::timeseries(7, 1e-6);
+  DecimatingFilter filter(spec, 1);
+  const long       D = filter.figures().delay, M = spec.stride, n = 1000;
+  filter.set_rest_values({2.5});
+  const auto out = filtered(filter, std::vector<double>(n, 2.5));
+  ASSERT_FALSE(out.empty());
+  EXPECT_EQ(out.front().first, -(D / M));
+  EXPECT_EQ(out.back().first, (n - 1 + D) / M);
+  EXPECT_EQ(static_cast<long>(out.size()), (n - 1 + D) / M + D / M + 1);
+  for (const auto &[m, y] : out)
+    EXPECT_NEAR(y, 2.5, 1e-14) << "a record at rest stays at rest; m = " << m;
+  // An impulse at input 0: the outputs are the taps at the strides, the largest at m = 0.
+  DecimatingFilter    impulse(spec, 1);
+  std::vector<double> x(n, 0.0);
+  x[0]                = 1;
+  const auto response = filtered(impulse, x);
+  for (const auto &[m, y] : response)
+    EXPECT_EQ(y, std::abs(m * M) <= D ? impulse.taps()[D - m * M] : 0.0) << m;
+}
+
+TEST(DecimatingFilter, SavedLoadedAndContinuedIsBitIdentical)
+{
+  const auto                       spec = DecimatingFilter::spectra(1000, paper_step_s);
+  std::mt19937                     random(3);
+  std::normal_distribution<double> noise;
+  const long                       n = 30000;
+  std::vector<double>              x(2 * n);
+  for (double &v : x)
+    v = noise(random);
+  auto all_outputs = [&](DecimatingFilter &f, long from, long until, auto &out) {
+    for (long k = from; k < until; ++k)
+      if (f.push(&x[2 * k]))
+        out.push_back(f.output());
+  };
+  DecimatingFilter                 whole(spec, 2);
+  std::vector<std::vector<double>> reference;
+  whole.set_rest_values({0.25, -1});
+  all_outputs(whole, 0, n, reference);
+  while (whole.drain())
+    reference.push_back(whole.output());
+  // Stopped after `stop` inputs (mid-stride, in the pre-roll, at the end), or in the drain
+  // after `drained` outputs.
+  for (const long stop : {0L, 1L, 1237L, 2917L, 15001L, n})
+    for (const int drained : {0, 3})
+      {
+        if (drained > 0 && stop != n)
+          continue;
+        DecimatingFilter                 first(spec, 2);
+        std::vector<std::vector<double>> out;
+        first.set_rest_values({0.25, -1});
+        all_outputs(first, 0, stop, out);
+        for (int d = 0; d < drained && first.drain(); ++d)
+          out.push_back(first.output());
+        std::stringstream state;
+        first.save_state(state);
+        DecimatingFilter second(spec, 2); // rest values from the state
+        second.load_state(state);
+        all_outputs(second, stop, n, out);
+        while (second.drain())
+          out.push_back(second.output());
+        ASSERT_EQ(out.size(), reference.size()) << "stopped at " << stop;
+        for (std::size_t k = 0; k < out.size(); ++k)
+          for (int c = 0; c < 2; ++c)
+            ASSERT_EQ(out[k][c], reference[k][c]) << "stopped at " << stop << ", output " << k;
+      }
+  // Another design's state is refused.
+  std::stringstream state;
+  whole.save_state(state);
+  DecimatingFilter other(DecimatingFilter::spectra(900, paper_step_s), 2);
+  EXPECT_THROW(other.load_state(state), std::runtime_error);
+}
