@@ -1,4 +1,4 @@
-// The run's records (src/io/decimating_filter.h):
+// The run's records (src/io/decimating_filter.h, src/io/spectra.h):
 // - the decimating filter's design meets its specification, measured apart from the
 //   design's own FFT (its response at random frequencies and densely past the edge), and
 //   it keeps sample times: a passband sine comes out where it was, a stopband sine does
@@ -6,12 +6,15 @@
 // - its outputs run from before the first input to after the last, the rest values
 //   outside;
 // - stopped, saved, loaded into another filter and continued, it gives bit for bit what an
-//   uninterrupted one gives, in the middle of the record and of its drain.
+//   uninterrupted one gives, in the middle of the record and of its drain;
+// - the chirp z-transform of a decimated record is its DTFT on the full-rate bins.
 #include "src/io/decimating_filter.h"
+#include "src/io/spectra.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <complex>
 #include <cstdio>
 #include <random>
 #include <sstream>
@@ -197,4 +200,44 @@ TEST(DecimatingFilter, SavedLoadedAndContinuedIsBitIdentical)
   whole.save_state(state);
   DecimatingFilter other(DecimatingFilter::spectra(900, paper_step_s), 2);
   EXPECT_THROW(other.load_state(state), std::runtime_error);
+}
+
+TEST(DecimatedSpectrum, IsTheRecordsDtftOnTheFullRateBins)
+{
+  std::mt19937                     random(11);
+  std::normal_distribution<double> noise;
+  const long                       L = 300, first = -7, stride = 13, period = 3901;
+  const double                     dt = 1e-4, tau = 0.05;
+  std::vector<double>              x(L);
+  for (double &v : x)
+    v = noise(random);
+  const std::size_t bins = 150;
+  for (const double window : {0.0, tau})
+    {
+      const auto X     = decimated_spectrum(x, first, stride, period, dt, window, bins);
+      double     worst = 0, scale = 0;
+      for (std::size_t k = 0; k < bins; ++k)
+        {
+          std::complex<long double> sum = 0;
+          for (long m = 0; m < L; ++m)
+            {
+              const long double t = (first + m) * stride * static_cast<long double>(dt);
+              const long double w = window > 0 ? std::exp(-t / window) : 1.0L;
+              sum +=
+                x[m] * w *
+                std::exp(
+                  std::complex<long double>(0, -2 * M_PIl * k * (first + m) * stride / period));
+            }
+          const std::complex<double> direct(static_cast<double>(sum.real() * stride * dt),
+                                            static_cast<double>(sum.imag() * stride * dt));
+          worst = std::max(worst, std::abs(X[k] - direct));
+          scale = std::max(scale, std::abs(direct));
+        }
+      EXPECT_LT(worst / scale, 1e-12) << "window " << window;
+    }
+  // Stride 1 from t = 0 on the record's own bins: the FFT's spectrum.
+  const auto fft   = real_spectrum(x, dt, 0, L / 2 + 1);
+  const auto chirp = decimated_spectrum(x, 0, 1, L, dt, 0, L / 2 + 1);
+  for (long k = 0; k <= L / 2; ++k)
+    EXPECT_LT(std::abs(fft[k] - chirp[k]), 1e-12 * std::abs(fft[0]) + 1e-13) << k;
 }
