@@ -43,7 +43,7 @@ namespace
 // A CSV excitation: the half-sine written as a record (sampled at 1 us, in N) drives the
 // bare plate as the built-in half-sine does, used as it is; scaled to twice its peak it
 // gives twice the response (the plate is linear). Compared: the force applied at every
-// step, and the centre's displacement.
+// step, and the centre's displacement (timeseries rows at every step: no filter).
 TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
 {
   const std::string csv = graindamp::testing::scratch_path("hammer.csv");
@@ -61,12 +61,13 @@ TEST(FdtdCoupling, CsvExcitationIsUsedAsGivenOrScaled)
   auto run = [](const std::vector<std::string> &overrides) {
     std::vector<std::string> all = {"Particles/Count=0",
                                     "Simulation/End time=0.004",
-                                    "Simulation/Time step=5e-7"};
+                                    "Simulation/Time step=5e-7",
+                                    "Output/Sample interval=0"};
     all.insert(all.end(), overrides.begin(), overrides.end());
     CoupledSimulation simulation(paper_scene(all));
     const RunResult   r = simulation.simulate();
     EXPECT_EQ(r.status, "ok");
-    Records records{r.record.force_N, {}};
+    Records records{r.record.sample_force_N, {}};
     for (const auto &sample : r.record.samples[0])
       records.displacement.push_back(sample.displacement_m);
     return records;

@@ -238,8 +238,7 @@ TEST(ModalPlate, SlowAgreesWithFemOnTheSameMeshAtTheDefaults)
     CoupledSimulation simulation(s);
     const RunResult   r = simulation.simulate();
     EXPECT_EQ(r.status, "ok");
-    return compute_accelerance(
-      r.record.force_N, r.record.acceleration_m_s2, r.record.dt_s, 0, 1000);
+    return compute_accelerance(r.record.spectra, 0, 1000);
   };
   const Accelerance fem = run("fem"), modal = run("modal");
   ASSERT_EQ(fem.frequency_Hz.size(), modal.frequency_Hz.size());
@@ -553,11 +552,7 @@ TEST(ModalPlate, SlowRestingSphereShiftsTheModesAsTheRitzReferenceSays)
     const RunResult   result = simulation.simulate();
     EXPECT_EQ(result.status, "ok");
     const ParticleArrays &p = simulation.dem()->particles();
-    return Run{compute_accelerance(result.record.force_N,
-                                   result.record.acceleration_m_s2,
-                                   result.record.dt_s,
-                                   0,
-                                   1000),
+    return Run{compute_accelerance(result.record.spectra, 0, 1000),
                result.contacts.max_overlap_m,
                p.x[0],
                p.y[0],

@@ -91,11 +91,7 @@ namespace
     CoupledSimulation simulation(s);
     const RunResult   r = simulation.simulate();
     EXPECT_EQ(r.status, "ok");
-    return compute_accelerance(r.record.force_N,
-                               r.record.acceleration_m_s2,
-                               r.record.dt_s,
-                               0,
-                               s.simulation.frequency_band_Hz);
+    return compute_accelerance(r.record.spectra, 0, s.simulation.frequency_band_Hz);
   }
 } // namespace
 

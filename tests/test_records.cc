@@ -7,7 +7,12 @@
 //   outside;
 // - stopped, saved, loaded into another filter and continued, it gives bit for bit what an
 //   uninterrupted one gives, in the middle of the record and of its drain;
-// - the chirp z-transform of a decimated record is its DTFT on the full-rate bins.
+// - the chirp z-transform of a decimated record is its DTFT on the full-rate bins;
+// - in one run, the accelerance of the decimated record agrees with the full-rate one
+//   within 0.01 dB over the band (bare plate with and without an exponential window; with
+//   the paper's particles in a slow test).
+#include "src/coupling/coupled_simulation.h"
+#include "src/coupling/scene.h"
 #include "src/io/decimating_filter.h"
 #include "src/io/spectra.h"
 
@@ -52,6 +57,12 @@ namespace
     while (filter.drain())
       out.emplace_back(filter.output_index(), filter.output()[0]);
     return out;
+  }
+
+  double
+  decibel_difference(const std::complex<double> a, const std::complex<double> b)
+  {
+    return 20 * std::log10(std::abs(a) / std::abs(b));
   }
 } // namespace
 
@@ -240,4 +251,77 @@ TEST(DecimatedSpectrum, IsTheRecordsDtftOnTheFullRateBins)
   const auto chirp = decimated_spectrum(x, 0, 1, L, dt, 0, L / 2 + 1);
   for (long k = 0; k <= L / 2; ++k)
     EXPECT_LT(std::abs(fft[k] - chirp[k]), 1e-12 * std::abs(fft[0]) + 1e-13) << k;
+}
+
+namespace
+{
+  // The largest |dB| and phase differences, over (0, band], between the accelerance of the
+  // decimated record and that of the full-rate one (timeseries rows at every step: no
+  // filter), from one run.
+  void
+  expect_decimated_spectra_agree(const std::vector<std::string> &overrides)
+  {
+    std::vector<std::string> o = {"Output/Sample interval=0", "Output/Plots=false"};
+    o.insert(o.end(), overrides.begin(), overrides.end());
+    const Scene s =
+      Scene::load(std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm", o);
+    CoupledSimulation simulation(s);
+    const RunResult   r = simulation.simulate();
+    ASSERT_EQ(r.status, "ok");
+    const RunRecord &record = r.record;
+    ASSERT_EQ(record.stride, 1);
+    ASSERT_EQ(static_cast<long>(record.sample_force_N.size()), record.steps);
+    ASSERT_GT(record.spectra.stride, 100) << "the spectra's record is decimated";
+    std::vector<std::vector<double>> acceleration(record.samples.size());
+    for (std::size_t k = 0; k < record.samples.size(); ++k)
+      for (const auto &sample : record.samples[k])
+        acceleration[k].push_back(sample.acceleration_m_s2);
+    const double      band   = s.simulation.frequency_band_Hz;
+    const double      window = s.output.exponential_window_s;
+    const Accelerance full =
+      compute_accelerance(record.sample_force_N, acceleration, record.plate_step_s, window, band);
+    const Accelerance decimated = compute_accelerance(record.spectra, window, band);
+    ASSERT_EQ(full.frequency_Hz.size(), decimated.frequency_Hz.size());
+    ASSERT_GT(full.frequency_Hz.size(), 40u);
+    double worst_dB = 0, worst_phase = 0, at_Hz = 0;
+    for (std::size_t k = 1; k < full.frequency_Hz.size(); ++k)
+      {
+        ASSERT_EQ(full.frequency_Hz[k], decimated.frequency_Hz[k]);
+        for (std::size_t c = 0; c < full.accelerance.size(); ++c)
+          {
+            const double d =
+              std::abs(decibel_difference(decimated.accelerance[c][k], full.accelerance[c][k]));
+            if (d > worst_dB)
+              worst_dB = d, at_Hz = full.frequency_Hz[k];
+            worst_phase =
+              std::max(worst_phase,
+                       std::abs(std::arg(decimated.accelerance[c][k] / full.accelerance[c][k])));
+          }
+      }
+    EXPECT_LT(worst_dB, 0.01);
+    EXPECT_LT(worst_phase, 1e-3);
+    std::printf("%ld plate steps -> %zu samples (stride %ld, %ld taps): largest difference over "
+                "(0, %g Hz] %.2e dB (at %.1f Hz), %.2e rad\n",
+                record.steps,
+                record.spectra.force_N.size(),
+                record.spectra.stride,
+                record.spectra_filter.taps,
+                band,
+                worst_dB,
+                at_Hz,
+                worst_phase);
+  }
+} // namespace
+
+TEST(RunRecords, DecimatedSpectraAgreeWithTheFullRateOnes)
+{
+  expect_decimated_spectra_agree({"Particles/Count=0", "Simulation/End time=0.05"});
+  expect_decimated_spectra_agree(
+    {"Particles/Count=0", "Simulation/End time=0.05", "Output/Exponential window=0.01"});
+}
+
+// The particles' impacts: the plate's acceleration at its broadest.
+TEST(RunRecords, SlowDecimatedSpectraAgreeWithTheFullRateOnesWithParticles)
+{
+  expect_decimated_spectra_agree({"Simulation/End time=0.2"});
 }

@@ -5,13 +5,19 @@
 //   loads) and said so, no accelerance is written, and a run with no input at all still
 //   has a meaningful energy balance (particles falling: measured against their kinetic
 //   energy, not reported as 100 % error);
-// - `graindamp parameters`, with and without a scene, and to a folder as JSON.
+// - `graindamp parameters`, with and without a scene, and to a folder as JSON;
+// - the accelerance a user computes from timeseries.csv with numpy is accelerance.csv's.
+#include "src/base/text.h"
+
 #include "tests/cli_harness.h"
 #include "tests/scratch.h"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <regex>
@@ -33,6 +39,20 @@ namespace
     if (!std::regex_search(json, match, std::regex("\"" + key + "\": ([-+0-9.eE]+)")))
       return std::nan("");
     return std::stod(match[1]);
+  }
+
+  // A Python 3 with numpy: the one found at configure time with matplotlib (which needs
+  // numpy), else /usr/bin/python3, else the first python3 on PATH; "" if none imports it.
+  std::string
+  python_with_numpy()
+  {
+    for (const std::string &python :
+         {std::string(GRAINDAMP_PYTHON), std::string("/usr/bin/python3"), std::string("python3")})
+      if (!python.empty() &&
+          std::system(
+            (graindamp::shell_quote(python) + " -c 'import numpy' >/dev/null 2>&1").c_str()) == 0)
+        return python;
+    return "";
   }
 
   std::string
@@ -144,4 +164,46 @@ TEST(RunOutputs, ParametersCommandPrintsTheTemplateWithAndWithoutAScene)
   const auto json = run_graindamp("parameters --json --output " + folder);
   EXPECT_EQ(json.status, 0) << json.output;
   EXPECT_TRUE(std::filesystem::exists(folder + "/parameters.json"));
+}
+
+// What a user does with a results folder: the accelerance from timeseries.csv with numpy
+// (tests/accelerance_from_timeseries.py: rfft of force and acceleration, the spectra's
+// exponential window) is accelerance.csv's within 0.1 dB over the band, with and without a
+// window. The rows are low-passed before they are sampled, and the filter's answer before
+// t = 0 and after the end is kept; before, they were every 20th plate step unfiltered, and
+// the plate's acceleration above the rows' Nyquist frequency folded into the band: on
+// this scene +12.4 dB at 20 Hz without the window, -7.85 dB with it. The plate step is set to 0.5
+// us so that the record is a whole number of rows (of 20 steps) and numpy's bins are
+// accelerance.csv's.
+TEST(RunOutputs, AcceleranceFromTimeseriesIsThatOfAccelerancecsv)
+{
+  const std::string python = python_with_numpy();
+  if (python.empty())
+    GTEST_SKIP() << "no Python 3 with numpy";
+  for (const std::string window : {"0", "0.01"})
+    {
+      const auto out = folder / ("from_timeseries_" + window);
+      std::filesystem::remove_all(out);
+      const auto o = run_graindamp(
+        std::string("run ") + GRAINDAMP_SOURCE_DIR + "/validation/scenes/paper.prm" +
+        " --set Particles/Count=0 --set \"Simulation/End time=0.05\"" +
+        " --set \"Simulation/Time step=5e-7\" --set \"Output/Exponential window=" + window +
+        "\" --set Output/Plots=false --output " + out.string());
+      ASSERT_EQ(o.status, 0) << o.output;
+      EXPECT_NEAR(json_number(read_text((out / "summary.json").string()), "plate_time_step_s"),
+                  5e-7,
+                  1e-18);
+      const std::string command = graindamp::shell_quote(python) + " " +
+                                  graindamp::shell_quote(std::string(GRAINDAMP_SOURCE_DIR) +
+                                                         "/tests/accelerance_from_timeseries.py") +
+                                  " " + graindamp::shell_quote(out.string()) + " 0.1 2>&1";
+      FILE                 *pipe = popen(command.c_str(), "r");
+      std::string           printed;
+      std::array<char, 512> buffer;
+      while (pipe && fgets(buffer.data(), buffer.size(), pipe))
+        printed += buffer.data();
+      const int status = pipe ? pclose(pipe) : -1;
+      EXPECT_EQ(status, 0) << printed;
+      std::printf("%s", printed.c_str());
+    }
 }

@@ -80,7 +80,8 @@ def peak_acceleration(folder):
 
 def rms_acceleration(folder, until=0.05):
     t = columns(os.path.join(folder, "timeseries.csv"))
-    values = [a for time, a in zip(t["time_s"], t["center_a_m_s2"]) if time <= until]
+    # From t = 0: the rows before it hold the anti-alias filter's answer to the hammer's onset.
+    values = [a for time, a in zip(t["time_s"], t["center_a_m_s2"]) if 0 <= time <= until]
     return math.sqrt(sum(a * a for a in values) / len(values))
 
 

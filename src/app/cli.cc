@@ -177,7 +177,8 @@ namespace graindamp
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
                   << "\n";
       create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
-      const RunResult result = simulation.simulate(folder + "/particles.csv");
+      const RunResult result =
+        simulation.simulate(folder + "/particles.csv", folder + "/timeseries.csv");
       write_results(folder, scene, result, simulation.plate());
       if (result.status != "ok")
         {

@@ -52,26 +52,30 @@ namespace graindamp
     std::vector<double>
     member_figures(const RunResult &r, const Scene &scene, const Band band, const double window_s)
     {
-      const Accelerance a = compute_accelerance(r.record.force_N,
-                                                r.record.acceleration_m_s2,
-                                                r.record.dt_s,
+      const DecimatedRecord &record = r.record.spectra;
+      const Accelerance      a      = compute_accelerance(record,
                                                 scene.output.exponential_window_s,
                                                 scene.maximum_output_frequency_Hz());
-      FrequencyResponse curve;
+      FrequencyResponse      curve;
       curve.frequency_Hz      = a.frequency_Hz;
       curve.accelerance       = a.accelerance.at(0);
       const SpectralPeak peak = strongest_peak(curve, band.low_Hz, band.high_Hz);
       // In time, the acceleration as far as the band, what every backend resolves: a
-      // raised-cosine low-pass from half the band to the band.
+      // raised-cosine low-pass from half the band to the band, of the spectra's record
+      // (sampled at 8 times its top frequency or more), read at least 64 times a period of
+      // the band, so that its largest value is found within 1 - cos(pi / 64) = 0.12 % at
+      // the band and 1.3e-5 at the (1,1) mode of the paper's plate.
       const double              top = scene.simulation.frequency_band_Hz;
+      const std::size_t         up  = static_cast<std::size_t>(std::ceil(64 * top * record.dt_s()));
       const std::vector<double> acc =
-        low_passed(r.record.acceleration_m_s2.at(0), r.record.dt_s, 0.5 * top, top);
+        low_passed(record.acceleration_m_s2.at(0), record.dt_s(), 0.5 * top, top, up);
       double largest = 0, sum = 0;
       long   n = 0;
       for (std::size_t k = 0; k < acc.size(); ++k)
         {
-          largest = std::max(largest, std::abs(acc[k]));
-          if (k * r.record.dt_s <= window_s)
+          largest        = std::max(largest, std::abs(acc[k]));
+          const double t = record.first_sample * record.dt_s() + k * record.dt_s() / up;
+          if (t >= 0 && t <= window_s)
             sum += acc[k] * acc[k], ++n;
         }
       return {peak.frequency_Hz,
@@ -185,7 +189,8 @@ namespace graindamp
         std::snprintf(name, sizeof name, "/member-%02d", m + 1);
         create_output_folder(folder + name);
         CoupledSimulation simulation(scene);
-        const RunResult   result = simulation.simulate(folder + name + "/particles.csv");
+        const RunResult   result =
+          simulation.simulate(folder + name + "/particles.csv", folder + name + "/timeseries.csv");
         write_results(folder + name, scene, result, simulation.plate());
         if (result.status != "ok")
           {

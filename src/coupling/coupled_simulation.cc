@@ -178,19 +178,123 @@ namespace graindamp
   }
 
   void
-  CoupledSimulation::record(const double t, const double force, const long step, RunResult &result)
+  CoupledSimulation::start_records(const long         run_steps,
+                                   const std::string &timeseries_csv,
+                                   RunRecord         &r)
+  {
+    const double      dt      = step_.plate_step_s;
+    const std::size_t sensors = scene_.sensors.size();
+    r.plate_step_s            = dt;
+    r.stride                  = scene_.output.sample_interval_s > 0 ?
+                                  std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
+                                  1L;
+    // The spectra reach the band (the ensemble's figures in time) and the output's
+    // highest frequency.
+    const double top =
+      std::max(scene_.simulation.frequency_band_Hz, scene_.maximum_output_frequency_Hz());
+    spectra_filter_ =
+      std::make_unique<DecimatingFilter>(DecimatingFilter::spectra(top, dt), 1 + sensors);
+    timeseries_filter_ =
+      std::make_unique<DecimatingFilter>(DecimatingFilter::timeseries(r.stride, dt),
+                                         1 + 3 * sensors);
+    spectra_input_.assign(1 + sensors, 0.0);
+    timeseries_input_.assign(1 + 3 * sensors, 0.0);
+    r.spectra_filter       = spectra_filter_->figures();
+    r.timeseries_filter    = timeseries_filter_->figures();
+    r.spectra.plate_step_s = dt;
+    r.spectra.stride       = r.spectra_filter.specification.stride;
+    r.spectra.acceleration_m_s2.assign(sensors, {});
+    const std::size_t samples =
+      run_steps / r.spectra.stride + 2 * r.spectra_filter.taps / r.spectra.stride + 2;
+    r.spectra.force_N.reserve(samples);
+    for (auto &a : r.spectra.acceleration_m_s2)
+      a.reserve(samples);
+    r.samples.assign(sensors, {});
+    if (!timeseries_csv.empty())
+      {
+        timeseries_out_.open(timeseries_csv);
+        if (!timeseries_out_)
+          throw std::runtime_error("cannot write " + timeseries_csv);
+        write_timeseries_header(timeseries_out_, scene_.sensors);
+        r.timeseries_csv = timeseries_csv;
+      }
+  }
+
+  void
+  CoupledSimulation::record(const double force, const long step, RunRecord &r)
   {
     plate_->response(sensor_points_, sensor_samples_);
-    RunRecord &r = result.record;
-    r.force_N.push_back(force);
-    for (std::size_t k = 0; k < sensor_samples_.size(); ++k)
-      r.acceleration_m_s2[k].push_back(sensor_samples_[k].acceleration_m_s2);
-    if (step % r.stride == 0)
+    const std::size_t sensors = sensor_samples_.size();
+    if (step == 0)
       {
-        r.sample_time_s.push_back(t);
-        r.sample_force_N.push_back(force);
-        for (std::size_t k = 0; k < sensor_samples_.size(); ++k)
-          r.samples[k].push_back(sensor_samples_[k]);
+        // At rest outside the record: the force, v and a at 0, w where the plate settled
+        // (under the particles' weight; 0 for the bare plate, w's zero).
+        std::vector<double> rest(1 + 3 * sensors, 0.0);
+        for (std::size_t k = 0; k < sensors; ++k)
+          rest[1 + 3 * k] = sensor_samples_[k].displacement_m;
+        timeseries_filter_->set_rest_values(rest);
+      }
+    spectra_input_[0] = timeseries_input_[0] = force;
+    for (std::size_t k = 0; k < sensors; ++k)
+      {
+        const ResponseSample &x      = sensor_samples_[k];
+        spectra_input_[1 + k]        = x.acceleration_m_s2;
+        timeseries_input_[1 + 3 * k] = x.displacement_m;
+        timeseries_input_[2 + 3 * k] = x.velocity_m_s;
+        timeseries_input_[3 + 3 * k] = x.acceleration_m_s2;
+      }
+    ++r.steps;
+    if (spectra_filter_->push(spectra_input_.data()))
+      keep_spectra_sample(r);
+    if (timeseries_filter_->push(timeseries_input_.data()))
+      keep_timeseries_row(r);
+  }
+
+  void
+  CoupledSimulation::keep_spectra_sample(RunRecord &r)
+  {
+    const std::vector<double> &y = spectra_filter_->output();
+    if (r.spectra.force_N.empty())
+      r.spectra.first_sample = spectra_filter_->output_index();
+    r.spectra.force_N.push_back(y[0]);
+    for (std::size_t k = 0; k < r.spectra.acceleration_m_s2.size(); ++k)
+      r.spectra.acceleration_m_s2[k].push_back(y[1 + k]);
+  }
+
+  void
+  CoupledSimulation::keep_timeseries_row(RunRecord &r)
+  {
+    const std::vector<double> &y = timeseries_filter_->output();
+    const long                 m = timeseries_filter_->output_index();
+    if (r.rows++ == 0)
+      r.first_row = m;
+    const double t = static_cast<double>(m * r.stride) * r.plate_step_s;
+    if (timeseries_out_.is_open())
+      {
+        write_timeseries_row(timeseries_out_, t, y);
+        return;
+      }
+    r.sample_time_s.push_back(t);
+    r.sample_force_N.push_back(y[0]);
+    for (std::size_t k = 0; k < r.samples.size(); ++k)
+      r.samples[k].push_back({y[1 + 3 * k], y[2 + 3 * k], y[3 + 3 * k]});
+  }
+
+  void
+  CoupledSimulation::finish_records(RunRecord &r)
+  {
+    if (!spectra_filter_)
+      return;
+    while (spectra_filter_->drain())
+      keep_spectra_sample(r);
+    while (timeseries_filter_->drain())
+      keep_timeseries_row(r);
+    r.spectra.full_rate_steps = r.steps;
+    if (timeseries_out_.is_open())
+      {
+        timeseries_out_.close();
+        if (!timeseries_out_)
+          throw std::runtime_error("cannot write " + r.timeseries_csv);
       }
   }
 
@@ -222,7 +326,7 @@ namespace graindamp
         if (n == blow_up_step_)
           plate_->make_state_non_finite();
         const auto record_start = stopwatch::now();
-        record(t, force, n, result);
+        record(force, n, result.record);
         result.timings.output_s += stopwatch::seconds_since(record_start);
         ++result.steps;
         if (n % sanity_check_interval == 0)
@@ -235,7 +339,7 @@ namespace graindamp
   }
 
   RunResult
-  CoupledSimulation::simulate(const std::string &particles_csv)
+  CoupledSimulation::simulate(const std::string &particles_csv, const std::string &timeseries_csv)
   {
     RunResult    result;
     const double dt      = step_.plate_step_s;
@@ -244,16 +348,7 @@ namespace graindamp
     result.particles     = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
     result.settle_steps  = dem_ ? steps_for(scene_.simulation.settling_time_s, dt) : 0;
     const long run_steps = steps_for(scene_.simulation.end_time_s, dt);
-    RunRecord &record    = result.record;
-    record.dt_s          = dt;
-    record.stride        = scene_.output.sample_interval_s > 0 ?
-                             std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
-                             1L;
-    record.acceleration_m_s2.assign(scene_.sensors.size(), {});
-    record.samples.assign(scene_.sensors.size(), {});
-    record.force_N.reserve(run_steps);
-    for (auto &a : record.acceleration_m_s2)
-      a.reserve(run_steps);
+    start_records(run_steps, timeseries_csv, result.record);
 
     plate_->prepare(plan(result.settle_steps, run_steps));
     try
@@ -268,6 +363,7 @@ namespace graindamp
         result.status  = "blow-up";
         result.message = e.what();
       }
+    finish_records(result.record);
     finish(result);
     return result;
   }

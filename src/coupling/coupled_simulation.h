@@ -41,9 +41,11 @@ namespace graindamp
     ~CoupledSimulation();
 
     // Settles and runs to the end time. Particle snapshots go to `particles_csv` when
-    // Output/Particle interval > 0 and the path is not empty.
+    // Output/Particle interval > 0 and the path is not empty; the rows of timeseries.csv
+    // to `timeseries_csv` as they come if it is not empty (else they are kept in the
+    // result's record).
     RunResult
-    simulate(const std::string &particles_csv = "");
+    simulate(const std::string &particles_csv = "", const std::string &timeseries_csv = "");
 
     const PlateModel &
     plate() const
@@ -89,7 +91,17 @@ namespace graindamp
     void
     start_energy_accounts(RunResult &result);
     void
-    record(double t, double force, long step, RunResult &result);
+    start_records(long run_steps, const std::string &timeseries_csv, RunRecord &record);
+    void
+    record(double force, long step, RunRecord &record);
+    // The filters' outputs into the records.
+    void
+    keep_spectra_sample(RunRecord &record);
+    void
+    keep_timeseries_row(RunRecord &record);
+    // The records' last samples, whose filter windows run past the end (at rest there).
+    void
+    finish_records(RunRecord &record);
     void
     finish(RunResult &result);
     void
@@ -124,11 +136,16 @@ namespace graindamp
     std::unique_ptr<Coupler>    coupler_;
     LocatedPoints               sensor_points_;
     std::vector<ResponseSample> sensor_samples_;
-    double                      speed_limit_m_s_ = 0;
-    DemTimings                  dem_timings_at_start_;
-    EnergyNow                   start_energy_;
-    bool                        excitation_applied_ = true;
-    std::string                 excitation_status_;
+    // The records' anti-alias filters: the spectra's channels are the force and each
+    // sensor's acceleration, timeseries.csv's the force and each sensor's w, v and a.
+    std::unique_ptr<DecimatingFilter> spectra_filter_, timeseries_filter_;
+    std::vector<double>               spectra_input_, timeseries_input_;
+    std::ofstream                     timeseries_out_;
+    double                            speed_limit_m_s_ = 0;
+    DemTimings                        dem_timings_at_start_;
+    EnergyNow                         start_energy_;
+    bool                              excitation_applied_ = true;
+    std::string                       excitation_status_;
     // Test hook: the plate's state is made non-finite after this many plate steps of the run
     // (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
     long blow_up_step_ = -1;

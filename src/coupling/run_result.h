@@ -4,6 +4,8 @@
 
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
+#include "src/io/decimating_filter.h"
+#include "src/io/spectra.h"
 #include "src/plate/plate_model.h"
 
 #include <string>
@@ -11,16 +13,25 @@
 
 namespace graindamp
 {
-  // What the sensors and the hammer recorded from t = 0, once per plate step.
+  // What the sensors and the hammer recorded from t = 0, once per plate step, kept as two
+  // records low-passed and decimated as the steps arrive (src/io/decimating_filter.h), so
+  // that a run's memory does not grow with every step: one for the spectra, one for
+  // timeseries.csv. Each holds the filter's whole answer to the run's record, taken at
+  // rest outside it: from before t = 0 to after the end.
   struct RunRecord
   {
-    double dt_s = 0; // the plate step
-    // Every plate step (the spectra need the full rate): the hammer's average force over
-    // the step, and each sensor's acceleration at the step's start.
-    std::vector<double>              force_N;
-    std::vector<std::vector<double>> acceleration_m_s2; // per sensor
-    // Every `stride` plate steps, for timeseries.csv.
-    long                                     stride = 1;
+    double plate_step_s = 0;
+    long   steps        = 0; // plate steps recorded: the full-rate record's length
+    // The hammer's average force over each step and each sensor's acceleration at the
+    // step's start, at least 8 times as often as the highest frequency of the spectra.
+    DecimatedRecord           spectra;
+    DecimatingFilter::Figures spectra_filter;
+    // timeseries.csv: a row every `stride` plate steps, every column through the same
+    // filter; row m at time m stride plate_step_s, from m = first_row (< 0 with a filter).
+    long                      stride = 1, first_row = 0, rows = 0;
+    DecimatingFilter::Figures timeseries_filter;
+    // Where the rows were written as the run went; if empty, they are kept here.
+    std::string                              timeseries_csv;
     std::vector<double>                      sample_time_s, sample_force_N;
     std::vector<std::vector<ResponseSample>> samples; // per sensor
   };

@@ -65,8 +65,10 @@ namespace graindamp
     s.declare("Sample interval",
               "1e-5",
               ValueSpec::non_negative("s", 1e4),
-              "Time between rows of timeseries.csv; 0 = every step. (Spectra always use "
-              "every step.)");
+              "Time between rows of timeseries.csv (a whole number of plate steps, the "
+              "nearest); 0 = every step. Every column is low-passed before it is sampled "
+              "(a linear-phase FIR filter, passband to the row rate over 2.56, 140 dB from "
+              "half the row rate); the spectra have a record of their own.");
     s.declare("Maximum frequency",
               "0",
               ValueSpec::non_negative("Hz", 1e9),

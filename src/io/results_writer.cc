@@ -46,24 +46,39 @@ namespace graindamp
   }
 
   void
-  write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
+  write_timeseries_header(std::ostream &out, const std::vector<Sensor> &sensors)
   {
-    std::ofstream out = open_for_writing(path);
     out << "time_s,force_N";
     for (const auto &s : sensors)
       out << ',' << s.name << "_w_m," << s.name << "_v_m_s," << s.name << "_a_m_s2";
     out << '\n';
+  }
+
+  void
+  write_timeseries_row(std::ostream &out, const double time_s, const std::vector<double> &values)
+  {
+    put(out, time_s, values.empty() ? '\n' : ',');
+    for (std::size_t i = 0; i < values.size(); ++i)
+      put(out, values[i], i + 1 == values.size() ? '\n' : ',');
+  }
+
+  void
+  write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
+  {
+    std::ofstream out = open_for_writing(path);
+    write_timeseries_header(out, sensors);
+    std::vector<double> values(1 + 3 * sensors.size());
     for (std::size_t n = 0; n < r.sample_time_s.size(); ++n)
       {
-        put(out, r.sample_time_s[n], ',');
-        put(out, r.sample_force_N[n], sensors.empty() ? '\n' : ',');
+        values[0] = r.sample_force_N[n];
         for (std::size_t k = 0; k < sensors.size(); ++k)
           {
             const ResponseSample &x = r.samples[k][n];
-            put(out, x.displacement_m, ',');
-            put(out, x.velocity_m_s, ',');
-            put(out, x.acceleration_m_s2, k + 1 == sensors.size() ? '\n' : ',');
+            values[1 + 3 * k]       = x.displacement_m;
+            values[2 + 3 * k]       = x.velocity_m_s;
+            values[3 + 3 * k]       = x.acceleration_m_s2;
           }
+        write_timeseries_row(out, r.sample_time_s[n], values);
       }
   }
 
@@ -198,6 +213,61 @@ namespace graindamp
     }
 
     void
+    write_filter(JsonWriter &json, const DecimatingFilter::Figures &f)
+    {
+      const DecimatingFilter::Specification &s = f.specification;
+      json.field("stride", s.stride);
+      json.field("sample_interval_s", s.stride * s.input_step_s);
+      if (s.stride == 1)
+        {
+          json.field("filter", "none: every plate step");
+          return;
+        }
+      json.field("filter", "linear-phase FIR low-pass, Kaiser-windowed sinc, streaming");
+      json.field("taps", f.taps);
+      json.field("group_delay_s", f.group_delay_s());
+      json.field("group_delay_compensated", true);
+      json.field("passband_edge_Hz", s.passband_edge_Hz);
+      json.field("stopband_edge_Hz", s.stopband_edge_Hz);
+      json.field("stopband_attenuation_dB", s.attenuation_dB);
+      json.field("measured_stopband_attenuation_dB", f.stopband_attenuation_dB);
+      json.field("measured_passband_ripple_dB", f.passband_ripple_dB);
+    }
+
+    void
+    write_records(JsonWriter &json, const RunRecord &r)
+    {
+      json.key("records").begin_object();
+      json.key("timeseries").begin_object();
+      write_filter(json, r.timeseries_filter);
+      json.field("rows", r.rows);
+      if (r.rows > 0)
+        {
+          json.field("first_time_s", static_cast<double>(r.first_row * r.stride) * r.plate_step_s);
+          json.field("last_time_s",
+                     static_cast<double>((r.first_row + r.rows - 1) * r.stride) * r.plate_step_s);
+        }
+      json.end_object();
+      json.key("spectra").begin_object();
+      write_filter(json, r.spectra_filter);
+      json.field("samples", static_cast<long>(r.spectra.force_N.size()));
+      if (!r.spectra.force_N.empty())
+        json.field("first_time_s", r.spectra.time_s(0));
+      json.field("full_rate_steps", r.spectra.full_rate_steps);
+      json.end_object();
+      json.field("note",
+                 "each record low-passed as it arrives, then every stride-th plate step kept, "
+                 "all its columns through the same filter; the sample at time t is centred "
+                 "on the plate step at t (the filter's delay compensated). Outside the run "
+                 "the record is taken at rest (force, v and a at 0, w at its value at t = 0), "
+                 "and the filter's whole answer is kept: samples from before t = 0 to after "
+                 "the end, so that the DTFT of the samples is the filter's response times "
+                 "that of the full-rate record. The spectra are taken on the full-rate "
+                 "record's bins k / (full_rate_steps plate_time_step_s)");
+      json.end_object();
+    }
+
+    void
     write_timings(JsonWriter &json, const RunResult &r)
     {
       json.key("timings_s").begin_object();
@@ -262,6 +332,7 @@ namespace graindamp
     write_contacts(json, r);
     write_energy(json, r.energy);
     write_timings(json, r);
+    write_records(json, r.record);
     json.key("sensors").begin_array();
     for (const auto &s : scene.sensors)
       {
@@ -311,16 +382,21 @@ namespace graindamp
                 const PlateModel  &backend)
   {
     std::filesystem::create_directories(folder);
-    write_timeseries(folder + "/timeseries.csv", result.record, scene.sensors);
+    const std::string timeseries = folder + "/timeseries.csv";
+    if (result.record.timeseries_csv.empty())
+      write_timeseries(timeseries, result.record, scene.sensors);
+    else if (!std::filesystem::exists(timeseries) ||
+             !std::filesystem::equivalent(result.record.timeseries_csv, timeseries))
+      std::filesystem::copy_file(result.record.timeseries_csv,
+                                 timeseries,
+                                 std::filesystem::copy_options::overwrite_existing);
     // The accelerance A/F needs a force: none without an applied excitation.
     const bool excited = result.facts.excitation_applied;
     std::filesystem::remove(folder + "/accelerance.csv");
     std::filesystem::remove(folder + "/accelerance.png");
     if (excited)
       {
-        const Accelerance accelerance = compute_accelerance(result.record.force_N,
-                                                            result.record.acceleration_m_s2,
-                                                            result.record.dt_s,
+        const Accelerance accelerance = compute_accelerance(result.record.spectra,
                                                             scene.output.exponential_window_s,
                                                             scene.maximum_output_frequency_Hz());
         write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);

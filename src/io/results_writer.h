@@ -1,5 +1,6 @@
 // The results folder of a run:
-//   timeseries.csv   time_s,force_N, then NAME_w_m,NAME_v_m_s,NAME_a_m_s2 per sensor
+//   timeseries.csv   time_s,force_N, then NAME_w_m,NAME_v_m_s,NAME_a_m_s2 per sensor (streamed
+//                    by CoupledSimulation as the run goes, or written here from the record)
 //   accelerance.csv  frequency_Hz, then NAME_mag_m_s2_N,NAME_dB,NAME_phase_rad per sensor
 //   particles.csv    time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s
 //   summary.json     backend, steps, timings, contacts, energy balance, the parsed scene
@@ -19,6 +20,12 @@ namespace graindamp
 {
   void
   write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
+  void
+  write_timeseries_header(std::ostream &out, const std::vector<Sensor> &sensors);
+  // One row: the time, then the force and per sensor w, v, a.
+  void
+  write_timeseries_row(std::ostream &out, double time_s, const std::vector<double> &values);
+  // The rows a record holds (RunRecord::timeseries_csv empty).
   void
   write_timeseries(const std::string         &path,
                    const RunRecord           &record,
