@@ -63,20 +63,33 @@ namespace graindamp
       // In time, the acceleration as far as the band, what every backend resolves: a
       // raised-cosine low-pass from half the band to the band, of the spectra's record
       // (sampled at 8 times its top frequency or more), read at least 64 times a period of
-      // the band, so that its largest value is found within 1 - cos(pi / 64) = 0.12 % at
-      // the band and 1.3e-5 at the (1,1) mode of the paper's plate.
+      // the band. Its largest value, between samples, by the parabola through the largest
+      // |a| and its neighbours: for a sine at the band at most 2.2e-6 of its amplitude
+      // wherever its peak falls between samples (1 - cos(pi / 64) = 0.12 % without).
       const double              top = scene.simulation.frequency_band_Hz;
       const std::size_t         up  = static_cast<std::size_t>(std::ceil(64 * top * record.dt_s()));
       const std::vector<double> acc =
         low_passed(record.acceleration_m_s2.at(0), record.dt_s(), 0.5 * top, top, up);
-      double largest = 0, sum = 0;
-      long   n = 0;
+      double      sum        = 0;
+      long        n          = 0;
+      std::size_t top_sample = 0;
       for (std::size_t k = 0; k < acc.size(); ++k)
         {
-          largest        = std::max(largest, std::abs(acc[k]));
+          if (std::abs(acc[k]) > std::abs(acc[top_sample]))
+            top_sample = k;
           const double t = record.first_sample * record.dt_s() + k * record.dt_s() / up;
           if (t >= 0 && t <= window_s)
             sum += acc[k] * acc[k], ++n;
+        }
+      double largest = acc.empty() ? 0.0 : std::abs(acc[top_sample]);
+      if (top_sample > 0 && top_sample + 1 < acc.size())
+        {
+          // Through (-1, y0), (0, y1), (1, y2): the vertex at p = (y0 - y2) / (2 (y0 - 2 y1 +
+          // y2)), its value y1 - (y0 - y2) p / 4.
+          const double y0 = std::abs(acc[top_sample - 1]), y1 = largest,
+                       y2 = std::abs(acc[top_sample + 1]), curvature = y0 - 2 * y1 + y2;
+          if (curvature < 0)
+            largest = y1 - (y0 - y2) * (y0 - y2) / (8 * curvature);
         }
       return {peak.frequency_Hz,
               peak.level_dB,
