@@ -50,8 +50,10 @@ namespace graindamp
     }
 
     // |H(f)| of symmetric taps on a grid of at least 64 points per 1/(2D + 1) of the input
-    // rate (a lobe's peak is then missed by at most 1 - cos(pi / 64), 0.01 dB): the ripple
-    // over [0, pass] and the largest value over [stop, 1/2] (f in cycles per input).
+    // rate (a lobe's peak is then missed by at most 1 - cos(pi / 64), 0.01 dB), of at most
+    // 2^22 points (64 MB while it is measured: filters of more than 65536 taps, strides of
+    // 700 or more, are measured more coarsely, 0.05 dB at 2^17 taps): the ripple over
+    // [0, pass] and the largest value over [stop, 1/2] (f in cycles per input).
     void
     measure(const std::vector<double> &h,
             const double               pass,
@@ -61,7 +63,7 @@ namespace graindamp
     {
       const long D = static_cast<long>(h.size() / 2);
       long       n = 1;
-      while (n < 64 * static_cast<long>(h.size()))
+      while (n < 64 * static_cast<long>(h.size()) && n < (1L << 22))
         n *= 2;
       double       *in  = fftw_alloc_real(n);
       fftw_complex *out = fftw_alloc_complex(n / 2 + 1);

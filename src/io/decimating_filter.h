@@ -15,8 +15,8 @@
 // by centring output m on input m·stride: it belongs to the time m·stride·dt.
 // The design is then measured: |H(f)| = |Σ h_j e^{-2πi f j dt}| by an FFT of the taps
 // zero-padded to 64 or more points per 1/(2D + 1) of f_in (a lobe's peak is found within
-// 0.01 dB), its largest deviation from 1 in
-// [0, f_p] (the passband ripple) and its largest value in [f_s, f_in/2] (the attenuation);
+// 0.01 dB; fewer beyond 65536 taps), its largest deviation from 1 in [0, f_p] (the
+// passband ripple) and its largest value in [f_s, f_in/2] (the attenuation);
 // where Kaiser's length estimate falls short of A, the filter is lengthened until it
 // does not. A component above f_s is attenuated by A before it folds below the output's
 // Nyquist frequency; a passband response common to two channels cancels in their ratio
