@@ -188,7 +188,8 @@ namespace graindamp
                   << "\n";
       create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
       print_warnings(simulation.warnings());
-      const RunResult result = simulation.simulate(folder + "/particles.csv");
+      const RunResult result =
+        simulation.simulate(folder + "/particles.csv", folder + "/timeseries.csv");
       print_warnings(result.warnings, simulation.warnings().size());
       write_results(folder, scene, result, simulation.plate());
       if (result.status != "ok")

@@ -52,27 +52,44 @@ namespace graindamp
     std::vector<double>
     member_figures(const RunResult &r, const Scene &scene, const Band band, const double window_s)
     {
-      const Accelerance a = compute_accelerance(r.record.force_N,
-                                                r.record.acceleration_m_s2,
-                                                r.record.dt_s,
+      const DecimatedRecord &record = r.record.spectra;
+      const Accelerance      a      = compute_accelerance(record,
                                                 scene.output.exponential_window_s,
                                                 scene.maximum_output_frequency_Hz());
-      FrequencyResponse curve;
+      FrequencyResponse      curve;
       curve.frequency_Hz      = a.frequency_Hz;
       curve.accelerance       = a.accelerance.at(0);
       const SpectralPeak peak = strongest_peak(curve, band.low_Hz, band.high_Hz);
       // In time, the acceleration as far as the band, what every backend resolves: a
-      // raised-cosine low-pass from half the band to the band.
+      // raised-cosine low-pass from half the band to the band, of the spectra's record
+      // (sampled at 8 times its top frequency or more), read at least 64 times a period of
+      // the band. Its largest value, between samples, by the parabola through the largest
+      // |a| and its neighbours: for a sine at the band at most 2.2e-6 of its amplitude
+      // wherever its peak falls between samples (1 - cos(pi / 64) = 0.12 % without).
       const double              top = scene.simulation.frequency_band_Hz;
+      const std::size_t         up  = static_cast<std::size_t>(std::ceil(64 * top * record.dt_s()));
       const std::vector<double> acc =
-        low_passed(r.record.acceleration_m_s2.at(0), r.record.dt_s, 0.5 * top, top);
-      double largest = 0, sum = 0;
-      long   n = 0;
+        low_passed(record.acceleration_m_s2.at(0), record.dt_s(), 0.5 * top, top, up);
+      double      sum        = 0;
+      long        n          = 0;
+      std::size_t top_sample = 0;
       for (std::size_t k = 0; k < acc.size(); ++k)
         {
-          largest = std::max(largest, std::abs(acc[k]));
-          if (k * r.record.dt_s <= window_s)
+          if (std::abs(acc[k]) > std::abs(acc[top_sample]))
+            top_sample = k;
+          const double t = record.first_sample * record.dt_s() + k * record.dt_s() / up;
+          if (t >= 0 && t <= window_s)
             sum += acc[k] * acc[k], ++n;
+        }
+      double largest = acc.empty() ? 0.0 : std::abs(acc[top_sample]);
+      if (top_sample > 0 && top_sample + 1 < acc.size())
+        {
+          // Through (-1, y0), (0, y1), (1, y2): the vertex at p = (y0 - y2) / (2 (y0 - 2 y1 +
+          // y2)), its value y1 - (y0 - y2) p / 4.
+          const double y0 = std::abs(acc[top_sample - 1]), y1 = largest,
+                       y2 = std::abs(acc[top_sample + 1]), curvature = y0 - 2 * y1 + y2;
+          if (curvature < 0)
+            largest = y1 - (y0 - y2) * (y0 - y2) / (8 * curvature);
         }
       return {peak.frequency_Hz,
               peak.level_dB,
@@ -185,7 +202,8 @@ namespace graindamp
         std::snprintf(name, sizeof name, "/member-%02d", m + 1);
         create_output_folder(folder + name);
         CoupledSimulation simulation(scene);
-        const RunResult   result = simulation.simulate(folder + name + "/particles.csv");
+        const RunResult   result =
+          simulation.simulate(folder + name + "/particles.csv", folder + name + "/timeseries.csv");
         write_results(folder + name, scene, result, simulation.plate());
         if (result.status != "ok")
           {
