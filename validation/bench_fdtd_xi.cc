@@ -158,8 +158,11 @@ main(int argc, char **argv)
               "gain CG");
   for (const Case &c : cases)
     {
-      PlateDescription p; // Table 1
-      p.thickness_m = c.thickness_m;
+      PlateDescription p; // Table 1, with the paper's losses (validation/scenes/paper.prm)
+      p.thickness_m         = c.thickness_m;
+      p.mass_damping_1_s    = 20;
+      p.stiffness_damping_s = 5e-7;
+      p.poissons_ratio      = 0.388;
       FdtdPlate           plate(p, c.spacing_m);
       const double        k_xi  = plate.stable_time_step();
       const double        k_0   = 2 / std::sqrt(plate.largest_bending_eigenvalue());

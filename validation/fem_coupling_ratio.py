@@ -9,6 +9,8 @@ automatic step, each compared with m = 1:
   - the order of the defect in m: the slope of log |defect(m) - defect(1)| against log m.
 Fails (exit 1) unless, at the automatic step, peak frequency, level and dissipation are
 within 1 % of m = 1 and |defect| <= 1e-3 of the input. Writes OUTPUT/fem_coupling_ratio.json.
+Since the extremes issue a plate step beyond the coupling's stability limit (on the paper's
+scene about 5 DEM steps per plate step) is refused: m = 8 now ends in that refusal.
 
 usage: python3 validation/fem_coupling_ratio.py [--graindamp build/graindamp]
        [--end 0.5] [--jobs 2] [--reuse] [--output results/fem_coupling_ratio]

@@ -132,6 +132,14 @@ namespace graindamp
       c.coupling_step_s = needs.extrapolation_step_s,
       c.coupling_reason = needs.extrapolation_reason;
     const double limit = plate_limit(c, c.plate_limited_by);
+    // A backend's own step (Backend/.../Time step) replaces the plate's limits, but not the
+    // coupling's stability with particles.
+    if (needs.preferred_is_explicit && needs.preferred_s > c.coupling_step_s)
+      throw InputError(needs.preferred_reason,
+                       format_number(needs.preferred_s),
+                       "0 (automatic) or at most " + format_limit(c.coupling_step_s) +
+                         " s with particles, the coupling's stability limit on the " +
+                         plate.name() + " plate (" + c.coupling_reason + ")");
 
     const double user = scene.simulation.time_step_s;
     if (user > 0)

@@ -207,10 +207,32 @@ def cell_backends(cell, size):
     return DEFORMING + (["rigid"] if cell.get("particles") else [])
 
 
+def matrix(outcomes):
+    """One row per cell, one column per backend: 'ran' with the balance, 'refused', or FAIL."""
+    backends = [b for b in DEFORMING + ["rigid"] if any(o["backend"] == b for o in outcomes)]
+    cells = list(dict.fromkeys(o["cell"] for o in outcomes))
+    lines = ["| cell | " + " | ".join(backends) + " |", "|---" * (len(backends) + 1) + "|"]
+    for cell in cells:
+        row = []
+        for b in backends:
+            o = next((o for o in outcomes if o["cell"] == cell and o["backend"] == b), None)
+            if o is None:
+                row.append("")
+            elif o["result"] == "ran":
+                row.append(f"runs ({o['balance_error']:.1g})")
+            elif o["result"] == "refused":
+                row.append("refused")
+            else:
+                row.append("**FAIL**")
+        lines.append(f"| {cell} | " + " | ".join(row) + " |")
+    return lines
+
+
 def report(outcomes, size, wall, tolerance):
     lines = [f"# The extremes matrix ({size} size)", "",
              f"{sum(o['result'] != 'fail' for o in outcomes)} of {len(outcomes)} runs pass "
-             f"in {wall:.0f} s; balance tolerance {tolerance:g}.", "",
+             f"in {wall:.0f} s; balance tolerance {tolerance:g} (the balance error in brackets).",
+             ""] + matrix(outcomes) + ["", "## Each run", "",
              "| cell | backend | outcome | figure |", "|---|---|---|---|"]
     for o in outcomes:
         if o["result"] == "ran":
