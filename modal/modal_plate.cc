@@ -76,11 +76,47 @@ namespace graindamp
       return o;
     }
 
+    // Weyl's law for a plate, N(omega) = A omega / (4 pi) sqrt(rho h / D), counts the modes
+    // below the cut-off (77 for the paper's plate at 4 kHz, which has 95; 768 for a 1 mm plate,
+    // which has 813 and took SLEPc 198 s). The eigen-solve's time grows about like N^2: above
+    // most_modes it would take hours, and the user should hear so before it starts.
+    void
+    refuse_too_many_modes(const PlateDescription &plate,
+                          const ModeRequest      &request,
+                          const double            cutoff_factor)
+    {
+      const double area  = plate.length_x_m * plate.length_y_m;
+      const double omega = 2 * M_PI * request.cutoff_Hz;
+      const double estimate =
+        request.count > 0 ?
+          request.count :
+          area * omega / (4 * M_PI) *
+            std::sqrt(plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m());
+      if (estimate > most_modes)
+        throw InputError(request.count > 0 ? "Backend/Modal/Modes" : "Simulation/Frequency band",
+                         request.count > 0 ? std::to_string(request.count) :
+                                             format_display(request.cutoff_Hz / cutoff_factor),
+                         "a band whose modes `modal` can compute: this plate has about " +
+                           format_display(std::round(estimate)) + " modes below " +
+                           format_display(request.cutoff_Hz) +
+                           " Hz (Backend/Modal/Cutoff factor x " + "the band), more than " +
+                           format_display(most_modes) +
+                           ", whose eigen-solve would take hours; lower the band, or use "
+                           "Backend/Type = fem or fdtd");
+    }
+
+
+    // Refuses a band with too many modes before the source plate is built for it.
     std::unique_ptr<PlateModel>
     make_source(const ParameterSection &own,
                 const PlateDescription &plate,
                 const ModellingNeeds   &needs)
     {
+      const ModalOptions options = parse_options(own);
+      ModeRequest        request;
+      request.count     = options.modes;
+      request.cutoff_Hz = options.cutoff_factor * needs.frequency_band_Hz;
+      refuse_too_many_modes(plate, request, options.cutoff_factor);
       const std::string name  = own.get("Source");
       const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
       return entry.create(own.sibling(entry.subsection), plate, needs);
@@ -228,39 +264,13 @@ namespace graindamp
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
-  // Weyl's law for a plate, N(omega) = A omega / (4 pi) sqrt(rho h / D), counts the modes
-  // below the cut-off (77 for the paper's plate at 4 kHz, which has 95; 768 for a 1 mm plate,
-  // which has 813 and took SLEPc 198 s). The eigen-solve's time grows about like N^2: above
-  // most_modes it would take hours, and the user should hear so before it starts.
-  void
-  ModalPlate::refuse_too_many_modes(const PlateDescription &plate, const ModeRequest &request) const
-  {
-    const double area  = plate.length_x_m * plate.length_y_m;
-    const double omega = 2 * M_PI * request.cutoff_Hz;
-    const double estimate =
-      request.count > 0 ? request.count :
-                          area * omega / (4 * M_PI) *
-                            std::sqrt(plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m());
-    if (estimate > most_modes)
-      throw InputError(request.count > 0 ? "Backend/Modal/Modes" : "Simulation/Frequency band",
-                       request.count > 0 ?
-                         std::to_string(request.count) :
-                         format_display(request.cutoff_Hz / options_.cutoff_factor),
-                       "a band whose modes `modal` can compute: this plate has about " +
-                         format_display(std::round(estimate)) + " modes below " +
-                         format_display(request.cutoff_Hz) + " Hz (Backend/Modal/Cutoff factor x " +
-                         "the band), more than " + format_display(most_modes) +
-                         ", whose eigen-solve would take hours; lower the band, or use "
-                         "Backend/Type = fem or fdtd");
-  }
-
   void
   ModalPlate::keep_modes(const PlateDescription &plate, const ModellingNeeds &needs)
   {
     ModeRequest request;
     request.count     = options_.modes;
     request.cutoff_Hz = options_.cutoff_factor * needs.frequency_band_Hz;
-    refuse_too_many_modes(plate, request);
+    refuse_too_many_modes(plate, request, options_.cutoff_factor);
     obtained_            = obtain_modes(*discrete_, plate, request, options_.cache_folder);
     const ModeSet &modes = obtained_.modes;
     kept_modes_          = modes.count();

@@ -234,8 +234,6 @@ namespace graindamp
     void
     keep_modes(const PlateDescription &plate, const ModellingNeeds &needs);
     void
-    refuse_too_many_modes(const PlateDescription &plate, const ModeRequest &request) const;
-    void
     add_augmentation(const PlateDescription &plate, const std::vector<SurfacePoint> &points);
     void
     read_supports_and_point_mass(const PlateDescription          &plate,
