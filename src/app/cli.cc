@@ -1,5 +1,6 @@
 #include "src/app/cli.h"
 
+#include "src/app/check_command.h"
 #include "src/app/compare_command.h"
 #include "src/app/ensemble_command.h"
 #include "src/app/modes_command.h"
@@ -32,6 +33,9 @@ namespace graindamp
       "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
       "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
       "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
+      "  graindamp check SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "      read and validate SCENE with every refusal run makes before running, and run\n"
+      "      nothing: the backend, particles, time steps, plate steps and any warnings\n"
       "  graindamp modes SCENE [--count N] [--backend fem|fdtd] [--solver mumps|cholmod|petsc]\n"
       "                        [--sensors] [--set ...] [--output DIR]\n"
       "      the lowest eigenmodes of the scene's plate on its corner springs (SLEPc): modes.csv,\n"
@@ -99,7 +103,7 @@ namespace graindamp
       if (args.empty())
         throw InputError("command",
                          "",
-                         "run, modes, ensemble, compare, validate or parameters\n" +
+                         "run, check, modes, ensemble, compare, validate or parameters\n" +
                            std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
@@ -218,6 +222,8 @@ namespace graindamp
         const Options o = parse_options(argc, argv);
         if (o.command == "run")
           return run(o);
+        if (o.command == "check")
+          return run_check_command({o.scene, o.output, o.overrides});
         if (o.command == "modes")
           return run_modes_command(
             {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
@@ -253,7 +259,7 @@ namespace graindamp
           }
         throw InputError("command",
                          o.command,
-                         "run, modes, ensemble, compare, validate or parameters\n" +
+                         "run, check, modes, ensemble, compare, validate or parameters\n" +
                            std::string(usage));
       }
     catch (const InputError &e)

@@ -1,0 +1,124 @@
+#include "src/app/check_command.h"
+
+#include "src/base/errors.h"
+#include "src/base/text.h"
+#include "src/coupling/coupled_simulation.h"
+#include "src/coupling/scene_validation.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace graindamp
+{
+  namespace
+  {
+    // The run's records hold this many bytes per plate step for the force and for each
+    // sensor's acceleration (the spectra need every step); a run beyond this is warned of.
+    constexpr double bytes_per_recorded_value = 8;
+    constexpr double record_warning_bytes     = 1e9;
+
+    // The folder `graindamp run` writes, as it chooses it, and the parameter that named it.
+    std::pair<std::string, std::string>
+    results_folder(const Scene &scene, const std::string &output_option)
+    {
+      if (!output_option.empty())
+        return {output_option, "--output"};
+      if (!scene.output.directory.empty())
+        return {scene.output.directory, "Output/Directory"};
+      return {"results/" + scene.name, "Output/Directory"};
+    }
+
+    // What `run` refuses after making the folder, found without making it: the folder, or
+    // its nearest existing ancestor in which the rest would be made, is a folder where a file
+    // can be written (a probe file, made and removed at once, as run's own probe is; access()
+    // would answer yes to root everywhere, even in /proc).
+    void
+    check_results_folder(const std::string &folder, const std::string &source)
+    {
+      std::error_code       error;
+      std::filesystem::path existing = std::filesystem::absolute(folder, error).lexically_normal();
+      while (!error && !std::filesystem::exists(existing, error) && existing.has_relative_path())
+        existing = existing.parent_path();
+      const auto probe = existing / ".graindamp-check-probe";
+      const bool writable =
+        !error && std::filesystem::is_directory(existing, error) && std::ofstream(probe).good();
+      std::filesystem::remove(probe, error);
+      if (!writable)
+        throw InputError(source, folder, "a folder that can be created and written");
+    }
+
+    // The plate steps of a phase of `duration`, counted as the run counts them (in double:
+    // the count is shown, not used).
+    double
+    plate_steps(const double duration_s, const double plate_step_s)
+    {
+      return std::ceil(duration_s / plate_step_s - 1e-9);
+    }
+
+    std::string
+    count_text(const double count)
+    {
+      return count < 1e15 ? std::to_string(static_cast<long long>(count)) : format_display(count);
+    }
+
+    std::vector<std::string>
+    warnings_of(const CoupledSimulation &simulation, const Scene &scene, const double run_steps)
+    {
+      std::vector<std::string> warnings;
+      if (simulation.excitation_ignored())
+        warnings.push_back("the excitation is " + simulation.excitation_status());
+      const double record_bytes =
+        bytes_per_recorded_value * run_steps * (1.0 + static_cast<double>(scene.sensors.size()));
+      if (record_bytes > record_warning_bytes)
+        warnings.push_back("the run records " + format_display(record_bytes / 1e9) +
+                           " GB of responses in memory (8 bytes per plate step for the force "
+                           "and for each sensor)");
+      return warnings;
+    }
+
+    void
+    print_summary(const std::string       &scene_file,
+                  const Scene             &scene,
+                  const CoupledSimulation &simulation,
+                  const std::string       &folder)
+    {
+      const TimeStepChoice &step      = simulation.time_step();
+      const long            particles = simulation.dem() ? simulation.dem()->particles().size() : 0;
+      const double          settle =
+        simulation.dem() ? plate_steps(scene.simulation.settling_time_s, step.plate_step_s) : 0;
+      const double run = plate_steps(scene.simulation.end_time_s, step.plate_step_s);
+      std::cout << "graindamp: " << scene_file << " is accepted (nothing was run)\n"
+                << "  backend:     " << simulation.plate().name() << "\n"
+                << "  particles:   " << particles
+                << (particles > 0 ? " (" + scene.particles.arrangement + ")" : "") << "\n"
+                << "  DEM step:    " << format_display(step.time_step_s) << " s, limited by "
+                << step.limited_by << "\n"
+                << "  plate step:  " << format_display(step.plate_step_s) << " s (" << step.substeps
+                << " DEM step" << (step.substeps == 1 ? "" : "s") << "), limited by "
+                << step.plate_limited_by << "\n"
+                << "  plate steps: " << count_text(settle) << " settling + " << count_text(run)
+                << " run\n"
+                << "  results:     " << folder << "\n";
+      const std::vector<std::string> warnings = warnings_of(simulation, scene, run);
+      if (warnings.empty())
+        std::cout << "  warnings:    none\n";
+      for (const auto &w : warnings)
+        std::cout << "  warning:     " << w << "\n";
+    }
+  } // namespace
+
+  int
+  run_check_command(const CheckOptions &o)
+  {
+    if (o.scene.empty())
+      throw InputError("SCENE", "", "a scene file (.prm or .json) after 'check'");
+    const Scene             scene = validate_scene(o.scene, o.overrides);
+    const CoupledSimulation simulation(scene);
+    const auto [folder, source] = results_folder(scene, o.output);
+    check_results_folder(folder, source);
+    print_summary(o.scene, scene, simulation, folder);
+    return 0;
+  }
+} // namespace graindamp

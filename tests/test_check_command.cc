@@ -1,0 +1,161 @@
+// `graindamp check`: a scene that run accepts is accepted with a summary whose figures are
+// the run's own, a scene that run refuses is refused with run's very message, and nothing
+// is run or written in either case.
+#include "src/base/text.h"
+#include "src/coupling/coupled_simulation.h"
+#include "src/coupling/scene.h"
+
+#include "tests/cli_harness.h"
+#include "tests/scratch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace
+{
+  using graindamp::testing::Outcome;
+  using graindamp::testing::run_graindamp;
+
+  const std::filesystem::path folder = graindamp::testing::scratch_folder() / "check";
+
+  // A valid DEM-only scene on the rigid floor, with `extra` lines appended.
+  std::string
+  write_scene(const std::string &name, const std::string &extra)
+  {
+    std::filesystem::create_directories(folder);
+    const auto    path = folder / (name + ".prm");
+    std::ofstream out(path);
+    out << "subsection Backend\n  set Type = rigid\nend\n"
+           "subsection Particles\n  set Count = 4\nend\n"
+           "subsection Excitation\n  set Shape = none\nend\n"
+           "subsection Simulation\n  set End time = 0.001\n  set Settling time = 0\nend\n"
+           "subsection Output\n  set Plots = false\nend\n"
+        << extra;
+    return path.string();
+  }
+
+  std::string
+  output_of(const std::string &name)
+  {
+    return (folder / ("out_" + name)).string();
+  }
+
+  const std::string paper = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+} // namespace
+
+TEST(CheckCommand, AcceptsAValidSceneAndRunsNothing)
+{
+  const std::string out = output_of("valid");
+  const Outcome     o   = run_graindamp("check " + write_scene("valid", "") + " --output " + out);
+  EXPECT_EQ(o.status, 0) << o.output;
+  for (const char *line : {"is accepted",
+                           "backend:     rigid",
+                           "particles:   4 (lattice)",
+                           "DEM step:",
+                           "plate step:",
+                           "plate steps: 0 settling + ",
+                           "warnings:    none"})
+    EXPECT_NE(o.output.find(line), std::string::npos) << line << "\n" << o.output;
+  EXPECT_FALSE(std::filesystem::exists(out)) << "check made the results folder";
+}
+
+TEST(CheckCommand, TheSummaryGivesTheRunsStepsAndWhatLimitedThem)
+{
+  const Outcome o = run_graindamp("check " + paper + " --output " + output_of("paper"));
+  ASSERT_EQ(o.status, 0) << o.output;
+  const graindamp::Scene             scene = graindamp::Scene::load(paper);
+  const graindamp::CoupledSimulation simulation(scene);
+  const graindamp::TimeStepChoice   &step = simulation.time_step();
+  const long                         settle =
+    static_cast<long>(std::ceil(scene.simulation.settling_time_s / step.plate_step_s - 1e-9));
+  const long run =
+    static_cast<long>(std::ceil(scene.simulation.end_time_s / step.plate_step_s - 1e-9));
+  const std::vector<std::string> lines = {
+    "backend:     fdtd",
+    "particles:   80 (lattice)",
+    "DEM step:    " + graindamp::format_display(step.time_step_s) + " s, limited by " +
+      step.limited_by,
+    "plate step:  " + graindamp::format_display(step.plate_step_s) +
+      " s (1 DEM step), limited by " + step.plate_limited_by,
+    "plate steps: " + std::to_string(settle) + " settling + " + std::to_string(run) + " run"};
+  for (const auto &line : lines)
+    EXPECT_NE(o.output.find(line), std::string::npos) << line << "\n" << o.output;
+}
+
+TEST(CheckCommand, RefusesWhatRunRefusesWithRunsMessage)
+{
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "overlap.csv") << "x_m,y_m,z_m\n0.25,0.25,0.02\n0.253,0.25,0.02\n";
+  std::ofstream(folder / "backwards.csv") << "time_s,force_N\n0,0\n1e-4,5\n5e-5,0\n";
+  // One fault each, from the scene's reading to the plate's construction and the steps.
+  const std::vector<std::pair<std::string, std::string>> faults = {
+    {"unknown", "subsection Plate\n  set Lenght x = 0.5\nend\n"},
+    {"range", "subsection Plate\n  set Poisson's ratio = 0.7\nend\n"},
+    {"box", "subsection Container\n  set Size x = 0.8\nend\n"},
+    {"sensor", "subsection Sensors\n  set Points = a:0.1,0.1;b:0.6,0.2\nend\n"},
+    {"record", "subsection Excitation\n  set Shape = backwards.csv\nend\n"},
+    {"overlap", "subsection Particles\n  set Count = 0\n  set Arrangement = overlap.csv\nend\n"},
+    {"missing", "subsection Particles\n  set Arrangement = nowhere.csv\nend\n"},
+    {"fit", "subsection Particles\n  set Count = 20000\nend\n"},
+    {"contact", "subsection Particles\n  set Normal force = linear\nend\n"},
+    {"backend", "subsection Backend\n  set Type = spectral\nend\n"},
+    {"grid",
+     "subsection Backend\n  set Type = fdtd\n  subsection FDTD\n    set Grid spacing = 1e-5\n"
+     "  end\nend\n"},
+    {"step", "subsection Simulation\n  set Time step = 1e-4\nend\n"}};
+  for (const auto &[name, extra] : faults)
+    {
+      const std::string scene   = write_scene(name, extra);
+      const std::string out     = output_of(name);
+      const Outcome     checked = run_graindamp("check " + scene + " --output " + out);
+      const Outcome     ran     = run_graindamp("run " + scene + " --output " + out);
+      EXPECT_EQ(checked.status, 2) << name << ": " << checked.output;
+      EXPECT_EQ(checked.output, ran.output) << name;
+      EXPECT_NE(checked.output.find("graindamp: error: "), std::string::npos) << checked.output;
+      EXPECT_FALSE(std::filesystem::exists(out)) << name;
+    }
+}
+
+TEST(CheckCommand, RefusesAResultsFolderThatCannotBeMade)
+{
+  std::filesystem::create_directories(folder);
+  std::ofstream(folder / "a_file") << "not a folder\n";
+  const std::string below_a_file = (folder / "a_file" / "results").string();
+  const Outcome     by_option =
+    run_graindamp("check " + write_scene("option", "") + " --output " + below_a_file);
+  EXPECT_EQ(by_option.status, 2) << by_option.output;
+  EXPECT_NE(by_option.output.find("--output = '" + below_a_file + "'"), std::string::npos)
+    << by_option.output;
+  const Outcome by_scene = run_graindamp(
+    "check " +
+    write_scene("directory", "subsection Output\n  set Directory = " + below_a_file + "\nend\n"));
+  EXPECT_EQ(by_scene.status, 2) << by_scene.output;
+  EXPECT_NE(by_scene.output.find("Output/Directory = '" + below_a_file + "'"), std::string::npos)
+    << by_scene.output;
+  EXPECT_FALSE(std::filesystem::exists(folder / "a_file" / ".graindamp-check-probe"));
+}
+
+TEST(CheckCommand, WarnsOfAnExcitationTheBackendIgnores)
+{
+  const Outcome o = run_graindamp(
+    "check " + write_scene("ignored", "subsection Excitation\n  set Shape = half-sine\nend\n") +
+    " --output " + output_of("ignored"));
+  EXPECT_EQ(o.status, 0) << o.output;
+  EXPECT_NE(o.output.find("warning:     the excitation is ignored: the rigid backend does not "
+                          "deform"),
+            std::string::npos)
+    << o.output;
+}
+
+TEST(CheckCommand, NeedsAScene)
+{
+  const Outcome o = run_graindamp("check");
+  EXPECT_EQ(o.status, 2) << o.output;
+  EXPECT_NE(o.output.find("SCENE"), std::string::npos) << o.output;
+}
