@@ -39,14 +39,16 @@ namespace graindamp
           {
             const auto colon = item.find(':');
             if (colon == std::string::npos)
-              throw InputError(s.path("Points"), raw, accepted + " ('" + item + "' has no ':')");
+              throw InputError(s.path("Points"),
+                               raw,
+                               accepted + " ('" + excerpt(item) + "' has no ':')");
             sensor.name   = trim(item.substr(0, colon));
             const auto xy = split(item.substr(colon + 1), ',');
             if (xy.size() != 2 || !parse_double(xy[0], sensor.position.x_m) ||
                 !parse_double(xy[1], sensor.position.y_m))
               throw InputError(s.path("Points"),
                                raw,
-                               accepted + " ('" + item + "' is not name:x,y)");
+                               accepted + " ('" + excerpt(item) + "' is not name:x,y)");
           }
         bool valid_name = !sensor.name.empty();
         for (const char c : sensor.name)
@@ -55,15 +57,15 @@ namespace graindamp
         if (!valid_name)
           throw InputError(s.path("Points"),
                            raw,
-                           accepted + " ('" + sensor.name + "' is not a name)");
+                           accepted + " ('" + excerpt(sensor.name) + "' is not a name)");
         if (!names.insert(sensor.name).second)
           throw InputError(s.path("Points"),
                            raw,
-                           accepted + " (the name '" + sensor.name + "' is used twice)");
+                           accepted + " (the name '" + excerpt(sensor.name) + "' is used twice)");
         if (!plate.contains(sensor.position.x_m, sensor.position.y_m))
           throw InputError(s.path("Points"),
                            raw,
-                           accepted + " ('" + sensor.name + "' is outside the plate)");
+                           accepted + " ('" + excerpt(sensor.name) + "' is outside the plate)");
         sensors.push_back(sensor);
       }
     if (sensors.empty())

@@ -1,0 +1,76 @@
+// The readers' refusals of the inputs that the fuzz test (tests/test_fuzz_readers.cc) and
+// `graindamp check` found accepted, crashing, or refused with a broken message, each in its
+// smallest form: refused with a message that names the parameter or the file and what is
+// expected, or, where the input is sound, read.
+#include "src/base/errors.h"
+#include "src/base/parameters.h"
+#include "src/coupling/scene.h"
+#include "src/coupling/scene_validation.h"
+#include "src/io/frequency_response_file.h"
+
+#include "tests/scratch.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <string>
+#include <vector>
+
+using namespace graindamp;
+using graindamp::testing::scratch_path;
+
+namespace
+{
+  std::string
+  write(const std::string &name, const std::string &text)
+  {
+    const std::string path = scratch_path(name);
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+
+  // The message of the InputError that `read` throws, or "accepted".
+  template <typename Read>
+  std::string
+  refusal(Read read)
+  {
+    try
+      {
+        read();
+      }
+    catch (const InputError &e)
+      {
+        return e.what();
+      }
+    return "accepted";
+  }
+
+  void
+  expect_refusal(const std::string &message, const std::vector<std::string> &parts)
+  {
+    EXPECT_NE(message.find("expected"), std::string::npos) << message;
+    for (const auto &part : parts)
+      EXPECT_NE(message.find(part), std::string::npos) << part << " in: " << message;
+  }
+
+  const std::string rigid = "subsection Backend\n  set Type = rigid\nend\n";
+} // namespace
+
+TEST(ReaderRefusals, AControlCharacterInTheInputIsShownAndDoesNotCutTheMessage)
+{
+  // A NUL ended the message where the C string ends: "... Plate/Thickness = '0.0".
+  const std::string scene =
+    write("nul.prm", "subsection Plate\n  set Thickness = 0.0" + std::string(1, '\0') + "1\nend\n");
+  expect_refusal(refusal([&] { Scene::load(scene); }),
+                 {"Plate/Thickness = '0.0\\x001' is not accepted", "a number in (0, 1] (m)"});
+}
+
+TEST(ReaderRefusals, AMegabyteValueIsShownAsAnExcerpt)
+{
+  const std::string scene =
+    write("long.prm",
+          "subsection Plate\n  set Thickness = " + std::string(1 << 20, '9') + "\nend\n");
+  const std::string message = refusal([&] { Scene::load(scene); });
+  expect_refusal(message, {"Plate/Thickness", "... (1048576 bytes)"});
+  EXPECT_LT(message.size(), 1000u);
+}
