@@ -74,3 +74,24 @@ TEST(ReaderRefusals, AMegabyteValueIsShownAsAnExcerpt)
   expect_refusal(message, {"Plate/Thickness", "... (1048576 bytes)"});
   EXPECT_LT(message.size(), 1000u);
 }
+
+TEST(ReaderRefusals, APlateOrAParticleWithoutStiffnessOrMass)
+{
+  // Each value in its range, yet h^3 (or r^3) is 0 in double: the steps would divide by 0.
+  expect_refusal(refusal([] { Scene::load("", {"Plate/Thickness=1e-300"}); }),
+                 {"Plate/Thickness = '1e-300'", "flexural rigidity", "(here 0 N m"});
+  expect_refusal(refusal([] { Scene::load("", {"Particles/Radius=1e-110"}); }),
+                 {"Particles/Radius = '1e-110'", "mass 4/3 pi r^3 rho", "(here 0 kg"});
+  // And infinite: E = 1e308 with nu near -1.
+  expect_refusal(refusal([] {
+                   Scene::load("",
+                               {"Plate/Young's modulus=1e308",
+                                "Plate/Thickness=1",
+                                "Plate/Poisson's ratio=-0.9999999999999999"});
+                 }),
+                 {"Plate/Young's modulus = '1e+308'", "finite and above 0 (here inf N m"});
+  EXPECT_EQ(refusal([] {
+              Scene::load("", {"Plate/Thickness=1e-4", "Particles/Radius=1e-5"});
+            }),
+            "accepted");
+}

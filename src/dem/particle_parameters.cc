@@ -1,9 +1,32 @@
 #include "src/dem/particle_parameters.h"
 
+#include "src/base/errors.h"
+#include "src/base/text.h"
+
 #include <cmath>
 
 namespace graindamp
 {
+  namespace
+  {
+    // Each parameter in its range can still give a particle without mass (a radius of
+    // 1e-110 m: r^3 is 0 in double) or with an infinite one; the contact laws and the time
+    // steps divide by it. The parameter that drove it there is named.
+    void
+    check_mass(const ParticleParameters &p, const ParameterSection &s)
+    {
+      const double      m = p.mass_kg(), inertia = p.moment_of_inertia_kg_m2();
+      const std::string accepted = " that gives a particle a mass 4/3 pi r^3 rho and a moment of "
+                                   "inertia that are finite and above 0 (here " +
+                                   format_display(m) + " kg and " + format_display(inertia) +
+                                   " kg m^2)";
+      if (!(m > 0) || !(inertia > 0))
+        throw InputError(s.path("Radius"), format_number(p.radius_m), "a radius" + accepted);
+      if (!std::isfinite(m) || !std::isfinite(inertia))
+        throw InputError(s.path("Density"), format_number(p.density_kg_m3), "a density" + accepted);
+    }
+  } // namespace
+
   double
   ParticleParameters::mass_kg() const
   {
@@ -79,6 +102,7 @@ namespace graindamp
     p.lattice_spacing_m = s.get_double("Lattice spacing");
     p.lattice_jitter    = s.get_double("Lattice jitter");
     p.contact           = ContactModel::parse_parameters(s);
+    check_mass(p, s);
     return p;
   }
 } // namespace graindamp

@@ -1,9 +1,38 @@
 #include "src/plate/plate_description.h"
 
+#include "src/base/errors.h"
+#include "src/base/text.h"
+
 #include <cmath>
 
 namespace graindamp
 {
+  namespace
+  {
+    // Each parameter in its range can still give a plate without stiffness or mass (a
+    // thickness of 1e-300 m: h^3 is 0 in double) or with an infinite one; the time steps
+    // divide by both. The parameter that drove them there is named.
+    void
+    check_stiffness_and_mass(const PlateDescription &p, const ParameterSection &s)
+    {
+      const double      D = p.flexural_rigidity_N_m(), m = p.mass_kg();
+      const std::string accepted =
+        " that gives the plate a flexural rigidity E h^3 / (12 (1 - nu^2)) and a mass that are "
+        "finite and above 0 (here " +
+        format_display(D) + " N m and " + format_display(m) + " kg)";
+      if (!(D > 0) || !(p.mass_per_area_kg_m2() > 0))
+        throw InputError(s.path("Thickness"),
+                         format_number(p.thickness_m),
+                         "a thickness" + accepted);
+      if (!std::isfinite(D))
+        throw InputError(s.path("Young's modulus"),
+                         format_number(p.youngs_modulus_Pa),
+                         "a modulus" + accepted);
+      if (!std::isfinite(m))
+        throw InputError(s.path("Density"), format_number(p.density_kg_m3), "a density" + accepted);
+    }
+  } // namespace
+
   double
   PlateDescription::flexural_rigidity_N_m() const
   {
@@ -56,6 +85,7 @@ namespace graindamp
     p.stiffness_damping_s  = s.get_double("Stiffness damping");
     p.corner_stiffness_N_m = s.get_double("Corner spring stiffness");
     p.corner_damping_N_s_m = s.get_double("Corner spring damping");
+    check_stiffness_and_mass(p, s);
     return p;
   }
 } // namespace graindamp
