@@ -95,3 +95,48 @@ TEST(ReaderRefusals, APlateOrAParticleWithoutStiffnessOrMass)
             }),
             "accepted");
 }
+
+TEST(ReaderRefusals, JsonNestedAMillionDeepIsRefusedNotAStackOverflow)
+{
+  const std::string scene = write("deep.json", std::string(1 << 20, '['));
+  expect_refusal(refusal([&] { Scene::load(scene); }),
+                 {"scene file = '" + scene + "'", "nested at most 64 deep"});
+  // Brackets inside strings do not count.
+  const std::string quoted =
+    write("quoted.json", "{\"Output\": {\"Directory\": \"" + std::string(100, '[') + "\"}}");
+  EXPECT_EQ(refusal([&] { Scene::load(quoted); }), "accepted");
+}
+
+TEST(ReaderRefusals, AFolderIsNotAnEmptyScene)
+{
+  // `graindamp check /tmp` accepted the defaults: reading a folder gives no lines.
+  expect_refusal(refusal([] { Scene::load(graindamp::testing::scratch_folder().string()); }),
+                 {"scene file", "(this is a folder)"});
+}
+
+TEST(ReaderRefusals, TheLastLineIsReadEvenIfItIsContinued)
+{
+  // A statement continued on the file's last line was dropped without a word.
+  const std::string scene = write("continued.prm", "set Plate/Thickness = 0.5 \\\n");
+  EXPECT_EQ(Scene::load(scene).plate.thickness_m, 0.5);
+  const std::string ended =
+    write("continued_end.prm", "subsection Plate\n  set Thickness = \\\n0.02\nend \\\n");
+  EXPECT_EQ(Scene::load(ended).plate.thickness_m, 0.02);
+}
+
+TEST(ReaderRefusals, ASubsectionWithoutAName)
+{
+  const std::string scene = write("unnamed.prm", "subsection\nend\n");
+  expect_refusal(refusal([&] { Scene::load(scene); }),
+                 {"subsection = '' is not accepted", "a declared subsection of the top level"});
+}
+
+TEST(ReaderRefusals, AByteOrderMarkIsSkipped)
+{
+  // Editors and spreadsheets write one; it made the first line unreadable.
+  const std::string bom = "\xEF\xBB\xBF";
+  const std::string prm = write("bom.prm", bom + "subsection Plate\n  set Thickness = 0.02\nend\n");
+  EXPECT_EQ(Scene::load(prm).plate.thickness_m, 0.02);
+  const std::string json = write("bom.json", bom + "{\"Plate\": {\"Thickness\": \"0.02\"}}");
+  EXPECT_EQ(Scene::load(json).plate.thickness_m, 0.02);
+}

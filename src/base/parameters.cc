@@ -9,7 +9,9 @@
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <set>
@@ -204,6 +206,35 @@ namespace graindamp
       return path;
     }
 
+    constexpr int deepest_json = 64;
+
+    // The deepest nesting of objects and arrays in JSON text (brackets inside strings are
+    // not counted).
+    int
+    json_depth(const std::string &text)
+    {
+      int  depth = 0, deepest = 0;
+      bool in_string = false;
+      for (std::size_t k = 0; k < text.size(); ++k)
+        {
+          const char c = text[k];
+          if (in_string)
+            {
+              if (c == '\\')
+                ++k;
+              else if (c == '"')
+                in_string = false;
+            }
+          else if (c == '"')
+            in_string = true;
+          else if (c == '{' || c == '[')
+            deepest = std::max(deepest, ++depth);
+          else if (c == '}' || c == ']')
+            --depth;
+        }
+      return deepest;
+    }
+
     // deal.II writes names with characters other than [a-zA-Z0-9] as _XX (hex) in XML
     // and JSON; accept both spellings.
     std::string
@@ -211,8 +242,9 @@ namespace graindamp
     {
       std::string out;
       for (std::size_t i = 0; i < name.size(); ++i)
-        if (name[i] == '_' && i + 2 < name.size() && std::isxdigit(name[i + 1]) &&
-            std::isxdigit(name[i + 2]))
+        if (name[i] == '_' && i + 2 < name.size() &&
+            std::isxdigit(static_cast<unsigned char>(name[i + 1])) &&
+            std::isxdigit(static_cast<unsigned char>(name[i + 2])))
           {
             out += static_cast<char>(std::stoi(name.substr(i + 1, 2), nullptr, 16));
             i += 2;
@@ -336,12 +368,12 @@ namespace graindamp
         if (!is_section(section))
           throw InputError(path,
                            value,
-                           "a declared parameter; there is no subsection '" + section +
+                           "a declared parameter; there is no subsection '" + excerpt(section) +
                              "' (top level has: " + accepted_names("") + ")",
                            where);
         throw InputError(path,
                          value,
-                         "a declared parameter; '" + leaf_of(path) + "' is not one. " +
+                         "a declared parameter; '" + excerpt(leaf_of(path)) + "' is not one. " +
                            (section.empty() ? std::string("Top level") : section) +
                            " has: " + accepted_names(section),
                          where);
@@ -356,27 +388,39 @@ namespace graindamp
   void
   ParameterSet::read_file(const std::string &filename)
   {
-    std::ifstream input(filename);
+    const std::string accepted = "a readable .prm or .json file";
+    std::error_code   error;
+    if (std::filesystem::is_directory(filename, error))
+      throw InputError("scene file", filename, accepted + " (this is a folder)");
+    std::ifstream input(filename, std::ios::binary);
     if (!input)
-      throw InputError("scene file", filename, "a readable .prm or .json file");
+      throw InputError("scene file", filename, accepted);
+    std::ostringstream text;
+    text << input.rdbuf();
+    if (input.bad())
+      throw InputError("scene file", filename, accepted + " (reading it failed)");
+    std::istringstream in(text.str());
     const bool json = filename.size() >= 5 && filename.substr(filename.size() - 5) == ".json";
     if (json)
-      read_json(input, filename);
+      read_json(in, filename);
     else
-      read_prm(input, filename);
+      read_prm(in, filename);
   }
 
   // The .prm grammar of deal.II's ParameterHandler: "subsection NAME", "end",
-  // "set NAME = VALUE", '#' comments and '\' line continuation.
+  // "set NAME = VALUE", '#' comments and '\' line continuation (a continued line at the end
+  // of the file is read too, not dropped).
   void
   ParameterSet::read_prm(std::istream &input, const std::string &source_name)
   {
     std::vector<std::string> sections;
     std::string              raw_line, line;
     int                      line_number = 0, statement_line = 0;
+    auto where = [&] { return source_name + ":" + std::to_string(statement_line) + ": "; };
     while (std::getline(input, raw_line))
       {
-        ++line_number;
+        if (++line_number == 1)
+          strip_byte_order_mark(raw_line);
         const auto hash = raw_line.find('#');
         if (hash != std::string::npos)
           raw_line.erase(hash);
@@ -392,51 +436,11 @@ namespace graindamp
           }
         const std::string statement = trim(line);
         line.clear();
-        if (statement.empty())
-          continue;
-
-        const std::string  where = source_name + ":" + std::to_string(statement_line) + ": ";
-        std::istringstream words(statement);
-        std::string        keyword;
-        words >> keyword;
-        if (keyword == "subsection")
-          {
-            const std::string name = trim(statement.substr(keyword.size()));
-            sections.push_back(name);
-            if (!is_section(join(sections)))
-              {
-                sections.pop_back();
-                throw InputError("subsection",
-                                 name,
-                                 "a declared subsection of " +
-                                   (sections.empty() ? std::string("the top level") :
-                                                       join(sections)) +
-                                   ": " + accepted_names(join(sections)),
-                                 where);
-              }
-          }
-        else if (keyword == "end")
-          {
-            if (sections.empty())
-              throw InputError("end", statement, "an 'end' only inside a subsection", where);
-            sections.pop_back();
-          }
-        else if (keyword == "set")
-          {
-            const std::string rest = statement.substr(keyword.size());
-            const auto        eq   = rest.find('=');
-            if (eq == std::string::npos)
-              throw InputError("set", statement, "'set NAME = VALUE'", where);
-            std::vector<std::string> path = sections;
-            path.push_back(trim(rest.substr(0, eq)));
-            set(join(path), rest.substr(eq + 1), where);
-          }
-        else
-          throw InputError("line",
-                           statement,
-                           "'subsection NAME', 'set NAME = VALUE' or 'end'",
-                           where);
+        if (!statement.empty())
+          read_prm_statement(statement, sections, where());
       }
+    if (!trim(line).empty())
+      read_prm_statement(trim(line), sections, where());
     if (!sections.empty())
       throw InputError("subsection",
                        join(sections),
@@ -444,15 +448,70 @@ namespace graindamp
                        source_name + ": ");
   }
 
+  void
+  ParameterSet::read_prm_statement(const std::string        &statement,
+                                   std::vector<std::string> &sections,
+                                   const std::string        &where)
+  {
+    std::istringstream words(statement);
+    std::string        keyword;
+    words >> keyword;
+    if (keyword == "subsection")
+      {
+        const std::string name = trim(statement.substr(keyword.size()));
+        sections.push_back(name);
+        if (name.empty() || !is_section(join(sections)))
+          {
+            sections.pop_back();
+            throw InputError("subsection",
+                             name,
+                             "a declared subsection of " +
+                               (sections.empty() ? std::string("the top level") : join(sections)) +
+                               ": " + accepted_names(join(sections)),
+                             where);
+          }
+      }
+    else if (keyword == "end")
+      {
+        if (sections.empty())
+          throw InputError("end", statement, "an 'end' only inside a subsection", where);
+        sections.pop_back();
+      }
+    else if (keyword == "set")
+      {
+        const std::string rest = statement.substr(keyword.size());
+        const auto        eq   = rest.find('=');
+        if (eq == std::string::npos)
+          throw InputError("set", statement, "'set NAME = VALUE'", where);
+        std::vector<std::string> path = sections;
+        path.push_back(trim(rest.substr(0, eq)));
+        set(join(path), rest.substr(eq + 1), where);
+      }
+    else
+      throw InputError("line", statement, "'subsection NAME', 'set NAME = VALUE' or 'end'", where);
+  }
+
   // JSON as written by deal.II's ParameterHandler: nested objects whose leaves are either
   // values or objects with a "value" member.
   void
   ParameterSet::read_json(std::istream &input, const std::string &source_name)
   {
+    std::ostringstream whole;
+    whole << input.rdbuf();
+    std::string text = whole.str();
+    strip_byte_order_mark(text);
+    // Boost's parser descends once per level of nesting: a million '[' would overflow the
+    // stack. A scene nests its sections a few levels deep.
+    if (json_depth(text) > deepest_json)
+      throw InputError("scene file",
+                       source_name,
+                       "JSON objects nested at most " + std::to_string(deepest_json) +
+                         " deep (a scene's sections nest 4 deep)");
+    std::istringstream          in(text);
     boost::property_tree::ptree tree;
     try
       {
-        boost::property_tree::read_json(input, tree);
+        boost::property_tree::read_json(in, tree);
       }
     catch (const boost::property_tree::json_parser_error &e)
       {

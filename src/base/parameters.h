@@ -102,8 +102,9 @@ namespace graindamp
     bool
     is_alias(const std::string &path) const;
 
-    // Reads a scene file (.prm or .json). Unknown names and values that are not
-    // accepted are input errors that give the file, the line, the path and the value.
+    // Reads a scene file (.prm or .json; a UTF-8 byte order mark is skipped). Unknown names
+    // and values that are not accepted are input errors that give the file, the line, the
+    // path and the value; so is a file that cannot be read, or a folder.
     void
     read_file(const std::string &filename);
     void
@@ -155,6 +156,11 @@ namespace graindamp
     accepted_names(const std::string &section) const;
     bool
     is_section(const std::string &path) const;
+    // One statement of a .prm file (subsection, end, set), inside `sections`.
+    void
+    read_prm_statement(const std::string        &statement,
+                       std::vector<std::string> &sections,
+                       const std::string        &where);
     // The declared path an alias stands for (with a note on stderr); other paths unchanged.
     std::string
     resolve_alias(const std::string &path, const std::string &where) const;

@@ -72,6 +72,13 @@ namespace graindamp
     return q + "'";
   }
 
+  void
+  strip_byte_order_mark(std::string &text)
+  {
+    if (text.compare(0, 3, "\xEF\xBB\xBF") == 0)
+      text.erase(0, 3);
+  }
+
   bool
   parse_double(const std::string &s, double &value)
   {

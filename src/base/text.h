@@ -25,6 +25,10 @@ namespace graindamp
   // The string in single quotes for a POSIX shell.
   std::string
   shell_quote(const std::string &s);
+  // Removes a UTF-8 byte order mark (EF BB BF) at the start of `text`, as editors and
+  // spreadsheets write one before the first line of a file.
+  void
+  strip_byte_order_mark(std::string &text);
   // Parses the whole string as a double; false if it is not one.
   bool
   parse_double(const std::string &s, double &value);
