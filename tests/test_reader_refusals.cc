@@ -53,7 +53,7 @@ namespace
       EXPECT_NE(message.find(part), std::string::npos) << part << " in: " << message;
   }
 
-  const std::string rigid = "subsection Backend\n  set Type = rigid\nend\n";
+  const std::string rigid_backend = "Backend/Type=rigid";
 } // namespace
 
 TEST(ReaderRefusals, AControlCharacterInTheInputIsShownAndDoesNotCutTheMessage)
@@ -139,4 +139,44 @@ TEST(ReaderRefusals, AByteOrderMarkIsSkipped)
   EXPECT_EQ(Scene::load(prm).plate.thickness_m, 0.02);
   const std::string json = write("bom.json", bom + "{\"Plate\": {\"Thickness\": \"0.02\"}}");
   EXPECT_EQ(Scene::load(json).plate.thickness_m, 0.02);
+}
+
+TEST(ReaderRefusals, AnExcitationRecordOfNonFiniteOrOutOfRangeNumbers)
+{
+  // NaN and infinities were read as numbers; the record's impulse became NaN.
+  const auto record =
+    [](const std::string &name, const std::string &rows, const std::string &scaled = "false") {
+      const std::string file = write(name, "time_s,force_N\n" + rows);
+      return refusal([&] {
+        Scene::load("", {"Excitation/Shape=" + file, "Excitation/Scale to peak force=" + scaled});
+      });
+    };
+  expect_refusal(record("nan.csv", "0,0\n1e-4,nan\n2e-4,0\n"),
+                 {"Excitation/Shape", "finite numbers", "line 3 is '1e-4,nan'"});
+  expect_refusal(record("inf.csv", "0,0\n1e-4,5\ninf,0\n"), {"line 4 is 'inf,0'"});
+  // A time before 0 put the record's impulse before t = 0 into the first step.
+  expect_refusal(record("early.csv", "-1,0\n1e-4,5\n2e-4,0\n"),
+                 {"times are in [0, 10000] s and increase", "(data row 1 is -1 s, 0 N)"});
+  // Forces whose impulse overflows, unless they are scaled to the peak force.
+  expect_refusal(record("huge.csv", "0,1e308\n1,1e308\n"), {"forces are in [-1e+09, 1e+09] N"});
+  EXPECT_EQ(record("scaled.csv", "0,1e308\n1e-4,1e308\n", "true"), "accepted");
+  EXPECT_EQ(Scene::load("",
+                        {"Excitation/Shape=" + write("tiny.csv", "0,1e-300\n1e-4,-1e-300\n"),
+                         "Excitation/Scale to peak force=true"})
+              .excitation.peak_force_N(),
+            100);
+}
+
+TEST(ReaderRefusals, AParticleArrangementOfNonFiniteNumbersOrAFolder)
+{
+  const auto arrangement = [](const std::string &file) {
+    return refusal([&] {
+      validate_scene("", {"Particles/Count=0", "Particles/Arrangement=" + file, rigid_backend});
+    });
+  };
+  expect_refusal(arrangement(write("inf.csv", "x_m,y_m,z_m\n0.25,0.25,inf\n")),
+                 {"Particles/Arrangement", "finite numbers", "line 2 is '0.25,0.25,inf'"});
+  expect_refusal(arrangement(graindamp::testing::scratch_folder().string()),
+                 {"(this is a folder)"});
+  EXPECT_EQ(arrangement(write("bom.csv", "\xEF\xBB\xBFx_m,y_m,z_m\n0.25,0.25,0.02\n")), "accepted");
 }

@@ -9,6 +9,39 @@
 
 namespace graindamp
 {
+  namespace
+  {
+    // The largest force (N) of a pulse or of a record, and the latest time (s) of a record:
+    // Simulation/End time's limit.
+    constexpr double largest_force_N      = 1e9;
+    constexpr double latest_record_time_s = 1e4;
+
+    // A record's times are in [0, latest] and increase (the force acts from t = 0: a time
+    // before it would put its impulse into the first step), and its forces, unless scaled,
+    // are within the peak force's range.
+    void
+    check_record(const std::vector<double> &t,
+                 const std::vector<double> &f,
+                 const bool                 scaled,
+                 const ParameterSection    &s,
+                 const std::string         &file)
+    {
+      const std::string accepted =
+        "a CSV file whose times are in [0, " + format_display(latest_record_time_s) +
+        "] s and increase" +
+        (scaled ? std::string() :
+                  " and whose forces are in [-" + format_display(largest_force_N) + ", " +
+                    format_display(largest_force_N) + "] N");
+      for (std::size_t k = 0; k < t.size(); ++k)
+        if (!(t[k] >= 0 && t[k] <= latest_record_time_s) || (k > 0 && !(t[k] > t[k - 1])) ||
+            (!scaled && !(std::abs(f[k]) <= largest_force_N)))
+          throw InputError(s.path("Shape"),
+                           file,
+                           accepted + " (data row " + std::to_string(k + 1) + " is " +
+                             format_display(t[k]) + " s, " + format_display(f[k]) + " N)");
+    }
+  } // namespace
+
   double
   plate_coordinate(const ParameterSection &s,
                    const std::string      &name,
@@ -38,7 +71,7 @@ namespace graindamp
               "zero outside its times).");
     s.declare("Peak force",
               "100",
-              ValueSpec::real(-1e9, 1e9, "N"),
+              ValueSpec::real(-largest_force_N, largest_force_N, "N"),
               "Largest force of the half-sine or Hann pulse (or of a scaled CSV record); "
               "positive pushes the plate up.");
     s.declare("Scale to peak force",
@@ -76,22 +109,19 @@ namespace graindamp
 
     const CsvTable table =
       read_csv_table(e.shape_, scene_folder, s.path("Shape"), {"time_s", "force_N"});
-    e.table_t_     = table.column(0);
-    e.table_f_     = table.column(1);
+    e.table_t_        = table.column(0);
+    e.table_f_        = table.column(1);
+    const bool scaled = s.get_bool("Scale to peak force");
+    check_record(e.table_t_, e.table_f_, scaled, s, e.shape_);
     double largest = 0;
-    for (std::size_t k = 0; k < e.table_t_.size(); ++k)
-      {
-        if (k > 0 && !(e.table_t_[k] > e.table_t_[k - 1]))
-          throw InputError(s.path("Shape"),
-                           e.shape_,
-                           "a CSV file whose times increase (row " + std::to_string(k + 1) + ")");
-        largest = std::max(largest, std::abs(e.table_f_[k]));
-      }
+    for (const double f : e.table_f_)
+      largest = std::max(largest, std::abs(f));
     if (largest == 0)
       throw InputError(s.path("Shape"), e.shape_, "a CSV file with a nonzero force");
-    if (s.get_bool("Scale to peak force"))
+    // f / largest first: peak / largest may overflow for a tiny record.
+    if (scaled)
       for (auto &f : e.table_f_)
-        f *= e.peak_N_ / largest;
+        f = f / largest * e.peak_N_;
     // The peak of the record as used: the force of largest magnitude, with its sign.
     e.peak_N_ =
       *std::max_element(e.table_f_.begin(), e.table_f_.end(), [](const double a, const double b) {

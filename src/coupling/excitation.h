@@ -4,8 +4,9 @@
 //   half-sine   F = P sin(pi t / T)
 //   hann        F = P sin^2(pi t / T)
 //   none        F = 0
-//   CSV file    time_s,force_N, linearly interpolated, scaled so that its largest |force|
-//               is P (its own time base replaces T)
+//   CSV file    time_s,force_N, linearly interpolated, zero outside its times; times in
+//               [0, 1e4] s, increasing; forces within +-1e9 N, or scaled so that the largest
+//               |force| is P (Scale to peak force); its own time base replaces T
 // The force acts upward (+z) on the plate at Position (x, y).
 #pragma once
 

@@ -3,6 +3,7 @@
 #include "src/base/errors.h"
 #include "src/base/text.h"
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -27,7 +28,7 @@ namespace graindamp
     std::string header;
     for (const auto &n : names)
       header += (header.empty() ? "" : ",") + n;
-    const std::string accepted = "a readable CSV file with columns " + header;
+    const std::string accepted = "a readable CSV file of finite numbers in columns " + header;
     const std::string file     = resolve_path(path, folder);
     std::ifstream     input(file);
     if (!input)
@@ -35,6 +36,9 @@ namespace graindamp
                        path,
                        accepted + " (no such file" +
                          (folder.empty() ? "" : " here or in " + folder) + ")");
+    std::error_code error;
+    if (std::filesystem::is_directory(file, error))
+      throw InputError(parameter, path, accepted + " (this is a folder)");
 
     CsvTable table;
     auto    &columns = table.columns();
@@ -43,21 +47,22 @@ namespace graindamp
     int         line_number = 0;
     while (std::getline(input, line))
       {
-        ++line_number;
+        if (++line_number == 1)
+          strip_byte_order_mark(line);
         if (trim(line).empty() || trim(line)[0] == '#')
           continue;
         const auto          fields = split(line, ',');
         std::vector<double> values(fields.size());
         bool                numeric = fields.size() == names.size();
         for (std::size_t k = 0; k < fields.size() && numeric; ++k)
-          numeric = parse_double(fields[k], values[k]);
+          numeric = parse_double(fields[k], values[k]) && std::isfinite(values[k]);
         if (!numeric && line_number == 1 && fields.size() == names.size())
           {
             for (std::size_t k = 0; k < names.size(); ++k)
               if (fields[k] != names[k])
                 throw InputError(parameter,
                                  path,
-                                 accepted + " (line 1 names '" + fields[k] + "' where '" +
+                                 accepted + " (line 1 names '" + excerpt(fields[k]) + "' where '" +
                                    names[k] + "' is expected)");
             continue;
           }
@@ -65,7 +70,7 @@ namespace graindamp
           throw InputError(parameter,
                            path,
                            accepted + " (line " + std::to_string(line_number) + " is '" +
-                             trim(line) + "')");
+                             excerpt(trim(line)) + "')");
         for (std::size_t k = 0; k < names.size(); ++k)
           columns[k].push_back(values[k]);
       }

@@ -30,8 +30,9 @@ namespace graindamp
   };
 
   // Reads `path` (relative paths are tried in `folder` first, then in the working
-  // directory). The file has the given columns, optionally under a header line that names
-  // them. Problems are input errors of `parameter`.
+  // directory). The file has the given columns of finite numbers (NaN and infinities are
+  // refused), optionally under a header line that names them. Problems are input errors of
+  // `parameter`.
   CsvTable
   read_csv_table(const std::string              &path,
                  const std::string              &folder,
