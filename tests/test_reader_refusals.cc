@@ -180,3 +180,28 @@ TEST(ReaderRefusals, AParticleArrangementOfNonFiniteNumbersOrAFolder)
                  {"(this is a folder)"});
   EXPECT_EQ(arrangement(write("bom.csv", "\xEF\xBB\xBFx_m,y_m,z_m\n0.25,0.25,0.02\n")), "accepted");
 }
+
+TEST(ReaderRefusals, AMeasuredAccelerancesNonFiniteNumbers)
+{
+  const auto curves = [](const std::string &name, const std::string &text) {
+    return refusal([&] { read_frequency_responses(write(name, text), "OTHER"); });
+  };
+  const std::string header = "frequency_Hz,a_dB,force_mag_N_s\n";
+  expect_refusal(curves("nan.csv", header + "1,0,1\n2,nan,1\n3,0,1\n"),
+                 {"OTHER", "numbers (not NaN)", "line 3, column 2 is 'nan'"});
+  expect_refusal(curves("inf_f.csv", header + "1,0,1\n2,0,1\ninf,0,1\n"),
+                 {"finite frequencies", "entry 3 is inf Hz"});
+  // 10^(7000 / 20) and 1e308 g overflow; +inf dB is no magnitude.
+  expect_refusal(curves("loud.csv", header + "1,0,1\n2,7000,1\n3,0,1\n"),
+                 {"finite magnitudes", "entry 2 is inf"});
+  expect_refusal(curves("g.csv", "frequency_Hz,a_mag_g_N\n1,1\n2,1e308\n3,1\n"),
+                 {"finite magnitudes", "entry 2 is inf"});
+  expect_refusal(curves("phase.csv",
+                        "frequency_Hz,a_mag_m_s2_N,a_phase_rad\n1,1,0\n2,1,-inf\n3,1,0\n"),
+                 {"finite phases", "entry 2"});
+  expect_refusal(curves("force.csv", header + "1,0,1\n2,0,-1\n3,0,1\n"),
+                 {"finite force_mag_N_s values of 0 or more", "entry 2 is -1"});
+  // -inf dB is a magnitude of 0, as graindamp writes it at 0 Hz.
+  EXPECT_EQ(curves("zero.csv", header + "0,-inf,1\n2,0,1\n3,0,1\n"), "accepted");
+  EXPECT_EQ(curves("bom.csv", "\xEF\xBB\xBF" + header + "1,0,1\n2,0,1\n3,0,1\n"), "accepted");
+}

@@ -62,6 +62,7 @@ namespace graindamp
       std::string line;
       if (!std::getline(in, line))
         throw InputError(parameter, path, "a CSV file with a header line (it is empty)");
+      strip_byte_order_mark(line);
       std::stringstream header(line);
       for (std::string name; std::getline(header, name, ',');)
         t.names.push_back(trim(name));
@@ -75,12 +76,14 @@ namespace graindamp
           for (std::string cell; std::getline(cells, cell, ','); ++k)
             {
               double v;
-              if (k >= t.names.size() || !parse_double(cell, v))
+              // Infinities are read (graindamp writes -inf dB for a magnitude of 0); each
+              // column's own check refuses them where they cannot be.
+              if (k >= t.names.size() || !parse_double(cell, v) || std::isnan(v))
                 throw InputError(parameter,
                                  path,
-                                 "a CSV table of numbers under its header (line " +
+                                 "a CSV table of numbers (not NaN) under its header (line " +
                                    std::to_string(row) + ", column " + std::to_string(k + 1) +
-                                   " is '" + trim(cell) + "')");
+                                   " is '" + excerpt(trim(cell)) + "')");
               t.columns[k].push_back(v);
             }
           if (k != t.names.size())
@@ -101,11 +104,11 @@ namespace graindamp
       if (f.size() < 3)
         throw InputError(parameter, path, "at least 3 frequencies");
       for (std::size_t k = 0; k < f.size(); ++k)
-        if (f[k] < 0 || (k > 0 && !(f[k] > f[k - 1])))
+        if (!(f[k] >= 0 && std::isfinite(f[k])) || (k > 0 && !(f[k] > f[k - 1])))
           throw InputError(parameter,
                            path,
-                           "frequencies that are >= 0 and increase (entry " +
-                             std::to_string(k + 1) + " is " + std::to_string(f[k]) + " Hz)");
+                           "finite frequencies that are >= 0 and increase (entry " +
+                             std::to_string(k + 1) + " is " + format_display(f[k]) + " Hz)");
     }
 
     // The magnitude column of curve `name` and its factor to (m/s^2)/N, or -1.
@@ -148,7 +151,8 @@ namespace graindamp
                            path,
                            "columns frequency_Hz, force_mag_N_s and NAME_dB, NAME_mag_m_s2_N, "
                            "NAME_mag_g_N, NAME_phase_rad or NAME_phase_deg (column '" +
-                             c + "' is none of these; magnitudes in other units are not read)");
+                             excerpt(c) +
+                             "' is none of these; magnitudes in other units are not read)");
         if (std::find(names.begin(), names.end(), name) == names.end())
           names.push_back(name);
       }
@@ -162,27 +166,38 @@ namespace graindamp
         c.frequency_Hz = t.columns[f_col];
         if (force >= 0)
           c.force_N_s = t.columns[force];
+        for (std::size_t k = 0; k < c.force_N_s.size(); ++k)
+          if (!(c.force_N_s[k] >= 0 && std::isfinite(c.force_N_s[k])))
+            throw InputError(parameter,
+                             path,
+                             "finite force_mag_N_s values of 0 or more (entry " +
+                               std::to_string(k + 1) + " is " + format_display(c.force_N_s[k]) +
+                               ")");
         double    factor = 1;
         const int mag = magnitude_column(t, name, factor), db = t.find(name + "_dB");
         const int rad = t.find(name + "_phase_rad"), deg = t.find(name + "_phase_deg");
         if (mag < 0 && db < 0)
           throw InputError(parameter,
                            path,
-                           "a magnitude column for curve '" + name + "' (" + name + "_dB or " +
-                             name + "_mag_m_s2_N)");
+                           "a magnitude column for curve '" + excerpt(name) + "' (" +
+                             excerpt(name) + "_dB or " + excerpt(name) + "_mag_m_s2_N)");
         c.has_phase = rad >= 0 || deg >= 0;
         for (std::size_t k = 0; k < c.frequency_Hz.size(); ++k)
           {
             const double m =
               mag >= 0 ? factor * t.columns[mag][k] : std::pow(10, t.columns[db][k] / 20);
             const double phase = rad >= 0 ? t.columns[rad][k] :
-                                 deg >= 0 ? t.columns[deg][k] * M_PI / 180 :
+                                 deg >= 0 ? t.columns[deg][k] / 180 * M_PI :
                                             0;
-            if (!(m >= 0))
+            // -inf dB is a magnitude of 0; finite numbers can still give an infinite one:
+            // 10^(7000 / 20), or 1e308 g.
+            if (!(m >= 0 && std::isfinite(m)) || !std::isfinite(phase))
               throw InputError(parameter,
                                path,
-                               "magnitudes of 0 or more (curve '" + name + "', entry " +
-                                 std::to_string(k + 1) + ")");
+                               "finite magnitudes of 0 or more and finite phases (curve '" +
+                                 excerpt(name) + "', entry " + std::to_string(k + 1) + " is " +
+                                 format_display(m) + " (m/s^2)/N at " + format_display(phase) +
+                                 " rad)");
             c.accelerance.push_back(std::polar(m, phase));
           }
         curves.push_back(std::move(c));
@@ -370,7 +385,7 @@ namespace graindamp
               throw InputError(parameter,
                                path,
                                "numbers in the data of a UFF58 dataset (line " +
-                                 std::to_string(j + 1) + " has '" + trim(cell) + "')");
+                                 std::to_string(j + 1) + " has '" + excerpt(trim(cell)) + "')");
             values.push_back(v);
           }
       return values;
@@ -411,6 +426,8 @@ namespace graindamp
     std::vector<std::string> lines;
     for (std::string line; std::getline(in, line);)
       lines.push_back(line.substr(0, line.find_last_not_of("\r") + 1));
+    if (!lines.empty())
+      strip_byte_order_mark(lines[0]);
     std::vector<FrequencyResponse> curves;
     int                            skipped = 0;
     for (std::size_t k = 0; k + 1 < lines.size(); ++k)
