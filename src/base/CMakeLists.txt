@@ -1,12 +1,14 @@
 # base: what every part uses. Input errors and their exit status, text formatting, the
-# scene's parameter tree (deal.II's ParameterHandler underneath), the registry of named
-# plugins, the progress line, the step-phase stopwatch and the process's MPI session.
+# scene's parameter tree (its template printed by deal.II's ParameterHandler, in
+# parameter_template.cc), the registry of named plugins, the progress line, the step-phase
+# stopwatch and the process's MPI session.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # mpi_session.cc alone sets OpenMP's limits (the rest of the core uses -fopenmp-simd only).
 set_source_files_properties(mpi_session.cc PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 target_link_libraries(graindamp_core PUBLIC ${OpenMP_CXX_LIBRARIES})
 target_sources(graindamp_core PRIVATE
   mpi_session.cc
+  parameter_template.cc
   parameters.cc
   progress.cc
   stopwatch.cc

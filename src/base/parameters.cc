@@ -3,9 +3,6 @@
 #include "src/base/errors.h"
 #include "src/base/text.h"
 
-#include <deal.II/base/parameter_handler.h>
-#include <deal.II/base/patterns.h>
-
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>
 
@@ -156,33 +153,6 @@ namespace graindamp
 
   namespace
   {
-    // Lets deal.II's ParameterHandler print a ValueSpec in the template.
-    class SpecPattern : public dealii::Patterns::PatternBase
-    {
-    public:
-      explicit SpecPattern(ValueSpec spec)
-        : spec_(std::move(spec))
-      {}
-      bool
-      match(const std::string &value) const override
-      {
-        return spec_.accepts(value);
-      }
-      std::string
-      description(const OutputStyle) const override
-      {
-        return "[" + spec_.describe() + "]";
-      }
-      std::unique_ptr<dealii::Patterns::PatternBase>
-      clone() const override
-      {
-        return std::make_unique<SpecPattern>(spec_);
-      }
-
-    private:
-      ValueSpec spec_;
-    };
-
     std::string
     parent_of(const std::string &path)
     {
@@ -594,28 +564,6 @@ namespace graindamp
     for (const auto &e : entries_)
       result.emplace_back(e.path, e.value);
     return result;
-  }
-
-  void
-  ParameterSet::print_template(std::ostream &out, const bool json) const
-  {
-    dealii::ParameterHandler prm;
-    for (const auto &e : entries_)
-      {
-        const std::vector<std::string> sections = split(parent_of(e.path), '/');
-        if (!parent_of(e.path).empty())
-          for (const auto &s : sections)
-            prm.enter_subsection(s);
-        prm.declare_entry(leaf_of(e.path),
-                          e.value,
-                          SpecPattern(e.spec),
-                          e.documentation + " Accepted: " + e.spec.describe() + ".");
-        if (!parent_of(e.path).empty())
-          for (std::size_t i = 0; i < sections.size(); ++i)
-            prm.leave_subsection();
-      }
-    const auto style = json ? dealii::ParameterHandler::JSON : dealii::ParameterHandler::PRM;
-    prm.print_parameters(out, style | dealii::ParameterHandler::KeepDeclarationOrder);
   }
 
   ParameterSection
