@@ -205,3 +205,46 @@ TEST(ReaderRefusals, AMeasuredAccelerancesNonFiniteNumbers)
   EXPECT_EQ(curves("zero.csv", header + "0,-inf,1\n2,0,1\n3,0,1\n"), "accepted");
   EXPECT_EQ(curves("bom.csv", "\xEF\xBB\xBF" + header + "1,0,1\n2,0,1\n3,0,1\n"), "accepted");
 }
+
+namespace
+{
+  // A dataset 58 of 3 points, real single precision on even frequencies, with the numerator's
+  // kind and the abscissa's start and step as given (records 1 to 12).
+  std::string
+  uff58(const std::string &points,
+        const int          kind,
+        const std::string &start,
+        const std::string &step)
+  {
+    return "    -1\n    58\nmeasured\nNONE\nNONE\nNONE\nNONE\n"
+           "    4         1    1         0       NONE         3   3       NONE         1   3\n"
+           "         2" +
+           points + "         1" + start + step +
+           "  0.00000e+00\n"
+           "        18    0    0    0 Frequency            Hz                  \n"
+           "        " +
+           std::to_string(kind) +
+           "    0    0    0 Response                                 \n"
+           "        13    0    0    0 Force                N                   \n"
+           "         0    0    0    0 NONE                 NONE                \n"
+           "  1.00000e+00  1.00000e+00  1.00000e+00\n"
+           "    -1\n";
+  }
+} // namespace
+
+TEST(ReaderRefusals, AUff58DatasetWithOutOfRangeFieldsOrAnInfiniteAccelerance)
+{
+  const auto curves = [](const std::string &text) {
+    return refusal([&] { read_frequency_responses(write("measured.uff", text), "OTHER"); });
+  };
+  EXPECT_EQ(curves(uff58("         3", 12, "  1.00000e+01", "  1.00000e+01")), "accepted");
+  // 5555555555 points: the conversion to int was undefined; the count is named.
+  expect_refusal(curves(uff58("5555555555", 12, "  1.00000e+01", "  1.00000e+01")),
+                 {"2147483647 data points"});
+  // A receptance at 1e200 Hz: -omega^2 overflows.
+  expect_refusal(curves(uff58("         3", 8, "  1.0000e+200", "  1.0000e+200")),
+                 {"finite accelerances", "entry 1, at 1e+200 Hz"});
+  // Frequencies that overflow on the way: 1e308 + 2 x 1e308.
+  expect_refusal(curves(uff58("         3", 12, "  1.0000e+308", "  1.0000e+308")),
+                 {"finite frequencies"});
+}

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -237,11 +238,17 @@ namespace graindamp
       return from < line.size() ? line.substr(from, width) : "";
     }
 
+    // An integer field, 0 if it is none; held to int's range (a 10-wide field can hold
+    // 5555555555, whose conversion to int is undefined: found by the libFuzzer target), so
+    // that the header's checks name the value.
     int
     int_field(const std::string &line, std::size_t from, std::size_t width)
     {
       double v = 0;
-      return parse_number(field(line, from, width), v) ? static_cast<int>(v) : 0;
+      if (!parse_number(field(line, from, width), v))
+        return 0;
+      const double largest = std::numeric_limits<int>::max(); // and -largest: abs() holds
+      return static_cast<int>(std::clamp(v, -largest, largest));
     }
 
     Uff58Axis
@@ -391,6 +398,22 @@ namespace graindamp
       return values;
     }
 
+    // Finite numbers can still give an infinite accelerance: a displacement times omega^2.
+    void
+    check_accelerances(const FrequencyResponse &c,
+                       const std::string       &path,
+                       const std::string       &parameter,
+                       const std::size_t        line)
+    {
+      for (std::size_t k = 0; k < c.accelerance.size(); ++k)
+        if (!std::isfinite(c.accelerance[k].real()) || !std::isfinite(c.accelerance[k].imag()))
+          throw InputError(parameter,
+                           path,
+                           "finite accelerances in the UFF58 dataset at line " +
+                             std::to_string(line) + " (entry " + std::to_string(k + 1) + ", at " +
+                             format_display(c.frequency_Hz[k]) + " Hz, is not)");
+    }
+
     // The accelerance of a checked dataset, named by ID line 1 or its response node and
     // direction.
     FrequencyResponse
@@ -466,6 +489,7 @@ namespace graindamp
                              " values for " + std::to_string(values_per_point(h)) + " per point)");
         FrequencyResponse c = curve_of(h, values, where);
         check_frequencies(c.frequency_Hz, path, parameter);
+        check_accelerances(c, path, parameter, k + 1);
         curves.push_back(std::move(c));
         k = j;
       }
