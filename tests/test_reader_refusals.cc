@@ -178,6 +178,15 @@ TEST(ReaderRefusals, AParticleArrangementOfNonFiniteNumbersOrAFolder)
                  {"Particles/Arrangement", "finite numbers", "line 2 is '0.25,0.25,inf'"});
   expect_refusal(arrangement(graindamp::testing::scratch_folder().string()),
                  {"(this is a folder)"});
+  // Without a container, no higher than the tallest one: z = 1e300 m was accepted.
+  const std::string high = write("high.csv", "x_m,y_m,z_m\n0.25,0.25,1e300\n");
+  expect_refusal(refusal([&] {
+                   validate_scene("",
+                                  {"Particles/Count=0",
+                                   "Particles/Arrangement=" + high,
+                                   "Container/Height=0"});
+                 }),
+                 {"above the plate", "z in [0.009, 100.001]", "is at (0.25, 0.25, 1e+300) m"});
   EXPECT_EQ(arrangement(write("bom.csv", "\xEF\xBB\xBFx_m,y_m,z_m\n0.25,0.25,0.02\n")), "accepted");
 }
 

@@ -13,6 +13,9 @@ namespace graindamp
 {
   namespace
   {
+    // The highest a particle may start above the plate without a container (m).
+    constexpr double highest_start_without_lid_m = 100;
+
     // The box the particle centres may occupy, widened by nothing (centres must stay one
     // radius inside it).
     struct Region
@@ -65,15 +68,21 @@ namespace graindamp
       }
 
     private:
+      // Held within +-1e15 cells: the conversion of a larger one to long is undefined (a
+      // radius of 1e-60 m over a 0.5 m plate); far cells then share a key, and the distances
+      // are still checked exactly.
       long
       key(const double x) const
       {
-        return static_cast<long>(std::floor(x / cell_));
+        return static_cast<long>(std::clamp(std::floor(x / cell_), -1e15, 1e15));
       }
+      // In unsigned arithmetic, which wraps where signed arithmetic would overflow.
       static long
       hash(const long i, const long j, const long k)
       {
-        return (i * 73856093L) ^ (j * 19349663L) ^ (k * 83492791L);
+        return static_cast<long>((static_cast<unsigned long>(i) * 73856093UL) ^
+                                 (static_cast<unsigned long>(j) * 19349663UL) ^
+                                 (static_cast<unsigned long>(k) * 83492791UL));
       }
       double                                      cell_, radius_;
       std::unordered_map<long, std::vector<long>> cells_;
@@ -247,7 +256,11 @@ namespace graindamp
       return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) +
              " of a CSV file)";
     };
-    const Region region    = region_of(plate, container);
+    Region region = region_of(plate, container);
+    // Without a lid, as high as the tallest container (Container/Height's limit): a CSV
+    // particle at z = 1e300 m was accepted, and its fall would set the time step.
+    if (!container.present)
+      region.z1 = region.z0 + highest_start_without_lid_m;
     const double tolerance = 1e-9 * r;
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
@@ -263,11 +276,10 @@ namespace graindamp
                              ", x in [" + format_display(region.x0 + r) + ", " +
                              format_display(region.x1 - r) + "], y in [" +
                              format_display(region.y0 + r) + ", " + format_display(region.y1 - r) +
-                             "], z >= " + format_display(region.z0 + r) +
-                             (container.present ? " and z <= " + format_display(region.z1 - r) :
-                                                  "") +
-                             ", but " + name(k) + " is at (" + format_display(s.x) + ", " +
-                             format_display(s.y) + ", " + format_display(s.z) + ") m");
+                             "], z in [" + format_display(region.z0 + r) + ", " +
+                             format_display(region.z1 - r) + "]" + ", but " + name(k) + " is at (" +
+                             format_display(s.x) + ", " + format_display(s.y) + ", " +
+                             format_display(s.z) + ") m");
       }
     OccupancyGrid grid(r);
     for (std::size_t k = 0; k < sites.size(); ++k)

@@ -1,8 +1,8 @@
 // Initial particle positions: a lattice, a random packing, or a CSV file.
 //
 // Every arrangement is checked: the particles lie on the plate (inside the container if
-// there is one) and do not overlap. A violation is an input error of the Particles
-// parameter at fault.
+// there is one, and at most 100 m above the plate if there is none) and do not overlap. A violation
+// is an input error of the Particles parameter at fault.
 #pragma once
 
 #include "src/dem/container.h"
