@@ -257,3 +257,15 @@ TEST(ReaderRefusals, AUff58DatasetWithOutOfRangeFieldsOrAnInfiniteAccelerance)
   expect_refusal(curves(uff58("         3", 12, "  1.0000e+308", "  1.0000e+308")),
                  {"finite frequencies"});
 }
+
+TEST(ReaderRefusals, ASetWithoutAName)
+{
+  // The message began " = '0.5' is not accepted", naming nothing.
+  expect_refusal(refusal([] { Scene::load(write("nameless.prm", "set = 0.5\n")); }),
+                 {"nameless.prm:1: parameter name = '' is not accepted",
+                  "a declared parameter; '' is not one. Top level has: subsection Plate"});
+  expect_refusal(refusal([] { Scene::load(write("nameless.json", "{\"\": \"0.5\"}")); }),
+                 {"parameter name = ''"});
+  expect_refusal(refusal([] { Scene::load(write("unnamed.json", "{\"Plate\": {\"\": \"1\"}}")); }),
+                 {"parameter name = 'Plate/' is not accepted", "Plate has: Length x"});
+}

@@ -341,9 +341,11 @@ namespace graindamp
                            "a declared parameter; there is no subsection '" + excerpt(section) +
                              "' (top level has: " + accepted_names("") + ")",
                            where);
-        throw InputError(path,
-                         value,
-                         "a declared parameter; '" + excerpt(leaf_of(path)) + "' is not one. " +
+        // "set = 0.5": no name to give as the parameter (found by the libFuzzer target).
+        const std::string name = leaf_of(path);
+        throw InputError(name.empty() ? std::string("parameter name") : path,
+                         name.empty() ? path : value,
+                         "a declared parameter; '" + excerpt(name) + "' is not one. " +
                            (section.empty() ? std::string("Top level") : section) +
                            " has: " + accepted_names(section),
                          where);
