@@ -14,6 +14,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 
 option(GRAINDAMP_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
+option(GRAINDAMP_FUZZ "Build the readers' libFuzzer targets, everything instrumented (clang; tests/fuzz)" OFF)
 
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii / deal.ii.g
@@ -35,7 +36,8 @@ endif()
 add_library(graindamp_flags INTERFACE)
 # GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's AVX-512 kernels.
 target_compile_options(graindamp_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  -Wno-maybe-uninitialized $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}> -fopenmp-simd)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}>
+  -fopenmp-simd)
 # gold links against deal.II's long list of libraries in seconds, where ld.bfd takes half
 # a minute per executable (deal.II's own configuration uses gold too).
 target_link_options(graindamp_flags INTERFACE -fuse-ld=gold)
@@ -72,6 +74,9 @@ graindamp_link(graindamp)
 
 enable_testing()
 add_subdirectory(tests)
+if(GRAINDAMP_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 add_subdirectory(validation)
 
 # `graindamp validate` runs the Rayleigh-Ritz reference (validation/ritz).
