@@ -22,27 +22,20 @@
 #include "tests/fuzz/acceptance.h"
 #include "tests/fuzz/fuzz_input.h"
 #include "tests/fuzz/mutator.h"
+#include "tests/fuzz/watchdog.h"
 
 #include <gtest/gtest.h>
-
-#include <signal.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <condition_variable>
-#include <csignal>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iostream>
-#include <mutex>
 #include <sstream>
 #include <streambuf>
-#include <thread>
 #include <tuple>
 
 using namespace graindamp;
@@ -83,109 +76,6 @@ namespace
   {
     std::ofstream(path, std::ios::binary) << text;
   }
-
-  // What a crash prints: the input being read (a signal handler can only write what is
-  // ready). On its own stack, so that a stack overflow is reported too.
-  char crash_note[4096] = "";
-
-  void
-  report_crash(const int signal)
-  {
-    const ssize_t written = write(STDERR_FILENO, crash_note, std::strlen(crash_note));
-    static_cast<void>(written);
-    std::signal(signal, SIG_DFL);
-    std::raise(signal);
-  }
-
-  void
-  report_crashes()
-  {
-    static std::vector<char> stack(1 << 16);
-    stack_t                  alternate{};
-    alternate.ss_sp   = stack.data();
-    alternate.ss_size = stack.size();
-    sigaltstack(&alternate, nullptr);
-    struct sigaction action
-    {};
-    action.sa_handler = report_crash;
-    action.sa_flags   = SA_ONSTACK;
-    for (const int signal : {SIGSEGV, SIGBUS, SIGFPE, SIGILL, SIGABRT})
-      sigaction(signal, &action, nullptr);
-  }
-
-  // Ends the program, naming the input, when one input takes `hang_seconds`: a hang must fail
-  // the test, not stall it until ctest's timeout. Names the input of a crash too.
-  class Watchdog
-  {
-  public:
-    Watchdog()
-      : thread_([this] { watch(); })
-    {
-      report_crashes();
-    }
-    ~Watchdog()
-    {
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        finished_ = true;
-      }
-      wake_.notify_all();
-      thread_.join();
-    }
-    void
-    start(const std::string &what, const std::filesystem::path &input)
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      what_ = what, input_ = input, started_ = Clock::now(), busy_ = true;
-      std::snprintf(crash_note,
-                    sizeof crash_note,
-                    "FuzzReaders: crashed on %s; the input is %s\n",
-                    what.c_str(),
-                    input.c_str());
-    }
-    void
-    stop()
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      busy_ = false;
-    }
-
-  private:
-    void
-    watch()
-    {
-      std::unique_lock<std::mutex> lock(mutex_);
-      while (!finished_)
-        {
-          wake_.wait_for(lock, std::chrono::milliseconds(200));
-          if (busy_ &&
-              std::chrono::duration<double>(Clock::now() - started_).count() > hang_seconds)
-            {
-              std::error_code ignored;
-              std::filesystem::create_directories(failures_folder, ignored);
-              const auto kept = failures_folder / ("hang" + input_.extension().string());
-              std::filesystem::copy_file(input_,
-                                         kept,
-                                         std::filesystem::copy_options::overwrite_existing,
-                                         ignored);
-              std::fprintf(stderr,
-                           "FuzzReaders: hang (over %g s): %s; the input is kept in %s\n",
-                           hang_seconds,
-                           what_.c_str(),
-                           kept.c_str());
-              std::abort();
-            }
-        }
-    }
-
-    std::mutex              mutex_;
-    std::condition_variable wake_;
-    std::string             what_;
-    std::filesystem::path   input_;
-    Clock::time_point       started_;
-    bool                    busy_ = false, finished_ = false;
-    std::thread             thread_;
-  };
 
   // stderr's notes (renamed parameters) are not wanted a thousand times over.
   class SilentStderr
@@ -270,10 +160,10 @@ namespace
   Tally
   fuzz(const Reader &reader, const long inputs, const std::uint64_t seed)
   {
-    graindamp::testing::Mutator mutator(seed);
-    Watchdog                    watchdog;
-    const SilentStderr          silent;
-    Tally                       tally;
+    graindamp::testing::Mutator  mutator(seed);
+    graindamp::testing::Watchdog watchdog(hang_seconds, failures_folder);
+    const SilentStderr           silent;
+    Tally                        tally;
     for (long n = 0; n < inputs; ++n)
       {
         std::string       description;
