@@ -101,7 +101,7 @@ namespace graindamp
     settle_steps_ = dem_ ? steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
     run_steps_    = steps_for(scene.simulation.end_time_s, step_.plate_step_s);
     estimate_ = estimate_run(step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());
-    warnings_ = warnings_before_run(scene, step_, dem_.get(), estimate_);
+    warnings_ = warnings_before_run(scene, step_, *plate_, dem_.get(), estimate_);
     excitation_applied_ = scene.excitation.active() && plate_->deforms();
     excitation_status_ =
       !scene.excitation.active() ? "none" :

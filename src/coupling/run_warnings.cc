@@ -98,13 +98,15 @@ namespace graindamp
     void
     warn_damping_sets_step(const TimeStepChoice &c, std::vector<RunWarning> &warnings)
     {
-      if (c.limited_by.find("stiffness damping") != std::string::npos)
+      const double ratio = c.plate_undamped_stable_step_s / c.plate_stable_step_s;
+      if (c.limited_by.find("stiffness damping") != std::string::npos && ratio > damping_step_ratio)
         warnings.push_back(
           {"stiffness damping",
-           "the plate's step is set by " + c.limited_by +
-             ": explicit stiffness damping shrinks the step like h^4 on fine grids "
-             "(README, 'Stiffness damping and the fdtd step')",
-           c.time_step_s});
+           "the plate's step is set by " + c.limited_by + ": the run takes " + rounded(ratio) +
+             " times the steps it would without it (explicit stiffness damping shrinks the "
+             "step like h^4 on fine grids and thick plates; a semi-implicit one would cost "
+             "more, README 'Stable at the extremes')",
+           ratio});
     }
   } // namespace
 
@@ -142,12 +144,14 @@ namespace graindamp
   std::vector<RunWarning>
   warnings_before_run(const Scene          &scene,
                       const TimeStepChoice &step,
+                      const PlateModel     &plate,
                       const DemModel       *dem,
                       const RunEstimate    &estimate)
   {
     std::vector<RunWarning> warnings;
     warn_long_or_large(estimate, warnings);
-    warn_thick_plate(scene, warnings);
+    if (plate.deforms()) // the rigid floor has no bending to model
+      warn_thick_plate(scene, warnings);
     if (dem)
       warn_contact_resolution(step, warnings);
     warn_damping_sets_step(step, warnings);

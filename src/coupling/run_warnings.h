@@ -49,6 +49,9 @@ namespace graindamp
   constexpr double thin_plate_frequency_error = 0.05;
   // Or when the plate is this thick against its shorter side.
   constexpr double thin_plate_thickness_ratio = 0.1;
+  // Stiffness damping that shrinks the explicit step more than this is warned (the paper's
+  // scene: 1.65 at 5 mm; 4.4 at 2.5 mm).
+  constexpr double damping_step_ratio = 2;
   // Overlaps above this share of the radius are warned after the run.
   constexpr double largest_overlap_share = 0.03;
 
@@ -70,6 +73,7 @@ namespace graindamp
   std::vector<RunWarning>
   warnings_before_run(const Scene          &scene,
                       const TimeStepChoice &step,
+                      const PlateModel     &plate,
                       const DemModel       *dem,
                       const RunEstimate    &estimate);
 

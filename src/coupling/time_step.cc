@@ -109,12 +109,13 @@ namespace graindamp
   choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
   {
     TimeStepChoice      c;
-    const TimeStepNeeds needs     = plate.time_step_needs(scene.simulation.frequency_band_Hz);
-    c.plate_stable_step_s         = needs.stable_s;
-    c.plate_stable_reason         = needs.stable_reason;
-    c.plate_preferred_step_s      = needs.preferred_s;
-    c.plate_preferred_reason      = needs.preferred_reason;
-    c.plate_preferred_is_explicit = needs.preferred_is_explicit;
+    const TimeStepNeeds needs      = plate.time_step_needs(scene.simulation.frequency_band_Hz);
+    c.plate_stable_step_s          = needs.stable_s;
+    c.plate_stable_reason          = needs.stable_reason;
+    c.plate_undamped_stable_step_s = needs.undamped_stable_s;
+    c.plate_preferred_step_s       = needs.preferred_s;
+    c.plate_preferred_reason       = needs.preferred_reason;
+    c.plate_preferred_is_explicit  = needs.preferred_is_explicit;
     c.band_step_s    = 1 / (steps_per_band_period * scene.simulation.frequency_band_Hz);
     c.contact_time_s = c.dem_stable_step_s = infinity;
     if (dem)

@@ -66,7 +66,8 @@ namespace graindamp
     double      dem_stable_step_s   = 0; // explicit limit of the stiffest contact
     double      plate_stable_step_s = 0;
     std::string plate_stable_reason; // what sets the plate's stable step, if worth saying
-    double      plate_preferred_step_s = 0;
+    double      plate_undamped_stable_step_s = 0; // the same without the plate's losses
+    double      plate_preferred_step_s       = 0;
     std::string plate_preferred_reason;
     bool        plate_preferred_is_explicit = false;
     double      band_step_s                 = 0; // 1 / (steps_per_band_period band)

@@ -166,10 +166,11 @@ namespace graindamp
   struct TimeStepNeeds
   {
     static constexpr double none = std::numeric_limits<double>::infinity();
-    double      stable_s         = none; // largest stable step; infinite if unconditionally stable
-    double      preferred_s      = none; // the step it prefers for accuracy; infinite if none
-    std::string stable_reason;           // what sets the stable step, if worth saying
-    std::string preferred_reason;        // why (for summary.json)
+    double      stable_s         = none;  // largest stable step; infinite if unconditionally stable
+    double      preferred_s      = none;  // the step it prefers for accuracy; infinite if none
+    std::string stable_reason;            // what sets the stable step, if worth saying
+    double      undamped_stable_s = none; // the stable step without the plate's losses
+    std::string preferred_reason;         // why (for summary.json)
     // True if the preferred step is the user's own choice (a backend parameter): it then
     // replaces the band's and the contacts' limits, not only the stable step's.
     bool preferred_is_explicit = false;
