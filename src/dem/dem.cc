@@ -783,6 +783,11 @@ namespace graindamp
     binary::write_vector(out, boundary_history_);
     binary::write_vector(out, touched_before_);
     neighbours_.save_state(out);
+    // The points located last under the particles and at the walls' foot: the plate may take
+    // them as hints when it locates the next step's (`modal` reuses their shape entries,
+    // whose first-order values depend on where an entry was made).
+    floor_located_.save_state(out);
+    foot_located_.save_state(out);
   }
 
   void
@@ -807,5 +812,7 @@ namespace graindamp
     binary::read_vector(in, boundary_history_);
     binary::read_vector(in, touched_before_);
     neighbours_.load_state(in);
+    floor_located_.load_state(in);
+    foot_located_.load_state(in);
   }
 } // namespace graindamp

@@ -1,5 +1,7 @@
 #include "src/plate/located_points.h"
 
+#include "src/base/binary_io.h"
+
 #include <algorithm>
 
 namespace graindamp
@@ -50,6 +52,41 @@ namespace graindamp
     on_plate_[j] = other.on_plate(k) ? 1 : 0;
     std::copy_n(other.indices(k), indices_per_point_, indices(j));
     std::copy_n(other.values(k), values_per_point_, values(j));
+  }
+
+  void
+  LocatedPoints::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "located");
+    binary::write(out, indices_per_point_);
+    binary::write(out, values_per_point_);
+    binary::write(out, size_);
+    out.write(reinterpret_cast<const char *>(points_.data()), size_ * sizeof(SurfacePoint));
+    out.write(reinterpret_cast<const char *>(on_plate_.data()), size_);
+    out.write(reinterpret_cast<const char *>(index_data_.data()),
+              size_ * indices_per_point_ * sizeof(int));
+    out.write(reinterpret_cast<const char *>(value_data_.data()),
+              size_ * values_per_point_ * sizeof(double));
+  }
+
+  void
+  LocatedPoints::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "located");
+    const int indices = binary::read<int>(in), values = binary::read<int>(in);
+    if (indices < 0 || values < 0 || indices > 64 || values > 64)
+      throw std::runtime_error("state file: a located set of another layout");
+    reset(indices, values);
+    const std::size_t n = binary::read<std::size_t>(in);
+    while (points_.size() < n)
+      grow();
+    size_ = n;
+    in.read(reinterpret_cast<char *>(points_.data()), n * sizeof(SurfacePoint));
+    in.read(reinterpret_cast<char *>(on_plate_.data()), n);
+    in.read(reinterpret_cast<char *>(index_data_.data()), n * indices_per_point_ * sizeof(int));
+    in.read(reinterpret_cast<char *>(value_data_.data()), n * values_per_point_ * sizeof(double));
+    if (!in)
+      throw std::runtime_error("state file ends early");
   }
 
   void

@@ -10,6 +10,8 @@
 #pragma once
 
 #include <cstddef>
+#include <istream>
+#include <ostream>
 #include <vector>
 
 namespace graindamp
@@ -82,6 +84,14 @@ namespace graindamp
     {
       return value_data_.data() + k * values_per_point_;
     }
+
+    // The points and their located data, bit for bit: a backend may take the set it filled
+    // last as hints when it locates again into it (`modal` reuses the shape entries of the
+    // same points), so a restarted run must find the same set there.
+    void
+    save_state(std::ostream &out) const;
+    void
+    load_state(std::istream &in);
 
   private:
     void
