@@ -522,7 +522,7 @@ namespace graindamp
   // tilt the contact's normal, by ~1e-4 here) to first order. Four products of length N per
   // entry and window: B . q_n, B . v_n, dB/dx . q_n, dB/dy . q_n; the window before's are
   // kept, and recomputed only for an entry that was not read then (or after a jump of the
-  // state: prepare, solve_static, load_state).
+  // state: prepare, solve_static; load_state restores the window's).
   inline const double *
   ModalPlate::entry_projection(const int e) const
   {
@@ -899,6 +899,25 @@ namespace graindamp
                                      &v_before_,
                                      &v_older_})
       binary::write_vector(out, *v);
+    // The shape cache. A point's surface and load are its entry's shapes moved to first
+    // order from the entry's centre (see the header), so they depend on where the entry was
+    // made: a cache started afresh would read the surface under a particle at rest from an
+    // entry at its present position instead of the one made when it landed, close but not
+    // to the bit. The entries (centre, cell, generation, last use, the window's
+    // projections and moments) and the bookkeeping are saved; the shapes are not (3N values
+    // per entry): load_state evaluates them again at the entries' centres, as new_entry()
+    // did, to the same bits.
+    binary::write(out, window_);
+    binary::write(out, continuous_since_);
+    binary::write(out, shape_evaluations_);
+    binary::write_vector(out, entries_);
+    binary::write_vector(out, free_entries_);
+    std::vector<std::array<long long, 3>> forwarded;
+    for (const auto &[stale, fresh] : forwarded_)
+      forwarded.push_back({stale, fresh.first, fresh.second});
+    // By key: the same bytes for the same map, whatever the hash table's order.
+    std::sort(forwarded.begin(), forwarded.end());
+    binary::write_vector(out, forwarded);
   }
 
   void
@@ -917,7 +936,28 @@ namespace graindamp
                                &v_before_,
                                &v_older_})
       binary::read_vector(in, *v, basis_size());
-    start_new_history();
+    window_            = binary::read<long>(in);
+    continuous_since_  = binary::read<long>(in);
+    const long counted = binary::read<long>(in);
+    binary::read_vector(in, entries_);
+    binary::read_vector(in, free_entries_);
+    std::vector<std::array<long long, 3>> forwarded;
+    binary::read_vector(in, forwarded);
+    forwarded_.clear();
+    for (const auto &[stale, entry, generation] : forwarded)
+      forwarded_[stale] = {static_cast<int>(entry), static_cast<int>(generation)};
+    const long N = basis_size();
+    shapes_.reset(N, options_.double_shapes ? N : MixedPrecisionShapes::mixed_double_rows);
+    evaluation_.resize(3 * N);
+    for (std::size_t e = 0; e < entries_.size(); ++e)
+      {
+        shapes_.add_entry();
+        evaluate({entries_[e].x, entries_[e].y}, evaluation_.data(), N);
+        shapes_.store(static_cast<int>(e), evaluation_.data(), N);
+      }
+    shape_evaluations_ = counted;
+    // The window goes on where it was: the entries' projections of it stay valid.
+    refresh_window_state();
   }
 
   void

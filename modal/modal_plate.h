@@ -265,7 +265,7 @@ namespace graindamp
     // contacts', 3: the hammer's).
     void
     gather_load(const std::vector<int> &entries, int first_moment, Eigen::VectorXd &load) const;
-    // After a jump of the state (prepare, solve_static, load_state).
+    // After a jump of the state (prepare, solve_static).
     void
     start_new_history();
     // Copies the window's start (q_n, v_n, q_{n-1}, v_{n-1}) into window_state_.
