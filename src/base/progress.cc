@@ -6,11 +6,12 @@
 
 namespace graindamp
 {
-  Progress::Progress(const long total_steps)
+  Progress::Progress(const long total_steps, const long first_step)
     : enabled_(isatty(fileno(stderr)) != 0)
     , total_(total_steps)
     , start_(Clock::now())
     , last_print_(start_)
+    , last_step_(first_step)
   {}
 
   void

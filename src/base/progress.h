@@ -9,7 +9,8 @@ namespace graindamp
   class Progress
   {
   public:
-    explicit Progress(long total_steps);
+    // From step `first_step` (a run resumed from a checkpoint) to total_steps.
+    explicit Progress(long total_steps, long first_step = 0);
     // Cheap enough to call every step: looks at the clock every few thousand steps.
     void
     update(long step, const char *phase, double simulated_time_s)

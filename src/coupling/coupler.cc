@@ -1,5 +1,6 @@
 #include "src/coupling/coupler.h"
 
+#include "src/base/binary_io.h"
 #include "src/base/stopwatch.h"
 
 #include <stdexcept>
@@ -50,6 +51,24 @@ namespace graindamp
     plate_.advance(loads_);
     timings_.plate_s += stopwatch::seconds_since(start);
     return force;
+  }
+
+  void
+  Coupler::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "coupler");
+    binary::write(out, dem_step_);
+    binary::write(out, substeps_);
+    binary::write(out, timings_);
+  }
+
+  void
+  Coupler::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "coupler");
+    if (binary::read<double>(in) != dem_step_ || binary::read<int>(in) != substeps_)
+      throw std::runtime_error("coupler state: another DEM step or subcycling");
+    timings_ = binary::read<RunTimings>(in);
   }
 
   double

@@ -34,6 +34,9 @@
 #include "src/dem/dem.h"
 #include "src/plate/plate_model.h"
 
+#include <istream>
+#include <ostream>
+
 namespace graindamp
 {
   class Coupler
@@ -82,6 +85,14 @@ namespace graindamp
     {
       timings_ = RunTimings();
     }
+    // The coupler's own state, for a checkpoint: its timings (the loads are of one window
+    // only, the hammer's point is located again alike by the constructor). The coupling
+    // defect is the DEM's and the plate's accounts, saved with them. load_state refuses
+    // another step or subcycling.
+    void
+    save_state(std::ostream &out) const;
+    void
+    load_state(std::istream &in);
 
     // The loads the plate received in the last window.
     const PlateLoads &
