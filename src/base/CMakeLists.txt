@@ -1,6 +1,7 @@
 # base: what every part uses. Input errors and their exit status, text formatting, the
 # scene's parameter tree (deal.II's ParameterHandler underneath), the registry of named
-# plugins, the progress line, the step-phase stopwatch and the process's MPI session.
+# plugins, the progress line, the stop signals (SIGINT, SIGTERM), the step-phase stopwatch
+# and the process's MPI session.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 # mpi_session.cc alone sets OpenMP's limits (the rest of the core uses -fopenmp-simd only).
 set_source_files_properties(mpi_session.cc PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
@@ -9,5 +10,6 @@ target_sources(graindamp_core PRIVATE
   mpi_session.cc
   parameters.cc
   progress.cc
+  stop_signals.cc
   stopwatch.cc
   text.cc)
