@@ -43,6 +43,15 @@ target_compile_definitions(graindamp_flags INTERFACE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")
 target_include_directories(graindamp_flags INTERFACE ${CMAKE_SOURCE_DIR})
+# The build's name, for the checkpoints (cmake/write_build_version.cmake): generated/
+# build_version.h, brought up to date at every build.
+add_custom_target(graindamp_build_version
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_BINARY_DIR}/generated/build_version.h -DVERSION=${PROJECT_VERSION}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID}-${CMAKE_CXX_COMPILER_VERSION}"
+          "-DBUILD_TYPE=${CMAKE_BUILD_TYPE}"
+          -P ${CMAKE_SOURCE_DIR}/cmake/write_build_version.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/build_version.h)
 # Eigen as a system library: its code is not ours to warn about.
 get_target_property(EIGEN3_INCLUDES Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 add_library(graindamp_eigen INTERFACE)

@@ -1,7 +1,9 @@
 # coupling: the scene and its loader, the excitation (hammer) and sensors, the time-step
-# choice and the warnings about a run, the coupler (the one step sequence of DEM and plate, with subcycling) and the
-# run driver that settles, runs and records.
+# choice and the warnings about a run, the coupler (the one step sequence of DEM and plate,
+# with subcycling), the run driver that settles, runs and records, and its checkpoints
+# (checkpoint.cc names the build that writes one: generated/build_version.h).
 target_sources(graindamp_core PRIVATE
+  checkpoint.cc
   coupled_simulation.cc
   coupler.cc
   excitation.cc
@@ -9,3 +11,5 @@ target_sources(graindamp_core PRIVATE
   scene.cc
   sensors.cc
   time_step.cc)
+add_dependencies(graindamp_core graindamp_build_version)
+target_include_directories(graindamp_core PRIVATE ${CMAKE_BINARY_DIR})
