@@ -1,9 +1,12 @@
 #include "src/coupling/coupled_simulation.h"
 
+#include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/progress.h"
+#include "src/base/stop_signals.h"
 #include "src/base/stopwatch.h"
 #include "src/base/text.h"
+#include "src/coupling/checkpoint.h"
 #include "src/dem/contact/pair_properties.h"
 #include "src/dem/particle_arrangement.h"
 #include "src/io/results_writer.h"
@@ -11,7 +14,11 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
+#include <filesystem>
+#include <sstream>
+#include <tuple>
 
 namespace graindamp
 {
@@ -25,6 +32,33 @@ namespace graindamp
     }
 
     constexpr long sanity_check_interval = 1024;
+
+    // Thrown at a step's start after a stop signal's checkpoint: the run ends there.
+    struct StopRequested
+    {};
+
+    long
+    environment_step(const char *name)
+    {
+      const char *value = std::getenv(name);
+      return value ? std::atol(value) : -1;
+    }
+
+    // Cuts `path` back to `bytes` (a checkpoint's length of it), refusing a file that is
+    // shorter: not the one the checkpoint was written with.
+    void
+    truncate_to(const std::string &path, const long bytes, const std::string &checkpoint)
+    {
+      std::error_code   error;
+      const std::size_t size = std::filesystem::file_size(path, error);
+      if (error || size < static_cast<std::size_t>(bytes))
+        throw InputError("--resume",
+                         checkpoint,
+                         "a checkpoint whose results folder holds what it wrote: " + path +
+                           " is shorter than the " + std::to_string(bytes) +
+                           " bytes the checkpoint recorded");
+      std::filesystem::resize_file(path, static_cast<std::size_t>(bytes));
+    }
 
     long
     steps_for(const double duration, const double dt)
@@ -119,8 +153,10 @@ namespace graindamp
     stopwatch::seconds_per_tick(); // calibrated now, not inside the timed run
     // Faster than this is a blow-up, not physics.
     speed_limit_m_s_ = 1000 * std::max(step_.impact_speed_m_s, 1.0);
-    if (const char *hook = std::getenv("GRAINDAMP_TEST_BLOW_UP_AT_STEP"))
-      blow_up_step_ = std::atol(hook);
+    blow_up_step_    = environment_step("GRAINDAMP_TEST_BLOW_UP_AT_STEP");
+    kill_step_       = environment_step("GRAINDAMP_TEST_KILL_AT_STEP");
+    term_step_       = environment_step("GRAINDAMP_TEST_TERM_AT_STEP");
+    int_step_        = environment_step("GRAINDAMP_TEST_INT_AT_STEP");
   }
 
   CoupledSimulation::~CoupledSimulation() = default;
@@ -166,17 +202,22 @@ namespace graindamp
   }
 
   void
-  CoupledSimulation::settle(const long steps, RunResult &result)
+  CoupledSimulation::settle(const long from, const long steps, RunResult &result)
   {
     // The particles fall and come to rest on the plate, which carries their weight; extra
-    // damping removes the kinetic energy of the drop.
-    const double dt    = step_.plate_step_s;
-    const auto   start = Clock::now();
-    plate_->enter_phase(0);
-    dem_->set_settling_damping(scene_.simulation.settling_damping_1_s);
-    Progress progress(steps);
-    for (long n = 0; n < steps; ++n)
+    // damping removes the kinetic energy of the drop. (Resumed, the plate's phase and the
+    // particles' damping are the checkpoint's.)
+    const double dt = step_.plate_step_s;
+    phase_start_    = Clock::now();
+    if (from == 0)
       {
+        plate_->enter_phase(0);
+        dem_->set_settling_damping(scene_.simulation.settling_damping_1_s);
+      }
+    Progress progress(steps, from);
+    for (long n = from; n < steps; ++n)
+      {
+        at_step_start(settling, n, result);
         const double t = (n - steps) * dt;
         coupler_->advance(t);
         if (n % sanity_check_interval == 0)
@@ -185,7 +226,8 @@ namespace graindamp
       }
     progress.finish();
     dem_->set_settling_damping(0);
-    result.settle_wall_time_s = seconds_since(start);
+    result.settle_wall_time_s = wall_before_s_ + seconds_since(phase_start_);
+    wall_before_s_            = 0;
   }
 
   void
@@ -207,9 +249,7 @@ namespace graindamp
   }
 
   void
-  CoupledSimulation::start_records(const long         run_steps,
-                                   const std::string &timeseries_csv,
-                                   RunRecord         &r)
+  CoupledSimulation::start_records(const long run_steps, RunRecord &r)
   {
     const double      dt      = step_.plate_step_s;
     const std::size_t sensors = scene_.sensors.size();
@@ -239,14 +279,26 @@ namespace graindamp
     for (auto &a : r.spectra.acceleration_m_s2)
       a.reserve(samples);
     r.samples.assign(sensors, {});
-    if (!timeseries_csv.empty())
+  }
+
+  void
+  CoupledSimulation::open_timeseries(const long offset, RunRecord &r)
+  {
+    const std::string &path = files_.timeseries_csv;
+    if (path.empty())
+      return;
+    if (offset >= 0)
       {
-        timeseries_out_.open(timeseries_csv);
-        if (!timeseries_out_)
-          throw std::runtime_error("cannot write " + timeseries_csv);
-        write_timeseries_header(timeseries_out_, scene_.sensors);
-        r.timeseries_csv = timeseries_csv;
+        truncate_to(path, offset, files_.resume_from);
+        timeseries_out_.open(path, std::ios::app);
       }
+    else
+      timeseries_out_.open(path);
+    if (!timeseries_out_)
+      throw std::runtime_error("cannot write " + path);
+    if (offset < 0)
+      write_timeseries_header(timeseries_out_, scene_.sensors);
+    r.timeseries_csv = path;
   }
 
   void
@@ -328,27 +380,38 @@ namespace graindamp
   }
 
   void
-  CoupledSimulation::run(const long steps, const std::string &particles_csv, RunResult &result)
+  CoupledSimulation::run(const long from, const long steps, RunResult &result)
   {
-    const double  dt = step_.plate_step_s;
-    std::ofstream particles;
-    long          particle_stride = 0;
-    if (dem_ && scene_.output.particle_interval_s > 0 && !particles_csv.empty())
+    const double       dt   = step_.plate_step_s;
+    const std::string &path = files_.particles_csv;
+    if (dem_ && scene_.output.particle_interval_s > 0 && !path.empty())
       {
-        particles.open(particles_csv);
-        particles << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n";
-        particle_stride = std::max(1L, std::lround(scene_.output.particle_interval_s / dt));
+        if (particles_offset_ >= 0)
+          {
+            truncate_to(path, particles_offset_, files_.resume_from);
+            particles_out_.open(path, std::ios::app);
+          }
+        else
+          {
+            particles_out_.open(path);
+            particles_out_
+              << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n";
+          }
+        if (!particles_out_)
+          throw std::runtime_error("cannot write " + path);
+        particle_stride_ = std::max(1L, std::lround(scene_.output.particle_interval_s / dt));
       }
-    Progress   progress(steps);
-    const auto start = Clock::now();
-    double     t     = 0;
-    for (long n = 0; n < steps; ++n)
+    Progress progress(steps, from);
+    phase_start_ = Clock::now();
+    double t     = 0;
+    for (long n = from; n < steps; ++n)
       {
+        at_step_start(running, n, result);
         t = n * dt;
-        if (particle_stride > 0 && n % particle_stride == 0)
+        if (particle_stride_ > 0 && n % particle_stride_ == 0)
           {
             const auto out_start = stopwatch::now();
-            write_particle_rows(particles, t, dem_->particles());
+            write_particle_rows(particles_out_, t, dem_->particles());
             result.timings.output_s += stopwatch::seconds_since(out_start);
           }
         const double force = coupler_->advance(t);
@@ -364,12 +427,28 @@ namespace graindamp
       }
     check_sanity(t);
     progress.finish();
-    result.wall_time_s = seconds_since(start);
+    result.wall_time_s = wall_before_s_ + seconds_since(phase_start_);
+    if (particles_out_.is_open())
+      {
+        particles_out_.close();
+        if (!particles_out_)
+          throw std::runtime_error("cannot write " + path);
+      }
   }
 
   RunResult
   CoupledSimulation::simulate(const std::string &particles_csv, const std::string &timeseries_csv)
   {
+    return simulate(RunFiles{particles_csv, timeseries_csv, "", ""});
+  }
+
+  RunResult
+  CoupledSimulation::simulate(const RunFiles &files)
+  {
+    files_ = files;
+    if (!files.checkpoint_folder.empty() && scene_.output.checkpoint_interval_s > 0)
+      checkpoint_stride_ =
+        std::max(1L, std::lround(scene_.output.checkpoint_interval_s / step_.plate_step_s));
     RunResult result;
     result.time_step     = step_;
     result.facts         = facts();
@@ -378,25 +457,206 @@ namespace graindamp
     const long run_steps = run_steps_;
     result.estimate      = estimate_;
     result.warnings      = warnings_;
-    start_records(run_steps, timeseries_csv, result.record);
+    start_records(run_steps, result.record);
 
     plate_->prepare(plan(result.settle_steps, run_steps));
+    Position at{result.settle_steps > 0 ? settling : running, 0, -1};
+    if (!files.resume_from.empty())
+      at = load_checkpoint(files.resume_from, result);
+    open_timeseries(at.timeseries_offset, result.record);
     try
       {
-        if (result.settle_steps > 0)
-          settle(result.settle_steps, result);
-        start_energy_accounts(result);
-        run(run_steps, particles_csv, result);
+        if (at.phase == settling)
+          {
+            settle(at.step, result.settle_steps, result);
+            start_energy_accounts(result);
+            at.step = 0;
+          }
+        run(at.step, run_steps, result);
       }
     catch (const BlowUpError &e)
       {
         result.status  = "blow-up";
         result.message = e.what();
       }
+    catch (const StopRequested &)
+      {
+        // The checkpoint holds the state; the records are continued from it, not finished.
+        result.status  = "interrupted";
+        result.message = std::string("stopped by ") +
+                         (result.stop_signal == SIGINT ? "SIGINT" : "SIGTERM") + " at plate step " +
+                         std::to_string(stopped_at_) + "; the state is in " +
+                         result.checkpoints.last;
+        timeseries_out_.close();
+        particles_out_.close();
+        return result;
+      }
     finish_records(result.record);
     finish(result);
     add_warnings_after_run(result, result.warnings);
     return result;
+  }
+
+  void
+  CoupledSimulation::at_step_start(const Phase phase, const long n, RunResult &result)
+  {
+    const long step = phase == settling ? n : settle_steps_ + n;
+    if (step == term_step_)
+      std::raise(SIGTERM);
+    if (step == int_step_)
+      std::raise(SIGINT);
+    if (files_.checkpoint_folder.empty())
+      return;
+    const int  signal = stop_signal();
+    const bool due =
+      checkpoint_stride_ > 0 && step > 0 && step % checkpoint_stride_ == 0 && step != resumed_at_;
+    if (due || signal != 0)
+      write_checkpoint(phase, n, result);
+    if (signal != 0)
+      {
+        result.stop_signal = signal;
+        stopped_at_        = step;
+        throw StopRequested();
+      }
+    if (step == kill_step_)
+      std::raise(SIGKILL);
+  }
+
+  void
+  CoupledSimulation::save_record(std::ostream &out, const RunRecord &r) const
+  {
+    binary::write_tag(out, "records");
+    for (const long v : {r.steps, r.stride, r.first_row, r.rows, r.spectra.first_sample})
+      binary::write(out, v);
+    binary::write_vector(out, r.spectra.force_N);
+    for (const std::vector<double> &a : r.spectra.acceleration_m_s2)
+      binary::write_vector(out, a);
+    binary::write_vector(out, r.sample_time_s);
+    binary::write_vector(out, r.sample_force_N);
+    for (const std::vector<ResponseSample> &x : r.samples)
+      binary::write_vector(out, x);
+    spectra_filter_->save_state(out);
+    timeseries_filter_->save_state(out);
+  }
+
+  void
+  CoupledSimulation::load_record(std::istream &in, RunRecord &r)
+  {
+    binary::expect_tag(in, "records");
+    r.steps = binary::read<long>(in);
+    if (binary::read<long>(in) != r.stride)
+      throw std::runtime_error("records of another sample interval");
+    r.first_row            = binary::read<long>(in);
+    r.rows                 = binary::read<long>(in);
+    r.spectra.first_sample = binary::read<long>(in);
+    binary::read_vector(in, r.spectra.force_N);
+    for (std::vector<double> &a : r.spectra.acceleration_m_s2)
+      binary::read_vector(in, a);
+    binary::read_vector(in, r.sample_time_s);
+    binary::read_vector(in, r.sample_force_N);
+    for (std::vector<ResponseSample> &x : r.samples)
+      binary::read_vector(in, x);
+    spectra_filter_->load_state(in);
+    timeseries_filter_->load_state(in);
+  }
+
+  void
+  CoupledSimulation::write_checkpoint(const Phase phase, const long n, RunResult &result)
+  {
+    const auto start = Clock::now();
+    const long step  = phase == settling ? n : settle_steps_ + n;
+    // The CSV files as long as the checkpoint says, and on the disk before it is.
+    long timeseries_bytes = -1, particles_bytes = -1;
+    for (auto [out, path, bytes] :
+         {std::tuple{&timeseries_out_, &files_.timeseries_csv, &timeseries_bytes},
+          std::tuple{&particles_out_, &files_.particles_csv, &particles_bytes}})
+      if (out->is_open())
+        {
+          out->flush();
+          *bytes = static_cast<long>(out->tellp());
+          if (!*out)
+            throw std::runtime_error("cannot write " + *path);
+          checkpoint::sync_file(*path);
+        }
+    std::ostringstream out(std::ios::binary);
+    checkpoint::write_header(out,
+                             {checkpoint::checkpoint_format,
+                              checkpoint::build_version(),
+                              checkpoint::scene_hash(*scene_.parameters),
+                              step});
+    binary::write_tag(out, "run");
+    binary::write<int>(out, phase);
+    for (const long v :
+         {n, settle_steps_, run_steps_, result.steps, timeseries_bytes, particles_bytes})
+      binary::write(out, v);
+    // The wall time of the phase so far (only for summary.json's figures).
+    binary::write(out, result.settle_wall_time_s);
+    binary::write(out, wall_before_s_ + seconds_since(phase_start_));
+    binary::write(out, result.timings.output_s);
+    binary::write(out, start_energy_.parts);
+    binary::write(out, result.energy.stored_start_J);
+    binary::write(out, result.energy.kinetic_start_J);
+    binary::write(out, dem_timings_at_start_);
+    save_record(out, result.record);
+    coupler_->save_state(out);
+    plate_->save_state(out);
+    if (dem_)
+      dem_->save_state(out);
+    binary::write_tag(out, "end");
+    const std::string bytes = out.str();
+    CheckpointFacts  &facts = result.checkpoints;
+    facts.last              = checkpoint::write(files_.checkpoint_folder, step, bytes);
+    facts.last_bytes        = static_cast<double>(bytes.size());
+    facts.write_s += seconds_since(start);
+    ++facts.written;
+  }
+
+  CoupledSimulation::Position
+  CoupledSimulation::load_checkpoint(const std::string &file, RunResult &result)
+  {
+    const checkpoint::Header header = checkpoint::resume_header(file, *scene_.parameters);
+    std::ifstream            in(file, std::ios::binary);
+    Position                 at{settling, 0, -1};
+    try
+      {
+        checkpoint::read_header(in);
+        binary::expect_tag(in, "run");
+        const int phase = binary::read<int>(in);
+        at.phase        = phase == running ? running : settling;
+        at.step         = binary::read<long>(in);
+        if (binary::read<long>(in) != settle_steps_ || binary::read<long>(in) != run_steps_)
+          throw std::runtime_error("another number of steps");
+        result.steps                  = binary::read<long>(in);
+        at.timeseries_offset          = binary::read<long>(in);
+        particles_offset_             = binary::read<long>(in);
+        result.settle_wall_time_s     = binary::read<double>(in);
+        wall_before_s_                = binary::read<double>(in);
+        result.timings.output_s       = binary::read<double>(in);
+        start_energy_.parts           = binary::read<decltype(start_energy_.parts)>(in);
+        result.energy.stored_start_J  = binary::read<double>(in);
+        result.energy.kinetic_start_J = binary::read<double>(in);
+        dem_timings_at_start_         = binary::read<DemTimings>(in);
+        load_record(in, result.record);
+        coupler_->load_state(in);
+        // The phase's damping (and a factorised matrix) first; then the state, which
+        // overwrites what entering the phase derives from it.
+        plate_->enter_phase(at.phase == running && settle_steps_ > 0 ? 1 : 0);
+        plate_->load_state(in);
+        if (dem_)
+          dem_->load_state(in);
+        binary::expect_tag(in, "end");
+      }
+    catch (const std::runtime_error &e)
+      {
+        throw InputError("--resume",
+                         file,
+                         std::string("a complete checkpoint; reading it: ") + e.what());
+      }
+    if (!files_.timeseries_csv.empty() && at.timeseries_offset < 0)
+      throw InputError("--resume", file, "a checkpoint of a run that wrote timeseries.csv");
+    resumed_at_                          = header.step;
+    result.checkpoints.resumed_from_step = header.step;
+    return at;
   }
 
   double

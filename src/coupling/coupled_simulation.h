@@ -10,6 +10,19 @@
 //     input = stored change + dissipated + lost + coupling defect   (run_result.h).
 // A state that becomes non-finite or unbounded is a blow-up: the run stops, and the
 // result says so and keeps what was recorded until then.
+//
+// Checkpoints (src/coupling/checkpoint.h). With a checkpoint folder, the whole state is
+// written there at the start of every step that is a multiple of Output/Checkpoint
+// interval (steps counted from the plan's start, settling included), and at the next step
+// after SIGINT or SIGTERM (src/base/stop_signals.h), after which the run stops with status
+// "interrupted". A run resumed from a checkpoint cuts timeseries.csv and particles.csv back
+// to the lengths the checkpoint recorded, loads the state and goes on with the step it was
+// taken at: its records, files and energy figures are those of the uninterrupted run, bit
+// for bit (tests/test_restart.cc, every backend). Test hooks, from the environment, at a
+// step counted so: GRAINDAMP_TEST_KILL_AT_STEP (SIGKILL, after that step's checkpoint if it
+// has one), GRAINDAMP_TEST_TERM_AT_STEP and GRAINDAMP_TEST_INT_AT_STEP (SIGTERM, SIGINT to
+// itself, through the handler: the checkpoint is of that step),
+// GRAINDAMP_TEST_KILL_IN_CHECKPOINT_AT_STEP (checkpoint.h).
 #pragma once
 
 #include "src/coupling/coupler.h"
@@ -20,6 +33,7 @@
 #include "src/plate/plate_model.h"
 
 #include <array>
+#include <chrono>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -31,6 +45,20 @@ namespace graindamp
   // (no DEM at all).
   std::unique_ptr<DemModel>
   create_particles(const Scene &scene);
+
+  // Where a run writes, and what it continues.
+  struct RunFiles
+  {
+    // Particle snapshots (when Output/Particle interval > 0); "" = none.
+    std::string particles_csv;
+    // The rows of timeseries.csv as they come; "" = kept in the result's record.
+    std::string timeseries_csv;
+    // Where checkpoints go (Output/Checkpoint interval; and at a stop signal, when the run
+    // then stops); "" = no checkpoints, and the signals are not looked at.
+    std::string checkpoint_folder;
+    // A checkpoint file to continue from (checkpoint::latest); "" = from the start.
+    std::string resume_from;
+  };
 
   class CoupledSimulation
   {
@@ -46,6 +74,10 @@ namespace graindamp
     // result's record).
     RunResult
     simulate(const std::string &particles_csv = "", const std::string &timeseries_csv = "");
+    // The same, with checkpoints, or continued from one. A checkpoint that cannot be read,
+    // or is of another scene, format or build, is refused (InputError naming --resume).
+    RunResult
+    simulate(const RunFiles &files);
 
     const PlateModel &
     plate() const
@@ -93,16 +125,47 @@ namespace graindamp
 
 
   private:
+    enum Phase : int
+    {
+      settling = 0,
+      running  = 1
+    };
     RunPlan
     plan(long settle_steps, long run_steps) const;
+    // Each from step `from` of its phase (0, or where a checkpoint was taken).
     void
-    settle(long steps, RunResult &result);
+    settle(long from, long steps, RunResult &result);
     void
-    run(long steps, const std::string &particles_csv, RunResult &result);
+    run(long from, long steps, RunResult &result);
     void
     start_energy_accounts(RunResult &result);
     void
-    start_records(long run_steps, const std::string &timeseries_csv, RunRecord &record);
+    start_records(long run_steps, RunRecord &record);
+    // Opens timeseries.csv (with its header), or on resuming cuts it back to `offset` bytes
+    // and appends.
+    void
+    open_timeseries(long offset, RunRecord &record);
+    // At the start of step n of a phase: the test hooks, a checkpoint if one is due or a stop
+    // signal came (then the run stops: StopRequested).
+    void
+    at_step_start(Phase phase, long n, RunResult &result);
+    void
+    write_checkpoint(Phase phase, long n, RunResult &result);
+    // Where a run starts: the phase, its step, and the bytes of timeseries.csv written
+    // before it (-1: a new file).
+    struct Position
+    {
+      Phase phase;
+      long  step;
+      long  timeseries_offset;
+    };
+    // Loads the checkpoint: the run goes on from the position it returns.
+    Position
+    load_checkpoint(const std::string &file, RunResult &result);
+    void
+    save_record(std::ostream &out, const RunRecord &record) const;
+    void
+    load_record(std::istream &in, RunRecord &record);
     void
     record(double force, long step, RunRecord &record);
     // The filters' outputs into the records.
@@ -158,13 +221,25 @@ namespace graindamp
     std::unique_ptr<DecimatingFilter> spectra_filter_, timeseries_filter_;
     std::vector<double>               spectra_input_, timeseries_input_;
     std::ofstream                     timeseries_out_;
-    double                            speed_limit_m_s_ = 0;
-    DemTimings                        dem_timings_at_start_;
-    EnergyNow                         start_energy_;
-    bool                              excitation_applied_ = true;
-    std::string                       excitation_status_;
+    std::ofstream                     particles_out_;
+    long                              particle_stride_ = 0;
+    RunFiles                          files_;
+    // Checkpoints: every this many plate steps (0 = none); the step the run resumed at
+    // (not saved again), and there the bytes of particles.csv so far (-1: from the start).
+    long checkpoint_stride_ = 0, resumed_at_ = -1, particles_offset_ = -1;
+    long stopped_at_ = -1; // the step a stop signal's checkpoint was taken at
+    // The wall time of the phase in progress before the run resumed, and when it (re)started.
+    double                                wall_before_s_ = 0;
+    std::chrono::steady_clock::time_point phase_start_;
+    double                                speed_limit_m_s_ = 0;
+    DemTimings                            dem_timings_at_start_;
+    EnergyNow                             start_energy_;
+    bool                                  excitation_applied_ = true;
+    std::string                           excitation_status_;
     // Test hook: the plate's state is made non-finite after this many plate steps of the run
     // (from the environment variable GRAINDAMP_TEST_BLOW_UP_AT_STEP; -1 = never).
     long blow_up_step_ = -1;
+    // Test hooks (see the top of this file); -1 = never.
+    long kill_step_ = -1, term_step_ = -1, int_step_ = -1;
   };
 } // namespace graindamp

@@ -99,10 +99,21 @@ namespace graindamp
     bool        has_particles         = false;
   };
 
+  // The checkpoints of a run (coupled_simulation.h).
+  struct CheckpointFacts
+  {
+    long        written = 0;
+    std::string last;                        // the file of the last one written
+    double      last_bytes = 0, write_s = 0; // its size; the time of writing them all
+    long        resumed_from_step = -1;      // the plate step the run continued from
+  };
+
   struct RunResult
   {
-    std::string             status = "ok"; // or "blow-up"
+    std::string             status = "ok"; // or "blow-up", "interrupted" (by a stop signal)
     std::string             message;
+    int                     stop_signal = 0; // of an interrupted run
+    CheckpointFacts         checkpoints;
     long                    settle_steps = 0, steps = 0; // plate steps
     double                  settle_wall_time_s = 0, wall_time_s = 0;
     TimeStepChoice          time_step;

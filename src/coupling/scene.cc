@@ -83,18 +83,26 @@ namespace graindamp
               "true",
               ValueSpec::boolean(),
               "Draw accelerance.png and acceleration.png (needs Python with matplotlib).");
+    s.declare("Checkpoint interval",
+              "0",
+              ValueSpec::non_negative("s", 1e4),
+              "Simulated time between checkpoints (settling included): the whole state of "
+              "the run in the results folder as checkpoint-<step>.bin, the latest kept, "
+              "from which `graindamp run SCENE --resume DIR` continues bit for bit; 0 = "
+              "none (SIGINT and SIGTERM still write one before the run stops).");
   }
 
   OutputParameters
   OutputParameters::parse_parameters(const ParameterSection &s)
   {
     OutputParameters p;
-    p.directory            = s.get("Directory");
-    p.particle_interval_s  = s.get_double("Particle interval");
-    p.sample_interval_s    = s.get_double("Sample interval");
-    p.maximum_frequency_Hz = s.get_double("Maximum frequency");
-    p.exponential_window_s = s.get_double("Exponential window");
-    p.plots                = s.get_bool("Plots");
+    p.directory             = s.get("Directory");
+    p.particle_interval_s   = s.get_double("Particle interval");
+    p.sample_interval_s     = s.get_double("Sample interval");
+    p.maximum_frequency_Hz  = s.get_double("Maximum frequency");
+    p.exponential_window_s  = s.get_double("Exponential window");
+    p.plots                 = s.get_bool("Plots");
+    p.checkpoint_interval_s = s.get_double("Checkpoint interval");
     return p;
   }
 

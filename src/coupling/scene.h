@@ -34,12 +34,13 @@ namespace graindamp
 
   struct OutputParameters
   {
-    std::string directory;                   // "" = results/<scene name>
-    double      particle_interval_s  = 0;    // 0 = no particles.csv
-    double      sample_interval_s    = 1e-5; // timeseries.csv rows; 0 = every step
-    double      maximum_frequency_Hz = 0;    // crops accelerance.csv; 0 = the frequency band
-    double      exponential_window_s = 0;    // decay time; 0 = none
-    bool        plots                = true;
+    std::string directory;                    // "" = results/<scene name>
+    double      particle_interval_s   = 0;    // 0 = no particles.csv
+    double      sample_interval_s     = 1e-5; // timeseries.csv rows; 0 = every step
+    double      maximum_frequency_Hz  = 0;    // crops accelerance.csv; 0 = the frequency band
+    double      exponential_window_s  = 0;    // decay time; 0 = none
+    bool        plots                 = true;
+    double      checkpoint_interval_s = 0; // simulated time between checkpoints; 0 = none
 
     static void
     declare_parameters(const ParameterSection &section);

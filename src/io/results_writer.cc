@@ -309,6 +309,22 @@ namespace graindamp
       json.field("particles_lost", r.particles_lost);
     }
 
+    void
+    write_checkpoints(JsonWriter &json, const Scene &scene, const RunResult &r)
+    {
+      const CheckpointFacts &c = r.checkpoints;
+      json.key("checkpoints").begin_object();
+      json.field("interval_s", scene.output.checkpoint_interval_s);
+      json.field("written", c.written);
+      json.field("last_bytes", c.last_bytes);
+      json.field("write_time_s", c.write_s);
+      json.field("resumed_from_step", c.resumed_from_step);
+      json.field("note",
+                 "written by this process (a resumed run counts its own); the last is removed "
+                 "when the run is complete; resumed_from_step -1: not resumed");
+      json.end_object();
+    }
+
     // The estimate made before the run, and the warnings (run_warnings.h).
     void
     write_warnings(JsonWriter &json, const RunResult &r)
@@ -349,6 +365,7 @@ namespace graindamp
     json.field("frequency_band_Hz", scene.simulation.frequency_band_Hz);
     write_time_step(json, r.time_step);
     write_run_counts(json, scene, r);
+    write_checkpoints(json, scene, r);
     write_warnings(json, r);
     write_contacts(json, r);
     write_energy(json, r.energy);
