@@ -6,11 +6,14 @@
 #include "src/app/validate_command.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
+#include "src/base/stop_signals.h"
 #include "src/base/text.h"
+#include "src/coupling/checkpoint.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 #include "src/io/results_writer.h"
 
+#include <csignal>
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
@@ -29,9 +32,13 @@ namespace graindamp
 
     const char *usage =
       "usage:\n"
-      "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR]\n"
+      "  graindamp run SCENE [--set \"Section/Name=value\"]... [--output DIR | --resume DIR]\n"
       "      settle the particles, excite the plate at t = 0, step to the end time and write\n"
-      "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR\n"
+      "      timeseries.csv, accelerance.csv, summary.json (and plots) into DIR. With\n"
+      "      Output/Checkpoint interval > 0 the state is saved in DIR as it goes; SIGINT\n"
+      "      (Ctrl-C) or SIGTERM saves it and stops the run (exit status 130, 143); --resume\n"
+      "      DIR continues from DIR's checkpoint, as the same scene and --set values, to the\n"
+      "      results an uninterrupted run writes\n"
       "  graindamp modes SCENE [--count N] [--backend fem|fdtd] [--solver mumps|cholmod|petsc]\n"
       "                        [--sensors] [--set ...] [--output DIR]\n"
       "      the lowest eigenmodes of the scene's plate on its corner springs (SLEPc): modes.csv,\n"
@@ -61,11 +68,12 @@ namespace graindamp
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
       "      DIR/parameters.prm (.json)\n"
       "exit status: 0 success, 1 a validation tolerance does not hold, 2 input not accepted,\n"
-      "3 numerical blow-up\n";
+      "3 numerical blow-up, 130 or 143 a run stopped by SIGINT or SIGTERM (its checkpoint\n"
+      "written)\n";
 
     struct Options
     {
-      std::string              command, scene, second, output;
+      std::string              command, scene, second, output, resume;
       std::vector<std::string> overrides;
       bool                     json = false, sensors = false;
       std::string              backend, solver       = "mumps";
@@ -120,6 +128,10 @@ namespace graindamp
             o.output = next(a);
           else if (a.rfind("--output=", 0) == 0)
             o.output = a.substr(9);
+          else if (a == "--resume")
+            o.resume = next(a);
+          else if (a.rfind("--resume=", 0) == 0)
+            o.resume = a.substr(9);
           else if (a == "--json")
             o.json = true;
           else if (a == "--sensors")
@@ -156,6 +168,7 @@ namespace graindamp
             throw InputError("option",
                              a,
                              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
+                             "run --resume DIR, or for "
                              "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
                              "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, or "
                              "for compare OTHER, --sensor NAME, --curve NAME, "
@@ -172,26 +185,81 @@ namespace graindamp
                   << "\n";
     }
 
+    // The newest checkpoint of the folder --resume names, its header checked against the
+    // scene before anything is built.
+    std::string
+    checkpoint_to_resume(const std::string &folder, const Scene &scene)
+    {
+      if (!std::filesystem::is_directory(folder))
+        throw InputError("--resume",
+                         folder,
+                         "the results folder of an interrupted run: no such folder");
+      const std::string file = checkpoint::latest(folder);
+      if (file.empty())
+        throw InputError("--resume",
+                         folder,
+                         "a results folder holding a checkpoint (checkpoint-<step>.bin, "
+                         "written with Output/Checkpoint interval > 0 or at SIGINT or SIGTERM); "
+                         "there is none in " +
+                           folder);
+      checkpoint::resume_header(file, *scene.parameters);
+      return file;
+    }
+
+    // How to continue a stopped run: this command, with --resume in place of --output.
+    std::string
+    resume_command(const Options &o, const std::string &folder)
+    {
+      std::string command = "graindamp run " + shell_quote(o.scene);
+      for (const std::string &value : o.overrides)
+        command += " --set " + shell_quote(value);
+      return command + " --resume " + shell_quote(folder);
+    }
+
     int
     run(const Options &o)
     {
       if (o.scene.empty())
         throw InputError("SCENE", "", "a scene file (.prm or .json) after 'run'");
-      const Scene       scene = Scene::load(o.scene, o.overrides);
+      const Scene scene = Scene::load(o.scene, o.overrides);
+      if (!o.resume.empty() && !o.output.empty())
+        throw InputError("--output",
+                         o.output,
+                         "no --output with --resume: the run continues in the folder it was "
+                         "stopped in, " +
+                           o.resume);
       const std::string folder =
+        !o.resume.empty() ?
+          o.resume :
         !o.output.empty() ?
           o.output :
           (!scene.output.directory.empty() ? scene.output.directory : "results/" + scene.name);
+      const std::string resume = o.resume.empty() ? "" : checkpoint_to_resume(folder, scene);
       CoupledSimulation simulation(scene);
       if (simulation.excitation_ignored())
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
                   << "\n";
-      create_output_folder(folder, o.output.empty() ? "Output/Directory" : "--output");
+      create_output_folder(folder,
+                           !o.resume.empty() ? "--resume" :
+                           o.output.empty()  ? "Output/Directory" :
+                                               "--output");
       print_warnings(simulation.warnings());
-      const RunResult result =
-        simulation.simulate(folder + "/particles.csv", folder + "/timeseries.csv");
+      if (!resume.empty())
+        std::cerr << "graindamp: continuing from " << resume << "\n";
+      // From here a stop signal is the run's to answer: it saves the state and stops.
+      install_stop_signal_handlers();
+      const RunResult result = simulation.simulate(
+        RunFiles{folder + "/particles.csv", folder + "/timeseries.csv", folder, resume});
+      if (result.status == "interrupted")
+        {
+          std::cerr << "graindamp: " << result.message
+                    << "\ngraindamp: continue with: " << resume_command(o, folder) << "\n";
+          return 128 + result.stop_signal;
+        }
       print_warnings(result.warnings, simulation.warnings().size());
       write_results(folder, scene, result, simulation.plate());
+      // The run is complete: nothing is left to continue.
+      checkpoint::remove_all(folder);
       if (result.status != "ok")
         {
           std::cerr << "graindamp: numerical blow-up: " << result.message
