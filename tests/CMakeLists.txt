@@ -42,6 +42,7 @@ graindamp_test(test_validate)
 graindamp_test(test_ensemble)
 graindamp_test(test_determinism)
 graindamp_test(test_records)
+graindamp_test(test_restart)
 
 # The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
 # validation/cases/ must hold.
