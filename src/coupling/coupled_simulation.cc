@@ -460,7 +460,8 @@ namespace graindamp
     start_records(run_steps, result.record);
 
     plate_->prepare(plan(result.settle_steps, run_steps));
-    Position at{result.settle_steps > 0 ? settling : running, 0, -1};
+    // From the start: the settling (none without particles), then the energy accounts.
+    Position at{settling, 0, -1};
     if (!files.resume_from.empty())
       at = load_checkpoint(files.resume_from, result);
     open_timeseries(at.timeseries_offset, result.record);
@@ -468,7 +469,8 @@ namespace graindamp
       {
         if (at.phase == settling)
           {
-            settle(at.step, result.settle_steps, result);
+            if (result.settle_steps > 0)
+              settle(at.step, result.settle_steps, result);
             start_energy_accounts(result);
             at.step = 0;
           }
