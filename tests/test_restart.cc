@@ -212,9 +212,12 @@ TEST_P(Restart, StoppedBySigtermInSettlingResumesBitIdentical)
 {
   const std::string   backend = GetParam();
   const Uninterrupted u       = uninterrupted(backend);
-  const long          term    = u.settle_steps / 2 + 1;
-  const std::string   folder  = scratch_path(backend + "-terminated");
-  const Outcome       stopped =
+  // At the end of settling, when the particles have landed: at 9/10 of it they have not
+  // yet, and modal's shape cache holds only the sensor's and the hammer's entries, as a
+  // fresh one does (a modal that lost its cache on loading passed there, and fails here).
+  const long        term   = u.settle_steps - 2;
+  const std::string folder = scratch_path(backend + "-terminated");
+  const Outcome     stopped =
     run(backend, "--output " + folder, "GRAINDAMP_TEST_TERM_AT_STEP=" + std::to_string(term));
   ASSERT_EQ(stopped.status, 143) << stopped.output;
   EXPECT_NE(stopped.output.find("stopped by SIGTERM"), std::string::npos) << stopped.output;
