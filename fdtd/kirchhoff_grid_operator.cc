@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 namespace graindamp
@@ -203,6 +204,11 @@ namespace graindamp
         alpha.push_back(q.dot(v));
         v -= alpha[m] * q + (m > 0 ? beta[m - 1] : 0.0) * q_before;
         beta.push_back(v.norm());
+        // Eigen's tridiagonal QR does not end on inf or NaN: a stiffness or mass beyond the
+        // range of double (the plate's parameters bound it, Scene::load) must stop here.
+        if (!std::isfinite(alpha[m]) || !std::isfinite(beta[m]))
+          throw std::overflow_error("fdtd: the plate's stiffness over its mass overflows a "
+                                    "double (Plate/Young's modulus, Thickness or Density)");
         const bool ended = beta[m] <= 1e-14 * std::abs(alpha[m]) || m + 1 == max_steps;
         if ((m + 1) % 10 == 0 || ended)
           {

@@ -171,6 +171,30 @@ TEST(CheckCommand, WarnsOfALongRunOfAThickPlate)
   EXPECT_NE(paper_scene.output.find("warnings:    none"), std::string::npos) << paper_scene.output;
 }
 
+// Materials beyond every solid, and a contact so short that the run could not end: refused
+// in a second, naming the parameter. Before, E = 1e300 Pa on the plate left fdtd's search of
+// its largest eigenvalue looping on inf, particles of 1e300 Pa stopped with an internal error
+// (a step of 0 s), and of 1e100 Pa were accepted with an estimate of "0 s".
+TEST(CheckCommand, RefusesMaterialsBeyondEverySolidAndARunThatCouldNotEnd)
+{
+  const std::vector<std::pair<std::string, std::string>> cases = {
+    {"Plate/Young's modulus=1e300", "Plate/Young's modulus = '1e300' is not accepted"},
+    {"Plate/Density=1e-300", "Plate/Density = '1e-300' is not accepted"},
+    {"Particles/Young's modulus=1e100", "Particles/Young's modulus = '1e100' is not accepted"},
+    {"Particles/Density=1e300", "Particles/Density = '1e300' is not accepted"},
+    // In range each, and a contact of about 1.6e-13 s: 5e12 plate steps.
+    {"Particles/Radius=1e-9",
+     "Particles/Radius = '1e-09' is not accepted: expected a run of "
+     "at most 1e+12 plate steps"}};
+  for (const auto &[setting, refusal] : cases)
+    {
+      const Outcome o = run_graindamp("check " + paper + " --set \"" + setting + "\" --output " +
+                                      output_of("extreme"));
+      EXPECT_EQ(o.status, 2) << setting << ": " << o.output;
+      EXPECT_NE(o.output.find(refusal), std::string::npos) << setting << ": " << o.output;
+    }
+}
+
 TEST(CheckCommand, NeedsAScene)
 {
   const Outcome o = run_graindamp("check");

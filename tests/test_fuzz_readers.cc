@@ -43,9 +43,10 @@ using graindamp::testing::problem_with;
 
 namespace
 {
-  // An input may take this long (they take about a millisecond); one that takes the watchdog's
-  // limit is a hang, and ends the test program.
-  constexpr double time_bound_s   = 1;
+  // An input may take this long (they take about a millisecond; the slowest, a particles CSV
+  // of a 1 MB line, 0.65 s on a quiet core, and above 1 s with four jobs on the two cores);
+  // one that takes the watchdog's limit is a hang, and ends the test program.
+  constexpr double time_bound_s   = 5;
   constexpr double hang_seconds   = 30;
   constexpr int    reported_limit = 10; // failures reported in full per test
 

@@ -82,14 +82,9 @@ TEST(ReaderRefusals, APlateOrAParticleWithoutStiffnessOrMass)
                  {"Plate/Thickness = '1e-300'", "flexural rigidity", "(here 0 N m"});
   expect_refusal(refusal([] { Scene::load("", {"Particles/Radius=1e-110"}); }),
                  {"Particles/Radius = '1e-110'", "mass 4/3 pi r^3 rho", "(here 0 kg"});
-  // And infinite: E = 1e308 with nu near -1.
-  expect_refusal(refusal([] {
-                   Scene::load("",
-                               {"Plate/Young's modulus=1e308",
-                                "Plate/Thickness=1",
-                                "Plate/Poisson's ratio=-0.9999999999999999"});
-                 }),
-                 {"Plate/Young's modulus = '1e+308'", "finite and above 0 (here inf N m"});
+  // E = 1e308 made D infinite (with nu near -1); moduli are now at most 1e13 Pa.
+  expect_refusal(refusal([] { Scene::load("", {"Plate/Young's modulus=1e308"}); }),
+                 {"Plate/Young's modulus = '1e308'", "a number in (0, 1e+13] (Pa)"});
   EXPECT_EQ(refusal([] {
               Scene::load("", {"Plate/Thickness=1e-4", "Particles/Radius=1e-5"});
             }),

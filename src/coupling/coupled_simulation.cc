@@ -89,6 +89,52 @@ namespace graindamp
           "rubber: 500 N/m at each corner), or set Simulation/Gravity = 0, or Particles/Count "
           "= 0 for the bare free plate");
     }
+
+    // A run of more plate steps than this is refused: 1e12 steps of the cheapest backend
+    // (a few ns each) are hours, of the paper's scene (about 150 ns) half a year. Such a step
+    // comes from a parameter at an absurd value (particles of E = 1e30 Pa step at 8e-15 s),
+    // and counting its steps would overflow.
+    constexpr double most_plate_steps = 1e12;
+
+    // The particle parameter that shortened the contact most, against the defaults
+    // (ParticleParameters): Hertz's t_c goes like r (rho / E)^(2/5).
+    std::pair<std::string, double>
+    parameter_shortening_the_contact(const ParticleParameters &p)
+    {
+      const ParticleParameters defaults;
+      const double             by_radius = std::log(defaults.radius_m / p.radius_m);
+      const double by_modulus = 0.4 * std::log(p.youngs_modulus_Pa / defaults.youngs_modulus_Pa);
+      const double by_density = 0.4 * std::log(defaults.density_kg_m3 / p.density_kg_m3);
+      if (by_radius >= by_modulus && by_radius >= by_density)
+        return {"Particles/Radius", p.radius_m};
+      if (by_modulus >= by_density)
+        return {"Particles/Young's modulus", p.youngs_modulus_Pa};
+      return {"Particles/Density", p.density_kg_m3};
+    }
+
+    void
+    refuse_an_endless_run(const Scene &scene, const TimeStepChoice &step, const bool particles)
+    {
+      const double dt = step.plate_step_s;
+      const double steps =
+        ((particles ? scene.simulation.settling_time_s : 0) + scene.simulation.end_time_s) / dt;
+      if (std::isfinite(dt) && dt > 0 && steps <= most_plate_steps)
+        return;
+      const bool by_contact = particles && step.limited_by.rfind("contact", 0) == 0;
+      const auto [parameter, value] =
+        by_contact ?
+          parameter_shortening_the_contact(scene.particles) :
+          std::pair<std::string, double>{"Simulation/End time", scene.simulation.end_time_s};
+      throw InputError(parameter,
+                       format_number(value),
+                       "a run of at most " + format_display(most_plate_steps) +
+                         " plate steps: at the step of " + format_display(dt) + " s (set by " +
+                         step.limited_by + ") the run takes " + format_display(steps) + " steps" +
+                         (by_contact ? ". Larger, softer or denser particles (Particles/Radius, "
+                                       "Young's modulus, Density) lengthen the contact and the "
+                                       "step" :
+                                       ". A shorter end time, or a coarser plate, would do"));
+    }
   } // namespace
 
   std::unique_ptr<DemModel>
@@ -131,7 +177,8 @@ namespace graindamp
     , dem_(create_particles(scene))
   {
     refuse_free_plate_under_weight(scene, *plate_, dem_ != nullptr);
-    step_         = choose_time_step(scene, dem_.get(), *plate_);
+    step_ = choose_time_step(scene, dem_.get(), *plate_);
+    refuse_an_endless_run(scene, step_, dem_ != nullptr);
     settle_steps_ = dem_ ? steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
     run_steps_    = steps_for(scene.simulation.end_time_s, step_.plate_step_s);
     estimate_ = estimate_run(step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());

@@ -1,6 +1,7 @@
 #include "src/dem/particle_parameters.h"
 
 #include "src/base/errors.h"
+#include "src/base/material_limits.h"
 #include "src/base/text.h"
 
 #include <cmath>
@@ -47,12 +48,18 @@ namespace graindamp
               ValueSpec::integer(0, 10000000),
               "Number of particles; 0 = a bare plate (no DEM).");
     s.declare("Radius", "0.004", ValueSpec::positive("m", 1), "Particle radius r.");
-    s.declare("Density", "11337", ValueSpec::positive("kg/m^3"), "Particle density.");
+    s.declare("Density",
+              "11337",
+              ValueSpec::real(smallest_density_kg_m3, largest_density_kg_m3, "kg/m^3"),
+              "Particle density.");
     s.declare("Young's modulus",
               "17.2e9",
-              ValueSpec::positive("Pa"),
+              ValueSpec::positive("Pa", largest_modulus_Pa),
               "Particle Young's modulus E.");
-    s.declare("Shear modulus", "5.6e9", ValueSpec::positive("Pa"), "Particle shear modulus G.");
+    s.declare("Shear modulus",
+              "5.6e9",
+              ValueSpec::positive("Pa", largest_modulus_Pa),
+              "Particle shear modulus G.");
     s.declare("Poisson's ratio",
               "0.44",
               ValueSpec::real(-1, 0.5, "", true, true),

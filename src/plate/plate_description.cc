@@ -1,6 +1,7 @@
 #include "src/plate/plate_description.h"
 
 #include "src/base/errors.h"
+#include "src/base/material_limits.h"
 #include "src/base/text.h"
 
 #include <cmath>
@@ -46,8 +47,14 @@ namespace graindamp
     s.declare("Length x", "0.5", ValueSpec::positive("m", 100), "Plate side along x.");
     s.declare("Length y", "0.5", ValueSpec::positive("m", 100), "Plate side along y.");
     s.declare("Thickness", "0.01", ValueSpec::positive("m", 1), "Plate thickness h.");
-    s.declare("Young's modulus", "4.97e9", ValueSpec::positive("Pa"), "Plate Young's modulus E.");
-    s.declare("Density", "1150", ValueSpec::positive("kg/m^3"), "Plate density rho.");
+    s.declare("Young's modulus",
+              "4.97e9",
+              ValueSpec::positive("Pa", largest_modulus_Pa),
+              "Plate Young's modulus E.");
+    s.declare("Density",
+              "1150",
+              ValueSpec::real(smallest_density_kg_m3, largest_density_kg_m3, "kg/m^3"),
+              "Plate density rho.");
     s.declare("Poisson's ratio",
               "0.388",
               ValueSpec::real(-1, 0.5, "", true, true),
