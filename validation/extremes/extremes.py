@@ -16,7 +16,10 @@ A step given as "LIMIT key factor" is that factor times time_step_limits.key of 
 scene, read from a run of 10 us first.
 
   extremes.py --graindamp BIN [--size small|full] [--only NAME...] [--backends fdtd ...]
-              [--jobs N] [--output DIR]
+              [--jobs N] [--output DIR] [--estimate]
+
+--estimate runs `graindamp check` on every run instead (a step given as a LIMIT at the
+scene's own step) and prints each run's estimate and the matrix's budget.
 
 Writes DIR/extremes.json and DIR/report.md (the table of the README); exit status 1 if a
 cell fails. Standard library only.
@@ -199,6 +202,41 @@ def run_cell(args, spec, cell, backend, size):
     return outcome
 
 
+def estimate_cell(args, spec, cell, backend, size):
+    """graindamp check's estimate of one run: (seconds, what check said last) or (None, why)."""
+    settings = dict(spec["sizes"][size]["set"])
+    settings["Backend/Type"] = backend
+    settings.update(cell["set"])
+    settings.update(cell.get(size + "_set", {}))
+    settings = {k: v for k, v in settings.items() if not str(v).startswith("LIMIT ")}
+    command = [args.graindamp, "check", os.path.join(HERE, spec["scene"]),
+               "--output", os.path.join(args.output, "estimate")]
+    for key, value in settings.items():
+        command += ["--set", f"{key}={value}"]
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=120)
+    except subprocess.TimeoutExpired:
+        return None, "check took more than 120 s (modal's eigen-solve?)"
+    found = re.search(r"estimate:\s+about ([0-9.e+]+) s", done.stdout + done.stderr)
+    if done.returncode == 2:
+        return 0.0, "refused"
+    return (float(found.group(1)), "") if found else (None, (done.stdout + done.stderr)[-200:])
+
+
+def print_estimates(args, spec, work):
+    """Each run's estimate, the longest first, and the budget on args.jobs jobs."""
+    with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
+        found = list(pool.map(lambda w: estimate_cell(args, spec, w[0], w[1], args.size), work))
+    rows = sorted(zip(work, found), key=lambda r: -(r[1][0] or 0))
+    for (cell, backend), (seconds, note) in rows:
+        shown = "?" if seconds is None else f"{seconds:.0f} s"
+        print(f"{shown:>9s}  {cell['name']} [{backend}] {note}")
+    total = sum(f[0] or 0 for f in found)
+    print(f"{len(work)} runs, about {total:.0f} s of runs, {total / args.jobs / 60:.0f} min on "
+          f"{args.jobs} jobs (settling included; graindamp check's estimates)")
+    return 0
+
+
 def cell_backends(cell, size):
     if size == "full" and "full_backends" in cell:
         return cell["full_backends"]
@@ -258,6 +296,8 @@ def main():
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     p.add_argument("--output", default="results/extremes")
     p.add_argument("--cells", default=os.path.join(HERE, "cells.json"))
+    p.add_argument("--estimate", action="store_true",
+                   help="print each run's estimate (graindamp check) and the budget; run nothing")
     args = p.parse_args()
     with open(args.cells) as f:
         spec = json.load(f)
@@ -266,6 +306,8 @@ def main():
             if not args.only or any(o in cell["name"] for o in args.only)
             for b in cell_backends(cell, args.size)
             if not args.backends or b in args.backends]
+    if args.estimate:
+        return print_estimates(args, spec, work)
     start = time.time()
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
         futures = [pool.submit(run_cell, args, spec, c, b, args.size) for c, b in work]
