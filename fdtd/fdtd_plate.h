@@ -103,9 +103,10 @@ namespace graindamp
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // 1.1 to 1.8 ns per node and step (the paper's scene, 10 201 nodes, 5 mm).
+    // 1.1 to 1.8 ns per node and step (the paper's scene, 10 201 nodes, 5 mm). A point reads
+    // 16 nodes: nothing beside the grid's update.
     double
-    step_cost_estimate_s() const override
+    step_cost_estimate_s(std::size_t /*surface_points*/) const override
     {
       return 1.8e-9 * grid_.size();
     }

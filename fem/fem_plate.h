@@ -81,9 +81,10 @@ namespace graindamp
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // 127 ns per dof and step at 1369 dofs (the paper's scene, Q3 on 12 x 12 cells), the
-    // factor's size growing like n^1.5 with the dofs n.
+    // factor's size growing like n^1.5 with the dofs n. A point reads one cell's dofs:
+    // nothing beside the solve.
     double
-    step_cost_estimate_s() const override
+    step_cost_estimate_s(std::size_t /*surface_points*/) const override
     {
       const double n = c0ip_.n_dofs();
       return 127e-9 * n * std::sqrt(n / 1369);

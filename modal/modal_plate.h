@@ -99,11 +99,13 @@ namespace graindamp
     }
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // 24 ns per basis vector and step (the paper's scene, 177 vectors).
+    // 24 ns per basis vector and step (the paper's scene, 177 vectors), and 0.86 ns per basis
+    // vector for each point read and loaded (a 1 mm plate's 1490 vectors under 80 particles:
+    // 102 us of the coupling's per step; without it the estimate was 5.6 times short).
     double
-    step_cost_estimate_s() const override
+    step_cost_estimate_s(std::size_t surface_points) const override
     {
-      return 24e-9 * basis_size();
+      return (24e-9 + 0.86e-9 * static_cast<double>(surface_points)) * basis_size();
     }
     void
     prepare(const RunPlan &plan) override;

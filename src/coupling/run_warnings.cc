@@ -129,10 +129,11 @@ namespace graindamp
                const double          record_bytes)
   {
     RunEstimate e;
-    e.plate_steps      = settle_steps + run_steps;
-    const double dem_s = dem ? dem_cost_per_particle_step_s * dem->particles().size() : 0;
-    e.wall_s           = e.plate_steps * (plate.step_cost_estimate_s() + step.substeps * dem_s);
-    e.memory_B         = resident_bytes() + record_bytes;
+    e.plate_steps               = settle_steps + run_steps;
+    const std::size_t particles = dem ? dem->particles().size() : 0;
+    const double      dem_s     = dem_cost_per_particle_step_s * static_cast<double>(particles);
+    e.wall_s   = e.plate_steps * (plate.step_cost_estimate_s(particles) + step.substeps * dem_s);
+    e.memory_B = resident_bytes() + record_bytes;
     e.machine_memory_B = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     e.cause = "step " + format_display(step.time_step_s) + " s, set by " + step.limited_by;
     if (step.substeps > 1)

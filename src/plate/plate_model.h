@@ -246,10 +246,11 @@ namespace graindamp
 
     virtual TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const = 0;
-    // About the wall time of one advance() without loads (s), from the plate's size and a
-    // figure measured on a 2-core VM: for the warning before a long run only.
+    // About the wall time of one plate step (s) with `surface_points` points read and loaded
+    // (the particles on the plate), from the plate's size and figures measured on a 2-core
+    // VM: for the estimate and the warning before a long run only.
     virtual double
-    step_cost_estimate_s() const
+    step_cost_estimate_s(std::size_t /*surface_points*/) const
     {
       return 0;
     }
