@@ -287,6 +287,12 @@ def report(outcomes, size, wall, tolerance):
     return "\n".join(lines) + "\n"
 
 
+def save_outcomes(args, outcomes, wall, planned):
+    with open(os.path.join(args.output, "extremes.json"), "w") as f:
+        json.dump({"size": args.size, "wall_s": wall, "runs_planned": planned,
+                   "outcomes": outcomes}, f, indent=1)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawTextHelpFormatter)
     p.add_argument("--graindamp", required=True)
@@ -309,17 +315,20 @@ def main():
     if args.estimate:
         return print_estimates(args, spec, work)
     start = time.time()
+    done = {}
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        futures = [pool.submit(run_cell, args, spec, c, b, args.size) for c, b in work]
-        outcomes = []
-        for future in futures:
+        futures = {pool.submit(run_cell, args, spec, c, b, args.size): i
+                   for i, (c, b) in enumerate(work)}
+        # Printed and saved as each run ends: a matrix stopped half-way keeps what it ran.
+        for future in concurrent.futures.as_completed(futures):
             o = future.result()
-            outcomes.append(o)
-            print(f"{o['result']:8s} {o['cell']} [{o['backend']}] {o['wall_s']} s "
+            done[futures[future]] = o
+            print(f"[{len(done)}/{len(work)}, {time.time() - start:.0f} s] {o['result']:8s} "
+                  f"{o['cell']} [{o['backend']}] {o['wall_s']} s "
                   + ("; ".join(o["problems"])[:300] if o["problems"] else ""), flush=True)
+            save_outcomes(args, [done[i] for i in sorted(done)], time.time() - start, len(work))
+    outcomes = [done[i] for i in sorted(done)]
     wall = time.time() - start
-    with open(os.path.join(args.output, "extremes.json"), "w") as f:
-        json.dump({"size": args.size, "wall_s": wall, "outcomes": outcomes}, f, indent=1)
     text = report(outcomes, args.size, wall, spec["balance_tolerance"])
     with open(os.path.join(args.output, "report.md"), "w") as f:
         f.write(text)
