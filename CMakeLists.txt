@@ -15,6 +15,15 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 
 option(GRAINDAMP_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(GRAINDAMP_FUZZ "Build the readers' libFuzzer targets, everything instrumented (clang; tests/fuzz)" OFF)
+option(GRAINDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (preset sanitize, build-sanitize/)" OFF)
+# How many times longer the tests may take than their limits say (ctest's TIMEOUT, the
+# discovery of GoogleTest cases, the fuzz test's bound per input): 4 in the sanitizer build,
+# whose code runs 2-3 times slower.
+if(GRAINDAMP_SANITIZE)
+  set(GRAINDAMP_TEST_TIME_FACTOR 4 CACHE STRING "Factor on the tests' time limits")
+else()
+  set(GRAINDAMP_TEST_TIME_FACTOR 1 CACHE STRING "Factor on the tests' time limits")
+endif()
 
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
 include(${DEAL_II_TARGET_CONFIG}) # the imported targets deal.ii / deal.ii.g
@@ -45,6 +54,17 @@ target_compile_definitions(graindamp_flags INTERFACE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")
 target_include_directories(graindamp_flags INTERFACE ${CMAKE_SOURCE_DIR})
+if(GRAINDAMP_SANITIZE)
+  # GCC's sanitizers, on graindamp's code (deal.II, PETSc and Open MPI are Debian's, not
+  # instrumented). Every executable gets the sanitizers' options compiled in
+  # (tests/sanitizers/default_options.cc): exit status 99 on a finding, the LSan suppressions.
+  set(GRAINDAMP_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+      -fno-omit-frame-pointer -g)
+  target_compile_options(graindamp_flags INTERFACE ${GRAINDAMP_SANITIZERS})
+  target_link_options(graindamp_flags INTERFACE ${GRAINDAMP_SANITIZERS})
+  target_sources(graindamp_flags INTERFACE
+    $<$<STREQUAL:$<TARGET_PROPERTY:TYPE>,EXECUTABLE>:${CMAKE_SOURCE_DIR}/tests/sanitizers/default_options.cc>)
+endif()
 # The build's name, for the checkpoints (cmake/write_build_version.cmake): generated/
 # build_version.h, brought up to date at every build.
 add_custom_target(graindamp_build_version

@@ -5,18 +5,23 @@ include(GoogleTest)
 add_library(graindamp_test_main OBJECT test_main.cc)
 target_link_libraries(graindamp_test_main PUBLIC graindamp_flags GTest::gtest)
 
+# Limits in s, scaled in the sanitizer build (GRAINDAMP_TEST_TIME_FACTOR).
+math(EXPR discovery_timeout "60 * ${GRAINDAMP_TEST_TIME_FACTOR}")
+math(EXPR test_timeout "900 * ${GRAINDAMP_TEST_TIME_FACTOR}")
+
 function(graindamp_test name)
   add_executable(${name} ${name}.cc)
   graindamp_link(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest graindamp_test_main)
-  target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>")
+  target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>"
+                             GRAINDAMP_TEST_TIME_FACTOR=${GRAINDAMP_TEST_TIME_FACTOR})
   add_dependencies(${name} graindamp)
   # Labels: a test whose name starts with "Slow" is `slow` (a long run: a coupled scene, a
   # settled pack), every other one `fast`.  scripts/test -L fast  runs the fast ones only.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-*.Slow*:*/*.Slow*"
-                       PROPERTIES TIMEOUT 900 LABELS fast)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "*.Slow*:*/*.Slow*"
-                       PROPERTIES TIMEOUT 900 LABELS slow)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "-*.Slow*:*/*.Slow*"
+                       PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "*.Slow*:*/*.Slow*"
+                       PROPERTIES TIMEOUT ${test_timeout} LABELS slow)
 endfunction()
 
 graindamp_test(test_hertz)
@@ -77,7 +82,8 @@ endif()
 add_executable(test_ritz_reference test_ritz_reference.cc)
 target_link_libraries(test_ritz_reference PRIVATE graindamp_ritz graindamp_flags GTest::gtest
                       GTest::gtest_main)
-gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS fast)
+gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT ${discovery_timeout}
+                     PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
 graindamp_test(test_fem_plate)
 target_link_libraries(test_fem_plate PRIVATE graindamp_ritz)
 graindamp_test(test_modal_step)

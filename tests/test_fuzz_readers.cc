@@ -45,9 +45,10 @@ namespace
 {
   // An input may take this long (they take about a millisecond; the slowest, a particles CSV
   // of a 1 MB line, 0.65 s on a quiet core, and above 1 s with four jobs on the two cores);
-  // one that takes the watchdog's limit is a hang, and ends the test program.
-  constexpr double time_bound_s   = 5;
-  constexpr double hang_seconds   = 30;
+  // one that takes the watchdog's limit is a hang, and ends the test program. Both are
+  // GRAINDAMP_TEST_TIME_FACTOR times longer in the sanitizer build.
+  constexpr double time_bound_s   = 5 * GRAINDAMP_TEST_TIME_FACTOR;
+  constexpr double hang_seconds   = 30 * GRAINDAMP_TEST_TIME_FACTOR;
   constexpr int    reported_limit = 10; // failures reported in full per test
 
   using Clock = std::chrono::steady_clock;
