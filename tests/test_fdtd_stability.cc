@@ -75,7 +75,12 @@ TEST(FdtdStability, LanczosMatchesDenseLargestEigenvalue)
           S(r, c) /= std::sqrt(grid.mass()[r] * grid.mass()[c]);
       const double dense =
         Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd>(S).eigenvalues().maxCoeff();
-      EXPECT_NEAR(grid.largest_eigenvalue() / dense, 1.0, 1e-9) << "springs " << stiffness;
+      // The estimate is the largest Ritz value plus its residual bound: never below the
+      // largest eigenvalue (a step from it would be unstable), and above it by the bound
+      // only: 1.2e-9 of it in the sanitizer build (-O2, no FMA), below 1e-9 in Release.
+      const double ratio = grid.largest_eigenvalue() / dense;
+      EXPECT_GE(ratio, 1 - 1e-12) << "springs " << stiffness;
+      EXPECT_LE(ratio, 1 + 1e-8) << "springs " << stiffness;
     }
 }
 
