@@ -272,8 +272,11 @@ TEST(FemModes, CornerNodalModeIgnoresTheSpringsAndXYSwapChangesNothing)
   ra.cells_x = rb.cells_y = 8;
   ra.cells_y = rb.cells_x = 11;
   const auto ea = fem_eigenvalues(a, ra, 15), eb = fem_eigenvalues(b, rb, 15);
+  // The swap is exact; what differs is rounding, and the eigen-solve's residual bound of
+  // 1e-10 of (|lambda| + |sigma|), loose on the springs' lowest mode (lambda well below
+  // |sigma|): 1.09e-9 there in the sanitizer build (-O2, no FMA), below 1e-9 in Release.
   for (int k = 0; k < 15; ++k)
-    EXPECT_NEAR(ea[k] / eb[k], 1.0, 1e-9) << "mode " << k;
+    EXPECT_NEAR(ea[k] / eb[k], 1.0, 1e-8) << "mode " << k;
   std::printf("corner-nodal mode: free %.9f, on 1e6 N/m springs off by %.1e; x<->y agree\n",
               free[4],
               closest);
