@@ -16,13 +16,18 @@ list(APPEND CMAKE_MODULE_PATH ${CMAKE_SOURCE_DIR}/cmake)
 option(GRAINDAMP_NATIVE "Optimise for the build machine's CPU (-march=native)" ON)
 option(GRAINDAMP_FUZZ "Build the readers' libFuzzer targets, everything instrumented (clang; tests/fuzz)" OFF)
 option(GRAINDAMP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer (preset sanitize, build-sanitize/)" OFF)
+# The sanitizers of the sanitizer build (GRAINDAMP_SANITIZE) and of the fuzz targets.
+set(GRAINDAMP_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
+    -fno-omit-frame-pointer -g)
 # How many times longer the tests may take than their limits say (ctest's TIMEOUT, the
-# discovery of GoogleTest cases, the fuzz test's bound per input): 4 in the sanitizer build,
-# whose code runs 2-3 times slower.
+# discovery of GoogleTest cases, the fuzz test's bound per input): 4 in the sanitizer build.
+# Derived from GRAINDAMP_SANITIZE at every configure, so that turning it on or off changes it.
+# (Its fast tests take 12 times Release's test time in all, most of it the start and exit of
+# many short processes; the longest took 334 s with half a core, against 3600 s allowed.)
 if(GRAINDAMP_SANITIZE)
-  set(GRAINDAMP_TEST_TIME_FACTOR 4 CACHE STRING "Factor on the tests' time limits")
+  set(GRAINDAMP_TEST_TIME_FACTOR 4)
 else()
-  set(GRAINDAMP_TEST_TIME_FACTOR 1 CACHE STRING "Factor on the tests' time limits")
+  set(GRAINDAMP_TEST_TIME_FACTOR 1)
 endif()
 
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/cmake/deal.II)
@@ -58,8 +63,6 @@ if(GRAINDAMP_SANITIZE)
   # GCC's sanitizers, on graindamp's code (deal.II, PETSc and Open MPI are Debian's, not
   # instrumented). Every executable gets the sanitizers' options compiled in
   # (tests/sanitizers/default_options.cc): exit status 99 on a finding, the LSan suppressions.
-  set(GRAINDAMP_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=undefined
-      -fno-omit-frame-pointer -g)
   target_compile_options(graindamp_flags INTERFACE ${GRAINDAMP_SANITIZERS})
   target_link_options(graindamp_flags INTERFACE ${GRAINDAMP_SANITIZERS})
   target_sources(graindamp_flags INTERFACE

@@ -22,10 +22,8 @@ if(NOT GRAINDAMP_HAS_LIBFUZZER)
   return()
 endif()
 
-set(sanitizers -fsanitize=address,undefined -fno-sanitize-recover=undefined
-    -fno-omit-frame-pointer -g)
-target_compile_options(graindamp_flags INTERFACE -fsanitize=fuzzer-no-link ${sanitizers})
-target_link_options(graindamp_flags INTERFACE ${sanitizers})
+target_compile_options(graindamp_flags INTERFACE -fsanitize=fuzzer-no-link ${GRAINDAMP_SANITIZERS})
+target_link_options(graindamp_flags INTERFACE ${GRAINDAMP_SANITIZERS})
 # gold warns of every AddressSanitizer check symbol; clang takes the last -fuse-ld.
 find_program(GRAINDAMP_LLD ld.lld)
 if(GRAINDAMP_LLD)
