@@ -246,7 +246,14 @@ TEST(RestartRefusal, ACheckpointOfAnotherSceneOrBuildIsRefused)
   EXPECT_EQ(other_scene.status, 2) << other_scene.output;
   EXPECT_NE(other_scene.output.find("--resume = '" + checkpoint + "'"), std::string::npos)
     << other_scene.output;
-  EXPECT_NE(other_scene.output.find("other scene parameters"), std::string::npos)
+  // The refusal names the parameter that differs, with both values.
+  EXPECT_NE(other_scene.output.find("other scene parameters: Excitation/Peak force = '50' "
+                                    "(the checkpoint's: '"),
+            std::string::npos)
+    << other_scene.output;
+  // and that parameter alone.
+  EXPECT_EQ(other_scene.output.find("; ", other_scene.output.find("parameters: ")),
+            std::string::npos)
     << other_scene.output;
 
   // The build's name, one letter changed: "graindamp 0.1 ..." -> "grainDamp 0.1 ...".

@@ -13,6 +13,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 
@@ -77,10 +80,10 @@ namespace graindamp::checkpoint
     }
 
     std::string
-    read_string(std::istream &in)
+    read_string(std::istream &in, const std::size_t longest = 4096)
     {
       const std::size_t n = binary::read<std::size_t>(in);
-      if (n > 4096)
+      if (n > longest)
         throw std::runtime_error("not a checkpoint's header");
       std::string text(n, '\0');
       in.read(text.data(), n);
@@ -96,21 +99,47 @@ namespace graindamp::checkpoint
     return GRAINDAMP_BUILD_VERSION;
   }
 
-  std::uint64_t
-  scene_hash(const ParameterSet &parameters)
+  std::string
+  scene_text(const ParameterSet &parameters)
   {
-    std::uint64_t hash = 14695981039346656037ull;
+    std::string text;
     for (const auto &[path, value] : parameters.values())
-      {
-        // Where the results go, whether they are plotted and how often the state is saved
-        // do not reach the run's state: a run may continue with other values of these.
-        if (path == "Output/Directory" || path == "Output/Plots" ||
-            path == "Output/Checkpoint interval")
-          continue;
-        for (const char c : path + "=" + value + "\n")
-          hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-      }
-    return hash;
+      // Where the results go, whether they are plotted and how often the state is saved
+      // do not reach the run's state: a run may continue with other values of these.
+      if (path != "Output/Directory" && path != "Output/Plots" &&
+          path != "Output/Checkpoint interval")
+        text += path + "=" + value + "\n";
+    return text;
+  }
+
+  std::string
+  scene_differences(const std::string &checkpoint, const std::string &here)
+  {
+    // path -> value of each side; a parameter one side lacks (another version's list) has
+    // the value "(none)".
+    const auto parse = [](const std::string &text) {
+      std::map<std::string, std::string> values;
+      std::istringstream                 lines(text);
+      for (std::string line; std::getline(lines, line);)
+        if (const auto eq = line.find('='); eq != std::string::npos)
+          values[line.substr(0, eq)] = line.substr(eq + 1);
+      return values;
+    };
+    const auto            theirs = parse(checkpoint), ours = parse(here);
+    std::set<std::string> paths;
+    for (const auto *side : {&theirs, &ours})
+      for (const auto &entry : *side)
+        paths.insert(entry.first);
+    const auto value = [](const auto &side, const std::string &path) {
+      const auto it = side.find(path);
+      return it == side.end() ? std::string("(none)") : "'" + it->second + "'";
+    };
+    std::string out;
+    for (const std::string &path : paths)
+      if (value(theirs, path) != value(ours, path))
+        out += (out.empty() ? "" : "; ") + path + " = " + value(ours, path) +
+               " (the checkpoint's: " + value(theirs, path) + ")";
+    return out;
   }
 
   void
@@ -119,7 +148,7 @@ namespace graindamp::checkpoint
     out.write(magic.data(), magic.size());
     binary::write(out, header.format);
     write_string(out, header.build);
-    binary::write(out, header.scene);
+    write_string(out, header.scene);
     binary::write(out, header.step);
   }
 
@@ -135,7 +164,7 @@ namespace graindamp::checkpoint
     if (header.format != checkpoint_format)
       return header; // the rest may be laid out otherwise: resume_header() says so
     header.build = read_string(in);
-    header.scene = binary::read<std::uint64_t>(in);
+    header.scene = read_string(in, 1 << 20);
     header.step  = binary::read<long>(in);
     return header;
   }
@@ -181,11 +210,13 @@ namespace graindamp::checkpoint
                        "a checkpoint written by this build (" + build_version() +
                          "), which alone continues it bit for bit; it was written by '" +
                          header.build + "'");
-    if (header.scene != scene_hash(parameters))
+    if (const std::string differ = scene_differences(header.scene, scene_text(parameters));
+        !differ.empty())
       throw InputError("--resume",
                        file,
                        "a checkpoint of this scene with these --set values; it was written by "
-                       "a run of other scene parameters (their hash differs)");
+                       "a run of other scene parameters: " +
+                         differ);
     return header;
   }
 

@@ -11,10 +11,10 @@
 //     uncommitted changes, compiler, build type): another build may compute other bits,
 //     and a continued run is only worth having if it is bit-identical to an
 //     uninterrupted one,
-//   - a hash of the scene's parameters (every parsed value, but those that do not reach
-//     the run's state: Output/Directory, Plots, Checkpoint interval),
+//   - the scene's parameters, "path=value" lines (every parsed value, but those that do
+//     not reach the run's state: Output/Directory, Plots, Checkpoint interval),
 // and resume_header() refuses a checkpoint whose format, build or scene differ, saying
-// which.
+// which: for a scene, the parameters whose values differ, with both values.
 //
 // Writing is atomic: the bytes go to a temporary file in the same folder
 // (checkpoint-NNNNNNNNNN.bin.tmp), which is flushed and fsync'ed, then renamed over its
@@ -32,21 +32,25 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 1;
+  constexpr int checkpoint_format = 2;
 
   // The build that runs (generated/build_version.h).
   std::string
   build_version();
-  // FNV-1a over "path=value\n" of the parameters, in declaration order.
-  std::uint64_t
-  scene_hash(const ParameterSet &parameters);
+  // "path=value\n" of the parameters that reach the run's state, in declaration order.
+  std::string
+  scene_text(const ParameterSet &parameters);
+  // The parameters whose values differ between two scene_text()s, "P = 'a' (the
+  // checkpoint's: 'b')", joined by "; "; "" if none does.
+  std::string
+  scene_differences(const std::string &checkpoint, const std::string &here);
 
   struct Header
   {
-    int           format = checkpoint_format;
-    std::string   build;
-    std::uint64_t scene = 0;
-    long          step  = 0; // plate steps since the start of the plan
+    int         format = checkpoint_format;
+    std::string build;
+    std::string scene;    // scene_text() of the run that wrote it
+    long        step = 0; // plate steps since the start of the plan
   };
   void
   write_header(std::ostream &out, const Header &header);

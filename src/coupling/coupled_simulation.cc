@@ -631,7 +631,7 @@ namespace graindamp
     checkpoint::write_header(out,
                              {checkpoint::checkpoint_format,
                               checkpoint::build_version(),
-                              checkpoint::scene_hash(*scene_.parameters),
+                              checkpoint::scene_text(*scene_.parameters),
                               step});
     binary::write_tag(out, "run");
     binary::write<int>(out, phase);
