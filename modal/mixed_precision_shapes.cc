@@ -79,6 +79,13 @@ namespace graindamp
   }
 
   void
+  MixedPrecisionShapes::reserve(const long entries)
+  {
+    low_.reserve(entries * 3 * double_stride_);
+    high_.reserve(entries * 3 * float_stride_);
+  }
+
+  void
   MixedPrecisionShapes::store(const int e, const double *rows, const long stride)
   {
     for (int row = 0; row < 3; ++row)

@@ -36,7 +36,8 @@ namespace graindamp
 {
   namespace simd
   {
-    // GCC's vector extension: one 512-bit register (two 256-bit halves without AVX-512).
+    // The vector extension of GCC (12 on) and clang alike: one 512-bit register (two 256-bit
+    // halves without AVX-512).
     using Doubles = double __attribute__((vector_size(64)));
     using Floats  = float __attribute__((vector_size(64)));
     using Halves  = float __attribute__((vector_size(32)));
@@ -68,10 +69,9 @@ namespace graindamp
     inline double
     total(Doubles s)
     {
-      using Mask = long long __attribute__((vector_size(64)));
-      s += __builtin_shuffle(s, Mask{1, 0, 3, 2, 5, 4, 7, 6});
-      s += __builtin_shuffle(s, Mask{2, 3, 0, 1, 6, 7, 4, 5});
-      s += __builtin_shuffle(s, Mask{4, 5, 6, 7, 0, 1, 2, 3});
+      s += __builtin_shufflevector(s, s, 1, 0, 3, 2, 5, 4, 7, 6);
+      s += __builtin_shufflevector(s, s, 2, 3, 0, 1, 6, 7, 4, 5);
+      s += __builtin_shufflevector(s, s, 4, 5, 6, 7, 0, 1, 2, 3);
       return s[0];
     }
   } // namespace simd
@@ -92,6 +92,22 @@ namespace graindamp
     // One more entry (its rows zero).
     void
     add_entry();
+    // Room for this many entries without a reallocation.
+    void
+    reserve(long entries);
+    // The bytes of one entry's rows, and those the rows hold (their capacity).
+    long
+    entry_bytes() const
+    {
+      return static_cast<long>(3 *
+                               (double_stride_ * sizeof(double) + float_stride_ * sizeof(float)));
+    }
+    double
+    bytes() const
+    {
+      return static_cast<double>(low_.capacity() * sizeof(double) +
+                                 high_.capacity() * sizeof(float));
+    }
     // Entry e's rows from B, dB/dx, dB/dy (each basis_size() values, `stride` apart).
     void
     store(int e, const double *rows, long stride);

@@ -44,6 +44,8 @@ namespace graindamp
     constexpr double lightly_damped_ratio = 0.02;
     // Entries unused for this many plate steps are freed.
     constexpr long entry_lifetime_steps = 64;
+    // A pool of shape entries this large makes room before it grows (make_room_in_pool()).
+    constexpr double shape_pool_budget_B = 64.0 * (1 << 20);
 
     // On the box or its faces: a nodal field's slopes jump across a cell's faces (C0
     // elements, bilinear stencils), so a cached shape is reused only inside its own cell.
@@ -261,6 +263,9 @@ namespace graindamp
     contact_load_.setZero(N), hammer_load_.setZero(N);
     shapes_.reset(N, options_.double_shapes ? N : MixedPrecisionShapes::mixed_double_rows);
     entries_.clear(), free_entries_.clear(), forwarded_.clear();
+    shape_pool_limit_ = std::max(1024L,
+                                 static_cast<long>(shape_pool_budget_B /
+                                                   (shapes_.entry_bytes() + sizeof(ShapeEntry))));
     q_before_.setZero(N), v_before_.setZero(N), v_older_.setZero(N);
   }
 
@@ -402,6 +407,18 @@ namespace graindamp
       }
     else
       {
+        if (static_cast<long>(entries_.size()) >= shape_pool_limit_)
+          make_room_in_pool();
+        if (!free_entries_.empty())
+          return new_entry(point);
+        // Grown by doubling up to the limit, not past it (a vector's own growth would).
+        const long pool = static_cast<long>(entries_.size());
+        if (pool == static_cast<long>(entries_.capacity()))
+          {
+            const long room = std::min(std::max(64L, 2 * pool), shape_pool_limit_);
+            entries_.reserve(room);
+            shapes_.reserve(room);
+          }
         e = static_cast<int>(entries_.size());
         entries_.emplace_back();
         shapes_.add_entry();
@@ -420,15 +437,46 @@ namespace graindamp
   }
 
   void
-  ModalPlate::evict_unused_entries()
+  ModalPlate::evict_entries_unused_before(const long since) const
   {
     for (std::size_t e = 0; e < entries_.size(); ++e)
-      if (entries_[e].last_used >= 0 && entries_[e].last_used < window_ - entry_lifetime_steps)
+      if (entries_[e].last_used >= 0 && entries_[e].last_used < since)
         {
           entries_[e].last_used = -1; // free
           ++entries_[e].generation;
           free_entries_.push_back(static_cast<int>(e));
         }
+  }
+
+  void
+  ModalPlate::make_room_in_pool() const
+  {
+    // The entries of this window and the last stay: a point located again in this window
+    // may take its entry of the last one (locate()). A located point whose entry is freed
+    // gets a new one when it is read (forwarded_entry()).
+    evict_entries_unused_before(window_ - 1);
+    const long pool = static_cast<long>(entries_.size());
+    if (4 * static_cast<long>(free_entries_.size()) < pool)
+      {
+        shape_pool_limit_ = 2 * pool;
+        entries_.reserve(shape_pool_limit_);
+        shapes_.reserve(shape_pool_limit_);
+      }
+  }
+
+  double
+  ModalPlate::shape_cache_bytes() const
+  {
+    return shapes_.bytes() + static_cast<double>(entries_.capacity() * sizeof(ShapeEntry));
+  }
+
+  double
+  ModalPlate::memory_estimate_B(const std::size_t surface_points) const
+  {
+    const double entry = static_cast<double>(shapes_.entry_bytes() + sizeof(ShapeEntry));
+    // The pool grows when more than 3/4 of it was used in two windows, at most 2 entries
+    // per point, so to less than 2 x 8/3 entries per point.
+    return std::max(shape_pool_budget_B, 6.0 * static_cast<double>(surface_points) * entry);
   }
 
   inline bool
@@ -777,7 +825,7 @@ namespace graindamp
     support_impulse_ += oscillators_.support_impulse_N_s();
     ++window_;
     if (window_ % entry_lifetime_steps == 0)
-      evict_unused_entries();
+      evict_entries_unused_before(window_ - entry_lifetime_steps);
     refresh_window_state();
   }
 
@@ -920,6 +968,7 @@ namespace graindamp
     binary::write(out, window_);
     binary::write(out, continuous_since_);
     binary::write(out, shape_evaluations_);
+    binary::write(out, shape_pool_limit_);
     binary::write_vector(out, entries_);
     binary::write_vector(out, free_entries_);
     std::vector<std::array<long long, 3>> forwarded;
@@ -949,6 +998,7 @@ namespace graindamp
     window_            = binary::read<long>(in);
     continuous_since_  = binary::read<long>(in);
     const long counted = binary::read<long>(in);
+    shape_pool_limit_  = binary::read<long>(in);
     binary::read_vector(in, entries_);
     binary::read_vector(in, free_entries_);
     std::vector<std::array<long long, 3>> forwarded;
@@ -1005,6 +1055,7 @@ namespace graindamp
     json.field("modal_shape_evaluations", shape_evaluations_);
     json.field("modal_shape_entries", static_cast<long>(entries_.size() - free_entries_.size()));
     json.field("modal_shape_entry_pool", static_cast<long>(entries_.size()));
+    json.field("modal_shape_cache_bytes", shape_cache_bytes());
     json.field("modal_smallest_point_mass_kg", point_mass_kg_);
   }
 

@@ -39,6 +39,13 @@
 // 3N multiply-adds (its load, gather_load()); a contact's reading and load at each DEM
 // step are then a few operations. The entries' values are held with the 8 lowest basis
 // vectors in double and the rest in float (`Shape precision`, MixedPrecisionShapes).
+// An entry unused for 64 windows is freed for reuse. A point that moves makes a new entry
+// every window, so a pool of moving points would grow to 64 windows' worth of them (10 000
+// settling particles on 1052 vectors: 385 000 entries of 12.8 kB, 11 GB resident): at
+// about 64 MB (shape_pool_budget_B) a full pool first frees what the last two windows did
+// not use, and grows only when that frees less than a quarter of it (then to twice its
+// size). Its largest size is then about 64 MB or 6 entries per point read, whichever is
+// more (memory_estimate_B).
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
 // dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
@@ -107,6 +114,10 @@ namespace graindamp
     {
       return (24e-9 + 0.86e-9 * static_cast<double>(surface_points)) * basis_size();
     }
+    // The shape cache at its largest (see the header): 6 entries per point, at least
+    // shape_pool_budget_B.
+    double
+    memory_estimate_B(std::size_t surface_points) const override;
     void
     prepare(const RunPlan &plan) override;
     void
@@ -226,6 +237,14 @@ namespace graindamp
     {
       return shape_evaluations_;
     }
+    // The shape cache: its entries (free ones too) and the bytes it holds.
+    long
+    shape_entry_pool() const
+    {
+      return static_cast<long>(entries_.size());
+    }
+    double
+    shape_cache_bytes() const;
     // B, dB/dx, dB/dy at a point, evaluated exactly (3N values; tests).
     std::vector<double>
     shapes_at(const SurfacePoint &point) const;
@@ -275,8 +294,12 @@ namespace graindamp
     new_entry(const SurfacePoint &point) const;
     void
     evaluate(const SurfacePoint &point, double *out, long stride) const;
+    // Frees the entries unused since window `since` (exclusive).
     void
-    evict_unused_entries();
+    evict_entries_unused_before(long since) const;
+    // A full pool: frees what the last two windows did not use, or lets the pool grow.
+    void
+    make_room_in_pool() const;
 
     PlateDescription            plate_;
     ModalOptions                options_;
@@ -320,8 +343,10 @@ namespace graindamp
     mutable MixedPrecisionShapes    shapes_;      // per entry B, dB/dx, dB/dy; the window's state
     mutable std::vector<double>     evaluation_;  // new_entry()'s
     mutable Eigen::VectorXd         combination_; // response()'s and solve_static()'s
-    double                      height_bound_m_ = 0; // |w| <= this at t_n (surface_height_range)
-    mutable std::vector<int>    free_entries_;
+    double                   height_bound_m_ = 0; // |w| <= this at t_n (surface_height_range)
+    mutable std::vector<int> free_entries_;
+    // The pool's size at which new_entry() makes room first (make_room_in_pool()).
+    mutable long                shape_pool_limit_ = 0;
     std::vector<int>            loaded_entries_, hammer_entries_; // of the current window
     mutable std::vector<double> gather_moments_;
     mutable std::vector<int>    previous_entries_;

@@ -8,6 +8,12 @@
 //                       limit of the same discretisation);
 //   ShapeCache          the first-order reuse of a cached shape errs by at most 1e-8 of the
 //                       largest shape value at the reuse radius;
+//   ShapePool           2000 points that move on every window (a settling bed) keep the
+//                       shape cache within the plate's memory estimate (67 MB), where
+//                       entries kept for 64 windows grew to 256 000 of them (665 MB, an
+//                       eviction every 64 windows); a point located before
+//                       its entry was freed still reads the surface of a fresh location,
+//                       to the bit;
 //   StaticCorrection    at the static points a point load deflects the modal plate as the
 //                       full discretisation's static solve does (1e-9), where the modes alone
 //                       miss part of it; between the points the error is printed;
@@ -342,6 +348,54 @@ TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
               radius,
               worst / largest,
               worst_face / largest);
+}
+
+TEST(ModalPlate, ShapePoolOfMovingPointsStaysWithinTheEstimate)
+{
+  const Scene  s     = Scene::load(paper_scene, {"Backend/Type=modal"});
+  auto         plate = s.make_plate();
+  auto        &modal = dynamic_cast<ModalPlate &>(*plate);
+  const double dt    = choose_time_step(s, nullptr, *plate).plate_step_s;
+  const long   steps = 200;
+  plate->prepare({dt, {{"run", 0.0, steps, 0.0}}});
+  plate->enter_phase(0);
+  Coupler coupler(*plate, nullptr, &s.excitation, dt, 1);
+  // Read once at the start, then left alone while the pool churns (as a sensor between
+  // its readings); its entry is freed and it must read as a point located afresh.
+  const std::vector<SurfacePoint> early = {{0.21, 0.33}};
+  LocatedPoints                   early_located, moving, fresh;
+  std::vector<ResponseSample>     early_sample, fresh_sample;
+  plate->locate(early, early_located);
+  // 2000 points on a 40 x 50 grid over the container, each moved by 3 reuse radii per
+  // window: a new entry each, every window.
+  const int                 count = 2000;
+  const double              step  = 3 * modal.shape_tolerance_m();
+  std::vector<SurfacePoint> points(count);
+  for (long n = 0; n < steps; ++n)
+    {
+      for (int k = 0; k < count; ++k)
+        points[k] = {0.15 + 0.2 * (k % 40) / 40 + n * step, 0.15 + 0.2 * (k / 40) / 50};
+      plate->locate(points, moving);
+      coupler.advance(n * dt);
+    }
+  const long evaluations = modal.shape_evaluations();
+  EXPECT_GE(evaluations, count * steps);
+  EXPECT_LE(modal.shape_cache_bytes(), modal.memory_estimate_B(count));
+  plate->response(early_located, early_sample);
+  plate->locate(early, fresh);
+  plate->response(fresh, fresh_sample);
+  EXPECT_EQ(early_sample[0].displacement_m, fresh_sample[0].displacement_m);
+  EXPECT_EQ(early_sample[0].velocity_m_s, fresh_sample[0].velocity_m_s);
+  EXPECT_NE(fresh_sample[0].displacement_m, 0.0); // the hammer's wave has reached it
+  std::printf("shape pool: %ld evaluations over %ld windows of %d moving points, pool of %ld "
+              "entries, %.1f MB (estimate %.1f MB; freed only after 64 windows unused, up to %d)\n",
+              evaluations,
+              steps,
+              count,
+              modal.shape_entry_pool(),
+              modal.shape_cache_bytes() / 1e6,
+              modal.memory_estimate_B(count) / 1e6,
+              128 * count);
 }
 
 TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)

@@ -32,7 +32,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 2;
+  constexpr int checkpoint_format = 3;
 
   // The build that runs (generated/build_version.h).
   std::string

@@ -133,7 +133,7 @@ namespace graindamp
     const std::size_t particles = dem ? dem->particles().size() : 0;
     const double      dem_s     = dem_cost_per_particle_step_s * static_cast<double>(particles);
     e.wall_s   = e.plate_steps * (plate.step_cost_estimate_s(particles) + step.substeps * dem_s);
-    e.memory_B = resident_bytes() + record_bytes;
+    e.memory_B = resident_bytes() + record_bytes + plate.memory_estimate_B(particles);
     e.machine_memory_B = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     e.cause = "step " + format_display(step.time_step_s) + " s, set by " + step.limited_by;
     if (step.substeps > 1)

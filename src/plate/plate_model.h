@@ -254,6 +254,14 @@ namespace graindamp
     {
       return 0;
     }
+    // About the largest memory (bytes) the plate adds during the run with `surface_points`
+    // points read and loaded, beyond what it holds once prepared (a cache that grows with
+    // the points): for the estimate and the warning before a large run only.
+    virtual double
+    memory_estimate_B(std::size_t /*surface_points*/) const
+    {
+      return 0;
+    }
     // Fixes the step (refused above the stable step) and puts the plate at rest at
     // plan.phases.front().start_time_s, with its energy accounts at zero.
     virtual void

@@ -41,12 +41,11 @@ add_executable(fuzz_csv_readers fuzz_csv_readers.cc
 target_link_libraries(fuzz_csv_readers PRIVATE graindamp_flags graindamp_eigen)
 target_link_options(fuzz_csv_readers PRIVATE -fsanitize=fuzzer)
 
-# The core without its command line (app/ alone calls into modal) and the backends but
-# modal: modal's shapes use GCC's __builtin_shuffle, which clang lacks. A scene may then
-# set Backend/Type = fdtd, fem or rigid and their subsections; Backend/Modal is unknown here.
+# The core without its command line and every backend: a scene may set Backend/Type and
+# the subsections of fdtd, fem, modal and rigid.
 add_executable(fuzz_scene_reader fuzz_scene_reader.cc
   $<FILTER:$<TARGET_OBJECTS:graindamp_core>,EXCLUDE,/app/>)
-target_link_libraries(fuzz_scene_reader PRIVATE graindamp_fdtd graindamp_fem graindamp_flags
+target_link_libraries(fuzz_scene_reader PRIVATE graindamp_fdtd graindamp_fem graindamp_modal graindamp_flags
   $<TARGET_PROPERTY:graindamp_core,INTERFACE_LINK_LIBRARIES>)
 target_link_options(fuzz_scene_reader PRIVATE -fsanitize=fuzzer)
 

@@ -5,7 +5,7 @@
 // input must end in an accepted scene whose numbers are finite or in an InputError that
 // names its parameter and what is expected (tests/fuzz/acceptance.h); anything else aborts,
 // and libFuzzer keeps the input. It links the core without its command line and the fdtd,
-// fem and rigid backends (modal needs GCC: Backend/Modal is an unknown section here).
+// fem, modal and rigid backends.
 //
 // Built only with -DGRAINDAMP_FUZZ=ON and a compiler with -fsanitize=fuzzer (clang), in a
 // build folder of its own; its seeds are the paper's scene (tests/fuzz/CMakeLists.txt):
