@@ -54,6 +54,14 @@ file(READ ${CMAKE_SOURCE_DIR}/validation/scenes/paper.prm paper_prm)
 file(READ ${CMAKE_SOURCE_DIR}/validation/scenes/paper.json paper_json)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper.prm "p${paper_prm}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper.json "k${paper_json}")
+# The same scene on each other backend, with a parameter of its own subsection set.
+foreach(backend fem modal rigid)
+  string(REPLACE "set Type = fdtd" "set Type = ${backend}" scene "${paper_prm}")
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper-${backend}.prm "p${scene}")
+endforeach()
+string(REPLACE "set Type = fdtd" "set Type = modal\n  subsection Modal\n    set Cutoff factor = 3\n  end"
+       scene "${paper_prm}")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper-modal-cutoff.prm "p${scene}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-csv/particles.csv
      "0x_m,y_m,z_m\n0.22,0.22,0.01\n0.25,0.25,0.03\n0.28,0.21,0.05\n")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-csv/force.csv
