@@ -31,12 +31,16 @@ import math
 import os
 import re
 import subprocess
+import tempfile
 import sys
 import tempfile
 import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 DEFORMING = ["fdtd", "fem", "modal"]
+# A run's peak resident memory may exceed the estimate before it (summary.json's
+# estimate.memory_B, which decides the warning of a large run) by this factor and margin.
+MEMORY_SLACK, MEMORY_MARGIN_B = 2.0, 64e6
 REFUSAL = re.compile(r"graindamp: error: (.+?) = '(.*?)' is not accepted: expected (.+)", re.S)
 
 
@@ -95,17 +99,34 @@ def last_snapshot_outside(path, summary):
     return outside
 
 
-def run_graindamp(binary, scene, settings, folder, timeout):
+def run_graindamp(binary, scene, settings, folder, timeout, with_memory=False):
+    """(exit status or None after the time-out, stderr, wall s[, peak resident bytes]): the
+    peak from the kernel's own count for the child (wait4's ru_maxrss)."""
     command = [binary, "run", scene, "--output", folder]
     for key, value in settings.items():
         command += ["--set", f"{key}={value}"]
     start = time.time()
-    try:
-        done = subprocess.run(command, capture_output=True, text=True, timeout=timeout)
-        return done.returncode, done.stderr, time.time() - start
-    except subprocess.TimeoutExpired as e:
-        stderr = e.stderr.decode() if isinstance(e.stderr, bytes) else (e.stderr or "")
-        return None, stderr, time.time() - start
+    with tempfile.TemporaryFile(mode="w+") as err:
+        proc = subprocess.Popen(command, stdout=subprocess.DEVNULL, stderr=err, text=True)
+        code, peak = None, 0
+        while True:
+            pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+            if pid:
+                code, peak = os.waitstatus_to_exitcode(status), usage.ru_maxrss * 1024
+                proc.returncode = code  # reaped here
+                break
+            if time.time() - start > timeout:
+                proc.kill()
+                os.wait4(proc.pid, 0)
+                proc.returncode = -9
+                break
+            time.sleep(0.1)
+        err.seek(0)
+        stderr = err.read()
+    if code is not None and code < 0:
+        code = 128 - code  # killed by a signal, as a shell reports it
+    result = (code, stderr, time.time() - start)
+    return result + (peak,) if with_memory else result
 
 
 def resolve_limits(binary, scene, settings, folder):
@@ -127,10 +148,15 @@ def resolve_limits(binary, scene, settings, folder):
     return resolved, None
 
 
-def judge_run(cell, backend, folder, tolerance):
+def judge_run(cell, backend, folder, tolerance, peak_B):
     with open(os.path.join(folder, "summary.json")) as f:
         summary = json.load(f)
     problems = []
+    # The estimate before the run decides the warning of a large run: it must hold.
+    estimate_B = summary["estimate"]["memory_B"]
+    if peak_B > MEMORY_SLACK * estimate_B + MEMORY_MARGIN_B:
+        problems.append(f"peak resident {peak_B / 1e6:.0f} MB, {peak_B / estimate_B:.1f} times "
+                        f"the estimate of {estimate_B / 1e6:.0f} MB")
     if not finite_json(summary):
         problems.append("summary.json has a non-finite number")
     for name in ("timeseries.csv", "accelerance.csv", "particles.csv"):
@@ -149,6 +175,7 @@ def judge_run(cell, backend, folder, tolerance):
     if cell.get("warning") and cell["warning"] not in topics:
         problems.append(f"no '{cell['warning']}' warning")
     facts = {"balance_error": balance, "steps": summary["steps"] + summary["settle_steps"],
+             "estimated_memory_MB": round(estimate_B / 1e6, 1),
              "time_step_s": summary["time_step_s"], "warnings": topics,
              "limited_by": summary["time_step_limits"]["limited_by"]}
     return problems, facts
@@ -177,12 +204,13 @@ def run_cell(args, spec, cell, backend, size):
     outcome = {"cell": cell["name"], "backend": backend, "expect": cell["expect"]}
     if error:
         return dict(outcome, result="fail", problems=[error], wall_s=0)
-    code, stderr, wall = run_graindamp(args.graindamp, scene, settings, folder,
-                                       spec["sizes"][size]["timeout_s"])
-    outcome.update(wall_s=round(wall, 2), exit_status=code, set=cell["set"])
+    code, stderr, wall, peak = run_graindamp(args.graindamp, scene, settings, folder,
+                                             spec["sizes"][size]["timeout_s"], with_memory=True)
+    outcome.update(wall_s=round(wall, 2), exit_status=code, set=cell["set"],
+                   peak_resident_MB=round(peak / 1e6, 1))
     if code == 0:
         tolerance = cell.get("balance_tolerance", spec["balance_tolerance"])
-        problems, facts = judge_run(cell, backend, folder, tolerance)
+        problems, facts = judge_run(cell, backend, folder, tolerance, peak)
         outcome.update(result="ran", **facts)
         if cell["expect"] == "refuse":
             problems.append("ran, but the cell should be refused")
