@@ -31,7 +31,6 @@ import math
 import os
 import re
 import subprocess
-import tempfile
 import sys
 import tempfile
 import time
