@@ -204,7 +204,8 @@ def run_cell(args, spec, cell, backend, size):
     if error:
         return dict(outcome, result="fail", problems=[error], wall_s=0)
     code, stderr, wall, peak = run_graindamp(args.graindamp, scene, settings, folder,
-                                             spec["sizes"][size]["timeout_s"], with_memory=True)
+                                             time_out(args, spec, cell, backend, size),
+                                             with_memory=True)
     outcome.update(wall_s=round(wall, 2), exit_status=code, set=cell["set"],
                    peak_resident_MB=round(peak / 1e6, 1))
     if code == 0:
@@ -227,6 +228,17 @@ def run_cell(args, spec, cell, backend, size):
     if problems:
         outcome["result"] = "fail"
     return outcome
+
+
+def time_out(args, spec, cell, backend, size):
+    """The hang detector's limit of one run: the size's timeout_s, or timeout_times_estimate
+    times graindamp check's estimate of the run if that is longer (the 10 000 particles on
+    modal ran more than 2 h, twice their estimate, at full size on a shared machine)."""
+    sizes = spec["sizes"][size]
+    if "timeout_times_estimate" not in sizes:
+        return sizes["timeout_s"]
+    seconds, _ = estimate_cell(args, spec, cell, backend, size)
+    return max(sizes["timeout_s"], sizes["timeout_times_estimate"] * (seconds or 0))
 
 
 def estimate_cell(args, spec, cell, backend, size):
@@ -335,8 +347,12 @@ def main():
     with open(args.cells) as f:
         spec = json.load(f)
     os.makedirs(args.output, exist_ok=True)
+    # --only NAME: the cell of that name, else every cell whose name contains it ("count 1"
+    # is the one particle, not also the 10 000).
+    names = {cell["name"] for cell in spec["cells"]}
     work = [(cell, b) for cell in spec["cells"]
-            if not args.only or any(o in cell["name"] for o in args.only)
+            if not args.only or any(o == cell["name"] or (o not in names and o in cell["name"])
+                                    for o in args.only)
             for b in cell_backends(cell, args.size)
             if not args.backends or b in args.backends]
     if args.estimate:
