@@ -233,7 +233,8 @@ def run_cell(args, spec, cell, backend, size):
 def time_out(args, spec, cell, backend, size):
     """The hang detector's limit of one run: the size's timeout_s, or timeout_times_estimate
     times graindamp check's estimate of the run if that is longer (the 10 000 particles on
-    modal ran more than 2 h, twice their estimate, at full size on a shared machine)."""
+    modal took 6653 s at full size, 2.4 times their estimate, near the 2 h; on fem 5887 s,
+    7.4 times, on a shared machine)."""
     sizes = spec["sizes"][size]
     if "timeout_times_estimate" not in sizes:
         return sizes["timeout_s"]
