@@ -400,6 +400,8 @@ namespace graindamp
   ModalPlate::new_entry(const SurfacePoint &point) const
   {
     int e;
+    if (free_entries_.empty() && static_cast<long>(entries_.size()) >= shape_pool_limit_)
+      make_room_in_pool();
     if (!free_entries_.empty())
       {
         e = free_entries_.back();
@@ -407,10 +409,6 @@ namespace graindamp
       }
     else
       {
-        if (static_cast<long>(entries_.size()) >= shape_pool_limit_)
-          make_room_in_pool();
-        if (!free_entries_.empty())
-          return new_entry(point);
         // Grown by doubling up to the limit, not past it (a vector's own growth would).
         const long pool = static_cast<long>(entries_.size());
         if (pool == static_cast<long>(entries_.capacity()))
@@ -457,11 +455,7 @@ namespace graindamp
     evict_entries_unused_before(window_ - 1);
     const long pool = static_cast<long>(entries_.size());
     if (4 * static_cast<long>(free_entries_.size()) < pool)
-      {
-        shape_pool_limit_ = 2 * pool;
-        entries_.reserve(shape_pool_limit_);
-        shapes_.reserve(shape_pool_limit_);
-      }
+      shape_pool_limit_ = 2 * pool; // new_entry() reserves up to it
   }
 
   double

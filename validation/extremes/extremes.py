@@ -98,8 +98,8 @@ def last_snapshot_outside(path, summary):
     return outside
 
 
-def run_graindamp(binary, scene, settings, folder, timeout, with_memory=False):
-    """(exit status or None after the time-out, stderr, wall s[, peak resident bytes]): the
+def run_graindamp(binary, scene, settings, folder, timeout):
+    """(exit status or None after the time-out, stderr, wall s, peak resident bytes): the
     peak from the kernel's own count for the child (wait4's ru_maxrss)."""
     command = [binary, "run", scene, "--output", folder]
     for key, value in settings.items():
@@ -124,8 +124,7 @@ def run_graindamp(binary, scene, settings, folder, timeout, with_memory=False):
         stderr = err.read()
     if code is not None and code < 0:
         code = 128 - code  # killed by a signal, as a shell reports it
-    result = (code, stderr, time.time() - start)
-    return result + (peak,) if with_memory else result
+    return code, stderr, time.time() - start, peak
 
 
 def resolve_limits(binary, scene, settings, folder):
@@ -135,7 +134,7 @@ def resolve_limits(binary, scene, settings, folder):
         return settings, None
     probe = {k: v for k, v in settings.items() if k not in limits}
     probe.update({"Simulation/End time": "1e-5", "Simulation/Settling time": "1e-5"})
-    code, stderr, _ = run_graindamp(binary, scene, probe, folder + "-probe", 300)
+    code, stderr, _, _ = run_graindamp(binary, scene, probe, folder + "-probe", 300)
     if code != 0:
         return None, "the probe run for the limit failed: " + stderr.strip()[-300:]
     with open(os.path.join(folder + "-probe", "summary.json")) as f:
@@ -204,8 +203,7 @@ def run_cell(args, spec, cell, backend, size):
     if error:
         return dict(outcome, result="fail", problems=[error], wall_s=0)
     code, stderr, wall, peak = run_graindamp(args.graindamp, scene, settings, folder,
-                                             time_out(args, spec, cell, backend, size),
-                                             with_memory=True)
+                                             time_out(args, spec, cell, backend, size))
     outcome.update(wall_s=round(wall, 2), exit_status=code, set=cell["set"],
                    peak_resident_MB=round(peak / 1e6, 1))
     if code == 0:
