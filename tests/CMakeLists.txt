@@ -48,9 +48,22 @@ graindamp_test(test_slepc_eigensolver)
 graindamp_test(test_compare)
 graindamp_test(test_validate)
 graindamp_test(test_ensemble)
+graindamp_test(test_ensemble_average)
 graindamp_test(test_determinism)
 graindamp_test(test_records)
 graindamp_test(test_restart)
+
+# Ensembles and sweeps under `mpirun -np 2`: two processors while it runs.
+find_program(GRAINDAMP_MPIEXEC NAMES mpirun mpiexec REQUIRED
+             DOC "Open MPI's mpirun (Debian's openmpi-bin), for the two-rank tests")
+add_executable(test_mpi_runs test_mpi_runs.cc)
+graindamp_link(test_mpi_runs)
+target_link_libraries(test_mpi_runs PRIVATE GTest::gtest graindamp_test_main)
+target_compile_definitions(test_mpi_runs PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>"
+                           GRAINDAMP_MPIEXEC="${GRAINDAMP_MPIEXEC}")
+add_dependencies(test_mpi_runs graindamp)
+gtest_discover_tests(test_mpi_runs DISCOVERY_TIMEOUT ${discovery_timeout}
+                     PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2)
 
 # The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
 # validation/cases/ must hold.

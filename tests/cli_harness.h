@@ -4,10 +4,14 @@
 #include <sys/wait.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace graindamp::testing
 {
@@ -39,5 +43,31 @@ namespace graindamp::testing
     std::stringstream text;
     text << in.rdbuf();
     return text.str();
+  }
+
+  // The columns of a CSV file with a header line, by name (empty if there is no file); a
+  // cell that is not a number reads as NaN.
+  inline std::map<std::string, std::vector<double>>
+  read_csv_columns(const std::string &path)
+  {
+    std::ifstream                              in(path);
+    std::string                                line, cell;
+    std::vector<std::string>                   names;
+    std::map<std::string, std::vector<double>> columns;
+    if (!std::getline(in, line))
+      return columns;
+    for (std::stringstream header(line); std::getline(header, cell, ',');)
+      names.push_back(cell);
+    while (std::getline(in, line))
+      {
+        std::stringstream row(line);
+        for (std::size_t k = 0; k < names.size() && std::getline(row, cell, ','); ++k)
+          {
+            char        *end   = nullptr;
+            const double value = std::strtod(cell.c_str(), &end);
+            columns[names[k]].push_back(end != cell.c_str() && *end == '\0' ? value : NAN);
+          }
+      }
+    return columns;
   }
 } // namespace graindamp::testing

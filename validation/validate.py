@@ -455,7 +455,7 @@ def coupled_case(runner, name, spec, mode, folder, result):
             label = f"ensemble_{force}N" if backend is None else f"{backend}_{force}N"
             own = reference if backend is None else {"Backend/Type": backend}
             args = ["ensemble", scene, "--members", str(members if backend is None else 1),
-                    "--peak-band", spec["peak_band"]] + settings({**over, **own})
+                    "--peak-band", spec["peak_band"], "--no-bare-plate"] + settings({**over, **own})
             jobs[(backend, force)] = runner.job(args, os.path.join(folder, label))
     runner.progress = f"{name}: {len(jobs)} ensembles"
     done = runner.parallel(jobs)

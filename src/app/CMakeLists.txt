@@ -5,5 +5,8 @@ target_sources(graindamp_core PRIVATE
   cli.cc
   compare_command.cc
   ensemble_command.cc
+  ensemble_group.cc
+  member_runs.cc
+  sweep_command.cc
   validate_command.cc
   modes_command.cc)

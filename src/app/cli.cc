@@ -4,6 +4,7 @@
 #include "src/app/compare_command.h"
 #include "src/app/ensemble_command.h"
 #include "src/app/modes_command.h"
+#include "src/app/sweep_command.h"
 #include "src/app/validate_command.h"
 #include "src/base/errors.h"
 #include "src/base/parameters.h"
@@ -56,11 +57,19 @@ namespace graindamp
       "      frequencies and levels; comparison.json, comparison.csv, comparison.png in DIR\n"
       "      (default RESULT_DIR/comparison)\n"
       "  graindamp ensemble SCENE --members N [--set ...] [--peak-band LOW:HIGH]\n"
-      "                     [--rms-window S] [--output DIR]\n"
-      "      N runs that differ only in Particles/Seed (1 to N), in DIR/member-01, ...; each\n"
-      "      member's peak (the strongest in the peak band, default [20 Hz, band]), particle\n"
-      "      dissipation, peak and RMS acceleration, with their mean and spread, in\n"
-      "      DIR/ensemble.json and ensemble.csv\n"
+      "                     [--rms-window S] [--no-bare-plate] [--output DIR | --resume DIR]\n"
+      "      N runs that differ only in Particles/Seed (1 to N), in DIR/member-01, ..., and\n"
+      "      the bare plate in DIR/bare-plate; the members' H1 accelerance with its\n"
+      "      coherence and 10/50/90 % spread in DIR/accelerance.csv and accelerance.png;\n"
+      "      each member's peak (the strongest in the peak band, default [20 Hz, band]),\n"
+      "      particle dissipation, peak and RMS acceleration, with their mean and spread, and\n"
+      "      the (1,1) peak in DIR/ensemble.json and ensemble.csv. Under mpirun -np P the\n"
+      "      runs are spread over the ranks; --resume keeps the members done\n"
+      "  graindamp sweep SCENE --over \"Section/Name=v1,v2,...\" [--members N] [--set ...]\n"
+      "                  [--peak-band LOW:HIGH] [--no-bare-plate] [--output DIR | --resume DIR]\n"
+      "      the scene at each value (each an ensemble of N members, default 1) in\n"
+      "      DIR/<name>-<value>/; the accelerances overlaid in DIR/sweep.png, the (1,1)\n"
+      "      peak's frequency and level per value in DIR/sweep.csv and sweep.json\n"
       "  graindamp validate [--quick | --full | --extremes] [--only CASE...] [--output DIR]\n"
       "                     [--jobs N]\n"
       "      the cross-method validation suite (validation/cases/): report.md, validation.json\n"
@@ -77,7 +86,7 @@ namespace graindamp
 
     struct Options
     {
-      std::string              command, scene, second, output, resume;
+      std::string              command, scene, second, output, resume, over;
       std::vector<std::string> overrides;
       bool                     json = false, sensors = false;
       std::string              backend, solver       = "mumps";
@@ -87,6 +96,7 @@ namespace graindamp
       std::string              peak_band;
       double                   rms_window_s = 0.05;
       int                      count        = 0;
+      bool                     bare_plate   = true;
     };
 
     // The value of an option that counts something, from 1 to `largest`.
@@ -113,7 +123,7 @@ namespace graindamp
       if (args.empty())
         throw InputError("command",
                          "",
-                         "run, check, modes, ensemble, compare, validate or parameters\n" +
+                         "run, check, modes, ensemble, sweep, compare, validate or parameters\n" +
                            std::string(usage));
       o.command = args[0];
       for (std::size_t k = 1; k < args.size(); ++k)
@@ -154,6 +164,8 @@ namespace graindamp
             o.band = next(a);
           else if (a == "--members")
             o.members = whole_number(a, next(a), 10000, "runs");
+          else if (a == "--over")
+            o.over = next(a);
           else if (a == "--peak-band")
             o.peak_band = next(a);
           else if (a == "--rms-window")
@@ -162,6 +174,8 @@ namespace graindamp
               if (!parse_double(value, o.rms_window_s) || !(o.rms_window_s > 0))
                 throw InputError("--rms-window", value, "a duration in s above 0");
             }
+          else if (a == "--no-bare-plate")
+            o.bare_plate = false;
           else if (a == "--no-plots")
             o.plots = false;
           else if (!a.empty() && a[0] != '-' && o.scene.empty())
@@ -169,14 +183,16 @@ namespace graindamp
           else if (!a.empty() && a[0] != '-' && o.command == "compare" && o.second.empty())
             o.second = a;
           else
-            throw InputError("option",
-                             a,
-                             "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
-                             "run --resume DIR, or for "
-                             "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
-                             "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, or "
-                             "for compare OTHER, --sensor NAME, --curve NAME, "
-                             "--band [LOW:]HIGH, --no-plots");
+            throw InputError(
+              "option",
+              a,
+              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
+              "run --resume DIR, or for "
+              "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
+              "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, --resume DIR, --no-bare-plate, "
+              "or for sweep those and --over \"Section/Name=v1,v2,...\", or "
+              "for compare OTHER, --sensor NAME, --curve NAME, "
+              "--band [LOW:]HIGH, --no-plots");
         }
       return o;
     }
@@ -309,8 +325,24 @@ namespace graindamp
           return run_modes_command(
             {o.scene, o.output, o.backend, o.overrides, o.count, o.solver, o.sensors});
         if (o.command == "ensemble")
-          return run_ensemble_command(
-            {o.scene, o.output, o.overrides, o.members, o.peak_band, o.rms_window_s});
+          return run_ensemble_command({o.scene,
+                                       o.output,
+                                       o.resume,
+                                       o.overrides,
+                                       o.members,
+                                       o.peak_band,
+                                       o.rms_window_s,
+                                       o.bare_plate});
+        if (o.command == "sweep")
+          return run_sweep_command({o.scene,
+                                    o.output,
+                                    o.resume,
+                                    o.over,
+                                    o.overrides,
+                                    o.members > 0 ? o.members : 1,
+                                    o.peak_band,
+                                    o.rms_window_s,
+                                    o.bare_plate});
         if (o.command == "compare")
           return run_compare_command(
             {o.scene, o.second, o.output, o.sensor, o.curve, o.band, o.plots});
@@ -340,7 +372,7 @@ namespace graindamp
           }
         throw InputError("command",
                          o.command,
-                         "run, check, modes, ensemble, compare, validate or parameters\n" +
+                         "run, check, modes, ensemble, sweep, compare, validate or parameters\n" +
                            std::string(usage));
       }
     catch (const InputError &e)

@@ -3,6 +3,7 @@
 target_sources(graindamp_core PRIVATE
   csv_table.cc
   decimating_filter.cc
+  ensemble_average.cc
   json_writer.cc
   results_writer.cc
   vtu_writer.cc

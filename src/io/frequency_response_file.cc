@@ -141,7 +141,9 @@ namespace graindamp
     for (std::size_t k = 0; k < t.names.size(); ++k)
       {
         const std::string &c = t.names[k];
-        if (static_cast<int>(k) == f_col || static_cast<int>(k) == force)
+        // An ensemble's coherence columns go with its curves, and are not curves.
+        if (static_cast<int>(k) == f_col || static_cast<int>(k) == force ||
+            ends_with(c, "_coherence"))
           continue;
         std::string name;
         for (const char *suffix : {"_dB", "_mag_m_s2_N", "_mag_g_N", "_phase_rad", "_phase_deg"})

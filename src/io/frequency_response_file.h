@@ -5,8 +5,9 @@
 // either
 //   NAME_dB                          (dB re 1 (m/s^2)/N; magnitude only), or
 //   NAME_mag_m_s2_N | NAME_mag_g_N   (magnitude) with NAME_phase_rad | NAME_phase_deg,
-// optionally `force_mag_N_s` (|F(f)|, as graindamp writes it). A graindamp
-// accelerance.csv is such a table.
+// optionally `force_mag_N_s` (|F(f)|, as graindamp writes it); NAME_coherence columns are
+// passed over. A graindamp accelerance.csv is such a table, a run's or an ensemble's (whose
+// percentile columns NAME_p10_dB, ... are curves of their own).
 //
 // UFF58: each dataset 58 whose function type is 4 (a frequency response function) with a
 // force (type 13) in the denominator. An accelerance (numerator type 12) is taken as it is,
