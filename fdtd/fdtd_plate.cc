@@ -873,6 +873,17 @@ namespace graindamp
     closed_drag_impulse_ = closed, drag_half_sum_at_start_ = start;
   }
 
+  std::pair<std::vector<double>, std::vector<double>>
+  FdtdPlate::picture_grid(const PlateDescription & /*plate*/) const
+  {
+    std::vector<double> x(grid_.nodes_x()), y(grid_.nodes_y());
+    for (int i = 0; i < grid_.nodes_x(); ++i)
+      x[i] = i * grid_.spacing_x();
+    for (int j = 0; j < grid_.nodes_y(); ++j)
+      y[j] = j * grid_.spacing_y();
+    return {x, y};
+  }
+
   void
   FdtdPlate::describe(JsonWriter &json) const
   {

@@ -156,6 +156,9 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    // The picture's nodes are the grid's.
+    std::pair<std::vector<double>, std::vector<double>>
+    picture_grid(const PlateDescription &plate) const override;
     // DiscretePlate: the matrices and nodal fields at points.
     DiscreteOperators
     discrete_operators() const override;

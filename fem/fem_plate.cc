@@ -578,6 +578,14 @@ namespace graindamp
     extrapolate_surface();
   }
 
+  std::string
+  FemPlate::write_surface_picture(const std::string &stem, const PlateDescription & /*plate*/) const
+  {
+    c0ip_.output_results(stem + ".vtu",
+                         {{"w_m", &newmark_.displacement()}, {"v_m_s", &newmark_.velocity()}});
+    return ".vtu";
+  }
+
   void
   FemPlate::describe(JsonWriter &json) const
   {

@@ -133,6 +133,9 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    // w and v on the mesh, by deal.II's DataOut (.vtu).
+    std::string
+    write_surface_picture(const std::string &stem, const PlateDescription &plate) const override;
     // DiscretePlate: the matrices and nodal fields at points.
     DiscreteOperators
     discrete_operators() const override;

@@ -16,9 +16,11 @@
 #include <deal.II/lac/sparse_matrix.h>
 #include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/meshworker/mesh_loop.h>
+#include <deal.II/numerics/data_out.h>
 
 #include <chrono>
 #include <cmath>
+#include <fstream>
 #include <sstream>
 
 namespace graindamp
@@ -119,6 +121,34 @@ namespace graindamp
     s << "C0IP FE_Q(" << resolution_.degree << "), " << resolution_.cells_x << " x "
       << resolution_.cells_y << " cells, penalty factor " << resolution_.penalty_factor;
     return s.str();
+  }
+
+  void
+  KirchhoffLoveC0ip::output_results(
+    const std::string                                                  &file,
+    const std::vector<std::pair<std::string, const Eigen::VectorXd *>> &fields) const
+  {
+    DealIiObjects o(resolution_.degree);
+    GridGenerator::subdivided_hyper_rectangle(o.triangulation,
+                                              {static_cast<unsigned int>(resolution_.cells_x),
+                                               static_cast<unsigned int>(resolution_.cells_y)},
+                                              Point<2>(0, 0),
+                                              Point<2>(plate_.length_x_m, plate_.length_y_m));
+    o.dof_handler.distribute_dofs(o.fe);
+    DataOut<2> data_out;
+    data_out.attach_dof_handler(o.dof_handler);
+    std::vector<dealii::Vector<double>> values;
+    values.reserve(fields.size());
+    for (const auto &[name, field] : fields)
+      {
+        values.emplace_back(field->data(), field->data() + field->size());
+        data_out.add_data_vector(values.back(), name);
+      }
+    data_out.build_patches(resolution_.degree);
+    std::ofstream out(file);
+    data_out.write_vtu(out);
+    if (!out)
+      throw std::runtime_error("cannot write " + file);
   }
 
   // The uniform mesh, the dofs and the flux sparsity pattern: the face terms couple the

@@ -149,6 +149,14 @@ namespace graindamp
     std::string
     description() const; // "C0IP FE_Q(3), 12 x 12 cells, penalty 1"
 
+    // Fields of one value per dof (named, with their units) as a VTU file for ParaView, by
+    // deal.II's DataOut on the mesh rebuilt as at construction (the same dofs), each cell
+    // subdivided `degree` times so that the picture follows the polynomials.
+    void
+    output_results(
+      const std::string                                                  &file,
+      const std::vector<std::pair<std::string, const Eigen::VectorXd *>> &fields) const;
+
   private:
     struct DealIiObjects; // the triangulation, the element, the dof handler, the pattern
     void

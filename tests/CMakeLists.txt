@@ -65,6 +65,13 @@ add_dependencies(test_mpi_runs graindamp)
 gtest_discover_tests(test_mpi_runs DISCOVERY_TIMEOUT ${discovery_timeout}
                      PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2)
 
+# Output/VTK interval on every backend, read back with VTK's readers (python3-vtk9 in the
+# Python that has matplotlib).
+add_test(NAME VtkOutput.ReadBack
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/test_vtk_output.py
+                 $<TARGET_FILE:graindamp> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_output)
+set_tests_properties(VtkOutput.ReadBack PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
+
 # The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
 # validation/cases/ must hold.
 add_test(NAME ValidateQuick

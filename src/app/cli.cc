@@ -268,8 +268,8 @@ namespace graindamp
         std::cerr << "graindamp: continuing from " << resume << "\n";
       // From here a stop signal is the run's to answer: it saves the state and stops.
       install_stop_signal_handlers();
-      const RunResult result = simulation.simulate(
-        RunFiles{folder + "/particles.csv", folder + "/timeseries.csv", folder, resume});
+      const RunResult result = simulation.simulate(RunFiles{
+        folder + "/particles.csv", folder + "/timeseries.csv", folder, resume, folder + "/vtk"});
       if (result.status == "interrupted")
         {
           std::cerr << "graindamp: " << result.message

@@ -136,7 +136,8 @@ namespace graindamp
           const RunResult r = simulation.simulate(RunFiles{task.folder + "/particles.csv",
                                                            task.folder + "/timeseries.csv",
                                                            task.folder,
-                                                           resume_from});
+                                                           resume_from,
+                                                           task.folder + "/vtk"});
           if (r.status == "interrupted")
             {
               o.status = "interrupted", o.message = r.message, o.stop_signal = r.stop_signal;

@@ -448,6 +448,14 @@ namespace graindamp
           throw std::runtime_error("cannot write " + path);
         particle_stride_ = std::max(1L, std::lround(scene_.output.particle_interval_s / dt));
       }
+    if (scene_.output.vtk_interval_s > 0 && !files_.vtk_folder.empty())
+      vtk_ =
+        std::make_unique<VtkSeries>(files_.vtk_folder,
+                                    std::max(1L, std::lround(scene_.output.vtk_interval_s / dt)),
+                                    dt,
+                                    scene_.plate,
+                                    scene_.container,
+                                    dem_ != nullptr);
     Progress progress(steps, from);
     phase_start_ = Clock::now();
     double t     = 0;
@@ -459,6 +467,15 @@ namespace graindamp
           {
             const auto out_start = stopwatch::now();
             write_particle_rows(particles_out_, t, dem_->particles());
+            result.timings.output_s += stopwatch::seconds_since(out_start);
+          }
+        if (vtk_ && n % vtk_->stride() == 0)
+          {
+            const auto out_start = stopwatch::now();
+            vtk_->write_frame(n,
+                              *plate_,
+                              dem_ ? &dem_->particles() : nullptr,
+                              dem_ ? dem_->radius() : 0.0);
             result.timings.output_s += stopwatch::seconds_since(out_start);
           }
         const double force = coupler_->advance(t);

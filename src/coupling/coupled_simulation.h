@@ -30,6 +30,7 @@
 #include "src/coupling/scene.h"
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
+#include "src/io/vtk_series.h"
 #include "src/plate/plate_model.h"
 
 #include <array>
@@ -58,6 +59,8 @@ namespace graindamp
     std::string checkpoint_folder;
     // A checkpoint file to continue from (checkpoint::latest); "" = from the start.
     std::string resume_from;
+    // The ParaView frames (when Output/VTK interval > 0, src/io/vtk_series.h); "" = none.
+    std::string vtk_folder;
   };
 
   class CoupledSimulation
@@ -223,6 +226,7 @@ namespace graindamp
     std::ofstream                     timeseries_out_;
     std::ofstream                     particles_out_;
     long                              particle_stride_ = 0;
+    std::unique_ptr<VtkSeries>        vtk_;
     RunFiles                          files_;
     // Checkpoints: every this many plate steps (0 = none); the step the run resumed at
     // (not saved again), and there the bytes of particles.csv so far (-1: from the start).

@@ -62,6 +62,13 @@ namespace graindamp
               "0",
               ValueSpec::non_negative("s", 1e4),
               "Time between particle snapshots in particles.csv; 0 = no particle output.");
+    s.declare("VTK interval",
+              "0",
+              ValueSpec::non_negative("s", 1e4),
+              "Time between frames of the ParaView output in <results>/vtk/ (plate.pvd: the "
+              "plate's w_m and v_m_s on the backend's grid or mesh; particles.pvd: the "
+              "particles with radius_m, velocity_m_s, angular_velocity_rad_s; container.pvd: "
+              "its outline), from t = 0, a whole number of plate steps (the nearest); 0 = none.");
     s.declare("Sample interval",
               "1e-5",
               ValueSpec::non_negative("s", 1e4),
@@ -99,6 +106,7 @@ namespace graindamp
     p.directory             = s.get("Directory");
     p.particle_interval_s   = s.get_double("Particle interval");
     p.sample_interval_s     = s.get_double("Sample interval");
+    p.vtk_interval_s        = s.get_double("VTK interval");
     p.maximum_frequency_Hz  = s.get_double("Maximum frequency");
     p.exponential_window_s  = s.get_double("Exponential window");
     p.plots                 = s.get_bool("Plots");

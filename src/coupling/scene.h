@@ -36,6 +36,7 @@ namespace graindamp
   {
     std::string directory;                    // "" = results/<scene name>
     double      particle_interval_s   = 0;    // 0 = no particles.csv
+    double      vtk_interval_s        = 0;    // 0 = no ParaView output
     double      sample_interval_s     = 1e-5; // timeseries.csv rows; 0 = every step
     double      maximum_frequency_Hz  = 0;    // crops accelerance.csv; 0 = the frequency band
     double      exponential_window_s  = 0;    // decay time; 0 = none

@@ -7,6 +7,8 @@ target_sources(graindamp_core PRIVATE
   json_writer.cc
   results_writer.cc
   vtu_writer.cc
+  vtk_files.cc
+  vtk_series.cc
   spectra.cc
   spectral_metrics.cc
   frequency_response_file.cc)

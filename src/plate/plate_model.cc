@@ -1,6 +1,10 @@
 #include "src/plate/plate_model.h"
 
 #include "src/base/parameters.h"
+#include "src/io/vtk_files.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace graindamp
 {
@@ -63,6 +67,40 @@ namespace graindamp
         p.x_m = p.centre_x_m = located.point(k).x_m;
         p.y_m = p.centre_y_m = located.point(k).y_m;
       }
+  }
+
+  std::pair<std::vector<double>, std::vector<double>>
+  PlateModel::picture_grid(const PlateDescription &plate) const
+  {
+    const double longer = std::max(plate.length_x_m, plate.length_y_m);
+    auto         spread = [&](const double length) {
+      const int           n = std::max(2, static_cast<int>(std::lround(60 * length / longer)) + 1);
+      std::vector<double> nodes(n);
+      for (int k = 0; k < n; ++k)
+        nodes[k] = length * k / (n - 1);
+      return nodes;
+    };
+    return {spread(plate.length_x_m), spread(plate.length_y_m)};
+  }
+
+  std::string
+  PlateModel::write_surface_picture(const std::string &stem, const PlateDescription &plate) const
+  {
+    const auto [x, y] = picture_grid(plate);
+    std::vector<SurfacePoint> points;
+    for (const double yj : y)
+      for (const double xi : x)
+        points.push_back({xi, yj});
+    std::vector<SurfaceState> states;
+    surface_at(points, states);
+    std::vector<double> w(points.size()), v(points.size());
+    for (std::size_t k = 0; k < points.size(); ++k)
+      {
+        w[k] = states[k].height_m - 0.5 * plate.thickness_m;
+        v[k] = states[k].velocity_m_s;
+      }
+    write_vts_grid(stem + ".vts", x, y, {{"w_m", w}, {"v_m_s", v}});
+    return ".vts";
   }
 
   void

@@ -353,6 +353,19 @@ namespace graindamp
     virtual void
     describe(JsonWriter &json) const = 0;
 
+    // A picture of the surface for ParaView (Output/VTK interval), as it is now (after the
+    // last advance): the mid-surface in the plane z = 0 (its top, where the particles lie,
+    // is h/2 above) with the point arrays w_m (the displacement) and v_m_s (its rate), on
+    // the backend's own grid or mesh, written to `stem` plus the extension of its format;
+    // returns that extension. By default the surface is read (surface_at) at the nodes of
+    // picture_grid() and written as a structured grid (.vts).
+    virtual std::string
+    write_surface_picture(const std::string &stem, const PlateDescription &plate) const;
+    // The nodes of the default picture, x and y increasing: by default 61 along the longer
+    // side and as many, at about the same spacing, along the other.
+    virtual std::pair<std::vector<double>, std::vector<double>>
+    picture_grid(const PlateDescription &plate) const;
+
     // Convenience for a few points (tests, sensors): locate, then read.
     void
     surface_at(const std::vector<SurfacePoint> &points, std::vector<SurfaceState> &states) const;

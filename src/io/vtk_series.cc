@@ -1,0 +1,74 @@
+#include "src/io/vtk_series.h"
+
+#include "src/io/vtk_files.h"
+
+#include <cstdio>
+#include <filesystem>
+
+namespace graindamp
+{
+  namespace
+  {
+    std::string
+    frame_name(const std::string &kind, const long frame, const std::string &extension)
+    {
+      char name[64];
+      std::snprintf(name, sizeof name, "%s-%06ld%s", kind.c_str(), frame, extension.c_str());
+      return name;
+    }
+  } // namespace
+
+  VtkSeries::VtkSeries(const std::string       &folder,
+                       const long               stride,
+                       const double             dt,
+                       const PlateDescription  &plate,
+                       const ContainerGeometry &container,
+                       const bool               has_particles)
+    : folder_(folder)
+    , stride_(stride)
+    , dt_(dt)
+    , plate_(plate)
+    , has_particles_(has_particles)
+    , has_container_(container.present)
+  {
+    std::filesystem::create_directories(folder_);
+    if (has_container_)
+      {
+        write_vtp_container(folder_ + "/container.vtp", container, 0.5 * plate.thickness_m);
+        write_pvd(folder_ + "/container.pvd", {{0.0, "container.vtp"}});
+      }
+  }
+
+  void
+  VtkSeries::write_frame(const long            step,
+                         const PlateModel     &plate,
+                         const ParticleArrays *particles,
+                         const double          radius_m)
+  {
+    const long frame = step / stride_;
+    plate_extension_ =
+      plate.write_surface_picture(folder_ + "/" + frame_name("plate", frame, ""), plate_);
+    if (has_particles_ && particles)
+      write_vtp_particles(folder_ + "/" + frame_name("particles", frame, ".vtp"),
+                          *particles,
+                          radius_m);
+    write_collections(frame);
+  }
+
+  // Every frame up to `last_frame`: those of a run continued from a checkpoint were written
+  // before it stopped.
+  void
+  VtkSeries::write_collections(const long last_frame) const
+  {
+    std::vector<std::pair<double, std::string>> plate, particles;
+    for (long k = 0; k <= last_frame; ++k)
+      {
+        const double t = static_cast<double>(k * stride_) * dt_;
+        plate.emplace_back(t, frame_name("plate", k, plate_extension_));
+        particles.emplace_back(t, frame_name("particles", k, ".vtp"));
+      }
+    write_pvd(folder_ + "/plate.pvd", plate);
+    if (has_particles_)
+      write_pvd(folder_ + "/particles.pvd", particles);
+  }
+} // namespace graindamp
