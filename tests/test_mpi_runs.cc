@@ -105,3 +105,15 @@ TEST(MpiRuns, SlowASweepOnTwoRanksWritesWhatOneProcessWrites)
   EXPECT_EQ(read_text(two + "/peak-force-200/accelerance.csv"),
             read_text(one + "/peak-force-200/accelerance.csv"));
 }
+
+TEST(MpiRuns, ACommandOfOneRunRefusesMoreRanksOnce)
+{
+  const auto o = on_two_ranks("run " + scene + " --output " + scratch_path("run-on-two"));
+  EXPECT_EQ(o.status, 2) << o.output;
+  const std::string refusal = "mpirun -np = '2' is not accepted";
+  const auto        first   = o.output.find(refusal);
+  ASSERT_NE(first, std::string::npos) << o.output;
+  // Said by rank 0 alone.
+  EXPECT_EQ(o.output.find(refusal, first + 1), std::string::npos) << o.output;
+  EXPECT_FALSE(std::filesystem::exists(scratch_path("run-on-two")));
+}

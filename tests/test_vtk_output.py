@@ -25,6 +25,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ElementTree
 
+import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
@@ -37,8 +38,17 @@ def check(condition, message):
     return condition
 
 
+def points_of(data):
+    """The points of a data set as an (n, 3) array (a rectilinear grid's from its axes)."""
+    if isinstance(data, vtk.vtkRectilinearGrid):
+        x, y, z = (vtk_to_numpy(a) for a in (data.GetXCoordinates(), data.GetYCoordinates(),
+                                             data.GetZCoordinates()))
+        return np.array([(xi, yj, zk) for zk in z for yj in y for xi in x])
+    return vtk_to_numpy(data.GetPoints().GetData())
+
+
 def read(path):
-    reader = {".vts": vtk.vtkXMLStructuredGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
+    reader = {".vtr": vtk.vtkXMLRectilinearGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
               ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
     reader.SetFileName(path)
     reader.Update()
@@ -77,7 +87,7 @@ def check_plate(name, folder, frames, timeseries, nodes):
         if nodes:
             check(data.GetNumberOfPoints() == nodes,
                   f"{name} {file}: {data.GetNumberOfPoints()} points, the grid has {nodes}")
-        points = vtk_to_numpy(data.GetPoints().GetData())
+        points = points_of(data)
         k = min(range(len(points)), key=lambda j: (points[j][0] - 0.25) ** 2 +
                 (points[j][1] - 0.25) ** 2)
         row = min(range(len(times)), key=lambda j: abs(times[j] - t))
@@ -102,7 +112,7 @@ def check_particles(name, folder, frames, snapshots):
         radius = array(data, "radius_m")
         check(radius is not None and all(abs(r - 0.004) < 1e-15 for r in radius),
               f"{name} {file}: radius_m is not Particles/Radius = 0.004 m")
-        points = vtk_to_numpy(data.GetPoints().GetData())
+        points = points_of(data)
         velocity, spin = array(data, "velocity_m_s"), array(data, "angular_velocity_rad_s")
         ids = array(data, "id")
         if not check(velocity is not None and spin is not None and ids is not None,

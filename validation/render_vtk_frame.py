@@ -32,8 +32,17 @@ def collection(path):
             for d in ElementTree.parse(path).getroot().iter("DataSet")]
 
 
+def points_of(data):
+    """The points of a data set as an (n, 3) array (a rectilinear grid's from its axes)."""
+    if isinstance(data, vtk.vtkRectilinearGrid):
+        x, y, z = (vtk_to_numpy(a) for a in (data.GetXCoordinates(), data.GetYCoordinates(),
+                                             data.GetZCoordinates()))
+        return np.array([(xi, yj, zk) for zk in z for yj in y for xi in x])
+    return vtk_to_numpy(data.GetPoints().GetData())
+
+
 def read(path):
-    reader = {".vts": vtk.vtkXMLStructuredGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
+    reader = {".vtr": vtk.vtkXMLRectilinearGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
               ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
     reader.SetFileName(path)
     reader.Update()
@@ -41,7 +50,7 @@ def read(path):
 
 
 def points_and(data, *names):
-    return [vtk_to_numpy(data.GetPoints().GetData())] + [
+    return [points_of(data)] + [
         vtk_to_numpy(data.GetPointData().GetArray(n)) for n in names]
 
 

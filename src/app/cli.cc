@@ -3,6 +3,7 @@
 #include "src/app/check_command.h"
 #include "src/app/compare_command.h"
 #include "src/app/ensemble_command.h"
+#include "src/app/member_runs.h"
 #include "src/app/modes_command.h"
 #include "src/app/sweep_command.h"
 #include "src/app/validate_command.h"
@@ -313,8 +314,16 @@ namespace graindamp
   {
     try
       {
+        // Under mpirun only the commands of many runs share them out; any other would run
+        // P times over into the same folder.
+        const std::string command = argc > 1 ? argv[1] : "";
+        if (rank_count() > 1 && command != "ensemble" && command != "sweep")
+          throw InputError("mpirun -np",
+                           std::to_string(rank_count()),
+                           "1 for graindamp " + command +
+                             ": only ensemble and sweep spread their runs over MPI ranks");
         // The suite parses its own options.
-        if (argc > 1 && std::string(argv[1]) == "validate")
+        if (command == "validate")
           return run_validate_command(std::vector<std::string>(argv + 2, argv + argc));
         const Options o = parse_options(argc, argv);
         if (o.command == "run")
@@ -375,9 +384,11 @@ namespace graindamp
                          "run, check, modes, ensemble, sweep, compare, validate or parameters\n" +
                            std::string(usage));
       }
+    // Every rank of an MPI run refuses alike (each plans the same runs): rank 0 says why.
     catch (const InputError &e)
       {
-        std::cerr << "graindamp: error: " << e.what() << "\n";
+        if (this_rank() == 0)
+          std::cerr << "graindamp: error: " << e.what() << "\n";
         return exit_input_error;
       }
     catch (const std::exception &e)

@@ -83,7 +83,7 @@ namespace graindamp
   } // namespace
 
   void
-  write_vts_grid(const std::string             &file,
+  write_vtr_grid(const std::string             &file,
                  const std::vector<double>     &x,
                  const std::vector<double>     &y,
                  const std::vector<NamedField> &fields)
@@ -92,17 +92,16 @@ namespace graindamp
     const std::size_t nx = x.size(), ny = y.size();
     const std::string extent =
       "0 " + std::to_string(nx - 1) + " 0 " + std::to_string(ny - 1) + " 0 0";
-    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"StructuredGrid\" version=\"0.1\">\n"
-        << "<StructuredGrid WholeExtent=\"" << extent << "\">\n<Piece Extent=\"" << extent
-        << "\">\n<Points>\n<DataArray type=\"Float64\" Name=\"points_m\" NumberOfComponents=\"3\" "
-           "format=\"ascii\">\n";
-    for (std::size_t j = 0; j < ny; ++j)
-      for (std::size_t i = 0; i < nx; ++i)
-        out << x[i] << ' ' << y[j] << " 0\n";
-    out << "</DataArray>\n</Points>\n<PointData>\n";
+    out << "<?xml version=\"1.0\"?>\n<VTKFile type=\"RectilinearGrid\" version=\"0.1\">\n"
+        << "<RectilinearGrid WholeExtent=\"" << extent << "\">\n<Piece Extent=\"" << extent
+        << "\">\n<PointData>\n";
     for (const auto &[name, values] : fields)
       data_array(out, name, values);
-    out << "</PointData>\n</Piece>\n</StructuredGrid>\n</VTKFile>\n";
+    out << "</PointData>\n<Coordinates>\n";
+    data_array(out, "x_m", x);
+    data_array(out, "y_m", y);
+    data_array(out, "z_m", {0.0});
+    out << "</Coordinates>\n</Piece>\n</RectilinearGrid>\n</VTKFile>\n";
     close(out, file);
   }
 

@@ -1,5 +1,6 @@
 // VTK XML files for ParaView (ASCII, readable by VTK's own readers):
-//   .vts  a structured grid: the plate's surface sampled on a grid of its plane
+//   .vtr  a rectilinear grid: the plate's surface on a tensor grid of its plane (only the
+//         two coordinate axes are stored, not every point)
 //   .vtp  poly data: the particles as points (vertices), the container as an outline (lines)
 //   .pvd  a collection: the time series of one kind of file, each file with its time
 // Arrays are named with their units as in the CSVs (w_m, v_m_s, radius_m, velocity_m_s, ...).
@@ -16,9 +17,9 @@ namespace graindamp
 {
   using NamedField = std::pair<std::string, std::vector<double>>; // one value per point
 
-  // Points (x[i], y[j], 0), numbered i + nx j, as a structured grid.
+  // Points (x[i], y[j], 0), numbered i + nx j, as a rectilinear grid.
   void
-  write_vts_grid(const std::string             &file,
+  write_vtr_grid(const std::string             &file,
                  const std::vector<double>     &x,
                  const std::vector<double>     &y,
                  const std::vector<NamedField> &fields);

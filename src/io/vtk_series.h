@@ -1,5 +1,5 @@
 // The ParaView output of a run (Output/VTK interval > 0): in the results folder's vtk/,
-//   plate-NNNNNN.vts|.vtu   the plate's surface at frame N (PlateModel::write_surface_picture:
+//   plate-NNNNNN.vtr|.vtu   the plate's surface at frame N (PlateModel::write_surface_picture:
 //                           w_m and v_m_s on the backend's grid or mesh)
 //   particles-NNNNNN.vtp    the particles as points: radius_m, velocity_m_s,
 //                           angular_velocity_rad_s, id

@@ -99,8 +99,8 @@ namespace graindamp
         w[k] = states[k].height_m - 0.5 * plate.thickness_m;
         v[k] = states[k].velocity_m_s;
       }
-    write_vts_grid(stem + ".vts", x, y, {{"w_m", w}, {"v_m_s", v}});
-    return ".vts";
+    write_vtr_grid(stem + ".vtr", x, y, {{"w_m", w}, {"v_m_s", v}});
+    return ".vtr";
   }
 
   void

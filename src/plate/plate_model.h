@@ -358,7 +358,7 @@ namespace graindamp
     // is h/2 above) with the point arrays w_m (the displacement) and v_m_s (its rate), on
     // the backend's own grid or mesh, written to `stem` plus the extension of its format;
     // returns that extension. By default the surface is read (surface_at) at the nodes of
-    // picture_grid() and written as a structured grid (.vts).
+    // picture_grid() and written as a rectilinear grid (.vtr).
     virtual std::string
     write_surface_picture(const std::string &stem, const PlateDescription &plate) const;
     // The nodes of the default picture, x and y increasing: by default 61 along the longer
