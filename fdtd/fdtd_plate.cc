@@ -4,6 +4,7 @@
 #include "src/base/errors.h"
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
+#include "src/plate/accuracy_models.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -81,18 +82,34 @@ namespace graindamp
 
   FdtdPlate::FdtdPlate(const ParameterSection &own,
                        const PlateDescription &plate,
-                       const ModellingNeeds &)
-    : FdtdPlate(plate, feasible_spacing(own, plate))
-  {}
+                       const ModellingNeeds   &needs)
+    : FdtdPlate(plate, feasible_spacing(own, plate, needs))
+  {
+    accuracy_target_ = own.was_set("Grid spacing") ? 0.0 : needs.accuracy;
+    if (accuracy_target_ > 0)
+      predicted_error_ = accuracy::fdtd_error(plate,
+                                              needs.frequency_band_Hz,
+                                              std::max(grid_.spacing_x(), grid_.spacing_y()));
+  }
 
   double
-  FdtdPlate::feasible_spacing(const ParameterSection &own, const PlateDescription &plate)
+  FdtdPlate::feasible_spacing(const ParameterSection &own,
+                              const PlateDescription &plate,
+                              const ModellingNeeds   &needs)
   {
     // Set-up and stepping need about 2.6 kB per node (measured at 160 801 nodes: the
     // operator, its assembly and the nodal arrays); refuse a grid that would not fit in half
     // of this machine's memory.
-    const double spacing = own.get_double("Grid spacing");
-    const double nodes   = (interval_count(plate.length_x_m, spacing) + 1) *
+    // Simulation/Accuracy sets the spacing unless it was given: the model's, made to divide
+    // each side evenly without growing (the error grows with it).
+    double spacing = own.get_double("Grid spacing");
+    if (needs.accuracy > 0 && !own.was_set("Grid spacing"))
+      {
+        const double h = accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy);
+        spacing        = std::min(plate.length_x_m / std::ceil(plate.length_x_m / h),
+                           plate.length_y_m / std::ceil(plate.length_y_m / h));
+      }
+    const double nodes = (interval_count(plate.length_x_m, spacing) + 1) *
                          (interval_count(plate.length_y_m, spacing) + 1);
     const double bytes_per_node = 2600;
     const double memory = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
@@ -897,6 +914,16 @@ namespace graindamp
     json.field("stable_step_rule",
                "k^2 lambda_b + 2 xi k lambda_b <= 4, lambda_b the largest eigenvalue of "
                "M^-1 K_b (the corner springs are stepped implicitly and do not limit it)");
+    if (accuracy_target_ > 0)
+      {
+        json.key("resolution_from_accuracy").begin_object();
+        json.field("target", accuracy_target_).field("predicted_mode_error", predicted_error_);
+        json.field("set", "Backend/FDTD/Grid spacing");
+        json.field("model",
+                   "eps = 4.12 (h / lambda_b)^2, lambda_b the bending wavelength at "
+                   "the band (src/plate/accuracy_models.h)");
+        json.end_object();
+      }
   }
 
   DiscreteOperators

@@ -93,7 +93,9 @@ namespace graindamp
     declare_parameters(const ParameterSection &own);
     // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory.
     static double
-    feasible_spacing(const ParameterSection &own, const PlateDescription &plate);
+    feasible_spacing(const ParameterSection &own,
+                     const PlateDescription &plate,
+                     const ModellingNeeds   &needs = {});
 
     std::string
     name() const override
@@ -262,10 +264,13 @@ namespace graindamp
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
     double                lambda_bending_max_, stable_step_;
-    RunPlan               plan_;
-    double                dt_ = 0, start_time_ = 0;
-    long                  steps_            = 0;
-    double                settling_damping_ = 0;
+    // Simulation/Accuracy when it set the spacing (0 otherwise), and the model's error of
+    // the spacing taken.
+    double  accuracy_target_ = 0, predicted_error_ = 0;
+    RunPlan plan_;
+    double  dt_ = 0, start_time_ = 0;
+    long    steps_            = 0;
+    double  settling_damping_ = 0;
 
     // Nodal arrays are padded with rows and columns of zeros (at least two on every side),
     // so that the 13-point stencils at the edges read valid memory: node (i, j) sits at

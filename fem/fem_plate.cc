@@ -4,6 +4,7 @@
 #include "src/base/errors.h"
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
+#include "src/plate/accuracy_models.h"
 
 #include <Eigen/Dense>
 
@@ -40,7 +41,7 @@ namespace graindamp
                      const PlateDescription &plate,
                      const ModellingNeeds   &needs)
     {
-      const int      degree = static_cast<int>(own.get_integer("Degree"));
+      int            degree = static_cast<int>(own.get_integer("Degree"));
       C0ipResolution r  = FemPlate::automatic_resolution(plate, needs.frequency_band_Hz, degree);
       r.penalty_factor  = own.get_double("Penalty factor");
       const double size = own.get_double("Cell size");
@@ -48,6 +49,22 @@ namespace graindamp
         {
           r.cells_x = cells_along(plate.length_x_m, size);
           r.cells_y = cells_along(plate.length_y_m, size);
+        }
+      else if (needs.accuracy > 0)
+        {
+          // Simulation/Accuracy: the mesh's share of the target, at the degree given, or
+          // at the one that needs the fewest dofs; the cells no larger than the model's.
+          const accuracy::FemResolution a =
+            accuracy::fem_resolution(plate,
+                                     needs.frequency_band_Hz,
+                                     accuracy::fem_space_share * needs.accuracy,
+                                     own.was_set("Degree") ? degree : 0);
+          degree   = a.degree;
+          r.degree = degree;
+          r.cells_x =
+            std::max(fewest_cells, static_cast<int>(std::ceil(plate.length_x_m / a.cell_size_m)));
+          r.cells_y =
+            std::max(fewest_cells, static_cast<int>(std::ceil(plate.length_y_m / a.cell_size_m)));
         }
       // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
       const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
@@ -190,7 +207,22 @@ namespace graindamp
                      const PlateDescription &plate,
                      const ModellingNeeds   &needs)
     : FemPlate(plate, parse_resolution(own, plate, needs), own.get_double("Time step"))
-  {}
+  {
+    // Simulation/Accuracy: what the mesh left of the target goes to Newmark's step, unless
+    // a step was given.
+    if (needs.accuracy > 0 && own.get_double("Cell size") == 0)
+      {
+        accuracy_target_ = needs.accuracy;
+        mesh_error_      = accuracy::fem_error(plate,
+                                          needs.frequency_band_Hz,
+                                          c0ip_.resolution().degree,
+                                          std::max(c0ip_.cell_size_x(), c0ip_.cell_size_y()));
+      }
+    if (needs.accuracy > 0 && user_time_step_ == 0)
+      accuracy_time_step_ =
+        accuracy::newmark_step_s(needs.frequency_band_Hz,
+                                 (1 - accuracy::fem_space_share) * needs.accuracy);
+  }
 
   FemPlate::FemPlate(const PlateDescription &plate,
                      const C0ipResolution   &resolution,
@@ -223,6 +255,12 @@ namespace graindamp
         needs.preferred_s           = user_time_step_;
         needs.preferred_reason      = "Backend/FEM/Time step";
         needs.preferred_is_explicit = true;
+      }
+    else if (accuracy_time_step_ > 0)
+      {
+        needs.preferred_s      = accuracy_time_step_;
+        needs.preferred_reason = "Simulation/Accuracy: Newmark period error (omega dt)^2/12 of "
+                                 "0.2 of the target at the band";
       }
     else
       {
@@ -598,6 +636,19 @@ namespace graindamp
     json.field("fem_dofs", c0ip_.n_dofs());
     json.field("fem_penalty_factor", r.penalty_factor);
     json.field("fem_plate_time_step_s", dt_);
+    if (accuracy_target_ > 0)
+      {
+        json.key("resolution_from_accuracy").begin_object();
+        json.field("target", accuracy_target_).field("predicted_mode_error", mesh_error_);
+        json.field("set",
+                   "Backend/FEM/Degree (unless given), Backend/FEM/Cell size" +
+                     std::string(accuracy_time_step_ > 0 ? ", the plate step" : ""));
+        json.field("model",
+                   "eps = C_p (h_c / lambda_b)^(2 (p - 1)), C_2..4 = 1.18, 0.555, 0.235, "
+                   "with 0.8 of the target; Newmark (omega dt)^2 / 12 at the band "
+                   "with the rest (src/plate/accuracy_models.h)");
+        json.end_object();
+      }
     json.field("fem_integrator", "Newmark average acceleration (beta 1/4, gamma 1/2)");
     json.field("fem_factorisation", "CHOLMOD simplicial Cholesky of 4M/dt^2 + 2C/dt + K");
     json.field("fem_factorisation_time_s", newmark_.factorisation_time_s());

@@ -195,11 +195,14 @@ namespace graindamp
       return value_at(located, k, u.data(), part);
     }
 
-    PlateDescription           plate_;
-    KirchhoffLoveC0ip          c0ip_;
-    LagrangeCellBasis          basis_;
-    double                     point_mass_kg_  = 0;
-    double                     user_time_step_ = 0;
+    PlateDescription  plate_;
+    KirchhoffLoveC0ip c0ip_;
+    LagrangeCellBasis basis_;
+    double            point_mass_kg_  = 0;
+    double            user_time_step_ = 0;
+    // Simulation/Accuracy when it set the mesh (0 otherwise), the model's error of that
+    // mesh, and the step it asks for (0 if none).
+    double                     accuracy_target_ = 0, mesh_error_ = 0, accuracy_time_step_ = 0;
     RunPlan                    plan_;
     double                     dt_ = 0;
     RayleighDamping            damping_;

@@ -52,6 +52,8 @@ graindamp_test(test_ensemble_average)
 graindamp_test(test_determinism)
 graindamp_test(test_records)
 graindamp_test(test_restart)
+graindamp_test(test_accuracy)
+target_link_libraries(test_accuracy PRIVATE graindamp_ritz)
 
 # Ensembles and sweeps under `mpirun -np 2`: two processors while it runs.
 find_program(GRAINDAMP_MPIEXEC NAMES mpirun mpiexec REQUIRED

@@ -27,6 +27,15 @@ namespace graindamp
               ValueSpec::positive("Hz", 1e9),
               "The highest frequency the scene must resolve: the plate step resolves it with at "
               "least 10 steps a period, and resolutions and mode counts are chosen for it.");
+    s.declare("Accuracy",
+              "0",
+              ValueSpec::real(0, 0.2, ""),
+              "The target relative error of the plate's mode frequencies up to the frequency "
+              "band, as a fraction (0.005 = 0.5 %); each backend derives its resolution from "
+              "it (fdtd: the grid spacing; fem: the degree, the cells and the plate step; "
+              "modal: its source's mesh), by models fitted to the trade graindamp validate "
+              "measures. Parameters given explicitly keep their values. 0 = off: each "
+              "backend's own defaults.");
     s.declare("Gravity",
               "9.81",
               ValueSpec::non_negative("m/s^2", 1000),
@@ -48,6 +57,7 @@ namespace graindamp
     p.gravity_m_s2         = s.get_double("Gravity");
     p.settling_damping_1_s = s.get_double("Settling damping");
     p.frequency_band_Hz    = s.get_double("Frequency band");
+    p.accuracy             = s.get_double("Accuracy");
     return p;
   }
 
@@ -119,6 +129,7 @@ namespace graindamp
   {
     ModellingNeeds needs;
     needs.frequency_band_Hz   = simulation.frequency_band_Hz;
+    needs.accuracy            = simulation.accuracy;
     needs.has_particle_region = particles.count > 0;
     needs.particle_region =
       container.present ?

@@ -25,6 +25,8 @@ namespace graindamp
     // The highest frequency the scene must resolve: plate steps, resolutions and mode
     // counts are chosen for it.
     double frequency_band_Hz = 5000;
+    // The target relative error of the mode frequencies up to the band; 0 = off.
+    double accuracy = 0;
 
     static void
     declare_parameters(const ParameterSection &section);

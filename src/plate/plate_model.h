@@ -209,6 +209,10 @@ namespace graindamp
   struct ModellingNeeds
   {
     double frequency_band_Hz = 5000;
+    // Simulation/Accuracy: the target relative error of the mode frequencies up to the
+    // band, from which a backend derives what its own parameters leave unset
+    // (src/plate/accuracy_models.h); 0 = its defaults.
+    double accuracy = 0;
     // Where point loads can act: the region the particles can reach (the container's
     // footprint, or the whole plate without one) and the fixed load points (the hammer).
     // A backend that corrects a truncated basis for the compliance under the loads (modal)

@@ -1,0 +1,58 @@
+// The resolution a backend needs for a target error of its mode frequencies up to the band
+// (Simulation/Accuracy), from models fitted to measured errors: the mode part of the
+// speed/accuracy trade that `graindamp validate --full --only speed_accuracy_trade`
+// measures (the worst relative error of the elastic modes against the Rayleigh-Ritz
+// reference, for each resolution of each backend, on the paper's plate with a 1 kHz band),
+// taken over every mode up to the band as Simulation/Accuracy defines it, by
+// validation/fit_accuracy_models.py (the trade's first 20 modes reach 815 Hz only, where
+// the errors are up to 20 % smaller).
+//
+// The models are in dimensionless variables, so that they carry over to other plates and
+// bands: the mesh or grid spacing over the bending wavelength at the band,
+//   lambda_b = 2 pi / k,   k^4 = omega_b^2 rho h / D,   omega_b = 2 pi f_band,
+// and, for an implicit step, omega_b dt.
+//   fdtd   eps = C (h / lambda_b)^2, the centred differences' second order: C = 4.12 (h =
+//          10, 7.46, 5 and 3.5 mm give 4.07, 4.10, 4.11, 4.12);
+//   fem    eps = C_p (h_c / lambda_b)^(2 (p - 1)), the eigenvalues' order for FE_Q(p):
+//          C_2 = 1.18 (12, 16, 24 cells: 1.12, 1.15, 1.18), C_3 = 0.555 (6, 8, 12 cells:
+//          0.415, 0.527, 0.555), C_4 = 0.235 (4, 6, 8 cells: 0.094, 0.21, 0.235: the
+//          order is reached on the finer meshes only, so coarse ones do better than this);
+// each C the largest of its fits, so that the prediction is never below a measured point.
+//   Newmark's average acceleration lengthens a period by (omega dt)^2 / 12, a frequency
+//          error of that size at omega.
+// A fem mesh gets 0.8 of the target, its step the rest; `modal` keeps the modes of its
+// source, whose mesh it builds for the target the same way.
+#pragma once
+
+#include "src/plate/plate_description.h"
+
+namespace graindamp::accuracy
+{
+  // The bending wavelength of the plate at `frequency_Hz` (m).
+  double
+  bending_wavelength_m(const PlateDescription &plate, double frequency_Hz);
+
+  // fdtd: the error of a grid spacing, and the spacing for an error.
+  double
+  fdtd_error(const PlateDescription &plate, double band_Hz, double spacing_m);
+  double
+  fdtd_spacing_m(const PlateDescription &plate, double band_Hz, double error);
+
+  // fem: the share of the target the mesh gets (the step the rest).
+  constexpr double fem_space_share = 0.8;
+  struct FemResolution
+  {
+    int    degree;
+    double cell_size_m;
+    double predicted_error; // of the mesh
+  };
+  double
+  fem_error(const PlateDescription &plate, double band_Hz, int degree, double cell_size_m);
+  // The mesh for `error` at `degree`, or, with degree 0, at the degree of 2 to 4 that needs
+  // the fewest dofs.
+  FemResolution
+  fem_resolution(const PlateDescription &plate, double band_Hz, double error, int degree);
+  // Newmark's step for a frequency error `error` at the band.
+  double
+  newmark_step_s(double band_Hz, double error);
+} // namespace graindamp::accuracy
