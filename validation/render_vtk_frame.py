@@ -115,9 +115,10 @@ def main():
     order = np.argsort(points[row, 0])
     h = 2 * (radius.min() if particles else 0.005)
     plate_top = corners[:, 2].min() if boxes else 0.0
-    side.plot(points[row, 0][order], plate_top + w[row][order] / (scale * 1e-6) * h, color="C3",
-              lw=1,
-              label=f"plate's w - mean along y = {middle:.3g} m (scaled: ±{scale:.3g} µm = ±{h:.3g} m)")
+    # Through the container's foot at the middle, where the particles rest on it.
+    line = w[row][order] - np.interp(points[:, 0].mean(), points[row, 0][order], w[row][order])
+    side.plot(points[row, 0][order], plate_top + line / (scale * 1e-6) * h, color="C3", lw=1,
+              label=f"plate's top along y = {middle:.3g} m, its bending scaled ({scale:.3g} µm = {h:.3g} m)")
     side.legend(fontsize=7, loc="upper right")
     top.set_aspect("equal"), side.set_aspect("equal")
     top.set_xlabel("x (m)"), top.set_ylabel("y (m)"), top.set_title("from above", fontsize=9)

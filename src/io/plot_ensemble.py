@@ -52,7 +52,7 @@ def draw(folder, title):
     ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
     ax.set_title(f"{title} ({name})")
     ax.grid(True, which="both", lw=0.3)
-    ax.legend(loc="lower right", fontsize=8)
+    ax.legend(loc="upper left", fontsize=8)
     axc.semilogx(f, coherence, color="C1", lw=0.8)
     axc.set_ylim(0, 1.05)
     axc.set_ylabel("coherence γ²")
