@@ -325,3 +325,27 @@ TEST(RunRecords, SlowDecimatedSpectraAgreeWithTheFullRateOnesWithParticles)
 {
   expect_decimated_spectra_agree({"Simulation/End time=0.2"});
 }
+
+// Only what the scene needs: without an excitation (a peak force of 0, or a rigid floor,
+// which ignores one) no spectra's record is kept or filtered, and the timeseries is the
+// same; with one it is.
+TEST(RunRecords, NoSpectraWithoutAnExcitation)
+{
+  const std::string scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  for (const std::vector<std::string> &o : {std::vector<std::string>{"Excitation/Peak force=0"},
+                                            std::vector<std::string>{"Backend/Type=rigid"}})
+    {
+      std::vector<std::string> overrides = {"Particles/Count=0", "Simulation/End time=0.01"};
+      overrides.insert(overrides.end(), o.begin(), o.end());
+      CoupledSimulation simulation(Scene::load(scene, overrides));
+      const RunResult   r = simulation.simulate();
+      ASSERT_EQ(r.status, "ok") << o[0];
+      EXPECT_FALSE(r.record.spectra_kept) << o[0];
+      EXPECT_TRUE(r.record.spectra.force_N.empty()) << o[0];
+      EXPECT_GE(r.record.rows, 100) << o[0]; // 10 ms every 1e-5 s
+    }
+  CoupledSimulation excited(Scene::load(scene, {"Particles/Count=0", "Simulation/End time=0.01"}));
+  const RunResult   r = excited.simulate();
+  EXPECT_TRUE(r.record.spectra_kept);
+  EXPECT_GT(r.record.spectra.force_N.size(), 100u);
+}

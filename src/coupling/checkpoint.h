@@ -32,7 +32,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 3;
+  constexpr int checkpoint_format = 4; // 4: no spectra filter without an excitation
 
   // The build that runs (generated/build_version.h).
   std::string

@@ -181,9 +181,9 @@ namespace graindamp
     refuse_an_endless_run(scene, step_, dem_ != nullptr);
     settle_steps_ = dem_ ? steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
     run_steps_    = steps_for(scene.simulation.end_time_s, step_.plate_step_s);
+    excitation_applied_ = scene.excitation.active() && plate_->deforms();
     estimate_ = estimate_run(step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());
     warnings_ = warnings_before_run(scene, step_, *plate_, dem_.get(), estimate_);
-    excitation_applied_ = scene.excitation.active() && plate_->deforms();
     excitation_status_ =
       !scene.excitation.active() ? "none" :
       excitation_applied_        ? "applied" :
@@ -304,28 +304,32 @@ namespace graindamp
     r.stride                  = scene_.output.sample_interval_s > 0 ?
                                   std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
                                   1L;
+    timeseries_filter_ =
+      std::make_unique<DecimatingFilter>(DecimatingFilter::timeseries(r.stride, dt),
+                                         1 + 3 * sensors);
+    timeseries_input_.assign(1 + 3 * sensors, 0.0);
+    r.timeseries_filter = timeseries_filter_->figures();
+    r.samples.assign(sensors, {});
+    r.spectra.plate_step_s = dt;
+    r.spectra.acceleration_m_s2.assign(sensors, {});
+    // The spectra's record serves the accelerance, A / F: none without a force on the plate.
+    if (!excitation_applied_)
+      return;
     // The spectra reach the band (the ensemble's figures in time) and the output's
     // highest frequency.
     const double top =
       std::max(scene_.simulation.frequency_band_Hz, scene_.maximum_output_frequency_Hz());
     spectra_filter_ =
       std::make_unique<DecimatingFilter>(DecimatingFilter::spectra(top, dt), 1 + sensors);
-    timeseries_filter_ =
-      std::make_unique<DecimatingFilter>(DecimatingFilter::timeseries(r.stride, dt),
-                                         1 + 3 * sensors);
     spectra_input_.assign(1 + sensors, 0.0);
-    timeseries_input_.assign(1 + 3 * sensors, 0.0);
-    r.spectra_filter       = spectra_filter_->figures();
-    r.timeseries_filter    = timeseries_filter_->figures();
-    r.spectra.plate_step_s = dt;
-    r.spectra.stride       = r.spectra_filter.specification.stride;
-    r.spectra.acceleration_m_s2.assign(sensors, {});
+    r.spectra_filter = spectra_filter_->figures();
+    r.spectra_kept   = true;
+    r.spectra.stride = r.spectra_filter.specification.stride;
     const std::size_t samples =
       run_steps / r.spectra.stride + 2 * r.spectra_filter.taps / r.spectra.stride + 2;
     r.spectra.force_N.reserve(samples);
     for (auto &a : r.spectra.acceleration_m_s2)
       a.reserve(samples);
-    r.samples.assign(sensors, {});
   }
 
   void
@@ -362,18 +366,23 @@ namespace graindamp
           rest[1 + 3 * k] = sensor_samples_[k].displacement_m;
         timeseries_filter_->set_rest_values(rest);
       }
-    spectra_input_[0] = timeseries_input_[0] = force;
+    timeseries_input_[0] = force;
     for (std::size_t k = 0; k < sensors; ++k)
       {
         const ResponseSample &x      = sensor_samples_[k];
-        spectra_input_[1 + k]        = x.acceleration_m_s2;
         timeseries_input_[1 + 3 * k] = x.displacement_m;
         timeseries_input_[2 + 3 * k] = x.velocity_m_s;
         timeseries_input_[3 + 3 * k] = x.acceleration_m_s2;
       }
     ++r.steps;
-    if (spectra_filter_->push(spectra_input_.data()))
-      keep_spectra_sample(r);
+    if (spectra_filter_)
+      {
+        spectra_input_[0] = force;
+        for (std::size_t k = 0; k < sensors; ++k)
+          spectra_input_[1 + k] = sensor_samples_[k].acceleration_m_s2;
+        if (spectra_filter_->push(spectra_input_.data()))
+          keep_spectra_sample(r);
+      }
     if (timeseries_filter_->push(timeseries_input_.data()))
       keep_timeseries_row(r);
   }
@@ -411,9 +420,9 @@ namespace graindamp
   void
   CoupledSimulation::finish_records(RunRecord &r)
   {
-    if (!spectra_filter_)
+    if (!timeseries_filter_)
       return;
-    while (spectra_filter_->drain())
+    while (spectra_filter_ && spectra_filter_->drain())
       keep_spectra_sample(r);
     while (timeseries_filter_->drain())
       keep_timeseries_row(r);
@@ -601,7 +610,8 @@ namespace graindamp
     binary::write_vector(out, r.sample_force_N);
     for (const std::vector<ResponseSample> &x : r.samples)
       binary::write_vector(out, x);
-    spectra_filter_->save_state(out);
+    if (spectra_filter_)
+      spectra_filter_->save_state(out);
     timeseries_filter_->save_state(out);
   }
 
@@ -622,7 +632,8 @@ namespace graindamp
     binary::read_vector(in, r.sample_force_N);
     for (std::vector<ResponseSample> &x : r.samples)
       binary::read_vector(in, x);
-    spectra_filter_->load_state(in);
+    if (spectra_filter_)
+      spectra_filter_->load_state(in);
     timeseries_filter_->load_state(in);
   }
 
@@ -729,7 +740,10 @@ namespace graindamp
   CoupledSimulation::record_bytes() const
   {
     // The spectra's record: the force and each sensor's acceleration at 8 times the top
-    // frequency (DecimatingFilter::spectra); timeseries.csv is written as the run goes.
+    // frequency (DecimatingFilter::spectra), kept with an excitation only; timeseries.csv
+    // is written as the run goes.
+    if (!excitation_applied_)
+      return 0;
     const double sensors = static_cast<double>(scene_.sensors.size());
     const double top =
       std::max(scene_.simulation.frequency_band_Hz, scene_.maximum_output_frequency_Hz());

@@ -25,8 +25,11 @@ namespace graindamp
     long   steps        = 0; // plate steps recorded: the full-rate record's length
     // The hammer's average force over each step and each sensor's acceleration at the
     // step's start, at least 8 times as often as the highest frequency of the spectra.
+    // Kept only when an excitation acted on the plate (spectra_kept): the accelerance is
+    // A / F, and nothing else reads them.
     DecimatedRecord           spectra;
     DecimatingFilter::Figures spectra_filter;
+    bool                      spectra_kept = false;
     // timeseries.csv: a row every `stride` plate steps, every column through the same
     // filter; row m at time m stride plate_step_s, from m = first_row (< 0 with a filter).
     long                      stride = 1, first_row = 0, rows = 0;

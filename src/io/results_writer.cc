@@ -249,7 +249,11 @@ namespace graindamp
         }
       json.end_object();
       json.key("spectra").begin_object();
-      write_filter(json, r.spectra_filter);
+      // None without an excitation: the accelerance is A / F.
+      if (!r.spectra_kept)
+        json.field("kept", "no: no excitation acted on the plate, so there is no accelerance");
+      else
+        write_filter(json, r.spectra_filter);
       json.field("samples", static_cast<long>(r.spectra.force_N.size()));
       if (!r.spectra.force_N.empty())
         json.field("first_time_s", r.spectra.time_s(0));
