@@ -890,6 +890,19 @@ namespace graindamp
     closed_drag_impulse_ = closed, drag_half_sum_at_start_ = start;
   }
 
+  std::string
+  FdtdPlate::resolution() const
+  {
+    std::string text = "grid " + std::to_string(grid_.nodes_x()) + " x " +
+                       std::to_string(grid_.nodes_y()) + " nodes, spacing " +
+                       format_display(grid_.spacing_x()) + " m";
+    if (accuracy_target_ > 0)
+      text += " (from Simulation/Accuracy = " + format_display(100 * accuracy_target_) +
+              " %: the modes up to the band within " + format_display(100 * predicted_error_) +
+              " %, predicted)";
+    return text;
+  }
+
   std::pair<std::vector<double>, std::vector<double>>
   FdtdPlate::picture_grid(const PlateDescription & /*plate*/) const
   {

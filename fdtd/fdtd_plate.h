@@ -158,6 +158,8 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    std::string
+    resolution() const override;
     // The picture's nodes are the grid's.
     std::pair<std::vector<double>, std::vector<double>>
     picture_grid(const PlateDescription &plate) const override;

@@ -617,6 +617,17 @@ namespace graindamp
   }
 
   std::string
+  FemPlate::resolution() const
+  {
+    std::string text = c0ip_.description() + ", " + std::to_string(c0ip_.n_dofs()) + " dofs";
+    if (accuracy_target_ > 0)
+      text += " (from Simulation/Accuracy = " + format_display(100 * accuracy_target_) +
+              " %: the mesh's modes up to the band within " + format_display(100 * mesh_error_) +
+              " %, predicted)";
+    return text;
+  }
+
+  std::string
   FemPlate::write_surface_picture(const std::string &stem, const PlateDescription & /*plate*/) const
   {
     c0ip_.output_results(stem + ".vtu",

@@ -133,6 +133,8 @@ namespace graindamp
     load_state(std::istream &in) override;
     void
     describe(JsonWriter &json) const override;
+    std::string
+    resolution() const override;
     // w and v on the mesh, by deal.II's DataOut (.vtu).
     std::string
     write_surface_picture(const std::string &stem, const PlateDescription &plate) const override;

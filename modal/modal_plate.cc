@@ -1014,6 +1014,14 @@ namespace graindamp
     refresh_window_state();
   }
 
+  std::string
+  ModalPlate::resolution() const
+  {
+    return std::to_string(kept_modes_) + " modes to " +
+           format_display(obtained_.modes.frequency_Hz(kept_modes_ - 1)) + " Hz, " +
+           std::to_string(basis_size()) + " basis vectors, of " + source_->resolution();
+  }
+
   void
   ModalPlate::describe(JsonWriter &json) const
   {

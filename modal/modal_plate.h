@@ -100,6 +100,8 @@ namespace graindamp
     default_cache_folder();
 
     std::string
+    resolution() const override;
+    std::string
     name() const override
     {
       return "modal";

@@ -82,7 +82,8 @@ namespace graindamp
         simulation.dem() ? plate_steps(scene.simulation.settling_time_s, step.plate_step_s) : 0;
       const double run = plate_steps(scene.simulation.end_time_s, step.plate_step_s);
       std::cout << "graindamp: " << scene_file << " is accepted (nothing was run)\n"
-                << "  backend:     " << simulation.plate().name() << "\n"
+                << "  backend:     " << simulation.plate().name() << ": "
+                << simulation.plate().resolution() << "\n"
                 << "  particles:   " << particles
                 << (particles > 0 ? " (" + scene.particles.arrangement + ")" : "") << "\n"
                 << "  DEM step:    " << format_display(step.time_step_s) << " s, limited by "

@@ -357,6 +357,15 @@ namespace graindamp
     virtual void
     describe(JsonWriter &json) const = 0;
 
+    // One line on the discretisation, for `graindamp check` and the run's stderr: its grid,
+    // mesh or modes, and what Simulation/Accuracy set and the error it predicts. By default
+    // the backend's name.
+    virtual std::string
+    resolution() const
+    {
+      return name();
+    }
+
     // A picture of the surface for ParaView (Output/VTK interval), as it is now (after the
     // last advance): the mid-surface in the plane z = 0 (its top, where the particles lie,
     // is h/2 above) with the point arrays w_m (the displacement) and v_m_s (its rate), on
