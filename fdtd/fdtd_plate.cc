@@ -911,6 +911,8 @@ namespace graindamp
       x[i] = i * grid_.spacing_x();
     for (int j = 0; j < grid_.nodes_y(); ++j)
       y[j] = j * grid_.spacing_y();
+    // The last nodes on the edges, not an ulp beyond the plate (where surface_at gives -inf).
+    x.back() = plate_.length_x_m, y.back() = plate_.length_y_m;
     return {x, y};
   }
 

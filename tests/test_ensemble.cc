@@ -182,13 +182,16 @@ TEST(Ensemble, ABlowUpGivesExitStatus3AndNoAverage)
 TEST(Ensemble, SlowAStoppedEnsembleResumesKeepingTheMembersDone)
 {
   const std::string reference = scratch_path("resume-reference"), out = scratch_path("resume");
-  const std::string args = "ensemble " + scene + " --members 2" + fdtd;
+  const std::string args = "ensemble " + scene + " --members 2 --peak-band 60:150" + fdtd;
   ASSERT_EQ(run_graindamp(args + " --output " + reference).status, 0);
   // SIGTERM in the first run (the bare plate): it saves its checkpoint, the rest wait.
   const auto stopped =
     run_graindamp(args + " --output " + out, "GRAINDAMP_TEST_TERM_AT_STEP=30000");
   ASSERT_EQ(stopped.status, 143) << stopped.output;
   EXPECT_NE(stopped.output.find("continue with: graindamp ensemble"), std::string::npos);
+  // The command to continue repeats the options of the figures.
+  EXPECT_NE(stopped.output.find("'--peak-band' '60:150' --resume"), std::string::npos)
+    << stopped.output;
   EXPECT_FALSE(std::filesystem::exists(out + "/member-01/member.bin"));
   const auto resumed = run_graindamp(args + " --resume " + out);
   ASSERT_EQ(resumed.status, 0) << resumed.output;

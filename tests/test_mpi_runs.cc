@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <regex>
 #include <string>
 #include <vector>
@@ -48,7 +49,10 @@ namespace
   on_two_ranks(const std::string &arguments)
   {
     forget_this_mpi_job();
-    const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 " +
+    // A time-out: a rank left waiting in a collective call fails the test instead of
+    // hanging it.
+    const std::string command = "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 "
+                                "timeout 300 " +
                                 std::string(GRAINDAMP_MPIEXEC) + " --oversubscribe -np 2 " +
                                 GRAINDAMP_EXECUTABLE + " " + arguments + " 2>&1";
     FILE       *pipe = popen(command.c_str(), "r");
@@ -116,4 +120,17 @@ TEST(MpiRuns, ACommandOfOneRunRefusesMoreRanksOnce)
   // Said by rank 0 alone.
   EXPECT_EQ(o.output.find(refusal, first + 1), std::string::npos) << o.output;
   EXPECT_FALSE(std::filesystem::exists(scratch_path("run-on-two")));
+}
+
+// Rank 0 makes the output folder for all: when it cannot, every rank refuses (exit 2, said
+// once) instead of the others waiting for it for ever.
+TEST(MpiRuns, AnOutputFolderThatCannotBeMadeStopsEveryRank)
+{
+  const std::string file = scratch_path("a-file");
+  std::ofstream(file) << "not a folder\n";
+  const auto o =
+    on_two_ranks("ensemble " + scene + " --members 2" + small + " --output " + file + "/ensemble");
+  EXPECT_EQ(o.status, 2) << o.output;
+  const auto first = o.output.find("--output");
+  ASSERT_NE(first, std::string::npos) << o.output;
 }

@@ -13,7 +13,9 @@ Checks, per backend:
     off by about a dt / 2), where the sensor's is the central difference of the step after;
   - the particles: radius_m = Particles/Radius, and their positions, velocity_m_s and
     angular_velocity_rad_s those of particles.csv at the same time (10 digits);
-  - the container: 8 corners and 12 edges, from the plate's top (h/2) to its lid.
+  - the container: 8 corners and 12 edges, from the plate's top (h/2) to its lid;
+  - on a 0.45 m plate with 100 intervals (fdtd) and the default 61 points (rigid), the
+    picture is finite up to its edges (its last nodes are on them, not an ulp beyond).
 
 usage: test_vtk_output.py GRAINDAMP SOURCE_DIR SCRATCH_DIR
 Exit status 0 if every check holds; the failures are printed.
@@ -171,6 +173,25 @@ def main():
         check_particles(backend, folder, particles, rows(os.path.join(folder, "particles.csv")))
         check_container(backend, folder)
         print(f"{backend}: {len(plates)} frames read back", flush=True)
+    # A plate of 0.45 m on 100 intervals: i * (0.45 / 100) is an ulp beyond the plate for
+    # the last node, where the surface is -inf; the picture's last nodes are on the edge.
+    for backend in ("fdtd", "rigid"):
+        folder = os.path.join(scratch, backend + "-edge")
+        command = [graindamp, "run", scene, "--output", folder]
+        for key, value in {"Backend/Type": backend, "Plate/Length x": "0.45",
+                           "Backend/FDTD/Grid spacing": "0.0045", "Particles/Count": "0",
+                           "Simulation/End time": "0.001", "Output/VTK interval": "0.0005",
+                           "Output/Plots": "false"}.items():
+            command += ["--set", f"{key}={value}"]
+        result = subprocess.run(command, capture_output=True, text=True)
+        if not check(result.returncode == 0, f"{backend} edge: graindamp run failed:\n"
+                     f"{result.stderr}"):
+            continue
+        for _, file in collection(os.path.join(folder, "vtk", "plate.pvd")):
+            w = array(read(os.path.join(folder, "vtk", file)), "w_m")
+            check(w is not None and np.all(np.isfinite(w)),
+                  f"{backend} edge {file}: w_m not finite everywhere")
+        print(f"{backend}: the 0.45 m plate's picture is finite to its edges", flush=True)
     for f in failures:
         print("FAILED:", f)
     return 1 if failures else 0

@@ -26,19 +26,18 @@ namespace graindamp
     GroupSettings settings =
       group_settings(o.peak_band, o.rms_window_s, group.scene.simulation.frequency_band_Hz);
     settings.title = group.scene.name + ": " + std::to_string(o.members) + " members";
-    if (this_rank() == 0)
-      create_output_folder(folder, o.resume.empty() ? "--output" : "--resume");
-    const std::vector<MemberOutcome> outcomes = run_members(o.scene, tasks, !o.resume.empty());
-    int                              status   = 0;
+    const std::vector<MemberOutcome> outcomes =
+      run_members(o.scene, tasks, !o.resume.empty(), folder);
+    std::vector<std::string> options = {"--members", std::to_string(o.members)};
+    for (const auto &option : group_options(o.peak_band, o.rms_window_s, o.bare_plate))
+      options.push_back(option);
+    int status = 0;
     if (this_rank() == 0)
       try
         {
-          status = stopped_status(outcomes,
-                                  resume_command("ensemble",
-                                                 o.scene,
-                                                 o.overrides,
-                                                 {"--members", std::to_string(o.members)},
-                                                 folder));
+          status =
+            stopped_status(outcomes,
+                           resume_command("ensemble", o.scene, o.overrides, options, folder));
           if (status == 0)
             {
               const GroupSummary s = summarise_group(group, outcomes, settings);

@@ -453,6 +453,19 @@ namespace graindamp
     return text + " --resume " + shell_quote(folder);
   }
 
+  std::vector<std::string>
+  group_options(const std::string &peak_band, const double rms_window_s, const bool bare_plate)
+  {
+    std::vector<std::string> options;
+    if (!peak_band.empty())
+      options.insert(options.end(), {"--peak-band", peak_band});
+    if (rms_window_s != GroupSettings{}.rms_window_s)
+      options.insert(options.end(), {"--rms-window", format_display(rms_window_s)});
+    if (!bare_plate)
+      options.push_back("--no-bare-plate");
+    return options;
+  }
+
   int
   stopped_status(const std::vector<MemberOutcome> &outcomes, const std::string &resume)
   {

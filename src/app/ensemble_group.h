@@ -101,6 +101,10 @@ namespace graindamp
                  const std::vector<std::string> &overrides,
                  const std::vector<std::string> &options,
                  const std::string              &folder);
+  // The options of the group's figures as the command line gives them (--peak-band,
+  // --rms-window, --no-bare-plate), for the command that continues the runs.
+  std::vector<std::string>
+  group_options(const std::string &peak_band, double rms_window_s, bool bare_plate);
   // If a run was stopped by a signal: says so, and how to continue, and returns 128 + the
   // signal; else 0.
   int

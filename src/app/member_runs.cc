@@ -179,21 +179,16 @@ namespace graindamp
         {
           const MemberTask &t = tasks[k];
           if (!resume)
-            {
-              // A fresh start: an earlier member here is not this run's (rank 0 clears it,
-              // and the others wait for it before they run anything).
-              if (this_rank() == 0 && std::filesystem::is_directory(t.folder))
-                {
-                  std::filesystem::remove(t.folder + "/" + member_file);
-                  checkpoint::remove_all(t.folder);
-                }
-              continue;
-            }
+            continue; // rank 0 cleared the folders (prepare)
           const std::string here =
             checkpoint::scene_text(*Scene::read_parameters(scene_file, t.overrides));
+          MemberOutcome o;
           if (const std::string bytes = saved_bytes(t.folder); !bytes.empty())
+            o = from_bytes(bytes);
+          // Kept: a member that ran to the end, blew up, or was refused for its scene (each
+          // would again); one that failed otherwise (a full disk, ...) runs again.
+          if (o.ok() || o.status == "blow-up" || (o.status == "refused" && !o.scene_text.empty()))
             {
-              MemberOutcome o = from_bytes(bytes);
               if (!o.scene_text.empty() && o.scene_text != here)
                 throw InputError("--resume",
                                  t.folder,
@@ -210,6 +205,41 @@ namespace graindamp
             }
         }
       return p;
+    }
+
+    // Rank 0 makes the output folder and, for a fresh start, clears the runs' folders of an
+    // earlier run's members and checkpoints; every rank then refuses alike if it could not.
+    void
+    prepare(const std::string &folder, const std::vector<MemberTask> &tasks, const bool resume)
+    {
+      int         kind = 0; // 0 done, 2 an input error, 1 another
+      std::string error;
+      if (this_rank() == 0)
+        try
+          {
+            create_output_folder(folder, resume ? "--resume" : "--output");
+            if (!resume)
+              for (const MemberTask &t : tasks)
+                if (std::filesystem::is_directory(t.folder))
+                  {
+                    std::filesystem::remove(t.folder + "/" + member_file);
+                    checkpoint::remove_all(t.folder);
+                  }
+          }
+        catch (const InputError &e)
+          {
+            kind = 2, error = e.what();
+          }
+        catch (const std::exception &e)
+          {
+            kind = 1, error = e.what();
+          }
+      kind  = broadcast_from_root(kind);
+      error = broadcast_text_from_root(error);
+      if (kind == 2)
+        throw InputError(error);
+      if (kind == 1)
+        throw std::runtime_error(error);
     }
 
     // Rank 0 receives every other rank's (task, bytes) pairs.
@@ -252,13 +282,25 @@ namespace graindamp
     }
   } // namespace
 
+  std::string
+  broadcast_text_from_root(std::string text)
+  {
+    int size = static_cast<int>(text.size());
+    MPI_Bcast(&size, 1, MPI_INT, 0, MPI_COMM_WORLD);
+    text.resize(size);
+    MPI_Bcast(text.data(), size, MPI_CHAR, 0, MPI_COMM_WORLD);
+    return text;
+  }
+
   std::vector<MemberOutcome>
   run_members(const std::string             &scene_file,
               const std::vector<MemberTask> &tasks,
-              const bool                     resume)
+              const bool                     resume,
+              const std::string             &folder)
   {
+    // Rank 0 prepares the folders before any rank plans or runs (a collective step).
+    prepare(folder, tasks, resume);
     const Plan p = plan(scene_file, tasks, resume);
-    MPI_Barrier(MPI_COMM_WORLD);
     // The tasks left to run, dealt to the ranks in turn.
     std::vector<int> to_run;
     for (std::size_t k = 0; k < tasks.size(); ++k)
@@ -277,13 +319,21 @@ namespace graindamp
         const MemberOutcome o = run_one(scene_file, t, p.resume_from[k]);
         std::cerr << "graindamp: " << t.folder << " (rank " << this_rank() << "): " << o.status
                   << (o.message.empty() || o.ok() ? "" : ": " + o.message) << "\n";
-        stopped = o.status == "interrupted";
+        stopped             = o.status == "interrupted";
+        MemberOutcome saved = o;
         if (!stopped)
-          {
-            std::filesystem::create_directories(t.folder);
-            save(t.folder, o);
-          }
-        mine.emplace_back(k, to_bytes(o));
+          try
+            {
+              std::filesystem::create_directories(t.folder);
+              save(t.folder, o);
+            }
+          catch (const std::exception &e) // every rank must reach the gather below
+            {
+              saved.status  = "failed";
+              saved.message = std::string("its results could not be saved: ") + e.what();
+              std::cerr << "graindamp: " << t.folder << ": " << saved.message << "\n";
+            }
+        mine.emplace_back(k, to_bytes(saved));
       }
     const auto received = gather_on_root(mine);
     if (this_rank() != 0)

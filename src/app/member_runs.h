@@ -49,18 +49,24 @@ namespace graindamp
     }
   };
 
-  // Runs `tasks` of `scene_file` over MPI_COMM_WORLD as the header says; with `resume`, the
-  // complete members are kept (InputError naming --resume if one was of another scene).
-  // Returns every task's outcome on rank 0, in the tasks' order, and nothing elsewhere.
+  // Runs `tasks` of `scene_file` over MPI_COMM_WORLD as the header says, their folders in
+  // `folder` (made, or refused, by rank 0 for all); with `resume`, the complete members are
+  // kept (InputError naming --resume if one was of another scene). Returns every task's
+  // outcome on rank 0, in the tasks' order, and nothing elsewhere. A collective call.
   std::vector<MemberOutcome>
-  run_members(const std::string &scene_file, const std::vector<MemberTask> &tasks, bool resume);
+  run_members(const std::string             &scene_file,
+              const std::vector<MemberTask> &tasks,
+              bool                           resume,
+              const std::string             &folder);
 
   // This process's rank and the number of ranks (MPI_COMM_WORLD).
   int
   this_rank();
   int
   rank_count();
-  // `value` of rank 0, on every rank (a collective call).
+  // `value` of rank 0, on every rank (collective calls).
   int
   broadcast_from_root(int value);
+  std::string
+  broadcast_text_from_root(std::string text);
 } // namespace graindamp

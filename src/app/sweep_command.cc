@@ -142,20 +142,17 @@ namespace graindamp
                             tasks);
         check_ensemble_scene(groups.back().scene);
       }
-    if (this_rank() == 0)
-      create_output_folder(folder, o.resume.empty() ? "--output" : "--resume");
-    const std::vector<MemberOutcome> outcomes = run_members(o.scene, tasks, !o.resume.empty());
-    int                              status   = 0;
+    const std::vector<MemberOutcome> outcomes =
+      run_members(o.scene, tasks, !o.resume.empty(), folder);
+    std::vector<std::string> options = {"--over", o.over, "--members", std::to_string(o.members)};
+    for (const auto &option : group_options(o.peak_band, o.rms_window_s, o.bare_plate))
+      options.push_back(option);
+    int status = 0;
     if (this_rank() == 0)
       try
         {
-          status = stopped_status(
-            outcomes,
-            resume_command("sweep",
-                           o.scene,
-                           o.overrides,
-                           {"--over", o.over, "--members", std::to_string(o.members)},
-                           folder));
+          status = stopped_status(outcomes,
+                                  resume_command("sweep", o.scene, o.overrides, options, folder));
           if (status == 0)
             {
               std::vector<GroupSummary> summaries;

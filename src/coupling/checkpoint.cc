@@ -104,10 +104,12 @@ namespace graindamp::checkpoint
   {
     std::string text;
     for (const auto &[path, value] : parameters.values())
-      // Where the results go, whether they are plotted, how often the state is saved and
-      // pictured do not reach the run's state: a run may continue with other values of these.
+      // Where the results go, whether they are plotted and how often the state is saved do
+      // not reach the run's state: a run may continue with other values of these. (The
+      // ParaView frames' interval counts: the frames written before the stop must be those
+      // the continued run lists.)
       if (path != "Output/Directory" && path != "Output/Plots" &&
-          path != "Output/Checkpoint interval" && path != "Output/VTK interval")
+          path != "Output/Checkpoint interval")
         text += path + "=" + value + "\n";
     return text;
   }

@@ -13,6 +13,13 @@ namespace graindamp
   double
   percentile(std::vector<double> values, const double p)
   {
+    // A member without a level at a bin (no force there: A / F is not finite) has none.
+    values.erase(std::remove_if(values.begin(),
+                                values.end(),
+                                [](const double v) { return !std::isfinite(v); }),
+                 values.end());
+    if (values.empty())
+      return NAN;
     std::sort(values.begin(), values.end());
     const double      rank = (static_cast<double>(values.size()) - 1) * p / 100;
     const std::size_t low  = static_cast<std::size_t>(std::floor(rank));

@@ -38,8 +38,8 @@ namespace graindamp
     std::vector<std::vector<std::vector<double>>> spread_dB;
   };
 
-  // The p-th percentile (0..100) of `values` (not empty), by linear interpolation between
-  // order statistics: at rank (n - 1) p / 100, as numpy's default.
+  // The p-th percentile (0..100) of the finite `values`, by linear interpolation between
+  // order statistics: at rank (n - 1) p / 100, as numpy's default; NaN if none is finite.
   double
   percentile(std::vector<double> values, double p);
 

@@ -78,6 +78,7 @@ namespace graindamp
       std::vector<double> nodes(n);
       for (int k = 0; k < n; ++k)
         nodes[k] = length * k / (n - 1);
+      nodes.back() = length; // not an ulp beyond the plate, where surface_at gives -inf
       return nodes;
     };
     return {spread(plate.length_x_m), spread(plate.length_y_m)};
