@@ -227,7 +227,7 @@ TEST(Sweep, TheBarePlateIsLinearInTheForce)
 {
   const std::string out = scratch_path("sweep");
   const auto o = run_graindamp("sweep " + scene + " --over \"Excitation/Peak force=50,200\"" +
-                               fdtd + " --output " + out);
+                               fdtd + " --set Output/Plots=true --output " + out);
   ASSERT_EQ(o.status, 0) << o.output;
   auto t = read_csv_columns(out + "/sweep.csv");
   ASSERT_EQ(t["value"], (std::vector<double>{50, 200}));
@@ -239,6 +239,8 @@ TEST(Sweep, TheBarePlateIsLinearInTheForce)
       EXPECT_TRUE(std::filesystem::exists(out + value + "/member-01/summary.json")) << value;
       EXPECT_TRUE(std::filesystem::exists(out + value + "/accelerance.csv")) << value;
     }
+  EXPECT_TRUE(std::filesystem::exists(out + "/sweep.png"));
+  EXPECT_TRUE(std::filesystem::exists(out + "/peak-force-50/accelerance.png"));
   EXPECT_NE(read_text(out + "/sweep.json").find("\"parameter\": \"Excitation/Peak force\""),
             std::string::npos);
 }

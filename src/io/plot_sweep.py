@@ -67,15 +67,24 @@ def draw(folder, title):
     frequency = [float(r["mode_11_frequency_Hz"]) for r in rows]
     level = [float(r["mode_11_level_dB"]) for r in rows]
     bare_f = [float(r["bare_mode_11_frequency_Hz"]) for r in rows]
-    axp.plot(x, frequency, "o-", color="C0", label="(1,1) frequency")
-    if any(math.isfinite(v) for v in bare_f):
-        axp.plot(x, bare_f, "o--", color="C0", alpha=0.5, mfc="none",
-                 label="(1,1) frequency, bare plate")
-    axq.plot(x, level, "s-", color="C3", label="(1,1) level")
     bare_level = [float(r["bare_mode_11_level_dB"]) for r in rows]
-    if any(math.isfinite(v) for v in bare_level):
-        axq.plot(x, bare_level, "s--", color="C3", alpha=0.5, mfc="none",
-                 label="(1,1) level, bare plate")
+    axp.plot(x, frequency, "o-", color="C0", label="(1,1) frequency")
+    axq.plot(x, level, "s-", color="C3", label="(1,1) level")
+    # The bare plate's, as thin lines labelled at their right end (on twin axes the two
+    # would otherwise be read as one).
+    for axis, values, colour, unit in ((axp, bare_f, "C0", "Hz"), (axq, bare_level, "C3", "dB")):
+        if any(math.isfinite(v) for v in values):
+            axis.plot(x, values, "--", color=colour, alpha=0.6, lw=1)
+            axis.annotate(f"bare plate {values[-1]:.4g} {unit}", (x[-1], values[-1]),
+                          textcoords="offset points", xytext=(-4, 4 if colour == "C0" else -11),
+                          ha="right", fontsize=7, color=colour)
+    # Room for the labels: each axis spans its own and the bare plate's values.
+    for axis, values in ((axp, frequency + bare_f), (axq, level + bare_level)):
+        finite = [v for v in values if math.isfinite(v)]
+        if finite:
+            low, high = min(finite), max(finite)
+            pad = 0.08 * (high - low or 1)
+            axis.set_ylim(low - pad, high + 2 * pad)
     axp.set_ylabel("(1,1) peak frequency (Hz)", color="C0")
     axq.set_ylabel("(1,1) peak level (dB)", color="C3")
     axp.grid(True, lw=0.3)
