@@ -129,12 +129,7 @@ namespace graindamp
     const std::vector<std::pair<std::string, const Eigen::VectorXd *>> &fields) const
   {
     DealIiObjects o(resolution_.degree);
-    GridGenerator::subdivided_hyper_rectangle(o.triangulation,
-                                              {static_cast<unsigned int>(resolution_.cells_x),
-                                               static_cast<unsigned int>(resolution_.cells_y)},
-                                              Point<2>(0, 0),
-                                              Point<2>(plate_.length_x_m, plate_.length_y_m));
-    o.dof_handler.distribute_dofs(o.fe);
+    make_mesh(o);
     DataOut<2> data_out;
     data_out.attach_dof_handler(o.dof_handler);
     std::vector<dealii::Vector<double>> values;
@@ -151,10 +146,10 @@ namespace graindamp
       throw std::runtime_error("cannot write " + file);
   }
 
-  // The uniform mesh, the dofs and the flux sparsity pattern: the face terms couple the
-  // dofs of the two cells that share a face.
+  // The uniform mesh and its dofs, numbered as deal.II distributes them (no renumbering:
+  // output_results relies on the same numbering).
   void
-  KirchhoffLoveC0ip::setup_system(DealIiObjects &o)
+  KirchhoffLoveC0ip::make_mesh(DealIiObjects &o) const
   {
     GridGenerator::subdivided_hyper_rectangle(o.triangulation,
                                               {static_cast<unsigned int>(resolution_.cells_x),
@@ -162,6 +157,14 @@ namespace graindamp
                                               Point<2>(0, 0),
                                               Point<2>(plate_.length_x_m, plate_.length_y_m));
     o.dof_handler.distribute_dofs(o.fe);
+  }
+
+  // The uniform mesh, the dofs and the flux sparsity pattern: the face terms couple the
+  // dofs of the two cells that share a face.
+  void
+  KirchhoffLoveC0ip::setup_system(DealIiObjects &o)
+  {
+    make_mesh(o);
     n_dofs_ = o.dof_handler.n_dofs();
     DynamicSparsityPattern pattern(n_dofs_);
     DoFTools::make_flux_sparsity_pattern(o.dof_handler, pattern);

@@ -162,6 +162,8 @@ namespace graindamp
     void
     setup_system(DealIiObjects &objects);
     void
+    make_mesh(DealIiObjects &objects) const;
+    void
     assemble_system(DealIiObjects &objects);
     void
     add_corner_springs(DealIiObjects &objects);

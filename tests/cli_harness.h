@@ -21,12 +21,10 @@ namespace graindamp::testing
     std::string output; // stdout and stderr
   };
 
-  // `environment`: "NAME=value ..." set for this run only.
+  // A shell command's exit status and what it printed (stderr: say 2>&1).
   inline Outcome
-  run_graindamp(const std::string &arguments, const std::string &environment = "")
+  run_command(const std::string &command)
   {
-    const std::string command = (environment.empty() ? "" : "env " + environment + " ") +
-                                std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " 2>&1";
     FILE                 *pipe = popen(command.c_str(), "r");
     std::string           output;
     std::array<char, 512> buffer;
@@ -35,6 +33,22 @@ namespace graindamp::testing
     const int status = pipe ? pclose(pipe) : -1;
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
   }
+
+  // `environment`: "NAME=value ..." set for this run only.
+  inline Outcome
+  run_graindamp(const std::string &arguments, const std::string &environment = "")
+  {
+    return run_command((environment.empty() ? "" : "env " + environment + " ") +
+                       std::string(GRAINDAMP_EXECUTABLE) + " " + arguments + " 2>&1");
+  }
+
+  // The paper's scene made small for the tests of many runs (ensembles, sweeps, MPI): 12
+  // particles, 0.02 s settling and 0.05 s run on a 10 mm fdtd grid, a 500 Hz band: a run in
+  // about a second.
+  inline const std::string small_coupled_fdtd =
+    " --set Particles/Count=12 --set \"Simulation/Settling time=0.02\" --set \"Simulation/End "
+    "time=0.05\" --set \"Backend/FDTD/Grid spacing=0.01\" --set \"Simulation/Frequency "
+    "band=500\" --set Output/Plots=false --set \"Output/Particle interval=0\"";
 
   inline std::string
   read_text(const std::string &path)

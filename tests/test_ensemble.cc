@@ -32,10 +32,7 @@ namespace
                             "--set Output/Plots=false --set \"Output/Particle interval=0\"";
 
   // A small coupled scene on fdtd: a member in about a second.
-  const std::string fdtd = " --set Particles/Count=12 --set \"Simulation/Settling time=0.02\" "
-                           "--set \"Simulation/End time=0.05\" --set \"Backend/FDTD/Grid "
-                           "spacing=0.01\" --set \"Simulation/Frequency band=500\" --set "
-                           "Output/Plots=false --set \"Output/Particle interval=0\"";
+  const std::string &fdtd = graindamp::testing::small_coupled_fdtd;
   // Six particles placed at random in a 2 cm box: seeds 1 and 8 do not fit, 2 to 7 do.
   const std::string crowded = " --set Particles/Arrangement=random --set Particles/Count=6 "
                               "--set \"Container/Size x=0.02\" --set \"Container/Size y=0.02\" "

@@ -21,11 +21,8 @@ using graindamp::testing::scratch_path;
 
 namespace
 {
-  const std::string scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
-  const std::string small = " --set Particles/Count=12 --set \"Simulation/Settling time=0.02\" "
-                            "--set \"Simulation/End time=0.05\" --set \"Backend/FDTD/Grid "
-                            "spacing=0.01\" --set \"Simulation/Frequency band=500\" --set "
-                            "Output/Plots=false --set \"Output/Particle interval=0\"";
+  const std::string  scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  const std::string &small = graindamp::testing::small_coupled_fdtd;
 
   // This test is itself an MPI process (a singleton): Open MPI's variables in its
   // environment would make the mpirun it starts take itself for a part of this job, and
@@ -55,13 +52,9 @@ namespace
                                 "timeout 300 " +
                                 std::string(GRAINDAMP_MPIEXEC) + " --oversubscribe -np 2 " +
                                 GRAINDAMP_EXECUTABLE + " " + arguments + " 2>&1";
-    FILE       *pipe = popen(command.c_str(), "r");
-    std::string output;
-    char        buffer[512];
-    while (pipe && fgets(buffer, sizeof buffer, pipe))
-      output += buffer;
-    const int status = pipe ? pclose(pipe) : -1;
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, "$ " + command + "\n" + output};
+    auto outcome   = graindamp::testing::run_command(command);
+    outcome.output = "$ " + command + "\n" + outcome.output;
+    return outcome;
   }
 
   // The text without its wall times: ensemble.json's figure and ensemble.csv's last column.

@@ -180,9 +180,9 @@ namespace graindamp
           const MemberTask &t = tasks[k];
           if (!resume)
             continue; // rank 0 cleared the folders (prepare)
-          const std::string here =
-            checkpoint::scene_text(*Scene::read_parameters(scene_file, t.overrides));
-          MemberOutcome o;
+          const auto        parameters = Scene::read_parameters(scene_file, t.overrides);
+          const std::string here       = checkpoint::scene_text(*parameters);
+          MemberOutcome     o;
           if (const std::string bytes = saved_bytes(t.folder); !bytes.empty())
             o = from_bytes(bytes);
           // Kept: a member that ran to the end, blew up, or was refused for its scene (each
@@ -200,7 +200,7 @@ namespace graindamp
             }
           else if (const std::string file = checkpoint::latest(t.folder); !file.empty())
             {
-              checkpoint::resume_header(file, *Scene::read_parameters(scene_file, t.overrides));
+              checkpoint::resume_header(file, *parameters);
               p.resume_from[k] = file;
             }
         }

@@ -4,7 +4,6 @@ first sensor inside the band of their 10th to 90th percentiles, the bare plate's
 
 usage: plot_ensemble.py FOLDER TITLE
 """
-import csv
 import math
 import os
 import sys
@@ -15,11 +14,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
 
-def read_columns(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], rows[1:]
-    return {name: [float(r[k]) for r in data] for k, name in enumerate(header)}
+from plot_results import read_columns  # noqa: E402
 
 
 def first_sensor(columns):
