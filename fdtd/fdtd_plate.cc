@@ -144,10 +144,8 @@ namespace graindamp
     build_edge_stencils();
     // The stable step of the header: k^2 lambda_b + 2 xi k lambda_b <= 4 (the springs,
     // stepped implicitly, do not enter it).
-    lambda_bending_max_    = grid_.largest_eigenvalue(grid_.bending_stiffness());
-    const double lambda    = lambda_bending_max_;
-    const double xi_lambda = plate.stiffness_damping_s * lambda;
-    stable_step_           = (std::sqrt(xi_lambda * xi_lambda + 4 * lambda) - xi_lambda) / lambda;
+    lambda_bending_max_ = grid_.largest_eigenvalue(grid_.bending_stiffness());
+    stable_step_        = stable_step_s(lambda_bending_max_, plate.stiffness_damping_s);
 
     for (auto *level : {&level_a_, &level_b_, &level_c_})
       level->assign(padded_size_, 0.0);
@@ -155,6 +153,19 @@ namespace graindamp
     kw_a_.assign(padded_size_, 0.0), kw_b_.assign(padded_size_, 0.0);
     kw_previous_ = &kw_a_, kw_current_ = &kw_b_;
     force_.assign(padded_size_, 0.0);
+  }
+
+  double
+  FdtdPlate::stable_step_s(const double lambda, const double stiffness_damping_s)
+  {
+    const double xi_lambda = stiffness_damping_s * lambda;
+    return (std::sqrt(xi_lambda * xi_lambda + 4 * lambda) - xi_lambda) / lambda;
+  }
+
+  int
+  FdtdPlate::grid_intervals(const double length_m, const double spacing_m)
+  {
+    return intervals(length_m, spacing_m);
   }
 
   void

@@ -96,6 +96,13 @@ namespace graindamp
     feasible_spacing(const ParameterSection &own,
                      const PlateDescription &plate,
                      const ModellingNeeds   &needs = {});
+    // The intervals along a side of `length_m` at `spacing_m` (at least 4).
+    static int
+    grid_intervals(double length_m, double spacing_m);
+    // The stable step k^2 lambda + 2 xi k lambda <= 4 for the largest eigenvalue lambda of
+    // M^-1 K_b (1/s^2) and the stiffness damping xi (s).
+    static double
+    stable_step_s(double lambda, double stiffness_damping_s);
 
     std::string
     name() const override
@@ -107,10 +114,11 @@ namespace graindamp
     time_step_needs(double frequency_band_Hz) const override;
     // 1.1 to 1.8 ns per node and step (the paper's scene, 10 201 nodes, 5 mm). A point reads
     // 16 nodes: nothing beside the grid's update.
+    static constexpr double step_cost_per_node_s = 1.8e-9;
     double
     step_cost_estimate_s(std::size_t /*surface_points*/) const override
     {
-      return 1.8e-9 * grid_.size();
+      return step_cost_per_node_s * grid_.size();
     }
     void
     prepare(const RunPlan &plan) override;

@@ -81,13 +81,17 @@ namespace graindamp
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // 127 ns per dof and step at 1369 dofs (the paper's scene, Q3 on 12 x 12 cells), the
-    // factor's size growing like n^1.5 with the dofs n. A point reads one cell's dofs:
-    // nothing beside the solve.
+    // factor's size growing like n^1.5 with the dofs n (bare, measured / this: Q4 on 5 x 5
+    // cells 37 / 32 us, Q3 on 12 x 12 158 / 174, on 24 x 24 1319 / 1335). And 42 ns per
+    // point read and loaded and per dof of its cell, (p + 1)^2: the paper's scene with 80
+    // particles on Q4, 5 x 5 cells, took 64 us of plate and 56 of coupling per step where
+    // the bare plate took 37.
     double
-    step_cost_estimate_s(std::size_t /*surface_points*/) const override
+    step_cost_estimate_s(std::size_t surface_points) const override
     {
       const double n = c0ip_.n_dofs();
-      return 127e-9 * n * std::sqrt(n / 1369);
+      return 127e-9 * n * std::sqrt(n / 1369) +
+             42e-9 * c0ip_.dofs_per_cell() * static_cast<double>(surface_points);
     }
     void
     prepare(const RunPlan &plan) override;

@@ -8,6 +8,7 @@
 #include "src/base/stopwatch.h"
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
+#include "src/plate/accuracy_models.h"
 
 #include <algorithm>
 #include <array>
@@ -61,23 +62,6 @@ namespace graindamp
       return std::pow(omega * omega * p.mass_per_area_kg_m2() / p.flexural_rigidity_N_m(), 0.25);
     }
 
-    ModalOptions
-    parse_options(const ParameterSection &own)
-    {
-      ModalOptions o;
-      o.modes                        = static_cast<int>(own.get_integer("Modes"));
-      o.cutoff_factor                = own.get_double("Cutoff factor");
-      o.static_correction            = own.get_bool("Static correction");
-      o.double_shapes                = own.get("Shape precision") == "double";
-      o.static_points_per_wavelength = own.get_double("Static points per wavelength");
-      const std::string cache        = own.get("Cache");
-      o.cache_folder                 = cache == "none"    ? "" :
-                                       cache == "default" ? ModalPlate::default_cache_folder() :
-                                                            cache;
-      o.time_step_s                  = own.get_double("Time step");
-      return o;
-    }
-
     // Weyl's law for a plate, N(omega) = A omega / (4 pi) sqrt(rho h / D), counts the modes
     // below the cut-off (77 for the paper's plate at 4 kHz, which has 95; 768 for a 1 mm plate,
     // which has 813 and took SLEPc 198 s). The eigen-solve's time grows about like N^2: above
@@ -108,22 +92,69 @@ namespace graindamp
     }
 
 
-    // Refuses a band with too many modes before the source plate is built for it.
-    std::unique_ptr<PlateModel>
-    make_source(const ParameterSection &own,
-                const PlateDescription &plate,
-                const ModellingNeeds   &needs)
-    {
-      const ModalOptions options = parse_options(own);
-      ModeRequest        request;
-      request.count     = options.modes;
-      request.cutoff_Hz = options.cutoff_factor * needs.frequency_band_Hz;
-      refuse_too_many_modes(plate, request, options.cutoff_factor);
-      const std::string name  = own.get("Source");
-      const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
-      return entry.create(own.sibling(entry.subsection), plate, needs);
-    }
   } // namespace
+
+  ModalOptions
+  ModalPlate::options_for(const ParameterSection &own, const ModellingNeeds &needs)
+  {
+    ModalOptions o;
+    o.modes                        = static_cast<int>(own.get_integer("Modes"));
+    o.cutoff_factor                = own.get_double("Cutoff factor");
+    o.static_correction            = own.get_bool("Static correction");
+    o.double_shapes                = own.get("Shape precision") == "double";
+    o.static_points_per_wavelength = own.get_double("Static points per wavelength");
+    const std::string cache        = own.get("Cache");
+    o.cache_folder = cache == "none" ? "" : cache == "default" ? default_cache_folder() : cache;
+    o.time_step_s  = own.get_double("Time step");
+    // Simulation/Accuracy: the source's mesh takes accuracy::fem_space_share of the target
+    // (built by the source's own backend from the same needs), the truncation the rest: the
+    // cut-off factor from accuracy::modal_cutoff_factor, with the static correction on
+    // (without it no cut-off meets a target below 1.8 %), unless the scene set them.
+    if (needs.accuracy > 0 && o.modes == 0 && !own.was_set("Cutoff factor"))
+      {
+        o.accuracy_target = needs.accuracy;
+        o.cutoff_factor =
+          accuracy::modal_cutoff_factor((1 - accuracy::fem_space_share) * needs.accuracy);
+        if (!own.was_set("Static correction"))
+          o.static_correction = true;
+      }
+    return o;
+  }
+
+  double
+  ModalPlate::truncation_error(const ModalOptions &o)
+  {
+    return o.static_correction ? accuracy::modal_truncation_error(o.cutoff_factor) :
+                                 accuracy::modal_uncorrected_error;
+  }
+
+  std::unique_ptr<PlateModel>
+  ModalPlate::make_source(const ParameterSection &own,
+                          const PlateDescription &plate,
+                          const ModellingNeeds   &needs)
+  {
+    // A band with too many modes is refused before the source plate is built for it.
+    const ModalOptions options = options_for(own, needs);
+    ModeRequest        request;
+    request.count     = options.modes;
+    request.cutoff_Hz = options.cutoff_factor * needs.frequency_band_Hz;
+    refuse_too_many_modes(plate, request, options.cutoff_factor);
+    const std::string name  = own.get("Source");
+    const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
+    return entry.create(own.sibling(entry.subsection), plate, source_needs(own, needs));
+  }
+
+  ModellingNeeds
+  ModalPlate::source_needs(const ParameterSection &own, const ModellingNeeds &needs)
+  {
+    // The source's share of the target: fem gives its mesh fem_space_share of what it gets
+    // (the rest to its own step, which modal does not take); fdtd's grid takes all it gets,
+    // so it gets that share.
+    ModellingNeeds source = needs;
+    if (own.get("Source") != "fem")
+      source.accuracy *= accuracy::fem_space_share;
+    return source;
+  }
 
   void
   ModalPlate::declare_parameters(const ParameterSection &own)
@@ -199,7 +230,7 @@ namespace graindamp
   ModalPlate::ModalPlate(const ParameterSection &own,
                          const PlateDescription &plate,
                          const ModellingNeeds   &needs)
-    : ModalPlate(make_source(own, plate, needs), plate, needs, parse_options(own))
+    : ModalPlate(make_source(own, plate, needs), plate, needs, options_for(own, needs))
   {}
 
   ModalPlate::ModalPlate(std::unique_ptr<PlateModel> source,
@@ -230,15 +261,14 @@ namespace graindamp
   }
 
   std::vector<SurfacePoint>
-  ModalPlate::static_correction_points(const ModellingNeeds &needs) const
+  ModalPlate::static_correction_points(const ModellingNeeds &needs, const double pitch_m)
   {
     std::vector<SurfacePoint> points = needs.load_points;
     if (!needs.has_particle_region)
       return points;
-    const double      pitch = static_pitch_target();
-    const SurfaceBox &r     = needs.particle_region;
-    const int         nx    = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch));
-    const int         ny    = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch));
+    const SurfaceBox &r  = needs.particle_region;
+    const int         nx = 1 + static_cast<int>(std::ceil((r.x1_m - r.x0_m) / pitch_m));
+    const int         ny = 1 + static_cast<int>(std::ceil((r.y1_m - r.y0_m) / pitch_m));
     for (int j = 0; j < ny; ++j)
       for (int i = 0; i < nx; ++i)
         points.push_back({r.x0_m + (r.x1_m - r.x0_m) * i / std::max(1, nx - 1),
@@ -250,7 +280,7 @@ namespace graindamp
   ModalPlate::build_basis(const PlateDescription &plate, const ModellingNeeds &needs)
   {
     keep_modes(plate, needs);
-    const std::vector<SurfacePoint> region = static_correction_points(needs);
+    const std::vector<SurfacePoint> region = static_correction_points(needs, static_pitch_target());
     static_pitch_m_                        = static_pitch_target();
     add_augmentation(plate, options_.static_correction ? region : std::vector<SurfacePoint>());
     read_supports_and_point_mass(plate, region);
@@ -603,14 +633,50 @@ namespace graindamp
 
   // ------------------------------------------------------------------- time stepping
 
+  bool
+  ModalPlate::lightly_damped(const PlateDescription &plate, const double omega)
+  {
+    const double zeta =
+      (plate.mass_damping_1_s + plate.stiffness_damping_s * omega * omega) / (2 * omega);
+    return omega > 0 && zeta < lightly_damped_ratio;
+  }
+
   TimeStepNeeds
-  ModalPlate::time_step_needs(const double frequency_band_Hz) const
+  ModalPlate::step_needs(const ModalOptions &options,
+                         const double        frequency_band_Hz,
+                         const double        point_mass_kg,
+                         const double        fastest_lightly_damped)
   {
     TimeStepNeeds needs; // stable at any step
     needs.subcycles                 = true;
     needs.extrapolates_surface      = true;
-    needs.point_mass_kg             = point_mass_kg_;
+    needs.point_mass_kg             = point_mass_kg;
     needs.coupling_radians_per_step = coupling_radians_per_step;
+    if (fastest_lightly_damped > 0)
+      {
+        needs.extrapolation_step_s = 1 / fastest_lightly_damped;
+        needs.extrapolation_reason =
+          "a basis vector at " + format_display(fastest_lightly_damped / (2 * M_PI)) +
+          " Hz damped by less than " + format_display(lightly_damped_ratio) +
+          " of critical, omega Dt <= 1";
+      }
+    if (options.time_step_s > 0)
+      {
+        needs.preferred_s           = options.time_step_s;
+        needs.preferred_reason      = "Backend/Modal/Time step";
+        needs.preferred_is_explicit = true;
+      }
+    else
+      {
+        needs.preferred_s = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
+        needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-4 at the band";
+      }
+    return needs;
+  }
+
+  TimeStepNeeds
+  ModalPlate::time_step_needs(const double frequency_band_Hz) const
+  {
     // A contact reads the surface extrapolated over the plate step. A basis vector that
     // rings far faster than the step and is hardly damped makes that extrapolation pump
     // energy into the contacts (the paper's scene with xi = 0: 174 kHz static-correction
@@ -621,32 +687,9 @@ namespace graindamp
     // xi gives them 0.077 and more.
     double fastest = 0;
     for (Eigen::Index j = 0; j < omega2_.size(); ++j)
-      {
-        const double omega = std::sqrt(omega2_[j]);
-        const double zeta =
-          (plate_.mass_damping_1_s + plate_.stiffness_damping_s * omega2_[j]) / (2 * omega);
-        if (omega > 0 && zeta < lightly_damped_ratio)
-          fastest = std::max(fastest, omega);
-      }
-    if (fastest > 0)
-      {
-        needs.extrapolation_step_s = 1 / fastest;
-        needs.extrapolation_reason =
-          "a basis vector at " + format_display(fastest / (2 * M_PI)) + " Hz damped by less than " +
-          format_display(lightly_damped_ratio) + " of critical, omega Dt <= 1";
-      }
-    if (options_.time_step_s > 0)
-      {
-        needs.preferred_s           = options_.time_step_s;
-        needs.preferred_reason      = "Backend/Modal/Time step";
-        needs.preferred_is_explicit = true;
-      }
-    else
-      {
-        needs.preferred_s = std::sqrt(24 * automatic_hold_error) / (2 * M_PI * frequency_band_Hz);
-        needs.preferred_reason = "load hold error (omega dt)^2/24 of 1e-4 at the band";
-      }
-    return needs;
+      if (const double omega = std::sqrt(omega2_[j]); lightly_damped(plate_, omega))
+        fastest = std::max(fastest, omega);
+    return step_needs(options_, frequency_band_Hz, point_mass_kg_, fastest);
   }
 
   void
@@ -1017,9 +1060,15 @@ namespace graindamp
   std::string
   ModalPlate::resolution() const
   {
-    return std::to_string(kept_modes_) + " modes to " +
-           format_display(obtained_.modes.frequency_Hz(kept_modes_ - 1)) + " Hz, " +
-           std::to_string(basis_size()) + " basis vectors, of " + source_->resolution();
+    std::string text = std::to_string(kept_modes_) + " modes to " +
+                       format_display(obtained_.modes.frequency_Hz(kept_modes_ - 1)) + " Hz, " +
+                       std::to_string(basis_size()) + " basis vectors";
+    if (options_.accuracy_target > 0)
+      text += " (from Simulation/Accuracy = " + format_display(100 * options_.accuracy_target) +
+              " %: cut-off " + format_display(options_.cutoff_factor) +
+              " x the band, the truncation within " +
+              format_display(100 * truncation_error(options_)) + " %, predicted)";
+    return text + ", of " + source_->resolution();
   }
 
   void
@@ -1038,6 +1087,20 @@ namespace graindamp
       json.value(m.frequency_Hz(r));
     json.end_array();
     json.field("modal_static_correction", options_.static_correction);
+    if (options_.accuracy_target > 0)
+      {
+        json.key("modal_resolution_from_accuracy").begin_object();
+        json.field("target", options_.accuracy_target);
+        json.field("cutoff_factor", options_.cutoff_factor);
+        json.field("predicted_truncation_error", truncation_error(options_));
+        json.field("set",
+                   "Backend/Modal/Cutoff factor, Backend/Modal/Static correction "
+                   "(unless given); the source's mesh from the same target");
+        json.field("model",
+                   "eps_t = 0.0074 / c^2 with the static correction, with 0.2 of the target "
+                   "(the source's mesh 0.8); c >= 1.5 (src/plate/accuracy_models.h)");
+        json.end_object();
+      }
     json.field("modal_static_points", static_cast<long>(static_points_list_.size()));
     json.field("modal_shape_precision", std::string(options_.double_shapes ? "double" : "mixed"));
     json.field("modal_static_vectors", static_vectors_);

@@ -79,6 +79,8 @@ namespace graindamp
     double      static_points_per_wavelength = 10;
     std::string cache_folder;    // "" = no cache
     double      time_step_s = 0; // 0 = automatic
+    // Simulation/Accuracy when it set the cut-off (0 otherwise).
+    double accuracy_target = 0;
   };
 
   class ModalPlate : public PlateModel
@@ -94,6 +96,35 @@ namespace graindamp
                const ModalOptions         &options);
     static void
     declare_parameters(const ParameterSection &own);
+    // The options of Backend/Modal, with what Simulation/Accuracy sets.
+    static ModalOptions
+    options_for(const ParameterSection &own, const ModellingNeeds &needs);
+    // The source plate the modes are computed from (a band with too many modes refused
+    // before it is built).
+    static std::unique_ptr<PlateModel>
+    make_source(const ParameterSection &own,
+                const PlateDescription &plate,
+                const ModellingNeeds   &needs);
+    // What the source is built for: the scene's needs, with the source's share of the target.
+    static ModellingNeeds
+    source_needs(const ParameterSection &own, const ModellingNeeds &needs);
+    // The static correction's load points: the load points, and a grid over the particles'
+    // region at `pitch_m`.
+    static std::vector<SurfacePoint>
+    static_correction_points(const ModellingNeeds &needs, double pitch_m);
+    // The model's error of the truncation at these options (accuracy_models.h).
+    static double
+    truncation_error(const ModalOptions &options);
+    // What the plate needs of the step (time_step_needs), from the smallest point mass of
+    // its basis at the contacts and its fastest lightly damped basis vector (rad/s; 0 =
+    // none); and whether a vector at omega is lightly damped on this plate.
+    static TimeStepNeeds
+    step_needs(const ModalOptions &options,
+               double              frequency_band_Hz,
+               double              point_mass_kg,
+               double              fastest_lightly_damped);
+    static bool
+    lightly_damped(const PlateDescription &plate, double omega);
     // The cache folder that `Cache = default` names: $XDG_CACHE_HOME/graindamp/modes, else
     // $HOME/.cache/graindamp/modes.
     static std::string
@@ -114,7 +145,12 @@ namespace graindamp
     double
     step_cost_estimate_s(std::size_t surface_points) const override
     {
-      return (24e-9 + 0.86e-9 * static_cast<double>(surface_points)) * basis_size();
+      return step_cost_s(static_cast<double>(basis_size()), static_cast<double>(surface_points));
+    }
+    static double
+    step_cost_s(const double basis_vectors, const double surface_points)
+    {
+      return (24e-9 + 0.86e-9 * surface_points) * basis_vectors;
     }
     // The shape cache at its largest (see the header): 6 entries per point, at least
     // shape_pool_budget_B.
@@ -261,8 +297,6 @@ namespace graindamp
     void
     read_supports_and_point_mass(const PlateDescription          &plate,
                                  const std::vector<SurfacePoint> &region);
-    std::vector<SurfacePoint>
-    static_correction_points(const ModellingNeeds &needs) const;
     double
     static_pitch_target() const;
     void

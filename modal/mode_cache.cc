@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <optional>
 #include <stdexcept>
 
 namespace graindamp
@@ -36,7 +37,51 @@ namespace graindamp
       modes.shapes.conservativeResize(Eigen::NoChange, kept);
       return modes;
     }
+
+    // The cache file's set if it holds the request; else nothing, and `note` says why a file
+    // that was there was not used.
+    std::optional<ModeSet>
+    cached_mode_set(const std::string &file,
+                    const std::string &key,
+                    const ModeRequest &request,
+                    const long         dofs,
+                    std::string       &note)
+    {
+      if (!std::filesystem::exists(file))
+        return std::nullopt;
+      try
+        {
+          ModeSet cached = load_mode_set(file, key);
+          if (holds(cached, request, dofs))
+            return cached;
+          note = "the cache file held too few modes: recomputed";
+        }
+      catch (const std::runtime_error &e)
+        {
+          note = std::string(e.what()) + ": recomputed";
+        }
+      return std::nullopt;
+    }
   } // namespace
+
+  bool
+  mode_cache_holds(const DiscretePlate    &plate,
+                   const PlateDescription &description,
+                   const ModeRequest      &request,
+                   const std::string      &folder)
+  {
+    if (folder.empty())
+      return false;
+    const DiscreteOperators o   = plate.discrete_operators();
+    const std::string       key = mode_set_key(description, o.description);
+    std::string             note;
+    return cached_mode_set((std::filesystem::path(folder) / (key + ".modes")).string(),
+                           key,
+                           request,
+                           o.mass.rows(),
+                           note)
+      .has_value();
+  }
 
   int
   modes_below(const PlateDescription &p, const double frequency_Hz)
@@ -59,22 +104,12 @@ namespace graindamp
     if (!folder.empty())
       {
         result.file = (std::filesystem::path(folder) / (key + ".modes")).string();
-        if (std::filesystem::exists(result.file))
-          try
-            {
-              ModeSet cached = load_mode_set(result.file, key);
-              if (holds(cached, request, dofs))
-                {
-                  result.modes     = leading(std::move(cached), request);
-                  result.cache_hit = true;
-                  return result;
-                }
-              result.note = "the cache file held too few modes: recomputed";
-            }
-          catch (const std::runtime_error &e)
-            {
-              result.note = std::string(e.what()) + ": recomputed";
-            }
+        if (auto cached = cached_mode_set(result.file, key, request, dofs, result.note))
+          {
+            result.modes     = leading(std::move(*cached), request);
+            result.cache_hit = true;
+            return result;
+          }
       }
     const auto start = stopwatch::now();
     int     count = request.count > 0 ? request.count : modes_below(description, request.cutoff_Hz);

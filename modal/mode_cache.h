@@ -42,6 +42,14 @@ namespace graindamp
                const ModeRequest      &request,
                const std::string      &folder);
 
+  // True if `folder` holds a mode set of this plate and discretisation that answers the
+  // request (without computing anything: the forecast of Backend/Type = auto).
+  bool
+  mode_cache_holds(const DiscretePlate    &plate,
+                   const PlateDescription &description,
+                   const ModeRequest      &request,
+                   const std::string      &folder);
+
   // The number of modes below `frequency_Hz` that Weyl's law predicts, with a margin.
   int
   modes_below(const PlateDescription &plate, double frequency_Hz);

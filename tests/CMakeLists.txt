@@ -53,6 +53,7 @@ graindamp_test(test_determinism)
 graindamp_test(test_records)
 graindamp_test(test_restart)
 graindamp_test(test_accuracy)
+graindamp_test(test_backend_choice)
 target_link_libraries(test_accuracy PRIVATE graindamp_ritz)
 
 # Ensembles and sweeps under `mpirun -np 2`: two processors while it runs.

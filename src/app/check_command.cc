@@ -44,14 +44,6 @@ namespace graindamp
         throw InputError(source, folder, "a folder that can be created and written");
     }
 
-    // The plate steps of a phase of `duration`, counted as the run counts them (in double:
-    // the count is shown, not used).
-    double
-    plate_steps(const double duration_s, const double plate_step_s)
-    {
-      return std::ceil(duration_s / plate_step_s - 1e-9);
-    }
-
     std::string
     count_text(const double count)
     {
@@ -79,8 +71,8 @@ namespace graindamp
       const TimeStepChoice &step      = simulation.time_step();
       const long            particles = simulation.dem() ? simulation.dem()->particles().size() : 0;
       const double          settle =
-        simulation.dem() ? plate_steps(scene.simulation.settling_time_s, step.plate_step_s) : 0;
-      const double run = plate_steps(scene.simulation.end_time_s, step.plate_step_s);
+        simulation.dem() ? plate_steps_for(scene.simulation.settling_time_s, step.plate_step_s) : 0;
+      const double run = plate_steps_for(scene.simulation.end_time_s, step.plate_step_s);
       std::cout << "graindamp: " << scene_file << " is accepted (nothing was run)\n"
                 << "  backend:     " << simulation.plate().name() << ": "
                 << simulation.plate().resolution() << "\n"
@@ -97,6 +89,8 @@ namespace graindamp
                 << format_display(std::round(simulation.estimate().wall_s)) << " s, "
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
                 << "  results:     " << folder << "\n";
+      if (simulation.backend_choice())
+        std::cout << "  " << backend_choice_text(*simulation.backend_choice());
       const std::vector<std::string> warnings = warnings_of(simulation);
       if (warnings.empty())
         std::cout << "  warnings:    none\n";

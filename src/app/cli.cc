@@ -256,7 +256,11 @@ namespace graindamp
           o.output :
           (!scene.output.directory.empty() ? scene.output.directory : "results/" + scene.name);
       const std::string resume = o.resume.empty() ? "" : checkpoint_to_resume(folder, scene);
-      CoupledSimulation simulation(scene);
+      CoupledSimulation simulation(
+        scene,
+        resume.empty() ? "" : checkpoint::resume_header(resume, *scene.parameters).plate_backend);
+      if (simulation.backend_choice())
+        std::cerr << "graindamp: " << backend_choice_text(*simulation.backend_choice());
       if (simulation.excitation_ignored())
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
                   << "\n";

@@ -230,6 +230,8 @@ namespace graindamp
       for (const auto &s : group.overrides)
         json.value(s);
       json.end_array();
+      if (group.backend_choice)
+        write_backend_choice(json, *group.backend_choice);
       json.field("peak_band_low_Hz", g.low_Hz)
         .field("peak_band_high_Hz",
                g.high_Hz > 0 ? g.high_Hz : group.scene.simulation.frequency_band_Hz);
@@ -310,6 +312,32 @@ namespace graindamp
     , has_bare(with_bare_plate && scene.particles.count > 0)
     , first_task(static_cast<int>(tasks.size()))
   {
+    // Backend/Type = auto chooses once for the whole group, on rank 0, for every rank: every
+    // run (the bare plate too) is then on the same backend at the same target, whatever a
+    // member's run leaves in the mode cache for the next one's forecast and whatever another
+    // rank's cache or memory would have said.
+    if (scene.backend_type() == "auto")
+      {
+        std::string chosen, target, error;
+        if (this_rank() == 0)
+          try
+            {
+              backend_choice = choose_backend(scene);
+              chosen         = backend_choice->chosen;
+              if (backend_choice->target_is_default)
+                target = format_number(backend_choice->target);
+            }
+          catch (const InputError &e)
+            {
+              error = e.what();
+            }
+        error = broadcast_text_from_root(error);
+        if (!error.empty())
+          throw InputError(error);
+        overrides.push_back("Backend/Type=" + broadcast_text_from_root(chosen));
+        if (const std::string t = broadcast_text_from_root(target); !t.empty())
+          overrides.push_back("Simulation/Accuracy=" + t);
+      }
     if (has_bare)
       tasks.push_back({folder + "/bare-plate", with_setting(overrides, "Particles/Count=0")});
     for (int m = 0; m < members; ++m)

@@ -16,9 +16,11 @@
 #pragma once
 
 #include "src/app/member_runs.h"
+#include "src/coupling/backend_choice.h"
 #include "src/coupling/scene.h"
 #include "src/io/spectral_metrics.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +34,9 @@ namespace graindamp
     Scene                    scene; // its first member's (seed 1)
     bool has_bare;   // the scene has particles and its bare plate was asked for: it runs
     int  first_task; // its tasks: the bare plate (if any), then members
+    // Backend/Type = auto's choice, made once for all its runs (their overrides then name
+    // the backend, and the target if it was auto's default).
+    std::optional<BackendChoice> backend_choice;
 
     // Loads the scene (refusals are InputErrors of the scene, before anything runs) and
     // appends its runs to `tasks`.

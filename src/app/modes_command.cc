@@ -216,10 +216,15 @@ namespace graindamp
       overrides.push_back("Backend/Type=" + o.backend);
     if (o.solver != "mumps" && o.solver != "cholmod" && o.solver != "petsc")
       throw InputError("--solver", o.solver, "mumps, cholmod or petsc");
-    const Scene       scene    = Scene::load(o.scene, overrides);
-    const std::string backend  = scene.parameters->get("Backend/Type");
-    const auto        plate    = scene.make_plate();
-    const auto       *discrete = dynamic_cast<const DiscretePlate *>(plate.get());
+    const Scene       scene   = Scene::load(o.scene, overrides);
+    const std::string backend = scene.parameters->get("Backend/Type");
+    if (backend == "auto")
+      throw InputError(o.backend.empty() ? "Backend/Type" : "--backend",
+                       backend,
+                       "fem or fdtd (a backend with a discretised plate; auto chooses for runs "
+                       "only)");
+    const auto  plate    = scene.make_plate();
+    const auto *discrete = dynamic_cast<const DiscretePlate *>(plate.get());
     if (!discrete)
       throw InputError(o.backend.empty() ? "Backend/Type" : "--backend",
                        backend,

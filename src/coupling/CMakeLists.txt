@@ -4,6 +4,7 @@
 # subcycling), the run driver that settles, runs and records, and its checkpoints
 # (checkpoint.cc names the build that writes one: generated/build_version.h).
 target_sources(graindamp_core PRIVATE
+  backend_choice.cc
   checkpoint.cc
   coupled_simulation.cc
   coupler.cc

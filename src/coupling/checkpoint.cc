@@ -152,6 +152,7 @@ namespace graindamp::checkpoint
     write_string(out, header.build);
     write_string(out, header.scene);
     binary::write(out, header.step);
+    write_string(out, header.plate_backend);
   }
 
   Header
@@ -165,9 +166,10 @@ namespace graindamp::checkpoint
     header.format = binary::read<int>(in);
     if (header.format != checkpoint_format)
       return header; // the rest may be laid out otherwise: resume_header() says so
-    header.build = read_string(in);
-    header.scene = read_string(in, 1 << 20);
-    header.step  = binary::read<long>(in);
+    header.build         = read_string(in);
+    header.scene         = read_string(in, 1 << 20);
+    header.step          = binary::read<long>(in);
+    header.plate_backend = read_string(in);
     return header;
   }
 

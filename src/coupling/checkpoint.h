@@ -32,7 +32,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 4; // 4: no spectra filter without an excitation
+  constexpr int checkpoint_format = 5; // 5: the plate's backend in the header
 
   // The build that runs (generated/build_version.h).
   std::string
@@ -51,6 +51,8 @@ namespace graindamp::checkpoint
     std::string build;
     std::string scene;    // scene_text() of the run that wrote it
     long        step = 0; // plate steps since the start of the plan
+    // The backend its plate is of (Backend/Type = auto: the one the run chose).
+    std::string plate_backend;
   };
   void
   write_header(std::ostream &out, const Header &header);

@@ -60,12 +60,6 @@ namespace graindamp
       std::filesystem::resize_file(path, static_cast<std::size_t>(bytes));
     }
 
-    long
-    steps_for(const double duration, const double dt)
-    {
-      return static_cast<long>(std::ceil(duration / dt - 1e-9));
-    }
-
     // A free plate (no corner springs) under particles and gravity has no equilibrium: their
     // weight, unopposed, drives plate and particles down together (w = -1.6 mm and falling at
     // 2.7 cm/s after 0.05 s of the paper's scene). Modelled consistently, the whole system
@@ -171,18 +165,24 @@ namespace graindamp
     return std::abs(residual) / scale;
   }
 
-  CoupledSimulation::CoupledSimulation(const Scene &scene)
+  CoupledSimulation::CoupledSimulation(const Scene &scene, const std::string &resumed_backend)
     : scene_(scene)
-    , plate_(scene.make_plate())
+    , setup_start_(stopwatch::now())
+    , backend_choice_(scene.backend_type() == "auto" ?
+                        std::optional(choose_backend(scene, resumed_backend)) :
+                        std::nullopt)
+    , plate_(backend_choice_ ? scene.make_plate(backend_choice_->chosen) : scene.make_plate())
     , dem_(create_particles(scene))
   {
     refuse_free_plate_under_weight(scene, *plate_, dem_ != nullptr);
     step_ = choose_time_step(scene, dem_.get(), *plate_);
     refuse_an_endless_run(scene, step_, dem_ != nullptr);
-    settle_steps_ = dem_ ? steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
-    run_steps_    = steps_for(scene.simulation.end_time_s, step_.plate_step_s);
+    settle_steps_ =
+      dem_ ? plate_steps_for(scene.simulation.settling_time_s, step_.plate_step_s) : 0;
+    run_steps_          = plate_steps_for(scene.simulation.end_time_s, step_.plate_step_s);
     excitation_applied_ = scene.excitation.active() && plate_->deforms();
-    estimate_ = estimate_run(step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());
+    estimate_ =
+      estimate_run(scene, step_, *plate_, dem_.get(), settle_steps_, run_steps_, record_bytes());
     warnings_ = warnings_before_run(scene, step_, *plate_, dem_.get(), estimate_);
     excitation_status_ =
       !scene.excitation.active() ? "none" :
@@ -512,7 +512,7 @@ namespace graindamp
   RunResult
   CoupledSimulation::simulate(const std::string &particles_csv, const std::string &timeseries_csv)
   {
-    return simulate(RunFiles{particles_csv, timeseries_csv, "", ""});
+    return simulate(RunFiles{particles_csv, timeseries_csv, "", "", ""});
   }
 
   RunResult
@@ -523,16 +523,18 @@ namespace graindamp
       checkpoint_stride_ =
         std::max(1L, std::lround(scene_.output.checkpoint_interval_s / step_.plate_step_s));
     RunResult result;
-    result.time_step     = step_;
-    result.facts         = facts();
-    result.particles     = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
-    result.settle_steps  = settle_steps_;
-    const long run_steps = run_steps_;
-    result.estimate      = estimate_;
-    result.warnings      = warnings_;
+    result.time_step      = step_;
+    result.facts          = facts();
+    result.particles      = dem_ ? static_cast<long>(dem_->particles().size()) : 0;
+    result.settle_steps   = settle_steps_;
+    const long run_steps  = run_steps_;
+    result.estimate       = estimate_;
+    result.warnings       = warnings_;
+    result.backend_choice = backend_choice_;
     start_records(run_steps, result.record);
 
     plate_->prepare(plan(result.settle_steps, run_steps));
+    result.setup_wall_time_s = stopwatch::seconds_since(setup_start_);
     // From the start: the settling (none without particles), then the energy accounts.
     Position at{settling, 0, -1};
     if (!files.resume_from.empty())
@@ -660,7 +662,8 @@ namespace graindamp
                              {checkpoint::checkpoint_format,
                               checkpoint::build_version(),
                               checkpoint::scene_text(*scene_.parameters),
-                              step});
+                              step,
+                              plate_->name()});
     binary::write_tag(out, "run");
     binary::write<int>(out, phase);
     for (const long v :
@@ -692,8 +695,13 @@ namespace graindamp
   CoupledSimulation::load_checkpoint(const std::string &file, RunResult &result)
   {
     const checkpoint::Header header = checkpoint::resume_header(file, *scene_.parameters);
-    std::ifstream            in(file, std::ios::binary);
-    Position                 at{settling, 0, -1};
+    if (header.plate_backend != plate_->name())
+      throw InputError("--resume",
+                       file,
+                       "a checkpoint of a plate on " + plate_->name() +
+                         ", the backend this run builds; it holds one on " + header.plate_backend);
+    std::ifstream in(file, std::ios::binary);
+    Position      at{settling, 0, -1};
     try
       {
         checkpoint::read_header(in);

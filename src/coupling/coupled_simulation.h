@@ -25,6 +25,8 @@
 // GRAINDAMP_TEST_KILL_IN_CHECKPOINT_AT_STEP (checkpoint.h).
 #pragma once
 
+#include "src/base/stopwatch.h"
+#include "src/coupling/backend_choice.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/run_result.h"
 #include "src/coupling/scene.h"
@@ -37,6 +39,7 @@
 #include <chrono>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -68,7 +71,9 @@ namespace graindamp
   public:
     // Builds the plate (Backend/Type), the particles (if there are any), and chooses the
     // steps. Input errors are thrown here, before anything runs.
-    explicit CoupledSimulation(const Scene &scene);
+    // `resumed_backend`: with Backend/Type = auto, the backend of the checkpoint the run
+    // continues (the one its first process chose), which the choice then keeps.
+    explicit CoupledSimulation(const Scene &scene, const std::string &resumed_backend = "");
     ~CoupledSimulation();
 
     // Settles and runs to the end time. Particle snapshots go to `particles_csv` when
@@ -96,6 +101,11 @@ namespace graindamp
     time_step() const
     {
       return step_;
+    }
+    const std::optional<BackendChoice> &
+    backend_choice() const
+    {
+      return backend_choice_;
     }
     // The run's cost and the warnings known before it starts (run_warnings.h).
     const RunEstimate &
@@ -209,16 +219,19 @@ namespace graindamp
     double
     record_bytes() const;
 
-    Scene                       scene_;
-    std::unique_ptr<PlateModel> plate_;
-    std::unique_ptr<DemModel>   dem_;
-    TimeStepChoice              step_;
-    long                        settle_steps_ = 0, run_steps_ = 0;
-    RunEstimate                 estimate_;
-    std::vector<RunWarning>     warnings_;
-    std::unique_ptr<Coupler>    coupler_;
-    LocatedPoints               sensor_points_;
-    std::vector<ResponseSample> sensor_samples_;
+    Scene            scene_;
+    stopwatch::Ticks setup_start_; // the set-up's wall time counts from here
+    // Backend/Type = auto's choice (none for a named backend), made before the plate.
+    std::optional<BackendChoice> backend_choice_;
+    std::unique_ptr<PlateModel>  plate_;
+    std::unique_ptr<DemModel>    dem_;
+    TimeStepChoice               step_;
+    long                         settle_steps_ = 0, run_steps_ = 0;
+    RunEstimate                  estimate_;
+    std::vector<RunWarning>      warnings_;
+    std::unique_ptr<Coupler>     coupler_;
+    LocatedPoints                sensor_points_;
+    std::vector<ResponseSample>  sensor_samples_;
     // The records' anti-alias filters: the spectra's channels are the force and each
     // sensor's acceleration, timeseries.csv's the force and each sensor's w, v and a.
     std::unique_ptr<DecimatingFilter> spectra_filter_, timeseries_filter_;

@@ -2,6 +2,7 @@
 // results folder is written from a const RunResult (src/io/results_writer.h).
 #pragma once
 
+#include "src/coupling/backend_choice.h"
 #include "src/coupling/run_warnings.h"
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
@@ -9,6 +10,7 @@
 #include "src/io/spectra.h"
 #include "src/plate/plate_model.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -128,5 +130,10 @@ namespace graindamp
     RunFacts                facts;
     RunEstimate             estimate;
     std::vector<RunWarning> warnings; // before the run, then of its outcome
+    // Backend/Type = auto's choice, with each candidate's predicted cost and error.
+    std::optional<BackendChoice> backend_choice;
+    // The wall time from the plate's construction to the first step (s): its assembly,
+    // eigen-solve, the particles' placement, ...
+    double setup_wall_time_s = 0;
   };
 } // namespace graindamp

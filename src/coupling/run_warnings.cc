@@ -120,8 +120,53 @@ namespace graindamp
     return kh * kh / 24 * (1 + 2 / (kappa * (1 - p.poissons_ratio)));
   }
 
+  namespace
+  {
+    // The particles a layer on the floor holds: its area at a 2-D packing of 0.85 over
+    // pi r^2.
+    double
+    floor_capacity(const Scene &scene)
+    {
+      const ContainerGeometry &c    = scene.container;
+      const double             r    = scene.particles.radius_m;
+      const double             wide = c.present ? c.x_max_m - c.x_min_m : scene.plate.length_x_m;
+      const double             deep = c.present ? c.y_max_m - c.y_min_m : scene.plate.length_y_m;
+      return 0.85 * wide * deep / (M_PI * r * r);
+    }
+  } // namespace
+
+  double
+  predicted_points_on_plate(const Scene &scene, const double particles)
+  {
+    return std::min(particles, 0.65 * floor_capacity(scene));
+  }
+
+  double
+  predicted_settled_contacts(const Scene &scene, const double particles)
+  {
+    if (particles <= 0)
+      return 0;
+    const ContainerGeometry &c      = scene.container;
+    const double             r      = scene.particles.radius_m;
+    const double             layers = particles / floor_capacity(scene);
+    const double             pairs =
+      particles * (layers <= 1 ? 0.5 * layers * layers : 0.5 + 0.18 * (layers - 1));
+    const double sites =
+      c.present ? 2 * (c.x_max_m - c.x_min_m + c.y_max_m - c.y_min_m) / (2 * r) : 0;
+    return predicted_points_on_plate(scene, particles) + pairs +
+           0.55 * sites * std::max(0.0, layers - 1);
+  }
+
+  double
+  dem_step_cost_s(const Scene &scene, const double particles)
+  {
+    return dem_cost_per_particle_step_s * particles +
+           dem_cost_per_contact_step_s * predicted_settled_contacts(scene, particles);
+  }
+
   RunEstimate
-  estimate_run(const TimeStepChoice &step,
+  estimate_run(const Scene          &scene,
+               const TimeStepChoice &step,
                const PlateModel     &plate,
                const DemModel       *dem,
                const long            settle_steps,
@@ -131,8 +176,10 @@ namespace graindamp
     RunEstimate e;
     e.plate_steps               = settle_steps + run_steps;
     const std::size_t particles = dem ? dem->particles().size() : 0;
-    const double      dem_s     = dem_cost_per_particle_step_s * static_cast<double>(particles);
-    e.wall_s   = e.plate_steps * (plate.step_cost_estimate_s(particles) + step.substeps * dem_s);
+    const double      dem_s     = dem_step_cost_s(scene, static_cast<double>(particles));
+    const auto        points =
+      static_cast<std::size_t>(predicted_points_on_plate(scene, static_cast<double>(particles)));
+    e.wall_s   = e.plate_steps * (plate.step_cost_estimate_s(points) + step.substeps * dem_s);
     e.memory_B = resident_bytes() + record_bytes + plate.memory_estimate_B(particles);
     e.machine_memory_B = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     e.cause = "step " + format_display(step.time_step_s) + " s, set by " + step.limited_by;

@@ -38,9 +38,33 @@ namespace graindamp
   // Above these the run is long or large enough to say so before it starts.
   constexpr double long_run_wall_s        = 600;
   constexpr double large_run_memory_share = 0.25;
-  // The DEM's cost per particle and DEM step: 57 to 77 ns in the paper's settled bed (80
-  // lead spheres, 4 to 5 contacts each) on the 2-core VM.
-  constexpr double dem_cost_per_particle_step_s = 70e-9;
+  // The DEM's cost per DEM step: 25 ns per particle and 29 ns per contact (pairs and
+  // boundary contacts), fitted on the 2-core VM to the run after settling of four beds (ns
+  // per particle and step with the measured contacts, measured / this model): the paper's
+  // 80 lead spheres, 0.59 contacts each, 48 / 42; 300 spheres of 2 mm spread on 0.3 x 0.3 m,
+  // 1.0, 56.5 / 54; 1000 in a 0.12 m box (a monolayer), 1.02, 51.6 / 55; 2000 in a 0.06 m
+  // box (8 layers), 2.0, 83 / 83.
+  constexpr double dem_cost_per_particle_step_s = 25e-9;
+  constexpr double dem_cost_per_contact_step_s  = 29e-9;
+
+  // The contacts of the bed the particles settle into, with L = particles / the floor's
+  // capacity (its area at a 2-D packing of 0.85 over pi r^2):
+  //   on the floor  the particles, at most 0.65 of the capacity (the four beds above and
+  //                 500 spheres in two layers: 0.49 to 0.69 of it once it is covered);
+  //   pairs         0.5 L^2 per particle below one layer, 0.5 + 0.18 (L - 1) above (0.53,
+  //                 0.69 and 1.79 measured at L = 1.03, 2.06 and 8.2; 0 at 0.05);
+  //   walls         0.55 per wall site (perimeter / 2r) and layer above the first (267
+  //                 measured at L = 8.2 on 60 sites).
+  // A bed the plate throws about (a strong blow on a light plate) has fewer: the estimate
+  // is then high (500 spheres on a 0.8 kg plate struck at 200 N: 143 contacts against 538).
+  double
+  predicted_settled_contacts(const Scene &scene, double particles);
+  // The particles the plate is read and loaded at: those on the floor, as above.
+  double
+  predicted_points_on_plate(const Scene &scene, double particles);
+  // The DEM's wall time per DEM step (s) for `particles` of the scene.
+  double
+  dem_step_cost_s(const Scene &scene, double particles);
   // Fewer DEM steps than this per shortest contact are warned (the automatic step takes
   // steps_per_contact_time = 100).
   constexpr double fewest_steps_per_contact = 20;
@@ -62,7 +86,8 @@ namespace graindamp
   kirchhoff_frequency_error(const PlateDescription &plate, double frequency_Hz);
 
   RunEstimate
-  estimate_run(const TimeStepChoice &step,
+  estimate_run(const Scene          &scene,
+               const TimeStepChoice &step,
                const PlateModel     &plate,
                const DemModel       *dem,
                long                  settle_steps,

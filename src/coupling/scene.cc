@@ -1,5 +1,8 @@
 #include "src/coupling/scene.h"
 
+#include "src/base/errors.h"
+#include "src/coupling/backend_choice.h"
+
 #include <filesystem>
 
 namespace graindamp
@@ -124,12 +127,19 @@ namespace graindamp
     return p;
   }
 
-  std::unique_ptr<PlateModel>
-  Scene::make_plate() const
+  std::string
+  Scene::backend_type() const
+  {
+    return parameters->section("Backend").get("Type");
+  }
+
+  ModellingNeeds
+  Scene::modelling_needs() const
   {
     ModellingNeeds needs;
-    needs.frequency_band_Hz   = simulation.frequency_band_Hz;
-    needs.accuracy            = simulation.accuracy;
+    needs.frequency_band_Hz = simulation.frequency_band_Hz;
+    needs.accuracy = simulation.accuracy > 0 || backend_type() != "auto" ? simulation.accuracy :
+                                                                           auto_default_accuracy;
     needs.has_particle_region = particles.count > 0;
     needs.particle_region =
       container.present ?
@@ -137,7 +147,26 @@ namespace graindamp
         SurfaceBox{0, plate.length_x_m, 0, plate.length_y_m};
     if (excitation.active())
       needs.load_points.push_back(excitation.position());
-    return create_plate(parameters->section("Backend"), plate, needs);
+    return needs;
+  }
+
+  std::unique_ptr<PlateModel>
+  Scene::make_plate(const std::string &type) const
+  {
+    return create_plate_of_type(type, parameters->section("Backend"), plate, modelling_needs());
+  }
+
+  std::unique_ptr<PlateModel>
+  Scene::make_plate() const
+  {
+    const std::string type = backend_type();
+    if (type == "auto")
+      throw InputError("Backend/Type",
+                       type,
+                       "a named backend here (auto chooses for graindamp run, check, ensemble "
+                       "and sweep): " +
+                         PlateRegistry::instance().name_list());
+    return make_plate(type);
   }
 
   void

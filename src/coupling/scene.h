@@ -82,9 +82,22 @@ namespace graindamp
                                                simulation.frequency_band_Hz;
     }
 
-    // The scene's plate on its chosen backend (Backend/Type), discretised for its band.
+    // The scene's plate on its chosen backend (Backend/Type), discretised for its band;
+    // Backend/Type = auto is refused here (CoupledSimulation and ensembles resolve it with
+    // choose_backend, src/coupling/backend_choice.h).
     std::unique_ptr<PlateModel>
     make_plate() const;
+    // The scene's plate on the backend `type` (a registered name).
+    std::unique_ptr<PlateModel>
+    make_plate(const std::string &type) const;
+    // Backend/Type as given ("auto" included).
+    std::string
+    backend_type() const;
+    // What the scene asks of its plate's discretisation: the band, the accuracy target
+    // (with Backend/Type = auto and no Simulation/Accuracy, auto_default_accuracy), the
+    // particles' region and the load points.
+    ModellingNeeds
+    modelling_needs() const;
 
     // Declares every parameter of every section (backends included) in `parameters`.
     static void

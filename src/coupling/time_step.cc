@@ -16,10 +16,10 @@ namespace graindamp
 
     // The contact time and stability limit of the stiffest pair type at v_max.
     void
-    contact_limits(const Scene      &scene,
-                   const DemModel   &dem,
-                   const PlateModel &plate,
-                   TimeStepChoice   &c)
+    contact_limits(const Scene          &scene,
+                   const DemModel       &dem,
+                   const PlateStepFacts &plate,
+                   TimeStepChoice       &c)
     {
       double highest = -infinity;
       for (const double z : dem.particles().z)
@@ -65,20 +65,20 @@ namespace graindamp
     void
     check_user_step(const double          user,
                     const TimeStepChoice &c,
-                    const PlateModel     &plate,
+                    const PlateStepFacts &plate,
                     const bool            subcycles)
     {
       if (user > c.coupling_step_s)
         throw InputError("Simulation/Time step",
                          format_number(user),
                          "0 (automatic) or at most " + format_limit(c.coupling_step_s) +
-                           " s, the coupling's stability limit on the " + plate.name() +
-                           " plate (" + c.coupling_reason + ")");
+                           " s, the coupling's stability limit on the " + plate.name + " plate (" +
+                           c.coupling_reason + ")");
       if (!subcycles && user > c.plate_stable_step_s)
         throw InputError("Simulation/Time step",
                          format_number(user),
                          "0 (automatic) or at most " + format_limit(c.plate_stable_step_s) +
-                           " s, the stable step of the " + plate.name() + " plate");
+                           " s, the stable step of the " + plate.name + " plate");
       if (user > c.dem_stable_step_s)
         throw InputError("Simulation/Time step",
                          format_number(user),
@@ -89,15 +89,40 @@ namespace graindamp
     }
   } // namespace
 
+  long
+  plate_steps_for(const double duration_s, const double step_s)
+  {
+    return static_cast<long>(std::ceil(duration_s / step_s - 1e-9));
+  }
+
+  PlateStepFacts
+  PlateStepFacts::of(const PlateModel &plate, const double frequency_band_Hz)
+  {
+    return {plate.name(),
+            plate.deforms(),
+            plate.prescribed_speed_m_s(),
+            plate.time_step_needs(frequency_band_Hz)};
+  }
+
   double
   largest_impact_speed(const Scene &scene, const PlateModel &plate, const double highest_particle_m)
+  {
+    return largest_impact_speed(scene,
+                                PlateStepFacts::of(plate, scene.simulation.frequency_band_Hz),
+                                highest_particle_m);
+  }
+
+  double
+  largest_impact_speed(const Scene          &scene,
+                       const PlateStepFacts &plate,
+                       const double          highest_particle_m)
   {
     const double surface = 0.5 * scene.plate.thickness_m;
     const double fall    = scene.container.present ? scene.container.height_m :
                                                      std::max(0.0, highest_particle_m - surface);
-    const double shaker  = plate.prescribed_speed_m_s();
+    const double shaker  = plate.prescribed_speed_m_s;
     const double drive =
-      scene.excitation.active() && plate.deforms() ?
+      scene.excitation.active() && plate.deforms ?
         std::abs(scene.excitation.peak_force_N()) /
           (8 * std::sqrt(scene.plate.flexural_rigidity_N_m() * scene.plate.mass_per_area_kg_m2())) :
         0;
@@ -108,8 +133,16 @@ namespace graindamp
   TimeStepChoice
   choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate)
   {
-    TimeStepChoice      c;
-    const TimeStepNeeds needs      = plate.time_step_needs(scene.simulation.frequency_band_Hz);
+    return choose_time_step(scene,
+                            dem,
+                            PlateStepFacts::of(plate, scene.simulation.frequency_band_Hz));
+  }
+
+  TimeStepChoice
+  choose_time_step(const Scene &scene, const DemModel *dem, const PlateStepFacts &plate)
+  {
+    TimeStepChoice       c;
+    const TimeStepNeeds &needs     = plate.needs;
     c.plate_stable_step_s          = needs.stable_s;
     c.plate_stable_reason          = needs.stable_reason;
     c.plate_undamped_stable_step_s = needs.undamped_stable_s;
@@ -139,8 +172,8 @@ namespace graindamp
       throw InputError(needs.preferred_reason,
                        format_number(needs.preferred_s),
                        "0 (automatic) or at most " + format_limit(c.coupling_step_s) +
-                         " s with particles, the coupling's stability limit on the " +
-                         plate.name() + " plate (" + c.coupling_reason + ")");
+                         " s with particles, the coupling's stability limit on the " + plate.name +
+                         " plate (" + c.coupling_reason + ")");
 
     const double user = scene.simulation.time_step_s;
     if (user > 0)

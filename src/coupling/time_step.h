@@ -24,6 +24,7 @@
 #pragma once
 
 #include "src/coupling/scene.h"
+#include "src/plate/plate_model.h"
 
 #include <string>
 
@@ -78,10 +79,31 @@ namespace graindamp
     std::string plate_limited_by;    // what set the plate step
   };
 
+  // What the choice of the steps asks of a plate: a built one's, or a forecast's
+  // (src/plate/plate_forecast.h).
+  struct PlateStepFacts
+  {
+    std::string   name;
+    bool          deforms              = true;
+    double        prescribed_speed_m_s = 0;
+    TimeStepNeeds needs;
+
+    static PlateStepFacts
+    of(const PlateModel &plate, double frequency_band_Hz);
+  };
+
   double
   largest_impact_speed(const Scene &scene, const PlateModel &plate, double highest_particle_m);
+  double
+  largest_impact_speed(const Scene &scene, const PlateStepFacts &plate, double highest_particle_m);
+
+  // The plate steps that cover `duration_s` at `step_s`.
+  long
+  plate_steps_for(double duration_s, double step_s);
 
   // Chooses (or checks the user's) steps. Throws InputError naming Simulation/Time step.
   TimeStepChoice
   choose_time_step(const Scene &scene, const DemModel *dem, const PlateModel &plate);
+  TimeStepChoice
+  choose_time_step(const Scene &scene, const DemModel *dem, const PlateStepFacts &plate);
 } // namespace graindamp

@@ -302,6 +302,7 @@ namespace graindamp
       json.field("steps_per_second", r.wall_time_s > 0 ? r.steps / r.wall_time_s : 0.0);
       json.field("settle_steps", r.settle_steps);
       json.field("settle_wall_time_s", r.settle_wall_time_s);
+      json.field("setup_wall_time_s", r.setup_wall_time_s);
       json.key("settling").begin_object();
       const double damping = r.settle_steps > 0 ? scene.simulation.settling_damping_1_s : 0.0;
       json.field("time_s", r.settle_steps * r.time_step.plate_step_s);
@@ -333,6 +334,8 @@ namespace graindamp
     void
     write_warnings(JsonWriter &json, const RunResult &r)
     {
+      if (r.backend_choice)
+        write_backend_choice(json, *r.backend_choice);
       json.key("estimate").begin_object();
       json.field("plate_steps", r.estimate.plate_steps);
       json.field("wall_time_s", r.estimate.wall_s);

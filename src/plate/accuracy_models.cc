@@ -1,5 +1,6 @@
 #include "src/plate/accuracy_models.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace graindamp::accuracy
@@ -8,6 +9,7 @@ namespace graindamp::accuracy
   {
     constexpr double fdtd_constant   = 4.12;
     constexpr double fem_constants[] = {0, 0, 1.18, 0.555, 0.235}; // by degree
+    constexpr double modal_constant  = 0.0074;
 
     double
     dofs(const PlateDescription &plate, const int degree, const double cell_m)
@@ -69,5 +71,17 @@ namespace graindamp::accuracy
   newmark_step_s(const double band_Hz, const double error)
   {
     return std::sqrt(12 * error) / (2 * M_PI * band_Hz);
+  }
+
+  double
+  modal_truncation_error(const double cutoff_factor)
+  {
+    return modal_constant / (cutoff_factor * cutoff_factor);
+  }
+
+  double
+  modal_cutoff_factor(const double error)
+  {
+    return std::max(modal_fewest_cutoff, std::sqrt(modal_constant / error));
   }
 } // namespace graindamp::accuracy

@@ -21,7 +21,19 @@
 //   Newmark's average acceleration lengthens a period by (omega dt)^2 / 12, a frequency
 //          error of that size at omega.
 // A fem mesh gets 0.8 of the target, its step the rest; `modal` keeps the modes of its
-// source, whose mesh it builds for the target the same way.
+// source, whose mesh it builds for the target the same way (the modes below the band are
+// the source's own), and gives the rest to its truncation:
+//   modal  eps_t = K / c^2 with the static correction, c the cut-off over the band: the
+//          truncated modes' inertia, which the static correction leaves out, shifts a
+//          coupled mode by about (omega / omega_cut)^2 of the part of the compliance they
+//          carry. K = 0.0074, the largest of the measured points: the paper's scene with
+//          80 particles, its (1,1) peak against fem Q4, 0.184 % at c = 2 (K = 0.0074),
+//          0.044 % at 3 (0.0040), 0.097 % at 4 (0.0155 by this rule, but within the
+//          arrangements' own spread of 0.04 %: not a truncation error); and the resting
+//          sphere against Ritz (tests/test_modal_plate.cc), 0.235 % at c = 1.25 to 2 and
+//          0.080 % at 3 and 4, set by the static grid's pitch, not by c. Without the static
+//          correction the sphere's peaks erred by 1.0 to 1.8 % at every c from 1.25 to 4:
+//          modal_uncorrected_error = 0.018, whatever c.
 #pragma once
 
 #include "src/plate/plate_description.h"
@@ -55,4 +67,14 @@ namespace graindamp::accuracy
   // Newmark's step for a frequency error `error` at the band.
   double
   newmark_step_s(double band_Hz, double error);
+
+  // modal: the truncation's error at cut-off factor c with the static correction, and the
+  // factor for an error (at least modal_fewest_cutoff: below it the bare plate's
+  // accelerance erred by 0.68 dB at 1.25 against 0.12 at 1.5, validate's trade).
+  constexpr double modal_uncorrected_error = 0.018;
+  constexpr double modal_fewest_cutoff     = 1.5;
+  double
+  modal_truncation_error(double cutoff_factor);
+  double
+  modal_cutoff_factor(double error);
 } // namespace graindamp::accuracy

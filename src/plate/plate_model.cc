@@ -11,11 +11,17 @@ namespace graindamp
   void
   declare_backend_parameters(const ParameterSection &backend)
   {
-    const auto &registry = PlateRegistry::instance();
+    const auto              &registry = PlateRegistry::instance();
+    std::vector<std::string> names    = registry.names();
+    names.push_back("auto");
     backend.declare("Type",
                     "fdtd",
-                    ValueSpec::selection(registry.names()),
-                    "Plate backend: " + registry.documentation() + ".");
+                    ValueSpec::selection(names),
+                    "Plate backend: " + registry.documentation() +
+                      "; auto: the one predicted to meet Simulation/Accuracy (0.5 % if 0) "
+                      "fastest for this scene (its plate, band, particles and run length; "
+                      "summary.json's backend_choice gives each candidate's predicted cost "
+                      "and error).");
     for (const auto &[name, entry] : registry.entries())
       if (!entry.subsection.empty())
         entry.declare(backend.subsection(entry.subsection));
@@ -26,7 +32,16 @@ namespace graindamp
                const PlateDescription &plate,
                const ModellingNeeds   &needs)
   {
-    const auto &entry = PlateRegistry::instance().find(backend.get("Type"), backend.path("Type"));
+    return create_plate_of_type(backend.get("Type"), backend, plate, needs);
+  }
+
+  std::unique_ptr<PlateModel>
+  create_plate_of_type(const std::string      &type,
+                       const ParameterSection &backend,
+                       const PlateDescription &plate,
+                       const ModellingNeeds   &needs)
+  {
+    const auto &entry = PlateRegistry::instance().find(type, backend.path("Type"));
     return entry.create(backend.subsection(entry.subsection), plate, needs);
   }
 

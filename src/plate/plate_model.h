@@ -406,6 +406,12 @@ namespace graindamp
   create_plate(const ParameterSection &backend_section,
                const PlateDescription &plate,
                const ModellingNeeds   &needs);
+  // The backend `type` (not "auto": src/coupling/backend_choice.h resolves that).
+  std::unique_ptr<PlateModel>
+  create_plate_of_type(const std::string      &type,
+                       const ParameterSection &backend_section,
+                       const PlateDescription &plate,
+                       const ModellingNeeds   &needs);
   // The names of the registered backends whose surface deforms (the contract suite's list).
   std::vector<std::string>
   deforming_backends();

@@ -1,0 +1,56 @@
+// `fem` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h): the forecast
+// builds the plate (the mesh, the matrices, the checks of the penalty and the point mass:
+// 0.2 to 0.4 s at 357 to 5525 dofs) to read its step needs and cost off it, and predicts
+// from models (not from its own clock, so that every process of an ensemble chooses alike)
+// its set-up, 0.18 s + 40 us per dof, and the Cholesky factor each phase of a run makes of
+// Newmark's effective matrix.
+#include "fem/fem_plate.h"
+
+#include "src/plate/accuracy_models.h"
+#include "src/plate/plate_forecast.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graindamp
+{
+  namespace
+  {
+    // CHOLMOD's factor of the paper's scene (Q3 on 12 x 12 cells, 1369 dofs) took 9.5 ms;
+    // a nested-dissection factor of a 2-D mesh grows like n^1.5.
+    double
+    factorisation_s(const double dofs)
+    {
+      return 9.5e-3 * std::pow(dofs / 1369, 1.5);
+    }
+
+    PlateForecast
+    forecast_fem(const ParameterSection &own,
+                 const PlateDescription &plate,
+                 const ModellingNeeds   &needs)
+    {
+      const FemPlate fem(own, plate, needs);
+      PlateForecast  f;
+      const auto    &c0ip = fem.discretisation();
+      f.setup_s           = 0.18 + 40e-6 * c0ip.n_dofs();
+      f.phase_setup_s     = factorisation_s(c0ip.n_dofs());
+      f.setup_note        = "the mesh and the matrices, and a Cholesky factor per phase";
+      f.resolution        = fem.resolution();
+      f.step_needs        = fem.time_step_needs(needs.frequency_band_Hz);
+      // The step a run takes is at most the preferred one (the coupler may take less).
+      const double step  = f.step_needs.preferred_s;
+      const double omega = 2 * M_PI * needs.frequency_band_Hz;
+      f.space_error      = accuracy::fem_error(plate,
+                                          needs.frequency_band_Hz,
+                                          c0ip.resolution().degree,
+                                          std::max(c0ip.cell_size_x(), c0ip.cell_size_y()));
+      f.predicted_error  = f.space_error + omega * step * omega * step / 12;
+      f.error_model      = "C_p (h_c / lambda_b)^(2 (p - 1)) + (omega_b dt)^2 / 12";
+      f.step_base_s      = fem.step_cost_estimate_s(0);
+      f.step_per_point_s = fem.step_cost_estimate_s(1) - f.step_base_s;
+      return f;
+    }
+  } // namespace
+
+  GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_fem, "fem", "FEM")
+} // namespace graindamp

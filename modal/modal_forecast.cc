@@ -1,0 +1,146 @@
+// `modal` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h). The forecast
+// builds the source plate (cheap), but not the modes: it predicts
+//   - the modes the eigen-solve computes, Weyl's law with the cache's margin (modes_below,
+//     1.3 W + 13 for Weyl's W), and those kept below the cut-off, 1.3 W (a free plate has
+//     more low modes than Weyl counts: kept 67, 89 and 876 where this gives 67, 93 and
+//     1106); the static-correction points as build_basis lays them, of which no more stay
+//     independent of the modes than there are modes (26 of 101, 83 of 145, 81 of 122 on the
+//     scenes measured); the basis as the kept modes, those vectors and the heave (93, 172
+//     and 177 built against 135, 183 and 191 predicted);
+//   - the eigen-solve's time, 0 if the cache holds the modes, else
+//         t = 2.3e-7 s n N^1.5,  n the source's dofs, N the computed count,
+//     fitted to seven solves of the paper's plate (Q3 and Q4, 784 to 4096 dofs, N = 63 to
+//     313: 0.087 to 5.9 s, each within 0.87 to 1.13 of the fit; a 1 mm plate's 1011 modes
+//     on about 30 000 dofs gave 198 s, the fit 227 s);
+//   - the static correction's time, a Cholesky factor of K and a solve per point P:
+//         t = 12 ms (n / 1369)^1.5 + 0.63 ms P n / 1369
+//     (the paper's scene, 1369 dofs: one point 0.013 s, 122 points 0.090 s);
+//   - the smallest point mass of the basis at the contacts: the static correction gives the
+//     source's full compliance at its points, so the source's own smallest point mass (at
+//     a corner of the plate), or four times it when the particles' region keeps off the
+//     corners (a point load inside the plate moves about four times the mass one at a free
+//     corner does: 3.3e-4 against 8.3e-5 kg on the paper's scene at a cut-off of 4). The
+//     basis's own grows as fewer static vectors stay independent (2.8e-3 kg at the cut-off
+//     of 2.72 that 0.5 % gives; 6.0e-4 against 1.3e-4 on the aluminium plate of
+//     validation/scenes/prediction), so this is light: the coupling's step is predicted
+//     short rather than long, and the cost high rather than low;
+//   - the fastest lightly damped basis vector: the static vectors reach about 43 times the
+//     cut-off (174 kHz at a 4 kHz cut-off on the paper's scene), the modes alone about 1.9
+//     times (the bare plate's 7.6 kHz).
+#include "modal/modal_plate.h"
+
+#include "src/base/text.h"
+#include "src/plate/accuracy_models.h"
+#include "src/plate/plate_forecast.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace graindamp
+{
+  namespace
+  {
+    double
+    eigen_solve_s(const double dofs, const double modes)
+    {
+      return 2.3e-7 * dofs * std::pow(modes, 1.5);
+    }
+
+    double
+    static_correction_s(const double dofs, const double points)
+    {
+      const double scale = dofs / 1369;
+      return 0.012 * std::pow(scale, 1.5) + 6.3e-4 * points * scale;
+    }
+
+    bool
+    region_reaches_a_corner(const ModellingNeeds &needs, const PlateDescription &plate)
+    {
+      const SurfaceBox &r    = needs.particle_region;
+      const double      tol  = 1e-9 * std::max(plate.length_x_m, plate.length_y_m);
+      const bool        in_x = r.x0_m <= tol || r.x1_m >= plate.length_x_m - tol;
+      const bool        in_y = r.y0_m <= tol || r.y1_m >= plate.length_y_m - tol;
+      return in_x && in_y;
+    }
+
+    PlateForecast
+    forecast_modal(const ParameterSection &own,
+                   const PlateDescription &plate,
+                   const ModellingNeeds   &needs)
+    {
+      const ModalOptions o      = ModalPlate::options_for(own, needs);
+      const auto         source = ModalPlate::make_source(own, plate, needs);
+      PlateForecast      f;
+
+      // With a mode count instead of a cut-off, the cut-off that count reaches by Weyl's
+      // law, N(f) = A f / (2 kappa), kappa = sqrt(D / rho h).
+      ModalOptions as_cutoff = o;
+      const double band      = needs.frequency_band_Hz;
+      if (o.modes > 0)
+        as_cutoff.cutoff_factor =
+          o.modes * 2 * std::sqrt(plate.flexural_rigidity_N_m() / plate.mass_per_area_kg_m2()) /
+          (plate.length_x_m * plate.length_y_m * band);
+      const double cutoff = as_cutoff.cutoff_factor * band;
+      ModeRequest  request;
+      request.count         = o.modes;
+      request.cutoff_Hz     = cutoff;
+      const double computed = o.modes > 0 ? o.modes : modes_below(plate, cutoff);
+      const double dofs     = static_cast<double>(
+        dynamic_cast<const DiscretePlate &>(*source).discrete_operators().mass.rows());
+      const bool cached = mode_cache_holds(dynamic_cast<const DiscretePlate &>(*source),
+                                           plate,
+                                           request,
+                                           o.cache_folder);
+      // The points build_basis lays, at the pitch of the highest kept mode (here the
+      // cut-off's).
+      const double points =
+        o.static_correction ?
+          static_cast<double>(
+            ModalPlate::static_correction_points(needs,
+                                                 accuracy::bending_wavelength_m(plate, cutoff) /
+                                                   o.static_points_per_wavelength)
+              .size()) :
+          0.0;
+      const double kept  = o.modes > 0 ? o.modes : std::max(1.0, computed - 13);
+      const double basis = kept + std::min(points, kept) + 1;
+      const auto  &source_entry =
+        PlateForecastRegistry::instance().find(own.get("Source"), own.path("Source"));
+      const PlateForecast of_source = source_entry.forecast(own.sibling(source_entry.subsection),
+                                                            plate,
+                                                            ModalPlate::source_needs(own, needs));
+      f.setup_s = of_source.setup_s + (cached ? 0.0 : eigen_solve_s(dofs, computed)) +
+                  static_correction_s(dofs, points);
+      f.setup_note = std::string(cached ? "the modes from the cache" :
+                                          "the eigen-solve of about " +
+                                            format_display(std::round(computed)) + " modes") +
+                     " on " + format_display(dofs) + " dofs, and " + format_display(points) +
+                     " static-correction points";
+      f.resolution = "about " + format_display(std::round(kept)) + " modes to " +
+                     format_display(cutoff) + " Hz and " + format_display(std::round(basis)) +
+                     " basis vectors, of " + source->resolution();
+
+      // The source's modes are its modes: their error is the source's mesh's (its time
+      // step plays no part; accuracy_models.h).
+      f.space_error     = of_source.space_error;
+      f.predicted_error = f.space_error + ModalPlate::truncation_error(as_cutoff);
+      f.error_model = "the source's modes, " + of_source.error_model + ", and the truncation's " +
+                      (o.static_correction ? "0.0074 / c^2" : "0.018 (no static correction)");
+
+      const double point_mass =
+        source->time_step_needs(band).point_mass_kg *
+        (needs.has_particle_region && !region_reaches_a_corner(needs, plate) ? 4.0 : 1.0);
+      const double top     = 2 * M_PI * cutoff * (points > 0 ? 43.0 : 1.9);
+      double       fastest = 0;
+      if (ModalPlate::lightly_damped(plate, top))
+        fastest = top;
+      else if (plate.stiffness_damping_s > 0)
+        fastest = std::min(top, 2 * 0.02 / plate.stiffness_damping_s); // zeta ~ xi omega / 2
+      f.step_needs       = ModalPlate::step_needs(o, band, point_mass, fastest);
+      f.step_base_s      = ModalPlate::step_cost_s(basis, 0);
+      f.step_per_point_s = ModalPlate::step_cost_s(basis, 1) - f.step_base_s;
+      return f;
+    }
+  } // namespace
+
+  GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_modal, "modal", "Modal")
+} // namespace graindamp

@@ -1,0 +1,189 @@
+#include "src/coupling/backend_choice.h"
+
+#include "src/base/errors.h"
+#include "src/base/parameters.h"
+#include "src/base/text.h"
+#include "src/coupling/coupled_simulation.h"
+#include "src/coupling/run_warnings.h"
+#include "src/coupling/time_step.h"
+#include "src/dem/dem.h"
+#include "src/io/json_writer.h"
+#include "src/plate/plate_forecast.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace graindamp
+{
+  namespace
+  {
+    // The candidate's cost on this scene, from its forecast.
+    BackendCandidate
+    cost_of(const Scene              &scene,
+            const DemModel           *dem,
+            const PlateForecastEntry &entry,
+            const ModellingNeeds     &needs,
+            const double              target)
+    {
+      BackendCandidate c;
+      c.backend = entry.name;
+      try
+        {
+          const ParameterSection backend = scene.parameters->section("Backend");
+          const PlateForecast    forecast =
+            entry.forecast(backend.subsection(entry.subsection), scene.plate, needs);
+          const TimeStepChoice step =
+            choose_time_step(scene, dem, PlateStepFacts{entry.name, true, 0, forecast.step_needs});
+          const double particles = dem ? static_cast<double>(dem->particles().size()) : 0;
+          const double settle =
+            dem ? plate_steps_for(scene.simulation.settling_time_s, step.plate_step_s) : 0;
+          const double run  = plate_steps_for(scene.simulation.end_time_s, step.plate_step_s);
+          c.resolution      = forecast.resolution;
+          c.predicted_error = forecast.predicted_error;
+          c.error_model     = forecast.error_model;
+          c.meets_target    = forecast.predicted_error <= target * (1 + 1e-9);
+          c.setup_note      = forecast.setup_note;
+          c.step_limited_by = step.plate_limited_by;
+          c.plate_step_s    = step.plate_step_s;
+          c.plate_steps     = settle + run;
+          c.setup_s         = forecast.setup_s + (settle > 0 ? 2 : 1) * forecast.phase_setup_s;
+          c.plate_s =
+            c.plate_steps * forecast.step_cost_s(predicted_points_on_plate(scene, particles));
+          c.dem_steps = dem ? c.plate_steps * step.substeps : 0;
+          c.dem_s     = c.dem_steps * dem_step_cost_s(scene, particles);
+          c.wall_s    = c.setup_s + c.plate_s + c.dem_s;
+        }
+      catch (const InputError &e)
+        {
+          c.refusal = e.what();
+        }
+      catch (const std::exception &e) // a forecast that fails otherwise is no candidate
+        {
+          c.refusal = std::string("its forecast failed: ") + e.what();
+        }
+      return c;
+    }
+
+    std::string
+    percent(const double fraction)
+    {
+      return format_display(std::round(1e4 * fraction) / 1e2) + " %";
+    }
+
+    std::string
+    seconds(const double s)
+    {
+      return format_display(s < 10 ? std::round(10 * s) / 10 : std::round(s)) + " s";
+    }
+
+    // The fastest within the target, else the most accurate.
+    void
+    pick(BackendChoice &choice)
+    {
+      const BackendCandidate *best = nullptr;
+      for (const auto &c : choice.candidates)
+        if (c.refusal.empty() && c.meets_target && (!best || c.wall_s < best->wall_s))
+          best = &c;
+      std::string why = "the fastest predicted within the target of " + percent(choice.target);
+      if (!best)
+        {
+          for (const auto &c : choice.candidates)
+            if (c.refusal.empty() && (!best || c.predicted_error < best->predicted_error))
+              best = &c;
+          why = "no candidate is predicted within the target of " + percent(choice.target) +
+                " (explicit Backend parameters keep their values): the most accurate";
+        }
+      if (!best)
+        {
+          std::string reasons;
+          for (const auto &c : choice.candidates)
+            reasons += (reasons.empty() ? "" : "; ") + c.backend + ": " + c.refusal;
+          throw InputError("Backend/Type",
+                           "auto",
+                           "a scene some backend can run (" + reasons + ")");
+        }
+      choice.chosen = best->backend;
+      choice.reason = why + ": " + seconds(best->wall_s) + " at " + percent(best->predicted_error);
+      for (const auto &c : choice.candidates)
+        if (&c != best && c.refusal.empty())
+          choice.reason +=
+            "; " + c.backend + " " + seconds(c.wall_s) + " at " + percent(c.predicted_error);
+    }
+  } // namespace
+
+  BackendChoice
+  choose_backend(const Scene &scene, const std::string &kept)
+  {
+    BackendChoice        choice;
+    const ModellingNeeds needs = scene.modelling_needs();
+    choice.target              = needs.accuracy;
+    choice.target_is_default   = scene.simulation.accuracy == 0;
+    // The particles as the run places them (their count, the highest one's fall).
+    const std::unique_ptr<DemModel> dem = create_particles(scene);
+    for (const auto &[name, entry] : PlateForecastRegistry::instance().entries())
+      choice.candidates.push_back(cost_of(scene, dem.get(), entry, needs, choice.target));
+    pick(choice);
+    if (!kept.empty() && kept != choice.chosen)
+      {
+        choice.reason = "kept from the checkpoint the run continues (its first process chose " +
+                        kept + "; now " + choice.chosen + " would be chosen, " + choice.reason +
+                        ")";
+        choice.chosen = kept;
+      }
+    return choice;
+  }
+
+  void
+  write_backend_choice(JsonWriter &json, const BackendChoice &choice)
+  {
+    json.key("backend_choice").begin_object();
+    json.field("chosen", choice.chosen).field("reason", choice.reason);
+    json.field("target", choice.target);
+    json.field("target_from",
+               std::string(choice.target_is_default ?
+                             "the default of auto (Simulation/Accuracy = 0)" :
+                             "Simulation/Accuracy"));
+    json.key("candidates").begin_array();
+    for (const auto &c : choice.candidates)
+      {
+        json.begin_object();
+        json.field("backend", c.backend);
+        if (!c.refusal.empty())
+          json.field("refused", c.refusal);
+        else
+          {
+            json.field("resolution", c.resolution);
+            json.field("predicted_mode_error", c.predicted_error);
+            json.field("error_model", c.error_model);
+            json.field("meets_target", c.meets_target);
+            json.field("predicted_wall_time_s", c.wall_s);
+            json.field("predicted_setup_s", c.setup_s).field("setup", c.setup_note);
+            json.field("plate_steps", c.plate_steps).field("plate_step_s", c.plate_step_s);
+            json.field("plate_step_set_by", c.step_limited_by);
+            json.field("predicted_plate_s", c.plate_s);
+            json.field("dem_steps", c.dem_steps).field("predicted_dem_s", c.dem_s);
+          }
+        json.end_object();
+      }
+    json.end_array();
+    json.end_object();
+  }
+
+  std::string
+  backend_choice_text(const BackendChoice &choice)
+  {
+    std::string text =
+      "Backend/Type = auto chose " + choice.chosen + ", " + choice.reason +
+      (choice.target_is_default ? " (Simulation/Accuracy = 0: auto's 0.5 %)" : "") + "\n";
+    for (const auto &c : choice.candidates)
+      if (!c.refusal.empty())
+        text += "  " + c.backend + ": refused, " + c.refusal + "\n";
+      else
+        text += "  " + c.backend + ": " + seconds(c.wall_s) + " predicted (set-up " +
+                seconds(c.setup_s) + ", plate " + seconds(c.plate_s) + ", DEM " + seconds(c.dem_s) +
+                "), modes up to the band within " + percent(c.predicted_error) + " predicted; " +
+                c.resolution + "\n";
+    return text;
+  }
+} // namespace graindamp

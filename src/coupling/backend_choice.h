@@ -1,0 +1,61 @@
+// Backend/Type = auto: the plate backend predicted to meet the scene's accuracy fastest.
+//
+// Every backend that registered a forecast (src/plate/plate_forecast.h) is a candidate. For
+// each, at the scene's Simulation/Accuracy (auto_default_accuracy if it is 0) and with the
+// scene's own Backend parameters:
+//   error   its forecast's predicted error of the mode frequencies up to the band;
+//   steps   the steps choose_time_step would take with its step needs and the scene's
+//           particles (settling and run);
+//   wall    set-up + a set-up per phase + plate steps x its step cost with the particles
+//           read and loaded + DEM steps x the DEM's cost per step (dem_step_cost_s in
+//           run_warnings.h, the same for every candidate: it counts contacts).
+// The chosen one is the fastest of those whose predicted error is within the target, or,
+// if none is, the most accurate. A candidate the scene is refused on (too many modes,
+// a grid too large for the machine) is listed with its reason.
+#pragma once
+
+#include "src/coupling/scene.h"
+
+#include <string>
+#include <vector>
+
+namespace graindamp
+{
+  class DemModel;
+  class JsonWriter;
+
+  // Without Simulation/Accuracy, auto aims at this (0.5 %; the defaults' errors: fdtd at
+  // 5 mm 0.24 % and fem Q3 0.086 % on the paper's plate, the first 20 modes).
+  constexpr double auto_default_accuracy = 0.005;
+
+  struct BackendCandidate
+  {
+    std::string backend;
+    std::string refusal; // why the scene is refused on it ("" = it is not)
+    std::string resolution, error_model, setup_note, step_limited_by;
+    double      predicted_error = 0;
+    bool        meets_target    = false;
+    double setup_s = 0, plate_steps = 0, plate_step_s = 0, plate_s = 0, dem_steps = 0, dem_s = 0,
+           wall_s = 0;
+  };
+
+  struct BackendChoice
+  {
+    std::string                   chosen;
+    std::string                   reason;
+    double                        target            = 0;
+    bool                          target_is_default = false;
+    std::vector<BackendCandidate> candidates;
+  };
+
+  // `kept`: a backend the choice must keep (a resumed run's), with the candidates' forecasts
+  // still given; "" = the fastest within the target.
+  BackendChoice
+  choose_backend(const Scene &scene, const std::string &kept = "");
+
+  // summary.json's backend_choice, and the lines `graindamp run` and `check` print.
+  void
+  write_backend_choice(JsonWriter &json, const BackendChoice &choice);
+  std::string
+  backend_choice_text(const BackendChoice &choice);
+} // namespace graindamp

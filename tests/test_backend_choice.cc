@@ -1,0 +1,264 @@
+// Backend/Type = auto (src/coupling/backend_choice.h) and the forecasts behind it
+// (src/plate/plate_forecast.h):
+//   - on three scenes unlike each other (validation/bench_wall_prediction.py's: the paper's
+//     scene at 0.5 %, a bare steel plate at 1.5 kHz and 0.03 % for 10 ms, an aluminium plate
+//     with 100 lead shot at 8 kHz and 3 %) every backend is a candidate with a predicted
+//     cost and error, the choice is the fastest predicted within the target, and the three
+//     choose three different backends (modal, fem, fdtd: the benchmark measured each the
+//     fastest of the three on its scene, and every prediction within a factor 2);
+//   - a candidate the scene is refused on is listed with its reason;
+//   - the forecasts scale as their discretisations do: fdtd's cost like eps^-2 in the
+//     target (nodes 1/h^2, steps 1/h^2 at its stable step, h^2 ~ eps), fem's and fdtd's
+//     predicted errors within the target;
+//   - modal's cut-off follows the target (accuracy_models.h), an explicit one stays;
+//   - `graindamp run` and `check` say what was chosen and why, summary.json gives every
+//     candidate's prediction, and the run's plate is the one chosen.
+#include "modal/modal_plate.h"
+
+#include "src/base/parameters.h"
+#include "src/coupling/backend_choice.h"
+#include "src/plate/accuracy_models.h"
+#include "src/plate/plate_forecast.h"
+
+#include "tests/cli_harness.h"
+#include "tests/scratch.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+#include <string>
+
+using namespace graindamp;
+using graindamp::testing::read_text;
+using graindamp::testing::run_graindamp;
+using graindamp::testing::scratch_path;
+
+namespace
+{
+  const std::string source = GRAINDAMP_SOURCE_DIR;
+
+  Scene
+  prediction_scene(const std::string &name, std::vector<std::string> overrides = {})
+  {
+    const std::string file = name == "paper" ?
+                               source + "/validation/scenes/paper.prm" :
+                               source + "/validation/scenes/prediction/" + name + ".prm";
+    if (name == "paper")
+      overrides.insert(overrides.begin(), {"Backend/Type=auto", "Simulation/Accuracy=0.005"});
+    // No mode cache: a cached mode set makes modal's set-up free, and the choice with it
+    // (the user's second run of a scene).
+    overrides.insert(overrides.begin(), "Backend/Modal/Cache=none");
+    return Scene::load(file, overrides);
+  }
+
+  const BackendCandidate &
+  candidate(const BackendChoice &choice, const std::string &backend)
+  {
+    for (const auto &c : choice.candidates)
+      if (c.backend == backend)
+        return c;
+    throw std::runtime_error("no candidate " + backend);
+  }
+
+  // A bare plate whose fdtd step is its stable step (no particles, no explicit spacing).
+  Scene
+  bare_steel(const double accuracy)
+  {
+    return prediction_scene("steel_impulse",
+                            {"Simulation/Accuracy=" + std::to_string(accuracy),
+                             "Simulation/Frequency band=400"});
+  }
+} // namespace
+
+TEST(BackendChoice, TheFastestWithinTheTargetOnThreeScenes)
+{
+  const std::map<std::string, std::string> expected = {{"paper", "modal"},
+                                                       {"steel_impulse", "fem"},
+                                                       {"aluminium_shot", "fdtd"}};
+  for (const auto &[name, chosen] : expected)
+    {
+      SCOPED_TRACE(name);
+      const BackendChoice choice = choose_backend(prediction_scene(name));
+      ASSERT_EQ(choice.candidates.size(), 3u);
+      const BackendCandidate *fastest = nullptr;
+      for (const auto &c : choice.candidates)
+        {
+          SCOPED_TRACE(c.backend);
+          // The steel plate's fdtd grid at 0.03 % (337 000 nodes, 0.9 GB) is refused on a
+          // machine with less than 1.8 GB: a refusal that says so is the forecast's answer.
+          if (!c.refusal.empty() && c.refusal.find("on this machine") != std::string::npos)
+            continue;
+          EXPECT_TRUE(c.refusal.empty()) << c.refusal;
+          EXPECT_GT(c.predicted_error, 0);
+          EXPECT_LE(c.predicted_error, choice.target * (1 + 1e-9));
+          EXPECT_TRUE(c.meets_target);
+          EXPECT_GT(c.plate_steps, 0);
+          EXPECT_GT(c.setup_s, 0);
+          EXPECT_NEAR(c.wall_s, c.setup_s + c.plate_s + c.dem_s, 1e-12 * c.wall_s);
+          if (!fastest || c.wall_s < fastest->wall_s)
+            fastest = &c;
+        }
+      EXPECT_EQ(choice.chosen, fastest->backend);
+      EXPECT_EQ(choice.chosen, chosen);
+      EXPECT_NE(choice.reason.find("within the target"), std::string::npos) << choice.reason;
+    }
+}
+
+TEST(BackendChoice, ForecastsAgreeWithThePlatesBuilt)
+{
+  // What each forecast predicts of its plate against the plate the run builds: fdtd's grid
+  // and stable step (its eigenvalue in closed form), fem's step needs (read off the plate
+  // built), modal's mode count and basis (upper bounds: the computed count has Weyl's
+  // margin, and the static vectors the modes span are dropped) and its point mass (four
+  // times the source's corner one: light, so that the coupling's step is predicted short
+  // rather than long; 0.28 and 0.22 of the basis's own on these scenes).
+  for (const std::string name : {"paper", "aluminium_shot"})
+    {
+      SCOPED_TRACE(name);
+      const Scene          scene    = prediction_scene(name);
+      const ModellingNeeds needs    = scene.modelling_needs();
+      const double         band     = needs.frequency_band_Hz;
+      auto                 forecast = [&](const std::string &backend) {
+        const auto &entry = PlateForecastRegistry::instance().find(backend, "Backend/Type");
+        return entry.forecast(scene.parameters->section("Backend").subsection(entry.subsection),
+                              scene.plate,
+                              needs);
+      };
+      const auto          fdtd = scene.make_plate("fdtd");
+      const PlateForecast f    = forecast("fdtd");
+      EXPECT_NEAR(f.step_needs.stable_s / fdtd->time_step_needs(band).stable_s, 1, 2e-3);
+      EXPECT_EQ(f.resolution.substr(0, 20), fdtd->resolution().substr(0, 20));
+
+      const auto          fem = scene.make_plate("fem");
+      const PlateForecast e   = forecast("fem");
+      EXPECT_EQ(e.step_needs.preferred_s, fem->time_step_needs(band).preferred_s);
+      EXPECT_EQ(e.step_needs.point_mass_kg, fem->time_step_needs(band).point_mass_kg);
+      EXPECT_EQ(e.step_base_s, fem->step_cost_estimate_s(0));
+
+      const auto          modal = scene.make_plate("modal");
+      const PlateForecast m     = forecast("modal");
+      const double        built = modal->step_cost_estimate_s(0); // 24 ns per basis vector
+      EXPECT_GE(m.step_base_s, built);
+      EXPECT_LT(m.step_base_s, 2.5 * built);
+      const double mass = modal->time_step_needs(band).point_mass_kg;
+      EXPECT_GT(m.step_needs.point_mass_kg, mass / 10);
+      EXPECT_LE(m.step_needs.point_mass_kg, mass);
+    }
+}
+
+TEST(BackendChoice, ARefusedCandidateIsListedWithItsReason)
+{
+  // A 2.5 x 2 m steel plate to 3 kHz at 1 %: about 3100 modes below modal's cut-off of
+  // 1.92 x the band, more than the 2500 it computes.
+  const BackendChoice     choice = choose_backend(prediction_scene("steel_impulse",
+                                                               {"Plate/Length x=2.5",
+                                                                    "Plate/Length y=2",
+                                                                    "Simulation/Frequency band=3000",
+                                                                    "Simulation/Accuracy=0.01"}));
+  const BackendCandidate &modal  = candidate(choice, "modal");
+  EXPECT_NE(modal.refusal.find("Simulation/Frequency band"), std::string::npos) << modal.refusal;
+  EXPECT_NE(modal.refusal.find("modes"), std::string::npos) << modal.refusal;
+  EXPECT_NE(choice.chosen, "modal");
+  EXPECT_TRUE(candidate(choice, choice.chosen).refusal.empty());
+}
+
+TEST(BackendChoice, FdtdCostScalesAsItsGridAndStep)
+{
+  // eps ~ h^2; nodes ~ 1 / h^2; the stable step ~ h^2 (xi's share small at these grids):
+  // the plate's cost ~ eps^-2, to within the grid's rounding to whole intervals.
+  const BackendChoice coarse = choose_backend(bare_steel(0.004));
+  const BackendChoice fine   = choose_backend(bare_steel(0.001));
+  const double        ratio  = candidate(fine, "fdtd").plate_s / candidate(coarse, "fdtd").plate_s;
+  EXPECT_NEAR(ratio, 16, 16 * 0.25);
+  for (const auto *c : {&coarse, &fine})
+    EXPECT_GT(candidate(*c, "fdtd").predicted_error, 0.5 * c->target);
+}
+
+TEST(BackendChoice, ModalCutoffFollowsTheTarget)
+{
+  auto options = [](const double accuracy, std::vector<std::string> overrides) {
+    const auto     parameters = Scene::read_parameters("", overrides);
+    ModellingNeeds needs;
+    needs.frequency_band_Hz = 1000;
+    needs.accuracy          = accuracy;
+    return ModalPlate::options_for(parameters->section("Backend").subsection("Modal"), needs);
+  };
+  // The truncation takes 0.2 of the target: c = sqrt(0.0074 / (0.2 eps)).
+  const ModalOptions half_percent = options(0.005, {});
+  EXPECT_NEAR(half_percent.cutoff_factor, std::sqrt(0.0074 / 0.001), 1e-12);
+  EXPECT_TRUE(half_percent.static_correction);
+  EXPECT_NEAR(ModalPlate::truncation_error(half_percent), 0.2 * 0.005, 1e-15);
+  EXPECT_NEAR(options(0.0002, {}).cutoff_factor, std::sqrt(0.0074 / 0.00004), 1e-12);
+  // Loose targets keep the fewest cut-off, 1.5.
+  EXPECT_EQ(options(0.05, {}).cutoff_factor, accuracy::modal_fewest_cutoff);
+  // Without a target, or with an explicit cut-off, the parameter's value.
+  EXPECT_EQ(options(0, {}).cutoff_factor, 4);
+  EXPECT_EQ(options(0.005, {"Backend/Modal/Cutoff factor=6"}).cutoff_factor, 6);
+  // An explicit "no static correction" stays, and the predicted error says what it costs.
+  const ModalOptions uncorrected = options(0.005, {"Backend/Modal/Static correction=false"});
+  EXPECT_FALSE(uncorrected.static_correction);
+  EXPECT_EQ(ModalPlate::truncation_error(uncorrected), accuracy::modal_uncorrected_error);
+}
+
+TEST(BackendChoice, TheRunSaysWhatItChoseAndWhy)
+{
+  const auto folder = scratch_path("backend_choice_run");
+  const auto result = run_graindamp(
+    "run " + source + "/validation/scenes/prediction/steel_impulse.prm --output " + folder +
+    " --set \"Simulation/End time=0.002\" --set "
+    "\"Backend/Modal/Cache=none\"");
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_NE(result.output.find("Backend/Type = auto chose fem"), std::string::npos)
+    << result.output;
+  for (const std::string backend : {"fdtd:", "fem:", "modal:"})
+    EXPECT_NE(result.output.find("  " + backend), std::string::npos) << result.output;
+  const std::string summary = read_text(folder + "/summary.json");
+  // The run's own backend (summary.json's first "backend" field, before the choice's
+  // candidates) and its facts are fem's.
+  const auto first = summary.find("\"backend\": ");
+  ASSERT_NE(first, std::string::npos);
+  EXPECT_EQ(summary.substr(first, 16), "\"backend\": \"fem\"") << summary.substr(first, 40);
+  EXPECT_LT(first, summary.find("\"backend_choice\""));
+  EXPECT_NE(summary.find("\"fem_dofs\""), std::string::npos);
+  EXPECT_NE(summary.find("\"backend_choice\""), std::string::npos);
+  EXPECT_NE(summary.find("\"chosen\": \"fem\""), std::string::npos);
+  EXPECT_NE(summary.find("\"predicted_wall_time_s\""), std::string::npos);
+  EXPECT_NE(summary.find("\"predicted_mode_error\""), std::string::npos);
+  EXPECT_NE(summary.find("\"setup_wall_time_s\""), std::string::npos);
+
+  // Without Simulation/Accuracy auto aims at 0.5 %, and says so.
+  const auto check = run_graindamp("check " + source +
+                                   "/validation/scenes/prediction/steel_impulse.prm --set "
+                                   "\"Simulation/Accuracy=0\" --set \"Backend/Modal/Cache=none\"");
+  ASSERT_EQ(check.status, 0) << check.output;
+  EXPECT_NE(check.output.find("Backend/Type = auto chose"), std::string::npos) << check.output;
+  EXPECT_NE(check.output.find("auto's 0.5 %"), std::string::npos) << check.output;
+}
+
+TEST(BackendChoice, AResumedRunKeepsItsCheckpointsBackend)
+{
+  // The choice a resumed run makes is the checkpoint's, whatever the forecasts now say (a
+  // mode cache filled since would make modal's set-up free).
+  const BackendChoice kept = choose_backend(prediction_scene("steel_impulse"), "fdtd");
+  EXPECT_EQ(kept.chosen, "fdtd");
+  EXPECT_NE(kept.reason.find("kept from the checkpoint"), std::string::npos) << kept.reason;
+  EXPECT_NE(kept.reason.find("now fem would be chosen"), std::string::npos) << kept.reason;
+
+  // Stopped by SIGTERM and resumed: the same backend, and the same records as a run that
+  // was not stopped.
+  const std::string scene   = source + "/validation/scenes/prediction/steel_impulse.prm";
+  const std::string options = " --set \"Simulation/End time=0.002\" --set "
+                              "\"Backend/Modal/Cache=none\"";
+  const auto        whole   = scratch_path("backend_choice_whole");
+  const auto        part    = scratch_path("backend_choice_stopped");
+  ASSERT_EQ(run_graindamp("run " + scene + " --output " + whole + options).status, 0);
+  const auto stopped = run_graindamp("run " + scene + " --output " + part + options,
+                                     "GRAINDAMP_TEST_TERM_AT_STEP=300");
+  ASSERT_EQ(stopped.status, 143) << stopped.output;
+  const auto resumed = run_graindamp("run " + scene + " --resume " + part + options);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_NE(resumed.output.find("Backend/Type = auto chose fem"), std::string::npos)
+    << resumed.output;
+  EXPECT_EQ(read_text(part + "/timeseries.csv"), read_text(whole + "/timeseries.csv"));
+}
