@@ -22,6 +22,7 @@
 #include <fstream>
 #include <map>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "validation/ritz/ritz_plate.h"
@@ -38,6 +39,7 @@ namespace
     std::string                       name;
     graindamp::ritz::RectangularPlate ritz;
     double                            band_Hz;
+    int                               ritz_terms = 24; // per direction; checked against 2 fewer
 
     // A scene of the bare plate that sets nothing else (the paper's scene file sets the
     // grid spacing, which would override the target).
@@ -79,8 +81,9 @@ namespace
     static std::map<std::string, std::vector<double>> done;
     if (done.count(p.name))
       return done[p.name];
-    const auto          fine   = graindamp::ritz::solve_free_plate_on_corner_springs(p.ritz, 24);
-    const auto          coarse = graindamp::ritz::solve_free_plate_on_corner_springs(p.ritz, 22);
+    const auto fine = graindamp::ritz::solve_free_plate_on_corner_springs(p.ritz, p.ritz_terms);
+    const auto coarse =
+      graindamp::ritz::solve_free_plate_on_corner_springs(p.ritz, p.ritz_terms - 2);
     std::vector<double> f;
     for (std::size_t k = 0; fine.frequencies_Hz[k] <= p.band_Hz; ++k)
       {
@@ -126,6 +129,34 @@ TEST(Accuracy, TheChosenResolutionMeetsTheTargetOnThreePlates)
           EXPECT_LE(worst, target) << p.name << " " << backend;
           EXPECT_GE(worst, target / factor) << p.name << " " << backend;
         }
+}
+
+TEST(Accuracy, TheAutoChoicesMeetTheTargetOnThreeScenes)
+{
+  // The three scenes of Backend/Type = auto's test (tests/test_backend_choice.cc,
+  // validation/scenes/prediction) at their targets, on the backend each chooses, measured
+  // as above: the paper's plate at 0.5 % on modal, whose modes are those of its fem source
+  // (built for the same target, the mesh with 0.8 of it; the truncation's 0.2 acts on the
+  // coupled response, not on these modes); the steel plate to 1.5 kHz at 0.03 % on fem; the
+  // aluminium plate to 8 kHz at 3 % on fdtd. Within the target and the same factors (the
+  // Ritz references with 36 and 30 polynomials, converged to 1e-7 against 2 fewer).
+  const std::vector<std::tuple<Plate, double, std::string, double>> scenes = {
+    {plates[0], 0.005, "fem", 6.0},
+    {{"steel-1.5kHz", plates[1].ritz, 1500, 36}, 0.0003, "fem", 6.0},
+    {{"aluminium-8kHz", plates[2].ritz, 8000, 30}, 0.03, "fdtd", 2.0}};
+  for (const auto &[p, target, backend, factor] : scenes)
+    {
+      const double worst =
+        worst_error(p, backend, " --set Simulation/Accuracy=" + std::to_string(target));
+      std::printf("%-14s %s target %.3f %%: worst mode %.4f %% (%.2f of the target)\n",
+                  p.name.c_str(),
+                  backend.c_str(),
+                  100 * target,
+                  100 * worst,
+                  worst / target);
+      EXPECT_LE(worst, target) << p.name << " " << backend;
+      EXPECT_GE(worst, target / factor) << p.name << " " << backend;
+    }
 }
 
 TEST(Accuracy, AnExplicitResolutionOverridesTheTarget)
