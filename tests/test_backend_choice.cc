@@ -262,3 +262,27 @@ TEST(BackendChoice, AResumedRunKeepsItsCheckpointsBackend)
     << resumed.output;
   EXPECT_EQ(read_text(part + "/timeseries.csv"), read_text(whole + "/timeseries.csv"));
 }
+
+TEST(BackendChoice, AnEnsembleChoosesOnceForAllItsRuns)
+{
+  // The paper's scene, small (12 particles, 0.02 + 0.05 s, 500 Hz): auto chooses once, the
+  // members and the bare plate all run on that backend, and ensemble.json gives the choice.
+  const auto folder = scratch_path("backend_choice_ensemble");
+  const auto o = run_graindamp("ensemble " + source + "/validation/scenes/paper.prm --members 2" +
+                               graindamp::testing::small_coupled_fdtd +
+                               " --set Backend/Type=auto --set \"Backend/Modal/Cache=none\" "
+                               "--output " +
+                               folder);
+  ASSERT_EQ(o.status, 0) << o.output;
+  const std::string ensemble = read_text(folder + "/ensemble.json");
+  const auto        at       = ensemble.find("\"chosen\": \"");
+  ASSERT_NE(at, std::string::npos) << ensemble;
+  const std::string chosen = ensemble.substr(at + 11, ensemble.find('"', at + 11) - at - 11);
+  EXPECT_NE(ensemble.find("\"Backend/Type=" + chosen + "\""), std::string::npos) << ensemble;
+  for (const std::string run : {"bare-plate", "member-01", "member-02"})
+    {
+      const std::string summary = read_text(folder + "/" + run + "/summary.json");
+      EXPECT_NE(summary.find("\"backend\": \"" + chosen + "\""), std::string::npos) << run;
+      EXPECT_EQ(summary.find("\"backend_choice\""), std::string::npos) << run;
+    }
+}
