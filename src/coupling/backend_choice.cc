@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace graindamp
@@ -65,10 +66,13 @@ namespace graindamp
       return c;
     }
 
+    // Three significant digits: a prediction's figure.
     std::string
     percent(const double fraction)
     {
-      return format_display(std::round(1e4 * fraction) / 1e2) + " %";
+      char text[32];
+      std::snprintf(text, sizeof text, "%.3g %%", 100 * fraction);
+      return text;
     }
 
     std::string
