@@ -110,6 +110,26 @@ namespace
       worst = std::max(worst, std::abs(modes[k] / f[k] - 1));
     return worst;
   }
+
+  // The worst mode of `backend` at `target` is within the target and not below it by more
+  // than `factor`.
+  void
+  expect_meets_target(const Plate       &p,
+                      const std::string &backend,
+                      const double       target,
+                      const double       factor)
+  {
+    const double worst =
+      worst_error(p, backend, " --set Simulation/Accuracy=" + std::to_string(target));
+    std::printf("%-14s %s target %.3f %%: worst mode %.4f %% (%.2f of the target)\n",
+                p.name.c_str(),
+                backend.c_str(),
+                100 * target,
+                100 * worst,
+                worst / target);
+    EXPECT_LE(worst, target) << p.name << " " << backend;
+    EXPECT_GE(worst, target / factor) << p.name << " " << backend;
+  }
 } // namespace
 
 TEST(Accuracy, TheChosenResolutionMeetsTheTargetOnThreePlates)
@@ -117,18 +137,7 @@ TEST(Accuracy, TheChosenResolutionMeetsTheTargetOnThreePlates)
   for (const Plate &p : plates)
     for (const double target : {0.01, 0.002})
       for (const auto &[backend, factor] : {std::pair{"fdtd", 2.0}, std::pair{"fem", 6.0}})
-        {
-          const double worst =
-            worst_error(p, backend, " --set Simulation/Accuracy=" + std::to_string(target));
-          std::printf("%-9s %s target %.3f %%: worst mode %.4f %% (%.2f of the target)\n",
-                      p.name.c_str(),
-                      backend,
-                      100 * target,
-                      100 * worst,
-                      worst / target);
-          EXPECT_LE(worst, target) << p.name << " " << backend;
-          EXPECT_GE(worst, target / factor) << p.name << " " << backend;
-        }
+        expect_meets_target(p, backend, target, factor);
 }
 
 TEST(Accuracy, TheAutoChoicesMeetTheTargetOnThreeScenes)
@@ -145,18 +154,7 @@ TEST(Accuracy, TheAutoChoicesMeetTheTargetOnThreeScenes)
     {{"steel-1.5kHz", plates[1].ritz, 1500, 36}, 0.0003, "fem", 6.0},
     {{"aluminium-8kHz", plates[2].ritz, 8000, 30}, 0.03, "fdtd", 2.0}};
   for (const auto &[p, target, backend, factor] : scenes)
-    {
-      const double worst =
-        worst_error(p, backend, " --set Simulation/Accuracy=" + std::to_string(target));
-      std::printf("%-14s %s target %.3f %%: worst mode %.4f %% (%.2f of the target)\n",
-                  p.name.c_str(),
-                  backend.c_str(),
-                  100 * target,
-                  100 * worst,
-                  worst / target);
-      EXPECT_LE(worst, target) << p.name << " " << backend;
-      EXPECT_GE(worst, target / factor) << p.name << " " << backend;
-    }
+    expect_meets_target(p, backend, target, factor);
 }
 
 TEST(Accuracy, AnExplicitResolutionOverridesTheTarget)

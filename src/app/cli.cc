@@ -207,8 +207,12 @@ namespace graindamp
     }
 
     // The newest checkpoint of the folder --resume names, its header checked against the
-    // scene before anything is built.
-    std::string
+    // scene before anything is built, and the backend its plate is of.
+    struct ResumePoint
+    {
+      std::string file, plate_backend;
+    };
+    ResumePoint
     checkpoint_to_resume(const std::string &folder, const Scene &scene)
     {
       if (!std::filesystem::is_directory(folder))
@@ -223,8 +227,7 @@ namespace graindamp
                          "written with Output/Checkpoint interval > 0 or at SIGINT or SIGTERM); "
                          "there is none in " +
                            folder);
-      checkpoint::resume_header(file, *scene.parameters);
-      return file;
+      return {file, checkpoint::resume_header(file, *scene.parameters).plate_backend};
     }
 
     // How to continue a stopped run: this command, with --resume in place of --output.
@@ -255,10 +258,10 @@ namespace graindamp
         !o.output.empty() ?
           o.output :
           (!scene.output.directory.empty() ? scene.output.directory : "results/" + scene.name);
-      const std::string resume = o.resume.empty() ? "" : checkpoint_to_resume(folder, scene);
-      CoupledSimulation simulation(
-        scene,
-        resume.empty() ? "" : checkpoint::resume_header(resume, *scene.parameters).plate_backend);
+      const ResumePoint resume_point =
+        o.resume.empty() ? ResumePoint{} : checkpoint_to_resume(folder, scene);
+      const std::string &resume = resume_point.file;
+      CoupledSimulation  simulation(scene, resume_point.plate_backend);
       if (simulation.backend_choice())
         std::cerr << "graindamp: " << backend_choice_text(*simulation.backend_choice());
       if (simulation.excitation_ignored())
