@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace graindamp
 {
@@ -29,14 +30,16 @@ namespace graindamp
                  const PlateDescription &plate,
                  const ModellingNeeds   &needs)
     {
-      const FemPlate fem(own, plate, needs);
-      PlateForecast  f;
-      const auto    &c0ip = fem.discretisation();
-      f.setup_s           = 0.18 + 40e-6 * c0ip.n_dofs();
-      f.phase_setup_s     = factorisation_s(c0ip.n_dofs());
-      f.setup_note        = "the mesh and the matrices, and a Cholesky factor per phase";
-      f.resolution        = fem.resolution();
-      f.step_needs        = fem.time_step_needs(needs.frequency_band_Hz);
+      const auto      built = std::make_shared<const FemPlate>(own, plate, needs);
+      const FemPlate &fem   = *built;
+      PlateForecast   f;
+      f.built          = built;
+      const auto &c0ip = fem.discretisation();
+      f.setup_s        = 0.18 + 40e-6 * c0ip.n_dofs();
+      f.phase_setup_s  = factorisation_s(c0ip.n_dofs());
+      f.setup_note     = "the mesh and the matrices, and a Cholesky factor per phase";
+      f.resolution     = fem.resolution();
+      f.step_needs     = fem.time_step_needs(needs.frequency_band_Hz);
       // The step a run takes is at most the preferred one (the coupler may take less).
       const double step  = f.step_needs.preferred_s;
       const double omega = 2 * M_PI * needs.frequency_band_Hz;

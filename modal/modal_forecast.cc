@@ -1,5 +1,6 @@
 // `modal` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h). The forecast
-// builds the source plate (cheap), but not the modes: it predicts
+// takes the source plate its source's forecast built (or builds it: cheap), but not the
+// modes: it predicts
 //   - the modes the eigen-solve computes, Weyl's law with the cache's margin (modes_below,
 //     1.3 W + 13 for Weyl's W), and those kept below the cut-off, 1.3 W (a free plate has
 //     more low modes than Weyl counts: kept 67, 89 and 876 where this gives 67, 93 and
@@ -35,6 +36,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 namespace graindamp
 {
@@ -68,9 +70,20 @@ namespace graindamp
                    const PlateDescription &plate,
                    const ModellingNeeds   &needs)
     {
-      const ModalOptions o      = ModalPlate::options_for(own, needs);
-      const auto         source = ModalPlate::make_source(own, plate, needs);
-      PlateForecast      f;
+      const ModalOptions o = ModalPlate::options_for(own, needs);
+      ModalPlate::refuse_a_band_with_too_many_modes(own, plate, needs);
+      // The source's forecast, and the source plate it built (or, if it built none, one
+      // built here): the mode count, the cache and the point mass are read off it.
+      const auto &source_entry =
+        PlateForecastRegistry::instance().find(own.get("Source"), own.path("Source"));
+      const PlateForecast of_source = source_entry.forecast(own.sibling(source_entry.subsection),
+                                                            plate,
+                                                            ModalPlate::source_needs(own, needs));
+      const std::shared_ptr<const PlateModel> source =
+        of_source.built ? of_source.built : ModalPlate::make_source(own, plate, needs);
+      const DiscreteOperators operators =
+        dynamic_cast<const DiscretePlate &>(*source).discrete_operators();
+      PlateForecast f;
 
       // With a mode count instead of a cut-off, the cut-off that count reaches by Weyl's
       // law, N(f) = A f / (2 kappa), kappa = sqrt(D / rho h).
@@ -85,12 +98,8 @@ namespace graindamp
       request.count         = o.modes;
       request.cutoff_Hz     = cutoff;
       const double computed = o.modes > 0 ? o.modes : modes_below(plate, cutoff);
-      const double dofs     = static_cast<double>(
-        dynamic_cast<const DiscretePlate &>(*source).discrete_operators().mass.rows());
-      const bool cached = mode_cache_holds(dynamic_cast<const DiscretePlate &>(*source),
-                                           plate,
-                                           request,
-                                           o.cache_folder);
+      const double dofs     = static_cast<double>(operators.mass.rows());
+      const bool   cached   = mode_cache_holds(operators, plate, request, o.cache_folder);
       // The points build_basis lays, at the pitch of the highest kept mode (here the
       // cut-off's).
       const double points =
@@ -103,12 +112,7 @@ namespace graindamp
           0.0;
       const double kept  = o.modes > 0 ? o.modes : std::max(1.0, computed - 13);
       const double basis = kept + std::min(points, kept) + 1;
-      const auto  &source_entry =
-        PlateForecastRegistry::instance().find(own.get("Source"), own.path("Source"));
-      const PlateForecast of_source = source_entry.forecast(own.sibling(source_entry.subsection),
-                                                            plate,
-                                                            ModalPlate::source_needs(own, needs));
-      f.setup_s = of_source.setup_s + (cached ? 0.0 : eigen_solve_s(dofs, computed)) +
+      f.setup_s          = of_source.setup_s + (cached ? 0.0 : eigen_solve_s(dofs, computed)) +
                   static_correction_s(dofs, points);
       f.setup_note = std::string(cached ? "the modes from the cache" :
                                           "the eigen-solve of about " +

@@ -133,15 +133,22 @@ namespace graindamp
                           const PlateDescription &plate,
                           const ModellingNeeds   &needs)
   {
-    // A band with too many modes is refused before the source plate is built for it.
+    refuse_a_band_with_too_many_modes(own, plate, needs);
+    const std::string name  = own.get("Source");
+    const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
+    return entry.create(own.sibling(entry.subsection), plate, source_needs(own, needs));
+  }
+
+  void
+  ModalPlate::refuse_a_band_with_too_many_modes(const ParameterSection &own,
+                                                const PlateDescription &plate,
+                                                const ModellingNeeds   &needs)
+  {
     const ModalOptions options = options_for(own, needs);
     ModeRequest        request;
     request.count     = options.modes;
     request.cutoff_Hz = options.cutoff_factor * needs.frequency_band_Hz;
     refuse_too_many_modes(plate, request, options.cutoff_factor);
-    const std::string name  = own.get("Source");
-    const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
-    return entry.create(own.sibling(entry.subsection), plate, source_needs(own, needs));
   }
 
   ModellingNeeds

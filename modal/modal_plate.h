@@ -99,6 +99,12 @@ namespace graindamp
     // The options of Backend/Modal, with what Simulation/Accuracy sets.
     static ModalOptions
     options_for(const ParameterSection &own, const ModellingNeeds &needs);
+    // Refuses (InputError) a band with more modes below the cut-off than `modal` computes,
+    // before anything is built for it.
+    static void
+    refuse_a_band_with_too_many_modes(const ParameterSection &own,
+                                      const PlateDescription &plate,
+                                      const ModellingNeeds   &needs);
     // The source plate the modes are computed from (a band with too many modes refused
     // before it is built).
     static std::unique_ptr<PlateModel>

@@ -65,16 +65,15 @@ namespace graindamp
   } // namespace
 
   bool
-  mode_cache_holds(const DiscretePlate    &plate,
-                   const PlateDescription &description,
-                   const ModeRequest      &request,
-                   const std::string      &folder)
+  mode_cache_holds(const DiscreteOperators &o,
+                   const PlateDescription  &description,
+                   const ModeRequest       &request,
+                   const std::string       &folder)
   {
     if (folder.empty())
       return false;
-    const DiscreteOperators o   = plate.discrete_operators();
-    const std::string       key = mode_set_key(description, o.description);
-    std::string             note;
+    const std::string key = mode_set_key(description, o.description);
+    std::string       note;
     return cached_mode_set((std::filesystem::path(folder) / (key + ".modes")).string(),
                            key,
                            request,

@@ -45,10 +45,10 @@ namespace graindamp
   // True if `folder` holds a mode set of this plate and discretisation that answers the
   // request (without computing anything: the forecast of Backend/Type = auto).
   bool
-  mode_cache_holds(const DiscretePlate    &plate,
-                   const PlateDescription &description,
-                   const ModeRequest      &request,
-                   const std::string      &folder);
+  mode_cache_holds(const DiscreteOperators &operators,
+                   const PlateDescription  &description,
+                   const ModeRequest       &request,
+                   const std::string       &folder);
 
   // The number of modes below `frequency_Hz` that Weyl's law predicts, with a margin.
   int

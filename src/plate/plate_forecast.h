@@ -22,6 +22,7 @@
 #include "src/plate/plate_model.h"
 
 #include <functional>
+#include <memory>
 #include <string>
 
 namespace graindamp
@@ -39,6 +40,9 @@ namespace graindamp
     // The cost of one plate step with P points read and loaded: base + P per_point (s).
     double step_base_s      = 0;
     double step_per_point_s = 0;
+    // The plate the forecast built to read its figures off, if it built one: a forecast that
+    // needs it as well (modal's, of its source) takes it rather than building it again.
+    std::shared_ptr<const PlateModel> built;
 
     double
     step_cost_s(const double points) const
