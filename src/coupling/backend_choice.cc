@@ -10,10 +10,8 @@
 #include "src/io/json_writer.h"
 #include "src/plate/plate_forecast.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 
 namespace graindamp
 {

@@ -105,14 +105,6 @@ namespace graindamp
   }
 
   double
-  largest_impact_speed(const Scene &scene, const PlateModel &plate, const double highest_particle_m)
-  {
-    return largest_impact_speed(scene,
-                                PlateStepFacts::of(plate, scene.simulation.frequency_band_Hz),
-                                highest_particle_m);
-  }
-
-  double
   largest_impact_speed(const Scene          &scene,
                        const PlateStepFacts &plate,
                        const double          highest_particle_m)

@@ -93,8 +93,6 @@ namespace graindamp
   };
 
   double
-  largest_impact_speed(const Scene &scene, const PlateModel &plate, double highest_particle_m);
-  double
   largest_impact_speed(const Scene &scene, const PlateStepFacts &plate, double highest_particle_m);
 
   // The plate steps that cover `duration_s` at `step_s`.
