@@ -464,10 +464,14 @@ namespace graindamp
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
+          // F phi_i(x) + M_x dphi_i/dx + M_y dphi_i/dy: the load at its point and its first
+          // moments (a contact's offset from the point, PlateLoads).
           const int    *dof    = where.indices(k);
           const double *weight = where.values(k);
+          const double  force = loads.force_N(k), mx = loads.moment_x_N_m(k),
+                       my = loads.moment_y_N_m(k);
           for (int a = 0; a < n; ++a)
-            f[dof[a]] += loads.force_N(k) * weight[a];
+            f[dof[a]] += force * weight[a] + mx * weight[n + a] + my * weight[2 * n + a];
         }
   }
 
@@ -498,7 +502,9 @@ namespace graindamp
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
-          const double work = loads.force_N(k) * value_at(where, k, d);
+          const double work = loads.force_N(k) * value_at(where, k, d) +
+                              loads.moment_x_N_m(k) * value_at(where, k, d, 1) +
+                              loads.moment_y_N_m(k) * value_at(where, k, d, 2);
           (loads.source(k) == LoadSource::hammer ? hammer_work_ : contact_work_) += work;
         }
     dissipated_ += newmark_.step_dissipation_J();

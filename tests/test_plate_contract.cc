@@ -502,28 +502,15 @@ TEST_P(PlateContract, SurfacePatchesReadTheSurface)
 }
 
 // A load with its moments about its point (PlateLoads), as the DEM applies a contact's load
-// through a patch, acts as the load at the offset point, to first order; without the
-// moments it would not. Backends whose patches have no reach never receive moments.
+// through a patch or on a tilted surface (whose contact point stands off the particle's
+// centre, on every backend), acts as the load at the offset point, to first order; without
+// the moments it would not.
 TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
 {
   double       dt;
   const Scene  s = scene({});
   SurfacePoint at{0.19, 0.27};
   auto         probe = prepared_plate(s, 10, dt);
-  {
-    LocatedPoints             located;
-    std::vector<SurfacePatch> patches;
-    probe->locate({at}, located);
-    probe->surface_patches(located, 0, patches);
-    // The DEM gives moments only to a plate that says its patches have reach (and they
-    // have): a plate without reach has nothing to check here beyond that.
-    EXPECT_EQ(probe->patches_have_reach(), patches[0].reach2_m2 > 0);
-    if (!probe->patches_have_reach())
-      {
-        std::printf("%s: patches without reach: its loads carry no moments\n", GetParam().c_str());
-        return;
-      }
-  }
   // Three plates: F at x with the moments of the offset d, F at x + d, F at x alone.
   const double       d = 0.5e-6, force = 2.0;
   const SurfacePoint offset{at.x_m + d, at.y_m + d};
@@ -552,8 +539,10 @@ TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
       error  = std::max(error, std::abs(with_moments[n] - moved[n]));
       effect = std::max(effect, std::abs(without[n] - moved[n]));
     }
-  EXPECT_LT(error, 0.01 * effect);
-  EXPECT_LT(error / peak, round_off_tolerance(*probe));
+  // The moments are the offset's first order: what is left is of second order in the
+  // offset over the backend's interpolation length (fdtd's bilinear cross term: 5.5e-5 of
+  // the effect at 0.5 um on a 5 mm grid), or the backend's round-off.
+  EXPECT_LT(error, std::max(1e-3 * effect, round_off_tolerance(*probe) * peak));
   std::printf("%s: a load with the moments of a %.1e m offset against the moved load: %.1e of "
               "the peak; without them %.1e\n",
               GetParam().c_str(),
