@@ -248,6 +248,7 @@ namespace graindamp
   {
     TimeStepNeeds needs;
     needs.subcycles            = true;
+    needs.holds_load_over_step = true;
     needs.extrapolates_surface = true;
     needs.point_mass_kg        = point_mass_kg_;
     if (user_time_step_ > 0)

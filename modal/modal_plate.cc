@@ -656,6 +656,7 @@ namespace graindamp
   {
     TimeStepNeeds needs; // stable at any step
     needs.subcycles                 = true;
+    needs.holds_load_over_step      = true;
     needs.extrapolates_surface      = true;
     needs.point_mass_kg             = point_mass_kg;
     needs.coupling_radians_per_step = coupling_radians_per_step;

@@ -56,12 +56,13 @@ namespace graindamp::testing
     {
       return dem->particles();
     }
-    // The vertical force of the first contact on the floor at the last step (N, downward
-    // positive), 0 without one.
+    // The vertical force of the first contact on the floor at the level the particles are
+    // at (N, downward positive), 0 without one: the forces the coupler computed at the end
+    // of its last step.
     double
     floor_force() const
     {
-      const PlateLoads &loads = coupler->loads();
+      const PlateLoads &loads = coupler->forces_now();
       return loads.size() == 0 ? 0.0 : -loads.force_N(0);
     }
     // Height of the floor's top surface.

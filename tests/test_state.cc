@@ -1,5 +1,6 @@
 // Save and load of the whole state, for restarts: the DEM (particles, neighbour list with
-// its contact histories, boundary histories, energy accounts) and the rigid floor. A run
+// its contact histories, boundary histories, energy accounts), the rigid floor and the
+// coupler (the contact forces at the present level). A run
 // continued from a loaded state is bit-identical to the run that saved it. (Every plate
 // backend's round trip is in the contract suite, tests/test_plate_contract.cc.)
 #include "src/coupling/coupled_simulation.h"
@@ -51,14 +52,18 @@ TEST(State, DemAndRigidFloorRoundTripIsBitIdentical)
   Bed a;
   a.run(0, 100000);
   ASSERT_GT(a.dem->statistics().particle_particle, 0);
+  // The whole state between two steps: the particles, the floor and the coupler, which holds
+  // the contact forces at the present level (computed at the end of the last step).
   std::stringstream state;
   a.dem->save_state(state);
   a.floor->save_state(state);
+  a.coupler->save_state(state);
   a.run(100000, 5000);
 
   Bed b;
   b.dem->load_state(state);
   b.floor->load_state(state);
+  b.coupler->load_state(state);
   b.run(100000, 5000);
 
   const ParticleArrays &pa = a.dem->particles(), &pb = b.dem->particles();

@@ -32,7 +32,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 5; // 5: the plate's backend in the header
+  constexpr int checkpoint_format = 6; // 6: the coupler.s forces at the present level
 
   // The build that runs (generated/build_version.h).
   std::string

@@ -266,6 +266,10 @@ namespace graindamp
       {
         at_step_start(settling, n, result);
         const double t = (n - steps) * dt;
+        // The forces at t = 0, which the last window computes at its end, are the run's:
+        // without the settling drag.
+        if (n + 1 == steps)
+          dem_->set_settling_damping(0);
         coupler_->advance(t);
         if (n % sanity_check_interval == 0)
           check_sanity(t);

@@ -4,6 +4,7 @@
 #include "src/base/stopwatch.h"
 
 #include <stdexcept>
+#include <utility>
 
 namespace graindamp
 {
@@ -17,12 +18,17 @@ namespace graindamp
     , hammer_(hammer)
     , dem_step_(dem_step_s)
     , substeps_(substeps)
+    , trapezoidal_(plate.time_step_needs(0).holds_load_over_step)
   {
     if (!(dem_step_s > 0) || substeps < 1)
       throw std::invalid_argument(
         "Coupler: the DEM step must be positive, the substeps at least 1");
     if (dem_)
-      dem_->set_time_step(dem_step_s);
+      {
+        dem_->set_time_step(dem_step_s);
+        dem_->set_surface_work_rule(trapezoidal_ ? SurfaceWorkRule::between_levels :
+                                                   SurfaceWorkRule::at_each_kick);
+      }
     if (hammer_)
       plate_.locate({hammer_->position()}, hammer_point_);
   }
@@ -33,13 +39,8 @@ namespace graindamp
     loads_.clear();
     if (dem_)
       {
-        const auto   start  = stopwatch::now();
-        const double weight = 1.0 / substeps_;
-        for (int s = 0; s < substeps_; ++s)
-          {
-            dem_->compute_forces(plate_, s * dem_step_, weight, loads_);
-            dem_->advance();
-          }
+        const auto start = stopwatch::now();
+        step_particles();
         timings_.dem_s += stopwatch::seconds_since(start);
       }
     const double plate_step = plate_step_s();
@@ -50,7 +51,77 @@ namespace graindamp
     const auto start = stopwatch::now();
     plate_.advance(loads_);
     timings_.plate_s += stopwatch::seconds_since(start);
+
+    if (dem_)
+      {
+        // F_m, against the plate's new state: the next window's F_0. With m = 1 the window's
+        // prediction is its own F_0 (the buffer the new forces would overwrite).
+        const auto forces = stopwatch::now();
+        if (trapezoidal_ && substeps_ == 1)
+          std::swap(predicted_end_, start_forces_);
+        start_forces_.clear();
+        dem_->compute_forces(plate_, 0, 1.0, start_forces_);
+        timings_.dem_s += stopwatch::seconds_since(forces);
+      }
     return force;
+  }
+
+  void
+  Coupler::step_particles()
+  {
+    const double w = 1.0 / substeps_;
+    if (!have_start_forces_)
+      {
+        start_forces_.clear();
+        dem_->compute_forces(plate_, 0, 1.0, start_forces_);
+        have_start_forces_ = true;
+      }
+    if (!trapezoidal_)
+      loads_.add_scaled(start_forces_, w);
+    else if (have_prediction_)
+      {
+        // Half of F_0 is this window's, half the last window's correction of its prediction.
+        loads_.add_scaled(start_forces_, w);
+        loads_.add_scaled(predicted_end_, -0.5 * w);
+      }
+    else
+      loads_.add_scaled(start_forces_, 0.5 * w);
+
+    for (int s = 0; s < substeps_; ++s)
+      {
+        dem_->advance();
+        const int next = s + 1;
+        if (next == substeps_)
+          break;
+        if (trapezoidal_ && next == substeps_ - 1)
+          {
+            // The last DEM step's forces, F_{m-1}: also the prediction of F_m.
+            predicted_end_.clear();
+            dem_->compute_forces(plate_, next * dem_step_, 1.0, predicted_end_);
+            loads_.add_scaled(predicted_end_, w);
+          }
+        else
+          dem_->compute_forces(plate_, next * dem_step_, w, loads_);
+      }
+    if (trapezoidal_)
+      {
+        // F_m / 2, predicted (m = 1: by F_0, which the window's end keeps as its prediction).
+        loads_.add_scaled(substeps_ == 1 ? start_forces_ : predicted_end_, 0.5 * w);
+        have_prediction_ = true;
+      }
+  }
+
+  double
+  Coupler::pending_impulse_N_s() const
+  {
+    if (!trapezoidal_ || !have_prediction_)
+      return 0;
+    double pending = 0;
+    for (std::size_t k = 0; k < start_forces_.size(); ++k)
+      pending += start_forces_.force_N(k);
+    for (std::size_t k = 0; k < predicted_end_.size(); ++k)
+      pending -= predicted_end_.force_N(k);
+    return 0.5 * dem_step_ * pending;
   }
 
   void
@@ -60,6 +131,10 @@ namespace graindamp
     binary::write(out, dem_step_);
     binary::write(out, substeps_);
     binary::write(out, timings_);
+    binary::write<int>(out, have_start_forces_);
+    binary::write<int>(out, have_prediction_);
+    start_forces_.save_state(out);
+    predicted_end_.save_state(out);
   }
 
   void
@@ -68,7 +143,11 @@ namespace graindamp
     binary::expect_tag(in, "coupler");
     if (binary::read<double>(in) != dem_step_ || binary::read<int>(in) != substeps_)
       throw std::runtime_error("coupler state: another DEM step or subcycling");
-    timings_ = binary::read<RunTimings>(in);
+    timings_           = binary::read<RunTimings>(in);
+    have_start_forces_ = binary::read<int>(in) != 0;
+    have_prediction_   = binary::read<int>(in) != 0;
+    start_forces_.load_state(in);
+    predicted_end_.load_state(in);
   }
 
   double

@@ -41,6 +41,7 @@ namespace graindamp
         p_.x[i] = positions[i].x, p_.y[i] = positions[i].y, p_.z[i] = positions[i].z;
       }
     boundary_history_.assign(boundary_count * p_.size(), ContactHistory{0, 0, 0, 0});
+    surface_track_.assign(boundary_count * p_.size(), SurfaceTrack{0, {0, 0, 0, 0, 0}, -1});
     touched_before_.assign(p_.size(), 0);
     // The energies of the initial state, before any step (the particles start at rest and
     // apart, so neither kinetic nor contact energy): a run without settling starts its
@@ -62,10 +63,12 @@ namespace graindamp
     timings_.neighbour_s += seconds_since(start);
 
     start = stopwatch::now();
+    ++force_level_;
     estimate_velocities();
     add_body_forces();
     particle_particle_contacts();
     boundary_contacts(plate, lead_s, load_weight, loads);
+    account_step();
     ++stats_.steps;
     timings_.contacts_s += seconds_since(start);
   }
@@ -97,7 +100,11 @@ namespace graindamp
             continue;
           }
         for (int b = 0; b < boundary_count; ++b)
-          boundary_history_[kept * boundary_count + b] = boundary_history_[i * boundary_count + b];
+          {
+            boundary_history_[kept * boundary_count + b] =
+              boundary_history_[i * boundary_count + b];
+            surface_track_[kept * boundary_count + b] = surface_track_[i * boundary_count + b];
+          }
         touched_before_[kept] = touched_before_[i];
         if (kept != i)
           p_.move(i, kept);
@@ -107,6 +114,7 @@ namespace graindamp
       return;
     p_.resize(kept);
     boundary_history_.resize(kept * boundary_count);
+    surface_track_.resize(kept * boundary_count);
     touched_before_.resize(kept);
     neighbours_.renumber(new_index);
   }
@@ -135,7 +143,8 @@ namespace graindamp
   {
     const std::size_t n      = p_.size();
     const double      weight = mass_ * gravity_;
-    const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
+    drag_rate_of_forces_     = settling_damping_;
+    const double drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       {
@@ -283,17 +292,18 @@ namespace graindamp
   }
 
   void
-  DemModel::push_boundary_contact(const std::size_t i,
-                                  const int         boundary,
-                                  const double      nx,
-                                  const double      ny,
-                                  const double      nz,
-                                  const double      overlap,
-                                  const double      surface_velocity,
-                                  const LocatedSet  set,
-                                  const std::size_t point,
-                                  const double      offset_x_m,
-                                  const double      offset_y_m)
+  DemModel::push_boundary_contact(const std::size_t    i,
+                                  const int            boundary,
+                                  const double         nx,
+                                  const double         ny,
+                                  const double         nz,
+                                  const double         overlap,
+                                  const SurfaceSample &surface,
+                                  const double         surface_velocity,
+                                  const LocatedSet     set,
+                                  const std::size_t    point,
+                                  const double         offset_x_m,
+                                  const double         offset_y_m)
   {
     touched_now_[i] |= static_cast<unsigned char>(1u << boundary);
     ContactBatch     &b     = boundary_batch_;
@@ -312,6 +322,7 @@ namespace graindamp
     boundary_particle_.push_back(static_cast<int>(i));
     boundary_kind_.push_back(boundary);
     boundary_lever_m_.push_back(lever);
+    boundary_surface_.push_back(surface);
     boundary_surface_velocity_m_s_.push_back(surface_velocity);
     boundary_load_set_.push_back(set);
     boundary_load_point_.push_back(point);
@@ -328,7 +339,7 @@ namespace graindamp
     boundary_batch_.clear();
     boundary_particle_.clear(), boundary_kind_.clear(), boundary_lever_m_.clear();
     boundary_offset_x_m_.clear(), boundary_offset_y_m_.clear();
-    boundary_surface_velocity_m_s_.clear(), boundary_load_set_.clear(),
+    boundary_surface_.clear(), boundary_surface_velocity_m_s_.clear(), boundary_load_set_.clear(),
       boundary_load_point_.clear();
     touched_now_.assign(p_.size(), 0);
     floor_and_lid_contacts(plate, lead_s);
@@ -392,6 +403,11 @@ namespace graindamp
                                   -s.slope_y * norm,
                                   norm,
                                   overlap,
+                                  {p_.x[i] + dx,
+                                   p_.y[i] + dy,
+                                   s.height_m + dx * s.slope_x + dy * s.slope_y,
+                                   s.slope_x,
+                                   s.slope_y},
                                   s.velocity_m_s + dx * s.slope_rate_x + dy * s.slope_rate_y,
                                   floor_set,
                                   patch,
@@ -400,7 +416,16 @@ namespace graindamp
           }
         const double lid_overlap = r - (s.height_m + container_.height_m - p_.z[i]);
         if (container_.present && lid_overlap > 0)
-          push_boundary_contact(i, lid, 0, 0, -1, lid_overlap, s.velocity_m_s, floor_set, patch);
+          push_boundary_contact(i,
+                                lid,
+                                0,
+                                0,
+                                -1,
+                                lid_overlap,
+                                {p_.x[i], p_.y[i], s.height_m, s.slope_x, s.slope_y},
+                                s.velocity_m_s,
+                                floor_set,
+                                patch);
       }
   }
 
@@ -531,6 +556,11 @@ namespace graindamp
                             walls_[k].ny,
                             0,
                             walls_[k].overlap,
+                            {foot_points_[k].x_m,
+                             foot_points_[k].y_m,
+                             foot_states_[k].height_m,
+                             foot_states_[k].slope_x,
+                             foot_states_[k].slope_y},
                             foot_states_[k].velocity_m_s,
                             foot_set,
                             k);
@@ -560,7 +590,13 @@ namespace graindamp
   {
     const ContactBatch &b              = boundary_batch_;
     long                floor_contacts = 0;
-    double              surface_power  = 0; // sum F v_seen on the boundaries
+    double              surface_work   = 0; // of the step just closed, by the trapezoidal rule
+    // The patches' loads index `loads`; a set they did not index starts them afresh.
+    if (loads.serial() != floor_patch_loads_serial_)
+      {
+        std::fill(floor_patch_load_.begin(), floor_patch_load_.end(), -1L);
+        floor_patch_loads_serial_ = loads.serial();
+      }
     for (std::size_t k = 0; k < b.size; ++k)
       {
         const int    i  = boundary_particle_[k];
@@ -582,7 +618,7 @@ namespace graindamp
             const double        mx    = force * (p_.x[i] + boundary_offset_x_m_[k] - at.x_m),
                          my           = force * (p_.y[i] + boundary_offset_y_m_[k] - at.y_m);
             long &load                = floor_patch_load_[patch];
-            if (load < 0 || static_cast<std::size_t>(load) >= loads.size())
+            if (load < 0)
               load = static_cast<long>(
                 loads.add(floor_located_, patch, force, LoadSource::contact, mx, my));
             else
@@ -590,10 +626,27 @@ namespace graindamp
           }
         else
           loads.add(foot_located_, boundary_load_point_[k], force, LoadSource::contact);
-        surface_power += -fz * boundary_surface_velocity_m_s_[k];
+        // Between levels: the work of the step from the level before, where the contact
+        // stood too, by the trapezoidal rule (R^{n-1} + R^n) / 2 (h^n - h^{n-1} - s . dx),
+        // h the surface's height where the contact stands, dx the contact point's
+        // displacement and s the mean of the slopes it read there: the surface's own motion
+        // (a particle that rolls along a tilted surface does not move it; the normal force's
+        // horizontal part does the work of the roll on the particle, by the same rule).
+        SurfaceTrack        &track = surface_track_[i * boundary_count + boundary_kind_[k]];
+        const SurfaceSample &at    = boundary_surface_[k];
+        if (surface_work_rule_ == SurfaceWorkRule::between_levels &&
+            track.level == force_level_ - 1)
+          {
+            const SurfaceSample &before = track.at;
+            const double         moved  = at.height_m - before.height_m -
+                                 0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
+                                        (at.slope_y + before.slope_y) * (at.y_m - before.y_m));
+            surface_work += 0.5 * (track.reaction_N - fz) * moved;
+          }
+        track = {-fz, at, force_level_};
         floor_contacts += boundary_kind_[k] == floor;
       }
-    surface_work_ += surface_power * dt_;
+    surface_work_ += surface_work;
     contact_energy_ += b.elastic_energy_J;
     stats_.particle_plate += static_cast<double>(floor_contacts);
     stats_.max_particle_plate = std::max(stats_.max_particle_plate, floor_contacts);
@@ -608,7 +661,6 @@ namespace graindamp
     const auto        start = stopwatch::now();
     const std::size_t n     = p_.size();
     const double      dt = dt_, inv_m = 1.0 / mass_, inv_i = 1.0 / inertia_;
-    double            speed2 = 0, spin2 = 0, height = 0, drag_work = 0;
     double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
     double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(),
                        *__restrict vz = p_.vz.data();
@@ -618,54 +670,60 @@ namespace graindamp
                              *__restrict fz = p_.fz.data();
     const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
                              *__restrict tz = p_.tz.data();
-    const Velocities &e                     = estimate_;
-    const double *__restrict ex = e.vx.data(), *__restrict ey = e.vy.data(),
-                             *__restrict ez = e.vz.data();
-    const double *__restrict gx = e.wx.data(), *__restrict gy = e.wy.data(),
-                             *__restrict gz = e.wz.data();
-#pragma omp simd reduction(+ : speed2, spin2, height, drag_work)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double ux = vx[i], uy = vy[i], uz = vz[i], ox = wx[i], oy = wy[i], oz = wz[i];
-        vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
-        wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
-        height += z[i];
-        x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
-        // Kinetic energy at the integer level n from the centred velocity.
-        const double ax = ux + vx[i], ay = uy + vy[i], az = uz + vz[i];
-        const double bx = ox + wx[i], by = oy + wy[i], bz = oz + wz[i];
-        speed2 += 0.25 * (ax * ax + ay * ay + az * az);
-        spin2 += 0.25 * (bx * bx + by * by + bz * bz);
-        // Work of the settling drag -c m e (e: the velocity estimate) over the centred velocity.
-        drag_work += 0.5 * mass_ * (ex[i] * ax + ey[i] * ay + ez[i] * az) +
-                     0.5 * inertia_ * (gx[i] * bx + gy[i] * by + gz[i] * bz);
-      }
-    kinetic_       = 0.5 * mass_ * speed2 + 0.5 * inertia_ * spin2;
-    gravitational_ = mass_ * gravity_ * height;
-    dissipated_ += settling_damping_ * drag_work * dt;
-    timings_.integration_s += seconds_since(start);
-
-    const auto accounting = stopwatch::now();
-    account_contact_work();
-    timings_.contacts_s += seconds_since(accounting);
-  }
-
-  void
-  DemModel::account_contact_work()
-  {
-    // The centred velocities v^n = v^{n+1/2} - dt/2 F^n/m (the estimate arrays are free now).
-    const std::size_t n = p_.size();
-    const double      a = 0.5 * dt_ / mass_, c = 0.5 * dt_ / inertia_;
-    Velocities       &e = estimate_;
 #pragma omp simd
     for (std::size_t i = 0; i < n; ++i)
       {
-        e.vx[i] = p_.vx[i] - a * p_.fx[i], e.vy[i] = p_.vy[i] - a * p_.fy[i],
-        e.vz[i] = p_.vz[i] - a * p_.fz[i];
-        e.wx[i] = p_.wx[i] - c * p_.tx[i], e.wy[i] = p_.wy[i] - c * p_.ty[i],
-        e.wz[i] = p_.wz[i] - c * p_.tz[i];
+        vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
+        wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
+        x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
       }
+    // The kick's step, centred on its level: what its forces dissipated and did on the
+    // surface at each kick (account_step, from the forces' own level).
+    dissipated_ += step_dissipation_J_;
+    if (surface_work_rule_ == SurfaceWorkRule::at_each_kick)
+      surface_work_ += step_kick_work_J_;
+    step_dissipation_J_ = step_kick_work_J_ = 0;
+    timings_.integration_s += seconds_since(start);
+  }
 
+  void
+  DemModel::account_step()
+  {
+    // The centred velocities v^n = v^{n-1/2} + dt/2 F^n/m at the level of the forces just
+    // computed: the kinetic energy there, and the dissipation of the step about it.
+    const std::size_t n = p_.size();
+    const double      a = 0.5 * dt_ / mass_, b = 0.5 * dt_ / inertia_;
+    Velocities       &c = centred_;
+    for (auto *component : {&c.vx, &c.vy, &c.vz, &c.wx, &c.wy, &c.wz})
+      component->resize(n);
+    double            speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
+    const Velocities &e = estimate_;
+#pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        c.vx[i] = p_.vx[i] + a * p_.fx[i], c.vy[i] = p_.vy[i] + a * p_.fy[i],
+        c.vz[i] = p_.vz[i] + a * p_.fz[i];
+        c.wx[i] = p_.wx[i] + b * p_.tx[i], c.wy[i] = p_.wy[i] + b * p_.ty[i],
+        c.wz[i] = p_.wz[i] + b * p_.tz[i];
+        speed2 += c.vx[i] * c.vx[i] + c.vy[i] * c.vy[i] + c.vz[i] * c.vz[i];
+        spin2 += c.wx[i] * c.wx[i] + c.wy[i] * c.wy[i] + c.wz[i] * c.wz[i];
+        height += p_.z[i];
+        // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
+        drag_power += mass_ * (e.vx[i] * c.vx[i] + e.vy[i] * c.vy[i] + e.vz[i] * c.vz[i]) +
+                      inertia_ * (e.wx[i] * c.wx[i] + e.wy[i] * c.wy[i] + e.wz[i] * c.wz[i]);
+      }
+    kinetic_            = 0.5 * mass_ * speed2 + 0.5 * inertia_ * spin2;
+    gravitational_      = mass_ * gravity_ * height;
+    step_dissipation_J_ = drag_rate_of_forces_ * drag_power * dt_ + contact_dissipation_J();
+    double kick_power   = 0;
+    for (std::size_t k = 0; k < boundary_batch_.size; ++k)
+      kick_power -= boundary_batch_.fz[k] * boundary_surface_velocity_m_s_[k];
+    step_kick_work_J_ = kick_power * dt_;
+  }
+
+  double
+  DemModel::contact_dissipation_J() const
+  {
     // The dissipation of one contact over the step, from the centred relative velocity
     // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
     // tangential work that the tangential element did not store.
@@ -683,13 +741,14 @@ namespace graindamp
       return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
     };
 
+    const Velocities   &c          = centred_;
     double              dissipated = 0;
     const ContactBatch &pp         = pair_batch_;
     const int *__restrict ci = pair_first_.data(), *__restrict cj = pair_second_.data();
-    const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(),
-                             *__restrict vz = e.vz.data();
-    const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(),
-                             *__restrict wz = e.wz.data();
+    const double *__restrict vx = c.vx.data(), *__restrict vy = c.vy.data(),
+                             *__restrict vz = c.vz.data();
+    const double *__restrict wx = c.wx.data(), *__restrict wy = c.wy.data(),
+                             *__restrict wz = c.wz.data();
     const double radius                     = radius_;
 #pragma omp simd reduction(+ : dissipated)
     for (std::size_t k = 0; k < pp.size; ++k)
@@ -720,7 +779,7 @@ namespace graindamp
                                   vz[i] - lever * (wx[i] * ny - wy[i] * nx) -
                                     boundary_surface_velocity_m_s_[k]);
       }
-    dissipated_ += dissipated;
+    return dissipated;
   }
 
   // ----------------------------------------------------------------- energies
@@ -775,12 +834,17 @@ namespace graindamp
                            surface_work_})
       binary::write(out, v);
     binary::write(out, lost_count_);
+    binary::write(out, force_level_);
+    binary::write(out, drag_rate_of_forces_);
+    binary::write(out, step_dissipation_J_);
+    binary::write(out, step_kick_work_J_);
     binary::write(out, stats_);
     binary::write(out, timings_);
     binary::write_vector(out, p_.id);
     for (const std::vector<double> *a : p_.all_doubles())
       binary::write_vector(out, *a);
     binary::write_vector(out, boundary_history_);
+    binary::write_vector(out, surface_track_);
     binary::write_vector(out, touched_before_);
     neighbours_.save_state(out);
     // The points located last under the particles and at the walls' foot: the plate may take
@@ -788,6 +852,10 @@ namespace graindamp
     // whose first-order values depend on where an entry was made).
     floor_located_.save_state(out);
     foot_located_.save_state(out);
+    // The patches read at the window's start (the end of the last one), which its later
+    // DEM steps read again.
+    binary::write_vector(out, floor_patches_);
+    binary::write_vector(out, floor_patch_of_);
   }
 
   void
@@ -803,16 +871,27 @@ namespace graindamp
                       &lost_energy_,
                       &surface_work_})
       *v = binary::read<double>(in);
-    lost_count_ = binary::read<long>(in);
-    stats_      = binary::read<ContactStatistics>(in);
-    timings_    = binary::read<DemTimings>(in);
+    lost_count_          = binary::read<long>(in);
+    force_level_         = binary::read<long>(in);
+    drag_rate_of_forces_ = binary::read<double>(in);
+    step_dissipation_J_  = binary::read<double>(in);
+    step_kick_work_J_    = binary::read<double>(in);
+    stats_               = binary::read<ContactStatistics>(in);
+    timings_             = binary::read<DemTimings>(in);
     binary::read_vector(in, p_.id);
     for (std::vector<double> *a : p_.all_doubles())
       binary::read_vector(in, *a);
     binary::read_vector(in, boundary_history_);
+    binary::read_vector(in, surface_track_, static_cast<long>(boundary_history_.size()));
     binary::read_vector(in, touched_before_);
     neighbours_.load_state(in);
     floor_located_.load_state(in);
     foot_located_.load_state(in);
+    binary::read_vector(in, floor_patches_);
+    binary::read_vector(in, floor_patch_of_);
+    if (!floor_patch_of_.empty() && floor_patch_of_.size() != p_.size())
+      throw std::runtime_error("state file: patches of another number of particles");
+    floor_patch_load_.assign(floor_patches_.size(), -1);
+    floor_patch_loads_serial_ = 0;
   }
 } // namespace graindamp

@@ -18,18 +18,36 @@
 // `weight`, to the plate's loads. Under the particles it reads the plate's surface patches:
 // located and read once per plate step, and again only for a particle that moved out of
 // its patch (at every DEM step on a plate whose patches have no reach). A patch loads the
-// plate once per plate step, adding to its load at the later DEM steps: the DEM steps of a
-// plate step share one PlateLoads, cleared by the caller before lead 0 (as the Coupler does).
+// plate once per set of loads, adding to its load at the later DEM steps that load the same
+// set (PlateLoads::serial tells a set the DEM has not loaded yet: the Coupler gives some DEM
+// steps of a window sets of their own).
 //
-// Energy accounts, all at the integer time level n: kinetic energy from the centred
-// velocity v^n = (v^{n-1/2} + v^{n+1/2})/2, gravity m g z^n, the elastic energy of the
-// contacts (2/5 k_n delta^{5/2} and the tangential spring's) at x^n. The dissipation of
-// each contact is computed with the centred relative velocity (and, for a boundary
-// contact, the surface velocity the contact saw): the dashpot's power, and what the
-// tangential element takes in and does not store. The work the boundary contacts do on the
-// plate as the particles see it, sum F v_seen dt, is `surface_work_J`; the plate reports
-// the work it received, and the difference is the coupling's defect in the energy
-// balance. What is left in a run's energy balance is the error of the time integration.
+// Energy accounts, all at the integer time level n of the last compute_forces: kinetic
+// energy from the centred velocity v^n = v^{n-1/2} + dt/2 F^n/m, gravity m g z^n, the
+// elastic energy of the contacts (2/5 k_n delta^{5/2} and the tangential spring's) at x^n.
+// The dissipation of each contact is computed with the centred relative velocity (and, for
+// a boundary contact, the surface velocity the contact saw): the dashpot's power, and what
+// the tangential element takes in and does not store. The work the boundary contacts do on
+// the plate as the particles see it is `surface_work_J`, by the rule of the plate's time
+// levels (SurfaceWorkRule):
+//   - at each kick, R^n v_seen^n dt (R the vertical reaction on the surface, v_seen the
+//     surface's velocity the contact read): a step centred on the level n, for a plate that
+//     takes the force at its level (fdtd's central difference, whose own work is centred
+//     alike);
+//   - between levels, for each contact over each step from level n-1 to n that it stood
+//     through, the trapezoidal rule
+//         (R^{n-1} + R^n) / 2 (h^n - h^{n-1} - s . dx),
+//     h the surface's height where the contact stands, as the contact read it, dx the
+//     contact point's displacement and s the mean of the slopes read: the surface's own
+//     displacement there. That is the rule by which the leapfrog's own energy changes (the
+//     kinetic energy from the centred velocity and the contact's elastic energy at the
+//     levels both move by the step's mean force times the step's displacement), so the
+//     particles' accounts close on it, and a jump of the surface they read (a subcycled
+//     plate's, from its extrapolation to its new state) is work they see; for a plate that
+//     holds a step's load over the step.
+// The plate reports the work it received, and the difference is the coupling's defect in
+// the energy balance. What is left in a run's energy balance is the error of the time
+// integration.
 #pragma once
 
 #include "src/dem/contact/contact_law.h"
@@ -40,6 +58,7 @@
 #include "src/dem/particle_parameters.h"
 #include "src/plate/plate_model.h"
 
+#include <cstdint>
 #include <iosfwd>
 #include <memory>
 #include <vector>
@@ -53,12 +72,24 @@ namespace graindamp
     double contact_J       = 0; // elastic energy stored in the contacts
     double dissipated_J    = 0; // contacts (dashpots, sliding) and settling damping
     double lost_J          = 0; // carried away by particles that fell off the scene
-    double surface_work_J  = 0; // done on the plate and walls by the contacts, F v_seen dt
+    double surface_work_J  = 0; // done on the plate and walls by the contacts as they saw it
     double
     stored_J() const
     {
       return kinetic_J + gravitational_J + contact_J;
     }
+  };
+
+  // How the particles count the work they do on the surface they touch (surface_work_J): by
+  // the rule of the plate's own time levels, so that the coupling defect is the coupling's.
+  enum class SurfaceWorkRule
+  {
+    // R^n v_seen^n dt at each kick, the step centred on the level n: for a plate that takes
+    // the force at its level (a central difference).
+    at_each_kick,
+    // The trapezoidal rule between levels (dem.h, top): for a plate that holds a step's
+    // load over the step [t_n, t_{n+1}], which the coupler gives by the same rule.
+    between_levels
   };
 
   struct ContactStatistics
@@ -102,6 +133,11 @@ namespace graindamp
     set_time_step(double dt)
     {
       dt_ = dt;
+    }
+    void
+    set_surface_work_rule(const SurfaceWorkRule rule)
+    {
+      surface_work_rule_ = rule;
     }
     // Viscous drag (1/s) on every particle's velocity and spin, for settling; 0 = none.
     void
@@ -240,8 +276,18 @@ namespace graindamp
     end_released_boundary_contacts();
     void
     apply_boundary_forces(double load_weight, PlateLoads &loads);
+    // After the forces of a level: the energies there and the step's dissipation and kick
+    // work, which advance() books.
     void
-    account_contact_work();
+    account_step();
+    double
+    contact_dissipation_J() const;
+    // Where a boundary contact stands on the surface: the point (m), the surface's height
+    // there and its slopes, as the contact read them.
+    struct SurfaceSample
+    {
+      double x_m, y_m, height_m, slope_x, slope_y;
+    };
     // Adds a contact against a boundary (no rotation, vertical velocity `surface_velocity`)
     // to the batch; it loads the plate at point `point` of the located set `set`.
     enum LocatedSet : unsigned char
@@ -250,35 +296,54 @@ namespace graindamp
       foot_set
     };
     void
-    push_boundary_contact(std::size_t i,
-                          int         boundary,
-                          double      nx,
-                          double      ny,
-                          double      nz,
-                          double      overlap,
-                          double      surface_velocity,
-                          LocatedSet  set,
-                          std::size_t point,
-                          double      offset_x_m = 0,
-                          double      offset_y_m = 0);
+    push_boundary_contact(std::size_t          i,
+                          int                  boundary,
+                          double               nx,
+                          double               ny,
+                          double               nz,
+                          double               overlap,
+                          const SurfaceSample &surface,
+                          double               surface_velocity,
+                          LocatedSet           set,
+                          std::size_t          point,
+                          double               offset_x_m = 0,
+                          double               offset_y_m = 0);
 
     ParticleParameters species_;
     ContainerGeometry  container_;
     double             gravity_, radius_, mass_, inertia_;
     double             dt_ = 0, settling_damping_ = 0;
+    SurfaceWorkRule    surface_work_rule_ = SurfaceWorkRule::at_each_kick;
+    // The settling drag in the forces of the current step (advance() accounts its work).
+    double drag_rate_of_forces_ = 0;
+    // compute_forces() calls so far: the level of the current forces.
+    long force_level_ = 0;
+    // What the step of the current forces dissipates and does on the surface at its kick,
+    // booked when advance() takes it.
+    double step_dissipation_J_ = 0, step_kick_work_J_ = 0;
+
     // Laws are immutable: copies of the model share them.
     std::shared_ptr<const ContactLaw> particle_law_, boundary_law_;
     ParticleArrays                    p_;
-    // Velocity and spin estimated at the current integer level, for velocity-dependent
-    // forces (and, after the update, the centred velocities for the energy accounts).
+    // Velocity and spin at the current integer level: estimated, for velocity-dependent
+    // forces, and centred, from the forces of the level, for the energy accounts.
     struct Velocities
     {
       std::vector<double> vx, vy, vz, wx, wy, wz;
     };
-    Velocities                  estimate_;
+    Velocities                  estimate_, centred_;
     NeighbourList               neighbours_;
     double                      skin_;
     std::vector<ContactHistory> boundary_history_; // boundary_count per particle
+    // Each boundary contact's vertical reaction on the surface and the surface's height where
+    // it stood, at the level it last stood there (for the trapezoidal rule of its work).
+    struct SurfaceTrack
+    {
+      double        reaction_N;
+      SurfaceSample at;
+      long          level;
+    };
+    std::vector<SurfaceTrack> surface_track_; // boundary_count per particle
     // Bit b: the particle touched boundary b at the last step, and at this one.
     std::vector<unsigned char> touched_before_, touched_now_;
 
@@ -288,11 +353,12 @@ namespace graindamp
     std::vector<int> pair_first_, pair_second_, pair_slot_;
     // The boundary contacts of this step: the particle, the boundary it touches, the lever
     // arm of its contact point, the surface velocity it saw, and where it loads the plate.
-    ContactBatch             boundary_batch_;
-    std::vector<int>         boundary_particle_, boundary_kind_;
-    std::vector<double>      boundary_lever_m_, boundary_surface_velocity_m_s_;
-    std::vector<LocatedSet>  boundary_load_set_;
-    std::vector<std::size_t> boundary_load_point_;
+    ContactBatch               boundary_batch_;
+    std::vector<int>           boundary_particle_, boundary_kind_;
+    std::vector<double>        boundary_lever_m_, boundary_surface_velocity_m_s_;
+    std::vector<SurfaceSample> boundary_surface_;
+    std::vector<LocatedSet>    boundary_load_set_;
+    std::vector<std::size_t>   boundary_load_point_;
     // The horizontal offset of each boundary contact's point from its particle's centre
     // (m): on the tilted floor the plate carries the reaction there, as a load with its
     // moments about the load's point.
@@ -308,6 +374,7 @@ namespace graindamp
     std::vector<SurfacePatch> floor_patches_, missing_patches_;
     std::vector<int>          floor_patch_of_, missing_; // missing_: positions in floor_particle_
     std::vector<long>         floor_patch_load_;
+    std::uint64_t             floor_patch_loads_serial_ = 0; // the loads floor_patch_load_ indexes
     std::vector<SurfaceState> floor_states_, foot_states_;
     std::vector<int>          floor_particle_; // the particles near the floor or the lid
     struct WallContact

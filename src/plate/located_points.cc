@@ -3,6 +3,8 @@
 #include "src/base/binary_io.h"
 
 #include <algorithm>
+#include <atomic>
+#include <stdexcept>
 
 namespace graindamp
 {
@@ -89,12 +91,87 @@ namespace graindamp
       throw std::runtime_error("state file ends early");
   }
 
+  namespace
+  {
+    std::uint64_t
+    next_serial()
+    {
+      static std::atomic<std::uint64_t> count{0};
+      return ++count;
+    }
+  } // namespace
+
+  PlateLoads::PlateLoads()
+    : serial_(next_serial())
+  {}
+
+  PlateLoads::PlateLoads(const PlateLoads &other)
+    : where_(other.where_)
+    , force_(other.force_)
+    , moment_x_(other.moment_x_)
+    , moment_y_(other.moment_y_)
+    , source_(other.source_)
+    , serial_(next_serial())
+  {}
+
+  PlateLoads &
+  PlateLoads::operator=(const PlateLoads &other)
+  {
+    if (this != &other)
+      {
+        where_    = other.where_;
+        force_    = other.force_;
+        moment_x_ = other.moment_x_;
+        moment_y_ = other.moment_y_;
+        source_   = other.source_;
+        serial_   = next_serial();
+      }
+    return *this;
+  }
+
   void
   PlateLoads::clear()
   {
     where_.reset(where_.indices_per_point(), where_.values_per_point());
     force_.clear(), moment_x_.clear(), moment_y_.clear();
     source_.clear();
+    serial_ = next_serial();
+  }
+
+  void
+  PlateLoads::add_scaled(const PlateLoads &other, const double factor)
+  {
+    for (std::size_t k = 0; k < other.size(); ++k)
+      add(other.where(),
+          k,
+          factor * other.force_N(k),
+          other.source(k),
+          factor * other.moment_x_N_m(k),
+          factor * other.moment_y_N_m(k));
+  }
+
+  void
+  PlateLoads::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "loads");
+    where_.save_state(out);
+    for (const std::vector<double> *v : {&force_, &moment_x_, &moment_y_})
+      binary::write_vector(out, *v);
+    binary::write_vector(out, source_);
+  }
+
+  void
+  PlateLoads::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "loads");
+    where_.load_state(in);
+    for (std::vector<double> *v : {&force_, &moment_x_, &moment_y_})
+      binary::read_vector(in, *v);
+    binary::read_vector(in, source_);
+    if (force_.size() != where_.size() || moment_x_.size() != where_.size() ||
+        moment_y_.size() != where_.size() || source_.size() != where_.size())
+      throw std::runtime_error("state file: loads of another size than their points");
+    serial_ = next_serial();
   }
 
   std::size_t

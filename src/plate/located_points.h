@@ -10,6 +10,7 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <istream>
 #include <ostream>
 #include <vector>
@@ -121,8 +122,23 @@ namespace graindamp
   class PlateLoads
   {
   public:
+    PlateLoads();
+    // A copy is another set: it gets a serial of its own.
+    PlateLoads(const PlateLoads &other);
+    PlateLoads &
+    operator=(const PlateLoads &other);
+
+    // Empties the set; it is then a new set (serial()).
     void
     clear();
+    // A number that no other set, nor this one before its last clear(), has had: whoever
+    // keeps indices into a set (the DEM its patches' loads) knows by it whether they are
+    // still its.
+    std::uint64_t
+    serial() const
+    {
+      return serial_;
+    }
     // A load at point k of `at` (located by this plate); returns its index in the set.
     std::size_t
     add(const LocatedPoints &at,
@@ -131,6 +147,9 @@ namespace graindamp
         LoadSource           source,
         double               moment_x_N_m = 0,
         double               moment_y_N_m = 0);
+    // Appends every load of `other` (located by the same plate), times `factor`.
+    void
+    add_scaled(const PlateLoads &other, double factor);
     // Adds to load j (the same point).
     void
     accumulate(const std::size_t j,
@@ -172,9 +191,16 @@ namespace graindamp
       return moment_y_[k];
     }
 
+    // The loads and their points, bit for bit.
+    void
+    save_state(std::ostream &out) const;
+    void
+    load_state(std::istream &in);
+
   private:
     LocatedPoints           where_;
     std::vector<double>     force_, moment_x_, moment_y_;
     std::vector<LoadSource> source_;
+    std::uint64_t           serial_;
   };
 } // namespace graindamp

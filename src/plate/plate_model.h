@@ -177,6 +177,12 @@ namespace graindamp
     // True if the plate may advance with its own step, an integer multiple of the DEM's
     // (the coupler then subcycles the DEM inside each plate step).
     bool subcycles = false;
+    // True if the plate holds a step's load constant over the whole step, [t_n, t_{n+1}]
+    // (Newmark's trapezoidal rule, an exact modal step): the coupler then gives it the
+    // contacts' impulse over that interval by the trapezoidal rule on the DEM's levels,
+    // whose end it predicts (coupler.h). False: the plate takes the load of a step as the
+    // force at the level it steps from, t_n (an explicit central difference).
+    bool holds_load_over_step = false;
     // True if, subcycling, the plate's surface inside its step is extrapolated (not known
     // exactly, as a prescribed floor's is): with particles its step must then resolve the
     // contacts (time_step.h, plate_steps_per_contact_time).
