@@ -69,6 +69,11 @@ namespace graindamp
   void
   Coupler::step_particles()
   {
+    // Each buffer of forces enters the window's loads once, with its whole weight:
+    //   F_0          1/m (1/(2m) in the first window, which follows no prediction),
+    //   P_prev      -1/(2m), the last window's prediction of F_0,
+    //   F_1..F_{m-2} 1/m,
+    //   F_{m-1}      3/(2m): its own and the prediction of F_m (m = 1: F_0, 3/2).
     const double w = 1.0 / substeps_;
     if (!have_start_forces_)
       {
@@ -78,15 +83,13 @@ namespace graindamp
       }
     if (!trapezoidal_)
       loads_.add_scaled(start_forces_, w);
-    else if (have_prediction_)
-      {
-        // Half of F_0 is this window's, half the last window's correction of its prediction.
-        loads_.add_scaled(start_forces_, w);
-        loads_.add_scaled(predicted_end_, -0.5 * w);
-      }
     else
-      loads_.add_scaled(start_forces_, 0.5 * w);
-
+      {
+        const double own = have_prediction_ ? w : 0.5 * w;
+        loads_.add_scaled(start_forces_, substeps_ == 1 ? own + 0.5 * w : own);
+        if (have_prediction_)
+          loads_.add_scaled(predicted_end_, -0.5 * w);
+      }
     for (int s = 0; s < substeps_; ++s)
       {
         dem_->advance();
@@ -98,17 +101,12 @@ namespace graindamp
             // The last DEM step's forces, F_{m-1}: also the prediction of F_m.
             predicted_end_.clear();
             dem_->compute_forces(plate_, next * dem_step_, 1.0, predicted_end_);
-            loads_.add_scaled(predicted_end_, w);
+            loads_.add_scaled(predicted_end_, 1.5 * w);
           }
         else
           dem_->compute_forces(plate_, next * dem_step_, w, loads_);
       }
-    if (trapezoidal_)
-      {
-        // F_m / 2, predicted (m = 1: by F_0, which the window's end keeps as its prediction).
-        loads_.add_scaled(substeps_ == 1 ? start_forces_ : predicted_end_, 0.5 * w);
-        have_prediction_ = true;
-      }
+    have_prediction_ = trapezoidal_;
   }
 
   double

@@ -41,7 +41,7 @@ namespace graindamp
         p_.x[i] = positions[i].x, p_.y[i] = positions[i].y, p_.z[i] = positions[i].z;
       }
     boundary_history_.assign(boundary_count * p_.size(), ContactHistory{0, 0, 0, 0});
-    surface_track_.assign(boundary_count * p_.size(), SurfaceTrack{0, {0, 0, 0, 0, 0}, -1});
+    surface_track_.assign(boundary_count * p_.size(), SurfaceTrack{0, 0, {0, 0, 0, 0, 0}, -1});
     touched_before_.assign(p_.size(), 0);
     // The energies of the initial state, before any step (the particles start at rest and
     // apart, so neither kinetic nor contact energy): a run without settling starts its
@@ -580,6 +580,12 @@ namespace graindamp
             {
               ContactHistory &h = boundary_history_[i * boundary_count + boundary];
               dissipated_ += h[3];
+              // The step to the level without it, by the trapezoidal rule with no force at
+              // its end: half the last force over the surface's motion there.
+              const SurfaceTrack &track = surface_track_[i * boundary_count + boundary];
+              if (surface_work_rule_ == SurfaceWorkRule::between_levels &&
+                  track.level == force_level_ - 1)
+                surface_work_ += 0.5 * track.reaction_N * track.velocity_m_s * dt_;
               h = ContactHistory{0, 0, 0, 0};
             }
     touched_before_.swap(touched_now_);
@@ -632,18 +638,25 @@ namespace graindamp
         // displacement and s the mean of the slopes it read there: the surface's own motion
         // (a particle that rolls along a tilted surface does not move it; the normal force's
         // horizontal part does the work of the roll on the particle, by the same rule).
-        SurfaceTrack        &track = surface_track_[i * boundary_count + boundary_kind_[k]];
-        const SurfaceSample &at    = boundary_surface_[k];
-        if (surface_work_rule_ == SurfaceWorkRule::between_levels &&
-            track.level == force_level_ - 1)
+        SurfaceTrack        &track    = surface_track_[i * boundary_count + boundary_kind_[k]];
+        const SurfaceSample &at       = boundary_surface_[k];
+        const double         velocity = boundary_surface_velocity_m_s_[k];
+        if (surface_work_rule_ == SurfaceWorkRule::between_levels)
           {
-            const SurfaceSample &before = track.at;
-            const double         moved  = at.height_m - before.height_m -
-                                 0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
-                                        (at.slope_y + before.slope_y) * (at.y_m - before.y_m));
-            surface_work += 0.5 * (track.reaction_N - fz) * moved;
+            if (track.level == force_level_ - 1)
+              {
+                const SurfaceSample &before = track.at;
+                const double         moved  = at.height_m - before.height_m -
+                                     0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
+                                            (at.slope_y + before.slope_y) * (at.y_m - before.y_m));
+                surface_work += 0.5 * (track.reaction_N - fz) * moved;
+              }
+            else
+              // The step from the level without it: half the force over the surface's
+              // motion there.
+              surface_work += -0.5 * fz * velocity * dt_;
           }
-        track = {-fz, at, force_level_};
+        track = {-fz, velocity, at, force_level_};
         floor_contacts += boundary_kind_[k] == floor;
       }
     surface_work_ += surface_work;
@@ -696,21 +709,34 @@ namespace graindamp
     Velocities       &c = centred_;
     for (auto *component : {&c.vx, &c.vy, &c.vz, &c.wx, &c.wy, &c.wz})
       component->resize(n);
-    double            speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
-    const Velocities &e = estimate_;
+    double speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
+    const double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(),
+                             *__restrict vz = p_.vz.data();
+    const double *__restrict wx = p_.wx.data(), *__restrict wy = p_.wy.data(),
+                             *__restrict wz = p_.wz.data();
+    const double *__restrict fx = p_.fx.data(), *__restrict fy = p_.fy.data(),
+                             *__restrict fz = p_.fz.data();
+    const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
+                             *__restrict tz = p_.tz.data();
+    const double *__restrict z              = p_.z.data();
+    const double *__restrict ex = estimate_.vx.data(), *__restrict ey = estimate_.vy.data(),
+                             *__restrict ez = estimate_.vz.data();
+    const double *__restrict gx = estimate_.wx.data(), *__restrict gy = estimate_.wy.data(),
+                             *__restrict gz = estimate_.wz.data();
+    double *__restrict cx = c.vx.data(), *__restrict cy = c.vy.data(), *__restrict cz = c.vz.data();
+    double *__restrict ox = c.wx.data(), *__restrict oy = c.wy.data(), *__restrict oz = c.wz.data();
+    const double mass = mass_, inertia = inertia_;
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
     for (std::size_t i = 0; i < n; ++i)
       {
-        c.vx[i] = p_.vx[i] + a * p_.fx[i], c.vy[i] = p_.vy[i] + a * p_.fy[i],
-        c.vz[i] = p_.vz[i] + a * p_.fz[i];
-        c.wx[i] = p_.wx[i] + b * p_.tx[i], c.wy[i] = p_.wy[i] + b * p_.ty[i],
-        c.wz[i] = p_.wz[i] + b * p_.tz[i];
-        speed2 += c.vx[i] * c.vx[i] + c.vy[i] * c.vy[i] + c.vz[i] * c.vz[i];
-        spin2 += c.wx[i] * c.wx[i] + c.wy[i] * c.wy[i] + c.wz[i] * c.wz[i];
-        height += p_.z[i];
+        cx[i] = vx[i] + a * fx[i], cy[i] = vy[i] + a * fy[i], cz[i] = vz[i] + a * fz[i];
+        ox[i] = wx[i] + b * tx[i], oy[i] = wy[i] + b * ty[i], oz[i] = wz[i] + b * tz[i];
+        speed2 += cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
+        spin2 += ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i];
+        height += z[i];
         // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
-        drag_power += mass_ * (e.vx[i] * c.vx[i] + e.vy[i] * c.vy[i] + e.vz[i] * c.vz[i]) +
-                      inertia_ * (e.wx[i] * c.wx[i] + e.wy[i] * c.wy[i] + e.wz[i] * c.wz[i]);
+        drag_power += mass * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
+                      inertia * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
       }
     kinetic_            = 0.5 * mass_ * speed2 + 0.5 * inertia_ * spin2;
     gravitational_      = mass_ * gravity_ * height;

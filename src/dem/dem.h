@@ -335,11 +335,11 @@ namespace graindamp
     NeighbourList               neighbours_;
     double                      skin_;
     std::vector<ContactHistory> boundary_history_; // boundary_count per particle
-    // Each boundary contact's vertical reaction on the surface and the surface's height where
-    // it stood, at the level it last stood there (for the trapezoidal rule of its work).
+    // Each boundary contact's vertical reaction on the surface, the surface's velocity and
+    // where it stood, at the level it last stood there (for the trapezoidal rule of its work).
     struct SurfaceTrack
     {
-      double        reaction_N;
+      double        reaction_N, velocity_m_s;
       SurfaceSample at;
       long          level;
     };
