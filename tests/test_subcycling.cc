@@ -1,8 +1,9 @@
 // The coupler's subcycling (src/coupling/coupler.h): the plate advances once per window of
 // m DEM steps, reading its surface extrapolated from the window's start, its loads the
-// substeps' weighted by dt/Dt. Tested on a plate made for this test, a rigid piston on a
-// spring stepped exactly (any step is stable, its energy and momentum are known in closed
-// form), and on the rigid floor:
+// contacts' impulse over the window by the trapezoidal rule on the DEM's levels. Tested on a
+// plate made for this test, a rigid piston on a spring stepped exactly under the step's load
+// (any step is stable, its energy and momentum are known in closed form), and on the rigid
+// floor:
 // - the impulse the particles lose is what the plate gains, to round-off, whatever m;
 // - the energy balance closes once the coupling defect (the work the particles saw minus
 //   the work the plate received) is counted, and the defect vanishes as m -> 1 for an
@@ -52,7 +53,8 @@ namespace
     time_step_needs(double) const override
     {
       TimeStepNeeds needs;
-      needs.subcycles = true;
+      needs.subcycles            = true;
+      needs.holds_load_over_step = true;
       return needs;
     }
     void
@@ -98,16 +100,21 @@ namespace
     void
     advance(const PlateLoads &loads) override
     {
-      double force = 0;
+      double force = 0, hammer = 0;
       for (std::size_t k = 0; k < loads.size(); ++k)
-        force += loads.force_N(k);
+        {
+          force += loads.force_N(k);
+          if (loads.source(k) == LoadSource::hammer)
+            hammer += loads.force_N(k);
+        }
       // u = w - F/K oscillates at omega; its integral gives the spring's impulse.
       const double omega = std::sqrt(stiffness_ / mass_), c = std::cos(omega * dt_),
                    s    = std::sin(omega * dt_);
       const double rest = force / stiffness_, u = w_ - rest;
       const double w_next = rest + u * c + v_ / omega * s, v_next = -u * omega * s + v_ * c;
       spring_impulse_ -= stiffness_ * (rest * dt_ + u * s / omega + v_ * (1 - c) / (omega * omega));
-      work_ += force * (w_next - w_);
+      work_ += (force - hammer) * (w_next - w_);
+      hammer_work_ += hammer * (w_next - w_);
       before_ = {w_, v_, (force - stiffness_ * w_) / mass_};
       w_ = w_next, v_ = v_next;
       a_ = (force - stiffness_ * w_) / mass_;
@@ -127,6 +134,7 @@ namespace
       e.kinetic_J      = 0.5 * mass_ * v_ * v_;
       e.strain_J       = 0.5 * stiffness_ * w_ * w_;
       e.contact_work_J = work_;
+      e.hammer_work_J  = hammer_work_;
       return e;
     }
     PlateMomentum
@@ -137,7 +145,7 @@ namespace
     void
     reset_energy_accounts() override
     {
-      work_ = spring_impulse_ = 0;
+      work_ = hammer_work_ = spring_impulse_ = 0;
     }
     double
     energy_balance_tolerance() const override
@@ -157,13 +165,13 @@ namespace
     void
     save_state(std::ostream &out) const override
     {
-      for (const double x : {w_, v_, a_, work_, spring_impulse_})
+      for (const double x : {w_, v_, a_, work_, hammer_work_, spring_impulse_})
         binary::write(out, x);
     }
     void
     load_state(std::istream &in) override
     {
-      for (double *x : {&w_, &v_, &a_, &work_, &spring_impulse_})
+      for (double *x : {&w_, &v_, &a_, &work_, &hammer_work_, &spring_impulse_})
         *x = binary::read<double>(in);
     }
     void
@@ -172,7 +180,8 @@ namespace
 
   private:
     PlateDescription plate_;
-    double mass_, stiffness_, dt_ = 0, w_ = 0, v_ = 0, a_ = 0, work_ = 0, spring_impulse_ = 0;
+    double mass_, stiffness_, dt_ = 0, w_ = 0, v_ = 0, a_ = 0, work_ = 0, hammer_work_ = 0,
+                              spring_impulse_ = 0;
     ResponseSample before_{0, 0, 0};
   };
 

@@ -82,8 +82,9 @@ namespace graindamp
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
       "      DIR/parameters.prm (.json)\n"
       "exit status: 0 success, 1 a validation tolerance does not hold, 2 input not accepted,\n"
-      "3 numerical blow-up, 130 or 143 a run stopped by SIGINT or SIGTERM (its checkpoint\n"
-      "written)\n";
+      "3 numerical blow-up or a coupling that made or lost more than 1 % of the energy that\n"
+      "moved (the results kept), 130 or 143 a run stopped by SIGINT or SIGTERM (its\n"
+      "checkpoint written)\n";
 
     struct Options
     {
@@ -288,6 +289,12 @@ namespace graindamp
       write_results(folder, scene, result, simulation.plate());
       // The run is complete: nothing is left to continue.
       checkpoint::remove_all(folder);
+      if (result.status == "coupling unstable")
+        {
+          std::cerr << "graindamp: coupling unstable: " << result.message
+                    << "\ngraindamp: the results are in " << folder << "\n";
+          return exit_blow_up;
+        }
       if (result.status != "ok")
         {
           std::cerr << "graindamp: numerical blow-up: " << result.message

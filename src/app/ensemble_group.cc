@@ -520,7 +520,7 @@ namespace graindamp
     int status = 0;
     for (const auto &o : outcomes)
       {
-        if (o.status == "blow-up")
+        if (o.status == "blow-up" || o.status == "coupling unstable")
           return 3;
         if (o.status == "refused")
           status = 2;

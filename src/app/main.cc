@@ -3,8 +3,8 @@
 //   graindamp run SCENE [--set "Section/Name=value"]... [--output DIR]
 //   graindamp parameters [--json] [--set ...]
 //
-// Exit status: 0 success, 2 input not accepted, 3 numerical blow-up (partial results
-// are written), 1 anything else.
+// Exit status: 0 success, 2 input not accepted, 3 numerical blow-up or an unstable
+// coupling (the results are written), 1 anything else.
 #include "src/app/cli.h"
 #include "src/base/mpi_session.h"
 

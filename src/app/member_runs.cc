@@ -145,9 +145,9 @@ namespace graindamp
             }
           write_results(task.folder, scene, r, simulation.plate());
           checkpoint::remove_all(task.folder);
-          o.status                 = r.status == "ok" ? "ok" : "blow-up";
-          o.message                = r.message;
-          o.record                 = r.record.spectra;
+          o.status  = r.status == "ok" || r.status == "coupling unstable" ? r.status : "blow-up";
+          o.message = r.message;
+          o.record  = r.record.spectra;
           o.dissipated_particles_J = r.energy.dissipated_particles_J;
           o.balance_error          = r.energy.balance_error();
           o.wall_time_s            = r.wall_time_s + r.settle_wall_time_s;
@@ -185,9 +185,11 @@ namespace graindamp
           MemberOutcome     o;
           if (const std::string bytes = saved_bytes(t.folder); !bytes.empty())
             o = from_bytes(bytes);
-          // Kept: a member that ran to the end, blew up, or was refused for its scene (each
-          // would again); one that failed otherwise (a full disk, ...) runs again.
-          if (o.ok() || o.status == "blow-up" || (o.status == "refused" && !o.scene_text.empty()))
+          // Kept: a member that ran to the end, blew up or lost its coupling, or was refused
+          // for its scene (each would again); one that failed otherwise (a full disk, ...)
+          // runs again.
+          if (o.ok() || o.status == "blow-up" || o.status == "coupling unstable" ||
+              (o.status == "refused" && !o.scene_text.empty()))
             {
               if (!o.scene_text.empty() && o.scene_text != here)
                 throw InputError("--resume",

@@ -33,7 +33,8 @@ namespace graindamp
 
   struct MemberOutcome
   {
-    // "ok", "blow-up", "refused", "failed" (another error), "interrupted" or "not run"
+    // "ok", "blow-up", "coupling unstable", "refused", "failed" (another error),
+    // "interrupted" or "not run"
     std::string     status = "not run";
     std::string     message;
     std::string     scene_text; // checkpoint::scene_text of its parameters ("" if refused early)

@@ -8,6 +8,7 @@ target_sources(graindamp_core PRIVATE
   checkpoint.cc
   coupled_simulation.cc
   coupler.cc
+  coupling_check.cc
   excitation.cc
   run_warnings.cc
   scene.cc

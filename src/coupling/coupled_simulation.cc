@@ -7,6 +7,7 @@
 #include "src/base/stopwatch.h"
 #include "src/base/text.h"
 #include "src/coupling/checkpoint.h"
+#include "src/coupling/coupling_check.h"
 #include "src/dem/contact/pair_properties.h"
 #include "src/dem/particle_arrangement.h"
 #include "src/io/results_writer.h"
@@ -574,6 +575,10 @@ namespace graindamp
       }
     finish_records(result.record);
     finish(result);
+    if (result.status == "ok")
+      if (std::string failure = coupling_failure(result.energy, plate_->name(), step_);
+          !failure.empty())
+        result.status = "coupling unstable", result.message = std::move(failure);
     add_warnings_after_run(result, result.warnings);
     return result;
   }

@@ -10,6 +10,8 @@
 #include "src/io/spectra.h"
 #include "src/plate/plate_model.h"
 
+#include <algorithm>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -77,6 +79,21 @@ namespace graindamp
     {
       return dissipated_plate_J + dissipated_particles_J;
     }
+    // The energy that moved in the run: the input and the largest change of one stored
+    // part (J).
+    double
+    energy_that_moved_J() const
+    {
+      return std::abs(input_J()) + largest_part_change_J;
+    }
+    // |coupling defect| relative to the energy that moved (coupling_check.h); 0 if nothing
+    // moved and the coupling made nothing.
+    double
+    coupling_defect_fraction() const
+    {
+      const double moved = energy_that_moved_J();
+      return coupling_defect_J == 0 ? 0.0 : std::abs(coupling_defect_J) / std::max(moved, 1e-300);
+    }
     // |input - stored change - dissipated - lost - defect| relative to the largest of the
     // terms, of the kinetic energy at the start and the end, and of the parts' changes (so
     // that a scene with little or no input is measured against the energy that moves in
@@ -115,7 +132,9 @@ namespace graindamp
 
   struct RunResult
   {
-    std::string             status = "ok"; // or "blow-up", "interrupted" (by a stop signal)
+    // "ok", "blow-up", "coupling unstable" (coupling_check.h) or "interrupted" (by a stop
+    // signal).
+    std::string             status = "ok";
     std::string             message;
     int                     stop_signal = 0; // of an interrupted run
     CheckpointFacts         checkpoints;

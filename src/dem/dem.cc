@@ -48,6 +48,7 @@ namespace graindamp
     // balance from them.
     for (const double z : p_.z)
       gravitational_ += mass_ * gravity_ * z;
+    kicked_ = {0, gravitational_, 0};
   }
 
   // ------------------------------------------------------------------ forces
@@ -695,6 +696,7 @@ namespace graindamp
     dissipated_ += step_dissipation_J_;
     if (surface_work_rule_ == SurfaceWorkRule::at_each_kick)
       surface_work_ += step_kick_work_J_;
+    kicked_             = {kinetic_, gravitational_, contact_energy_};
     step_dissipation_J_ = step_kick_work_J_ = 0;
     timings_.integration_s += seconds_since(start);
   }
@@ -813,10 +815,13 @@ namespace graindamp
   DemEnergies
   DemModel::energies() const
   {
+    // At the level of the last kick for a plate at its levels (whose energy is centred half a
+    // step on, as the kick's work), else at the level of the last forces.
+    const bool  kicked = surface_work_rule_ == SurfaceWorkRule::at_each_kick;
     DemEnergies e;
-    e.kinetic_J       = kinetic_;
-    e.gravitational_J = gravitational_;
-    e.contact_J       = contact_energy_;
+    e.kinetic_J       = kicked ? kicked_.kinetic_J : kinetic_;
+    e.gravitational_J = kicked ? kicked_.gravitational_J : gravitational_;
+    e.contact_J       = kicked ? kicked_.contact_J : contact_energy_;
     e.dissipated_J    = dissipated_;
     e.lost_J          = lost_energy_;
     e.surface_work_J  = surface_work_;
@@ -864,6 +869,7 @@ namespace graindamp
     binary::write(out, drag_rate_of_forces_);
     binary::write(out, step_dissipation_J_);
     binary::write(out, step_kick_work_J_);
+    binary::write(out, kicked_);
     binary::write(out, stats_);
     binary::write(out, timings_);
     binary::write_vector(out, p_.id);
@@ -902,6 +908,7 @@ namespace graindamp
     drag_rate_of_forces_ = binary::read<double>(in);
     step_dissipation_J_  = binary::read<double>(in);
     step_kick_work_J_    = binary::read<double>(in);
+    kicked_              = binary::read<LevelEnergies>(in);
     stats_               = binary::read<ContactStatistics>(in);
     timings_             = binary::read<DemTimings>(in);
     binary::read_vector(in, p_.id);

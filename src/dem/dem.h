@@ -22,9 +22,11 @@
 // set (PlateLoads::serial tells a set the DEM has not loaded yet: the Coupler gives some DEM
 // steps of a window sets of their own).
 //
-// Energy accounts, all at the integer time level n of the last compute_forces: kinetic
-// energy from the centred velocity v^n = v^{n-1/2} + dt/2 F^n/m, gravity m g z^n, the
-// elastic energy of the contacts (2/5 k_n delta^{5/2} and the tangential spring's) at x^n.
+// Energy accounts, all at an integer time level n: that of the last compute_forces, or with
+// the rule at_each_kick (below) that of the last kick, the plate's energy being then
+// centred half a step on, as the kick's work is. Kinetic energy from the centred velocity
+// v^n = v^{n-1/2} + dt/2 F^n/m, gravity m g z^n, the elastic energy of the contacts
+// (2/5 k_n delta^{5/2} and the tangential spring's) at x^n.
 // The dissipation of each contact is computed with the centred relative velocity (and, for
 // a boundary contact, the surface velocity the contact saw): the dashpot's power, and what
 // the tangential element takes in and does not store. The work the boundary contacts do on
@@ -386,7 +388,13 @@ namespace graindamp
     std::vector<WallContact> walls_;
 
     // Energy accounts.
-    double            kinetic_ = 0, gravitational_ = 0, contact_energy_ = 0;
+    double kinetic_ = 0, gravitational_ = 0, contact_energy_ = 0;
+    // The stored energies at the level of the last kick (energies() with at_each_kick).
+    struct LevelEnergies
+    {
+      double kinetic_J, gravitational_J, contact_J;
+    };
+    LevelEnergies     kicked_{0, 0, 0};
     double            dissipated_ = 0, lost_energy_ = 0, surface_work_ = 0;
     long              lost_count_ = 0;
     ContactStatistics stats_;

@@ -1,6 +1,7 @@
 #include "src/io/results_writer.h"
 
 #include "src/base/text.h"
+#include "src/coupling/coupling_check.h"
 #include "src/io/json_writer.h"
 
 #include <cmath>
@@ -205,10 +206,14 @@ namespace graindamp
       json.field("dissipated_particles_J", e.dissipated_particles_J);
       json.field("lost_J", e.lost_J);
       json.field("coupling_defect_J", e.coupling_defect_J);
+      json.field("coupling_defect_fraction", e.coupling_defect_fraction());
+      json.field("coupling_defect_fraction_limit", coupling_unstable_fraction);
       json.field("balance_error", e.balance_error());
       json.field("note",
                  "from t = 0: input = stored (change) + dissipated + lost + coupling defect, "
-                 "up to balance_error");
+                 "up to balance_error; coupling_defect_fraction = |coupling defect| / (input + "
+                 "largest_part_change_J), above its limit the run's status is coupling "
+                 "unstable");
       json.end_object();
     }
 
