@@ -5,6 +5,7 @@
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
 #include "src/plate/accuracy_models.h"
+#include "src/plate/face_blend.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -541,19 +542,20 @@ namespace graindamp
   FdtdPlate::nodal_share(const PlateLoads &loads, const std::size_t k, const int c)
   {
     const double *v = loads.where().values(k);
-    return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[4 + c] +
-           loads.moment_y_N_m(k) * v[8 + c];
+    return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[located_entries + c] +
+           loads.moment_y_N_m(k) * v[2 * located_entries + c];
   }
 
   void
   FdtdPlate::spread_loads(const PlateLoads &loads)
   {
     // Each load over its four nodes, with its bilinear weights; its moments (a load at a
-    // small offset from its point) with the weights' x- and y-derivatives.
+    // small offset from its point) with the weights' x- and y-derivatives (blended across
+    // grid lines, as the slopes the surface shows there).
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
-        for (int c = 0; c < 4; ++c)
+        for (int c = 0; c < located_count(where.values(k)); ++c)
           {
             const int node = where.indices(k)[c];
             force_[node] += nodal_share(loads, k, c);
@@ -625,7 +627,7 @@ namespace graindamp
       if (where.on_plate(k))
         {
           double work = 0;
-          for (int c = 0; c < 4; ++c)
+          for (int c = 0; c < located_count(where.values(k)); ++c)
             {
               const int node = where.indices(k)[c];
               work += nodal_share(loads, k, c) * 0.5 * (up[node] - down[node]);
@@ -660,24 +662,46 @@ namespace graindamp
   {
     if (!plate_.contains(x, y))
       return false;
-    const double u = x * inverse_spacing_x_, w = y * inverse_spacing_y_;
-    const int    i = std::min(grid_.intervals_x() - 1, static_cast<int>(u));
-    const int    j = std::min(grid_.intervals_y() - 1, static_cast<int>(w));
-    const double a = u - i, b = w - j, rx = inverse_spacing_x_, ry = inverse_spacing_y_;
-    node[0] = at(i, j), node[1] = at(i + 1, j), node[2] = at(i, j + 1), node[3] = at(i + 1, j + 1);
-    double *const weight = v, *const dx = v + 4, *const dy = v + 8;
-    weight[0] = (1 - a) * (1 - b), weight[1] = a * (1 - b);
-    weight[2] = (1 - a) * b, weight[3] = a * b;
-    dx[0] = -(1 - b) * rx, dx[1] = (1 - b) * rx, dx[2] = -b * rx, dx[3] = b * rx;
-    dy[0] = -(1 - a) * ry, dy[1] = -a * ry, dy[2] = (1 - a) * ry, dy[3] = a * ry;
+    const int     nx = grid_.intervals_x(), ny = grid_.intervals_y();
+    const double  u = x * inverse_spacing_x_, w = y * inverse_spacing_y_;
+    const int     i  = std::min(nx - 1, static_cast<int>(u));
+    const int     j  = std::min(ny - 1, static_cast<int>(w));
+    const double  rx = inverse_spacing_x_, ry = inverse_spacing_y_;
+    double *const weight = v, *const dx = v + located_entries, *const dy = v + 2 * located_entries;
+    int count = 0;
+    for (const BlendShare &bx : face_blend(u - i, i, nx))
+      for (const BlendShare &by : face_blend(w - j, j, ny))
+        {
+          const double beta = bx.weight * by.weight;
+          if (beta == 0)
+            continue;
+          // Cell (ci, cj)'s bilinear interpolant at (a, b), a little beyond [0, 1] for a
+          // neighbour, weighted by beta = bx by (src/plate/face_blend.h).
+          const double dbeta_dx = bx.d_weight * by.weight * rx,
+                       dbeta_dy = bx.weight * by.d_weight * ry;
+          const int    ci = i + bx.offset, cj = j + by.offset;
+          const double a = u - ci, b = w - cj;
+          const int    corner[4] = {at(ci, cj), at(ci + 1, cj), at(ci, cj + 1), at(ci + 1, cj + 1)};
+          const double value[4]  = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+          const double slope_x[4] = {-(1 - b) * rx, (1 - b) * rx, -b * rx, b * rx};
+          const double slope_y[4] = {-(1 - a) * ry, -a * ry, (1 - a) * ry, a * ry};
+          for (int c = 0; c < 4; ++c, ++count)
+            {
+              node[count]   = corner[c];
+              weight[count] = beta * value[c];
+              dx[count]     = beta * slope_x[c] + dbeta_dx * value[c];
+              dy[count]     = beta * slope_y[c] + dbeta_dy * value[c];
+            }
+        }
+    v[3 * located_entries] = count;
     return true;
   }
 
   void
   FdtdPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
-    located.reset(4, located_values);
-    int    nodes[4];
+    located.reset(located_entries, located_values);
+    int    nodes[located_entries];
     double values[located_values];
     for (const SurfacePoint &p : points)
       {
@@ -685,7 +709,7 @@ namespace graindamp
         const std::size_t k      = located.append(p, inside);
         if (inside)
           {
-            std::copy_n(nodes, 4, located.indices(k));
+            std::copy_n(nodes, located_entries, located.indices(k));
             std::copy_n(values, located_values, located.values(k));
           }
       }
@@ -707,9 +731,10 @@ namespace graindamp
             continue;
           }
         const int    *node   = located.indices(q);
-        const double *weight = located.values(q), *dx = weight + 4, *dy = weight + 8;
-        double        height = 0, velocity = 0, sx = 0, sy = 0, rx = 0, ry = 0;
-        for (int c = 0; c < 4; ++c)
+        const double *weight = located.values(q), *dx = weight + located_entries,
+                     *dy = weight + 2 * located_entries;
+        double height = 0, velocity = 0, sx = 0, sy = 0, rx = 0, ry = 0;
+        for (int c = 0; c < located_count(weight); ++c)
           {
             const int p = node[c];
             height += weight[c] * w[p];
@@ -737,7 +762,7 @@ namespace graindamp
           continue;
         const int    *node   = located.indices(q);
         const double *weight = located.values(q);
-        for (int c = 0; c < 4; ++c)
+        for (int c = 0; c < located_count(weight); ++c)
           {
             const int p = node[c];
             samples[q].displacement_m += weight[c] * wn[p];
@@ -999,16 +1024,17 @@ namespace graindamp
                            const std::size_t    k,
                            PointWeights        &weights) const
   {
-    const double *w = located.values(k);
-    weights.nodes.resize(4);
-    for (int c = 0; c < 4; ++c)
+    const double *w     = located.values(k);
+    const int     count = located_count(w);
+    weights.nodes.resize(count);
+    for (int c = 0; c < count; ++c)
       {
         const int p      = located.indices(k)[c] - column_offset - 2 * stride_;
         weights.nodes[c] = (p / stride_) * grid_.nodes_x() + p % stride_;
       }
-    weights.value.assign(w, w + 4);
-    weights.slope_x.assign(w + 4, w + 8);
-    weights.slope_y.assign(w + 8, w + 12);
+    weights.value.assign(w, w + count);
+    weights.slope_x.assign(w + located_entries, w + located_entries + count);
+    weights.slope_y.assign(w + 2 * located_entries, w + 2 * located_entries + count);
   }
 
   SurfaceBox

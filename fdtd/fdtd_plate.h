@@ -214,10 +214,17 @@ namespace graindamp
     }
 
   private:
-    // Bilinear interpolation at (x, y): the four nodes around it (padded indices) and, in
-    // `values`, their weights, then the weights of the x- and of the y-derivative of the
-    // interpolant (4 + 4 + 4). False off the plate.
-    static constexpr int located_values = 12;
+    // Bilinear interpolation at (x, y): up to located_entries nodes (padded indices; the
+    // four around it, and those of the cells it is blended with across grid lines,
+    // src/plate/face_blend.h) and, in `values`, their weights in the value, then in the x-
+    // and in the y-slope, then their count. False off the plate.
+    static constexpr int located_entries = 16;
+    static constexpr int located_values  = 3 * located_entries + 1;
+    static int
+    located_count(const double *values)
+    {
+      return static_cast<int>(values[3 * located_entries]);
+    }
     bool
     stencil_at(double x, double y, int *nodes, double *values) const;
     void

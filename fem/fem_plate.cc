@@ -5,6 +5,7 @@
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
 #include "src/plate/accuracy_models.h"
+#include "src/plate/face_blend.h"
 
 #include <Eigen/Dense>
 
@@ -329,7 +330,9 @@ namespace graindamp
     const int n = c0ip_.dofs_per_cell(), nx = c0ip_.resolution().cells_x,
               ny    = c0ip_.resolution().cells_y;
     const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
-    located.reset(n, values_per_point());
+    const int    stride = located_entries();
+    located.reset(stride, values_per_point());
+    std::vector<double> value(n), dx(n), dy(n);
     for (const SurfacePoint &p : points)
       {
         const bool        inside = plate_.contains(p.x_m, p.y_m);
@@ -339,11 +342,31 @@ namespace graindamp
         const double u = p.x_m / hx, v = p.y_m / hy;
         const int    i = std::min(nx - 1, static_cast<int>(u));
         const int    j = std::min(ny - 1, static_cast<int>(v));
-        std::copy_n(c0ip_.cell_dofs(i, j), n, located.indices(k));
-        double *value = located.values(k), *dx = value + n, *dy = value + 2 * n;
-        basis_.evaluate(u - i, v - j, value, dx, dy);
-        for (int a = 0; a < n; ++a)
-          dx[a] /= hx, dy[a] /= hy;
+        // The cells blended here (src/plate/face_blend.h): their weights and the weights'
+        // derivatives, beta = bx by.
+        int    *dof     = located.indices(k);
+        double *weights = located.values(k);
+        int     count   = 0;
+        for (const BlendShare &x : face_blend(u - i, i, nx))
+          for (const BlendShare &y : face_blend(v - j, j, ny))
+            {
+              const double beta = x.weight * y.weight;
+              if (beta == 0)
+                continue;
+              const double dbeta_dx = x.d_weight * y.weight / hx,
+                           dbeta_dy = x.weight * y.d_weight / hy;
+              const int ci = i + x.offset, cj = j + y.offset;
+              basis_.evaluate(u - ci, v - cj, value.data(), dx.data(), dy.data());
+              const int *cell = c0ip_.cell_dofs(ci, cj);
+              for (int a = 0; a < n; ++a, ++count)
+                {
+                  dof[count]                  = cell[a];
+                  weights[count]              = beta * value[a];
+                  weights[stride + count]     = beta * dx[a] / hx + dbeta_dx * value[a];
+                  weights[2 * stride + count] = beta * dy[a] / hy + dbeta_dy * value[a];
+                }
+            }
+        weights[3 * stride] = count;
       }
   }
 
@@ -353,11 +376,12 @@ namespace graindamp
                      const double        *u,
                      const int            part) const
   {
-    const int     n      = c0ip_.dofs_per_cell();
+    const int     stride = located_entries();
     const int    *dof    = located.indices(k);
-    const double *weight = located.values(k) + part * n;
+    const double *weight = located.values(k) + part * stride;
+    const int     count  = located_count(located, k);
     double        sum    = 0;
-    for (int a = 0; a < n; ++a)
+    for (int a = 0; a < count; ++a)
       sum += weight[a] * u[dof[a]];
     return sum;
   }
@@ -392,16 +416,17 @@ namespace graindamp
             continue;
           }
         // field[part][j]: P_j's value (part 0), x- and y-derivative (1, 2) at the point.
-        const int     n           = c0ip_.dofs_per_cell();
+        const int     stride      = located_entries();
+        const int     count       = located_count(located, k);
         const int    *dof         = located.indices(k);
         const double *weight      = located.values(k);
         double        field[3][3] = {};
-        for (int a = 0; a < n; ++a)
+        for (int a = 0; a < count; ++a)
           {
             const double *p = window_surface_.data() + 3 * dof[a];
             for (int part = 0; part < 3; ++part)
               for (int j = 0; j < 3; ++j)
-                field[part][j] += weight[part * n + a] * p[j];
+                field[part][j] += weight[part * stride + a] * p[j];
           }
         states[k] = window_surface_state(field[0], field[1], field[2], s, top);
       }
@@ -460,19 +485,21 @@ namespace graindamp
   void
   FemPlate::add_loads(const PlateLoads &loads, Eigen::VectorXd &f) const
   {
-    const int            n     = c0ip_.dofs_per_cell();
-    const LocatedPoints &where = loads.where();
+    const int            stride = located_entries();
+    const LocatedPoints &where  = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
           // F phi_i(x) + M_x dphi_i/dx + M_y dphi_i/dy: the load at its point and its first
-          // moments (a contact's offset from the point, PlateLoads).
+          // moments (a contact's offset from the point, PlateLoads), through the slopes the
+          // surface shows there.
           const int    *dof    = where.indices(k);
           const double *weight = where.values(k);
+          const int     count  = located_count(where, k);
           const double  force = loads.force_N(k), mx = loads.moment_x_N_m(k),
                        my = loads.moment_y_N_m(k);
-          for (int a = 0; a < n; ++a)
-            f[dof[a]] += force * weight[a] + mx * weight[n + a] + my * weight[2 * n + a];
+          for (int a = 0; a < count; ++a)
+            f[dof[a]] += force * weight[a] + mx * weight[stride + a] + my * weight[2 * stride + a];
         }
   }
 
@@ -489,7 +516,7 @@ namespace graindamp
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
-        for (int a = 0; a < c0ip_.dofs_per_cell(); ++a)
+        for (int a = 0; a < located_count(where, k); ++a)
           load_[where.indices(k)[a]] = 0;
   }
 
@@ -705,12 +732,12 @@ namespace graindamp
                           const std::size_t    k,
                           PointWeights        &weights) const
   {
-    const int     n = c0ip_.dofs_per_cell();
+    const int     stride = located_entries(), count = located_count(located, k);
     const double *w = located.values(k);
-    weights.nodes.assign(located.indices(k), located.indices(k) + n);
-    weights.value.assign(w, w + n);
-    weights.slope_x.assign(w + n, w + 2 * n);
-    weights.slope_y.assign(w + 2 * n, w + 3 * n);
+    weights.nodes.assign(located.indices(k), located.indices(k) + count);
+    weights.value.assign(w, w + count);
+    weights.slope_x.assign(w + stride, w + stride + count);
+    weights.slope_y.assign(w + 2 * stride, w + 2 * stride + count);
   }
 
   SurfaceBox

@@ -175,12 +175,25 @@ namespace graindamp
   private:
     static double
     quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x);
-    // Values per located point: the shape functions' values, x- and y-derivatives.
+    // A located point's entries: up to four cells' dofs (the surface is blended across cell
+    // faces, src/plate/face_blend.h), each with its weights in the value, the x- and the
+    // y-slope; then their count.
+    int
+    located_entries() const
+    {
+      return 4 * c0ip_.dofs_per_cell();
+    }
     int
     values_per_point() const
     {
-      return 3 * c0ip_.dofs_per_cell();
+      return 3 * located_entries() + 1;
     }
+    int
+    located_count(const LocatedPoints &located, const std::size_t k) const
+    {
+      return static_cast<int>(located.values(k)[3 * located_entries()]);
+    }
+
     void
     build_damping(double extra_mass_damping_1_s);
     void

@@ -9,6 +9,7 @@
 #include "src/base/text.h"
 #include "src/io/json_writer.h"
 #include "src/plate/accuracy_models.h"
+#include "src/plate/face_blend.h"
 
 #include <algorithm>
 #include <array>
@@ -295,7 +296,6 @@ namespace graindamp
     // static vectors' error at it too).
     const double top_kept = std::sqrt(std::max(1.0, omega2_.head(kept_modes_).maxCoeff()));
     shape_tolerance_m_    = shape_reuse_k_dx / wavenumber(plate, top_kept);
-    shape_tolerance2_m2_  = shape_tolerance_m_ * shape_tolerance_m_;
     const long N          = basis_size();
     contact_load_.setZero(N), hammer_load_.setZero(N);
     shapes_.reset(N, options_.double_shapes ? N : MixedPrecisionShapes::mixed_double_rows);
@@ -335,6 +335,7 @@ namespace graindamp
     const DiscreteOperators o     = discrete_->discrete_operators();
     const long              n     = o.mass.rows();
     Eigen::MatrixXd         loads = Eigen::MatrixXd::Zero(n, static_cast<long>(points.size()));
+    source_located_.reset(0, 0);
     source_->locate(points, source_located_);
     for (std::size_t j = 0; j < points.size(); ++j)
       if (source_located_.on_plate(j))
@@ -416,6 +417,9 @@ namespace graindamp
   {
     const long N = rows_.cols();
     std::fill(out, out + 3 * stride, 0.0);
+    // Located afresh (no hints from the last point): an entry's shapes depend on its centre
+    // alone, so that load_state evaluates them again to the same bits.
+    source_located_.reset(0, 0);
     source_->locate({point}, source_located_);
     ++shape_evaluations_;
     if (!source_located_.on_plate(0))
@@ -462,6 +466,7 @@ namespace graindamp
     entry.x                 = point.x_m;
     entry.y                 = point.y_m;
     entry.cell              = discrete_->cell_around(point);
+    entry.reach2_m2         = std::pow(reuse_radius_m(point), 2);
     entry.projection_window = entry.moment_window = -1;
     ++entry.generation;
     const long N = basis_size();
@@ -469,6 +474,22 @@ namespace graindamp
     evaluate(point, evaluation_.data(), N);
     shapes_.store(e, evaluation_.data(), N);
     return e;
+  }
+
+  double
+  ModalPlate::reuse_radius_m(const SurfacePoint &point) const
+  {
+    // In a band (and within a radius of one) the blended surface bends over the band's
+    // width, some 1 / face_blend_width times faster than in a cell, so an entry there
+    // serves within a radius smaller by that factor (a particle at rest there reuses its
+    // entry as round-off moves it; one that moves makes new ones). Every face counts (the
+    // plate's edges too: no harm).
+    const SurfaceBox cell = discrete_->cell_around(point);
+    const double     wx = cell.x1_m - cell.x0_m, wy = cell.y1_m - cell.y0_m;
+    const double     tx = (point.x_m - cell.x0_m) / wx, ty = (point.y_m - cell.y0_m) / wy;
+    const double     mx = shape_tolerance_m_ / wx, my = shape_tolerance_m_ / wy;
+    const bool       band = in_face_band(tx, 1, 3, mx) || in_face_band(ty, 1, 3, my);
+    return band ? face_blend_width * shape_tolerance_m_ : shape_tolerance_m_;
   }
 
   void
@@ -517,8 +538,7 @@ namespace graindamp
       return false;
     const ShapeEntry &entry = entries_[e];
     const double      dx = p.x_m - entry.x, dy = p.y_m - entry.y;
-    return entry.last_used >= 0 && dx * dx + dy * dy < shape_tolerance2_m2_ &&
-           in_cell(entry.cell, p);
+    return entry.last_used >= 0 && dx * dx + dy * dy < entry.reach2_m2 && in_cell(entry.cell, p);
   }
 
   void
@@ -787,7 +807,7 @@ namespace graindamp
           }
         patch.height_m[0] += top;
         patch.centre_x_m = entry.x, patch.centre_y_m = entry.y;
-        patch.reach2_m2 = shape_tolerance2_m2_;
+        patch.reach2_m2 = entry.reach2_m2;
         patch.cell      = entry.cell;
       }
   }

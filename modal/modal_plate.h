@@ -276,6 +276,11 @@ namespace graindamp
     {
       return shape_tolerance_m_;
     }
+    // The reuse radius of an entry made at `point`: shape_tolerance_m, face_blend_width times
+    // that in the bands along the source's cell faces where its surface is blended
+    // (src/plate/face_blend.h).
+    double
+    reuse_radius_m(const SurfacePoint &point) const;
     long
     shape_evaluations() const
     {
@@ -367,13 +372,14 @@ namespace graindamp
     double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
 
     // The shape cache (mutable: locate() and the readers are const).
-    double shape_tolerance_m_ = 0, shape_tolerance2_m2_ = 0;
+    double shape_tolerance_m_ = 0;
     // An entry: where its shapes were evaluated, in which cell, and its per-window data,
     // together (a contact's reading touches one or two cache lines of it).
     struct ShapeEntry
     {
       double     x = 0, y = 0;
       SurfaceBox cell{0, 0, 0, 0};
+      double     reach2_m2         = 0; // the square of its reuse radius (reuse_radius_m)
       int        generation        = 0;
       long       last_used         = 0; // the plate step it was last used in; -1 = free
       long       projection_window = -1, moment_window = -1;

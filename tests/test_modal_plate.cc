@@ -28,6 +28,7 @@
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
 #include "src/io/spectra.h"
+#include "src/plate/face_blend.h"
 
 #include "tests/scratch.h"
 
@@ -321,15 +322,17 @@ TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
   double worst = 0, worst_face = 0, largest = 0;
   for (int trial = 0; trial < 400; ++trial)
     {
-      // Points over the container; a quarter of them within a radius of the cell face
-      // x = 0.25 (the 12 x 12 mesh), moved away from it (the cache reuses an entry only in
-      // its own cell: across a face C0 slopes jump, by up to 3e-5 of the largest value of
-      // a static vector here).
+      // Points over the container; a quarter of them on the cell face x = 0.25 (the 12 x 12
+      // mesh), in the band where the source blends its surface across the face
+      // (src/plate/face_blend.h) and the entry's radius is smaller, moved into the cell (the
+      // cache reuses an entry only in its own cell: across a face C0 slopes jump, by up to
+      // 3e-5 of the largest value of a static vector here).
       double x = 0.2 + 0.1 * std::rand() / RAND_MAX, y = 0.2 + 0.1 * std::rand() / RAND_MAX;
       if (trial % 4 == 0)
-        x = 0.25 + radius * std::rand() / RAND_MAX;
+        x = 0.25 + 0.5 * face_blend_width * 0.5 / 12 * std::rand() / RAND_MAX;
+      const double reach = modal.reuse_radius_m({x, y});
       const double angle = 2 * M_PI * std::rand() / RAND_MAX;
-      double       dx = radius * std::cos(angle), dy = radius * std::sin(angle);
+      double       dx = reach * std::cos(angle), dy = reach * std::sin(angle);
       if (trial % 4 == 0)
         dx = std::abs(dx); // into the cell
       const std::vector<double> at    = modal.shapes_at({x, y}),
@@ -343,9 +346,13 @@ TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
     }
   EXPECT_LT(worst / largest, 1e-8);
   EXPECT_LT(worst_face / largest, 1e-8);
-  std::printf("shape cache: reuse radius %.3g m, first-order error at it %.2e of the largest "
-              "shape value inside cells, %.2e next to a cell face\n",
+  EXPECT_EQ(modal.reuse_radius_m({0.25, 0.27}), face_blend_width * radius)
+    << "a smaller radius in a band";
+  std::printf("shape cache: reuse radius %.3g m (%.3g m in the bands along cell faces), "
+              "first-order error at it %.2e of the largest shape value inside cells, %.2e in the "
+              "band along a face\n",
               radius,
+              face_blend_width * radius,
               worst / largest,
               worst_face / largest);
 }

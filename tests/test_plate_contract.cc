@@ -507,9 +507,12 @@ TEST_P(PlateContract, SurfacePatchesReadTheSurface)
 // the moments it would not.
 TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
 {
-  double       dt;
-  const Scene  s = scene({});
-  SurfacePoint at{0.19, 0.27};
+  double      dt;
+  const Scene s = scene({});
+  // Inside a cell of every backend's (away from fdtd's grid lines and fem's faces, where the
+  // slopes are blended across them and the offset load differs from the moments at second
+  // order in the blend).
+  SurfacePoint at{0.1913, 0.2718};
   auto         probe = prepared_plate(s, 10, dt);
   // Three plates: F at x with the moments of the offset d, F at x + d, F at x alone.
   const double       d = 0.5e-6, force = 2.0;

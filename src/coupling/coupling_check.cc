@@ -22,8 +22,8 @@ namespace graindamp
            " J that moved in the run (the input and the largest change of a stored part), "
            "where a run holds it within " +
            format_display(100 * coupling_unstable_fraction) +
-           " %: shorten Simulation/Time step (now " + format_display(step.time_step_s) +
-           " s, " + std::to_string(step.substeps) +
+           " %: shorten Simulation/Time step (now " + format_display(step.time_step_s) + " s, " +
+           std::to_string(step.substeps) +
            " DEM steps per plate step), give the contacts with the plate damping "
            "(Particles/Tsuji/Plate damping coefficient), or run it on Backend/Type = fdtd, "
            "whose explicit plate shares the DEM's step";

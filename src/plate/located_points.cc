@@ -76,7 +76,7 @@ namespace graindamp
   {
     binary::expect_tag(in, "located");
     const int indices = binary::read<int>(in), values = binary::read<int>(in);
-    if (indices < 0 || values < 0 || indices > 64 || values > 64)
+    if (indices < 0 || values < 0 || indices > 256 || values > 1024)
       throw std::runtime_error("state file: a located set of another layout");
     reset(indices, values);
     const std::size_t n = binary::read<std::size_t>(in);
