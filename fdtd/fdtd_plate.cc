@@ -812,7 +812,12 @@ namespace graindamp
     const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
     const double kinetic = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
     // The bending part 1/2 <K_b w^{n+1}, w^n>, the springs' 1/2 s ((w^{n+1} + w^n) / 2)^2.
-    double potential = 0.5 * up.dot(grid_.bending_stiffness() * wn);
+    // K_b annihilates the rigid motions a + b x + c y (their second differences vanish), so
+    // they are taken out of both levels first: under a heavy particle the plate's deflection
+    // is mostly its bounce on the springs, and K_b's terms on it, some 1e13 N/m^3 times 2 mm
+    // at every node, would cancel to round-off of the order of the energy a resting
+    // sphere's creep moves (1.9e-12 J of 2.1e-11 J in 2 s); the sum is in long double.
+    double potential = 0.5 * bending_product(without_rigid_motion(up), without_rigid_motion(wn));
     for (const int corner : grid_.corners())
       {
         const double mean = 0.5 * (up[corner] + wn[corner]);
@@ -827,6 +832,40 @@ namespace graindamp
     e.contact_work_J = contact_work_;
     e.hammer_work_J  = hammer_work_;
     return e;
+  }
+
+  Eigen::VectorXd
+  FdtdPlate::without_rigid_motion(const Eigen::VectorXd &w) const
+  {
+    // The least-squares plane a + b x + c y through the nodal values, in coordinates
+    // centred on the grid (the normal equations are then diagonal for a uniform grid).
+    const int   nx = grid_.nodes_x(), ny = grid_.nodes_y();
+    long double s0 = 0, sx = 0, sy = 0, xx = 0, yy = 0;
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        {
+          const double      x = i - 0.5 * (nx - 1), y = j - 0.5 * (ny - 1);
+          const long double v = w[j * nx + i];
+          s0 += v, sx += v * x, sy += v * y, xx += x * x, yy += y * y;
+        }
+    const double a = static_cast<double>(s0 / (nx * ny)), b = static_cast<double>(sx / xx),
+                 c = static_cast<double>(sy / yy);
+    Eigen::VectorXd out(w.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i)
+        out[j * nx + i] = w[j * nx + i] - (a + b * (i - 0.5 * (nx - 1)) + c * (j - 0.5 * (ny - 1)));
+    return out;
+  }
+
+  double
+  FdtdPlate::bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const
+  {
+    const auto &k   = grid_.bending_stiffness();
+    long double sum = 0;
+    for (Eigen::Index j = 0; j < k.outerSize(); ++j)
+      for (typename std::decay_t<decltype(k)>::InnerIterator it(k, j); it; ++it)
+        sum += static_cast<long double>(u[it.row()]) * it.value() * v[it.col()];
+    return static_cast<double>(sum);
   }
 
   double

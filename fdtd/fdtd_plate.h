@@ -274,6 +274,12 @@ namespace graindamp
     {
       return at(node % grid_.nodes_x(), node / grid_.nodes_x());
     }
+    // w less its least-squares rigid motion a + b x + c y (unpadded nodal vectors).
+    Eigen::VectorXd
+    without_rigid_motion(const Eigen::VectorXd &w) const;
+    // u . K_b v, summed in long double.
+    double
+    bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const;
     // A padded nodal array as the grid's unpadded vector.
     Eigen::VectorXd
     unpadded(const NodalArray &field) const;
