@@ -500,3 +500,72 @@ TEST(RitzReference, TwoOscillatorsAtOnePoint)
   EXPECT_LT(largest, 1e-10);
   EXPECT_LT(order, 1e-10);
 }
+
+
+
+// A rocking sphere (validation/ritz/ritz_plate.h) without weight: its horizontal motion and
+// its rocking couple to the plate only through the weight, so they are a system of their
+// own, a sliding-rocking mode on the tangential spring at
+//   omega^2 = k_t (1/m + L^2 / I)
+// (twice, along x and y) and a rolling one at 0 (u = L phi: the spring unstretched), and the
+// plate's spectrum with the vertical oscillator is unchanged. With its weight the modes with
+// no slope at the sphere (a square plate's modes even in x and y, at its centre) stay.
+TEST(RitzReference, RockingSphereSlidesOnItsTangentialSpring)
+{
+  const RectangularPlate   plate = rectangular_sprung_plate();
+  const AttachedOscillator vertical{0.31, 0.08, 0.38, 2.1e6};
+  AttachedOscillator       sphere = vertical;
+  sphere.rotary_inertia_kg_m2     = 0.4 * 0.38 * 0.02 * 0.02;
+  sphere.tangential_stiffness_N_m = 1.6e6;
+  sphere.lever_m                  = 0.02;
+  const RitzModes     alone       = solve_free_plate_on_corner_springs(plate, 12, {vertical});
+  const RitzModes     rocks       = solve_free_plate_on_corner_springs(plate, 12, {sphere});
+  std::vector<double> expected    = alone.eigenvalues_1_s2;
+  const double        sliding =
+    sphere.tangential_stiffness_N_m *
+    (1 / sphere.mass_kg + std::pow(sphere.lever_m, 2) / sphere.rotary_inertia_kg_m2);
+  for (const double extra : {0.0, 0.0, sliding, sliding})
+    expected.push_back(extra);
+  std::sort(expected.begin(), expected.end());
+  double largest = 0;
+  for (int k = 0; k < 40; ++k)
+    largest = std::max(largest,
+                       std::abs(rocks.eigenvalues_1_s2[k] - expected[k]) /
+                         std::max(expected[k], alone.eigenvalues_1_s2[3]));
+  std::printf("rocking sphere without weight: sliding-rocking mode at %.3f Hz, the spectrum "
+              "against the vertical oscillator's and the sphere's own: %.1e\n",
+              std::sqrt(sliding) / (2 * M_PI),
+              largest);
+  EXPECT_LT(largest, 1e-9);
+
+  // With its weight, at the centre of a square plate.
+  RectangularPlate square    = plate;
+  square.length_y_m          = square.length_x_m;
+  AttachedOscillator centred = sphere, centred_vertical = vertical;
+  centred.x_m = centred.y_m = centred_vertical.x_m = centred_vertical.y_m = 0.25;
+  centred.weight_N                                                        = 0.38 * 9.81;
+  const RitzModes with_weight = solve_free_plate_on_corner_springs(square, 12, {centred});
+  const RitzModes upright     = solve_free_plate_on_corner_springs(square, 12, {centred_vertical});
+  int             kept = 0, moved = 0;
+  for (int k = 0; k < upright.mode_count() && upright.frequencies_Hz[k] < 1000; ++k)
+    {
+      const PointValue at = upright.evaluate(k, 0.25, 0.25);
+      if (std::hypot(at.slope_x, at.slope_y) > 1e-9)
+        continue; // a mode that tilts the plate under the sphere
+      // The same mode among the rocking sphere's (it has two more modes at 0 Hz, two more at
+      // the sliding frequency): the nearest frequency.
+      double nearest = 1;
+      for (int j = 0; j < with_weight.mode_count(); ++j)
+        nearest = std::min(nearest,
+                           relative_difference(with_weight.eigenvalues_1_s2[j],
+                                               upright.eigenvalues_1_s2[k]));
+      EXPECT_LT(nearest, 1e-9) << "mode " << k << " at " << upright.frequencies_Hz[k] << " Hz";
+      ++kept;
+      moved += nearest > 1e-9;
+    }
+  EXPECT_GE(kept, 5);
+  std::printf("with its weight at the square's centre: %d modes without slope there kept, %d "
+              "moved\n",
+              kept,
+              moved);
+}

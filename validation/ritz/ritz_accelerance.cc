@@ -4,7 +4,8 @@
 // natural frequencies (extrapolated in the basis) go to stderr.
 //
 //   build/validation/ritz/ritz_accelerance --lx M --ly M --h M --E PA --rho KG_M3 --nu NU
-//       --k N_M --mu 1_S --xi S --cd N_S_M --oscillator X,Y,MASS,STIFFNESS
+//       --k N_M --mu 1_S --xi S --cd N_S_M
+//       --oscillator X,Y,MASS,STIFFNESS[,INERTIA,TANGENTIAL_STIFFNESS,WEIGHT,LEVER]
 //       --sensor X,Y --hammer X,Y --df HZ --fmax HZ > ritz.csv
 #include <cmath>
 #include <cstdio>
@@ -60,10 +61,18 @@ main(int argc, char **argv)
         fmax = x;
       else if (o == "--oscillator")
         {
+          // A vertical oscillator, or with four more numbers a rocking sphere
+          // (validation/ritz/ritz_plate.h).
           const auto s = numbers(v);
-          if (s.size() != 4)
-            return std::fprintf(stderr, "--oscillator X,Y,MASS,STIFFNESS\n"), 1;
-          oscillators.push_back({s[0], s[1], s[2], s[3]});
+          if (s.size() == 4)
+            oscillators.push_back({s[0], s[1], s[2], s[3]});
+          else if (s.size() == 8)
+            oscillators.push_back({s[0], s[1], s[2], s[3], s[4], s[5], s[6], s[7]});
+          else
+            return std::fprintf(stderr,
+                                "--oscillator X,Y,MASS,STIFFNESS[,INERTIA,TANGENTIAL_STIFFNESS,"
+                                "WEIGHT,LEVER]\n"),
+                   1;
         }
       else
         return std::fprintf(stderr, "unknown option %s\n", o.c_str()), 1;

@@ -32,9 +32,12 @@
 //
 // 4. Points. A spring k between the plate's point p and the ground adds 1/2 k w(p)^2 = 1/2
 //    c^T (k v v^T) c with v_(i,j) = P_i(xi_p) P_j(eta_p): four such terms for the corners,
-//    where P_i(+-1) = (+-1)^i. An oscillator adds a row and column u:
-//    1/2 k_s (u - v^T c)^2 gives k_s v v^T to the plate block, -k_s v to the coupling and
-//    k_s to the diagonal; its mass m goes to the diagonal of M.
+//    where P_i(+-1) = (+-1)^i. An oscillator adds a row and column z:
+//    1/2 k_s (z - v^T c)^2 gives k_s v v^T to the plate block, -k_s v to the coupling and
+//    k_s to the diagonal; its mass m goes to the diagonal of M. A rocking sphere adds rows
+//    u, v, phi_x, phi_y (ritz_plate.h): the tangential spring's 2 x 2 blocks, the weight's
+//    W g_x, W g_y between u, v and the plate (g_x, g_y the slopes of the basis at its
+//    point) and W L (g_x g_x^T + g_y g_y^T) to the plate block.
 //
 // 5. Numerics. The 1D integrals are computed by Gauss-Legendre quadrature with N points,
 //    exact up to degree 2N - 1 (the highest integrand, P_{N-1}^2, has degree 2N - 2). The
@@ -65,6 +68,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace graindamp::ritz
 {
@@ -222,6 +226,16 @@ namespace graindamp::ritz
       return kronecker(px, py);
     }
 
+    // Their x- and y-derivatives at the point (the chain-rule factors 2/a, 2/b).
+    std::pair<Eigen::VectorXd, Eigen::VectorXd>
+    basis_slopes(const RectangularPlate &plate, const int n, const double x, const double y)
+    {
+      const LegendreValues px = legendre_values(n, 2 * x / plate.length_x_m - 1);
+      const LegendreValues py = legendre_values(n, 2 * y / plate.length_y_m - 1);
+      return {2 / plate.length_x_m * kronecker(px.first_derivative, py.value),
+              2 / plate.length_y_m * kronecker(px.value, py.first_derivative)};
+    }
+
 
 
     struct PlateMatrices
@@ -282,47 +296,106 @@ namespace graindamp::ritz
       if (!(plate.corner_stiffness_N_m >= 0))
         throw std::invalid_argument("ritz: corner stiffness must be >= 0");
       for (const AttachedOscillator &o : oscillators)
-        if (!(o.mass_kg > 0 && o.stiffness_N_m >= 0))
-          throw std::invalid_argument("ritz: an oscillator needs m > 0 and k_s >= 0");
+        {
+          if (!(o.mass_kg > 0 && o.stiffness_N_m >= 0))
+            throw std::invalid_argument("ritz: an oscillator needs m > 0 and k_s >= 0");
+          if (o.rocks() && !(o.rotary_inertia_kg_m2 > 0 && o.weight_N >= 0 && o.lever_m >= 0))
+            throw std::invalid_argument("ritz: a rocking sphere needs I > 0, W >= 0, L >= 0");
+        }
     }
 
 
 
-    // Section 4: the corner springs into the plate block, then one row and column per
-    // oscillator.
-    PlateMatrices
+    // Section 4: the corner springs into the plate block, then the oscillators' rows and
+    // columns (their parts also in `attachment`).
+    struct AssembledSystem
+    {
+      PlateMatrices    system, attachment;
+      std::vector<int> oscillator_rows;
+    };
+
+    // A vertical oscillator at plate row vector v and its row z: 1/2 k_s (z - v.c)^2,
+    // 1/2 m z'^2.
+    void
+    add_vertical_oscillator(PlateMatrices            &a,
+                            const int                 plate_dofs,
+                            const int                 z,
+                            const Eigen::VectorXd    &v,
+                            const AttachedOscillator &osc)
+    {
+      a.stiffness.topLeftCorner(plate_dofs, plate_dofs) += osc.stiffness_N_m * v * v.transpose();
+      a.stiffness.col(z).head(plate_dofs) = -osc.stiffness_N_m * v;
+      a.stiffness.row(z).head(plate_dofs) = -osc.stiffness_N_m * v.transpose();
+      a.stiffness(z, z)                   = osc.stiffness_N_m;
+      a.mass(z, z)                        = osc.mass_kg;
+    }
+
+    // The sphere's rocking (AttachedOscillator): its rows u, v, phi_x, phi_y after z, the
+    // plate's slope vectors gx, gy at its point.
+    void
+    add_rocking(PlateMatrices            &a,
+                const int                 plate_dofs,
+                const int                 z,
+                const Eigen::VectorXd    &gx,
+                const Eigen::VectorXd    &gy,
+                const AttachedOscillator &osc)
+    {
+      const int    u = z + 1, v = z + 2, phi_x = z + 3, phi_y = z + 4;
+      const double kt = osc.tangential_stiffness_N_m, lever = osc.lever_m, w = osc.weight_N;
+      // 1/2 k_t (u - L phi_y)^2 + 1/2 k_t (v + L phi_x)^2
+      a.stiffness(u, u) += kt, a.stiffness(phi_y, phi_y) += kt * lever * lever;
+      a.stiffness(u, phi_y) -= kt * lever, a.stiffness(phi_y, u) -= kt * lever;
+      a.stiffness(v, v) += kt, a.stiffness(phi_x, phi_x) += kt * lever * lever;
+      a.stiffness(v, phi_x) += kt * lever, a.stiffness(phi_x, v) += kt * lever;
+      // W (u w_x + v w_y) + 1/2 W L (w_x^2 + w_y^2)
+      a.stiffness.col(u).head(plate_dofs) += w * gx, a.stiffness.row(u).head(plate_dofs) += w * gx;
+      a.stiffness.col(v).head(plate_dofs) += w * gy, a.stiffness.row(v).head(plate_dofs) += w * gy;
+      a.stiffness.topLeftCorner(plate_dofs, plate_dofs) +=
+        w * lever * (gx * gx.transpose() + gy * gy.transpose());
+      a.mass(u, u) = a.mass(v, v) = osc.mass_kg;
+      a.mass(phi_x, phi_x) = a.mass(phi_y, phi_y) = osc.rotary_inertia_kg_m2;
+    }
+
+    AssembledSystem
     assembled_matrices(const RectangularPlate                &plate,
                        const int                              n,
                        const std::vector<AttachedOscillator> &oscillators)
     {
       const PlateMatrices bending    = bending_matrices(plate, n);
       const int           plate_dofs = n * n;
-      const int           dofs       = plate_dofs + static_cast<int>(oscillators.size());
-      PlateMatrices system{Eigen::MatrixXd::Zero(dofs, dofs), Eigen::MatrixXd::Zero(dofs, dofs)};
-      system.stiffness.topLeftCorner(plate_dofs, plate_dofs) = bending.stiffness;
-      system.mass.topLeftCorner(plate_dofs, plate_dofs)      = bending.mass;
+      int                 dofs       = plate_dofs;
+      AssembledSystem     out;
+      for (const AttachedOscillator &o : oscillators)
+        out.oscillator_rows.push_back(dofs), dofs += o.dofs();
+      auto zero = [dofs] { return Eigen::MatrixXd::Zero(dofs, dofs); };
+      out.system     = {zero(), zero()};
+      out.attachment = {zero(), zero()};
+      out.system.stiffness.topLeftCorner(plate_dofs, plate_dofs) = bending.stiffness;
+      out.system.mass.topLeftCorner(plate_dofs, plate_dofs)      = bending.mass;
 
       for (const double x : {0.0, plate.length_x_m})
         for (const double y : {0.0, plate.length_y_m})
           {
             const Eigen::VectorXd v = basis_values(plate, n, x, y);
-            system.stiffness.topLeftCorner(plate_dofs, plate_dofs) +=
+            out.system.stiffness.topLeftCorner(plate_dofs, plate_dofs) +=
               plate.corner_stiffness_N_m * v * v.transpose();
           }
 
       for (std::size_t o = 0; o < oscillators.size(); ++o)
         {
           const AttachedOscillator &osc = oscillators[o];
-          const int                 u   = plate_dofs + static_cast<int>(o);
+          const int                 z   = out.oscillator_rows[o];
           const Eigen::VectorXd     v   = basis_values(plate, n, osc.x_m, osc.y_m);
-          system.stiffness.topLeftCorner(plate_dofs, plate_dofs) +=
-            osc.stiffness_N_m * v * v.transpose();
-          system.stiffness.col(u).head(plate_dofs) = -osc.stiffness_N_m * v;
-          system.stiffness.row(u).head(plate_dofs) = -osc.stiffness_N_m * v.transpose();
-          system.stiffness(u, u)                   = osc.stiffness_N_m;
-          system.mass(u, u)                        = osc.mass_kg;
+          add_vertical_oscillator(out.attachment, plate_dofs, z, v, osc);
+          if (osc.rocks())
+            {
+              const auto [gx, gy] = basis_slopes(plate, n, osc.x_m, osc.y_m);
+              add_rocking(out.attachment, plate_dofs, z, gx, gy, osc);
+            }
         }
-      return system;
+      out.system.stiffness += out.attachment.stiffness;
+      out.system.mass += out.attachment.mass;
+      return out;
     }
   } // namespace
 
@@ -334,7 +407,8 @@ namespace graindamp::ritz
                                      const std::vector<AttachedOscillator> &oscillators)
   {
     check_input(plate, terms_per_direction, oscillators);
-    const PlateMatrices system = assembled_matrices(plate, terms_per_direction, oscillators);
+    const AssembledSystem assembled = assembled_matrices(plate, terms_per_direction, oscillators);
+    const PlateMatrices  &system    = assembled.system;
 
     // Section 5: M c = mu (K + sigma M) c with mu = 1 / (omega^2 + sigma), mu descending.
     const double shift_1_s2 = reference_eigenvalue_1_s2(plate);
@@ -344,7 +418,10 @@ namespace graindamp::ritz
       throw std::runtime_error("ritz: the generalised eigensolver failed");
 
     RitzModes modes;
-    modes.terms_per_direction = terms_per_direction;
+    modes.attachment_stiffness = assembled.attachment.stiffness;
+    modes.attachment_mass      = assembled.attachment.mass;
+    modes.oscillator_rows      = assembled.oscillator_rows;
+    modes.terms_per_direction  = terms_per_direction;
     modes.length_x_m          = plate.length_x_m;
     modes.length_y_m          = plate.length_y_m;
     const int dofs            = static_cast<int>(solver.eigenvalues().size());
@@ -394,7 +471,16 @@ namespace graindamp::ritz
   double
   RitzModes::oscillator_displacement(const int mode, const int oscillator) const
   {
-    return coefficients(terms_per_direction * terms_per_direction + oscillator, mode);
+    return coefficients(oscillator_rows.at(oscillator), mode);
+  }
+
+
+
+  double
+  RitzModes::quadratic_form(const Eigen::MatrixXd &a, const int mode) const
+  {
+    const Eigen::VectorXd c = coefficients.col(mode);
+    return c.dot(a * c);
   }
 
 

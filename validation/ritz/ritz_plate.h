@@ -51,15 +51,43 @@ namespace graindamp::ritz
   };
 
   // A point mass m on a vertical linear spring k_s standing on the plate at (x, y): one
-  // more degree of freedom u, the mass's displacement, with the energies
-  //   U += 1/2 k_s (u - w(x, y))^2,   T += 1/2 m u'^2.
+  // more degree of freedom z, the mass's displacement, with the energies
+  //   U += 1/2 k_s (z - w(x, y))^2,   T += 1/2 m z'^2.
   // This is the linearised model of a particle resting on the plate.
+  //
+  // With a tangential stiffness k_t > 0 the particle is a rigid sphere that also translates
+  // (u, v) and rocks (phi_x, phi_y), four more degrees of freedom, as the DEM's contact moves
+  // it (src/dem/dem.cc: the surface moves only vertically, the normal force tilts with it
+  // and passes through the sphere's centre, the tangential spring acts at the contact
+  // point, which stands L = r - delta_0 below the centre and off it by L times the slope),
+  // linearised about its rest under its weight W on the level plate:
+  //   T += 1/2 m (u'^2 + v'^2) + 1/2 I (phi_x'^2 + phi_y'^2),
+  //   U += 1/2 k_t [(u - L phi_y)^2 + (v + L phi_x)^2]     the tangential spring,
+  //        + W (u w_x + v w_y) + 1/2 W L (w_x^2 + w_y^2)   the weight on the tilting plate,
+  // w_x, w_y the plate's slopes at (x, y): the tilted normal force pushes the sphere by
+  // -W w_x, and the plate carries the weight where the contact stands, at x + u + L w_x.
   struct AttachedOscillator
   {
     double x_m;
     double y_m;
     double mass_kg;
     double stiffness_N_m;
+    double rotary_inertia_kg_m2     = 0; // I
+    double tangential_stiffness_N_m = 0; // k_t; 0: the vertical oscillator alone
+    double weight_N                 = 0; // W
+    double lever_m                  = 0; // L
+
+    bool
+    rocks() const
+    {
+      return tangential_stiffness_N_m > 0;
+    }
+    // Its degrees of freedom: z, then u, v, phi_x, phi_y if it rocks.
+    int
+    dofs() const
+    {
+      return rocks() ? 5 : 1;
+    }
   };
 
   // The plate's deflection and slopes at a point, for one mode.
@@ -72,13 +100,18 @@ namespace graindamp::ritz
 
   // The eigenpairs of K c = omega^2 M c, ascending in omega^2. The coefficient vectors are
   // the columns of `coefficients`, normalised to c^T M c = 1 (so a mode's w has units of
-  // 1/sqrt(kg)). Row i*N + j holds c_ij; the oscillators' displacements follow in the
-  // last rows, in the order the oscillators were given.
+  // 1/sqrt(kg)). Row i*N + j holds c_ij; the oscillators' degrees of freedom follow in the
+  // last rows, in the order the oscillators were given (AttachedOscillator::dofs).
+  // `attachment_stiffness` and `attachment_mass` are the parts of K and M that the
+  // oscillators add (their springs, also where they act on the plate's block, and the
+  // weight's terms): a mode's energy shares, for its damping.
   struct RitzModes
   {
     std::vector<double> eigenvalues_1_s2;
     std::vector<double> frequencies_Hz; // sqrt(omega^2)/(2 pi); round-off below 0 gives 0
     Eigen::MatrixXd     coefficients;
+    Eigen::MatrixXd     attachment_stiffness, attachment_mass;
+    std::vector<int>    oscillator_rows; // each oscillator's first row (its z)
     int                 terms_per_direction;
     double              length_x_m;
     double              length_y_m;
@@ -90,9 +123,12 @@ namespace graindamp::ritz
     PointValue
     evaluate(int mode, double x_m, double y_m) const;
 
-    // The displacement u of oscillator `oscillator` in mode `mode`.
+    // The vertical displacement z of oscillator `oscillator` in mode `mode`.
     double
     oscillator_displacement(int mode, int oscillator) const;
+    // c^T A c for mode `mode` of an assembled matrix A (attachment_stiffness, ...).
+    double
+    quadratic_form(const Eigen::MatrixXd &a, int mode) const;
   };
 
   // All (N^2 + number of oscillators) eigenpairs of the plate with N Legendre polynomials

@@ -31,15 +31,11 @@ namespace graindamp::ritz
                              (double(n2) * n2 - double(n1) * n1) :
                             fine.frequencies_Hz[j];
         const double w2 = std::pow(2 * M_PI * f, 2);
-        // The energy shares of the mode (fine basis).
-        double kinetic_oscillators = 0, strain_oscillators = 0, corner = 0;
-        for (std::size_t o = 0; o < oscillators.size(); ++o)
-          {
-            const double u = fine.oscillator_displacement(j, static_cast<int>(o));
-            const double w = fine.evaluate(j, oscillators[o].x_m, oscillators[o].y_m).displacement;
-            kinetic_oscillators += oscillators[o].mass_kg * u * u;
-            strain_oscillators += oscillators[o].stiffness_N_m * (u - w) * (u - w);
-          }
+        // The energy shares of the mode (fine basis): what the oscillators carry (their mass,
+        // their springs and the weight's terms) and the corners.
+        const double kinetic_oscillators = fine.quadratic_form(fine.attachment_mass, j);
+        const double strain_oscillators  = fine.quadratic_form(fine.attachment_stiffness, j);
+        double       corner              = 0;
         for (const auto &c : corners)
           corner += std::pow(fine.evaluate(j, c[0], c[1]).displacement, 2);
         omega.push_back(2 * M_PI * f);

@@ -7,9 +7,11 @@
 //   f = (N2^2 f(N2) - N1^2 f(N1)) / (N2^2 - N1^2)
 // for the modes well below both bases' highest (below `extrapolate_below_Hz`).
 //
-// The damping of mode j, with mass-normalised modes, u_j the oscillators' displacements and
-// w_j the plate's under them:
-//   c_j = mu (1 - sum m u_j^2) + xi (omega_j^2 - sum k (u_j - w_j)^2 - k_s sum_c w_c^2)
+// The damping of mode j, with mass-normalised modes c_j (c_j^T M c_j = 1), M_a and K_a the
+// parts of M and K that the oscillators add (their masses; their springs and the weight's
+// terms: RitzModes::attachment_mass and _stiffness) and w_c the plate's deflections at the
+// corners:
+//   c_j = mu (1 - c_j^T M_a c_j) + xi (omega_j^2 - c_j^T K_a c_j - k_s sum_c w_c^2)
 //         + c_d sum_c w_c^2
 // (mu acts on the plate's mass only, xi on its bending stiffness only, the corner
 // dashpots c_d on the corners), and H(f) = -omega^2 sum_j phi_j(s) phi_j(h) /
