@@ -86,14 +86,25 @@ namespace graindamp
     {
       return std::abs(input_J()) + largest_part_change_J;
     }
-    // |coupling defect| relative to the energy that moved (coupling_check.h); 0 if nothing
-    // moved and the coupling made nothing.
+    // What the energy accounts resolve: round-off of the stored energy's magnitude, summed
+    // over the steps of a run (1e-12 of it; a particle resting on the plate moves 1e-20 J of
+    // its 2.7e-4 J).
+    double
+    accounts_resolution_J() const
+    {
+      return accounts_relative_resolution *
+             std::max(std::abs(stored_start_J), std::abs(stored_end_J));
+    }
+    // |coupling defect| relative to the energy that moved (coupling_check.h), or to what the
+    // accounts resolve in a run in which hardly anything moved; 0 if the coupling made
+    // nothing.
     double
     coupling_defect_fraction() const
     {
-      const double moved = energy_that_moved_J();
+      const double moved = std::max(energy_that_moved_J(), accounts_resolution_J());
       return coupling_defect_J == 0 ? 0.0 : std::abs(coupling_defect_J) / std::max(moved, 1e-300);
     }
+    static constexpr double accounts_relative_resolution = 1e-12;
     // |input - stored change - dissipated - lost - defect| relative to the largest of the
     // terms, of the kinetic energy at the start and the end, and of the parts' changes (so
     // that a scene with little or no input is measured against the energy that moves in

@@ -367,7 +367,7 @@ namespace graindamp::ritz
       AssembledSystem     out;
       for (const AttachedOscillator &o : oscillators)
         out.oscillator_rows.push_back(dofs), dofs += o.dofs();
-      auto zero = [dofs] { return Eigen::MatrixXd::Zero(dofs, dofs); };
+      auto zero      = [dofs] { return Eigen::MatrixXd::Zero(dofs, dofs); };
       out.system     = {zero(), zero()};
       out.attachment = {zero(), zero()};
       out.system.stiffness.topLeftCorner(plate_dofs, plate_dofs) = bending.stiffness;
@@ -422,9 +422,9 @@ namespace graindamp::ritz
     modes.attachment_mass      = assembled.attachment.mass;
     modes.oscillator_rows      = assembled.oscillator_rows;
     modes.terms_per_direction  = terms_per_direction;
-    modes.length_x_m          = plate.length_x_m;
-    modes.length_y_m          = plate.length_y_m;
-    const int dofs            = static_cast<int>(solver.eigenvalues().size());
+    modes.length_x_m           = plate.length_x_m;
+    modes.length_y_m           = plate.length_y_m;
+    const int dofs             = static_cast<int>(solver.eigenvalues().size());
     modes.coefficients.resize(dofs, dofs);
     for (int k = 0; k < dofs; ++k)
       {
