@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 
 namespace graindamp
@@ -31,6 +32,39 @@ namespace graindamp
           c.dem_stable_step_s =
             std::min(c.dem_stable_step_s, law->stable_time_step(c.impact_speed_m_s));
         }
+    }
+
+    // The contact's dashpot on a subcycling plate. The plate takes over its step the force
+    // the DEM computed from the surface's velocity at the step's start, F = c (v_p - v_s);
+    // the velocity of the plate's point under it answers by c Dt / m_pt on the plate's
+    // smallest point mass m_pt, but by at most c / Z, Z = 8 sqrt(D rho h) the impedance of
+    // the plate (an infinite plate's point moves at F / Z under a force held longer than
+    // its mesh's period). A gain above one is an explicit dashpot that overshoots: the
+    // surface's velocity alternates and grows from step to step, and the contact, which
+    // cannot pull, chatters on the energy the coupling makes. So a dashpot stronger than the
+    // plate's impedance (a heavy, damped particle on a thin plate; a contact that kills its
+    // rebound) holds the plate step to m_pt / c. c is the boundary law's at the largest
+    // overlap of an impact at v_max.
+    void
+    dashpot_limit(const Scene         &scene,
+                  const DemModel      &dem,
+                  const TimeStepNeeds &needs,
+                  TimeStepChoice      &c)
+    {
+      // (GRAINDAMP_TEST_NO_DASHPOT_LIMIT: the tests' way to a coupling that makes energy.)
+      if (std::getenv("GRAINDAMP_TEST_NO_DASHPOT_LIMIT"))
+        return;
+      const double dashpot = dem.boundary_law().peak_dashpot_N_s_m(c.impact_speed_m_s);
+      const double impedance =
+        8 * std::sqrt(scene.plate.flexural_rigidity_N_m() * scene.plate.mass_per_area_kg_m2());
+      if (!(dashpot > coupling_dashpot_gain * impedance))
+        return;
+      const double step = coupling_dashpot_gain * needs.point_mass_kg / dashpot;
+      if (step < c.coupling_step_s)
+        c.coupling_step_s = step,
+        c.coupling_reason = "the contact's dashpot (" + format_display(dashpot) +
+                            " N s/m) on the plate's point mass, above its impedance " +
+                            format_display(impedance) + " N s/m";
     }
 
     // The plate's own limit: 0.9 of its stable step, its preferred step, the band, and
@@ -154,6 +188,8 @@ namespace graindamp
           (M_PI / c.contact_time_s * std::sqrt(1 + dem->mass() / needs.point_mass_kg)) :
         infinity;
     c.coupling_reason = "the contact's oscillation on the plate's point mass";
+    if (extrapolated)
+      dashpot_limit(scene, *dem, needs, c);
     if (extrapolated && needs.extrapolation_step_s < c.coupling_step_s)
       c.coupling_step_s = needs.extrapolation_step_s,
       c.coupling_reason = needs.extrapolation_reason;

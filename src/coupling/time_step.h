@@ -56,6 +56,10 @@ namespace graindamp
   // 37) coupled well at omega dt = 0.77 and 1.5 (defect -2.6e-4, -2.1e-3); a 2 mm plate
   // (m_p / m_pt = 990) at 1.0 (6.8e-4), and blew up at 2.0 and 4.0 (defect -1.6 and -6.8).
   constexpr double coupling_radians_per_plate_step = 1;
+  // And the contact's dashpot, which the plate takes explicitly, changes the velocity of the
+  // plate's point under it by at most this gain per plate step: c min(Dt / m_pt, 1 / Z) <= 1
+  // (time_step.cc).
+  constexpr double coupling_dashpot_gain = 1;
 
   struct TimeStepChoice
   {

@@ -109,6 +109,12 @@ namespace graindamp
     return normal_->contact_time(v);
   }
 
+  double
+  ContactLaw::peak_dashpot_N_s_m(const double v) const
+  {
+    return damping_->coefficient(normal_->peak_overlap(v));
+  }
+
   // The explicit (leapfrog) step is stable below 2/omega (sqrt(1+zeta^2) - zeta) for an
   // oscillator of frequency omega and damping ratio zeta. The stiffest moment of an impact
   // at speed v is its largest overlap: there the normal mode has the normal stiffness and

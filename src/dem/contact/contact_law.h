@@ -34,6 +34,10 @@ namespace graindamp
     // Largest stable explicit step for an impact at speed v (s).
     double
     stable_time_step(double impact_speed_m_s) const;
+    // The normal dashpot's coefficient c(delta) at the largest overlap of an impact at speed
+    // v (N s/m): the strongest the contact's damping gets.
+    double
+    peak_dashpot_N_s_m(double impact_speed_m_s) const;
     // The damping coefficient in use (after any restitution conversion), and the
     // restitution of a binary impact that it gives.
     double
