@@ -48,6 +48,9 @@ namespace
 {
   const std::string paper_scene =
     std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
+  // A coupled run's coupling defect against the energy that moved in it, on every backend
+  // (the run itself fails above coupling_unstable_fraction, 1e-2).
+  constexpr double coupled_defect_fraction_bound = 1e-3;
 
   class PlateContract : public ::testing::TestWithParam<std::string>
   {
@@ -274,15 +277,50 @@ TEST_P(PlateContract, SlowCoupledEnergyClosesToTheStatedTolerance)
   EXPECT_GT(r.energy.excitation_work_J, 0);
   const double tolerance = simulation.plate().energy_balance_tolerance();
   EXPECT_LT(r.energy.balance_error(), tolerance);
+  // The balance closes by counting the coupling's defect: the defect is bounded by itself.
+  EXPECT_LT(r.energy.coupling_defect_fraction(), coupled_defect_fraction_bound);
   std::printf("%s: paper scene 50 ms: input %.6g J, stored change %.6g J, dissipated %.6g J, "
-              "coupling defect %.3g J, balance error %.2e (stated tolerance %.1e)\n",
+              "coupling defect %.3g J (%.2e of the energy that moved), balance error %.2e "
+              "(stated tolerance %.1e)\n",
               GetParam().c_str(),
               r.energy.input_J(),
               r.energy.stored_change_J(),
               r.energy.dissipated_J(),
               r.energy.coupling_defect_J,
+              r.energy.coupling_defect_fraction(),
               r.energy.balance_error(),
               tolerance);
+}
+
+TEST_P(PlateContract, SlowHeavySphereRestingUndampedIsNotFedByTheCoupling)
+{
+  // A lead sphere of 0.38 kg resting on the paper's plate, its contact undamped, tapped with
+  // 0.05 N (validation/scenes/heavy_sphere.prm): nothing damps the contact but the plate,
+  // so a coupling that lags feeds it. Its defect stays within 1e-3 of what the run
+  // dissipates and of the energy that moved.
+  const std::string heavy_sphere =
+    std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/heavy_sphere.prm";
+  const Scene       s = Scene::load(heavy_sphere,
+                              {"Backend/Type=" + GetParam(),
+                                     "Simulation/Settling time=0.1",
+                                     "Simulation/End time=0.1",
+                                     "Output/Plots=false"});
+  CoupledSimulation simulation(s);
+  const RunResult   r = simulation.simulate();
+  ASSERT_EQ(r.status, "ok");
+  EXPECT_GT(r.contacts.particle_plate, 0);
+  EXPECT_GT(r.energy.dissipated_J(), 0);
+  EXPECT_LT(std::abs(r.energy.coupling_defect_J), 1e-3 * r.energy.dissipated_J());
+  EXPECT_LT(r.energy.coupling_defect_fraction(), coupled_defect_fraction_bound);
+  std::printf("%s: undamped heavy sphere at rest, 0.1 s: input %.3g J, dissipated %.3g J, "
+              "coupling defect %.3g J (%.2e of the dissipation, %.2e of the energy that "
+              "moved)\n",
+              GetParam().c_str(),
+              r.energy.input_J(),
+              r.energy.dissipated_J(),
+              r.energy.coupling_defect_J,
+              std::abs(r.energy.coupling_defect_J) / r.energy.dissipated_J(),
+              r.energy.coupling_defect_fraction());
 }
 
 TEST_P(PlateContract, DecayRate)
@@ -565,6 +603,41 @@ TEST_P(PlateContract, UnknownParameterIsRefused)
     "=1\" --output " + graindamp::testing::scratch_path("unknown"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("No such parameter"), std::string::npos) << outcome.output;
+}
+
+TEST_P(PlateContract, SlowACouplingThatMakesEnergyFailsTheRunWithItsRecords)
+{
+  // Contacts that kill their rebound (restitution 0.01) on a plate that subcycles: their
+  // dashpot, above the plate's impedance, is held stable by the plate step's dashpot limit
+  // (time_step.cc). Without it the explicit dashpot overshoots and the coupling makes
+  // energy: the run ends 'coupling unstable', exit status 3, its records kept, and the
+  // message says what to change. fdtd shares the DEM's step and needs no such limit.
+  if (!plate(scene({}))->time_step_needs(0).subcycles)
+    GTEST_SKIP() << GetParam() << " does not subcycle";
+  const auto folder =
+    std::filesystem::path(graindamp::testing::scratch_path("coupling_unstable_" + GetParam()));
+  const std::string run =
+    "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
+    "\" --set \"Particles/Tsuji/Restitution=0.01\" --set "
+    "\"Particles/Tsuji/Plate restitution=0.01\" --set \"Simulation/Settling "
+    "time=0.01\" --set \"Simulation/End time=0.005\" --set Output/Plots=false "
+    "--set \"Output/Particle interval=0\" --output ";
+  std::filesystem::remove_all(folder);
+  const auto unlimited =
+    graindamp::testing::run_graindamp(run + folder.string(), "GRAINDAMP_TEST_NO_DASHPOT_LIMIT=1");
+  EXPECT_EQ(unlimited.status, 3) << unlimited.output;
+  EXPECT_NE(unlimited.output.find("coupling unstable"), std::string::npos) << unlimited.output;
+  EXPECT_NE(unlimited.output.find("Simulation/Time step"), std::string::npos) << unlimited.output;
+  const std::string summary = graindamp::testing::read_text((folder / "summary.json").string());
+  EXPECT_NE(summary.find("\"status\": \"coupling unstable\""), std::string::npos) << summary;
+  EXPECT_TRUE(std::filesystem::exists(folder / "timeseries.csv"));
+  EXPECT_TRUE(std::filesystem::exists(folder / "accelerance.csv"));
+
+  const auto limited = graindamp::testing::run_graindamp(run + (folder / "limited").string());
+  EXPECT_EQ(limited.status, 0) << limited.output;
+  const std::string held =
+    graindamp::testing::read_text((folder / "limited" / "summary.json").string());
+  EXPECT_NE(held.find("\"status\": \"ok\""), std::string::npos) << held;
 }
 
 TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)

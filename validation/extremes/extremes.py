@@ -197,7 +197,7 @@ def run_cell(args, spec, cell, backend, size):
     settings.update(cell.get(size + "_set", {}))
     label = re.sub(r"[^A-Za-z0-9.]+", "_", cell["name"]) + "-" + backend
     folder = os.path.join(args.output, "runs", label)
-    scene = os.path.join(HERE, spec["scene"])
+    scene = os.path.join(HERE, cell.get("scene", spec["scene"]))
     settings, error = resolve_limits(args.graindamp, scene, settings, folder)
     outcome = {"cell": cell["name"], "backend": backend, "expect": cell["expect"]}
     if error:
@@ -247,7 +247,7 @@ def estimate_cell(args, spec, cell, backend, size):
     settings.update(cell["set"])
     settings.update(cell.get(size + "_set", {}))
     settings = {k: v for k, v in settings.items() if not str(v).startswith("LIMIT ")}
-    command = [args.graindamp, "check", os.path.join(HERE, spec["scene"]),
+    command = [args.graindamp, "check", os.path.join(HERE, cell.get("scene", spec["scene"])),
                "--output", os.path.join(args.output, "estimate")]
     for key, value in settings.items():
         command += ["--set", f"{key}={value}"]
