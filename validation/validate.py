@@ -720,9 +720,11 @@ def claims_case(runner, name, spec, mode, folder, result):
 def resting_sphere_case(runner, name, spec, mode, folder, result):
     """A heavy sphere resting on the plate, gently excited: linear about its rest, so the
     plate with a mass on the Hertz spring linearised at the sphere's weight,
-    k = 3/2 W / delta_0 with delta_0 = (3 W / (4 E* sqrt(R)))^(2/3), is its model; the
+    k = 3/2 W / delta_0 with delta_0 = (3 W / (4 E* sqrt(R)))^(2/3), and the sphere as a
+    rigid body on its tangential spring, rocking under its weight, is its model; the
     Rayleigh-Ritz solver gives that model's accelerance (validation/ritz/ritz_response.h),
-    and each backend's run is compared with it by `graindamp compare`."""
+    and each backend's run is compared with it by `graindamp compare`. Each run's coupling
+    defect is held against the energy it dissipated."""
     scene = scene_of(spec)
     os.makedirs(folder, exist_ok=True)
     csv = os.path.join(folder, "sphere.csv")
@@ -740,6 +742,12 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
     e_star = 1 / ((1 - nu ** 2) / E + (1 - plate["nu"] ** 2) / plate["E"])
     delta0 = (3 * m * g / (4 * e_star * math.sqrt(r))) ** (2 / 3)
     k = 1.5 * m * g / delta0
+    # Its tangential spring (Mindlin, 8 G* sqrt(R delta_0)), rotary inertia, weight and lever
+    # about its contact point: the rocking and sliding modes the DEM's contact moves.
+    g_sphere, g_plate = value("Particles", "Shear modulus"), plate["E"] / (2 * (1 + plate["nu"]))
+    g_star = 1 / ((2 - nu) / g_sphere + (2 - plate["nu"]) / g_plate)
+    k_t = 8 * g_star * math.sqrt(r * delta0)
+    rocking = f"{0.4 * m * r ** 2},{k_t},{m * g},{r - delta0}"
     sensor = [float(v) for v in spec["sensor"].split(",")]
     hammer = [float(spec["set"]["Excitation/Position x"]), float(spec["set"]["Excitation/Position y"])]
     band = value("Simulation", "Frequency band")
@@ -754,7 +762,7 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
                         "--k", str(plate["k"]), "--mu", str(value("Plate", "Mass damping")),
                         "--xi", str(value("Plate", "Stiffness damping")),
                         "--cd", str(value("Plate", "Corner spring damping")),
-                        "--oscillator", f"{x},{y},{m},{k}", "--sensor", f"{sensor[0]},{sensor[1]}",
+                        "--oscillator", f"{x},{y},{m},{k},{rocking}", "--sensor", f"{sensor[0]},{sensor[1]}",
                         "--hammer", f"{hammer[0]},{hammer[1]}", "--df", str(1 / record), "--fmax", str(band)],
                        stdout=out, stderr=log, check=True)
     jobs = {}
@@ -776,16 +784,48 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
                           "every prominent peak against the Ritz model's"))
         result.add(f"{backend}_unmatched_peaks", Figure(c["unmatched_peaks"], 0, "peaks"))
         result.add(f"{backend}_balance_error", Figure(summary["energy"]["balance_error"], spec["balance_tolerance"]))
+        energy = summary["energy"]
+        defect = abs(energy["coupling_defect_J"]) / max(energy["dissipated_J"], 1e-300)
+        result.add(f"{backend}_defect_over_dissipated",
+                   Figure(defect, spec.get("defect_over_dissipated_tolerance", 1e-3), "", "max",
+                          "|coupling defect| against the energy the run dissipated"))
         overlap = summary["contacts"]["max_overlap_m"] / delta0
         result.add(f"{backend}_overlap_over_static", Figure(abs(overlap - 1), 0.01, "", "max",
                                                            "the largest overlap against delta_0: linear"))
         rows.append([backend, f"{100 * c['worst_peak_frequency_error']:.3f} %", c["unmatched_peaks"],
                      " ".join(f"{q['reference_frequency_Hz']:.2f}/{q['other_frequency_Hz']:.2f}" for q in c["peaks"]
-                              if q["other_frequency_Hz"] is not None), f"{overlap:.4f}", f"{summary['wall_time_s']:.1f}"])
-    result.table(f"Against the Ritz model (m = {1000 * m:.1f} g on k = {k:.4g} N/m, delta_0 = {1e6 * delta0:.3f} µm; "
+                              if q["other_frequency_Hz"] is not None), f"{overlap:.4f}",
+                     f"{energy['coupling_defect_J']:.2e}", f"{energy['dissipated_J']:.2e}", f"{defect:.1e}",
+                     f"{summary['wall_time_s']:.1f}"])
+    result.table(f"Against the Ritz model (m = {1000 * m:.1f} g on k = {k:.4g} N/m, k_t = {k_t:.4g} N/m, "
+                 f"delta_0 = {1e6 * delta0:.3f} µm; "
                  "bases of 24 and 28 Legendre terms, extrapolated as N^-2)",
                  ["backend", "worst peak frequency", "unmatched", "peaks Hz (Ritz / backend)",
-                  "largest overlap / delta_0", "wall s"], rows)
+                  "largest overlap / delta_0", "coupling defect J", "dissipated J", "defect / dissipated",
+                  "wall s"], rows)
+
+
+def coupling_defects(spec, folder, result):
+    """Every coupled run of a case: its coupling defect as a fraction of the energy that moved
+    (summary.json's coupling_defect_fraction; a run above its limit, 1 %, ends 'coupling
+    unstable'), the worst a figure of the case and all in a table."""
+    rows = []
+    for root, _, files in sorted(os.walk(folder)):
+        if "summary.json" not in files:
+            continue
+        energy = read_json(os.path.join(root, "summary.json")).get("energy", {})
+        if "coupling_defect_fraction" in energy:
+            rows.append([os.path.relpath(root, folder), energy["coupling_defect_fraction"],
+                         energy["coupling_defect_J"], energy["input_J"]])
+    if not rows:
+        return
+    tolerance = spec.get("coupling_defect_fraction_tolerance", 0.01)
+    result.add("worst_coupling_defect_fraction",
+               Figure(max(r[1] for r in rows), tolerance, "", "max",
+                      "the largest |coupling defect| / (input + largest stored change) of the case's runs"))
+    result.table("Every run's coupling defect (fraction of the energy that moved)",
+                 ["run", "defect fraction", "defect J", "input J"],
+                 [[r[0], f"{r[1]:.2e}", f"{r[2]:.3e}", f"{r[3]:.3e}"] for r in rows])
 
 
 def read_curve(path, sensor):
@@ -905,6 +945,7 @@ def main():
             return 2
         except (RuntimeError, KeyError, ValueError, OSError) as e:
             result.add("ran", Figure(float("nan"), 0, "", "max", f"the case did not run: {e}"))
+        coupling_defects(spec, folder, result)
         result.wall_s = time.monotonic() - start
         # The predicted total scales the estimates by how fast the cases have run so far.
         done = sum(estimate(s, mode) for _, s in cases[:i + 1])
