@@ -201,3 +201,27 @@ TEST(CheckCommand, NeedsAScene)
   EXPECT_EQ(o.status, 2) << o.output;
   EXPECT_NE(o.output.find("SCENE"), std::string::npos) << o.output;
 }
+
+TEST(CheckCommand, WarnsOfACouplingThatHoldsThePlateStep)
+{
+  // A 0.38 kg lead sphere on the paper's plate: on fem its contact rings on the plate's point
+  // mass, and the coupling holds the plate step below what the contact needs; a contact
+  // dashpot stronger than a 1 mm plate's impedance likewise. The paper's lead shot on its
+  // 10 mm plate needs neither.
+  const std::string heavy_sphere =
+    std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/heavy_sphere.prm";
+  const Outcome heavy = run_graindamp("check " + heavy_sphere + " --set Backend/Type=fem");
+  ASSERT_EQ(heavy.status, 0) << heavy.output;
+  EXPECT_NE(heavy.output.find("(coupling) the coupling holds the plate step"), std::string::npos)
+    << heavy.output;
+  EXPECT_NE(heavy.output.find("oscillation on the plate's point mass"), std::string::npos)
+    << heavy.output;
+  const Outcome thin = run_graindamp("check " + paper +
+                                     " --set Backend/Type=modal --set Plate/Thickness=0.001 "
+                                     "--set \"Simulation/Frequency band=250\"");
+  ASSERT_EQ(thin.status, 0) << thin.output;
+  EXPECT_NE(thin.output.find("the contact's dashpot"), std::string::npos) << thin.output;
+  const Outcome shot = run_graindamp("check " + paper + " --set Backend/Type=fem");
+  ASSERT_EQ(shot.status, 0) << shot.output;
+  EXPECT_EQ(shot.output.find("(coupling)"), std::string::npos) << shot.output;
+}

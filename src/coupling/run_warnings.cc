@@ -95,6 +95,24 @@ namespace graindamp
                             steps});
     }
 
+    // A heavy particle on a light plate's point (its contact rings fast on the point's mass)
+    // or a contact dashpot stronger than the plate's impedance: at the step that resolves the
+    // contacts, the explicit coupling would make energy (time_step.h); the plate step is held
+    // below it, and the run costs that much more.
+    void
+    warn_coupling_holds_step(const TimeStepChoice &c, std::vector<RunWarning> &warnings)
+    {
+      const double ratio = std::min(c.contact_step_s, c.band_step_s) / c.coupling_step_s;
+      if (std::isfinite(ratio) && ratio > coupling_step_ratio)
+        warnings.push_back({"coupling",
+                            "the coupling holds the plate step to " +
+                              format_display(c.coupling_step_s) + " s, " + rounded(ratio) +
+                              " times below the step the contacts need, for " + c.coupling_reason +
+                              ": a longer one would make energy ('coupling unstable'); "
+                              "fdtd's explicit plate shares the DEM's step",
+                            ratio});
+    }
+
     void
     warn_damping_sets_step(const TimeStepChoice &c, std::vector<RunWarning> &warnings)
     {
@@ -201,7 +219,7 @@ namespace graindamp
     if (plate.deforms()) // the rigid floor has no bending to model
       warn_thick_plate(scene, warnings);
     if (dem)
-      warn_contact_resolution(step, warnings);
+      warn_contact_resolution(step, warnings), warn_coupling_holds_step(step, warnings);
     warn_damping_sets_step(step, warnings);
     return warnings;
   }

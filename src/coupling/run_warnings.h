@@ -76,6 +76,10 @@ namespace graindamp
   // Stiffness damping that shrinks the explicit step more than this is warned (the paper's
   // scene: 1.65 at 5 mm; 4.4 at 2.5 mm).
   constexpr double damping_step_ratio = 2;
+  // A coupling that holds a subcycling plate's step more than this far below what its
+  // contacts and band need is warned (a lead sphere of 20 mm on the paper's plate: 5 on fem;
+  // the lead shot on a 1 mm plate: 80).
+  constexpr double coupling_step_ratio = 2;
   // Overlaps above this share of the radius are warned after the run.
   constexpr double largest_overlap_share = 0.03;
 
