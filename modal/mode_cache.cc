@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
-#include <optional>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 namespace graindamp
 {
@@ -38,29 +40,127 @@ namespace graindamp
       return modes;
     }
 
-    // The cache file's set if it holds the request; else nothing, and `note` says why a file
-    // that was there was not used.
-    std::optional<ModeSet>
-    cached_mode_set(const std::string &file,
-                    const std::string &key,
-                    const ModeRequest &request,
-                    const long         dofs,
-                    std::string       &note)
+    // What a cache entry answers to a request.
+    enum class Entry
+    {
+      absent,
+      holds,
+      too_few,
+      unusable // corrupt, stale or of another key
+    };
+
+    Entry
+    read_entry(const std::string &file,
+               const std::string &key,
+               const ModeRequest &request,
+               const long         dofs,
+               ModeSet           &modes,
+               std::string       &note)
     {
       if (!std::filesystem::exists(file))
-        return std::nullopt;
+        return Entry::absent;
       try
         {
-          ModeSet cached = load_mode_set(file, key);
-          if (holds(cached, request, dofs))
-            return cached;
-          note = "the cache file held too few modes: recomputed";
+          modes = load_mode_set(file, key);
+          return holds(modes, request, dofs) ? Entry::holds : Entry::too_few;
         }
       catch (const std::runtime_error &e)
         {
           note = std::string(e.what()) + ": recomputed";
+          return Entry::unusable;
         }
-      return std::nullopt;
+    }
+
+    // A key's entries in the order a lookup reads them: <key>.modes, then the larger sets
+    // stored beside it, <key>.more-<count>.modes, by count. An entry is never rewritten
+    // (unless unusable), so that a request reads the same entry, bit for bit, on every later
+    // run: a request for more modes than it holds stores its larger set beside it.
+    std::vector<std::pair<long, std::string>>
+    entries_of(const std::string &folder, const std::string &key)
+    {
+      std::vector<std::pair<long, std::string>> entries{
+        {0, (std::filesystem::path(folder) / (key + ".modes")).string()}};
+      const std::string prefix = key + ".more-";
+      std::error_code   error;
+      for (const auto &e : std::filesystem::directory_iterator(folder, error))
+        {
+          const std::string name = e.path().filename().string();
+          if (name.rfind(prefix, 0) == 0 && e.path().extension() == ".modes")
+            entries.push_back({std::atol(name.c_str() + prefix.size()), e.path().string()});
+        }
+      std::sort(entries.begin() + 1, entries.end());
+      return entries;
+    }
+
+    // The first entry that holds the request, into `result`; else where a solve is to be
+    // stored (`store`) and whether that file is to be replaced (it is unusable).
+    bool
+    look_up(const std::string &folder,
+            const std::string &key,
+            const ModeRequest &request,
+            const long         dofs,
+            ObtainedModes     &result,
+            std::string       &store,
+            bool              &replace)
+    {
+      store   = entries_of(folder, key).front().second;
+      replace = false;
+      for (const auto &[count, file] : entries_of(folder, key))
+        {
+          ModeSet     modes;
+          const Entry entry = read_entry(file, key, request, dofs, modes, result.note);
+          if (entry == Entry::holds)
+            {
+              result.modes = leading(std::move(modes), request), result.file = file;
+              result.cache_hit = true;
+              return true;
+            }
+          if (entry == Entry::unusable && count == 0)
+            replace = true;
+          if (entry == Entry::too_few && count == 0)
+            {
+              store.clear(); // named by the solve's count, beside the first
+              result.note = "the cache held too few modes: a larger set is stored beside it";
+            }
+        }
+      return false;
+    }
+
+    // After a solve: stored at `file` ("" = beside the first entry, named by its count),
+    // replacing it if it is unusable. If another process stored that file since this one
+    // looked, its modes replace this solve's if they hold the request (they may differ in
+    // the last bits); if they hold fewer, the solve goes beside them.
+    void
+    store_or_take_the_stored(ModeSet           &modes,
+                             ObtainedModes     &result,
+                             const std::string &folder,
+                             const std::string &key,
+                             const ModeRequest &request,
+                             const long         dofs,
+                             const std::string &file,
+                             const bool         replace)
+    {
+      const std::string beside = (std::filesystem::path(folder) /
+                                  (key + ".more-" + std::to_string(modes.count()) + ".modes"))
+                                   .string();
+      std::filesystem::create_directories(folder);
+      result.file = file.empty() ? beside : file;
+      if (replace)
+        return save_mode_set(modes, result.file);
+      for (const std::string &candidate : {result.file, beside})
+        {
+          result.file = candidate;
+          if (save_mode_set_if_absent(modes, candidate))
+            return;
+          ModeSet     stored;
+          std::string note;
+          if (read_entry(candidate, key, request, dofs, stored, note) == Entry::holds)
+            {
+              modes       = std::move(stored);
+              result.note = "another process stored these modes first: they are used";
+              return;
+            }
+        }
     }
   } // namespace
 
@@ -73,13 +173,10 @@ namespace graindamp
     if (folder.empty())
       return false;
     const std::string key = mode_set_key(description, o.description);
-    std::string       note;
-    return cached_mode_set((std::filesystem::path(folder) / (key + ".modes")).string(),
-                           key,
-                           request,
-                           o.mass.rows(),
-                           note)
-      .has_value();
+    ObtainedModes     found;
+    std::string       store;
+    bool              replace;
+    return look_up(folder, key, request, o.mass.rows(), found, store, replace);
   }
 
   int
@@ -100,16 +197,14 @@ namespace graindamp
     const long              dofs = o.mass.rows();
     ObtainedModes           result;
     const std::string       key = mode_set_key(description, o.description);
-    if (!folder.empty())
-      {
-        result.file = (std::filesystem::path(folder) / (key + ".modes")).string();
-        if (auto cached = cached_mode_set(result.file, key, request, dofs, result.note))
-          {
-            result.modes     = leading(std::move(*cached), request);
-            result.cache_hit = true;
-            return result;
-          }
-      }
+    // (GRAINDAMP_TEST_SOLVE_AS_IF_UNCACHED: a process that solves while another stores the
+    // same key, for the tests.)
+    const bool  as_if_uncached = std::getenv("GRAINDAMP_TEST_SOLVE_AS_IF_UNCACHED") != nullptr;
+    std::string store          = folder.empty() ? "" : entries_of(folder, key).front().second;
+    bool        replace        = false;
+    if (!folder.empty() && !as_if_uncached &&
+        look_up(folder, key, request, dofs, result, store, replace))
+      return result;
     const auto start = stopwatch::now();
     int     count = request.count > 0 ? request.count : modes_below(description, request.cutoff_Hz);
     ModeSet modes;
@@ -125,10 +220,7 @@ namespace graindamp
       }
     result.solve_s = stopwatch::seconds_since(start);
     if (!folder.empty())
-      {
-        std::filesystem::create_directories(folder);
-        save_mode_set(modes, result.file);
-      }
+      store_or_take_the_stored(modes, result, folder, key, request, dofs, store, replace);
     result.modes = leading(std::move(modes), request);
     return result;
   }

@@ -2,10 +2,14 @@
 // there for the next run of the same plate.
 //
 // A request is either a count (the lowest N) or a cut-off (every mode below it). The cache
-// holds one file per plate and discretisation, <folder>/<key>.modes (ModeSet's key): a file
-// that holds enough modes for the request is a hit; one that holds too few, or is stale or
-// corrupt (load_mode_set refuses it), is recomputed and replaced. Files are written
-// atomically (save_mode_set), so that the processes of an ensemble may share a folder.
+// holds the sets of a plate and discretisation under its key (ModeSet's key):
+// <folder>/<key>.modes, and beside it any larger set a later request needed,
+// <key>.more-<count>.modes. A lookup reads them in that order and takes the first that holds
+// the request. An entry, once stored, is what every later run reads, bit for bit (an
+// eigen-solve may differ from another in the last bits): it is written only where no file
+// is (atomically, save_mode_set_if_absent), a process that solved while another stored the
+// same file takes the stored modes, and only a stale or corrupt file (load_mode_set refuses
+// it) is replaced. So the processes of an ensemble may share a folder.
 //
 // How many to compute for a cut-off: Weyl's law for a plate, N(omega) ~ A omega / (4 pi
 // kappa), kappa = sqrt(D / rho h), plus the three rigid modes and a margin; if the highest

@@ -4,9 +4,11 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -105,34 +107,63 @@ namespace graindamp
     return modes;
   }
 
+  namespace
+  {
+    // The file's bytes, under a name of this process beside `file`; returns that name.
+    std::string
+    write_beside(const ModeSet &modes, const std::string &file);
+  } // namespace
+
   void
   save_mode_set(const ModeSet &modes, const std::string &file)
   {
-    std::ostringstream payload;
-    binary::write_tag(payload, modes.key);
-    binary::write_tag(payload, modes.discretisation);
-    binary::write<int64_t>(payload, modes.shapes.rows());
-    binary::write_vector(payload, modes.eigenvalues_1_s2);
-    for (const std::string &kind : modes.kinds)
-      binary::write<char>(payload, kind == "rigid" ? 'r' : 'e');
-    payload.write(reinterpret_cast<const char *>(modes.shapes.data()),
-                  modes.shapes.size() * sizeof(double));
-    const std::string bytes = payload.str();
-
-    // Written beside the target under a name of this process, then renamed over it.
-    const std::string temporary = file + ".tmp." + std::to_string(getpid());
-    {
-      std::ofstream out(temporary, std::ios::binary);
-      out.write(magic, sizeof magic);
-      binary::write(out, format_version);
-      binary::write<uint64_t>(out, bytes.size());
-      binary::write<uint64_t>(out, fnv1a(bytes.data(), bytes.size()));
-      out.write(bytes.data(), bytes.size());
-      if (!out)
-        throw std::runtime_error("mode set: cannot write " + temporary);
-    }
-    std::filesystem::rename(temporary, file);
+    std::filesystem::rename(write_beside(modes, file), file);
   }
+
+  bool
+  save_mode_set_if_absent(const ModeSet &modes, const std::string &file)
+  {
+    // link() creates `file` only if no file of that name exists, atomically: of processes
+    // that store the same key at once, exactly one succeeds.
+    const std::string temporary = write_beside(modes, file);
+    const bool        stored    = ::link(temporary.c_str(), file.c_str()) == 0;
+    const int         error     = errno;
+    std::filesystem::remove(temporary);
+    if (!stored && error != EEXIST)
+      throw std::runtime_error("mode set: cannot store " + file + ": " + std::strerror(error));
+    return stored;
+  }
+
+  namespace
+  {
+    std::string
+    write_beside(const ModeSet &modes, const std::string &file)
+    {
+      std::ostringstream payload;
+      binary::write_tag(payload, modes.key);
+      binary::write_tag(payload, modes.discretisation);
+      binary::write<int64_t>(payload, modes.shapes.rows());
+      binary::write_vector(payload, modes.eigenvalues_1_s2);
+      for (const std::string &kind : modes.kinds)
+        binary::write<char>(payload, kind == "rigid" ? 'r' : 'e');
+      payload.write(reinterpret_cast<const char *>(modes.shapes.data()),
+                    modes.shapes.size() * sizeof(double));
+      const std::string bytes = payload.str();
+
+      const std::string temporary = file + ".tmp." + std::to_string(getpid());
+      {
+        std::ofstream out(temporary, std::ios::binary);
+        out.write(magic, sizeof magic);
+        binary::write(out, format_version);
+        binary::write<uint64_t>(out, bytes.size());
+        binary::write<uint64_t>(out, fnv1a(bytes.data(), bytes.size()));
+        out.write(bytes.data(), bytes.size());
+        if (!out)
+          throw std::runtime_error("mode set: cannot write " + temporary);
+      }
+      return temporary;
+    }
+  } // namespace
 
   ModeSet
   load_mode_set(const std::string &file, const std::string &expected_key)

@@ -58,8 +58,13 @@ namespace graindamp
   double
   mode_shift_1_s2(const PlateDescription &plate);
 
+  // Written atomically (a file of this process renamed over `file`).
   void
   save_mode_set(const ModeSet &modes, const std::string &file);
+  // Written atomically only if `file` does not exist: false, and nothing written, if it
+  // does (another process stored it first).
+  bool
+  save_mode_set_if_absent(const ModeSet &modes, const std::string &file);
   // Throws std::runtime_error for a corrupt file or one whose key is not `expected_key`.
   ModeSet
   load_mode_set(const std::string &file, const std::string &expected_key);

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <regex>
 #include <string>
+#include <vector>
 
 using graindamp::testing::read_text;
 using graindamp::testing::run_graindamp;
@@ -20,7 +21,9 @@ using graindamp::testing::run_graindamp;
 namespace
 {
   std::string
-  run_into(const std::string &backend, const std::filesystem::path &folder)
+  run_into(const std::string           &backend,
+           const std::filesystem::path &folder,
+           const std::string           &environment = "")
   {
     const auto outcome =
       run_graindamp("run " + std::string(GRAINDAMP_SOURCE_DIR) +
@@ -28,7 +31,8 @@ namespace
                       " --set Backend/Type=" + backend + " --set 'Simulation/Settling time=0.02'" +
                       " --set 'Simulation/End time=0.01' --set 'Output/Particle interval=0.002'" +
                       " --set Output/Plots=false",
-                    "XDG_CACHE_HOME=" + (folder.parent_path() / "cache").string());
+                    "XDG_CACHE_HOME=" + (folder.parent_path() / "cache").string() + " " +
+                      environment);
     EXPECT_EQ(outcome.status, 0) << outcome.output;
     return outcome.output;
   }
@@ -78,3 +82,46 @@ INSTANTIATE_TEST_SUITE_P(EveryBackend,
                          Determinism,
                          ::testing::Values("fdtd", "fem", "modal", "rigid"),
                          [](const auto &info) { return info.param; });
+
+TEST(ModeCache, TheFirstStoredEntryIsWhatEveryLaterRunReads)
+{
+  // A modal run solves the modes and stores them; a run that asks for more modes of the same
+  // plate (a higher cut-off) solves a larger set; two more processes solve the same plate as
+  // if the entry were not there yet (as processes that start together do) and store the same
+  // key; then a run reads the cache. The entry is the first one's, byte for byte (the larger
+  // set is stored beside it), and every run of the first's request, the two that solved
+  // included, gives the first run's bits. (Rewritten by the larger set, the entry's leading
+  // modes differed from the first solve's in the last bits, and so did the next run.)
+  const auto root = graindamp::testing::scratch_folder() / "mode-cache-first-entry";
+  std::filesystem::remove_all(root);
+  run_into("modal", root / "first");
+  std::vector<std::filesystem::path> entries;
+  for (const auto &e : std::filesystem::recursive_directory_iterator(root / "cache"))
+    if (e.path().extension() == ".modes")
+      entries.push_back(e.path());
+  ASSERT_EQ(entries.size(), 1u);
+  const std::string stored = read_text(entries[0].string());
+  const auto        wider  = run_graindamp(
+    "run " + std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm --output " +
+      (root / "wider").string() +
+      " --set Backend/Type=modal --set 'Backend/Modal/Cutoff factor=6' --set 'Simulation/End "
+              "time=0.001' --set 'Simulation/Settling time=0' --set Output/Plots=false",
+    "XDG_CACHE_HOME=" + (root / "cache").string());
+  ASSERT_EQ(wider.status, 0) << wider.output;
+  const std::string solve = "GRAINDAMP_TEST_SOLVE_AS_IF_UNCACHED=1";
+  run_into("modal", root / "solved-again-1", solve);
+  run_into("modal", root / "solved-again-2", solve);
+  run_into("modal", root / "after");
+  EXPECT_TRUE(read_text(entries[0].string()) == stored) << "the cache entry was rewritten";
+  const auto same = [&](const std::string &run) {
+    for (const char *file : {"timeseries.csv", "accelerance.csv", "particles.csv"})
+      EXPECT_TRUE(read_text((root / "first" / file).string()) ==
+                  read_text((root / run / file).string()))
+        << run << ": " << file << " differs from the first run's";
+    EXPECT_EQ(physical_figures(read_text((root / "first" / "summary.json").string())),
+              physical_figures(read_text((root / run / "summary.json").string())))
+      << run;
+  };
+  for (const char *run : {"solved-again-1", "solved-again-2", "after"})
+    same(run);
+}
