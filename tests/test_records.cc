@@ -106,6 +106,29 @@ TEST(DecimatingFilter, DesignMeetsItsSpecification)
     }
 }
 
+TEST(DecimatingFilter, AFilterLongerThanItsMeasuringGridIsMeasuredOnIt)
+{
+  // A stride of 6e4 (a plate step far below the sample interval) designs 5e6 taps, more than
+  // the 2^22 points of the grid its response is measured on: the taps fold onto the grid
+  // (which samples the response exactly all the same) instead of writing past it; the
+  // estimate of its memory, made before it is built, holds it.
+  const auto             spec = DecimatingFilter::timeseries(60000, 1e-9);
+  const DecimatingFilter filter(spec, 1);
+  const auto            &f = filter.figures();
+  EXPECT_GT(f.taps, 1L << 22);
+  EXPECT_GE(f.stopband_attenuation_dB, 140);
+  EXPECT_LT(f.passband_ripple_dB, 1e-4);
+  const double bytes = DecimatingFilter::memory_bytes(spec, 1);
+  EXPECT_GE(bytes, 3.0 * sizeof(double) * static_cast<double>(f.taps));
+  EXPECT_LE(bytes, 3.5 * sizeof(double) * static_cast<double>(f.taps));
+  std::printf("stride %ld: %ld taps, attenuation %.2f dB, ripple %.2e dB, memory %.0f MB\n",
+              spec.stride,
+              f.taps,
+              f.stopband_attenuation_dB,
+              f.passband_ripple_dB,
+              bytes / 1e6);
+}
+
 TEST(DecimatingFilter, KeepsTheTimesOfThePassbandAndRemovesTheStopband)
 {
   const auto       spec = DecimatingFilter::timeseries(19, paper_step_s);

@@ -758,13 +758,22 @@ namespace graindamp
   {
     // The spectra's record: the force and each sensor's acceleration at 8 times the top
     // frequency (DecimatingFilter::spectra), kept with an excitation only; timeseries.csv
-    // is written as the run goes.
+    // is written as the run goes. And the records' filters, whose length grows with their
+    // stride (a plate step far below the sample interval).
+    const double      dt      = step_.plate_step_s;
+    const std::size_t sensors = scene_.sensors.size();
+    const long        stride  = scene_.output.sample_interval_s > 0 ?
+                                  std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
+                                  1L;
+    const double      filters =
+      DecimatingFilter::memory_bytes(DecimatingFilter::timeseries(stride, dt), 1 + 3 * sensors);
     if (!excitation_applied_)
-      return 0;
-    const double sensors = static_cast<double>(scene_.sensors.size());
+      return filters;
     const double top =
       std::max(scene_.simulation.frequency_band_Hz, scene_.maximum_output_frequency_Hz());
-    return 8.0 * (1 + sensors) * (scene_.simulation.end_time_s * 8 * top + 2);
+    return filters +
+           DecimatingFilter::memory_bytes(DecimatingFilter::spectra(top, dt), 1 + sensors) +
+           8.0 * (1 + static_cast<double>(sensors)) * (scene_.simulation.end_time_s * 8 * top + 2);
   }
 
   void

@@ -71,9 +71,10 @@ namespace graindamp
         throw std::bad_alloc();
       fftw_plan plan = fftw_plan_dft_r2c_1d(static_cast<int>(n), in, out, FFTW_ESTIMATE);
       std::fill(in, in + n, 0.0);
-      // h_j at index j mod n: the transform is then the real H(f) itself.
+      // h_j added at index j mod n: the transform is then the real H(f) itself at k / n (a
+      // filter longer than the grid folds onto it, which samples H exactly all the same).
       for (long j = -D; j <= D; ++j)
-        in[(j + n) % n] = h[j + D];
+        in[((j % n) + n) % n] += h[j + D];
       fftw_execute(plan);
       ripple = 0, stopband_peak = 0;
       for (long k = 0; k <= n / 2; ++k)
@@ -116,6 +117,29 @@ namespace graindamp
     return s;
   }
 
+  namespace
+  {
+    // Kaiser's estimate of the half-length D for the attenuation over the transition band.
+    long
+    half_length(const DecimatingFilter::Specification &s)
+    {
+      const double pass = s.passband_edge_Hz * s.input_step_s;
+      const double stop = s.stopband_edge_Hz * s.input_step_s;
+      return static_cast<long>(
+        std::ceil((s.attenuation_dB - 7.95) / (2.285 * 2 * M_PI * (stop - pass)) / 2));
+    }
+  } // namespace
+
+  double
+  DecimatingFilter::memory_bytes(const Specification &s, const std::size_t channels)
+  {
+    if (s.stride <= 1)
+      return 0;
+    // The design may lengthen D by a few per cent until it meets the attenuation.
+    const double taps = 2.0 * 1.1 * static_cast<double>(half_length(s)) + 1;
+    return sizeof(double) * taps * (2.0 * static_cast<double>(channels) + 1);
+  }
+
   DecimatingFilter::DecimatingFilter(const Specification &specification, const std::size_t channels)
     : channels_(channels)
   {
@@ -132,10 +156,9 @@ namespace graindamp
         if (!(s.input_step_s > 0) || !(0 < pass && pass < stop && stop <= 0.5))
           throw std::invalid_argument(
             "DecimatingFilter: 0 < passband edge < stopband edge <= half the input rate");
-        const double beta = kaiser_beta(s.attenuation_dB);
-        long         D    = static_cast<long>(
-          std::ceil((s.attenuation_dB - 7.95) / (2.285 * 2 * M_PI * (stop - pass)) / 2));
-        double ripple = 0, peak = 1;
+        const double beta   = kaiser_beta(s.attenuation_dB);
+        long         D      = half_length(s);
+        double       ripple = 0, peak = 1;
         for (int attempt = 0;; ++attempt)
           {
             taps_ = kaiser_lowpass(D, 0.5 * (pass + stop), beta);

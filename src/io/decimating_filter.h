@@ -97,6 +97,11 @@ namespace graindamp
 
     DecimatingFilter(const Specification &specification, std::size_t channels);
 
+    // The bytes a filter of this specification holds for `channels` channels (its history,
+    // two copies of its taps per channel, and the taps), before it is built.
+    static double
+    memory_bytes(const Specification &specification, std::size_t channels);
+
     // Each channel's value outside the record; only before the first input.
     void
     set_rest_values(const std::vector<double> &rest);
