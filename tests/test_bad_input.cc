@@ -10,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace
 {
@@ -221,4 +223,26 @@ TEST(BadInput, UnknownContactModel)
     "run " + write_scene("contact", "subsection Particles\n  set Normal force = linear\nend\n"));
   expect_refused(o, "Particles/Normal force", "linear");
   EXPECT_NE(o.output.find("hertz"), std::string::npos) << "lists the known models";
+}
+
+TEST(BadInput, DampingAndSpringsBeyondAnyMountOrMaterial)
+{
+  // Coefficients whose products overflowed a step: a corner dashpot of 1e308 N s/m blew up
+  // in settling, 1e308 1/s of mass damping gave modal a balance of NaN, a stiffness damping
+  // of 1 s gave fdtd a step of 7e-12 s and record filters of 1e8 taps, a restitution of
+  // 1e-300 had no Tsuji coefficient (an internal error).
+  const std::vector<std::pair<std::string, std::string>> beyond = {
+    {"Plate/Corner spring damping", "1e308"},
+    {"Plate/Corner spring stiffness", "1e308"},
+    {"Plate/Mass damping", "1e308"},
+    {"Plate/Stiffness damping", "1"},
+    {"Particles/Tsuji/Restitution", "1e-300"},
+    {"Particles/Tsuji/Plate restitution", "1e-300"},
+  };
+  int n = 0;
+  for (const auto &[parameter, value] : beyond)
+    expect_refused(run("check " + write_scene("beyond" + std::to_string(n++), "") + " --set '" +
+                       parameter + "=" + value + "'"),
+                   parameter,
+                   value);
 }

@@ -59,22 +59,27 @@ namespace graindamp
               "0.388",
               ValueSpec::real(-1, 0.5, "", true, true),
               "Plate Poisson's ratio nu.");
+    // The losses' bounds lie beyond every material and mount (and keep the products of a
+    // step finite): a mass damping that stops the plate within a microsecond, a stiffness
+    // damping of loss factor xi omega 0.6 already at 10 Hz (rubber's is about 1 at its glass
+    // transition), corner dashpots and springs stiffer than a steel column of 1 m^2 and
+    // 0.2 m (E A / L = 1e12 N/m).
     s.declare("Mass damping",
               "0",
-              ValueSpec::non_negative("1/s"),
+              ValueSpec::non_negative("1/s", 1e6),
               "Mass-proportional loss mu of the paper's Eq. (1): rho h mu dw/dt.");
     s.declare("Stiffness damping",
               "0",
-              ValueSpec::non_negative("s", 1),
+              ValueSpec::non_negative("s", 0.01),
               "Stiffness-proportional loss xi of the paper's Eq. (1): xi D d/dt del^4 w, on the "
               "bending stiffness alone (the corner springs have their own dashpots).");
     s.declare("Corner spring stiffness",
               "0",
-              ValueSpec::non_negative("N/m"),
+              ValueSpec::non_negative("N/m", 1e12),
               "Vertical spring under each of the four corners; 0 = free corners.");
     s.declare("Corner spring damping",
               "0",
-              ValueSpec::non_negative("N s/m"),
+              ValueSpec::non_negative("N s/m", 1e9),
               "Vertical dashpot beside each corner spring.");
   }
 

@@ -1,5 +1,6 @@
 #include "src/dem/contact/tsuji_damping.h"
 
+#include "src/base/errors.h"
 #include "src/base/parameters.h"
 #include "src/base/text.h"
 #include "src/dem/contact/restitution.h"
@@ -8,17 +9,24 @@
 
 namespace graindamp
 {
+  namespace
+  {
+    // The damping coefficients' bound: alpha = 100 leaves a restitution of 1.25e-4 (an
+    // impact that stops dead).
+    constexpr double largest_alpha = 100;
+  } // namespace
+
   void
   TsujiDamping::Coefficients::declare_parameters(const ParameterSection &own)
   {
     const Coefficients d;
     own.declare("Damping coefficient",
                 format_number(d.damping_pp),
-                ValueSpec::non_negative("", 100),
+                ValueSpec::non_negative("", largest_alpha),
                 "Tsuji damping coefficient alpha of particle-particle contacts (Eqs. 6-7).");
     own.declare("Plate damping coefficient",
                 format_number(d.damping_boundary),
-                ValueSpec::non_negative("", 100),
+                ValueSpec::non_negative("", largest_alpha),
                 "Tsuji damping coefficient alpha of particle-plate and particle-wall contacts.");
     own.declare("Restitution",
                 format_number(d.restitution_pp),
@@ -39,6 +47,15 @@ namespace graindamp
     c.damping_boundary     = own.get_double("Plate damping coefficient");
     c.restitution_pp       = own.get_double("Restitution");
     c.restitution_boundary = own.get_double("Plate restitution");
+    // A restitution reached only beyond the coefficients' bound (alpha = 100) has no alpha.
+    const double lowest = hertz_tsuji_restitution(largest_alpha);
+    for (const char *name : {"Restitution", "Plate restitution"})
+      if (const double e = own.get_double(name); e > 0 && e < lowest)
+        throw InputError(own.path(name),
+                         format_number(e),
+                         "0 (the damping coefficient instead) or a restitution in [" +
+                           format_number(lowest) +
+                           ", 1], the lowest that of alpha = " + format_number(largest_alpha));
     return c;
   }
 
