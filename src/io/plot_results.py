@@ -2,22 +2,49 @@
 
 usage: plot_results.py FOLDER TITLE
 """
-import csv
 import math
 import os
 import sys
 
 import matplotlib
+import numpy as np
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
+# A curve is drawn through at most this many points: a longer record is drawn through each
+# bin's lowest and highest value (its envelope at the picture's resolution, 8 inches at
+# 120 dpi), so that the plot takes the same memory and time at any run length.
+DRAWN_POINTS = 4000
 
-def read_columns(path):
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], rows[1:]
-    return {name: [float(r[k]) for r in data] for k, name in enumerate(header)}
+
+def read_columns(path, wanted):
+    """The columns of a CSV whose names `wanted` accepts, as arrays; only those are read."""
+    with open(path) as f:
+        header = f.readline().strip().split(",")
+    names = [n for n in header if wanted(n)]
+    if not names:
+        return {}
+    data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=[header.index(n) for n in names],
+                      ndmin=2)
+    return {name: data[:, k] for k, name in enumerate(names)}
+
+
+def envelope(t, y):
+    """(t, y) drawn through at most DRAWN_POINTS points: each bin's lowest and highest."""
+    bins = DRAWN_POINTS // 2
+    if len(t) <= DRAWN_POINTS:
+        return t, y
+    size = len(t) // bins
+    n = bins * size
+    yb, tb = y[:n].reshape(bins, size), t[:n].reshape(bins, size)
+    low, high = yb.argmin(axis=1), yb.argmax(axis=1)
+    rows = np.arange(bins)
+    first = np.minimum(low, high)
+    second = np.maximum(low, high)
+    times = np.column_stack([tb[rows, first], tb[rows, second]]).ravel()
+    values = np.column_stack([yb[rows, first], yb[rows, second]]).ravel()
+    return times, values
 
 
 def sensor_names(columns, suffix):
@@ -25,12 +52,14 @@ def sensor_names(columns, suffix):
 
 
 def plot_accelerance(folder, title):
-    a = read_columns(f"{folder}/accelerance.csv")
+    a = read_columns(f"{folder}/accelerance.csv",
+                     lambda n: n == "frequency_Hz" or n.endswith("_dB"))
     f = a["frequency_Hz"]
     fig, ax = plt.subplots(figsize=(8, 4.5))
     for name in sensor_names(a, "_dB"):
-        points = [(x, y) for x, y in zip(f, a[name + "_dB"]) if x > 0 and math.isfinite(y)]
-        ax.semilogx([p[0] for p in points], [p[1] for p in points], lw=0.8, label=name)
+        y = a[name + "_dB"]
+        keep = (f > 0) & np.isfinite(y)
+        ax.semilogx(f[keep], y[keep], lw=0.8, label=name)
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
     ax.set_title(title)
@@ -45,27 +74,31 @@ def active_span(times, series, fraction=0.01):
     end = times[-1]
     last = 0.0
     for values in series:
-        peak = max((abs(v) for v in values), default=0.0)
-        for t, v in zip(times, values):
-            if abs(v) > fraction * peak:
-                last = max(last, t)
+        peak = np.max(np.abs(values), initial=0.0)
+        above = np.nonzero(np.abs(values) > fraction * peak)[0]
+        if above.size:
+            last = max(last, times[above[-1]])
     return min(end, 1.2 * last) if last > 0 else end
 
 
 def plot_acceleration(folder, title):
-    t = read_columns(f"{folder}/timeseries.csv")
+    t = read_columns(f"{folder}/timeseries.csv",
+                     lambda n: n in ("time_s", "force_N") or n.endswith("_a_m_s2"))
     fig, (ax, axf) = plt.subplots(2, 1, figsize=(8, 5.5), sharex=True,
                                   gridspec_kw={"height_ratios": [3, 1]})
     names = sensor_names(t, "_a_m_s2")
-    for name in names:
-        ax.plot(t["time_s"], t[name + "_a_m_s2"], lw=0.6, label=name)
+    time = t["time_s"]
     # Show the part of the record where something happens.
-    ax.set_xlim(0, active_span(t["time_s"], [t[n + "_a_m_s2"] for n in names] + [t["force_N"]]))
+    span = active_span(time, [t[n + "_a_m_s2"] for n in names] + [t["force_N"]])
+    shown = time <= span
+    for name in names:
+        ax.plot(*envelope(time[shown], t[name + "_a_m_s2"][shown]), lw=0.6, label=name)
+    ax.set_xlim(0, span)
     ax.set_ylabel("acceleration (m/s²)")
     ax.set_title(title)
     ax.grid(True, lw=0.3)
     ax.legend()
-    axf.plot(t["time_s"], t["force_N"], lw=0.8, color="k")
+    axf.plot(*envelope(time[shown], t["force_N"][shown]), lw=0.8, color="k")
     axf.set_ylabel("force (N)")
     axf.set_xlabel("time (s)")
     axf.grid(True, lw=0.3)
