@@ -18,11 +18,12 @@ import matplotlib.pyplot as plt  # noqa: E402
 DRAWN_POINTS = 4000
 
 
-def read_columns(path, wanted):
-    """The columns of a CSV whose names `wanted` accepts, as arrays; only those are read."""
+def read_columns(path, wanted=None):
+    """The columns of a CSV whose names `wanted` accepts (default: all), as arrays; only those
+    are read."""
     with open(path) as f:
         header = f.readline().strip().split(",")
-    names = [n for n in header if wanted(n)]
+    names = [n for n in header if wanted is None or wanted(n)]
     if not names:
         return {}
     data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=[header.index(n) for n in names],
