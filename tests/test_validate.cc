@@ -47,6 +47,16 @@ TEST(Validate, AWrongCaseFailsByNameAndTheReportParses)
 
   const std::string report = read_text(out + "/report.md");
   EXPECT_NE(report.find("## right"), std::string::npos);
+  // A case of the other mode is named, not run; dimensionless figures are in percent, each
+  // with what it is.
+  EXPECT_EQ(report.find("## full_only"), std::string::npos);
+  EXPECT_NE(report.find("Left to `--full` (not run in this mode): `full_only`"), std::string::npos)
+    << report;
+  EXPECT_NE(outcome.output.find("left to --full: full_only"), std::string::npos) << outcome.output;
+  EXPECT_NE(report.find("| wrong | fdtd_worst_frequency_error | "), std::string::npos);
+  EXPECT_NE(report.find(" % | ≤ 0.01 % | **no** | modes 4-7 against Leissa (1969) |"),
+            std::string::npos)
+    << report;
   EXPECT_NE(report.find("## wrong"), std::string::npos);
   EXPECT_NE(report.find("![wrong.png](wrong.png)"), std::string::npos);
   EXPECT_TRUE(std::filesystem::file_size(out + "/wrong.png") > 1000);
@@ -61,7 +71,7 @@ TEST(Validate, RefusesAnUnknownCaseOrKind)
   const auto unknown =
     run_graindamp("validate --cases " + cases + " --only nosuch --output " + scratch_path("v"));
   EXPECT_EQ(unknown.status, 2) << unknown.output;
-  EXPECT_NE(unknown.output.find("expected one of right, wrong"), std::string::npos)
+  EXPECT_NE(unknown.output.find("expected one of full_only, right, wrong"), std::string::npos)
     << unknown.output;
   const std::string folder = scratch_path("kinds");
   std::filesystem::create_directories(folder);

@@ -68,6 +68,13 @@ class Figure:
         ratio = abs(self.value / self.tolerance) if self.tolerance else float("inf")
         return f"{excess:.3g} {self.unit} beyond (value/tolerance = {ratio:.3g})".replace("  ", " ")
 
+    def shown(self, number):
+        """A value or tolerance as the report gives it: a dimensionless figure (a relative error,
+        a fraction) in percent, everything else in its unit."""
+        if self.unit:
+            return f"{number:.4g} {self.unit}"
+        return f"{100 * number:.4g} %"
+
     def json(self):
         return {"value": self.value, "tolerance": self.tolerance, "holds": self.holds,
                 "unit": self.unit, "bound": "at most" if self.sense == "max" else "at least",
@@ -396,6 +403,15 @@ COUPLED_FIGURES = {"peak_frequency_Hz": ("(1,1) peak", "Hz"), "peak_level_dB": (
                    "rms_acceleration_m_s2": ("RMS a, first 50 ms (band-limited)", "m/s²")}
 
 
+def deviation_name(figure):
+    """A coupled figure's name as a deviation from the ensemble's mean: peak_frequency_Hz ->
+    peak_frequency_deviation_Hz (the unit stays last)."""
+    for unit in ("_Hz", "_dB", "_J", "_m_s2"):
+        if figure.endswith(unit):
+            return figure[: -len(unit)] + "_deviation" + unit
+    return figure + "_deviation"
+
+
 def student_t_quantile(p, dof):
     """The p-quantile of Student's t with `dof` degrees of freedom (p > 0.5): the density
     integrated by Simpson's rule from 0, the bound found by bisection (no SciPy here)."""
@@ -480,7 +496,7 @@ def coupled_case(runner, name, spec, mode, folder, result):
                 floor = (floor if unit == "dB" else floor * abs(mean))
                 plate = abs(bare[backend][f]["mean"] - bare[None][f]["mean"])
                 tolerance = k * sigma + floor + plate
-                result.add(f"{backend}_{force}N_{f}",
+                result.add(f"{backend}_{force}N_{deviation_name(f)}",
                            Figure(abs(one[f]["mean"] - mean), tolerance, unit, "max",
                                   f"|{title} - ensemble mean|; tolerance {k:.2f} sd ({sigma:.3g}) + "
                                   f"floor ({floor:.3g}) + bare-plate difference ({plate:.3g})"))
@@ -705,7 +721,7 @@ def claims_case(runner, name, spec, mode, folder, result):
     for backend in spec["backends"]:
         report = read_json(os.path.join(done[backend], "paper_claims.json"))
         for k, c in enumerate(report["claims"]):
-            result.add(f"{backend}_claim_{k + 1}", Figure(1.0 if c["holds"] else 0.0, 1.0, "", "min", c["claim"]))
+            result.add(f"{backend}_claim_{k + 1}", Figure(1.0 if c["holds"] else 0.0, 1.0, "(1 = holds)", "min", c["claim"]))
             rows.append([backend, k + 1, c["claim"], "yes" if c["holds"] else "**no**", c["measured"]])
         worst = max(report["energy_balance_errors"].values())
         result.add(f"{backend}_worst_balance_error", Figure(worst, spec["balance_tolerance"], "", "max",
@@ -842,9 +858,21 @@ KINDS = {"modes": modes_case, "accelerance": accelerance_case, "coupled": couple
 
 # ------------------------------------------------------------------------------- report
 
-def write_report(output, mode, results, wall_s):
+def describe(key):
+    """What a figure without a note of its own is, from its name."""
+    for ending, text in (("balance_error", "the energy balance's residual, relative to its largest term"),
+                         ("db_rms", "the accelerance's dB RMS difference from the reference over the band"),
+                         ("mode_error", "the worst relative error of the modes against the reference"),
+                         ("frequency_error", "the worst relative frequency error against the reference"),
+                         ("unmatched_peaks", "reference peaks without a peak within 2 % in the run")):
+        if key.endswith(ending):
+            return text
+    return ""
+
+
+def write_report(output, mode, results, wall_s, skipped=()):
     holds = all(f.holds for r in results for f in r.figures.values())
-    data = {"mode": mode, "holds": holds, "wall_time_s": wall_s,
+    data = {"mode": mode, "holds": holds, "wall_time_s": wall_s, "not_run_in_this_mode": list(skipped),
             "cases": {r.name: {"title": r.title, "wall_time_s": r.wall_s,
                                "holds": all(f.holds for f in r.figures.values()),
                                "figures": {k: f.json() for k, f in r.figures.items()}}
@@ -854,12 +882,16 @@ def write_report(output, mode, results, wall_s):
     lines = [f"# graindamp validate ({mode})", "",
              f"{sum(len(r.figures) for r in results)} figures in {len(results)} cases, "
              f"{'all hold' if holds else 'NOT ALL HOLD'}; {wall_s:.0f} s.", "",
-             "| case | figure | value | tolerance | holds |", "|---|---|---|---|---|"]
+             "Dimensionless figures (relative errors, fractions) are given in percent.", ""]
+    if skipped:
+        lines += [f"Left to `--{'full' if mode == 'quick' else 'quick'}` (not run in this mode): "
+                  + ", ".join(f"`{n}`" for n in skipped) + ".", ""]
+    lines += ["| case | figure | value | tolerance | holds | what it is |", "|---|---|---|---|---|---|"]
     for r in results:
         for key, f in r.figures.items():
             bound = "≤" if f.sense == "max" else "≥"
-            lines.append(f"| {r.name} | {key} | {f.value:.4g} {f.unit} | {bound} {f.tolerance:g} "
-                         f"| {'yes' if f.holds else '**no**'} |")
+            lines.append(f"| {r.name} | {key} | {f.shown(f.value)} | {bound} {f.shown(f.tolerance)} "
+                         f"| {'yes' if f.holds else '**no**'} | {f.note or describe(key)} |")
     for r in results:
         lines += ["", f"## {r.name}: {r.title}", "", r.description, "",
                   f"Wall time {r.wall_s:.0f} s.", ""]
@@ -929,6 +961,11 @@ def main():
     total = sum(estimate(s, mode) for _, s in cases)
     runner.predicted_total_s = total
     results = []
+    # The cases of the other mode only: named on screen and in the report.
+    skipped = [name for name, spec in cases if mode not in spec.get("modes", ["quick", "full"])]
+    if skipped:
+        print(f"graindamp: validation ({mode}): {len(cases) - len(skipped)} cases; left to "
+              f"--{'full' if mode == 'quick' else 'quick'}: {', '.join(skipped)}", file=sys.stderr)
     for i, (name, spec) in enumerate(cases):
         runner.case_index = i + 1
         if mode not in spec.get("modes", ["quick", "full"]):
@@ -952,7 +989,7 @@ def main():
         runner.predicted_total_s = (time.monotonic() - runner.started) * total / done
         results.append(result)
     wall = time.monotonic() - runner.started
-    holds = write_report(a.output, mode, results, wall)
+    holds = write_report(a.output, mode, results, wall, skipped)
     if sys.stderr.isatty():
         sys.stderr.write("\n")
     for r in results:
