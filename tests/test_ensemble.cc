@@ -240,6 +240,8 @@ TEST(Sweep, TheBarePlateIsLinearInTheForce)
   EXPECT_TRUE(std::filesystem::exists(out + "/peak-force-50/accelerance.png"));
   EXPECT_NE(read_text(out + "/sweep.json").find("\"parameter\": \"Excitation/Peak force\""),
             std::string::npos);
+  // The parameter's unit, for the plot's legend and axis ("Peak force = 50 N").
+  EXPECT_NE(read_text(out + "/sweep.json").find("\"unit\": \"N\""), std::string::npos);
 }
 
 TEST(Sweep, RefusesAnOverItCannotRead)

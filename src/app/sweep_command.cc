@@ -66,6 +66,7 @@ namespace graindamp
     void
     write_sweep_files(const std::string               &folder,
                       const Sweep                     &sweep,
+                      const std::string               &unit,
                       const std::vector<std::string>  &value_folders,
                       const std::vector<GroupSummary> &summaries)
     {
@@ -87,6 +88,7 @@ namespace graindamp
       JsonWriter    json(out);
       json.begin_object();
       json.field("parameter", sweep.parameter);
+      json.field("unit", unit);
       json.key("values").begin_array();
       for (std::size_t k = 0; k < summaries.size(); ++k)
         {
@@ -168,7 +170,11 @@ namespace graindamp
                             << ": (1,1) peak " << summaries.back().mode_11.frequency_Hz << " Hz, "
                             << summaries.back().mode_11.level_dB << " dB\n";
                 }
-              write_sweep_files(folder, sweep, value_folders, summaries);
+              write_sweep_files(folder,
+                                sweep,
+                                groups.front().scene.parameters->unit(sweep.parameter),
+                                value_folders,
+                                summaries);
               if (groups.front().scene.output.plots)
                 run_plot_script("plot_sweep.py", folder, groups.front().scene.name);
               std::cerr << "graindamp: sweep of " << sweep.parameter << " over "

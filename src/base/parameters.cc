@@ -315,6 +315,12 @@ namespace graindamp
     return list;
   }
 
+  std::string
+  ParameterSet::unit(const std::string &path) const
+  {
+    return entry(path).spec.unit();
+  }
+
   const ParameterSet::Entry &
   ParameterSet::entry(const std::string &path) const
   {

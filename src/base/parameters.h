@@ -69,6 +69,12 @@ namespace graindamp
     {
       return kind_;
     }
+    // The unit of a real value ("" if it has none).
+    const std::string &
+    unit() const
+    {
+      return unit_;
+    }
 
   private:
     Kind                     kind_  = Kind::text;
@@ -129,6 +135,9 @@ namespace graindamp
     // True when the scene file or the command line gave this parameter a value.
     bool
     was_set(const std::string &path) const;
+    // The unit of a declared parameter's value ("" if none).
+    std::string
+    unit(const std::string &path) const;
 
     // The documented template of every parameter with its current value (the default
     // unless read or set), through deal.II's ParameterHandler.

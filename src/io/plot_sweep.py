@@ -32,7 +32,9 @@ def draw(folder, title):
         rows = list(csv.DictReader(f))
     fig, (ax, axp) = plt.subplots(1, 2, figsize=(12, 5), gridspec_kw={"width_ratios": [2.2, 1]})
     parameter = sweep["parameter"]
+    unit = sweep.get("unit", "")
     label = parameter.split("/")[-1]
+    with_unit = (lambda v: f"{v} {unit}") if unit else str
     bare_drawn = False
     for k, row in enumerate(rows):
         path = os.path.join(folder, row["folder"], "accelerance.csv")
@@ -48,7 +50,7 @@ def draw(folder, title):
         f, (level,) = positive(a["frequency_Hz"], a[first_sensor(a) + "_dB"])
         members = int(row["members_averaged"])
         ax.semilogx(f, level, lw=0.9, color=plt.cm.viridis(0.85 * k / max(1, len(rows) - 1)),
-                    label=f"{label} = {row['value']}" + (f" ({members} members)" if members > 1
+                    label=f"{label} = {with_unit(row['value'])}" + (f" ({members} members)" if members > 1
                                                           else ""))
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
@@ -60,7 +62,7 @@ def draw(folder, title):
     axq = axp.twinx()
     if all(v is not None for v in values):
         x = values
-        axp.set_xlabel(parameter)
+        axp.set_xlabel(f"{parameter} ({unit})" if unit else parameter)
     else:
         x = list(range(len(rows)))
         axp.set_xticks(x, [r["value"] for r in rows], rotation=30)
