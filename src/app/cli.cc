@@ -241,6 +241,31 @@ namespace graindamp
       return command + " --resume " + shell_quote(folder);
     }
 
+    // The run's peaks at each sensor (peaks.csv): the first few by frequency, with their loss
+    // factors where the record resolves them.
+    void
+    print_peaks(const Scene &scene, const RunResult &result)
+    {
+      constexpr std::size_t shown = 4;
+      const auto            peaks = peaks_of_run(scene, result);
+      for (std::size_t s = 0; s < peaks.size(); ++s)
+        {
+          if (peaks[s].empty())
+            continue;
+          std::cerr << "graindamp: peaks at " << scene.sensors[s].name << " (of " << peaks[s].size()
+                    << " in the band; peaks.csv):";
+          for (std::size_t k = 0; k < std::min(shown, peaks[s].size()); ++k)
+            {
+              const RunPeak &p = peaks[s][k];
+              std::cerr << (k ? ";" : "") << " " << format_display(p.frequency_Hz) << " Hz "
+                        << format_display(p.level_dB) << " dB, loss factor "
+                        << (std::isnan(p.loss_factor) ? std::string("not resolved") :
+                                                        format_display(p.loss_factor));
+            }
+          std::cerr << "\n";
+        }
+    }
+
     int
     run(const Options &o)
     {
@@ -301,6 +326,7 @@ namespace graindamp
                     << "\ngraindamp: the results up to then are in " << folder << "\n";
           return exit_blow_up;
         }
+      print_peaks(scene, result);
       std::cerr << "graindamp: " << result.steps << " plate steps of "
                 << result.time_step.plate_step_s << " s in " << result.wall_time_s << " s (after "
                 << result.settle_steps << " settling steps); energy balance error "

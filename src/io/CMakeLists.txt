@@ -11,4 +11,5 @@ target_sources(graindamp_core PRIVATE
   vtk_series.cc
   spectra.cc
   spectral_metrics.cc
+  run_peaks.cc
   frequency_response_file.cc)

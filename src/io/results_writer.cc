@@ -358,6 +358,79 @@ namespace graindamp
     }
   } // namespace
 
+  std::vector<std::vector<RunPeak>>
+  peaks_of_run(const Scene &scene, const RunResult &result)
+  {
+    std::vector<std::vector<RunPeak>> peaks(scene.sensors.size());
+    if (!result.facts.excitation_applied || !result.record.spectra_kept)
+      return peaks;
+    const double      window = scene.output.exponential_window_s;
+    const Accelerance a =
+      compute_accelerance(result.record.spectra, window, scene.maximum_output_frequency_Hz());
+    for (std::size_t s = 0; s < scene.sensors.size(); ++s)
+      {
+        FrequencyResponse curve;
+        curve.frequency_Hz = a.frequency_Hz;
+        curve.accelerance  = a.accelerance[s];
+        peaks[s] = run_peaks(curve, run_peak_low_Hz, scene.simulation.frequency_band_Hz, window);
+      }
+    return peaks;
+  }
+
+  void
+  write_peaks(const std::string                       &path,
+              const std::vector<Sensor>               &sensors,
+              const std::vector<std::vector<RunPeak>> &peaks)
+  {
+    std::ofstream out = open_for_writing(path);
+    out.precision(10);
+    out << "sensor,rank,frequency_Hz,level_dB,loss_factor,half_power_bandwidth_Hz,note\n";
+    for (std::size_t s = 0; s < sensors.size(); ++s)
+      for (std::size_t k = 0; k < peaks[s].size(); ++k)
+        {
+          const RunPeak &p = peaks[s][k];
+          out << sensors[s].name << ',' << k + 1 << ',' << p.frequency_Hz << ',' << p.level_dB
+              << ',' << (std::isnan(p.loss_factor) ? std::string() : format_number(p.loss_factor))
+              << ','
+              << (std::isnan(p.half_power_bandwidth_Hz) ? std::string() :
+                                                          format_number(p.half_power_bandwidth_Hz))
+              << ",\"" << p.note << "\"\n";
+        }
+  }
+
+  namespace
+  {
+    void
+    write_peaks_json(JsonWriter &json, const Scene &scene, const RunResult &r)
+    {
+      // Null loss factors where the record does not resolve them (the note says why).
+      const auto peaks = peaks_of_run(scene, r);
+      json.key("peaks").begin_object();
+      json.field("band_low_Hz", run_peak_low_Hz);
+      json.field("band_high_Hz", scene.simulation.frequency_band_Hz);
+      json.field("loss_factor_from",
+                 "the half-power bandwidth, (f_2 - f_1) / f_0, less the exponential window's "
+                 "1 / (pi f_0 tau); given where the half-power band spans at least " +
+                   format_display(resolved_half_power_bins) + " bins");
+      for (std::size_t s = 0; s < scene.sensors.size(); ++s)
+        {
+          json.key(scene.sensors[s].name).begin_array();
+          for (const RunPeak &p : peaks[s])
+            {
+              json.begin_object();
+              json.field("frequency_Hz", p.frequency_Hz).field("level_dB", p.level_dB);
+              json.field("loss_factor", p.loss_factor);
+              json.field("half_power_bandwidth_Hz", p.half_power_bandwidth_Hz);
+              if (!p.note.empty())
+                json.field("note", p.note);
+              json.end_object();
+            }
+          json.end_array();
+        }
+      json.end_object();
+    }
+  } // namespace
+
   void
   write_summary(const std::string &path,
                 const Scene       &scene,
@@ -383,6 +456,7 @@ namespace graindamp
     write_energy(json, r.energy);
     write_timings(json, r);
     write_records(json, r.record);
+    write_peaks_json(json, scene, r);
     json.key("sensors").begin_array();
     for (const auto &s : scene.sensors)
       {
@@ -451,6 +525,9 @@ namespace graindamp
                                                             scene.maximum_output_frequency_Hz());
         write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
       }
+    std::filesystem::remove(folder + "/peaks.csv");
+    if (excited)
+      write_peaks(folder + "/peaks.csv", scene.sensors, peaks_of_run(scene, result));
     write_summary(folder + "/summary.json", scene, result, backend);
     if (scene.output.plots)
       {

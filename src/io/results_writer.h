@@ -11,6 +11,7 @@
 #include "src/coupling/run_result.h"
 #include "src/coupling/scene.h"
 #include "src/dem/particle_arrays.h"
+#include "src/io/run_peaks.h"
 #include "src/io/spectra.h"
 
 #include <ostream>
@@ -35,6 +36,18 @@ namespace graindamp
                     const Accelerance         &accelerance,
                     const std::vector<Sensor> &sensors);
   // `backend` gives its own facts (describe()).
+  // The peaks of the run's accelerance at each sensor in [run_peak_low_Hz, the band]
+  // (run_peaks.h); none without an applied excitation.
+  constexpr double run_peak_low_Hz = 20;
+  std::vector<std::vector<RunPeak>>
+  peaks_of_run(const Scene &scene, const RunResult &result);
+  // peaks.csv: sensor, rank (by frequency), frequency_Hz, level_dB, loss_factor,
+  // half_power_bandwidth_Hz, note.
+  void
+  write_peaks(const std::string                       &path,
+              const std::vector<Sensor>               &sensors,
+              const std::vector<std::vector<RunPeak>> &peaks);
+
   void
   write_summary(const std::string &path,
                 const Scene       &scene,
