@@ -32,6 +32,9 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "validation/ritz/ritz_plate.h"
 
@@ -547,4 +550,57 @@ TEST(FemModes, AgreesWithFdtdExtrapolatedFromThreeGrids)
   EXPECT_LT(worst, 2e-4);
   EXPECT_GT(lowest_order, 1.5);
   EXPECT_LT(highest_order, 2.5);
+}
+
+namespace
+{
+  // modes.csv's modal masses by mode (from the fourth column).
+  std::vector<double>
+  modal_masses(const std::string &modes_csv)
+  {
+    std::ifstream       in(modes_csv);
+    std::string         line;
+    std::vector<double> masses;
+    std::getline(in, line);
+    while (std::getline(in, line))
+      {
+        std::stringstream row(line);
+        std::string       cell;
+        for (int k = 0; k < 4; ++k)
+          std::getline(row, cell, ',');
+        masses.push_back(std::stod(cell));
+      }
+    return masses;
+  }
+} // namespace
+
+TEST(FemModesCommand, APairOfOneFrequencyIsSymmetricAndAntisymmetricOnEveryBackend)
+{
+  // The paper's square plate: its pairs of one frequency (the rockings, (1,2)/(2,1), ...)
+  // come out of the solver as any rotation of the pair. modes.csv turns each to the shapes
+  // symmetric and antisymmetric about the diagonal, so that fem and fdtd (5 mm) give the
+  // same modal masses, within their discretisations' difference (1 %: 0.48 % at 423 Hz;
+  // the pair at 138 Hz had 0.314 and 0.244 kg before).
+  std::vector<std::vector<double>> masses;
+  for (const std::string backend : {"fem", "fdtd"})
+    {
+      const std::string folder = graindamp::testing::scratch_path("pairs_" + backend);
+      const auto        o      = graindamp::testing::run_graindamp(
+        "modes " + std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm --backend " +
+        backend + " --count 15 --set Output/Plots=false --output " + folder);
+      ASSERT_EQ(o.status, 0) << o.output;
+      masses.push_back(modal_masses(folder + "/modes.csv"));
+    }
+  ASSERT_EQ(masses[0].size(), 15u);
+  ASSERT_EQ(masses[1].size(), 15u);
+  double worst = 0;
+  for (std::size_t m = 0; m < 15; ++m)
+    worst = std::max(worst, std::abs(masses[1][m] / masses[0][m] - 1));
+  EXPECT_LT(worst, 1e-2);
+  // Each member of the pair at 138 Hz (modes 7 and 8) is the other's mirror image.
+  EXPECT_NEAR(masses[0][6], masses[0][7], 1e-6 * masses[0][6]);
+  std::printf("modal masses, fem against fdtd, modes 1-15: worst %.2e; pair 7-8: %.6g, %.6g kg\n",
+              worst,
+              masses[0][6],
+              masses[0][7]);
 }

@@ -23,6 +23,8 @@ namespace graindamp
   {
     // Points per side of the sampling grid of mode_shapes.csv and modes.vtu.
     constexpr int samples_per_side = 81;
+    // Two modes this close in eigenvalue (relative) are one pair of one frequency.
+    constexpr double paired_mode_gap = 1e-6;
 
     // Weyl's law for a plate: N(omega) ~ A omega / (4 pi kappa), kappa = sqrt(D / rho h),
     // plus the three rigid modes and a margin, so that one solve holds the band.
@@ -44,6 +46,65 @@ namespace graindamp
       std::vector<std::vector<double>> values; // [mode][point], scaled to max |w| = 1
       std::vector<double>              peak;   // max |phi| over the samples (M-normalised)
     };
+
+    // The grid of mode_shapes.csv: samples_per_side points per side, row by row in y.
+    std::vector<SurfacePoint>
+    sampling_grid(const PlateDescription &p)
+    {
+      std::vector<SurfacePoint> points;
+      for (int j = 0; j < samples_per_side; ++j)
+        for (int i = 0; i < samples_per_side; ++i)
+          points.push_back(
+            {p.length_x_m * i / (samples_per_side - 1), p.length_y_m * j / (samples_per_side - 1)});
+      return points;
+    }
+
+    // On a square plate a mode pair of one frequency (the (m, n) and (n, m) modes) may come
+    // out of a solver as any rotation of the pair, which differs between discretisations.
+    // Each such pair is turned to the shapes symmetric and antisymmetric about the diagonal
+    // x = y (in that order): the eigenvectors of the reflection's 2 x 2 matrix on the pair,
+    // R_ab = sum over the grid of phi_a(x, y) phi_b(y, x). A rotation keeps the pair
+    // M-orthonormal and the same modes; their shapes and modal masses are then the same on
+    // every backend.
+    void
+    orient_square_pairs(const PlateModel       &plate,
+                        const DiscretePlate    &discrete,
+                        ModeSet                &modes,
+                        const PlateDescription &p)
+    {
+      if (std::abs(p.length_x_m - p.length_y_m) > 1e-12 * p.length_x_m)
+        return;
+      LocatedPoints grid;
+      plate.locate(sampling_grid(p), grid);
+      const auto sampled = [&](const int m) {
+        std::vector<double> value, sx, sy;
+        discrete.read_field(grid, modes.shapes.col(m).data(), value, sx, sy);
+        return value;
+      };
+      const auto reflected = [](const std::vector<double> &a, const std::vector<double> &b) {
+        double sum = 0;
+        for (int j = 0; j < samples_per_side; ++j)
+          for (int i = 0; i < samples_per_side; ++i)
+            sum += a[i + samples_per_side * j] * b[j + samples_per_side * i];
+        return sum;
+      };
+      for (int m = 0; m + 1 < modes.count(); ++m)
+        {
+          const double a = modes.eigenvalues_1_s2[m], b = modes.eigenvalues_1_s2[m + 1];
+          if (!(a > 0) || std::abs(b - a) > paired_mode_gap * a)
+            continue;
+          const std::vector<double> u = sampled(m), v = sampled(m + 1);
+          const double r11 = reflected(u, u), r22 = reflected(v, v), r12 = reflected(u, v);
+          // The eigenvector of [[r11, r12], [r12, r22]] of the larger eigenvalue: (c, s).
+          const double          angle = 0.5 * std::atan2(2 * r12, r11 - r22);
+          const double          c = std::cos(angle), s = std::sin(angle);
+          const Eigen::VectorXd first  = c * modes.shapes.col(m) + s * modes.shapes.col(m + 1);
+          const Eigen::VectorXd second = -s * modes.shapes.col(m) + c * modes.shapes.col(m + 1);
+          modes.shapes.col(m)          = first;
+          modes.shapes.col(m + 1)      = second;
+          ++m; // the pair is done
+        }
+    }
 
     SampledShapes
     sample(const PlateModel                 &plate,
@@ -250,6 +311,7 @@ namespace graindamp
       extra.push_back(sensor.position);
     extra.push_back(scene.excitation.position());
     std::vector<std::vector<double>> at_extra;
+    orient_square_pairs(*plate, *discrete, modes, scene.plate);
     const SampledShapes shapes = sample(*plate, *discrete, modes, scene.plate, extra, at_extra);
 
     write_modes_csv(folder + "/modes.csv", modes, solve, shapes);
