@@ -1048,7 +1048,7 @@ namespace graindamp
       if (located.on_plate(k))
         {
           point_weights(located, k, weights);
-          for (int c = 0; c < 4; ++c)
+          for (std::size_t c = 0; c < weights.nodes.size(); ++c)
             {
               const double u = nodal[weights.nodes[c]];
               value[k] += weights.value[c] * u;

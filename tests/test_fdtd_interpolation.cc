@@ -116,3 +116,36 @@ TEST(FdtdInterpolation, SlopeIsTheDerivativeOfTheHeight)
                   1e-9 * std::abs(s[0].slope_y) + 1e-12);
     }
 }
+
+TEST(FdtdInterpolation, AFieldIsReadAsTheSurfaceIs)
+{
+  // DiscretePlate::read_field (the modes' shapes at points: graindamp modes, the bare plate's
+  // response) reads a nodal field with every weight the surface uses, the blended cells'
+  // at a face or a node included (it took the first cell's four, a quarter of the value at a
+  // node).
+  const PlateDescription                 p = plate_on_a_rectangle();
+  FdtdPlate                              plate(p, 0.005);
+  const int                              n = plate.grid().size();
+  std::mt19937                           random(5);
+  std::uniform_real_distribution<double> u(-1e-4, 1e-4);
+  std::vector<double>                    field(n);
+  for (double &w : field)
+    w = u(random);
+  plate.initialize(0.5 * plate.stable_time_step(), 0);
+  plate.set_displacement(field, field);
+  std::vector<SurfacePoint> at;
+  for (const auto &[x, y] : points)
+    at.push_back({x, y});
+  LocatedPoints located;
+  plate.locate(at, located);
+  std::vector<double>       value, sx, sy;
+  std::vector<SurfaceState> s;
+  plate.read_field(located, field.data(), value, sx, sy);
+  plate.surface_at(at, s);
+  for (std::size_t k = 0; k < at.size(); ++k)
+    {
+      EXPECT_NEAR(value[k], s[k].height_m - 0.5 * p.thickness_m, 1e-12 * 1e-4) << k;
+      EXPECT_NEAR(sx[k], s[k].slope_x, 1e-9) << k;
+      EXPECT_NEAR(sy[k], s[k].slope_y, 1e-9) << k;
+    }
+}
