@@ -1,6 +1,7 @@
 # app: the command line (`graindamp run`, `check`, `modes`, `parameters`); main.cc is the
 # executable's entry point, built by the top-level CMakeLists.txt.
 target_sources(graindamp_core PRIVATE
+  bare_plate_response.cc
   check_command.cc
   cli.cc
   compare_command.cc

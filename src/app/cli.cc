@@ -1,5 +1,6 @@
 #include "src/app/cli.h"
 
+#include "src/app/bare_plate_response.h"
 #include "src/app/check_command.h"
 #include "src/app/compare_command.h"
 #include "src/app/ensemble_command.h"
@@ -15,6 +16,7 @@
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 #include "src/io/results_writer.h"
+#include "src/io/spectra.h"
 
 #include <csignal>
 #include <cstdlib>
@@ -241,6 +243,22 @@ namespace graindamp
       return command + " --resume " + shell_quote(folder);
     }
 
+    // With particles and a force on the plate: the bare plate's accelerance beside the run's
+    // (bare_plate_response.h), which plot_results.py draws dashed.
+    void
+    write_bare_plate(const std::string &folder, const Scene &scene, const RunResult &result)
+    {
+      const std::string path = folder + "/bare_accelerance.csv";
+      std::filesystem::remove(path);
+      if (result.particles == 0 || !result.facts.excitation_applied ||
+          !result.record.spectra_kept || !scene.output.plots)
+        return;
+      const Accelerance a = compute_accelerance(result.record.spectra,
+                                                scene.output.exponential_window_s,
+                                                scene.maximum_output_frequency_Hz());
+      write_bare_plate_accelerance(path, scene, result.facts.backend, a.frequency_Hz);
+    }
+
     // The run's peaks at each sensor (peaks.csv): the first few by frequency, with their loss
     // factors where the record resolves them.
     void
@@ -311,6 +329,7 @@ namespace graindamp
           return 128 + result.stop_signal;
         }
       print_warnings(result.warnings, simulation.warnings().size());
+      write_bare_plate(folder, scene, result);
       write_results(folder, scene, result, simulation.plate());
       // The run is complete: nothing is left to continue.
       checkpoint::remove_all(folder);
