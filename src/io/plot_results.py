@@ -1,39 +1,34 @@
-""
-  "Draws accelerance.png and acceleration.png from a graindamp results folder.
+"""Draws accelerance.png and acceleration.png from a graindamp results folder.
 
-  usage : plot_results
-            .py FOLDER TITLE ""
-                             "
-          import math import os import sys
+usage: plot_results.py FOLDER TITLE
+"""
+import math
+import os
+import sys
 
-            import matplotlib import numpy as np
+import matplotlib
+import numpy as np
 
-              matplotlib.use("Agg") import matplotlib.pyplot as plt #noqa
-  : E402
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
 
-#A curve is drawn through at most this many points : a longer record is drawn through each
-#bin 's lowest and highest value (its envelope at the picture' s resolution, 8 inches at
+# A curve is drawn through at most this many points: a longer record is drawn through each
+# bin's lowest and highest value (its envelope at the picture's resolution, 8 inches at
 # 120 dpi), so that the plot takes the same memory and time at any run length.
-    DRAWN_POINTS = 4000
+DRAWN_POINTS = 4000
 
 
-                   def read_columns(path, wanted = None)
-  : ""
-    "The columns of a CSV whose names `wanted` accepts (default: all), as arrays; only those
-  are read.""
-           "
-  with open(path) as f:
+def read_columns(path, wanted=None):
+    """The columns of a CSV whose names `wanted` accepts (default: all), as arrays; only those
+    are read."""
+    with open(path) as f:
         header = f.readline().strip().split(",")
     names = [n for n in header if wanted is None or wanted(n)]
     if not names:
-        return
-{}
+        return {}
     data = np.loadtxt(path, delimiter=",", skiprows=1, usecols=[header.index(n) for n in names],
                       ndmin=2)
-    return
-    {
-    name: data[:, k] for k, name in enumerate(names)
-    }
+    return {name: data[:, k] for k, name in enumerate(names)}
 
 
 def envelope(t, y):
@@ -84,7 +79,7 @@ def plot_accelerance(folder, title):
         ax.semilogx(f[keep], y[keep], lw=0.8, color=colour, label=name)
         if name + "_dB" not in bare:
             continue
-#The bare plate from its own modes(bare_accelerance.csv), and the first peak's shift.
+        # The bare plate from its own modes (bare_accelerance.csv), and the first peak's shift.
         fb, yb = bare["frequency_Hz"], bare[name + "_dB"]
         kb = (fb > 0) & np.isfinite(yb)
         modes = int(bare["modes"][0])
@@ -124,7 +119,7 @@ def plot_acceleration(folder, title):
                                   gridspec_kw={"height_ratios": [3, 1]})
     names = sensor_names(t, "_a_m_s2")
     time = t["time_s"]
-#Show the part of the record where something happens.
+    # Show the part of the record where something happens.
     span = active_span(time, [t[n + "_a_m_s2"] for n in names] + [t["force_N"]])
     shown = time <= span
     for name in names:
