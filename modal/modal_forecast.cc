@@ -119,7 +119,7 @@ namespace graindamp
                                             format_display(std::round(computed)) + " modes") +
                      " on " + format_display(dofs) + " dofs, and " + format_display(points) +
                      " static-correction points";
-      f.resolution = "about " + format_display(std::round(kept)) + " modes to " +
+      f.resolution = "about " + format_display(std::round(kept)) + " modes below " +
                      format_display(cutoff) + " Hz and " + format_display(std::round(basis)) +
                      " basis vectors, of " + source->resolution();
 

@@ -234,6 +234,18 @@ TEST(BackendChoice, TheRunSaysWhatItChoseAndWhy)
   ASSERT_EQ(check.status, 0) << check.output;
   EXPECT_NE(check.output.find("Backend/Type = auto chose"), std::string::npos) << check.output;
   EXPECT_NE(check.output.find("auto's 0.5 %"), std::string::npos) << check.output;
+  // One screen, one set of figures: the chosen candidate's line gives the plate as built,
+  // as the backend line does (its forecast counted modal's static vectors before the build
+  // dropped those that add nothing: 135 against 93 basis vectors on the paper's scene).
+  const auto backend_line = check.output.find("  backend:     ");
+  ASSERT_NE(backend_line, std::string::npos) << check.output;
+  const std::size_t name_end = check.output.find(": ", backend_line + 15);
+  const std::string chosen   = check.output.substr(backend_line + 15, name_end - backend_line - 15);
+  const std::string built =
+    check.output.substr(name_end + 2, check.output.find('\n', name_end) - name_end - 2);
+  EXPECT_NE(check.output.find("predicted; " + built + " (as built)"), std::string::npos)
+    << chosen << " as built: " << built << "\n"
+    << check.output;
 }
 
 TEST(BackendChoice, AResumedRunKeepsItsCheckpointsBackend)

@@ -90,7 +90,9 @@ namespace graindamp
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
                 << "  results:     " << folder << "\n";
       if (simulation.backend_choice())
-        std::cout << "  " << backend_choice_text(*simulation.backend_choice());
+        std::cout << "  "
+                  << backend_choice_text(*simulation.backend_choice(),
+                                         simulation.plate().resolution());
       const std::vector<std::string> warnings = warnings_of(simulation);
       if (warnings.empty())
         std::cout << "  warnings:    none\n";

@@ -307,7 +307,9 @@ namespace graindamp
       const std::string &resume = resume_point.file;
       CoupledSimulation  simulation(scene, resume_point.plate_backend);
       if (simulation.backend_choice())
-        std::cerr << "graindamp: " << backend_choice_text(*simulation.backend_choice());
+        std::cerr << "graindamp: "
+                  << backend_choice_text(*simulation.backend_choice(),
+                                         simulation.plate().resolution());
       if (simulation.excitation_ignored())
         std::cerr << "graindamp: note: the excitation is " << simulation.excitation_status()
                   << "\n";

@@ -173,8 +173,11 @@ namespace graindamp
   }
 
   std::string
-  backend_choice_text(const BackendChoice &choice)
+  backend_choice_text(const BackendChoice &choice, const std::string &chosen_as_built)
   {
+    // The chosen candidate's resolution as built, where the plate was built (its forecast
+    // counts its basis before building it: modal's static vectors, of which the build drops
+    // those that add nothing), so that one screen gives one set of figures.
     std::string text =
       "Backend/Type = auto chose " + choice.chosen + ", " + choice.reason +
       (choice.target_is_default ? " (Simulation/Accuracy = 0: auto's 0.5 %)" : "") + "\n";
@@ -185,7 +188,10 @@ namespace graindamp
         text += "  " + c.backend + ": " + seconds(c.wall_s) + " predicted (set-up " +
                 seconds(c.setup_s) + ", plate " + seconds(c.plate_s) + ", DEM " + seconds(c.dem_s) +
                 "), modes up to the band within " + percent(c.predicted_error) + " predicted; " +
-                c.resolution + "\n";
+                (c.backend == choice.chosen && !chosen_as_built.empty() ?
+                   chosen_as_built + " (as built)" :
+                   c.resolution) +
+                "\n";
     return text;
   }
 } // namespace graindamp

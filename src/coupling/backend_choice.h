@@ -57,5 +57,5 @@ namespace graindamp
   void
   write_backend_choice(JsonWriter &json, const BackendChoice &choice);
   std::string
-  backend_choice_text(const BackendChoice &choice);
+  backend_choice_text(const BackendChoice &choice, const std::string &chosen_as_built = "");
 } // namespace graindamp
