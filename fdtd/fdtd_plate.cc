@@ -669,30 +669,28 @@ namespace graindamp
     const double  rx = inverse_spacing_x_, ry = inverse_spacing_y_;
     double *const weight = v, *const dx = v + located_entries, *const dy = v + 2 * located_entries;
     int count = 0;
-    for (const BlendShare &bx : face_blend(u - i, i, nx))
-      for (const BlendShare &by : face_blend(w - j, j, ny))
-        {
-          const double beta = bx.weight * by.weight;
-          if (beta == 0)
-            continue;
-          // Cell (ci, cj)'s bilinear interpolant at (a, b), a little beyond [0, 1] for a
-          // neighbour, weighted by beta = bx by (src/plate/face_blend.h).
-          const double dbeta_dx = bx.d_weight * by.weight * rx,
-                       dbeta_dy = bx.weight * by.d_weight * ry;
-          const int    ci = i + bx.offset, cj = j + by.offset;
-          const double a = u - ci, b = w - cj;
-          const int    corner[4] = {at(ci, cj), at(ci + 1, cj), at(ci, cj + 1), at(ci + 1, cj + 1)};
-          const double value[4]  = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-          const double slope_x[4] = {-(1 - b) * rx, (1 - b) * rx, -b * rx, b * rx};
-          const double slope_y[4] = {-(1 - a) * ry, -a * ry, (1 - a) * ry, a * ry};
-          for (int c = 0; c < 4; ++c, ++count)
-            {
-              node[count]   = corner[c];
-              weight[count] = beta * value[c];
-              dx[count]     = beta * slope_x[c] + dbeta_dx * value[c];
-              dy[count]     = beta * slope_y[c] + dbeta_dy * value[c];
-            }
-        }
+    for (const CellShare &share : cell_blend(u - i, i, nx, w - j, j, ny))
+      {
+        const double beta = share.weight;
+        if (beta == 0)
+          continue;
+        // Cell (ci, cj)'s bilinear interpolant at (a, b), a little beyond [0, 1] for a
+        // neighbour, weighted by beta (src/plate/face_blend.h).
+        const double dbeta_dx = share.d_weight_dt * rx, dbeta_dy = share.d_weight_ds * ry;
+        const int    ci = i + share.di, cj = j + share.dj;
+        const double a = u - ci, b = w - cj;
+        const int    corner[4]  = {at(ci, cj), at(ci + 1, cj), at(ci, cj + 1), at(ci + 1, cj + 1)};
+        const double value[4]   = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+        const double slope_x[4] = {-(1 - b) * rx, (1 - b) * rx, -b * rx, b * rx};
+        const double slope_y[4] = {-(1 - a) * ry, -a * ry, (1 - a) * ry, a * ry};
+        for (int c = 0; c < 4; ++c, ++count)
+          {
+            node[count]   = corner[c];
+            weight[count] = beta * value[c];
+            dx[count]     = beta * slope_x[c] + dbeta_dx * value[c];
+            dy[count]     = beta * slope_y[c] + dbeta_dy * value[c];
+          }
+      }
     v[3 * located_entries] = count;
     return true;
   }

@@ -347,25 +347,23 @@ namespace graindamp
         int    *dof     = located.indices(k);
         double *weights = located.values(k);
         int     count   = 0;
-        for (const BlendShare &x : face_blend(u - i, i, nx))
-          for (const BlendShare &y : face_blend(v - j, j, ny))
-            {
-              const double beta = x.weight * y.weight;
-              if (beta == 0)
-                continue;
-              const double dbeta_dx = x.d_weight * y.weight / hx,
-                           dbeta_dy = x.weight * y.d_weight / hy;
-              const int ci = i + x.offset, cj = j + y.offset;
-              basis_.evaluate(u - ci, v - cj, value.data(), dx.data(), dy.data());
-              const int *cell = c0ip_.cell_dofs(ci, cj);
-              for (int a = 0; a < n; ++a, ++count)
-                {
-                  dof[count]                  = cell[a];
-                  weights[count]              = beta * value[a];
-                  weights[stride + count]     = beta * dx[a] / hx + dbeta_dx * value[a];
-                  weights[2 * stride + count] = beta * dy[a] / hy + dbeta_dy * value[a];
-                }
-            }
+        for (const CellShare &share : cell_blend(u - i, i, nx, v - j, j, ny))
+          {
+            const double beta = share.weight;
+            if (beta == 0)
+              continue;
+            const double dbeta_dx = share.d_weight_dt / hx, dbeta_dy = share.d_weight_ds / hy;
+            const int    ci = i + share.di, cj = j + share.dj;
+            basis_.evaluate(u - ci, v - cj, value.data(), dx.data(), dy.data());
+            const int *cell = c0ip_.cell_dofs(ci, cj);
+            for (int a = 0; a < n; ++a, ++count)
+              {
+                dof[count]                  = cell[a];
+                weights[count]              = beta * value[a];
+                weights[stride + count]     = beta * dx[a] / hx + dbeta_dx * value[a];
+                weights[2 * stride + count] = beta * dy[a] / hy + dbeta_dy * value[a];
+              }
+          }
         weights[3 * stride] = count;
       }
   }

@@ -57,6 +57,34 @@ namespace graindamp
     return {{{0, 1.0, 0.0}, {0, 0.0, 0.0}}};
   }
 
+  // A cell's share in the blend of a quadrilateral cell: its offsets (di, dj) from the own
+  // cell, its weight beta = bx by, and beta's derivatives in the own cell's reference
+  // coordinates (t, s). A weight 0 marks an unused slot.
+  struct CellShare
+  {
+    int    di, dj;
+    double weight, d_weight_dt, d_weight_ds;
+  };
+
+  // At (t, s) in cell (i, j) of cells_x x cells_y: the tensor product of the two
+  // directions' blends (up to four cells near a corner).
+  inline std::array<CellShare, 4>
+  cell_blend(const double t,
+             const int    i,
+             const int    cells_x,
+             const double s,
+             const int    j,
+             const int    cells_y)
+  {
+    std::array<CellShare, 4> shares{};
+    int                      k = 0;
+    for (const BlendShare &x : face_blend(t, i, cells_x))
+      for (const BlendShare &y : face_blend(s, j, cells_y))
+        shares[k++] = {
+          x.offset, y.offset, x.weight * y.weight, x.d_weight * y.weight, x.weight * y.d_weight};
+    return shares;
+  }
+
   // True if the reference coordinate t in [0, 1] lies in a band (within face_blend_width of
   // an inner face: `index` of `cells`), or within `margin` of one.
   inline bool
