@@ -75,13 +75,25 @@ namespace graindamp
     // stored beside it, <key>.more-<count>.modes, by count. An entry is never rewritten
     // (unless unusable), so that a request reads the same entry, bit for bit, on every later
     // run: a request for more modes than it holds stores its larger set beside it.
+    std::string
+    first_entry(const std::string &folder, const std::string &key)
+    {
+      return (std::filesystem::path(folder) / (key + ".modes")).string();
+    }
+
+    std::string
+    larger_entry(const std::string &folder, const std::string &key, const int count)
+    {
+      return (std::filesystem::path(folder) / (key + ".more-" + std::to_string(count) + ".modes"))
+        .string();
+    }
+
     std::vector<std::pair<long, std::string>>
     entries_of(const std::string &folder, const std::string &key)
     {
-      std::vector<std::pair<long, std::string>> entries{
-        {0, (std::filesystem::path(folder) / (key + ".modes")).string()}};
-      const std::string prefix = key + ".more-";
-      std::error_code   error;
+      std::vector<std::pair<long, std::string>> entries{{0, first_entry(folder, key)}};
+      const std::string                         prefix = key + ".more-";
+      std::error_code                           error;
       for (const auto &e : std::filesystem::directory_iterator(folder, error))
         {
           const std::string name = e.path().filename().string();
@@ -103,7 +115,7 @@ namespace graindamp
             std::string       &store,
             bool              &replace)
     {
-      store   = entries_of(folder, key).front().second;
+      store   = first_entry(folder, key);
       replace = false;
       for (const auto &[count, file] : entries_of(folder, key))
         {
@@ -140,9 +152,7 @@ namespace graindamp
                              const std::string &file,
                              const bool         replace)
     {
-      const std::string beside = (std::filesystem::path(folder) /
-                                  (key + ".more-" + std::to_string(modes.count()) + ".modes"))
-                                   .string();
+      const std::string beside = larger_entry(folder, key, modes.count());
       std::filesystem::create_directories(folder);
       result.file = file.empty() ? beside : file;
       if (replace)
@@ -200,7 +210,7 @@ namespace graindamp
     // (GRAINDAMP_TEST_SOLVE_AS_IF_UNCACHED: a process that solves while another stores the
     // same key, for the tests.)
     const bool  as_if_uncached = std::getenv("GRAINDAMP_TEST_SOLVE_AS_IF_UNCACHED") != nullptr;
-    std::string store          = folder.empty() ? "" : entries_of(folder, key).front().second;
+    std::string store          = folder.empty() ? "" : first_entry(folder, key);
     bool        replace        = false;
     if (!folder.empty() && !as_if_uncached &&
         look_up(folder, key, request, dofs, result, store, replace))
