@@ -21,15 +21,10 @@ namespace graindamp
       return backend == "modal" ? scene.parameters->get("Backend/Modal/Source") : backend;
     }
 
-    // Each mode's value at `points`, [mode][point].
+    // Each mode's value at the located points, [mode][point].
     std::vector<std::vector<double>>
-    modes_at(const PlateModel                &plate,
-             const DiscretePlate             &discrete,
-             const ModeSet                   &modes,
-             const std::vector<SurfacePoint> &points)
+    modes_at(const DiscretePlate &discrete, const ModeSet &modes, const LocatedPoints &located)
     {
-      LocatedPoints located;
-      plate.locate(points, located);
       std::vector<std::vector<double>> at(modes.count());
       std::vector<double>              sx, sy;
       for (int r = 0; r < modes.count(); ++r)
@@ -37,18 +32,19 @@ namespace graindamp
       return at;
     }
 
-    // The modes left out, as their static compliance between each sensor and the hammer:
-    // G(s, h) - sum_r phi_r(s) phi_r(h) / w_r^2, G = K^{-1} the plate's static compliance
-    // (the residual modes answer in phase below their frequencies, as a stiff spring).
-    // None on a free plate (K singular): its rigid modes are all kept.
+    // The modes left out, as their static compliance between each sensor and the hammer
+    // (the last of the located points, `at` the modes there): G(s, h) - sum_r phi_r(s)
+    // phi_r(h) / w_r^2, G = K^{-1} the plate's static compliance (the residual modes answer
+    // in phase below their frequencies, as a stiff spring). None on a free plate (K
+    // singular): its rigid modes are all kept.
     std::vector<double>
-    residual_compliance(const PlateModel                &plate,
-                        const DiscretePlate             &discrete,
-                        const ModeSet                   &modes,
-                        const std::vector<SurfacePoint> &points,
-                        const PlateDescription          &p)
+    residual_compliance(const DiscretePlate                    &discrete,
+                        const ModeSet                          &modes,
+                        const LocatedPoints                    &located,
+                        const std::vector<std::vector<double>> &at,
+                        const PlateDescription                 &p)
     {
-      const std::size_t   sensors = points.size() - 1;
+      const std::size_t   sensors = located.size() - 1;
       std::vector<double> residual(sensors, 0.0);
       if (!(p.corner_stiffness_N_m > 0))
         return residual;
@@ -57,8 +53,6 @@ namespace graindamp
         Eigen::SparseMatrix<double>(o.stiffness));
       if (stiffness.info() != Eigen::Success)
         return residual;
-      LocatedPoints located;
-      plate.locate(points, located);
       PointWeights hammer;
       discrete.point_weights(located, sensors, hammer);
       Eigen::VectorXd load = Eigen::VectorXd::Zero(o.stiffness.rows());
@@ -67,7 +61,6 @@ namespace graindamp
       const Eigen::VectorXd static_deflection = stiffness.solve(load);
       std::vector<double>   value, sx, sy;
       discrete.read_field(located, static_deflection.data(), value, sx, sy);
-      const auto at = modes_at(plate, discrete, modes, points);
       for (std::size_t s = 0; s < sensors; ++s)
         {
           residual[s] = value[s];
@@ -98,14 +91,14 @@ namespace graindamp
     for (const Sensor &s : scene.sensors)
       points.push_back(s.position);
     points.push_back(scene.excitation.position());
-    const auto at = modes_at(*plate, *discrete, modes, points);
-    const auto corners =
-      modes_at(*plate,
-               *discrete,
-               modes,
-               {{0, 0}, {p.length_x_m, 0}, {0, p.length_y_m}, {p.length_x_m, p.length_y_m}});
+    LocatedPoints located, corner_points;
+    plate->locate(points, located);
+    plate->locate({{0, 0}, {p.length_x_m, 0}, {0, p.length_y_m}, {p.length_x_m, p.length_y_m}},
+                  corner_points);
+    const auto        at       = modes_at(*discrete, modes, located);
+    const auto        corners  = modes_at(*discrete, modes, corner_points);
     const std::size_t hammer   = scene.sensors.size();
-    const auto        residual = residual_compliance(*plate, *discrete, modes, points, p);
+    const auto        residual = residual_compliance(*discrete, modes, located, at, p);
     response.accelerance.assign(scene.sensors.size(),
                                 std::vector<std::complex<double>>(frequency_Hz.size()));
     for (int r = 0; r < modes.count(); ++r)

@@ -16,7 +16,6 @@
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
 #include "src/io/results_writer.h"
-#include "src/io/spectra.h"
 
 #include <csignal>
 #include <cstdlib>
@@ -243,29 +242,27 @@ namespace graindamp
       return command + " --resume " + shell_quote(folder);
     }
 
-    // With particles and a force on the plate: the bare plate's accelerance beside the run's
+    // With particles and plots: the bare plate's accelerance beside the run's, on its bins
     // (bare_plate_response.h), which plot_results.py draws dashed.
     void
-    write_bare_plate(const std::string &folder, const Scene &scene, const RunResult &result)
+    write_bare_plate(const std::string &folder,
+                     const Scene       &scene,
+                     const RunResult   &result,
+                     const Accelerance &run)
     {
-      const std::string path = folder + "/bare_accelerance.csv";
-      std::filesystem::remove(path);
-      if (result.particles == 0 || !result.facts.excitation_applied ||
-          !result.record.spectra_kept || !scene.output.plots)
-        return;
-      const Accelerance a = compute_accelerance(result.record.spectra,
-                                                scene.output.exponential_window_s,
-                                                scene.maximum_output_frequency_Hz());
-      write_bare_plate_accelerance(path, scene, result.facts.backend, a.frequency_Hz);
+      if (result.particles > 0 && scene.output.plots)
+        write_bare_plate_accelerance(folder + "/bare_accelerance.csv",
+                                     scene,
+                                     result.facts.backend,
+                                     run.frequency_Hz);
     }
 
     // The run's peaks at each sensor (peaks.csv): the first few by frequency, with their loss
     // factors where the record resolves them.
     void
-    print_peaks(const Scene &scene, const RunResult &result)
+    print_peaks(const Scene &scene, const SensorPeaks &peaks)
     {
       constexpr std::size_t shown = 4;
-      const auto            peaks = peaks_of_run(scene, result);
       for (std::size_t s = 0; s < peaks.size(); ++s)
         {
           if (peaks[s].empty())
@@ -331,8 +328,11 @@ namespace graindamp
           return 128 + result.stop_signal;
         }
       print_warnings(result.warnings, simulation.warnings().size());
-      write_bare_plate(folder, scene, result);
-      write_results(folder, scene, result, simulation.plate());
+      std::filesystem::remove(folder + "/bare_accelerance.csv");
+      const SensorPeaks peaks =
+        write_results(folder, scene, result, simulation.plate(), [&](const Accelerance &run) {
+          write_bare_plate(folder, scene, result, run);
+        });
       // The run is complete: nothing is left to continue.
       checkpoint::remove_all(folder);
       if (result.status == "coupling unstable")
@@ -347,7 +347,7 @@ namespace graindamp
                     << "\ngraindamp: the results up to then are in " << folder << "\n";
           return exit_blow_up;
         }
-      print_peaks(scene, result);
+      print_peaks(scene, peaks);
       std::cerr << "graindamp: " << result.steps << " plate steps of "
                 << result.time_step.plate_step_s << " s in " << result.wall_time_s << " s (after "
                 << result.settle_steps << " settling steps); energy balance error "

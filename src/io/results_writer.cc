@@ -358,29 +358,25 @@ namespace graindamp
     }
   } // namespace
 
-  std::vector<std::vector<RunPeak>>
-  peaks_of_run(const Scene &scene, const RunResult &result)
+  SensorPeaks
+  peaks_of(const Scene &scene, const Accelerance &a)
   {
-    std::vector<std::vector<RunPeak>> peaks(scene.sensors.size());
-    if (!result.facts.excitation_applied || !result.record.spectra_kept)
-      return peaks;
-    const double      window = scene.output.exponential_window_s;
-    const Accelerance a =
-      compute_accelerance(result.record.spectra, window, scene.maximum_output_frequency_Hz());
+    SensorPeaks peaks(scene.sensors.size());
     for (std::size_t s = 0; s < scene.sensors.size(); ++s)
       {
         FrequencyResponse curve;
         curve.frequency_Hz = a.frequency_Hz;
         curve.accelerance  = a.accelerance[s];
-        peaks[s] = run_peaks(curve, run_peak_low_Hz, scene.simulation.frequency_band_Hz, window);
+        peaks[s]           = run_peaks(curve,
+                             run_peak_low_Hz,
+                             scene.simulation.frequency_band_Hz,
+                             scene.output.exponential_window_s);
       }
     return peaks;
   }
 
   void
-  write_peaks(const std::string                       &path,
-              const std::vector<Sensor>               &sensors,
-              const std::vector<std::vector<RunPeak>> &peaks)
+  write_peaks(const std::string &path, const std::vector<Sensor> &sensors, const SensorPeaks &peaks)
   {
     std::ofstream out = open_for_writing(path);
     out.precision(10);
@@ -401,10 +397,9 @@ namespace graindamp
   namespace
   {
     void
-    write_peaks_json(JsonWriter &json, const Scene &scene, const RunResult &r)
+    write_peaks_json(JsonWriter &json, const Scene &scene, const SensorPeaks &peaks)
     {
       // Null loss factors where the record does not resolve them (the note says why).
-      const auto peaks = peaks_of_run(scene, r);
       json.key("peaks").begin_object();
       json.field("band_low_Hz", run_peak_low_Hz);
       json.field("band_high_Hz", scene.simulation.frequency_band_Hz);
@@ -435,7 +430,8 @@ namespace graindamp
   write_summary(const std::string &path,
                 const Scene       &scene,
                 const RunResult   &r,
-                const PlateModel  &backend)
+                const PlateModel  &backend,
+                const SensorPeaks &peaks)
   {
     std::ofstream out = open_for_writing(path);
     JsonWriter    json(out);
@@ -456,7 +452,7 @@ namespace graindamp
     write_energy(json, r.energy);
     write_timings(json, r);
     write_records(json, r.record);
-    write_peaks_json(json, scene, r);
+    write_peaks_json(json, scene, peaks);
     json.key("sensors").begin_array();
     for (const auto &s : scene.sensors)
       {
@@ -499,11 +495,12 @@ namespace graindamp
     return true;
   }
 
-  void
+  SensorPeaks
   write_results(const std::string &folder,
                 const Scene       &scene,
                 const RunResult   &result,
-                const PlateModel  &backend)
+                const PlateModel  &backend,
+                const BeforePlots &before_plots)
   {
     std::filesystem::create_directories(folder);
     const std::string timeseries = folder + "/timeseries.csv";
@@ -518,17 +515,20 @@ namespace graindamp
     const bool excited = result.facts.excitation_applied;
     std::filesystem::remove(folder + "/accelerance.csv");
     std::filesystem::remove(folder + "/accelerance.png");
+    std::filesystem::remove(folder + "/peaks.csv");
+    SensorPeaks peaks(scene.sensors.size());
     if (excited)
       {
         const Accelerance accelerance = compute_accelerance(result.record.spectra,
                                                             scene.output.exponential_window_s,
                                                             scene.maximum_output_frequency_Hz());
         write_accelerance(folder + "/accelerance.csv", accelerance, scene.sensors);
+        peaks = peaks_of(scene, accelerance);
+        write_peaks(folder + "/peaks.csv", scene.sensors, peaks);
+        if (before_plots)
+          before_plots(accelerance);
       }
-    std::filesystem::remove(folder + "/peaks.csv");
-    if (excited)
-      write_peaks(folder + "/peaks.csv", scene.sensors, peaks_of_run(scene, result));
-    write_summary(folder + "/summary.json", scene, result, backend);
+    write_summary(folder + "/summary.json", scene, result, backend, peaks);
     if (scene.output.plots)
       {
         std::string title = scene.name + ": " + result.facts.backend + ", " +
@@ -538,5 +538,6 @@ namespace graindamp
                    format_number(scene.excitation.peak_force_N()) + " N";
         draw_plots(folder, title);
       }
+    return peaks;
   }
 } // namespace graindamp

@@ -14,6 +14,7 @@
 #include "src/io/run_peaks.h"
 #include "src/io/spectra.h"
 
+#include <functional>
 #include <ostream>
 #include <string>
 
@@ -35,24 +36,27 @@ namespace graindamp
   write_accelerance(const std::string         &path,
                     const Accelerance         &accelerance,
                     const std::vector<Sensor> &sensors);
-  // `backend` gives its own facts (describe()).
-  // The peaks of the run's accelerance at each sensor in [run_peak_low_Hz, the band]
-  // (run_peaks.h); none without an applied excitation.
+  // The peaks of a run's accelerance at each sensor in [run_peak_low_Hz, the band]
+  // (run_peaks.h).
   constexpr double run_peak_low_Hz = 20;
-  std::vector<std::vector<RunPeak>>
-  peaks_of_run(const Scene &scene, const RunResult &result);
+  using SensorPeaks                = std::vector<std::vector<RunPeak>>;
+  SensorPeaks
+  peaks_of(const Scene &scene, const Accelerance &accelerance);
   // peaks.csv: sensor, rank (by frequency), frequency_Hz, level_dB, loss_factor,
   // half_power_bandwidth_Hz, note.
   void
-  write_peaks(const std::string                       &path,
-              const std::vector<Sensor>               &sensors,
-              const std::vector<std::vector<RunPeak>> &peaks);
+  write_peaks(const std::string         &path,
+              const std::vector<Sensor> &sensors,
+              const SensorPeaks         &peaks);
 
+  // `backend` gives its own facts (describe()); `peaks` those of the run's accelerance (none
+  // without an applied excitation).
   void
   write_summary(const std::string &path,
                 const Scene       &scene,
                 const RunResult   &result,
-                const PlateModel  &backend);
+                const PlateModel  &backend,
+                const SensorPeaks &peaks);
   // Every parameter as nested JSON objects (numbers as numbers).
   void
   write_parameters(class JsonWriter &json, const ParameterSet &parameters);
@@ -66,10 +70,14 @@ namespace graindamp
                   const std::string &folder,
                   const std::string &title);
 
-  // All of the above into `folder`.
-  void
+  // All of the above into `folder`; returns the peaks it wrote. `before_plots`, if given,
+  // is called with the run's accelerance (when an excitation acted) before the plots are
+  // drawn, to write what they draw beside it.
+  using BeforePlots = std::function<void(const Accelerance &)>;
+  SensorPeaks
   write_results(const std::string &folder,
                 const Scene       &scene,
                 const RunResult   &result,
-                const PlateModel  &backend);
+                const PlateModel  &backend,
+                const BeforePlots &before_plots = {});
 } // namespace graindamp
