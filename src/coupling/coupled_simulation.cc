@@ -306,9 +306,7 @@ namespace graindamp
     const double      dt      = step_.plate_step_s;
     const std::size_t sensors = scene_.sensors.size();
     r.plate_step_s            = dt;
-    r.stride                  = scene_.output.sample_interval_s > 0 ?
-                                  std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
-                                  1L;
+    r.stride                  = timeseries_stride();
     timeseries_filter_ =
       std::make_unique<DecimatingFilter>(DecimatingFilter::timeseries(r.stride, dt),
                                          1 + 3 * sensors);
@@ -762,11 +760,9 @@ namespace graindamp
     // stride (a plate step far below the sample interval).
     const double      dt      = step_.plate_step_s;
     const std::size_t sensors = scene_.sensors.size();
-    const long        stride  = scene_.output.sample_interval_s > 0 ?
-                                  std::max(1L, std::lround(scene_.output.sample_interval_s / dt)) :
-                                  1L;
     const double      filters =
-      DecimatingFilter::memory_bytes(DecimatingFilter::timeseries(stride, dt), 1 + 3 * sensors);
+      DecimatingFilter::memory_bytes(DecimatingFilter::timeseries(timeseries_stride(), dt),
+                                     1 + 3 * sensors);
     if (!excitation_applied_)
       return filters;
     const double top =
@@ -774,6 +770,13 @@ namespace graindamp
     return filters +
            DecimatingFilter::memory_bytes(DecimatingFilter::spectra(top, dt), 1 + sensors) +
            8.0 * (1 + static_cast<double>(sensors)) * (scene_.simulation.end_time_s * 8 * top + 2);
+  }
+
+  long
+  CoupledSimulation::timeseries_stride() const
+  {
+    const double interval = scene_.output.sample_interval_s;
+    return interval > 0 ? std::max(1L, std::lround(interval / step_.plate_step_s)) : 1L;
   }
 
   void

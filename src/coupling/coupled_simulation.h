@@ -218,6 +218,9 @@ namespace graindamp
     // The bytes the run's records will hold.
     double
     record_bytes() const;
+    // Plate steps per row of timeseries.csv (Output/Sample interval; 1 if it is 0).
+    long
+    timeseries_stride() const;
 
     Scene            scene_;
     stopwatch::Ticks setup_start_; // the set-up's wall time counts from here
