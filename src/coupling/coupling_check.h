@@ -19,12 +19,8 @@
 
 namespace graindamp
 {
-  // 1 %: a coupling that made or lost more than this part of the energy that moved is not an
-  // error of the time integration a user can read past.
-  constexpr double coupling_unstable_fraction = 0.01;
-
-  // "" if the run's coupling held (its defect fraction at most coupling_unstable_fraction);
-  // otherwise what it made or lost, and what to change.
+  // "" if the run's coupling held (its defect fraction at most coupling_unstable_fraction,
+  // beside the fraction in run_result.h); otherwise what it made or lost, and what to change.
   std::string
   coupling_failure(const EnergyBalance  &energy,
                    const std::string    &backend,

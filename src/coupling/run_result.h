@@ -44,6 +44,10 @@ namespace graindamp
     std::vector<std::vector<ResponseSample>> samples; // per sensor
   };
 
+  // 1 %: a coupling that made or lost more than this part of the energy that moved is not an
+  // error of the time integration a user can read past (coupling_check.h).
+  constexpr double coupling_unstable_fraction = 0.01;
+
   // From t = 0:  input = stored change + dissipated + lost + coupling defect.
   struct EnergyBalance
   {

@@ -1,7 +1,6 @@
 #include "src/io/results_writer.h"
 
 #include "src/base/text.h"
-#include "src/coupling/coupling_check.h"
 #include "src/io/json_writer.h"
 
 #include <cmath>
