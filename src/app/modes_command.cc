@@ -47,7 +47,8 @@ namespace graindamp
       std::vector<double>              peak;   // max |phi| over the samples (M-normalised)
     };
 
-    // The grid of mode_shapes.csv: samples_per_side points per side, row by row in y.
+    // The grid of mode_shapes.csv: samples_per_side points per side, row by row in y (the
+    // rows of SampledShapes' x and y).
     std::vector<SurfacePoint>
     sampling_grid(const PlateDescription &p)
     {
@@ -67,15 +68,13 @@ namespace graindamp
     // M-orthonormal and the same modes; their shapes and modal masses are then the same on
     // every backend.
     void
-    orient_square_pairs(const PlateModel       &plate,
+    orient_square_pairs(const LocatedPoints    &grid,
                         const DiscretePlate    &discrete,
                         ModeSet                &modes,
                         const PlateDescription &p)
     {
       if (std::abs(p.length_x_m - p.length_y_m) > 1e-12 * p.length_x_m)
         return;
-      LocatedPoints grid;
-      plate.locate(sampling_grid(p), grid);
       const auto sampled = [&](const int m) {
         std::vector<double> value, sx, sy;
         discrete.read_field(grid, modes.shapes.col(m).data(), value, sx, sy);
@@ -111,21 +110,17 @@ namespace graindamp
            const DiscretePlate              &discrete,
            const ModeSet                    &modes,
            const PlateDescription           &p,
+           const LocatedPoints              &grid,
            const std::vector<SurfacePoint>  &extra,
            std::vector<std::vector<double>> &at_extra)
     {
-      SampledShapes             s;
-      std::vector<SurfacePoint> points;
+      SampledShapes s;
       for (int k = 0; k < samples_per_side; ++k)
         {
           s.x.push_back(p.length_x_m * k / (samples_per_side - 1));
           s.y.push_back(p.length_y_m * k / (samples_per_side - 1));
         }
-      for (const double y : s.y)
-        for (const double x : s.x)
-          points.push_back({x, y});
-      LocatedPoints grid, sensors;
-      plate.locate(points, grid);
+      LocatedPoints sensors;
       plate.locate(extra, sensors);
       std::vector<double> value, sx, sy;
       for (int m = 0; m < modes.count(); ++m)
@@ -311,8 +306,11 @@ namespace graindamp
       extra.push_back(sensor.position);
     extra.push_back(scene.excitation.position());
     std::vector<std::vector<double>> at_extra;
-    orient_square_pairs(*plate, *discrete, modes, scene.plate);
-    const SampledShapes shapes = sample(*plate, *discrete, modes, scene.plate, extra, at_extra);
+    LocatedPoints                    grid; // of mode_shapes.csv
+    plate->locate(sampling_grid(scene.plate), grid);
+    orient_square_pairs(grid, *discrete, modes, scene.plate);
+    const SampledShapes shapes =
+      sample(*plate, *discrete, modes, scene.plate, grid, extra, at_extra);
 
     write_modes_csv(folder + "/modes.csv", modes, solve, shapes);
     write_shapes(folder, modes, shapes);
