@@ -111,32 +111,6 @@ namespace graindamp
   {
     // The file's bytes, under a name of this process beside `file`; returns that name.
     std::string
-    write_beside(const ModeSet &modes, const std::string &file);
-  } // namespace
-
-  void
-  save_mode_set(const ModeSet &modes, const std::string &file)
-  {
-    std::filesystem::rename(write_beside(modes, file), file);
-  }
-
-  bool
-  save_mode_set_if_absent(const ModeSet &modes, const std::string &file)
-  {
-    // link() creates `file` only if no file of that name exists, atomically: of processes
-    // that store the same key at once, exactly one succeeds.
-    const std::string temporary = write_beside(modes, file);
-    const bool        stored    = ::link(temporary.c_str(), file.c_str()) == 0;
-    const int         error     = errno;
-    std::filesystem::remove(temporary);
-    if (!stored && error != EEXIST)
-      throw std::runtime_error("mode set: cannot store " + file + ": " + std::strerror(error));
-    return stored;
-  }
-
-  namespace
-  {
-    std::string
     write_beside(const ModeSet &modes, const std::string &file)
     {
       std::ostringstream payload;
@@ -164,6 +138,26 @@ namespace graindamp
       return temporary;
     }
   } // namespace
+
+  void
+  save_mode_set(const ModeSet &modes, const std::string &file)
+  {
+    std::filesystem::rename(write_beside(modes, file), file);
+  }
+
+  bool
+  save_mode_set_if_absent(const ModeSet &modes, const std::string &file)
+  {
+    // link() creates `file` only if no file of that name exists, atomically: of processes
+    // that store the same key at once, exactly one succeeds.
+    const std::string temporary = write_beside(modes, file);
+    const bool        stored    = ::link(temporary.c_str(), file.c_str()) == 0;
+    const int         error     = errno;
+    std::filesystem::remove(temporary);
+    if (!stored && error != EEXIST)
+      throw std::runtime_error("mode set: cannot store " + file + ": " + std::strerror(error));
+    return stored;
+  }
 
   ModeSet
   load_mode_set(const std::string &file, const std::string &expected_key)
