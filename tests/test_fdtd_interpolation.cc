@@ -33,6 +33,18 @@ namespace
                                                          {0.5, 0.312},
                                                          {0.4999, 0.0001},
                                                          {0.123, 0.312}};
+
+  // A nodal field of `nodes` values uniform in [-0.1, 0.1] mm.
+  std::vector<double>
+  random_field(const int nodes, const unsigned seed)
+  {
+    std::mt19937                           random(seed);
+    std::uniform_real_distribution<double> u(-1e-4, 1e-4);
+    std::vector<double>                    field(nodes);
+    for (double &w : field)
+      w = u(random);
+    return field;
+  }
 } // namespace
 
 TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
@@ -63,15 +75,11 @@ TEST(FdtdInterpolation, LoadsKeepTheirForceAndMoments)
 
 TEST(FdtdInterpolation, ReadingUsesTheWeightsOfTheLoads)
 {
-  const PlateDescription                 p = plate_on_a_rectangle();
-  FdtdPlate                              probe(p, 0.005);
-  const int                              n = probe.grid().size();
-  std::mt19937                           random(3);
-  std::uniform_real_distribution<double> u(-1e-4, 1e-4);
-  std::vector<double>                    field(n);
-  for (double &w : field)
-    w = u(random);
-  FdtdPlate reader(p, 0.005);
+  const PlateDescription    p = plate_on_a_rectangle();
+  FdtdPlate                 probe(p, 0.005);
+  const int                 n     = probe.grid().size();
+  const std::vector<double> field = random_field(n, 3);
+  FdtdPlate                 reader(p, 0.005);
   reader.initialize(0.5 * reader.stable_time_step(), 0);
   reader.set_displacement(field, field);
   for (const auto &[x, y] : points)
@@ -123,14 +131,9 @@ TEST(FdtdInterpolation, AFieldIsReadAsTheSurfaceIs)
   // response) reads a nodal field with every weight the surface uses, the blended cells'
   // at a face or a node included (it took the first cell's four, a quarter of the value at a
   // node).
-  const PlateDescription                 p = plate_on_a_rectangle();
-  FdtdPlate                              plate(p, 0.005);
-  const int                              n = plate.grid().size();
-  std::mt19937                           random(5);
-  std::uniform_real_distribution<double> u(-1e-4, 1e-4);
-  std::vector<double>                    field(n);
-  for (double &w : field)
-    w = u(random);
+  const PlateDescription    p = plate_on_a_rectangle();
+  FdtdPlate                 plate(p, 0.005);
+  const std::vector<double> field = random_field(plate.grid().size(), 5);
   plate.initialize(0.5 * plate.stable_time_step(), 0);
   plate.set_displacement(field, field);
   std::vector<SurfacePoint> at;
