@@ -19,10 +19,13 @@ namespace graindamp
 {
   namespace
   {
-    // The automatic resolution: cells per bending wavelength at the band's top frequency,
-    // for the first modes of the band to be within 0.1 % of the converged values
-    // (measured on the paper's plate, see the README), by degree 2, 3, 4.
-    constexpr double cells_per_wavelength[] = {0, 0, 9.0, 5.0, 3.5};
+    // The automatic resolution, by degree 2, 3, 4: cells per bending wavelength at the
+    // band's top frequency. At Q3, the default, every mode of the band within 0.1 % by the
+    // accuracy model, C_3 (h / lambda_b)^4 <= 1e-3 (src/plate/accuracy_models.h: 5.1 cells);
+    // at Q2 and Q4 the model predicts 1.5 % and 0.013 % of these counts. The count along a
+    // side is rounded up, so that a cell is never larger than the rule's.
+    constexpr double cells_per_wavelength[] = {0, 0, 9.0, 0, 3.5};
+    constexpr double default_mode_error     = 1e-3; // at Q3
     constexpr int    fewest_cells           = 4;
     // The automatic plate step: the step at which Newmark's period error, (omega dt)^2/12,
     // is 1e-4 at the band's top. Measured on the bare paper plate (validation/
@@ -35,6 +38,14 @@ namespace graindamp
     cells_along(const double length_m, const double cell_size_m)
     {
       return std::max(fewest_cells, static_cast<int>(std::lround(length_m / cell_size_m)));
+    }
+
+    // The fewest cells along `length_m` no larger than `cell_size_m` (a relative 1e-9 of
+    // slack, so that a length that holds a whole number of cells is not given one more).
+    int
+    cells_no_larger_than(const double length_m, const double cell_size_m)
+    {
+      return std::max(fewest_cells, static_cast<int>(std::ceil(length_m / cell_size_m - 1e-9)));
     }
 
     C0ipResolution
@@ -62,10 +73,8 @@ namespace graindamp
                                      own.was_set("Degree") ? degree : 0);
           degree   = a.degree;
           r.degree = degree;
-          r.cells_x =
-            std::max(fewest_cells, static_cast<int>(std::ceil(plate.length_x_m / a.cell_size_m)));
-          r.cells_y =
-            std::max(fewest_cells, static_cast<int>(std::ceil(plate.length_y_m / a.cell_size_m)));
+          r.cells_x = cells_no_larger_than(plate.length_x_m, a.cell_size_m);
+          r.cells_y = cells_no_larger_than(plate.length_y_m, a.cell_size_m);
         }
       // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
       const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
@@ -161,9 +170,10 @@ namespace graindamp
                 "0",
                 ValueSpec::non_negative("m", 1),
                 "Side of the square cells of the uniform mesh (adjusted to divide each side "
-                "evenly; at least 4 cells per side). 0 = automatic: the cells per bending "
-                "wavelength at Simulation/Frequency band that put the band's modes within "
-                "0.1 % of the converged ones (9, 5 and 3.5 for degree 2, 3, 4).");
+                "evenly; at least 4 cells per side). 0 = automatic: 5.1 cells per bending "
+                "wavelength at Simulation/Frequency band for degree 3, which put every mode "
+                "of the band within 0.1 % of the converged ones; 9 for degree 2 and 3.5 for "
+                "4 (about 1.5 % and 0.013 %).");
     own.declare("Penalty factor",
                 "1",
                 ValueSpec::positive("", 1e6),
@@ -190,11 +200,14 @@ namespace graindamp
     const double omega = 2 * M_PI * frequency_band_Hz;
     const double k =
       std::pow(omega * omega * plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m(), 0.25);
-    const double   cell = 2 * M_PI / k / cells_per_wavelength[degree];
+    const double cell =
+      degree == 3 ?
+        accuracy::fem_resolution(plate, frequency_band_Hz, default_mode_error, 3).cell_size_m :
+        2 * M_PI / k / cells_per_wavelength[degree];
     C0ipResolution r;
     r.degree  = degree;
-    r.cells_x = cells_along(plate.length_x_m, cell);
-    r.cells_y = cells_along(plate.length_y_m, cell);
+    r.cells_x = cells_no_larger_than(plate.length_x_m, cell);
+    r.cells_y = cells_no_larger_than(plate.length_y_m, cell);
     return r;
   }
 
@@ -687,7 +700,7 @@ namespace graindamp
                    "Backend/FEM/Degree (unless given), Backend/FEM/Cell size" +
                      std::string(accuracy_time_step_ > 0 ? ", the plate step" : ""));
         json.field("model",
-                   "eps = C_p (h_c / lambda_b)^(2 (p - 1)), C_2..4 = 1.18, 0.555, 0.235, "
+                   "eps = C_p (h_c / lambda_b)^(2 (p - 1)), C_2..4 = 1.18, 0.68, 0.235, "
                    "with 0.8 of the target; Newmark (omega dt)^2 / 12 at the band "
                    "with the rest (src/plate/accuracy_models.h)");
         json.end_object();

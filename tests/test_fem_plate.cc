@@ -3,7 +3,8 @@
 //   Basis            the cell basis interpolates (L_a(t_b) = delta), sums to one, and its
 //                    derivatives match finite differences;
 //   Leissa, FV12     free square plate (nu = 0.3) and NAFEMS FV12 within 0.1 % at the
-//                    automatic resolution of a band that holds the modes;
+//                    automatic resolution of a band that holds the modes; every mode of
+//                    FV12's plate below bands of 10 to 30 Hz within 0.1 % of Ritz;
 //   Ritz             first 20 modes of two rectangular spring-supported plates within 0.05 %;
 //   Convergence      observed order of the eigenvalues in h is 2 (p - 1) for p = 2, 3, 4;
 //   Penalty          a factor that makes K indefinite is refused (exit status 2);
@@ -160,6 +161,42 @@ TEST(FemModes, NafemsFv12)
     }
   std::printf("; largest error %.3f %%\n", 100 * worst);
   EXPECT_LT(worst, 1e-3);
+}
+
+TEST(FemModes, TheDefaultMeshHoldsEveryModeOfTheBandWithin0Point1Percent)
+{
+  // FV12's plate at bands that place the band's top at different fractions of a cell (the
+  // count of cells along a side is rounded up, never down): every elastic mode below the
+  // band at the automatic Q3 mesh against the Ritz reference (its 26 terms converged to
+  // 1e-8 at these modes).
+  PlateDescription p;
+  p.length_x_m = p.length_y_m = 10;
+  p.thickness_m               = 0.05;
+  p.youngs_modulus_Pa         = 200e9;
+  p.density_kg_m3             = 8000;
+  p.poissons_ratio            = 0.3;
+  const ritz::RitzModes reference = ritz::solve_free_plate_on_corner_springs(as_ritz(p), 26);
+  for (const double band : {10.0, 15.0, 20.0, 25.0, 30.0})
+    {
+      int below = 0;
+      while (reference.frequencies_Hz[below] < band)
+        ++below;
+      const C0ipResolution r      = FemPlate::automatic_resolution(p, band, 3);
+      const auto           omega2 = fem_eigenvalues(p, r, below + 2);
+      double               worst  = 0;
+      for (int k = 3; k < below; ++k)
+        worst =
+          std::max(worst,
+                   std::abs(std::sqrt(omega2[k]) / (2 * M_PI) / reference.frequencies_Hz[k] - 1));
+      std::printf("FV12 at a %g Hz band: %d x %d Q3 cells, %d elastic modes, largest error "
+                  "%.3f %%\n",
+                  band,
+                  r.cells_x,
+                  r.cells_y,
+                  below - 3,
+                  100 * worst);
+      EXPECT_LT(worst, 1e-3) << band << " Hz";
+    }
 }
 
 TEST(FemModes, MatchesTheRitzReferenceOnSpringSupportedPlates)

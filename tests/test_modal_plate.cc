@@ -313,7 +313,10 @@ TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
 
 TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
 {
-  const Scene  s     = Scene::load(paper_scene, {"Backend/Type=modal", "Backend/Modal/Cache=none"});
+  const Scene  s     = Scene::load(paper_scene,
+                                   {"Backend/Type=modal",
+                                    "Backend/Modal/Cache=none",
+                                    "Backend/FEM/Cell size=0.0416666667"});
   auto         plate = s.make_plate();
   auto        &modal = dynamic_cast<ModalPlate &>(*plate);
   const int    N     = modal.basis_size();

@@ -8,7 +8,7 @@ namespace graindamp::accuracy
   namespace
   {
     constexpr double fdtd_constant   = 4.12;
-    constexpr double fem_constants[] = {0, 0, 1.18, 0.555, 0.235}; // by degree
+    constexpr double fem_constants[] = {0, 0, 1.18, 0.68, 0.235}; // by degree
     constexpr double modal_constant  = 0.0074;
 
     double

@@ -14,8 +14,9 @@
 //   fdtd   eps = C (h / lambda_b)^2, the centred differences' second order: C = 4.12 (h =
 //          10, 7.46, 5 and 3.5 mm give 4.07, 4.10, 4.11, 4.12);
 //   fem    eps = C_p (h_c / lambda_b)^(2 (p - 1)), the eigenvalues' order for FE_Q(p):
-//          C_2 = 1.18 (12, 16, 24 cells: 1.12, 1.15, 1.18), C_3 = 0.555 (6, 8, 12 cells:
-//          0.415, 0.527, 0.555), C_4 = 0.235 (4, 6, 8 cells: 0.094, 0.21, 0.235: the
+//          C_2 = 1.18 (12, 16, 24 cells: 1.12, 1.15, 1.18), C_3 = 0.68 (the paper's plate
+//          at 6, 8, 12 cells: 0.415, 0.527, 0.555; FV12's, nu = 0.3, at bands of 8 to 40 Hz,
+//          7 to 14 cells: 0.35 to 0.673, largest where a mode has just entered the band), C_4 = 0.235 (4, 6, 8 cells: 0.094, 0.21, 0.235: the
 //          order is reached on the finer meshes only, so coarse ones do better than this);
 // each C the largest of its fits, so that the prediction is never below a measured point.
 //   Newmark's average acceleration lengthens a period by (omega dt)^2 / 12, a frequency
