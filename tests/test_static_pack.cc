@@ -143,3 +143,56 @@ TEST(StaticPack, SlowSettledBedDoesNotCreep)
               dem.energies().kinetic_J,
               seconds);
 }
+
+TEST(StaticPack, ABoxOffTheCentreHoldsItsBedWhereItStands)
+{
+  // Container/Position x, y = 0.12, 0.38 m: the 0.1 m box spans [0.07, 0.17] x [0.33, 0.43].
+  // The paper's 80 lead spheres placed and dropped in it stay inside its walls, and the
+  // bed's centre lies at the box's (the lattice is laid about the box's centre).
+  ParameterSet parameters;
+  ContainerGeometry::declare_parameters(parameters.section("Container"));
+  RigidFloor::declare_parameters(parameters.section("Rigid"));
+  parameters.apply_override("Container/Position x=0.12");
+  parameters.apply_override("Container/Position y=0.38");
+  const PlateDescription  plate;
+  const ContainerGeometry box =
+    ContainerGeometry::parse_parameters(parameters.section("Container"), plate);
+  EXPECT_NEAR(box.x_min_m, 0.07, 1e-15);
+  EXPECT_NEAR(box.x_max_m, 0.17, 1e-15);
+  EXPECT_NEAR(box.y_min_m, 0.33, 1e-15);
+  EXPECT_NEAR(box.y_max_m, 0.43, 1e-15);
+
+  ParticleParameters species;
+  species.count       = 80;
+  species.arrangement = "lattice";
+  RigidFloor floor(parameters.section("Rigid"), plate, ModellingNeeds());
+  DemModel   dem(species,
+               BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio),
+               box,
+               9.81,
+               arrange_particles(species, plate, box, ""));
+  const double dt = 5e-6;
+  floor.prepare({dt, {{"run", 0.0, 0, 0.0}}});
+  Coupler coupler(floor, &dem, nullptr, dt, 1);
+  double  t = 0;
+  dem.set_settling_damping(20);
+  run(coupler, t, 0.3);
+
+  const ParticleArrays &p = dem.particles();
+  ASSERT_EQ(p.size(), 80u);
+  const double r = species.radius_m, overlap = 1e-3 * r;
+  double       mean_x = 0, mean_y = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    {
+      EXPECT_GE(p.x[i], box.x_min_m + r - overlap) << i;
+      EXPECT_LE(p.x[i], box.x_max_m - r + overlap) << i;
+      EXPECT_GE(p.y[i], box.y_min_m + r - overlap) << i;
+      EXPECT_LE(p.y[i], box.y_max_m - r + overlap) << i;
+      mean_x += p.x[i] / p.size(), mean_y += p.y[i] / p.size();
+    }
+  EXPECT_NEAR(mean_x, 0.12, r);
+  EXPECT_NEAR(mean_y, 0.38, r);
+  std::printf("the bed's centre at (%.4f, %.4f) m in the box centred at (0.12, 0.38) m\n",
+              mean_x,
+              mean_y);
+}

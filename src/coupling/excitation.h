@@ -73,11 +73,4 @@ namespace graindamp
     std::vector<double> table_t_, table_f_;
     std::vector<double> table_impulse_; // the impulse from the table's start to each of its times
   };
-
-  // A coordinate on the plate given as a number (m) or "center"; must lie in [0, length].
-  double
-  plate_coordinate(const ParameterSection &section,
-                   const std::string      &name,
-                   double                  length_m,
-                   const std::string      &length_parameter);
 } // namespace graindamp

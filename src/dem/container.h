@@ -1,6 +1,7 @@
 // The container: four vertical walls and a lid, a box standing on the plate.
 //
-// The box is centred on the plate centre. It is rigid and massless and rides on the plate:
+// The box's centre stands at Container/Position x, y (the plate's centre by default, or
+// where a user would mount a damper). It is rigid and massless and rides on the plate:
 // each contact with it moves with, and loads, the plate at the point below the contact
 // (the foot of the wall, or the particle's own position for the lid). Its lid is
 // `Container/Height` above the plate's top surface.

@@ -100,4 +100,23 @@ namespace graindamp
     check_stiffness_and_mass(p, s);
     return p;
   }
+
+  double
+  plate_coordinate(const ParameterSection &s,
+                   const std::string      &name,
+                   const double            length,
+                   const std::string      &length_parameter)
+  {
+    const std::string raw = s.get(name);
+    if (raw == "center")
+      return 0.5 * length;
+    double x;
+    if (!parse_double(raw, x) || !(x >= 0 && x <= length))
+      throw InputError(s.path(name),
+                       raw,
+                       "center or a number in [0, " + format_display(length) + "] m (" +
+                         length_parameter + "), measured from the plate's corner at the origin");
+    return x;
+  }
+
 } // namespace graindamp

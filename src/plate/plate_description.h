@@ -40,4 +40,11 @@ namespace graindamp
     static PlateDescription
     parse_parameters(const ParameterSection &section);
   };
+
+  // A coordinate on the plate given as a number (m) or "center"; must lie in [0, length].
+  double
+  plate_coordinate(const ParameterSection &section,
+                   const std::string      &name,
+                   double                  length_m,
+                   const std::string      &length_parameter);
 } // namespace graindamp
