@@ -87,6 +87,13 @@ namespace graindamp
     : FdtdPlate(plate, feasible_spacing(own, plate, needs))
   {
     accuracy_target_ = own.was_set("Grid spacing") ? 0.0 : needs.accuracy;
+    const double without_loads =
+      needs.accuracy > 0 ?
+        accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy) :
+        own.get_double("Grid spacing");
+    if (!own.was_set("Grid spacing") &&
+        accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz) < without_loads)
+      load_reach_Hz_ = needs.load_reach_Hz;
     if (accuracy_target_ > 0)
       predicted_error_ = accuracy::fdtd_error(plate,
                                               needs.frequency_band_Hz,
@@ -104,10 +111,16 @@ namespace graindamp
     // Simulation/Accuracy sets the spacing unless it was given: the model's, made to divide
     // each side evenly without growing (the error grows with it).
     double spacing = own.get_double("Grid spacing");
-    if (needs.accuracy > 0 && !own.was_set("Grid spacing"))
+    // Under the loads, the spacing the loads' reach asks, unless it was given.
+    if (!own.was_set("Grid spacing"))
       {
-        const double h = accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy);
-        spacing        = std::min(plate.length_x_m / std::ceil(plate.length_x_m / h),
+        const double under_loads = accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz);
+        const double h =
+          needs.accuracy > 0 ?
+            std::min(under_loads,
+                     accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy)) :
+            std::min(under_loads, spacing);
+        spacing = std::min(plate.length_x_m / std::ceil(plate.length_x_m / h),
                            plate.length_y_m / std::ceil(plate.length_y_m / h));
       }
     const double nodes = (interval_count(plate.length_x_m, spacing) + 1) *
@@ -973,6 +986,12 @@ namespace graindamp
       text += " (from Simulation/Accuracy = " + format_display(100 * accuracy_target_) +
               " %: the modes up to the band within " + format_display(100 * predicted_error_) +
               " %, predicted)";
+    if (load_reach_Hz_ > 0)
+      text += " (under the loads: at most " +
+              format_display(accuracy::fdtd_spacing_under_loads_m(plate_, load_reach_Hz_)) +
+              " m, a " + format_display(accuracy::fdtd_points_per_reach_wavelength) +
+              "th of the bending wavelength at the loads' reach of " +
+              format_display(load_reach_Hz_) + " Hz)";
     return text;
   }
 

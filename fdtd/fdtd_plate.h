@@ -290,6 +290,7 @@ namespace graindamp
     // Simulation/Accuracy when it set the spacing (0 otherwise), and the model's error of
     // the spacing taken.
     double  accuracy_target_ = 0, predicted_error_ = 0;
+    double  load_reach_Hz_ = 0; // the loads' reach the grid resolves, if it set the spacing
     RunPlan plan_;
     double  dt_ = 0, start_time_ = 0;
     long    steps_            = 0;

@@ -48,6 +48,43 @@ namespace graindamp
       return std::max(fewest_cells, static_cast<int>(std::ceil(length_m / cell_size_m - 1e-9)));
     }
 
+    // Whether every coordinate in `at` lies on a node of n cells of degree p along `length_m`.
+    bool
+    on_nodes(const std::vector<double> &at, const double length_m, const int n, const int p)
+    {
+      for (const double x : at)
+        {
+          const double node = x / length_m * n * p;
+          if (std::abs(node - std::round(node)) > 1e-6)
+            return false;
+        }
+      return true;
+    }
+
+    // The cells along a side (at least `fewest`) that the loads' reach asks: nodes a sixth of
+    // its bending wavelength apart, with the fixed loads (`at`) on nodes, where a count up to
+    // 1.5 times that puts them there; else nodes a thirteenth apart (accuracy_models.h).
+    int
+    cells_under_loads(const PlateDescription    &plate,
+                      const double               load_reach_Hz,
+                      const int                  p,
+                      const double               length_m,
+                      const std::vector<double> &at,
+                      const int                  fewest)
+    {
+      const int on_node =
+        std::max(fewest,
+                 cells_no_larger_than(
+                   length_m, p * accuracy::fem_node_spacing_under_loads_m(plate, load_reach_Hz)));
+      for (int n = on_node; n <= (3 * on_node) / 2; ++n)
+        if (on_nodes(at, length_m, n, p))
+          return n;
+      return std::max(
+        fewest,
+        cells_no_larger_than(length_m,
+                             p * accuracy::fem_node_spacing_between_loads_m(plate, load_reach_Hz)));
+    }
+
     C0ipResolution
     parse_resolution(const ParameterSection &own,
                      const PlateDescription &plate,
@@ -71,10 +108,22 @@ namespace graindamp
                                      needs.frequency_band_Hz,
                                      accuracy::fem_space_share * needs.accuracy,
                                      own.was_set("Degree") ? degree : 0);
-          degree   = a.degree;
-          r.degree = degree;
+          degree    = a.degree;
+          r.degree  = degree;
           r.cells_x = cells_no_larger_than(plate.length_x_m, a.cell_size_m);
           r.cells_y = cells_no_larger_than(plate.length_y_m, a.cell_size_m);
+        }
+      // Under the loads: nodes no farther apart than the loads' reach asks (cells of at
+      // most p of its node spacings), unless the cell size was given.
+      if (size == 0 && needs.load_reach_Hz > 0)
+        {
+          std::vector<double> xs, ys;
+          for (const SurfacePoint &q : needs.load_points)
+            xs.push_back(q.x_m), ys.push_back(q.y_m);
+          r.cells_x =
+            cells_under_loads(plate, needs.load_reach_Hz, degree, plate.length_x_m, xs, r.cells_x);
+          r.cells_y =
+            cells_under_loads(plate, needs.load_reach_Hz, degree, plate.length_y_m, ys, r.cells_y);
         }
       // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
       const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
@@ -222,6 +271,21 @@ namespace graindamp
                      const ModellingNeeds   &needs)
     : FemPlate(plate, parse_resolution(own, plate, needs), own.get_double("Time step"))
   {
+    if (own.get_double("Cell size") == 0 && needs.load_reach_Hz > 0)
+      {
+        load_reach_Hz_  = needs.load_reach_Hz;
+        loads_on_nodes_ = true;
+        for (const SurfacePoint &q : needs.load_points)
+          loads_on_nodes_ = loads_on_nodes_ &&
+                            on_nodes({q.x_m},
+                                     plate.length_x_m,
+                                     c0ip_.resolution().cells_x,
+                                     c0ip_.resolution().degree) &&
+                            on_nodes({q.y_m},
+                                     plate.length_y_m,
+                                     c0ip_.resolution().cells_y,
+                                     c0ip_.resolution().degree);
+      }
     // Simulation/Accuracy: what the mesh left of the target goes to Newmark's step, unless
     // a step was given.
     if (needs.accuracy > 0 && own.get_double("Cell size") == 0)
@@ -669,6 +733,13 @@ namespace graindamp
       text += " (from Simulation/Accuracy = " + format_display(100 * accuracy_target_) +
               " %: the mesh's modes up to the band within " + format_display(100 * mesh_error_) +
               " %, predicted)";
+    if (load_reach_Hz_ > 0)
+      text += " (under the loads: nodes " +
+              format_display(std::max(c0ip_.cell_size_x(), c0ip_.cell_size_y()) /
+                             c0ip_.resolution().degree) +
+              " m apart, " +
+              (loads_on_nodes_ ? "the hammer on a node" : "the hammer between nodes") +
+              ", for the loads' reach of " + format_display(load_reach_Hz_) + " Hz)";
     return text;
   }
 

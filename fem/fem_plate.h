@@ -222,6 +222,8 @@ namespace graindamp
     // Simulation/Accuracy when it set the mesh (0 otherwise), the model's error of that
     // mesh, and the step it asks for (0 if none).
     double                     accuracy_target_ = 0, mesh_error_ = 0, accuracy_time_step_ = 0;
+    double                     load_reach_Hz_  = 0; // the loads' reach the mesh resolves
+    bool                       loads_on_nodes_ = false;
     RunPlan                    plan_;
     double                     dt_ = 0;
     RayleighDamping            damping_;

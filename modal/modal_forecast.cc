@@ -5,9 +5,10 @@
 //     1.3 W + 13 for Weyl's W), and those kept below the cut-off, 1.3 W (a free plate has
 //     more low modes than Weyl counts: kept 67, 89 and 876 where this gives 67, 93 and
 //     1106); the static-correction points as build_basis lays them, of which no more stay
-//     independent of the modes than there are modes (26 of 101, 83 of 145, 81 of 122 on the
-//     scenes measured); the basis as the kept modes, those vectors and the heave (93, 172
-//     and 177 built against 135, 183 and 191 predicted);
+//     independent of the modes than 1.5 times the modes (26 of 101, 83 of 145, 81 of 122 on
+//     the scenes measured at the band's cut-offs; 121 static vectors to 95 modes, and 170 to
+//     118, at the cut-offs a hammer's reach asks); the basis as the kept modes, those
+//     vectors and the heave;
 //   - the eigen-solve's time, 0 if the cache holds the modes, else
 //         t = 2.3e-7 s n N^1.5,  n the source's dofs, N the computed count,
 //     fitted to seven solves of the paper's plate (Q3 and Q4, 784 to 4096 dofs, N = 63 to
@@ -111,7 +112,7 @@ namespace graindamp
               .size()) :
           0.0;
       const double kept  = o.modes > 0 ? o.modes : std::max(1.0, computed - 13);
-      const double basis = kept + std::min(points, kept) + 1;
+      const double basis = kept + std::min(points, 1.5 * kept) + 1;
       f.setup_s          = of_source.setup_s + (cached ? 0.0 : eigen_solve_s(dofs, computed)) +
                   static_correction_s(dofs, points);
       f.setup_note = std::string(cached ? "the modes from the cache" :

@@ -119,6 +119,15 @@ namespace graindamp
         if (!own.was_set("Static correction"))
           o.static_correction = true;
       }
+    // Under the loads: a cut-off of at least modal_reach_cutoff of the loads' reach, unless
+    // the scene set the cut-off or the mode count.
+    const double reach_factor =
+      accuracy::modal_reach_cutoff * needs.load_reach_Hz / needs.frequency_band_Hz;
+    if (o.modes == 0 && !own.was_set("Cutoff factor") && reach_factor > o.cutoff_factor)
+      {
+        o.cutoff_factor = reach_factor;
+        o.load_reach_Hz = needs.load_reach_Hz;
+      }
     return o;
   }
 
@@ -1096,6 +1105,10 @@ namespace graindamp
               " %: cut-off " + format_display(options_.cutoff_factor) +
               " x the band, the truncation within " +
               format_display(100 * truncation_error(options_)) + " %, predicted)";
+    if (options_.load_reach_Hz > 0)
+      text += " (under the loads: cut-off " + format_display(options_.cutoff_factor) +
+              " x the band, " + format_display(accuracy::modal_reach_cutoff) +
+              " of the loads' reach of " + format_display(options_.load_reach_Hz) + " Hz)";
     return text + ", of " + source_->resolution();
   }
 

@@ -81,6 +81,8 @@ namespace graindamp
     double      time_step_s = 0; // 0 = automatic
     // Simulation/Accuracy when it set the cut-off (0 otherwise).
     double accuracy_target = 0;
+    // The loads' reach that raised the cut-off (0 = it did not).
+    double load_reach_Hz = 0;
   };
 
   class ModalPlate : public PlateModel

@@ -57,6 +57,7 @@ graindamp_test(test_bare_plate_response)
 graindamp_test(test_restart)
 graindamp_test(test_accuracy)
 graindamp_test(test_backend_choice)
+graindamp_test(test_under_loads)
 target_link_libraries(test_accuracy PRIVATE graindamp_ritz)
 
 # Ensembles and sweeps under `mpirun -np 2`: two processors while it runs.

@@ -3,9 +3,10 @@
 //   - on three scenes unlike each other (validation/bench_wall_prediction.py's: the paper's
 //     scene at 0.5 %, a bare steel plate at 1.5 kHz and 0.03 % for 10 ms, an aluminium plate
 //     with 100 lead shot at 8 kHz and 3 %) every backend is a candidate with a predicted
-//     cost and error, the choice is the fastest predicted within the target, and the three
-//     choose three different backends (modal, fem, fdtd: the benchmark measured each the
-//     fastest of the three on its scene, and every prediction within a factor 2);
+//     cost and error, the choice is the fastest predicted within the target: modal, fem and
+//     fdtd (the benchmark measured each the fastest of the three on its scene; on the
+//     aluminium plate, whose 50 us hammer reaches 20 kHz and so refines every candidate
+//     under the loads, modal is now predicted close behind fdtd);
 //   - a candidate the scene is refused on is listed with its reason;
 //   - the forecasts scale as their discretisations do: fdtd's cost like eps^-2 in the
 //     target (nodes 1/h^2, steps 1/h^2 at its stable step, h^2 ~ eps), fem's and fdtd's
@@ -296,5 +297,39 @@ TEST(BackendChoice, AnEnsembleChoosesOnceForAllItsRuns)
       const std::string summary = read_text(folder + "/" + run + "/summary.json");
       EXPECT_NE(summary.find("\"backend\": \"" + chosen + "\""), std::string::npos) << run;
       EXPECT_EQ(summary.find("\"backend_choice\""), std::string::npos) << run;
+    }
+}
+
+TEST(BackendChoice, EachCandidateIsThePlateThatBackendChosenByHandGives)
+{
+  // At the defaults (Simulation/Accuracy = 0) and at 1 %: auto's fdtd and fem candidates
+  // are the plates Backend/Type = fdtd and fem build, and modal's candidate is built on the
+  // source that Backend/Type = modal builds.
+  for (const std::string accuracy : {"0", "0.01"})
+    {
+      SCOPED_TRACE(accuracy);
+      const std::vector<std::string> sets    = {"Simulation/Accuracy=" + accuracy,
+                                                "Backend/Modal/Cache=none"};
+      std::vector<std::string>       as_auto = sets;
+      as_auto.push_back("Backend/Type=auto");
+      const BackendChoice choice =
+        choose_backend(Scene::load(source + "/validation/scenes/paper.prm", as_auto));
+      for (const std::string backend : {"fdtd", "fem"})
+        {
+          std::vector<std::string> by_hand = sets;
+          by_hand.push_back("Backend/Type=" + backend);
+          EXPECT_EQ(candidate(choice, backend).resolution,
+                    Scene::load(source + "/validation/scenes/paper.prm", by_hand)
+                      .make_plate()
+                      ->resolution())
+            << backend;
+        }
+      std::vector<std::string> by_hand = sets;
+      by_hand.push_back("Backend/Type=fem");
+      const std::string source_resolution =
+        Scene::load(source + "/validation/scenes/paper.prm", by_hand).make_plate()->resolution();
+      const std::string &modal = candidate(choice, "modal").resolution;
+      ASSERT_GE(modal.size(), source_resolution.size());
+      EXPECT_EQ(modal.substr(modal.size() - source_resolution.size()), source_resolution);
     }
 }

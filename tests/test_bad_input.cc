@@ -179,8 +179,8 @@ TEST(BadInput, ContainerThatHangsOverAnEdge)
 {
   // A 0.1 m box centred 0.04 m from the edge would hang 0.01 m over it: the accepted range
   // [0.05, 0.45] m is named.
-  const Outcome o = run(
-    "run " + write_scene("box_edge", "subsection Container\n  set Position y = 0.04\nend\n"));
+  const Outcome o =
+    run("run " + write_scene("box_edge", "subsection Container\n  set Position y = 0.04\nend\n"));
   expect_refused(o, "Container/Position y", "0.04");
   EXPECT_NE(o.output.find("[0.05, 0.45]"), std::string::npos) << o.output;
 }

@@ -56,4 +56,4 @@ TEST_P(BarePlateResponseOf, SlowAgreesWithARunOfTheBarePlate)
 INSTANTIATE_TEST_SUITE_P(Backends,
                          BarePlateResponseOf,
                          ::testing::Values("fem", "fdtd"),
-                         [](const auto &info) { return info.param; });
+                         [](const auto &test_info) { return test_info.param; });

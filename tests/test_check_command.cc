@@ -88,6 +88,28 @@ TEST(CheckCommand, TheSummaryGivesTheRunsStepsAndWhatLimitedThem)
     EXPECT_NE(o.output.find(line), std::string::npos) << line << "\n" << o.output;
 }
 
+TEST(CheckCommand, SaysWhatTheAccuracyPromisesOfTheScene)
+{
+  // The paper's scene at 1 %: the modes, and, with its particles and its 0.2 ms hammer, the
+  // coupled response (4 times the target for the energies, the hammer's reach of 5 kHz);
+  // the bare plate: the modes only.
+  const Outcome coupled = run_graindamp("check " + paper + " --set Simulation/Accuracy=0.01" +
+                                        " --output " + output_of("promise"));
+  ASSERT_EQ(coupled.status, 0) << coupled.output;
+  for (const char *words : {"promise:     Simulation/Accuracy 1 %: the modes up to the band "
+                            "within 1 %; the coupled response: the (1,1) peak within 1 %, the "
+                            "hammer's input energy and the particles' dissipation within 4 %",
+                            "reach of 5000 Hz"})
+    EXPECT_NE(coupled.output.find(words), std::string::npos) << words << "\n" << coupled.output;
+  const Outcome bare = run_graindamp("check " + paper + " --set Particles/Count=0" + " --output " +
+                                     output_of("promise_bare"));
+  ASSERT_EQ(bare.status, 0) << bare.output;
+  EXPECT_NE(bare.output.find("promise:     the defaults, held to auto's 0.5 %: the modes up to "
+                             "the band within 0.5 % (no particles"),
+            std::string::npos)
+    << bare.output;
+}
+
 TEST(CheckCommand, RefusesWhatRunRefusesWithRunsMessage)
 {
   std::filesystem::create_directories(folder);

@@ -165,8 +165,8 @@ TEST(StaticPack, ABoxOffTheCentreHoldsItsBedWhereItStands)
   ParticleParameters species;
   species.count       = 80;
   species.arrangement = "lattice";
-  RigidFloor floor(parameters.section("Rigid"), plate, ModellingNeeds());
-  DemModel   dem(species,
+  RigidFloor   floor(parameters.section("Rigid"), plate, ModellingNeeds());
+  DemModel     dem(species,
                BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio),
                box,
                9.81,

@@ -337,8 +337,11 @@ def accelerance_case(runner, name, spec, mode, folder, result):
         result.add(f"{label}_balance_error", Figure(balance, spec["balance_tolerance"], "", "max",
                                                     "the run's energy balance_error"))
         curve = read_curve(os.path.join(folder, label, "accelerance.csv"), spec.get("sensor", "center"))
-        ax.semilogx(curve[0], curve[1], lw=0.8, ls="-" if label == "reference" else "--",
-                    label=f"{label} ({summary['backend']})")
+        # From ten bins up: below, a log axis draws the few bins as straight segments.
+        lowest = max(20.0, 10 * (curve[0][1] - curve[0][0])) if len(curve[0]) > 1 else 0
+        drawn = [(f, db) for f, db in zip(*curve) if f >= lowest]
+        ax.semilogx([d[0] for d in drawn], [d[1] for d in drawn], lw=0.8,
+                    ls="-" if label == "reference" else "--", label=f"{label} ({summary['backend']})")
         if label == "reference":
             continue
         out = os.path.join(folder, label, "comparison")
@@ -372,7 +375,7 @@ def accelerance_case(runner, name, spec, mode, folder, result):
                   "unmatched peaks", "dB RMS of a uniform shift by the peak tolerance",
                   "wall s", "balance error"], rows)
     result.sections.insert(0, result.sections.pop())
-    ax.set_xlim(10, 1.05 * read_json(os.path.join(folder, "reference", "summary.json"))["frequency_band_Hz"])
+    ax.set_xlim(20, 1.05 * read_json(os.path.join(folder, "reference", "summary.json"))["frequency_band_Hz"])
     ax.set_xlabel("frequency (Hz)")
     ax.set_ylabel("accelerance (dB re 1 (m/s²)/N)")
     ax.set_title(result.title, fontsize=9)
@@ -512,6 +515,16 @@ def coupled_case(runner, name, spec, mode, folder, result):
         for backend in m["backends"]:
             ax.plot(m["forces"], [read_json(os.path.join(done[(backend, F)], "ensemble.json"))
                                   ["figures"][f]["mean"] for F in m["forces"]], "x", ms=8, label=backend)
+        # The error bars inside the axes, with a margin.
+        low = min(e["mean"] - k * e["standard_deviation"] for e in ens)
+        high = max(e["mean"] + k * e["standard_deviation"] for e in ens)
+        for backend in m["backends"]:
+            for F in m["forces"]:
+                v = read_json(os.path.join(done[(backend, F)], "ensemble.json"))["figures"][f]["mean"]
+                low, high = min(low, v), max(high, v)
+        pad = 0.08 * (high - low) if high > low else 0.05 * abs(high) + 1e-12
+        ax.set_ylim(low - pad, high + pad)
+        ax.margins(x=0.12)
         ax.set_xlabel("hammer peak force (N)")
         ax.set_ylabel(COUPLED_FIGURES[f][0] + f" ({COUPLED_FIGURES[f][1]})")
         ax.grid(True, lw=0.3)
@@ -635,6 +648,7 @@ def pareto_plot(runner, name, result, rows, coupled):
                 labels.append((p[0], max(p[1], 1e-6), p[3]))
                 if p[2]:
                     ax.plot(p[0], max(p[1], 1e-6), "*", color=colour, ms=13, mec="k")
+        ax.plot([], [], "*", color="0.6", ms=11, mec="k", label="defaults")
         place_labels(ax, labels)
         ax.set_xlabel("wall time of the run's steps (s)" + (", with particles" if x == "coupled_wall_s" else ", bare plate"))
         ax.set_title(title, fontsize=8)
@@ -821,6 +835,61 @@ def resting_sphere_case(runner, name, spec, mode, folder, result):
                   "wall s"], rows)
 
 
+def peak_in(summary, sensor, band):
+    """The strongest peak of a run's summary.json at `sensor` within band (low, high) Hz."""
+    peaks = [q for q in summary["peaks"][sensor] if band[0] <= q["frequency_Hz"] <= band[1]]
+    return max(peaks, key=lambda q: q["level_dB"]) if peaks else None
+
+
+def promise_case(runner, name, spec, mode, folder, result):
+    """What Simulation/Accuracy (and Backend/Type = auto) promise on a coupled scene: the
+    (1,1) peak's frequency within the target, the input energy and the particles'
+    dissipation within energy_multiple times it, against a converged reference of the same
+    scene. Each scene is run on the reference, on auto at each target and on each backend at
+    its defaults (held against auto's default target)."""
+    base = {**spec.get("set", {}), "Output/Plots": "false", "Output/Particle interval": "0"}
+    scene, sensor, band = scene_of(spec), spec["sensor"], spec["peak_band"]
+    jobs = {}
+    for scene_name, scene_set in spec["scenes"].items():
+        for run_name, run_set in [("reference", spec["reference"])] + list(spec["runs"].items()):
+            args = ["run", scene] + settings({**base, **scene_set, **run_set})
+            jobs[(scene_name, run_name)] = runner.job(
+                args, os.path.join(folder, scene_name, run_name.replace(" ", "_").replace("%", "pc")))
+    runner.progress = f"{name}: {len(jobs)} runs"
+    done = runner.parallel(jobs)
+    multiple = spec["energy_multiple"]
+    for scene_name in spec["scenes"]:
+        ref = read_json(os.path.join(done[(scene_name, "reference")], "summary.json"))
+        ref_peak = peak_in(ref, sensor, band)
+        rows = [["reference", ref["backend"], f"{ref_peak['frequency_Hz']:.3f}",
+                 f"{1e3 * ref['energy']['input_J']:.4f}", f"{1e3 * ref['energy']['dissipated_particles_J']:.4f}",
+                 "", "", "", f"{ref['wall_time_s']:.0f}"]]
+        for run_name, target in spec["targets"].items():
+            one = read_json(os.path.join(done[(scene_name, run_name)], "summary.json"))
+            peak = peak_in(one, sensor, band)
+            key = f"{scene_name}_{run_name.replace(' ', '_').replace('%', 'pc').replace('.', '_')}"
+            shift = abs(peak["frequency_Hz"] / ref_peak["frequency_Hz"] - 1) if peak else None
+            energy = {f: abs(one["energy"][f] / ref["energy"][f] - 1)
+                      for f in ("input_J", "dissipated_particles_J")}
+            result.add(f"{key}_peak_frequency_deviation",
+                       Figure(shift, target, "", "max", "the (1,1) peak's frequency against the reference's"))
+            result.add(f"{key}_input_energy_deviation",
+                       Figure(energy["input_J"], multiple * target, "", "max",
+                              f"the hammer's input energy against the reference's ({multiple:g} x the target)"))
+            result.add(f"{key}_particle_dissipation_deviation",
+                       Figure(energy["dissipated_particles_J"], multiple * target, "", "max",
+                              f"the particles' dissipation against the reference's ({multiple:g} x the target)"))
+            rows.append([run_name, one["backend"], f"{peak['frequency_Hz']:.3f}" if peak else "none",
+                         f"{1e3 * one['energy']['input_J']:.4f}",
+                         f"{1e3 * one['energy']['dissipated_particles_J']:.4f}",
+                         f"{100 * shift:.3f} %" if shift is not None else "",
+                         f"{100 * energy['input_J']:.2f} %", f"{100 * energy['dissipated_particles_J']:.2f} %",
+                         f"{one['wall_time_s']:.0f}"])
+        result.table(f"{scene_name}: {spec['scene_notes'][scene_name]}",
+                     ["run", "backend", "(1,1) Hz", "input mJ", "particles' dissipation mJ",
+                      "(1,1) deviation", "input deviation", "dissipation deviation", "wall s"], rows)
+
+
 def coupling_defects(spec, folder, result):
     """Every coupled run of a case: its coupling defect as a fraction of the energy that moved
     (summary.json's coupling_defect_fraction; a run above its limit, 1 %, ends 'coupling
@@ -853,7 +922,8 @@ def read_curve(path, sensor):
 
 
 KINDS = {"modes": modes_case, "accelerance": accelerance_case, "coupled": coupled_case,
-         "trade": trade_case, "claims": claims_case, "resting_sphere": resting_sphere_case}
+         "trade": trade_case, "claims": claims_case, "resting_sphere": resting_sphere_case,
+         "promise": promise_case}
 
 
 # ------------------------------------------------------------------------------- report

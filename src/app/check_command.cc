@@ -88,7 +88,8 @@ namespace graindamp
                 << "  estimate:    about "
                 << format_display(std::round(simulation.estimate().wall_s)) << " s, "
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
-                << "  results:     " << folder << "\n";
+                << "  results:     " << folder << "\n"
+                << "  promise:     " << accuracy_promise_text(scene) << "\n";
       if (simulation.backend_choice())
         std::cout << "  "
                   << backend_choice_text(*simulation.backend_choice(),

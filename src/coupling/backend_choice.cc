@@ -8,6 +8,7 @@
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
 #include "src/io/json_writer.h"
+#include "src/plate/accuracy_models.h"
 #include "src/plate/plate_forecast.h"
 
 #include <cmath>
@@ -119,7 +120,7 @@ namespace graindamp
   {
     BackendChoice        choice;
     const ModellingNeeds needs = scene.modelling_needs();
-    choice.target              = needs.accuracy;
+    choice.target              = needs.accuracy > 0 ? needs.accuracy : auto_default_accuracy;
     choice.target_is_default   = scene.simulation.accuracy == 0;
     // The particles as the run places them (their count, the highest one's fall).
     const std::unique_ptr<DemModel> dem = create_particles(scene);
@@ -170,6 +171,27 @@ namespace graindamp
       }
     json.end_array();
     json.end_object();
+  }
+
+  std::string
+  accuracy_promise_text(const Scene &scene)
+  {
+    const ModellingNeeds needs  = scene.modelling_needs();
+    const double         target = needs.accuracy > 0 ? needs.accuracy : auto_default_accuracy;
+    const std::string    source =
+      needs.accuracy > 0 ? "Simulation/Accuracy" : "the defaults, held to auto's";
+    std::string text =
+      source + " " + percent(target) + ": the modes up to the band within " + percent(target);
+    if (scene.particles.count == 0)
+      return text + " (no particles: nothing coupled to promise)";
+    text += "; the coupled response: the (1,1) peak within " + percent(target) +
+            ", the hammer's input energy and the particles' dissipation within " +
+            percent(accuracy::coupled_energy_multiple * target);
+    if (needs.load_reach_Hz > 0)
+      return text + ", the surface under the loads resolved to the hammer's reach of " +
+             format_display(needs.load_reach_Hz) + " Hz (1 / its duration)";
+    return text + " only as far as the band resolves the loads (a recorded or absent hammer "
+                  "has no reach the plate is refined for)";
   }
 
   std::string

@@ -1,8 +1,9 @@
 // Backend/Type = auto: the plate backend predicted to meet the scene's accuracy fastest.
 //
-// Every backend that registered a forecast (src/plate/plate_forecast.h) is a candidate. For
-// each, at the scene's Simulation/Accuracy (auto_default_accuracy if it is 0) and with the
-// scene's own Backend parameters:
+// Every backend that registered a forecast (src/plate/plate_forecast.h) is a candidate: the
+// plate the user would get choosing it by hand, at the scene's Simulation/Accuracy (at 0,
+// its defaults, held against auto_default_accuracy) and with the scene's own Backend
+// parameters. For each:
 //   error   its forecast's predicted error of the mode frequencies up to the band;
 //   steps   the steps choose_time_step would take with its step needs and the scene's
 //           particles (settling and run);
@@ -24,8 +25,8 @@ namespace graindamp
   class DemModel;
   class JsonWriter;
 
-  // Without Simulation/Accuracy, auto aims at this (0.5 %; the defaults' errors: fdtd at
-  // 5 mm 0.24 % and fem Q3 0.086 % on the paper's plate, the first 20 modes).
+  // Without Simulation/Accuracy, auto holds the backends' defaults against this (0.5 %;
+  // their predicted errors on the paper's plate: fdtd at 5 mm 0.25 %, fem Q3 0.08 %).
   constexpr double auto_default_accuracy = 0.005;
 
   struct BackendCandidate
@@ -58,4 +59,9 @@ namespace graindamp
   write_backend_choice(JsonWriter &json, const BackendChoice &choice);
   std::string
   backend_choice_text(const BackendChoice &choice, const std::string &chosen_as_built = "");
+  // What Simulation/Accuracy (or, at 0, the defaults' 0.5 %) promises of the scene, in a
+  // user's words: the modes up to the band, and with particles the coupled response (the
+  // (1,1) peak, the input energy and the particles' dissipation; accuracy_models.h).
+  std::string
+  accuracy_promise_text(const Scene &scene);
 } // namespace graindamp

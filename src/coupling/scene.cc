@@ -1,8 +1,8 @@
 #include "src/coupling/scene.h"
 
 #include "src/base/errors.h"
-#include "src/coupling/backend_choice.h"
 
+#include <algorithm>
 #include <filesystem>
 
 namespace graindamp
@@ -38,7 +38,8 @@ namespace graindamp
               "it (fdtd: the grid spacing; fem: the degree, the cells and the plate step; "
               "modal: its source's mesh), by models fitted to the trade graindamp validate "
               "measures. Parameters given explicitly keep their values. 0 = off: each "
-              "backend's own defaults.");
+              "backend's own defaults (Backend/Type = auto then chooses among them, the "
+              "fastest within 0.5 %).");
     s.declare("Gravity",
               "9.81",
               ValueSpec::non_negative("m/s^2", 1000),
@@ -137,9 +138,8 @@ namespace graindamp
   Scene::modelling_needs() const
   {
     ModellingNeeds needs;
-    needs.frequency_band_Hz = simulation.frequency_band_Hz;
-    needs.accuracy = simulation.accuracy > 0 || backend_type() != "auto" ? simulation.accuracy :
-                                                                           auto_default_accuracy;
+    needs.frequency_band_Hz   = simulation.frequency_band_Hz;
+    needs.accuracy            = simulation.accuracy;
     needs.has_particle_region = particles.count > 0;
     needs.particle_region =
       container.present ?
@@ -147,6 +147,11 @@ namespace graindamp
         SurfaceBox{0, plate.length_x_m, 0, plate.length_y_m};
     if (excitation.active())
       needs.load_points.push_back(excitation.position());
+    // A pulse's spectrum reaches about 1 / T (a half-sine puts 97 % of its energy below it);
+    // a recorded force's is taken as the band's.
+    const bool pulse = excitation.shape() == "half-sine" || excitation.shape() == "hann";
+    if (particles.count > 0 && excitation.active() && pulse)
+      needs.load_reach_Hz = std::max(needs.frequency_band_Hz, 1 / excitation.duration_s());
     return needs;
   }
 

@@ -94,7 +94,8 @@ namespace graindamp
     std::string
     backend_type() const;
     // What the scene asks of its plate's discretisation: the band, the accuracy target
-    // (with Backend/Type = auto and no Simulation/Accuracy, auto_default_accuracy), the
+    // (Simulation/Accuracy; 0, the backends' defaults, under auto too, so that each of
+    // auto's candidates is the plate the user gets choosing that backend by hand), the
     // particles' region and the load points.
     ModellingNeeds
     modelling_needs() const;

@@ -74,6 +74,30 @@ namespace graindamp::accuracy
   }
 
   double
+  fem_node_spacing_under_loads_m(const PlateDescription &plate, const double load_reach_Hz)
+  {
+    return load_reach_Hz > 0 ?
+             bending_wavelength_m(plate, load_reach_Hz) / fem_nodes_per_reach_wavelength :
+             INFINITY;
+  }
+
+  double
+  fem_node_spacing_between_loads_m(const PlateDescription &plate, const double load_reach_Hz)
+  {
+    return load_reach_Hz > 0 ?
+             bending_wavelength_m(plate, load_reach_Hz) / fem_nodes_between_loads :
+             INFINITY;
+  }
+
+  double
+  fdtd_spacing_under_loads_m(const PlateDescription &plate, const double load_reach_Hz)
+  {
+    return load_reach_Hz > 0 ?
+             bending_wavelength_m(plate, load_reach_Hz) / fdtd_points_per_reach_wavelength :
+             INFINITY;
+  }
+
+  double
   modal_truncation_error(const double cutoff_factor)
   {
     return modal_constant / (cutoff_factor * cutoff_factor);

@@ -16,8 +16,9 @@
 //   fem    eps = C_p (h_c / lambda_b)^(2 (p - 1)), the eigenvalues' order for FE_Q(p):
 //          C_2 = 1.18 (12, 16, 24 cells: 1.12, 1.15, 1.18), C_3 = 0.68 (the paper's plate
 //          at 6, 8, 12 cells: 0.415, 0.527, 0.555; FV12's, nu = 0.3, at bands of 8 to 40 Hz,
-//          7 to 14 cells: 0.35 to 0.673, largest where a mode has just entered the band), C_4 = 0.235 (4, 6, 8 cells: 0.094, 0.21, 0.235: the
-//          order is reached on the finer meshes only, so coarse ones do better than this);
+//          7 to 14 cells: 0.35 to 0.673, largest where a mode has just entered the band), C_4 =
+//          0.235 (4, 6, 8 cells: 0.094, 0.21, 0.235: the order is reached on the finer meshes only,
+//          so coarse ones do better than this);
 // each C the largest of its fits, so that the prediction is never below a measured point.
 //   Newmark's average acceleration lengthens a period by (omega dt)^2 / 12, a frequency
 //          error of that size at omega.
@@ -35,6 +36,27 @@
 //          0.080 % at 3 and 4, set by the static grid's pitch, not by c. Without the static
 //          correction the sphere's peaks erred by 1.0 to 1.8 % at every c from 1.25 to 4:
 //          modal_uncorrected_error = 0.018, whatever c.
+//
+// Under the loads. With particles on the plate, what a user reads of the coupled scene (the
+// (1,1) peak the bed shifts, the energy the hammer puts in, the particles' dissipation)
+// depends on the plate's point mobility over the spectrum the point loads drive, not only
+// the band's: a half-sine hammer of 0.2 ms puts 68 % of its energy above 1 kHz and 3 %
+// above 5 kHz, and it enters the plate by the point mobility there. (A bare plate's input
+// is that of the infinite plate, P^2 T / (16 sqrt(D rho h)), 1.669 mJ on the paper's plate at
+// 100 N, where fem Q3 on 24 x 24 cells gives 1.668.) The surface must then resolve the
+// bending wavelength lambda_r at the loads' reach f_r (ModellingNeeds::load_reach_Hz, 1 / T):
+//   fem    nodes (h_c / p) at most lambda_r / fem_nodes_per_reach_wavelength with the fixed
+//          loads (the hammer) on nodes; at most lambda_r / fem_nodes_between_loads where they
+//          cannot be put on nodes (a point load between nodes enters through the shape
+//          functions, which smooth the near field it drives: the input erred by 5 % with the
+//          hammer between nodes 0.14 lambda_r apart, by 0.6 % on a node 0.17 lambda_r apart);
+//   fdtd   grid spacing at most lambda_r / fdtd_points_per_reach_wavelength;
+//   modal  its source's mesh as fem's, and a cut-off of at least modal_reach_cutoff f_r.
+// Fitted on the paper's scene (80 particles, the hammer under the bed's centre, 100 N,
+// against fem Q3 on 24 x 24 cells), the worst of the meshes that put a node under the hammer
+// and those that put it between nodes; the measured figures are in the user guide. With
+// these the input energy and the particles' dissipation are within coupled_energy_multiple
+// times Simulation/Accuracy (auto's promise on a coupled scene).
 #pragma once
 
 #include "src/plate/plate_description.h"
@@ -72,6 +94,21 @@ namespace graindamp::accuracy
   // modal: the truncation's error at cut-off factor c with the static correction, and the
   // factor for an error (at least modal_fewest_cutoff: below it the bare plate's
   // accelerance erred by 0.68 dB at 1.25 against 0.12 at 1.5, validate's trade).
+  // Under the loads (above): resolutions at the loads' reach, and the promise they keep.
+  constexpr double fem_nodes_per_reach_wavelength   = 6;
+  constexpr double fem_nodes_between_loads          = 13;
+  constexpr double fdtd_points_per_reach_wavelength = 13;
+  constexpr double modal_reach_cutoff               = 0.8;
+  constexpr double coupled_energy_multiple          = 4;
+  // The node spacing of fem, and the grid spacing of fdtd, the loads' reach asks for
+  // (infinite without one).
+  double
+  fem_node_spacing_under_loads_m(const PlateDescription &plate, double load_reach_Hz);
+  double
+  fem_node_spacing_between_loads_m(const PlateDescription &plate, double load_reach_Hz);
+  double
+  fdtd_spacing_under_loads_m(const PlateDescription &plate, double load_reach_Hz);
+
   constexpr double modal_uncorrected_error = 0.018;
   constexpr double modal_fewest_cutoff     = 1.5;
   double

@@ -223,6 +223,10 @@ namespace graindamp
     // footprint, or the whole plate without one) and the fixed load points (the hammer).
     // A backend that corrects a truncated basis for the compliance under the loads (modal)
     // covers these and nothing else.
+    // The highest frequency the point loads drive that a coupled response needs resolved
+    // under them (a hammer pulse of duration T: 1 / T), when particles rest on the plate;
+    // 0 = none beyond the band (src/plate/accuracy_models.h, "under the loads").
+    double                    load_reach_Hz       = 0;
     bool                      has_particle_region = false;
     SurfaceBox                particle_region{0, 0, 0, 0};
     std::vector<SurfacePoint> load_points;
