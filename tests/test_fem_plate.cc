@@ -170,11 +170,11 @@ TEST(FemModes, TheDefaultMeshHoldsEveryModeOfTheBandWithin0Point1Percent)
   // band at the automatic Q3 mesh against the Ritz reference (its 26 terms converged to
   // 1e-8 at these modes).
   PlateDescription p;
-  p.length_x_m = p.length_y_m = 10;
-  p.thickness_m               = 0.05;
-  p.youngs_modulus_Pa         = 200e9;
-  p.density_kg_m3             = 8000;
-  p.poissons_ratio            = 0.3;
+  p.length_x_m = p.length_y_m     = 10;
+  p.thickness_m                   = 0.05;
+  p.youngs_modulus_Pa             = 200e9;
+  p.density_kg_m3                 = 8000;
+  p.poissons_ratio                = 0.3;
   const ritz::RitzModes reference = ritz::solve_free_plate_on_corner_springs(as_ritz(p), 26);
   for (const double band : {10.0, 15.0, 20.0, 25.0, 30.0})
     {

@@ -313,13 +313,13 @@ TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
 
 TEST(ModalPlate, ShapeCacheErrsByAtMost1e8AtTheReuseRadius)
 {
-  const Scene  s     = Scene::load(paper_scene,
-                                   {"Backend/Type=modal",
-                                    "Backend/Modal/Cache=none",
-                                    "Backend/FEM/Cell size=0.0416666667"});
-  auto         plate = s.make_plate();
-  auto        &modal = dynamic_cast<ModalPlate &>(*plate);
-  const int    N     = modal.basis_size();
+  const Scene  s      = Scene::load(paper_scene,
+                              {"Backend/Type=modal",
+                                     "Backend/Modal/Cache=none",
+                                     "Backend/FEM/Cell size=0.0416666667"});
+  auto         plate  = s.make_plate();
+  auto        &modal  = dynamic_cast<ModalPlate &>(*plate);
+  const int    N      = modal.basis_size();
   const double radius = modal.shape_tolerance_m();
   std::srand(3);
   double worst = 0, worst_face = 0, largest = 0;
