@@ -394,9 +394,10 @@ TEST(FemCoupling, PointMassScalesWithTheCellAndBindsTheStepOfALightPlate)
   EXPECT_LT(thin, p.mass_per_area_kg_m2() / 4 * std::pow(p.length_x_m / 10, 2))
     << "below a quarter of a cell's mass (the corner's share)";
 
-  // The paper's scene: on its 10 mm plate the contacts' resolution sets the plate step; on a
-  // 2 mm plate (m_p / m_pt near 1000) the coupling's stability does, and the DEM step is
-  // the plate's.
+  // The paper's scene: on its 10 mm plate the plate step spans several DEM steps (the
+  // coupling's step, 2.9 us on the 14 x 14 mesh the hammer's reach asks, is near the
+  // contacts' resolution, 3.2 us); on a 2 mm plate (m_p / m_pt near 1000) the coupling's
+  // stability sets it far below, and the DEM step is the plate's.
   const std::string scene = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/paper.prm";
   for (const char *thickness : {"0.01", "0.002"})
     {
@@ -406,7 +407,7 @@ TEST(FemCoupling, PointMassScalesWithTheCellAndBindsTheStepOfALightPlate)
       const TimeStepChoice c = simulation.time_step();
       EXPECT_LE(c.plate_step_s, c.coupling_step_s * (1 + 1e-12));
       if (std::string(thickness) == "0.01")
-        EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 20");
+        EXPECT_GT(c.substeps, 1);
       else
         EXPECT_EQ(c.substeps, 1);
       std::printf("%s m plate: coupling step %.3g s, contact resolution %.3g s, DEM step %.3g s, "

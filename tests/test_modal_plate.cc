@@ -279,8 +279,9 @@ TEST(ModalPlate, SlowAgreesWithFemOnTheSameMeshAtTheDefaults)
 
 TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
 {
-  // On the paper's 10 mm plate the contacts' resolution sets the plate step (5 DEM steps);
-  // on a 2 mm plate the coupling's oscillation on the basis's point mass does, at
+  // On the paper's 10 mm plate the plate step spans several DEM steps (the coupling's
+  // step near the contacts' resolution); on a 2 mm plate the coupling's oscillation on the
+  // basis's point mass sets it, at
   // omega Dt <= 0.5 (at 0.99, 2 DEM steps, the coupling defect was -1.6 times the input).
   for (const char *thickness : {"0.01", "0.002"})
     {
@@ -292,9 +293,7 @@ TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
       const double         m_pt = simulation.plate().time_step_needs(1000).point_mass_kg;
       const double omega = M_PI / c.contact_time_s * std::sqrt(1 + simulation.dem()->mass() / m_pt);
       if (std::string(thickness) == "0.01")
-        {
-          EXPECT_EQ(c.plate_limited_by, "contact resolution: t_c / 20");
-        }
+        EXPECT_GT(c.substeps, 1);
       EXPECT_LE(omega * c.plate_step_s, 0.5 * (1 + 1e-9) + (c.substeps == 1 ? 1.0 : 0.0))
         << "at one DEM step per plate step the DEM's own step binds";
       if (std::string(thickness) == "0.002")
@@ -412,15 +411,21 @@ TEST(ModalPlate, StaticCorrectionGivesTheFullComplianceAtItsPoints)
 {
   // The paper's scene: the modes below 4 kHz and the static vectors over the container.
   const char *density = std::getenv("GRAINDAMP_STATIC_POINTS");
-  const Scene s       = Scene::load(paper_scene,
+  // The band's own mesh (13 x 13 Q3, fem's automatic one) and cut-off (4), not the finer
+  // ones the hammer's reach asks under the particles: the fem plate below is that mesh.
+  const Scene s     = Scene::load(paper_scene,
                               {"Backend/Type=modal",
-                                     "Backend/Modal/Cache=none",
-                                     std::string("Backend/Modal/Static points per wavelength=") +
-                                       (density ? density : "10")});
-  const Scene bare    = Scene::load(paper_scene,
+                                   "Backend/Modal/Cache=none",
+                                   "Backend/FEM/Cell size=0.0384615385",
+                                   "Backend/Modal/Cutoff factor=4",
+                                   std::string("Backend/Modal/Static points per wavelength=") +
+                                     (density ? density : "10")});
+  const Scene bare  = Scene::load(paper_scene,
                                  {"Backend/Type=modal",
-                                     "Backend/Modal/Cache=none",
-                                     "Backend/Modal/Static correction=false"});
+                                   "Backend/Modal/Cache=none",
+                                   "Backend/FEM/Cell size=0.0384615385",
+                                   "Backend/Modal/Cutoff factor=4",
+                                   "Backend/Modal/Static correction=false"});
   auto        plate = s.make_plate(), truncated = bare.make_plate();
   auto       &modal = dynamic_cast<ModalPlate &>(*plate);
   FemPlate    fem(s.plate, FemPlate::automatic_resolution(s.plate, 1000, 3));

@@ -11,7 +11,7 @@
 //   - The rule: a scene with particles and a hammer asks fem for nodes at most a sixth of
 //     that wavelength apart with the hammer on a node (a thirteenth where it cannot be put
 //     on one), fdtd for a spacing of at most a thirteenth, modal for a cut-off of at least
-//     0.8 / T; the bare plate keeps the band's resolution (model only what a scene needs).
+//     1.2 / T; the bare plate keeps the band's resolution (model only what a scene needs).
 #include "fdtd/fdtd_plate.h"
 #include "fem/fem_plate.h"
 #include "modal/modal_plate.h"
@@ -121,13 +121,13 @@ TEST(UnderTheLoads, ParticlesAndAHammerAskForTheHammersReach)
   EXPECT_EQ(FdtdPlate::feasible_spacing(parameters.section("FDTD"), thin, bare.modelling_needs()),
             0.005);
 
-  // modal: a cut-off of at least 0.8 of the reach, where Simulation/Accuracy = 1 % alone
+  // modal: a cut-off of at least 1.2 times the reach, where Simulation/Accuracy = 1 % alone
   // would take 1.92 x the band.
   ModalPlate::declare_parameters(parameters.section("Modal"));
   ModellingNeeds at_one_percent = needs;
   at_one_percent.accuracy       = 0.01;
   EXPECT_DOUBLE_EQ(
-    ModalPlate::options_for(parameters.section("Modal"), at_one_percent).cutoff_factor, 4.0);
+    ModalPlate::options_for(parameters.section("Modal"), at_one_percent).cutoff_factor, 6.0);
   ModellingNeeds bare_needs = bare.modelling_needs();
   bare_needs.accuracy       = 0.01;
   EXPECT_LT(ModalPlate::options_for(parameters.section("Modal"), bare_needs).cutoff_factor, 2);

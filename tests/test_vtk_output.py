@@ -151,7 +151,12 @@ def main():
         settings = {"Backend/Type": backend, "Simulation/End time": "0.01",
                     "Simulation/Settling time": "0.02", "Output/VTK interval": "0.002",
                     "Output/Particle interval": "0.002", "Output/Sample interval": "0",
-                    "Output/Plots": "false"}
+                    "Output/Plots": "false",
+                    # A 12 x 12 mesh (a node at the centre), whose plate step, t_c / 20, the
+                    # frames' interval holds closely: with a step it does not, the frames drift
+                    # by a fraction of a step each (VtkSeries rounds the interval to whole
+                    # steps), which this test would catch.
+                    "Backend/FEM/Cell size": "0.0416666667"}
         command = [graindamp, "run", scene, "--output", folder]
         for key, value in settings.items():
             command += ["--set", f"{key}={value}"]

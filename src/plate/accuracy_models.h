@@ -98,7 +98,7 @@ namespace graindamp::accuracy
   constexpr double fem_nodes_per_reach_wavelength   = 6;
   constexpr double fem_nodes_between_loads          = 13;
   constexpr double fdtd_points_per_reach_wavelength = 13;
-  constexpr double modal_reach_cutoff               = 0.8;
+  constexpr double modal_reach_cutoff               = 1.2;
   constexpr double coupled_energy_multiple          = 4;
   // The node spacing of fem, and the grid spacing of fdtd, the loads' reach asks for
   // (infinite without one).
