@@ -115,6 +115,26 @@ namespace graindamp
         }
       // Under the loads: nodes no farther apart than the loads' reach asks (cells of at
       // most p of its node spacings), unless the cell size was given.
+      if (size == 0 && needs.load_reach_Hz == 0)
+        {
+          // The fixed loads (the hammer) on nodes where a count up to 1.5 times puts them
+          // there: a point load between nodes drives a smoothed near field.
+          std::vector<double> xs, ys;
+          for (const SurfacePoint &q : needs.load_points)
+            xs.push_back(q.x_m), ys.push_back(q.y_m);
+          for (int n = r.cells_x; n <= (3 * r.cells_x) / 2; ++n)
+            if (on_nodes(xs, plate.length_x_m, n, degree))
+              {
+                r.cells_x = n;
+                break;
+              }
+          for (int n = r.cells_y; n <= (3 * r.cells_y) / 2; ++n)
+            if (on_nodes(ys, plate.length_y_m, n, degree))
+              {
+                r.cells_y = n;
+                break;
+              }
+        }
       if (size == 0 && needs.load_reach_Hz > 0)
         {
           std::vector<double> xs, ys;

@@ -101,10 +101,10 @@ TEST(UnderTheLoads, ParticlesAndAHammerAskForTheHammersReach)
   const int between = fem_cells(
     Scene::load(paper_scene, {"Excitation/Position x=0.13", "Excitation/Position y=0.21"}));
   EXPECT_LE(0.5 / (3 * between), lambda / 13);
-  // Without particles: the band's mesh (every mode of the band within 0.1 %: 13 cells).
+  // Without particles: the band's mesh (13 cells), nudged to 14 to put the hammer on a node.
   const Scene bare = Scene::load(paper_scene, {"Particles/Count=0"});
   EXPECT_EQ(bare.modelling_needs().load_reach_Hz, 0);
-  EXPECT_EQ(fem_cells(bare), 13);
+  EXPECT_EQ(fem_cells(bare), 14);
   std::printf("fem Q3 cells: %d with the hammer at the centre, %d at (0.13, 0.21) m, %d on "
               "the bare plate\n",
               on_node,
