@@ -79,6 +79,18 @@ namespace graindamp
       else
         return l * d * d;
     }
+
+    // The spacing before the loads' reach is counted: Simulation/Accuracy's (the model's),
+    // unless the spacing was given, else Grid spacing.
+    double
+    spacing_without_loads(const ParameterSection &own,
+                          const PlateDescription &plate,
+                          const ModellingNeeds   &needs)
+    {
+      return needs.accuracy > 0 && !own.was_set("Grid spacing") ?
+               accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy) :
+               own.get_double("Grid spacing");
+    }
   } // namespace
 
   FdtdPlate::FdtdPlate(const ParameterSection &own,
@@ -87,12 +99,9 @@ namespace graindamp
     : FdtdPlate(plate, feasible_spacing(own, plate, needs))
   {
     accuracy_target_ = own.was_set("Grid spacing") ? 0.0 : needs.accuracy;
-    const double without_loads =
-      needs.accuracy > 0 ?
-        accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy) :
-        own.get_double("Grid spacing");
     if (!own.was_set("Grid spacing") &&
-        accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz) < without_loads)
+        accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz) <
+          spacing_without_loads(own, plate, needs))
       load_reach_Hz_ = needs.load_reach_Hz;
     if (accuracy_target_ > 0)
       predicted_error_ = accuracy::fdtd_error(plate,
@@ -105,24 +114,18 @@ namespace graindamp
                               const PlateDescription &plate,
                               const ModellingNeeds   &needs)
   {
+    // Simulation/Accuracy sets the spacing unless it was given: the model's, made to divide
+    // each side evenly without growing (the error grows with it); under the loads, at most
+    // the spacing the loads' reach asks.
+    double       spacing = own.get_double("Grid spacing");
+    const double h       = std::min(spacing_without_loads(own, plate, needs),
+                              accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz));
+    if (!own.was_set("Grid spacing") && (needs.accuracy > 0 || h < spacing))
+      spacing = std::min(plate.length_x_m / std::ceil(plate.length_x_m / h),
+                         plate.length_y_m / std::ceil(plate.length_y_m / h));
     // Set-up and stepping need about 2.6 kB per node (measured at 160 801 nodes: the
     // operator, its assembly and the nodal arrays); refuse a grid that would not fit in half
     // of this machine's memory.
-    // Simulation/Accuracy sets the spacing unless it was given: the model's, made to divide
-    // each side evenly without growing (the error grows with it).
-    double spacing = own.get_double("Grid spacing");
-    // Under the loads, the spacing the loads' reach asks, unless it was given.
-    if (!own.was_set("Grid spacing"))
-      {
-        const double under_loads = accuracy::fdtd_spacing_under_loads_m(plate, needs.load_reach_Hz);
-        const double h =
-          needs.accuracy > 0 ?
-            std::min(under_loads,
-                     accuracy::fdtd_spacing_m(plate, needs.frequency_band_Hz, needs.accuracy)) :
-            std::min(under_loads, spacing);
-        spacing = std::min(plate.length_x_m / std::ceil(plate.length_x_m / h),
-                           plate.length_y_m / std::ceil(plate.length_y_m / h));
-      }
     const double nodes = (interval_count(plate.length_x_m, spacing) + 1) *
                          (interval_count(plate.length_y_m, spacing) + 1);
     const double bytes_per_node = 2600;

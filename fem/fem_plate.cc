@@ -61,6 +61,31 @@ namespace graindamp
       return true;
     }
 
+    // The x and the y of the fixed loads (the hammer).
+    std::pair<std::vector<double>, std::vector<double>>
+    load_coordinates(const ModellingNeeds &needs)
+    {
+      std::vector<double> xs, ys;
+      for (const SurfacePoint &q : needs.load_points)
+        xs.push_back(q.x_m), ys.push_back(q.y_m);
+      return {xs, ys};
+    }
+
+    // The first count of cells from `from` up to 1.5 times it that puts every coordinate in
+    // `at` on a node, or `otherwise` if none does.
+    int
+    count_with_loads_on_nodes(const std::vector<double> &at,
+                              const double               length_m,
+                              const int                  from,
+                              const int                  p,
+                              const int                  otherwise)
+    {
+      for (int n = from; n <= (3 * from) / 2; ++n)
+        if (on_nodes(at, length_m, n, p))
+          return n;
+      return otherwise;
+    }
+
     // The cells along a side (at least `fewest`) that the loads' reach asks: nodes a sixth of
     // its bending wavelength apart, with the fixed loads (`at`) on nodes, where a count up to
     // 1.5 times that puts them there; else nodes a thirteenth apart (accuracy_models.h).
@@ -76,13 +101,11 @@ namespace graindamp
         std::max(fewest,
                  cells_no_larger_than(
                    length_m, p * accuracy::fem_node_spacing_under_loads_m(plate, load_reach_Hz)));
-      for (int n = on_node; n <= (3 * on_node) / 2; ++n)
-        if (on_nodes(at, length_m, n, p))
-          return n;
-      return std::max(
-        fewest,
-        cells_no_larger_than(length_m,
-                             p * accuracy::fem_node_spacing_between_loads_m(plate, load_reach_Hz)));
+      const int between =
+        std::max(fewest,
+                 cells_no_larger_than(
+                   length_m, p * accuracy::fem_node_spacing_between_loads_m(plate, load_reach_Hz)));
+      return count_with_loads_on_nodes(at, length_m, on_node, p, between);
     }
 
     C0ipResolution
@@ -113,37 +136,25 @@ namespace graindamp
           r.cells_x = cells_no_larger_than(plate.length_x_m, a.cell_size_m);
           r.cells_y = cells_no_larger_than(plate.length_y_m, a.cell_size_m);
         }
-      // Under the loads: nodes no farther apart than the loads' reach asks (cells of at
-      // most p of its node spacings), unless the cell size was given.
-      if (size == 0 && needs.load_reach_Hz == 0)
+      // Unless the cell size was given: the fixed loads (the hammer) on nodes where a count
+      // up to 1.5 times puts them there (a point load between nodes drives a smoothed near
+      // field); under the particles, nodes no farther apart than the loads' reach asks.
+      if (size == 0)
         {
-          // The fixed loads (the hammer) on nodes where a count up to 1.5 times puts them
-          // there: a point load between nodes drives a smoothed near field.
-          std::vector<double> xs, ys;
-          for (const SurfacePoint &q : needs.load_points)
-            xs.push_back(q.x_m), ys.push_back(q.y_m);
-          for (int n = r.cells_x; n <= (3 * r.cells_x) / 2; ++n)
-            if (on_nodes(xs, plate.length_x_m, n, degree))
-              {
-                r.cells_x = n;
-                break;
-              }
-          for (int n = r.cells_y; n <= (3 * r.cells_y) / 2; ++n)
-            if (on_nodes(ys, plate.length_y_m, n, degree))
-              {
-                r.cells_y = n;
-                break;
-              }
-        }
-      if (size == 0 && needs.load_reach_Hz > 0)
-        {
-          std::vector<double> xs, ys;
-          for (const SurfacePoint &q : needs.load_points)
-            xs.push_back(q.x_m), ys.push_back(q.y_m);
-          r.cells_x =
-            cells_under_loads(plate, needs.load_reach_Hz, degree, plate.length_x_m, xs, r.cells_x);
-          r.cells_y =
-            cells_under_loads(plate, needs.load_reach_Hz, degree, plate.length_y_m, ys, r.cells_y);
+          const auto [xs, ys] = load_coordinates(needs);
+          const double reach  = needs.load_reach_Hz;
+          if (reach > 0)
+            {
+              r.cells_x = cells_under_loads(plate, reach, degree, plate.length_x_m, xs, r.cells_x);
+              r.cells_y = cells_under_loads(plate, reach, degree, plate.length_y_m, ys, r.cells_y);
+            }
+          else
+            {
+              r.cells_x =
+                count_with_loads_on_nodes(xs, plate.length_x_m, r.cells_x, degree, r.cells_x);
+              r.cells_y =
+                count_with_loads_on_nodes(ys, plate.length_y_m, r.cells_y, degree, r.cells_y);
+            }
         }
       // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
       const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
@@ -293,18 +304,11 @@ namespace graindamp
   {
     if (own.get_double("Cell size") == 0 && needs.load_reach_Hz > 0)
       {
-        load_reach_Hz_  = needs.load_reach_Hz;
-        loads_on_nodes_ = true;
-        for (const SurfacePoint &q : needs.load_points)
-          loads_on_nodes_ = loads_on_nodes_ &&
-                            on_nodes({q.x_m},
-                                     plate.length_x_m,
-                                     c0ip_.resolution().cells_x,
-                                     c0ip_.resolution().degree) &&
-                            on_nodes({q.y_m},
-                                     plate.length_y_m,
-                                     c0ip_.resolution().cells_y,
-                                     c0ip_.resolution().degree);
+        load_reach_Hz_          = needs.load_reach_Hz;
+        const auto [xs, ys]     = load_coordinates(needs);
+        const C0ipResolution &r = c0ip_.resolution();
+        loads_on_nodes_         = on_nodes(xs, plate.length_x_m, r.cells_x, r.degree) &&
+                          on_nodes(ys, plate.length_y_m, r.cells_y, r.degree);
       }
     // Simulation/Accuracy: what the mesh left of the target goes to Newmark's step, unless
     // a step was given.

@@ -43,6 +43,19 @@ using namespace graindamp;
 
 namespace
 {
+  // NAFEMS FV12's plate: free, square, steel, 10 m x 10 m x 0.05 m.
+  PlateDescription
+  fv12_plate()
+  {
+    PlateDescription p;
+    p.length_x_m = p.length_y_m = 10;
+    p.thickness_m               = 0.05;
+    p.youngs_modulus_Pa         = 200e9;
+    p.density_kg_m3             = 8000;
+    p.poissons_ratio            = 0.3;
+    return p;
+  }
+
   PlateDescription
   square_plate(const double nu, const double springs = 0)
   {
@@ -142,16 +155,11 @@ TEST(FemModes, FreeSquarePlateMatchesLeissa)
 TEST(FemModes, NafemsFv12)
 {
   // NAFEMS FV12: free square steel plate 10 m x 10 m x 0.05 m, band 10 Hz.
-  const double     target[] = {1.622, 2.360, 2.922, 4.190, 4.190, 7.356, 7.356, 7.668};
-  PlateDescription p;
-  p.length_x_m = p.length_y_m = 10;
-  p.thickness_m               = 0.05;
-  p.youngs_modulus_Pa         = 200e9;
-  p.density_kg_m3             = 8000;
-  p.poissons_ratio            = 0.3;
-  const C0ipResolution r      = FemPlate::automatic_resolution(p, 10, 3);
-  const auto           omega2 = fem_eigenvalues(p, r, 11);
-  double               worst  = 0;
+  const double           target[] = {1.622, 2.360, 2.922, 4.190, 4.190, 7.356, 7.356, 7.668};
+  const PlateDescription p        = fv12_plate();
+  const C0ipResolution   r        = FemPlate::automatic_resolution(p, 10, 3);
+  const auto             omega2   = fem_eigenvalues(p, r, 11);
+  double                 worst    = 0;
   std::printf("FV12, %d x %d Q3 cells (Hz):", r.cells_x, r.cells_y);
   for (int k = 0; k < 8; ++k)
     {
@@ -169,13 +177,8 @@ TEST(FemModes, TheDefaultMeshHoldsEveryModeOfTheBandWithin0Point1Percent)
   // count of cells along a side is rounded up, never down): every elastic mode below the
   // band at the automatic Q3 mesh against the Ritz reference (its 26 terms converged to
   // 1e-8 at these modes).
-  PlateDescription p;
-  p.length_x_m = p.length_y_m     = 10;
-  p.thickness_m                   = 0.05;
-  p.youngs_modulus_Pa             = 200e9;
-  p.density_kg_m3                 = 8000;
-  p.poissons_ratio                = 0.3;
-  const ritz::RitzModes reference = ritz::solve_free_plate_on_corner_springs(as_ritz(p), 26);
+  const PlateDescription p         = fv12_plate();
+  const ritz::RitzModes  reference = ritz::solve_free_plate_on_corner_springs(as_ritz(p), 26);
   for (const double band : {10.0, 15.0, 20.0, 25.0, 30.0})
     {
       int below = 0;

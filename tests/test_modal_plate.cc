@@ -293,7 +293,9 @@ TEST(ModalPlate, CouplingStepHoldsTheContactOscillationToHalfARadian)
       const double         m_pt = simulation.plate().time_step_needs(1000).point_mass_kg;
       const double omega = M_PI / c.contact_time_s * std::sqrt(1 + simulation.dem()->mass() / m_pt);
       if (std::string(thickness) == "0.01")
-        EXPECT_GT(c.substeps, 1);
+        {
+          EXPECT_GT(c.substeps, 1);
+        }
       EXPECT_LE(omega * c.plate_step_s, 0.5 * (1 + 1e-9) + (c.substeps == 1 ? 1.0 : 0.0))
         << "at one DEM step per plate step the DEM's own step binds";
       if (std::string(thickness) == "0.002")

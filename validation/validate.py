@@ -841,6 +841,11 @@ def peak_in(summary, sensor, band):
     return max(peaks, key=lambda q: q["level_dB"]) if peaks else None
 
 
+def run_slug(run_name):
+    """A run's name as a folder name: "auto at 0.5 %" -> "auto_at_0.5_pc"."""
+    return run_name.replace(" ", "_").replace("%", "pc")
+
+
 def promise_case(runner, name, spec, mode, folder, result):
     """What Simulation/Accuracy (and Backend/Type = auto) promise on a coupled scene: the
     (1,1) peak's frequency within the target, the input energy and the particles'
@@ -854,7 +859,7 @@ def promise_case(runner, name, spec, mode, folder, result):
         for run_name, run_set in [("reference", spec["reference"])] + list(spec["runs"].items()):
             args = ["run", scene] + settings({**base, **scene_set, **run_set})
             jobs[(scene_name, run_name)] = runner.job(
-                args, os.path.join(folder, scene_name, run_name.replace(" ", "_").replace("%", "pc")))
+                args, os.path.join(folder, scene_name, run_slug(run_name)))
     runner.progress = f"{name}: {len(jobs)} runs"
     done = runner.parallel(jobs)
     multiple = spec["energy_multiple"]
@@ -867,7 +872,7 @@ def promise_case(runner, name, spec, mode, folder, result):
         for run_name, target in spec["targets"].items():
             one = read_json(os.path.join(done[(scene_name, run_name)], "summary.json"))
             peak = peak_in(one, sensor, band)
-            key = f"{scene_name}_{run_name.replace(' ', '_').replace('%', 'pc').replace('.', '_')}"
+            key = f"{scene_name}_{run_slug(run_name).replace('.', '_')}"
             shift = abs(peak["frequency_Hz"] / ref_peak["frequency_Hz"] - 1) if peak else None
             energy = {f: abs(one["energy"][f] / ref["energy"][f] - 1)
                       for f in ("input_J", "dissipated_particles_J")}

@@ -86,7 +86,7 @@ namespace graindamp
     e.duration_s_ = s.get_double("Duration");
     e.position_   = {plate_coordinate(s, "Position x", plate.length_x_m, "Plate/Length x"),
                      plate_coordinate(s, "Position y", plate.length_y_m, "Plate/Length y")};
-    if (e.shape_ == "half-sine" || e.shape_ == "hann" || e.shape_ == "none")
+    if (e.is_pulse() || e.shape_ == "none")
       return e;
 
     const CsvTable table =

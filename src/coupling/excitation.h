@@ -65,8 +65,22 @@ namespace graindamp
     {
       return position_;
     }
+    // The frequency up to which the force's spectrum reaches: a pulse of duration T, about
+    // 1 / T (a half-sine puts 97 % of its energy below it); 0 for a recorded force (not
+    // known) or none.
+    double
+    reach_Hz() const
+    {
+      return active() && is_pulse() ? 1 / duration_s_ : 0;
+    }
 
   private:
+    bool
+    is_pulse() const
+    {
+      return shape_ == "half-sine" || shape_ == "hann";
+    }
+
     std::string         shape_  = "none";
     double              peak_N_ = 0, duration_s_ = 0;
     SurfacePoint        position_{0, 0};

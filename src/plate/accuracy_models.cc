@@ -27,6 +27,18 @@ namespace graindamp::accuracy
                     0.25);
   }
 
+  namespace
+  {
+    // The bending wavelength at the loads' reach over `count` (infinite without a reach).
+    double
+    reach_wavelength_share_m(const PlateDescription &plate,
+                             const double            load_reach_Hz,
+                             const double            count)
+    {
+      return load_reach_Hz > 0 ? bending_wavelength_m(plate, load_reach_Hz) / count : INFINITY;
+    }
+  } // namespace
+
   double
   fdtd_error(const PlateDescription &plate, const double band_Hz, const double spacing_m)
   {
@@ -76,25 +88,19 @@ namespace graindamp::accuracy
   double
   fem_node_spacing_under_loads_m(const PlateDescription &plate, const double load_reach_Hz)
   {
-    return load_reach_Hz > 0 ?
-             bending_wavelength_m(plate, load_reach_Hz) / fem_nodes_per_reach_wavelength :
-             INFINITY;
+    return reach_wavelength_share_m(plate, load_reach_Hz, fem_nodes_per_reach_wavelength);
   }
 
   double
   fem_node_spacing_between_loads_m(const PlateDescription &plate, const double load_reach_Hz)
   {
-    return load_reach_Hz > 0 ?
-             bending_wavelength_m(plate, load_reach_Hz) / fem_nodes_between_loads :
-             INFINITY;
+    return reach_wavelength_share_m(plate, load_reach_Hz, fem_nodes_between_loads);
   }
 
   double
   fdtd_spacing_under_loads_m(const PlateDescription &plate, const double load_reach_Hz)
   {
-    return load_reach_Hz > 0 ?
-             bending_wavelength_m(plate, load_reach_Hz) / fdtd_points_per_reach_wavelength :
-             INFINITY;
+    return reach_wavelength_share_m(plate, load_reach_Hz, fdtd_points_per_reach_wavelength);
   }
 
   double
