@@ -92,6 +92,10 @@ TEST(UnderTheLoads, ParticlesAndAHammerAskForTheHammersReach)
   const auto   needs  = scene.modelling_needs();
   const double lambda = accuracy::bending_wavelength_m(scene.plate, 5000);
   EXPECT_DOUBLE_EQ(needs.load_reach_Hz, 5000); // 1 / T, T = 0.2 ms
+  // At most 5 times the band: at 250 Hz, 1250 Hz.
+  EXPECT_DOUBLE_EQ(
+    Scene::load(paper_scene, {"Simulation/Frequency band=250"}).modelling_needs().load_reach_Hz,
+    1250);
 
   // fem: nodes at most lambda / 6 apart and the hammer (the centre) on a node.
   const int on_node = fem_cells(scene);

@@ -189,7 +189,8 @@ namespace graindamp
             percent(accuracy::coupled_energy_multiple * target);
     if (needs.load_reach_Hz > 0)
       return text + ", the surface under the loads resolved to the hammer's reach of " +
-             format_display(needs.load_reach_Hz) + " Hz (1 / its duration)";
+             format_display(needs.load_reach_Hz) + " Hz (1 / its duration, at most " +
+             format_display(accuracy::largest_reach_over_band) + " x the band)";
     return text + " only as far as the band resolves the loads (a recorded or absent hammer "
                   "has no reach the plate is refined for)";
   }

@@ -1,6 +1,7 @@
 #include "src/coupling/scene.h"
 
 #include "src/base/errors.h"
+#include "src/plate/accuracy_models.h"
 
 #include <algorithm>
 #include <filesystem>
@@ -147,11 +148,12 @@ namespace graindamp
         SurfaceBox{0, plate.length_x_m, 0, plate.length_y_m};
     if (excitation.active())
       needs.load_points.push_back(excitation.position());
-    // A pulse's spectrum reaches about 1 / T (a half-sine puts 97 % of its energy below it);
-    // a recorded force's is taken as the band's.
-    const bool pulse = excitation.shape() == "half-sine" || excitation.shape() == "hann";
-    if (particles.count > 0 && excitation.active() && pulse)
-      needs.load_reach_Hz = std::max(needs.frequency_band_Hz, 1 / excitation.duration_s());
+    // With particles, the hammer's reach (a recorded force's is taken as the band's), at
+    // most accuracy::largest_reach_over_band times the band.
+    if (particles.count > 0 && excitation.reach_Hz() > 0)
+      needs.load_reach_Hz = std::clamp(excitation.reach_Hz(),
+                                       needs.frequency_band_Hz,
+                                       accuracy::largest_reach_over_band * needs.frequency_band_Hz);
     return needs;
   }
 

@@ -100,6 +100,12 @@ namespace graindamp::accuracy
   constexpr double fdtd_points_per_reach_wavelength = 13;
   constexpr double modal_reach_cutoff               = 1.2;
   constexpr double coupled_energy_multiple          = 4;
+  // The reach is counted up to this multiple of the band: the paper's scene, 1/T = 5 times
+  // its band, is measured within it; a shorter hammer or a lower band would multiply the
+  // cost (on a 1 mm plate at a 250 Hz band, fem's mesh 13 times the dofs and its step, held
+  // by the point mass, 13 times shorter; on a 5 m plate at 20 Hz, modal's cut-off at 300
+  // times the band), so beyond it the promise holds only as far as that resolution goes.
+  constexpr double largest_reach_over_band = 5;
   // The node spacing of fem, and the grid spacing of fdtd, the loads' reach asks for
   // (infinite without one).
   double
