@@ -96,7 +96,9 @@ namespace graindamp
   } // namespace
 
   ModalOptions
-  ModalPlate::options_for(const ParameterSection &own, const ModellingNeeds &needs)
+  ModalPlate::options_for(const ParameterSection &own,
+                          const PlateDescription &plate,
+                          const ModellingNeeds   &needs)
   {
     ModalOptions o;
     o.modes                        = static_cast<int>(own.get_integer("Modes"));
@@ -128,6 +130,20 @@ namespace graindamp
         o.cutoff_factor = reach_factor;
         o.load_reach_Hz = needs.load_reach_Hz;
       }
+    // And of the particles' contacts, where the plate has few enough modes below it.
+    const double contact_cutoff_Hz = accuracy::modal_contact_cutoff * needs.contact_reach_Hz;
+    if (o.modes == 0 && !own.was_set("Cutoff factor") &&
+        contact_cutoff_Hz > o.cutoff_factor * needs.frequency_band_Hz)
+      {
+        if (modes_below(plate, contact_cutoff_Hz) <= accuracy::modal_most_modes_for_contacts)
+          {
+            o.cutoff_factor    = contact_cutoff_Hz / needs.frequency_band_Hz;
+            o.contact_reach_Hz = needs.contact_reach_Hz;
+            o.load_reach_Hz    = 0; // the contacts' reach sets the cut-off
+          }
+        else
+          o.contact_reach_left_Hz = needs.contact_reach_Hz;
+      }
     return o;
   }
 
@@ -154,7 +170,7 @@ namespace graindamp
                                                 const PlateDescription &plate,
                                                 const ModellingNeeds   &needs)
   {
-    const ModalOptions options = options_for(own, needs);
+    const ModalOptions options = options_for(own, plate, needs);
     ModeRequest        request;
     request.count     = options.modes;
     request.cutoff_Hz = options.cutoff_factor * needs.frequency_band_Hz;
@@ -185,7 +201,9 @@ namespace graindamp
                 "4",
                 ValueSpec::real(1, 100, ""),
                 "With Modes = 0, the modes below this multiple of Simulation/Frequency band "
-                "are kept (the rigid and near-rigid ones included). The contacts excite the "
+                "are kept (the rigid and near-rigid ones included); unset, with particles, "
+                "at least 1.2 of the hammer's reach 1 / T and 1.25 of the contacts' 1 / t_c "
+                "(src/plate/accuracy_models.h, under the loads). The contacts excite the "
                 "modes above the band, which the static correction holds without their "
                 "inertia: on the paper's scene at 200 N the RMS acceleration of the first 50 ms "
                 "was 12.9 m/s^2 at a cut-off of 3, 15.9 at 4, 15.6 at 5 and 14.8 at 6 (fdtd "
@@ -247,7 +265,7 @@ namespace graindamp
   ModalPlate::ModalPlate(const ParameterSection &own,
                          const PlateDescription &plate,
                          const ModellingNeeds   &needs)
-    : ModalPlate(make_source(own, plate, needs), plate, needs, options_for(own, needs))
+    : ModalPlate(make_source(own, plate, needs), plate, needs, options_for(own, plate, needs))
   {}
 
   ModalPlate::ModalPlate(std::unique_ptr<PlateModel> source,
@@ -1109,6 +1127,15 @@ namespace graindamp
       text += " (under the loads: cut-off " + format_display(options_.cutoff_factor) +
               " x the band, " + format_display(accuracy::modal_reach_cutoff) +
               " of the loads' reach of " + format_display(options_.load_reach_Hz) + " Hz)";
+    if (options_.contact_reach_Hz > 0)
+      text += " (under the loads: cut-off " + format_display(options_.cutoff_factor) +
+              " x the band, " + format_display(accuracy::modal_contact_cutoff) +
+              " of the contacts' reach 1 / t_c = " + format_display(options_.contact_reach_Hz) +
+              " Hz)";
+    if (options_.contact_reach_left_Hz > 0)
+      text += " (the contacts' reach 1 / t_c = " + format_display(options_.contact_reach_left_Hz) +
+              " Hz left above the cut-off: more than " +
+              format_display(accuracy::modal_most_modes_for_contacts) + " modes below it)";
     return text + ", of " + source_->resolution();
   }
 

@@ -83,6 +83,10 @@ namespace graindamp
     double accuracy_target = 0;
     // The loads' reach that raised the cut-off (0 = it did not).
     double load_reach_Hz = 0;
+    // The contacts' reach that raised the cut-off (above the loads'), and one it left above
+    // it (a plate with more than accuracy::modal_most_modes_for_contacts modes below
+    // modal_contact_cutoff times it); 0 = none.
+    double contact_reach_Hz = 0, contact_reach_left_Hz = 0;
   };
 
   class ModalPlate : public PlateModel
@@ -100,7 +104,9 @@ namespace graindamp
     declare_parameters(const ParameterSection &own);
     // The options of Backend/Modal, with what Simulation/Accuracy sets.
     static ModalOptions
-    options_for(const ParameterSection &own, const ModellingNeeds &needs);
+    options_for(const ParameterSection &own,
+                const PlateDescription &plate,
+                const ModellingNeeds   &needs);
     // Refuses (InputError) a band with more modes below the cut-off than `modal` computes,
     // before anything is built for it.
     static void

@@ -58,6 +58,7 @@ graindamp_test(test_restart)
 graindamp_test(test_accuracy)
 graindamp_test(test_backend_choice)
 graindamp_test(test_under_loads)
+graindamp_test(test_run_warnings)
 target_link_libraries(test_accuracy PRIVATE graindamp_ritz)
 
 # Ensembles and sweeps under `mpirun -np 2`: two processors while it runs.

@@ -183,7 +183,9 @@ TEST(BackendChoice, ModalCutoffFollowsTheTarget)
     ModellingNeeds needs;
     needs.frequency_band_Hz = 1000;
     needs.accuracy          = accuracy;
-    return ModalPlate::options_for(parameters->section("Backend").subsection("Modal"), needs);
+    return ModalPlate::options_for(parameters->section("Backend").subsection("Modal"),
+                                   PlateDescription{},
+                                   needs);
   };
   // The truncation takes 0.2 of the target: c = sqrt(0.0074 / (0.2 eps)).
   const ModalOptions half_percent = options(0.005, {});

@@ -91,7 +91,9 @@ TEST(CheckCommand, TheSummaryGivesTheRunsStepsAndWhatLimitedThem)
 TEST(CheckCommand, SaysWhatTheAccuracyPromisesOfTheScene)
 {
   // The paper's scene at 1 %: the modes, and, with its particles and its 0.2 ms hammer, the
-  // coupled response (4 times the target for the energies, the hammer's reach of 5 kHz);
+  // coupled response (4 times the target for the energies, the hammer's reach of 5 kHz, the
+  // contacts' 1 / t_c, t_c = 104 us: UnderTheLoads.TheContactsReach...), on the arrangements'
+  // mean;
   // the bare plate: the modes only.
   const Outcome coupled = run_graindamp("check " + paper + " --set Simulation/Accuracy=0.01" +
                                         " --output " + output_of("promise"));
@@ -99,7 +101,9 @@ TEST(CheckCommand, SaysWhatTheAccuracyPromisesOfTheScene)
   for (const char *words : {"promise:     Simulation/Accuracy 1 %: the modes up to the band "
                             "within 1 %; the coupled response: the (1,1) peak within 1 %, the "
                             "hammer's input energy and the particles' dissipation within 4 %",
-                            "reach of 5000 Hz"})
+                            "reach of 5000 Hz",
+                            "the contacts' of 9601.56 Hz (1 / t_c",
+                            "on the mean over the bed's arrangements"})
     EXPECT_NE(coupled.output.find(words), std::string::npos) << words << "\n" << coupled.output;
   const Outcome bare = run_graindamp("check " + paper + " --set Particles/Count=0" + " --output " +
                                      output_of("promise_bare"));

@@ -125,14 +125,46 @@ TEST(UnderTheLoads, ParticlesAndAHammerAskForTheHammersReach)
   EXPECT_EQ(FdtdPlate::feasible_spacing(parameters.section("FDTD"), thin, bare.modelling_needs()),
             0.005);
 
-  // modal: a cut-off of at least 1.2 times the reach, where Simulation/Accuracy = 1 % alone
-  // would take 1.92 x the band.
+  // modal: a cut-off of at least 1.2 times the hammer's reach, where Simulation/Accuracy =
+  // 1 % alone would take 1.92 x the band (the contacts' reach left out here) ...
   ModalPlate::declare_parameters(parameters.section("Modal"));
-  ModellingNeeds at_one_percent = needs;
-  at_one_percent.accuracy       = 0.01;
-  EXPECT_DOUBLE_EQ(
-    ModalPlate::options_for(parameters.section("Modal"), at_one_percent).cutoff_factor, 6.0);
+  const ParameterSection modal          = parameters.section("Modal");
+  ModellingNeeds         at_one_percent = needs;
+  at_one_percent.accuracy               = 0.01;
+  at_one_percent.contact_reach_Hz       = 0;
+  EXPECT_DOUBLE_EQ(ModalPlate::options_for(modal, scene.plate, at_one_percent).cutoff_factor, 6.0);
   ModellingNeeds bare_needs = bare.modelling_needs();
   bare_needs.accuracy       = 0.01;
-  EXPECT_LT(ModalPlate::options_for(parameters.section("Modal"), bare_needs).cutoff_factor, 2);
+  EXPECT_EQ(bare_needs.contact_reach_Hz, 0);
+  EXPECT_LT(ModalPlate::options_for(modal, scene.plate, bare_needs).cutoff_factor, 2);
+  // ... and of 1.25 times the contacts' reach, 1 / t_c, above it on the paper's scene.
+  const ModalOptions with_contacts = ModalPlate::options_for(modal, scene.plate, needs);
+  EXPECT_DOUBLE_EQ(with_contacts.cutoff_factor, 1.25 * needs.contact_reach_Hz / 1000);
+  EXPECT_DOUBLE_EQ(with_contacts.contact_reach_Hz, needs.contact_reach_Hz);
+  // A 5 m plate has more than 1000 modes below it: the cut-off stays at the hammer's reach,
+  // and says it left the contacts' above it.
+  PlateDescription wide = scene.plate;
+  wide.length_x_m = wide.length_y_m = 5;
+  const ModalOptions on_wide        = ModalPlate::options_for(modal, wide, needs);
+  EXPECT_DOUBLE_EQ(on_wide.cutoff_factor, 6.0);
+  EXPECT_DOUBLE_EQ(on_wide.contact_reach_left_Hz, needs.contact_reach_Hz);
+}
+
+TEST(UnderTheLoads, TheContactsReachIsOneOverHertzsContactTimeOnThePlate)
+{
+  // Hertz (REFERENCES.md): t_c = 2.868 (m*^2 / (R* E*^2 v))^(1/5), a lead sphere on the
+  // acrylic plate (m* = m, R* = R), v the time step's largest impact speed: the fall from
+  // the lid (0.1 m) and twice the plate's point speed under the peak hammer force.
+  const Scene  scene = Scene::load(paper_scene);
+  const double r = 0.004, m = 11337 * 4 * M_PI / 3 * r * r * r;
+  const double e_star   = 1 / ((1 - 0.44 * 0.44) / 17.2e9 + (1 - 0.388 * 0.388) / 4.97e9);
+  const double rigidity = 4.97e9 * 1e-6 / (12 * (1 - 0.388 * 0.388));
+  const double v   = std::sqrt(2 * 9.81 * 0.1) + 2 * 100 / (8 * std::sqrt(rigidity * 1150 * 0.01));
+  const double t_c = 2.868 * std::pow(m * m / (r * e_star * e_star * v), 0.2);
+  EXPECT_NEAR(scene.modelling_needs().contact_reach_Hz * t_c, 1, 1e-3);
+  std::printf("the contacts' reach 1 / t_c = %.1f Hz (t_c = %.1f us at %.3f m/s)\n",
+              1 / t_c,
+              1e6 * t_c,
+              v);
+  EXPECT_EQ(Scene::load(paper_scene, {"Particles/Count=0"}).modelling_needs().contact_reach_Hz, 0);
 }

@@ -846,51 +846,97 @@ def run_slug(run_name):
     return run_name.replace(" ", "_").replace("%", "pc")
 
 
+def mean_and_scatter(values):
+    """The mean of a run's members, and their relative standard deviation (0 for one)."""
+    mean = sum(values) / len(values)
+    if len(values) < 2:
+        return mean, 0.0
+    variance = sum((v - mean) ** 2 for v in values) / (len(values) - 1)
+    return mean, math.sqrt(variance) / abs(mean)
+
+
+def promise_figures(folders, sensor, band):
+    """A run's members (one folder each): the means of the (1,1) peak's frequency, the
+    hammer's input energy and the particles' dissipation, each with its relative scatter
+    over the members, and the mean wall time."""
+    summaries = [read_json(os.path.join(f, "summary.json")) for f in folders]
+    peaks = [peak_in(one, sensor, band) for one in summaries]
+    columns = {"peak_Hz": [q["frequency_Hz"] if q else float("nan") for q in peaks],
+               "input_J": [one["energy"]["input_J"] for one in summaries],
+               "dissipated_particles_J": [one["energy"]["dissipated_particles_J"] for one in summaries]}
+    figures = {key: mean_and_scatter(values) for key, values in columns.items()}
+    figures["wall_s"] = mean_and_scatter([one["wall_time_s"] for one in summaries])
+    figures["backend"] = summaries[0]["backend"]
+    return figures
+
+
 def promise_case(runner, name, spec, mode, folder, result):
     """What Simulation/Accuracy (and Backend/Type = auto) promise on a coupled scene: the
     (1,1) peak's frequency within the target, the input energy and the particles'
     dissipation within energy_multiple times it, against a converged reference of the same
     scene. Each scene is run on the reference, on auto at each target and on each backend at
-    its defaults (held against auto's default target)."""
+    its defaults (held against auto's default target), each as the mean over the scene's
+    `members` arrangements (Particles/Seed 1, 2, ...): a bed that the blows rearrange
+    scatters from arrangement to arrangement, and the promise is on the plate's share. The
+    scatter is measured on the scene itself, by the `scatter_run` over `scatter_members`
+    arrangements, and a deviation of two means of M members holds within the promise plus
+    two of its standard errors, 2 s sqrt(2 / M), s that scatter."""
     base = {**spec.get("set", {}), "Output/Plots": "false", "Output/Particle interval": "0"}
     scene, sensor, band = scene_of(spec), spec["sensor"], spec["peak_band"]
+    runs = [("reference", spec["reference"])] + list(spec["runs"].items())
+    members = {scene_name: spec["members"].get(scene_name, 1) for scene_name in spec["scenes"]}
+
+    def count(scene_name, run_name):
+        extra = spec["scatter_members"] if run_name == spec["scatter_run"] else 0
+        return max(members[scene_name], extra)
+
     jobs = {}
     for scene_name, scene_set in spec["scenes"].items():
-        for run_name, run_set in [("reference", spec["reference"])] + list(spec["runs"].items()):
-            args = ["run", scene] + settings({**base, **scene_set, **run_set})
-            jobs[(scene_name, run_name)] = runner.job(
-                args, os.path.join(folder, scene_name, run_slug(run_name)))
+        for run_name, run_set in runs:
+            for seed in range(1, count(scene_name, run_name) + 1):
+                args = ["run", scene] + settings({**base, **scene_set, **run_set, "Particles/Seed": seed})
+                jobs[(scene_name, run_name, seed)] = runner.job(
+                    args, os.path.join(folder, scene_name, run_slug(run_name), f"seed-{seed}"))
     runner.progress = f"{name}: {len(jobs)} runs"
     done = runner.parallel(jobs)
     multiple = spec["energy_multiple"]
+    quantities = [("peak_Hz", "peak_frequency", "the (1,1) peak's frequency", 1),
+                  ("input_J", "input_energy", "the hammer's input energy", multiple),
+                  ("dissipated_particles_J", "particle_dissipation", "the particles' dissipation", multiple)]
     for scene_name in spec["scenes"]:
-        ref = read_json(os.path.join(done[(scene_name, "reference")], "summary.json"))
-        ref_peak = peak_in(ref, sensor, band)
-        rows = [["reference", ref["backend"], f"{ref_peak['frequency_Hz']:.3f}",
-                 f"{1e3 * ref['energy']['input_J']:.4f}", f"{1e3 * ref['energy']['dissipated_particles_J']:.4f}",
-                 "", "", "", f"{ref['wall_time_s']:.0f}"]]
+        m = members[scene_name]
+
+        def figures_of(run_name, how_many):
+            return promise_figures([done[(scene_name, run_name, seed)] for seed in range(1, how_many + 1)],
+                                   sensor, band)
+
+        ref = figures_of("reference", m)
+        scatter = figures_of(spec["scatter_run"], spec["scatter_members"])
+        allowance = {key: 2 * scatter[key][1] * math.sqrt(2 / m) for key, *_ in quantities}
+
+        def row(run_name, one, deviations):
+            return [run_name, one["backend"], f"{one['peak_Hz'][0]:.3f}", f"{1e3 * one['input_J'][0]:.4f}",
+                    f"{1e3 * one['dissipated_particles_J'][0]:.4f}"] + deviations + [f"{one['wall_s'][0]:.0f}"]
+
+        rows = [row("reference", ref, ["", "", ""])]
         for run_name, target in spec["targets"].items():
-            one = read_json(os.path.join(done[(scene_name, run_name)], "summary.json"))
-            peak = peak_in(one, sensor, band)
+            one = figures_of(run_name, m)
             key = f"{scene_name}_{run_slug(run_name).replace('.', '_')}"
-            shift = abs(peak["frequency_Hz"] / ref_peak["frequency_Hz"] - 1) if peak else None
-            energy = {f: abs(one["energy"][f] / ref["energy"][f] - 1)
-                      for f in ("input_J", "dissipated_particles_J")}
-            result.add(f"{key}_peak_frequency_deviation",
-                       Figure(shift, target, "", "max", "the (1,1) peak's frequency against the reference's"))
-            result.add(f"{key}_input_energy_deviation",
-                       Figure(energy["input_J"], multiple * target, "", "max",
-                              f"the hammer's input energy against the reference's ({multiple:g} x the target)"))
-            result.add(f"{key}_particle_dissipation_deviation",
-                       Figure(energy["dissipated_particles_J"], multiple * target, "", "max",
-                              f"the particles' dissipation against the reference's ({multiple:g} x the target)"))
-            rows.append([run_name, one["backend"], f"{peak['frequency_Hz']:.3f}" if peak else "none",
-                         f"{1e3 * one['energy']['input_J']:.4f}",
-                         f"{1e3 * one['energy']['dissipated_particles_J']:.4f}",
-                         f"{100 * shift:.3f} %" if shift is not None else "",
-                         f"{100 * energy['input_J']:.2f} %", f"{100 * energy['dissipated_particles_J']:.2f} %",
-                         f"{one['wall_time_s']:.0f}"])
-        result.table(f"{scene_name}: {spec['scene_notes'][scene_name]}",
+            deviations = []
+            for quantity, label, words, factor in quantities:
+                deviation = abs(one[quantity][0] / ref[quantity][0] - 1)
+                result.add(f"{key}_{label}_deviation_fraction",
+                           Figure(deviation, factor * target + allowance[quantity], "", "max",
+                                  f"{words}, the mean of {m}, against the reference's: "
+                                  f"{factor:g} x the target {100 * target:g} % plus two standard errors "
+                                  f"of the arrangement's scatter ({100 * allowance[quantity]:.2f} %)"))
+                deviations.append(f"{100 * deviation:.2f} %")
+            rows.append(row(run_name, one, deviations))
+        result.table(f"{scene_name}: {spec['scene_notes'][scene_name]}; means of {m} arrangement"
+                     f"{'s' if m > 1 else ''}; over {spec['scatter_members']} arrangements ({spec['scatter_run']}) "
+                     f"the (1,1) peak scatters by {100 * scatter['peak_Hz'][1]:.2f} %, the input by "
+                     f"{100 * scatter['input_J'][1]:.2f} %, the particles' dissipation by "
+                     f"{100 * scatter['dissipated_particles_J'][1]:.2f} % (relative standard deviations)",
                      ["run", "backend", "(1,1) Hz", "input mJ", "particles' dissipation mJ",
                       "(1,1) deviation", "input deviation", "dissipation deviation", "wall s"], rows)
 

@@ -188,11 +188,16 @@ namespace graindamp
             ", the hammer's input energy and the particles' dissipation within " +
             percent(accuracy::coupled_energy_multiple * target);
     if (needs.load_reach_Hz > 0)
-      return text + ", the surface under the loads resolved to the hammer's reach of " +
-             format_display(needs.load_reach_Hz) + " Hz (1 / its duration, at most " +
-             format_display(accuracy::largest_reach_over_band) + " x the band)";
-    return text + " only as far as the band resolves the loads (a recorded or absent hammer "
-                  "has no reach the plate is refined for)";
+      text += ", the surface under the loads resolved to the hammer's reach of " +
+              format_display(needs.load_reach_Hz) + " Hz (1 / its duration, at most " +
+              format_display(accuracy::largest_reach_over_band) +
+              " x the band) and to the contacts' of " + format_display(needs.contact_reach_Hz) +
+              " Hz (1 / t_c, the modes a truncated basis keeps)";
+    else
+      text += " only as far as the band resolves the loads (a recorded or absent hammer has no "
+              "reach the plate is refined for)";
+    return text + "; on the mean over the bed's arrangements: one run of a bed the blows "
+                  "rearrange scatters beyond it (graindamp ensemble gives the spread)";
   }
 
   std::string

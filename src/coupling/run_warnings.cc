@@ -237,5 +237,17 @@ namespace graindamp
                             "at most (stiffer particles, Particles/Young's modulus, or a "
                             "smaller force would keep them small)",
                           share});
+    const EnergyBalance &e    = result.energy;
+    const double         fall = -e.stored_change_J();
+    if (e.input_J() > 0 && fall > largest_bed_fall_share * e.input_J())
+      warnings.push_back(
+        {"bed settling",
+         "the bed sank during the run: its stored energy fell by " + rounded(fall) + " J, " +
+           rounded(fall / e.input_J()) +
+           " times the hammer's input (it had not settled by t = 0, a longer Simulation/Settling "
+           "time would let it, or the blows packed it closer); the particles' dissipation counts "
+           "that energy, and it differs from arrangement to arrangement (graindamp ensemble "
+           "gives the spread)",
+         fall / e.input_J()});
   }
 } // namespace graindamp

@@ -1,7 +1,8 @@
 // Warnings about a scene that runs, but not as its user may expect: a run far longer or
 // larger than they might think, a plate outside the range of Kirchhoff's thin-plate model,
 // contacts resolved by too few steps, a step set by the plate's stiffness damping, and,
-// after the run, overlaps beyond the small overlaps that Hertz's law assumes. Each gives
+// after the run, overlaps beyond the small overlaps that Hertz's law assumes and a bed that
+// sank during the run. Each gives
 // its figure; `graindamp run` prints them before it starts (the overlap when it ends), and
 // summary.json repeats them.
 #pragma once
@@ -82,6 +83,11 @@ namespace graindamp
   constexpr double coupling_step_ratio = 2;
   // Overlaps above this share of the radius are warned after the run.
   constexpr double largest_overlap_share = 0.03;
+  // A bed whose stored energy falls during the run by more than this share of the input
+  // (the hammer's work) is warned after the run: it had not settled by t = 0, or the blows
+  // packed it closer. The particles' dissipation then counts the energy of its fall, which
+  // differs from arrangement to arrangement.
+  constexpr double largest_bed_fall_share = 0.1;
 
   // Mindlin's first correction to Kirchhoff's bending frequency at wavenumber k: the thin
   // plate is too stiff by about (k h)^2 / 24 (1 + 2 / (kappa (1 - nu))), kappa = pi^2 / 12

@@ -1,6 +1,7 @@
 #include "src/coupling/scene.h"
 
 #include "src/base/errors.h"
+#include "src/coupling/time_step.h"
 #include "src/plate/accuracy_models.h"
 
 #include <algorithm>
@@ -154,6 +155,8 @@ namespace graindamp
       needs.load_reach_Hz = std::clamp(excitation.reach_Hz(),
                                        needs.frequency_band_Hz,
                                        accuracy::largest_reach_over_band * needs.frequency_band_Hz);
+    if (particles.count > 0)
+      needs.contact_reach_Hz = 1 / plate_contact_time_s(*this);
     return needs;
   }
 

@@ -2,7 +2,10 @@
 
 #include "src/base/errors.h"
 #include "src/base/text.h"
+#include "src/dem/contact/contact_law.h"
+#include "src/dem/contact/pair_properties.h"
 #include "src/dem/dem.h"
+#include "src/dem/particle_arrangement.h"
 
 #include <algorithm>
 #include <cmath>
@@ -154,6 +157,22 @@ namespace graindamp
         0;
     const double v = std::sqrt(2 * scene.simulation.gravity_m_s2 * fall) + 2 * shaker + 2 * drive;
     return std::max(v, 0.1);
+  }
+
+  double
+  plate_contact_time_s(const Scene &scene)
+  {
+    const ContactLaw law(
+      scene.particles.contact,
+      boundary_pair_properties(scene.particles,
+                               BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa,
+                                                           scene.plate.poissons_ratio)));
+    double highest = 0; // only a bed without a container falls from its arrangement's top
+    if (!scene.container.present)
+      for (const Vec3 &p :
+           arrange_particles(scene.particles, scene.plate, scene.container, scene.folder))
+        highest = std::max(highest, p.z + scene.particles.radius_m);
+    return law.contact_time(largest_impact_speed(scene, PlateStepFacts{}, highest));
   }
 
   TimeStepChoice

@@ -99,6 +99,12 @@ namespace graindamp
   double
   largest_impact_speed(const Scene &scene, const PlateStepFacts &plate, double highest_particle_m);
 
+  // t_c(v_max) of a particle on the deforming plate, from the scene alone, before the plate
+  // and the DEM are built: the contacts' spectrum reaches 1 / t_c
+  // (ModellingNeeds::contact_reach_Hz).
+  double
+  plate_contact_time_s(const Scene &scene);
+
   // The plate steps that cover `duration_s` at `step_s`.
   long
   plate_steps_for(double duration_s, double step_s);

@@ -51,7 +51,13 @@
 //          functions, which smooth the near field it drives: the input erred by 5 % with the
 //          hammer between nodes 0.14 lambda_r apart, by 0.6 % on a node 0.17 lambda_r apart);
 //   fdtd   grid spacing at most lambda_r / fdtd_points_per_reach_wavelength;
-//   modal  its source's mesh as fem's, and a cut-off of at least modal_reach_cutoff f_r.
+//   modal  its source's mesh as fem's, and a cut-off of at least modal_reach_cutoff f_r;
+//          and at least modal_contact_cutoff f_c, f_c = 1 / t_c the reach of the particles'
+//          own contacts (ModellingNeeds::contact_reach_Hz), where the plate has at most
+//          modal_most_modes_for_contacts modes below it. The static correction holds the
+//          truncated modes without their inertia, which a contact that lasts t_c drives
+//          dynamically up to about 1 / t_c (the particles' dissipation on the box off the
+//          plate's centre, against the cut-off, is in the user guide).
 // Fitted on the paper's scene (80 particles, the hammer under the bed's centre, 100 N,
 // against fem Q3 on 24 x 24 cells), the worst of the meshes that put a node under the hammer
 // and those that put it between nodes; the measured figures are in the user guide. With
@@ -99,6 +105,8 @@ namespace graindamp::accuracy
   constexpr double fem_nodes_between_loads          = 13;
   constexpr double fdtd_points_per_reach_wavelength = 13;
   constexpr double modal_reach_cutoff               = 1.2;
+  constexpr double modal_contact_cutoff             = 1.25;
+  constexpr double modal_most_modes_for_contacts    = 1000;
   constexpr double coupled_energy_multiple          = 4;
   // The reach is counted up to this multiple of the band: the paper's scene, 1/T = 5 times
   // its band, is measured within it; a shorter hammer or a lower band would multiply the

@@ -226,7 +226,12 @@ namespace graindamp
     // The highest frequency the point loads drive that a coupled response needs resolved
     // under them (a hammer pulse of duration T: 1 / T), when particles rest on the plate;
     // 0 = none beyond the band (src/plate/accuracy_models.h, "under the loads").
-    double                    load_reach_Hz       = 0;
+    double load_reach_Hz = 0;
+    // The highest frequency the particles' own contacts drive: 1 / t_c, t_c the Hertz
+    // contact time of a particle on the plate at the scene's largest impact speed (the one
+    // the time step resolves); 0 without particles. A truncated basis (modal)
+    // keeps the modes up to it (src/plate/accuracy_models.h, "under the loads").
+    double                    contact_reach_Hz    = 0;
     bool                      has_particle_region = false;
     SurfaceBox                particle_region{0, 0, 0, 0};
     std::vector<SurfacePoint> load_points;
