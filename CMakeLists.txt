@@ -89,16 +89,26 @@ function(graindamp_use_deal_ii target)
   target_link_libraries(${target} PUBLIC ${DEAL_II_TARGET_RELEASE})
 endfunction()
 
+# The layers of the core, lowest first: each is src/LAYER/, an object library
+# graindamp_LAYER that links only the layers below it. The plate backends, each a top-level
+# folder and an object library graindamp_BACKEND, sit beside plate: they use base and plate
+# only, and only app may use them. No include runs upwards (the test
+# Layers.NoIncludeRunsUpwards, tests/check_layers.py, reads these lists).
+set(GRAINDAMP_LAYERS base plate dem io coupling app)
+set(GRAINDAMP_BACKENDS fdtd fem modal)
 add_subdirectory(src)
-add_subdirectory(fdtd)
-add_subdirectory(fem)
-add_subdirectory(modal)
+foreach(backend ${GRAINDAMP_BACKENDS})
+  add_subdirectory(${backend})
+endforeach()
 
-# Every executable links the object libraries directly (objects are not passed on
+# Every executable links every object library directly (objects are not passed on
 # transitively), so every backend and contact law registers itself.
+set(GRAINDAMP_LIBRARIES "")
+foreach(part ${GRAINDAMP_LAYERS} ${GRAINDAMP_BACKENDS})
+  list(APPEND GRAINDAMP_LIBRARIES graindamp_${part})
+endforeach()
 function(graindamp_link target)
-  target_link_libraries(${target} PRIVATE graindamp_core graindamp_fdtd graindamp_fem graindamp_modal
-                        graindamp_flags)
+  target_link_libraries(${target} PRIVATE ${GRAINDAMP_LIBRARIES} graindamp_flags)
 endfunction()
 
 add_executable(graindamp src/app/main.cc)
@@ -112,6 +122,6 @@ endif()
 add_subdirectory(validation)
 
 # `graindamp validate` runs the Rayleigh-Ritz reference (validation/ritz).
-set_property(SOURCE src/app/validate_command.cc TARGET_DIRECTORY graindamp_core APPEND PROPERTY
+set_property(SOURCE src/app/validate_command.cc TARGET_DIRECTORY graindamp_app APPEND PROPERTY
   COMPILE_DEFINITIONS GRAINDAMP_RITZ_EXECUTABLE="$<TARGET_FILE:ritz_modes>")
 add_dependencies(graindamp ritz_modes ritz_accelerance)

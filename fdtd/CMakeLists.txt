@@ -4,4 +4,4 @@ add_library(graindamp_fdtd OBJECT
   fdtd_modes.cc
   fdtd_plate.cc
   kirchhoff_grid_operator.cc)
-target_link_libraries(graindamp_fdtd PUBLIC graindamp_flags graindamp_eigen)
+target_link_libraries(graindamp_fdtd PUBLIC graindamp_plate graindamp_flags graindamp_eigen)

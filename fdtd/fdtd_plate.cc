@@ -2,8 +2,8 @@
 
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/base/text.h"
-#include "src/io/json_writer.h"
 #include "src/plate/accuracy_models.h"
 #include "src/plate/face_blend.h"
 

@@ -10,5 +10,5 @@ add_library(graindamp_fem OBJECT
   lagrange_cell_basis.cc
   newmark_integrator.cc)
 target_include_directories(graindamp_fem SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
-target_link_libraries(graindamp_fem PUBLIC graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})
+target_link_libraries(graindamp_fem PUBLIC graindamp_plate graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})
 graindamp_use_deal_ii(graindamp_fem)

@@ -10,7 +10,7 @@ add_library(graindamp_modal OBJECT
   plate_modes.cc
   slepc_eigensolver.cc
   truncation_augmentation.cc)
-target_link_libraries(graindamp_modal PUBLIC graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})
+target_link_libraries(graindamp_modal PUBLIC graindamp_plate graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})
 target_include_directories(graindamp_modal SYSTEM PUBLIC ${CHOLMOD_INCLUDE_DIR})
 # PETSc's and SLEPc's headers and libraries come with deal.II's.
 graindamp_use_deal_ii(graindamp_modal)

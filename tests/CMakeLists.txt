@@ -95,6 +95,16 @@ set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSOR
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 
+# The layers: no include runs upwards (the layers and backends as the top-level
+# CMakeLists.txt lists them), and the check finds the upward includes of a tree of its own.
+add_test(NAME Layers.NoIncludeRunsUpwards
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py ${CMAKE_SOURCE_DIR}
+                 --layers ${GRAINDAMP_LAYERS} --backends ${GRAINDAMP_BACKENDS})
+add_test(NAME Layers.TheCheckFindsAnUpwardInclude
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
+set_tests_properties(Layers.NoIncludeRunsUpwards Layers.TheCheckFindsAnUpwardInclude
+                     PROPERTIES LABELS fast)
+
 # The style: every C++ file of the tree as .clang-format (deal.II 9.4's style, 100 columns)
 # formats it, checked with Debian's clang-format-14.
 find_program(GRAINDAMP_CLANG_FORMAT clang-format-14)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -49,6 +50,25 @@ namespace graindamp::testing
     " --set Particles/Count=12 --set \"Simulation/Settling time=0.02\" --set \"Simulation/End "
     "time=0.05\" --set \"Backend/FDTD/Grid spacing=0.01\" --set \"Simulation/Frequency "
     "band=500\" --set Output/Plots=false --set \"Output/Particle interval=0\"";
+
+  // A valid DEM-only scene on the rigid floor, `extra` lines appended, written to
+  // FOLDER/NAME.prm; its path.
+  inline std::string
+  write_rigid_scene(const std::filesystem::path &folder,
+                    const std::string           &name,
+                    const std::string           &extra)
+  {
+    std::filesystem::create_directories(folder);
+    const auto    path = folder / (name + ".prm");
+    std::ofstream out(path);
+    out << "subsection Backend\n  set Type = rigid\nend\n"
+           "subsection Particles\n  set Count = 4\nend\n"
+           "subsection Excitation\n  set Shape = none\nend\n"
+           "subsection Simulation\n  set End time = 0.001\n  set Settling time = 0\nend\n"
+           "subsection Output\n  set Plots = false\nend\n"
+        << extra;
+    return path.string();
+  }
 
   inline std::string
   read_text(const std::string &path)

@@ -24,20 +24,10 @@ namespace
 
   const std::filesystem::path folder = graindamp::testing::scratch_folder() / "check";
 
-  // A valid DEM-only scene on the rigid floor, with `extra` lines appended.
   std::string
   write_scene(const std::string &name, const std::string &extra)
   {
-    std::filesystem::create_directories(folder);
-    const auto    path = folder / (name + ".prm");
-    std::ofstream out(path);
-    out << "subsection Backend\n  set Type = rigid\nend\n"
-           "subsection Particles\n  set Count = 4\nend\n"
-           "subsection Excitation\n  set Shape = none\nend\n"
-           "subsection Simulation\n  set End time = 0.001\n  set Settling time = 0\nend\n"
-           "subsection Output\n  set Plots = false\nend\n"
-        << extra;
-    return path.string();
+    return graindamp::testing::write_rigid_scene(folder, name, extra);
   }
 
   std::string

@@ -10,11 +10,11 @@
 //   exact plate;
 // - the automatic ratio follows the plate's limit (the band here).
 #include "src/base/binary_io.h"
+#include "src/base/json_writer.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/scene.h"
 #include "src/dem/contact/pair_properties.h"
-#include "src/io/json_writer.h"
 #include "src/plate/plate_model.h"
 
 #include <gtest/gtest.h>

@@ -21,15 +21,14 @@ usage: test_vtk_output.py GRAINDAMP SOURCE_DIR SCRATCH_DIR
 Exit status 0 if every check holds; the failures are printed.
 """
 import csv
-import math
 import os
 import subprocess
 import sys
-import xml.etree.ElementTree as ElementTree
 
 import numpy as np
-import vtk
-from vtk.util.numpy_support import vtk_to_numpy
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "validation"))
+from vtk_reading import array, collection, points_of, read  # noqa: E402
 
 failures = []
 
@@ -38,33 +37,6 @@ def check(condition, message):
     if not condition:
         failures.append(message)
     return condition
-
-
-def points_of(data):
-    """The points of a data set as an (n, 3) array (a rectilinear grid's from its axes)."""
-    if isinstance(data, vtk.vtkRectilinearGrid):
-        x, y, z = (vtk_to_numpy(a) for a in (data.GetXCoordinates(), data.GetYCoordinates(),
-                                             data.GetZCoordinates()))
-        return np.array([(xi, yj, zk) for zk in z for yj in y for xi in x])
-    return vtk_to_numpy(data.GetPoints().GetData())
-
-
-def read(path):
-    reader = {".vtr": vtk.vtkXMLRectilinearGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
-              ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
-
-
-def array(data, name):
-    a = data.GetPointData().GetArray(name)
-    return None if a is None else vtk_to_numpy(a)
-
-
-def collection(path):
-    root = ElementTree.parse(path).getroot()
-    return [(float(d.get("timestep")), d.get("file")) for d in root.iter("DataSet")]
 
 
 def rows(path):
@@ -192,7 +164,9 @@ def main():
         if not check(result.returncode == 0, f"{backend} edge: graindamp run failed:\n"
                      f"{result.stderr}"):
             continue
-        for _, file in collection(os.path.join(folder, "vtk", "plate.pvd")):
+        edge_frames = collection(os.path.join(folder, "vtk", "plate.pvd"))
+        check(edge_frames, f"{backend} edge: no plate frames")
+        for _, file in edge_frames:
             w = array(read(os.path.join(folder, "vtk", file)), "w_m")
             check(w is not None and np.all(np.isfinite(w)),
                   f"{backend} edge {file}: w_m not finite everywhere")

@@ -13,7 +13,6 @@ RESULTS_DIR/frame-NNNNNN.png.
 """
 import argparse
 import os
-import xml.etree.ElementTree as ElementTree
 
 import matplotlib
 
@@ -21,37 +20,11 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.patches import Circle  # noqa: E402
-import vtk  # noqa: E402
-from vtk.util.numpy_support import vtk_to_numpy  # noqa: E402
-
-
-def collection(path):
-    if not os.path.exists(path):
-        return []
-    return [(float(d.get("timestep")), d.get("file"))
-            for d in ElementTree.parse(path).getroot().iter("DataSet")]
-
-
-def points_of(data):
-    """The points of a data set as an (n, 3) array (a rectilinear grid's from its axes)."""
-    if isinstance(data, vtk.vtkRectilinearGrid):
-        x, y, z = (vtk_to_numpy(a) for a in (data.GetXCoordinates(), data.GetYCoordinates(),
-                                             data.GetZCoordinates()))
-        return np.array([(xi, yj, zk) for zk in z for yj in y for xi in x])
-    return vtk_to_numpy(data.GetPoints().GetData())
-
-
-def read(path):
-    reader = {".vtr": vtk.vtkXMLRectilinearGridReader, ".vtu": vtk.vtkXMLUnstructuredGridReader,
-              ".vtp": vtk.vtkXMLPolyDataReader}[os.path.splitext(path)[1]]()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+from vtk_reading import array, collection, lines_of, points_of, read  # noqa: E402
 
 
 def points_and(data, *names):
-    return [points_of(data)] + [
-        vtk_to_numpy(data.GetPointData().GetArray(n)) for n in names]
+    return [points_of(data)] + [array(data, n) for n in names]
 
 
 def bending(path):
@@ -90,8 +63,8 @@ def main():
     boxes = collection(os.path.join(folder, "container.pvd"))[:1]
     if boxes:
         box = read(os.path.join(folder, boxes[0][1]))
-        corners = vtk_to_numpy(box.GetPoints().GetData())
-        for i, j in vtk_to_numpy(box.GetLines().GetData()).reshape(-1, 3)[:, 1:]:
+        corners = points_of(box)
+        for i, j in lines_of(box):
             top.plot(*zip(corners[i][:2], corners[j][:2]), color="k", lw=0.8)
             side.plot([corners[i][0], corners[j][0]], [corners[i][2], corners[j][2]], color="k",
                       lw=0.8)

@@ -6,6 +6,7 @@
 #include "src/app/ensemble_command.h"
 #include "src/app/member_runs.h"
 #include "src/app/modes_command.h"
+#include "src/app/results_writer.h"
 #include "src/app/sweep_command.h"
 #include "src/app/validate_command.h"
 #include "src/base/errors.h"
@@ -15,7 +16,6 @@
 #include "src/coupling/checkpoint.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
-#include "src/io/results_writer.h"
 
 #include <csignal>
 #include <cstdlib>

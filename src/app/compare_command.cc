@@ -1,10 +1,10 @@
 #include "src/app/compare_command.h"
 
 #include "src/app/cli.h"
+#include "src/app/results_writer.h"
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/io/frequency_response_file.h"
-#include "src/io/json_writer.h"
-#include "src/io/results_writer.h"
 
 #include <boost/property_tree/json_parser.hpp>
 #include <boost/property_tree/ptree.hpp>

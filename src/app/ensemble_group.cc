@@ -1,10 +1,10 @@
 #include "src/app/ensemble_group.h"
 
+#include "src/app/results_writer.h"
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/base/text.h"
 #include "src/io/ensemble_average.h"
-#include "src/io/json_writer.h"
-#include "src/io/results_writer.h"
 #include "src/io/spectra.h"
 
 #include <algorithm>

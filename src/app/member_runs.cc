@@ -1,13 +1,13 @@
 #include "src/app/member_runs.h"
 
 #include "src/app/cli.h"
+#include "src/app/results_writer.h"
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/stop_signals.h"
 #include "src/coupling/checkpoint.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
-#include "src/io/results_writer.h"
 
 #include <deal.II/base/mpi.h>
 

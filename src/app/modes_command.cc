@@ -3,10 +3,10 @@
 #include "modal/plate_modes.h"
 
 #include "src/app/cli.h"
+#include "src/app/results_writer.h"
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/coupling/scene.h"
-#include "src/io/json_writer.h"
-#include "src/io/results_writer.h"
 #include "src/io/vtu_writer.h"
 #include "src/plate/discrete_plate.h"
 

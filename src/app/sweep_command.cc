@@ -2,10 +2,10 @@
 
 #include "src/app/cli.h"
 #include "src/app/ensemble_group.h"
+#include "src/app/results_writer.h"
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/base/text.h"
-#include "src/io/json_writer.h"
-#include "src/io/results_writer.h"
 
 #include <cctype>
 #include <fstream>

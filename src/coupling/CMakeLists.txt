@@ -3,7 +3,7 @@
 # warnings about a run, the coupler (the one step sequence of DEM and plate, with
 # subcycling), the run driver that settles, runs and records, and its checkpoints
 # (checkpoint.cc names the build that writes one: generated/build_version.h).
-target_sources(graindamp_core PRIVATE
+target_sources(graindamp_coupling PRIVATE
   backend_choice.cc
   checkpoint.cc
   coupled_simulation.cc
@@ -15,5 +15,5 @@ target_sources(graindamp_core PRIVATE
   scene_validation.cc
   sensors.cc
   time_step.cc)
-add_dependencies(graindamp_core graindamp_build_version)
-target_include_directories(graindamp_core PRIVATE ${CMAKE_BINARY_DIR})
+add_dependencies(graindamp_coupling graindamp_build_version)
+target_include_directories(graindamp_coupling PRIVATE ${CMAKE_BINARY_DIR})

@@ -1,13 +1,13 @@
 #include "src/coupling/backend_choice.h"
 
 #include "src/base/errors.h"
+#include "src/base/json_writer.h"
 #include "src/base/parameters.h"
 #include "src/base/text.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/run_warnings.h"
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
-#include "src/io/json_writer.h"
 #include "src/plate/accuracy_models.h"
 #include "src/plate/plate_forecast.h"
 

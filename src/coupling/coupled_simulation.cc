@@ -10,7 +10,7 @@
 #include "src/coupling/coupling_check.h"
 #include "src/dem/contact/pair_properties.h"
 #include "src/dem/particle_arrangement.h"
-#include "src/io/results_writer.h"
+#include "src/io/record_rows.h"
 
 #include <algorithm>
 #include <chrono>
@@ -351,7 +351,7 @@ namespace graindamp
     if (!timeseries_out_)
       throw std::runtime_error("cannot write " + path);
     if (offset < 0)
-      write_timeseries_header(timeseries_out_, scene_.sensors);
+      write_timeseries_header(timeseries_out_, sensor_names(scene_.sensors));
     r.timeseries_csv = path;
   }
 

@@ -1,8 +1,8 @@
 #include "src/coupling/excitation.h"
 
+#include "src/base/csv_table.h"
 #include "src/base/errors.h"
 #include "src/base/text.h"
-#include "src/io/csv_table.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,5 +1,5 @@
 // What a run produced: its records, its energy balance, its timings and counts. The
-// results folder is written from a const RunResult (src/io/results_writer.h).
+// results folder is written from a const RunResult (src/app/results_writer.h).
 #pragma once
 
 #include "src/coupling/backend_choice.h"

@@ -72,4 +72,12 @@ namespace graindamp
       throw InputError(s.path("Points"), raw, accepted);
     return sensors;
   }
+  std::vector<std::string>
+  sensor_names(const std::vector<Sensor> &sensors)
+  {
+    std::vector<std::string> names;
+    for (const Sensor &s : sensors)
+      names.push_back(s.name);
+    return names;
+  }
 } // namespace graindamp

@@ -20,6 +20,9 @@ namespace graindamp
 
   void
   declare_sensor_parameters(const ParameterSection &section);
+  // The sensors' names, in their order.
+  std::vector<std::string>
+  sensor_names(const std::vector<Sensor> &sensors);
   std::vector<Sensor>
   parse_sensor_parameters(const ParameterSection &section, const PlateDescription &plate);
 } // namespace graindamp

@@ -1,11 +1,9 @@
-# io: what a run writes. CSV tables (read and written), JSON, spectra (accelerance), the
-# results folder and its plots (plot_results.py, run with the Python that has matplotlib).
-target_sources(graindamp_core PRIVATE
-  csv_table.cc
+# io: what a run writes. Spectra (accelerance), the results folder and its plots
+# (plot_results.py, run with the Python that has matplotlib), the ParaView files.
+target_sources(graindamp_io PRIVATE
   decimating_filter.cc
   ensemble_average.cc
-  json_writer.cc
-  results_writer.cc
+  record_rows.cc
   vtu_writer.cc
   vtk_files.cc
   vtk_series.cc

@@ -39,15 +39,43 @@ namespace graindamp
       }
   }
 
+  namespace
+  {
+    // The surface read at the nodes of the plate's picture_grid(), as a rectilinear grid.
+    std::string
+    write_sampled_surface(const std::string      &stem,
+                          const PlateModel       &plate,
+                          const PlateDescription &description)
+    {
+      const auto [x, y] = plate.picture_grid(description);
+      std::vector<SurfacePoint> points;
+      for (const double yj : y)
+        for (const double xi : x)
+          points.push_back({xi, yj});
+      std::vector<SurfaceState> states;
+      plate.surface_at(points, states);
+      std::vector<double> w(points.size()), v(points.size());
+      for (std::size_t k = 0; k < points.size(); ++k)
+        {
+          w[k] = states[k].height_m - 0.5 * description.thickness_m;
+          v[k] = states[k].velocity_m_s;
+        }
+      write_vtr_grid(stem + ".vtr", x, y, {{"w_m", w}, {"v_m_s", v}});
+      return ".vtr";
+    }
+  } // namespace
+
   void
   VtkSeries::write_frame(const long            step,
                          const PlateModel     &plate,
                          const ParticleArrays *particles,
                          const double          radius_m)
   {
-    const long frame = step / stride_;
-    plate_extension_ =
-      plate.write_surface_picture(folder_ + "/" + frame_name("plate", frame, ""), plate_);
+    const long        frame = step / stride_;
+    const std::string stem  = folder_ + "/" + frame_name("plate", frame, "");
+    plate_extension_        = plate.write_surface_picture(stem, plate_);
+    if (plate_extension_.empty())
+      plate_extension_ = write_sampled_surface(stem, plate, plate_);
     if (has_particles_ && particles)
       write_vtp_particles(folder_ + "/" + frame_name("particles", frame, ".vtp"),
                           *particles,

@@ -1,7 +1,6 @@
 #include "src/plate/plate_model.h"
 
 #include "src/base/parameters.h"
-#include "src/io/vtk_files.h"
 
 #include <algorithm>
 #include <cmath>
@@ -100,23 +99,10 @@ namespace graindamp
   }
 
   std::string
-  PlateModel::write_surface_picture(const std::string &stem, const PlateDescription &plate) const
+  PlateModel::write_surface_picture(const std::string & /*stem*/,
+                                    const PlateDescription & /*plate*/) const
   {
-    const auto [x, y] = picture_grid(plate);
-    std::vector<SurfacePoint> points;
-    for (const double yj : y)
-      for (const double xi : x)
-        points.push_back({xi, yj});
-    std::vector<SurfaceState> states;
-    surface_at(points, states);
-    std::vector<double> w(points.size()), v(points.size());
-    for (std::size_t k = 0; k < points.size(); ++k)
-      {
-        w[k] = states[k].height_m - 0.5 * plate.thickness_m;
-        v[k] = states[k].velocity_m_s;
-      }
-    write_vtr_grid(stem + ".vtr", x, y, {{"w_m", w}, {"v_m_s", v}});
-    return ".vtr";
+    return "";
   }
 
   void

@@ -381,12 +381,12 @@ namespace graindamp
       return name();
     }
 
-    // A picture of the surface for ParaView (Output/VTK interval), as it is now (after the
-    // last advance): the mid-surface in the plane z = 0 (its top, where the particles lie,
-    // is h/2 above) with the point arrays w_m (the displacement) and v_m_s (its rate), on
-    // the backend's own grid or mesh, written to `stem` plus the extension of its format;
-    // returns that extension. By default the surface is read (surface_at) at the nodes of
-    // picture_grid() and written as a rectilinear grid (.vtr).
+    // A picture of the surface for ParaView (Output/VTK interval) on a mesh of the
+    // backend's own, as it is now (after the last advance): the mid-surface in the plane
+    // z = 0 (its top, where the particles lie, is h/2 above) with the point arrays w_m (the
+    // displacement) and v_m_s (its rate), written to `stem` plus the extension of its
+    // format; returns that extension. By default "": the plate has no picture of its own,
+    // and the writer (src/io/vtk_series.h) reads the surface at the nodes of picture_grid().
     virtual std::string
     write_surface_picture(const std::string &stem, const PlateDescription &plate) const;
     // The nodes of the default picture, x and y increasing: by default 61 along the longer

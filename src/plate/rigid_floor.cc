@@ -1,7 +1,7 @@
 #include "src/plate/rigid_floor.h"
 
 #include "src/base/binary_io.h"
-#include "src/io/json_writer.h"
+#include "src/base/json_writer.h"
 
 #include <cmath>
 #include <limits>

@@ -35,7 +35,7 @@ add_executable(fuzz_csv_readers fuzz_csv_readers.cc
   ${CMAKE_SOURCE_DIR}/src/base/text.cc
   ${CMAKE_SOURCE_DIR}/src/coupling/excitation.cc
   ${CMAKE_SOURCE_DIR}/src/dem/particle_arrangement.cc
-  ${CMAKE_SOURCE_DIR}/src/io/csv_table.cc
+  ${CMAKE_SOURCE_DIR}/src/base/csv_table.cc
   ${CMAKE_SOURCE_DIR}/src/io/frequency_response_file.cc
   ${CMAKE_SOURCE_DIR}/src/plate/plate_description.cc)
 target_link_libraries(fuzz_csv_readers PRIVATE graindamp_flags graindamp_eigen)
@@ -43,10 +43,9 @@ target_link_options(fuzz_csv_readers PRIVATE -fsanitize=fuzzer)
 
 # The core without its command line and every backend: a scene may set Backend/Type and
 # the subsections of fdtd, fem, modal and rigid.
-add_executable(fuzz_scene_reader fuzz_scene_reader.cc
-  $<FILTER:$<TARGET_OBJECTS:graindamp_core>,EXCLUDE,/app/>)
-target_link_libraries(fuzz_scene_reader PRIVATE graindamp_fdtd graindamp_fem graindamp_modal graindamp_flags
-  $<TARGET_PROPERTY:graindamp_core,INTERFACE_LINK_LIBRARIES>)
+add_executable(fuzz_scene_reader fuzz_scene_reader.cc)
+list(REMOVE_ITEM GRAINDAMP_LIBRARIES graindamp_app)
+target_link_libraries(fuzz_scene_reader PRIVATE ${GRAINDAMP_LIBRARIES} graindamp_flags)
 target_link_options(fuzz_scene_reader PRIVATE -fsanitize=fuzzer)
 
 # The seeds: the first byte chooses the format or the reader (see each target's header).

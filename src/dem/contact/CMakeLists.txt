@@ -1,7 +1,7 @@
 # dem/contact: contact laws, composed at run time of a normal force, a normal damping and
 # a tangential force, each a small class registered by name (contact_parts.h). Adding a
 # model is adding its file here and a line below.
-target_sources(graindamp_core PRIVATE
+target_sources(graindamp_dem PRIVATE
   contact_law.cc
   contact_model.cc
   pair_properties.cc

@@ -1,7 +1,8 @@
-#include "src/io/results_writer.h"
+#include "src/app/results_writer.h"
 
+#include "src/base/json_writer.h"
 #include "src/base/text.h"
-#include "src/io/json_writer.h"
+#include "src/io/record_rows.h"
 
 #include <cmath>
 #include <cstdio>
@@ -22,51 +23,13 @@ namespace graindamp
         throw std::runtime_error("cannot write " + path);
       return out;
     }
-
-    void
-    put(std::ostream &out, const double x, const char separator)
-    {
-      char buffer[32];
-      std::snprintf(buffer, sizeof(buffer), "%.10g%c", x, separator);
-      out << buffer;
-    }
   } // namespace
-
-  void
-  write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
-  {
-    for (std::size_t i = 0; i < p.size(); ++i)
-      {
-        put(out, t, ',');
-        out << p.id[i] << ',';
-        for (const double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i]})
-          put(out, v, ',');
-        put(out, p.wz[i], '\n');
-      }
-  }
-
-  void
-  write_timeseries_header(std::ostream &out, const std::vector<Sensor> &sensors)
-  {
-    out << "time_s,force_N";
-    for (const auto &s : sensors)
-      out << ',' << s.name << "_w_m," << s.name << "_v_m_s," << s.name << "_a_m_s2";
-    out << '\n';
-  }
-
-  void
-  write_timeseries_row(std::ostream &out, const double time_s, const std::vector<double> &values)
-  {
-    put(out, time_s, values.empty() ? '\n' : ',');
-    for (std::size_t i = 0; i < values.size(); ++i)
-      put(out, values[i], i + 1 == values.size() ? '\n' : ',');
-  }
 
   void
   write_timeseries(const std::string &path, const RunRecord &r, const std::vector<Sensor> &sensors)
   {
     std::ofstream out = open_for_writing(path);
-    write_timeseries_header(out, sensors);
+    write_timeseries_header(out, sensor_names(sensors));
     std::vector<double> values(1 + 3 * sensors.size());
     for (std::size_t n = 0; n < r.sample_time_s.size(); ++n)
       {
@@ -94,15 +57,15 @@ namespace graindamp
     out << ",force_mag_N_s\n"; // |F(f)|: which bins a comparison can trust
     for (std::size_t k = 0; k < a.frequency_Hz.size(); ++k)
       {
-        put(out, a.frequency_Hz[k], ',');
+        write_csv_number(out, a.frequency_Hz[k], ',');
         for (std::size_t s = 0; s < sensors.size(); ++s)
           {
             const auto h = a.accelerance[s][k];
-            put(out, std::abs(h), ',');
-            put(out, decibels(h), ',');
-            put(out, std::arg(h), ',');
+            write_csv_number(out, std::abs(h), ',');
+            write_csv_number(out, decibels(h), ',');
+            write_csv_number(out, std::arg(h), ',');
           }
-        put(out, std::abs(a.force_spectrum_N_s[k]), '\n');
+        write_csv_number(out, std::abs(a.force_spectrum_N_s[k]), '\n');
       }
   }
 

@@ -1,6 +1,7 @@
 // The results folder of a run:
 //   timeseries.csv   time_s,force_N, then NAME_w_m,NAME_v_m_s,NAME_a_m_s2 per sensor (streamed
-//                    by CoupledSimulation as the run goes, or written here from the record)
+//                    by CoupledSimulation as the run goes, src/io/record_rows.h, or written
+//                    here from the record)
 //   accelerance.csv  frequency_Hz, then NAME_mag_m_s2_N,NAME_dB,NAME_phase_rad per sensor
 //   particles.csv    time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s
 //   summary.json     backend, steps, timings, contacts, energy balance, the parsed scene
@@ -10,7 +11,6 @@
 #include "src/base/parameters.h"
 #include "src/coupling/run_result.h"
 #include "src/coupling/scene.h"
-#include "src/dem/particle_arrays.h"
 #include "src/io/run_peaks.h"
 #include "src/io/spectra.h"
 
@@ -20,13 +20,6 @@
 
 namespace graindamp
 {
-  void
-  write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
-  void
-  write_timeseries_header(std::ostream &out, const std::vector<Sensor> &sensors);
-  // One row: the time, then the force and per sensor w, v, a.
-  void
-  write_timeseries_row(std::ostream &out, double time_s, const std::vector<double> &values);
   // The rows a record holds (RunRecord::timeseries_csv empty).
   void
   write_timeseries(const std::string         &path,

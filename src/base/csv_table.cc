@@ -1,4 +1,4 @@
-#include "src/io/csv_table.h"
+#include "src/base/csv_table.h"
 
 #include "src/base/errors.h"
 #include "src/base/text.h"

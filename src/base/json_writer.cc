@@ -1,4 +1,4 @@
-#include "src/io/json_writer.h"
+#include "src/base/json_writer.h"
 
 #include "src/base/text.h"
 
