@@ -25,7 +25,9 @@ import tempfile
 BACKENDS = ["fdtd", "fem", "modal", "rigid"]
 FILES = ["timeseries.csv", "accelerance.csv", "particles.csv"]
 # summary.json's keys that are not physics: the clock, and what quotes it or the folder.
-CLOCK_KEYS = {"wall_time_s", "settle_wall_time_s", "timings_s", "estimate", "warnings",
+CLOCK_KEYS = {"wall_time_s", "settle_wall_time_s", "setup_wall_time_s", "steps_per_second",
+              "fem_assembly_time_s", "fem_factorisation_time_s", "modal_mode_solve_s",
+              "modal_augmentation_s", "timings_s", "estimate", "warnings",
               "checkpoints", "results", "output"}
 SETTINGS = {"Simulation/End time": "0.05", "Output/Plots": "false",
             "Output/Particle interval": "0.005", "Backend/Modal/Cache": "none"}
