@@ -1,6 +1,7 @@
 # The FDTD plate backend: the paper's finite-difference Kirchhoff plate.
 add_library(graindamp_fdtd OBJECT
-  fdtd_forecast.cc
+  fdtd_accuracy.cc
+  fdtd_registration.cc
   fdtd_modes.cc
   fdtd_plate.cc
   kirchhoff_grid_operator.cc)

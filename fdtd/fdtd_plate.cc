@@ -1,10 +1,11 @@
 #include "fdtd/fdtd_plate.h"
 
+#include "fdtd/fdtd_accuracy.h"
+
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/json_writer.h"
 #include "src/base/text.h"
-#include "src/plate/accuracy_models.h"
 #include "src/plate/face_blend.h"
 
 #include <Eigen/SparseCholesky>
@@ -146,7 +147,8 @@ namespace graindamp
   }
 
   FdtdPlate::FdtdPlate(const PlateDescription &plate, const double spacing)
-    : plate_(plate)
+    : PlateModel(traits())
+    , plate_(plate)
     , grid_(plate, intervals(plate.length_x_m, spacing), intervals(plate.length_y_m, spacing))
     , stride_((grid_.nodes_x() + column_offset + 2 + 7) / 8 * 8)
     , padded_size_(stride_ * (grid_.nodes_y() + 4))
@@ -281,21 +283,17 @@ namespace graindamp
   }
 
   void
-  FdtdPlate::prepare(const RunPlan &plan)
-  {
-    plan_ = plan;
-    initialize(plan.time_step_s, plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s);
-  }
-
-  void
   FdtdPlate::enter_phase(const std::size_t phase)
   {
-    set_settling_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
+    set_settling_damping(plan().phases.at(phase).extra_mass_damping_1_s);
+    reset_energy_accounts();
   }
 
   void
-  FdtdPlate::initialize(const double dt, const double start_time)
+  FdtdPlate::start_at_rest(const RunPlan &plan)
   {
+    const double dt         = plan.time_step_s;
+    const double start_time = plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s;
     if (!(dt > 0 && dt <= stable_step_))
       throw std::invalid_argument("FdtdPlate: time step " + format_number(dt) +
                                   " s is not in (0, " + format_number(stable_step_) + "]");
@@ -1107,8 +1105,4 @@ namespace graindamp
     return {i * hx, (i + 1) * hx, j * hy, (j + 1) * hy};
   }
 
-  GRAINDAMP_REGISTER_PLATE(FdtdPlate,
-                           "fdtd",
-                           "FDTD",
-                           "the paper's finite-difference Kirchhoff plate (Grid spacing)")
 } // namespace graindamp

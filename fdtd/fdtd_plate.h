@@ -104,11 +104,8 @@ namespace graindamp
     static double
     stable_step_s(double lambda, double stiffness_damping_s);
 
-    std::string
-    name() const override
-    {
-      return "fdtd";
-    }
+    static PlateTraits
+    traits();
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
@@ -116,19 +113,12 @@ namespace graindamp
     // 16 nodes: nothing beside the grid's update.
     static constexpr double step_cost_per_node_s = 1.8e-9;
     double
-    step_cost_estimate_s(std::size_t /*surface_points*/) const override
+    step_cost_estimate_s(std::size_t /*surface_points*/) const
     {
       return step_cost_per_node_s * grid_.size();
     }
     void
-    prepare(const RunPlan &plan) override;
-    void
     enter_phase(std::size_t phase) override;
-    double
-    time_step() const override
-    {
-      return dt_;
-    }
     void
     locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
     void
@@ -147,19 +137,11 @@ namespace graindamp
     energies() const override;
     PlateMomentum
     momentum() const override;
-    void
-    reset_energy_accounts() override;
-    // The paper's scene closes to about 1e-6 over 0.5 s and 1.2e-4 over its first 20 ms,
-    // while the particles still move after a short settling.
-    double
-    energy_balance_tolerance() const override
-    {
-      return 1e-3;
-    }
     bool
     state_is_sane() const override;
+    // Test hook (PlateTools::make_state_non_finite).
     void
-    make_state_non_finite() override;
+    make_state_non_finite();
     void
     save_state(std::ostream &out) const override;
     void
@@ -170,7 +152,7 @@ namespace graindamp
     resolution() const override;
     // The picture's nodes are the grid's.
     std::pair<std::vector<double>, std::vector<double>>
-    picture_grid(const PlateDescription &plate) const override;
+    picture_grid(const PlateDescription &plate) const;
     // DiscretePlate: the matrices and nodal fields at points.
     DiscreteOperators
     discrete_operators() const override;
@@ -194,7 +176,10 @@ namespace graindamp
     }
     // Fixes the step and starts at rest at `start_time_s` (prepare() with one phase).
     void
-    initialize(double time_step_s, double start_time_s);
+    initialize(double time_step_s, double start_time_s)
+    {
+      prepare({time_step_s, {{"run", start_time_s, 0, 0.0}}});
+    }
     const KirchhoffGridOperator &
     grid() const
     {
@@ -213,7 +198,13 @@ namespace graindamp
       return lambda_bending_max_;
     }
 
+  protected:
+    void
+    start_at_rest(const RunPlan &plan) override;
+
   private:
+    void
+    reset_energy_accounts();
     // Bilinear interpolation at (x, y): up to located_entries nodes (padded indices; the
     // four around it, and those of the cells it is blended with across grid lines,
     // src/plate/face_blend.h) and, in `values`, their weights in the value, then in the x-
@@ -289,12 +280,11 @@ namespace graindamp
     double                lambda_bending_max_, stable_step_;
     // Simulation/Accuracy when it set the spacing (0 otherwise), and the model's error of
     // the spacing taken.
-    double  accuracy_target_ = 0, predicted_error_ = 0;
-    double  load_reach_Hz_ = 0; // the loads' reach the grid resolves, if it set the spacing
-    RunPlan plan_;
-    double  dt_ = 0, start_time_ = 0;
-    long    steps_            = 0;
-    double  settling_damping_ = 0;
+    double accuracy_target_ = 0, predicted_error_ = 0;
+    double load_reach_Hz_ = 0; // the loads' reach the grid resolves, if it set the spacing
+    double dt_ = 0, start_time_ = 0;
+    long   steps_            = 0;
+    double settling_damping_ = 0;
 
     // Nodal arrays are padded with rows and columns of zeros (at least two on every side),
     // so that the 13-point stencils at the edges read valid memory: node (i, j) sits at

@@ -4,7 +4,8 @@
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(graindamp_fem OBJECT
-  fem_forecast.cc
+  fem_accuracy.cc
+  fem_registration.cc
   fem_plate.cc
   kirchhoff_love_c0ip.cc
   lagrange_cell_basis.cc

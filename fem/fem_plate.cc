@@ -1,10 +1,11 @@
 #include "fem/fem_plate.h"
 
+#include "fem/fem_accuracy.h"
+
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/json_writer.h"
 #include "src/base/text.h"
-#include "src/plate/accuracy_models.h"
 #include "src/plate/face_blend.h"
 
 #include <Eigen/Dense>
@@ -129,7 +130,7 @@ namespace graindamp
           const accuracy::FemResolution a =
             accuracy::fem_resolution(plate,
                                      needs.frequency_band_Hz,
-                                     accuracy::fem_space_share * needs.accuracy,
+                                     accuracy::space_share * needs.accuracy,
                                      own.was_set("Degree") ? degree : 0);
           degree    = a.degree;
           r.degree  = degree;
@@ -321,15 +322,15 @@ namespace graindamp
                                           std::max(c0ip_.cell_size_x(), c0ip_.cell_size_y()));
       }
     if (needs.accuracy > 0 && user_time_step_ == 0)
-      accuracy_time_step_ =
-        accuracy::newmark_step_s(needs.frequency_band_Hz,
-                                 (1 - accuracy::fem_space_share) * needs.accuracy);
+      accuracy_time_step_ = accuracy::newmark_step_s(needs.frequency_band_Hz,
+                                                     (1 - accuracy::space_share) * needs.accuracy);
   }
 
   FemPlate::FemPlate(const PlateDescription &plate,
                      const C0ipResolution   &resolution,
                      const double            time_step_s)
-    : plate_(plate)
+    : PlateModel(traits())
+    , plate_(plate)
     , c0ip_(plate, resolution)
     , basis_(c0ip_.support_points_1d())
     , user_time_step_(time_step_s)
@@ -374,11 +375,10 @@ namespace graindamp
   }
 
   void
-  FemPlate::prepare(const RunPlan &plan)
+  FemPlate::start_at_rest(const RunPlan &plan)
   {
     if (!(plan.time_step_s > 0))
       throw std::invalid_argument("FemPlate: the time step must be positive");
-    plan_                      = plan;
     dt_                        = plan.time_step_s;
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c0ip_.n_dofs());
     build_damping(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
@@ -389,8 +389,9 @@ namespace graindamp
   void
   FemPlate::enter_phase(const std::size_t phase)
   {
-    build_damping(plan_.phases.at(phase).extra_mass_damping_1_s);
+    build_damping(plan().phases.at(phase).extra_mass_damping_1_s);
     newmark_.set_system(c0ip_.mass(), c0ip_.stiffness(), damping_, dt_);
+    reset_energy_accounts();
   }
 
   // C = (mu + extra) M + xi K_b + the corner dashpots, with K_b = K - the corner springs:
@@ -856,8 +857,4 @@ namespace graindamp
     return {i * hx, (i + 1) * hx, j * hy, (j + 1) * hy};
   }
 
-  GRAINDAMP_REGISTER_PLATE(FemPlate,
-                           "fem",
-                           "FEM",
-                           "the deal.II Kirchhoff-Love plate (C0 interior penalty, Newmark)")
 } // namespace graindamp

@@ -73,11 +73,8 @@ namespace graindamp
     static double
     automatic_time_step(double frequency_band_Hz);
 
-    std::string
-    name() const override
-    {
-      return "fem";
-    }
+    static PlateTraits
+    traits();
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // 127 ns per dof and step at 1369 dofs (the paper's scene, Q3 on 12 x 12 cells), the
@@ -87,21 +84,14 @@ namespace graindamp
     // particles on Q4, 5 x 5 cells, took 64 us of plate and 56 of coupling per step where
     // the bare plate took 37.
     double
-    step_cost_estimate_s(std::size_t surface_points) const override
+    step_cost_estimate_s(std::size_t surface_points) const
     {
       const double n = c0ip_.n_dofs();
       return 127e-9 * n * std::sqrt(n / 1369) +
              42e-9 * c0ip_.dofs_per_cell() * static_cast<double>(surface_points);
     }
     void
-    prepare(const RunPlan &plan) override;
-    void
     enter_phase(std::size_t phase) override;
-    double
-    time_step() const override
-    {
-      return dt_;
-    }
     void
     locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
     void
@@ -120,17 +110,11 @@ namespace graindamp
     energies() const override;
     PlateMomentum
     momentum() const override;
-    void
-    reset_energy_accounts() override;
-    double
-    energy_balance_tolerance() const override
-    {
-      return 1e-3;
-    }
     bool
     state_is_sane() const override;
+    // Test hook (PlateTools::make_state_non_finite).
     void
-    make_state_non_finite() override;
+    make_state_non_finite();
     void
     save_state(std::ostream &out) const override;
     void
@@ -141,7 +125,7 @@ namespace graindamp
     resolution() const override;
     // w and v on the mesh, by deal.II's DataOut (.vtu).
     std::string
-    write_surface_picture(const std::string &stem, const PlateDescription &plate) const override;
+    write_surface_picture(const std::string &stem, const PlateDescription &plate) const;
     // DiscretePlate: the matrices and nodal fields at points.
     DiscreteOperators
     discrete_operators() const override;
@@ -172,7 +156,13 @@ namespace graindamp
     void
     set_state(const Eigen::VectorXd &displacement, const Eigen::VectorXd &velocity);
 
+  protected:
+    void
+    start_at_rest(const RunPlan &plan) override;
+
   private:
+    void
+    reset_energy_accounts();
     static double
     quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x);
     // A located point's entries: up to four cells' dofs (the surface is blended across cell
@@ -224,8 +214,7 @@ namespace graindamp
     double                     accuracy_target_ = 0, mesh_error_ = 0, accuracy_time_step_ = 0;
     double                     load_reach_Hz_  = 0; // the loads' reach the mesh resolves
     bool                       loads_on_nodes_ = false;
-    RunPlan                    plan_;
-    double                     dt_ = 0;
+    double                     dt_             = 0;
     RayleighDamping            damping_;
     NewmarkAverageAcceleration newmark_;
     // The state before the last step (w_n, v_n) and the velocity before that (v_{n-1});

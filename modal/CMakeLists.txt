@@ -3,7 +3,8 @@
 add_library(graindamp_modal OBJECT
   exact_modal_step.cc
   mixed_precision_shapes.cc
-  modal_forecast.cc
+  modal_accuracy.cc
+  modal_registration.cc
   modal_oscillators.cc
   modal_plate.cc
   mode_cache.cc

@@ -1,5 +1,6 @@
 #include "modal/modal_plate.h"
 
+#include "modal/modal_accuracy.h"
 #include "modal/truncation_augmentation.h"
 
 #include "src/base/binary_io.h"
@@ -10,6 +11,7 @@
 #include "src/base/text.h"
 #include "src/plate/accuracy_models.h"
 #include "src/plate/face_blend.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <array>
@@ -109,7 +111,7 @@ namespace graindamp
     const std::string cache        = own.get("Cache");
     o.cache_folder = cache == "none" ? "" : cache == "default" ? default_cache_folder() : cache;
     o.time_step_s  = own.get_double("Time step");
-    // Simulation/Accuracy: the source's mesh takes accuracy::fem_space_share of the target
+    // Simulation/Accuracy: the source's mesh takes accuracy::space_share of the target
     // (built by the source's own backend from the same needs), the truncation the rest: the
     // cut-off factor from accuracy::modal_cutoff_factor, with the static correction on
     // (without it no cut-off meets a target below 1.8 %), unless the scene set them.
@@ -117,7 +119,7 @@ namespace graindamp
       {
         o.accuracy_target = needs.accuracy;
         o.cutoff_factor =
-          accuracy::modal_cutoff_factor((1 - accuracy::fem_space_share) * needs.accuracy);
+          accuracy::modal_cutoff_factor((1 - accuracy::space_share) * needs.accuracy);
         if (!own.was_set("Static correction"))
           o.static_correction = true;
       }
@@ -162,7 +164,7 @@ namespace graindamp
     refuse_a_band_with_too_many_modes(own, plate, needs);
     const std::string name  = own.get("Source");
     const auto       &entry = PlateRegistry::instance().find(name, own.path("Source"));
-    return entry.create(own.sibling(entry.subsection), plate, source_needs(own, needs));
+    return entry.create(own.sibling(entry.traits.subsection), plate, source_needs(own, needs));
   }
 
   void
@@ -180,12 +182,12 @@ namespace graindamp
   ModellingNeeds
   ModalPlate::source_needs(const ParameterSection &own, const ModellingNeeds &needs)
   {
-    // The source's share of the target: fem gives its mesh fem_space_share of what it gets
+    // The source's share of the target: fem gives its mesh space_share of what it gets
     // (the rest to its own step, which modal does not take); fdtd's grid takes all it gets,
     // so it gets that share.
     ModellingNeeds source = needs;
     if (own.get("Source") != "fem")
-      source.accuracy *= accuracy::fem_space_share;
+      source.accuracy *= accuracy::space_share;
     return source;
   }
 
@@ -203,7 +205,7 @@ namespace graindamp
                 "With Modes = 0, the modes below this multiple of Simulation/Frequency band "
                 "are kept (the rigid and near-rigid ones included); unset, with particles, "
                 "at least 1.2 of the hammer's reach 1 / T and 1.25 of the contacts' 1 / t_c "
-                "(src/plate/accuracy_models.h, under the loads). The contacts excite the "
+                "(modal/modal_accuracy.h, under the loads). The contacts excite the "
                 "modes above the band, which the static correction holds without their "
                 "inertia: on the paper's scene at 200 N the RMS acceleration of the first 50 ms "
                 "was 12.9 m/s^2 at a cut-off of 3, 15.9 at 4, 15.6 at 5 and 14.8 at 6 (fdtd "
@@ -272,7 +274,8 @@ namespace graindamp
                          const PlateDescription     &plate,
                          const ModellingNeeds       &needs,
                          const ModalOptions         &options)
-    : plate_(plate)
+    : PlateModel(traits())
+    , plate_(plate)
     , options_(options)
     , source_(std::move(source))
     , band_Hz_(needs.frequency_band_Hz)
@@ -760,11 +763,10 @@ namespace graindamp
   }
 
   void
-  ModalPlate::prepare(const RunPlan &plan)
+  ModalPlate::start_at_rest(const RunPlan &plan)
   {
     if (!(plan.time_step_s > 0))
       throw std::invalid_argument("ModalPlate: the time step must be positive");
-    plan_        = plan;
     dt_          = plan.time_step_s;
     oscillators_ = ModalOscillators();
     build_oscillators(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
@@ -777,7 +779,8 @@ namespace graindamp
   void
   ModalPlate::enter_phase(const std::size_t phase)
   {
-    build_oscillators(plan_.phases.at(phase).extra_mass_damping_1_s);
+    build_oscillators(plan().phases.at(phase).extra_mass_damping_1_s);
+    reset_energy_accounts();
   }
 
   void
@@ -1166,7 +1169,7 @@ namespace graindamp
                    "(unless given); the source's mesh from the same target");
         json.field("model",
                    "eps_t = 0.0074 / c^2 with the static correction, with 0.2 of the target "
-                   "(the source's mesh 0.8); c >= 1.5 (src/plate/accuracy_models.h)");
+                   "(the source's mesh 0.8); c >= 1.5 (modal/modal_accuracy.h)");
         json.end_object();
       }
     json.field("modal_static_points", static_cast<long>(static_points_list_.size()));
@@ -1192,8 +1195,4 @@ namespace graindamp
     json.field("modal_smallest_point_mass_kg", point_mass_kg_);
   }
 
-  GRAINDAMP_REGISTER_PLATE(ModalPlate,
-                           "modal",
-                           "Modal",
-                           "the plate reduced to its eigenmodes (SLEPc), stepped exactly")
 } // namespace graindamp

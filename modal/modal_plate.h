@@ -126,7 +126,7 @@ namespace graindamp
     // region at `pitch_m`.
     static std::vector<SurfacePoint>
     static_correction_points(const ModellingNeeds &needs, double pitch_m);
-    // The model's error of the truncation at these options (accuracy_models.h).
+    // The model's error of the truncation at these options (modal/modal_accuracy.h).
     static double
     truncation_error(const ModalOptions &options);
     // What the plate needs of the step (time_step_needs), from the smallest point mass of
@@ -146,18 +146,15 @@ namespace graindamp
 
     std::string
     resolution() const override;
-    std::string
-    name() const override
-    {
-      return "modal";
-    }
+    static PlateTraits
+    traits();
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // 24 ns per basis vector and step (the paper's scene, 177 vectors), and 0.86 ns per basis
     // vector for each point read and loaded (a 1 mm plate's 1490 vectors under 80 particles:
     // 102 us of the coupling's per step; without it the estimate was 5.6 times short).
     double
-    step_cost_estimate_s(std::size_t surface_points) const override
+    step_cost_estimate_s(std::size_t surface_points) const
     {
       return step_cost_s(static_cast<double>(basis_size()), static_cast<double>(surface_points));
     }
@@ -169,16 +166,9 @@ namespace graindamp
     // The shape cache at its largest (see the header): 6 entries per point, at least
     // shape_pool_budget_B.
     double
-    memory_estimate_B(std::size_t surface_points) const override;
-    void
-    prepare(const RunPlan &plan) override;
+    memory_estimate_B(std::size_t surface_points) const;
     void
     enter_phase(std::size_t phase) override;
-    double
-    time_step() const override
-    {
-      return dt_;
-    }
     void
     locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
     void
@@ -207,23 +197,17 @@ namespace graindamp
     energies() const override;
     PlateMomentum
     momentum() const override;
-    void
-    reset_energy_accounts() override;
-    double
-    energy_balance_tolerance() const override
-    {
-      return 1e-3;
-    }
     bool
     state_is_sane() const override;
+    // Test hook (PlateTools::make_state_non_finite).
     void
-    make_state_non_finite() override;
+    make_state_non_finite();
     void
     save_state(std::ostream &out) const override;
     void
     load_state(std::istream &in) override;
     double
-    unit_round_off() const override
+    unit_round_off() const
     {
       return shapes_.unit_round_off();
     }
@@ -306,7 +290,13 @@ namespace graindamp
     std::vector<double>
     shapes_at(const SurfacePoint &point) const;
 
+  protected:
+    void
+    start_at_rest(const RunPlan &plan) override;
+
   private:
+    void
+    reset_energy_accounts();
     void
     build_basis(const PlateDescription &plate, const ModellingNeeds &needs);
     void
@@ -372,8 +362,7 @@ namespace graindamp
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; // B, by node
     Eigen::MatrixXd                                                        corner_shapes_; // 4 x N
     double                                                                 dashpot_N_s_m_ = 0;
-    RunPlan                                                                plan_;
-    double                                                                 dt_ = 0;
+    double                                                                 dt_            = 0;
     ModalOscillators                                                       oscillators_;
     Eigen::VectorXd q_before_, v_before_, v_older_;
     Eigen::VectorXd contact_load_, hammer_load_, total_load_;

@@ -9,13 +9,27 @@ target_link_libraries(graindamp_test_main PUBLIC graindamp_flags GTest::gtest)
 math(EXPR discovery_timeout "60 * ${GRAINDAMP_TEST_TIME_FACTOR}")
 math(EXPR test_timeout "900 * ${GRAINDAMP_TEST_TIME_FACTOR}")
 
+# The tests' own plate backend (piston_plate.cc), registered in the test programs that link
+# it and in a graindamp that offers it beside the program's backends, for the tests that run
+# the command line on every backend.
+add_executable(graindamp_with_test_plates ${PROJECT_SOURCE_DIR}/src/app/main.cc piston_plate.cc)
+graindamp_link(graindamp_with_test_plates)
+
+# graindamp_test(name [WITH_TEST_PLATES]): a test program of name.cc; WITH_TEST_PLATES links
+# the tests' backends and runs the command line of graindamp_with_test_plates.
 function(graindamp_test name)
+  cmake_parse_arguments(PARSE_ARGV 1 option "WITH_TEST_PLATES" "" "")
+  set(program graindamp)
   add_executable(${name} ${name}.cc)
+  if(option_WITH_TEST_PLATES)
+    set(program graindamp_with_test_plates)
+    target_sources(${name} PRIVATE piston_plate.cc)
+  endif()
   graindamp_link(${name})
   target_link_libraries(${name} PRIVATE GTest::gtest graindamp_test_main)
-  target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:graindamp>"
+  target_compile_definitions(${name} PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_FILE:${program}>"
                              GRAINDAMP_TEST_TIME_FACTOR=${GRAINDAMP_TEST_TIME_FACTOR})
-  add_dependencies(${name} graindamp)
+  add_dependencies(${name} ${program})
   # Labels: a test whose name starts with "Slow" is `slow` (a long run: a coupled scene, a
   # settled pack), every other one `fast`.  scripts/test -L fast  runs the fast ones only.
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "-*.Slow*:*/*.Slow*"
@@ -39,8 +53,8 @@ graindamp_test(test_fdtd_modes)
 graindamp_test(test_fdtd_stability)
 graindamp_test(test_fdtd_coupling)
 graindamp_test(test_fdtd_interpolation)
-graindamp_test(test_plate_contract)
-graindamp_test(test_subcycling)
+graindamp_test(test_plate_contract WITH_TEST_PLATES)
+graindamp_test(test_subcycling WITH_TEST_PLATES)
 graindamp_test(test_coupling_order)
 graindamp_test(test_state)
 graindamp_test(test_contact_laws)

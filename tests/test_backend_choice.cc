@@ -14,12 +14,15 @@
 //   - modal's cut-off follows the target (accuracy_models.h), an explicit one stays;
 //   - `graindamp run` and `check` say what was chosen and why, summary.json gives every
 //     candidate's prediction, and the run's plate is the one chosen.
+#include "fdtd/fdtd_accuracy.h"
+#include "fem/fem_accuracy.h"
+#include "modal/modal_accuracy.h"
 #include "modal/modal_plate.h"
 
 #include "src/base/parameters.h"
 #include "src/coupling/backend_choice.h"
 #include "src/plate/accuracy_models.h"
-#include "src/plate/plate_forecast.h"
+#include "src/plate/plate_registry.h"
 
 #include "tests/cli_harness.h"
 #include "tests/scratch.h"
@@ -121,8 +124,9 @@ TEST(BackendChoice, ForecastsAgreeWithThePlatesBuilt)
       const ModellingNeeds needs    = scene.modelling_needs();
       const double         band     = needs.frequency_band_Hz;
       auto                 forecast = [&](const std::string &backend) {
-        const auto &entry = PlateForecastRegistry::instance().find(backend, "Backend/Type");
-        return entry.forecast(scene.parameters->section("Backend").subsection(entry.subsection),
+        const auto &entry = PlateRegistry::instance().find(backend, "Backend/Type");
+        return entry.forecast(scene.parameters->section("Backend").subsection(
+                                entry.traits.subsection),
                               scene.plate,
                               needs);
       };
@@ -135,11 +139,11 @@ TEST(BackendChoice, ForecastsAgreeWithThePlatesBuilt)
       const PlateForecast e   = forecast("fem");
       EXPECT_EQ(e.step_needs.preferred_s, fem->time_step_needs(band).preferred_s);
       EXPECT_EQ(e.step_needs.point_mass_kg, fem->time_step_needs(band).point_mass_kg);
-      EXPECT_EQ(e.step_base_s, fem->step_cost_estimate_s(0));
+      EXPECT_EQ(e.step_base_s, tools_of(*fem).step_cost_estimate_s(*fem, 0));
 
       const auto          modal = scene.make_plate("modal");
       const PlateForecast m     = forecast("modal");
-      const double        built = modal->step_cost_estimate_s(0); // 24 ns per basis vector
+      const double        built = tools_of(*modal).step_cost_estimate_s(*modal, 0);
       EXPECT_GE(m.step_base_s, built);
       EXPECT_LT(m.step_base_s, 2.5 * built);
       const double mass = modal->time_step_needs(band).point_mass_kg;

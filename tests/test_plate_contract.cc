@@ -1,6 +1,7 @@
 // The contract every plate backend whose surface deforms passes (TEST_P over the names in
-// the plate registry): `fdtd`, `fem` and `modal`. Each check is an invariant of a linear
-// plate coupled to the DEM:
+// the plate registry): `fdtd`, `fem`, `modal` and the tests' `piston` (tests/piston_plate.cc,
+// the smallest backend; the command-line checks run graindamp_with_test_plates). Each check is an
+// invariant of a linear plate coupled to the DEM:
 //   Linearity       the bare plate's accelerance at 10 N and 100 N agree to 1e-9, or to
 //                   16 units of the plate's round-off if that is larger (`modal` holds
 //                   most of its shapes in float: PlateModel::unit_round_off);
@@ -27,6 +28,7 @@
 #include "src/dem/dem.h"
 #include "src/io/spectra.h"
 #include "src/plate/plate_model.h"
+#include "src/plate/plate_registry.h"
 
 #include "tests/cli_harness.h"
 #include "tests/scratch.h"
@@ -73,7 +75,7 @@ namespace
     static double
     round_off_tolerance(const PlateModel &p)
     {
-      return std::max(1e-9, 16 * p.unit_round_off());
+      return std::max(1e-9, 16 * tools_of(p).unit_round_off(p));
     }
 
     // A plate at rest, prepared for `steps` steps of its own automatic step.
@@ -275,7 +277,7 @@ TEST_P(PlateContract, SlowCoupledEnergyClosesToTheStatedTolerance)
   ASSERT_EQ(r.status, "ok");
   EXPECT_GT(r.contacts.particle_plate, 0);
   EXPECT_GT(r.energy.excitation_work_J, 0);
-  const double tolerance = simulation.plate().energy_balance_tolerance();
+  const double tolerance = simulation.plate().traits().energy_balance_tolerance;
   EXPECT_LT(r.energy.balance_error(), tolerance);
   // The balance closes by counting the coupling's defect: the defect is bounded by itself.
   EXPECT_LT(r.energy.coupling_defect_fraction(), coupled_defect_fraction_bound);
@@ -330,6 +332,8 @@ TEST_P(PlateContract, DecayRate)
   // so that little else is excited: no net impulse, a narrow band. After the burst the
   // mode rings down; its energy decays at 2 sigma = mu + xi omega^2, omega from the zero
   // crossings of the centre's displacement.
+  if (!plate(scene({}))->traits().bends)
+    GTEST_SKIP() << GetParam() << " moves as a rigid body: it has no bending mode to ring down";
   const double      mu = 0.5, xi = 5e-7, f0 = 102, cycles = 10, burst = cycles / f0;
   const std::string csv = graindamp::testing::scratch_path("burst.csv");
   {
@@ -595,9 +599,10 @@ TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
 TEST_P(PlateContract, UnknownParameterIsRefused)
 {
   const auto       &entry = PlateRegistry::instance().find(GetParam(), "Backend/Type");
-  const std::string path  = "Backend/" +
-                           (entry.subsection.empty() ? std::string("") : entry.subsection + "/") +
-                           "No such parameter";
+  const std::string path =
+    "Backend/" +
+    (entry.traits.subsection.empty() ? std::string("") : entry.traits.subsection + "/") +
+    "No such parameter";
   const auto outcome = graindamp::testing::run_graindamp(
     "run " + paper_scene + " --set \"Backend/Type=" + GetParam() + "\" --set \"" + path +
     "=1\" --output " + graindamp::testing::scratch_path("unknown"));
@@ -642,12 +647,14 @@ TEST_P(PlateContract, SlowACouplingThatMakesEnergyFailsTheRunWithItsRecords)
 
 TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
 {
+  // The run ends at the blow-up at step 400: its end time only has to lie beyond that step on
+  // every backend's own step (the piston's follows the band, 1e-4 s).
   const auto folder =
     std::filesystem::path(graindamp::testing::scratch_path("blow_up_" + GetParam()));
   std::filesystem::remove_all(folder);
   const auto outcome = graindamp::testing::run_graindamp(
     "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
-      "\" --set Particles/Count=0 --set \"Simulation/End time=0.01\" --set Output/Plots=false "
+      "\" --set Particles/Count=0 --set \"Simulation/End time=0.1\" --set Output/Plots=false "
       "--output " +
       folder.string(),
     "GRAINDAMP_TEST_BLOW_UP_AT_STEP=400");

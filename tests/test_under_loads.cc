@@ -12,8 +12,11 @@
 //     that wavelength apart with the hammer on a node (a thirteenth where it cannot be put
 //     on one), fdtd for a spacing of at most a thirteenth, modal for a cut-off of at least
 //     1.2 / T; the bare plate keeps the band's resolution (model only what a scene needs).
+#include "fdtd/fdtd_accuracy.h"
 #include "fdtd/fdtd_plate.h"
+#include "fem/fem_accuracy.h"
 #include "fem/fem_plate.h"
+#include "modal/modal_accuracy.h"
 #include "modal/modal_plate.h"
 
 #include "src/coupling/scene.h"

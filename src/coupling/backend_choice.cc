@@ -9,7 +9,7 @@
 #include "src/coupling/time_step.h"
 #include "src/dem/dem.h"
 #include "src/plate/accuracy_models.h"
-#include "src/plate/plate_forecast.h"
+#include "src/plate/plate_registry.h"
 
 #include <cmath>
 #include <cstdio>
@@ -20,11 +20,11 @@ namespace graindamp
   {
     // The candidate's cost on this scene, from its forecast.
     BackendCandidate
-    cost_of(const Scene              &scene,
-            const DemModel           *dem,
-            const PlateForecastEntry &entry,
-            const ModellingNeeds     &needs,
-            const double              target)
+    cost_of(const Scene          &scene,
+            const DemModel       *dem,
+            const PlateEntry     &entry,
+            const ModellingNeeds &needs,
+            const double          target)
     {
       BackendCandidate c;
       c.backend = entry.name;
@@ -32,7 +32,7 @@ namespace graindamp
         {
           const ParameterSection backend = scene.parameters->section("Backend");
           const PlateForecast    forecast =
-            entry.forecast(backend.subsection(entry.subsection), scene.plate, needs);
+            entry.forecast(backend.subsection(entry.traits.subsection), scene.plate, needs);
           const TimeStepChoice step =
             choose_time_step(scene, dem, PlateStepFacts{entry.name, true, 0, forecast.step_needs});
           const double particles = dem ? static_cast<double>(dem->particles().size()) : 0;
@@ -124,8 +124,9 @@ namespace graindamp
     choice.target_is_default   = scene.simulation.accuracy == 0;
     // The particles as the run places them (their count, the highest one's fall).
     const std::unique_ptr<DemModel> dem = create_particles(scene);
-    for (const auto &[name, entry] : PlateForecastRegistry::instance().entries())
-      choice.candidates.push_back(cost_of(scene, dem.get(), entry, needs, choice.target));
+    for (const auto &[name, entry] : PlateRegistry::instance().entries())
+      if (entry.forecast)
+        choice.candidates.push_back(cost_of(scene, dem.get(), entry, needs, choice.target));
     pick(choice);
     if (!kept.empty() && kept != choice.chosen)
       {

@@ -11,6 +11,7 @@
 #include "src/dem/contact/pair_properties.h"
 #include "src/dem/particle_arrangement.h"
 #include "src/io/record_rows.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <chrono>
@@ -288,7 +289,6 @@ namespace graindamp
     // From t = 0 only the physical parameters act; the energy accounts start here.
     plate_->enter_phase(result.settle_steps > 0 ? 1 : 0);
     coupler_->reset_timings();
-    plate_->reset_energy_accounts();
     if (dem_)
       {
         dem_->reset_energy_accounts();
@@ -492,7 +492,7 @@ namespace graindamp
           }
         const double force = coupler_->advance(t);
         if (n == blow_up_step_)
-          plate_->make_state_non_finite();
+          tools_of(*plate_).make_state_non_finite(*plate_);
         const auto record_start = stopwatch::now();
         record(force, n, result.record);
         result.timings.output_s += stopwatch::seconds_since(record_start);

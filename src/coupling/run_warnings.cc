@@ -4,6 +4,7 @@
 #include "src/coupling/run_result.h"
 #include "src/dem/dem.h"
 #include "src/plate/plate_model.h"
+#include "src/plate/plate_registry.h"
 
 #include <unistd.h>
 
@@ -197,8 +198,10 @@ namespace graindamp
     const double      dem_s     = dem_step_cost_s(scene, static_cast<double>(particles));
     const auto        points =
       static_cast<std::size_t>(predicted_points_on_plate(scene, static_cast<double>(particles)));
-    e.wall_s   = e.plate_steps * (plate.step_cost_estimate_s(points) + step.substeps * dem_s);
-    e.memory_B = resident_bytes() + record_bytes + plate.memory_estimate_B(particles);
+    e.wall_s =
+      e.plate_steps * (tools_of(plate).step_cost_estimate_s(plate, points) + step.substeps * dem_s);
+    e.memory_B =
+      resident_bytes() + record_bytes + tools_of(plate).memory_estimate_B(plate, particles);
     e.machine_memory_B = static_cast<double>(sysconf(_SC_PHYS_PAGES)) * sysconf(_SC_PAGE_SIZE);
     e.cause = "step " + format_display(step.time_step_s) + " s, set by " + step.limited_by;
     if (step.substeps > 1)

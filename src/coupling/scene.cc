@@ -3,6 +3,7 @@
 #include "src/base/errors.h"
 #include "src/coupling/time_step.h"
 #include "src/plate/accuracy_models.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <filesystem>

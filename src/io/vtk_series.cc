@@ -1,6 +1,7 @@
 #include "src/io/vtk_series.h"
 
 #include "src/io/vtk_files.h"
+#include "src/plate/plate_registry.h"
 
 #include <cstdio>
 #include <filesystem>
@@ -41,13 +42,13 @@ namespace graindamp
 
   namespace
   {
-    // The surface read at the nodes of the plate's picture_grid(), as a rectilinear grid.
+    // The surface read at the nodes of its backend's picture grid, as a rectilinear grid.
     std::string
     write_sampled_surface(const std::string      &stem,
                           const PlateModel       &plate,
                           const PlateDescription &description)
     {
-      const auto [x, y] = plate.picture_grid(description);
+      const auto [x, y] = tools_of(plate).picture_grid(plate, description);
       std::vector<SurfacePoint> points;
       for (const double yj : y)
         for (const double xi : x)
@@ -73,7 +74,10 @@ namespace graindamp
   {
     const long        frame = step / stride_;
     const std::string stem  = folder_ + "/" + frame_name("plate", frame, "");
-    plate_extension_        = plate.write_surface_picture(stem, plate_);
+    const PlateTools &tools = tools_of(plate);
+    plate_extension_        = tools.write_surface_picture ?
+                                tools.write_surface_picture(plate, stem, plate_) :
+                                std::string();
     if (plate_extension_.empty())
       plate_extension_ = write_sampled_surface(stem, plate, plate_);
     if (has_particles_ && particles)

@@ -5,4 +5,5 @@ target_sources(graindamp_plate PRIVATE
   plate_description.cc
   located_points.cc
   plate_model.cc
+  plate_registry.cc
   rigid_floor.cc)

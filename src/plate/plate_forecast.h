@@ -1,10 +1,8 @@
 // What a plate backend would cost and how accurate it would be for a scene, before it is
 // built for the run: the candidates of `Backend/Type = auto` (src/coupling/backend_choice.h).
 //
-// A backend that can be a candidate registers a forecast in a file of its own
-// (fdtd/fdtd_forecast.cc, ...), at the bottom:
-//   GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_fdtd, "fdtd", "FDTD")
-// with a function
+// A backend that can be a candidate gives a forecast with its registration
+// (src/plate/plate_registry.h), a function
 //   PlateForecast forecast_fdtd(const ParameterSection &own, const PlateDescription &,
 //                               const ModellingNeeds &);
 // (`own` its subsection of Backend). It predicts, from the scene's plate and needs (the band, the
@@ -18,7 +16,6 @@
 // InputError the backend would throw.
 #pragma once
 
-#include "src/base/registry.h"
 #include "src/plate/plate_model.h"
 
 #include <functional>
@@ -50,36 +47,4 @@ namespace graindamp
       return step_base_s + points * step_per_point_s;
     }
   };
-
-  struct PlateForecastEntry
-  {
-    using Forecaster = std::function<
-      PlateForecast(const ParameterSection &, const PlateDescription &, const ModellingNeeds &)>;
-    std::string name;       // the backend's name (Backend/Type)
-    std::string subsection; // its parameter subsection of Backend
-    std::string description;
-    Forecaster  forecast;
-  };
-
-  class PlateForecastRegistry : public NamedRegistry<PlateForecastEntry>
-  {
-  public:
-    static PlateForecastRegistry &
-    instance()
-    {
-      static PlateForecastRegistry registry;
-      return registry;
-    }
-    PlateForecastRegistry()
-      : NamedRegistry<PlateForecastEntry>("graindamp::PlateForecast")
-    {}
-  };
 } // namespace graindamp
-
-// One line at the bottom of a backend's file, after GRAINDAMP_REGISTER_PLATE.
-#define GRAINDAMP_REGISTER_PLATE_FORECAST(function, name, subsection)                        \
-  namespace                                                                                  \
-  {                                                                                          \
-    const bool function##_registered =                                                       \
-      ::graindamp::PlateForecastRegistry::instance().add({name, subsection, "", &function}); \
-  }

@@ -5,16 +5,17 @@
 // with w the transverse displacement of the mid-surface, measured from the static
 // equilibrium under the plate's own weight (the plate is linear, so its weight only
 // shifts it). Backends: an explicit FDTD grid, a deal.II finite-element plate with an
-// implicit integrator, a modal plate, a rigid (or shaker-driven) floor. They register by
-// name (GRAINDAMP_REGISTER_PLATE at the bottom of their file) and are chosen with
-// `Backend/Type`; each declares and parses its own subsection of `Backend`.
+// implicit integrator, a modal plate, a rigid (or shaker-driven) floor. Each registers once,
+// in its own folder (src/plate/plate_registry.h), is chosen with `Backend/Type`, and
+// declares and parses its own subsection of `Backend`.
 //
 // Life cycle.
 //   time_step_needs(band)   the largest stable step and the step the plate prefers;
 //   prepare(plan)           fixes the plate step and puts the plate at rest at the plan's
 //                           start; the plan lists the run's phases (settling, run);
 //   enter_phase(k)          at the start of phase k (its extra damping; a backend with a
-//                           factorised matrix factors it here, once per phase);
+//                           factorised matrix factors it here, once per phase), with the
+//                           energy accounts from zero;
 //   then, every plate step of length dt from t_n to t_{n+1}:
 //     locate(points)        once per DEM step for the points it touches;
 //     surface(located, s)   the surface as a contact sees it at t_n + s (0 <= s < dt),
@@ -34,7 +35,6 @@
 //   save_state / load_state the whole state, bit for bit, for a restart.
 #pragma once
 
-#include "src/base/registry.h"
 #include "src/plate/located_points.h"
 #include "src/plate/plate_description.h"
 
@@ -243,52 +243,78 @@ namespace graindamp
     std::vector<RunPhase> phases;
   };
 
+  // What a backend is, beside what it computes: given once by the backend class (its static
+  // traits()), to its plates and to its registration (src/plate/plate_registry.h).
+  struct PlateTraits
+  {
+    std::string name;        // chosen with this name: Backend/Type
+    std::string subsection;  // its own parameter subsection of Backend ("" = none)
+    std::string description; // one line, for the documentation of Backend/Type
+    // False for a surface that no force moves (the rigid floor): the driver then applies no
+    // excitation and computes no accelerance.
+    bool deforms = true;
+    // False for a surface that moves as a rigid body, without bending modes (the tests'
+    // piston): the contract suite's ring-down of a bending mode does not apply to it.
+    bool bends = true;
+    // The balance error a coupled run on this backend closes to (its coupling defect
+    // counted), on the paper's scene: the contract suite holds it to it.
+    double energy_balance_tolerance = 1e-3;
+  };
+
   class PlateModel
   {
   public:
-    PlateModel() = default;
+    explicit PlateModel(PlateTraits traits)
+      : traits_(std::move(traits))
+    {}
     // A plate is never copied by accident: several hold pointers into themselves.
     PlateModel(const PlateModel &) = delete;
     PlateModel &
     operator=(const PlateModel &) = delete;
     virtual ~PlateModel()         = default;
 
-    virtual std::string
-    name() const = 0;
-    // False for a surface that no force moves (the rigid floor): the driver then applies
-    // no excitation and computes no accelerance.
-    virtual bool
+    const PlateTraits &
+    traits() const
+    {
+      return traits_;
+    }
+    const std::string &
+    name() const
+    {
+      return traits_.name;
+    }
+    bool
     deforms() const
     {
-      return true;
+      return traits_.deforms;
     }
 
     virtual TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const = 0;
-    // About the wall time of one plate step (s) with `surface_points` points read and loaded
-    // (the particles on the plate), from the plate's size and figures measured on a 2-core
-    // VM: for the estimate and the warning before a long run only.
-    virtual double
-    step_cost_estimate_s(std::size_t /*surface_points*/) const
-    {
-      return 0;
-    }
-    // About the largest memory (bytes) the plate adds during the run with `surface_points`
-    // points read and loaded, beyond what it holds once prepared (a cache that grows with
-    // the points): for the estimate and the warning before a large run only.
-    virtual double
-    memory_estimate_B(std::size_t /*surface_points*/) const
-    {
-      return 0;
-    }
+
     // Fixes the step (refused above the stable step) and puts the plate at rest at
     // plan.phases.front().start_time_s, with its energy accounts at zero.
-    virtual void
-    prepare(const RunPlan &plan) = 0;
+    void
+    prepare(const RunPlan &plan)
+    {
+      start_at_rest(plan);
+      plan_ = plan;
+    }
+    // Enters phase k of the plan: its extra damping (a backend with a factorised matrix
+    // factors it here), with the energy accounts from zero: a phase's balance is its own.
     virtual void
     enter_phase(std::size_t phase) = 0;
-    virtual double
-    time_step() const = 0;
+    // The plate step of the plan (0 before prepare()).
+    double
+    time_step() const
+    {
+      return plan_.time_step_s;
+    }
+    const RunPlan &
+    plan() const
+    {
+      return plan_;
+    }
 
     // Locates `points` (replacing the contents of `located`).
     virtual void
@@ -329,8 +355,6 @@ namespace graindamp
     energies() const = 0;
     virtual PlateMomentum
     momentum() const = 0;
-    virtual void
-    reset_energy_accounts() = 0;
 
     // Peak speed of a prescribed motion of the surface (a shaker floor); 0 if none.
     virtual double
@@ -339,27 +363,9 @@ namespace graindamp
       return 0;
     }
 
-    // The balance error a coupled run on this backend closes to (its coupling defect
-    // counted), as measured on the paper's scene; the contract suite holds it to it.
-    virtual double
-    energy_balance_tolerance() const = 0;
-
-    // The relative rounding of the arithmetic by which the plate reads its surface and
-    // takes its loads: 2^-53 in double; `modal` holds most of its shapes in float. The
-    // contract suite's round-off tolerances (linearity, ...) scale with it.
-    virtual double
-    unit_round_off() const
-    {
-      return 0x1p-53;
-    }
-
     // False if the state is no longer finite or bounded (a numerical blow-up).
     virtual bool
     state_is_sane() const = 0;
-    // Test hook: makes the state non-finite, so that the detection of a blow-up can be
-    // tested on every backend, unconditionally stable ones too.
-    virtual void
-    make_state_non_finite() = 0;
 
     // The whole state (after prepare() with the same plan), bit for bit.
     virtual void
@@ -381,19 +387,6 @@ namespace graindamp
       return name();
     }
 
-    // A picture of the surface for ParaView (Output/VTK interval) on a mesh of the
-    // backend's own, as it is now (after the last advance): the mid-surface in the plane
-    // z = 0 (its top, where the particles lie, is h/2 above) with the point arrays w_m (the
-    // displacement) and v_m_s (its rate), written to `stem` plus the extension of its
-    // format; returns that extension. By default "": the plate has no picture of its own,
-    // and the writer (src/io/vtk_series.h) reads the surface at the nodes of picture_grid().
-    virtual std::string
-    write_surface_picture(const std::string &stem, const PlateDescription &plate) const;
-    // The nodes of the default picture, x and y increasing: by default 61 along the longer
-    // side and as many, at about the same spacing, along the other.
-    virtual std::pair<std::vector<double>, std::vector<double>>
-    picture_grid(const PlateDescription &plate) const;
-
     // Convenience for a few points (tests, sensors): locate, then read.
     void
     surface_at(const std::vector<SurfacePoint> &points, std::vector<SurfaceState> &states) const;
@@ -406,45 +399,14 @@ namespace graindamp
              const std::vector<double>       &forces_N,
              LoadSource                       source = LoadSource::contact) const;
 
+  protected:
+    // prepare()'s work in the backend: the step checked and the plate at rest.
+    virtual void
+    start_at_rest(const RunPlan &plan) = 0;
+
   private:
+    PlateTraits                       traits_;
+    RunPlan                           plan_;
     mutable std::vector<SurfaceState> patch_states_; // surface_patches()' buffer
   };
-
-  // Plate backends register here by name; each is built from its own subsection of
-  // `Backend`, the scene's plate and what the scene needs of it.
-  using PlateRegistry =
-    PluginRegistry<PlateModel, const PlateDescription &, const ModellingNeeds &>;
-
-  void
-  declare_backend_parameters(const ParameterSection &backend_section);
-  std::unique_ptr<PlateModel>
-  create_plate(const ParameterSection &backend_section,
-               const PlateDescription &plate,
-               const ModellingNeeds   &needs);
-  // The backend `type` (not "auto": src/coupling/backend_choice.h resolves that).
-  std::unique_ptr<PlateModel>
-  create_plate_of_type(const std::string      &type,
-                       const ParameterSection &backend_section,
-                       const PlateDescription &plate,
-                       const ModellingNeeds   &needs);
-  // The names of the registered backends whose surface deforms (the contract suite's list).
-  std::vector<std::string>
-  deforming_backends();
 } // namespace graindamp
-
-// One line at the bottom of a backend's file:
-//   GRAINDAMP_REGISTER_PLATE(FdtdPlate, "fdtd", "FDTD", "the paper's finite-difference plate")
-#define GRAINDAMP_REGISTER_PLATE(Class, name, subsection, description)                        \
-  namespace                                                                                   \
-  {                                                                                           \
-    const bool Class##_registered = ::graindamp::PlateRegistry::instance().add(               \
-      {name,                                                                                  \
-       subsection,                                                                            \
-       description,                                                                           \
-       &Class::declare_parameters,                                                            \
-       [](const ::graindamp::ParameterSection &p,                                             \
-          const ::graindamp::PlateDescription &d,                                             \
-          const ::graindamp::ModellingNeeds   &n) -> std::unique_ptr<::graindamp::PlateModel> { \
-         return std::make_unique<Class>(p, d, n);                                             \
-       }});                                                                                   \
-  }

@@ -2,6 +2,7 @@
 
 #include "src/base/binary_io.h"
 #include "src/base/json_writer.h"
+#include "src/plate/plate_registry.h"
 
 #include <cmath>
 #include <limits>
@@ -11,10 +12,24 @@ namespace graindamp
   RigidFloor::RigidFloor(const ParameterSection &own,
                          const PlateDescription &plate,
                          const ModellingNeeds &)
-    : plate_(plate)
+    : PlateModel(traits())
+    , plate_(plate)
     , amplitude_m_(own.get_double("Motion amplitude"))
     , omega_rad_s_(2 * M_PI * own.get_double("Motion frequency"))
   {}
+
+  PlateTraits
+  RigidFloor::traits()
+  {
+    PlateTraits traits;
+    traits.name        = "rigid";
+    traits.subsection  = "Rigid";
+    traits.description = "an immovable floor, or one shaken vertically (Motion amplitude, "
+                         "Motion frequency)";
+    traits.deforms     = false;
+    traits.energy_balance_tolerance = 1e-4;
+    return traits;
+  }
 
   void
   RigidFloor::declare_parameters(const ParameterSection &own)
@@ -46,7 +61,7 @@ namespace graindamp
   }
 
   void
-  RigidFloor::prepare(const RunPlan &plan)
+  RigidFloor::start_at_rest(const RunPlan &plan)
   {
     dt_     = plan.time_step_s;
     time_s_ = plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s;
@@ -162,9 +177,15 @@ namespace graindamp
     json.field("motion_frequency_Hz", omega_rad_s_ / (2 * M_PI));
   }
 
-  GRAINDAMP_REGISTER_PLATE(RigidFloor,
-                           "rigid",
-                           "Rigid",
-                           "an immovable floor, or one shaken vertically (Motion amplitude, "
-                           "Motion frequency)")
+  namespace
+  {
+    PlateEntry
+    rigid_entry()
+    {
+      PlateEntry entry                  = plate_entry<RigidFloor>();
+      entry.tools.make_state_non_finite = tool_of<RigidFloor>(&RigidFloor::make_state_non_finite);
+      return entry;
+    }
+  } // namespace
+  GRAINDAMP_REGISTER_PLATE(rigid_entry)
 } // namespace graindamp

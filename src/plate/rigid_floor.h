@@ -22,27 +22,16 @@ namespace graindamp
     static void
     declare_parameters(const ParameterSection &own);
 
-    std::string
-    name() const override
-    {
-      return "rigid";
-    }
-    bool
-    deforms() const override
-    {
-      return false;
-    }
+    static PlateTraits
+    traits();
+
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    void
-    prepare(const RunPlan &plan) override;
+    // Nothing to damp (the motion is prescribed): the accounts start from zero.
     void
     enter_phase(std::size_t) override
-    {} // nothing to damp: the motion is prescribed
-    double
-    time_step() const override
     {
-      return dt_;
+      reset_energy_accounts();
     }
     void
     locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
@@ -68,25 +57,16 @@ namespace graindamp
     {
       return {0.0, -load_impulse_N_s_};
     }
-    void
-    reset_energy_accounts() override;
     double
     prescribed_speed_m_s() const override
     {
       return amplitude_m_ * omega_rad_s_;
-    }
-    double
-    energy_balance_tolerance() const override
-    {
-      return 1e-4;
     }
     bool
     state_is_sane() const override
     {
       return std::isfinite(time_s_);
     }
-    void
-    make_state_non_finite() override;
     void
     save_state(std::ostream &out) const override;
     void
@@ -97,8 +77,18 @@ namespace graindamp
     // Displacement, velocity and acceleration of the floor at time t.
     ResponseSample
     motion(double t) const;
+    // Test hook (PlateTools::make_state_non_finite).
+    void
+    make_state_non_finite();
+
+  protected:
+    void
+    start_at_rest(const RunPlan &plan) override;
 
   private:
+    void
+    reset_energy_accounts();
+
     PlateDescription plate_;
     double           amplitude_m_, omega_rad_s_;
     double           dt_ = 0, time_s_ = 0;

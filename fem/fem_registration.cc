@@ -1,13 +1,14 @@
-// `fem` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h): the forecast
+// The registration of the `fem` backend (src/plate/plate_registry.h): its traits, its plate,
+// its tools, and its forecast as a candidate of Backend/Type = auto: the forecast
 // builds the plate (the mesh, the matrices, the checks of the penalty and the point mass:
 // 0.2 to 0.4 s at 357 to 5525 dofs) to read its step needs and cost off it, and predicts
 // from models (not from its own clock, so that every process of an ensemble chooses alike)
 // its set-up, 0.18 s + 40 us per dof, and the Cholesky factor each phase of a run makes of
 // Newmark's effective matrix.
+#include "fem/fem_accuracy.h"
 #include "fem/fem_plate.h"
 
-#include "src/plate/accuracy_models.h"
-#include "src/plate/plate_forecast.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -53,7 +54,29 @@ namespace graindamp
       f.step_per_point_s = fem.step_cost_estimate_s(1) - f.step_base_s;
       return f;
     }
+
+    PlateEntry
+    fem_entry()
+    {
+      PlateEntry entry                  = plate_entry<FemPlate>();
+      entry.forecast                    = forecast_fem;
+      entry.tools.step_cost_estimate_s  = tool_of<FemPlate>(&FemPlate::step_cost_estimate_s);
+      entry.tools.write_surface_picture = tool_of<FemPlate>(&FemPlate::write_surface_picture);
+      entry.tools.make_state_non_finite = tool_of<FemPlate>(&FemPlate::make_state_non_finite);
+      return entry;
+    }
   } // namespace
 
-  GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_fem, "fem", "FEM")
+  PlateTraits
+  FemPlate::traits()
+  {
+    PlateTraits traits;
+    traits.name        = "fem";
+    traits.subsection  = "FEM";
+    traits.description = "the deal.II Kirchhoff-Love plate (C0 interior penalty, Newmark)";
+    traits.energy_balance_tolerance = 1e-3;
+    return traits;
+  }
+
+  GRAINDAMP_REGISTER_PLATE(fem_entry)
 } // namespace graindamp

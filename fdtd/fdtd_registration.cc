@@ -1,6 +1,6 @@
-// `fdtd` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h), from closed
-// forms, without building the grid (the largest eigenvalue's power iteration alone takes
-// 8.9 s on 337 000 nodes):
+// The registration of the `fdtd` backend (src/plate/plate_registry.h): its traits, its plate,
+// its tools, and its forecast as a candidate of Backend/Type = auto, from closed forms, without
+// building the grid (the largest eigenvalue's power iteration alone takes 8.9 s on 337 000 nodes):
 //   - the grid of feasible_spacing (Simulation/Accuracy's spacing, refused beyond memory);
 //   - its largest eigenvalue, that of the interior's 13-point biharmonic,
 //         lambda = (D / rho h) (4 / hx^2 + 4 / hy^2)^2
@@ -9,11 +9,11 @@
 //   - its set-up, the grid and that power iteration: 7 us n (n / 14 000)^0.4 for n nodes
 //     (measured 0.1 s at 13 900 nodes, 8.9 s at 337 000);
 //   - its step cost, FdtdPlate::step_cost_estimate_s.
+#include "fdtd/fdtd_accuracy.h"
 #include "fdtd/fdtd_plate.h"
 
 #include "src/base/text.h"
-#include "src/plate/accuracy_models.h"
-#include "src/plate/plate_forecast.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -48,7 +48,31 @@ namespace graindamp
       f.step_base_s                  = FdtdPlate::step_cost_per_node_s * nodes;
       return f;
     }
+
+    PlateEntry
+    fdtd_entry()
+    {
+      PlateEntry entry                  = plate_entry<FdtdPlate>();
+      entry.forecast                    = forecast_fdtd;
+      entry.tools.step_cost_estimate_s  = tool_of<FdtdPlate>(&FdtdPlate::step_cost_estimate_s);
+      entry.tools.picture_grid          = tool_of<FdtdPlate>(&FdtdPlate::picture_grid);
+      entry.tools.make_state_non_finite = tool_of<FdtdPlate>(&FdtdPlate::make_state_non_finite);
+      return entry;
+    }
   } // namespace
 
-  GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_fdtd, "fdtd", "FDTD")
+  PlateTraits
+  FdtdPlate::traits()
+  {
+    PlateTraits traits;
+    traits.name        = "fdtd";
+    traits.subsection  = "FDTD";
+    traits.description = "the paper's finite-difference Kirchhoff plate (Grid spacing)";
+    // The balance the paper's scene closes to while the particles still move after a short
+    // settling.
+    traits.energy_balance_tolerance = 1e-3;
+    return traits;
+  }
+
+  GRAINDAMP_REGISTER_PLATE(fdtd_entry)
 } // namespace graindamp

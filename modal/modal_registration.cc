@@ -1,4 +1,5 @@
-// `modal` as a candidate of Backend/Type = auto (src/plate/plate_forecast.h). The forecast
+// The registration of the `modal` backend (src/plate/plate_registry.h): its traits, its plate,
+// its tools, and its forecast as a candidate of Backend/Type = auto. The forecast
 // takes the source plate its source's forecast built (or builds it: cheap), but not the
 // modes: it predicts
 //   - the modes the eigen-solve computes, Weyl's law with the cache's margin (modes_below,
@@ -33,7 +34,7 @@
 
 #include "src/base/text.h"
 #include "src/plate/accuracy_models.h"
-#include "src/plate/plate_forecast.h"
+#include "src/plate/plate_registry.h"
 
 #include <algorithm>
 #include <cmath>
@@ -76,10 +77,11 @@ namespace graindamp
       // The source's forecast, and the source plate it built (or, if it built none, one
       // built here): the mode count, the cache and the point mass are read off it.
       const auto &source_entry =
-        PlateForecastRegistry::instance().find(own.get("Source"), own.path("Source"));
-      const PlateForecast of_source = source_entry.forecast(own.sibling(source_entry.subsection),
-                                                            plate,
-                                                            ModalPlate::source_needs(own, needs));
+        PlateRegistry::instance().find(own.get("Source"), own.path("Source"));
+      const PlateForecast of_source =
+        source_entry.forecast(own.sibling(source_entry.traits.subsection),
+                              plate,
+                              ModalPlate::source_needs(own, needs));
       const std::shared_ptr<const PlateModel> source =
         of_source.built ? of_source.built : ModalPlate::make_source(own, plate, needs);
       const DiscreteOperators operators =
@@ -145,7 +147,30 @@ namespace graindamp
       f.step_per_point_s = ModalPlate::step_cost_s(basis, 1) - f.step_base_s;
       return f;
     }
+
+    PlateEntry
+    modal_entry()
+    {
+      PlateEntry entry                  = plate_entry<ModalPlate>();
+      entry.forecast                    = forecast_modal;
+      entry.tools.step_cost_estimate_s  = tool_of<ModalPlate>(&ModalPlate::step_cost_estimate_s);
+      entry.tools.memory_estimate_B     = tool_of<ModalPlate>(&ModalPlate::memory_estimate_B);
+      entry.tools.unit_round_off        = tool_of<ModalPlate>(&ModalPlate::unit_round_off);
+      entry.tools.make_state_non_finite = tool_of<ModalPlate>(&ModalPlate::make_state_non_finite);
+      return entry;
+    }
   } // namespace
 
-  GRAINDAMP_REGISTER_PLATE_FORECAST(forecast_modal, "modal", "Modal")
+  PlateTraits
+  ModalPlate::traits()
+  {
+    PlateTraits traits;
+    traits.name        = "modal";
+    traits.subsection  = "Modal";
+    traits.description = "the plate reduced to its eigenmodes (SLEPc), stepped exactly";
+    traits.energy_balance_tolerance = 1e-3;
+    return traits;
+  }
+
+  GRAINDAMP_REGISTER_PLATE(modal_entry)
 } // namespace graindamp
