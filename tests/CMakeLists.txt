@@ -118,6 +118,14 @@ add_test(NAME Layers.TheCheckFindsAnUpwardInclude
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py --self-test)
 set_tests_properties(Layers.NoIncludeRunsUpwards Layers.TheCheckFindsAnUpwardInclude
                      PROPERTIES LABELS fast)
+# The house rules: no production file over 700 lines, no function over 80, no class with more
+# than 25 data members; and the check finds the breaches of a tree of its own.
+add_test(NAME House.RulesHold
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_house.py ${CMAKE_SOURCE_DIR}
+                 --backends ${GRAINDAMP_BACKENDS})
+add_test(NAME House.TheCheckFindsABreach
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_house.py --self-test)
+set_tests_properties(House.RulesHold House.TheCheckFindsABreach PROPERTIES LABELS fast)
 
 # The style: every C++ file of the tree as .clang-format (deal.II 9.4's style, 100 columns)
 # formats it, checked with Debian's clang-format-14.
