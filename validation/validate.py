@@ -1057,7 +1057,7 @@ def main():
     p.add_argument("--ritz", required=True)
     speed = p.add_mutually_exclusive_group()
     speed.add_argument("--quick", action="store_true", help="the default: within 5 minutes")
-    speed.add_argument("--full", action="store_true", help="within 60 minutes")
+    speed.add_argument("--full", action="store_true", help="every case, the long ones too (about 2 hours on 2 cores)")
     speed.add_argument("--extremes", action="store_true",
                        help="the extremes matrix at full size (validation/extremes/)")
     p.add_argument("--only", nargs="+", default=[], metavar="CASE")
