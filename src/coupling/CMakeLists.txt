@@ -1,7 +1,8 @@
 # coupling: the scene and its loader, the checks of a scene that need no plate
 # (scene_validation), the excitation (hammer) and sensors, the time-step choice and the
 # warnings about a run, the coupler (the one step sequence of DEM and plate, with
-# subcycling), the run driver that settles, runs and records, and its checkpoints
+# subcycling), the run driver that settles and runs, with its parts (refusals, records,
+# snapshots, checkpoints, test hooks)
 # (checkpoint.cc names the build that writes one: generated/build_version.h).
 target_sources(graindamp_coupling PRIVATE
   backend_choice.cc
@@ -10,6 +11,11 @@ target_sources(graindamp_coupling PRIVATE
   coupler.cc
   coupling_check.cc
   excitation.cc
+  run_checkpoints.cc
+  run_recorder.cc
+  run_refusals.cc
+  run_snapshots.cc
+  run_test_hooks.cc
   run_warnings.cc
   scene.cc
   scene_validation.cc

@@ -91,8 +91,7 @@ namespace graindamp
       return std::abs(input_J()) + largest_part_change_J;
     }
     // What the energy accounts resolve: round-off of the stored energy's magnitude, summed
-    // over the steps of a run (1e-12 of it; a particle resting on the plate moves 1e-20 J of
-    // its 2.7e-4 J).
+    // over the steps of a run (accounts_relative_resolution of it).
     double
     accounts_resolution_J() const
     {

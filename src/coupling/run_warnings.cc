@@ -124,7 +124,7 @@ namespace graindamp
            "the plate's step is set by " + c.limited_by + ": the run takes " + rounded(ratio) +
              " times the steps it would without it (explicit stiffness damping shrinks the "
              "step like h^4 on fine grids and thick plates; a semi-implicit one would cost "
-             "more, README 'Stable at the extremes')",
+             "more, doc/theory.md 'fdtd: Kirchhoff finite differences')",
            ratio});
     }
   } // namespace

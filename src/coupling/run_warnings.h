@@ -2,9 +2,8 @@
 // larger than they might think, a plate outside the range of Kirchhoff's thin-plate model,
 // contacts resolved by too few steps, a step set by the plate's stiffness damping, and,
 // after the run, overlaps beyond the small overlaps that Hertz's law assumes and a bed that
-// sank during the run. Each gives
-// its figure; `graindamp run` prints them before it starts (the overlap when it ends), and
-// summary.json repeats them.
+// sank during the run. Each gives its figure; `graindamp run` prints them before it starts
+// (the overlap when it ends), and summary.json repeats them.
 #pragma once
 
 #include "src/coupling/scene.h"
@@ -39,25 +38,23 @@ namespace graindamp
   // Above these the run is long or large enough to say so before it starts.
   constexpr double long_run_wall_s        = 600;
   constexpr double large_run_memory_share = 0.25;
-  // The DEM's cost per DEM step: 25 ns per particle and 29 ns per contact (pairs and
-  // boundary contacts), fitted on the 2-core VM to the run after settling of four beds (ns
-  // per particle and step with the measured contacts, measured / this model): the paper's
-  // 80 lead spheres, 0.59 contacts each, 48 / 42; 300 spheres of 2 mm spread on 0.3 x 0.3 m,
-  // 1.0, 56.5 / 54; 1000 in a 0.12 m box (a monolayer), 1.02, 51.6 / 55; 2000 in a 0.06 m
-  // box (8 layers), 2.0, 83 / 83.
+  // The DEM's cost per DEM step, t = a N + b C for N particles and C contacts (pairs and
+  // boundary contacts): a and b fitted to the run after settling of beds from a sparse
+  // monolayer to several layers, each measured by validation/bench_dem (particle steps per
+  // second and contacts per step; other beds through --set). The wall times predicted from
+  // them are checked against measured runs by validation/bench_wall_prediction.py.
   constexpr double dem_cost_per_particle_step_s = 25e-9;
   constexpr double dem_cost_per_contact_step_s  = 29e-9;
 
   // The contacts of the bed the particles settle into, with L = particles / the floor's
   // capacity (its area at a 2-D packing of 0.85 over pi r^2):
-  //   on the floor  the particles, at most 0.65 of the capacity (the four beds above and
-  //                 500 spheres in two layers: 0.49 to 0.69 of it once it is covered);
-  //   pairs         0.5 L^2 per particle below one layer, 0.5 + 0.18 (L - 1) above (0.53,
-  //                 0.69 and 1.79 measured at L = 1.03, 2.06 and 8.2; 0 at 0.05);
-  //   walls         0.55 per wall site (perimeter / 2r) and layer above the first (267
-  //                 measured at L = 8.2 on 60 sites).
+  //   on the floor  the particles, at most 0.65 of the capacity (a covered floor does not
+  //                 hold a full 2-D packing);
+  //   pairs         0.5 L^2 per particle below one layer, 0.5 + 0.18 (L - 1) above;
+  //   walls         0.55 per wall site (perimeter / 2r) and layer above the first;
+  // the coefficients fitted to the contacts of settled beds (validation/bench_dem counts them).
   // A bed the plate throws about (a strong blow on a light plate) has fewer: the estimate
-  // is then high (500 spheres on a 0.8 kg plate struck at 200 N: 143 contacts against 538).
+  // is then high.
   double
   predicted_settled_contacts(const Scene &scene, double particles);
   // The particles the plate is read and loaded at: those on the floor, as above.
@@ -74,12 +71,12 @@ namespace graindamp
   constexpr double thin_plate_frequency_error = 0.05;
   // Or when the plate is this thick against its shorter side.
   constexpr double thin_plate_thickness_ratio = 0.1;
-  // Stiffness damping that shrinks the explicit step more than this is warned (the paper's
-  // scene: 1.65 at 5 mm; 4.4 at 2.5 mm).
+  // Stiffness damping that shrinks the explicit step more than this is warned (the step
+  // falls like h^4 instead of h^2 once xi sqrt(lambda_b) >> 1: fine grids, thick plates).
   constexpr double damping_step_ratio = 2;
   // A coupling that holds a subcycling plate's step more than this far below what its
-  // contacts and band need is warned (a lead sphere of 20 mm on the paper's plate: 5 on fem;
-  // the lead shot on a 1 mm plate: 80).
+  // contacts and band need is warned (a heavy particle on a light plate, or a contact
+  // dashpot stronger than the plate's impedance: time_step.h).
   constexpr double coupling_step_ratio = 2;
   // Overlaps above this share of the radius are warned after the run.
   constexpr double largest_overlap_share = 0.03;

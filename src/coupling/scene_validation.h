@@ -1,6 +1,6 @@
 // Every check of a scene that does not need its plate built: what `graindamp check` does
-// before it builds the plate, and what the readers' fuzz tests call (about a millisecond a
-// scene).
+// before it builds the plate, and what the readers' fuzz tests call: cheap enough for them
+// to call per input.
 //
 // It reads the scene as Scene::load does (each parameter against its declared range, the
 // sections' cross-checks, the excitation's CSV record) and arranges its particles as a run

@@ -42,19 +42,17 @@ namespace graindamp
   constexpr double steps_per_band_period = 10;
   // With particles, a subcycling plate's step resolves the shortest contact with at least
   // this many steps: the surface the DEM sees inside a plate step is extrapolated, and the
-  // coupling's error grows with the step. Measured on the paper's scene on `fem` (50 ms
-  // after settling; coupling defect relative to the input) at 1, 2, 4, 5, 6, 8 and 19 DEM
-  // steps per plate step (t_c / 100 to t_c / 5): 2.5e-4, 1.6e-4, -2.6e-4, -5.9e-4, -1.0e-3,
-  // -2.1e-3, -2.9e-2 (validation/fem_coupling_ratio.py gives the 0.5 s runs). 20 keeps the
-  // defect within 1e-3.
+  // coupling's error grows with the step: the coupling defect (relative to the input) grows
+  // with the DEM steps per plate step, and 20 keeps it within 1e-3
+  // (validation/fem_coupling_ratio.py measures it on the paper's scene on `fem`).
   constexpr double plate_steps_per_contact_time = 20;
   // And it resolves the contact's own oscillation on the plate: the contact spring,
   // k = m_p (pi / t_c)^2, between the particle and the plate's smallest point mass m_pt
   // rings at omega = (pi / t_c) sqrt(1 + m_p / m_pt), and the plate's step keeps
-  // omega dt_plate at most this. Measured on `fem` (the paper's scene, 50 ms after settling,
-  // m_pt at the plate's corner; defect relative to the input): a 10 mm plate (m_p / m_pt =
-  // 37) coupled well at omega dt = 0.77 and 1.5 (defect -2.6e-4, -2.1e-3); a 2 mm plate
-  // (m_p / m_pt = 990) at 1.0 (6.8e-4), and blew up at 2.0 and 4.0 (defect -1.6 and -6.8).
+  // omega dt_plate at most this: the explicit coupling makes energy when the plate's step
+  // does not resolve that oscillation, the sooner the heavier the particle against m_pt.
+  // The extremes matrix (validation/extremes/, `graindamp validate --extremes`) runs user
+  // steps just below and just above the limit.
   constexpr double coupling_radians_per_plate_step = 1;
   // And the contact's dashpot, which the plate takes explicitly, changes the velocity of the
   // plate's point under it by at most this gain per plate step: c min(Dt / m_pt, 1 / Z) <= 1
