@@ -6,6 +6,8 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 add_library(graindamp_fem OBJECT
   fem_accuracy.cc
   fem_registration.cc
+  fem_cell_checks.cc
+  fem_mesh_choice.cc
   fem_plate.cc
   kirchhoff_love_c0ip.cc
   lagrange_cell_basis.cc

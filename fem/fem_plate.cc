@@ -1,6 +1,8 @@
 #include "fem/fem_plate.h"
 
 #include "fem/fem_accuracy.h"
+#include "fem/fem_cell_checks.h"
+#include "fem/fem_mesh_choice.h"
 
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
@@ -20,223 +22,10 @@ namespace graindamp
 {
   namespace
   {
-    // The automatic resolution, by degree 2, 3, 4: cells per bending wavelength at the
-    // band's top frequency. At Q3, the default, every mode of the band within 0.1 % by the
-    // accuracy model, C_3 (h / lambda_b)^4 <= 1e-3 (src/plate/accuracy_models.h: 5.1 cells);
-    // at Q2 and Q4 the model predicts 1.5 % and 0.013 % of these counts. The count along a
-    // side is rounded up, so that a cell is never larger than the rule's.
-    constexpr double cells_per_wavelength[] = {0, 0, 9.0, 0, 3.5};
-    constexpr double default_mode_error     = 1e-3; // at Q3
-    constexpr int    fewest_cells           = 4;
     // The automatic plate step: the step at which Newmark's period error, (omega dt)^2/12,
-    // is 1e-4 at the band's top. Measured on the bare paper plate (validation/
-    // fem_time_step.py, 0.25 s records, 1 kHz band) against the DEM step: at 5e-4 (12.3 us)
-    // the peaks were within 0.02 % but the accelerance differed by 0.39 dB near 925 Hz
-    // (the phase drift of the record's ringing tail); 1e-4 is the bound's margin.
+    // is 1e-4 at the band's top. The peaks would allow more; the accelerance's ringing tail
+    // accumulates the phase error over its periods (validation/fem_time_step.py measures it).
     constexpr double automatic_period_error = 1e-4;
-
-    int
-    cells_along(const double length_m, const double cell_size_m)
-    {
-      return std::max(fewest_cells, static_cast<int>(std::lround(length_m / cell_size_m)));
-    }
-
-    // The fewest cells along `length_m` no larger than `cell_size_m` (a relative 1e-9 of
-    // slack, so that a length that holds a whole number of cells is not given one more).
-    int
-    cells_no_larger_than(const double length_m, const double cell_size_m)
-    {
-      return std::max(fewest_cells, static_cast<int>(std::ceil(length_m / cell_size_m - 1e-9)));
-    }
-
-    // Whether every coordinate in `at` lies on a node of n cells of degree p along `length_m`.
-    bool
-    on_nodes(const std::vector<double> &at, const double length_m, const int n, const int p)
-    {
-      for (const double x : at)
-        {
-          const double node = x / length_m * n * p;
-          if (std::abs(node - std::round(node)) > 1e-6)
-            return false;
-        }
-      return true;
-    }
-
-    // The x and the y of the fixed loads (the hammer).
-    std::pair<std::vector<double>, std::vector<double>>
-    load_coordinates(const ModellingNeeds &needs)
-    {
-      std::vector<double> xs, ys;
-      for (const SurfacePoint &q : needs.load_points)
-        xs.push_back(q.x_m), ys.push_back(q.y_m);
-      return {xs, ys};
-    }
-
-    // The first count of cells from `from` up to 1.5 times it that puts every coordinate in
-    // `at` on a node, or `otherwise` if none does.
-    int
-    count_with_loads_on_nodes(const std::vector<double> &at,
-                              const double               length_m,
-                              const int                  from,
-                              const int                  p,
-                              const int                  otherwise)
-    {
-      for (int n = from; n <= (3 * from) / 2; ++n)
-        if (on_nodes(at, length_m, n, p))
-          return n;
-      return otherwise;
-    }
-
-    // The cells along a side (at least `fewest`) that the loads' reach asks: nodes a sixth of
-    // its bending wavelength apart, with the fixed loads (`at`) on nodes, where a count up to
-    // 1.5 times that puts them there; else nodes a thirteenth apart (accuracy_models.h).
-    int
-    cells_under_loads(const PlateDescription    &plate,
-                      const double               load_reach_Hz,
-                      const int                  p,
-                      const double               length_m,
-                      const std::vector<double> &at,
-                      const int                  fewest)
-    {
-      const int on_node =
-        std::max(fewest,
-                 cells_no_larger_than(
-                   length_m, p * accuracy::fem_node_spacing_under_loads_m(plate, load_reach_Hz)));
-      const int between =
-        std::max(fewest,
-                 cells_no_larger_than(
-                   length_m, p * accuracy::fem_node_spacing_between_loads_m(plate, load_reach_Hz)));
-      return count_with_loads_on_nodes(at, length_m, on_node, p, between);
-    }
-
-    C0ipResolution
-    parse_resolution(const ParameterSection &own,
-                     const PlateDescription &plate,
-                     const ModellingNeeds   &needs)
-    {
-      int            degree = static_cast<int>(own.get_integer("Degree"));
-      C0ipResolution r  = FemPlate::automatic_resolution(plate, needs.frequency_band_Hz, degree);
-      r.penalty_factor  = own.get_double("Penalty factor");
-      const double size = own.get_double("Cell size");
-      if (size > 0)
-        {
-          r.cells_x = cells_along(plate.length_x_m, size);
-          r.cells_y = cells_along(plate.length_y_m, size);
-        }
-      else if (needs.accuracy > 0)
-        {
-          // Simulation/Accuracy: the mesh's share of the target, at the degree given, or
-          // at the one that needs the fewest dofs; the cells no larger than the model's.
-          const accuracy::FemResolution a =
-            accuracy::fem_resolution(plate,
-                                     needs.frequency_band_Hz,
-                                     accuracy::space_share * needs.accuracy,
-                                     own.was_set("Degree") ? degree : 0);
-          degree    = a.degree;
-          r.degree  = degree;
-          r.cells_x = cells_no_larger_than(plate.length_x_m, a.cell_size_m);
-          r.cells_y = cells_no_larger_than(plate.length_y_m, a.cell_size_m);
-        }
-      // Unless the cell size was given: the fixed loads (the hammer) on nodes where a count
-      // up to 1.5 times puts them there (a point load between nodes drives a smoothed near
-      // field); under the particles, nodes no farther apart than the loads' reach asks.
-      if (size == 0)
-        {
-          const auto [xs, ys] = load_coordinates(needs);
-          const double reach  = needs.load_reach_Hz;
-          if (reach > 0)
-            {
-              r.cells_x = cells_under_loads(plate, reach, degree, plate.length_x_m, xs, r.cells_x);
-              r.cells_y = cells_under_loads(plate, reach, degree, plate.length_y_m, ys, r.cells_y);
-            }
-          else
-            {
-              r.cells_x =
-                count_with_loads_on_nodes(xs, plate.length_x_m, r.cells_x, degree, r.cells_x);
-              r.cells_y =
-                count_with_loads_on_nodes(ys, plate.length_y_m, r.cells_y, degree, r.cells_y);
-            }
-        }
-      // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
-      const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
-      if (dofs > 2e6)
-        throw InputError(own.path("Cell size"),
-                         format_display(size),
-                         "a cell size that gives at most 2e6 dofs (this one gives " +
-                           format_display(dofs) + ")");
-      return r;
-    }
-
-    // The check of the penalty: K must be positive semi-definite (zero only on the rigid
-    // motions of a free plate), so that K + sigma M with a small sigma > 0 has a Cholesky
-    // factor; too small a penalty makes K indefinite, with large negative eigenvalues.
-    // Coercivity is a property of the cells (their shape, p, c, nu), not of their number:
-    // a mesh above `largest_checked_dofs` is checked on 8 x 8 cells of its own shape.
-    constexpr int largest_checked_dofs = 20000;
-
-    bool
-    stiffness_is_semi_definite(const KirchhoffLoveC0ip &c0ip)
-    {
-      const PlateDescription &p     = c0ip.plate();
-      const double            sigma = 1e-6 * p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2() /
-                           std::pow(p.length_x_m * p.length_y_m, 2);
-      const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip.stiffness() + sigma * c0ip.mass();
-      Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check;
-      check.cholmod().print = 0; // the refusal says it
-      check.compute(shifted);
-      return check.info() == Eigen::Success;
-    }
-
-    C0ipResolution
-    reference_resolution(C0ipResolution r)
-    {
-      r.cells_x = r.cells_y = 8;
-      return r;
-    }
-
-    PlateDescription
-    reference_plate(PlateDescription p, const C0ipResolution &r)
-    {
-      const double hx = p.length_x_m / r.cells_x, hy = p.length_y_m / r.cells_y;
-      p.length_x_m = 8 * hx;
-      p.length_y_m = 8 * hy;
-      return p;
-    }
-
-    // The smallest mass a point load sees over a short time, 1 / max_x phi(x)^T M^-1 phi(x)
-    // (a load f at x accelerates the plate there by f phi^T M^-1 phi before the stiffness
-    // acts). M^-1 decays fast away from a point, so it is found on `patch`, 8 x 8 cells of
-    // the plate's own: the smallest over points of a corner, an edge and an interior cell
-    // (on the paper's plate at 1 kHz: 8.3e-5, 1.7e-4 and 3.3e-4 kg; the corner binds).
-    double
-    smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis)
-    {
-      const Eigen::MatrixXd inverse =
-        Eigen::MatrixXd(patch.mass())
-          .llt()
-          .solve(Eigen::MatrixXd::Identity(patch.n_dofs(), patch.n_dofs()));
-      const int           n = patch.dofs_per_cell(), middle = patch.resolution().cells_x / 2;
-      constexpr int       samples = 8;
-      std::vector<double> phi(3 * n);
-      double              largest = 0;
-      for (const auto &[i, j] : {std::pair{0, 0}, std::pair{middle, 0}, std::pair{middle, middle}})
-        for (int a = 0; a <= samples; ++a)
-          for (int b = 0; b <= samples; ++b)
-            {
-              basis.evaluate(double(a) / samples,
-                             double(b) / samples,
-                             phi.data(),
-                             phi.data() + n,
-                             phi.data() + 2 * n);
-              const int *dof = patch.cell_dofs(i, j);
-              double     q   = 0;
-              for (int r = 0; r < n; ++r)
-                for (int c = 0; c < n; ++c)
-                  q += phi[r] * inverse(dof[r], dof[c]) * phi[c];
-              largest = std::max(largest, q);
-            }
-      return 1 / largest;
-    }
   } // namespace
 
   void
@@ -277,19 +66,7 @@ namespace graindamp
                                  const double            frequency_band_Hz,
                                  const int               degree)
   {
-    // Bending wavelength 2 pi / k at omega, k^4 = omega^2 rho h / D.
-    const double omega = 2 * M_PI * frequency_band_Hz;
-    const double k =
-      std::pow(omega * omega * plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m(), 0.25);
-    const double cell =
-      degree == 3 ?
-        accuracy::fem_resolution(plate, frequency_band_Hz, default_mode_error, 3).cell_size_m :
-        2 * M_PI / k / cells_per_wavelength[degree];
-    C0ipResolution r;
-    r.degree  = degree;
-    r.cells_x = cells_no_larger_than(plate.length_x_m, cell);
-    r.cells_y = cells_no_larger_than(plate.length_y_m, cell);
-    return r;
+    return automatic_fem_resolution(plate, frequency_band_Hz, degree);
   }
 
   double
@@ -301,15 +78,12 @@ namespace graindamp
   FemPlate::FemPlate(const ParameterSection &own,
                      const PlateDescription &plate,
                      const ModellingNeeds   &needs)
-    : FemPlate(plate, parse_resolution(own, plate, needs), own.get_double("Time step"))
+    : FemPlate(plate, fem_resolution_for(own, plate, needs), own.get_double("Time step"))
   {
     if (own.get_double("Cell size") == 0 && needs.load_reach_Hz > 0)
       {
-        load_reach_Hz_          = needs.load_reach_Hz;
-        const auto [xs, ys]     = load_coordinates(needs);
-        const C0ipResolution &r = c0ip_.resolution();
-        loads_on_nodes_         = on_nodes(xs, plate.length_x_m, r.cells_x, r.degree) &&
-                          on_nodes(ys, plate.length_y_m, r.cells_y, r.degree);
+        load_reach_Hz_  = needs.load_reach_Hz;
+        loads_on_nodes_ = fixed_loads_on_nodes(plate, needs, c0ip_.resolution());
       }
     // Simulation/Accuracy: what the mesh left of the target goes to Newmark's step, unless
     // a step was given.

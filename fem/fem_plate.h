@@ -1,42 +1,28 @@
 // The `fem` backend: the Kirchhoff–Love plate of KirchhoffLoveC0ip (C0 interior penalty on
-// FE_Q(p), free edges, corner springs), stepped by Newmark's average-acceleration scheme.
+// FE_Q(p), free edges, corner springs), stepped by Newmark's average-acceleration scheme:
+//     M w'' + C w' + K w = f,   C = mu M + xi K_b + c_d sum_corners e_c e_c^T
+// (the paper's Eq. (1)), M the consistent mass, K = K_b + the corner springs, the settling
+// phase's extra mass damping added to mu while it lasts. NewmarkAverageAcceleration is
+// unconditionally stable and factorises once per run phase; a plate step is one
+// back-substitution, at an integer multiple of the DEM's step (the coupler subcycles the
+// DEM inside it). `Time step` = 0 picks the step at which the period error (omega dt)^2 / 12
+// at the band's top is `automatic_period_error` (time_step_needs).
 //
-// The paper's Eq. (1) in matrix form,
-//     M w'' + C w' + K w = f,   C = mu M + xi K_b + c_d sum_corners e_c e_c^T,
-// with M the consistent mass (rho h in it), K = K_b + the corner springs, and the
-// settling phase's extra mass damping added to mu while it lasts. The integrator
-// (NewmarkAverageAcceleration) is unconditionally stable and factorises its effective
-// matrix once per run phase; each plate step is then one back-substitution.
-//
-// Time step. The plate steps at its own step, an integer multiple of the DEM's, and the
-// coupler subcycles the DEM inside it (TimeStepNeeds::subcycles). Newmark lengthens a
-// mode's period by (omega dt)^2 / 12, so `Time step` = 0 picks the step at which the
-// band's top frequency is off by `automatic_period_error` (see time_step_needs).
-//
-// Points. On the uniform mesh a point's cell is (floor(x / h_x), floor(y / h_y)); its
-// reference coordinates give the values and gradients of the cell's (p + 1)^2 shape
-// functions (LagrangeCellBasis), stored once per point in the LocatedPoints: the surface
-// (height, velocity, slope), the point loads (f_i += F phi_i(x)) and the sensors' response
-// all use the same weights, so that a load's work and the surface it moves agree.
-//
-// The surface a contact sees at t_n + s, 0 <= s < dt, is extrapolated from the state at t_n
-// (the DEM moves first, the plate then takes its step under the DEM's loads):
+// Points: the values and gradients of a point's cell's (p + 1)^2 shape functions, stored
+// once per point (LagrangeCellBasis), serve the surface, the loads (f_i += F phi_i(x)) and
+// the sensors alike, so that a load's work and the surface it moves agree. The surface a
+// contact sees at t_n + s, 0 <= s < dt, is extrapolated from the state at t_n (the DEM
+// moves first, the plate then steps under its loads):
 //     w^(s) = w_n + s v_n + s^2 a_n / 2,   a_n = (v_n - v_{n-1}) / dt,
-// kept as three nodal vectors per window, w^ = P0 + s P1 + s^2 P2; the particles see the
-// velocity dw^/ds and the slopes of w^. The work they see the plate do, against what the
-// plate received, is the coupling defect. At the next window the surface jumps from
-// w^(dt) to w_{n+1}, and the contacts' elastic energy with it: both errors grow with the
-// step, which is why a plate step with particles resolves the contacts (time_step.h).
-// (Tried and measured on the paper's scene: a gap term that makes w^ continuous across
-// windows feeds the trapezoidal rule's undamped Nyquist oscillation of the mesh's stiff
-// modes, (-1)^n under point loads, into the velocity the particles see; it made the
-// defect ten times larger.)
-// The response at t_n, after the step to t_{n+1}: w_n, v_n and the centred acceleration
-// (v_{n+1} - v_{n-1}) / (2 dt).
-//
-// Energies: kinetic 1/2 v.M v and strain 1/2 w.K w (springs included) at t_{n+1}; the
-// dissipation is the scheme's own, d.C d / dt per step; a load's work over a step is
-// F phi(x).d, exact for the scheme (the load is constant over the step).
+// three nodal vectors per window. The work the particles see the plate do, against what it
+// received, is the coupling defect; at the next window the surface jumps from w^(dt) to
+// w_{n+1}. Both grow with the step, so a plate step with particles resolves the contacts
+// (time_step.h). No term makes w^ continuous across windows: it would feed the trapezoidal
+// rule's undamped (-1)^n Nyquist mode of the mesh's stiff modes, which point loads excite,
+// into the particles' velocity.
+// The response at t_n: w_n, v_n and the centred acceleration (v_{n+1} - v_{n-1}) / (2 dt).
+// Energies: 1/2 v.M v and 1/2 w.K w at t_{n+1}; the dissipation d.C d / dt per step; a
+// load's work F phi(x).d, exact for the scheme (the load is constant over the step).
 #pragma once
 
 #include "fem/kirchhoff_love_c0ip.h"
@@ -77,12 +63,10 @@ namespace graindamp
     traits();
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // 127 ns per dof and step at 1369 dofs (the paper's scene, Q3 on 12 x 12 cells), the
-    // factor's size growing like n^1.5 with the dofs n (bare, measured / this: Q4 on 5 x 5
-    // cells 37 / 32 us, Q3 on 12 x 12 158 / 174, on 24 x 24 1319 / 1335). And 42 ns per
-    // point read and loaded and per dof of its cell, (p + 1)^2: the paper's scene with 80
-    // particles on Q4, 5 x 5 cells, took 64 us of plate and 56 of coupling per step where
-    // the bare plate took 37.
+    // t = a n (n / n0)^0.5 + b (p + 1)^2 P for n dofs and P points: the back-substitution
+    // goes over the factor, whose size is taken to grow like n^1.5, and each point read and
+    // loaded costs its cell's (p + 1)^2 dofs. a and b are fitted at the paper's plate's n0
+    // dofs, bare and with particles (validation/bench_fem.py times both).
     double
     step_cost_estimate_s(std::size_t surface_points) const
     {

@@ -1,10 +1,11 @@
 // The registration of the `fem` backend (src/plate/plate_registry.h): its traits, its plate,
-// its tools, and its forecast as a candidate of Backend/Type = auto: the forecast
-// builds the plate (the mesh, the matrices, the checks of the penalty and the point mass:
-// 0.2 to 0.4 s at 357 to 5525 dofs) to read its step needs and cost off it, and predicts
-// from models (not from its own clock, so that every process of an ensemble chooses alike)
-// its set-up, 0.18 s + 40 us per dof, and the Cholesky factor each phase of a run makes of
-// Newmark's effective matrix.
+// its tools, and its forecast as a candidate of Backend/Type = auto: the forecast builds the
+// plate (the mesh, the matrices, the checks of the penalty and the point mass) to read its
+// step needs and cost off it, and predicts from models (not from its own clock, so that
+// every process of an ensemble chooses alike) its set-up, t = a + b n for n dofs (a and b
+// fitted to the set-up times runs report, summary.json's setup_wall_time_s), and the
+// Cholesky factor each phase of a run makes of Newmark's effective matrix;
+// validation/bench_wall_prediction.py checks the predictions against measured runs.
 #include "fem/fem_accuracy.h"
 #include "fem/fem_plate.h"
 
@@ -18,8 +19,9 @@ namespace graindamp
 {
   namespace
   {
-    // CHOLMOD's factor of the paper's scene (Q3 on 12 x 12 cells, 1369 dofs) took 9.5 ms;
-    // a nested-dissection factor of a 2-D mesh grows like n^1.5.
+    // t0 (n / n0)^1.5: a nested-dissection factor of a 2-D mesh costs n^1.5; t0 at the
+    // paper's plate's n0 dofs, as summary.json's fem_factorisation_time_s reports it for the
+    // scene validation/bench_fem.py runs.
     double
     factorisation_s(const double dofs)
     {

@@ -173,20 +173,26 @@ namespace graindamp
     o.bending.reinit(o.sparsity);
   }
 
-  // The cell terms D [(1 - nu) H(phi_i) : H(phi_j) + nu tr H(phi_i) tr H(phi_j)] and
-  // rho h phi_i phi_j, and on every interior face once the consistency, symmetry and
-  // penalty terms of the header. Free edges have none.
-  void
-  KirchhoffLoveC0ip::assemble_system(DealIiObjects &o)
+  namespace
   {
-    using Iterator       = typename DoFHandler<2>::active_cell_iterator;
-    const double D       = plate_.flexural_rigidity_N_m();
-    const double nu      = plate_.poissons_ratio;
-    const double rho_h   = plate_.mass_per_area_kg_m2();
-    const int    p       = resolution_.degree;
-    const double penalty = resolution_.penalty_factor * p * (p + 1);
+    using CellIterator = typename DoFHandler<2>::active_cell_iterator;
 
-    auto cell_worker = [&](const Iterator &cell, ScratchData &scratch, CopyData &copy) {
+    // The plate's coefficients in the bilinear forms: D, nu, rho h and the penalty's
+    // c p (p + 1).
+    struct FormCoefficients
+    {
+      double D, nu, rho_h, penalty;
+    };
+
+    // A cell's terms D [(1 - nu) H(phi_i) : H(phi_j) + nu tr H(phi_i) tr H(phi_j)] and
+    // rho h phi_i phi_j.
+    void
+    assemble_cell(const FormCoefficients &c,
+                  const CellIterator     &cell,
+                  ScratchData            &scratch,
+                  CopyData               &copy)
+    {
+      const double D = c.D, nu = c.nu, rho_h = c.rho_h;
       FEValues<2> &fv = scratch.fe_values;
       fv.reinit(cell);
       const unsigned int n = fv.dofs_per_cell;
@@ -215,16 +221,21 @@ namespace graindamp
                 copy.mass(i, j) += rho_h * value[i] * value[j] * dx;
               }
         }
-    };
+    }
 
-    auto face_worker = [&](const Iterator    &cell,
-                           const unsigned int f,
-                           const unsigned int sf,
-                           const Iterator    &neighbour,
-                           const unsigned int nf,
-                           const unsigned int nsf,
-                           ScratchData       &scratch,
-                           CopyData          &copy) {
+    // An interior face's consistency, symmetry and penalty terms (the header's).
+    void
+    assemble_face(const FormCoefficients &c,
+                  const CellIterator     &cell,
+                  const unsigned int      f,
+                  const unsigned int      sf,
+                  const CellIterator     &neighbour,
+                  const unsigned int      nf,
+                  const unsigned int      nsf,
+                  ScratchData            &scratch,
+                  CopyData               &copy)
+    {
+      const double          D = c.D, nu = c.nu, penalty = c.penalty;
       FEInterfaceValues<2> &fiv = scratch.fe_interface_values;
       fiv.reinit(cell, f, sf, neighbour, nf, nsf);
       copy.faces.emplace_back();
@@ -254,6 +265,31 @@ namespace graindamp
                                        penalty / h * D * slope_jump[i] * slope_jump[j]) *
                                       ds;
         }
+    }
+  } // namespace
+
+  // The cell terms and, on every interior face once, the face terms (assemble_cell,
+  // assemble_face). Free edges have none.
+  void
+  KirchhoffLoveC0ip::assemble_system(DealIiObjects &o)
+  {
+    const int              p = resolution_.degree;
+    const FormCoefficients c{plate_.flexural_rigidity_N_m(),
+                             plate_.poissons_ratio,
+                             plate_.mass_per_area_kg_m2(),
+                             resolution_.penalty_factor * p * (p + 1)};
+    auto cell_worker = [&](const CellIterator &cell, ScratchData &scratch, CopyData &copy) {
+      assemble_cell(c, cell, scratch, copy);
+    };
+    auto face_worker = [&](const CellIterator &cell,
+                           const unsigned int  f,
+                           const unsigned int  sf,
+                           const CellIterator &neighbour,
+                           const unsigned int  nf,
+                           const unsigned int  nsf,
+                           ScratchData        &scratch,
+                           CopyData           &copy) {
+      assemble_face(c, cell, f, sf, neighbour, nf, nsf, scratch, copy);
     };
 
     AffineConstraints<double> no_constraints;

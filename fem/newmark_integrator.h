@@ -1,43 +1,29 @@
 // Newmark's average-acceleration scheme (beta = 1/4, gamma = 1/2) for a linear
-// second-order system
-//     M w'' + C w' + K w = f,
-// with M, K symmetric (M and K + 2 C / dt + 4 M / dt^2 positive definite), Rayleigh
-// damping plus a diagonal part, C = a M + b K + D (a plate's Eq. (1) losses and its point
-// dashpots), and the load held constant over each step, f = f_{n+1/2} (the coupler's
-// average of the window).
-//
-// The scheme. With d = w_{n+1} - w_n,
+// second-order system M w'' + C w' + K w = f, with M, K symmetric (M and
+// K + 2 C / dt + 4 M / dt^2 positive definite), Rayleigh damping plus a diagonal part,
+// C = a M + b K + D (a plate's Eq. (1) losses and its point dashpots), and the load held
+// constant over each step, f = f_{n+1/2} (the coupler's average of the window). With
+// d = w_{n+1} - w_n, the trapezoidal rule
 //     w_{n+1} = w_n + dt (v_n + v_{n+1}) / 2,
-//     M (v_{n+1} - v_n) / dt + C (v_{n+1} + v_n) / 2 + K (w_{n+1} + w_n) / 2 = f,
-// that is the trapezoidal rule; eliminating v_{n+1} = 2 d / dt - v_n,
-//     A d = 2 f + z_n,   A = 4 M / dt^2 + 2 C / dt + K,   z_n = 4 M v_n / dt - 2 K w_n.
-// A is symmetric positive definite: it is factorised once (sparse Cholesky, CHOLMOD's
-// simplicial LL^T with its fill-reducing ordering: on these matrices its solves are 1.8
-// times faster than the supernodal ones, 87 against 157 us at 1369 dofs and 1.2 against
-// 2.1 ms at 7225, with Debian's reference BLAS), and a step is one back-substitution.
-// The history vector follows from the scheme itself,
+//     M (v_{n+1} - v_n) / dt + C (v_{n+1} + v_n) / 2 + K (w_{n+1} + w_n) / 2 = f
+// gives, eliminating v_{n+1} = 2 d / dt - v_n,
+//     A d = 2 f + z_n,   A = 4 M / dt^2 + 2 C / dt + K,   z_n = 4 M v_n / dt - 2 K w_n,
 //     z_{n+1} = z_n + 4 f - 4 C d / dt - 4 K w_{n+1},   K w_{n+1} = K w_n + K d.
-// K d needs no product with K: with C = a M + b K + D the solved equation itself reads
-//     (4 / dt^2 + 2 a / dt) M d + (1 + 2 b / dt) K d + 2 D d / dt = 2 f + z_n,
-// so a step costs one solve and one product with M, whose pattern holds only each cell's
-// own dofs (K's interior-penalty faces also couple neighbouring cells). At 1369 dofs and
-// a 2.6 us step a plate step took 159 us, against 250 us with the products C d and K d
-// and 228 us with K d alone (medians of three, one core).
-// The recovered K d carries the solve's own residual, about eps (4 / dt^2) |M d|: no
-// error of the scheme, but round-off that no longer cancels from one step to the next.
-// K w and z are recomputed from the state every refresh_interval steps so that it
-// cannot accumulate. Undamped, the energy then drifts by about 10 eps per step (1.6e-10
-// over 2e4 steps, where exact products gave 1e-13): on the paper's plate a force error of
-// order 1e-11 N.
+// A is factorised once by CHOLMOD's simplicial LL^T with its fill-reducing ordering (a 2-D
+// plate's factors are too small for the supernodal one's BLAS-3 to pay), and a step is one
+// back-substitution (validation/bench_fem.py times it). K d needs no product with K, since
+// the solved equation reads
+//     (4 / dt^2 + 2 a / dt) M d + (1 + 2 b / dt) K d + 2 D d / dt = 2 f + z_n:
+// a step costs one solve and one product with M, whose pattern holds only each cell's own
+// dofs (K's interior-penalty faces also couple neighbouring cells). The recovered K d
+// carries the solve's residual, about eps (4 / dt^2) |M d|, round-off that does not cancel
+// from step to step; K w and z are recomputed from the state every refresh_interval steps
+// so that it does not accumulate: undamped, the energy drifts by about 10 eps per step.
 //
 // Energy. Multiplying the second equation by d = dt (v_{n+1} + v_n) / 2 gives, exactly,
 //     E_{n+1} - E_n = f . d - d . C d / dt,   E = 1/2 v.M v + 1/2 w.K w:
-// unconditionally stable, no numerical damping, and the scheme's dissipation over the
-// step is d . C d / dt. Undamped, E is conserved to round-off (see above).
-// Accuracy: the period of a mode is lengthened by (omega dt)^2 / 12 (relative).
-//
-// The integrator knows nothing of what it steps (MFEM's way): the plate hands it M, K
-// and the damping's coefficients.
+// unconditionally stable, no numerical damping; a mode's period is lengthened by
+// (omega dt)^2 / 12 (relative). The integrator knows nothing of what it steps (MFEM's way).
 #pragma once
 
 #include <Eigen/CholmodSupport>

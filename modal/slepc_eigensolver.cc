@@ -261,8 +261,8 @@ namespace graindamp
     // (K - sigma M)^{-1} by CHOLMOD's supernodal Cholesky with METIS nested dissection,
     // applied to SLEPc's vectors as a shell preconditioner of the shift-and-invert KSP
     // (KSPPREONLY: the application is the solve). PETSc's own interface to CHOLMOD orders
-    // with AMD and solves more slowly (measured on a 101 761-dof Q3 plate: 80 s against
-    // MUMPS' 46 s for 50 modes).
+    // with AMD, whose fill grows faster than nested dissection's on a plate's grid graph
+    // (validation/bench_modes.py times the direct solvers).
     class ShellCholesky
     {
     public:
@@ -310,6 +310,273 @@ namespace graindamp
     };
   } // namespace
 
+  namespace
+  {
+    // The pencil (K, M), Krylov-Schur, the pairs closest to the target sigma, their count
+    // and the convergence test.
+    void
+    configure_solver(EPS                     eps,
+                     Mat                     stiffness,
+                     Mat                     mass,
+                     const SparseMatrixRows &M,
+                     const EigenRequest     &request,
+                     PetscErrorCapture      &errors)
+    {
+      const double sigma = request.target_1_s2;
+      PETSC_CALL(EPSSetOperators(eps, stiffness, mass));
+      PETSC_CALL(EPSSetProblemType(eps, EPS_GHEP));
+      PETSC_CALL(EPSSetType(eps, EPSKRYLOVSCHUR));
+      // "Closest to the target": with sigma below the whole spectrum, lambda - sigma > 0 for
+      // every eigenvalue, so the pairs closest to sigma are the lowest ones, in ascending order.
+      // EPS_TARGET_MAGNITUDE (|lambda - sigma|) and EPS_TARGET_REAL (|Re(lambda - sigma)|) order
+      // a real spectrum alike; the magnitude is the criterion of SLEPc's shift-and-invert
+      // examples, and it is the size of the transformed eigenvalues theta = 1/(lambda - sigma),
+      // which is what Krylov-Schur converges on first.
+      PETSC_CALL(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
+      PETSC_CALL(EPSSetTarget(eps, sigma));
+      PETSC_CALL(EPSSetDimensions(eps, request.count, PETSC_DEFAULT, PETSC_DEFAULT));
+      // The convergence test. With T = (K - sigma M)^{-1} M, Krylov-Schur estimates, for a Ritz
+      // pair (theta, y) with ||y||_M = 1, the norm of w = T y - theta y, and the relative test
+      // (EPS_CONV_REL) asks ||w||_M <= tol theta: measured on the transformed problem, where
+      // the wanted theta are the largest, so sound for zero modes too (theta = -1/sigma).
+      // Purification (SLEPc's default for EPS_GHEP, stated as it matters) returns x ~ T y, for
+      // which, as (K - sigma M) T y = M y and lambda = sigma + 1/theta,
+      //     K x - lambda M x ~ -(1/theta) M w,  so  residual = ||M w|| / ||M T y||
+      //                                                     <= sqrt(cond M) ||w||_M / theta
+      // (to first order, with ||M T y|| ~ theta ||M y||): K, and the high modes it amplifies,
+      // drop out. Hence SLEPc's tolerance is the requested one over sqrt(cond M), bounded by
+      // Gershgorin's discs (exact for a diagonal M; where they cannot bound cond M the factor
+      // is left at 1 and a residual may exceed the tolerance by up to sqrt(cond M)).
+      const double slepc_tolerance = request.tolerance / std::sqrt(condition_bound(M));
+      PETSC_CALL(EPSSetTolerances(eps, slepc_tolerance, request.maximum_iterations));
+      PETSC_CALL(EPSSetConvergenceTest(eps, EPS_CONV_REL));
+      PETSC_CALL(EPSSetPurify(eps, PETSC_TRUE));
+    }
+
+    struct InnerSolver
+    {
+      ST  st;
+      KSP ksp;
+      PC  pc;
+    };
+
+    // Shift-and-invert at sigma, and the factorisation of K - sigma M that applies it:
+    // PETSc's Cholesky, MUMPS' or CHOLMOD's through `shell`.
+    InnerSolver
+    configure_inner_solver(EPS                 eps,
+                           const EigenRequest &request,
+                           ShellCholesky      &shell,
+                           PetscErrorCapture  &errors)
+    {
+      const double sigma = request.target_1_s2;
+      InnerSolver  solver;
+      ST          &st  = solver.st;
+      KSP         &ksp = solver.ksp;
+      PC          &pc  = solver.pc;
+      PETSC_CALL(EPSGetST(eps, &st));
+      PETSC_CALL(STSetType(st, STSINVERT));
+      PETSC_CALL(STSetShift(st, sigma));
+      // EPSSetUp() would switch the transformation on and thereby rebuild K - sigma M;
+      // switched on now, the matrix built below is the one that gets factorised.
+      PETSC_CALL(STSetTransform(st, PETSC_TRUE));
+      PETSC_CALL(STGetKSP(st, &ksp));
+      PETSC_CALL(KSPSetType(ksp, KSPPREONLY)); // one application of the factorisation: exact
+      PETSC_CALL(KSPGetPC(ksp, &pc));
+      const std::string &inner = request.inner_solver;
+      // K - sigma M is symmetric positive definite: a Cholesky factor, PETSc's (MUMPS or its
+      // own) or CHOLMOD's with METIS ordering applied through a shell (built below, timed as
+      // the factorisation).
+      PETSC_CALL(PCSetType(pc, inner == "cholmod" ? PCSHELL : PCCHOLESKY));
+      if (inner == "cholmod")
+        {
+          PETSC_CALL(PCShellSetContext(pc, &shell));
+          PETSC_CALL(PCShellSetApply(pc, &ShellCholesky::apply));
+        }
+      if (inner == "mumps")
+        PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
+      else if (inner == "cholmod")
+        ; // graindamp's own factor, applied as a shell preconditioner (below)
+      else
+        {
+          PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERPETSC));
+          PETSC_CALL(PCFactorSetMatOrderingType(pc, MATORDERINGND));
+        }
+      // The factor object is created from the matrix it will factorise, and reads that
+      // matrix's properties then: so build K - sigma M now (STGetOperator hands it to the
+      // KSP, as in SLEPc's example ex43), declare it positive definite, and only then create
+      // the factor. MUMPS then uses its positive-definite mode (SYM = 1, no pivoting) instead
+      // of the general symmetric one.
+      PETSC_CALL(STGetOperator(st, nullptr));
+      Mat shifted;
+      PETSC_CALL(KSPGetOperators(ksp, nullptr, &shifted));
+      PETSC_CALL(MatSetOption(shifted, MAT_SPD, PETSC_TRUE));
+      if (inner != "cholmod")
+        PETSC_CALL(PCFactorSetUpMatSolverType(pc));
+      if (inner == "mumps")
+        {
+          Mat factor;
+          PETSC_CALL(PCFactorGetMatrix(pc, &factor));
+          // METIS nested dissection, which suits the grid graphs of plates. Two caveats, so the
+          // ordering actually used is read back below (INFOG(7)) and named in `solver`:
+          // PETSc before 3.21 overwrites an ICNTL(7) set before the analysis with its default
+          // 7 (MUMPS' automatic choice) on one process, and a MUMPS built without METIS (as
+          // Debian's 5.5 is) falls back to that choice anyway.
+          PETSC_CALL(MatMumpsSetIcntl(factor, 7, 5));
+        }
+      return solver;
+    }
+
+    void
+    check_inertia(PC pc, const std::string &inner, PetscErrorCapture &errors)
+    {
+      if (inner == "mumps")
+        {
+          // Sylvester's law of inertia: the pencil has as many eigenvalues below sigma as the
+          // LDL^T factorisation of K - sigma M has negative pivots (MUMPS counts them in
+          // INFOG(12), in its positive-definite mode too). None, or sigma is not below the
+          // spectrum and the pairs nearest sigma would not be the lowest.
+          Mat      factor;
+          PetscInt negative_pivots;
+          PETSC_CALL(PCFactorGetMatrix(pc, &factor));
+          PETSC_CALL(MatMumpsGetInfog(factor, 12, &negative_pivots));
+          if (negative_pivots > 0)
+            throw std::runtime_error("SLEPc eigen-solver: K - sigma M is not positive definite: " +
+                                     std::to_string(negative_pivots) +
+                                     " eigenvalues lie below sigma (is K positive semi-definite?)");
+        }
+    }
+
+    // The first `kept` converged pairs as SLEPc orders them.
+    void
+    read_pairs(EPS                  eps,
+               Mat                  stiffness,
+               const int            kept,
+               const Eigen::Index   n,
+               std::vector<double> &eigenvalues,
+               Eigen::MatrixXd     &vectors,
+               PetscErrorCapture   &errors)
+    {
+      {
+        OwnedVec vector;
+        PETSC_CALL(MatCreateVecs(stiffness, vector.address(), nullptr));
+        for (int k = 0; k < kept; ++k)
+          {
+            PetscScalar eigenvalue;
+            PETSC_CALL(EPSGetEigenpair(eps, k, &eigenvalue, nullptr, vector, nullptr));
+            const PetscScalar *entries;
+            PETSC_CALL(VecGetArrayRead(vector, &entries));
+            vectors.col(k) = Eigen::Map<const Eigen::VectorXd>(entries, n);
+            PETSC_CALL(VecRestoreArrayRead(vector, &entries));
+            eigenvalues[k] = eigenvalue;
+          }
+      }
+    }
+
+    void
+    sort_and_normalise(const std::vector<double> &eigenvalues,
+                       const Eigen::MatrixXd     &vectors,
+                       const SparseMatrixRows    &M,
+                       const int                  kept,
+                       const Eigen::Index         n,
+                       EigenPairs                &result)
+    {
+      // Ascending (SLEPc's order already, as lambda - sigma > 0; made explicit).
+      std::vector<int> order(kept);
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](const int a, const int b) {
+        return eigenvalues[a] < eigenvalues[b];
+      });
+      result.vectors.resize(n, kept);
+      for (int k = 0; k < kept; ++k)
+        {
+          result.eigenvalues_1_s2.push_back(eigenvalues[order[k]]);
+          // Unit M-norm, and a reproducible sign: the largest entry positive.
+          Eigen::VectorXd x = vectors.col(order[k]);
+          x /= std::sqrt(x.dot(M * x));
+          Eigen::Index largest;
+          x.cwiseAbs().maxCoeff(&largest);
+          if (x[largest] < 0)
+            x = -x;
+          result.vectors.col(k) = x;
+        }
+      result.converged = kept;
+    }
+
+    void
+    refuse_a_pair_below_the_shift(const EigenPairs &result, const int kept, const double sigma)
+    {
+      // With K - sigma M positive definite every eigenvalue lies above sigma (theta > 0). One
+      // below it means the factorisation was of an indefinite matrix, which PETSc's Cholesky
+      // completes without a word (MUMPS' was checked above, CHOLMOD's supernodal one stops):
+      // the pairs found are then the ones nearest sigma, not the lowest.
+      if (kept > 0 && result.eigenvalues_1_s2.front() <= sigma)
+        {
+          std::ostringstream message;
+          message << "SLEPc eigen-solver: eigenvalue " << result.eigenvalues_1_s2.front()
+                  << " 1/s^2 lies below the shift " << sigma
+                  << ": K - sigma M is not positive definite (is K positive semi-definite?)";
+          throw std::runtime_error(message.str());
+        }
+    }
+
+    void
+    measure_residuals(const SparseMatrixRows &K,
+                      const SparseMatrixRows &M,
+                      const int               kept,
+                      const double            sigma,
+                      EigenPairs             &result)
+    {
+      // The residuals, their rounding floors and the M-orthonormality, from K and M themselves.
+      const Eigen::MatrixXd  MX         = M * result.vectors;
+      const SparseMatrixRows absolute_K = K.cwiseAbs();
+      for (int k = 0; k < kept; ++k)
+        {
+          const double          lambda   = result.eigenvalues_1_s2[k];
+          const double          scale    = (std::abs(lambda) + std::abs(sigma)) * MX.col(k).norm();
+          const Eigen::VectorXd residual = K * result.vectors.col(k) - lambda * MX.col(k);
+          result.residuals.push_back(residual.norm() / scale);
+          result.residual_floors.push_back(std::numeric_limits<double>::epsilon() *
+                                           (absolute_K * result.vectors.col(k).cwiseAbs()).norm() /
+                                           scale);
+        }
+      if (kept > 0)
+        result.orthonormality_error =
+          (result.vectors.transpose() * MX - Eigen::MatrixXd::Identity(kept, kept))
+            .cwiseAbs()
+            .maxCoeff();
+    }
+
+    std::string
+    solver_description(PC                   pc,
+                       const std::string   &inner,
+                       const ShellCholesky &shell,
+                       const double         sigma,
+                       PetscErrorCapture   &errors)
+    {
+      // What ran, for the record.
+      std::ostringstream solver;
+      solver.precision(6);
+      solver << "SLEPc " << SLEPC_VERSION_MAJOR << '.' << SLEPC_VERSION_MINOR << '.'
+             << SLEPC_VERSION_SUBMINOR << " Krylov-Schur (generalised Hermitian), shift-and-invert"
+             << " at sigma = " << sigma << " 1/s^2, ";
+      if (inner == "mumps")
+        {
+          Mat      factor;
+          PetscInt ordering;
+          PETSC_CALL(PCFactorGetMatrix(pc, &factor));
+          PETSC_CALL(MatMumpsGetInfog(factor, 7, &ordering));
+          solver << "MUMPS Cholesky (positive definite, " << mumps_ordering_name(ordering)
+                 << " ordering)";
+        }
+      else if (inner == "cholmod")
+        solver << "CHOLMOD supernodal Cholesky (METIS ordering), " << shell.factor_nonzeros()
+               << " nonzeros in the factor";
+      else
+        solver << "PETSc Cholesky (nested-dissection ordering)";
+      return solver.str();
+    }
+  } // namespace
+
   EigenPairs
   lowest_eigenpairs(const SparseMatrixRows &K,
                     const SparseMatrixRows &M,
@@ -331,92 +598,12 @@ namespace graindamp
     auto start = Clock::now();
     copy_to_petsc(K, stiffness.address(), errors);
     copy_to_petsc(M, mass.address(), errors);
-
     PETSC_CALL(EPSCreate(PETSC_COMM_SELF, eps.address()));
-    PETSC_CALL(EPSSetOperators(eps, stiffness, mass));
-    PETSC_CALL(EPSSetProblemType(eps, EPS_GHEP));
-    PETSC_CALL(EPSSetType(eps, EPSKRYLOVSCHUR));
-    // "Closest to the target": with sigma below the whole spectrum, lambda - sigma > 0 for
-    // every eigenvalue, so the pairs closest to sigma are the lowest ones, in ascending order.
-    // EPS_TARGET_MAGNITUDE (|lambda - sigma|) and EPS_TARGET_REAL (|Re(lambda - sigma)|) order
-    // a real spectrum alike; the magnitude is the criterion of SLEPc's shift-and-invert
-    // examples, and it is the size of the transformed eigenvalues theta = 1/(lambda - sigma),
-    // which is what Krylov-Schur converges on first.
-    PETSC_CALL(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE));
-    PETSC_CALL(EPSSetTarget(eps, sigma));
-    PETSC_CALL(EPSSetDimensions(eps, request.count, PETSC_DEFAULT, PETSC_DEFAULT));
-    // The convergence test. With T = (K - sigma M)^{-1} M, Krylov-Schur estimates, for a Ritz
-    // pair (theta, y) with ||y||_M = 1, the norm of w = T y - theta y, and the relative test
-    // (EPS_CONV_REL) asks ||w||_M <= tol theta: measured on the transformed problem, where
-    // the wanted theta are the largest, so sound for zero modes too (theta = -1/sigma).
-    // Purification (SLEPc's default for EPS_GHEP, stated as it matters) returns x ~ T y, for
-    // which, as (K - sigma M) T y = M y and lambda = sigma + 1/theta,
-    //     K x - lambda M x ~ -(1/theta) M w,  so  residual = ||M w|| / ||M T y||
-    //                                                     <= sqrt(cond M) ||w||_M / theta
-    // (to first order, with ||M T y|| ~ theta ||M y||): K, and the high modes it amplifies,
-    // drop out. Hence SLEPc's tolerance is the requested one over sqrt(cond M), bounded by
-    // Gershgorin's discs (exact for a diagonal M; where they cannot bound cond M the factor
-    // is left at 1 and a residual may exceed the tolerance by up to sqrt(cond M)).
-    const double slepc_tolerance = request.tolerance / std::sqrt(condition_bound(M));
-    PETSC_CALL(EPSSetTolerances(eps, slepc_tolerance, request.maximum_iterations));
-    PETSC_CALL(EPSSetConvergenceTest(eps, EPS_CONV_REL));
-    PETSC_CALL(EPSSetPurify(eps, PETSC_TRUE));
-
-    ST  st;
-    KSP ksp;
-    PC  pc;
-    PETSC_CALL(EPSGetST(eps, &st));
-    PETSC_CALL(STSetType(st, STSINVERT));
-    PETSC_CALL(STSetShift(st, sigma));
-    // EPSSetUp() would switch the transformation on and thereby rebuild K - sigma M;
-    // switched on now, the matrix built below is the one that gets factorised.
-    PETSC_CALL(STSetTransform(st, PETSC_TRUE));
-    PETSC_CALL(STGetKSP(st, &ksp));
-    PETSC_CALL(KSPSetType(ksp, KSPPREONLY)); // one application of the factorisation: exact
-    PETSC_CALL(KSPGetPC(ksp, &pc));
-    const std::string &inner = request.inner_solver;
-    // K - sigma M is symmetric positive definite: a Cholesky factor, PETSc's (MUMPS or its
-    // own) or CHOLMOD's with METIS ordering applied through a shell (built below, timed as
-    // the factorisation).
-    PETSC_CALL(PCSetType(pc, inner == "cholmod" ? PCSHELL : PCCHOLESKY));
-    ShellCholesky shell;
-    if (inner == "cholmod")
-      {
-        PETSC_CALL(PCShellSetContext(pc, &shell));
-        PETSC_CALL(PCShellSetApply(pc, &ShellCholesky::apply));
-      }
-    if (inner == "mumps")
-      PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS));
-    else if (inner == "cholmod")
-      ; // graindamp's own factor, applied as a shell preconditioner (below)
-    else
-      {
-        PETSC_CALL(PCFactorSetMatSolverType(pc, MATSOLVERPETSC));
-        PETSC_CALL(PCFactorSetMatOrderingType(pc, MATORDERINGND));
-      }
-    // The factor object is created from the matrix it will factorise, and reads that
-    // matrix's properties then: so build K - sigma M now (STGetOperator hands it to the
-    // KSP, as in SLEPc's example ex43), declare it positive definite, and only then create
-    // the factor. MUMPS then uses its positive-definite mode (SYM = 1, no pivoting) instead
-    // of the general symmetric one (on these matrices both take the same time).
-    PETSC_CALL(STGetOperator(st, nullptr));
-    Mat shifted;
-    PETSC_CALL(KSPGetOperators(ksp, nullptr, &shifted));
-    PETSC_CALL(MatSetOption(shifted, MAT_SPD, PETSC_TRUE));
-    if (inner != "cholmod")
-      PETSC_CALL(PCFactorSetUpMatSolverType(pc));
-    if (inner == "mumps")
-      {
-        Mat factor;
-        PETSC_CALL(PCFactorGetMatrix(pc, &factor));
-        // METIS nested dissection, which suits the grid graphs of plates. Two caveats, so the
-        // ordering actually used is read back below (INFOG(7)) and named in `solver`:
-        // PETSc before 3.21 overwrites an ICNTL(7) set before the analysis with its default
-        // 7 (MUMPS' automatic choice) on one process, and a MUMPS built without METIS (as
-        // Debian's 5.5 is) falls back to that choice anyway.
-        PETSC_CALL(MatMumpsSetIcntl(factor, 7, 5));
-      }
-    result.setup_s = seconds_since(start);
+    configure_solver(eps, stiffness, mass, M, request, errors);
+    ShellCholesky      shell;
+    const InnerSolver  solver = configure_inner_solver(eps, request, shell, errors);
+    const std::string &inner  = request.inner_solver;
+    result.setup_s            = seconds_since(start);
 
     // ---- Factorisation: EPSSetUp sets up the ST, whose KSP factorises K - sigma M.
     start = Clock::now();
@@ -424,21 +611,7 @@ namespace graindamp
       shell.factorise(K, M, sigma);
     PETSC_CALL(EPSSetUp(eps));
     result.factorisation_s = seconds_since(start);
-    if (inner == "mumps")
-      {
-        // Sylvester's law of inertia: the pencil has as many eigenvalues below sigma as the
-        // LDL^T factorisation of K - sigma M has negative pivots (MUMPS counts them in
-        // INFOG(12), in its positive-definite mode too). None, or sigma is not below the
-        // spectrum and the pairs nearest sigma would not be the lowest.
-        Mat      factor;
-        PetscInt negative_pivots;
-        PETSC_CALL(PCFactorGetMatrix(pc, &factor));
-        PETSC_CALL(MatMumpsGetInfog(factor, 12, &negative_pivots));
-        if (negative_pivots > 0)
-          throw std::runtime_error("SLEPc eigen-solver: K - sigma M is not positive definite: " +
-                                   std::to_string(negative_pivots) +
-                                   " eigenvalues lie below sigma (is K positive semi-definite?)");
-      }
+    check_inertia(solver.pc, inner, errors);
 
     // ---- Krylov-Schur iterations, and the converged pairs (SLEPc may converge more than
     // asked for: the lowest count are kept). The vectors are formed, and purified, when
@@ -448,108 +621,23 @@ namespace graindamp
     PetscInt converged, iterations;
     PETSC_CALL(EPSGetConverged(eps, &converged));
     PETSC_CALL(EPSGetIterationNumber(eps, &iterations));
-    result.iterations       = static_cast<int>(iterations);
-    const int          kept = std::min<int>(static_cast<int>(converged), request.count);
-    const Eigen::Index n    = K.rows();
-
+    result.iterations        = static_cast<int>(iterations);
+    const int           kept = std::min<int>(static_cast<int>(converged), request.count);
+    const Eigen::Index  n    = K.rows();
     std::vector<double> eigenvalues(kept);
     Eigen::MatrixXd     vectors(n, kept);
-    {
-      OwnedVec vector;
-      PETSC_CALL(MatCreateVecs(stiffness, vector.address(), nullptr));
-      for (int k = 0; k < kept; ++k)
-        {
-          PetscScalar eigenvalue;
-          PETSC_CALL(EPSGetEigenpair(eps, k, &eigenvalue, nullptr, vector, nullptr));
-          const PetscScalar *entries;
-          PETSC_CALL(VecGetArrayRead(vector, &entries));
-          vectors.col(k) = Eigen::Map<const Eigen::VectorXd>(entries, n);
-          PETSC_CALL(VecRestoreArrayRead(vector, &entries));
-          eigenvalues[k] = eigenvalue;
-        }
-    }
+    read_pairs(eps, stiffness, kept, n, eigenvalues, vectors, errors);
     PetscInt solves;
-    PETSC_CALL(KSPGetTotalIterations(ksp, &solves)); // one per application, preonly
+    PETSC_CALL(KSPGetTotalIterations(solver.ksp, &solves)); // one per application, preonly
     result.linear_solves = static_cast<int>(solves);
     result.iteration_s   = seconds_since(start);
 
     // ---- Sorted, normalised and checked.
     start = Clock::now();
-
-    // Ascending (SLEPc's order already, as lambda - sigma > 0; made explicit).
-    std::vector<int> order(kept);
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](const int a, const int b) {
-      return eigenvalues[a] < eigenvalues[b];
-    });
-    result.vectors.resize(n, kept);
-    for (int k = 0; k < kept; ++k)
-      {
-        result.eigenvalues_1_s2.push_back(eigenvalues[order[k]]);
-        // Unit M-norm, and a reproducible sign: the largest entry positive.
-        Eigen::VectorXd x = vectors.col(order[k]);
-        x /= std::sqrt(x.dot(M * x));
-        Eigen::Index largest;
-        x.cwiseAbs().maxCoeff(&largest);
-        if (x[largest] < 0)
-          x = -x;
-        result.vectors.col(k) = x;
-      }
-    result.converged = kept;
-
-    // With K - sigma M positive definite every eigenvalue lies above sigma (theta > 0). One
-    // below it means the factorisation was of an indefinite matrix, which PETSc's Cholesky
-    // completes without a word (MUMPS' was checked above, CHOLMOD's supernodal one stops):
-    // the pairs found are then the ones nearest sigma, not the lowest.
-    if (kept > 0 && result.eigenvalues_1_s2.front() <= sigma)
-      {
-        std::ostringstream message;
-        message << "SLEPc eigen-solver: eigenvalue " << result.eigenvalues_1_s2.front()
-                << " 1/s^2 lies below the shift " << sigma
-                << ": K - sigma M is not positive definite (is K positive semi-definite?)";
-        throw std::runtime_error(message.str());
-      }
-
-    // The residuals, their rounding floors and the M-orthonormality, from K and M themselves.
-    const Eigen::MatrixXd  MX         = M * result.vectors;
-    const SparseMatrixRows absolute_K = K.cwiseAbs();
-    for (int k = 0; k < kept; ++k)
-      {
-        const double          lambda   = result.eigenvalues_1_s2[k];
-        const double          scale    = (std::abs(lambda) + std::abs(sigma)) * MX.col(k).norm();
-        const Eigen::VectorXd residual = K * result.vectors.col(k) - lambda * MX.col(k);
-        result.residuals.push_back(residual.norm() / scale);
-        result.residual_floors.push_back(std::numeric_limits<double>::epsilon() *
-                                         (absolute_K * result.vectors.col(k).cwiseAbs()).norm() /
-                                         scale);
-      }
-    if (kept > 0)
-      result.orthonormality_error =
-        (result.vectors.transpose() * MX - Eigen::MatrixXd::Identity(kept, kept))
-          .cwiseAbs()
-          .maxCoeff();
-
-    // What ran, for the record.
-    std::ostringstream solver;
-    solver.precision(6);
-    solver << "SLEPc " << SLEPC_VERSION_MAJOR << '.' << SLEPC_VERSION_MINOR << '.'
-           << SLEPC_VERSION_SUBMINOR << " Krylov-Schur (generalised Hermitian), shift-and-invert"
-           << " at sigma = " << sigma << " 1/s^2, ";
-    if (inner == "mumps")
-      {
-        Mat      factor;
-        PetscInt ordering;
-        PETSC_CALL(PCFactorGetMatrix(pc, &factor));
-        PETSC_CALL(MatMumpsGetInfog(factor, 7, &ordering));
-        solver << "MUMPS Cholesky (positive definite, " << mumps_ordering_name(ordering)
-               << " ordering)";
-      }
-    else if (inner == "cholmod")
-      solver << "CHOLMOD supernodal Cholesky (METIS ordering), " << shell.factor_nonzeros()
-             << " nonzeros in the factor";
-    else
-      solver << "PETSc Cholesky (nested-dissection ordering)";
-    result.solver         = solver.str();
+    sort_and_normalise(eigenvalues, vectors, M, kept, n, result);
+    refuse_a_pair_below_the_shift(result, kept, sigma);
+    measure_residuals(K, M, kept, sigma, result);
+    result.solver         = solver_description(solver.pc, inner, shell, sigma, errors);
     result.verification_s = seconds_since(start);
     return result;
   }

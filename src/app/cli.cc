@@ -372,6 +372,31 @@ namespace graindamp
       throw InputError(source, folder, "a folder that can be created and written");
   }
 
+  namespace
+  {
+    // graindamp parameters: the documented template, printed or written to the output folder.
+    int
+    run_parameters_command(const Options &o)
+    {
+      // Held by value: a reference to *read_parameters(...) would outlive the pointer.
+      const std::shared_ptr<const ParameterSet> parameters =
+        Scene::read_parameters(o.scene, o.overrides);
+      if (o.output.empty())
+        {
+          parameters->print_template(std::cout, o.json);
+          return 0;
+        }
+      create_output_folder(o.output);
+      const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
+      std::ofstream     out(file);
+      parameters->print_template(out, o.json);
+      if (!out)
+        throw InputError("--output", o.output, "a folder where " + file + " can be written");
+      std::cerr << "graindamp: parameters written to " << file << "\n";
+      return 0;
+    }
+  } // namespace
+
   int
   run_command_line(int argc, char **argv)
   {
@@ -419,24 +444,7 @@ namespace graindamp
           return run_compare_command(
             {o.scene, o.second, o.output, o.sensor, o.curve, o.band, o.plots});
         if (o.command == "parameters")
-          {
-            // Held by value: a reference to *read_parameters(...) would outlive the pointer.
-            const std::shared_ptr<const ParameterSet> parameters =
-              Scene::read_parameters(o.scene, o.overrides);
-            if (o.output.empty())
-              {
-                parameters->print_template(std::cout, o.json);
-                return 0;
-              }
-            create_output_folder(o.output);
-            const std::string file = o.output + (o.json ? "/parameters.json" : "/parameters.prm");
-            std::ofstream     out(file);
-            parameters->print_template(out, o.json);
-            if (!out)
-              throw InputError("--output", o.output, "a folder where " + file + " can be written");
-            std::cerr << "graindamp: parameters written to " << file << "\n";
-            return 0;
-          }
+          return run_parameters_command(o);
         if (o.command == "help" || o.command == "--help" || o.command == "-h")
           {
             std::cout << usage;
