@@ -1,7 +1,9 @@
 # graindamp: granular damping of plate bending vibration (DEM coupled to plate models).
 #
-# Dependencies come from Debian 12 packages only (installed by scripts/setup):
-# deal.II 9.4 (with PETSc, SLEPc, UMFPACK, MPI), Eigen3, FFTW3, GoogleTest, Google Benchmark.
+# Dependencies come from Debian 12 packages only (installed by scripts/setup): deal.II 9.4
+# with PETSc (and its MUMPS), SLEPc and Open MPI; SuiteSparse's CHOLMOD (which deal.II's
+# package brings); Eigen3, FFTW3, GoogleTest; matplotlib and VTK's Python modules for the
+# plots and pictures.
 cmake_minimum_required(VERSION 3.18)
 project(graindamp VERSION 0.1 LANGUAGES CXX)
 
@@ -22,8 +24,8 @@ set(GRAINDAMP_SANITIZERS -fsanitize=address,undefined -fno-sanitize-recover=unde
 # How many times longer the tests may take than their limits say (ctest's TIMEOUT, the
 # discovery of GoogleTest cases, the fuzz test's bound per input): 4 in the sanitizer build.
 # Derived from GRAINDAMP_SANITIZE at every configure, so that turning it on or off changes it.
-# (Its fast tests take 12 times Release's test time in all, most of it the start and exit of
-# many short processes; the longest took 334 s with half a core, against 3600 s allowed.)
+# (The instrumented build is slower, most of all in the start and exit of the many short
+# processes the tests run; doc/developing.md describes the sanitizer build.)
 if(GRAINDAMP_SANITIZE)
   set(GRAINDAMP_TEST_TIME_FACTOR 4)
 else()
@@ -52,8 +54,8 @@ add_library(graindamp_flags INTERFACE)
 target_compile_options(graindamp_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
   $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}>
   -fopenmp-simd)
-# gold links against deal.II's long list of libraries in seconds, where ld.bfd takes half
-# a minute per executable (deal.II's own configuration uses gold too).
+# gold links against deal.II's long list of libraries much faster than ld.bfd does (deal.II's
+# own configuration uses gold too).
 target_link_options(graindamp_flags INTERFACE -fuse-ld=gold)
 target_compile_definitions(graindamp_flags INTERFACE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

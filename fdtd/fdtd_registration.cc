@@ -1,13 +1,16 @@
 // The registration of the `fdtd` backend (src/plate/plate_registry.h): its traits, its plate,
-// its tools, and its forecast as a candidate of Backend/Type = auto, from closed forms, without
-// building the grid (the largest eigenvalue's power iteration alone takes 8.9 s on 337 000 nodes):
+// its tools, and its forecast as a candidate of Backend/Type = auto, from closed forms,
+// without building the grid (whose largest-eigenvalue search grows faster than the grid):
 //   - the grid of feasible_spacing (Simulation/Accuracy's spacing, refused beyond memory);
-//   - its largest eigenvalue, that of the interior's 13-point biharmonic,
-//         lambda = (D / rho h) (4 / hx^2 + 4 / hy^2)^2
-//     (the free edges' rows do not exceed it: the paper's grid at 5 mm has 4.3394e12 1/s^2,
-//     this 4.3415e12), and the stable step with the stiffness damping from it;
-//   - its set-up, the grid and that power iteration: 7 us n (n / 14 000)^0.4 for n nodes
-//     (measured 0.1 s at 13 900 nodes, 8.9 s at 337 000);
+//   - its largest eigenvalue, that of the interior's 13-point biharmonic at the grid's
+//     checkerboard mode (the square of the 5-point Laplacian's largest),
+//         lambda = (D / rho h) (4 / hx^2 + 4 / hy^2)^2,
+//     and the stable step with the stiffness damping from it; the free edges' rows do not
+//     raise it (tests/test_backend_choice.cc, ForecastsAgreeWithThePlatesBuilt, compares
+//     this stable step with the built grid's);
+//   - its set-up, the grid and that eigenvalue search: t = a n (n / n0)^0.4 for n nodes,
+//     a and n0 fitted to the set-up times runs report (summary.json's setup_wall_time_s;
+//     validation/bench_wall_prediction.py checks the predictions);
 //   - its step cost, FdtdPlate::step_cost_estimate_s.
 #include "fdtd/fdtd_accuracy.h"
 #include "fdtd/fdtd_plate.h"

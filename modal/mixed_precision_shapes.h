@@ -15,11 +15,8 @@
 // Both directions of the coupling read the same stored rows, so the work that the plate
 // receives (load . Delta q) and the work that the DEM gives (F . surface velocity) stay
 // equal to round-off. The reason for float: both products are bound by the vector units'
-// multiply-adds (4 and 3 per basis vector and entry per window, 77 entries on the paper's
-// scene), and a float register holds twice as many terms (holding floats but summing in
-// double gained nothing). Measured on the paper's scene (modal, cut-off 3, 156 basis
-// vectors, 0.3 + 0.5 s, one core, alternating runs): the plate and its calls from 1.70 s
-// to 1.17 s.
+// multiply-adds (4 and 3 per basis vector and entry per window), and a float register
+// holds twice the terms (validation/bench_modal.py times the modal plate's step).
 //
 // Layout: per entry, the double part's 3 rows of double_stride values (double_rows rounded
 // up to 8), the float part's 3 rows of float_stride values (N - double_rows rounded up to
@@ -65,7 +62,7 @@ namespace graindamp
       return __builtin_convertvector(low, Doubles) + __builtin_convertvector(high, Doubles);
     }
     // The sum of the eight lanes as a tree, ((0+1)+(2+3))+((4+5)+(6+7)), in registers:
-    // three swaps and adds, where adding lane by lane went through memory.
+    // three swaps and adds (adding lane by lane would go through memory).
     inline double
     total(Doubles s)
     {

@@ -1,35 +1,28 @@
-// The registration of the `modal` backend (src/plate/plate_registry.h): its traits, its plate,
-// its tools, and its forecast as a candidate of Backend/Type = auto. The forecast
+// The registration of the `modal` backend (src/plate/plate_registry.h): its traits, its
+// plate, its tools, and its forecast as a candidate of Backend/Type = auto. The forecast
 // takes the source plate its source's forecast built (or builds it: cheap), but not the
 // modes: it predicts
 //   - the modes the eigen-solve computes, Weyl's law with the cache's margin (modes_below,
 //     1.3 W + 13 for Weyl's W), and those kept below the cut-off, 1.3 W (a free plate has
-//     more low modes than Weyl counts: kept 67, 89 and 876 where this gives 67, 93 and
-//     1106); the static-correction points as build_basis lays them, of which no more stay
-//     independent of the modes than 1.5 times the modes (26 of 101, 83 of 145, 81 of 122 on
-//     the scenes measured at the band's cut-offs; 121 static vectors to 95 modes, and 170 to
-//     118, at the cut-offs a hammer's reach asks); the basis as the kept modes, those
-//     vectors and the heave;
-//   - the eigen-solve's time, 0 if the cache holds the modes, else
-//         t = 2.3e-7 s n N^1.5,  n the source's dofs, N the computed count,
-//     fitted to seven solves of the paper's plate (Q3 and Q4, 784 to 4096 dofs, N = 63 to
-//     313: 0.087 to 5.9 s, each within 0.87 to 1.13 of the fit; a 1 mm plate's 1011 modes
-//     on about 30 000 dofs gave 198 s, the fit 227 s);
+//     more low modes than Weyl counts); the static-correction points as build_basis lays
+//     them, of which at most 1.5 times the kept modes stay independent of the modes; the
+//     basis as the kept modes, those vectors and the heave;
+//   - the eigen-solve's time, 0 if the cache holds the modes, else t = a n N^1.5, n the
+//     source's dofs, N the computed count, a fitted by validation/bench_modes.py;
 //   - the static correction's time, a Cholesky factor of K and a solve per point P:
-//         t = 12 ms (n / 1369)^1.5 + 0.63 ms P n / 1369
-//     (the paper's scene, 1369 dofs: one point 0.013 s, 122 points 0.090 s);
+//     t = a (n / n0)^1.5 + b P n / n0 (nested dissection on a 2-D mesh), a and b fitted at
+//     the paper's plate's n0 dofs;
 //   - the smallest point mass of the basis at the contacts: the static correction gives the
-//     source's full compliance at its points, so the source's own smallest point mass (at
-//     a corner of the plate), or four times it when the particles' region keeps off the
-//     corners (a point load inside the plate moves about four times the mass one at a free
-//     corner does: 3.3e-4 against 8.3e-5 kg on the paper's scene at a cut-off of 4). The
-//     basis's own grows as fewer static vectors stay independent (2.8e-3 kg at the cut-off
-//     of 2.72 that 0.5 % gives; 6.0e-4 against 1.3e-4 on the aluminium plate of
-//     validation/scenes/prediction), so this is light: the coupling's step is predicted
-//     short rather than long, and the cost high rather than low;
-//   - the fastest lightly damped basis vector: the static vectors reach about 43 times the
-//     cut-off (174 kHz at a 4 kHz cut-off on the paper's scene), the modes alone about 1.9
-//     times (the bare plate's 7.6 kHz).
+//     source's full compliance at its points, so the source's own smallest point mass (at a
+//     corner), or four times it when the particles' region keeps off the corners (a point
+//     load inside a plate moves about four times the mass one at a free corner does). The
+//     basis's own grows as fewer static vectors stay independent, so this is light: the
+//     coupling's step is predicted short rather than long, and the cost high;
+//   - the fastest lightly damped basis vector, a fixed multiple of the cut-off: larger with
+//     static vectors (they reach far above it) than with the modes alone.
+// summary.json reports what a run measured of each (modal_mode_solve_s,
+// modal_augmentation_s, modal_static_vectors, modal_smallest_point_mass_kg);
+// validation/bench_wall_prediction.py checks the predicted wall times against measured runs.
 #include "modal/modal_plate.h"
 
 #include "src/base/text.h"

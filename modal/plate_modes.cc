@@ -75,9 +75,9 @@ namespace graindamp
   {
     const DiscreteOperators o = plate.discrete_operators();
     EigenRequest            request;
-    // A few more than wanted: when the last wanted mode is one of a degenerate pair, the
-    // Krylov-Schur iteration may stop with one member converged and return the next mode
-    // instead of its partner (seen on a free square plate asked for 11 modes).
+    // A few more than wanted: when the last wanted mode is one of a degenerate pair (a square
+    // plate's modes (m,n) and (n,m) share a frequency), the Krylov-Schur iteration may stop
+    // with one member converged and return the next mode instead of its partner.
     const int wanted     = std::min<int>(count, o.mass.rows());
     request.count        = std::min<int>(wanted + std::max(3, wanted / 10), o.mass.rows());
     request.target_1_s2  = mode_shift_1_s2(description);

@@ -12,24 +12,11 @@
 // has a Cholesky factorisation, computed once (the "factorisation" time); each Krylov step
 // is then a pair of triangular solves. Every lambda lies above sigma, so the lowest lambda are
 // the largest theta, well separated from the bulk of the spectrum (which maps to theta ~ 0):
-// they converge in a few restarts, zero modes included.
-//
-// Pitfalls this interface is shaped by:
-//   - sigma = 0 is not allowed. K is singular for a free plate, and a factorisation of a
-//     singular matrix is at best inaccurate; a known free-free solver lost one member of a
-//     degenerate pair that way. Take sigma a fraction of the first elastic eigenvalue, negated.
-//   - Degenerate pairs (a square plate has them) need a restarted Krylov method that keeps
-//     more vectors than wanted (SLEPc keeps max(2 count, count + 15)): a single Krylov
-//     sequence contains one direction of each eigenspace in exact arithmetic, and the second
-//     member of a pair enters through rounding and restarts. The tests check both are found.
-//   - Residuals are reported as ||K x - lambda M x|| / ((|lambda| + |sigma|) ||M x||): the
-//     usual division by |lambda| alone is meaningless for zero modes. They cannot fall below
-//     what rounding alone produces, about eps || |K| |x| || / ((|lambda| + |sigma|) ||M x||)
-//     (eps = 2.2e-16; |K| |x| ~ lambda_max M |x|, and lambda_max grows as h^-4): on a plate
-//     grid of a few thousand nodes that already exceeds 1e-10 for the lowest modes, whatever
-//     the tolerance. Each pair's floor is returned beside its residual.
-//   - Fewer converged pairs than requested is a result, not an error: `converged` says how
-//     many came back.
+// they converge in a few restarts, zero modes included. Degenerate pairs (a square plate has
+// them) need a restarted Krylov method that keeps more vectors than wanted (SLEPc keeps
+// max(2 count, count + 15)): a single Krylov sequence contains one direction of each
+// eigenspace in exact arithmetic, and the second member of a pair enters through rounding
+// and restarts. The tests check both are found.
 //
 // PETSc and SLEPc must already be initialised (graindamp::MpiSession does it in main and in
 // the test main); every PETSc object is created on PETSC_COMM_SELF and destroyed before
@@ -52,7 +39,10 @@ namespace graindamp
   {
     // The number of lowest eigenpairs wanted.
     int count;
-    // The shift sigma (1/s^2). Must be negative: K - sigma M is then positive definite.
+    // The shift sigma (1/s^2). Must be negative: K - sigma M is then positive definite. Not
+    // 0: K is singular for a free plate, and a factorisation of a singular matrix is at best
+    // inaccurate (it can lose one member of a degenerate pair). Take sigma a fraction of the
+    // first elastic eigenvalue, negated.
     double target_1_s2;
     // Bound on the relative residual of each pair (see EigenPairs::residuals), unless rounding
     // alone exceeds it. SLEPc's own test, on the transformed problem, is tightened to imply
@@ -77,13 +67,17 @@ namespace graindamp
   {
     std::vector<double> eigenvalues_1_s2; // ascending, lambda = omega^2
     Eigen::MatrixXd     vectors;          // one column per eigenvalue, M-orthonormal
-    // ||K x - lambda M x|| / ((|lambda| + |sigma|) ||M x||), per pair (2-norms), and the
-    // part of it rounding alone accounts for, eps || |K| |x| || / ((|lambda| + |sigma|) ||M x||).
+    // ||K x - lambda M x|| / ((|lambda| + |sigma|) ||M x||), per pair (2-norms; the usual
+    // division by |lambda| alone is meaningless for zero modes), and the part of it rounding
+    // alone accounts for, eps || |K| |x| || / ((|lambda| + |sigma|) ||M x||): a floor that no
+    // tolerance gets below, and that grows on fine grids (|K| |x| ~ lambda_max M |x|, and
+    // lambda_max grows as h^-4), most for the lowest modes.
     std::vector<double> residuals, residual_floors;
     // max |X^T M X - I| over the returned vectors X.
     double orthonormality_error = 0;
-    // Pairs requested and returned; Krylov-Schur restarts; solves with K - sigma M (one per
-    // application of the operator, purification included).
+    // Pairs requested and returned (fewer returned is a result, not an error); Krylov-Schur
+    // restarts; solves with K - sigma M (one per application of the operator, purification
+    // included).
     int requested = 0, converged = 0, iterations = 0, linear_solves = 0;
     // Wall time (s): building the PETSc matrices and configuring the solver; the
     // factorisation of K - sigma M (SLEPc's set-up); the Krylov-Schur iterations with the
@@ -101,9 +95,8 @@ namespace graindamp
   // and giving PETSc's message) or when K - sigma M turns out not to be positive definite:
   // MUMPS counts negative pivots (checked), CHOLMOD's supernodal factorisation stops at one,
   // and PETSc's completes, which shows only if eigenvalues below sigma come out (checked for
-  // all three). Returns fewer pairs than
-  // requested, with `converged` set, when the iterations run out or the problem has fewer
-  // eigenpairs than requested.
+  // all three). Returns fewer pairs than requested, with `converged` set, when the
+  // iterations run out or the problem has fewer eigenpairs than requested.
   EigenPairs
   lowest_eigenpairs(const SparseMatrixRows &K,
                     const SparseMatrixRows &M,

@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """The house rules of the production sources hold: no file longer than 700 lines, no function
-longer than 80, no class or struct with more than 25 data members.
+longer than 80, no class or struct with more than 25 data members; and the README, for a user
+with five minutes, is at most 250 lines (the rest is in doc/).
 
 The production sources are the .h and .cc files of src/ and of the plate backends, which the
 command line gives, as the top-level CMakeLists.txt lists them (GRAINDAMP_BACKENDS):
@@ -27,6 +28,7 @@ import sys
 import tempfile
 
 MAX_FILE_LINES = 700
+MAX_README_LINES = 250
 MAX_FUNCTION_LINES = 80
 MAX_DATA_MEMBERS = 25
 SHOWN = 5
@@ -481,6 +483,12 @@ def main():
     parser.add_argument("--backends", nargs="+", required=True)
     options = parser.parse_args()
     breaches, files, functions, classes = check(options.source_dir, options.backends)
+    with open(os.path.join(options.source_dir, "README.md")) as readme:
+        readme_lines = sum(1 for _ in readme)
+    if readme_lines > MAX_README_LINES:
+        breaches.append(f"README.md:1: {readme_lines} lines (limit {MAX_README_LINES}: the user "
+                        "guide, theory and validation belong in doc/)")
+    print(f"check_house: README.md {readme_lines} lines")
     print("check_house: the largest files: " +
           ", ".join(f"{path} {lines}" for lines, path in largest(files)))
     print("check_house: the longest functions: " +

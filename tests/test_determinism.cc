@@ -5,6 +5,8 @@
 // times and memory are the machine's, not the run's). The runs of a backend are in
 // separate processes, so that nothing carries over between them but the mode cache, and
 // `modal`'s second run reads the modes its first wrote (as a user's second run would).
+#include "src/plate/plate_registry.h"
+
 #include "tests/cli_harness.h"
 #include "tests/scratch.h"
 
@@ -67,8 +69,9 @@ TEST_P(Determinism, TheSameSceneGivesBitIdenticalOutputs)
     {
       const std::string a = read_text((root / "first" / file).string()),
                         b = read_text((root / "second" / file).string());
-      if (backend == "rigid" && std::string(file) == "accelerance.csv")
-        continue; // the rigid floor writes none
+      if (!graindamp::PlateRegistry::instance().find(backend, "Backend/Type").traits.deforms &&
+          std::string(file) == "accelerance.csv")
+        continue; // a floor that does not deform writes none
       EXPECT_FALSE(a.empty()) << file;
       EXPECT_TRUE(a == b) << backend << ": " << file << " differs between two runs";
     }
@@ -80,7 +83,7 @@ TEST_P(Determinism, TheSameSceneGivesBitIdenticalOutputs)
 
 INSTANTIATE_TEST_SUITE_P(EveryBackend,
                          Determinism,
-                         ::testing::Values("fdtd", "fem", "modal", "rigid"),
+                         ::testing::ValuesIn(graindamp::registered_backends()),
                          [](const auto &info) { return info.param; });
 
 TEST(ModeCache, TheFirstStoredEntryIsWhatEveryLaterRunReads)

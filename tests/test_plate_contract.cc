@@ -619,6 +619,14 @@ TEST_P(PlateContract, SlowACouplingThatMakesEnergyFailsTheRunWithItsRecords)
   // message says what to change. fdtd shares the DEM's step and needs no such limit.
   if (!plate(scene({}))->time_step_needs(0).subcycles)
     GTEST_SKIP() << GetParam() << " does not subcycle";
+  // Where the plate's point mass is heavy enough that the limit does not bind, there is
+  // nothing to take away (a rigid piston moves as a whole: its point mass is the plate's).
+  const std::string binding = CoupledSimulation(scene({"Particles/Tsuji/Restitution=0.01",
+                                                       "Particles/Tsuji/Plate restitution=0.01"}))
+                                .time_step()
+                                .plate_limited_by;
+  if (binding.find("dashpot") == std::string::npos)
+    GTEST_SKIP() << GetParam() << ": the dashpot limit does not bind (" << binding << ")";
   const auto folder =
     std::filesystem::path(graindamp::testing::scratch_path("coupling_unstable_" + GetParam()));
   const std::string run =

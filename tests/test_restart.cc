@@ -18,6 +18,8 @@
 //                                          still there and continues the run bit for bit;
 //   TheComparisonSeesADifference           the comparison itself fails on a run of a
 //                                          slightly different scene.
+#include "src/plate/plate_registry.h"
+
 #include "tests/cli_harness.h"
 #include "tests/scratch.h"
 
@@ -228,7 +230,9 @@ TEST_P(Restart, StoppedBySigtermInSettlingResumesBitIdentical)
   expect_resumed_identical(backend, u, folder, term);
 }
 
-INSTANTIATE_TEST_SUITE_P(EveryBackend, Restart, ::testing::Values("fdtd", "fem", "modal", "rigid"));
+INSTANTIATE_TEST_SUITE_P(EveryBackend,
+                         Restart,
+                         ::testing::ValuesIn(graindamp::registered_backends()));
 
 TEST(RestartRefusal, ACheckpointOfAnotherSceneOrBuildIsRefused)
 {

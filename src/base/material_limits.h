@@ -1,8 +1,10 @@
 // The ranges a scene accepts for the materials of plate and particles. They hold every solid
 // (aerogel's 1 kg/m^3 to osmium's 22 590; rubber's 1e6 Pa to diamond's 1.05e12 Pa) with a
-// margin, and keep the steps' arithmetic within double: beyond them a contact time, a plate's
-// stiffness over its mass or a step count overflows or underflows (E = 1e300 Pa had fdtd's
-// largest-eigenvalue search loop on inf, and particles of 1e300 Pa stepped at 0 s).
+// margin, and keep the steps' arithmetic within double: beyond them a plate's stiffness over
+// its mass overflows (the grid's largest eigenvalue grows with E through the bending
+// stiffness D = E h^3 / (12 (1 - nu^2)), and with 1/rho), and a contact time underflows (the
+// Hertz contact time t_c falls as E^(-2/5), the DEM step with it, and the step count grows
+// as 1/t_c).
 #ifndef GRAINDAMP_BASE_MATERIAL_LIMITS_H
 #define GRAINDAMP_BASE_MATERIAL_LIMITS_H
 

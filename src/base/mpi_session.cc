@@ -18,8 +18,8 @@ namespace graindamp
     // Open MPI keeps a singleton's session files under /tmp/ompi.<host>.<uid>/, shared by
     // every process of the user: singletons started at the same moment (ctest -j, the
     // tests' discovery during a parallel build) race there, one removing the folder the
-    // other is creating (seen: "A call to mkdir was unable to create ... jf.0"). Each
-    // singleton gets a folder of its own, removed when the session ends.
+    // other is creating, and Open MPI then stops with "A call to mkdir was unable to
+    // create ...". Each singleton gets a folder of its own, removed when the session ends.
     std::string
     quiet_singleton()
     {

@@ -6,10 +6,10 @@
 // are created on MPI_COMM_SELF and owned by objects that die before main() returns).
 //
 // A process started without mpirun is an MPI singleton. Open MPI then starts a helper
-// daemon unless told not to, which costs about 0.4 s per start on these machines (every
-// test is its own process); for a singleton the session asks Open MPI to stay isolated,
-// unless the user's environment already says otherwise. OpenMP regions (CHOLMOD's) run on one
-// thread unless OMP_NUM_THREADS asks for more.
+// daemon unless told not to, a daemon start per process (and every test is its own
+// process); for a singleton the session asks Open MPI to stay isolated, unless the user's
+// environment already says otherwise. OpenMP regions (CHOLMOD's) run on one thread unless
+// OMP_NUM_THREADS asks for more.
 #pragma once
 
 #include <memory>

@@ -347,7 +347,7 @@ namespace graindamp
                            "a declared parameter; there is no subsection '" + excerpt(section) +
                              "' (top level has: " + accepted_names("") + ")",
                            where);
-        // "set = 0.5": no name to give as the parameter (found by the libFuzzer target).
+        // "set = 0.5": no name to give as the parameter.
         const std::string name = leaf_of(path);
         throw InputError(name.empty() ? std::string("parameter name") : path,
                          name.empty() ? path : value,

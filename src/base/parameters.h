@@ -9,9 +9,9 @@
 // Modules declare and parse their own parameters through a ParameterSection, a view
 // of one subsection, so a subsection name is written once.
 //
-// A parameter that moved keeps its old path as an alias: a scene file (.prm, .json) or
-// `--set` that uses the old path sets the new one, with a one-line note on stderr naming
-// both. The template shows only the new paths.
+// A parameter may have aliases (declare_alias): a scene file (.prm, .json) or `--set` that
+// uses an alias sets the declared path, with a one-line note on stderr naming both. The
+// template shows only the declared paths.
 #pragma once
 
 #include <iosfwd>
@@ -102,7 +102,7 @@ namespace graindamp
             const std::string &documentation);
     bool
     is_declared(const std::string &path) const;
-    // `old_path` (no longer a parameter) is read as the declared `new_path`.
+    // `old_path`, an alias and not a parameter itself, is read as the declared `new_path`.
     void
     declare_alias(const std::string &old_path, const std::string &new_path);
     bool
@@ -176,7 +176,7 @@ namespace graindamp
 
     std::vector<Entry>                 entries_;
     std::map<std::string, std::size_t> index_;
-    std::map<std::string, std::string> aliases_; // old path -> new path
+    std::map<std::string, std::string> aliases_; // alias -> declared path
   };
 
   // A view of one subsection of a ParameterSet.

@@ -1,8 +1,8 @@
-// Cheap timing of the phases of a step (plate, DEM, coupling, output). Reading
-// steady_clock costs tens of nanoseconds in a virtual machine, dozens of times per step;
-// on x86 the phases read the time-stamp counter instead (a few nanoseconds, at a constant
-// rate on CPUs with an invariant TSC), converted to seconds by a rate measured once
-// against steady_clock. Elsewhere it falls back to steady_clock.
+// Cheap timing of the phases of a step (plate, DEM, coupling, output), read dozens of
+// times per step. steady_clock may be a system call (in a virtual machine, say); the
+// time-stamp counter is one instruction (at a constant rate on CPUs with an invariant
+// TSC). On x86 the phases read the TSC, converted to seconds by a rate measured once
+// against steady_clock; elsewhere they read steady_clock.
 #pragma once
 
 #include <chrono>

@@ -257,8 +257,9 @@ namespace graindamp
              " of a CSV file)";
     };
     Region region = region_of(plate, container);
-    // Without a lid, as high as the tallest container (Container/Height's limit): a CSV
-    // particle at z = 1e300 m was accepted, and its fall would set the time step.
+    // Without a lid, as high as the tallest container (Container/Height's limit): a particle
+    // that falls from z hits at sqrt(2 g z), which sets the contact time t_c and with it the
+    // time step; an unbounded z would drive the step towards 0.
     if (!container.present)
       region.z1 = region.z0 + highest_start_without_lid_m;
     const double tolerance = 1e-9 * r;

@@ -86,7 +86,8 @@ namespace graindamp
               "between neighbours (breaks the symmetry of stacked columns).");
     // The contact law, part by part, each part's coefficients in its own subsection.
     ContactModel::declare_parameters(s);
-    // The coefficients' paths before the parts had subsections.
+    // Aliases of the parts' coefficients at the level of Particles: a scene or --set that
+    // uses one sets the declared path in the part's subsection, with a note.
     s.declare_alias("Damping coefficient", "Tsuji/Damping coefficient");
     s.declare_alias("Plate damping coefficient", "Tsuji/Plate damping coefficient");
     s.declare_alias("Restitution", "Tsuji/Restitution");

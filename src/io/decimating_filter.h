@@ -1,8 +1,11 @@
 // A streaming anti-alias filter and decimator: a linear-phase FIR low-pass applied alike to
 // several channels as their samples arrive, of which every stride-th output is kept, as
 // the digital decimation filter of a measurement system does. The run's records pass
-// through two (src/coupling/coupled_simulation.cc): one for timeseries.csv, one for the
-// spectra, so that neither keeps every plate step.
+// through two (timeseries() and spectra() below), so that neither keeps every plate step.
+// A component above the stopband edge is attenuated by the stopband attenuation A before
+// it folds below the output's Nyquist frequency; a passband response common to two
+// channels cancels in their ratio (the accelerance A/F), so that what remains of the filter
+// there is its aliases.
 //
 // Design, by Kaiser's window method (Oppenheim & Schafer, Discrete-Time Signal Processing,
 // 7.5.3), for the input rate f_in = 1/dt, the passband edge f_p, the stopband edge f_s and
@@ -13,42 +16,12 @@
 // scaled so that Σ h_j = 1: a constant passes unchanged, to round-off. The taps are
 // symmetric, so every frequency is delayed by the same D inputs; the delay is compensated
 // by centring output m on input m·stride: it belongs to the time m·stride·dt.
-// The design is then measured: |H(f)| = |Σ h_j e^{-2πi f j dt}| by an FFT of the taps
-// zero-padded to 64 or more points per 1/(2D + 1) of f_in (a lobe's peak is found within
-// 0.01 dB; fewer beyond 65536 taps), its largest deviation from 1 in [0, f_p] (the
-// passband ripple) and its largest value in [f_s, f_in/2] (the attenuation);
-// where Kaiser's length estimate falls short of A, the filter is lengthened until it
-// does not. A component above f_s is attenuated by A before it folds below the output's
-// Nyquist frequency; a passband response common to two channels cancels in their ratio
-// (the accelerance A/F), so that what remains of the filter there is its aliases.
-//
-// The two uses (timeseries() and spectra() below), on the paper's scene (fdtd, plate step
-// 0.5242 µs, f_in = 1.908 MHz):
-//   timeseries.csv, stride 19 (rows every 9.96 µs, 100.4 kHz): passband to 39.2 kHz (the
-//     row rate over 2.56, the alias-free band of an FFT analyser), stopband from 50.2 kHz
-//     (the rows' Nyquist frequency), 140 dB: 1781 taps, a delay of 890 inputs (0.47 ms),
-//     measured 141.4 dB and a ripple of 7e-7 dB;
-//   spectra, stride 238 (8.01 kHz, at least 8 times the top frequency 1 kHz): passband to
-//     1 kHz, stopband from 4.01 kHz (the output's Nyquist frequency), 140 dB: 6077 taps, a
-//     delay of 3038 inputs (1.59 ms), measured 140.3 dB and a ripple of 1.2e-6 dB.
-// On the bare plate at 100 N for 0.5 s, the accelerance from either decimated record
-// differs from the full-rate one by at most 1.6e-5 dB over 0-1 kHz; with 80 particles
-// (0.2 s) 2.7e-5 dB. A 120 dB design left 4.5e-4 dB of aliases, a 60 dB one 0.15 dB.
-//
-// Streaming: the last 2D + 1 inputs are kept, in a ring twice as long so that the window
-// is always contiguous; output m is computed when input m·stride + D arrives (2D + 1
-// multiply-adds per channel, once every stride inputs). Outside the record each channel
-// is taken at its rest value (set_rest_values, 0 by default): before the first input, and
-// after the last one, as drain() pushes it to give the outputs whose windows still reach
-// the record. The outputs so run from m = −⌊D/stride⌋ (a linear-phase filter answers
-// before the onset it smooths: without these outputs the accelerance of the paper's bare
-// plate from timeseries.csv was 10 dB off at 46 Hz) to ⌊(N − 1 + D)/stride⌋ for N inputs:
-// every output that is not the rest value, so that their DTFT is H(f) times that of the
-// record (at rest outside), up to the aliases of the stopband.
-//
-// The state (history, position in the ring, inputs and drained inputs counted, the rest
-// values, the last output) is plain data, written and read bit for bit by save_state and
-// load_state, so that a restarted run continues as an uninterrupted one.
+// The design is then measured: |H(f)| = |Σ h_j e^{-2πi f j dt}| by an FFT of the zero-padded
+// taps, its largest deviation from 1 in [0, f_p] (the passband ripple) and its largest
+// value in [f_s, f_in/2] (the attenuation); where Kaiser's length estimate falls short of
+// A, the filter is lengthened until it does not. A run reports each filter's taps, delay,
+// ripple and attenuation (figures(), under "records" in summary.json); tests/test_records.cc
+// compares the accelerance of the decimated records with the full-rate one.
 #pragma once
 
 #include <cstddef>
@@ -58,6 +31,15 @@
 
 namespace graindamp
 {
+  // Streaming: the last 2D + 1 inputs are kept, in a ring twice as long so that the window
+  // is always contiguous; output m is computed when input m·stride + D arrives (2D + 1
+  // multiply-adds per channel, once every stride inputs). Outside the record each channel is
+  // taken at its rest value: before the first input, and after the last, as drain() pushes
+  // it. The outputs run from m = −⌊D/stride⌋ to ⌊(N − 1 + D)/stride⌋ for N inputs, every
+  // output that is not the rest value (a linear-phase filter answers before the onset it
+  // smooths), so that their DTFT is H(f) times that of the record, up to the stopband's
+  // aliases. The state is plain data, saved and loaded bit for bit, so that a restarted run
+  // continues as an uninterrupted one.
   class DecimatingFilter
   {
   public:
@@ -85,7 +67,8 @@ namespace graindamp
     };
 
     // For timeseries.csv, one row every `stride` inputs: passband to the output rate over
-    // 2.56, stopband from the output's Nyquist frequency, 140 dB.
+    // 2.56 (the alias-free band of an FFT analyser), stopband from the output's Nyquist
+    // frequency, 140 dB.
     static Specification
     timeseries(long stride, double input_step_s);
     // For the spectra up to top_Hz: the largest stride whose output rate is at least

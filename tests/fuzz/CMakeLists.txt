@@ -42,7 +42,7 @@ target_link_libraries(fuzz_csv_readers PRIVATE graindamp_flags graindamp_eigen)
 target_link_options(fuzz_csv_readers PRIVATE -fsanitize=fuzzer)
 
 # The core without its command line and every backend: a scene may set Backend/Type and
-# the subsections of fdtd, fem, modal and rigid.
+# the subsections of every backend.
 add_executable(fuzz_scene_reader fuzz_scene_reader.cc)
 list(REMOVE_ITEM GRAINDAMP_LIBRARIES graindamp_app)
 target_link_libraries(fuzz_scene_reader PRIVATE ${GRAINDAMP_LIBRARIES} graindamp_flags)
@@ -53,8 +53,9 @@ file(READ ${CMAKE_SOURCE_DIR}/validation/scenes/paper.prm paper_prm)
 file(READ ${CMAKE_SOURCE_DIR}/validation/scenes/paper.json paper_json)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper.prm "p${paper_prm}")
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper.json "k${paper_json}")
-# The same scene on each other backend, with a parameter of its own subsection set.
-foreach(backend fem modal rigid)
+# The same scene on each backend (GRAINDAMP_BACKENDS and the rigid floor), and on modal with a
+# parameter of its own subsection set.
+foreach(backend ${GRAINDAMP_BACKENDS} rigid)
   string(REPLACE "set Type = fdtd" "set Type = ${backend}" scene "${paper_prm}")
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/seeds-scene/paper-${backend}.prm "p${scene}")
 endforeach()

@@ -8,8 +8,8 @@
 // Coefficients (Particles/Tsuji), one alpha or restitution for each pair type:
 //   Damping coefficient, Restitution             particle-particle
 //   Plate damping coefficient, Plate restitution particle-plate, -wall and -lid
-// (before they had their own subsection they were Particles/Damping coefficient, ...; the
-// old paths are still read, with a note).
+// Each has an alias in Particles (Particles/Damping coefficient, ...): a scene or --set that
+// uses it sets the path here, with a note.
 #pragma once
 
 #include "src/dem/contact/contact_parts.h"
