@@ -2,6 +2,8 @@
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
   exact_modal_step.cc
+  modal_basis.cc
+  modal_options.cc
   mixed_precision_shapes.cc
   modal_accuracy.cc
   modal_registration.cc
@@ -9,6 +11,7 @@ add_library(graindamp_modal OBJECT
   modal_plate.cc
   mode_cache.cc
   plate_modes.cc
+  shape_cache.cc
   slepc_eigensolver.cc
   truncation_augmentation.cc)
 target_link_libraries(graindamp_modal PUBLIC graindamp_plate graindamp_flags graindamp_eigen ${CHOLMOD_LIBRARY})

@@ -28,24 +28,10 @@
 //
 // Shapes at the contacts. A point's 3N values (B, dB/dx, dB/dy at it) come from the
 // source's located cell: sum over the cell's nodes of its shape functions times B's rows
-// (48 N multiply-adds for a Q3 cell). They are cached per point, in an entry, and reused
-// while the point stays in the same cell within `shape_tolerance_m` of the entry's centre
-// x0, to first order: B(x) ~ B(x0) + grad B(x0) . (x - x0) (across a cell face the slopes
-// of C0 elements jump: an entry is never carried over one). A particle at rest on the plate
-// reuses its entry for the whole run; one that rolls makes a new entry every few
-// micrometres. The tolerance keeps the first-order error, |x - x0|^2 |grad grad B| / 2,
-// below 1e-8 of the largest shape value (measured in tests/test_modal_plate.cc). Per window
-// an entry costs 4 dot products of length N (its surface, project_entry()) and, loaded,
-// 3N multiply-adds (its load, gather_load()); a contact's reading and load at each DEM
-// step are then a few operations. The entries' values are held with the 8 lowest basis
-// vectors in double and the rest in float (`Shape precision`, MixedPrecisionShapes).
-// An entry unused for 64 windows is freed for reuse. A point that moves makes a new entry
-// every window, so a pool of moving points would grow to 64 windows' worth of them (10 000
-// settling particles on 1052 vectors: 385 000 entries of 12.8 kB, 11 GB resident): at
-// about 64 MB (shape_pool_budget_B) a full pool first frees what the last two windows did
-// not use, and grows only when that frees less than a quarter of it (then to twice its
-// size). Its largest size is then about 64 MB or 6 entries per point read, whichever is
-// more (memory_estimate_B).
+// (ModalBasis::evaluate). They are cached per point, in an entry, and reused to first order
+// while the point stays in the same cell near the entry's centre (ModalShapeCache, in
+// modal/shape_cache.h, which also bounds the cache's memory); a contact's reading and load
+// at each DEM step are then a few operations.
 //
 // Accounts. Kinetic 1/2 |v|^2 and strain 1/2 sum omega_r^2 q_r^2 (mass-normalised); the
 // dissipation from the step's exact integrals, sum_r c_r int v_r^2 dt plus the dashpots'
@@ -53,42 +39,22 @@
 // the momentum m . v, m = B^T M 1, and the supports' impulse from int q_r dt.
 #pragma once
 
-#include "modal/mixed_precision_shapes.h"
+#include "modal/modal_basis.h"
+#include "modal/modal_options.h"
 #include "modal/modal_oscillators.h"
-#include "modal/mode_cache.h"
+#include "modal/shape_cache.h"
 
-#include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
 
 #include <Eigen/Dense>
 
 #include <memory>
 #include <string>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
 namespace graindamp
 {
-  struct ModalOptions
-  {
-    int         modes                        = 0; // 0 = every mode below cutoff_factor x band
-    double      cutoff_factor                = 4;
-    bool        static_correction            = true;
-    bool        double_shapes                = false; // Shape precision = double
-    double      static_points_per_wavelength = 10;
-    std::string cache_folder;    // "" = no cache
-    double      time_step_s = 0; // 0 = automatic
-    // Simulation/Accuracy when it set the cut-off (0 otherwise).
-    double accuracy_target = 0;
-    // The loads' reach that raised the cut-off (0 = it did not).
-    double load_reach_Hz = 0;
-    // The contacts' reach that raised the cut-off (above the loads'), and one it left above
-    // it (a plate with more than accuracy::modal_most_modes_for_contacts modes below
-    // modal_contact_cutoff times it); 0 = none.
-    double contact_reach_Hz = 0, contact_reach_left_Hz = 0;
-  };
-
   class ModalPlate : public PlateModel
   {
   public:
@@ -101,18 +67,25 @@ namespace graindamp
                const ModellingNeeds       &needs,
                const ModalOptions         &options);
     static void
-    declare_parameters(const ParameterSection &own);
+    declare_parameters(const ParameterSection &own)
+    {
+      declare_modal_parameters(own);
+    }
     // The options of Backend/Modal, with what Simulation/Accuracy sets.
     static ModalOptions
     options_for(const ParameterSection &own,
                 const PlateDescription &plate,
-                const ModellingNeeds   &needs);
-    // Refuses (InputError) a band with more modes below the cut-off than `modal` computes,
-    // before anything is built for it.
+                const ModellingNeeds   &needs)
+    {
+      return modal_options_for(own, plate, needs);
+    }
+    // Refuses (InputError) the options of Backend/Modal that ask for more modes than
+    // `modal` computes (refuse_more_modes_than_computable), before anything is built for
+    // them: the check of the constructor's mode request, made from the parameters alone.
     static void
-    refuse_a_band_with_too_many_modes(const ParameterSection &own,
-                                      const PlateDescription &plate,
-                                      const ModellingNeeds   &needs);
+    refuse_a_band_beyond_the_mode_limit(const ParameterSection &own,
+                                        const PlateDescription &plate,
+                                        const ModellingNeeds   &needs);
     // The source plate the modes are computed from (a band with too many modes refused
     // before it is built).
     static std::unique_ptr<PlateModel>
@@ -125,10 +98,16 @@ namespace graindamp
     // The static correction's load points: the load points, and a grid over the particles'
     // region at `pitch_m`.
     static std::vector<SurfacePoint>
-    static_correction_points(const ModellingNeeds &needs, double pitch_m);
-    // The model's error of the truncation at these options (modal/modal_accuracy.h).
+    static_correction_points(const ModellingNeeds &needs, const double pitch_m)
+    {
+      return ModalBasis::static_correction_points(needs, pitch_m);
+    }
+    // The model's error of the truncation at these options (accuracy_models.h).
     static double
-    truncation_error(const ModalOptions &options);
+    truncation_error(const ModalOptions &options)
+    {
+      return modal_truncation_error(options);
+    }
     // What the plate needs of the step (time_step_needs), from the smallest point mass of
     // its basis at the contacts and its fastest lightly damped basis vector (rad/s; 0 =
     // none); and whether a vector at omega is lightly damped on this plate.
@@ -142,7 +121,10 @@ namespace graindamp
     // The cache folder that `Cache = default` names: $XDG_CACHE_HOME/graindamp/modes, else
     // $HOME/.cache/graindamp/modes.
     static std::string
-    default_cache_folder();
+    default_cache_folder()
+    {
+      return default_modal_cache_folder();
+    }
 
     std::string
     resolution() const override;
@@ -150,9 +132,8 @@ namespace graindamp
     traits();
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // 24 ns per basis vector and step (the paper's scene, 177 vectors), and 0.86 ns per basis
-    // vector for each point read and loaded (a 1 mm plate's 1490 vectors under 80 particles:
-    // 102 us of the coupling's per step; without it the estimate was 5.6 times short).
+    // A cost per basis vector and step, and one per basis vector for each point read and
+    // loaded (fitted to the plate times validation/bench_modal.py prints).
     double
     step_cost_estimate_s(std::size_t surface_points) const
     {
@@ -209,7 +190,7 @@ namespace graindamp
     double
     unit_round_off() const
     {
-      return shapes_.unit_round_off();
+      return cache_.unit_round_off();
     }
     void
     describe(JsonWriter &json) const override;
@@ -218,22 +199,22 @@ namespace graindamp
     int
     basis_size() const
     {
-      return static_cast<int>(omega2_.size());
+      return basis_.size();
     }
     int
     kept_modes() const
     {
-      return kept_modes_;
+      return basis_.kept_modes();
     }
     const Eigen::VectorXd &
     omega2() const
     {
-      return omega2_;
+      return basis_.omega2();
     }
     const ObtainedModes &
     mode_source() const
     {
-      return obtained_;
+      return basis_.mode_source();
     }
     // Modal coordinates now (t_{n+1}) and the source plate (tests).
     const Eigen::VectorXd &
@@ -244,7 +225,7 @@ namespace graindamp
     const PlateModel &
     source() const
     {
-      return *source_;
+      return basis_.source();
     }
     // The strain energy in the static-correction vectors (J).
     double
@@ -254,41 +235,48 @@ namespace graindamp
     double
     static_pitch_m() const
     {
-      return static_pitch_m_;
+      return basis_.static_pitch_m();
     }
     // The static correction's load points (the hammer's first, then the region's grid).
     const std::vector<SurfacePoint> &
     static_points() const
     {
-      return static_points_list_;
+      return basis_.static_points();
     }
     // The reuse radius of a cached shape entry (m) and how many entries were evaluated.
     double
     shape_tolerance_m() const
     {
-      return shape_tolerance_m_;
+      return cache_.tolerance_m();
     }
-    // The reuse radius of an entry made at `point`: shape_tolerance_m, face_blend_width times
-    // that in the bands along the source's cell faces where its surface is blended
-    // (src/plate/face_blend.h).
+    // The reuse radius of an entry made at `point` (ModalShapeCache::reuse_radius_m).
     double
-    reuse_radius_m(const SurfacePoint &point) const;
+    reuse_radius_m(const SurfacePoint &point) const
+    {
+      return cache_.reuse_radius_m(point);
+    }
     long
     shape_evaluations() const
     {
-      return shape_evaluations_;
+      return basis_.evaluations();
     }
     // The shape cache: its entries (free ones too) and the bytes it holds.
     long
     shape_entry_pool() const
     {
-      return static_cast<long>(entries_.size());
+      return cache_.pool();
     }
     double
-    shape_cache_bytes() const;
+    shape_cache_bytes() const
+    {
+      return cache_.bytes();
+    }
     // B, dB/dx, dB/dy at a point, evaluated exactly (3N values; tests).
     std::vector<double>
-    shapes_at(const SurfacePoint &point) const;
+    shapes_at(const SurfacePoint &point) const
+    {
+      return basis_.shapes_at(point);
+    }
 
   protected:
     void
@@ -298,109 +286,27 @@ namespace graindamp
     void
     reset_energy_accounts();
     void
-    build_basis(const PlateDescription &plate, const ModellingNeeds &needs);
-    void
-    keep_modes(const PlateDescription &plate, const ModellingNeeds &needs);
-    void
-    add_augmentation(const PlateDescription &plate, const std::vector<SurfacePoint> &points);
-    void
-    read_supports_and_point_mass(const PlateDescription          &plate,
-                                 const std::vector<SurfacePoint> &region);
-    double
-    static_pitch_target() const;
-    void
     build_oscillators(double extra_mass_damping_1_s);
-    // True if entry e may serve point p (alive, near its centre, in its cell).
-    bool
-    reusable(int e, const SurfacePoint &p) const;
-    // The entry of located point k and the point's offset from the entry's centre.
-    int
-    entry_of(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
-    // The same for a point whose entry was freed since it was located.
-    int
-    forwarded_entry(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
-    // Its window's surface: the coefficients of value, x- and y-slope, as quadratics in the
-    // lead (computed once per window, by project_entry()).
-    const double *
-    entry_projection(int e) const;
-    const double *
-    project_entry(int e) const;
-    // `load` from these entries' window moments (F, F dx, F dy) from first_moment on (0: the
-    // contacts', 3: the hammer's).
-    void
-    gather_load(const std::vector<int> &entries, int first_moment, Eigen::VectorXd &load) const;
     // After a jump of the state (prepare, solve_static).
     void
     start_new_history();
-    // Copies the window's start (q_n, v_n, q_{n-1}, v_{n-1}) into window_state_.
+    // Hands the window's start (q_n, v_n, q_{n-1}, v_{n-1}) to the shape cache, and bounds
+    // the surface's height by it.
     void
     refresh_window_state();
-    int
-    new_entry(const SurfacePoint &point) const;
-    void
-    evaluate(const SurfacePoint &point, double *out, long stride) const;
-    // Frees the entries unused since window `since` (exclusive).
-    void
-    evict_entries_unused_before(long since) const;
-    // A full pool: frees what the last two windows did not use, or lets the pool grow.
-    void
-    make_room_in_pool() const;
 
-    PlateDescription            plate_;
-    ModalOptions                options_;
-    std::unique_ptr<PlateModel> source_;
-    const DiscretePlate        *discrete_ = nullptr;
-    double                      band_Hz_  = 0;
-    ObtainedModes               obtained_;
-    int                         kept_modes_ = 0, static_vectors_ = 0;
-    bool                        heave_added_ = false;
-    std::vector<SurfacePoint>   static_points_list_;
-    double                      static_pitch_m_ = 0;
-    double                      point_mass_kg_  = 0;
-    double                      augmentation_s_ = 0;
-    Eigen::VectorXd             omega2_, momentum_weights_, amplitude_bound_;
-    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows_; // B, by node
-    Eigen::MatrixXd                                                        corner_shapes_; // 4 x N
-    double                                                                 dashpot_N_s_m_ = 0;
-    double                                                                 dt_            = 0;
-    ModalOscillators                                                       oscillators_;
+    PlateDescription plate_;
+    ModalOptions     options_;
+    double           band_Hz_ = 0;
+    ModalBasis       basis_;
+    ModalShapeCache  cache_;
+    double           dt_ = 0;
+    ModalOscillators oscillators_;
+    // q_n, v_n and v_{n-1} of the step just taken (oscillators_ hold t_{n+1}).
     Eigen::VectorXd q_before_, v_before_, v_older_;
     Eigen::VectorXd contact_load_, hammer_load_, total_load_;
     double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
-
-    // The shape cache (mutable: locate() and the readers are const).
-    double shape_tolerance_m_ = 0;
-    // An entry: where its shapes were evaluated, in which cell, and its per-window data,
-    // together (a contact's reading touches one or two cache lines of it).
-    struct ShapeEntry
-    {
-      double     x = 0, y = 0;
-      SurfaceBox cell{0, 0, 0, 0};
-      double     reach2_m2         = 0; // the square of its reuse radius (reuse_radius_m)
-      int        generation        = 0;
-      long       last_used         = 0; // the plate step it was last used in; -1 = free
-      long       projection_window = -1, moment_window = -1;
-      double     projection[9] = {}; // the window's surface (see project_entry())
-      double     state_dots[4] = {}; // B . q, B . v, dB/dx . q, dB/dy . q of that window
-      double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
-    };
-    mutable std::vector<ShapeEntry> entries_;
-    mutable MixedPrecisionShapes    shapes_;      // per entry B, dB/dx, dB/dy; the window's state
-    mutable std::vector<double>     evaluation_;  // new_entry()'s
-    mutable Eigen::VectorXd         combination_; // response()'s and solve_static()'s
-    double                   height_bound_m_ = 0; // |w| <= this at t_n (surface_height_range)
-    mutable std::vector<int> free_entries_;
-    // The pool's size at which new_entry() makes room first (make_room_in_pool()).
-    mutable long                shape_pool_limit_ = 0;
-    std::vector<int>            loaded_entries_, hammer_entries_; // of the current window
-    mutable std::vector<double> gather_moments_;
-    mutable std::vector<int>    previous_entries_;
-    // (freed entry, its generation) -> (the entry that replaced it, its generation)
-    mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
-    mutable LocatedPoints                                      source_located_;
-    mutable PointWeights                                       weights_;
-    mutable long                                               shape_evaluations_ = 0;
-    long                                                       window_            = 0;
-    long continuous_since_ = 0; // the first window whose predecessor's state is q_before_
+    double          height_bound_m_ = 0;  // |w| <= this at t_n (surface_height_range)
+    mutable Eigen::VectorXd combination_; // response()'s and solve_static()'s
   };
 } // namespace graindamp

@@ -73,7 +73,7 @@ namespace graindamp
                    const ModellingNeeds   &needs)
     {
       const ModalOptions o = ModalPlate::options_for(own, plate, needs);
-      ModalPlate::refuse_a_band_with_too_many_modes(own, plate, needs);
+      ModalPlate::refuse_a_band_beyond_the_mode_limit(own, plate, needs);
       // The source's forecast, and the source plate it built (or, if it built none, one
       // built here): the mode count, the cache and the point mass are read off it.
       const auto &source_entry =
