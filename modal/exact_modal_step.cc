@@ -72,8 +72,8 @@ namespace graindamp
   {
     const double          k = stiffness_1_s2, c = damping_1_s, dt = time_step_s;
     const Eigen::Matrix3d e = increments(balanced(k, c, dt));
-    qq_ = e(0, 0), qv_ = e(0, 1), qp_ = e(0, 2);
-    vq_ = e(1, 0), vv_ = e(1, 1), vp_ = e(1, 2);
+    dq_per_q_ = e(0, 0), dq_per_v_ = e(0, 1), dq_per_load_ = e(0, 2);
+    dv_per_q_ = e(1, 0), dv_per_v_ = e(1, 1), dv_per_load_ = e(1, 2);
 
     // The integrals over a sub-step h = dt / 2^levels short enough that omega h and c h are
     // at most 1 (Van Loan's block exp(-X^T) grows as e^{c h}: at c dt ~ 1e3, a pseudo-mode
@@ -116,8 +116,8 @@ namespace graindamp
         map  = map * map;
       }
     for (int j = 0; j < 3; ++j)
-      iq_[j] = iq[j];
-    w_[0] = gram(0, 0), w_[1] = gram(1, 1), w_[2] = gram(2, 2);
-    w_[3] = gram(0, 1), w_[4] = gram(0, 2), w_[5] = gram(1, 2);
+      q_integral_[j] = iq[j];
+    v2_integral_[0] = gram(0, 0), v2_integral_[1] = gram(1, 1), v2_integral_[2] = gram(2, 2);
+    v2_integral_[3] = gram(0, 1), v2_integral_[4] = gram(0, 2), v2_integral_[5] = gram(1, 2);
   }
 } // namespace graindamp

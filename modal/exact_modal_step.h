@@ -17,7 +17,7 @@
 // Two integrals over the step, for the plate's accounts, from block exponentials (Van
 // Loan 1978, "Computing integrals involving the matrix exponential") over a sub-step short
 // enough for them (omega h, c h <= 1), doubled up to the step:
-//     int q dt   = iq . (q, v, p)                     the support's impulse (k int q dt),
+//     int q dt   = q_integral . (q, v, p)             the support's impulse (k int q dt),
 //     int v^2 dt = (q, v, p) W (q, v, p)^T            the damping's dissipation (c int v^2),
 // with int_0^1 exp(sigma X) d sigma the upper right block of exp([X I; 0 0]) and
 // W_b = int_0^1 exp(sigma X^T) e2 e2^T exp(sigma X) d sigma = F^T G from
@@ -39,8 +39,8 @@ namespace graindamp
     void
     advance(double &q, double &v, const double p) const
     {
-      const double dq = qq_ * q + qv_ * v + qp_ * p;
-      const double dv = vq_ * q + vv_ * v + vp_ * p;
+      const double dq = dq_per_q_ * q + dq_per_v_ * v + dq_per_load_ * p;
+      const double dv = dv_per_q_ * q + dv_per_v_ * v + dv_per_load_ * p;
       q += dq;
       v += dv;
     }
@@ -49,21 +49,21 @@ namespace graindamp
     double
     displacement_per_load() const
     {
-      return qp_;
+      return dq_per_load_;
     }
 
     // int q dt over the step from (q, v) under p (m s).
     double
     displacement_integral(const double q, const double v, const double p) const
     {
-      return iq_[0] * q + iq_[1] * v + iq_[2] * p;
+      return q_integral_[0] * q + q_integral_[1] * v + q_integral_[2] * p;
     }
     // int v^2 dt over the step from (q, v) under p (m^2 / s).
     double
     velocity_square_integral(const double q, const double v, const double p) const
     {
-      return w_[0] * q * q + w_[1] * v * v + w_[2] * p * p +
-             2 * (w_[3] * q * v + w_[4] * q * p + w_[5] * v * p);
+      return v2_integral_[0] * q * q + v2_integral_[1] * v * v + v2_integral_[2] * p * p +
+             2 * (v2_integral_[3] * q * v + v2_integral_[4] * q * p + v2_integral_[5] * v * p);
     }
 
     // The coefficients in the order qq, qv, qp, vq, vv, vp (A - I and b, by rows), int q dt
@@ -73,29 +73,34 @@ namespace graindamp
     void
     coefficients(double out[coefficient_count]) const
     {
-      const double all[coefficient_count] = {qq_,
-                                             qv_,
-                                             qp_,
-                                             vq_,
-                                             vv_,
-                                             vp_,
-                                             iq_[0],
-                                             iq_[1],
-                                             iq_[2],
-                                             w_[0],
-                                             w_[1],
-                                             w_[2],
-                                             w_[3],
-                                             w_[4],
-                                             w_[5]};
+      const double all[coefficient_count] = {dq_per_q_,
+                                             dq_per_v_,
+                                             dq_per_load_,
+                                             dv_per_q_,
+                                             dv_per_v_,
+                                             dv_per_load_,
+                                             q_integral_[0],
+                                             q_integral_[1],
+                                             q_integral_[2],
+                                             v2_integral_[0],
+                                             v2_integral_[1],
+                                             v2_integral_[2],
+                                             v2_integral_[3],
+                                             v2_integral_[4],
+                                             v2_integral_[5]};
       for (int j = 0; j < coefficient_count; ++j)
         out[j] = all[j];
     }
 
   private:
-    // A - I and b, by rows: dq = qq q + qv v + qp p, dv = vq q + vv v + vp p.
-    double qq_ = 0, qv_ = 0, qp_ = 0, vq_ = 0, vv_ = 0, vp_ = 0;
-    // int q dt by (q, v, p); W's entries qq, vv, pp, qv, qp, vp.
-    double iq_[3] = {}, w_[6] = {};
+    // The step's increments, A - I and b by rows:
+    //     Delta q = (A11 - 1) q + A12 v + b1 p,   Delta v = A21 q + (A22 - 1) v + b2 p.
+    double dq_per_q_ = 0, dq_per_v_ = 0, dq_per_load_ = 0;
+    double dv_per_q_ = 0, dv_per_v_ = 0, dv_per_load_ = 0;
+    // int q dt over the step = q_integral_ . (q, v, p).
+    double q_integral_[3] = {};
+    // int v^2 dt over the step = y^T W y, y = (q, v, p), W symmetric: its entries W_qq,
+    // W_vv, W_pp, W_qv, W_qp, W_vp.
+    double v2_integral_[6] = {};
   };
 } // namespace graindamp
