@@ -152,12 +152,10 @@ namespace graindamp
   {
     // A contact reads the surface extrapolated over the plate step. A basis vector that
     // rings far faster than the step and is hardly damped makes that extrapolation pump
-    // energy into the contacts (the paper's scene with xi = 0: 174 kHz static-correction
-    // vectors at omega Dt = 3.5, a coupling defect as large as the input; 1.6e-5 of it at
-    // omega Dt = 1.4): such vectors need omega Dt <= 1. Measured on that scene at
-    // omega Dt = 3.5, the defect grows once their damping ratio falls below about 0.01
-    // (xi = 1e-8: zeta 0.0055, defect 6e-3 of the input; 5e-8: 0.027, 1e-4); the paper's
-    // xi gives them 0.077 and more.
+    // energy into the contacts (on the paper's scene with xi = 0 the static-correction
+    // vectors, at omega Dt well above 1, gave a coupling defect as large as the input):
+    // such vectors need omega Dt <= 1. Above a damping ratio of about 0.01 the defect
+    // stays small; the paper's xi gives these vectors several times that.
     double fastest = 0;
     for (Eigen::Index j = 0; j < basis_.omega2().size(); ++j)
       if (const double omega = std::sqrt(basis_.omega2()[j]); lightly_damped(plate_, omega))
@@ -383,8 +381,8 @@ namespace graindamp
   double
   ModalPlate::static_correction_energy_J() const
   {
-    // Every augmentation vector (the heave's remainder, 1e-3 of the heave on the paper's
-    // springs, is mixed into them by the diagonalisation of K).
+    // Every augmentation vector (the heave's remainder, small on springs, is mixed into
+    // them by the diagonalisation of K).
     const long             first = basis_.kept_modes();
     const Eigen::VectorXd &q     = oscillators_.displacement();
     const long             count = basis_size() - first;
