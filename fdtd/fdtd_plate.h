@@ -2,7 +2,8 @@
 //     D del^4 w + xi D d/dt del^4 w + rho h mu dw/dt + rho h d^2w/dt^2 = q,
 // with free edges and corners (or corner springs with dashpots), on a uniform grid.
 //
-// Time stepping (k = dt, w^n at t_n), explicit in the plate, implicit in the springs:
+// Time stepping (k = dt, w^n at t_n), explicit in the plate, implicit in the springs
+// (FdtdScheme, fdtd/fdtd_scheme.h):
 //     M (w^{n+1} - 2 w^n + w^{n-1}) / k^2 + C (w^{n+1} - w^{n-1}) / (2k)
 //       + K_b w^n + xi K_b (w^n - w^{n-1}) / k + K_s (w^{n+1} + 2 w^n + w^{n-1}) / 4 = f^n,
 // K_b (the bending stiffness) and K_s (the corner springs) and M from KirchhoffGridOperator,
@@ -29,10 +30,14 @@
 // Point loads are spread over the four surrounding nodes with bilinear weights (total
 // force and moment kept); height, velocity, slope and acceleration at a point are read
 // with the same weights (the slope is the gradient of that bilinear interpolant). A point
-// is located once (its four nodes, weights and slope weights: a LocatedPoints entry of 4
-// indices and 12 values) and reused for the surface, the loads and the response.
+// is located once (its nodes, weights and slope weights: a LocatedPoints entry, see
+// FdtdSurfaceReader, fdtd/fdtd_surface_reader.h) and reused for the surface, the loads and
+// the response.
 #pragma once
 
+#include "fdtd/fdtd_nodal_layout.h"
+#include "fdtd/fdtd_scheme.h"
+#include "fdtd/fdtd_surface_reader.h"
 #include "fdtd/kirchhoff_grid_operator.h"
 
 #include "src/plate/discrete_plate.h"
@@ -42,56 +47,21 @@
 
 #include <cstddef>
 #include <iosfwd>
-#include <limits>
-#include <new>
 #include <vector>
 
 namespace graindamp
 {
-  // Allocates on 64-byte (cache-line) boundaries, so that the grid rows of a nodal array
-  // start on one and the vector loads and stores of the kernels split no lines.
-  template <class T>
-  struct CacheAlignedAllocator
-  {
-    using value_type = T;
-    static constexpr std::align_val_t line{64};
-    CacheAlignedAllocator() = default;
-    template <class U>
-    CacheAlignedAllocator(const CacheAlignedAllocator<U> &)
-    {}
-    T *
-    allocate(const std::size_t n)
-    {
-      return static_cast<T *>(::operator new(n * sizeof(T), line));
-    }
-    void
-    deallocate(T *p, std::size_t)
-    {
-      ::operator delete(p, line);
-    }
-    bool
-    operator==(const CacheAlignedAllocator &) const
-    {
-      return true;
-    }
-    bool
-    operator!=(const CacheAlignedAllocator &) const
-    {
-      return false;
-    }
-  };
-  using NodalArray = std::vector<double, CacheAlignedAllocator<double>>;
-
   class FdtdPlate : public PlateModel, public DiscretePlate
   {
   public:
     FdtdPlate(const ParameterSection &own, const PlateDescription &plate, const ModellingNeeds &);
-    FdtdPlate(const FdtdPlate &) = delete; // previous_, current_, ... point into itself
+    FdtdPlate(const FdtdPlate &) = delete; // the scheme and the reader refer to grid_
     // Directly from a grid resolution (tests, benchmarks).
     FdtdPlate(const PlateDescription &plate, double grid_spacing_m);
     static void
     declare_parameters(const ParameterSection &own);
-    // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory.
+    // Backend/FDTD/Grid spacing, refused (input error) if the grid would not fit in memory
+    // (fdtd/fdtd_grid_sizing.h).
     static double
     feasible_spacing(const ParameterSection &own,
                      const PlateDescription &plate,
@@ -109,8 +79,8 @@ namespace graindamp
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // 1.1 to 1.8 ns per node and step (the paper's scene, 10 201 nodes, 5 mm). A point reads
-    // 16 nodes: nothing beside the grid's update.
+    // Per node and step: a bound on the time validation/bench_fdtd prints for the paper's
+    // scene (10 201 nodes, 5 mm). A point reads 16 nodes: nothing beside the grid's update.
     static constexpr double step_cost_per_node_s = 1.8e-9;
     double
     step_cost_estimate_s(std::size_t /*surface_points*/) const
@@ -205,78 +175,26 @@ namespace graindamp
   private:
     void
     reset_energy_accounts();
-    // Bilinear interpolation at (x, y): up to located_entries nodes (padded indices; the
-    // four around it, and those of the cells it is blended with across grid lines,
-    // src/plate/face_blend.h) and, in `values`, their weights in the value, then in the x-
-    // and in the y-slope, then their count. False off the plate.
-    static constexpr int located_entries = 16;
-    static constexpr int located_values  = 3 * located_entries + 1;
-    static int
-    located_count(const double *values)
-    {
-      return static_cast<int>(values[3 * located_entries]);
-    }
-    bool
-    stencil_at(double x, double y, int *nodes, double *values) const;
     void
     set_settling_damping(double mass_damping_1_s);
+    // The scheme's coefficients for the step and the damping, closing the dashpots'
+    // telescoped impulse with the old ones first.
     void
-    spread_loads(const PlateLoads &loads);
-    // Load k's share at its node c (0..3): F phi_c + M_x d phi_c/dx + M_y d phi_c/dy.
-    static double
-    nodal_share(const PlateLoads &loads, std::size_t k, int c);
+    update_coefficients();
     // The work of the loads of the step just taken, per source, f (w^{n+1} - w^{n-1}) / 2.
     void
     account_load_work(const PlateLoads &loads);
-    void
-    build_edge_stencils();
-    void
-    update_coefficients();
-    // The kernels: the rows 2 <= j <= Ny-2 (the standard stencil, vectorised, two rows at a
-    // time, then the two nodes next to each edge x = const with their own stencil), and the
-    // two rows along each edge y = const (one stencil per row, vectorised, and the nodes
-    // near the corners with their own).
-    // Each kernel adds the losses of its nodes over the step (J) to `loss`:
-    //   sum c d^2 loss_rate_ + xi_loss_ sum (K w^n - K w^{n-1}) d,  d = w^{n+1} - w^{n-1};
-    // the kernels with one c for all their nodes keep the two sums apart.
-    template <bool with_xi>
-    void
-    update_interior(double *next, double &loss);
-    template <bool with_xi, int rows>
-    void
-    update_row_block(int j, double *next, double &loss);
-    template <bool with_xi>
-    void
-    update_edge_rows(double *next, double &loss);
-    // The nodes q and q+1 with their own rows of K (interleaved in c).
-    template <bool with_xi>
-    void
-    update_node_pair(int q, const double *c, double *next, double &loss);
-    void
-    compute_previous_kw();
-    // Padded index of node (i, j), and of the grid's node number.
-    int
-    at(const int i, const int j) const
-    {
-      return (j + 2) * stride_ + i + column_offset;
-    }
-    int
-    at(const int node) const
-    {
-      return at(node % grid_.nodes_x(), node / grid_.nodes_x());
-    }
     // w less its least-squares rigid motion a + b x + c y (unpadded nodal vectors).
     Eigen::VectorXd
     without_rigid_motion(const Eigen::VectorXd &w) const;
     // u . K_b v, summed in long double.
     double
     bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const;
-    // A padded nodal array as the grid's unpadded vector.
-    Eigen::VectorXd
-    unpadded(const NodalArray &field) const;
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;
+    FdtdScheme            scheme_; // the levels and the update
+    FdtdSurfaceReader     reader_; // the located points
     double                lambda_bending_max_, stable_step_;
     // Simulation/Accuracy when it set the spacing (0 otherwise), and the model's error of
     // the spacing taken.
@@ -286,44 +204,8 @@ namespace graindamp
     long   steps_            = 0;
     double settling_damping_ = 0;
 
-    // Nodal arrays are padded with rows and columns of zeros (at least two on every side),
-    // so that the 13-point stencils at the edges read valid memory: node (i, j) sits at
-    // (j + 2) * stride_ + i + column_offset. The stride is a multiple of 8 doubles and
-    // column 2, where the interior kernel starts, at a multiple of 8: every row of the
-    // interior begins on a cache line.
-    static constexpr int column_offset = 6;
-    int                  stride_, padded_size_;
-    double               inverse_spacing_x_, inverse_spacing_y_; // 1/m
-    // Three time levels, rotated each step: previous_ = w^{n-1}, current_ = w^n, and
-    // spare_ = w^{n-2} before a step (w^{n+1} after it).
-    NodalArray  level_a_, level_b_, level_c_;
-    NodalArray *previous_, *current_, *spare_;
-    NodalArray  force_; // nodal loads of this step
-    // K_b w^n of this step and K_b w^{n-1} of the last, for
-    // K_b u = (1 + r) K_b w^n - r K_b w^{n-1}.
-    NodalArray       kw_a_, kw_b_;
-    NodalArray      *kw_previous_, *kw_current_;
-    double           xi_ratio_ = 0; // r = xi / k
-    std::vector<int> loaded_;       // padded nodes with a load this step
-    // Per node: w^{n+1} = a w^n + b w^{n-1} + g (f - K_b u), with a = coefficient_now_
-    // (the corner springs are in it), b = coefficient_before_, g = coefficient_force_; c =
-    // damping_, the node's dashpot (N s/m). The interior's a, b, g are the same everywhere.
-    NodalArray coefficient_now_, coefficient_before_, coefficient_force_, damping_;
-    double     interior_now_ = 0, interior_before_ = 0, interior_force_ = 0;
-    // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
-    double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
-    // Edge stencils: the 13 offsets (di, dj) of a biharmonic row, in the order of their
-    // coefficients; the rows of K along the edges x = const ([column][offset], the same on
-    // every row 2 <= j <= Ny-2), along the edges y = const ([row][offset], the same on every
-    // column 2 <= i <= Nx-2) and at the 16 nodes near the corners ([row][column][offset]); the
-    // stencils of the column pairs (0, 1) and (Nx-1, Nx) are interleaved, coefficient k of the
-    // pair's member m at 2 k + m.
-    static constexpr int terms     = 13;
-    static constexpr int di[terms] = {0, -1, 1, 0, 0, -1, 1, -1, 1, -2, 2, 0, 0};
-    static constexpr int dj[terms] = {0, 0, 0, -1, 1, -1, -1, 1, 1, 0, 0, -2, 2};
-    std::vector<int>     edge_rows_;    // j of the four edge rows
-    std::vector<int>     edge_columns_; // i of the four edge columns
-    std::vector<double>  column_stencils_, row_stencils_, corner_stencils_;
+    NodalArray       force_;  // padded nodal loads of this step
+    std::vector<int> loaded_; // padded nodes with a load this step
 
     // Energy accounts since the last reset: the work of the loads by source, the losses.
     double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0;
@@ -331,7 +213,5 @@ namespace graindamp
     // -c (w^{n+1} - w^{n-1})/2 telescopes to -c (w^N + w^{N-1} - w^0 - w^{-1})/2, kept as
     // the part closed so far and the half-sum at its start.
     double spring_impulse_ = 0, closed_drag_impulse_ = 0, drag_half_sum_at_start_ = 0;
-    double
-    drag_half_sum() const; // sum c (w^{n+1} + w^n) / 2 now
   };
 } // namespace graindamp
