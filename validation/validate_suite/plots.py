@@ -7,9 +7,11 @@ import matplotlib.text
 import matplotlib.transforms
 
 
-def save_plot(runner, result, fig, name):
-    """Writes fig as NAME.png into the output folder and lists it under the case."""
-    fig.tight_layout()
+def save_plot(runner, result, fig, name, layout=True):
+    """Writes fig as NAME.png into the output folder and lists it under the case (laid out
+    tightly first, unless the caller has laid it out)."""
+    if layout:
+        fig.tight_layout()
     png = f"{name}.png"
     fig.savefig(os.path.join(runner.output, png), dpi=110)
     plt.close(fig)

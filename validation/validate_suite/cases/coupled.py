@@ -129,7 +129,10 @@ def coupled_plot(runner, name, result, m, figures, k, described):
         ax.set_xlabel("hammer peak force (N)")
         ax.set_ylabel(COUPLED_FIGURES[f][0] + f" ({COUPLED_FIGURES[f][1]})")
         ax.grid(True, lw=0.3)
-        ax.legend(fontsize=7)
+    # One legend below both axes, clear of the error bars.
+    handles, labels = axes[0].get_legend_handles_labels()
     fig.suptitle(result.title, fontsize=9)
-    save_plot(runner, result, fig, name)
+    fig.tight_layout(rect=(0, 0.08, 1, 1))
+    fig.legend(handles, labels, loc="lower center", ncol=len(labels), fontsize=7, frameon=False)
+    save_plot(runner, result, fig, name, layout=False)
 
