@@ -283,4 +283,17 @@ namespace graindamp::checkpoint
   {
     sync_path(path, O_RDONLY);
   }
+
+  long
+  flush_to_disk(std::ofstream &out, const std::string &path)
+  {
+    if (!out.is_open())
+      return -1;
+    out.flush();
+    const long bytes = static_cast<long>(out.tellp());
+    if (!out)
+      throw std::runtime_error("cannot write " + path);
+    sync_file(path);
+    return bytes;
+  }
 } // namespace graindamp::checkpoint

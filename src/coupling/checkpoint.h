@@ -26,6 +26,7 @@
 #include "src/base/parameters.h"
 
 #include <cstdint>
+#include <fstream>
 #include <istream>
 #include <ostream>
 #include <string>
@@ -83,4 +84,8 @@ namespace graindamp::checkpoint
   // checkpoint says is this long must be.
   void
   sync_file(const std::string &path);
+  // `out`, written to `path`, flushed and on the disk: its bytes so far (-1 if it is not
+  // open).
+  long
+  flush_to_disk(std::ofstream &out, const std::string &path);
 } // namespace graindamp::checkpoint

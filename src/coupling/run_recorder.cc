@@ -215,14 +215,7 @@ namespace graindamp
   long
   RunRecorder::flush_timeseries()
   {
-    if (!timeseries_out_.is_open())
-      return -1;
-    timeseries_out_.flush();
-    const long bytes = static_cast<long>(timeseries_out_.tellp());
-    if (!timeseries_out_)
-      throw std::runtime_error("cannot write " + timeseries_path_);
-    checkpoint::sync_file(timeseries_path_);
-    return bytes;
+    return checkpoint::flush_to_disk(timeseries_out_, timeseries_path_);
   }
 
   void

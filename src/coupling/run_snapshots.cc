@@ -72,14 +72,7 @@ namespace graindamp
   long
   RunSnapshots::flush_particles()
   {
-    if (!particles_out_.is_open())
-      return -1;
-    particles_out_.flush();
-    const long bytes = static_cast<long>(particles_out_.tellp());
-    if (!particles_out_)
-      throw std::runtime_error("cannot write " + particles_path_);
-    checkpoint::sync_file(particles_path_);
-    return bytes;
+    return checkpoint::flush_to_disk(particles_out_, particles_path_);
   }
 
   void
