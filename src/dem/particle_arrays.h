@@ -54,4 +54,19 @@ namespace graindamp
       return {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz};
     }
   };
+
+  // Every particle's velocity (m/s) and spin (rad/s) at an integer time level, where the
+  // leapfrog keeps its own at the half steps (ParticleArrays): estimated for the
+  // velocity-dependent forces, or centred for the energy accounts (dem_energy_accounts.h).
+  struct ParticleVelocities
+  {
+    std::vector<double> vx, vy, vz, wx, wy, wz;
+
+    void
+    resize(const std::size_t n)
+    {
+      for (auto *component : {&vx, &vy, &vz, &wx, &wy, &wz})
+        component->resize(n);
+    }
+  };
 } // namespace graindamp

@@ -1,0 +1,132 @@
+#include "src/dem/boundary_contacts.h"
+
+#include "src/base/binary_io.h"
+#include "src/dem/dem_energy_accounts.h"
+
+#include <algorithm>
+#include <utility>
+
+namespace graindamp
+{
+  BoundaryContacts::BoundaryContacts(std::shared_ptr<const ContactLaw> law,
+                                     const double                      radius_m,
+                                     const std::size_t                 particle_count)
+    : law_(std::move(law))
+    , radius_m_(radius_m)
+  {
+    history_.assign(boundary_count * particle_count, ContactHistory{0, 0, 0, 0});
+    touched_before_.assign(particle_count, 0);
+  }
+
+  void
+  BoundaryContacts::begin_step(const std::size_t particle_count)
+  {
+    batch_.clear();
+    particle_.clear(), kind_.clear(), lever_m_.clear();
+    surface_.clear(), surface_velocity_m_s_.clear();
+    touched_now_.assign(particle_count, 0);
+  }
+
+  void
+  BoundaryContacts::push(const std::size_t    i,
+                         const int            boundary,
+                         const double         nx,
+                         const double         ny,
+                         const double         nz,
+                         const double         overlap,
+                         const SurfaceSample &surface,
+                         const double         surface_velocity)
+  {
+    touched_now_[i] |= static_cast<unsigned char>(1u << boundary);
+    ContactBatch     &b = batch_;
+    const std::size_t k = b.push();
+    b.nx[k] = nx, b.ny[k] = ny, b.nz[k] = nz, b.overlap[k] = overlap;
+    particle_.push_back(static_cast<int>(i));
+    kind_.push_back(boundary);
+    lever_m_.push_back(radius_m_ - overlap);
+    surface_.push_back(surface);
+    surface_velocity_m_s_.push_back(surface_velocity);
+  }
+
+  void
+  BoundaryContacts::gather_kinematics(const ParticleVelocities &e, ContactStatistics &statistics)
+  {
+    ContactBatch &b = batch_;
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const std::size_t     i     = static_cast<std::size_t>(particle_[k]);
+        const double          lever = lever_m_[k];
+        const double          nx = b.nx[k], ny = b.ny[k], nz = b.nz[k];
+        const ContactHistory &h = history_[slot(i, kind_[k])];
+        b.vx[k]                 = e.vx[i] - lever * (e.wy[i] * nz - e.wz[i] * ny);
+        b.vy[k]                 = e.vy[i] - lever * (e.wz[i] * nx - e.wx[i] * nz);
+        b.vz[k] = e.vz[i] - lever * (e.wx[i] * ny - e.wy[i] * nx) - surface_velocity_m_s_[k];
+        b.hx[k] = h[0], b.hy[k] = h[1], b.hz[k] = h[2], b.he[k] = h[3];
+        statistics.max_approach_speed_m_s = std::max(statistics.max_approach_speed_m_s,
+                                                     -(b.vx[k] * nx + b.vy[k] * ny + b.vz[k] * nz));
+      }
+  }
+
+  void
+  BoundaryContacts::end_released(DemEnergyAccounts &accounts, const double dt_s)
+  {
+    for (std::size_t i = 0; i < touched_now_.size(); ++i)
+      if (const unsigned released = touched_before_[i] & ~touched_now_[i])
+        for (int boundary = 0; boundary < boundary_count; ++boundary)
+          if (released & (1u << boundary))
+            {
+              ContactHistory &h = history_[slot(i, boundary)];
+              accounts.book_dissipation_J(h[3]);
+              accounts.close_released_surface_contact(slot(i, boundary), dt_s);
+              h = ContactHistory{0, 0, 0, 0};
+            }
+    touched_before_.swap(touched_now_);
+  }
+
+  void
+  BoundaryContacts::apply_forces(ParticleArrays &p)
+  {
+    const ContactBatch &b = batch_;
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const int    i  = particle_[k];
+        const double fx = b.fx[k], fy = b.fy[k], fz = b.fz[k], lever = lever_m_[k];
+        p.fx[i] += fx, p.fy[i] += fy, p.fz[i] += fz;
+        p.tx[i] += -lever * (b.ny[k] * fz - b.nz[k] * fy);
+        p.ty[i] += -lever * (b.nz[k] * fx - b.nx[k] * fz);
+        p.tz[i] += -lever * (b.nx[k] * fy - b.ny[k] * fx);
+        history_[slot(i, kind_[k])] = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
+      }
+  }
+
+  void
+  BoundaryContacts::move_particle(const std::size_t from, const std::size_t to)
+  {
+    for (int b = 0; b < boundary_count; ++b)
+      history_[slot(to, b)] = history_[slot(from, b)];
+    touched_before_[to] = touched_before_[from];
+  }
+
+  void
+  BoundaryContacts::keep_particles(const std::size_t particle_count)
+  {
+    history_.resize(boundary_count * particle_count);
+    touched_before_.resize(particle_count);
+  }
+
+  void
+  BoundaryContacts::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "boundary contacts");
+    binary::write_vector(out, history_);
+    binary::write_vector(out, touched_before_);
+  }
+
+  void
+  BoundaryContacts::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, "boundary contacts");
+    binary::read_vector(in, history_);
+    binary::read_vector(in, touched_before_, static_cast<long>(history_.size() / boundary_count));
+  }
+} // namespace graindamp

@@ -1,0 +1,285 @@
+#include "src/dem/dem_energy_accounts.h"
+
+#include "src/base/binary_io.h"
+
+namespace graindamp
+{
+  DemEnergyAccounts::DemEnergyAccounts(const double mass_kg,
+                                       const double moment_of_inertia_kg_m2,
+                                       const double radius_m,
+                                       const double gravity_m_s2)
+    : mass_kg_(mass_kg)
+    , inertia_kg_m2_(moment_of_inertia_kg_m2)
+    , radius_m_(radius_m)
+    , gravity_m_s2_(gravity_m_s2)
+  {}
+
+  void
+  DemEnergyAccounts::start_at_rest(const ParticleArrays &p)
+  {
+    surface_track_.assign(BoundaryContacts::boundary_count * p.size(),
+                          SurfaceTrack{0, 0, {0, 0, 0, 0, 0}, -1});
+    for (const double z : p.z)
+      gravitational_J_ += mass_kg_ * gravity_m_s2_ * z;
+    kicked_ = {0, gravitational_J_, 0};
+  }
+
+  void
+  DemEnergyAccounts::book_lost_particle(const ParticleArrays &p, const std::size_t i)
+  {
+    const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
+    const double w2 = p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i];
+    lost_J_ += 0.5 * mass_kg_ * v2 + 0.5 * inertia_kg_m2_ * w2 + mass_kg_ * gravity_m_s2_ * p.z[i];
+    ++lost_count_;
+  }
+
+  void
+  DemEnergyAccounts::close_released_surface_contact(const std::size_t slot, const double dt_s)
+  {
+    const SurfaceTrack &track = surface_track_[slot];
+    if (surface_work_rule_ == SurfaceWorkRule::between_levels && track.level == level_ - 1)
+      surface_work_J_ += 0.5 * track.reaction_N * track.velocity_m_s * dt_s;
+  }
+
+  void
+  DemEnergyAccounts::book_surface_work(const BoundaryContacts &contacts, const double dt_s)
+  {
+    // Between levels: the work of the step from the level before, where the contact stood
+    // too, by the trapezoidal rule (R^{n-1} + R^n) / 2 (h^n - h^{n-1} - s . dx), h the
+    // surface's height where the contact stands, dx the contact point's displacement and s
+    // the mean of the slopes it read there: the surface's own motion (a particle that rolls
+    // along a tilted surface does not move it; the normal force's horizontal part does the
+    // work of the roll on the particle, by the same rule).
+    const ContactBatch &b            = contacts.batch();
+    double              surface_work = 0; // of the step just closed
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const double  fz = b.fz[k];
+        SurfaceTrack &track =
+          surface_track_[BoundaryContacts::slot(static_cast<std::size_t>(contacts.particle(k)),
+                                                contacts.kind(k))];
+        const SurfaceSample &at       = contacts.surface(k);
+        const double         velocity = contacts.surface_velocity_m_s(k);
+        if (surface_work_rule_ == SurfaceWorkRule::between_levels)
+          {
+            if (track.level == level_ - 1)
+              {
+                const SurfaceSample &before = track.at;
+                const double         moved  = at.height_m - before.height_m -
+                                     0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
+                                            (at.slope_y + before.slope_y) * (at.y_m - before.y_m));
+                surface_work += 0.5 * (track.reaction_N - fz) * moved;
+              }
+            else
+              // The step from the level without it: half the force over the surface's
+              // motion there.
+              surface_work += -0.5 * fz * velocity * dt_s;
+          }
+        track = {-fz, velocity, at, level_};
+      }
+    surface_work_J_ += surface_work;
+  }
+
+  void
+  DemEnergyAccounts::account_level(const ParticleArrays     &p,
+                                   const ParticleVelocities &estimate,
+                                   const double              drag_rate_1_s,
+                                   const double              dt_s,
+                                   const PairContacts       &pairs,
+                                   const BoundaryContacts   &boundaries)
+  {
+    // The centred velocities v^n = v^{n-1/2} + dt/2 F^n/m at the level of the forces just
+    // computed: the kinetic energy there, and the dissipation of the step about it.
+    const std::size_t   n = p.size();
+    const double        a = 0.5 * dt_s / mass_kg_, b = 0.5 * dt_s / inertia_kg_m2_;
+    ParticleVelocities &c = centred_;
+    c.resize(n);
+    double speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
+    const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(),
+                             *__restrict vz = p.vz.data();
+    const double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(),
+                             *__restrict wz = p.wz.data();
+    const double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(),
+                             *__restrict fz = p.fz.data();
+    const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(),
+                             *__restrict tz = p.tz.data();
+    const double *__restrict z              = p.z.data();
+    const double *__restrict ex = estimate.vx.data(), *__restrict ey = estimate.vy.data(),
+                             *__restrict ez = estimate.vz.data();
+    const double *__restrict gx = estimate.wx.data(), *__restrict gy = estimate.wy.data(),
+                             *__restrict gz = estimate.wz.data();
+    double *__restrict cx = c.vx.data(), *__restrict cy = c.vy.data(), *__restrict cz = c.vz.data();
+    double *__restrict ox = c.wx.data(), *__restrict oy = c.wy.data(), *__restrict oz = c.wz.data();
+    const double mass = mass_kg_, inertia = inertia_kg_m2_;
+#pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        cx[i] = vx[i] + a * fx[i], cy[i] = vy[i] + a * fy[i], cz[i] = vz[i] + a * fz[i];
+        ox[i] = wx[i] + b * tx[i], oy[i] = wy[i] + b * ty[i], oz[i] = wz[i] + b * tz[i];
+        speed2 += cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
+        spin2 += ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i];
+        height += z[i];
+        // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
+        drag_power += mass * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
+                      inertia * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
+      }
+    kinetic_J_       = 0.5 * mass_kg_ * speed2 + 0.5 * inertia_kg_m2_ * spin2;
+    gravitational_J_ = mass_kg_ * gravity_m_s2_ * height;
+    step_dissipation_J_ =
+      drag_rate_1_s * drag_power * dt_s + contact_dissipation_J(dt_s, pairs, boundaries);
+    const ContactBatch &bd         = boundaries.batch();
+    double              kick_power = 0;
+    for (std::size_t k = 0; k < bd.size; ++k)
+      kick_power -= bd.fz[k] * boundaries.surface_velocity_m_s(k);
+    step_kick_work_J_ = kick_power * dt_s;
+  }
+
+  double
+  DemEnergyAccounts::contact_dissipation_J(const double            dt_s,
+                                           const PairContacts     &pairs,
+                                           const BoundaryContacts &boundaries) const
+  {
+    // The dissipation of one contact over the step, from the centred relative velocity
+    // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
+    // tangential work that the tangential element did not store.
+    const double dt          = dt_s;
+    auto         dissipation = [dt](const ContactBatch &b,
+                            const std::size_t   k,
+                            const double        vx,
+                            const double        vy,
+                            const double        vz) {
+      const double nx = b.nx[k], ny = b.ny[k], nz = b.nz[k];
+      const double vn  = vx * nx + vy * ny + vz * nz;
+      const double fn  = b.fx[k] * nx + b.fy[k] * ny + b.fz[k] * nz;
+      const double ftx = b.fx[k] - fn * nx, fty = b.fy[k] - fn * ny, ftz = b.fz[k] - fn * nz;
+      const double tangential_work = -(ftx * vx + fty * vy + ftz * vz) * dt; // f_t . v_n = 0
+      return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
+    };
+
+    const ParticleVelocities &c          = centred_;
+    double                    dissipated = 0;
+    const ContactBatch       &pp         = pairs.batch();
+    const int *__restrict ci = pairs.first().data(), *__restrict cj = pairs.second().data();
+    const double *__restrict vx = c.vx.data(), *__restrict vy = c.vy.data(),
+                             *__restrict vz = c.vz.data();
+    const double *__restrict wx = c.wx.data(), *__restrict wy = c.wy.data(),
+                             *__restrict wz = c.wz.data();
+    const double radius                     = radius_m_;
+#pragma omp simd reduction(+ : dissipated)
+    for (std::size_t k = 0; k < pp.size; ++k)
+      {
+        const int    i = ci[k], j = cj[k];
+        const double lever = radius - 0.5 * pp.overlap[k];
+        const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
+        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+        dissipated += dissipation(pp,
+                                  k,
+                                  vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+                                  vy[i] - vy[j] - lever * (sz * nx - sx * nz),
+                                  vz[i] - vz[j] - lever * (sx * ny - sy * nx));
+      }
+
+    // Boundary contacts: relative to the surface velocity the contact saw (what the plate
+    // received instead is the coupler's business: its defect).
+    const ContactBatch &bd = boundaries.batch();
+    for (std::size_t k = 0; k < bd.size; ++k)
+      {
+        const int    i     = boundaries.particle(k);
+        const double lever = boundaries.lever_m(k);
+        const double nx = bd.nx[k], ny = bd.ny[k], nz = bd.nz[k];
+        dissipated += dissipation(bd,
+                                  k,
+                                  vx[i] - lever * (wy[i] * nz - wz[i] * ny),
+                                  vy[i] - lever * (wz[i] * nx - wx[i] * nz),
+                                  vz[i] - lever * (wx[i] * ny - wy[i] * nx) -
+                                    boundaries.surface_velocity_m_s(k));
+      }
+    return dissipated;
+  }
+
+  void
+  DemEnergyAccounts::book_kick()
+  {
+    dissipated_J_ += step_dissipation_J_;
+    if (surface_work_rule_ == SurfaceWorkRule::at_each_kick)
+      surface_work_J_ += step_kick_work_J_;
+    kicked_             = {kinetic_J_, gravitational_J_, contact_J_};
+    step_dissipation_J_ = step_kick_work_J_ = 0;
+  }
+
+  DemEnergies
+  DemEnergyAccounts::energies() const
+  {
+    // At the level of the last kick for a plate at its levels (whose energy is centred half a
+    // step on, as the kick's work), else at the level of the last forces.
+    const bool  kicked = surface_work_rule_ == SurfaceWorkRule::at_each_kick;
+    DemEnergies e;
+    e.kinetic_J       = kicked ? kicked_.kinetic_J : kinetic_J_;
+    e.gravitational_J = kicked ? kicked_.gravitational_J : gravitational_J_;
+    e.contact_J       = kicked ? kicked_.contact_J : contact_J_;
+    e.dissipated_J    = dissipated_J_;
+    e.lost_J          = lost_J_;
+    e.surface_work_J  = surface_work_J_;
+    return e;
+  }
+
+  void
+  DemEnergyAccounts::reset()
+  {
+    dissipated_J_   = 0;
+    lost_J_         = 0;
+    surface_work_J_ = 0;
+  }
+
+  void
+  DemEnergyAccounts::move_particle(const std::size_t from, const std::size_t to)
+  {
+    for (int b = 0; b < BoundaryContacts::boundary_count; ++b)
+      surface_track_[BoundaryContacts::slot(to, b)] =
+        surface_track_[BoundaryContacts::slot(from, b)];
+  }
+
+  void
+  DemEnergyAccounts::keep_particles(const std::size_t particle_count)
+  {
+    surface_track_.resize(BoundaryContacts::boundary_count * particle_count);
+  }
+
+  void
+  DemEnergyAccounts::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, "energy accounts");
+    for (const double v : {kinetic_J_,
+                           gravitational_J_,
+                           contact_J_,
+                           dissipated_J_,
+                           lost_J_,
+                           surface_work_J_,
+                           step_dissipation_J_,
+                           step_kick_work_J_})
+      binary::write(out, v);
+    binary::write(out, lost_count_);
+    binary::write(out, level_);
+    binary::write(out, kicked_);
+    binary::write_vector(out, surface_track_);
+  }
+
+  void
+  DemEnergyAccounts::load_state(std::istream &in, const std::size_t slot_count)
+  {
+    binary::expect_tag(in, "energy accounts");
+    for (double *v : {&kinetic_J_,
+                      &gravitational_J_,
+                      &contact_J_,
+                      &dissipated_J_,
+                      &lost_J_,
+                      &surface_work_J_,
+                      &step_dissipation_J_,
+                      &step_kick_work_J_})
+      *v = binary::read<double>(in);
+    lost_count_ = binary::read<long>(in);
+    level_      = binary::read<long>(in);
+    kicked_     = binary::read<LevelEnergies>(in);
+    binary::read_vector(in, surface_track_, static_cast<long>(slot_count));
+  }
+} // namespace graindamp
