@@ -118,7 +118,7 @@ namespace graindamp
   // A load may carry its first moments about its point, sum F dx and sum F dy (N m): the
   // loads a contact applied at small offsets (dx, dy) from the point, to first order: through
   // a SurfacePatch (plate_model.h) within its reach, and on a tilted surface, whose contact
-  // point stands off the particle's centre (dem.cc).
+  // point stands off the particle's centre (src/dem/floor_contacts.cc).
   class PlateLoads
   {
   public:

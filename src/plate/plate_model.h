@@ -59,7 +59,7 @@ namespace graindamp
   // velocity at a small offset (dx, dy) from the point, velocity + dx slope_rate_x +
   // dy slope_rate_y: a contact on the tilted surface stands off the point under the
   // particle's centre, and there the surface moves at that velocity (the DEM's contact
-  // point, dem.cc).
+  // point, src/dem/floor_contacts.cc).
   struct SurfaceState
   {
     double height_m;                           // z of the top surface; -infinity outside the plate

@@ -57,10 +57,10 @@ namespace graindamp::ritz
   //
   // With a tangential stiffness k_t > 0 the particle is a rigid sphere that also translates
   // (u, v) and rocks (phi_x, phi_y), four more degrees of freedom, as the DEM's contact moves
-  // it (src/dem/dem.cc: the surface moves only vertically, the normal force tilts with it
-  // and passes through the sphere's centre, the tangential spring acts at the contact
-  // point, which stands L = r - delta_0 below the centre and off it by L times the slope),
-  // linearised about its rest under its weight W on the level plate:
+  // it (src/dem/floor_contacts.cc: the surface moves only vertically, the normal force
+  // tilts with it and passes through the sphere's centre, the tangential spring acts at the
+  // contact point, which stands L = r - delta_0 below the centre and off it by L times the
+  // slope), linearised about its rest under its weight W on the level plate:
   //   T += 1/2 m (u'^2 + v'^2) + 1/2 I (phi_x'^2 + phi_y'^2),
   //   U += 1/2 k_t [(u - L phi_y)^2 + (v + L phi_x)^2]     the tangential spring,
   //        + W (u w_x + v w_y) + 1/2 W L (w_x^2 + w_y^2)   the weight on the tilting plate,
