@@ -90,3 +90,32 @@ TEST(Energy, DissipationClosesTheBalanceWithFrictionAndDamping)
   EXPECT_NEAR(e.dissipated_J / lost, 1.0, 1e-3);
   std::printf("stored lost %.6g J, dissipated %.6g J\n", lost, e.dissipated_J);
 }
+
+TEST(Energy, AParticleThatFallsOffThePlateTakesItsEnergyAway)
+{
+  // Particle 0 starts at rest beside the plate and falls; particle 1 rests on the floor with
+  // its contact's history. When particle 0 has fallen below z = -1 m it leaves the scene
+  // with its energy, m g z0, to within what the leapfrog's half-step velocity v^{n-1/2}
+  // makes of it there: m g v dt; particle 1 keeps its contact.
+  ParticleParameters species;
+  PlateDescription   plate;
+  const double       top = 0.5 * plate.thickness_m, r = species.radius_m, g = 9.81, dt = 1e-5;
+  const double       z0 = top + 0.01;
+  DemHarness         h(species, {{-0.05, 0.25, z0}, {0.25, 0.25, top + r - 1e-6}}, dt, g);
+  h.step();
+  const double stored0   = h.dem->energies().stored_J();
+  const double m         = species.mass_kg();
+  const double half_step = m * g * std::sqrt(2 * g * (z0 + 1)) * dt;
+  for (int n = 1; n < 60000 && h.dem->lost_particles() == 0; ++n)
+    h.step();
+  ASSERT_EQ(h.dem->lost_particles(), 1);
+  ASSERT_EQ(h.p().size(), 1u);
+  EXPECT_EQ(h.p().id[0], 1) << "the particle on the floor stayed";
+  for (int n = 0; n < 1000; ++n)
+    h.step();
+  const DemEnergies e = h.dem->energies();
+  EXPECT_NEAR(e.lost_J, m * g * z0, half_step);
+  EXPECT_NEAR(h.p().z[0], top + r, 1e-5) << "it rests on the floor";
+  EXPECT_GT(h.dem->statistics().particle_plate, 0);
+  EXPECT_NEAR(e.stored_J() + e.dissipated_J + e.lost_J, stored0, half_step);
+}
