@@ -33,7 +33,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 6; // 6: the coupler.s forces at the present level
+  constexpr int checkpoint_format = 7; // 7: the DEM state as its parts write it
 
   // The build that runs (generated/build_version.h).
   std::string
