@@ -103,14 +103,10 @@ namespace graindamp
                            const double            frequency_band_Hz,
                            const int               degree)
   {
-    // Bending wavelength 2 pi / k at omega, k^4 = omega^2 rho h / D.
-    const double omega = 2 * M_PI * frequency_band_Hz;
-    const double k =
-      std::pow(omega * omega * plate.mass_per_area_kg_m2() / plate.flexural_rigidity_N_m(), 0.25);
     const double cell =
       degree == 3 ?
         accuracy::fem_resolution(plate, frequency_band_Hz, default_mode_error, 3).cell_size_m :
-        2 * M_PI / k / cells_per_wavelength[degree];
+        accuracy::bending_wavelength_m(plate, frequency_band_Hz) / cells_per_wavelength[degree];
     C0ipResolution r;
     r.degree  = degree;
     r.cells_x = cells_no_larger_than(plate.length_x_m, cell);

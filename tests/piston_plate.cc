@@ -157,15 +157,16 @@ namespace graindamp
     {
       return plan().time_step_s;
     }
+    // The state; the damping c_ is the phase's (enter_phase, which a resumed run calls first).
     std::vector<double *>
     state()
     {
-      return {&w_, &v_, &a_, &c_, &work_, &hammer_work_, &dissipated_, &support_impulse_};
+      return {&w_, &v_, &a_, &work_, &hammer_work_, &dissipated_, &support_impulse_};
     }
     std::vector<double>
     state() const
     {
-      return {w_, v_, a_, c_, work_, hammer_work_, dissipated_, support_impulse_};
+      return {w_, v_, a_, work_, hammer_work_, dissipated_, support_impulse_};
     }
     PlateDescription plate_;
     double           w_ = 0, v_ = 0, a_ = 0, c_ = 0, work_ = 0, hammer_work_ = 0, dissipated_ = 0,
