@@ -52,12 +52,14 @@ endif()
 add_library(graindamp_flags INTERFACE)
 # GCC 12 reports false -Wmaybe-uninitialized warnings inside Eigen's AVX-512 kernels.
 target_compile_options(graindamp_flags INTERFACE -Wall -Wextra -Wpedantic -Wshadow
-  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}>
-  -fopenmp-simd)
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized> $<$<CONFIG:Release>:${GRAINDAMP_OPT_FLAGS}>)
 # gold links against deal.II's long list of libraries much faster than ld.bfd does (deal.II's
 # own configuration uses gold too).
 target_link_options(graindamp_flags INTERFACE -fuse-ld=gold)
+# Eigen would run its products on OpenMP's threads (graindamp is built with OpenMP) and
+# split them by the number of threads: the threads are graindamp's own (src/base/threads.h).
 target_compile_definitions(graindamp_flags INTERFACE
+  EIGEN_DONT_PARALLELIZE
   GRAINDAMP_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   GRAINDAMP_PYTHON="${GRAINDAMP_PYTHON}")
 target_include_directories(graindamp_flags INTERFACE ${CMAKE_SOURCE_DIR})

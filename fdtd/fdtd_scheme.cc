@@ -1,6 +1,7 @@
 #include "fdtd/fdtd_scheme.h"
 
 #include "src/base/binary_io.h"
+#include "src/base/parallel_blocks.h"
 
 #include <algorithm>
 #include <cstring>
@@ -284,21 +285,51 @@ namespace graindamp
     // Rows in pairs (a single row at the end if their number is odd): the two rows share
     // four of the six rows their stencils read, so the pair loads each value once for both.
     // The edge-column nodes of the rows follow them while their neighbourhood is in the cache.
-    const int last = grid_.intervals_y() - 2;
-    for (int j = 2; j <= last;)
+    // The pairs run in blocks of about interior_block_nodes nodes, in parallel from about
+    // interior_parallel_nodes nodes on; each pair
+    // keeps its losses apart, and they are added in the order of the rows afterwards: the
+    // sum of one thread, for any number of threads.
+    const int         first = 2, last = grid_.intervals_y() - 2;
+    const std::size_t pairs = last >= first ? static_cast<std::size_t>((last - first) / 2 + 1) : 0;
+    const std::size_t nodes_per_pair = 2 * static_cast<std::size_t>(grid_.intervals_x() + 1);
+    pair_losses_.resize(pairs * pair_loss_terms);
+    const std::size_t per_block = std::max<std::size_t>(1, interior_block_nodes / nodes_per_pair);
+    parallel::for_blocks(pairs,
+                         {per_block, per_block * (interior_parallel_nodes / interior_block_nodes)},
+                         [&](const std::size_t begin, const std::size_t end) {
+                           for (std::size_t g = begin; g < end; ++g)
+                             update_row_pair<with_xi>(first + 2 * static_cast<int>(g),
+                                                      last,
+                                                      next,
+                                                      &pair_losses_[g * pair_loss_terms]);
+                         });
+    for (std::size_t g = 0; g < pairs; ++g)
       {
-        const int rows = j + 1 <= last ? 2 : 1;
-        if (rows == 2)
-          update_row_block<with_xi, 2>(j, next, loss);
-        else
-          update_row_block<with_xi, 1>(j, next, loss);
-        for (const int end = j + rows; j < end; ++j)
-          for (int e = 0; e < 4; e += 2)
-            update_node_pair<with_xi>(at(edges_.columns[e], j),
-                                      &edges_.column_stencils[e * EdgeStencils::terms],
-                                      next,
-                                      loss);
+        const int rows = first + 2 * static_cast<int>(g) + 1 <= last ? 2 : 1;
+        for (int t = 0; t < 1 + 2 * rows; ++t)
+          loss += pair_losses_[g * pair_loss_terms + t];
       }
+  }
+
+  template <bool with_xi>
+  void
+  FdtdScheme::update_row_pair(int j, const int last, double *const __restrict next, double *losses)
+  {
+    const int rows = j + 1 <= last ? 2 : 1;
+    *losses        = 0;
+    if (rows == 2)
+      update_row_block<with_xi, 2>(j, next, *losses);
+    else
+      update_row_block<with_xi, 1>(j, next, *losses);
+    for (const int end = j + rows; j < end; ++j)
+      for (int e = 0; e < 4; e += 2)
+        {
+          *++losses = 0;
+          update_node_pair<with_xi>(at(edges_.columns[e], j),
+                                    &edges_.column_stencils[e * EdgeStencils::terms],
+                                    next,
+                                    *losses);
+        }
   }
 
   template <bool with_xi, int rows>

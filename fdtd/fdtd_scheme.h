@@ -138,6 +138,11 @@ namespace graindamp
     template <bool with_xi>
     void
     update_interior(double *next, double &loss);
+    // The rows j and j+1 (j alone if j = last) and their edge-column nodes: the losses of
+    // the rows, then of each node pair, into losses[0 .. 1 + 2 rows).
+    template <bool with_xi>
+    void
+    update_row_pair(int j, int last, double *next, double *losses);
     template <bool with_xi, int rows>
     void
     update_row_block(int j, double *next, double &loss);
@@ -178,5 +183,11 @@ namespace graindamp
     double     interior_now_ = 0, interior_before_ = 0, interior_force_ = 0;
     // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
     double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
+    // The interior's row pairs in parallel: about interior_block_nodes nodes to a block,
+    // on one thread below about interior_parallel_nodes (where a second thread does not
+    // pay), and each pair's losses, 1 + 2 rows terms of at most 5.
+    static constexpr std::size_t interior_block_nodes = 2048, interior_parallel_nodes = 16384,
+                                 pair_loss_terms = 5;
+    std::vector<double> pair_losses_;
   };
 } // namespace graindamp

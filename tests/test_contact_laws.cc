@@ -95,7 +95,7 @@ namespace
     ContactBatch b    = empty_batch();
     const double n[3] = {0, 0, 1}, u[3] = {0, 0, 0};
     set_contact(b, n, overlap, u);
-    const double energy = part.compute(b);
+    const double energy = part.compute(b, {0, b.size});
     return {b.f_elastic[0], energy, b.root_overlap[0]};
   }
 

@@ -310,3 +310,30 @@ TEST(RestartRefusal, TheComparisonSeesADifference)
   EXPECT_NE(std::find(found.begin(), found.end(), "particles.csv"), found.end());
   EXPECT_NE(std::find(found.begin(), found.end(), "summary.json energy"), found.end());
 }
+
+// The thread count is not part of the state: a checkpoint written on two threads, of a
+// bed where the DEM's and the grid's loops run in parallel, resumes on one to the bits of
+// an uninterrupted run on one.
+TEST(RestartThreads, SlowACheckpointWrittenOnTwoThreadsResumesOnOneToTheSameBits)
+{
+  const std::string bed =
+    " --set Particles/Count=2000 --set 'Container/Size x=0.2'"
+    " --set 'Container/Size y=0.2' --set 'Particles/Lattice spacing=0.008'"
+    " --set 'Backend/FDTD/Grid spacing=0.0035'"
+    " --set 'Simulation/Settling time=0.004' --set 'Simulation/End time=0.003'";
+  const std::string one   = scratch_path("bed-one-thread");
+  const Outcome     whole = run("fdtd", "--output " + one, "", bed + " --threads 1");
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  const std::string summary = read_text(one + "/summary.json");
+  EXPECT_EQ(json_long(summary, "threads"), 1);
+  const long        kill = json_long(summary, "settle_steps") + json_long(summary, "steps") / 2 + 3;
+  const std::string folder = scratch_path("bed-two-threads");
+  const Outcome     killed = run("fdtd",
+                             "--output " + folder,
+                             "GRAINDAMP_TEST_KILL_AT_STEP=" + std::to_string(kill),
+                             bed + " --threads 2");
+  ASSERT_EQ(killed.status, 137) << killed.output;
+  const Outcome resumed = run("fdtd", "--resume " + folder, "", bed + " --threads 1");
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(one, folder), std::vector<std::string>());
+}

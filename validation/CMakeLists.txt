@@ -18,3 +18,7 @@ add_custom_target(paper-claims
   WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
   USES_TERMINAL)
 add_subdirectory(ritz)
+
+# One scene on two threads against one: validation/bench_threads.cc.
+add_executable(bench_threads bench_threads.cc)
+graindamp_link(bench_threads)

@@ -13,6 +13,7 @@
 #include "src/base/parameters.h"
 #include "src/base/stop_signals.h"
 #include "src/base/text.h"
+#include "src/base/threads.h"
 #include "src/coupling/checkpoint.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene.h"
@@ -84,6 +85,9 @@ namespace graindamp
       "      print the documented template of every scene parameter, with the values of\n"
       "      SCENE and the --set overrides (the defaults otherwise), or write it to\n"
       "      DIR/parameters.prm (.json)\n"
+      "every command that runs takes --threads N: the threads one scene runs on (default:\n"
+      "the cores the process may use; under mpirun, the node's cores over its ranks); the\n"
+      "results are the same to the bit for any N\n"
       "exit status: 0 success, 1 a validation tolerance does not hold, 2 input not accepted,\n"
       "3 numerical blow-up or a coupling that made or lost more than 1 % of the energy that\n"
       "moved (the results kept), 130 or 143 a run stopped by SIGINT or SIGTERM (its\n"
@@ -102,7 +106,11 @@ namespace graindamp
       double                   rms_window_s = 0.05;
       int                      count        = 0;
       bool                     bare_plate   = true;
+      int                      threads      = 0; // 0: threads::default_count()
     };
+
+    // The most threads --threads accepts.
+    constexpr long max_threads = 4096;
 
     // The value of an option that counts something, from 1 to `largest`.
     int
@@ -179,6 +187,8 @@ namespace graindamp
               if (!parse_double(value, o.rms_window_s) || !(o.rms_window_s > 0))
                 throw InputError("--rms-window", value, "a duration in s above 0");
             }
+          else if (a == "--threads")
+            o.threads = whole_number(a, next(a), max_threads, "threads");
           else if (a == "--no-bare-plate")
             o.bare_plate = false;
           else if (a == "--no-plots")
@@ -191,7 +201,7 @@ namespace graindamp
             throw InputError(
               "option",
               a,
-              "SCENE, --set \"Section/Name=value\", --output DIR, --json, or for "
+              "SCENE, --set \"Section/Name=value\", --output DIR, --json, --threads N, or for "
               "run --resume DIR, or for "
               "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
               "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, --resume DIR, --no-bare-plate, "
@@ -414,6 +424,7 @@ namespace graindamp
         if (command == "validate")
           return run_validate_command(std::vector<std::string>(argv + 2, argv + argc));
         const Options o = parse_options(argc, argv);
+        threads::use(o.threads > 0 ? o.threads : threads::default_count());
         if (o.command == "run")
           return run(o);
         if (o.command == "check")

@@ -2,6 +2,7 @@
 
 #include "src/base/json_writer.h"
 #include "src/base/text.h"
+#include "src/base/threads.h"
 #include "src/io/record_rows.h"
 
 #include <cmath>
@@ -270,6 +271,7 @@ namespace graindamp
       json.field("settle_steps", r.settle_steps);
       json.field("settle_wall_time_s", r.settle_wall_time_s);
       json.field("setup_wall_time_s", r.setup_wall_time_s);
+      json.field("threads", threads::count());
       json.key("settling").begin_object();
       const double damping = r.settle_steps > 0 ? scene.simulation.settling_damping_1_s : 0.0;
       json.field("time_s", r.settle_steps * r.time_step.plate_step_s);

@@ -2,11 +2,11 @@
 # tables (read and written) and JSON writing, the
 # scene's parameter tree (its template printed by deal.II's ParameterHandler, in
 # parameter_template.cc), the registry of named plugins, the progress line, the stop signals
-# (SIGINT, SIGTERM), the step-phase stopwatch and the process's MPI session.
+# (SIGINT, SIGTERM), the step-phase stopwatch, the process's MPI session, and its threads
+# with the parallel loops whose bits do not depend on their number.
+# OpenMP runs the blocks of graindamp's parallel loops (parallel_blocks.h, threads.h).
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-# mpi_session.cc alone sets OpenMP's limits (the rest of the core uses -fopenmp-simd only).
-set_source_files_properties(mpi_session.cc PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
-target_link_libraries(graindamp_base PUBLIC ${OpenMP_CXX_LIBRARIES})
+target_link_libraries(graindamp_base PUBLIC OpenMP::OpenMP_CXX)
 target_sources(graindamp_base PRIVATE
   csv_table.cc
   json_writer.cc
@@ -16,4 +16,5 @@ target_sources(graindamp_base PRIVATE
   progress.cc
   stop_signals.cc
   stopwatch.cc
-  text.cc)
+  text.cc
+  threads.cc)

@@ -1,7 +1,9 @@
 #include "src/dem/dem.h"
 
 #include "src/base/binary_io.h"
+#include "src/base/parallel_blocks.h"
 #include "src/base/stopwatch.h"
+#include "src/dem/dem_blocks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -114,14 +116,16 @@ namespace graindamp
     ParticleVelocities &e = estimate_;
     e.resize(n);
     const double a = 0.5 * dt_ / mass_, b = 0.5 * dt_ / inertia_;
+    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i],
-        e.vz[i] = p_.vz[i] + a * p_.fz[i];
-        e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i],
-        e.wz[i] = p_.wz[i] + b * p_.tz[i];
-      }
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i],
+          e.vz[i] = p_.vz[i] + a * p_.fz[i];
+          e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i],
+          e.wz[i] = p_.wz[i] + b * p_.tz[i];
+        }
+    });
   }
 
   void
@@ -131,16 +135,18 @@ namespace graindamp
     const std::size_t n      = p_.size();
     const double      weight = mass_ * gravity_;
     const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
+    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        p_.fx[i] = -drag * estimate_.vx[i];
-        p_.fy[i] = -drag * estimate_.vy[i];
-        p_.fz[i] = -drag * estimate_.vz[i] - weight;
-        p_.tx[i] = -spin_drag * estimate_.wx[i];
-        p_.ty[i] = -spin_drag * estimate_.wy[i];
-        p_.tz[i] = -spin_drag * estimate_.wz[i];
-      }
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          p_.fx[i] = -drag * estimate_.vx[i];
+          p_.fy[i] = -drag * estimate_.vy[i];
+          p_.fz[i] = -drag * estimate_.vz[i] - weight;
+          p_.tx[i] = -spin_drag * estimate_.wx[i];
+          p_.ty[i] = -spin_drag * estimate_.wy[i];
+          p_.tz[i] = -spin_drag * estimate_.wz[i];
+        }
+    });
   }
 
   void
@@ -202,13 +208,15 @@ namespace graindamp
                              *__restrict fz = p_.fz.data();
     const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
                              *__restrict tz = p_.tz.data();
+    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
-        wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
-        x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
-      }
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
+          wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
+          x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
+        }
+    });
     accounts_.book_kick();
     timings_.integration_s += seconds_since(start);
   }

@@ -1,6 +1,8 @@
 #include "src/dem/dem_energy_accounts.h"
 
 #include "src/base/binary_io.h"
+#include "src/base/parallel_blocks.h"
+#include "src/dem/dem_blocks.h"
 
 namespace graindamp
 {
@@ -94,7 +96,6 @@ namespace graindamp
     const double        a = 0.5 * dt_s / mass_kg_, b = 0.5 * dt_s / inertia_kg_m2_;
     ParticleVelocities &c = centred_;
     c.resize(n);
-    double speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
     const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(),
                              *__restrict vz = p.vz.data();
     const double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(),
@@ -111,18 +112,25 @@ namespace graindamp
     double *__restrict cx = c.vx.data(), *__restrict cy = c.vy.data(), *__restrict cz = c.vz.data();
     double *__restrict ox = c.wx.data(), *__restrict oy = c.wy.data(), *__restrict oz = c.wz.data();
     const double mass = mass_kg_, inertia = inertia_kg_m2_;
+    const auto   block_sums = [&](const std::size_t begin, const std::size_t end) {
+      double speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        cx[i] = vx[i] + a * fx[i], cy[i] = vy[i] + a * fy[i], cz[i] = vz[i] + a * fz[i];
-        ox[i] = wx[i] + b * tx[i], oy[i] = wy[i] + b * ty[i], oz[i] = wz[i] + b * tz[i];
-        speed2 += cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
-        spin2 += ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i];
-        height += z[i];
-        // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
-        drag_power += mass * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
-                      inertia * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
-      }
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          cx[i] = vx[i] + a * fx[i], cy[i] = vy[i] + a * fy[i], cz[i] = vz[i] + a * fz[i];
+          ox[i] = wx[i] + b * tx[i], oy[i] = wy[i] + b * ty[i], oz[i] = wz[i] + b * tz[i];
+          speed2 += cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
+          spin2 += ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i];
+          height += z[i];
+          // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
+          drag_power += mass * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
+                        inertia * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
+        }
+      return parallel::Sums<4>{{speed2, spin2, height, drag_power}};
+    };
+    const parallel::Sums<4> sums =
+      parallel::sum_blocks<parallel::Sums<4>>(n, dem_blocks::particles, block_sums);
+    const double speed2 = sums[0], spin2 = sums[1], height = sums[2], drag_power = sums[3];
     kinetic_J_       = 0.5 * mass_kg_ * speed2 + 0.5 * inertia_kg_m2_ * spin2;
     gravitational_J_ = mass_kg_ * gravity_m_s2_ * height;
     step_dissipation_J_ =
@@ -156,28 +164,33 @@ namespace graindamp
       return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
     };
 
-    const ParticleVelocities &c          = centred_;
-    double                    dissipated = 0;
-    const ContactBatch       &pp         = pairs.batch();
+    const ParticleVelocities &c  = centred_;
+    const ContactBatch       &pp = pairs.batch();
     const int *__restrict ci = pairs.first().data(), *__restrict cj = pairs.second().data();
     const double *__restrict vx = c.vx.data(), *__restrict vy = c.vy.data(),
                              *__restrict vz = c.vz.data();
     const double *__restrict wx = c.wx.data(), *__restrict wy = c.wy.data(),
                              *__restrict wz = c.wz.data();
     const double radius                     = radius_m_;
+    const auto   block_dissipation          = [&](const std::size_t begin, const std::size_t end) {
+      double dissipated = 0;
 #pragma omp simd reduction(+ : dissipated)
-    for (std::size_t k = 0; k < pp.size; ++k)
-      {
-        const int    i = ci[k], j = cj[k];
-        const double lever = radius - 0.5 * pp.overlap[k];
-        const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
-        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-        dissipated += dissipation(pp,
-                                  k,
-                                  vx[i] - vx[j] - lever * (sy * nz - sz * ny),
-                                  vy[i] - vy[j] - lever * (sz * nx - sx * nz),
-                                  vz[i] - vz[j] - lever * (sx * ny - sy * nx));
-      }
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const int    i = ci[k], j = cj[k];
+          const double lever = radius - 0.5 * pp.overlap[k];
+          const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
+          const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+          dissipated += dissipation(pp,
+                                    k,
+                                    vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+                                    vy[i] - vy[j] - lever * (sz * nx - sx * nz),
+                                    vz[i] - vz[j] - lever * (sx * ny - sy * nx));
+        }
+      return dissipated;
+    };
+    double dissipated =
+      parallel::sum_blocks<double>(pp.size, dem_blocks::contacts, block_dissipation);
 
     // Boundary contacts: relative to the surface velocity the contact saw (what the plate
     // received instead is the coupler's business: its defect).

@@ -2,6 +2,7 @@
 
 #include "src/base/binary_io.h"
 #include "src/base/stopwatch.h"
+#include "src/dem/dem_blocks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,6 +12,34 @@
 namespace graindamp
 {
   using stopwatch::seconds_since;
+
+  namespace
+  {
+    // The box of a set of points in x and y, "summed" by taking the box of both (exact in
+    // any order); empty at first.
+    struct BoxOfPoints
+    {
+      SurfaceBox box{std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity(),
+                     std::numeric_limits<double>::infinity(),
+                     -std::numeric_limits<double>::infinity()};
+      void
+      add(const double x, const double y)
+      {
+        box.x0_m = std::min(box.x0_m, x), box.x1_m = std::max(box.x1_m, x);
+        box.y0_m = std::min(box.y0_m, y), box.y1_m = std::max(box.y1_m, y);
+      }
+      BoxOfPoints &
+      operator+=(const BoxOfPoints &other)
+      {
+        box.x0_m = std::min(box.x0_m, other.box.x0_m),
+        box.x1_m = std::max(box.x1_m, other.box.x1_m);
+        box.y0_m = std::min(box.y0_m, other.box.y0_m),
+        box.y1_m = std::max(box.y1_m, other.box.y1_m);
+        return *this;
+      }
+    };
+  } // namespace
 
   FloorContacts::FloorContacts(const double radius_m, const ContainerGeometry &container)
     : radius_m_(radius_m)
@@ -36,25 +65,34 @@ namespace graindamp
   {
     // Only particles that can reach the surface (or the lid above it) need the plate's
     // surface under them, and only the surface under the particles counts.
-    const std::size_t n   = p.size();
-    const double      r   = radius_m_;
-    const double      inf = std::numeric_limits<double>::infinity();
-    SurfaceBox        box{inf, -inf, inf, -inf};
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        box.x0_m = std::min(box.x0_m, p.x[i]), box.x1_m = std::max(box.x1_m, p.x[i]);
-        box.y0_m = std::min(box.y0_m, p.y[i]), box.y1_m = std::max(box.y1_m, p.y[i]);
-      }
+    const std::size_t n = p.size();
+    const double      r = radius_m_;
+    const SurfaceBox  box =
+      parallel::sum_blocks<BoxOfPoints>(n,
+                                        dem_blocks::particles,
+                                        [&](std::size_t begin, std::size_t end) {
+                                          BoxOfPoints block;
+                                          for (std::size_t i = begin; i < end; ++i)
+                                            block.add(p.x[i], p.y[i]);
+                                          return block;
+                                        })
+        .box;
     const auto [lowest, highest] = plate.surface_height_range(box);
-    floor_particles_.clear();
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        // (A margin of one radius: the contact is with the tilted surface.)
-        const bool near_floor = p.z[i] - 2 * r < highest;
-        const bool near_lid   = container_.present && p.z[i] + r > lowest + container_.height_m;
-        if (near_floor || near_lid)
-          floor_particles_.push_back(static_cast<int>(i));
-      }
+    parallel::collect_blocks(n,
+                             dem_blocks::particles,
+                             floor_particles_,
+                             [&](std::size_t begin, std::size_t end, std::vector<int> &found) {
+                               for (std::size_t i = begin; i < end; ++i)
+                                 {
+                                   // (A margin of one radius: the contact is with the tilted
+                                   // surface.)
+                                   const bool near_floor = p.z[i] - 2 * r < highest;
+                                   const bool near_lid   = container_.present &&
+                                                         p.z[i] + r > lowest + container_.height_m;
+                                   if (near_floor || near_lid)
+                                     found.push_back(static_cast<int>(i));
+                                 }
+                             });
   }
 
   void

@@ -1,6 +1,7 @@
 #include "src/dem/neighbour_list.h"
 
 #include "src/base/binary_io.h"
+#include "src/dem/dem_blocks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,11 +23,31 @@ namespace graindamp
     old.history.swap(history), old.touching.swap(touching);
     start.assign(n + 1, 0);
     if (n == 0)
-      return;
+      {
+        index_incoming();
+        return;
+      }
     size_cells(p, cutoff);
     sort_into_cells(p);
     list_pairs(p, cutoff);
     carry_history(old);
+    index_incoming();
+  }
+
+  void
+  NeighbourList::index_incoming()
+  {
+    // A counting sort of the slots by partner, in ascending slot order.
+    const std::size_t n = start.empty() ? 0 : start.size() - 1;
+    incoming_start.assign(n + 1, 0);
+    for (const int j : partner)
+      ++incoming_start[j + 1];
+    for (std::size_t i = 0; i < n; ++i)
+      incoming_start[i + 1] += incoming_start[i];
+    incoming_slot.resize(partner.size());
+    std::vector<int> fill(incoming_start.begin(), incoming_start.begin() + n);
+    for (std::size_t s = 0; s < partner.size(); ++s)
+      incoming_slot[fill[partner[s]]++] = static_cast<int>(s);
   }
 
   void
@@ -176,6 +197,7 @@ namespace graindamp
     binary::read_vector(in, z0_);
     half_skin2_ = binary::read<double>(in);
     builds_     = binary::read<long>(in);
+    index_incoming();
   }
 
   void
@@ -201,6 +223,7 @@ namespace graindamp
     partner  = std::move(new_partner);
     history  = std::move(new_history);
     touching = std::move(new_touching);
+    index_incoming();
     x0_.clear(); // forces the next build
   }
 
@@ -210,14 +233,18 @@ namespace graindamp
     const std::size_t n = p.size();
     if (x0_.size() != n)
       return true;
-    double max2 = 0;
+    const auto block_max = [&](const std::size_t begin, const std::size_t end) {
+      double max2 = 0;
 #pragma omp simd reduction(max : max2)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
-        max2 = std::max(max2, dx * dx + dy * dy + dz * dz);
-      }
-    return max2 > half_skin2_;
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          const double dx = p.x[i] - x0_[i], dy = p.y[i] - y0_[i], dz = p.z[i] - z0_[i];
+          max2 = std::max(max2, dx * dx + dy * dy + dz * dz);
+        }
+      return parallel::Max{max2};
+    };
+    return parallel::sum_blocks<parallel::Max>(n, dem_blocks::particles, block_max).value >
+           half_skin2_;
   }
 
   std::vector<std::array<int, 2>>

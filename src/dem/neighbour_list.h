@@ -35,6 +35,10 @@ namespace graindamp
     std::vector<int>            partner;  // j of each pair
     std::vector<ContactHistory> history;  // one per pair
     std::vector<unsigned char>  touching; // one per pair: in contact at the last step
+    // The pairs where a particle is the partner j: the slots of particle j's pairs (i, j),
+    // i < j, are incoming_slot[incoming_start[j] .. incoming_start[j+1]), ascending, so
+    // that a particle's forces can be gathered in the order a loop over the slots adds them.
+    std::vector<int> incoming_start, incoming_slot;
 
     long
     builds() const
@@ -75,6 +79,8 @@ namespace graindamp
     list_pairs(const ParticleArrays &p, double cutoff_m);
     void
     carry_history(const NeighbourList &old);
+    void
+    index_incoming();
 
     std::vector<double> x0_, y0_, z0_; // positions at the last build
     double              half_skin2_ = 0;

@@ -1,5 +1,7 @@
 #include "src/dem/pair_contacts.h"
 
+#include "src/base/parallel_blocks.h"
+#include "src/dem/dem_blocks.h"
 #include "src/dem/dem_energy_accounts.h"
 
 #include <algorithm>
@@ -18,38 +20,85 @@ namespace graindamp
                               const ParticleArrays &p,
                               DemEnergyAccounts    &accounts)
   {
+    // Rows of the list in blocks: which pairs touch, how many in each block, which stopped
+    // touching; then the touching ones in a compact list, each block at its place in it.
+    const std::size_t n = p.size(), blocks = parallel::block_count(n, dem_blocks::rows);
+    block_first_.assign(blocks + 1, 0);
+    released_.resize(blocks);
+    parallel::for_each_block(n,
+                             dem_blocks::rows,
+                             [&](std::size_t b, std::size_t begin, std::size_t end) {
+                               block_first_[b + 1] =
+                                 mark_touching(neighbours, p, begin, end, released_[b]);
+                             });
+    for (std::size_t b = 0; b < blocks; ++b)
+      block_first_[b + 1] += block_first_[b];
+    const std::size_t count = block_first_[blocks];
+    first_.resize(count), second_.resize(count), slot_.resize(count);
+    contact_of_slot_.resize(neighbours.partner.size());
+    parallel::for_each_block(n,
+                             dem_blocks::rows,
+                             [&](std::size_t b, std::size_t begin, std::size_t end) {
+                               list_touching(neighbours, begin, end, block_first_[b]);
+                             });
+    // A pair that stopped touching loses its history; what it held is dissipated, booked
+    // in the order of the slots.
+    for (std::size_t b = 0; b < blocks; ++b)
+      for (const int s : released_[b])
+        {
+          accounts.book_dissipation_J(neighbours.history[s][3]);
+          neighbours.history[s] = ContactHistory{0, 0, 0, 0};
+        }
+    batch_.clear();
+    batch_.resize(count);
+  }
+
+  std::size_t
+  PairContacts::mark_touching(NeighbourList        &neighbours,
+                              const ParticleArrays &p,
+                              const std::size_t     begin,
+                              const std::size_t     end,
+                              std::vector<int>     &released) const
+  {
     const double touch = 2 * radius_m_, touch2 = touch * touch;
     const int *__restrict partner      = neighbours.partner.data();
     const int *__restrict start        = neighbours.start.data();
-    ContactHistory *__restrict hist    = neighbours.history.data();
     unsigned char *__restrict touching = neighbours.touching.data();
     const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
-    const int         n      = static_cast<int>(p.size());
-    const std::size_t listed = neighbours.partner.size();
-    first_.resize(listed), second_.resize(listed), slot_.resize(listed);
-    int *__restrict first = first_.data(), *__restrict second = second_.data(),
-                    *__restrict slot = slot_.data();
-    std::size_t count                = 0;
-    for (int i = 0; i < n; ++i)
+    std::size_t count = 0;
+    released.clear();
+    for (std::size_t i = begin; i < end; ++i)
       for (int s = start[i]; s < start[i + 1]; ++s)
         {
           const int    j  = partner[s];
           const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-          if (dx * dx + dy * dy + dz * dz < touch2)
-            {
-              first[count] = i, second[count] = j, slot[count] = s;
-              ++count;
-              touching[s] = 1;
-            }
-          else if (touching[s])
-            {
-              accounts.book_dissipation_J(hist[s][3]);
-              hist[s]     = ContactHistory{0, 0, 0, 0};
-              touching[s] = 0;
-            }
+          const bool   now = dx * dx + dy * dy + dz * dz < touch2;
+          if (!now && touching[s])
+            released.push_back(s);
+          touching[s] = now;
+          count += now;
         }
-    batch_.clear();
-    batch_.resize(count);
+    return count;
+  }
+
+  void
+  PairContacts::list_touching(const NeighbourList &neighbours,
+                              const std::size_t    begin,
+                              const std::size_t    end,
+                              std::size_t          k)
+  {
+    const int *__restrict start              = neighbours.start.data();
+    const int *__restrict partner            = neighbours.partner.data();
+    const unsigned char *__restrict touching = neighbours.touching.data();
+    for (std::size_t i = begin; i < end; ++i)
+      for (int s = start[i]; s < start[i + 1]; ++s)
+        if (touching[s])
+          {
+            first_[k] = static_cast<int>(i), second_[k] = partner[s], slot_[k] = s;
+            contact_of_slot_[s] = static_cast<int>(k++);
+          }
+        else
+          contact_of_slot_[s] = -1;
   }
 
   void
@@ -78,58 +127,110 @@ namespace graindamp
     double *__restrict bhx = b.hx.data(), *__restrict bhy = b.hy.data(),
                        *__restrict bhz = b.hz.data(), *__restrict bhe = b.he.data();
     const double radius = radius_m_, touch = 2 * radius_m_;
-    double       max_approach = statistics.max_approach_speed_m_s;
+    const auto   block_max = [&](const std::size_t begin, const std::size_t end) {
+      double max_approach = 0;
 #pragma omp simd reduction(max : max_approach)
-    for (std::size_t k = 0; k < count; ++k)
-      {
-        const int    i = ci[k], j = cj[k];
-        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
-        const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-        const double overlap = touch - dist, lever = radius - 0.5 * overlap;
-        const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-        const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
-        const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
-        const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
-        bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
-        bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
-        max_approach            = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
-        const ContactHistory &h = hist[cs[k]];
-        bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
-      }
-    statistics.max_approach_speed_m_s = max_approach;
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const int    i = ci[k], j = cj[k];
+          const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+          const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
+          const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+          const double overlap = touch - dist, lever = radius - 0.5 * overlap;
+          const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+          const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
+          const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
+          const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
+          bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
+          bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
+          max_approach            = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
+          const ContactHistory &h = hist[cs[k]];
+          bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
+        }
+      return parallel::Max{max_approach};
+    };
+    statistics.max_approach_speed_m_s =
+      std::max(statistics.max_approach_speed_m_s,
+               parallel::sum_blocks<parallel::Max>(count, dem_blocks::contacts, block_max).value);
   }
 
   void
-  PairContacts::apply_forces(NeighbourList &neighbours, ParticleArrays &p) const
+  PairContacts::apply_forces(NeighbourList &neighbours, ParticleArrays &p)
   {
-    // Equal and opposite forces; both spheres feel the torque -lever n x f.
-    const ContactBatch &b     = batch_;
-    const std::size_t   count = b.size;
-    const int *__restrict ci = first_.data(), *__restrict cj = second_.data(),
-                          *__restrict cs = slot_.data();
-    ContactHistory *__restrict hist      = neighbours.history.data();
-    double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(), *__restrict fz = p.fz.data();
-    double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
+    // Equal and opposite forces; both spheres feel the torque -lever n x f. Each contact's
+    // torque first, then each particle gathers its contacts in the order of the slots: as
+    // the partner j of the rows before its own, then in its own row, the order in which a
+    // loop over the contacts would add them.
+    qx_.resize(batch_.size), qy_.resize(batch_.size), qz_.resize(batch_.size);
+    parallel::for_blocks(batch_.size,
+                         dem_blocks::contacts,
+                         [&](std::size_t begin, std::size_t end) {
+                           contact_torques(neighbours, begin, end);
+                         });
+    parallel::for_blocks(p.size(), dem_blocks::rows, [&](std::size_t begin, std::size_t end) {
+      gather_forces(neighbours, p, begin, end);
+    });
+  }
+
+  void
+  PairContacts::contact_torques(NeighbourList    &neighbours,
+                                const std::size_t begin,
+                                const std::size_t end)
+  {
+    const ContactBatch &b           = batch_;
+    const int *__restrict cs        = slot_.data();
+    ContactHistory *__restrict hist = neighbours.history.data();
     const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
                              *__restrict bfz = b.fz.data();
     const double *__restrict bnx = b.nx.data(), *__restrict bny = b.ny.data(),
                              *__restrict bnz = b.nz.data();
     const double *__restrict bov             = b.overlap.data();
-    const double radius                      = radius_m_;
-    for (std::size_t k = 0; k < count; ++k)
+    double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(), *__restrict qz = qz_.data();
+    const double radius = radius_m_;
+    for (std::size_t k = begin; k < end; ++k)
       {
-        const int    i = ci[k], j = cj[k];
         const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
         const double lever = radius - 0.5 * bov[k];
-        const double qx    = -lever * (bny[k] * gz - bnz[k] * gy);
-        const double qy    = -lever * (bnz[k] * gx - bnx[k] * gz);
-        const double qz    = -lever * (bnx[k] * gy - bny[k] * gx);
-        fx[i] += gx, fy[i] += gy, fz[i] += gz;
-        fx[j] -= gx, fy[j] -= gy, fz[j] -= gz;
-        tx[i] += qx, ty[i] += qy, tz[i] += qz;
-        tx[j] += qx, ty[j] += qy, tz[j] += qz;
-        hist[cs[k]] = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
+        qx[k]              = -lever * (bny[k] * gz - bnz[k] * gy);
+        qy[k]              = -lever * (bnz[k] * gx - bnx[k] * gz);
+        qz[k]              = -lever * (bnx[k] * gy - bny[k] * gx);
+        hist[cs[k]]        = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
+      }
+  }
+
+  void
+  PairContacts::gather_forces(const NeighbourList &neighbours,
+                              ParticleArrays      &p,
+                              const std::size_t    begin,
+                              const std::size_t    end) const
+  {
+    const ContactBatch &b          = batch_;
+    const int *__restrict contact  = contact_of_slot_.data();
+    const int *__restrict start    = neighbours.start.data();
+    const int *__restrict in_start = neighbours.incoming_start.data();
+    const int *__restrict in_slot  = neighbours.incoming_slot.data();
+    const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
+                             *__restrict bfz = b.fz.data();
+    const double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(),
+                             *__restrict qz = qz_.data();
+    for (std::size_t i = begin; i < end; ++i)
+      {
+        double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
+        double tx = p.tx[i], ty = p.ty[i], tz = p.tz[i];
+        for (int m = in_start[i]; m < in_start[i + 1]; ++m)
+          if (const int k = contact[in_slot[m]]; k >= 0)
+            {
+              fx -= bfx[k], fy -= bfy[k], fz -= bfz[k];
+              tx += qx[k], ty += qy[k], tz += qz[k];
+            }
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          if (const int k = contact[s]; k >= 0)
+            {
+              fx += bfx[k], fy += bfy[k], fz += bfz[k];
+              tx += qx[k], ty += qy[k], tz += qz[k];
+            }
+        p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz;
+        p.tx[i] = tx, p.ty[i] = ty, p.tz[i] = tz;
       }
   }
 } // namespace graindamp

@@ -43,7 +43,7 @@ namespace graindamp
     // The forces and torques on both spheres of each pair; the pairs' histories go back to
     // the neighbour list.
     void
-    apply_forces(NeighbourList &neighbours, ParticleArrays &particles) const;
+    apply_forces(NeighbourList &neighbours, ParticleArrays &particles);
 
     const ContactLaw &
     law() const
@@ -68,11 +68,39 @@ namespace graindamp
     }
 
   private:
+    // The steps of find_touching and apply_forces, on the rows [begin, end) of the
+    // neighbour list or the contacts [begin, end).
+    std::size_t
+    mark_touching(NeighbourList        &neighbours,
+                  const ParticleArrays &particles,
+                  std::size_t           begin,
+                  std::size_t           end,
+                  std::vector<int>     &released) const;
+    void
+    list_touching(const NeighbourList &neighbours,
+                  std::size_t          begin,
+                  std::size_t          end,
+                  std::size_t          first_contact);
+    void
+    contact_torques(NeighbourList &neighbours, std::size_t begin, std::size_t end);
+    void
+    gather_forces(const NeighbourList &neighbours,
+                  ParticleArrays      &particles,
+                  std::size_t          begin,
+                  std::size_t          end) const;
+
     std::shared_ptr<const ContactLaw> law_;
     double                            radius_m_;
     // The touching pairs of this step: the two particles and the pair's slot in the
     // neighbour list (where its history is kept).
     ContactBatch     batch_;
     std::vector<int> first_, second_, slot_;
+    // Each listed pair's contact in the batch (-1: not touching); the first contact of each
+    // block of rows, and the slots of the pairs that stopped touching in it.
+    std::vector<int>              contact_of_slot_;
+    std::vector<std::size_t>      block_first_;
+    std::vector<std::vector<int>> released_;
+    // The torque on each sphere of a contact (N m).
+    std::vector<double> qx_, qy_, qz_;
   };
 } // namespace graindamp

@@ -1,6 +1,7 @@
 #include "src/dem/wall_contacts.h"
 
 #include "src/base/stopwatch.h"
+#include "src/dem/dem_blocks.h"
 
 #include <algorithm>
 
@@ -24,27 +25,32 @@ namespace graindamp
     const double             r = radius_m_;
     const ContainerGeometry &c = container_;
     first_contact_             = contacts.batch().size;
-    foot_points_.clear(), walls_.clear();
-    for (std::size_t i = 0; i < p.size(); ++i)
-      {
-        const double x = p.x[i], y = p.y[i];
-        const double to_x_min = r - (x - c.x_min_m), to_x_max = r - (c.x_max_m - x);
-        const double to_y_min = r - (y - c.y_min_m), to_y_max = r - (c.y_max_m - y);
-        if (std::max(std::max(to_x_min, to_x_max), std::max(to_y_min, to_y_max)) <= 0)
-          continue;
-        if (to_x_min > 0)
-          walls_.push_back({i, BoundaryContacts::wall_x_min, 1, 0, to_x_min}),
-            foot_points_.push_back({c.x_min_m, y});
-        if (to_x_max > 0)
-          walls_.push_back({i, BoundaryContacts::wall_x_max, -1, 0, to_x_max}),
-            foot_points_.push_back({c.x_max_m, y});
-        if (to_y_min > 0)
-          walls_.push_back({i, BoundaryContacts::wall_y_min, 0, 1, to_y_min}),
-            foot_points_.push_back({x, c.y_min_m});
-        if (to_y_max > 0)
-          walls_.push_back({i, BoundaryContacts::wall_y_max, 0, -1, to_y_max}),
-            foot_points_.push_back({x, c.y_max_m});
-      }
+    // The particles that touch a wall, block by block in the order of the particles.
+    parallel::collect_blocks(
+      p.size(),
+      dem_blocks::particles,
+      touches_,
+      [&](std::size_t begin, std::size_t end, std::vector<WallTouch> &found) {
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double x = p.x[i], y = p.y[i];
+            const double to_x_min = r - (x - c.x_min_m), to_x_max = r - (c.x_max_m - x);
+            const double to_y_min = r - (y - c.y_min_m), to_y_max = r - (c.y_max_m - y);
+            if (std::max(std::max(to_x_min, to_x_max), std::max(to_y_min, to_y_max)) <= 0)
+              continue;
+            if (to_x_min > 0)
+              found.push_back({{i, BoundaryContacts::wall_x_min, 1, 0, to_x_min}, {c.x_min_m, y}});
+            if (to_x_max > 0)
+              found.push_back({{i, BoundaryContacts::wall_x_max, -1, 0, to_x_max}, {c.x_max_m, y}});
+            if (to_y_min > 0)
+              found.push_back({{i, BoundaryContacts::wall_y_min, 0, 1, to_y_min}, {x, c.y_min_m}});
+            if (to_y_max > 0)
+              found.push_back({{i, BoundaryContacts::wall_y_max, 0, -1, to_y_max}, {x, c.y_max_m}});
+          }
+      });
+    walls_.resize(touches_.size()), foot_points_.resize(touches_.size());
+    for (std::size_t k = 0; k < touches_.size(); ++k)
+      walls_[k] = touches_[k].contact, foot_points_[k] = touches_[k].foot;
     if (walls_.empty())
       return;
     const auto sampling = stopwatch::now();

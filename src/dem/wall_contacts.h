@@ -49,6 +49,12 @@ namespace graindamp
       int         wall;
       double      nx, ny, overlap;
     };
+    // A contact with the point at the foot of its wall.
+    struct WallTouch
+    {
+      WallContact  contact;
+      SurfacePoint foot;
+    };
 
     double            radius_m_;
     ContainerGeometry container_;
@@ -57,6 +63,7 @@ namespace graindamp
     std::size_t               first_contact_ = 0;
     std::vector<WallContact>  walls_;
     std::vector<SurfacePoint> foot_points_;
+    std::vector<WallTouch>    touches_;
     LocatedPoints             foot_located_;
     std::vector<SurfaceState> foot_states_;
   };

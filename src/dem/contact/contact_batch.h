@@ -30,6 +30,13 @@ namespace graindamp
   // respect to the partner's, and the tangential history. Outputs: the force on the first
   // body, its elastic normal part, and the updated history. In between, the parts of the
   // law hand each other sqrt(delta), the dashpot coefficient and the normal force.
+  // The contacts [begin, end) of a batch: a contact law's parts work on one block of its
+  // contacts at a time (the blocks of src/base/parallel_blocks.h).
+  struct ContactRange
+  {
+    std::size_t begin, end;
+  };
+
   struct ContactBatch
   {
     std::size_t         size = 0;

@@ -1,6 +1,8 @@
 #include "src/dem/contact/contact_law.h"
 
 #include "src/base/errors.h"
+#include "src/base/parallel_blocks.h"
+#include "src/dem/dem_blocks.h"
 
 #include <algorithm>
 #include <cmath>
@@ -72,35 +74,72 @@ namespace graindamp
                          m.normal_damping + " is defined for " + needed + ")");
   }
 
+  namespace
+  {
+    // What the law sums over a block of contacts.
+    struct LawSums
+    {
+      double normal_energy_J = 0, tangential_energy_J = 0, max_overlap_m = 0;
+      LawSums &
+      operator+=(const LawSums &block)
+      {
+        normal_energy_J += block.normal_energy_J;
+        tangential_energy_J += block.tangential_energy_J;
+        max_overlap_m = std::max(max_overlap_m, block.max_overlap_m);
+        return *this;
+      }
+    };
+
+    // The parts of the law on the contacts of `range`, in turn.
+    LawSums
+    compute_block(const NormalForce     &normal,
+                  const NormalDamping   &damping,
+                  const TangentialForce &tangential,
+                  ContactBatch          &b,
+                  const ContactRange     range,
+                  const double           dt)
+    {
+      LawSums sums;
+      sums.normal_energy_J = normal.compute(b, range);
+      damping.compute(b, range);
+
+      // The normal force: elastic part and dashpot along n; the contact cannot pull.
+      const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
+                                     *const __restrict nz = b.nz.data();
+      const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
+                                     *const __restrict vz      = b.vz.data();
+      const double *const __restrict fe                        = b.f_elastic.data(),
+                                     *const __restrict c       = b.damping.data(),
+                                     *const __restrict overlap = b.overlap.data();
+      double *const __restrict fn = b.f_normal.data(), *const __restrict fx = b.fx.data(),
+                               *const __restrict fy = b.fy.data(),
+                               *const __restrict fz = b.fz.data();
+      double max_overlap                            = 0;
+#pragma omp simd reduction(max : max_overlap)
+      for (std::size_t i = range.begin; i < range.end; ++i)
+        {
+          const double vn = vx[i] * nx[i] + vy[i] * ny[i] + vz[i] * nz[i];
+          fn[i]           = std::max(0.0, fe[i] - c[i] * vn);
+          fx[i] = fn[i] * nx[i], fy[i] = fn[i] * ny[i], fz[i] = fn[i] * nz[i];
+          max_overlap = std::max(max_overlap, overlap[i]);
+        }
+
+      sums.tangential_energy_J = tangential.compute(b, range, dt);
+      sums.max_overlap_m       = max_overlap;
+      return sums;
+    }
+  } // namespace
+
   void
   ContactLaw::compute(ContactBatch &b, const double dt) const
   {
-    double stored = normal_->compute(b);
-    damping_->compute(b);
-
-    // The normal force: elastic part and dashpot along n; the contact cannot pull.
-    const std::size_t n               = b.size;
-    const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
-                                   *const __restrict nz = b.nz.data();
-    const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
-                                   *const __restrict vz = b.vz.data();
-    const double *const __restrict fe = b.f_elastic.data(), *const __restrict c = b.damping.data(),
-                                   *const __restrict overlap = b.overlap.data();
-    double *const __restrict fn = b.f_normal.data(), *const __restrict fx = b.fx.data(),
-                             *const __restrict fy = b.fy.data(), *const __restrict fz = b.fz.data();
-    double max_overlap = 0;
-#pragma omp simd reduction(max : max_overlap)
-    for (std::size_t i = 0; i < n; ++i)
-      {
-        const double vn = vx[i] * nx[i] + vy[i] * ny[i] + vz[i] * nz[i];
-        fn[i]           = std::max(0.0, fe[i] - c[i] * vn);
-        fx[i] = fn[i] * nx[i], fy[i] = fn[i] * ny[i], fz[i] = fn[i] * nz[i];
-        max_overlap = std::max(max_overlap, overlap[i]);
-      }
-
-    stored += tangential_->compute(b, dt);
-    b.elastic_energy_J = stored;
-    b.max_overlap_m    = max_overlap;
+    // Contact by contact, so block by block; the energies summed in the blocks' order.
+    const LawSums sums = parallel::sum_blocks<LawSums>(
+      b.size, dem_blocks::contacts, [&](const std::size_t begin, const std::size_t end) {
+        return compute_block(*normal_, *damping_, *tangential_, b, {begin, end}, dt);
+      });
+    b.elastic_energy_J = sums.normal_energy_J + sums.tangential_energy_J;
+    b.max_overlap_m    = sums.max_overlap_m;
   }
 
   double

@@ -30,10 +30,10 @@ namespace graindamp
   {
   public:
     virtual ~NormalForce() = default;
-    // f_elastic and root_overlap of every contact; returns the elastic energy stored (J),
-    // the potential whose derivative f_elastic is.
+    // f_elastic and root_overlap of the contacts of `range`; returns the elastic energy
+    // they store (J), the potential whose derivative f_elastic is.
     virtual double
-    compute(ContactBatch &batch) const = 0;
+    compute(ContactBatch &batch, ContactRange range) const = 0;
     // dF/d(delta) at an overlap (N/m).
     virtual double
     stiffness(double overlap_m) const = 0;
@@ -49,9 +49,9 @@ namespace graindamp
   {
   public:
     virtual ~NormalDamping() = default;
-    // The coefficient c (N s/m) of every contact, into batch.damping.
+    // The coefficient c (N s/m) of the contacts of `range`, into batch.damping.
     virtual void
-    compute(ContactBatch &batch) const = 0;
+    compute(ContactBatch &batch, ContactRange range) const = 0;
     virtual double
     coefficient(double overlap_m) const = 0;
     // The normal force this damping is defined for ("" = any).
@@ -72,10 +72,10 @@ namespace graindamp
   {
   public:
     virtual ~TangentialForce() = default;
-    // Adds the tangential force to batch.fx, fy, fz and updates the history; returns the
-    // elastic energy the tangential springs store (J).
+    // Adds the tangential force to batch.fx, fy, fz of the contacts of `range` and updates
+    // their history; returns the elastic energy their tangential springs store (J).
     virtual double
-    compute(ContactBatch &batch, double dt) const = 0;
+    compute(ContactBatch &batch, ContactRange range, double dt) const = 0;
     // Stiffness of the tangential spring at an overlap (N/m; 0 = no spring).
     virtual double
     stiffness(double overlap_m) const = 0;

@@ -10,16 +10,15 @@ namespace graindamp
   {}
 
   double
-  HertzNormalForce::compute(ContactBatch &b) const
+  HertzNormalForce::compute(ContactBatch &b, const ContactRange range) const
   {
-    const std::size_t n                    = b.size;
     const double *const __restrict overlap = b.overlap.data();
     double *const __restrict root          = b.root_overlap.data(), *const __restrict fe =
                                                              b.f_elastic.data();
     const double k_n    = k_n_;
     double       stored = 0;
 #pragma omp simd reduction(+ : stored)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = range.begin; i < range.end; ++i)
       {
         const double delta = overlap[i], sqrt_d = std::sqrt(delta);
         root[i] = sqrt_d;

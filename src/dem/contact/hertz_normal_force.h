@@ -14,7 +14,7 @@ namespace graindamp
     HertzNormalForce(const Coefficients &, const ContactPairProperties &pair);
 
     double
-    compute(ContactBatch &batch) const override;
+    compute(ContactBatch &batch, ContactRange range) const override;
     double
     stiffness(double overlap_m) const override;
     double

@@ -32,9 +32,8 @@ namespace graindamp
 
   // The steps of the header, one contact per iteration, without branches.
   double
-  MindlinTangentialForce::compute(ContactBatch &b, const double dt) const
+  MindlinTangentialForce::compute(ContactBatch &b, const ContactRange range, const double dt) const
   {
-    const std::size_t n               = b.size;
     const double *const __restrict nx = b.nx.data(), *const __restrict ny = b.ny.data(),
                                    *const __restrict nz = b.nz.data();
     const double *const __restrict vx = b.vx.data(), *const __restrict vy = b.vy.data(),
@@ -50,7 +49,7 @@ namespace graindamp
     const double k_t = k_t_, mu = mu_;
     double       stored = 0;
 #pragma omp simd reduction(+ : stored)
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = range.begin; i < range.end; ++i)
       {
         // The tangential relative velocity.
         const double vn  = vx[i] * nx[i] + vy[i] * ny[i] + vz[i] * nz[i];

@@ -46,7 +46,7 @@ namespace graindamp
     MindlinTangentialForce(const Coefficients &coefficients, const ContactPairProperties &pair);
 
     double
-    compute(ContactBatch &batch, double dt) const override;
+    compute(ContactBatch &batch, ContactRange range, double dt) const override;
     double
     stiffness(double overlap_m) const override;
 

@@ -72,14 +72,13 @@ namespace graindamp
   }
 
   void
-  TsujiDamping::compute(ContactBatch &b) const
+  TsujiDamping::compute(ContactBatch &b, const ContactRange range) const
   {
-    const std::size_t n                 = b.size;
     const double *const __restrict root = b.root_overlap.data();
     double *const __restrict damping    = b.damping.data();
     const double c                      = c_;
 #pragma omp simd
-    for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t i = range.begin; i < range.end; ++i)
       damping[i] = c * std::sqrt(root[i]); // c delta^{1/4}
   }
 

@@ -33,7 +33,7 @@ namespace graindamp
     TsujiDamping(const Coefficients &coefficients, const ContactPairProperties &pair);
 
     void
-    compute(ContactBatch &batch) const override;
+    compute(ContactBatch &batch, ContactRange range) const override;
     double
     coefficient(double overlap_m) const override;
     std::string

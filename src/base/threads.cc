@@ -1,0 +1,62 @@
+#include "src/base/threads.h"
+
+#include <mpi.h>
+#include <sched.h>
+
+#include <algorithm>
+#include <thread>
+
+namespace graindamp::threads
+{
+  namespace
+  {
+    int threads_in_use = 1;
+
+    // The cores this process may run on.
+    int
+    cores_of_affinity_mask()
+    {
+      cpu_set_t mask;
+      CPU_ZERO(&mask);
+      if (sched_getaffinity(0, sizeof(mask), &mask) != 0)
+        return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+      return std::max(1, CPU_COUNT(&mask));
+    }
+
+    // The ranks of this process's node (1 without mpirun, or before MPI is initialised).
+    int
+    ranks_on_this_node()
+    {
+      int initialised = 0, finalised = 0;
+      MPI_Initialized(&initialised);
+      MPI_Finalized(&finalised);
+      if (!initialised || finalised)
+        return 1;
+      MPI_Comm node;
+      MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &node);
+      int size = 1;
+      MPI_Comm_size(node, &size);
+      MPI_Comm_free(&node);
+      return size;
+    }
+  } // namespace
+
+  int
+  default_count()
+  {
+    const int node_cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::max(1, std::min(cores_of_affinity_mask(), node_cores / ranks_on_this_node()));
+  }
+
+  void
+  use(const int count)
+  {
+    threads_in_use = std::max(1, count);
+  }
+
+  int
+  count()
+  {
+    return threads_in_use;
+  }
+} // namespace graindamp::threads
