@@ -222,6 +222,7 @@ namespace graindamp
   {
     patches.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
+    find_entries(located);
     for (std::size_t k = 0; k < located.size(); ++k)
       {
         // The coefficients are in the lead from the window's start (lead_s = 0).
@@ -234,8 +235,8 @@ namespace graindamp
             patch.height_m[0] = -std::numeric_limits<double>::infinity();
             continue;
           }
-        double                        dx, dy;
-        const int                     e     = cache_.entry_of(located, k, dx, dy);
+        const int    e  = point_entries_.entry[k];
+        const double dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
         const ModalShapeCache::Entry &entry = cache_.entry(e);
         const double                 *p     = cache_.projection(e);
         // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the
@@ -262,6 +263,7 @@ namespace graindamp
     // the two to round-off).
     states.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
+    find_entries(located);
     for (std::size_t k = 0; k < located.size(); ++k)
       {
         if (!located.on_plate(k))
@@ -269,13 +271,34 @@ namespace graindamp
             states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
             continue;
           }
-        double        dx, dy;
-        const double *p = cache_.projection(cache_.entry_of(located, k, dx, dy));
+        const double  dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
+        const double *p = cache_.projection(point_entries_.entry[k]);
         double        value[3];
         for (int j = 0; j < 3; ++j)
           value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
         states[k] = window_surface_state(value, p + 3, p + 6, s, top);
       }
+  }
+
+  void
+  ModalPlate::find_entries(const LocatedPoints &located) const
+  {
+    // Each point's entry and offset (the cache may make entries: one thread), then the
+    // window's projections of them all at once (in parallel).
+    PointEntries &points = point_entries_;
+    points.entry.resize(located.size());
+    points.offset.resize(2 * located.size());
+    points.on_plate.clear();
+    for (std::size_t k = 0; k < located.size(); ++k)
+      {
+        points.entry[k] = -1;
+        if (!located.on_plate(k))
+          continue;
+        points.entry[k] =
+          cache_.entry_of(located, k, points.offset[2 * k], points.offset[2 * k + 1]);
+        points.on_plate.push_back(points.entry[k]);
+      }
+    cache_.project_window(points.on_plate);
   }
 
   std::pair<double, double>

@@ -294,6 +294,10 @@ namespace graindamp
     // the surface's height by it.
     void
     refresh_window_state();
+    // The entries of the located points, into point_entries_, and the window's projections
+    // of them (surface(), surface_patches()).
+    void
+    find_entries(const LocatedPoints &located) const;
 
     PlateDescription plate_;
     ModalOptions     options_;
@@ -308,5 +312,13 @@ namespace graindamp
     double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
     double          height_bound_m_ = 0;  // |w| <= this at t_n (surface_height_range)
     mutable Eigen::VectorXd combination_; // response()'s and solve_static()'s
+    // find_entries()'s: each located point's entry (-1 off the plate) and its offset from
+    // the entry's centre (dx, dy), and the entries of the points on the plate.
+    struct PointEntries
+    {
+      std::vector<int>    entry, on_plate;
+      std::vector<double> offset;
+    };
+    mutable PointEntries point_entries_;
   };
 } // namespace graindamp

@@ -1,6 +1,7 @@
 #include "modal/shape_cache.h"
 
 #include "src/base/binary_io.h"
+#include "src/base/parallel_blocks.h"
 #include "src/plate/face_blend.h"
 
 #include <array>
@@ -256,6 +257,25 @@ namespace graindamp
     p[6] = d[3], p[7] = (d[3] - before[2]) / dt_, p[8] = 0;
     entry.projection_window = window_;
     return p;
+  }
+
+  void
+  ModalShapeCache::project_window(const std::vector<int> &entries) const
+  {
+    // Each entry's projection is its own (its products read the shapes and the window's
+    // state only): in blocks of a few entries, from where a second thread pays.
+    constexpr parallel::Blocks blocks{4, 32};
+    pending_entries_.clear();
+    for (const int e : entries)
+      if (entries_[e].projection_window != window_)
+        pending_entries_.push_back(e);
+    std::sort(pending_entries_.begin(), pending_entries_.end());
+    pending_entries_.erase(std::unique(pending_entries_.begin(), pending_entries_.end()),
+                           pending_entries_.end());
+    parallel::for_blocks(pending_entries_.size(), blocks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        project(pending_entries_[k]);
+    });
   }
 
   void

@@ -111,6 +111,10 @@ namespace graindamp
     // lead (p[3 i + j], i the quantity, j the power of the lead), computed once per window.
     const double *
     projection(int e) const;
+    // The window's projections of `entries` (repeats allowed), those not yet made computed
+    // in parallel: projection() of each is then a look-up, safe from several threads.
+    void
+    project_window(const std::vector<int> &entries) const;
     // phi = B + dx dB/dx + dy dB/dy at entry e.
     void
     combination(const int e, const double dx, const double dy, Eigen::VectorXd &phi) const
@@ -216,6 +220,7 @@ namespace graindamp
     std::vector<int>            loaded_entries_, hammer_entries_; // of the current window
     mutable std::vector<double> gather_moments_;
     mutable std::vector<int>    previous_entries_; // locate()'s
+    mutable std::vector<int>    pending_entries_;  // project_window()'s
     // (freed entry, its generation) -> (the entry that replaced it, its generation)
     mutable std::unordered_map<long long, std::pair<int, int>> forwarded_;
     long                                                       window_ = 0;

@@ -246,3 +246,11 @@ TEST(BadInput, DampingAndSpringsBeyondAnyMountOrMaterial)
                    parameter,
                    value);
 }
+
+TEST(BadInput, AThreadCountBelowOneOrNotAWholeNumber)
+{
+  const std::string scene = write_scene("threads", "");
+  expect_refused(run("run " + scene + " --threads 0"), "--threads", "0");
+  expect_refused(run("run " + scene + " --threads two"), "--threads", "two");
+  expect_refused(run("run " + scene + " --threads 1.5"), "--threads", "1.5");
+}

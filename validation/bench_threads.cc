@@ -14,10 +14,15 @@
 //               should stay within 20 % as the bed grows; at most 1 kB per particle.
 //   fdtd        the bare `fdtd` plate on a 401 x 401 grid: grid-point updates per second.
 //               Target: >= 1.7 x.
+//   modal       the paper's scene on `modal` with 2000 spheres of 4 mm in a 200 x 200 mm
+//               box: plate steps per second of the run after settling (each repetition
+//               settles afresh). Target: >= 1.5 x.
 //
 //   build/validation/bench_threads [--case NAME]... [--repeat 5] [--threads 2] [--profile]
 // (--profile: the runs on --threads only, for a profiler.)
 // Exit status 1 if a target is missed.
+#include "fdtd/fdtd_plate.h"
+
 #include "src/base/binary_io.h"
 #include "src/base/mpi_session.h"
 #include "src/base/threads.h"
@@ -193,6 +198,14 @@ namespace
     return DemModel(scene.particles, boundary, box, scene.simulation.gravity_m_s2, positions);
   }
 
+  // Steps `bed` itself `steps` steps from t = 0.
+  void
+  step_in_place(DemModel &bed, const Scene &scene, const long steps)
+  {
+    auto floor = scene.make_plate();
+    step(bed, *floor, scene.simulation.time_step_s, 0.0, steps);
+  }
+
   // Particle-steps per second of `steps` steps of a copy of `bed`; the particle-particle
   // contacts per step and the split of the DEM's time into `contacts` and `split`.
   double
@@ -212,9 +225,9 @@ namespace
   bool
   static_bed_case(const int repeat, const int threads)
   {
-    const Scene    scene = static_bed_scene();
-    const DemModel bed   = settled_static_bed(scene);
-    double contacts = 0;
+    const Scene    scene    = static_bed_scene();
+    const DemModel bed      = settled_static_bed(scene);
+    double         contacts = 0;
     rate(scene, bed, 100, &contacts);
     std::printf("static bed: %zu particles, %.0f particle-particle contacts per step\n",
                 bed.particles().size(),
@@ -252,10 +265,13 @@ namespace
     bool                flat = true;
     for (const int size : {1000, 10000, 100000})
       {
-        const double   before = resident_bytes();
-        const DemModel shaped = size == 1000  ? reshaped_bed(scene, bed, near, 1) :
-                                size == 10000 ? bed :
-                                                reshaped_bed(scene, bed, all, 10);
+        // The memory of the bed and of its stepping, before the copies the rates step.
+        const double before = resident_bytes();
+        DemModel     shaped = size == 1000  ? reshaped_bed(scene, bed, near, 1) :
+                              size == 10000 ? bed :
+                                              reshaped_bed(scene, bed, all, 10);
+        step_in_place(shaped, scene, 20);
+        const double bytes = (resident_bytes() - before) / shaped.particles().size();
         const long steps = std::max(100L, 20000000L / static_cast<long>(shaped.particles().size()));
         const SpeedUp s  = alternate(repeat, threads, [&] { return rate(scene, shaped, steps); });
         std::printf("%zu particles: %.4g particle-steps/s on 1 thread, %.4g on %d (%.2f x)\n",
@@ -267,7 +283,6 @@ namespace
         per_particle.push_back(s.one);
         if (size == 100000)
           {
-            const double bytes = (resident_bytes() - before) / shaped.particles().size();
             std::printf("memory: %.0f bytes per particle at %zu particles (target 1024: %s)\n",
                         bytes,
                         shaped.particles().size(),
@@ -284,12 +299,63 @@ namespace
     return flat && spread <= 0.2;
   }
 
+  bool
+  fdtd_case(const int repeat, const int threads)
+  {
+    // The paper's plate (0.5 x 0.5 m) on a 401 x 401 grid, at its stable step.
+    const Scene  scene   = Scene::load(scene_file("paper.prm"), {"Particles/Count=0"});
+    const double spacing = scene.plate.length_x_m / 400;
+    FdtdPlate    probe(scene.plate, spacing);
+    const double dt      = 0.9 * probe.stable_time_step();
+    const long   steps   = 500;
+    const auto   measure = [&] {
+      FdtdPlate plate(scene.plate, spacing);
+      plate.initialize(dt, 0);
+      plate.advance(plate.loads_at({{0.25, 0.25}}, {1.0}));
+      const PlateLoads none;
+      const auto       start = std::chrono::steady_clock::now();
+      for (long n = 0; n < steps; ++n)
+        plate.advance(none);
+      return double(plate.grid().size()) * steps / seconds_since(start);
+    };
+    std::printf("fdtd: %d grid points\n", probe.grid().size());
+    return report("fdtd bare plate, grid-point updates/s",
+                  alternate(repeat, threads, measure),
+                  threads,
+                  1.7);
+  }
+
+  bool
+  modal_case(const int repeat, const int threads)
+  {
+    // The paper's scene on modal with 2000 spheres of 4 mm in a 200 x 200 mm box: settled
+    // once, then 2 ms of the run from the settled state, timed.
+    const Scene scene   = Scene::load(scene_file("paper.prm"),
+                                    {"Backend/Type=modal",
+                                       "Particles/Count=2000",
+                                       "Container/Size x=0.2",
+                                       "Container/Size y=0.2",
+                                       "Simulation/Settling time=0.05",
+                                       "Simulation/End time=0.004",
+                                       "Output/Plots=false",
+                                       "Output/Particle interval=0"});
+    const auto  measure = [&] {
+      CoupledSimulation simulation(scene);
+      const RunResult   result = simulation.simulate();
+      return result.steps / result.wall_time_s;
+    };
+    return report("modal, paper scene with 2000 spheres, plate steps/s after settling",
+                  alternate(repeat, threads, measure),
+                  threads,
+                  1.5);
+  }
 } // namespace
 
 int
 main(int argc, char **argv)
 {
-  const MpiSession         mpi(argc, argv);
+  const MpiSession mpi(argc, argv);
+  std::setvbuf(stdout, nullptr, _IOLBF, 0); // each figure as it is measured
   int                      repeat = 5, threads = 2;
   std::vector<std::string> cases;
   for (int k = 1; k < argc; ++k)
@@ -306,13 +372,13 @@ main(int argc, char **argv)
       else
         {
           std::fprintf(stderr,
-                       "usage: bench_threads [--case static-bed|shaken-bed|sizes]... "
+                       "usage: bench_threads [--case static-bed|shaken-bed|sizes|fdtd|modal]... "
                        "[--repeat N] [--threads N] [--profile]\n");
           return 2;
         }
     }
   if (cases.empty())
-    cases = {"static-bed", "shaken-bed", "sizes"};
+    cases = {"static-bed", "shaken-bed", "sizes", "fdtd", "modal"};
   threads::use(threads); // for the settling
   bool met = true;
   for (const std::string &name : cases)
@@ -323,6 +389,10 @@ main(int argc, char **argv)
         met = shaken_bed_case(repeat, threads) && met;
       else if (name == "sizes")
         met = sizes_case(repeat, threads) && met;
+      else if (name == "fdtd")
+        met = fdtd_case(repeat, threads) && met;
+      else if (name == "modal")
+        met = modal_case(repeat, threads) && met;
       else
         {
           std::fprintf(stderr, "bench_threads: no case %s\n", name.c_str());

@@ -25,7 +25,8 @@ one module per case kind in validate_suite/cases/); this file reads the command 
 
 usage (through the graindamp executable, which passes --graindamp and --ritz):
   graindamp validate [--quick | --full] [--only CASE...] [--output DIR] [--cases DIR]
-                     [--jobs N] [--doc DIR]
+                     [--jobs N] [--threads N] [--doc DIR]
+--threads: the threads of each run (default: the cores over the jobs, at least 1).
 """
 import argparse
 import os
@@ -53,6 +54,8 @@ def parse_arguments():
     p.add_argument("--output", default="results/validation")
     p.add_argument("--cases", default=os.path.join(VALIDATION_FOLDER, "cases"))
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--threads", type=int, default=0,
+                   help="threads of each run (default: the cores over the jobs, at least 1)")
     p.add_argument("--doc", metavar="DIR",
                    help="after the run, write the report as DIR/validation.md too, its plots "
                         "copied into DIR/validation/ (doc/validation.md is written by "
@@ -60,6 +63,9 @@ def parse_arguments():
     a = p.parse_args()
     if a.extremes and a.doc:
         p.error("--doc is not accepted with --extremes: the document is the suite's report")
+    if a.jobs < 1 or a.threads < 0:
+        p.error("--jobs takes a whole number from 1 on, --threads from 1 on")
+    a.threads = a.threads or max(1, (os.cpu_count() or 1) // a.jobs)
     return a
 
 
@@ -67,6 +73,7 @@ def run_extremes(a):
     """--extremes: the extremes matrix at full size, into OUTPUT/extremes."""
     return subprocess.call([sys.executable, os.path.join(VALIDATION_FOLDER, "extremes", "extremes.py"),
                             "--graindamp", a.graindamp, "--size", "full", "--jobs", str(a.jobs),
+                            "--threads", str(a.threads),
                             "--output", os.path.join(a.output, "extremes")]
                            + (["--only"] + a.only if a.only else []))
 
@@ -82,7 +89,7 @@ def main():
     except (InputProblem, OSError) as e:
         print(f"graindamp: error: {e}", file=sys.stderr)
         return 2
-    runner = Runner(a.graindamp, a.ritz, a.output, a.jobs)
+    runner = Runner(a.graindamp, a.ritz, a.output, a.jobs, a.threads)
     try:
         results, skipped = run_cases(runner, cases, mode)
     except InputProblem as e:

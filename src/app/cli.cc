@@ -109,6 +109,16 @@ namespace graindamp
       int                      threads      = 0; // 0: threads::default_count()
     };
 
+    // What parse_options() accepts, for its refusal.
+    const char *accepted_options =
+      "SCENE, --set \"Section/Name=value\", --output DIR, --json, --threads N, or for "
+      "run --resume DIR, or for "
+      "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
+      "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, --resume DIR, --no-bare-plate, "
+      "or for sweep those and --over \"Section/Name=v1,v2,...\", or "
+      "for compare OTHER, --sensor NAME, --curve NAME, "
+      "--band [LOW:]HIGH, --no-plots";
+
     // The most threads --threads accepts.
     constexpr long max_threads = 4096;
 
@@ -198,16 +208,7 @@ namespace graindamp
           else if (!a.empty() && a[0] != '-' && o.command == "compare" && o.second.empty())
             o.second = a;
           else
-            throw InputError(
-              "option",
-              a,
-              "SCENE, --set \"Section/Name=value\", --output DIR, --json, --threads N, or for "
-              "run --resume DIR, or for "
-              "modes --count N, --backend NAME, --solver NAME, --sensors, or for "
-              "ensemble --members N, --peak-band LOW:HIGH, --rms-window S, --resume DIR, --no-bare-plate, "
-              "or for sweep those and --over \"Section/Name=v1,v2,...\", or "
-              "for compare OTHER, --sensor NAME, --curve NAME, "
-              "--band [LOW:]HIGH, --no-plots");
+            throw InputError("option", a, accepted_options);
         }
       return o;
     }

@@ -21,7 +21,8 @@
 // (PairContacts), the boundary contacts (BoundaryContacts) found on the floor and under the
 // lid (FloorContacts, which reads the plate's surface patches) and at the walls
 // (WallContacts), the leapfrog (here), and the energy accounts (DemEnergyAccounts, where
-// their rules are).
+// their rules are). Their loops over particles, rows of the neighbour list and contacts
+// run in blocks on the process's threads (dem_blocks.h), to the bits of one thread.
 #pragma once
 
 #include "src/dem/boundary_contacts.h"

@@ -11,11 +11,11 @@ namespace graindamp::dem_blocks
 {
   // Per-particle updates (the leapfrog, the body forces, the velocity estimates, the
   // kinetic and potential energy sums): a few loads and stores per particle.
-  constexpr parallel::Blocks particles{1024, 4096};
+  constexpr parallel::Blocks particles{1024, 8192};
   // Per-contact work (the contact law, the kinematics, the dissipation): tens to hundreds
   // of flops per contact.
-  constexpr parallel::Blocks contacts{256, 1024};
+  constexpr parallel::Blocks contacts{256, 4096};
   // Rows of the neighbour list (a particle and its listed partners): the touching test and
   // the force gathering.
-  constexpr parallel::Blocks rows{256, 1024};
+  constexpr parallel::Blocks rows{256, 4096};
 } // namespace graindamp::dem_blocks

@@ -112,39 +112,61 @@ namespace graindamp
   void
   NeighbourList::list_pairs(const ParticleArrays &p, const double cutoff)
   {
-    // Every partner j > i in the 27 cells around i's cell, closer than the cutoff.
-    const int    n       = static_cast<int>(p.size());
+    // Every partner j > i in the 27 cells around i's cell, closer than the cutoff; rows in
+    // blocks, each block's rows after the last's.
+    const std::size_t             n = p.size();
+    std::vector<std::vector<int>> block_partners(parallel::block_count(n, dem_blocks::rows));
+    parallel::for_each_block(n,
+                             dem_blocks::rows,
+                             [&](std::size_t b, std::size_t begin, std::size_t end) {
+                               std::vector<int> &found = block_partners[b];
+                               found.clear();
+                               for (std::size_t i = begin; i < end; ++i)
+                                 {
+                                   const std::size_t row_begin = found.size();
+                                   list_row(p, static_cast<int>(i), cutoff, found);
+                                   start[i + 1] = static_cast<int>(found.size() - row_begin);
+                                 }
+                             });
+    partner.clear();
+    for (const std::vector<int> &found : block_partners)
+      partner.insert(partner.end(), found.begin(), found.end());
+    for (std::size_t i = 0; i < n; ++i)
+      start[i + 1] += start[i];
+  }
+
+  void
+  NeighbourList::list_row(const ParticleArrays &p,
+                          const int             i,
+                          const double          cutoff,
+                          std::vector<int>     &found) const
+  {
     const double cutoff2 = cutoff * cutoff;
     const int   *dims    = cells_.dims;
-    for (int i = 0; i < n; ++i)
-      {
-        int c[3];
-        cells_.cell_of(p, i, c);
-        const std::size_t row_begin = partner.size();
-        for (int dz = -1; dz <= 1; ++dz)
-          for (int dy = -1; dy <= 1; ++dy)
-            for (int dx = -1; dx <= 1; ++dx)
+    int          c[3];
+    cells_.cell_of(p, i, c);
+    const std::size_t row_begin = found.size();
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx)
+          {
+            const int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
+            if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] || nc[1] >= dims[1] ||
+                nc[2] >= dims[2])
+              continue;
+            const long k = cells_.index_of(nc);
+            for (int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
               {
-                const int nc[3] = {c[0] + dx, c[1] + dy, c[2] + dz};
-                if (nc[0] < 0 || nc[1] < 0 || nc[2] < 0 || nc[0] >= dims[0] || nc[1] >= dims[1] ||
-                    nc[2] >= dims[2])
+                const int j = cell_particles_[s];
+                if (j <= i)
                   continue;
-                const long k = cells_.index_of(nc);
-                for (int s = cell_start_[k]; s < cell_start_[k + 1]; ++s)
-                  {
-                    const int j = cell_particles_[s];
-                    if (j <= i)
-                      continue;
-                    const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j],
-                                 ddz = p.z[i] - p.z[j];
-                    if (ddx * ddx + ddy * ddy + ddz * ddz < cutoff2)
-                      partner.push_back(j);
-                  }
+                const double ddx = p.x[i] - p.x[j], ddy = p.y[i] - p.y[j], ddz = p.z[i] - p.z[j];
+                if (ddx * ddx + ddy * ddy + ddz * ddz < cutoff2)
+                  found.push_back(j);
               }
-        // Ascending partners make the list independent of the cell layout.
-        std::sort(partner.begin() + row_begin, partner.end());
-        start[i + 1] = static_cast<int>(partner.size());
-      }
+          }
+    // Ascending partners make the list independent of the cell layout.
+    std::sort(found.begin() + row_begin, found.end());
   }
 
   void
@@ -153,20 +175,22 @@ namespace graindamp
     // Both lists have ascending partners per particle: merge each row.
     history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
     touching.assign(partner.size(), 0);
-    const int n = static_cast<int>(start.size()) - 1;
+    const std::size_t n = start.size() - 1;
     if (old.start.size() != start.size())
       return;
-    for (int i = 0; i < n; ++i)
-      {
-        int o = old.start[i];
-        for (int s = start[i]; s < start[i + 1]; ++s)
-          {
-            while (o < old.start[i + 1] && old.partner[o] < partner[s])
-              ++o;
-            if (o < old.start[i + 1] && old.partner[o] == partner[s])
-              history[s] = old.history[o], touching[s] = old.touching[o];
-          }
-      }
+    parallel::for_blocks(n, dem_blocks::rows, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t i = begin; i < end; ++i)
+        {
+          int o = old.start[i];
+          for (int s = start[i]; s < start[i + 1]; ++s)
+            {
+              while (o < old.start[i + 1] && old.partner[o] < partner[s])
+                ++o;
+              if (o < old.start[i + 1] && old.partner[o] == partner[s])
+                history[s] = old.history[o], touching[s] = old.touching[o];
+            }
+        }
+    });
   }
 
   void

@@ -77,6 +77,9 @@ namespace graindamp
     sort_into_cells(const ParticleArrays &p);
     void
     list_pairs(const ParticleArrays &p, double cutoff_m);
+    // The partners of particle i, ascending, appended to `found`.
+    void
+    list_row(const ParticleArrays &p, int i, double cutoff_m, std::vector<int> &found) const;
     void
     carry_history(const NeighbourList &old);
     void

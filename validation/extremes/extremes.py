@@ -98,10 +98,10 @@ def last_snapshot_outside(path, summary):
     return outside
 
 
-def run_graindamp(binary, scene, settings, folder, timeout):
+def run_graindamp(binary, scene, settings, folder, timeout, threads):
     """(exit status or None after the time-out, stderr, wall s, peak resident bytes): the
     peak from the kernel's own count for the child (wait4's ru_maxrss)."""
-    command = [binary, "run", scene, "--output", folder]
+    command = [binary, "run", scene, "--output", folder, "--threads", str(threads)]
     for key, value in settings.items():
         command += ["--set", f"{key}={value}"]
     start = time.time()
@@ -127,14 +127,14 @@ def run_graindamp(binary, scene, settings, folder, timeout):
     return code, stderr, time.time() - start, peak
 
 
-def resolve_limits(binary, scene, settings, folder):
+def resolve_limits(binary, scene, settings, folder, threads):
     """Replaces 'LIMIT key factor' values by the factor times that limit of the scene."""
     limits = {k: v for k, v in settings.items() if str(v).startswith("LIMIT ")}
     if not limits:
         return settings, None
     probe = {k: v for k, v in settings.items() if k not in limits}
     probe.update({"Simulation/End time": "1e-5", "Simulation/Settling time": "1e-5"})
-    code, stderr, _, _ = run_graindamp(binary, scene, probe, folder + "-probe", 300)
+    code, stderr, _, _ = run_graindamp(binary, scene, probe, folder + "-probe", 300, threads)
     if code != 0:
         return None, "the probe run for the limit failed: " + stderr.strip()[-300:]
     with open(os.path.join(folder + "-probe", "summary.json")) as f:
@@ -198,12 +198,13 @@ def run_cell(args, spec, cell, backend, size):
     label = re.sub(r"[^A-Za-z0-9.]+", "_", cell["name"]) + "-" + backend
     folder = os.path.join(args.output, "runs", label)
     scene = os.path.join(HERE, cell.get("scene", spec["scene"]))
-    settings, error = resolve_limits(args.graindamp, scene, settings, folder)
+    settings, error = resolve_limits(args.graindamp, scene, settings, folder, args.threads)
     outcome = {"cell": cell["name"], "backend": backend, "expect": cell["expect"]}
     if error:
         return dict(outcome, result="fail", problems=[error], wall_s=0)
     code, stderr, wall, peak = run_graindamp(args.graindamp, scene, settings, folder,
-                                             time_out(args, spec, cell, backend, size))
+                                             time_out(args, spec, cell, backend, size),
+                                             args.threads)
     outcome.update(wall_s=round(wall, 2), exit_status=code, set=cell["set"],
                    peak_resident_MB=round(peak / 1e6, 1))
     if code == 0:
@@ -338,11 +339,14 @@ def main():
     p.add_argument("--only", nargs="+", default=[], metavar="NAME")
     p.add_argument("--backends", nargs="+", default=[])
     p.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
+    p.add_argument("--threads", type=int, default=0,
+                   help="threads of each run (default: the cores over the jobs, at least 1)")
     p.add_argument("--output", default="results/extremes")
     p.add_argument("--cells", default=os.path.join(HERE, "cells.json"))
     p.add_argument("--estimate", action="store_true",
                    help="print each run's estimate (graindamp check) and the budget; run nothing")
     args = p.parse_args()
+    args.threads = args.threads or max(1, (os.cpu_count() or 1) // args.jobs)
     with open(args.cells) as f:
         spec = json.load(f)
     os.makedirs(args.output, exist_ok=True)

@@ -7,11 +7,13 @@ import time
 
 
 class Runner:
-    """graindamp and the Ritz reference (their paths), the output folder and the number of
-    runs at once; the progress line says which case runs and how long is left."""
+    """graindamp and the Ritz reference (their paths), the output folder, the number of
+    runs at once and the threads of each; the progress line says which case runs and how
+    long is left."""
 
-    def __init__(self, graindamp, ritz, output, jobs):
+    def __init__(self, graindamp, ritz, output, jobs, threads=1):
         self.graindamp, self.ritz, self.output, self.jobs = graindamp, ritz, output, jobs
+        self.threads = threads
         self.progress = ""
         self.case_index = self.case_count = 0
         self.started = time.monotonic()
@@ -31,7 +33,8 @@ class Runner:
         """graindamp ARGS --output FOLDER; its output in FOLDER/log.txt. Returns the status."""
         os.makedirs(folder, exist_ok=True)
         with open(os.path.join(folder, "log.txt"), "w") as log:
-            status = subprocess.run([self.graindamp] + args + ["--output", folder],
+            status = subprocess.run([self.graindamp] + args + ["--output", folder,
+                                                               "--threads", str(self.threads)],
                                     stdout=log, stderr=subprocess.STDOUT).returncode
         if status not in allowed:
             with open(os.path.join(folder, "log.txt")) as log:
