@@ -111,22 +111,25 @@ set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSOR
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 
-# Threads: the paper's scene, and a bed of 2000 spheres on a finer grid (where the DEM's and
-# fdtd's loops run in parallel), on every backend with 1, 2 and 3 threads, to the same bits.
+# Threads: the paper's scene, and a bed of 2000 spheres on a finer grid, on every backend
+# with 1, 2 and 3 threads, to the same bits.
 add_test(NAME Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
-                 --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3)
+                 --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3
+                 --set "Simulation/Settling time=0.05")
 add_test(NAME Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
                  --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3
                  --set Particles/Count=2000 --set "Container/Size x=0.2"
                  --set "Container/Size y=0.2" --set "Particles/Lattice spacing=0.008"
                  --set "Backend/FDTD/Grid spacing=0.0035" --set "Backend/Rigid/Motion amplitude=0.0005"
-                 --set "Simulation/Settling time=0.004" --set "Simulation/End time=0.002"
-                 --set "Output/Particle interval=0.001")
+                 --set "Simulation/Settling time=0.003" --set "Simulation/End time=0.001"
+                 --set "Output/Particle interval=0.0005")
+# GRAINDAMP_TEST_PARALLEL_FROM=0: every loop in parallel, however short (src/base/threads.h).
 set_tests_properties(Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
                      Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
-                     PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2)
+                     PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2
+                                ENVIRONMENT GRAINDAMP_TEST_PARALLEL_FROM=0)
 
 # The layers: no include runs upwards (the layers and backends as the top-level
 # CMakeLists.txt lists them), and the check finds the upward includes of a tree of its own.

@@ -311,9 +311,9 @@ TEST(RestartRefusal, TheComparisonSeesADifference)
   EXPECT_NE(std::find(found.begin(), found.end(), "summary.json energy"), found.end());
 }
 
-// The thread count is not part of the state: a checkpoint written on two threads, of a
-// bed where the DEM's and the grid's loops run in parallel, resumes on one to the bits of
-// an uninterrupted run on one.
+// The thread count is not part of the state: a checkpoint written on two threads, every
+// loop in parallel (GRAINDAMP_TEST_PARALLEL_FROM=0), resumes on one to the bits of an
+// uninterrupted run on one.
 TEST(RestartThreads, SlowACheckpointWrittenOnTwoThreadsResumesOnOneToTheSameBits)
 {
   const std::string bed =
@@ -328,10 +328,11 @@ TEST(RestartThreads, SlowACheckpointWrittenOnTwoThreadsResumesOnOneToTheSameBits
   EXPECT_EQ(json_long(summary, "threads"), 1);
   const long        kill = json_long(summary, "settle_steps") + json_long(summary, "steps") / 2 + 3;
   const std::string folder = scratch_path("bed-two-threads");
-  const Outcome     killed = run("fdtd",
-                             "--output " + folder,
-                             "GRAINDAMP_TEST_KILL_AT_STEP=" + std::to_string(kill),
-                             bed + " --threads 2");
+  const Outcome     killed =
+    run("fdtd",
+        "--output " + folder,
+        "GRAINDAMP_TEST_PARALLEL_FROM=0 GRAINDAMP_TEST_KILL_AT_STEP=" + std::to_string(kill),
+        bed + " --threads 2");
   ASSERT_EQ(killed.status, 137) << killed.output;
   const Outcome resumed = run("fdtd", "--resume " + folder, "", bed + " --threads 1");
   ASSERT_EQ(resumed.status, 0) << resumed.output;

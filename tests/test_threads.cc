@@ -129,9 +129,10 @@ TEST(ParallelBlocks, AShortLoopStaysOnTheCallingThreadAndALongOneUsesEvery)
 
 namespace
 {
-  // A bed in which every loop of the DEM runs in parallel: 24 x 24 columns of 8 lead
-  // spheres, each resting on the one below with a small overlap, jittered sideways so
-  // that neighbouring columns touch, falling onto the floor and into each other.
+  // A bed in which every loop of the DEM runs in parallel: 24 x 24 columns of 16 lead
+  // spheres (above every threshold of dem_blocks.h), each resting on the one below with a small
+  // overlap, jittered sideways so that neighbouring columns touch, falling onto the floor and into
+  // each other.
   std::vector<double>
   bed_after_steps(const int threads_used, const int steps, DemEnergies &energies)
   {
@@ -141,7 +142,7 @@ namespace
     std::uniform_real_distribution<double> jitter(-0.2e-3, 0.2e-3);
     std::vector<Vec3>                      positions;
     const double                           r = species.radius_m, pitch = 2 * r - 0.1e-3;
-    for (int layer = 0; layer < 8; ++layer)
+    for (int layer = 0; layer < 16; ++layer)
       for (int row = 0; row < 24; ++row)
         for (int column = 0; column < 24; ++column)
           positions.push_back({0.1 + column * pitch + jitter(random),
@@ -162,7 +163,7 @@ TEST(DemThreads, ABedWhereEveryLoopRunsInParallelHasTheBitsOfOneThread)
 {
   DemEnergies               one_energies, energies;
   const std::vector<double> one = bed_after_steps(1, 400, one_energies);
-  ASSERT_EQ(one.size(), 15u * 24 * 24 * 8);
+  ASSERT_EQ(one.size(), 15u * 24 * 24 * 16);
   for (const int count : {2, 3})
     {
       const std::vector<double> state = bed_after_steps(count, 400, energies);

@@ -22,6 +22,8 @@
 #include <string>
 #include <vector>
 
+#include "validation/bare_fdtd_rate.h"
+
 using namespace graindamp;
 
 namespace
@@ -65,16 +67,7 @@ main(int argc, char **argv)
   const double spacing    = scene.parameters->get_double("Backend/FDTD/Grid spacing");
   auto         bare_rates = [&](const double dt, std::vector<double> &rates) {
     for (int r = 0; r < repeat; ++r)
-      {
-        FdtdPlate plate(scene.plate, spacing);
-        plate.initialize(dt, 0);
-        plate.advance(plate.loads_at({{0.25, 0.25}}, {1.0}));
-        const PlateLoads none;
-        const auto       t0 = std::chrono::steady_clock::now();
-        for (long n = 0; n < steps; ++n)
-          plate.advance(none);
-        rates.push_back(double(plate.grid().size()) * steps / seconds(t0));
-      }
+      rates.push_back(bench::bare_fdtd_rate(scene.plate, spacing, dt, steps));
   };
 
   // The coupled scene fixes the time step and the number of steps. The machine is shared:

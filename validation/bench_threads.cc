@@ -21,8 +21,6 @@
 //   build/validation/bench_threads [--case NAME]... [--repeat 5] [--threads 2] [--profile]
 // (--profile: the runs on --threads only, for a profiler.)
 // Exit status 1 if a target is missed.
-#include "fdtd/fdtd_plate.h"
-
 #include "src/base/binary_io.h"
 #include "src/base/mpi_session.h"
 #include "src/base/threads.h"
@@ -41,6 +39,8 @@
 #include <functional>
 #include <string>
 #include <vector>
+
+#include "validation/bare_fdtd_rate.h"
 
 using namespace graindamp;
 
@@ -308,16 +308,7 @@ namespace
     FdtdPlate    probe(scene.plate, spacing);
     const double dt      = 0.9 * probe.stable_time_step();
     const long   steps   = 500;
-    const auto   measure = [&] {
-      FdtdPlate plate(scene.plate, spacing);
-      plate.initialize(dt, 0);
-      plate.advance(plate.loads_at({{0.25, 0.25}}, {1.0}));
-      const PlateLoads none;
-      const auto       start = std::chrono::steady_clock::now();
-      for (long n = 0; n < steps; ++n)
-        plate.advance(none);
-      return double(plate.grid().size()) * steps / seconds_since(start);
-    };
+    const auto   measure = [&] { return bench::bare_fdtd_rate(scene.plate, spacing, dt, steps); };
     std::printf("fdtd: %d grid points\n", probe.grid().size());
     return report("fdtd bare plate, grid-point updates/s",
                   alternate(repeat, threads, measure),

@@ -67,7 +67,8 @@ namespace graindamp::parallel
       const std::size_t begin = static_cast<std::size_t>(b) * blocks.size;
       body(static_cast<std::size_t>(b), begin, std::min(n, begin + blocks.size));
     };
-    if (count <= 1 || n < blocks.parallel_from || threads::count() == 1)
+    if (count <= 1 || n < std::min(blocks.parallel_from, threads::test_parallel_from()) ||
+        threads::count() == 1)
       {
         for (long b = 0; b < count; ++b)
           run(b);

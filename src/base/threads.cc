@@ -4,13 +4,16 @@
 #include <sched.h>
 
 #include <algorithm>
+#include <cstdlib>
+#include <limits>
 #include <thread>
 
 namespace graindamp::threads
 {
   namespace
   {
-    int threads_in_use = 1;
+    int         threads_in_use   = 1;
+    std::size_t parallel_from_at = std::numeric_limits<std::size_t>::max();
 
     // The cores this process may run on.
     int
@@ -52,11 +55,19 @@ namespace graindamp::threads
   use(const int count)
   {
     threads_in_use = std::max(1, count);
+    if (const char *from = std::getenv("GRAINDAMP_TEST_PARALLEL_FROM"))
+      parallel_from_at = std::strtoul(from, nullptr, 10);
   }
 
   int
   count()
   {
     return threads_in_use;
+  }
+
+  std::size_t
+  test_parallel_from()
+  {
+    return parallel_from_at;
   }
 } // namespace graindamp::threads

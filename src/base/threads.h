@@ -9,6 +9,8 @@
 // reductions split a vector by the number of threads, so their bits would depend on it.
 #pragma once
 
+#include <cstddef>
+
 namespace graindamp::threads
 {
   // The default count for this process (at least 1).
@@ -20,4 +22,8 @@ namespace graindamp::threads
   // The count in use: 1 until use() is called.
   int
   count();
+  // The tests' way to run every parallel loop in parallel, however short: the environment's
+  // GRAINDAMP_TEST_PARALLEL_FROM (items), read by use(); the largest size_t without it.
+  std::size_t
+  test_parallel_from();
 } // namespace graindamp::threads
