@@ -46,7 +46,7 @@ def peak(folder, low=60.0, high=150.0):
         rows = [(float(r["frequency_Hz"]), float(r["center_dB"])) for r in csv.DictReader(f)]
     band = [k for k, (freq, _) in enumerate(rows) if low <= freq <= high]
     k = max(band, key=lambda i: rows[i][1])
-    (f0, a), (f1, b), (f2, c) = rows[k - 1], rows[k], rows[k + 1]
+    (_, a), (f1, b), (f2, c) = rows[k - 1], rows[k], rows[k + 1]
     shift = 0.5 * (a - c) / (a - 2 * b + c)  # the vertex of the parabola through three bins
     return f1 + shift * (f2 - f1), b - 0.25 * (a - c) * shift
 

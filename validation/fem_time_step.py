@@ -14,7 +14,6 @@ Prints the figures and writes OUTPUT/fem_time_step.json; exit status 1 if a boun
 import argparse
 import csv
 import json
-import math
 import os
 import subprocess
 import sys
