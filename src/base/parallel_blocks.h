@@ -57,6 +57,15 @@ namespace graindamp::parallel
     int levels_before_;
   };
 
+  // Whether a loop of n items runs its blocks on the calling thread.
+  inline bool
+  on_calling_thread(const std::size_t n, const Blocks blocks)
+  {
+    return block_count(n, blocks) <= 1 ||
+           n < std::min(blocks.parallel_from, threads::test_parallel_from()) ||
+           threads::count() == 1;
+  }
+
   // body(b, begin, end) for every block b of [0, n).
   template <class Body>
   void
@@ -67,8 +76,7 @@ namespace graindamp::parallel
       const std::size_t begin = static_cast<std::size_t>(b) * blocks.size;
       body(static_cast<std::size_t>(b), begin, std::min(n, begin + blocks.size));
     };
-    if (count <= 1 || n < std::min(blocks.parallel_from, threads::test_parallel_from()) ||
-        threads::count() == 1)
+    if (on_calling_thread(n, blocks))
       {
         for (long b = 0; b < count; ++b)
           run(b);
@@ -129,15 +137,28 @@ namespace graindamp::parallel
   Sum
   sum_blocks(const std::size_t n, const Blocks blocks, const Partial &partial)
   {
+    // The first part is taken as it is (0 + x would turn a sum of -0 into +0).
+    Sum  total{};
+    auto add = [&total](const std::size_t b, const Sum &part) {
+      if (b == 0)
+        total = part;
+      else
+        total += part;
+    };
+    if (on_calling_thread(n, blocks))
+      {
+        // Each block added as it is done, without a store of the parts.
+        for_each_block(n, blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
+          add(b, partial(begin, end));
+        });
+        return total;
+      }
     std::vector<Sum> parts(block_count(n, blocks));
     for_each_block(n, blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
       parts[b] = partial(begin, end);
     });
-    if (parts.empty())
-      return Sum{};
-    Sum total = parts[0];
-    for (std::size_t b = 1; b < parts.size(); ++b)
-      total += parts[b];
+    for (std::size_t b = 0; b < parts.size(); ++b)
+      add(b, parts[b]);
     return total;
   }
 
@@ -150,11 +171,19 @@ namespace graindamp::parallel
                  std::vector<Item> &items,
                  const Collect     &collect)
   {
+    // On the calling thread every block appends to `items` in turn (no store of the parts).
+    items.clear();
+    if (on_calling_thread(n, blocks))
+      {
+        for_each_block(n, blocks, [&](std::size_t, std::size_t begin, std::size_t end) {
+          collect(begin, end, items);
+        });
+        return;
+      }
     std::vector<std::vector<Item>> parts(block_count(n, blocks));
     for_each_block(n, blocks, [&](std::size_t b, std::size_t begin, std::size_t end) {
       collect(begin, end, parts[b]);
     });
-    items.clear();
     for (const std::vector<Item> &part : parts)
       items.insert(items.end(), part.begin(), part.end());
   }

@@ -113,14 +113,13 @@ namespace graindamp
   NeighbourList::list_pairs(const ParticleArrays &p, const double cutoff)
   {
     // Every partner j > i in the 27 cells around i's cell, closer than the cutoff; rows in
-    // blocks, each block's rows after the last's.
-    const std::size_t             n = p.size();
-    std::vector<std::vector<int>> block_partners(parallel::block_count(n, dem_blocks::rows));
-    parallel::for_each_block(n,
+    // blocks, each block's rows after the last's. Each row's length goes to start[i + 1],
+    // summed into the rows' starts afterwards.
+    const std::size_t n = p.size();
+    parallel::collect_blocks(n,
                              dem_blocks::rows,
-                             [&](std::size_t b, std::size_t begin, std::size_t end) {
-                               std::vector<int> &found = block_partners[b];
-                               found.clear();
+                             partner,
+                             [&](std::size_t begin, std::size_t end, std::vector<int> &found) {
                                for (std::size_t i = begin; i < end; ++i)
                                  {
                                    const std::size_t row_begin = found.size();
@@ -128,9 +127,6 @@ namespace graindamp
                                    start[i + 1] = static_cast<int>(found.size() - row_begin);
                                  }
                              });
-    partner.clear();
-    for (const std::vector<int> &found : block_partners)
-      partner.insert(partner.end(), found.begin(), found.end());
     for (std::size_t i = 0; i < n; ++i)
       start[i + 1] += start[i];
   }
