@@ -172,14 +172,6 @@ namespace graindamp
     return {top + lo, top + hi};
   }
 
-  double
-  FdtdSurfaceReader::nodal_share(const PlateLoads &loads, const std::size_t k, const int c)
-  {
-    const double *v = loads.where().values(k);
-    return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[located_entries + c] +
-           loads.moment_y_N_m(k) * v[2 * located_entries + c];
-  }
-
   void
   FdtdSurfaceReader::spread_loads(const PlateLoads &loads,
                                   NodalArray       &force,

@@ -59,8 +59,14 @@ namespace graindamp
     surface_height_range(const SurfaceBox &box, const NodalArray &w) const;
 
     // Load k's share at its node c (0..3): F phi_c + M_x d phi_c/dx + M_y d phi_c/dy.
+    // (Inline: it is taken at every loaded node of every step.)
     static double
-    nodal_share(const PlateLoads &loads, std::size_t k, int c);
+    nodal_share(const PlateLoads &loads, const std::size_t k, const int c)
+    {
+      const double *v = loads.where().values(k);
+      return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[located_entries + c] +
+             loads.moment_y_N_m(k) * v[2 * located_entries + c];
+    }
     // Adds each load's shares to the padded nodal `force`, listing their nodes in `loaded`.
     static void
     spread_loads(const PlateLoads &loads, NodalArray &force, std::vector<int> &loaded);

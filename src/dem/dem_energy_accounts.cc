@@ -96,23 +96,28 @@ namespace graindamp
     const double        a = 0.5 * dt_s / mass_kg_, b = 0.5 * dt_s / inertia_kg_m2_;
     ParticleVelocities &c = centred_;
     c.resize(n);
-    const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(),
-                             *__restrict vz = p.vz.data();
-    const double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(),
-                             *__restrict wz = p.wz.data();
-    const double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(),
-                             *__restrict fz = p.fz.data();
-    const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(),
-                             *__restrict tz = p.tz.data();
-    const double *__restrict z              = p.z.data();
-    const double *__restrict ex = estimate.vx.data(), *__restrict ey = estimate.vy.data(),
-                             *__restrict ez = estimate.vz.data();
-    const double *__restrict gx = estimate.wx.data(), *__restrict gy = estimate.wy.data(),
-                             *__restrict gz = estimate.wz.data();
-    double *__restrict cx = c.vx.data(), *__restrict cy = c.vy.data(), *__restrict cz = c.vz.data();
-    double *__restrict ox = c.wx.data(), *__restrict oy = c.wy.data(), *__restrict oz = c.wz.data();
     const double mass = mass_kg_, inertia = inertia_kg_m2_;
-    const auto   block_sums = [&](const std::size_t begin, const std::size_t end) {
+    // The scalars are the block's copies and the arrays' pointers its own (restrict), so
+    // that the loop vectorises on plain loads (through a captured reference, GCC gathers).
+    const auto block_sums = [&p, &estimate, &c, a, b, mass, inertia](const std::size_t begin,
+                                                                     const std::size_t end) {
+      const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(),
+                               *__restrict vz = p.vz.data();
+      const double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(),
+                               *__restrict wz = p.wz.data();
+      const double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(),
+                               *__restrict fz = p.fz.data();
+      const double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(),
+                               *__restrict tz = p.tz.data();
+      const double *__restrict z              = p.z.data();
+      const double *__restrict ex = estimate.vx.data(), *__restrict ey = estimate.vy.data(),
+                               *__restrict ez = estimate.vz.data();
+      const double *__restrict gx = estimate.wx.data(), *__restrict gy = estimate.wy.data(),
+                               *__restrict gz = estimate.wz.data();
+      double *__restrict cx = c.vx.data(), *__restrict cy = c.vy.data(),
+                         *__restrict cz = c.vz.data();
+      double *__restrict ox = c.wx.data(), *__restrict oy = c.wy.data(),
+                         *__restrict oz = c.wz.data();
       double speed2 = 0, spin2 = 0, height = 0, drag_power = 0;
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
       for (std::size_t i = begin; i < end; ++i)

@@ -167,9 +167,29 @@ namespace graindamp
                          [&](std::size_t begin, std::size_t end) {
                            contact_torques(neighbours, begin, end);
                          });
-    parallel::for_blocks(p.size(), dem_blocks::rows, [&](std::size_t begin, std::size_t end) {
-      gather_forces(neighbours, p, begin, end);
-    });
+    if (parallel::on_calling_thread(p.size(), dem_blocks::rows))
+      scatter_forces(p);
+    else
+      parallel::for_blocks(p.size(), dem_blocks::rows, [&](std::size_t begin, std::size_t end) {
+        gather_forces(neighbours, p, begin, end);
+      });
+  }
+
+  void
+  PairContacts::scatter_forces(ParticleArrays &p) const
+  {
+    // On one thread the contacts add their forces in turn. Partners follow their row
+    // (j > i), so each particle meets its contacts in the gather's order, and the same
+    // stored torques: the same operations, to the same bits.
+    const ContactBatch &b = batch_;
+    for (std::size_t k = 0; k < b.size; ++k)
+      {
+        const int i = first_[k], j = second_[k];
+        p.fx[i] += b.fx[k], p.fy[i] += b.fy[k], p.fz[i] += b.fz[k];
+        p.fx[j] -= b.fx[k], p.fy[j] -= b.fy[k], p.fz[j] -= b.fz[k];
+        p.tx[i] += qx_[k], p.ty[i] += qy_[k], p.tz[i] += qz_[k];
+        p.tx[j] += qx_[k], p.ty[j] += qy_[k], p.tz[j] += qz_[k];
+      }
   }
 
   void

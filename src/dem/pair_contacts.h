@@ -84,6 +84,8 @@ namespace graindamp
     void
     contact_torques(NeighbourList &neighbours, std::size_t begin, std::size_t end);
     void
+    scatter_forces(ParticleArrays &particles) const;
+    void
     gather_forces(const NeighbourList &neighbours,
                   ParticleArrays      &particles,
                   std::size_t          begin,
