@@ -338,3 +338,29 @@ TEST(RestartThreads, SlowACheckpointWrittenOnTwoThreadsResumesOnOneToTheSameBits
   ASSERT_EQ(resumed.status, 0) << resumed.output;
   EXPECT_EQ(differences(one, folder), std::vector<std::string>());
 }
+
+// The rolling and twisting springs' history is part of the state: a run with both
+// resistances, killed half way, resumes to the bits of the run that was not.
+TEST(RestartRolling, KilledWithRollingAndTwistingResistanceResumesBitIdentical)
+{
+  const std::string resist       = " --set 'Particles/Rolling/Friction coefficient=0.05'"
+                                   " --set 'Particles/Twisting/Friction coefficient=0.1'";
+  const std::string whole_folder = scratch_path("rolling-whole");
+  const Outcome     whole        = run("fdtd", "--output " + whole_folder, "", resist);
+  ASSERT_EQ(whole.status, 0) << whole.output;
+  const std::string summary = read_text(whole_folder + "/summary.json");
+  const long        kill = json_long(summary, "settle_steps") + json_long(summary, "steps") / 2 + 3;
+  const std::string folder = scratch_path("rolling-killed");
+  const Outcome     killed = run("fdtd",
+                             "--output " + folder,
+                             "GRAINDAMP_TEST_KILL_AT_STEP=" + std::to_string(kill),
+                             resist);
+  ASSERT_EQ(killed.status, 137) << killed.output;
+  const Outcome resumed = run("fdtd", "--resume " + folder, "", resist);
+  ASSERT_EQ(resumed.status, 0) << resumed.output;
+  EXPECT_EQ(differences(whole_folder, folder), std::vector<std::string>());
+  // And the resistance acted: the run without it differs.
+  const std::string free_folder = scratch_path("rolling-free");
+  ASSERT_EQ(run("fdtd", "--output " + free_folder).status, 0);
+  EXPECT_NE(differences(whole_folder, free_folder), std::vector<std::string>());
+}

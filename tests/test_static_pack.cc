@@ -7,17 +7,13 @@
 // 0.05 s apart. Then it is left alone for 1 s: no settling damping, the floor at rest,
 // only the contact laws acting. No particle may move more than 1e-9 m over that second.
 //
-// The lattice jitter is the largest, 0.5 of the gap (the scene has 0.1): the stacked
-// columns of a nearly regular lattice topple one by one for a long while, and jittered
-// they collapse within the first second. The step, 5 us, is 1/20 of the lead-lead contact
-// time at the settling impacts (< 0.5 m/s), below the contact's stability limit there.
-//
 // What this guards: a tangential spring whose stored energy changes with the normal
 // overlap without work (the Mindlin stiffness 8 G* sqrt(R* delta) applied to an unchanged
 // displacement) is not passive; the small vibrations of a pack then pump energy into it and
 // the pack never comes to rest (mindlin_tangential_force.h). A slow test: about 45 s.
 #include "src/base/parameters.h"
 #include "src/coupling/coupler.h"
+#include "src/dem/contact/rolling_resistance.h"
 #include "src/dem/container.h"
 #include "src/dem/dem.h"
 #include "src/dem/particle_arrangement.h"
@@ -26,7 +22,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -87,61 +82,91 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  struct QuietSecond
+  {
+    double      settle_s, settled_kinetic_J, half_way_m, drift_m, kinetic_end_J;
+    std::size_t particles;
+  };
+
+  // Settles the bed with the drag until its kinetic energy stays below `settled_J` (1e-21 J:
+  // a sphere alone at 0.8 nm/s; a rattler, held by nothing but the floor, rolls on freely
+  // when the drag stops), then leaves it alone for a second; the largest displacement over
+  // that second.
+  QuietSecond
+  settle_and_leave_alone(const Bed &bed, const double dt, const double settled_J = 1e-21)
+  {
+    ParameterSet parameters;
+    RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
+    RigidFloor floor(parameters.section("Rigid"), bed.plate, ModellingNeeds());
+    DemModel   dem(bed.species,
+                 BoundaryMaterial::isotropic(bed.plate.youngs_modulus_Pa, bed.plate.poissons_ratio),
+                 bed.box,
+                 9.81,
+                 arrange_particles(bed.species, bed.plate, bed.box, ""));
+    EXPECT_LT(dt,
+              std::min(dem.particle_law().stable_time_step(0.5),
+                       dem.boundary_law().stable_time_step(0.5)));
+    floor.prepare({dt, {{"run", 0.0, 0, 0.0}}});
+    Coupler coupler(floor, &dem, nullptr, dt, 1);
+
+    QuietSecond q{};
+    double      t = 0;
+    dem.set_settling_damping(20);
+    run(coupler, t, 0.5);
+    for (int quiet_checks = 0; quiet_checks < 2 && t < 4.0;)
+      {
+        run(coupler, t, 0.05);
+        quiet_checks = dem.energies().kinetic_J < settled_J ? quiet_checks + 1 : 0;
+      }
+    q.settled_kinetic_J = dem.energies().kinetic_J, q.settle_s = t;
+    EXPECT_LT(q.settled_kinetic_J, settled_J) << "the bed did not come to rest in 4 s";
+    dem.set_settling_damping(0);
+
+    const std::vector<Vec3> before = positions(dem.particles());
+    run(coupler, t, 0.5);
+    q.half_way_m = largest_displacement(dem.particles(), before);
+    run(coupler, t, 0.5);
+    q.drift_m       = largest_displacement(dem.particles(), before);
+    q.kinetic_end_J = dem.energies().kinetic_J;
+    q.particles     = dem.particles().size();
+    std::printf("settled in %.2f s to a kinetic energy of %.3g J; largest displacement over the "
+                "quiet second %.3g m (%.3g m after half of it), kinetic energy at its end %.3g J\n",
+                q.settle_s,
+                q.settled_kinetic_J,
+                q.drift_m,
+                q.half_way_m,
+                q.kinetic_end_J);
+    return q;
+  }
+} // namespace
+
 TEST(StaticPack, SlowSettledBedDoesNotCreep)
 {
-  const auto   start = std::chrono::steady_clock::now();
-  const Bed    bed;
-  const double dt = 5e-6;
-  // At rest: a sphere alone with this kinetic energy moves at 0.8 nm/s (a rattler, held by
-  // nothing but the floor, rolls on freely when the drag stops).
-  const double settled_J = 1e-21;
-  ParameterSet parameters;
-  RigidFloor::declare_parameters(parameters.section("Rigid")); // immovable by default
-  RigidFloor floor(parameters.section("Rigid"), bed.plate, ModellingNeeds());
-  DemModel   dem(bed.species,
-               BoundaryMaterial::isotropic(bed.plate.youngs_modulus_Pa, bed.plate.poissons_ratio),
-               bed.box,
-               9.81,
-               arrange_particles(bed.species, bed.plate, bed.box, ""));
-  ASSERT_LT(dt,
-            std::min(dem.particle_law().stable_time_step(0.5),
-                     dem.boundary_law().stable_time_step(0.5)));
-  floor.prepare({dt, {{"run", 0.0, 0, 0.0}}});
-  Coupler coupler(floor, &dem, nullptr, dt, 1);
+  // The jitter is the largest, 0.5 of the gap (the scene has 0.1): the stacked columns of a
+  // nearly regular lattice topple one by one for a long while, and jittered they collapse
+  // within the first second. The step, 5 us, is 1/20 of the lead-lead contact time at the
+  // settling impacts (< 0.5 m/s), below the contact's stability limit there.
+  const QuietSecond q = settle_and_leave_alone(Bed(), 5e-6);
+  ASSERT_EQ(q.particles, 1000u) << "no particle was lost";
+  EXPECT_LT(q.drift_m, 1e-9);
+}
 
-  // 1. Settle, with the drag, until at rest.
-  double t = 0;
-  dem.set_settling_damping(20);
-  run(coupler, t, 0.5);
-  for (int quiet_checks = 0; quiet_checks < 2 && t < 4.0;)
-    {
-      run(coupler, t, 0.05);
-      quiet_checks = dem.energies().kinetic_J < settled_J ? quiet_checks + 1 : 0;
-    }
-  const double settled_kinetic_J = dem.energies().kinetic_J, settle_s = t;
-  EXPECT_LT(settled_kinetic_J, settled_J) << "the bed did not come to rest in 4 s";
-  dem.set_settling_damping(0);
-
-  // 2. A second alone.
-  const std::vector<Vec3> before = positions(dem.particles());
-  run(coupler, t, 0.5);
-  const double half_way_m = largest_displacement(dem.particles(), before);
-  run(coupler, t, 0.5);
-  const double drift_m = largest_displacement(dem.particles(), before);
-
-  ASSERT_EQ(dem.particles().size(), 1000u) << "no particle was lost";
-  EXPECT_LT(drift_m, 1e-9);
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::printf("settled in %.2f s to a kinetic energy of %.3g J; largest displacement over the "
-              "quiet second %.3g m (%.3g m after half of it), kinetic energy at its end %.3g J; "
-              "%.1f s\n",
-              settle_s,
-              settled_kinetic_J,
-              drift_m,
-              half_way_m,
-              dem.energies().kinetic_J,
-              seconds);
+// The bed of the scene itself (jitter 0.1), its drag stopped once its kinetic energy is below
+// 1e-15 J (one sphere at 0.8 um/s): without rolling resistance, spheres still rolling then
+// roll on at a steady speed, as nothing resists rolling (1.6e-8 m over the quiet second when
+// measured). With rolling resistance (Particles/Rolling, mu_r = 0.01) they stop: at most
+// 1e-9 m over the quiet second.
+TEST(StaticPack, SlowWithRollingResistanceTheSceneBedDoesNotRoll)
+{
+  Bed bed;
+  bed.species.lattice_jitter                                              = 0.1;
+  bed.species.contact.coefficients<RollingResistance>().friction_pp       = 0.01;
+  bed.species.contact.coefficients<RollingResistance>().friction_boundary = 0.01;
+  const QuietSecond resisted = settle_and_leave_alone(bed, 5e-6, 1e-15);
+  ASSERT_EQ(resisted.particles, 1000u) << "no particle was lost";
+  EXPECT_LT(resisted.drift_m, 1e-9);
 }
 
 TEST(StaticPack, ABoxOffTheCentreHoldsItsBedWhereItStands)

@@ -4,6 +4,8 @@
 // compared by validation/bit_identity.py (tests/CMakeLists.txt, Threads.*).
 #include "src/base/parallel_blocks.h"
 #include "src/base/threads.h"
+#include "src/dem/contact/rolling_resistance.h"
+#include "src/dem/contact/twisting_resistance.h"
 
 #include <gtest/gtest.h>
 
@@ -134,10 +136,12 @@ namespace
   // overlap, jittered sideways so that neighbouring columns touch, falling onto the floor and into
   // each other.
   std::vector<double>
-  bed_after_steps(const int threads_used, const int steps, DemEnergies &energies)
+  bed_after_steps(const int                 threads_used,
+                  const int                 steps,
+                  DemEnergies              &energies,
+                  const ParticleParameters &species = ParticleParameters()) // Table 1 lead
   {
     const ThreadCount                      threads(threads_used);
-    const ParticleParameters               species; // Table 1's lead, r = 4 mm
     std::mt19937                           random(3);
     std::uniform_real_distribution<double> jitter(-0.2e-3, 0.2e-3);
     std::vector<Vec3>                      positions;
@@ -159,20 +163,41 @@ namespace
   }
 } // namespace
 
+namespace
+{
+  void
+  expect_the_bits_of_one_thread(const ParticleParameters &species)
+  {
+    DemEnergies               one_energies, energies;
+    const std::vector<double> one = bed_after_steps(1, 400, one_energies, species);
+    ASSERT_EQ(one.size(), 15u * 24 * 24 * 16);
+    for (const int count : {2, 3})
+      {
+        const std::vector<double> state = bed_after_steps(count, 400, energies, species);
+        ASSERT_EQ(state.size(), one.size());
+        EXPECT_EQ(std::memcmp(state.data(), one.data(), one.size() * sizeof(double)), 0)
+          << count << " threads";
+        EXPECT_TRUE(same_bits(energies.kinetic_J, one_energies.kinetic_J)) << count << " threads";
+        EXPECT_TRUE(same_bits(energies.dissipated_J, one_energies.dissipated_J))
+          << count << " threads";
+        EXPECT_TRUE(same_bits(energies.contact_J, one_energies.contact_J)) << count << " threads";
+      }
+  }
+} // namespace
+
 TEST(DemThreads, ABedWhereEveryLoopRunsInParallelHasTheBitsOfOneThread)
 {
-  DemEnergies               one_energies, energies;
-  const std::vector<double> one = bed_after_steps(1, 400, one_energies);
-  ASSERT_EQ(one.size(), 15u * 24 * 24 * 16);
-  for (const int count : {2, 3})
-    {
-      const std::vector<double> state = bed_after_steps(count, 400, energies);
-      ASSERT_EQ(state.size(), one.size());
-      EXPECT_EQ(std::memcmp(state.data(), one.data(), one.size() * sizeof(double)), 0)
-        << count << " threads";
-      EXPECT_TRUE(same_bits(energies.kinetic_J, one_energies.kinetic_J)) << count << " threads";
-      EXPECT_TRUE(same_bits(energies.dissipated_J, one_energies.dissipated_J))
-        << count << " threads";
-      EXPECT_TRUE(same_bits(energies.contact_J, one_energies.contact_J)) << count << " threads";
-    }
+  expect_the_bits_of_one_thread(ParticleParameters());
+}
+
+// Rolling and twisting resistance: torques opposite on the two spheres of a pair, gathered in
+// parallel as in the loop on one thread.
+TEST(DemThreads, WithRollingAndTwistingResistanceTheBedHasTheBitsOfOneThread)
+{
+  ParticleParameters species;
+  species.contact.coefficients<RollingResistance>().friction_pp        = 0.05;
+  species.contact.coefficients<RollingResistance>().friction_boundary  = 0.05;
+  species.contact.coefficients<TwistingResistance>().friction_pp       = 0.1;
+  species.contact.coefficients<TwistingResistance>().friction_boundary = 0.1;
+  expect_the_bits_of_one_thread(species);
 }

@@ -16,6 +16,9 @@ namespace graindamp
   {
     history_.assign(boundary_count * particle_count, ContactHistory{0, 0, 0, 0});
     touched_before_.assign(particle_count, 0);
+    batch_.resists_rotation = law_->resists_rotation();
+    if (batch_.resists_rotation)
+      torque_history_.assign(boundary_count * particle_count, TorqueHistory{});
   }
 
   void
@@ -65,6 +68,18 @@ namespace graindamp
         statistics.max_approach_speed_m_s = std::max(statistics.max_approach_speed_m_s,
                                                      -(b.vx[k] * nx + b.vy[k] * ny + b.vz[k] * nz));
       }
+    if (b.resists_rotation)
+      for (std::size_t k = 0; k < b.size; ++k)
+        {
+          // The boundaries do not turn: the relative angular velocity is the particle's.
+          const std::size_t    i = static_cast<std::size_t>(particle_[k]);
+          const TorqueHistory &t = torque_history_[slot(i, kind_[k])];
+          b.rotation.spin_x[k] = e.wx[i], b.rotation.spin_y[k] = e.wy[i],
+          b.rotation.spin_z[k] = e.wz[i];
+          b.rotation.roll_x[k] = t[0], b.rotation.roll_y[k] = t[1], b.rotation.roll_z[k] = t[2],
+          b.rotation.roll_energy[k] = t[3];
+          b.rotation.twist_rad[k] = t[4], b.rotation.twist_energy[k] = t[5];
+        }
   }
 
   void
@@ -79,6 +94,12 @@ namespace graindamp
               accounts.book_dissipation_J(h[3]);
               accounts.close_released_surface_contact(slot(i, boundary), dt_s);
               h = ContactHistory{0, 0, 0, 0};
+              if (batch_.resists_rotation)
+                {
+                  TorqueHistory &t = torque_history_[slot(i, boundary)];
+                  accounts.book_dissipation_J(t[3] + t[5]);
+                  t = TorqueHistory{};
+                }
             }
     touched_before_.swap(touched_now_);
   }
@@ -97,6 +118,19 @@ namespace graindamp
         p.tz[i] += -lever * (b.nx[k] * fy - b.ny[k] * fx);
         history_[slot(i, kind_[k])] = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
       }
+    if (b.resists_rotation)
+      for (std::size_t k = 0; k < b.size; ++k)
+        {
+          const int i = particle_[k];
+          p.tx[i] += b.rotation.torque_x[k], p.ty[i] += b.rotation.torque_y[k],
+            p.tz[i] += b.rotation.torque_z[k];
+          torque_history_[slot(i, kind_[k])] = TorqueHistory{b.rotation.roll_x[k],
+                                                             b.rotation.roll_y[k],
+                                                             b.rotation.roll_z[k],
+                                                             b.rotation.roll_energy[k],
+                                                             b.rotation.twist_rad[k],
+                                                             b.rotation.twist_energy[k]};
+        }
   }
 
   void
@@ -104,6 +138,9 @@ namespace graindamp
   {
     for (int b = 0; b < boundary_count; ++b)
       history_[slot(to, b)] = history_[slot(from, b)];
+    if (batch_.resists_rotation)
+      for (int b = 0; b < boundary_count; ++b)
+        torque_history_[slot(to, b)] = torque_history_[slot(from, b)];
     touched_before_[to] = touched_before_[from];
   }
 
@@ -111,6 +148,8 @@ namespace graindamp
   BoundaryContacts::keep_particles(const std::size_t particle_count)
   {
     history_.resize(boundary_count * particle_count);
+    if (batch_.resists_rotation)
+      torque_history_.resize(boundary_count * particle_count);
     touched_before_.resize(particle_count);
   }
 
@@ -120,6 +159,8 @@ namespace graindamp
     binary::write_tag(out, "boundary contacts");
     binary::write_vector(out, history_);
     binary::write_vector(out, touched_before_);
+    if (batch_.resists_rotation)
+      binary::write_vector(out, torque_history_);
   }
 
   void
@@ -128,5 +169,7 @@ namespace graindamp
     binary::expect_tag(in, "boundary contacts");
     binary::read_vector(in, history_);
     binary::read_vector(in, touched_before_, static_cast<long>(history_.size() / boundary_count));
+    if (batch_.resists_rotation)
+      binary::read_vector(in, torque_history_, static_cast<long>(history_.size()));
   }
 } // namespace graindamp

@@ -153,6 +153,8 @@ namespace graindamp
     std::vector<SurfaceSample> surface_;
     // Per particle and boundary (slot()): the contact's tangential history.
     std::vector<ContactHistory> history_;
+    // Per slot, where the law resists rolling or twisting: their springs' history.
+    std::vector<TorqueHistory> torque_history_;
     // Per particle, bit b: the particle touched boundary b at the last step, and at this one.
     std::vector<unsigned char> touched_before_, touched_now_;
   };

@@ -40,6 +40,7 @@ namespace graindamp
     , walls_(radius_, container)
     , accounts_(mass_, inertia_, radius_, gravity)
   {
+    neighbours_.keeps_torque_history = pairs_.law().resists_rotation();
     p_.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i)
       {

@@ -212,6 +212,46 @@ namespace graindamp
                                   vz[i] - lever * (wx[i] * ny - wy[i] * nx) -
                                     boundaries.surface_velocity_m_s(k));
       }
+    if (pp.resists_rotation || bd.resists_rotation)
+      dissipated += torque_dissipation_J(dt_s, pairs, boundaries);
+    return dissipated;
+  }
+
+  double
+  DemEnergyAccounts::torque_dissipation_J(const double            dt_s,
+                                          const PairContacts     &pairs,
+                                          const BoundaryContacts &boundaries) const
+  {
+    // What the rolling and twisting resistance's torque M on the first body took in over
+    // the step, -M . (w_first - w_partner) dt with the centred angular velocities (the
+    // boundaries do not turn), less what its springs store.
+    const ParticleVelocities &c        = centred_;
+    auto                      absorbed = [&](const ContactBatch &b,
+                        const std::size_t   k,
+                        const double        sx,
+                        const double        sy,
+                        const double        sz) {
+      const double work =
+        -(b.rotation.torque_x[k] * sx + b.rotation.torque_y[k] * sy + b.rotation.torque_z[k] * sz) *
+        dt_s;
+      return work - (b.rotation.roll_energy[k] + b.rotation.twist_energy[k] -
+                     b.rotation.torque_energy_before[k]);
+    };
+    double              dissipated = 0;
+    const ContactBatch &pp         = pairs.batch();
+    if (pp.resists_rotation)
+      for (std::size_t k = 0; k < pp.size; ++k)
+        {
+          const int i = pairs.first()[k], j = pairs.second()[k];
+          dissipated += absorbed(pp, k, c.wx[i] - c.wx[j], c.wy[i] - c.wy[j], c.wz[i] - c.wz[j]);
+        }
+    const ContactBatch &bd = boundaries.batch();
+    if (bd.resists_rotation)
+      for (std::size_t k = 0; k < bd.size; ++k)
+        {
+          const int i = boundaries.particle(k);
+          dissipated += absorbed(bd, k, c.wx[i], c.wy[i], c.wz[i]);
+        }
     return dissipated;
   }
 

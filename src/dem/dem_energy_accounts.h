@@ -163,6 +163,10 @@ namespace graindamp
     contact_dissipation_J(double                  dt_s,
                           const PairContacts     &pairs,
                           const BoundaryContacts &boundaries) const;
+    double
+    torque_dissipation_J(double                  dt_s,
+                         const PairContacts     &pairs,
+                         const BoundaryContacts &boundaries) const;
 
     double          mass_kg_, inertia_kg_m2_, radius_m_, gravity_m_s2_;
     SurfaceWorkRule surface_work_rule_ = SurfaceWorkRule::at_each_kick;

@@ -21,6 +21,7 @@ namespace graindamp
     NeighbourList old;
     old.start.swap(start), old.partner.swap(partner);
     old.history.swap(history), old.touching.swap(touching);
+    old.torque_history.swap(torque_history);
     start.assign(n + 1, 0);
     if (n == 0)
       {
@@ -171,6 +172,10 @@ namespace graindamp
     // Both lists have ascending partners per particle: merge each row.
     history.assign(partner.size(), ContactHistory{0, 0, 0, 0});
     touching.assign(partner.size(), 0);
+    if (keeps_torque_history)
+      torque_history.assign(partner.size(), TorqueHistory{});
+    const bool carry_torques =
+      keeps_torque_history && old.torque_history.size() == old.partner.size();
     const std::size_t n = start.size() - 1;
     if (old.start.size() != start.size())
       return;
@@ -183,7 +188,11 @@ namespace graindamp
               while (o < old.start[i + 1] && old.partner[o] < partner[s])
                 ++o;
               if (o < old.start[i + 1] && old.partner[o] == partner[s])
-                history[s] = old.history[o], touching[s] = old.touching[o];
+                {
+                  history[s] = old.history[o], touching[s] = old.touching[o];
+                  if (carry_torques)
+                    torque_history[s] = old.torque_history[o];
+                }
             }
         }
     });
@@ -197,6 +206,8 @@ namespace graindamp
     binary::write_vector(out, partner);
     binary::write_vector(out, history);
     binary::write_vector(out, touching);
+    if (keeps_torque_history)
+      binary::write_vector(out, torque_history);
     binary::write_vector(out, x0_);
     binary::write_vector(out, y0_);
     binary::write_vector(out, z0_);
@@ -212,6 +223,8 @@ namespace graindamp
     binary::read_vector(in, partner);
     binary::read_vector(in, history);
     binary::read_vector(in, touching);
+    if (keeps_torque_history)
+      binary::read_vector(in, torque_history);
     binary::read_vector(in, x0_);
     binary::read_vector(in, y0_);
     binary::read_vector(in, z0_);
@@ -226,6 +239,7 @@ namespace graindamp
     std::vector<int>            new_start{0}, new_partner;
     std::vector<ContactHistory> new_history;
     std::vector<unsigned char>  new_touching;
+    std::vector<TorqueHistory>  new_torque_history;
     for (std::size_t i = 0; i + 1 < start.size(); ++i)
       {
         if (new_index[i] < 0)
@@ -236,13 +250,16 @@ namespace graindamp
               new_partner.push_back(new_index[partner[s]]);
               new_history.push_back(history[s]);
               new_touching.push_back(touching[s]);
+              if (keeps_torque_history)
+                new_torque_history.push_back(torque_history[s]);
             }
         new_start.push_back(static_cast<int>(new_partner.size()));
       }
-    start    = std::move(new_start);
-    partner  = std::move(new_partner);
-    history  = std::move(new_history);
-    touching = std::move(new_touching);
+    start          = std::move(new_start);
+    partner        = std::move(new_partner);
+    history        = std::move(new_history);
+    touching       = std::move(new_touching);
+    torque_history = std::move(new_torque_history);
     index_incoming();
     x0_.clear(); // forces the next build
   }

@@ -17,6 +17,9 @@
 namespace graindamp
 {
   using ContactHistory = std::array<double, 4>; // spring displacement x, y, z; stored energy
+  // The rolling and twisting springs' (ContactBatch): rolling displacement x, y, z and its
+  // energy, twist angle and its energy.
+  using TorqueHistory = std::array<double, 6>;
 
   class NeighbourList
   {
@@ -35,6 +38,10 @@ namespace graindamp
     std::vector<int>            partner;  // j of each pair
     std::vector<ContactHistory> history;  // one per pair
     std::vector<unsigned char>  touching; // one per pair: in contact at the last step
+    // One per pair where the contacts resist rolling or twisting (keeps_torque_history, set
+    // before the first build), else empty.
+    bool                       keeps_torque_history = false;
+    std::vector<TorqueHistory> torque_history;
     // The pairs where a particle is the partner j: the slots of particle j's pairs (i, j),
     // i < j, are incoming_slot[incoming_start[j] .. incoming_start[j+1]), ascending, so
     // that a particle's forces can be gathered in the order a loop over the slots adds them.

@@ -13,7 +13,9 @@ namespace graindamp
   PairContacts::PairContacts(std::shared_ptr<const ContactLaw> law, const double radius_m)
     : law_(std::move(law))
     , radius_m_(radius_m)
-  {}
+  {
+    batch_.resists_rotation = law_->resists_rotation();
+  }
 
   void
   PairContacts::find_touching(NeighbourList        &neighbours,
@@ -48,6 +50,12 @@ namespace graindamp
         {
           accounts.book_dissipation_J(neighbours.history[s][3]);
           neighbours.history[s] = ContactHistory{0, 0, 0, 0};
+          if (batch_.resists_rotation)
+            {
+              TorqueHistory &t = neighbours.torque_history[s];
+              accounts.book_dissipation_J(t[3] + t[5]);
+              t = TorqueHistory{};
+            }
         }
     batch_.clear();
     batch_.resize(count);
@@ -152,6 +160,30 @@ namespace graindamp
     statistics.max_approach_speed_m_s =
       std::max(statistics.max_approach_speed_m_s,
                parallel::sum_blocks<parallel::Max>(count, dem_blocks::contacts, block_max).value);
+    if (b.resists_rotation)
+      parallel::for_blocks(count, dem_blocks::contacts, [&](std::size_t begin, std::size_t end) {
+        gather_rotation(neighbours, e, begin, end);
+      });
+  }
+
+  void
+  PairContacts::gather_rotation(const NeighbourList      &neighbours,
+                                const ParticleVelocities &e,
+                                const std::size_t         begin,
+                                const std::size_t         end)
+  {
+    // The relative angular velocity w_i - w_j, and the rolling and twisting history.
+    ContactBatch &b = batch_;
+    for (std::size_t k = begin; k < end; ++k)
+      {
+        const int            i = first_[k], j = second_[k];
+        const TorqueHistory &t = neighbours.torque_history[slot_[k]];
+        b.rotation.spin_x[k] = e.wx[i] - e.wx[j], b.rotation.spin_y[k] = e.wy[i] - e.wy[j];
+        b.rotation.spin_z[k] = e.wz[i] - e.wz[j];
+        b.rotation.roll_x[k] = t[0], b.rotation.roll_y[k] = t[1], b.rotation.roll_z[k] = t[2],
+        b.rotation.roll_energy[k] = t[3];
+        b.rotation.twist_rad[k] = t[4], b.rotation.twist_energy[k] = t[5];
+      }
   }
 
   void
@@ -162,6 +194,8 @@ namespace graindamp
     // the partner j of the rows before its own, then in its own row, the order in which a
     // loop over the contacts would add them.
     qx_.resize(batch_.size), qy_.resize(batch_.size), qz_.resize(batch_.size);
+    if (batch_.resists_rotation)
+      px_.resize(batch_.size), py_.resize(batch_.size), pz_.resize(batch_.size);
     parallel::for_blocks(batch_.size,
                          dem_blocks::contacts,
                          [&](std::size_t begin, std::size_t end) {
@@ -181,14 +215,16 @@ namespace graindamp
     // On one thread the contacts add their forces in turn. Partners follow their row
     // (j > i), so each particle meets its contacts in the gather's order, and the same
     // stored torques: the same operations, to the same bits.
-    const ContactBatch &b = batch_;
+    const ContactBatch &b  = batch_;
+    const double       *sx = second_torque(qx_, px_), *sy = second_torque(qy_, py_),
+                 *sz = second_torque(qz_, pz_);
     for (std::size_t k = 0; k < b.size; ++k)
       {
         const int i = first_[k], j = second_[k];
         p.fx[i] += b.fx[k], p.fy[i] += b.fy[k], p.fz[i] += b.fz[k];
         p.fx[j] -= b.fx[k], p.fy[j] -= b.fy[k], p.fz[j] -= b.fz[k];
         p.tx[i] += qx_[k], p.ty[i] += qy_[k], p.tz[i] += qz_[k];
-        p.tx[j] += qx_[k], p.ty[j] += qy_[k], p.tz[j] += qz_[k];
+        p.tx[j] += sx[k], p.ty[j] += sy[k], p.tz[j] += sz[k];
       }
   }
 
@@ -216,6 +252,21 @@ namespace graindamp
         qz[k]              = -lever * (bnx[k] * gy - bny[k] * gx);
         hist[cs[k]]        = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
       }
+    if (b.resists_rotation)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          // The resistance's torque M on the first sphere, -M on its partner.
+          px_[k] = qx_[k] - b.rotation.torque_x[k], py_[k] = qy_[k] - b.rotation.torque_y[k];
+          pz_[k] = qz_[k] - b.rotation.torque_z[k];
+          qx_[k] += b.rotation.torque_x[k], qy_[k] += b.rotation.torque_y[k],
+            qz_[k] += b.rotation.torque_z[k];
+          neighbours.torque_history[cs[k]] = TorqueHistory{b.rotation.roll_x[k],
+                                                           b.rotation.roll_y[k],
+                                                           b.rotation.roll_z[k],
+                                                           b.rotation.roll_energy[k],
+                                                           b.rotation.twist_rad[k],
+                                                           b.rotation.twist_energy[k]};
+        }
   }
 
   void
@@ -233,6 +284,8 @@ namespace graindamp
                              *__restrict bfz = b.fz.data();
     const double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(),
                              *__restrict qz = qz_.data();
+    const double *__restrict sx = second_torque(qx_, px_), *__restrict sy = second_torque(qy_, py_),
+                             *__restrict sz = second_torque(qz_, pz_);
     for (std::size_t i = begin; i < end; ++i)
       {
         double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
@@ -241,7 +294,7 @@ namespace graindamp
           if (const int k = contact[in_slot[m]]; k >= 0)
             {
               fx -= bfx[k], fy -= bfy[k], fz -= bfz[k];
-              tx += qx[k], ty += qy[k], tz += qz[k];
+              tx += sx[k], ty += sy[k], tz += sz[k];
             }
         for (int s = start[i]; s < start[i + 1]; ++s)
           if (const int k = contact[s]; k >= 0)

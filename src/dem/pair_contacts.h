@@ -82,7 +82,19 @@ namespace graindamp
                   std::size_t          end,
                   std::size_t          first_contact);
     void
+    gather_rotation(const NeighbourList      &neighbours,
+                    const ParticleVelocities &estimate,
+                    std::size_t               begin,
+                    std::size_t               end);
+    void
     contact_torques(NeighbourList &neighbours, std::size_t begin, std::size_t end);
+    // The torques on the second spheres: those on the first but for a rolling or
+    // twisting resistance, whose torque is opposite on the two.
+    const double *
+    second_torque(const std::vector<double> &first, const std::vector<double> &second) const
+    {
+      return batch_.resists_rotation ? second.data() : first.data();
+    }
     void
     scatter_forces(ParticleArrays &particles) const;
     void
@@ -102,7 +114,8 @@ namespace graindamp
     std::vector<int>              contact_of_slot_;
     std::vector<std::size_t>      block_first_;
     std::vector<std::vector<int>> released_;
-    // The torque on each sphere of a contact (N m).
-    std::vector<double> qx_, qy_, qz_;
+    // The torque on the first sphere of each contact, and on the second where it differs
+    // (N m).
+    std::vector<double> qx_, qy_, qz_, px_, py_, pz_;
   };
 } // namespace graindamp

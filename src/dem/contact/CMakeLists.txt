@@ -4,6 +4,9 @@
 target_sources(graindamp_dem PRIVATE
   contact_law.cc
   contact_model.cc
+  resistance_coefficients.cc
+  rolling_resistance.cc
+  twisting_resistance.cc
   pair_properties.cc
   hertz_normal_force.cc
   mindlin_tangential_force.cc

@@ -37,6 +37,23 @@ namespace graindamp
     std::size_t begin, end;
   };
 
+  // What rolling and twisting resistance (contact_parts.h: ContactTorque) work on, per
+  // contact. Input: the relative angular velocity w_first - w_partner (rad/s; the
+  // boundaries do not turn). Output: the torque on the first body apart from the lever
+  // arm's, the partner taking its opposite (N m). History: the rolling spring's displacement
+  // (m) and energy (J), the twisting spring's angle (rad) and energy (J);
+  // `torque_energy_before` their sum on input.
+  struct ContactRotation
+  {
+    std::vector<double> spin_x, spin_y, spin_z, torque_x, torque_y, torque_z;
+    std::vector<double> roll_x, roll_y, roll_z, roll_energy, twist_rad, twist_energy;
+    std::vector<double> torque_energy_before;
+
+    // Room for `capacity` contacts.
+    void
+    reserve(std::size_t capacity);
+  };
+
   struct ContactBatch
   {
     std::size_t         size = 0;
@@ -49,6 +66,10 @@ namespace graindamp
     // Between the parts: sqrt(delta) (m^1/2), the normal dashpot coefficient (N s/m) and
     // the normal force magnitude after damping (N).
     std::vector<double> root_overlap, damping, f_normal;
+    // Rolling and twisting resistance, only where the law has them (`resists_rotation`;
+    // the arrays stay empty otherwise).
+    bool            resists_rotation = false;
+    ContactRotation rotation;
     // Sums over the batch, written by the law.
     double elastic_energy_J = 0; // stored in the contacts after the update
     double max_overlap_m    = 0;

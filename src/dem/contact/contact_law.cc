@@ -2,6 +2,8 @@
 
 #include "src/base/errors.h"
 #include "src/base/parallel_blocks.h"
+#include "src/dem/contact/rolling_resistance.h"
+#include "src/dem/contact/twisting_resistance.h"
 #include "src/dem/dem_blocks.h"
 
 #include <algorithm>
@@ -36,7 +38,28 @@ namespace graindamp
                             &f_normal})
           array->resize(capacity);
       }
+    if (resists_rotation && rotation.spin_x.size() < nx.size())
+      rotation.reserve(nx.size());
     size = n;
+  }
+
+  void
+  ContactRotation::reserve(const std::size_t capacity)
+  {
+    for (auto *array : {&spin_x,
+                        &spin_y,
+                        &spin_z,
+                        &torque_x,
+                        &torque_y,
+                        &torque_z,
+                        &roll_x,
+                        &roll_y,
+                        &roll_z,
+                        &roll_energy,
+                        &twist_rad,
+                        &twist_energy,
+                        &torque_energy_before})
+      array->resize(capacity);
   }
 
   std::size_t
@@ -57,6 +80,17 @@ namespace graindamp
     {
       return Registry::instance().find(name, parameter).create(model, pair);
     }
+
+    // A rolling or twisting resistance, or null where its friction coefficient is 0.
+    template <class Part>
+    std::unique_ptr<ContactTorque>
+    create_torque(const ContactModel &model, const ContactPairProperties &pair)
+    {
+      const auto &coefficients = model.coefficients<Part>();
+      if (!(coefficients.friction(pair.pair_type) > 0))
+        return nullptr;
+      return std::make_unique<Part>(coefficients, pair);
+    }
   } // namespace
 
   ContactLaw::ContactLaw(const ContactModel &m, const ContactPairProperties &pair)
@@ -65,6 +99,8 @@ namespace graindamp
     , damping_(create<NormalDampingRegistry>(m.normal_damping, "Particles/Normal damping", m, pair))
     , tangential_(
         create<TangentialForceRegistry>(m.tangential_force, "Particles/Tangential force", m, pair))
+    , rolling_(create_torque<RollingResistance>(m, pair))
+    , twisting_(create_torque<TwistingResistance>(m, pair))
   {
     const std::string needed = damping_->requires_normal_force();
     if (!needed.empty() && needed != m.normal_force)
@@ -79,12 +115,14 @@ namespace graindamp
     // What the law sums over a block of contacts.
     struct LawSums
     {
-      double normal_energy_J = 0, tangential_energy_J = 0, max_overlap_m = 0;
+      double normal_energy_J = 0, tangential_energy_J = 0, torque_energy_J = 0;
+      double max_overlap_m = 0;
       LawSums &
       operator+=(const LawSums &block)
       {
         normal_energy_J += block.normal_energy_J;
         tangential_energy_J += block.tangential_energy_J;
+        torque_energy_J += block.torque_energy_J;
         max_overlap_m = std::max(max_overlap_m, block.max_overlap_m);
         return *this;
       }
@@ -128,6 +166,27 @@ namespace graindamp
       sums.max_overlap_m       = max_overlap;
       return sums;
     }
+
+    // The rolling and twisting torques of the contacts of `range` (either may be null).
+    double
+    compute_torques(const ContactTorque *rolling,
+                    const ContactTorque *twisting,
+                    ContactBatch        &b,
+                    const ContactRange   range,
+                    const double         dt)
+    {
+      for (std::size_t i = range.begin; i < range.end; ++i)
+        {
+          b.rotation.torque_energy_before[i] =
+            b.rotation.roll_energy[i] + b.rotation.twist_energy[i];
+          b.rotation.torque_x[i] = 0, b.rotation.torque_y[i] = 0, b.rotation.torque_z[i] = 0;
+        }
+      double stored = 0;
+      for (const ContactTorque *part : {rolling, twisting})
+        if (part)
+          stored += part->compute(b, range, dt);
+      return stored;
+    }
   } // namespace
 
   void
@@ -136,10 +195,16 @@ namespace graindamp
     // Contact by contact, so block by block; the energies summed in the blocks' order.
     const LawSums sums = parallel::sum_blocks<LawSums>(
       b.size, dem_blocks::contacts, [&](const std::size_t begin, const std::size_t end) {
-        return compute_block(*normal_, *damping_, *tangential_, b, {begin, end}, dt);
+        LawSums block = compute_block(*normal_, *damping_, *tangential_, b, {begin, end}, dt);
+        if (b.resists_rotation)
+          block.torque_energy_J =
+            compute_torques(rolling_.get(), twisting_.get(), b, {begin, end}, dt);
+        return block;
       });
     b.elastic_energy_J = sums.normal_energy_J + sums.tangential_energy_J;
-    b.max_overlap_m    = sums.max_overlap_m;
+    if (b.resists_rotation)
+      b.elastic_energy_J += sums.torque_energy_J;
+    b.max_overlap_m = sums.max_overlap_m;
   }
 
   double
@@ -158,20 +223,33 @@ namespace graindamp
   // oscillator of frequency omega and damping ratio zeta. The stiffest moment of an impact
   // at speed v is its largest overlap: there the normal mode has the normal stiffness and
   // mass m*, the tangential mode the tangential stiffness and mass 2/7 m* (the contact
-  // point of a sphere that also rolls), both with the normal dashpot. The smaller limit.
+  // point of a sphere that also rolls), both with the normal dashpot; the relative rotation
+  // under a rolling or twisting spring has its angular stiffness and dashpot and the pair's
+  // I* = 2/5 m* r^2 (r = 2 R* for two equal spheres, R* on a flat). The smallest limit.
   double
   ContactLaw::stable_time_step(const double v) const
   {
     const double m       = pair_.effective_mass_kg;
     const double delta   = normal_->peak_overlap(v);
     const double damping = damping_->coefficient(delta);
-    auto         limit   = [&](const double stiffness, const double mass) {
+    auto         limit   = [](const double stiffness, const double mass, const double dashpot) {
       const double omega = std::sqrt(stiffness / mass);
-      const double zeta  = damping / (2.0 * std::sqrt(stiffness * mass));
+      const double zeta  = dashpot / (2.0 * std::sqrt(stiffness * mass));
       return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
     };
-    const double normal     = limit(normal_->stiffness(delta), m);
     const double tangential = tangential_->stiffness(delta);
-    return tangential > 0 ? std::min(normal, limit(tangential, 2.0 / 7.0 * m)) : normal;
+    double       step       = limit(normal_->stiffness(delta), m, damping);
+    if (tangential > 0)
+      step = std::min(step, limit(tangential, 2.0 / 7.0 * m, damping));
+    const double r = pair_.pair_type == ContactPairType::particle_particle ?
+                       2 * pair_.effective_radius_m :
+                       pair_.effective_radius_m;
+    for (const ContactTorque *part : {rolling_.get(), twisting_.get()})
+      if (part)
+        step = std::min(step,
+                        limit(part->angular_stiffness(delta),
+                              0.4 * m * r * r,
+                              part->angular_damping(delta, damping)));
+    return step;
   }
 } // namespace graindamp

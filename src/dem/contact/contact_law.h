@@ -1,7 +1,8 @@
 // A contact law: how two touching bodies push on each other, composed at run time of a
 // normal force, a normal damping and a tangential force chosen by name (contact_parts.h),
 // each with the coefficients the scene gave it (ContactModel, contact_model.h) for the
-// pair type of the law (ContactPairProperties::pair_type).
+// pair type of the law (ContactPairProperties::pair_type), and of the rolling and twisting
+// resistance where the scene turns them on.
 //
 // The DEM finds the touching pairs and gathers their kinematics into a ContactBatch; the
 // law turns the batch into forces in one call: each part runs one short loop over the
@@ -50,11 +51,25 @@ namespace graindamp
     {
       return damping_->restitution();
     }
+    // Whether the law resists rolling or twisting: its batches then carry the relative
+    // angular velocity, the torques and their history (ContactBatch::resists_rotation).
+    bool
+    resists_rotation() const
+    {
+      return rolling_ || twisting_;
+    }
+    const ContactPairProperties &
+    pair() const
+    {
+      return pair_;
+    }
 
   private:
     ContactPairProperties            pair_;
     std::unique_ptr<NormalForce>     normal_;
     std::unique_ptr<NormalDamping>   damping_;
     std::unique_ptr<TangentialForce> tangential_;
+    // Null where off.
+    std::unique_ptr<ContactTorque> rolling_, twisting_;
   };
 } // namespace graindamp

@@ -2,6 +2,8 @@
 
 #include "src/base/parameters.h"
 #include "src/dem/contact/contact_parts.h"
+#include "src/dem/contact/rolling_resistance.h"
+#include "src/dem/contact/twisting_resistance.h"
 
 namespace graindamp
 {
@@ -59,6 +61,8 @@ namespace graindamp
                                             "Tangential force",
                                             defaults.tangential_force,
                                             "Tangential contact force");
+    RollingResistance::Coefficients::declare_parameters(particles.subsection("Rolling"));
+    TwistingResistance::Coefficients::declare_parameters(particles.subsection("Twisting"));
   }
 
   ContactModel
@@ -70,6 +74,10 @@ namespace graindamp
     model.normal_damping = parse_family<NormalDampingRegistry>(particles, "Normal damping", c);
     model.tangential_force =
       parse_family<TangentialForceRegistry>(particles, "Tangential force", c);
+    model.coefficients<RollingResistance>() =
+      RollingResistance::Coefficients::parse_parameters(particles.subsection("Rolling"));
+    model.coefficients<TwistingResistance>() =
+      TwistingResistance::Coefficients::parse_parameters(particles.subsection("Twisting"));
     return model;
   }
 } // namespace graindamp

@@ -14,7 +14,13 @@
 //       subsection Mindlin
 //         set Friction coefficient = 0.3
 //       end
+//       subsection Rolling                     # off unless its friction coefficient > 0
+//         set Friction coefficient = 0.01
+//       end
 //     end
+//
+// Rolling and twisting resistance (Particles/Rolling, Particles/Twisting) are not chosen by
+// name: each acts where its friction coefficient is > 0.
 //
 // A part's coefficients are a plain struct of the part class (Part::Coefficients) whose
 // member initialisers are the declared defaults; a ContactModel holds those of the chosen

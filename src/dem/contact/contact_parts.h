@@ -81,6 +81,26 @@ namespace graindamp
     stiffness(double overlap_m) const = 0;
   };
 
+  // A resistance to the relative rotation of two bodies in contact (rolling, twisting):
+  // a spring-dashpot on an angle the contact keeps, with a Coulomb limit on batch.f_normal.
+  // Not chosen by name: each is off unless its friction coefficient is > 0.
+  class ContactTorque
+  {
+  public:
+    virtual ~ContactTorque() = default;
+    // Adds its torque to batch.torque_x, y, z of the contacts of `range` (the relative
+    // angular velocity batch.spin_x, y, z) and updates their history; returns the elastic
+    // energy its springs store (J).
+    virtual double
+    compute(ContactBatch &batch, ContactRange range, double dt) const = 0;
+    // The torsional stiffness of its spring at an overlap (N m/rad).
+    virtual double
+    angular_stiffness(double overlap_m) const = 0;
+    // The coefficient of its dashpot (N m s/rad) at an overlap, under a normal dashpot c.
+    virtual double
+    angular_damping(double overlap_m, double dashpot_N_s_m) const = 0;
+  };
+
   // The coefficients of a part that has none (and no subsection).
   struct NoCoefficients
   {
