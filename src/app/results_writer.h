@@ -3,7 +3,7 @@
 //                    by CoupledSimulation as the run goes, src/io/record_rows.h, or written
 //                    here from the record)
 //   accelerance.csv  frequency_Hz, then NAME_mag_m_s2_N,NAME_dB,NAME_phase_rad per sensor
-//   particles.csv    time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s
+//   particles.csv    time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m
 //   summary.json     backend, steps, timings, contacts, energy balance, the parsed scene
 //   accelerance.png, acceleration.png (matplotlib)
 #pragma once

@@ -3,6 +3,7 @@
 #include "src/base/errors.h"
 #include "src/base/text.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -76,6 +77,91 @@ namespace graindamp
       }
     if (table.rows() == 0)
       throw InputError(parameter, path, accepted + " (it has no data rows)");
+    return table;
+  }
+
+  bool
+  CsvTable::has(const std::string &name) const
+  {
+    return std::find(names_.begin(), names_.end(), name) != names_.end();
+  }
+
+  const std::vector<double> &
+  CsvTable::column(const std::string &name) const
+  {
+    return columns_[static_cast<std::size_t>(std::find(names_.begin(), names_.end(), name) -
+                                             names_.begin())];
+  }
+
+  namespace
+  {
+    // The first line of the file that is neither empty nor a comment ("" if none).
+    std::string
+    first_line(const std::string &file)
+    {
+      std::ifstream input(file);
+      std::string   line;
+      for (bool first = true; std::getline(input, line); first = false)
+        {
+          if (first)
+            strip_byte_order_mark(line);
+          if (!trim(line).empty() && trim(line)[0] != '#')
+            return line;
+        }
+      return "";
+    }
+
+    std::string
+    joined(const std::vector<std::string> &names)
+    {
+      std::string text;
+      for (const auto &n : names)
+        text += (text.empty() ? "" : ",") + n;
+      return text;
+    }
+  } // namespace
+
+  CsvTable
+  read_csv_with_header(const std::string              &path,
+                       const std::string              &folder,
+                       const std::string              &parameter,
+                       const std::vector<std::string> &required,
+                       const std::vector<std::string> &optional)
+  {
+    // Without a header line (or a file that cannot be read, a folder, an empty file, which
+    // read_csv_table refuses): the required columns.
+    const std::string        line   = first_line(resolve_path(path, folder));
+    const auto               fields = split(line, ',');
+    double                   number = 0;
+    const bool               header = !trim(line).empty() && !parse_double(fields[0], number);
+    std::vector<std::string> names;
+    for (const auto &field : fields)
+      names.push_back(trim(field));
+    if (!header)
+      {
+        CsvTable table = read_csv_table(path, folder, parameter, required);
+        table.names()  = required;
+        return table;
+      }
+    const std::string accepted =
+      "a CSV file whose first line names its columns: " + joined(required) + ", and any of " +
+      joined(optional);
+    for (std::size_t k = 0; k < names.size(); ++k)
+      {
+        const bool known = std::count(required.begin(), required.end(), names[k]) +
+                             std::count(optional.begin(), optional.end(), names[k]) >
+                           0;
+        if (!known || std::count(names.begin(), names.end(), names[k]) > 1)
+          throw InputError(parameter,
+                           path,
+                           accepted + " (line 1 names '" + excerpt(names[k]) + "'" +
+                             (known ? " twice)" : ")"));
+      }
+    for (const auto &name : required)
+      if (std::count(names.begin(), names.end(), name) == 0)
+        throw InputError(parameter, path, accepted + " (no column " + name + ")");
+    CsvTable table = read_csv_table(path, folder, parameter, names);
+    table.names()  = names;
     return table;
   }
 } // namespace graindamp

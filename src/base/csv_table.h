@@ -24,9 +24,21 @@ namespace graindamp
     {
       return columns_;
     }
+    // The columns' names, where the file named them (read_csv_with_header).
+    std::vector<std::string> &
+    names()
+    {
+      return names_;
+    }
+    // Whether the file has column `name`, and the column (which must exist).
+    bool
+    has(const std::string &name) const;
+    const std::vector<double> &
+    column(const std::string &name) const;
 
   private:
     std::vector<std::vector<double>> columns_;
+    std::vector<std::string>         names_;
   };
 
   // Reads `path` (relative paths are tried in `folder` first, then in the working
@@ -38,6 +50,17 @@ namespace graindamp
                  const std::string              &folder,
                  const std::string              &parameter,
                  const std::vector<std::string> &columns);
+
+  // Reads `path` whose first line names its columns: each of `required`, any of `optional`,
+  // in any order (a file without a header line has the required columns in their order).
+  // Other names, or a name twice, are input errors of `parameter`, as are the problems
+  // read_csv_table refuses.
+  CsvTable
+  read_csv_with_header(const std::string              &path,
+                       const std::string              &folder,
+                       const std::string              &parameter,
+                       const std::vector<std::string> &required,
+                       const std::vector<std::string> &optional);
 
   // The path as it will be opened: `path` itself if absolute or found in `folder`.
   std::string

@@ -32,12 +32,15 @@ namespace graindamp
       scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
     if (scene.particles.count == 0 && !from_file)
       return nullptr;
-    const std::vector<Vec3> positions =
-      arrange_particles(scene.particles, scene.plate, scene.container, scene.folder);
+    const ParticleStart start =
+      start_particles(scene.particles, scene.plate, scene.container, scene.folder);
     const BoundaryMaterial boundary =
       BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio);
-    return std::make_unique<DemModel>(
-      scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, positions);
+    auto dem = std::make_unique<DemModel>(
+      scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, start.positions);
+    if (!start.velocities.empty() || !start.spins.empty())
+      dem->set_initial_motion(start.velocities, start.spins);
+    return dem;
   }
 
   double
@@ -188,6 +191,11 @@ namespace graindamp
         dem_->reset_energy_accounts();
         dem_->reset_statistics();
         progress_.dem_timings_at_start = dem_->timings();
+        if (result.settle_steps == 0)
+          {
+            coupler_->compute_start_forces();
+            dem_->start_energies_at_level();
+          }
       }
     progress_.start_energy        = energy_now();
     result.energy.stored_start_J  = progress_.start_energy.stored_J();

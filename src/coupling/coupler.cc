@@ -67,6 +67,17 @@ namespace graindamp
   }
 
   void
+  Coupler::compute_start_forces()
+  {
+    if (dem_ && !have_start_forces_)
+      {
+        start_forces_.clear();
+        dem_->compute_forces(plate_, 0, 1.0, start_forces_);
+        have_start_forces_ = true;
+      }
+  }
+
+  void
   Coupler::step_particles()
   {
     // Each buffer of forces enters the window's loads once, with its whole weight:
@@ -75,12 +86,7 @@ namespace graindamp
     //   F_1..F_{m-2} 1/m,
     //   F_{m-1}      3/(2m): its own and the prediction of F_m (m = 1: F_0, 3/2).
     const double w = 1.0 / substeps_;
-    if (!have_start_forces_)
-      {
-        start_forces_.clear();
-        dem_->compute_forces(plate_, 0, 1.0, start_forces_);
-        have_start_forces_ = true;
-      }
+    compute_start_forces();
     if (!trapezoidal_)
       loads_.add_scaled(start_forces_, w);
     else

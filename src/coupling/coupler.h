@@ -128,6 +128,12 @@ namespace graindamp
     void
     load_state(std::istream &in);
 
+    // The particles' forces at the present level, unless the last window left them: the
+    // first window's, computed before it starts so that the energies there hold what the
+    // contacts store (a bed that starts in contact, with no settling before it).
+    void
+    compute_start_forces();
+
     // The loads the plate received in the last window.
     const PlateLoads &
     loads() const

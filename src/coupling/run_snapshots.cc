@@ -32,7 +32,7 @@ namespace graindamp
           {
             particles_out_.open(path);
             particles_out_
-              << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s\n";
+              << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m\n";
           }
         if (!particles_out_)
           throw std::runtime_error("cannot write " + path);
@@ -58,7 +58,7 @@ namespace graindamp
     if (particle_stride_ > 0 && n % particle_stride_ == 0)
       {
         const auto out_start = stopwatch::now();
-        write_particle_rows(particles_out_, t, dem->particles());
+        write_particle_rows(particles_out_, t, dem->particles(), dem->radius());
         timings.output_s += stopwatch::seconds_since(out_start);
       }
     if (vtk_ && n % vtk_->stride() == 0)

@@ -50,6 +50,16 @@ namespace graindamp
     accounts_.start_at_rest(p_);
   }
 
+  void
+  DemModel::set_initial_motion(const std::vector<Vec3> &velocities, const std::vector<Vec3> &spins)
+  {
+    for (std::size_t i = 0; i < velocities.size(); ++i)
+      p_.vx[i] = velocities[i].x, p_.vy[i] = velocities[i].y, p_.vz[i] = velocities[i].z;
+    for (std::size_t i = 0; i < spins.size(); ++i)
+      p_.wx[i] = spins[i].x, p_.wy[i] = spins[i].y, p_.wz[i] = spins[i].z;
+    accounts_.start_moving(p_);
+  }
+
   // ------------------------------------------------------------------ forces
 
   void

@@ -52,6 +52,10 @@ namespace graindamp
              const ContainerGeometry  &container,
              double                    gravity_m_s2,
              const std::vector<Vec3>  &positions);
+    // The particles set moving before the first step: velocities and angular velocities
+    // (either may be empty: at rest), with the kinetic energy they bring.
+    void
+    set_initial_motion(const std::vector<Vec3> &velocities, const std::vector<Vec3> &spins);
 
     void
     set_time_step(double dt)
@@ -88,6 +92,12 @@ namespace graindamp
     reset_energy_accounts()
     {
       accounts_.reset();
+    }
+    // The energies start at the level of the last forces computed, before any step.
+    void
+    start_energies_at_level()
+    {
+      accounts_.start_at_level();
     }
     // False if a particle has a non-finite state or moves faster than `speed_limit`.
     bool

@@ -27,6 +27,17 @@ namespace graindamp
   }
 
   void
+  DemEnergyAccounts::start_moving(const ParticleArrays &p)
+  {
+    double kinetic = 0;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      kinetic += 0.5 * mass_kg_ * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                 0.5 * inertia_kg_m2_ * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+    kinetic_J_        = kinetic;
+    kicked_.kinetic_J = kinetic;
+  }
+
+  void
   DemEnergyAccounts::book_lost_particle(const ParticleArrays &p, const std::size_t i)
   {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];

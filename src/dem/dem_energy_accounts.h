@@ -85,6 +85,9 @@ namespace graindamp
     // balance from them).
     void
     start_at_rest(const ParticleArrays &particles);
+    // Particles set moving before the first step: the kinetic energy of their velocities.
+    void
+    start_moving(const ParticleArrays &particles);
 
     // The forces of the next level begin: its index.
     void
@@ -133,6 +136,13 @@ namespace graindamp
     // The leapfrog kicked with the forces of the level: its step, centred on the level.
     void
     book_kick();
+    // The accounts start at the level of the forces just computed, before any kick (a run
+    // without settling: its bed may start in contact, and store energy there).
+    void
+    start_at_level()
+    {
+      kicked_ = {kinetic_J_, gravitational_J_, contact_J_};
+    }
 
     DemEnergies
     energies() const;

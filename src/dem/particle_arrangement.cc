@@ -5,6 +5,7 @@
 #include "src/base/text.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <unordered_map>
@@ -226,21 +227,97 @@ namespace graindamp
       return sites;
     }
 
+    // The rows of a particles.csv snapshot at Particles/Arrangement time (its last time by
+    // default); every row of a file without a time_s column.
+    std::vector<std::size_t>
+    snapshot_rows(const CsvTable &table, const ParticleParameters &p)
+    {
+      const std::string        parameter = "Particles/Arrangement time";
+      std::vector<std::size_t> rows;
+      if (!table.has("time_s"))
+        {
+          if (p.arrangement_time != "last")
+            throw InputError(parameter,
+                             p.arrangement_time,
+                             "last: " + p.arrangement + " has no time_s column");
+          for (std::size_t k = 0; k < table.rows(); ++k)
+            rows.push_back(k);
+          return rows;
+        }
+      const std::vector<double> &times = table.column("time_s");
+      const auto [first, last]         = std::minmax_element(times.begin(), times.end());
+      double wanted                    = *last;
+      if (p.arrangement_time != "last" && !parse_double(p.arrangement_time, wanted))
+        throw InputError(parameter, p.arrangement_time, "last, or a time in seconds");
+      double nearest = times[0];
+      for (const double t : times)
+        if (std::abs(t - wanted) < std::abs(nearest - wanted))
+          nearest = t;
+      if (std::abs(nearest - wanted) > 1e-9 * std::max(1.0, std::abs(wanted)))
+        throw InputError(parameter,
+                         p.arrangement_time,
+                         "last, or one of the times of " + p.arrangement + " (from " +
+                           format_display(*first) + " to " + format_display(*last) + " s)");
+      for (std::size_t k = 0; k < table.rows(); ++k)
+        if (times[k] == nearest)
+          rows.push_back(k);
+      return rows;
+    }
+
+    // A column of the chosen rows as vectors (x, y, z of the named columns; a missing
+    // column is 0); empty if none of the three is in the file.
     std::vector<Vec3>
+    vectors(const CsvTable                   &table,
+            const std::vector<std::size_t>   &rows,
+            const std::array<std::string, 3> &names)
+    {
+      std::vector<Vec3> v;
+      if (!table.has(names[0]) && !table.has(names[1]) && !table.has(names[2]))
+        return v;
+      auto value = [&](const int d, const std::size_t k) {
+        return table.has(names[d]) ? table.column(names[d])[k] : 0.0;
+      };
+      for (const std::size_t k : rows)
+        v.push_back({value(0, k), value(1, k), value(2, k)});
+      return v;
+    }
+
+    ParticleStart
     from_csv(const ParticleParameters &p, const std::string &scene_folder)
     {
-      const std::string parameter = "Particles/Arrangement";
-      const CsvTable    table =
-        read_csv_table(p.arrangement, scene_folder, parameter, {"x_m", "y_m", "z_m"});
-      if (p.count != 0 && p.count != static_cast<long>(table.rows()))
+      const std::string              parameter = "Particles/Arrangement";
+      const CsvTable                 table     = read_csv_with_header(p.arrangement,
+                                                  scene_folder,
+                                                  parameter,
+                                                  {"x_m", "y_m", "z_m"},
+                                                  {"time_s",
+                                                                       "id",
+                                                                       "radius_m",
+                                                                       "vx_m_s",
+                                                                       "vy_m_s",
+                                                                       "vz_m_s",
+                                                                       "wx_rad_s",
+                                                                       "wy_rad_s",
+                                                                       "wz_rad_s"});
+      const std::vector<std::size_t> rows      = snapshot_rows(table, p);
+      if (p.count != 0 && p.count != static_cast<long>(rows.size()))
         throw InputError("Particles/Count",
                          std::to_string(p.count),
-                         "0 or the number of rows of " + p.arrangement + " (" +
-                           std::to_string(table.rows()) + ")");
-      std::vector<Vec3> sites;
-      for (std::size_t k = 0; k < table.rows(); ++k)
-        sites.push_back({table.column(0)[k], table.column(1)[k], table.column(2)[k]});
-      return sites;
+                         "0 or the number of particles of " + p.arrangement + " (" +
+                           std::to_string(rows.size()) + ")");
+      if (table.has("radius_m"))
+        for (const std::size_t k : rows)
+          if (std::abs(table.column("radius_m")[k] - p.radius_m) > 1e-9 * p.radius_m)
+            throw InputError(parameter,
+                             p.arrangement,
+                             "particles of Particles/Radius = " + format_display(p.radius_m) +
+                               " m (one size per scene), but data row " + std::to_string(k + 1) +
+                               " has radius_m = " + format_display(table.column("radius_m")[k]));
+      ParticleStart start;
+      start.positions  = vectors(table, rows, {"x_m", "y_m", "z_m"});
+      start.velocities = vectors(table, rows, {"vx_m_s", "vy_m_s", "vz_m_s"});
+      start.spins      = vectors(table, rows, {"wx_rad_s", "wy_rad_s", "wz_rad_s"});
+      return start;
     }
   } // namespace
 
@@ -250,7 +327,8 @@ namespace graindamp
                     const PlateDescription  &plate,
                     const ContainerGeometry &container,
                     const std::string       &parameter,
-                    const std::string       &value)
+                    const std::string       &value,
+                    const double             allowed_overlap_m)
   {
     auto name = [](const std::size_t k) {
       return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) +
@@ -262,7 +340,7 @@ namespace graindamp
     // time step; an unbounded z would drive the step towards 0.
     if (!container.present)
       region.z1 = region.z0 + highest_start_without_lid_m;
-    const double tolerance = 1e-9 * r;
+    const double tolerance = std::max(1e-9 * r, allowed_overlap_m);
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
         const Vec3 &s      = sites[k];
@@ -282,7 +360,8 @@ namespace graindamp
                              format_display(s.x) + ", " + format_display(s.y) + ", " +
                              format_display(s.z) + ") m");
       }
-    OccupancyGrid grid(r);
+    // Closer than 2 r less the overlap allowed.
+    OccupancyGrid grid(r - 0.5 * allowed_overlap_m);
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
         const long other = grid.overlapping(sites[k], sites);
@@ -293,12 +372,51 @@ namespace graindamp
                                        std::pow(sites[k].z - sites[other].z, 2));
             throw InputError(parameter,
                              value,
-                             "particles that do not overlap (centres at least 2 r = " +
-                               format_display(2 * r) + " m apart), but " + name(other) + " and " +
-                               name(k) + " are " + format_display(d) + " m apart");
+                             "particles that do not overlap (centres at least " +
+                               format_display(2 * r - allowed_overlap_m) + " m apart), but " +
+                               name(other) + " and " + name(k) + " are " + format_display(d) +
+                               " m apart");
           }
         grid.insert(sites[k], static_cast<long>(k));
       }
+  }
+
+  ParticleStart
+  start_particles(const ParticleParameters &p,
+                  const PlateDescription   &plate,
+                  const ContainerGeometry  &container,
+                  const std::string        &scene_folder)
+  {
+    const Region  region = region_of(plate, container);
+    ParticleStart start;
+    double        allowed_overlap_m = 0;
+    if (p.arrangement == "lattice")
+      {
+        double pitch    = 0;
+        start.positions = lattice(p, region, container.present, pitch);
+        // Each site moves by at most a fraction of half the free gap between neighbours.
+        jitter(start.positions,
+               p.lattice_jitter * 0.5 * (pitch - 2 * p.radius_m),
+               region,
+               p.radius_m,
+               p.seed);
+      }
+    else if (p.arrangement == "random")
+      start.positions = random_packing(p, region, container.present);
+    else
+      {
+        start = from_csv(p, scene_folder);
+        // A settled bed's contacts overlap (a particles.csv snapshot of one).
+        allowed_overlap_m = settled_overlap_fraction * p.radius_m;
+      }
+    check_arrangement(start.positions,
+                      p.radius_m,
+                      plate,
+                      container,
+                      "Particles/Arrangement",
+                      p.arrangement,
+                      allowed_overlap_m);
+    return start;
   }
 
   std::vector<Vec3>
@@ -307,21 +425,6 @@ namespace graindamp
                     const ContainerGeometry  &container,
                     const std::string        &scene_folder)
   {
-    const Region      region = region_of(plate, container);
-    std::vector<Vec3> sites;
-    if (p.arrangement == "lattice")
-      {
-        double pitch = 0;
-        sites        = lattice(p, region, container.present, pitch);
-        // Each site moves by at most a fraction of half the free gap between neighbours.
-        jitter(
-          sites, p.lattice_jitter * 0.5 * (pitch - 2 * p.radius_m), region, p.radius_m, p.seed);
-      }
-    else if (p.arrangement == "random")
-      sites = random_packing(p, region, container.present);
-    else
-      sites = from_csv(p, scene_folder);
-    check_arrangement(sites, p.radius_m, plate, container, "Particles/Arrangement", p.arrangement);
-    return sites;
+    return start_particles(p, plate, container, scene_folder).positions;
   }
 } // namespace graindamp

@@ -69,7 +69,14 @@ namespace graindamp
               ValueSpec::text("lattice, random, or the path of a CSV file with columns "
                               "x_m,y_m,z_m"),
               "Initial positions: a lattice, random without overlap, or read from a CSV file "
-              "(relative paths are taken from the scene file's folder).");
+              "(relative paths are taken from the scene file's folder): columns x_m,y_m,z_m, "
+              "and optionally vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s (the initial "
+              "velocities), radius_m (which must be Radius) and time_s, id (a particles.csv "
+              "of an earlier run: its particles at Arrangement time).");
+    s.declare("Arrangement time",
+              "last",
+              ValueSpec::text("last, or one of the times (s) of the Arrangement file"),
+              "The time of a particles.csv snapshot to start from: last, or a time (s).");
     s.declare("Seed",
               "1",
               ValueSpec::integer(0, 2147483647),
@@ -106,6 +113,7 @@ namespace graindamp
     p.shear_modulus_Pa  = s.get_double("Shear modulus");
     p.poissons_ratio    = s.get_double("Poisson's ratio");
     p.arrangement       = s.get("Arrangement");
+    p.arrangement_time  = s.get("Arrangement time");
     p.seed              = s.get_integer("Seed");
     p.lattice_spacing_m = s.get_double("Lattice spacing");
     p.lattice_jitter    = s.get_double("Lattice jitter");

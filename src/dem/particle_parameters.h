@@ -14,6 +14,7 @@ namespace graindamp
     double      radius_m = 0.004, density_kg_m3 = 11337;
     double      youngs_modulus_Pa = 17.2e9, shear_modulus_Pa = 5.6e9, poissons_ratio = 0.44;
     std::string arrangement       = "lattice"; // lattice, random, or a CSV path x_m,y_m,z_m
+    std::string arrangement_time  = "last";    // of a snapshot file: last, or a time (s)
     long        seed              = 1;
     double      lattice_spacing_m = 0;   // 0 = spread evenly over the fewest layers
     double      lattice_jitter    = 0.1; // fraction of the free gap

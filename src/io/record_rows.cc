@@ -13,15 +13,19 @@ namespace graindamp
   }
 
   void
-  write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
+  write_particle_rows(std::ostream         &out,
+                      const double          t,
+                      const ParticleArrays &p,
+                      const double          radius_m)
   {
     for (std::size_t i = 0; i < p.size(); ++i)
       {
         write_csv_number(out, t, ',');
         out << p.id[i] << ',';
-        for (const double v : {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i]})
+        for (const double v :
+             {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]})
           write_csv_number(out, v, ',');
-        write_csv_number(out, p.wz[i], '\n');
+        write_csv_number(out, radius_m, '\n');
       }
   }
 

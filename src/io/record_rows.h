@@ -15,9 +15,12 @@ namespace graindamp
   void
   write_csv_number(std::ostream &out, double x, char separator);
   // particles.csv: time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,
-  // one row per particle.
+  // radius_m, one row per particle (spheres of one radius).
   void
-  write_particle_rows(std::ostream &out, double time_s, const ParticleArrays &particles);
+  write_particle_rows(std::ostream         &out,
+                      double                time_s,
+                      const ParticleArrays &particles,
+                      double                radius_m);
   // timeseries.csv: time_s,force_N, then NAME_w_m,NAME_v_m_s,NAME_a_m_s2 per sensor.
   void
   write_timeseries_header(std::ostream &out, const std::vector<std::string> &sensor_names);
