@@ -179,8 +179,11 @@ namespace graindamp
   double
   dem_step_cost_s(const Scene &scene, const double particles)
   {
+    const double per_contact_s =
+      dem_cost_per_contact_step_s +
+      (scene.particles.contact.resists_rotation() ? dem_cost_per_resisted_contact_step_s : 0.0);
     return dem_cost_per_particle_step_s * particles +
-           dem_cost_per_contact_step_s * predicted_settled_contacts(scene, particles);
+           per_contact_s * predicted_settled_contacts(scene, particles);
   }
 
   RunEstimate

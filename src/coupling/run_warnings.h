@@ -45,6 +45,9 @@ namespace graindamp
   // them are checked against measured runs by validation/bench_wall_prediction.py.
   constexpr double dem_cost_per_particle_step_s = 25e-9;
   constexpr double dem_cost_per_contact_step_s  = 29e-9;
+  // What rolling resistance adds to b: the run of validation/scenes/shaken_bed.prm with and
+  // without Particles/Rolling, settling included (twisting adds a tenth of it more).
+  constexpr double dem_cost_per_resisted_contact_step_s = 10e-9;
 
   // The contacts of the bed the particles settle into, with L = particles / the floor's
   // capacity (its area at a 2-D packing of 0.85 over pi r^2):

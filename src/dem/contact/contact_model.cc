@@ -65,6 +65,15 @@ namespace graindamp
     TwistingResistance::Coefficients::declare_parameters(particles.subsection("Twisting"));
   }
 
+  bool
+  ContactModel::resists_rotation() const
+  {
+    const ResistanceCoefficients &rolling  = coefficients<RollingResistance>();
+    const ResistanceCoefficients &twisting = coefficients<TwistingResistance>();
+    return rolling.friction_pp > 0 || rolling.friction_boundary > 0 || twisting.friction_pp > 0 ||
+           twisting.friction_boundary > 0;
+  }
+
   ContactModel
   ContactModel::parse_parameters(const ParameterSection &particles)
   {

@@ -57,6 +57,10 @@ namespace graindamp
     typename Part::Coefficients &
     coefficients();
 
+    // Whether a rolling or twisting resistance acts on some pair type.
+    bool
+    resists_rotation() const;
+
     // The choosing parameters in `particles`, and every registered part's own subsection.
     static void
     declare_parameters(const ParameterSection &particles);
