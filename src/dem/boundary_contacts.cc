@@ -76,9 +76,7 @@ namespace graindamp
           const TorqueHistory &t = torque_history_[slot(i, kind_[k])];
           b.rotation.spin_x[k] = e.wx[i], b.rotation.spin_y[k] = e.wy[i],
           b.rotation.spin_z[k] = e.wz[i];
-          b.rotation.roll_x[k] = t[0], b.rotation.roll_y[k] = t[1], b.rotation.roll_z[k] = t[2],
-          b.rotation.roll_energy[k] = t[3];
-          b.rotation.twist_rad[k] = t[4], b.rotation.twist_energy[k] = t[5];
+          b.rotation.load_history(k, t);
         }
   }
 
@@ -97,7 +95,7 @@ namespace graindamp
               if (batch_.resists_rotation)
                 {
                   TorqueHistory &t = torque_history_[slot(i, boundary)];
-                  accounts.book_dissipation_J(t[3] + t[5]);
+                  accounts.book_dissipation_J(ContactRotation::stored_J(t));
                   t = TorqueHistory{};
                 }
             }
@@ -124,12 +122,7 @@ namespace graindamp
           const int i = particle_[k];
           p.tx[i] += b.rotation.torque_x[k], p.ty[i] += b.rotation.torque_y[k],
             p.tz[i] += b.rotation.torque_z[k];
-          torque_history_[slot(i, kind_[k])] = TorqueHistory{b.rotation.roll_x[k],
-                                                             b.rotation.roll_y[k],
-                                                             b.rotation.roll_z[k],
-                                                             b.rotation.roll_energy[k],
-                                                             b.rotation.twist_rad[k],
-                                                             b.rotation.twist_energy[k]};
+          torque_history_[slot(i, kind_[k])] = b.rotation.history(k);
         }
   }
 

@@ -8,6 +8,7 @@
 // pairs that persist is carried over.
 #pragma once
 
+#include "src/dem/contact/contact_batch.h"
 #include "src/dem/particle_arrays.h"
 
 #include <array>
@@ -17,9 +18,6 @@
 namespace graindamp
 {
   using ContactHistory = std::array<double, 4>; // spring displacement x, y, z; stored energy
-  // The rolling and twisting springs' (ContactBatch): rolling displacement x, y, z and its
-  // energy, twist angle and its energy.
-  using TorqueHistory = std::array<double, 6>;
 
   class NeighbourList
   {

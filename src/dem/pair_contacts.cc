@@ -53,7 +53,7 @@ namespace graindamp
           if (batch_.resists_rotation)
             {
               TorqueHistory &t = neighbours.torque_history[s];
-              accounts.book_dissipation_J(t[3] + t[5]);
+              accounts.book_dissipation_J(ContactRotation::stored_J(t));
               t = TorqueHistory{};
             }
         }
@@ -180,9 +180,7 @@ namespace graindamp
         const TorqueHistory &t = neighbours.torque_history[slot_[k]];
         b.rotation.spin_x[k] = e.wx[i] - e.wx[j], b.rotation.spin_y[k] = e.wy[i] - e.wy[j];
         b.rotation.spin_z[k] = e.wz[i] - e.wz[j];
-        b.rotation.roll_x[k] = t[0], b.rotation.roll_y[k] = t[1], b.rotation.roll_z[k] = t[2],
-        b.rotation.roll_energy[k] = t[3];
-        b.rotation.twist_rad[k] = t[4], b.rotation.twist_energy[k] = t[5];
+        b.rotation.load_history(k, t);
       }
   }
 
@@ -260,12 +258,7 @@ namespace graindamp
           pz_[k] = qz_[k] - b.rotation.torque_z[k];
           qx_[k] += b.rotation.torque_x[k], qy_[k] += b.rotation.torque_y[k],
             qz_[k] += b.rotation.torque_z[k];
-          neighbours.torque_history[cs[k]] = TorqueHistory{b.rotation.roll_x[k],
-                                                           b.rotation.roll_y[k],
-                                                           b.rotation.roll_z[k],
-                                                           b.rotation.roll_energy[k],
-                                                           b.rotation.twist_rad[k],
-                                                           b.rotation.twist_energy[k]};
+          neighbours.torque_history[cs[k]] = b.rotation.history(k);
         }
   }
 

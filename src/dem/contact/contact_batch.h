@@ -1,6 +1,7 @@
 // What a contact law works on: the touching pairs of one pair type, as a struct of arrays.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -43,6 +44,10 @@ namespace graindamp
   // arm's, the partner taking its opposite (N m). History: the rolling spring's displacement
   // (m) and energy (J), the twisting spring's angle (rad) and energy (J);
   // `torque_energy_before` their sum on input.
+  // What a contact keeps of its rolling and twisting springs from step to step: rolling
+  // displacement x, y, z and its energy, twist angle and its energy.
+  using TorqueHistory = std::array<double, 6>;
+
   struct ContactRotation
   {
     std::vector<double> spin_x, spin_y, spin_z, torque_x, torque_y, torque_z;
@@ -52,6 +57,24 @@ namespace graindamp
     // Room for `capacity` contacts.
     void
     reserve(std::size_t capacity);
+    // Contact k's history in, and out after the step.
+    void
+    load_history(const std::size_t k, const TorqueHistory &h)
+    {
+      roll_x[k] = h[0], roll_y[k] = h[1], roll_z[k] = h[2], roll_energy[k] = h[3];
+      twist_rad[k] = h[4], twist_energy[k] = h[5];
+    }
+    TorqueHistory
+    history(const std::size_t k) const
+    {
+      return {roll_x[k], roll_y[k], roll_z[k], roll_energy[k], twist_rad[k], twist_energy[k]};
+    }
+    // The energy a history holds.
+    static double
+    stored_J(const TorqueHistory &h)
+    {
+      return h[3] + h[5];
+    }
   };
 
   struct ContactBatch
