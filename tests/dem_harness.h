@@ -25,21 +25,29 @@ namespace graindamp::testing
     std::unique_ptr<Coupler>    coupler;
     double                      dt = 0, t = 0;
 
-    // `boundary` defaults to the plate's material.
-    DemHarness(const ParticleParameters &species,
-               const std::vector<Vec3>  &positions,
-               double                    dt_s,
-               double                    gravity   = 9.81,
-               const ContainerGeometry  &container = ContainerGeometry(),
-               const BoundaryMaterial   *boundary  = nullptr)
+    // `boundary` defaults to the plate's material; `radii` and `species` (0-based) to each
+    // particle of the first species' Radius.
+    DemHarness(const ParticleParameters  &species,
+               const std::vector<Vec3>   &positions,
+               double                     dt_s,
+               double                     gravity   = 9.81,
+               const ContainerGeometry   &container = ContainerGeometry(),
+               const BoundaryMaterial    *boundary  = nullptr,
+               const std::vector<double> &radii     = {},
+               const std::vector<int>    &kinds     = {})
       : dt(dt_s)
     {
       RigidFloor::declare_parameters(ps.section("Rigid"));
       floor = std::make_unique<RigidFloor>(ps.section("Rigid"), plate, ModellingNeeds());
       const BoundaryMaterial plate_material =
         BoundaryMaterial::isotropic(plate.youngs_modulus_Pa, plate.poissons_ratio);
-      dem = std::make_unique<DemModel>(
-        species, boundary ? *boundary : plate_material, container, gravity, positions);
+      dem = std::make_unique<DemModel>(species,
+                                       boundary ? *boundary : plate_material,
+                                       container,
+                                       gravity,
+                                       positions,
+                                       radii,
+                                       kinds);
       floor->prepare({dt, {{"run", 0.0, 0, 0.0}}});
       coupler = std::make_unique<Coupler>(*floor, dem.get(), nullptr, dt, 1);
     }

@@ -104,7 +104,7 @@ namespace
   {
     return NormalForceRegistry::instance()
       .find(name, "test")
-      .create(ContactModel(), lead_pair(type));
+      .create(ContactKinds::one(ContactModel(), lead_pair(type)));
   }
 } // namespace
 
@@ -142,9 +142,10 @@ TEST(Registry, RefusesANameRegisteredTwice)
 TEST(Registry, TheContactPartFamiliesRefuseTheirNamesAgain)
 {
   auto &forces = NormalForceRegistry::instance();
-  EXPECT_THROW(forces.add({"hertz", "", "again", nullptr, nullptr, nullptr}), std::logic_error);
+  EXPECT_THROW(forces.add({"hertz", "", "again", nullptr, nullptr, nullptr, nullptr}),
+               std::logic_error);
   EXPECT_THROW(TangentialForceRegistry::instance().add(
-                 {"mindlin", "", "again", nullptr, nullptr, nullptr}),
+                 {"mindlin", "", "again", nullptr, nullptr, nullptr, nullptr}),
                std::logic_error);
   EXPECT_EQ(forces.entries().at("hertz").description.find("again"), std::string::npos);
 }
@@ -354,13 +355,13 @@ TEST_P(NormalForceContract, ForceIsTheDerivativeOfTheEnergyAndStiffnessOfTheForc
           const double force_slope  = (up.force_N - down.force_N) / (2 * h);
           EXPECT_NEAR(energy_slope / at.force_N, 1.0, 1e-6)
             << pair_name(type) << " delta " << delta;
-          EXPECT_NEAR(force_slope / part->stiffness(delta), 1.0, 1e-6)
+          EXPECT_NEAR(force_slope / part->stiffness(delta, 0), 1.0, 1e-6)
             << pair_name(type) << " delta " << delta;
           EXPECT_NEAR(at.root, std::sqrt(delta), 1e-15 * std::sqrt(delta));
           EXPECT_GT(at.energy_J, 0);
           worst = std::max({worst,
                             std::abs(energy_slope / at.force_N - 1),
-                            std::abs(force_slope / part->stiffness(delta) - 1)});
+                            std::abs(force_slope / part->stiffness(delta, 0) - 1)});
         }
       std::printf("%s %s: largest relative error of dE/d(delta) and dF/d(delta) %.2g\n",
                   GetParam().c_str(),
@@ -377,9 +378,9 @@ TEST_P(NormalForceContract, ElasticImpactStoresItsEnergyAndLastsTheContactTime)
       const double mass = lead_pair(type).effective_mass_kg;
       for (const double v : {0.1, 1.0, 5.0})
         {
-          const double peak = part->peak_overlap(v);
+          const double peak = part->peak_overlap(v, 0);
           EXPECT_NEAR(sample(*part, peak).energy_J / (0.5 * mass * v * v), 1.0, 1e-9);
-          const double t_c      = part->contact_time(v);
+          const double t_c      = part->contact_time(v, 0);
           const double measured = integrated_contact_time(*part, mass, v, t_c / 5000);
           EXPECT_NEAR(measured / t_c, 1.0, 0.01) << pair_name(type) << " at " << v << " m/s";
           std::printf("%s %s at %.1f m/s: contact time %.5g s, integrated %.5g s\n",
@@ -596,10 +597,10 @@ TEST_P(EnergyClosure, WorkIsStoredOrDissipatedAndDissipationIsNeverNegative)
   const auto                  normal     = normal_part(c.model.normal_force, c.type);
   const auto                  tangential = TangentialForceRegistry::instance()
                             .find(c.model.tangential_force, "test")
-                            .create(c.model, pair);
+                            .create(ContactKinds::one(c.model, pair));
   // About 1 um of overlap; shear to twice the displacement at which the tangential spring
   // holds 0.3 of the normal force, so that the contact sticks, slides and reverses.
-  const double          delta = 1e-6, k_t = tangential->stiffness(delta);
+  const double          delta = 1e-6, k_t = tangential->stiffness(delta, 0);
   const double          slip = k_t > 0 ? 0.3 * sample(*normal, delta).force_N / k_t : delta;
   const ScriptedHistory history{0.01, delta, 2 * slip};
   const HistorySummary  r = run_history(ContactLaw(c.model, pair),

@@ -124,9 +124,8 @@ TEST(TwistingResistance, ASphereSpinningOnTheFloorStopsAtTheClosedFormTime)
       farthest_rad = std::max(farthest_rad, std::abs(turned_rad));
     }
   const double delta = resting_overlap_m(species, plate);
-  const double k_tw  = TwistingResistance(species.contact.coefficients<TwistingResistance>(),
-                                         h->dem->boundary_law().pair())
-                        .angular_stiffness(delta);
+  const double k_tw =
+    TwistingResistance(h->dem->boundary_law().kinds()).angular_stiffness(delta, 0);
   const double swing_rad = 2 * (2.0 / 3.0 * mu_tw * a * species.mass_kg() * g) / k_tw;
   EXPECT_LT(farthest_rad, 1.05 * swing_rad);
   std::printf("twisting stop: %.6g s against %.6g s (error %.2g); then at most %.3g rad from "
@@ -161,9 +160,13 @@ namespace
   {
     ResistanceCoefficients k;
     k.friction_pp = k.friction_boundary = 0.05;
+    ContactModel model;
+    model.coefficients<RollingResistance>()  = {k};
+    model.coefficients<TwistingResistance>() = {k};
+    const ContactKinds kinds                 = ContactKinds::one(model, pair);
     if (c.rolling)
-      return std::make_unique<RollingResistance>(RollingResistance::Coefficients{k}, pair);
-    return std::make_unique<TwistingResistance>(TwistingResistance::Coefficients{k}, pair);
+      return std::make_unique<RollingResistance>(kinds);
+    return std::make_unique<TwistingResistance>(kinds);
   }
 } // namespace
 

@@ -152,6 +152,6 @@ TEST(SnapshotArrangement, ColumnsInAnyOrderAndASettledOverlapAreRead)
   ASSERT_EQ(o.status, 0) << o.output;
   const auto after = snapshots(out + "/particles.csv");
   ASSERT_EQ(after.at(0.0).size(), 2u);
-  EXPECT_EQ(after.at(0.0)[0], "0,0.25,0.25,0.02,0,0,-0.1,0,0,0,0.004");
-  EXPECT_EQ(after.at(0.0)[1], "1,0.25798,0.25,0.02,0,0,0,0,0,0,0.004");
+  EXPECT_EQ(after.at(0.0)[0], "0,0.25,0.25,0.02,0,0,-0.1,0,0,0,0.004,1");
+  EXPECT_EQ(after.at(0.0)[1], "1,0.25798,0.25,0.02,0,0,0,0,0,0,0.004,1");
 }

@@ -170,7 +170,7 @@ namespace
   {
     DemEnergies               one_energies, energies;
     const std::vector<double> one = bed_after_steps(1, 400, one_energies, species);
-    ASSERT_EQ(one.size(), 15u * 24 * 24 * 16);
+    ASSERT_EQ(one.size(), 18u * 24 * 24 * 16);
     for (const int count : {2, 3})
       {
         const std::vector<double> state = bed_after_steps(count, 400, energies, species);

@@ -309,7 +309,7 @@ namespace graindamp
     , overrides(std::move(overrides_))
     , members(members_)
     , scene(Scene::load(scene_file, with_setting(overrides, "Particles/Seed=1")))
-    , has_bare(with_bare_plate && scene.particles.count > 0)
+    , has_bare(with_bare_plate && scene.particles.total_count() > 0)
     , first_task(static_cast<int>(tasks.size()))
   {
     // Backend/Type = auto chooses once for the whole group, on rank 0, for every rank: every

@@ -163,14 +163,19 @@ namespace graindamp
   {
     using Declarer = std::function<void(const ParameterSection &)>;
     using Parser   = std::function<std::any(const ParameterSection &)>;
-    using Creator  = std::function<std::unique_ptr<Interface>(CreateArgs...)>;
+    using PairParser =
+      std::function<std::any(const ParameterSection &, const std::any &, const std::any &)>;
+    using Creator = std::function<std::unique_ptr<Interface>(CreateArgs...)>;
 
     std::string name;        // chosen with this name in the scene file
     std::string subsection;  // the plugin's own parameter subsection ("" = none)
     std::string description; // one line
     Declarer    declare;     // declares the plugin's parameters in its subsection
     Parser      parse;       // reads its subsection into the plugin's coefficients
-    Creator     create;      // builds the plugin (the arguments carry the coefficients)
+    // The coefficients of a pair of two others (contact parts: of an unlike pair of
+    // species): those its subsection sets, the rest mixed from the two.
+    PairParser parse_pair;
+    Creator    create; // builds the plugin (the arguments carry the coefficients)
   };
 
   template <typename Interface, typename... CreateArgs>

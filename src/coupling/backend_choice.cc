@@ -183,7 +183,7 @@ namespace graindamp
       needs.accuracy > 0 ? "Simulation/Accuracy" : "the defaults, held to auto's";
     std::string text =
       source + " " + percent(target) + ": the modes up to the band within " + percent(target);
-    if (scene.particles.count == 0)
+    if (scene.particles.total_count() == 0)
       return text + " (no particles: nothing coupled to promise)";
     text += "; the coupled response: the (1,1) peak within " + percent(target) +
             ", the hammer's input energy and the particles' dissipation within " +

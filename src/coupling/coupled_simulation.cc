@@ -30,14 +30,19 @@ namespace graindamp
   {
     const bool from_file =
       scene.particles.arrangement != "lattice" && scene.particles.arrangement != "random";
-    if (scene.particles.count == 0 && !from_file)
+    if (scene.particles.total_count() == 0 && !from_file)
       return nullptr;
     const ParticleStart start =
       start_particles(scene.particles, scene.plate, scene.container, scene.folder);
     const BoundaryMaterial boundary =
       BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio);
-    auto dem = std::make_unique<DemModel>(
-      scene.particles, boundary, scene.container, scene.simulation.gravity_m_s2, start.positions);
+    auto dem = std::make_unique<DemModel>(scene.particles,
+                                          boundary,
+                                          scene.container,
+                                          scene.simulation.gravity_m_s2,
+                                          start.positions,
+                                          start.radii,
+                                          start.species);
     if (!start.velocities.empty() || !start.spins.empty())
       dem->set_initial_motion(start.velocities, start.spins);
     return dem;

@@ -31,8 +31,7 @@ namespace graindamp
         else
           {
             particles_out_.open(path);
-            particles_out_
-              << "time_s,id,x_m,y_m,z_m,vx_m_s,vy_m_s,vz_m_s,wx_rad_s,wy_rad_s,wz_rad_s,radius_m\n";
+            particles_out_ << particle_rows_header;
           }
         if (!particles_out_)
           throw std::runtime_error("cannot write " + path);
@@ -58,13 +57,13 @@ namespace graindamp
     if (particle_stride_ > 0 && n % particle_stride_ == 0)
       {
         const auto out_start = stopwatch::now();
-        write_particle_rows(particles_out_, t, dem->particles(), dem->radius());
+        write_particle_rows(particles_out_, t, dem->particles());
         timings.output_s += stopwatch::seconds_since(out_start);
       }
     if (vtk_ && n % vtk_->stride() == 0)
       {
         const auto out_start = stopwatch::now();
-        vtk_->write_frame(n, plate, dem ? &dem->particles() : nullptr, dem ? dem->radius() : 0.0);
+        vtk_->write_frame(n, plate, dem ? &dem->particles() : nullptr);
         timings.output_s += stopwatch::seconds_since(out_start);
       }
   }

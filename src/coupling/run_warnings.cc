@@ -147,7 +147,7 @@ namespace graindamp
     floor_capacity(const Scene &scene)
     {
       const ContainerGeometry &c    = scene.container;
-      const double             r    = scene.particles.radius_m;
+      const double             r    = scene.particles.representative_radius_m();
       const double             wide = c.present ? c.x_max_m - c.x_min_m : scene.plate.length_x_m;
       const double             deep = c.present ? c.y_max_m - c.y_min_m : scene.plate.length_y_m;
       return 0.85 * wide * deep / (M_PI * r * r);
@@ -166,7 +166,7 @@ namespace graindamp
     if (particles <= 0)
       return 0;
     const ContainerGeometry &c      = scene.container;
-    const double             r      = scene.particles.radius_m;
+    const double             r      = scene.particles.representative_radius_m();
     const double             layers = particles / floor_capacity(scene);
     const double             pairs =
       particles * (layers <= 1 ? 0.5 * layers * layers : 0.5 + 0.18 * (layers - 1));
@@ -181,7 +181,8 @@ namespace graindamp
   {
     const double per_contact_s =
       dem_cost_per_contact_step_s +
-      (scene.particles.contact.resists_rotation() ? dem_cost_per_resisted_contact_step_s : 0.0);
+      (scene.particles.resists_rotation() ? dem_cost_per_resisted_contact_step_s : 0.0) +
+      (scene.particles.mixed() ? dem_cost_per_mixed_contact_step_s : 0.0);
     return dem_cost_per_particle_step_s * particles +
            per_contact_s * predicted_settled_contacts(scene, particles);
   }

@@ -48,6 +48,9 @@ namespace graindamp
   // What rolling resistance adds to b: the run of validation/scenes/shaken_bed.prm with and
   // without Particles/Rolling, settling included (twisting adds a tenth of it more).
   constexpr double dem_cost_per_resisted_contact_step_s = 10e-9;
+  // What a bed of particles not all alike (species, sizes: each contact carries its kind and
+  // bodies) adds to b: shaken_bed.prm with and without a one-radius size table.
+  constexpr double dem_cost_per_mixed_contact_step_s = 7e-9;
 
   // The contacts of the bed the particles settle into, with L = particles / the floor's
   // capacity (its area at a 2-D packing of 0.85 over pi r^2):

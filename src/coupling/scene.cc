@@ -143,7 +143,7 @@ namespace graindamp
     ModellingNeeds needs;
     needs.frequency_band_Hz   = simulation.frequency_band_Hz;
     needs.accuracy            = simulation.accuracy;
-    needs.has_particle_region = particles.count > 0;
+    needs.has_particle_region = particles.total_count() > 0;
     needs.particle_region =
       container.present ?
         SurfaceBox{container.x_min_m, container.x_max_m, container.y_min_m, container.y_max_m} :
@@ -152,11 +152,11 @@ namespace graindamp
       needs.load_points.push_back(excitation.position());
     // With particles, the hammer's reach (a recorded force's is taken as the band's), at
     // most accuracy::largest_reach_over_band times the band.
-    if (particles.count > 0 && excitation.reach_Hz() > 0)
+    if (particles.total_count() > 0 && excitation.reach_Hz() > 0)
       needs.load_reach_Hz = std::clamp(excitation.reach_Hz(),
                                        needs.frequency_band_Hz,
                                        accuracy::largest_reach_over_band * needs.frequency_band_Hz);
-    if (particles.count > 0)
+    if (particles.total_count() > 0)
       needs.contact_reach_Hz = 1 / plate_contact_time_s(*this);
     return needs;
   }

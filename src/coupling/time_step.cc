@@ -162,16 +162,17 @@ namespace graindamp
   double
   plate_contact_time_s(const Scene &scene)
   {
-    const ContactLaw law(
-      scene.particles.contact,
-      boundary_pair_properties(scene.particles,
-                               BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa,
-                                                           scene.plate.poissons_ratio)));
-    double highest = 0; // only a bed without a container falls from its arrangement's top
+    const ContactLaw law(boundary_contact_kinds(
+      scene.particles,
+      BoundaryMaterial::isotropic(scene.plate.youngs_modulus_Pa, scene.plate.poissons_ratio)));
+    double           highest = 0; // only a bed without a container falls from its arrangement's top
     if (!scene.container.present)
-      for (const Vec3 &p :
-           arrange_particles(scene.particles, scene.plate, scene.container, scene.folder))
-        highest = std::max(highest, p.z + scene.particles.radius_m);
+      {
+        const ParticleStart start =
+          start_particles(scene.particles, scene.plate, scene.container, scene.folder);
+        for (std::size_t k = 0; k < start.positions.size(); ++k)
+          highest = std::max(highest, start.positions[k].z + start.radii[k]);
+      }
     return law.contact_time(largest_impact_speed(scene, PlateStepFacts{}, highest));
   }
 

@@ -14,5 +14,6 @@ target_sources(graindamp_dem PRIVATE
   pair_contacts.cc
   particle_arrangement.cc
   particle_parameters.cc
+  size_distribution.cc
   wall_contacts.cc)
 add_subdirectory(contact)

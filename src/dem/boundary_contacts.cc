@@ -9,11 +9,10 @@
 namespace graindamp
 {
   BoundaryContacts::BoundaryContacts(std::shared_ptr<const ContactLaw> law,
-                                     const double                      radius_m,
                                      const std::size_t                 particle_count)
     : law_(std::move(law))
-    , radius_m_(radius_m)
   {
+    batch_.pairing.active = law_->kinds().per_contact();
     history_.assign(boundary_count * particle_count, ContactHistory{0, 0, 0, 0});
     touched_before_.assign(particle_count, 0);
     batch_.resists_rotation = law_->resists_rotation();
@@ -22,8 +21,10 @@ namespace graindamp
   }
 
   void
-  BoundaryContacts::begin_step(const std::size_t particle_count)
+  BoundaryContacts::begin_step(const ParticleArrays &particles)
   {
+    particles_                       = &particles;
+    const std::size_t particle_count = particles.size();
     batch_.clear();
     particle_.clear(), kind_.clear(), lever_m_.clear();
     surface_.clear(), surface_velocity_m_s_.clear();
@@ -46,7 +47,9 @@ namespace graindamp
     b.nx[k] = nx, b.ny[k] = ny, b.nz[k] = nz, b.overlap[k] = overlap;
     particle_.push_back(static_cast<int>(i));
     kind_.push_back(boundary);
-    lever_m_.push_back(radius_m_ - overlap);
+    lever_m_.push_back(particles_->radius[i] - overlap);
+    if (b.pairing.active)
+      b.pairing.set(k, particles_->species[i], particles_->radius[i], particles_->mass[i]);
     surface_.push_back(surface);
     surface_velocity_m_s_.push_back(surface_velocity);
   }

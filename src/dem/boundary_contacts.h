@@ -42,14 +42,13 @@ namespace graindamp
       boundary_count
     };
 
-    // Spheres of radius `radius_m` under `law` (immutable: copies share it).
-    BoundaryContacts(std::shared_ptr<const ContactLaw> law,
-                     double                            radius_m,
-                     std::size_t                       particle_count);
+    // `particle_count` spheres under `law` (immutable: copies share it), whose kinds are
+    // the species (contact_kinds.h).
+    BoundaryContacts(std::shared_ptr<const ContactLaw> law, std::size_t particle_count);
 
-    // A step of `particle_count` particles, with no contact yet.
+    // A step of the particles, with no contact yet.
     void
-    begin_step(std::size_t particle_count);
+    begin_step(const ParticleArrays &particles);
     // A contact of particle i with `boundary`: the unit normal (nx, ny, nz) into the
     // particle, the overlap (m), where the contact stands on the surface and the surface's
     // vertical velocity there (the boundary does not turn).
@@ -144,7 +143,8 @@ namespace graindamp
 
   private:
     std::shared_ptr<const ContactLaw> law_;
-    double                            radius_m_;
+    // The particles of the step (their radius, mass and species).
+    const ParticleArrays *particles_ = nullptr;
     // The contacts of this step: the particle, the boundary it touches, the lever arm of
     // its contact point, where it stands on the surface and the surface velocity it saw.
     ContactBatch               batch_;

@@ -19,32 +19,39 @@ namespace graindamp
     constexpr double lost_below_m = -1.0;
   } // namespace
 
-  DemModel::DemModel(const ParticleParameters &species,
-                     const BoundaryMaterial   &boundary,
-                     const ContainerGeometry  &container,
-                     const double              gravity,
-                     const std::vector<Vec3>  &positions)
+  DemModel::DemModel(const ParticleParameters  &particles,
+                     const BoundaryMaterial    &boundary,
+                     const ContainerGeometry   &container,
+                     const double               gravity,
+                     const std::vector<Vec3>   &positions,
+                     const std::vector<double> &radii,
+                     const std::vector<int>    &species)
     : container_(container)
+    , alike_(!particles.mixed())
     , gravity_(gravity)
-    , radius_(species.radius_m)
-    , mass_(species.mass_kg())
-    , inertia_(species.moment_of_inertia_kg_m2())
-    , skin_(0.2 * species.radius_m)
-    , pairs_(std::make_shared<const ContactLaw>(species.contact, particle_pair_properties(species)),
-             radius_)
-    , boundaries_(std::make_shared<const ContactLaw>(species.contact,
-                                                     boundary_pair_properties(species, boundary)),
-                  radius_,
+    , radius_(particles.largest_radius_of_all_m())
+    , mass_(particles.mass_kg())
+    , inertia_(particles.moment_of_inertia_kg_m2())
+    , skin_(0.2 * radius_)
+    , pairs_(std::make_shared<const ContactLaw>(particle_contact_kinds(particles)),
+             1 + particles.more_species.size())
+    , boundaries_(std::make_shared<const ContactLaw>(boundary_contact_kinds(particles, boundary)),
                   positions.size())
-    , floor_(radius_, container)
-    , walls_(radius_, container)
-    , accounts_(mass_, inertia_, radius_, gravity)
+    , floor_(container)
+    , walls_(container)
+    , accounts_(gravity)
   {
-    neighbours_.keeps_torque_history = pairs_.law().resists_rotation();
+    neighbours_.keeps_torque_history         = pairs_.law().resists_rotation();
+    const std::vector<SpeciesParameters> all = particles.species();
     p_.resize(positions.size());
     for (std::size_t i = 0; i < positions.size(); ++i)
       {
-        p_.id[i] = static_cast<long>(i);
+        p_.id[i]                   = static_cast<long>(i);
+        p_.species[i]              = species.empty() ? 0 : species[i];
+        const SpeciesParameters &s = all[static_cast<std::size_t>(p_.species[i])];
+        p_.radius[i]               = radii.empty() ? s.radius_m : radii[i];
+        p_.mass[i]                 = s.mass_kg(p_.radius[i]);
+        p_.inertia[i]              = s.moment_of_inertia_kg_m2(p_.radius[i]);
         p_.x[i] = positions[i].x, p_.y[i] = positions[i].y, p_.z[i] = positions[i].z;
       }
     accounts_.start_at_rest(p_);
@@ -78,7 +85,7 @@ namespace graindamp
     add_body_forces();
     particle_particle_contacts();
     boundary_contacts(plate, lead_s, load_weight, loads);
-    accounts_.account_level(p_, estimate_, settling_damping_, dt_, pairs_, boundaries_);
+    accounts_.account_level(p_, alike_, estimate_, settling_damping_, dt_, pairs_, boundaries_);
     ++stats_.steps;
     timings_.contacts_s += seconds_since(start);
   }
@@ -89,7 +96,7 @@ namespace graindamp
     if (!neighbours_.needs_rebuild(p_))
       return;
     drop_lost_particles();
-    neighbours_.build(p_, 2 * radius_ + skin_, skin_);
+    neighbours_.build(p_, 2 * radius_ + skin_, skin_); // radius_: the largest
   }
 
   void
@@ -126,16 +133,19 @@ namespace graindamp
     const std::size_t   n = p_.size();
     ParticleVelocities &e = estimate_;
     e.resize(n);
-    const double a = 0.5 * dt_ / mass_, b = 0.5 * dt_ / inertia_;
-    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
+    const double half_dt = 0.5 * dt_;
+    with_mass_and_inertia([&](const auto mass, const auto inertia) {
+      parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-      for (std::size_t i = begin; i < end; ++i)
-        {
-          e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i],
-          e.vz[i] = p_.vz[i] + a * p_.fz[i];
-          e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i],
-          e.wz[i] = p_.wz[i] + b * p_.tz[i];
-        }
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double a = half_dt / mass[i], b = half_dt / inertia[i];
+            e.vx[i] = p_.vx[i] + a * p_.fx[i], e.vy[i] = p_.vy[i] + a * p_.fy[i],
+            e.vz[i] = p_.vz[i] + a * p_.fz[i];
+            e.wx[i] = p_.wx[i] + b * p_.tx[i], e.wy[i] = p_.wy[i] + b * p_.ty[i],
+            e.wz[i] = p_.wz[i] + b * p_.tz[i];
+          }
+      });
     });
   }
 
@@ -143,20 +153,22 @@ namespace graindamp
   DemModel::add_body_forces()
   {
     // Gravity, and the settling drag on the estimated velocity and spin.
-    const std::size_t n      = p_.size();
-    const double      weight = mass_ * gravity_;
-    const double      drag = settling_damping_ * mass_, spin_drag = settling_damping_ * inertia_;
-    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
+    const std::size_t n = p_.size();
+    const double      g = gravity_, rate = settling_damping_;
+    with_mass_and_inertia([&](const auto mass, const auto inertia) {
+      parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-      for (std::size_t i = begin; i < end; ++i)
-        {
-          p_.fx[i] = -drag * estimate_.vx[i];
-          p_.fy[i] = -drag * estimate_.vy[i];
-          p_.fz[i] = -drag * estimate_.vz[i] - weight;
-          p_.tx[i] = -spin_drag * estimate_.wx[i];
-          p_.ty[i] = -spin_drag * estimate_.wy[i];
-          p_.tz[i] = -spin_drag * estimate_.wz[i];
-        }
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double drag = rate * mass[i], spin_drag = rate * inertia[i];
+            p_.fx[i] = -drag * estimate_.vx[i];
+            p_.fy[i] = -drag * estimate_.vy[i];
+            p_.fz[i] = -drag * estimate_.vz[i] - mass[i] * g;
+            p_.tx[i] = -spin_drag * estimate_.wx[i];
+            p_.ty[i] = -spin_drag * estimate_.wy[i];
+            p_.tz[i] = -spin_drag * estimate_.wz[i];
+          }
+      });
     });
   }
 
@@ -183,7 +195,7 @@ namespace graindamp
   {
     // The contacts, floor and lid first, walls after: their order in the batch is that of
     // the plate's loads.
-    boundaries_.begin_step(p_.size());
+    boundaries_.begin_step(p_);
     floor_.find_contacts(plate, lead_s, p_, boundaries_, timings_);
     if (container_.present)
       walls_.find_contacts(plate, lead_s, p_, boundaries_, stats_, timings_);
@@ -209,7 +221,7 @@ namespace graindamp
   {
     const auto        start = stopwatch::now();
     const std::size_t n     = p_.size();
-    const double      dt = dt_, inv_m = 1.0 / mass_, inv_i = 1.0 / inertia_;
+    const double      dt    = dt_;
     double *__restrict x = p_.x.data(), *__restrict y = p_.y.data(), *__restrict z = p_.z.data();
     double *__restrict vx = p_.vx.data(), *__restrict vy = p_.vy.data(),
                        *__restrict vz = p_.vz.data();
@@ -219,14 +231,17 @@ namespace graindamp
                              *__restrict fz = p_.fz.data();
     const double *__restrict tx = p_.tx.data(), *__restrict ty = p_.ty.data(),
                              *__restrict tz = p_.tz.data();
-    parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
+    with_mass_and_inertia([&](const auto mass, const auto inertia) {
+      parallel::for_blocks(n, dem_blocks::particles, [&](std::size_t begin, std::size_t end) {
 #pragma omp simd
-      for (std::size_t i = begin; i < end; ++i)
-        {
-          vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
-          wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
-          x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
-        }
+        for (std::size_t i = begin; i < end; ++i)
+          {
+            const double inv_m = 1.0 / mass[i], inv_i = 1.0 / inertia[i];
+            vx[i] += dt * fx[i] * inv_m, vy[i] += dt * fy[i] * inv_m, vz[i] += dt * fz[i] * inv_m;
+            wx[i] += dt * tx[i] * inv_i, wy[i] += dt * ty[i] * inv_i, wz[i] += dt * tz[i] * inv_i;
+            x[i] += dt * vx[i], y[i] += dt * vy[i], z[i] += dt * vz[i];
+          }
+      });
     });
     accounts_.book_kick();
     timings_.integration_s += seconds_since(start);

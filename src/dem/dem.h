@@ -47,11 +47,15 @@ namespace graindamp
   class DemModel
   {
   public:
-    DemModel(const ParticleParameters &species,
-             const BoundaryMaterial   &boundary,
-             const ContainerGeometry  &container,
-             double                    gravity_m_s2,
-             const std::vector<Vec3>  &positions);
+    // The particles at `positions`, each of its species (0-based; empty: all of the first)
+    // and radius (empty: each its species' Radius).
+    DemModel(const ParticleParameters  &particles,
+             const BoundaryMaterial    &boundary,
+             const ContainerGeometry   &container,
+             double                     gravity_m_s2,
+             const std::vector<Vec3>   &positions,
+             const std::vector<double> &radii   = {},
+             const std::vector<int>    &species = {});
     // The particles set moving before the first step: velocities and angular velocities
     // (either may be empty: at rest), with the kinetic energy they bring.
     void
@@ -143,6 +147,8 @@ namespace graindamp
     {
       return boundaries_.law();
     }
+    // The largest radius of a particle (m), and the mass of one of the first species'
+    // Radius (kg).
     double
     radius() const
     {
@@ -152,6 +158,12 @@ namespace graindamp
     mass() const
     {
       return mass_;
+    }
+    // Whether the particles are all alike (one species of one size).
+    bool
+    particles_alike() const
+    {
+      return alike_;
     }
     long
     neighbour_builds() const
@@ -183,7 +195,20 @@ namespace graindamp
                       double            load_weight,
                       PlateLoads       &loads);
 
+    // f(mass, inertia) with each particle's mass and moment of inertia: scalars where the
+    // particles are alike (SameForAll), their arrays otherwise.
+    template <class F>
+    void
+    with_mass_and_inertia(F &&f) const
+    {
+      if (alike_)
+        f(SameForAll{mass_}, SameForAll{inertia_});
+      else
+        f(p_.mass.data(), p_.inertia.data());
+    }
+
     ContainerGeometry container_;
+    bool              alike_;
     double            gravity_, radius_, mass_, inertia_;
     double            dt_ = 0, settling_damping_ = 0;
     ParticleArrays    p_;

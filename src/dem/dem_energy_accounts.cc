@@ -6,14 +6,8 @@
 
 namespace graindamp
 {
-  DemEnergyAccounts::DemEnergyAccounts(const double mass_kg,
-                                       const double moment_of_inertia_kg_m2,
-                                       const double radius_m,
-                                       const double gravity_m_s2)
-    : mass_kg_(mass_kg)
-    , inertia_kg_m2_(moment_of_inertia_kg_m2)
-    , radius_m_(radius_m)
-    , gravity_m_s2_(gravity_m_s2)
+  DemEnergyAccounts::DemEnergyAccounts(const double gravity_m_s2)
+    : gravity_m_s2_(gravity_m_s2)
   {}
 
   void
@@ -21,8 +15,8 @@ namespace graindamp
   {
     surface_track_.assign(BoundaryContacts::boundary_count * p.size(),
                           SurfaceTrack{0, 0, {0, 0, 0, 0, 0}, -1});
-    for (const double z : p.z)
-      gravitational_J_ += mass_kg_ * gravity_m_s2_ * z;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      gravitational_J_ += p.mass[i] * gravity_m_s2_ * p.z[i];
     kicked_ = {0, gravitational_J_, 0};
   }
 
@@ -31,8 +25,8 @@ namespace graindamp
   {
     double kinetic = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
-      kinetic += 0.5 * mass_kg_ * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
-                 0.5 * inertia_kg_m2_ * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
+      kinetic += 0.5 * p.mass[i] * (p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i]) +
+                 0.5 * p.inertia[i] * (p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i]);
     kinetic_J_        = kinetic;
     kicked_.kinetic_J = kinetic;
   }
@@ -42,7 +36,7 @@ namespace graindamp
   {
     const double v2 = p.vx[i] * p.vx[i] + p.vy[i] * p.vy[i] + p.vz[i] * p.vz[i];
     const double w2 = p.wx[i] * p.wx[i] + p.wy[i] * p.wy[i] + p.wz[i] * p.wz[i];
-    lost_J_ += 0.5 * mass_kg_ * v2 + 0.5 * inertia_kg_m2_ * w2 + mass_kg_ * gravity_m_s2_ * p.z[i];
+    lost_J_ += 0.5 * p.mass[i] * v2 + 0.5 * p.inertia[i] * w2 + p.mass[i] * gravity_m_s2_ * p.z[i];
     ++lost_count_;
   }
 
@@ -93,25 +87,27 @@ namespace graindamp
     surface_work_J_ += surface_work;
   }
 
-  void
-  DemEnergyAccounts::account_level(const ParticleArrays     &p,
-                                   const ParticleVelocities &estimate,
-                                   const double              drag_rate_1_s,
-                                   const double              dt_s,
-                                   const PairContacts       &pairs,
-                                   const BoundaryContacts   &boundaries)
+  namespace
   {
-    // The centred velocities v^n = v^{n-1/2} + dt/2 F^n/m at the level of the forces just
-    // computed: the kinetic energy there, and the dissipation of the step about it.
-    const std::size_t   n = p.size();
-    const double        a = 0.5 * dt_s / mass_kg_, b = 0.5 * dt_s / inertia_kg_m2_;
-    ParticleVelocities &c = centred_;
-    c.resize(n);
-    const double mass = mass_kg_, inertia = inertia_kg_m2_;
-    // The scalars are the block's copies and the arrays' pointers its own (restrict), so
-    // that the loop vectorises on plain loads (through a captured reference, GCC gathers).
-    const auto block_sums = [&p, &estimate, &c, a, b, mass, inertia](const std::size_t begin,
-                                                                     const std::size_t end) {
+    // The centred velocities v^n = v^{n-1/2} + dt/2 F^n/m of the particles [begin, end),
+    // into `c`, and their sums: sum w_m |v|^2, sum w_I |w|^2, sum w_m z and the settling
+    // drag's power per unit rate. The weights w_m, w_I are 1 where the particles are alike
+    // (the mass then multiplies the sums) and each particle's mass and inertia otherwise.
+    template <class Mass, class Inertia, class MassWeight, class InertiaWeight>
+    parallel::Sums<4>
+    level_sums(const ParticleArrays     &p,
+               const ParticleVelocities &estimate,
+               ParticleVelocities       &c,
+               const double              half_dt,
+               const Mass                mass,
+               const Inertia             inertia,
+               const MassWeight          mass_weight,
+               const InertiaWeight       inertia_weight,
+               const std::size_t         begin,
+               const std::size_t         end)
+    {
+      // The arrays' pointers are the block's own (restrict), so that the loop vectorises
+      // on plain loads (through a captured reference, GCC gathers).
       const double *__restrict vx = p.vx.data(), *__restrict vy = p.vy.data(),
                                *__restrict vz = p.vz.data();
       const double *__restrict wx = p.wx.data(), *__restrict wy = p.wy.data(),
@@ -133,24 +129,70 @@ namespace graindamp
 #pragma omp simd reduction(+ : speed2, spin2, height, drag_power)
       for (std::size_t i = begin; i < end; ++i)
         {
+          const double a = half_dt / mass[i], b = half_dt / inertia[i];
           cx[i] = vx[i] + a * fx[i], cy[i] = vy[i] + a * fy[i], cz[i] = vz[i] + a * fz[i];
           ox[i] = wx[i] + b * tx[i], oy[i] = wy[i] + b * ty[i], oz[i] = wz[i] + b * tz[i];
-          speed2 += cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i];
-          spin2 += ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i];
-          height += z[i];
+          speed2 += mass_weight[i] * (cx[i] * cx[i] + cy[i] * cy[i] + cz[i] * cz[i]);
+          spin2 += inertia_weight[i] * (ox[i] * ox[i] + oy[i] * oy[i] + oz[i] * oz[i]);
+          height += mass_weight[i] * z[i];
           // The settling drag -c m e (e: the velocity estimate) over the centred velocity.
-          drag_power += mass * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
-                        inertia * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
+          drag_power += mass[i] * (ex[i] * cx[i] + ey[i] * cy[i] + ez[i] * cz[i]) +
+                        inertia[i] * (gx[i] * ox[i] + gy[i] * oy[i] + gz[i] * oz[i]);
         }
       return parallel::Sums<4>{{speed2, spin2, height, drag_power}};
-    };
+    }
+  } // namespace
+
+  void
+  DemEnergyAccounts::account_level(const ParticleArrays     &p,
+                                   const bool                alike,
+                                   const ParticleVelocities &estimate,
+                                   const double              drag_rate_1_s,
+                                   const double              dt_s,
+                                   const PairContacts       &pairs,
+                                   const BoundaryContacts   &boundaries)
+  {
+    // The centred velocities at the level of the forces just computed: the kinetic energy
+    // there, and the dissipation of the step about it.
+    const std::size_t   n = p.size();
+    ParticleVelocities &c = centred_;
+    c.resize(n);
+    const double half_dt = 0.5 * dt_s;
+    // Where alike, one mass and inertia multiply the sums.
+    const double mass    = alike && n > 0 ? p.mass[0] : 1.0,
+                 inertia = alike && n > 0 ? p.inertia[0] : 1.0;
+    const auto block_sums =
+      [&p, &estimate, &c, half_dt, alike, mass, inertia](const std::size_t begin,
+                                                         const std::size_t end) {
+        if (alike)
+          return level_sums(p,
+                            estimate,
+                            c,
+                            half_dt,
+                            SameForAll{mass},
+                            SameForAll{inertia},
+                            SameForAll{1.0},
+                            SameForAll{1.0},
+                            begin,
+                            end);
+        return level_sums(p,
+                          estimate,
+                          c,
+                          half_dt,
+                          p.mass.data(),
+                          p.inertia.data(),
+                          p.mass.data(),
+                          p.inertia.data(),
+                          begin,
+                          end);
+      };
     const parallel::Sums<4> sums =
       parallel::sum_blocks<parallel::Sums<4>>(n, dem_blocks::particles, block_sums);
     const double speed2 = sums[0], spin2 = sums[1], height = sums[2], drag_power = sums[3];
-    kinetic_J_       = 0.5 * mass_kg_ * speed2 + 0.5 * inertia_kg_m2_ * spin2;
-    gravitational_J_ = mass_kg_ * gravity_m_s2_ * height;
+    kinetic_J_       = 0.5 * mass * speed2 + 0.5 * inertia * spin2;
+    gravitational_J_ = mass * gravity_m_s2_ * height;
     step_dissipation_J_ =
-      drag_rate_1_s * drag_power * dt_s + contact_dissipation_J(dt_s, pairs, boundaries);
+      drag_rate_1_s * drag_power * dt_s + contact_dissipation_J(dt_s, p, pairs, boundaries);
     const ContactBatch &bd         = boundaries.batch();
     double              kick_power = 0;
     for (std::size_t k = 0; k < bd.size; ++k)
@@ -160,6 +202,7 @@ namespace graindamp
 
   double
   DemEnergyAccounts::contact_dissipation_J(const double            dt_s,
+                                           const ParticleArrays   &p,
                                            const PairContacts     &pairs,
                                            const BoundaryContacts &boundaries) const
   {
@@ -187,16 +230,29 @@ namespace graindamp
                              *__restrict vz = c.vz.data();
     const double *__restrict wx = c.wx.data(), *__restrict wy = c.wy.data(),
                              *__restrict wz = c.wz.data();
-    const double radius                     = radius_m_;
+    const double *__restrict r              = p.radius.data();
+    const bool   alike                      = !pp.pairing.active;
+    const double radius                     = p.size() > 0 ? r[0] : 0.0; // where alike
     const auto   block_dissipation          = [&](const std::size_t begin, const std::size_t end) {
       double dissipated = 0;
 #pragma omp simd reduction(+ : dissipated)
       for (std::size_t k = begin; k < end; ++k)
         {
           const int    i = ci[k], j = cj[k];
-          const double lever = radius - 0.5 * pp.overlap[k];
           const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
-          const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+          // (lever_i w_i + lever_j w_j) = lever (w_i + w_j) where alike.
+          double lever = 1, sx, sy, sz;
+          if (alike)
+            {
+              lever = radius - 0.5 * pp.overlap[k];
+              sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+            }
+          else
+            {
+              const double li = r[i] - 0.5 * pp.overlap[k], lj = r[j] - 0.5 * pp.overlap[k];
+              sx = li * wx[i] + lj * wx[j], sy = li * wy[i] + lj * wy[j];
+              sz = li * wz[i] + lj * wz[j];
+            }
           dissipated += dissipation(pp,
                                     k,
                                     vx[i] - vx[j] - lever * (sy * nz - sz * ny),

@@ -69,11 +69,8 @@ namespace graindamp
   class DemEnergyAccounts
   {
   public:
-    // Spheres of mass m, moment of inertia I and radius r under gravity g.
-    DemEnergyAccounts(double mass_kg,
-                      double moment_of_inertia_kg_m2,
-                      double radius_m,
-                      double gravity_m_s2);
+    // Spheres under gravity g (each of its mass, inertia and radius: ParticleArrays).
+    explicit DemEnergyAccounts(double gravity_m_s2);
 
     void
     set_surface_work_rule(const SurfaceWorkRule rule)
@@ -125,9 +122,11 @@ namespace graindamp
     void
     book_surface_work(const BoundaryContacts &contacts, double dt_s);
     // After the forces of a level: the energies there (from the velocities centred on it)
-    // and the step's dissipation and kick work, which book_kick() books.
+    // and the step's dissipation and kick work, which book_kick() books. `alike`: the
+    // particles are all alike (their sums then keep the scalar mass and inertia).
     void
     account_level(const ParticleArrays     &particles,
+                  bool                      alike,
                   const ParticleVelocities &estimate,
                   double                    drag_rate_1_s,
                   double                    dt_s,
@@ -171,6 +170,7 @@ namespace graindamp
   private:
     double
     contact_dissipation_J(double                  dt_s,
+                          const ParticleArrays   &particles,
                           const PairContacts     &pairs,
                           const BoundaryContacts &boundaries) const;
     double
@@ -178,7 +178,7 @@ namespace graindamp
                          const PairContacts     &pairs,
                          const BoundaryContacts &boundaries) const;
 
-    double          mass_kg_, inertia_kg_m2_, radius_m_, gravity_m_s2_;
+    double          gravity_m_s2_;
     SurfaceWorkRule surface_work_rule_ = SurfaceWorkRule::at_each_kick;
     // compute_forces() calls so far: the level of the current forces.
     long level_ = 0;

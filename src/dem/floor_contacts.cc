@@ -41,9 +41,8 @@ namespace graindamp
     };
   } // namespace
 
-  FloorContacts::FloorContacts(const double radius_m, const ContainerGeometry &container)
-    : radius_m_(radius_m)
-    , container_(container)
+  FloorContacts::FloorContacts(const ContainerGeometry &container)
+    : container_(container)
   {}
 
   void
@@ -66,7 +65,6 @@ namespace graindamp
     // Only particles that can reach the surface (or the lid above it) need the plate's
     // surface under them, and only the surface under the particles counts.
     const std::size_t n = p.size();
-    const double      r = radius_m_;
     const SurfaceBox  box =
       parallel::sum_blocks<BoxOfPoints>(n,
                                         dem_blocks::particles,
@@ -86,8 +84,9 @@ namespace graindamp
                                  {
                                    // (A margin of one radius: the contact is with the tilted
                                    // surface.)
-                                   const bool near_floor = p.z[i] - 2 * r < highest;
-                                   const bool near_lid   = container_.present &&
+                                   const double r          = p.radius[i];
+                                   const bool   near_floor = p.z[i] - 2 * r < highest;
+                                   const bool   near_lid   = container_.present &&
                                                          p.z[i] + r > lowest + container_.height_m;
                                    if (near_floor || near_lid)
                                      found.push_back(static_cast<int>(i));
@@ -198,13 +197,13 @@ namespace graindamp
   void
   FloorContacts::push_contacts(const ParticleArrays &p, BoundaryContacts &contacts)
   {
-    const double r = radius_m_;
     first_contact_ = contacts.batch().size;
     contact_patch_.clear(), contact_offset_x_m_.clear(), contact_offset_y_m_.clear();
     floor_contact_count_ = 0;
     for (std::size_t k = 0; k < floor_particles_.size(); ++k)
       {
         const std::size_t   i = floor_particles_[k];
+        const double        r = p.radius[i];
         const SurfaceState &s = surface_[k];
         if (!std::isfinite(s.height_m))
           continue; // off the plate

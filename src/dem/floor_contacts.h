@@ -28,8 +28,8 @@ namespace graindamp
   class FloorContacts
   {
   public:
-    // Spheres of radius `radius_m` in `container` (without one: the floor alone).
-    FloorContacts(double radius_m, const ContainerGeometry &container);
+    // The spheres in `container` (without one: the floor alone).
+    explicit FloorContacts(const ContainerGeometry &container);
 
     // The floor and lid contacts of the particles on the surface at t + lead, added to
     // `contacts`; the time spent reading the plate goes to `timings`.
@@ -93,7 +93,6 @@ namespace graindamp
     void
     push_contacts(const ParticleArrays &particles, BoundaryContacts &contacts);
 
-    double            radius_m_;
     ContainerGeometry container_;
     // The particles near the floor or the lid, and the surface under each.
     std::vector<int>          floor_particles_;

@@ -10,11 +10,13 @@
 
 namespace graindamp
 {
-  PairContacts::PairContacts(std::shared_ptr<const ContactLaw> law, const double radius_m)
+  PairContacts::PairContacts(std::shared_ptr<const ContactLaw> law, const std::size_t species_count)
     : law_(std::move(law))
-    , radius_m_(radius_m)
+    , alike_(!law_->kinds().per_contact())
+    , species_count_(static_cast<int>(species_count))
   {
     batch_.resists_rotation = law_->resists_rotation();
+    batch_.pairing.active   = !alike_;
   }
 
   void
@@ -68,19 +70,20 @@ namespace graindamp
                               const std::size_t     end,
                               std::vector<int>     &released) const
   {
-    const double touch = 2 * radius_m_, touch2 = touch * touch;
     const int *__restrict partner      = neighbours.partner.data();
     const int *__restrict start        = neighbours.start.data();
     unsigned char *__restrict touching = neighbours.touching.data();
     const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
-    std::size_t count = 0;
+    const double *__restrict r = p.radius.data();
+    std::size_t count          = 0;
     released.clear();
     for (std::size_t i = begin; i < end; ++i)
       for (int s = start[i]; s < start[i + 1]; ++s)
         {
           const int    j  = partner[s];
           const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-          const bool   now = dx * dx + dy * dy + dz * dz < touch2;
+          const double touch = r[i] + r[j];
+          const bool   now   = dx * dx + dy * dy + dz * dz < touch * touch;
           if (!now && touching[s])
             released.push_back(s);
           touching[s] = now;
@@ -115,14 +118,38 @@ namespace graindamp
                                   const ParticleVelocities &e,
                                   ContactStatistics        &statistics)
   {
+    const std::size_t count     = batch_.size;
+    const auto        block_max = [&](const std::size_t begin, const std::size_t end) {
+      return parallel::Max{alike_ ? gather_block<true>(neighbours, p, e, begin, end) :
+                                           gather_block<false>(neighbours, p, e, begin, end)};
+    };
+    statistics.max_approach_speed_m_s =
+      std::max(statistics.max_approach_speed_m_s,
+               parallel::sum_blocks<parallel::Max>(count, dem_blocks::contacts, block_max).value);
+    if (batch_.resists_rotation)
+      parallel::for_blocks(count, dem_blocks::contacts, [&](std::size_t begin, std::size_t end) {
+        gather_rotation(neighbours, e, begin, end);
+      });
+  }
+
+  template <bool alike>
+  double
+  PairContacts::gather_block(const NeighbourList      &neighbours,
+                             const ParticleArrays     &p,
+                             const ParticleVelocities &e,
+                             const std::size_t         begin,
+                             const std::size_t         end)
+  {
     // The relative velocity of the contact points,
-    //     v_i - v_j - lever (w_i + w_j) x n,   lever = r - delta/2.
-    ContactBatch     &b      = batch_;
-    const std::size_t count  = b.size;
+    //     v_i - v_j - (lever_i w_i + lever_j w_j) x n,   lever = r - delta/2,
+    // and, where the particles differ, each contact's kind and bodies.
+    ContactBatch &b          = batch_;
     const int *__restrict ci = first_.data(), *__restrict cj = second_.data(),
                           *__restrict cs  = slot_.data();
     const ContactHistory *__restrict hist = neighbours.history.data();
     const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
+    const double *__restrict r = p.radius.data(), *__restrict m = p.mass.data();
+    const int *__restrict species = p.species.data();
     const double *__restrict vx = e.vx.data(), *__restrict vy = e.vy.data(),
                              *__restrict vz = e.vz.data();
     const double *__restrict wx = e.wx.data(), *__restrict wy = e.wy.data(),
@@ -134,36 +161,45 @@ namespace graindamp
     double *__restrict bov             = b.overlap.data();
     double *__restrict bhx = b.hx.data(), *__restrict bhy = b.hy.data(),
                        *__restrict bhz = b.hz.data(), *__restrict bhe = b.he.data();
-    const double radius = radius_m_, touch = 2 * radius_m_;
-    const auto   block_max = [&](const std::size_t begin, const std::size_t end) {
-      double max_approach = 0;
+    const double radius       = p.size() > 0 ? r[0] : 0.0; // where alike
+    const int    kinds        = species_count_;
+    double       max_approach = 0;
 #pragma omp simd reduction(max : max_approach)
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          const int    i = ci[k], j = cj[k];
-          const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-          const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
-          const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
-          const double overlap = touch - dist, lever = radius - 0.5 * overlap;
-          const double sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-          const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
-          const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
-          const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
-          bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
-          bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
-          max_approach            = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
-          const ContactHistory &h = hist[cs[k]];
-          bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
-        }
-      return parallel::Max{max_approach};
-    };
-    statistics.max_approach_speed_m_s =
-      std::max(statistics.max_approach_speed_m_s,
-               parallel::sum_blocks<parallel::Max>(count, dem_blocks::contacts, block_max).value);
-    if (b.resists_rotation)
-      parallel::for_blocks(count, dem_blocks::contacts, [&](std::size_t begin, std::size_t end) {
-        gather_rotation(neighbours, e, begin, end);
-      });
+    for (std::size_t k = begin; k < end; ++k)
+      {
+        const int    i = ci[k], j = cj[k];
+        const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+        const double dist = std::sqrt(dx * dx + dy * dy + dz * dz), inv = 1.0 / dist;
+        const double nx = dx * inv, ny = dy * inv, nz = dz * inv;
+        // (lever_i w_i + lever_j w_j) = lever (w_i + w_j) where alike.
+        double overlap, lever = 1, sx, sy, sz;
+        if constexpr (alike)
+          {
+            overlap = 2 * radius - dist;
+            lever   = radius - 0.5 * overlap;
+            sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+          }
+        else
+          {
+            overlap              = r[i] + r[j] - dist;
+            const double lever_i = r[i] - 0.5 * overlap, lever_j = r[j] - 0.5 * overlap;
+            sx = lever_i * wx[i] + lever_j * wx[j], sy = lever_i * wy[i] + lever_j * wy[j];
+            sz = lever_i * wz[i] + lever_j * wz[j];
+            b.pairing.set(k,
+                          species[i] * kinds + species[j],
+                          r[i] * r[j] / (r[i] + r[j]),
+                          m[i] * m[j] / (m[i] + m[j]));
+          }
+        const double ux = vx[i] - vx[j] - lever * (sy * nz - sz * ny);
+        const double uy = vy[i] - vy[j] - lever * (sz * nx - sx * nz);
+        const double uz = vz[i] - vz[j] - lever * (sx * ny - sy * nx);
+        bnx[k] = nx, bny[k] = ny, bnz[k] = nz, bov[k] = overlap;
+        bvx[k] = ux, bvy[k] = uy, bvz[k] = uz;
+        max_approach            = std::max(max_approach, -(ux * nx + uy * ny + uz * nz));
+        const ContactHistory &h = hist[cs[k]];
+        bhx[k] = h[0], bhy[k] = h[1], bhz[k] = h[2], bhe[k] = h[3];
+      }
+    return max_approach;
   }
 
   void
@@ -192,12 +228,12 @@ namespace graindamp
     // the partner j of the rows before its own, then in its own row, the order in which a
     // loop over the contacts would add them.
     qx_.resize(batch_.size), qy_.resize(batch_.size), qz_.resize(batch_.size);
-    if (batch_.resists_rotation)
+    if (second_torque_differs())
       px_.resize(batch_.size), py_.resize(batch_.size), pz_.resize(batch_.size);
     parallel::for_blocks(batch_.size,
                          dem_blocks::contacts,
                          [&](std::size_t begin, std::size_t end) {
-                           contact_torques(neighbours, begin, end);
+                           contact_torques(neighbours, p, begin, end);
                          });
     if (parallel::on_calling_thread(p.size(), dem_blocks::rows))
       scatter_forces(p);
@@ -227,9 +263,10 @@ namespace graindamp
   }
 
   void
-  PairContacts::contact_torques(NeighbourList    &neighbours,
-                                const std::size_t begin,
-                                const std::size_t end)
+  PairContacts::contact_torques(NeighbourList        &neighbours,
+                                const ParticleArrays &p,
+                                const std::size_t     begin,
+                                const std::size_t     end)
   {
     const ContactBatch &b           = batch_;
     const int *__restrict cs        = slot_.data();
@@ -240,22 +277,35 @@ namespace graindamp
                              *__restrict bnz = b.nz.data();
     const double *__restrict bov             = b.overlap.data();
     double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(), *__restrict qz = qz_.data();
-    const double radius = radius_m_;
+    const double *__restrict r = p.radius.data();
     for (std::size_t k = begin; k < end; ++k)
       {
         const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
-        const double lever = radius - 0.5 * bov[k];
+        const double lever = r[first_[k]] - 0.5 * bov[k];
         qx[k]              = -lever * (bny[k] * gz - bnz[k] * gy);
         qy[k]              = -lever * (bnz[k] * gx - bnx[k] * gz);
         qz[k]              = -lever * (bnx[k] * gy - bny[k] * gx);
         hist[cs[k]]        = ContactHistory{b.hx[k], b.hy[k], b.hz[k], b.he[k]};
       }
+    if (!alike_)
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          // -lever_j n x f on the second sphere, of its own lever arm.
+          const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
+          const double lever = r[second_[k]] - 0.5 * bov[k];
+          px_[k]             = -lever * (bny[k] * gz - bnz[k] * gy);
+          py_[k]             = -lever * (bnz[k] * gx - bnx[k] * gz);
+          pz_[k]             = -lever * (bnx[k] * gy - bny[k] * gx);
+        }
+    // The lever's torque on the second sphere: the first's where alike, else its own.
+    const double *lx = alike_ ? qx_.data() : px_.data(), *ly = alike_ ? qy_.data() : py_.data(),
+                 *lz = alike_ ? qz_.data() : pz_.data();
     if (b.resists_rotation)
       for (std::size_t k = begin; k < end; ++k)
         {
           // The resistance's torque M on the first sphere, -M on its partner.
-          px_[k] = qx_[k] - b.rotation.torque_x[k], py_[k] = qy_[k] - b.rotation.torque_y[k];
-          pz_[k] = qz_[k] - b.rotation.torque_z[k];
+          px_[k] = lx[k] - b.rotation.torque_x[k], py_[k] = ly[k] - b.rotation.torque_y[k];
+          pz_[k] = lz[k] - b.rotation.torque_z[k];
           qx_[k] += b.rotation.torque_x[k], qy_[k] += b.rotation.torque_y[k],
             qz_[k] += b.rotation.torque_z[k];
           neighbours.torque_history[cs[k]] = b.rotation.history(k);

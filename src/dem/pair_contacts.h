@@ -19,10 +19,11 @@ namespace graindamp
   class PairContacts
   {
   public:
-    // Spheres of radius `radius_m`, all alike, under `law` (immutable: copies share it).
-    PairContacts(std::shared_ptr<const ContactLaw> law, double radius_m);
+    // Spheres of `species_count` species under `law` (immutable: copies share it), whose
+    // kinds are the species' pairs (contact_kinds.h).
+    PairContacts(std::shared_ptr<const ContactLaw> law, std::size_t species_count);
 
-    // Which listed pairs touch (centres closer than 2 r), in a compact list; a pair that
+    // Which listed pairs touch (centres closer than r_i + r_j), in a compact list; a pair that
     // stopped touching loses its history, and what the history still held is dissipated.
     void
     find_touching(NeighbourList        &neighbours,
@@ -81,19 +82,37 @@ namespace graindamp
                   std::size_t          begin,
                   std::size_t          end,
                   std::size_t          first_contact);
+    // The kinematics of the contacts [begin, end); `alike`: the particles are (one radius,
+    // one kind: the scalars of a bed of one species and size).
+    template <bool alike>
+    double
+    gather_block(const NeighbourList      &neighbours,
+                 const ParticleArrays     &particles,
+                 const ParticleVelocities &estimate,
+                 std::size_t               begin,
+                 std::size_t               end);
     void
     gather_rotation(const NeighbourList      &neighbours,
                     const ParticleVelocities &estimate,
                     std::size_t               begin,
                     std::size_t               end);
     void
-    contact_torques(NeighbourList &neighbours, std::size_t begin, std::size_t end);
+    contact_torques(NeighbourList        &neighbours,
+                    const ParticleArrays &particles,
+                    std::size_t           begin,
+                    std::size_t           end);
     // The torques on the second spheres: those on the first but for a rolling or
-    // twisting resistance, whose torque is opposite on the two.
+    // twisting resistance, whose torque is opposite on the two, and for spheres of
+    // different radii (different lever arms).
+    bool
+    second_torque_differs() const
+    {
+      return batch_.resists_rotation || !alike_;
+    }
     const double *
     second_torque(const std::vector<double> &first, const std::vector<double> &second) const
     {
-      return batch_.resists_rotation ? second.data() : first.data();
+      return second_torque_differs() ? second.data() : first.data();
     }
     void
     scatter_forces(ParticleArrays &particles) const;
@@ -104,7 +123,8 @@ namespace graindamp
                   std::size_t          end) const;
 
     std::shared_ptr<const ContactLaw> law_;
-    double                            radius_m_;
+    bool                              alike_;
+    int                               species_count_;
     // The touching pairs of this step: the two particles and the pair's slot in the
     // neighbour list (where its history is kept).
     ContactBatch     batch_;

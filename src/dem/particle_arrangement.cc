@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <numeric>
 #include <random>
 #include <unordered_map>
 
@@ -33,17 +34,21 @@ namespace graindamp
       return {0, plate.length_x_m, 0, plate.length_y_m, top, INFINITY};
     }
 
-    // A hash grid of cell size 2r for overlap queries while placing particles.
+    // A hash grid of cell size 2 r_max for overlap queries while placing particles of
+    // radii up to r_max; `shrink` is taken off every sum of radii (an overlap allowed).
     class OccupancyGrid
     {
     public:
-      explicit OccupancyGrid(const double radius)
-        : cell_(2 * radius)
-        , radius_(radius)
+      OccupancyGrid(const double largest_radius, const double shrink = 0)
+        : cell_(2 * largest_radius)
+        , shrink_(shrink)
       {}
-      // The first particle closer than 2r to p, or -1.
+      // The first particle closer than r_p + r_k to p (of radius r_p), or -1.
       long
-      overlapping(const Vec3 &p, const std::vector<Vec3> &all) const
+      overlapping(const Vec3                &p,
+                  const double               r_p,
+                  const std::vector<Vec3>   &all,
+                  const std::vector<double> &radii) const
       {
         const long cx = key(p.x), cy = key(p.y), cz = key(p.z);
         for (long dx = -1; dx <= 1; ++dx)
@@ -56,7 +61,8 @@ namespace graindamp
                 for (const long k : it->second)
                   {
                     const double ex = p.x - all[k].x, ey = p.y - all[k].y, ez = p.z - all[k].z;
-                    if (ex * ex + ey * ey + ez * ez < 4 * radius_ * radius_ * (1 - 1e-12))
+                    const double touch = r_p + radii[k] - shrink_;
+                    if (ex * ex + ey * ey + ez * ez < touch * touch * (1 - 1e-12))
                       return k;
                   }
               }
@@ -85,7 +91,7 @@ namespace graindamp
                                  (static_cast<unsigned long>(j) * 19349663UL) ^
                                  (static_cast<unsigned long>(k) * 83492791UL));
       }
-      double                                      cell_, radius_;
+      double                                      cell_, shrink_;
       std::unordered_map<long, std::vector<long>> cells_;
     };
 
@@ -108,12 +114,17 @@ namespace graindamp
         }
     }
 
-    // Lattice sites; `pitch` receives the smallest horizontal distance between sites.
+    // Lattice sites of n particles of radii up to r; `pitch` receives the smallest
+    // horizontal distance between sites.
     std::vector<Vec3>
-    lattice(const ParticleParameters &p, const Region &region, const bool has_lid, double &pitch)
+    lattice(const ParticleParameters &p,
+            const double              r,
+            const long                n,
+            const Region             &region,
+            const bool                has_lid,
+            double                   &pitch)
     {
-      const double      r = p.radius_m, sx = region.x1 - region.x0, sy = region.y1 - region.y0;
-      const long        n = p.count;
+      const double      sx = region.x1 - region.x0, sy = region.y1 - region.y0;
       std::vector<Vec3> sites;
       if (p.lattice_spacing_m > 0)
         {
@@ -182,45 +193,61 @@ namespace graindamp
         }
     }
 
+    // Particles of the given radii placed at random without overlap, the largest first.
     std::vector<Vec3>
-    random_packing(const ParticleParameters &p, Region region, const bool has_lid)
+    random_packing(const ParticleParameters  &p,
+                   const std::vector<double> &radii,
+                   Region                     region,
+                   const bool                 has_lid)
     {
-      const double r = p.radius_m;
-      const long   n = p.count;
+      const long   n     = static_cast<long>(radii.size());
+      const double r_max = radii.empty() ? 0 : *std::max_element(radii.begin(), radii.end());
       if (!has_lid)
         {
           // A layer just thick enough for a volume fraction of 0.3, at least one particle high.
-          const double volume = n * 4.0 / 3.0 * M_PI * r * r * r;
-          const double area   = (region.x1 - region.x0) * (region.y1 - region.y0);
-          region.z1           = region.z0 + std::max(2.2 * r, volume / (0.3 * area));
+          double volume = 0;
+          for (const double r : radii)
+            volume += 4.0 / 3.0 * M_PI * r * r * r;
+          const double area = (region.x1 - region.x0) * (region.y1 - region.y0);
+          region.z1         = region.z0 + std::max(2.2 * r_max, volume / (0.3 * area));
         }
-      std::mt19937_64                        random(static_cast<unsigned long>(p.seed));
-      std::uniform_real_distribution<double> ux(region.x0 + r, region.x1 - r),
-        uy(region.y0 + r, region.y1 - r), uz(region.z0 + r, region.z1 - r);
-      if (region.x1 - region.x0 < 2 * r || region.y1 - region.y0 < 2 * r ||
-          region.z1 - region.z0 < 2 * r)
+      if (region.x1 - region.x0 < 2 * r_max || region.y1 - region.y0 < 2 * r_max ||
+          region.z1 - region.z0 < 2 * r_max)
         throw InputError("Particles/Radius",
-                         format_display(r),
+                         format_display(r_max),
                          "a radius whose particle fits in the container");
-      OccupancyGrid     grid(r);
-      std::vector<Vec3> sites;
-      for (long k = 0; k < n; ++k)
+      std::vector<std::size_t> order(radii.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+        return radii[a] > radii[b];
+      });
+      std::mt19937_64     random(static_cast<unsigned long>(p.seed));
+      OccupancyGrid       grid(r_max);
+      std::vector<Vec3>   sites(radii.size());
+      std::vector<Vec3>   placed_sites;
+      std::vector<double> placed_radii;
+      for (long m = 0; m < n; ++m)
         {
+          const std::size_t                      k = order[static_cast<std::size_t>(m)];
+          const double                           r = radii[k];
+          std::uniform_real_distribution<double> ux(region.x0 + r, region.x1 - r),
+            uy(region.y0 + r, region.y1 - r), uz(region.z0 + r, region.z1 - r);
           bool placed = false;
           for (int attempt = 0; attempt < 2000 && !placed; ++attempt)
             {
               const Vec3 candidate{ux(random), uy(random), uz(random)};
-              if (grid.overlapping(candidate, sites) < 0)
+              if (grid.overlapping(candidate, r, placed_sites, placed_radii) < 0)
                 {
-                  grid.insert(candidate, static_cast<long>(sites.size()));
-                  sites.push_back(candidate);
-                  placed = true;
+                  grid.insert(candidate, static_cast<long>(placed_sites.size()));
+                  placed_sites.push_back(candidate), placed_radii.push_back(r);
+                  sites[k] = candidate;
+                  placed   = true;
                 }
             }
           if (!placed)
             throw InputError("Particles/Count",
                              std::to_string(n),
-                             "at most about " + std::to_string(k) +
+                             "at most about " + std::to_string(m) +
                                " particles for Particles/Arrangement = random here (random "
                                "placement stalls near a volume fraction of 0.35); use lattice");
         }
@@ -282,6 +309,73 @@ namespace graindamp
       return v;
     }
 
+    // The parameter path of species a (0-based): Particles, Particles/Species 2, ...
+    std::string
+    species_path(const std::size_t a)
+    {
+      return a == 0 ? std::string("Particles") : "Particles/Species " + std::to_string(a + 1);
+    }
+
+    // Each particle's species and radius from the file's species and radius_m columns, the
+    // counts checked against the species' (Particles/Count 0: the file's).
+    void
+    csv_species_and_radii(const CsvTable                 &table,
+                          const std::vector<std::size_t> &rows,
+                          const ParticleParameters       &p,
+                          ParticleStart                  &start)
+    {
+      const std::string                    parameter = "Particles/Arrangement";
+      const std::vector<SpeciesParameters> all       = p.species();
+      if (all.size() > 1 && !table.has("species"))
+        throw InputError(parameter,
+                         p.arrangement,
+                         "a file with a species column (the scene has " +
+                           std::to_string(all.size()) + " species)");
+      std::vector<long> counts(all.size(), 0);
+      for (const std::size_t k : rows)
+        {
+          const double number = table.has("species") ? table.column("species")[k] : 1;
+          if (!(number >= 1 && number <= static_cast<double>(all.size())) ||
+              number != std::floor(number))
+            throw InputError(parameter,
+                             p.arrangement,
+                             "species 1 to " + std::to_string(all.size()) + ", but data row " +
+                               std::to_string(k + 1) + " has species " + format_display(number));
+          const std::size_t        a = static_cast<std::size_t>(number) - 1;
+          const SpeciesParameters &s = all[a];
+          double                   r = s.radius_m;
+          if (table.has("radius_m"))
+            r = table.column("radius_m")[k];
+          else if (s.size.varies())
+            throw InputError(parameter,
+                             p.arrangement,
+                             "a file with a radius_m column (the sizes of " + species_path(a) +
+                               " vary)");
+          const bool one_size = !s.size.varies();
+          if (one_size ? std::abs(r - s.radius_m) > 1e-9 * s.radius_m :
+                         !(r >= s.smallest_radius_m() * (1 - 1e-9) &&
+                           r <= s.largest_radius_m() * (1 + 1e-9)))
+            throw InputError(parameter,
+                             p.arrangement,
+                             "particles of " + species_path(a) + "'s sizes (" +
+                               (one_size ? "Radius = " + format_display(s.radius_m) + " m" :
+                                           "from " + format_display(s.smallest_radius_m()) +
+                                             " to " + format_display(s.largest_radius_m()) + " m") +
+                               "), but data row " + std::to_string(k + 1) +
+                               " has radius_m = " + format_display(r));
+          start.species.push_back(static_cast<int>(a));
+          start.radii.push_back(r);
+          ++counts[a];
+        }
+      for (std::size_t a = 0; a < all.size(); ++a)
+        if (!(a == 0 && all[a].count == 0) && all[a].count != counts[a])
+          throw InputError(species_path(a) + "/Count",
+                           std::to_string(all[a].count),
+                           std::string(a == 0 ? "0 or " : "") + "the number of particles of " +
+                             (all.size() > 1 ? "species " + std::to_string(a + 1) + " in " : "") +
+                             p.arrangement + " (" + std::to_string(counts[a]) + ")");
+    }
+
     ParticleStart
     from_csv(const ParticleParameters &p, const std::string &scene_folder)
     {
@@ -292,6 +386,7 @@ namespace graindamp
                                                   {"x_m", "y_m", "z_m"},
                                                   {"time_s",
                                                                        "id",
+                                                                       "species",
                                                                        "radius_m",
                                                                        "vx_m_s",
                                                                        "vy_m_s",
@@ -300,35 +395,85 @@ namespace graindamp
                                                                        "wy_rad_s",
                                                                        "wz_rad_s"});
       const std::vector<std::size_t> rows      = snapshot_rows(table, p);
-      if (p.count != 0 && p.count != static_cast<long>(rows.size()))
-        throw InputError("Particles/Count",
-                         std::to_string(p.count),
-                         "0 or the number of particles of " + p.arrangement + " (" +
-                           std::to_string(rows.size()) + ")");
-      if (table.has("radius_m"))
-        for (const std::size_t k : rows)
-          if (std::abs(table.column("radius_m")[k] - p.radius_m) > 1e-9 * p.radius_m)
-            throw InputError(parameter,
-                             p.arrangement,
-                             "particles of Particles/Radius = " + format_display(p.radius_m) +
-                               " m (one size per scene), but data row " + std::to_string(k + 1) +
-                               " has radius_m = " + format_display(table.column("radius_m")[k]));
-      ParticleStart start;
+      ParticleStart                  start;
+      csv_species_and_radii(table, rows, p, start);
       start.positions  = vectors(table, rows, {"x_m", "y_m", "z_m"});
       start.velocities = vectors(table, rows, {"vx_m_s", "vy_m_s", "vz_m_s"});
       start.spins      = vectors(table, rows, {"wx_rad_s", "wy_rad_s", "wz_rad_s"});
       return start;
     }
+
+    // Each particle's species and radius for a lattice or a random packing: every species'
+    // count, its radii drawn from its distribution; mixed in an order shuffled with the
+    // seed where the particles are not all alike.
+    void
+    draw_species_and_radii(const ParticleParameters &p, ParticleStart &start)
+    {
+      const std::vector<SpeciesParameters> all = p.species();
+      for (std::size_t a = 0; a < all.size(); ++a)
+        {
+          const std::vector<double> radii =
+            all[a].sample_radii(all[a].count, p.seed, static_cast<long>(a));
+          start.radii.insert(start.radii.end(), radii.begin(), radii.end());
+          start.species.insert(start.species.end(), radii.size(), static_cast<int>(a));
+        }
+      if (!p.mixed())
+        return;
+      std::vector<std::size_t> order(start.radii.size());
+      std::iota(order.begin(), order.end(), 0);
+      std::mt19937_64 random(static_cast<unsigned long>(p.seed) + 7919);
+      std::shuffle(order.begin(), order.end(), random);
+      const ParticleStart drawn = start;
+      for (std::size_t m = 0; m < order.size(); ++m)
+        start.radii[m] = drawn.radii[order[m]], start.species[m] = drawn.species[order[m]];
+    }
+
+    // A species whose largest particle does not fit the region, or a bed whose particles
+    // fill more of the container than a random close packing (0.64) can: an input error
+    // naming the size distribution.
+    void
+    check_bed_fits(const ParticleParameters &p, const Region &region, const bool has_lid)
+    {
+      const std::vector<SpeciesParameters> all = p.species();
+      const double width = std::min(region.x1 - region.x0, region.y1 - region.y0);
+      const double room  = has_lid ? std::min(width, region.z1 - region.z0) : width;
+      double       solid = 0;
+      for (std::size_t a = 0; a < all.size(); ++a)
+        {
+          const SpeciesParameters &s = all[a];
+          const std::string        size =
+            species_path(a) + (s.size.varies() ? "/Size/Distribution" : "/Radius");
+          const std::string value = s.size.varies() ? s.size.kind : format_number(s.radius_m);
+          if (s.count > 0 && 2 * s.largest_radius_m() > room)
+            throw InputError(size,
+                             value,
+                             "sizes whose largest particle (r = " +
+                               format_display(s.largest_radius_m()) + " m) fits the container (" +
+                               format_display(room) + " m across)");
+          const double r_mean3 =
+            0.5 * (std::pow(s.smallest_radius_m(), 3) + std::pow(s.largest_radius_m(), 3));
+          solid += static_cast<double>(s.count) * 4.0 / 3.0 * M_PI * r_mean3;
+        }
+      const double volume =
+        (region.x1 - region.x0) * (region.y1 - region.y0) * (region.z1 - region.z0);
+      if (has_lid && p.mixed() && solid > 0.64 * volume)
+        throw InputError("Particles/Count",
+                         std::to_string(p.total_count()),
+                         "a bed that fits the container: its particles' volume (about " +
+                           format_display(solid) + " m^3 by their size distributions) is " +
+                           "above 0.64 of the container's " + format_display(volume) +
+                           " m^3, the most a random packing holds");
+    }
   } // namespace
 
   void
-  check_arrangement(const std::vector<Vec3> &sites,
-                    const double             r,
-                    const PlateDescription  &plate,
-                    const ContainerGeometry &container,
-                    const std::string       &parameter,
-                    const std::string       &value,
-                    const double             allowed_overlap_m)
+  check_arrangement(const std::vector<Vec3>   &sites,
+                    const std::vector<double> &radii,
+                    const PlateDescription    &plate,
+                    const ContainerGeometry   &container,
+                    const std::string         &parameter,
+                    const std::string         &value,
+                    const double               allowed_overlap_m)
   {
     auto name = [](const std::size_t k) {
       return "particle " + std::to_string(k) + " (data row " + std::to_string(k + 1) +
@@ -340,11 +485,14 @@ namespace graindamp
     // time step; an unbounded z would drive the step towards 0.
     if (!container.present)
       region.z1 = region.z0 + highest_start_without_lid_m;
-    const double tolerance = std::max(1e-9 * r, allowed_overlap_m);
+    double r_max = 0;
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
-        const Vec3 &s      = sites[k];
-        const bool  inside = s.x >= region.x0 + r - tolerance && s.x <= region.x1 - r + tolerance &&
+        const Vec3  &s         = sites[k];
+        const double r         = radii[k];
+        const double tolerance = std::max(1e-9 * r, allowed_overlap_m);
+        r_max                  = std::max(r_max, r);
+        const bool inside = s.x >= region.x0 + r - tolerance && s.x <= region.x1 - r + tolerance &&
                             s.y >= region.y0 + r - tolerance && s.y <= region.y1 - r + tolerance &&
                             s.z >= region.z0 + r - tolerance && s.z <= region.z1 - r + tolerance;
         if (!inside)
@@ -356,15 +504,15 @@ namespace graindamp
                              format_display(region.x1 - r) + "], y in [" +
                              format_display(region.y0 + r) + ", " + format_display(region.y1 - r) +
                              "], z in [" + format_display(region.z0 + r) + ", " +
-                             format_display(region.z1 - r) + "]" + ", but " + name(k) + " is at (" +
-                             format_display(s.x) + ", " + format_display(s.y) + ", " +
-                             format_display(s.z) + ") m");
+                             format_display(region.z1 - r) + "] (r = " + format_display(r) +
+                             " m), but " + name(k) + " is at (" + format_display(s.x) + ", " +
+                             format_display(s.y) + ", " + format_display(s.z) + ") m");
       }
-    // Closer than 2 r less the overlap allowed.
-    OccupancyGrid grid(r - 0.5 * allowed_overlap_m);
+    // Closer than r_k + r_other less the overlap allowed.
+    OccupancyGrid grid(r_max, allowed_overlap_m);
     for (std::size_t k = 0; k < sites.size(); ++k)
       {
-        const long other = grid.overlapping(sites[k], sites);
+        const long other = grid.overlapping(sites[k], radii[k], sites, radii);
         if (other >= 0)
           {
             const double d = std::sqrt(std::pow(sites[k].x - sites[other].x, 2) +
@@ -372,13 +520,32 @@ namespace graindamp
                                        std::pow(sites[k].z - sites[other].z, 2));
             throw InputError(parameter,
                              value,
-                             "particles that do not overlap (centres at least " +
-                               format_display(2 * r - allowed_overlap_m) + " m apart), but " +
-                               name(other) + " and " + name(k) + " are " + format_display(d) +
-                               " m apart");
+                             "particles that do not overlap (centres at least r_1 + r_2 - " +
+                               format_display(allowed_overlap_m) + " m apart), but " + name(other) +
+                               " and " + name(k) + " are " + format_display(d) + " m apart (r " +
+                               format_display(radii[other]) + " and " + format_display(radii[k]) +
+                               " m)");
           }
         grid.insert(sites[k], static_cast<long>(k));
       }
+  }
+
+  void
+  check_arrangement(const std::vector<Vec3> &sites,
+                    const double             r,
+                    const PlateDescription  &plate,
+                    const ContainerGeometry &container,
+                    const std::string       &parameter,
+                    const std::string       &value,
+                    const double             allowed_overlap_m)
+  {
+    check_arrangement(sites,
+                      std::vector<double>(sites.size(), r),
+                      plate,
+                      container,
+                      parameter,
+                      value,
+                      allowed_overlap_m);
   }
 
   ParticleStart
@@ -390,27 +557,31 @@ namespace graindamp
     const Region  region = region_of(plate, container);
     ParticleStart start;
     double        allowed_overlap_m = 0;
+    if (p.arrangement == "lattice" || p.arrangement == "random")
+      {
+        check_bed_fits(p, region, container.present);
+        draw_species_and_radii(p, start);
+      }
+    const double r_max =
+      start.radii.empty() ? p.radius_m : *std::max_element(start.radii.begin(), start.radii.end());
     if (p.arrangement == "lattice")
       {
         double pitch    = 0;
-        start.positions = lattice(p, region, container.present, pitch);
+        start.positions = lattice(p, r_max, p.total_count(), region, container.present, pitch);
         // Each site moves by at most a fraction of half the free gap between neighbours.
-        jitter(start.positions,
-               p.lattice_jitter * 0.5 * (pitch - 2 * p.radius_m),
-               region,
-               p.radius_m,
-               p.seed);
+        jitter(
+          start.positions, p.lattice_jitter * 0.5 * (pitch - 2 * r_max), region, r_max, p.seed);
       }
     else if (p.arrangement == "random")
-      start.positions = random_packing(p, region, container.present);
+      start.positions = random_packing(p, start.radii, region, container.present);
     else
       {
         start = from_csv(p, scene_folder);
         // A settled bed's contacts overlap (a particles.csv snapshot of one).
-        allowed_overlap_m = settled_overlap_fraction * p.radius_m;
+        allowed_overlap_m = settled_overlap_fraction * p.smallest_radius_of_all_m();
       }
     check_arrangement(start.positions,
-                      p.radius_m,
+                      start.radii,
                       plate,
                       container,
                       "Particles/Arrangement",

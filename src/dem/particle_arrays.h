@@ -14,6 +14,10 @@ namespace graindamp
   struct ParticleArrays
   {
     std::vector<long>   id;         // stable identity (output column `id`)
+    std::vector<int>    species;    // 0-based (output column `species`: 1-based)
+    std::vector<double> radius;     // (m)
+    std::vector<double> mass;       // (kg)
+    std::vector<double> inertia;    // moment of inertia 2/5 m r^2 (kg m^2)
     std::vector<double> x, y, z;    // centre (m)
     std::vector<double> vx, vy, vz; // velocity at the last half step (m/s)
     std::vector<double> wx, wy, wz; // angular velocity at the last half step (rad/s)
@@ -30,6 +34,7 @@ namespace graindamp
     resize(std::size_t n)
     {
       id.resize(n);
+      species.resize(n);
       for (auto *a : all_doubles())
         a->resize(n, 0.0);
     }
@@ -38,7 +43,8 @@ namespace graindamp
     void
     move(std::size_t from, std::size_t to)
     {
-      id[to] = id[from];
+      id[to]      = id[from];
+      species[to] = species[from];
       for (auto *a : all_doubles())
         (*a)[to] = (*a)[from];
     }
@@ -46,12 +52,59 @@ namespace graindamp
     std::vector<std::vector<double> *>
     all_doubles()
     {
-      return {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz};
+      return {&radius,
+              &mass,
+              &inertia,
+              &x,
+              &y,
+              &z,
+              &vx,
+              &vy,
+              &vz,
+              &wx,
+              &wy,
+              &wz,
+              &fx,
+              &fy,
+              &fz,
+              &tx,
+              &ty,
+              &tz};
     }
     std::vector<const std::vector<double> *>
     all_doubles() const
     {
-      return {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz};
+      return {&radius,
+              &mass,
+              &inertia,
+              &x,
+              &y,
+              &z,
+              &vx,
+              &vy,
+              &vz,
+              &wx,
+              &wy,
+              &wz,
+              &fx,
+              &fy,
+              &fz,
+              &tx,
+              &ty,
+              &tz};
+    }
+  };
+
+  // A property of the particles in a hot loop, read as property[i] either way: one value
+  // for all (a bed of one species and one size, whose loops then keep their scalars), or
+  // one per particle (a pointer into ParticleArrays).
+  struct SameForAll
+  {
+    double value;
+    double
+    operator[](std::size_t) const
+    {
+      return value;
     }
   };
 

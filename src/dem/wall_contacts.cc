@@ -9,9 +9,8 @@ namespace graindamp
 {
   using stopwatch::seconds_since;
 
-  WallContacts::WallContacts(const double radius_m, const ContainerGeometry &container)
-    : radius_m_(radius_m)
-    , container_(container)
+  WallContacts::WallContacts(const ContainerGeometry &container)
+    : container_(container)
   {}
 
   void
@@ -22,7 +21,6 @@ namespace graindamp
                               ContactStatistics    &statistics,
                               DemTimings           &timings)
   {
-    const double             r = radius_m_;
     const ContainerGeometry &c = container_;
     first_contact_             = contacts.batch().size;
     // The particles that touch a wall, block by block in the order of the particles.
@@ -33,7 +31,7 @@ namespace graindamp
       [&](std::size_t begin, std::size_t end, std::vector<WallTouch> &found) {
         for (std::size_t i = begin; i < end; ++i)
           {
-            const double x = p.x[i], y = p.y[i];
+            const double x = p.x[i], y = p.y[i], r = p.radius[i];
             const double to_x_min = r - (x - c.x_min_m), to_x_max = r - (c.x_max_m - x);
             const double to_y_min = r - (y - c.y_min_m), to_y_max = r - (c.y_max_m - y);
             if (std::max(std::max(to_x_min, to_x_max), std::max(to_y_min, to_y_max)) <= 0)

@@ -18,8 +18,8 @@ namespace graindamp
   class WallContacts
   {
   public:
-    // Spheres of radius `radius_m` in `container`.
-    WallContacts(double radius_m, const ContainerGeometry &container);
+    // The spheres in `container`.
+    explicit WallContacts(const ContainerGeometry &container);
 
     // The wall contacts of the particles on the surface at t + lead, added to `contacts`;
     // their count goes to `statistics`, the time spent reading the plate to `timings`.
@@ -56,7 +56,6 @@ namespace graindamp
       SurfacePoint foot;
     };
 
-    double            radius_m_;
     ContainerGeometry container_;
     // The contacts found, from first_contact_ on in the batch, and the point at the foot of
     // the wall below each, where the plate is read and loaded.

@@ -13,10 +13,7 @@ namespace graindamp
   }
 
   void
-  write_particle_rows(std::ostream         &out,
-                      const double          t,
-                      const ParticleArrays &p,
-                      const double          radius_m)
+  write_particle_rows(std::ostream &out, const double t, const ParticleArrays &p)
   {
     for (std::size_t i = 0; i < p.size(); ++i)
       {
@@ -25,7 +22,8 @@ namespace graindamp
         for (const double v :
              {p.x[i], p.y[i], p.z[i], p.vx[i], p.vy[i], p.vz[i], p.wx[i], p.wy[i], p.wz[i]})
           write_csv_number(out, v, ',');
-        write_csv_number(out, radius_m, '\n');
+        write_csv_number(out, p.radius[i], ',');
+        out << p.species[i] + 1 << '\n';
       }
   }
 

@@ -106,22 +106,26 @@ namespace graindamp
   }
 
   void
-  write_vtp_particles(const std::string &file, const ParticleArrays &p, const double radius_m)
+  write_vtp_particles(const std::string &file, const ParticleArrays &p)
   {
     std::vector<long>   vertices(p.size());
-    std::vector<double> id(p.size());
+    std::vector<double> id(p.size()), species(p.size());
     for (std::size_t k = 0; k < p.size(); ++k)
-      vertices[k] = static_cast<long>(k), id[k] = static_cast<double>(p.id[k]);
+      {
+        vertices[k] = static_cast<long>(k), id[k] = static_cast<double>(p.id[k]);
+        species[k] = p.species[k] + 1;
+      }
     write_poly_data(file,
                     interleave(p.x, p.y, p.z),
                     vertices,
                     "Verts",
                     1,
-                    {{"radius_m", std::vector<double>(p.size(), radius_m)},
+                    {{"radius_m", p.radius},
                      {"velocity_m_s", interleave(p.vx, p.vy, p.vz)},
                      {"angular_velocity_rad_s", interleave(p.wx, p.wy, p.wz)},
-                     {"id", id}},
-                    {1, 3, 3, 1});
+                     {"id", id},
+                     {"species", species}},
+                    {1, 3, 3, 1, 1});
   }
 
   void

@@ -25,9 +25,9 @@ namespace graindamp
                  const std::vector<NamedField> &fields);
 
   // The particles as points with radius_m, velocity_m_s (3 components), angular_velocity_rad_s
-  // (3 components) and id.
+  // (3 components), id and species (1, 2, ...).
   void
-  write_vtp_particles(const std::string &file, const ParticleArrays &particles, double radius_m);
+  write_vtp_particles(const std::string &file, const ParticleArrays &particles);
 
   // The container's box as its 12 edges, from the plate's top surface at rest (z = h/2) to
   // its lid.

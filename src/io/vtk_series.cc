@@ -67,10 +67,7 @@ namespace graindamp
   } // namespace
 
   void
-  VtkSeries::write_frame(const long            step,
-                         const PlateModel     &plate,
-                         const ParticleArrays *particles,
-                         const double          radius_m)
+  VtkSeries::write_frame(const long step, const PlateModel &plate, const ParticleArrays *particles)
   {
     const long        frame = step / stride_;
     const std::string stem  = folder_ + "/" + frame_name("plate", frame, "");
@@ -81,9 +78,7 @@ namespace graindamp
     if (plate_extension_.empty())
       plate_extension_ = write_sampled_surface(stem, plate, plate_);
     if (has_particles_ && particles)
-      write_vtp_particles(folder_ + "/" + frame_name("particles", frame, ".vtp"),
-                          *particles,
-                          radius_m);
+      write_vtp_particles(folder_ + "/" + frame_name("particles", frame, ".vtp"), *particles);
     write_collections(frame);
   }
 

@@ -2,7 +2,7 @@
 //   plate-NNNNNN.vtr|.vtu   the plate's surface at frame N (PlateModel::write_surface_picture:
 //                           w_m and v_m_s on the backend's grid or mesh)
 //   particles-NNNNNN.vtp    the particles as points: radius_m, velocity_m_s,
-//                           angular_velocity_rad_s, id
+//                           angular_velocity_rad_s, id, species
 //   container.vtp           the container's outline (it rides on the plate, which moves by
 //                           micrometres: drawn at rest)
 //   plate.pvd, particles.pvd, container.pvd   the time series ParaView opens, rewritten at
@@ -39,10 +39,7 @@ namespace graindamp
     }
     // The frame of plate step `step` (a multiple of the stride); `particles` may be null.
     void
-    write_frame(long                  step,
-                const PlateModel     &plate,
-                const ParticleArrays *particles,
-                double                radius_m);
+    write_frame(long step, const PlateModel &plate, const ParticleArrays *particles);
 
   private:
     std::string      folder_;

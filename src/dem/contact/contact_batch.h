@@ -2,6 +2,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <vector>
 
@@ -77,6 +78,25 @@ namespace graindamp
     }
   };
 
+  // Where the bodies of a law's contacts are not all alike (ContactKinds::per_contact):
+  // each contact's kind and its effective radius R* (m), sqrt(R*) and effective mass m*
+  // (kg). The arrays stay empty otherwise, and the parts use their one kind's values.
+  struct ContactPairing
+  {
+    bool                active = false;
+    std::vector<int>    kind;
+    std::vector<double> radius_m, root_radius, mass_kg;
+
+    void
+    reserve(std::size_t capacity);
+    void
+    set(const std::size_t k, const int contact_kind, const double radius, const double mass)
+    {
+      kind[k] = contact_kind, radius_m[k] = radius, root_radius[k] = std::sqrt(radius);
+      mass_kg[k] = mass;
+    }
+  };
+
   struct ContactBatch
   {
     std::size_t         size = 0;
@@ -93,6 +113,7 @@ namespace graindamp
     // the arrays stay empty otherwise).
     bool            resists_rotation = false;
     ContactRotation rotation;
+    ContactPairing  pairing;
     // Sums over the batch, written by the law.
     double elastic_energy_J = 0; // stored in the contacts after the update
     double max_overlap_m    = 0;

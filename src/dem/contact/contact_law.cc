@@ -40,7 +40,17 @@ namespace graindamp
       }
     if (resists_rotation && rotation.spin_x.size() < nx.size())
       rotation.reserve(nx.size());
+    if (pairing.active && pairing.kind.size() < nx.size())
+      pairing.reserve(nx.size());
     size = n;
+  }
+
+  void
+  ContactPairing::reserve(const std::size_t capacity)
+  {
+    kind.resize(capacity);
+    for (auto *array : {&radius_m, &root_radius, &mass_kg})
+      array->resize(capacity);
   }
 
   void
@@ -73,36 +83,39 @@ namespace graindamp
   {
     template <class Registry>
     auto
-    create(const std::string           &name,
-           const std::string           &parameter,
-           const ContactModel          &model,
-           const ContactPairProperties &pair)
+    create(const std::string &name, const std::string &parameter, const ContactKinds &kinds)
     {
-      return Registry::instance().find(name, parameter).create(model, pair);
+      return Registry::instance().find(name, parameter).create(kinds);
     }
 
-    // A rolling or twisting resistance, or null where its friction coefficient is 0.
+    // A rolling or twisting resistance, or null where its friction coefficient is 0 for
+    // every kind.
     template <class Part>
     std::unique_ptr<ContactTorque>
-    create_torque(const ContactModel &model, const ContactPairProperties &pair)
+    create_torque(const ContactKinds &kinds)
     {
-      const auto &coefficients = model.coefficients<Part>();
-      if (!(coefficients.friction(pair.pair_type) > 0))
-        return nullptr;
-      return std::make_unique<Part>(coefficients, pair);
+      for (std::size_t k = 0; k < kinds.size(); ++k)
+        if (kinds.coefficients<Part>(k).friction(kinds.pairs[k].pair_type) > 0)
+          return std::make_unique<Part>(kinds);
+      return nullptr;
     }
   } // namespace
 
-  ContactLaw::ContactLaw(const ContactModel &m, const ContactPairProperties &pair)
-    : pair_(pair)
-    , normal_(create<NormalForceRegistry>(m.normal_force, "Particles/Normal force", m, pair))
-    , damping_(create<NormalDampingRegistry>(m.normal_damping, "Particles/Normal damping", m, pair))
-    , tangential_(
-        create<TangentialForceRegistry>(m.tangential_force, "Particles/Tangential force", m, pair))
-    , rolling_(create_torque<RollingResistance>(m, pair))
-    , twisting_(create_torque<TwistingResistance>(m, pair))
+  ContactLaw::ContactLaw(const ContactKinds &kinds)
+    : kinds_(kinds)
+    , normal_(
+        create<NormalForceRegistry>(kinds.models[0].normal_force, "Particles/Normal force", kinds))
+    , damping_(create<NormalDampingRegistry>(kinds.models[0].normal_damping,
+                                             "Particles/Normal damping",
+                                             kinds))
+    , tangential_(create<TangentialForceRegistry>(kinds.models[0].tangential_force,
+                                                  "Particles/Tangential force",
+                                                  kinds))
+    , rolling_(create_torque<RollingResistance>(kinds))
+    , twisting_(create_torque<TwistingResistance>(kinds))
   {
-    const std::string needed = damping_->requires_normal_force();
+    const ContactModel &m      = kinds.models[0];
+    const std::string   needed = damping_->requires_normal_force();
     if (!needed.empty() && needed != m.normal_force)
       throw InputError("Particles/Normal damping",
                        m.normal_damping,
@@ -210,13 +223,28 @@ namespace graindamp
   double
   ContactLaw::contact_time(const double v) const
   {
-    return normal_->contact_time(v);
+    double shortest = normal_->contact_time(v, 0);
+    for (std::size_t k = 1; k < kinds_.size(); ++k)
+      shortest = std::min(shortest, normal_->contact_time(v, k));
+    return shortest;
   }
 
   double
   ContactLaw::peak_dashpot_N_s_m(const double v) const
   {
-    return damping_->coefficient(normal_->peak_overlap(v));
+    double strongest = 0;
+    for (std::size_t k = 0; k < kinds_.size(); ++k)
+      strongest = std::max(strongest, damping_->coefficient(normal_->peak_overlap(v, k), k));
+    return strongest;
+  }
+
+  double
+  ContactLaw::stable_time_step(const double v) const
+  {
+    double step = stable_time_step(v, 0);
+    for (std::size_t k = 1; k < kinds_.size(); ++k)
+      step = std::min(step, stable_time_step(v, k));
+    return step;
   }
 
   // The explicit (leapfrog) step is stable below 2/omega (sqrt(1+zeta^2) - zeta) for an
@@ -227,29 +255,30 @@ namespace graindamp
   // under a rolling or twisting spring has its angular stiffness and dashpot and the pair's
   // I* = 2/5 m* r^2 (r = 2 R* for two equal spheres, R* on a flat). The smallest limit.
   double
-  ContactLaw::stable_time_step(const double v) const
+  ContactLaw::stable_time_step(const double v, const std::size_t k) const
   {
-    const double m       = pair_.effective_mass_kg;
-    const double delta   = normal_->peak_overlap(v);
-    const double damping = damping_->coefficient(delta);
-    auto         limit   = [](const double stiffness, const double mass, const double dashpot) {
+    const ContactPairProperties &pair    = kinds_.pairs[k];
+    const double                 m       = pair.effective_mass_kg;
+    const double                 delta   = normal_->peak_overlap(v, k);
+    const double                 damping = damping_->coefficient(delta, k);
+    auto limit = [](const double stiffness, const double mass, const double dashpot) {
       const double omega = std::sqrt(stiffness / mass);
       const double zeta  = dashpot / (2.0 * std::sqrt(stiffness * mass));
       return 2.0 / omega * (std::sqrt(1.0 + zeta * zeta) - zeta);
     };
-    const double tangential = tangential_->stiffness(delta);
-    double       step       = limit(normal_->stiffness(delta), m, damping);
+    const double tangential = tangential_->stiffness(delta, k);
+    double       step       = limit(normal_->stiffness(delta, k), m, damping);
     if (tangential > 0)
       step = std::min(step, limit(tangential, 2.0 / 7.0 * m, damping));
-    const double r = pair_.pair_type == ContactPairType::particle_particle ?
-                       2 * pair_.effective_radius_m :
-                       pair_.effective_radius_m;
+    const double r = pair.pair_type == ContactPairType::particle_particle ?
+                       2 * pair.effective_radius_m :
+                       pair.effective_radius_m;
     for (const ContactTorque *part : {rolling_.get(), twisting_.get()})
       if (part)
         step = std::min(step,
-                        limit(part->angular_stiffness(delta),
+                        limit(part->angular_stiffness(delta, k),
                               0.4 * m * r * r,
-                              part->angular_damping(delta, damping)));
+                              part->angular_damping(delta, damping, k)));
     return step;
   }
 } // namespace graindamp

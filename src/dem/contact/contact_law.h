@@ -11,6 +11,7 @@
 #pragma once
 
 #include "src/dem/contact/contact_batch.h"
+#include "src/dem/contact/contact_kinds.h"
 #include "src/dem/contact/contact_model.h"
 #include "src/dem/contact/contact_parts.h"
 
@@ -22,34 +23,40 @@ namespace graindamp
   class ContactLaw
   {
   public:
-    // The chosen parts for one pair type, each with its coefficients of that pair type.
-    // Unknown or incompatible names are input errors of their parameter.
-    ContactLaw(const ContactModel &model, const ContactPairProperties &pair);
+    // The chosen parts for the kinds of contact of one pair type (contact_kinds.h), each
+    // with its coefficients of that pair type. Unknown or incompatible names are input
+    // errors of their parameter. The parts are chosen by the first kind's model (the
+    // scene's Particles section): every kind has the same parts.
+    explicit ContactLaw(const ContactKinds &kinds);
+    // One kind of bodies all alike.
+    ContactLaw(const ContactModel &model, const ContactPairProperties &pair)
+      : ContactLaw(ContactKinds::one(model, pair))
+    {}
 
     // Forces and history for every contact of the batch over a step dt.
     void
     compute(ContactBatch &batch, double dt) const;
-    // Duration of an elastic binary impact at normal speed v (s).
+    // Duration of an elastic binary impact at normal speed v (s): the shortest of the kinds.
     double
     contact_time(double impact_speed_m_s) const;
-    // Largest stable explicit step for an impact at speed v (s).
+    // Largest stable explicit step for an impact at speed v (s): the smallest of the kinds.
     double
     stable_time_step(double impact_speed_m_s) const;
     // The normal dashpot's coefficient c(delta) at the largest overlap of an impact at speed
-    // v (N s/m): the strongest the contact's damping gets.
+    // v (N s/m): the strongest the contact's damping gets, of any kind.
     double
     peak_dashpot_N_s_m(double impact_speed_m_s) const;
-    // The damping coefficient in use (after any restitution conversion), and the
+    // The damping coefficient of kind k in use (after any restitution conversion), and the
     // restitution of a binary impact that it gives.
     double
-    damping_coefficient() const
+    damping_coefficient(const std::size_t k = 0) const
     {
-      return damping_->damping_coefficient();
+      return damping_->damping_coefficient(k);
     }
     double
-    restitution() const
+    restitution(const std::size_t k = 0) const
     {
-      return damping_->restitution();
+      return damping_->restitution(k);
     }
     // Whether the law resists rolling or twisting: its batches then carry the relative
     // angular velocity, the torques and their history (ContactBatch::resists_rotation).
@@ -58,14 +65,23 @@ namespace graindamp
     {
       return rolling_ || twisting_;
     }
+    // The first kind's bodies (a bed of one species and size: its only kind).
     const ContactPairProperties &
     pair() const
     {
-      return pair_;
+      return kinds_.pairs[0];
+    }
+    const ContactKinds &
+    kinds() const
+    {
+      return kinds_;
     }
 
   private:
-    ContactPairProperties            pair_;
+    double
+    stable_time_step(double impact_speed_m_s, std::size_t k) const;
+
+    ContactKinds                     kinds_;
     std::unique_ptr<NormalForce>     normal_;
     std::unique_ptr<NormalDamping>   damping_;
     std::unique_ptr<TangentialForce> tangential_;

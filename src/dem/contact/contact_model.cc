@@ -43,7 +43,68 @@ namespace graindamp
         }
       return name;
     }
+
+    // The chosen part of a family in an unlike pair: its coefficients from the pair's
+    // subsection over those mixed from species a's and b's (a species' own where it has
+    // none stored: a model set up in code keeps the defaults).
+    template <class Registry>
+    void
+    parse_pair_family(const ParameterSection                    &pair,
+                      const std::string                         &name,
+                      const std::map<std::type_index, std::any> &a,
+                      const std::map<std::type_index, std::any> &b,
+                      std::map<std::type_index, std::any>       &coefficients)
+    {
+      const auto &entry = Registry::instance().find(name, pair.path(name));
+      if (entry.subsection.empty())
+        return;
+      const ParameterSection own      = pair.subsection(entry.subsection);
+      const std::any         defaults = entry.parse(own);
+      const std::type_index  type(defaults.type());
+      auto                   of = [&](const std::map<std::type_index, std::any> &species) {
+        const auto it = species.find(type);
+        return it == species.end() ? defaults : it->second;
+      };
+      coefficients[type] = entry.parse_pair(own, of(a), of(b));
+    }
   } // namespace
+
+  void
+  ContactModel::declare_pair_parameters(const ParameterSection &pair)
+  {
+    auto declare_subsections = [&pair](const auto &registry) {
+      for (const auto &[name, entry] : registry.entries())
+        if (!entry.subsection.empty())
+          entry.declare(pair.subsection(entry.subsection));
+    };
+    declare_subsections(NormalForceRegistry::instance());
+    declare_subsections(NormalDampingRegistry::instance());
+    declare_subsections(TangentialForceRegistry::instance());
+    RollingResistance::Coefficients::declare_parameters(pair.subsection("Rolling"));
+    TwistingResistance::Coefficients::declare_parameters(pair.subsection("Twisting"));
+  }
+
+  ContactModel
+  ContactModel::parse_pair(const ParameterSection &pair,
+                           const ContactModel     &a,
+                           const ContactModel     &b)
+  {
+    ContactModel model = a; // the parts' names
+    auto        &c     = model.coefficients_;
+    const auto  &ca = a.coefficients_, &cb = b.coefficients_;
+    parse_pair_family<NormalForceRegistry>(pair, a.normal_force, ca, cb, c);
+    parse_pair_family<NormalDampingRegistry>(pair, a.normal_damping, ca, cb, c);
+    parse_pair_family<TangentialForceRegistry>(pair, a.tangential_force, ca, cb, c);
+    model.coefficients<RollingResistance>() = {
+      ResistanceCoefficients::parse_pair(pair.subsection("Rolling"),
+                                         a.coefficients<RollingResistance>(),
+                                         b.coefficients<RollingResistance>())};
+    model.coefficients<TwistingResistance>() = {
+      ResistanceCoefficients::parse_pair(pair.subsection("Twisting"),
+                                         a.coefficients<TwistingResistance>(),
+                                         b.coefficients<TwistingResistance>())};
+    return model;
+  }
 
   void
   ContactModel::declare_parameters(const ParameterSection &particles)

@@ -68,6 +68,14 @@ namespace graindamp
     static ContactModel
     parse_parameters(const ParameterSection &particles);
 
+    // An unlike pair of species a and b (Particles/Pair a-b): each chosen part's (and the
+    // rolling and twisting resistance's) subsection, whose coefficients, where set, replace
+    // those mixed from the two species' by the part's rule.
+    static void
+    declare_pair_parameters(const ParameterSection &pair);
+    static ContactModel
+    parse_pair(const ParameterSection &pair, const ContactModel &a, const ContactModel &b);
+
   private:
     // Part::Coefficients by its type.
     std::map<std::type_index, std::any> coefficients_;

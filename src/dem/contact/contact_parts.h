@@ -7,9 +7,14 @@
 // A part class has
 //   - a nested `Coefficients` struct: its parameters (defaults as member initialisers),
 //     with static declare_parameters / parse_parameters of its own subsection
-//     (Particles/<Subsection>); NoCoefficients for a part without any;
-//   - a constructor (const Coefficients &, const ContactPairProperties &): the part for one
-//     pair type, which takes the coefficients of that pair type.
+//     (Particles/<Subsection>), and parse_pair(own, a, b): an unlike pair's coefficients
+//     (Particles/Pair a-b/<Subsection>), those set there and the rest mixed from species a's
+//     and b's; NoCoefficients for a part without any;
+//   - a constructor (const ContactKinds &): the part for the kinds of contact of one pair
+//     type (contact_kinds.h), which takes each kind's coefficients of that pair type; its
+//     loops read each contact's kind and bodies where the batch carries them
+//     (ContactBatch::pairing), and its one kind's constants otherwise.
+// The queries for the time step (stiffness, peak_overlap, ...) are of one kind.
 // and registers with
 //   GRAINDAMP_REGISTER_CONTACT_PART(TangentialForceRegistry, MindlinTangentialForce,
 //                                   "mindlin", "Mindlin", "description")
@@ -17,6 +22,7 @@
 
 #include "src/base/registry.h"
 #include "src/dem/contact/contact_batch.h"
+#include "src/dem/contact/contact_kinds.h"
 #include "src/dem/contact/contact_model.h"
 
 #include <any>
@@ -34,14 +40,14 @@ namespace graindamp
     // they store (J), the potential whose derivative f_elastic is.
     virtual double
     compute(ContactBatch &batch, ContactRange range) const = 0;
-    // dF/d(delta) at an overlap (N/m).
+    // dF/d(delta) at an overlap (N/m), of kind k.
     virtual double
-    stiffness(double overlap_m) const = 0;
-    // Largest overlap and duration of an elastic binary impact at normal speed v.
+    stiffness(double overlap_m, std::size_t k) const = 0;
+    // Largest overlap and duration of an elastic binary impact of kind k at normal speed v.
     virtual double
-    peak_overlap(double impact_speed_m_s) const = 0;
+    peak_overlap(double impact_speed_m_s, std::size_t k) const = 0;
     virtual double
-    contact_time(double impact_speed_m_s) const = 0;
+    contact_time(double impact_speed_m_s, std::size_t k) const = 0;
   };
 
   // The normal dashpot: F_d = -c(delta) d(delta)/dt.
@@ -53,18 +59,19 @@ namespace graindamp
     virtual void
     compute(ContactBatch &batch, ContactRange range) const = 0;
     virtual double
-    coefficient(double overlap_m) const = 0;
+    coefficient(double overlap_m, std::size_t k) const = 0;
     // The normal force this damping is defined for ("" = any).
     virtual std::string
     requires_normal_force() const
     {
       return "";
     }
-    // Its dimensionless coefficient alpha, and the restitution of a binary impact with it.
+    // Its dimensionless coefficient alpha of kind k, and the restitution of a binary impact
+    // with it.
     virtual double
-    damping_coefficient() const = 0;
+    damping_coefficient(std::size_t k) const = 0;
     virtual double
-    restitution() const = 0;
+    restitution(std::size_t k) const = 0;
   };
 
   // The tangential force, with its history and the Coulomb limit on batch.f_normal.
@@ -76,9 +83,9 @@ namespace graindamp
     // their history; returns the elastic energy their tangential springs store (J).
     virtual double
     compute(ContactBatch &batch, ContactRange range, double dt) const = 0;
-    // Stiffness of the tangential spring at an overlap (N/m; 0 = no spring).
+    // Stiffness of the tangential spring of kind k at an overlap (N/m; 0 = no spring).
     virtual double
-    stiffness(double overlap_m) const = 0;
+    stiffness(double overlap_m, std::size_t k) const = 0;
   };
 
   // A resistance to the relative rotation of two bodies in contact (rolling, twisting):
@@ -93,12 +100,13 @@ namespace graindamp
     // energy its springs store (J).
     virtual double
     compute(ContactBatch &batch, ContactRange range, double dt) const = 0;
-    // The torsional stiffness of its spring at an overlap (N m/rad).
+    // The torsional stiffness of its spring of kind k at an overlap (N m/rad).
     virtual double
-    angular_stiffness(double overlap_m) const = 0;
-    // The coefficient of its dashpot (N m s/rad) at an overlap, under a normal dashpot c.
+    angular_stiffness(double overlap_m, std::size_t k) const = 0;
+    // The coefficient of its dashpot of kind k (N m s/rad) at an overlap, under a normal
+    // dashpot c.
     virtual double
-    angular_damping(double overlap_m, double dashpot_N_s_m) const = 0;
+    angular_damping(double overlap_m, double dashpot_N_s_m, std::size_t k) const = 0;
   };
 
   // The coefficients of a part that has none (and no subsection).
@@ -112,31 +120,36 @@ namespace graindamp
     {
       return {};
     }
+    static NoCoefficients
+    parse_pair(const ParameterSection &, const NoCoefficients &, const NoCoefficients &)
+    {
+      return {};
+    }
   };
 
-  // Each part is built from the ContactModel (its coefficients) and the pair's properties.
-  using NormalForceRegistry =
-    PreparsedPluginRegistry<NormalForce, const ContactModel &, const ContactPairProperties &>;
-  using NormalDampingRegistry =
-    PreparsedPluginRegistry<NormalDamping, const ContactModel &, const ContactPairProperties &>;
-  using TangentialForceRegistry =
-    PreparsedPluginRegistry<TangentialForce, const ContactModel &, const ContactPairProperties &>;
+  // Each part is built from the kinds of contact it serves (their coefficients and bodies).
+  using NormalForceRegistry     = PreparsedPluginRegistry<NormalForce, const ContactKinds &>;
+  using NormalDampingRegistry   = PreparsedPluginRegistry<NormalDamping, const ContactKinds &>;
+  using TangentialForceRegistry = PreparsedPluginRegistry<TangentialForce, const ContactKinds &>;
 } // namespace graindamp
 
 // Registers Class in Registry by name; its coefficients live in Particles/<subsection>
 // ("" = none: the part has no parameters).
-#define GRAINDAMP_REGISTER_CONTACT_PART(Registry, Class, name, subsection, description)          \
-  namespace                                                                                      \
-  {                                                                                              \
-    const bool Class##_registered = ::graindamp::Registry::instance().add(                       \
-      {name,                                                                                     \
-       subsection,                                                                               \
-       description,                                                                              \
-       &Class::Coefficients::declare_parameters,                                                 \
-       [](const ::graindamp::ParameterSection &own) {                                            \
-         return std::any(Class::Coefficients::parse_parameters(own));                            \
-       },                                                                                        \
-       [](const ::graindamp::ContactModel &model, const ::graindamp::ContactPairProperties &p) { \
-         return std::make_unique<Class>(model.coefficients<Class>(), p);                         \
-       }});                                                                                      \
+#define GRAINDAMP_REGISTER_CONTACT_PART(Registry, Class, name, subsection, description)         \
+  namespace                                                                                     \
+  {                                                                                             \
+    const bool Class##_registered = ::graindamp::Registry::instance().add(                      \
+      {name,                                                                                    \
+       subsection,                                                                              \
+       description,                                                                             \
+       &Class::Coefficients::declare_parameters,                                                \
+       [](const ::graindamp::ParameterSection &own) {                                           \
+         return std::any(Class::Coefficients::parse_parameters(own));                           \
+       },                                                                                       \
+       [](const ::graindamp::ParameterSection &own, const std::any &a, const std::any &b) {     \
+         using C = Class::Coefficients;                                                         \
+         return std::any(                                                                       \
+           C::parse_pair(own, std::any_cast<const C &>(a), std::any_cast<const C &>(b)));       \
+       },                                                                                       \
+       [](const ::graindamp::ContactKinds &kinds) { return std::make_unique<Class>(kinds); }}); \
   }

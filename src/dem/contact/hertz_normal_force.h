@@ -4,6 +4,8 @@
 
 #include "src/dem/contact/contact_parts.h"
 
+#include <vector>
+
 namespace graindamp
 {
   class HertzNormalForce : public NormalForce
@@ -11,19 +13,20 @@ namespace graindamp
   public:
     using Coefficients = NoCoefficients; // E*, R* are the pair's
 
-    HertzNormalForce(const Coefficients &, const ContactPairProperties &pair);
+    explicit HertzNormalForce(const ContactKinds &kinds);
 
     double
     compute(ContactBatch &batch, ContactRange range) const override;
     double
-    stiffness(double overlap_m) const override;
+    stiffness(double overlap_m, std::size_t k) const override;
     double
-    peak_overlap(double impact_speed_m_s) const override;
+    peak_overlap(double impact_speed_m_s, std::size_t k) const override;
     double
-    contact_time(double impact_speed_m_s) const override;
+    contact_time(double impact_speed_m_s, std::size_t k) const override;
 
   private:
-    ContactPairProperties pair_;
-    double                k_n_; // N/m^{3/2}
+    std::vector<ContactPairProperties> pairs_;
+    // Per kind: 4/3 E* (Pa), and k_n at the kind's R* (N/m^{3/2}).
+    std::vector<double> modulus_, k_n_;
   };
 } // namespace graindamp

@@ -27,6 +27,8 @@
 
 #include "src/dem/contact/contact_parts.h"
 
+#include <vector>
+
 namespace graindamp
 {
   class MindlinTangentialForce : public TangentialForce
@@ -41,17 +43,24 @@ namespace graindamp
       declare_parameters(const ParameterSection &own);
       static Coefficients
       parse_parameters(const ParameterSection &own);
+      static Coefficients
+      parse_pair(const ParameterSection &own, const Coefficients &a, const Coefficients &b);
     };
 
-    MindlinTangentialForce(const Coefficients &coefficients, const ContactPairProperties &pair);
+    explicit MindlinTangentialForce(const ContactKinds &kinds);
 
     double
     compute(ContactBatch &batch, ContactRange range, double dt) const override;
     double
-    stiffness(double overlap_m) const override;
+    stiffness(double overlap_m, std::size_t k) const override;
+
+    // An unlike pair's friction coefficient: the geometric mean of its two species' (as
+    // LAMMPS's pair granular mixes it).
+    static Coefficients
+    mix(const Coefficients &a, const Coefficients &b);
 
   private:
-    double k_t_; // N/m^{3/2}
-    double mu_;
+    // Per kind: k_t at the kind's R* (N/m^{3/2}), 8 G* (Pa), and mu.
+    std::vector<double> k_t_, shear_, mu_;
   };
 } // namespace graindamp

@@ -3,6 +3,8 @@
 #include "src/base/parameters.h"
 #include "src/base/text.h"
 
+#include <cmath>
+
 namespace graindamp
 {
   void
@@ -43,5 +45,26 @@ namespace graindamp
     c.stiffness_ratio   = own.get_double("Stiffness ratio");
     c.damping_ratio     = own.get_double("Damping ratio");
     return c;
+  }
+
+  ResistanceCoefficients
+  ResistanceCoefficients::parse_pair(const ParameterSection       &own,
+                                     const ResistanceCoefficients &a,
+                                     const ResistanceCoefficients &b)
+  {
+    const ResistanceCoefficients parsed = parse(own);
+    ResistanceCoefficients       pair;
+    auto either = [&own](const char *name, const double set, const double mixed) {
+      return own.was_set(name) ? set : mixed;
+    };
+    pair.friction_pp =
+      either("Friction coefficient", parsed.friction_pp, std::sqrt(a.friction_pp * b.friction_pp));
+    pair.friction_boundary = pair.friction_pp; // a pair touches no boundary
+    pair.stiffness_ratio   = either("Stiffness ratio",
+                                  parsed.stiffness_ratio,
+                                  0.5 * (a.stiffness_ratio + b.stiffness_ratio));
+    pair.damping_ratio =
+      either("Damping ratio", parsed.damping_ratio, 0.5 * (a.damping_ratio + b.damping_ratio));
+    return pair;
   }
 } // namespace graindamp

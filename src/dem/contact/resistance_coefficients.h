@@ -29,5 +29,12 @@ namespace graindamp
     // The plate's coefficient, unless set, is the particles'.
     static ResistanceCoefficients
     parse(const ParameterSection &own);
+    // An unlike pair's (Particles/Pair a-b/...): those set in `own`, the rest mixed from
+    // species a's and b's: the geometric mean of the friction coefficients, the mean of
+    // the ratios.
+    static ResistanceCoefficients
+    parse_pair(const ParameterSection       &own,
+               const ResistanceCoefficients &a,
+               const ResistanceCoefficients &b);
   };
 } // namespace graindamp

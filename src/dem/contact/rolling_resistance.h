@@ -16,6 +16,9 @@
 
 #include "src/dem/contact/contact_parts.h"
 #include "src/dem/contact/resistance_coefficients.h"
+#include "src/dem/contact/resistance_tables.h"
+
+#include <vector>
 
 namespace graindamp
 {
@@ -30,18 +33,16 @@ namespace graindamp
       parse_parameters(const ParameterSection &own);
     };
 
-    RollingResistance(const Coefficients &coefficients, const ContactPairProperties &pair);
+    explicit RollingResistance(const ContactKinds &kinds);
 
     double
     compute(ContactBatch &batch, ContactRange range, double dt) const override;
     double
-    angular_stiffness(double overlap_m) const override;
+    angular_stiffness(double overlap_m, std::size_t k) const override;
     double
-    angular_damping(double overlap_m, double dashpot_N_s_m) const override;
+    angular_damping(double overlap_m, double dashpot_N_s_m, std::size_t k) const override;
 
   private:
-    double radius_m_; // R*
-    double k_r_;      // N/m^{3/2}: k_r = k_r_ sqrt(delta)
-    double damping_ratio_, mu_;
+    ResistanceTables tables_;
   };
 } // namespace graindamp

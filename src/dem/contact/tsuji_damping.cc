@@ -59,33 +59,113 @@ namespace graindamp
     return c;
   }
 
-  TsujiDamping::TsujiDamping(const Coefficients &coefficients, const ContactPairProperties &pair)
+  namespace
   {
-    const bool   particles = pair.pair_type == ContactPairType::particle_particle;
-    const double alpha     = particles ? coefficients.damping_pp : coefficients.damping_boundary;
-    const double restitution =
-      particles ? coefficients.restitution_pp : coefficients.restitution_boundary;
-    alpha_           = restitution > 0 ? hertz_tsuji_alpha_for_restitution(restitution) : alpha;
-    restitution_     = restitution > 0 ? restitution : hertz_tsuji_restitution(alpha_);
-    const double k_n = 4.0 / 3.0 * pair.effective_modulus_Pa * std::sqrt(pair.effective_radius_m);
-    c_               = alpha_ * std::sqrt(pair.effective_mass_kg * k_n);
+    // The harmonic mean 2ab/(a+b); 0 where either is 0.
+    double
+    harmonic_mean(const double a, const double b)
+    {
+      return a > 0 && b > 0 ? 2 * a * b / (a + b) : 0.0;
+    }
+
+    // c of every contact alike, or of each contact's kind and bodies.
+    struct OneDashpot
+    {
+      double c;
+      double
+      operator()(std::size_t) const
+      {
+        return c;
+      }
+    };
+    struct DashpotPerContact
+    {
+      const double *c_per_root_mass_radius;
+      const int    *kind;
+      const double *mass, *root_radius;
+      double
+      operator()(const std::size_t i) const
+      {
+        return c_per_root_mass_radius[kind[i]] * std::sqrt(mass[i] * root_radius[i]);
+      }
+    };
+
+    template <class Dashpot>
+    void
+    dashpots(ContactBatch &b, const ContactRange range, const Dashpot c)
+    {
+      const double *const __restrict root = b.root_overlap.data();
+      double *const __restrict damping    = b.damping.data();
+#pragma omp simd
+      for (std::size_t i = range.begin; i < range.end; ++i)
+        damping[i] = c(i) * std::sqrt(root[i]); // c delta^{1/4}
+    }
+  } // namespace
+
+  TsujiDamping::Coefficients
+  TsujiDamping::Coefficients::parse_pair(const ParameterSection &own,
+                                         const Coefficients     &a,
+                                         const Coefficients     &b)
+  {
+    const Coefficients parsed = parse_parameters(own);
+    Coefficients       pair   = mix(a, b);
+    if (own.was_set("Damping coefficient"))
+      pair.damping_pp = parsed.damping_pp;
+    if (own.was_set("Restitution"))
+      pair.restitution_pp = parsed.restitution_pp;
+    return pair;
+  }
+
+  TsujiDamping::Coefficients
+  TsujiDamping::mix(const Coefficients &a, const Coefficients &b)
+  {
+    // Each species' alpha in use: from its restitution where it gives one.
+    auto alpha = [](const Coefficients &c) {
+      return c.restitution_pp > 0 ? hertz_tsuji_alpha_for_restitution(c.restitution_pp) :
+                                    c.damping_pp;
+    };
+    Coefficients m;
+    m.damping_pp = harmonic_mean(alpha(a), alpha(b));
+    return m;
+  }
+
+  TsujiDamping::TsujiDamping(const ContactKinds &kinds)
+  {
+    for (std::size_t k = 0; k < kinds.size(); ++k)
+      {
+        const Coefficients          &coefficients = kinds.coefficients<TsujiDamping>(k);
+        const ContactPairProperties &pair         = kinds.pairs[k];
+        const bool   particles = pair.pair_type == ContactPairType::particle_particle;
+        const double alpha = particles ? coefficients.damping_pp : coefficients.damping_boundary;
+        const double restitution =
+          particles ? coefficients.restitution_pp : coefficients.restitution_boundary;
+        alpha_.push_back(restitution > 0 ? hertz_tsuji_alpha_for_restitution(restitution) : alpha);
+        restitution_.push_back(restitution > 0 ? restitution :
+                                                 hertz_tsuji_restitution(alpha_.back()));
+        const double modulus = 4.0 / 3.0 * pair.effective_modulus_Pa;
+        const double k_n     = modulus * std::sqrt(pair.effective_radius_m);
+        c_.push_back(alpha_.back() * std::sqrt(pair.effective_mass_kg * k_n));
+        c_per_root_mass_radius_.push_back(alpha_.back() * std::sqrt(modulus));
+      }
   }
 
   void
   TsujiDamping::compute(ContactBatch &b, const ContactRange range) const
   {
-    const double *const __restrict root = b.root_overlap.data();
-    double *const __restrict damping    = b.damping.data();
-    const double c                      = c_;
-#pragma omp simd
-    for (std::size_t i = range.begin; i < range.end; ++i)
-      damping[i] = c * std::sqrt(root[i]); // c delta^{1/4}
+    if (!b.pairing.active)
+      return dashpots(b, range, OneDashpot{c_[0]});
+    dashpots(b,
+             range,
+             DashpotPerContact{c_per_root_mass_radius_.data(),
+                               b.pairing.kind.data(),
+                               b.pairing.mass_kg.data(),
+                               b.pairing.root_radius.data()});
   }
 
   double
-  TsujiDamping::coefficient(const double delta) const
+  TsujiDamping::coefficient(const double delta, const std::size_t k) const
   {
-    return c_ * std::pow(delta, 0.25);
+    return c_[k] * std::pow(delta, 0.25);
   }
 
   GRAINDAMP_REGISTER_CONTACT_PART(NormalDampingRegistry,

@@ -14,6 +14,8 @@
 
 #include "src/dem/contact/contact_parts.h"
 
+#include <vector>
+
 namespace graindamp
 {
   class TsujiDamping : public NormalDamping
@@ -28,32 +30,41 @@ namespace graindamp
       declare_parameters(const ParameterSection &own);
       static Coefficients
       parse_parameters(const ParameterSection &own);
+      static Coefficients
+      parse_pair(const ParameterSection &own, const Coefficients &a, const Coefficients &b);
     };
 
-    TsujiDamping(const Coefficients &coefficients, const ContactPairProperties &pair);
+    explicit TsujiDamping(const ContactKinds &kinds);
 
     void
     compute(ContactBatch &batch, ContactRange range) const override;
     double
-    coefficient(double overlap_m) const override;
+    coefficient(double overlap_m, std::size_t k) const override;
     std::string
     requires_normal_force() const override
     {
       return "hertz";
     }
     double
-    damping_coefficient() const override
+    damping_coefficient(const std::size_t k) const override
     {
-      return alpha_;
+      return alpha_[k];
     }
     double
-    restitution() const override
+    restitution(const std::size_t k) const override
     {
-      return restitution_;
+      return restitution_[k];
     }
 
+    // An unlike pair's coefficients from those of its two species: the harmonic mean of
+    // their particle-particle damping coefficients alpha (each from its restitution where
+    // it gives one). Only the particle-particle coefficients of a pair are used.
+    static Coefficients
+    mix(const Coefficients &a, const Coefficients &b);
+
   private:
-    double alpha_, restitution_;
-    double c_; // alpha sqrt(m* k_n), N s/m^{5/4}
+    // Per kind: alpha, the restitution, c = alpha sqrt(m* k_n) at the kind's bodies
+    // (N s/m^{5/4}), and alpha sqrt(4/3 E*), c per contact with sqrt(m* sqrt(R*)).
+    std::vector<double> alpha_, restitution_, c_, c_per_root_mass_radius_;
   };
 } // namespace graindamp

@@ -16,6 +16,9 @@
 
 #include "src/dem/contact/contact_parts.h"
 #include "src/dem/contact/resistance_coefficients.h"
+#include "src/dem/contact/resistance_tables.h"
+
+#include <vector>
 
 namespace graindamp
 {
@@ -30,19 +33,16 @@ namespace graindamp
       parse_parameters(const ParameterSection &own);
     };
 
-    TwistingResistance(const Coefficients &coefficients, const ContactPairProperties &pair);
+    explicit TwistingResistance(const ContactKinds &kinds);
 
     double
     compute(ContactBatch &batch, ContactRange range, double dt) const override;
     double
-    angular_stiffness(double overlap_m) const override;
+    angular_stiffness(double overlap_m, std::size_t k) const override;
     double
-    angular_damping(double overlap_m, double dashpot_N_s_m) const override;
+    angular_damping(double overlap_m, double dashpot_N_s_m, std::size_t k) const override;
 
   private:
-    double root_radius_;   // sqrt(R*): a = sqrt(R*) sqrt(delta)
-    double k_tw_;          // N m/rad per m^{3/2}: k_tw = k_tw_ delta^{3/2}
-    double damping_ratio_; // gamma_tw = damping_ratio_ c a^2 / 2
-    double mu_;
+    ResistanceTables tables_;
   };
 } // namespace graindamp
