@@ -143,8 +143,10 @@ TEST(SnapshotArrangement, ColumnsInAnyOrderAndASettledOverlapAreRead)
   // velocity given only along z.
   const std::filesystem::path folder = scratch_path("snapshot-order");
   std::filesystem::create_directories(folder);
+  // A velocity below the smallest normal double (the settling drag leaves such values in a
+  // snapshot) reads as itself.
   std::ofstream(folder / "shuffled.csv")
-    << "vz_m_s,z_m,y_m,x_m\n-0.1,0.02,0.25,0.25\n0,0.02,0.25,0.25798\n";
+    << "vz_m_s,z_m,y_m,x_m\n-0.1,0.02,0.25,0.25\n1e-315,0.02,0.25,0.25798\n";
   const std::string out = scratch_path("snapshot-order-run");
   const Outcome     o   = run_graindamp(
     "run " + scene() + small_rigid + " --set Particles/Count=0 --set 'Simulation/Settling time=0'" +
@@ -153,5 +155,7 @@ TEST(SnapshotArrangement, ColumnsInAnyOrderAndASettledOverlapAreRead)
   const auto after = snapshots(out + "/particles.csv");
   ASSERT_EQ(after.at(0.0).size(), 2u);
   EXPECT_EQ(after.at(0.0)[0], "0,0.25,0.25,0.02,0,0,-0.1,0,0,0,0.004,1");
-  EXPECT_EQ(after.at(0.0)[1], "1,0.25798,0.25,0.02,0,0,0,0,0,0,0.004,1");
+  const std::string &slow = after.at(0.0)[1];
+  EXPECT_EQ(slow.substr(0, 24), "1,0.25798,0.25,0.02,0,0,");
+  EXPECT_NEAR(std::strtod(slow.c_str() + 24, nullptr) / 1e-315, 1.0, 1e-6) << slow;
 }

@@ -1,6 +1,7 @@
 #include "src/base/text.h"
 
 #include <cerrno>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -88,6 +89,10 @@ namespace graindamp
     char *end = nullptr;
     errno     = 0;
     value     = std::strtod(t.c_str(), &end);
-    return errno == 0 && end == t.c_str() + t.size();
+    // A number below the smallest normal double (a particle's velocity of 1e-315 m/s, which
+    // graindamp itself writes) is read as the nearest double: strtod flags its underflow
+    // with ERANGE. An overflow (HUGE_VAL) is refused.
+    const bool underflow = errno == ERANGE && std::abs(value) <= DBL_MIN;
+    return (errno == 0 || underflow) && end == t.c_str() + t.size();
   }
 } // namespace graindamp
