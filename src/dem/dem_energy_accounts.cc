@@ -4,6 +4,8 @@
 #include "src/base/parallel_blocks.h"
 #include "src/dem/dem_blocks.h"
 
+#include <type_traits>
+
 namespace graindamp
 {
   DemEnergyAccounts::DemEnergyAccounts(const double gravity_m_s2)
@@ -233,7 +235,9 @@ namespace graindamp
     const double *__restrict r              = p.radius.data();
     const bool   alike                      = !pp.pairing.active;
     const double radius                     = p.size() > 0 ? r[0] : 0.0; // where alike
-    const auto   block_dissipation          = [&](const std::size_t begin, const std::size_t end) {
+    // The pairs [begin, end); `alike` (a std::bool_constant) chooses the lever arms at
+    // compile time, so that the loop has no branch.
+    const auto pair_block = [&](const auto alike, const std::size_t begin, const std::size_t end) {
       double dissipated = 0;
 #pragma omp simd reduction(+ : dissipated)
       for (std::size_t k = begin; k < end; ++k)
@@ -242,7 +246,7 @@ namespace graindamp
           const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
           // (lever_i w_i + lever_j w_j) = lever (w_i + w_j) where alike.
           double lever = 1, sx, sy, sz;
-          if (alike)
+          if constexpr (decltype(alike)::value)
             {
               lever = radius - 0.5 * pp.overlap[k];
               sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
@@ -260,6 +264,10 @@ namespace graindamp
                                     vz[i] - vz[j] - lever * (sx * ny - sy * nx));
         }
       return dissipated;
+    };
+    const auto block_dissipation = [&](const std::size_t begin, const std::size_t end) {
+      return alike ? pair_block(std::true_type{}, begin, end) :
+                     pair_block(std::false_type{}, begin, end);
     };
     double dissipated =
       parallel::sum_blocks<double>(pp.size, dem_blocks::contacts, block_dissipation);

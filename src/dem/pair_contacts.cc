@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 #include <utility>
 
 namespace graindamp
@@ -75,21 +76,29 @@ namespace graindamp
     unsigned char *__restrict touching = neighbours.touching.data();
     const double *__restrict x = p.x.data(), *__restrict y = p.y.data(), *__restrict z = p.z.data();
     const double *__restrict r = p.radius.data();
-    std::size_t count          = 0;
     released.clear();
-    for (std::size_t i = begin; i < end; ++i)
-      for (int s = start[i]; s < start[i + 1]; ++s)
-        {
-          const int    j  = partner[s];
-          const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
-          const double touch = r[i] + r[j];
-          const bool   now   = dx * dx + dy * dy + dz * dz < touch * touch;
-          if (!now && touching[s])
-            released.push_back(s);
-          touching[s] = now;
-          count += now;
-        }
-    return count;
+    // `alike` (a std::bool_constant): one touching distance for every pair, at compile time.
+    const auto rows = [&](const auto alike) {
+      const double alike_touch  = p.size() > 0 ? 2 * r[0] : 0.0;
+      const double alike_touch2 = alike_touch * alike_touch;
+      std::size_t  count        = 0;
+      for (std::size_t i = begin; i < end; ++i)
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          {
+            const int    j  = partner[s];
+            const double dx = x[i] - x[j], dy = y[i] - y[j], dz = z[i] - z[j];
+            double       touch2 = alike_touch2;
+            if constexpr (!decltype(alike)::value)
+              touch2 = (r[i] + r[j]) * (r[i] + r[j]);
+            const bool now = dx * dx + dy * dy + dz * dz < touch2;
+            if (!now && touching[s])
+              released.push_back(s);
+            touching[s] = now;
+            count += now;
+          }
+      return count;
+    };
+    return alike_ ? rows(std::true_type{}) : rows(std::false_type{});
   }
 
   void
@@ -278,10 +287,12 @@ namespace graindamp
     const double *__restrict bov             = b.overlap.data();
     double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(), *__restrict qz = qz_.data();
     const double *__restrict r = p.radius.data();
+    const bool   alike         = alike_;
+    const double alike_radius  = p.size() > 0 ? r[0] : 0.0;
     for (std::size_t k = begin; k < end; ++k)
       {
         const double gx = bfx[k], gy = bfy[k], gz = bfz[k];
-        const double lever = r[first_[k]] - 0.5 * bov[k];
+        const double lever = (alike ? alike_radius : r[first_[k]]) - 0.5 * bov[k];
         qx[k]              = -lever * (bny[k] * gz - bnz[k] * gy);
         qy[k]              = -lever * (bnz[k] * gx - bnx[k] * gz);
         qz[k]              = -lever * (bnx[k] * gy - bny[k] * gx);
