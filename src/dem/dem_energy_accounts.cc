@@ -202,29 +202,35 @@ namespace graindamp
     step_kick_work_J_ = kick_power * dt_s;
   }
 
-  double
-  DemEnergyAccounts::contact_dissipation_J(const double            dt_s,
-                                           const ParticleArrays   &p,
-                                           const PairContacts     &pairs,
-                                           const BoundaryContacts &boundaries) const
+  namespace
   {
-    // The dissipation of one contact over the step, from the centred relative velocity
+    // The dissipation of contact k over the step, from the centred relative velocity
     // (vx, vy, vz): the damping part of the normal force times the closing speed, plus the
     // tangential work that the tangential element did not store.
-    const double dt          = dt_s;
-    auto         dissipation = [dt](const ContactBatch &b,
-                            const std::size_t   k,
-                            const double        vx,
-                            const double        vy,
-                            const double        vz) {
+    inline double
+    step_dissipation_J(const ContactBatch &b,
+                       const std::size_t   k,
+                       const double        vx,
+                       const double        vy,
+                       const double        vz,
+                       const double        dt)
+    {
       const double nx = b.nx[k], ny = b.ny[k], nz = b.nz[k];
       const double vn  = vx * nx + vy * ny + vz * nz;
       const double fn  = b.fx[k] * nx + b.fy[k] * ny + b.fz[k] * nz;
       const double ftx = b.fx[k] - fn * nx, fty = b.fy[k] - fn * ny, ftz = b.fz[k] - fn * nz;
       const double tangential_work = -(ftx * vx + fty * vy + ftz * vz) * dt; // f_t . v_n = 0
       return -(fn - b.f_elastic[k]) * vn * dt + tangential_work - (b.he[k] - b.he_before[k]);
-    };
+    }
+  } // namespace
 
+  double
+  DemEnergyAccounts::contact_dissipation_J(const double            dt_s,
+                                           const ParticleArrays   &p,
+                                           const PairContacts     &pairs,
+                                           const BoundaryContacts &boundaries) const
+  {
+    const double              dt = dt_s;
     const ParticleVelocities &c  = centred_;
     const ContactBatch       &pp = pairs.batch();
     const int *__restrict ci = pairs.first().data(), *__restrict cj = pairs.second().data();
@@ -257,11 +263,12 @@ namespace graindamp
               sx = li * wx[i] + lj * wx[j], sy = li * wy[i] + lj * wy[j];
               sz = li * wz[i] + lj * wz[j];
             }
-          dissipated += dissipation(pp,
-                                    k,
-                                    vx[i] - vx[j] - lever * (sy * nz - sz * ny),
-                                    vy[i] - vy[j] - lever * (sz * nx - sx * nz),
-                                    vz[i] - vz[j] - lever * (sx * ny - sy * nx));
+          dissipated += step_dissipation_J(pp,
+                                           k,
+                                           vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+                                           vy[i] - vy[j] - lever * (sz * nx - sx * nz),
+                                           vz[i] - vz[j] - lever * (sx * ny - sy * nx),
+                                           dt);
         }
       return dissipated;
     };
@@ -271,24 +278,34 @@ namespace graindamp
     };
     double dissipated =
       parallel::sum_blocks<double>(pp.size, dem_blocks::contacts, block_dissipation);
+    dissipated = boundary_dissipation_J(dt_s, boundaries, dissipated);
+    if (pp.resists_rotation || boundaries.batch().resists_rotation)
+      dissipated += torque_dissipation_J(dt_s, pairs, boundaries);
+    return dissipated;
+  }
 
-    // Boundary contacts: relative to the surface velocity the contact saw (what the plate
-    // received instead is the coupler's business: its defect).
-    const ContactBatch &bd = boundaries.batch();
+  double
+  DemEnergyAccounts::boundary_dissipation_J(const double            dt_s,
+                                            const BoundaryContacts &boundaries,
+                                            double                  dissipated) const
+  {
+    // Relative to the surface velocity the contact saw (what the plate received instead is
+    // the coupler's business: its defect).
+    const ParticleVelocities &c  = centred_;
+    const ContactBatch       &bd = boundaries.batch();
     for (std::size_t k = 0; k < bd.size; ++k)
       {
         const int    i     = boundaries.particle(k);
         const double lever = boundaries.lever_m(k);
         const double nx = bd.nx[k], ny = bd.ny[k], nz = bd.nz[k];
-        dissipated += dissipation(bd,
-                                  k,
-                                  vx[i] - lever * (wy[i] * nz - wz[i] * ny),
-                                  vy[i] - lever * (wz[i] * nx - wx[i] * nz),
-                                  vz[i] - lever * (wx[i] * ny - wy[i] * nx) -
-                                    boundaries.surface_velocity_m_s(k));
+        dissipated += step_dissipation_J(bd,
+                                         k,
+                                         c.vx[i] - lever * (c.wy[i] * nz - c.wz[i] * ny),
+                                         c.vy[i] - lever * (c.wz[i] * nx - c.wx[i] * nz),
+                                         c.vz[i] - lever * (c.wx[i] * ny - c.wy[i] * nx) -
+                                           boundaries.surface_velocity_m_s(k),
+                                         dt_s);
       }
-    if (pp.resists_rotation || bd.resists_rotation)
-      dissipated += torque_dissipation_J(dt_s, pairs, boundaries);
     return dissipated;
   }
 

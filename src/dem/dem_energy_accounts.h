@@ -173,6 +173,11 @@ namespace graindamp
                           const ParticleArrays   &particles,
                           const PairContacts     &pairs,
                           const BoundaryContacts &boundaries) const;
+    // `dissipated` plus the boundary contacts' dissipation, added in their order.
+    double
+    boundary_dissipation_J(double                  dt_s,
+                           const BoundaryContacts &boundaries,
+                           double                  dissipated) const;
     double
     torque_dissipation_J(double                  dt_s,
                          const PairContacts     &pairs,
