@@ -286,10 +286,11 @@ TEST(SpeciesImpact, SteelOnLeadKeepsMomentumWithThePairsRestitutionAndContactTim
                        E   = pair.effective_modulus_Pa;
           const double t_c = 2.868 * std::pow(m * m / (R * E * E * v), 0.2);
           EXPECT_NEAR(touching * dt / t_c, 1.0, 0.01);
-          std::printf("steel on lead: e = %.6f, contact %.4g s against Hertz's %.4g s\n",
+          std::printf("steel on lead: e = %.6f, contact %.6g s against Hertz's %.6g s (%.2g)\n",
                       e,
                       touching * dt,
-                      t_c);
+                      t_c,
+                      touching * dt / t_c - 1);
         }
       else
         std::printf("steel on lead, damped: e = %.6f against %.6f\n", e, expected_e);
