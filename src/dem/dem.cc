@@ -53,7 +53,10 @@ namespace graindamp
         p_.mass[i]                 = s.mass_kg(p_.radius[i]);
         p_.inertia[i]              = s.moment_of_inertia_kg_m2(p_.radius[i]);
         p_.x[i] = positions[i].x, p_.y[i] = positions[i].y, p_.z[i] = positions[i].z;
+        heaviest_kg_ = std::max(heaviest_kg_, p_.mass[i]);
       }
+    if (alike_)
+      heaviest_kg_ = mass_; // also of a bed without particles yet
     accounts_.start_at_rest(p_);
   }
 

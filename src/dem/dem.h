@@ -147,8 +147,8 @@ namespace graindamp
     {
       return boundaries_.law();
     }
-    // The largest radius of a particle (m), and the mass of one of the first species'
-    // Radius (kg).
+    // The largest radius of a particle (m), and the mass of the heaviest (kg): of every
+    // particle where they are alike.
     double
     radius() const
     {
@@ -157,13 +157,7 @@ namespace graindamp
     double
     mass() const
     {
-      return mass_;
-    }
-    // Whether the particles are all alike (one species of one size).
-    bool
-    particles_alike() const
-    {
-      return alike_;
+      return heaviest_kg_;
     }
     long
     neighbour_builds() const
@@ -209,7 +203,7 @@ namespace graindamp
 
     ContainerGeometry container_;
     bool              alike_;
-    double            gravity_, radius_, mass_, inertia_;
+    double            gravity_, radius_, mass_, inertia_, heaviest_kg_ = 0;
     double            dt_ = 0, settling_damping_ = 0;
     ParticleArrays    p_;
     // Velocity and spin at the current integer level, estimated for the velocity-dependent
