@@ -241,37 +241,38 @@ namespace graindamp
     const double *__restrict r              = p.radius.data();
     const bool   alike                      = !pp.pairing.active;
     const double radius                     = p.size() > 0 ? r[0] : 0.0; // where alike
-    // The pairs [begin, end); `alike` (a std::bool_constant) chooses the lever arms at
+    // The pairs [begin, end); `alike_tag` (a std::bool_constant) chooses the lever arms at
     // compile time, so that the loop has no branch.
-    const auto pair_block = [&](const auto alike, const std::size_t begin, const std::size_t end) {
-      double dissipated = 0;
+    const auto pair_block =
+      [&](const auto alike_tag, const std::size_t begin, const std::size_t end) {
+        double dissipated = 0;
 #pragma omp simd reduction(+ : dissipated)
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          const int    i = ci[k], j = cj[k];
-          const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
-          // (lever_i w_i + lever_j w_j) = lever (w_i + w_j) where alike.
-          double lever = 1, sx, sy, sz;
-          if constexpr (decltype(alike)::value)
-            {
-              lever = radius - 0.5 * pp.overlap[k];
-              sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
-            }
-          else
-            {
-              const double li = r[i] - 0.5 * pp.overlap[k], lj = r[j] - 0.5 * pp.overlap[k];
-              sx = li * wx[i] + lj * wx[j], sy = li * wy[i] + lj * wy[j];
-              sz = li * wz[i] + lj * wz[j];
-            }
-          dissipated += step_dissipation_J(pp,
-                                           k,
-                                           vx[i] - vx[j] - lever * (sy * nz - sz * ny),
-                                           vy[i] - vy[j] - lever * (sz * nx - sx * nz),
-                                           vz[i] - vz[j] - lever * (sx * ny - sy * nx),
-                                           dt);
-        }
-      return dissipated;
-    };
+        for (std::size_t k = begin; k < end; ++k)
+          {
+            const int    i = ci[k], j = cj[k];
+            const double nx = pp.nx[k], ny = pp.ny[k], nz = pp.nz[k];
+            // (lever_i w_i + lever_j w_j) = lever (w_i + w_j) where alike.
+            double lever = 1, sx, sy, sz;
+            if constexpr (decltype(alike_tag)::value)
+              {
+                lever = radius - 0.5 * pp.overlap[k];
+                sx = wx[i] + wx[j], sy = wy[i] + wy[j], sz = wz[i] + wz[j];
+              }
+            else
+              {
+                const double li = r[i] - 0.5 * pp.overlap[k], lj = r[j] - 0.5 * pp.overlap[k];
+                sx = li * wx[i] + lj * wx[j], sy = li * wy[i] + lj * wy[j];
+                sz = li * wz[i] + lj * wz[j];
+              }
+            dissipated += step_dissipation_J(pp,
+                                             k,
+                                             vx[i] - vx[j] - lever * (sy * nz - sz * ny),
+                                             vy[i] - vy[j] - lever * (sz * nx - sx * nz),
+                                             vz[i] - vz[j] - lever * (sx * ny - sy * nx),
+                                             dt);
+          }
+        return dissipated;
+      };
     const auto block_dissipation = [&](const std::size_t begin, const std::size_t end) {
       return alike ? pair_block(std::true_type{}, begin, end) :
                      pair_block(std::false_type{}, begin, end);

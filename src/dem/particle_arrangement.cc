@@ -530,24 +530,6 @@ namespace graindamp
       }
   }
 
-  void
-  check_arrangement(const std::vector<Vec3> &sites,
-                    const double             r,
-                    const PlateDescription  &plate,
-                    const ContainerGeometry &container,
-                    const std::string       &parameter,
-                    const std::string       &value,
-                    const double             allowed_overlap_m)
-  {
-    check_arrangement(sites,
-                      std::vector<double>(sites.size(), r),
-                      plate,
-                      container,
-                      parameter,
-                      value,
-                      allowed_overlap_m);
-  }
-
   ParticleStart
   start_particles(const ParticleParameters &p,
                   const PlateDescription   &plate,

@@ -53,15 +53,6 @@ namespace graindamp
   // more than `allowed_overlap_m`, or one leaves the region by more; particle k is named with
   // data row k + 1 of a CSV file.
   void
-  check_arrangement(const std::vector<Vec3> &positions,
-                    double                   radius,
-                    const PlateDescription  &plate,
-                    const ContainerGeometry &container,
-                    const std::string       &parameter,
-                    const std::string       &value,
-                    double                   allowed_overlap_m = 0);
-  // Of particles of their own radii.
-  void
   check_arrangement(const std::vector<Vec3>   &positions,
                     const std::vector<double> &radii,
                     const PlateDescription    &plate,

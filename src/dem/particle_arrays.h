@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <type_traits>
 #include <vector>
 
 namespace graindamp
@@ -49,49 +50,45 @@ namespace graindamp
         (*a)[to] = (*a)[from];
     }
 
+    // Every array of doubles, in the order of the state files.
     std::vector<std::vector<double> *>
     all_doubles()
     {
-      return {&radius,
-              &mass,
-              &inertia,
-              &x,
-              &y,
-              &z,
-              &vx,
-              &vy,
-              &vz,
-              &wx,
-              &wy,
-              &wz,
-              &fx,
-              &fy,
-              &fz,
-              &tx,
-              &ty,
-              &tz};
+      return doubles_of(*this);
     }
     std::vector<const std::vector<double> *>
     all_doubles() const
     {
-      return {&radius,
-              &mass,
-              &inertia,
-              &x,
-              &y,
-              &z,
-              &vx,
-              &vy,
-              &vz,
-              &wx,
-              &wy,
-              &wz,
-              &fx,
-              &fy,
-              &fz,
-              &tx,
-              &ty,
-              &tz};
+      return doubles_of(*this);
+    }
+
+  private:
+    // The arrays of doubles of p, const where p is.
+    template <class Self>
+    using Doubles =
+      std::conditional_t<std::is_const_v<Self>, const std::vector<double>, std::vector<double>>;
+    template <class Self>
+    static std::vector<Doubles<Self> *>
+    doubles_of(Self &p)
+    {
+      return {&p.radius,
+              &p.mass,
+              &p.inertia,
+              &p.x,
+              &p.y,
+              &p.z,
+              &p.vx,
+              &p.vy,
+              &p.vz,
+              &p.wx,
+              &p.wy,
+              &p.wz,
+              &p.fx,
+              &p.fy,
+              &p.fz,
+              &p.tx,
+              &p.ty,
+              &p.tz};
     }
   };
 

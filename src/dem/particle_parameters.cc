@@ -244,7 +244,7 @@ namespace graindamp
   bool
   ParticleParameters::mixed() const
   {
-    return !more_species.empty() || size.varies();
+    return !more_species.empty() || sizes_vary();
   }
 
   bool
