@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """The house rules of the production sources hold: no file longer than 700 lines, no function
-longer than 80, no class or struct with more than 25 data members; and the README, for a user
-with five minutes, is at most 250 lines (the rest is in doc/).
+longer than 80, no class or struct with more than 25 data members; the README, for a user
+with five minutes, is at most 250 lines (the rest is in doc/); and a plate backend is small to
+write: `PlateModel` declares at most 15 pure virtual functions and 22 virtual in all, and the
+smallest backend, the tests' piston (tests/piston_plate.cc), which the contract suite runs, is
+at most 80 lines.
 
 The production sources are the .h and .cc files of src/ and of the plate backends, which the
 command line gives, as the top-level CMakeLists.txt lists them (GRAINDAMP_BACKENDS):
@@ -29,6 +32,9 @@ import tempfile
 
 MAX_FILE_LINES = 700
 MAX_README_LINES = 250
+MAX_PURE_VIRTUAL = 15
+MAX_VIRTUAL = 22
+MAX_SMALLEST_BACKEND_LINES = 80
 MAX_FUNCTION_LINES = 80
 MAX_DATA_MEMBERS = 25
 SHOWN = 5
@@ -475,6 +481,30 @@ def self_test():
     return 0 if found == expected and figures == expected_figures else 1
 
 
+def plate_interface_breaches(source_dir):
+    """PlateModel's virtual functions (the destructor counted) and the piston's length."""
+    with open(os.path.join(source_dir, "src/plate/plate_model.h")) as header:
+        text = header.read()
+    body = text[text.index("class PlateModel"):]
+    body = body[:body.index("\n  };")]
+    virtual = len(re.findall(r"\bvirtual\b", body))
+    pure = len(re.findall(r"\)\s*(const\s*)?=\s*0\s*;", body))
+    with open(os.path.join(source_dir, "tests/piston_plate.cc")) as piston:
+        piston_lines = sum(1 for _ in piston)
+    print(f"check_house: PlateModel {pure} pure virtual functions, {virtual} virtual in all; "
+          f"tests/piston_plate.cc {piston_lines} lines")
+    breaches = []
+    if pure > MAX_PURE_VIRTUAL or virtual > MAX_VIRTUAL:
+        breaches.append(f"src/plate/plate_model.h:1: PlateModel has {pure} pure virtual "
+                        f"functions and {virtual} virtual (limits {MAX_PURE_VIRTUAL} and "
+                        f"{MAX_VIRTUAL}: a backend implements physics, not hooks)")
+    if piston_lines > MAX_SMALLEST_BACKEND_LINES:
+        breaches.append(f"tests/piston_plate.cc:1: {piston_lines} lines (limit "
+                        f"{MAX_SMALLEST_BACKEND_LINES}: the smallest backend shows what a "
+                        "backend must write)")
+    return breaches
+
+
 def main():
     if sys.argv[1:] == ["--self-test"]:
         return self_test()
@@ -489,6 +519,7 @@ def main():
         breaches.append(f"README.md:1: {readme_lines} lines (limit {MAX_README_LINES}: the user "
                         "guide, theory and validation belong in doc/)")
     print(f"check_house: README.md {readme_lines} lines")
+    breaches += plate_interface_breaches(options.source_dir)
     print("check_house: the largest files: " +
           ", ".join(f"{path} {lines}" for lines, path in largest(files)))
     print("check_house: the longest functions: " +

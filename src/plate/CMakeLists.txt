@@ -4,6 +4,7 @@ target_sources(graindamp_plate PRIVATE
   accuracy_models.cc
   plate_description.cc
   located_points.cc
+  flat_surface_plate.cc
   plate_model.cc
   plate_registry.cc
   rigid_floor.cc)

@@ -150,6 +150,24 @@ namespace graindamp
           factor * other.moment_y_N_m(k));
   }
 
+  double
+  PlateLoads::total_force_N() const
+  {
+    double total = 0;
+    for (std::size_t k = 0; k < size(); ++k)
+      total += where_.on_plate(k) ? force_[k] : 0;
+    return total;
+  }
+
+  double
+  PlateLoads::total_force_N(const LoadSource source) const
+  {
+    double total = 0;
+    for (std::size_t k = 0; k < size(); ++k)
+      total += source_[k] == source && where_.on_plate(k) ? force_[k] : 0;
+    return total;
+  }
+
   void
   PlateLoads::save_state(std::ostream &out) const
   {

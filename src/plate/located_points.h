@@ -180,6 +180,12 @@ namespace graindamp
     {
       return source_[k];
     }
+    // The sum of the forces at points on the plate (N), in the set's order: of every load,
+    // or of those from `source`.
+    double
+    total_force_N() const;
+    double
+    total_force_N(LoadSource source) const;
     double
     moment_x_N_m(const std::size_t k) const
     {

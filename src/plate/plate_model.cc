@@ -1,5 +1,7 @@
 #include "src/plate/plate_model.h"
 
+#include "src/base/binary_io.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -23,6 +25,37 @@ namespace graindamp
         p.x_m = p.centre_x_m = located.point(k).x_m;
         p.y_m = p.centre_y_m = located.point(k).y_m;
       }
+  }
+
+  bool
+  PlateModel::state_is_sane() const
+  {
+    const PlateMomentum p = momentum();
+    return std::isfinite(energies().stored_J()) && std::isfinite(p.momentum_N_s);
+  }
+
+  void
+  PlateModel::save_state(std::ostream &out) const
+  {
+    binary::write_tag(out, name());
+    // state_values() gives addresses to read and write; saving only reads them.
+    for (const double *value : const_cast<PlateModel *>(this)->state_values())
+      binary::write(out, *value);
+  }
+
+  void
+  PlateModel::load_state(std::istream &in)
+  {
+    binary::expect_tag(in, name());
+    for (double *value : state_values())
+      *value = binary::read<double>(in);
+  }
+
+  void
+  PlateModel::start_at_rest(const RunPlan &)
+  {
+    for (double *value : state_values())
+      *value = 0;
   }
 
   void

@@ -137,7 +137,8 @@ namespace graindamp
     double displacement_m, velocity_m_s, acceleration_m_s2;
   };
 
-  // Energies of the plate (J). The cumulative terms count from reset_energy_accounts().
+  // Energies of the plate (J). The cumulative terms count from the start of the phase
+  // (enter_phase).
   struct PlateEnergies
   {
     double kinetic_J = 0, strain_J = 0;
@@ -154,7 +155,7 @@ namespace graindamp
   };
 
   // The plate's vertical momentum (N s) and the impulse its supports gave it since
-  // reset_energy_accounts(): corner springs, dashpots and mass-proportional damping (which
+  // the start of the phase: corner springs, dashpots and mass-proportional damping (which
   // acts as a drag towards the ground). The loads' impulse = change of momentum - support
   // impulse, to round-off.
   struct PlateMomentum
@@ -363,20 +364,33 @@ namespace graindamp
       return 0;
     }
 
-    // False if the state is no longer finite or bounded (a numerical blow-up).
+    // False if the state is no longer finite or bounded (a numerical blow-up). By default:
+    // the stored energy and the momentum are finite.
     virtual bool
-    state_is_sane() const = 0;
+    state_is_sane() const;
 
-    // The whole state (after prepare() with the same plan), bit for bit.
+    // The whole state (after prepare() with the same plan), bit for bit. By default the
+    // values state_values() lists, behind the backend's name.
     virtual void
-    save_state(std::ostream &out) const = 0;
+    save_state(std::ostream &out) const;
     virtual void
-    load_state(std::istream &in) = 0;
+    load_state(std::istream &in);
+    // For a backend whose whole state is a few numbers: the addresses of its state values
+    // (displacements, velocities, energy accounts). With them the default save_state,
+    // load_state and start_at_rest (every value zero), and the registry's blow-up test hook
+    // (every value NaN), need nothing else. Empty by default: a backend that lists none
+    // writes its own save_state and load_state.
+    virtual std::vector<double *>
+    state_values()
+    {
+      return {};
+    }
 
     // Backend facts for summary.json, written at its top level (grid, modes, ...): keys
-    // that name the backend's own quantities, with their units.
+    // that name the backend's own quantities, with their units. None by default.
     virtual void
-    describe(JsonWriter &json) const = 0;
+    describe(JsonWriter &) const
+    {}
 
     // One line on the discretisation, for `graindamp check` and the run's stderr: its grid,
     // mesh or modes, and what Simulation/Accuracy set and the error it predicts. By default
@@ -400,9 +414,11 @@ namespace graindamp
              LoadSource                       source = LoadSource::contact) const;
 
   protected:
-    // prepare()'s work in the backend: the step checked and the plate at rest.
+    // prepare()'s work in the backend: the step checked and the plate at rest. By default
+    // every value of state_values() is zero (the state is the deviation from the static
+    // equilibrium, and the accounts start empty).
     virtual void
-    start_at_rest(const RunPlan &plan) = 0;
+    start_at_rest(const RunPlan &plan);
 
   private:
     PlateTraits                       traits_;

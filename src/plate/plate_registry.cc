@@ -40,7 +40,11 @@ namespace graindamp
     entry.tools.unit_round_off        = [](const PlateModel &) { return 0x1p-53; };
     entry.tools.picture_grid          = &default_picture_grid;
     entry.tools.make_state_non_finite = [](PlateModel &plate) {
-      throw std::logic_error("the " + plate.name() + " backend gives no blow-up test hook");
+      const std::vector<double *> values = plate.state_values();
+      if (values.empty())
+        throw std::logic_error("the " + plate.name() + " backend gives no blow-up test hook");
+      for (double *value : values)
+        *value = std::nan("");
     };
     return entry;
   }

@@ -28,6 +28,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
@@ -59,7 +60,8 @@ namespace graindamp
     std::function<std::string(const PlateModel &, const std::string &, const PlateDescription &)>
       write_surface_picture;
     // Test hook: makes the state non-finite, so that the detection of a blow-up is tested on
-    // every backend, unconditionally stable ones too (GRAINDAMP_TEST_BLOW_UP_AT_STEP).
+    // every backend, unconditionally stable ones too (GRAINDAMP_TEST_BLOW_UP_AT_STEP). By
+    // default every value of the plate's state_values() becomes NaN.
     std::function<void(PlateModel &)> make_state_non_finite;
   };
 
@@ -96,17 +98,27 @@ namespace graindamp
   };
 
   // The entry of a backend class: its traits (Plate::traits()), its parameters
-  // (Plate::declare_parameters) and its constructor (own subsection, plate, needs), with the
-  // default tools.
+  // (Plate::declare_parameters, if it has any) and its constructor (own subsection, plate,
+  // needs), with the default tools.
   PlateEntry
   plate_entry_with_defaults(PlateTraits traits);
+  template <typename Plate, typename = void>
+  struct DeclaresParameters : std::false_type
+  {};
+  template <typename Plate>
+  struct DeclaresParameters<Plate, std::void_t<decltype(&Plate::declare_parameters)>>
+    : std::true_type
+  {};
   template <typename Plate>
   PlateEntry
   plate_entry()
   {
     PlateEntry entry = plate_entry_with_defaults(Plate::traits());
-    entry.declare    = &Plate::declare_parameters;
-    entry.create     = [](const ParameterSection &own,
+    if constexpr (DeclaresParameters<Plate>::value)
+      entry.declare = &Plate::declare_parameters;
+    else
+      entry.declare = [](const ParameterSection &) {};
+    entry.create = [](const ParameterSection &own,
                       const PlateDescription &plate,
                       const ModellingNeeds   &needs) -> std::unique_ptr<PlateModel> {
       return std::make_unique<Plate>(own, plate, needs);
@@ -155,10 +167,15 @@ namespace graindamp
 } // namespace graindamp
 
 // One line at the bottom of a backend's registration file, with the function that gives its
-// entry.
-#define GRAINDAMP_REGISTER_PLATE(entry_function)                    \
+// entry: GRAINDAMP_REGISTER_PLATE(fdtd_entry), or plate_entry<Plate> for a backend with the
+// default tools.
+#define GRAINDAMP_REGISTER_PLATE(entry_function) \
+  GRAINDAMP_REGISTER_PLATE_AS(entry_function, __COUNTER__)
+#define GRAINDAMP_REGISTER_PLATE_AS(entry_function, counter) \
+  GRAINDAMP_REGISTER_PLATE_NAMED(entry_function, counter)
+#define GRAINDAMP_REGISTER_PLATE_NAMED(entry_function, counter)     \
   namespace                                                         \
   {                                                                 \
-    const bool entry_function##_registered =                        \
+    const bool plate_registered_##counter =                         \
       ::graindamp::PlateRegistry::instance().add(entry_function()); \
   }

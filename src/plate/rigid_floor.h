@@ -9,13 +9,13 @@
 // start of its step, enters the energy balance as `supplied_J`.
 #pragma once
 
-#include "src/plate/plate_model.h"
+#include "src/plate/flat_surface_plate.h"
 
 #include <cmath>
 
 namespace graindamp
 {
-  class RigidFloor : public PlateModel
+  class RigidFloor : public FlatSurfacePlate
   {
   public:
     RigidFloor(const ParameterSection &own, const PlateDescription &plate, const ModellingNeeds &);
@@ -31,20 +31,11 @@ namespace graindamp
     void
     enter_phase(std::size_t) override
     {
-      reset_energy_accounts();
+      supplied_J_ = contact_work_J_ = load_impulse_N_s_ = 0;
     }
-    void
-    locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const override;
-    void
-    surface(const LocatedPoints       &located,
-            double                     lead_s,
-            std::vector<SurfaceState> &states) const override;
+    // Over the whole floor step (the DEM substeps read it at t_n + s): h/2 +- A.
     std::pair<double, double>
     surface_height_range(const SurfaceBox &box) const override;
-    void
-    advance(const PlateLoads &loads) override;
-    void
-    response(const LocatedPoints &located, std::vector<ResponseSample> &samples) const override;
     // The floor does not deflect: its static state is its rest position.
     void
     solve_static(const PlateLoads &) override
@@ -67,31 +58,33 @@ namespace graindamp
     {
       return std::isfinite(time_s_);
     }
-    void
-    save_state(std::ostream &out) const override;
-    void
-    load_state(std::istream &in) override;
+    std::vector<double *>
+    state_values() override
+    {
+      return {&dt_, &time_s_, &supplied_J_, &contact_work_J_, &load_impulse_N_s_};
+    }
     void
     describe(JsonWriter &json) const override;
 
     // Displacement, velocity and acceleration of the floor at time t.
     ResponseSample
-    motion(double t) const;
-    // Test hook (PlateTools::make_state_non_finite).
-    void
-    make_state_non_finite();
+    motion_at_time(double t) const;
 
   protected:
     void
     start_at_rest(const RunPlan &plan) override;
+    // The prescribed motion, exact at t_n + s.
+    ResponseSample
+    motion(const double lead_s) const override
+    {
+      return motion_at_time(time_s_ + lead_s);
+    }
+    void
+    move(const PlateLoads &loads) override;
 
   private:
-    void
-    reset_energy_accounts();
-
-    PlateDescription plate_;
-    double           amplitude_m_, omega_rad_s_;
-    double           dt_ = 0, time_s_ = 0;
+    double amplitude_m_, omega_rad_s_;
+    double dt_ = 0, time_s_ = 0;
     // The floor's work on what pushes on it, and the work it receives from contacts.
     double supplied_J_ = 0, contact_work_J_ = 0, load_impulse_N_s_ = 0;
   };
