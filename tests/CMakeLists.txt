@@ -8,6 +8,10 @@ target_link_libraries(graindamp_test_main PUBLIC graindamp_flags GTest::gtest)
 # Limits in s, scaled in the sanitizer build (GRAINDAMP_TEST_TIME_FACTOR).
 math(EXPR discovery_timeout "60 * ${GRAINDAMP_TEST_TIME_FACTOR}")
 math(EXPR test_timeout "900 * ${GRAINDAMP_TEST_TIME_FACTOR}")
+# The order in which ctest -j starts tests without measured costs (a fresh build): the runs
+# that take both cores first, then the slow ones, then the fast ones.
+set(slow_test_cost 100)
+set(two_core_test_cost 200)
 
 # The tests' own plate backend (piston_plate.cc), registered in the test programs that link
 # it and in a graindamp that offers it beside the program's backends, for the tests that run
@@ -32,10 +36,12 @@ function(graindamp_test name)
   add_dependencies(${name} ${program})
   # Labels: a test whose name starts with "Slow" is `slow` (a long run: a coupled scene, a
   # settled pack), every other one `fast`.  scripts/test -L fast  runs the fast ones only.
+  # A slow test costs more (COST): ctest -j starts it first, so that no long test runs alone
+  # at the end while the other cores idle (ctest's measured costs replace these after a run).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "-*.Slow*:*/*.Slow*"
                        PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "*.Slow*:*/*.Slow*"
-                       PROPERTIES TIMEOUT ${test_timeout} LABELS slow)
+                       PROPERTIES TIMEOUT ${test_timeout} LABELS slow COST ${slow_test_cost})
 endfunction()
 
 graindamp_test(test_hertz)
@@ -90,7 +96,8 @@ target_compile_definitions(test_mpi_runs PRIVATE GRAINDAMP_EXECUTABLE="$<TARGET_
                            GRAINDAMP_MPIEXEC="${GRAINDAMP_MPIEXEC}")
 add_dependencies(test_mpi_runs graindamp)
 gtest_discover_tests(test_mpi_runs DISCOVERY_TIMEOUT ${discovery_timeout}
-                     PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2)
+                     PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2
+                                COST ${two_core_test_cost})
 
 # Output/VTK interval on every backend, read back with VTK's readers (python3-vtk9 in the
 # Python that has matplotlib).
@@ -103,14 +110,16 @@ set_tests_properties(VtkOutput.ReadBack PROPERTIES TIMEOUT ${test_timeout} LABEL
 # validation/cases/ must hold.
 add_test(NAME ValidateQuick
          COMMAND graindamp validate --quick --jobs 2 --output ${CMAKE_BINARY_DIR}/validation-quick)
-set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow PROCESSORS 2)
+set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow PROCESSORS 2
+                                              COST ${two_core_test_cost})
 # The extremes matrix at small sizes (validation/extremes/; about 6 minutes on 2 cores):
 # every cell runs or is refused with a reason, on every backend.
 add_test(NAME ExtremesSmall
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/extremes/extremes.py
                  --graindamp $<TARGET_FILE:graindamp> --size small --jobs 2
                  --output ${CMAKE_BINARY_DIR}/extremes-small)
-set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSORS 2)
+set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSORS 2
+                                             COST ${two_core_test_cost})
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
 
@@ -132,6 +141,7 @@ add_test(NAME Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
 set_tests_properties(Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
                      Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
                      PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2
+                                COST ${two_core_test_cost}
                                 ENVIRONMENT GRAINDAMP_TEST_PARALLEL_FROM=0)
 
 # The layers: no include runs upwards (the layers and backends as the top-level

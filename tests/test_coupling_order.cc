@@ -6,7 +6,8 @@
 // the particles saw the plate do minus what it received is the coupling defect, the coupling's
 // error in the energy balance. On the two plates that hold a step's load over the step
 // (`modal`, with its shapes in double so that their float rounding does not hide the
-// error, and a coarse `fem`, to keep the test short):
+// error, and a coarse `fem`, to keep the test short; the sphere in a 100 mm box, which keeps
+// modal's static correction to the box):
 // - the defect's largest magnitude over 10 ms falls as dt^2 (the coupling's order): the
 //   trapezoidal rule on the DEM's levels, its end predicted (an O(dt) lag held the force
 //   dt/2 late before, a negative damping k dt / 2);
@@ -47,7 +48,7 @@ namespace
                                  "Particles/Count=1",
                                  "Particles/Radius=0.02",
                                  "Particles/Tsuji/Plate damping coefficient=0",
-                                 "Container/Height=0"});
+                                 "Container/Height=0.05"});
     // The overlap under the sphere's weight, W = 4/3 E* sqrt(r) delta^(3/2).
     const double r      = s.particles.radius_m,
                  weight = s.particles.mass_kg() * s.simulation.gravity_m_s2;

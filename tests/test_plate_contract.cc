@@ -201,12 +201,15 @@ TEST_P(PlateContract, SlowStaticDeflection)
 TEST_P(PlateContract, Impulse)
 {
   // No gravity: a sphere falls on the plate at 1 m/s and bounces off; the corner springs,
-  // dashpots and the plate's mass damping act (their impulse is counted).
+  // dashpots and the plate's mass damping act (their impulse is counted). In a 200 mm box
+  // that it does not reach, which keeps modal's static correction to the box.
   const Scene s = scene({"Particles/Count=1",
                          "Excitation/Shape=none",
                          "Simulation/Gravity=0",
                          "Plate/Corner spring stiffness=1e4",
-                         "Container/Height=0"});
+                         "Container/Size x=0.2",
+                         "Container/Size y=0.2",
+                         "Container/Height=0.05"});
   DemModel    dem(s.particles,
                BoundaryMaterial::isotropic(s.plate.youngs_modulus_Pa, s.plate.poissons_ratio),
                s.container,
@@ -299,11 +302,15 @@ TEST_P(PlateContract, SlowHeavySphereRestingUndampedIsNotFedByTheCoupling)
   // A lead sphere of 0.38 kg resting on the paper's plate, its contact undamped, tapped with
   // 0.05 N (validation/scenes/heavy_sphere.prm): nothing damps the contact but the plate,
   // so a coupling that lags feeds it. Its defect stays within 1e-3 of what the run
-  // dissipates and of the energy that moved.
+  // dissipates and of the energy that moved. In a 100 mm box and on 50 mm cells, which keep
+  // `modal`'s static correction and `fem`'s solves small (the extremes matrix runs the
+  // scene at the default resolution): the coupling's step follows the point mass they give.
   const std::string heavy_sphere =
     std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/heavy_sphere.prm";
   const Scene       s = Scene::load(heavy_sphere,
                               {"Backend/Type=" + GetParam(),
+                                     "Container/Height=0.05",
+                                     "Backend/FEM/Cell size=0.05",
                                      "Simulation/Settling time=0.1",
                                      "Simulation/End time=0.1",
                                      "Output/Plots=false"});
