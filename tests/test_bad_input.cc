@@ -254,3 +254,18 @@ TEST(BadInput, AThreadCountBelowOneOrNotAWholeNumber)
   expect_refused(run("run " + scene + " --threads two"), "--threads", "two");
   expect_refused(run("run " + scene + " --threads 1.5"), "--threads", "1.5");
 }
+
+TEST(BadInput, AnEndlessRunNamesTheSpeciesWithTheShortestContact)
+{
+  // Two species, the second's 10 um spheres setting a contact of about 1e-8 s: 1e4 s on
+  // fdtd, which shares the DEM's step, would take over 1e12 steps. The refusal names the
+  // second species' radius, not the first's (whose sizes its Size subsection sets).
+  const std::string scene =
+    std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/two_species_bed.prm";
+  const Outcome o = run("check " + scene +
+                        " --set Backend/Type=fdtd --set \"Plate/Corner spring stiffness=1e6\" "
+                        "--set \"Simulation/Time step=0\" --set \"Simulation/End time=10000\" "
+                        "--set \"Particles/Species 2/Radius=1e-5\"");
+  expect_refused(o, "Particles/Species 2/Radius", "1e-05");
+  EXPECT_NE(o.output.find("plate steps"), std::string::npos) << o.output;
+}

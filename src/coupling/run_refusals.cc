@@ -6,25 +6,45 @@
 #include <cmath>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace graindamp
 {
   namespace
   {
-    // The particle parameter that shortened the contact most, against the defaults
-    // (ParticleParameters): Hertz's t_c goes like r (rho / E)^(2/5).
+    // Hertz's contact time goes like r (rho / E)^(2/5): its logarithm for a species, at its
+    // smallest radius.
+    double
+    log_contact_time(const SpeciesParameters &s)
+    {
+      return std::log(s.smallest_radius_m()) +
+             0.4 * std::log(s.density_kg_m3 / s.youngs_modulus_Pa);
+    }
+
+    // The parameter of the species with the shortest contact that shortened it most against
+    // the defaults (ParticleParameters): its smallest radius, Young's modulus or density.
     std::pair<std::string, double>
     parameter_shortening_the_contact(const ParticleParameters &p)
     {
+      const std::vector<SpeciesParameters> all      = p.species();
+      std::size_t                          shortest = 0;
+      for (std::size_t a = 1; a < all.size(); ++a)
+        if (log_contact_time(all[a]) < log_contact_time(all[shortest]))
+          shortest = a;
+      const SpeciesParameters &s = all[shortest];
+      const std::string        section =
+        shortest == 0 ? "Particles/" : "Particles/Species " + std::to_string(shortest + 1) + "/";
       const ParticleParameters defaults;
-      const double             by_radius = std::log(defaults.radius_m / p.radius_m);
-      const double by_modulus = 0.4 * std::log(p.youngs_modulus_Pa / defaults.youngs_modulus_Pa);
-      const double by_density = 0.4 * std::log(defaults.density_kg_m3 / p.density_kg_m3);
+      const double             by_radius = std::log(defaults.radius_m / s.smallest_radius_m());
+      const double by_modulus = 0.4 * std::log(s.youngs_modulus_Pa / defaults.youngs_modulus_Pa);
+      const double by_density = 0.4 * std::log(defaults.density_kg_m3 / s.density_kg_m3);
       if (by_radius >= by_modulus && by_radius >= by_density)
-        return {"Particles/Radius", p.radius_m};
+        return {section +
+                  (s.size.varies() ? "Size/" + s.size.smallest_radius_parameter() : "Radius"),
+                s.smallest_radius_m()};
       if (by_modulus >= by_density)
-        return {"Particles/Young's modulus", p.youngs_modulus_Pa};
-      return {"Particles/Density", p.density_kg_m3};
+        return {section + "Young's modulus", s.youngs_modulus_Pa};
+      return {section + "Density", s.density_kg_m3};
     }
   } // namespace
 

@@ -82,6 +82,14 @@ namespace graindamp
     return 0;
   }
 
+  std::string
+  SizeDistribution::smallest_radius_parameter() const
+  {
+    if (kind == "table")
+      return "Table";
+    return kind == "lognormal" && !(minimum_radius_m > 0) ? "Median radius" : "Minimum radius";
+  }
+
   double
   SizeDistribution::largest_radius_m() const
   {

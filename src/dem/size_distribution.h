@@ -37,6 +37,9 @@ namespace graindamp
     smallest_radius_m() const;
     double
     largest_radius_m() const;
+    // The parameter of the Size subsection that sets the smallest radius, where it varies.
+    std::string
+    smallest_radius_parameter() const;
     bool
     varies() const
     {
