@@ -251,8 +251,9 @@ namespace graindamp
         {"bed settling",
          "the bed sank during the run: its stored energy fell by " + rounded(fall) + " J, " +
            rounded(fall / e.input_J()) +
-           " times the hammer's input (it had not settled by t = 0, a longer Simulation/Settling "
-           "time would let it, or the blows packed it closer); the particles' dissipation counts "
+           " times the energy put in by the hammer or a shaken floor (it had not settled by "
+           "t = 0, a longer Simulation/Settling time would let it, or the blows or the shaking "
+           "packed it closer); the particles' dissipation counts "
            "that energy, and it differs from arrangement to arrangement (graindamp ensemble "
            "gives the spread)",
          fall / e.input_J()});
