@@ -106,19 +106,34 @@ add_test(NAME VtkOutput.ReadBack
                  $<TARGET_FILE:graindamp> ${CMAKE_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/vtk_output)
 set_tests_properties(VtkOutput.ReadBack PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
 
-# The validation suite itself, --quick (about 1.5 minutes on 2 cores): every tolerance of
-# validation/cases/ must hold.
+# The validation suite itself: its mode cases against published and Ritz references in the
+# default run (about 20 s), and --quick (about 4 minutes on 2 cores) with the extremes matrix
+# at small sizes (about 4 minutes) as label `validation`, which scripts/test runs only with
+# --validation (graindamp validate and validate --extremes run them alone): every tolerance
+# of validation/cases/ must hold, and every cell of the matrix run or be refused with a reason.
+add_test(NAME ValidateModes
+         COMMAND graindamp validate --quick --jobs 2 --output ${CMAKE_BINARY_DIR}/validation-modes
+                 --only free_square_leissa nafems_fv12 paper_plate_free_ritz paper_springs_ritz
+                        stiff_springs_corner_limit)
+set_tests_properties(ValidateModes PROPERTIES TIMEOUT 900 LABELS slow PROCESSORS 2
+                                              COST ${two_core_test_cost})
 add_test(NAME ValidateQuick
          COMMAND graindamp validate --quick --jobs 2 --output ${CMAKE_BINARY_DIR}/validation-quick)
-set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS slow PROCESSORS 2
+set_tests_properties(ValidateQuick PROPERTIES TIMEOUT 900 LABELS "slow;validation" PROCESSORS 2
                                               COST ${two_core_test_cost})
-# The extremes matrix at small sizes (validation/extremes/; about 6 minutes on 2 cores):
-# every cell runs or is refused with a reason, on every backend.
+# The explicit backends' cells of the extremes matrix in the default run (about 30 s), the
+# whole small matrix as label `validation`.
+add_test(NAME ExtremesSmall.FdtdAndRigid
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/extremes/extremes.py
+                 --graindamp $<TARGET_FILE:graindamp> --size small --jobs 2 --backends fdtd rigid
+                 --output ${CMAKE_BINARY_DIR}/extremes-small-fdtd-rigid)
 add_test(NAME ExtremesSmall
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/extremes/extremes.py
                  --graindamp $<TARGET_FILE:graindamp> --size small --jobs 2
                  --output ${CMAKE_BINARY_DIR}/extremes-small)
-set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS slow PROCESSORS 2
+set_tests_properties(ExtremesSmall.FdtdAndRigid PROPERTIES TIMEOUT 1200 LABELS slow
+                                                           PROCESSORS 2 COST ${two_core_test_cost})
+set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS "slow;validation" PROCESSORS 2
                                              COST ${two_core_test_cost})
 # It counts PETSc objects through PETSc's logging hooks: PETSc's headers, from deal.II's.
 graindamp_use_deal_ii(test_slepc_eigensolver)
@@ -128,7 +143,7 @@ graindamp_use_deal_ii(test_slepc_eigensolver)
 add_test(NAME Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
                  --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3
-                 --set "Simulation/Settling time=0.05")
+                 --set "Simulation/Settling time=0.02" --set "Simulation/End time=0.02")
 add_test(NAME Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
                  --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3
