@@ -33,7 +33,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 7; // 7: the DEM state as its parts write it
+  constexpr int checkpoint_format = 8; // 8: the rigid floor without its own copy of the step
 
   // The build that runs (generated/build_version.h).
   std::string

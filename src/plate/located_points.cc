@@ -151,20 +151,11 @@ namespace graindamp
   }
 
   double
-  PlateLoads::total_force_N() const
+  PlateLoads::total_force_N(const std::optional<LoadSource> source) const
   {
     double total = 0;
     for (std::size_t k = 0; k < size(); ++k)
-      total += where_.on_plate(k) ? force_[k] : 0;
-    return total;
-  }
-
-  double
-  PlateLoads::total_force_N(const LoadSource source) const
-  {
-    double total = 0;
-    for (std::size_t k = 0; k < size(); ++k)
-      total += source_[k] == source && where_.on_plate(k) ? force_[k] : 0;
+      total += (!source || source_[k] == *source) && where_.on_plate(k) ? force_[k] : 0;
     return total;
   }
 

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <istream>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -183,9 +184,7 @@ namespace graindamp
     // The sum of the forces at points on the plate (N), in the set's order: of every load,
     // or of those from `source`.
     double
-    total_force_N() const;
-    double
-    total_force_N(LoadSource source) const;
+    total_force_N(std::optional<LoadSource> source = std::nullopt) const;
     double
     moment_x_N_m(const std::size_t k) const
     {

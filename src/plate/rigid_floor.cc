@@ -60,7 +60,6 @@ namespace graindamp
   void
   RigidFloor::start_at_rest(const RunPlan &plan)
   {
-    dt_     = plan.time_step_s;
     time_s_ = plan.phases.empty() ? 0.0 : plan.phases.front().start_time_s;
     enter_phase(0);
   }
@@ -89,16 +88,16 @@ namespace graindamp
   RigidFloor::move(const PlateLoads &loads)
   {
     // What pushes on the floor with force F receives -F v from it.
-    const double v = motion_at_time(time_s_).velocity_m_s;
+    const double v = motion_at_time(time_s_).velocity_m_s, dt = time_step();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (loads.where().on_plate(k))
         {
-          load_impulse_N_s_ += loads.force_N(k) * dt_;
-          const double work = loads.force_N(k) * v * dt_;
+          load_impulse_N_s_ += loads.force_N(k) * dt;
+          const double work = loads.force_N(k) * v * dt;
           contact_work_J_ += work;
           supplied_J_ -= work;
         }
-    time_s_ += dt_;
+    time_s_ += dt;
   }
 
   PlateEnergies

@@ -61,7 +61,7 @@ namespace graindamp
     std::vector<double *>
     state_values() override
     {
-      return {&dt_, &time_s_, &supplied_J_, &contact_work_J_, &load_impulse_N_s_};
+      return {&time_s_, &supplied_J_, &contact_work_J_, &load_impulse_N_s_};
     }
     void
     describe(JsonWriter &json) const override;
@@ -84,7 +84,7 @@ namespace graindamp
 
   private:
     double amplitude_m_, omega_rad_s_;
-    double dt_ = 0, time_s_ = 0;
+    double time_s_ = 0;
     // The floor's work on what pushes on it, and the work it receives from contacts.
     double supplied_J_ = 0, contact_work_J_ = 0, load_impulse_N_s_ = 0;
   };
