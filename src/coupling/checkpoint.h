@@ -33,7 +33,7 @@
 
 namespace graindamp::checkpoint
 {
-  constexpr int checkpoint_format = 8; // 8: the rigid floor without its own copy of the step
+  constexpr int checkpoint_format = 9; // 9: boundary contacts hold a history only while they stand
 
   // The build that runs (generated/build_version.h).
   std::string

@@ -1,8 +1,9 @@
 // The particles' contacts with the boundaries: the floor (the plate's surface), the lid and
 // the four walls of the container. The contacts of a step, found by FloorContacts and
-// WallContacts, make one batch for the boundary's contact law; each particle keeps its
-// contact with each boundary from step to step (the tangential history, and whether it
-// touched at the last step).
+// WallContacts, make one batch for the boundary's contact law; a contact keeps its history
+// from step to step. Only the contacts that stand hold a history (the records of the last
+// step); per particle and boundary there is only the index of its record, so that a bed
+// whose particles mostly touch no boundary does not pay for six histories a particle.
 #pragma once
 
 #include "src/dem/contact/contact_batch.h"
@@ -123,16 +124,18 @@ namespace graindamp
     {
       return surface_velocity_m_s_[k];
     }
-    // The slot of particle i's contact with `boundary` among all particles' contacts.
-    static std::size_t
-    slot(const std::size_t i, const int boundary)
+    // The record at the last step of this step's contact k (an index among the contacts of
+    // the last step), or -1 where the contact is new.
+    int
+    record_before(const std::size_t k) const
     {
-      return i * boundary_count + static_cast<std::size_t>(boundary);
+      return record_before_[k];
     }
+    // The contacts that stood at the last step.
     std::size_t
-    slot_count() const
+    record_count() const
     {
-      return history_.size();
+      return standing_history_.size();
     }
 
     // The histories and which contacts stood at the last step, bit for bit.
@@ -151,10 +154,20 @@ namespace graindamp
     std::vector<int>           particle_, kind_;
     std::vector<double>        lever_m_, surface_velocity_m_s_;
     std::vector<SurfaceSample> surface_;
-    // Per particle and boundary (slot()): the contact's tangential history.
-    std::vector<ContactHistory> history_;
-    // Per slot, where the law resists rolling or twisting: their springs' history.
-    std::vector<TorqueHistory> torque_history_;
+    // The slot of particle i's contact with `boundary` among all particles' contacts.
+    static std::size_t
+    slot(const std::size_t i, const int boundary)
+    {
+      return i * boundary_count + static_cast<std::size_t>(boundary);
+    }
+    // The records: the contacts of the last step, in its order, their tangential history
+    // and, where the law resists rolling or twisting, their springs' history.
+    std::vector<ContactHistory> standing_history_;
+    std::vector<TorqueHistory>  standing_torque_;
+    // Per slot: the record of its contact, or -1 where the particle did not touch.
+    std::vector<int> standing_;
+    // Per contact of this step: its record (record_before()).
+    std::vector<int> record_before_;
     // Per particle, bit b: the particle touched boundary b at the last step, and at this one.
     std::vector<unsigned char> touched_before_, touched_now_;
   };

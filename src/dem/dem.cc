@@ -116,7 +116,6 @@ namespace graindamp
             continue;
           }
         boundaries_.move_particle(i, kept);
-        accounts_.move_particle(i, kept);
         if (kept != i)
           p_.move(i, kept);
         new_index[i] = static_cast<int>(kept++);
@@ -125,7 +124,6 @@ namespace graindamp
       return;
     p_.resize(kept);
     boundaries_.keep_particles(kept);
-    accounts_.keep_particles(kept);
     neighbours_.renumber(new_index);
   }
 
@@ -296,7 +294,7 @@ namespace graindamp
       binary::read_vector(in, *a);
     neighbours_.load_state(in);
     boundaries_.load_state(in);
-    accounts_.load_state(in, boundaries_.slot_count());
+    accounts_.load_state(in, boundaries_.record_count());
     floor_.load_state(in, p_.size());
     walls_.load_state(in);
   }

@@ -15,8 +15,7 @@ namespace graindamp
   void
   DemEnergyAccounts::start_at_rest(const ParticleArrays &p)
   {
-    surface_track_.assign(BoundaryContacts::boundary_count * p.size(),
-                          SurfaceTrack{0, 0, {0, 0, 0, 0, 0}, -1});
+    surface_track_.clear();
     for (std::size_t i = 0; i < p.size(); ++i)
       gravitational_J_ += p.mass[i] * gravity_m_s2_ * p.z[i];
     kicked_ = {0, gravitational_J_, 0};
@@ -43,9 +42,9 @@ namespace graindamp
   }
 
   void
-  DemEnergyAccounts::close_released_surface_contact(const std::size_t slot, const double dt_s)
+  DemEnergyAccounts::close_released_surface_contact(const std::size_t record, const double dt_s)
   {
-    const SurfaceTrack &track = surface_track_[slot];
+    const SurfaceTrack &track = surface_track_[record];
     if (surface_work_rule_ == SurfaceWorkRule::between_levels && track.level == level_ - 1)
       surface_work_J_ += 0.5 * track.reaction_N * track.velocity_m_s * dt_s;
   }
@@ -61,18 +60,18 @@ namespace graindamp
     // work of the roll on the particle, by the same rule).
     const ContactBatch &b            = contacts.batch();
     double              surface_work = 0; // of the step just closed
+    surface_track_now_.resize(b.size);
     for (std::size_t k = 0; k < b.size; ++k)
       {
-        const double  fz = b.fz[k];
-        SurfaceTrack &track =
-          surface_track_[BoundaryContacts::slot(static_cast<std::size_t>(contacts.particle(k)),
-                                                contacts.kind(k))];
+        const double         fz       = b.fz[k];
+        const int            record   = contacts.record_before(k);
         const SurfaceSample &at       = contacts.surface(k);
         const double         velocity = contacts.surface_velocity_m_s(k);
         if (surface_work_rule_ == SurfaceWorkRule::between_levels)
           {
-            if (track.level == level_ - 1)
+            if (record >= 0 && surface_track_[static_cast<std::size_t>(record)].level == level_ - 1)
               {
+                const SurfaceTrack  &track  = surface_track_[static_cast<std::size_t>(record)];
                 const SurfaceSample &before = track.at;
                 const double         moved  = at.height_m - before.height_m -
                                      0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
@@ -84,8 +83,9 @@ namespace graindamp
               // motion there.
               surface_work += -0.5 * fz * velocity * dt_s;
           }
-        track = {-fz, velocity, at, level_};
+        surface_track_now_[k] = {-fz, velocity, at, level_};
       }
+    surface_track_.swap(surface_track_now_);
     surface_work_J_ += surface_work;
   }
 
@@ -383,20 +383,6 @@ namespace graindamp
   }
 
   void
-  DemEnergyAccounts::move_particle(const std::size_t from, const std::size_t to)
-  {
-    for (int b = 0; b < BoundaryContacts::boundary_count; ++b)
-      surface_track_[BoundaryContacts::slot(to, b)] =
-        surface_track_[BoundaryContacts::slot(from, b)];
-  }
-
-  void
-  DemEnergyAccounts::keep_particles(const std::size_t particle_count)
-  {
-    surface_track_.resize(BoundaryContacts::boundary_count * particle_count);
-  }
-
-  void
   DemEnergyAccounts::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "energy accounts");
@@ -416,7 +402,7 @@ namespace graindamp
   }
 
   void
-  DemEnergyAccounts::load_state(std::istream &in, const std::size_t slot_count)
+  DemEnergyAccounts::load_state(std::istream &in, const std::size_t record_count)
   {
     binary::expect_tag(in, "energy accounts");
     for (double *v : {&kinetic_J_,
@@ -431,6 +417,6 @@ namespace graindamp
     lost_count_ = binary::read<long>(in);
     level_      = binary::read<long>(in);
     kicked_     = binary::read<LevelEnergies>(in);
-    binary::read_vector(in, surface_track_, static_cast<long>(slot_count));
+    binary::read_vector(in, surface_track_, static_cast<long>(record_count));
   }
 } // namespace graindamp

@@ -112,11 +112,12 @@ namespace graindamp
     {
       contact_J_ += energy_J;
     }
-    // A boundary contact (its slot, BoundaryContacts::slot) that ended since the last level.
+    // A boundary contact (its record, BoundaryContacts::record_before) that ended since the
+    // last level.
     // Between levels: the step to the level without it, by the trapezoidal rule with no
     // force at its end, half the last force over the surface's motion there.
     void
-    close_released_surface_contact(std::size_t slot, double dt_s);
+    close_released_surface_contact(std::size_t record, double dt_s);
     // Between levels, the work of the step just closed by the boundary contacts of the
     // level; every contact's reaction and place are kept for the next step's.
     void
@@ -154,18 +155,12 @@ namespace graindamp
       return lost_count_;
     }
 
-    // After particles were dropped: particle `from`'s contacts' tracks move to particle
-    // `to`, and the first `particle_count` particles are kept.
-    void
-    move_particle(std::size_t from, std::size_t to);
-    void
-    keep_particles(std::size_t particle_count);
-
-    // The whole accounts, bit for bit; the tracks of `slot_count` boundary contacts.
+    // The whole accounts, bit for bit; the tracks of the `record_count` boundary contacts
+    // that stood at the last level.
     void
     save_state(std::ostream &out) const;
     void
-    load_state(std::istream &in, std::size_t slot_count);
+    load_state(std::istream &in, std::size_t record_count);
 
   private:
     double
@@ -205,13 +200,14 @@ namespace graindamp
     ParticleVelocities centred_;
     // Each boundary contact's vertical reaction on the surface, the surface's velocity and
     // where it stood, at the level it last stood there (for the trapezoidal rule of its
-    // work); per particle and boundary (BoundaryContacts::slot).
+    // work); per contact of the last level (its record, BoundaryContacts::record_before),
+    // and of this one while book_surface_work() books them.
     struct SurfaceTrack
     {
       double        reaction_N, velocity_m_s;
       SurfaceSample at;
       long          level;
     };
-    std::vector<SurfaceTrack> surface_track_;
+    std::vector<SurfaceTrack> surface_track_, surface_track_now_;
   };
 } // namespace graindamp
