@@ -24,6 +24,7 @@
 #include "src/base/binary_io.h"
 #include "src/base/mpi_session.h"
 #include "src/base/threads.h"
+#include "src/coupling/checkpoint.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/coupler.h"
 #include "src/coupling/scene.h"
@@ -153,18 +154,26 @@ namespace
   }
 
   // The static bed, settled for 0.15 s with the scene's settling damping; kept in the
-  // build folder after the first run.
+  // working folder after the first run, under the checkpoint format's number (a bed kept
+  // by another build that does not load is settled again).
   DemModel
   settled_static_bed(const Scene &scene)
   {
-    const std::string cache = "bench_threads_static_bed.bin";
-    DemModel          dem   = *create_particles(scene);
-    const double      dt    = scene.simulation.time_step_s;
+    const std::string cache =
+      "bench_threads_static_bed." + std::to_string(checkpoint::checkpoint_format) + ".bin";
+    DemModel     dem = *create_particles(scene);
+    const double dt  = scene.simulation.time_step_s;
     if (std::ifstream in{cache, std::ios::binary})
-      {
-        dem.load_state(in);
-        return dem;
-      }
+      try
+        {
+          DemModel kept = dem;
+          kept.load_state(in);
+          return kept;
+        }
+      catch (const std::exception &e)
+        {
+          std::printf("the kept bed is of another build (%s)\n", e.what());
+        }
     std::printf("settling the static bed once (kept in %s)...\n", cache.c_str());
     auto floor = scene.make_plate();
     dem.set_settling_damping(scene.simulation.settling_damping_1_s);
@@ -273,9 +282,13 @@ namespace
         step_in_place(shaped, scene, 20);
         const double bytes = (resident_bytes() - before) / shaped.particles().size();
         const long steps = std::max(100L, 20000000L / static_cast<long>(shaped.particles().size()));
-        const SpeedUp s  = alternate(repeat, threads, [&] { return rate(scene, shaped, steps); });
-        std::printf("%zu particles: %.4g particle-steps/s on 1 thread, %.4g on %d (%.2f x)\n",
+        double     contacts = 0;
+        rate(scene, shaped, 10, &contacts);
+        const SpeedUp s = alternate(repeat, threads, [&] { return rate(scene, shaped, steps); });
+        std::printf("%zu particles (%.2f particle-particle contacts a particle): %.4g "
+                    "particle-steps/s on 1 thread, %.4g on %d (%.2f x)\n",
                     shaped.particles().size(),
+                    contacts / static_cast<double>(shaped.particles().size()),
                     s.one,
                     s.many,
                     threads,

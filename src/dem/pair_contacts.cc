@@ -41,11 +41,10 @@ namespace graindamp
     const std::size_t count = block_first_[blocks];
     first_.resize(count), second_.resize(count), slot_.resize(count);
     contact_of_slot_.resize(neighbours.partner.size());
-    parallel::for_each_block(n,
-                             dem_blocks::rows,
-                             [&](std::size_t b, std::size_t begin, std::size_t end) {
-                               list_touching(neighbours, begin, end, block_first_[b]);
-                             });
+    parallel::for_each_block(
+      n, dem_blocks::rows, [&](std::size_t b, std::size_t begin, std::size_t end) {
+        list_touching(neighbours, begin, end, block_first_[b], block_first_[b + 1]);
+      });
     // A pair that stopped touching loses its history; what it held is dissipated, booked
     // in the order of the slots.
     for (std::size_t b = 0; b < blocks; ++b)
@@ -90,8 +89,9 @@ namespace graindamp
             double       touch2 = alike_touch2;
             if constexpr (!decltype(alike)::value)
               touch2 = (r[i] + r[j]) * (r[i] + r[j]);
-            const bool now = dx * dx + dy * dy + dz * dz < touch2;
-            if (!now && touching[s])
+            const unsigned char now = dx * dx + dy * dy + dz * dz < touch2;
+            // One rarely taken branch (a touching pair is not predictable, its release is).
+            if (touching[s] > now)
               released.push_back(s);
             touching[s] = now;
             count += now;
@@ -105,20 +105,26 @@ namespace graindamp
   PairContacts::list_touching(const NeighbourList &neighbours,
                               const std::size_t    begin,
                               const std::size_t    end,
-                              std::size_t          k)
+                              std::size_t          k,
+                              const std::size_t    end_contact)
   {
     const int *__restrict start              = neighbours.start.data();
     const int *__restrict partner            = neighbours.partner.data();
     const unsigned char *__restrict touching = neighbours.touching.data();
+    // Without a branch on whether a pair touches (as likely as not in a dense bed): every
+    // slot is written at the block's next place, which only a touching one keeps. After the
+    // block's last contact nothing is written (the next block's places).
+    int *__restrict first = first_.data(), *__restrict second = second_.data(),
+                    *__restrict slot = slot_.data(), *__restrict contact = contact_of_slot_.data();
     for (std::size_t i = begin; i < end; ++i)
       for (int s = start[i]; s < start[i + 1]; ++s)
-        if (touching[s])
-          {
-            first_[k] = static_cast<int>(i), second_[k] = partner[s], slot_[k] = s;
-            contact_of_slot_[s] = static_cast<int>(k++);
-          }
-        else
-          contact_of_slot_[s] = -1;
+        {
+          const bool now = touching[s];
+          contact[s]     = now ? static_cast<int>(k) : -1;
+          if (k < end_contact)
+            first[k] = static_cast<int>(i), second[k] = partner[s], slot[k] = s;
+          k += now;
+        }
   }
 
   void
@@ -258,16 +264,33 @@ namespace graindamp
     // On one thread the contacts add their forces in turn. Partners follow their row
     // (j > i), so each particle meets its contacts in the gather's order, and the same
     // stored torques: the same operations, to the same bits.
-    const ContactBatch &b  = batch_;
-    const double       *sx = second_torque(qx_, px_), *sy = second_torque(qy_, py_),
-                 *sz = second_torque(qz_, pz_);
-    for (std::size_t k = 0; k < b.size; ++k)
+    // A row's particle i keeps its sums in registers while its contacts pass (no other
+    // contact of the row adds to it), so that a store does not wait for the last one.
+    const ContactBatch &b       = batch_;
+    const double *__restrict sx = second_torque(qx_, px_), *__restrict sy = second_torque(qy_, py_),
+                             *__restrict sz = second_torque(qz_, pz_);
+    const double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(),
+                             *__restrict qz = qz_.data();
+    const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
+                             *__restrict bfz = b.fz.data();
+    const int *__restrict first = first_.data(), *__restrict second = second_.data();
+    double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(), *__restrict fz = p.fz.data();
+    double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
+    for (std::size_t k = 0; k < b.size;)
       {
-        const int i = first_[k], j = second_[k];
-        p.fx[i] += b.fx[k], p.fy[i] += b.fy[k], p.fz[i] += b.fz[k];
-        p.fx[j] -= b.fx[k], p.fy[j] -= b.fy[k], p.fz[j] -= b.fz[k];
-        p.tx[i] += qx_[k], p.ty[i] += qy_[k], p.tz[i] += qz_[k];
-        p.tx[j] += sx[k], p.ty[j] += sy[k], p.tz[j] += sz[k];
+        const int i  = first[k];
+        double    gx = fx[i], gy = fy[i], gz = fz[i];
+        double    mx = tx[i], my = ty[i], mz = tz[i];
+        for (; k < b.size && first[k] == i; ++k)
+          {
+            const int j = second[k];
+            gx += bfx[k], gy += bfy[k], gz += bfz[k];
+            fx[j] -= bfx[k], fy[j] -= bfy[k], fz[j] -= bfz[k];
+            mx += qx[k], my += qy[k], mz += qz[k];
+            tx[j] += sx[k], ty[j] += sy[k], tz[j] += sz[k];
+          }
+        fx[i] = gx, fy[i] = gy, fz[i] = gz;
+        tx[i] = mx, ty[i] = my, tz[i] = mz;
       }
   }
 

@@ -81,7 +81,8 @@ namespace graindamp
     list_touching(const NeighbourList &neighbours,
                   std::size_t          begin,
                   std::size_t          end,
-                  std::size_t          first_contact);
+                  std::size_t          first_contact,
+                  std::size_t          end_contact);
     // The kinematics of the contacts [begin, end); `alike`: the particles are (one radius,
     // one kind: the scalars of a bed of one species and size).
     template <bool alike>
