@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <type_traits>
 #include <utility>
 
@@ -41,6 +43,8 @@ namespace graindamp
     const std::size_t count = block_first_[blocks];
     first_.resize(count), second_.resize(count), slot_.resize(count);
     contact_of_slot_.resize(neighbours.partner.size());
+    row_first_.resize(n + 1);
+    row_first_[n] = static_cast<int>(count);
     parallel::for_each_block(
       n, dem_blocks::rows, [&](std::size_t b, std::size_t begin, std::size_t end) {
         list_touching(neighbours, begin, end, block_first_[b], block_first_[b + 1]);
@@ -116,15 +120,19 @@ namespace graindamp
     // block's last contact nothing is written (the next block's places).
     int *__restrict first = first_.data(), *__restrict second = second_.data(),
                     *__restrict slot = slot_.data(), *__restrict contact = contact_of_slot_.data();
+    int *__restrict row_first = row_first_.data();
     for (std::size_t i = begin; i < end; ++i)
-      for (int s = start[i]; s < start[i + 1]; ++s)
-        {
-          const bool now = touching[s];
-          contact[s]     = now ? static_cast<int>(k) : -1;
-          if (k < end_contact)
-            first[k] = static_cast<int>(i), second[k] = partner[s], slot[k] = s;
-          k += now;
-        }
+      {
+        row_first[i] = static_cast<int>(k);
+        for (int s = start[i]; s < start[i + 1]; ++s)
+          {
+            const bool now = touching[s];
+            contact[s]     = now ? static_cast<int>(k) : -1;
+            if (k < end_contact)
+              first[k] = static_cast<int>(i), second[k] = partner[s], slot[k] = s;
+            k += now;
+          }
+      }
   }
 
   void
@@ -352,33 +360,50 @@ namespace graindamp
                               const std::size_t    begin,
                               const std::size_t    end) const
   {
-    const ContactBatch &b          = batch_;
-    const int *__restrict contact  = contact_of_slot_.data();
-    const int *__restrict start    = neighbours.start.data();
-    const int *__restrict in_start = neighbours.incoming_start.data();
-    const int *__restrict in_slot  = neighbours.incoming_slot.data();
+    const ContactBatch &b           = batch_;
+    const int *__restrict contact   = contact_of_slot_.data();
+    const int *__restrict row_first = row_first_.data();
+    const int *__restrict in_start  = neighbours.incoming_start.data();
+    const int *__restrict in_slot   = neighbours.incoming_slot.data();
     const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
                              *__restrict bfz = b.fz.data();
     const double *__restrict qx = qx_.data(), *__restrict qy = qy_.data(),
                              *__restrict qz = qz_.data();
     const double *__restrict sx = second_torque(qx_, px_), *__restrict sy = second_torque(qy_, py_),
                              *__restrict sz = second_torque(qz_, pz_);
+    if (b.size == 0)
+      return;
+    // Without a branch on whether a slot touches (as likely as not): a slot that does not
+    // adds the exact identity of its operation, x - (+0) = x and x + (-0) = x (signed
+    // zeros included), so that the sums are those of the touching slots alone.
+    // The select is made on the bits, which the compiler does not turn back into a branch
+    // as it does an add of a known identity.
+    const auto pick = [](const int k, const double *__restrict v, const double none) {
+      std::uint64_t value, other;
+      std::memcpy(&value, &v[std::max(k, 0)], sizeof value); // a load whatever k is
+      std::memcpy(&other, &none, sizeof other);
+      const std::uint64_t keep = -static_cast<std::uint64_t>(k >= 0);
+      value                    = (value & keep) | (other & ~keep);
+      double picked;
+      std::memcpy(&picked, &value, sizeof picked);
+      return picked;
+    };
     for (std::size_t i = begin; i < end; ++i)
       {
         double fx = p.fx[i], fy = p.fy[i], fz = p.fz[i];
         double tx = p.tx[i], ty = p.ty[i], tz = p.tz[i];
         for (int m = in_start[i]; m < in_start[i + 1]; ++m)
-          if (const int k = contact[in_slot[m]]; k >= 0)
-            {
-              fx -= bfx[k], fy -= bfy[k], fz -= bfz[k];
-              tx += sx[k], ty += sy[k], tz += sz[k];
-            }
-        for (int s = start[i]; s < start[i + 1]; ++s)
-          if (const int k = contact[s]; k >= 0)
-            {
-              fx += bfx[k], fy += bfy[k], fz += bfz[k];
-              tx += qx[k], ty += qy[k], tz += qz[k];
-            }
+          {
+            const int k = contact[in_slot[m]];
+            fx -= pick(k, bfx, +0.0), fy -= pick(k, bfy, +0.0), fz -= pick(k, bfz, +0.0);
+            tx += pick(k, sx, -0.0), ty += pick(k, sy, -0.0), tz += pick(k, sz, -0.0);
+          }
+        // Its own row's contacts, in the order of their slots.
+        for (int k = row_first[i]; k < row_first[i + 1]; ++k)
+          {
+            fx += bfx[k], fy += bfy[k], fz += bfz[k];
+            tx += qx[k], ty += qy[k], tz += qz[k];
+          }
         p.fx[i] = fx, p.fy[i] = fy, p.fz[i] = fz;
         p.tx[i] = tx, p.ty[i] = ty, p.tz[i] = tz;
       }

@@ -131,8 +131,9 @@ namespace graindamp
     ContactBatch     batch_;
     std::vector<int> first_, second_, slot_;
     // Each listed pair's contact in the batch (-1: not touching); the first contact of each
-    // block of rows, and the slots of the pairs that stopped touching in it.
-    std::vector<int>              contact_of_slot_;
+    // row (its contacts are the next row's first less its own), of each block of rows, and
+    // the slots of the pairs that stopped touching in it.
+    std::vector<int>              contact_of_slot_, row_first_;
     std::vector<std::size_t>      block_first_;
     std::vector<std::vector<int>> released_;
     // The torque on the first sphere of each contact, and on the second where it differs
