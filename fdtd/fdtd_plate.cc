@@ -261,10 +261,20 @@ namespace graindamp
   FdtdPlate::energies() const
   {
     // After a step, current_ = w^{n+1} and previous_ = w^n: the energy at t_{n+1/2}.
-    const Eigen::VectorXd up = scheme_.unpadded(scheme_.current()),
-                          wn = scheme_.unpadded(scheme_.previous());
-    const Eigen::Map<const Eigen::VectorXd> m(grid_.mass().data(), grid_.size());
-    const double kinetic = 0.5 * m.dot((up - wn).cwiseAbs2()) / (dt_ * dt_);
+    const Eigen::VectorXd up   = scheme_.unpadded(scheme_.current()),
+                          wn   = scheme_.unpadded(scheme_.previous());
+    const double *__restrict m = grid_.mass().data();
+    const double kinetic =
+      0.5 *
+      parallel::sum_blocks<double>(static_cast<std::size_t>(up.size()),
+                                   energy_blocks,
+                                   [&](std::size_t begin, std::size_t end) {
+                                     double sum = 0;
+                                     for (std::size_t n = begin; n < end; ++n)
+                                       sum += m[n] * (up[n] - wn[n]) * (up[n] - wn[n]);
+                                     return sum;
+                                   }) /
+      (dt_ * dt_);
     // The bending part 1/2 <K_b w^{n+1}, w^n>, the springs' 1/2 s ((w^{n+1} + w^n) / 2)^2.
     // K_b annihilates the rigid motions a + b x + c y (their second differences vanish), so
     // they are taken out of both levels first: under a heavy particle the plate's deflection
@@ -293,33 +303,50 @@ namespace graindamp
   {
     // The least-squares plane a + b x + c y through the nodal values, in coordinates
     // centred on the grid (the normal equations are then diagonal for a uniform grid).
-    const int   nx = grid_.nodes_x(), ny = grid_.nodes_y();
-    long double s0 = 0, sx = 0, sy = 0, xx = 0, yy = 0;
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        {
-          const double      x = i - 0.5 * (nx - 1), y = j - 0.5 * (ny - 1);
-          const long double v = w[j * nx + i];
-          s0 += v, sx += v * x, sy += v * y, xx += x * x, yy += y * y;
-        }
-    const double a = static_cast<double>(s0 / (nx * ny)), b = static_cast<double>(sx / xx),
-                 c = static_cast<double>(sy / yy);
+    const int         nx = grid_.nodes_x(), ny = grid_.nodes_y();
+    const std::size_t nodes = static_cast<std::size_t>(nx) * static_cast<std::size_t>(ny);
+    const auto        x_of  = [&](const std::size_t n) { return n % nx - 0.5 * (nx - 1); };
+    const auto        y_of  = [&](const std::size_t n) { return n / nx - 0.5 * (ny - 1); };
+    using MomentSums        = parallel::Sums<5, long double>;
+    const MomentSums sums   = parallel::sum_blocks<MomentSums>(
+      nodes, energy_blocks, [&](std::size_t begin, std::size_t end) {
+        MomentSums part;
+        for (std::size_t n = begin; n < end; ++n)
+          {
+            const double      x = x_of(n), y = y_of(n);
+            const long double v = w[static_cast<Eigen::Index>(n)];
+            part.value[0] += v, part.value[1] += v * x, part.value[2] += v * y;
+            part.value[3] += x * x, part.value[4] += y * y;
+          }
+        return part;
+      });
+    const double a = static_cast<double>(sums[0] / (nx * ny)),
+                 b = static_cast<double>(sums[1] / sums[3]),
+                 c = static_cast<double>(sums[2] / sums[4]);
     Eigen::VectorXd out(w.size());
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i)
-        out[j * nx + i] = w[j * nx + i] - (a + b * (i - 0.5 * (nx - 1)) + c * (j - 0.5 * (ny - 1)));
+    parallel::for_blocks(nodes, energy_blocks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t n = begin; n < end; ++n)
+        out[static_cast<Eigen::Index>(n)] =
+          w[static_cast<Eigen::Index>(n)] - (a + b * x_of(n) + c * y_of(n));
+    });
     return out;
   }
 
   double
   FdtdPlate::bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const
   {
+    // <u, K v> by K's columns in blocks, in long double.
     const auto &k   = grid_.bending_stiffness();
-    long double sum = 0;
-    for (Eigen::Index j = 0; j < k.outerSize(); ++j)
-      for (typename std::decay_t<decltype(k)>::InnerIterator it(k, j); it; ++it)
-        sum += static_cast<long double>(u[it.row()]) * it.value() * v[it.col()];
-    return static_cast<double>(sum);
+    using Matrix    = std::decay_t<decltype(k)>;
+    const auto part = [&](const std::size_t begin, const std::size_t end) {
+      long double sum = 0;
+      for (std::size_t j = begin; j < end; ++j)
+        for (typename Matrix::InnerIterator it(k, static_cast<Eigen::Index>(j)); it; ++it)
+          sum += static_cast<long double>(u[it.row()]) * it.value() * v[it.col()];
+      return sum;
+    };
+    return static_cast<double>(parallel::sum_blocks<long double>(
+      static_cast<std::size_t>(k.outerSize()), energy_blocks, part));
   }
 
   PlateMomentum

@@ -40,6 +40,7 @@
 #include "fdtd/fdtd_surface_reader.h"
 #include "fdtd/kirchhoff_grid_operator.h"
 
+#include "src/base/parallel_blocks.h"
 #include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
 
@@ -190,6 +191,10 @@ namespace graindamp
     // u . K_b v, summed in long double.
     double
     bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const;
+    // The energy's sums over the nodes (or K's columns) in blocks, summed in their order:
+    // the same bits on any number of threads; in parallel from the size where the interior
+    // update is (fdtd_scheme.h).
+    static constexpr parallel::Blocks energy_blocks{2048, 16384};
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;

@@ -7,6 +7,7 @@
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/json_writer.h"
+#include "src/base/parallel_blocks.h"
 #include "src/base/text.h"
 #include "src/plate/face_blend.h"
 
@@ -281,8 +282,20 @@ namespace graindamp
                     std::vector<SurfaceState> &states) const
   {
     states.resize(located.size());
+    parallel::for_blocks(located.size(), point_blocks, [&](std::size_t begin, std::size_t end) {
+      surface_of_points(located, s, begin, end, states);
+    });
+  }
+
+  void
+  FemPlate::surface_of_points(const LocatedPoints       &located,
+                              const double               s,
+                              const std::size_t          begin,
+                              const std::size_t          end,
+                              std::vector<SurfaceState> &states) const
+  {
     const double top = 0.5 * plate_.thickness_m;
-    for (std::size_t k = 0; k < located.size(); ++k)
+    for (std::size_t k = begin; k < end; ++k)
       {
         if (!located.on_plate(k))
           {
@@ -359,22 +372,29 @@ namespace graindamp
   void
   FemPlate::add_loads(const PlateLoads &loads, Eigen::VectorXd &f) const
   {
-    const int            stride = located_entries();
+    // Each load's share of its dofs in parallel, F phi_i(x) + M_x dphi_i/dx + M_y dphi_i/dy:
+    // the load at its point and its first moments (a contact's offset from the point,
+    // PlateLoads), through the slopes the surface shows there. The shares are then added in
+    // the order of the loads (loads share dofs): the sums of one thread.
+    const std::size_t    stride = static_cast<std::size_t>(located_entries());
     const LocatedPoints &where  = loads.where();
+    load_shares_.resize(loads.size() * stride);
+    parallel::for_blocks(loads.size(), point_blocks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        if (where.on_plate(k))
+          {
+            const double *weight = where.values(k);
+            const double  force = loads.force_N(k), mx = loads.moment_x_N_m(k),
+                         my = loads.moment_y_N_m(k);
+            for (int a = 0; a < located_count(where, k); ++a)
+              load_shares_[k * stride + a] =
+                force * weight[a] + mx * weight[stride + a] + my * weight[2 * stride + a];
+          }
+    });
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
-        {
-          // F phi_i(x) + M_x dphi_i/dx + M_y dphi_i/dy: the load at its point and its first
-          // moments (a contact's offset from the point, PlateLoads), through the slopes the
-          // surface shows there.
-          const int    *dof    = where.indices(k);
-          const double *weight = where.values(k);
-          const int     count  = located_count(where, k);
-          const double  force = loads.force_N(k), mx = loads.moment_x_N_m(k),
-                       my = loads.moment_y_N_m(k);
-          for (int a = 0; a < count; ++a)
-            f[dof[a]] += force * weight[a] + mx * weight[stride + a] + my * weight[2 * stride + a];
-        }
+        for (int a = 0; a < located_count(where, k); ++a)
+          f[where.indices(k)[a]] += load_shares_[k * stride + a];
   }
 
   void

@@ -29,6 +29,7 @@
 #include "fem/lagrange_cell_basis.h"
 #include "fem/newmark_integrator.h"
 
+#include "src/base/parallel_blocks.h"
 #include "src/plate/discrete_plate.h"
 #include "src/plate/plate_model.h"
 
@@ -175,6 +176,16 @@ namespace graindamp
     // f_i += F phi_i(x) for every load on the plate.
     void
     add_loads(const PlateLoads &loads, Eigen::VectorXd &f) const;
+    // surface() of the points [begin, end).
+    void
+    surface_of_points(const LocatedPoints       &located,
+                      double                     s,
+                      std::size_t                begin,
+                      std::size_t                end,
+                      std::vector<SurfaceState> &states) const;
+    // The points read and loaded in blocks, in parallel from where a second thread pays
+    // (each point costs a few hundred flops).
+    static constexpr parallel::Blocks point_blocks{128, 512};
     // sum_i phi_i(x) u_i at located point k of the nodal field u (part 0), or its x- or
     // y-derivative (part 1, 2).
     double
@@ -210,9 +221,11 @@ namespace graindamp
     std::vector<double> window_surface_;
     void
                     extrapolate_surface();
-    Eigen::VectorXd load_;                   // nodal loads of the step
-    Eigen::VectorXd damping_of_unit_motion_; // C 1, K 1: the supports' share
-    Eigen::VectorXd stiffness_of_unit_motion_;
-    double          contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
+    Eigen::VectorXd load_; // nodal loads of the step
+    // Each load's share of its dofs (add_loads's scratch: loads x located_entries()).
+    mutable std::vector<double> load_shares_;
+    Eigen::VectorXd             damping_of_unit_motion_; // C 1, K 1: the supports' share
+    Eigen::VectorXd             stiffness_of_unit_motion_;
+    double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0, support_impulse_ = 0;
   };
 } // namespace graindamp

@@ -101,10 +101,10 @@ namespace graindamp::parallel
   }
 
   // Several sums taken in one pass.
-  template <std::size_t N>
+  template <std::size_t N, class Value = double>
   struct Sums
   {
-    std::array<double, N> value{};
+    std::array<Value, N> value{};
     Sums &
     operator+=(const Sums &other)
     {
@@ -112,7 +112,7 @@ namespace graindamp::parallel
         value[k] += other.value[k];
       return *this;
     }
-    double
+    Value
     operator[](const std::size_t k) const
     {
       return value[k];
