@@ -177,8 +177,7 @@ namespace graindamp
   DemModel::particle_particle_contacts()
   {
     pairs_.find_touching(neighbours_, p_, accounts_);
-    pairs_.gather_kinematics(neighbours_, p_, estimate_, stats_);
-    pairs_.compute_forces(dt_);
+    pairs_.compute_forces(neighbours_, p_, estimate_, stats_, dt_);
     pairs_.apply_forces(neighbours_, p_);
     const ContactBatch &b     = pairs_.batch();
     const long          count = static_cast<long>(b.size);

@@ -135,24 +135,58 @@ namespace graindamp
       }
   }
 
-  void
-  PairContacts::gather_kinematics(const NeighbourList      &neighbours,
-                                  const ParticleArrays     &p,
-                                  const ParticleVelocities &e,
-                                  ContactStatistics        &statistics)
+  // Before the law, a block's kinematics; after it, its torques.
+  class PairContacts::BlockWork final : public ContactLaw::BlockWork
   {
-    const std::size_t count     = batch_.size;
-    const auto        block_max = [&](const std::size_t begin, const std::size_t end) {
-      return parallel::Max{alike_ ? gather_block<true>(neighbours, p, e, begin, end) :
-                                           gather_block<false>(neighbours, p, e, begin, end)};
-    };
-    statistics.max_approach_speed_m_s =
-      std::max(statistics.max_approach_speed_m_s,
-               parallel::sum_blocks<parallel::Max>(count, dem_blocks::contacts, block_max).value);
-    if (batch_.resists_rotation)
-      parallel::for_blocks(count, dem_blocks::contacts, [&](std::size_t begin, std::size_t end) {
-        gather_rotation(neighbours, e, begin, end);
-      });
+  public:
+    BlockWork(PairContacts             &pairs,
+              NeighbourList            &neighbours,
+              const ParticleArrays     &particles,
+              const ParticleVelocities &estimate)
+      : pairs_(pairs)
+      , neighbours_(neighbours)
+      , particles_(particles)
+      , estimate_(estimate)
+    {}
+    void
+    before(const ContactRange range) override
+    {
+      const std::size_t begin = range.begin, end = range.end;
+      pairs_.block_approach_m_s_[begin / dem_blocks::contacts.size] =
+        pairs_.alike_ ? pairs_.gather_block<true>(neighbours_, particles_, estimate_, begin, end) :
+                        pairs_.gather_block<false>(neighbours_, particles_, estimate_, begin, end);
+      if (pairs_.batch_.resists_rotation)
+        pairs_.gather_rotation(neighbours_, estimate_, begin, end);
+    }
+    void
+    after(const ContactRange range) override
+    {
+      pairs_.contact_torques(neighbours_, particles_, range.begin, range.end);
+    }
+
+  private:
+    PairContacts             &pairs_;
+    NeighbourList            &neighbours_;
+    const ParticleArrays     &particles_;
+    const ParticleVelocities &estimate_;
+  };
+
+  void
+  PairContacts::compute_forces(NeighbourList            &neighbours,
+                               const ParticleArrays     &p,
+                               const ParticleVelocities &e,
+                               ContactStatistics        &statistics,
+                               const double              dt_s)
+  {
+    const std::size_t count = batch_.size;
+    block_approach_m_s_.assign(parallel::block_count(count, dem_blocks::contacts), 0.0);
+    qx_.resize(count), qy_.resize(count), qz_.resize(count);
+    if (second_torque_differs())
+      px_.resize(count), py_.resize(count), pz_.resize(count);
+    BlockWork work(*this, neighbours, p, e);
+    law_->compute(batch_, dt_s, &work);
+    for (const double approach : block_approach_m_s_)
+      statistics.max_approach_speed_m_s = std::max(statistics.max_approach_speed_m_s, approach);
   }
 
   template <bool alike>
@@ -244,20 +278,12 @@ namespace graindamp
   }
 
   void
-  PairContacts::apply_forces(NeighbourList &neighbours, ParticleArrays &p)
+  PairContacts::apply_forces(const NeighbourList &neighbours, ParticleArrays &p)
   {
-    // Equal and opposite forces; both spheres feel the torque -lever n x f. Each contact's
-    // torque first, then each particle gathers its contacts in the order of the slots: as
+    // Equal and opposite forces; both spheres feel the torque -lever n x f (each contact's,
+    // from compute_forces). Each particle gathers its contacts in the order of the slots: as
     // the partner j of the rows before its own, then in its own row, the order in which a
     // loop over the contacts would add them.
-    qx_.resize(batch_.size), qy_.resize(batch_.size), qz_.resize(batch_.size);
-    if (second_torque_differs())
-      px_.resize(batch_.size), py_.resize(batch_.size), pz_.resize(batch_.size);
-    parallel::for_blocks(batch_.size,
-                         dem_blocks::contacts,
-                         [&](std::size_t begin, std::size_t end) {
-                           contact_torques(neighbours, p, begin, end);
-                         });
     if (parallel::on_calling_thread(p.size(), dem_blocks::rows))
       scatter_forces(p);
     else

@@ -29,22 +29,20 @@ namespace graindamp
     find_touching(NeighbourList        &neighbours,
                   const ParticleArrays &particles,
                   DemEnergyAccounts    &accounts);
-    // The geometry of each touching pair and the relative velocity of its contact points,
-    // from the velocity estimate; the largest approach speed goes to `statistics`.
+    // The touching pairs' forces over a step dt, block by block while each is in the
+    // cache: the geometry of each pair and the relative velocity of its contact points from
+    // the velocity estimate (the largest approach speed goes to `statistics`), the contact
+    // law, and the torques on both spheres; the pairs' histories go back to the neighbour
+    // list.
     void
-    gather_kinematics(const NeighbourList      &neighbours,
-                      const ParticleArrays     &particles,
-                      const ParticleVelocities &estimate,
-                      ContactStatistics        &statistics);
+    compute_forces(NeighbourList            &neighbours,
+                   const ParticleArrays     &particles,
+                   const ParticleVelocities &estimate,
+                   ContactStatistics        &statistics,
+                   double                    dt_s);
+    // The forces and torques on the particles.
     void
-    compute_forces(const double dt_s)
-    {
-      law_->compute(batch_, dt_s);
-    }
-    // The forces and torques on both spheres of each pair; the pairs' histories go back to
-    // the neighbour list.
-    void
-    apply_forces(NeighbourList &neighbours, ParticleArrays &particles);
+    apply_forces(const NeighbourList &neighbours, ParticleArrays &particles);
 
     const ContactLaw &
     law() const
@@ -69,8 +67,10 @@ namespace graindamp
     }
 
   private:
-    // The steps of find_touching and apply_forces, on the rows [begin, end) of the
-    // neighbour list or the contacts [begin, end).
+    // The law's work on each block of contacts (ContactLaw::BlockWork).
+    class BlockWork;
+    // The steps of find_touching, compute_forces and apply_forces, on the rows [begin, end)
+    // of the neighbour list or the contacts [begin, end).
     std::size_t
     mark_touching(NeighbourList        &neighbours,
                   const ParticleArrays &particles,
@@ -133,7 +133,9 @@ namespace graindamp
     // Each listed pair's contact in the batch (-1: not touching); the first contact of each
     // row (its contacts are the next row's first less its own), of each block of rows, and
     // the slots of the pairs that stopped touching in it.
-    std::vector<int>              contact_of_slot_, row_first_;
+    std::vector<int> contact_of_slot_, row_first_;
+    // The largest approach speed of each block of contacts (m/s).
+    std::vector<double>           block_approach_m_s_;
     std::vector<std::size_t>      block_first_;
     std::vector<std::vector<int>> released_;
     // The torque on the first sphere of each contact, and on the second where it differs

@@ -203,15 +203,19 @@ namespace graindamp
   } // namespace
 
   void
-  ContactLaw::compute(ContactBatch &b, const double dt) const
+  ContactLaw::compute(ContactBatch &b, const double dt, BlockWork *work) const
   {
     // Contact by contact, so block by block; the energies summed in the blocks' order.
     const LawSums sums = parallel::sum_blocks<LawSums>(
       b.size, dem_blocks::contacts, [&](const std::size_t begin, const std::size_t end) {
+        if (work)
+          work->before({begin, end});
         LawSums block = compute_block(*normal_, *damping_, *tangential_, b, {begin, end}, dt);
         if (b.resists_rotation)
           block.torque_energy_J =
             compute_torques(rolling_.get(), twisting_.get(), b, {begin, end}, dt);
+        if (work)
+          work->after({begin, end});
         return block;
       });
     b.elastic_energy_J = sums.normal_energy_J + sums.tangential_energy_J;

@@ -33,9 +33,21 @@ namespace graindamp
       : ContactLaw(ContactKinds::one(model, pair))
     {}
 
-    // Forces and history for every contact of the batch over a step dt.
+    // What a caller does with each block of contacts while the block is in the cache: fill
+    // its kinematics before the law, and take its forces after.
+    class BlockWork
+    {
+    public:
+      virtual ~BlockWork() = default;
+      virtual void
+      before(ContactRange range) = 0;
+      virtual void
+      after(ContactRange range) = 0;
+    };
+    // Forces and history for every contact of the batch over a step dt, block by block
+    // (dem_blocks::contacts), each block between `work`'s before and after where given.
     void
-    compute(ContactBatch &batch, double dt) const;
+    compute(ContactBatch &batch, double dt, BlockWork *work = nullptr) const;
     // Duration of an elastic binary impact at normal speed v (s): the shortest of the kinds.
     double
     contact_time(double impact_speed_m_s) const;
