@@ -7,6 +7,7 @@
 #include "src/base/errors.h"
 #include "src/base/json_writer.h"
 #include "src/base/text.h"
+#include "src/base/threads.h"
 
 #include <Eigen/SparseCholesky>
 
@@ -253,6 +254,14 @@ namespace graindamp
   FdtdPlate::cell_around(const SurfacePoint &point) const
   {
     return reader_.cell_around(point);
+  }
+
+  double
+  FdtdPlate::step_cost_s(const std::size_t nodes)
+  {
+    const bool parallel = nodes >= FdtdScheme::interior_parallel_nodes;
+    return step_cost_per_node_s * static_cast<double>(nodes) *
+           threads::time_factor(parallel ? parallel_share : 0.0);
   }
 
   // ------------------------------------------------------------------ energies

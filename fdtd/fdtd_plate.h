@@ -80,13 +80,21 @@ namespace graindamp
     // Explicit: its stable step sets the common step, no subcycling, no preferred step.
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
-    // Per node and step: a bound on the time validation/bench_fdtd prints for the paper's
-    // scene (10 201 nodes, 5 mm). A point reads 16 nodes: nothing beside the grid's update.
+    // Per node and step on one thread: a bound on the time validation/bench_fdtd prints for
+    // the paper's scene (10 201 nodes, 5 mm). A point reads 16 nodes: nothing beside the
+    // grid's update.
     static constexpr double step_cost_per_node_s = 1.8e-9;
+    // The share of the update that runs in parallel from FdtdScheme's threshold on: p =
+    // 2 (1 - 1/S) from the speed-up S on two threads of the bare 401 x 401 grid
+    // (validation/bench_threads).
+    static constexpr double parallel_share = 0.8;
+    // The time of a step of `nodes` nodes on the threads in use.
+    static double
+    step_cost_s(std::size_t nodes);
     double
     step_cost_estimate_s(std::size_t /*surface_points*/) const
     {
-      return step_cost_per_node_s * grid_.size();
+      return step_cost_s(static_cast<std::size_t>(grid_.size()));
     }
     void
     enter_phase(std::size_t phase) override;
@@ -193,8 +201,8 @@ namespace graindamp
     bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const;
     // The energy's sums over the nodes (or K's columns) in blocks, summed in their order:
     // the same bits on any number of threads; in parallel from the size where the interior
-    // update is (fdtd_scheme.h).
-    static constexpr parallel::Blocks energy_blocks{2048, 16384};
+    // update is.
+    static constexpr parallel::Blocks energy_blocks{2048, FdtdScheme::interior_parallel_nodes};
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;

@@ -48,7 +48,7 @@ namespace graindamp
       f.error_model     = "4.12 (h / lambda_b)^2";
       f.step_needs.stable_s          = FdtdPlate::stable_step_s(lambda, plate.stiffness_damping_s);
       f.step_needs.undamped_stable_s = 2 / std::sqrt(lambda);
-      f.step_base_s                  = FdtdPlate::step_cost_per_node_s * nodes;
+      f.step_base_s                  = FdtdPlate::step_cost_s(static_cast<std::size_t>(nodes));
       return f;
     }
 

@@ -1,15 +1,20 @@
 // Threads: the parallel loops (src/base/parallel_blocks.h) give the bits of one thread on
 // any number, and so does a DEM bed large enough that every loop runs in parallel; a short
-// loop stays on the calling thread. The command line's runs on 1, 2 and 3 threads are
-// compared by validation/bit_identity.py (tests/CMakeLists.txt, Threads.*).
+// loop stays on the calling thread; the run estimate counts the threads. The command line's runs on
+// 1, 2 and 3 threads are compared by validation/bit_identity.py (tests/CMakeLists.txt, Threads.*).
+#include "fdtd/fdtd_plate.h"
+
 #include "src/base/parallel_blocks.h"
 #include "src/base/threads.h"
+#include "src/coupling/run_warnings.h"
+#include "src/coupling/scene.h"
 #include "src/dem/contact/rolling_resistance.h"
 #include "src/dem/contact/twisting_resistance.h"
 
 #include <gtest/gtest.h>
 
 #include <omp.h>
+#include <sched.h>
 
 #include <cmath>
 #include <cstring>
@@ -200,4 +205,49 @@ TEST(DemThreads, WithRollingAndTwistingResistanceTheBedHasTheBitsOfOneThread)
   species.contact.coefficients<TwistingResistance>().friction_pp       = 0.1;
   species.contact.coefficients<TwistingResistance>().friction_boundary = 0.1;
   expect_the_bits_of_one_thread(species);
+}
+
+
+namespace
+{
+  // The cores this process may run on (threads::time_factor counts no more).
+  int
+  usable_cores()
+  {
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    return sched_getaffinity(0, sizeof(mask), &mask) == 0 ? CPU_COUNT(&mask) : 1;
+  }
+
+  // The estimate's cost of a step on two threads over one, for dem_step_cost_s and fdtd.
+  template <class Cost>
+  double
+  two_over_one(const Cost &cost)
+  {
+    double one = 0, two = 0;
+    {
+      ThreadCount single(1);
+      one = cost();
+    }
+    {
+      ThreadCount pair(2);
+      two = cost();
+    }
+    return two / one;
+  }
+} // namespace
+
+// The run estimate and the backend choice count the threads where a part runs on them, by
+// Amdahl's law with the parallel share measured by bench_threads, and not below the
+// thresholds where a part stays on one thread: the paper's 80 spheres and its 101 x 101 grid.
+TEST(ThreadEstimate, TheDemAndFdtdStepCostsCountTheThreadsAboveTheirThresholds)
+{
+  const std::string scenes       = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/";
+  const Scene       paper        = Scene::load(scenes + "paper.prm");
+  const double      expected_two = usable_cores() >= 2 ? 1 - 0.5 * dem_parallel_share : 1.0;
+  EXPECT_DOUBLE_EQ(two_over_one([&] { return dem_step_cost_s(paper, 80); }), 1.0);
+  EXPECT_NEAR(two_over_one([&] { return dem_step_cost_s(paper, 10000); }), expected_two, 1e-12);
+  const double fdtd_two = usable_cores() >= 2 ? 1 - 0.5 * FdtdPlate::parallel_share : 1.0;
+  EXPECT_DOUBLE_EQ(two_over_one([] { return FdtdPlate::step_cost_s(101 * 101); }), 1.0);
+  EXPECT_NEAR(two_over_one([] { return FdtdPlate::step_cost_s(401 * 401); }), fdtd_two, 1e-12);
 }

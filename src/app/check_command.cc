@@ -2,6 +2,7 @@
 
 #include "src/base/errors.h"
 #include "src/base/text.h"
+#include "src/base/threads.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene_validation.h"
 
@@ -86,7 +87,9 @@ namespace graindamp
                 << "  plate steps: " << count_text(settle) << " settling + " << count_text(run)
                 << " run\n"
                 << "  estimate:    about "
-                << format_display(std::round(simulation.estimate().wall_s)) << " s, "
+                << format_display(std::round(simulation.estimate().wall_s)) << " s on "
+                << count_text(threads::count())
+                << (threads::count() == 1 ? " thread, " : " threads, ")
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
                 << "  results:     " << folder << "\n"
                 << "  promise:     " << accuracy_promise_text(scene) << "\n";

@@ -51,6 +51,13 @@ namespace graindamp::threads
     return std::max(1, std::min(cores_of_affinity_mask(), node_cores / ranks_on_this_node()));
   }
 
+  double
+  time_factor(const double parallel_share)
+  {
+    const int threads = std::min(count(), cores_of_affinity_mask());
+    return (1 - parallel_share) + parallel_share / threads;
+  }
+
   void
   use(const int count)
   {

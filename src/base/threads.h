@@ -22,6 +22,11 @@ namespace graindamp::threads
   // The count in use: 1 until use() is called.
   int
   count();
+  // The wall time on count() threads (at most the cores the process may run on) of work
+  // whose share `parallel_share` runs in parallel, against one thread's: Amdahl's
+  // (1 - p) + p / T.
+  double
+  time_factor(double parallel_share);
   // The tests' way to run every parallel loop in parallel, however short: the environment's
   // GRAINDAMP_TEST_PARALLEL_FROM (items), read by use(); the largest size_t without it.
   std::size_t

@@ -1,8 +1,10 @@
 #include "src/coupling/run_warnings.h"
 
 #include "src/base/text.h"
+#include "src/base/threads.h"
 #include "src/coupling/run_result.h"
 #include "src/dem/dem.h"
+#include "src/dem/dem_blocks.h"
 #include "src/plate/plate_model.h"
 #include "src/plate/plate_registry.h"
 
@@ -183,8 +185,10 @@ namespace graindamp
       dem_cost_per_contact_step_s +
       (scene.particles.resists_rotation() ? dem_cost_per_resisted_contact_step_s : 0.0) +
       (scene.particles.mixed() ? dem_cost_per_mixed_contact_step_s : 0.0);
-    return dem_cost_per_particle_step_s * particles +
-           per_contact_s * predicted_settled_contacts(scene, particles);
+    const double contacts = predicted_settled_contacts(scene, particles);
+    const bool   parallel = contacts >= static_cast<double>(dem_blocks::contacts.parallel_from);
+    const double one_s    = dem_cost_per_particle_step_s * particles + per_contact_s * contacts;
+    return one_s * threads::time_factor(parallel ? dem_parallel_share : 0.0);
   }
 
   RunEstimate

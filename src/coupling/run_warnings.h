@@ -66,7 +66,13 @@ namespace graindamp
   // The particles the plate is read and loaded at: those on the floor, as above.
   double
   predicted_points_on_plate(const Scene &scene, double particles);
-  // The DEM's wall time per DEM step (s) for `particles` of the scene.
+  // The share of the DEM's step that runs in parallel in a bed whose pair contacts reach
+  // the pair loops' threshold (dem_blocks::contacts.parallel_from): p = 2 (1 - 1/S) from
+  // the speed-up S on two threads of the settled 10 000-sphere bed (validation/bench_threads).
+  // Below the threshold the DEM runs on one thread.
+  constexpr double dem_parallel_share = 0.75;
+  // The DEM's wall time per DEM step (s) for `particles` of the scene, on the threads in
+  // use (threads::count()).
   double
   dem_step_cost_s(const Scene &scene, double particles);
   // Fewer DEM steps than this per shortest contact are warned (the automatic step takes
