@@ -298,8 +298,8 @@ namespace graindamp
     // On one thread the contacts add their forces in turn. Partners follow their row
     // (j > i), so each particle meets its contacts in the gather's order, and the same
     // stored torques: the same operations, to the same bits.
-    // A row's particle i keeps its sums in registers while its contacts pass (no other
-    // contact of the row adds to it), so that a store does not wait for the last one.
+    // Each particle's force and torque side by side while the contacts pass, so that a
+    // contact's adds to its partner touch one cache line, not six.
     const ContactBatch &b       = batch_;
     const double *__restrict sx = second_torque(qx_, px_), *__restrict sy = second_torque(qy_, py_),
                              *__restrict sz = second_torque(qz_, pz_);
@@ -308,23 +308,23 @@ namespace graindamp
     const double *__restrict bfx = b.fx.data(), *__restrict bfy = b.fy.data(),
                              *__restrict bfz = b.fz.data();
     const int *__restrict first = first_.data(), *__restrict second = second_.data();
-    double *__restrict fx = p.fx.data(), *__restrict fy = p.fy.data(), *__restrict fz = p.fz.data();
-    double *__restrict tx = p.tx.data(), *__restrict ty = p.ty.data(), *__restrict tz = p.tz.data();
-    for (std::size_t k = 0; k < b.size;)
+    const std::size_t n = p.size();
+    force_torque_.resize(n);
+    ForceTorque *__restrict ft = force_torque_.data();
+    for (std::size_t i = 0; i < n; ++i)
+      ft[i] = {p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]};
+    for (std::size_t k = 0; k < b.size; ++k)
       {
-        const int i  = first[k];
-        double    gx = fx[i], gy = fy[i], gz = fz[i];
-        double    mx = tx[i], my = ty[i], mz = tz[i];
-        for (; k < b.size && first[k] == i; ++k)
-          {
-            const int j = second[k];
-            gx += bfx[k], gy += bfy[k], gz += bfz[k];
-            fx[j] -= bfx[k], fy[j] -= bfy[k], fz[j] -= bfz[k];
-            mx += qx[k], my += qy[k], mz += qz[k];
-            tx[j] += sx[k], ty[j] += sy[k], tz[j] += sz[k];
-          }
-        fx[i] = gx, fy[i] = gy, fz[i] = gz;
-        tx[i] = mx, ty[i] = my, tz[i] = mz;
+        ForceTorque &a = ft[first[k]], &c = ft[second[k]];
+        a[0] += bfx[k], a[1] += bfy[k], a[2] += bfz[k];
+        c[0] -= bfx[k], c[1] -= bfy[k], c[2] -= bfz[k];
+        a[3] += qx[k], a[4] += qy[k], a[5] += qz[k];
+        c[3] += sx[k], c[4] += sy[k], c[5] += sz[k];
+      }
+    for (std::size_t i = 0; i < n; ++i)
+      {
+        p.fx[i] = ft[i][0], p.fy[i] = ft[i][1], p.fz[i] = ft[i][2];
+        p.tx[i] = ft[i][3], p.ty[i] = ft[i][4], p.tz[i] = ft[i][5];
       }
   }
 

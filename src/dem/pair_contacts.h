@@ -9,6 +9,7 @@
 #include "src/dem/neighbour_list.h"
 #include "src/dem/particle_arrays.h"
 
+#include <array>
 #include <memory>
 #include <vector>
 
@@ -134,6 +135,9 @@ namespace graindamp
     // row (its contacts are the next row's first less its own), of each block of rows, and
     // the slots of the pairs that stopped touching in it.
     std::vector<int> contact_of_slot_, row_first_;
+    // One thread's scatter_forces: each particle's force and torque side by side.
+    using ForceTorque = std::array<double, 6>;
+    mutable std::vector<ForceTorque> force_torque_;
     // The largest approach speed of each block of contacts (m/s).
     std::vector<double>           block_approach_m_s_;
     std::vector<std::size_t>      block_first_;
