@@ -130,6 +130,7 @@ namespace graindamp
                              });
     for (std::size_t i = 0; i < n; ++i)
       start[i + 1] += start[i];
+    partner.shrink_to_fit(); // collected by push_back: up to twice its size
   }
 
   void

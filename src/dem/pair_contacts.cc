@@ -1,6 +1,7 @@
 #include "src/dem/pair_contacts.h"
 
 #include "src/base/parallel_blocks.h"
+#include "src/base/resize_with_room.h"
 #include "src/dem/dem_blocks.h"
 #include "src/dem/dem_energy_accounts.h"
 
@@ -41,8 +42,9 @@ namespace graindamp
     for (std::size_t b = 0; b < blocks; ++b)
       block_first_[b + 1] += block_first_[b];
     const std::size_t count = block_first_[blocks];
-    first_.resize(count), second_.resize(count), slot_.resize(count);
-    contact_of_slot_.resize(neighbours.partner.size());
+    resize_with_room(first_, count), resize_with_room(second_, count);
+    resize_with_room(slot_, count);
+    resize_with_room(contact_of_slot_, neighbours.partner.size());
     row_first_.resize(n + 1);
     row_first_[n] = static_cast<int>(count);
     parallel::for_each_block(
@@ -180,9 +182,9 @@ namespace graindamp
   {
     const std::size_t count = batch_.size;
     block_approach_m_s_.assign(parallel::block_count(count, dem_blocks::contacts), 0.0);
-    qx_.resize(count), qy_.resize(count), qz_.resize(count);
+    resize_with_room(qx_, count), resize_with_room(qy_, count), resize_with_room(qz_, count);
     if (second_torque_differs())
-      px_.resize(count), py_.resize(count), pz_.resize(count);
+      resize_with_room(px_, count), resize_with_room(py_, count), resize_with_room(pz_, count);
     BlockWork work(*this, neighbours, p, e);
     law_->compute(batch_, dt_s, &work);
     for (const double approach : block_approach_m_s_)
@@ -309,7 +311,7 @@ namespace graindamp
                              *__restrict bfz = b.fz.data();
     const int *__restrict first = first_.data(), *__restrict second = second_.data();
     const std::size_t n = p.size();
-    force_torque_.resize(n);
+    resize_with_room(force_torque_, n);
     ForceTorque *__restrict ft = force_torque_.data();
     for (std::size_t i = 0; i < n; ++i)
       ft[i] = {p.fx[i], p.fy[i], p.fz[i], p.tx[i], p.ty[i], p.tz[i]};

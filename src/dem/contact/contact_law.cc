@@ -16,7 +16,10 @@ namespace graindamp
   {
     if (n > nx.size())
       {
-        const std::size_t capacity = std::max<std::size_t>({64, n, 2 * nx.size()});
+        // An eighth more than asked: a few contacts more at the next step do not move the
+        // arrays, and a large batch does not hold twice its size (std::vector's resize
+        // would double it: reserve first).
+        const std::size_t capacity = std::max<std::size_t>(64, n + n / 8);
         for (auto *array : {&nx,
                             &ny,
                             &nz,
@@ -36,7 +39,7 @@ namespace graindamp
                             &root_overlap,
                             &damping,
                             &f_normal})
-          array->resize(capacity);
+          array->reserve(capacity), array->resize(capacity);
       }
     if (resists_rotation && rotation.spin_x.size() < nx.size())
       rotation.reserve(nx.size());
@@ -48,9 +51,9 @@ namespace graindamp
   void
   ContactPairing::reserve(const std::size_t capacity)
   {
-    kind.resize(capacity);
+    kind.reserve(capacity), kind.resize(capacity);
     for (auto *array : {&radius_m, &root_radius, &mass_kg})
-      array->resize(capacity);
+      array->reserve(capacity), array->resize(capacity);
   }
 
   void
@@ -69,7 +72,7 @@ namespace graindamp
                         &twist_rad,
                         &twist_energy,
                         &torque_energy_before})
-      array->resize(capacity);
+      array->reserve(capacity), array->resize(capacity);
   }
 
   std::size_t
