@@ -200,9 +200,9 @@ namespace graindamp
     double
     bending_product(const Eigen::VectorXd &u, const Eigen::VectorXd &v) const;
     // The energy's sums over the nodes (or K's columns) in blocks, summed in their order:
-    // the same bits on any number of threads; in parallel from the size where the interior
-    // update is.
-    static constexpr parallel::Blocks energy_blocks{2048, FdtdScheme::interior_parallel_nodes};
+    // the same bits on any number of threads; blocks and threshold as the interior update's.
+    static constexpr parallel::Blocks energy_blocks{FdtdScheme::interior_block_nodes,
+                                                    FdtdScheme::interior_parallel_nodes};
 
     PlateDescription      plate_;
     KirchhoffGridOperator grid_;

@@ -46,9 +46,9 @@ namespace graindamp
   class FdtdScheme
   {
   public:
-    // The grid's size from which the interior's rows run in parallel (below it a second
-    // thread does not pay).
-    static constexpr std::size_t interior_parallel_nodes = 16384;
+    // The interior's row pairs run in blocks of about interior_block_nodes nodes, in
+    // parallel from interior_parallel_nodes on (below it a second thread does not pay).
+    static constexpr std::size_t interior_block_nodes = 2048, interior_parallel_nodes = 16384;
     // The grid must outlive the scheme. Levels at zero, no coefficients yet.
     explicit FdtdScheme(const KirchhoffGridOperator &grid);
     FdtdScheme(const FdtdScheme &) = delete; // previous_, current_, ... point into itself
@@ -186,9 +186,8 @@ namespace graindamp
     double     interior_now_ = 0, interior_before_ = 0, interior_force_ = 0;
     // The losses of a step: c d^2 loss_rate_ + xi_loss_ (K w^n - K w^{n-1}) d at each node.
     double loss_rate_ = 0, interior_loss_ = 0, xi_loss_ = 0;
-    // The interior's row pairs in parallel: about interior_block_nodes nodes to a block,
-    // and each pair's losses, 1 + 2 rows terms of at most 5.
-    static constexpr std::size_t interior_block_nodes = 2048, pair_loss_terms = 5;
+    // Each interior row pair's losses, 1 + 2 rows terms of at most 5.
+    static constexpr std::size_t pair_loss_terms = 5;
     std::vector<double>          pair_losses_;
   };
 } // namespace graindamp

@@ -14,7 +14,6 @@
 #include <gtest/gtest.h>
 
 #include <omp.h>
-#include <sched.h>
 
 #include <cmath>
 #include <cstring>
@@ -210,15 +209,6 @@ TEST(DemThreads, WithRollingAndTwistingResistanceTheBedHasTheBitsOfOneThread)
 
 namespace
 {
-  // The cores this process may run on (threads::time_factor counts no more).
-  int
-  usable_cores()
-  {
-    cpu_set_t mask;
-    CPU_ZERO(&mask);
-    return sched_getaffinity(0, sizeof(mask), &mask) == 0 ? CPU_COUNT(&mask) : 1;
-  }
-
   // The estimate's cost of a step on two threads over one, for dem_step_cost_s and fdtd.
   template <class Cost>
   double
@@ -242,12 +232,12 @@ namespace
 // thresholds where a part stays on one thread: the paper's 80 spheres and its 101 x 101 grid.
 TEST(ThreadEstimate, TheDemAndFdtdStepCostsCountTheThreadsAboveTheirThresholds)
 {
-  const std::string scenes       = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/";
-  const Scene       paper        = Scene::load(scenes + "paper.prm");
-  const double      expected_two = usable_cores() >= 2 ? 1 - 0.5 * dem_parallel_share : 1.0;
+  const std::string scenes  = std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/";
+  const Scene       paper   = Scene::load(scenes + "paper.prm");
+  const double expected_two = threads::usable_cores() >= 2 ? 1 - 0.5 * dem_parallel_share : 1.0;
   EXPECT_DOUBLE_EQ(two_over_one([&] { return dem_step_cost_s(paper, 80); }), 1.0);
   EXPECT_NEAR(two_over_one([&] { return dem_step_cost_s(paper, 10000); }), expected_two, 1e-12);
-  const double fdtd_two = usable_cores() >= 2 ? 1 - 0.5 * FdtdPlate::parallel_share : 1.0;
+  const double fdtd_two = threads::usable_cores() >= 2 ? 1 - 0.5 * FdtdPlate::parallel_share : 1.0;
   EXPECT_DOUBLE_EQ(two_over_one([] { return FdtdPlate::step_cost_s(101 * 101); }), 1.0);
   EXPECT_NEAR(two_over_one([] { return FdtdPlate::step_cost_s(401 * 401); }), fdtd_two, 1e-12);
 }

@@ -8,12 +8,19 @@
 
 namespace graindamp
 {
+  // The room for n entries: an eighth more.
+  constexpr std::size_t
+  capacity_with_room(const std::size_t n)
+  {
+    return n + n / 8;
+  }
+
   template <class T>
   void
   resize_with_room(std::vector<T> &v, const std::size_t n)
   {
     if (n > v.capacity())
-      v.reserve(n + n / 8);
+      v.reserve(capacity_with_room(n));
     v.resize(n);
   }
 } // namespace graindamp

@@ -15,16 +15,6 @@ namespace graindamp::threads
     int         threads_in_use   = 1;
     std::size_t parallel_from_at = std::numeric_limits<std::size_t>::max();
 
-    // The cores this process may run on.
-    int
-    cores_of_affinity_mask()
-    {
-      cpu_set_t mask;
-      CPU_ZERO(&mask);
-      if (sched_getaffinity(0, sizeof(mask), &mask) != 0)
-        return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-      return std::max(1, CPU_COUNT(&mask));
-    }
 
     // The ranks of this process's node (1 without mpirun, or before MPI is initialised).
     int
@@ -45,16 +35,26 @@ namespace graindamp::threads
   } // namespace
 
   int
+  usable_cores()
+  {
+    cpu_set_t mask;
+    CPU_ZERO(&mask);
+    if (sched_getaffinity(0, sizeof(mask), &mask) != 0)
+      return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    return std::max(1, CPU_COUNT(&mask));
+  }
+
+  int
   default_count()
   {
     const int node_cores = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-    return std::max(1, std::min(cores_of_affinity_mask(), node_cores / ranks_on_this_node()));
+    return std::max(1, std::min(usable_cores(), node_cores / ranks_on_this_node()));
   }
 
   double
   time_factor(const double parallel_share)
   {
-    const int threads = std::min(count(), cores_of_affinity_mask());
+    const int threads = std::min(count(), usable_cores());
     return (1 - parallel_share) + parallel_share / threads;
   }
 

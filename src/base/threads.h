@@ -13,6 +13,9 @@
 
 namespace graindamp::threads
 {
+  // The cores this process may run on (its affinity mask).
+  int
+  usable_cores();
   // The default count for this process (at least 1).
   int
   default_count();

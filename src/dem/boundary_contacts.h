@@ -168,7 +168,8 @@ namespace graindamp
     std::vector<int> standing_;
     // Per contact of this step: its record (record_before()).
     std::vector<int> record_before_;
-    // Per particle, bit b: the particle touched boundary b at the last step, and at this one.
+    // Per particle, bit b: the particle touched boundary b at the last step (standing_ >= 0
+    // at its slot, kept as bits for the release scan), and at this one.
     std::vector<unsigned char> touched_before_, touched_now_;
   };
 } // namespace graindamp

@@ -63,20 +63,21 @@ namespace graindamp
     surface_track_now_.resize(b.size);
     for (std::size_t k = 0; k < b.size; ++k)
       {
-        const double         fz       = b.fz[k];
-        const int            record   = contacts.record_before(k);
+        const double        fz     = b.fz[k];
+        const int           record = contacts.record_before(k);
+        const SurfaceTrack *track =
+          record >= 0 ? &surface_track_[static_cast<std::size_t>(record)] : nullptr;
         const SurfaceSample &at       = contacts.surface(k);
         const double         velocity = contacts.surface_velocity_m_s(k);
         if (surface_work_rule_ == SurfaceWorkRule::between_levels)
           {
-            if (record >= 0 && surface_track_[static_cast<std::size_t>(record)].level == level_ - 1)
+            if (track && track->level == level_ - 1)
               {
-                const SurfaceTrack  &track  = surface_track_[static_cast<std::size_t>(record)];
-                const SurfaceSample &before = track.at;
+                const SurfaceSample &before = track->at;
                 const double         moved  = at.height_m - before.height_m -
                                      0.5 * ((at.slope_x + before.slope_x) * (at.x_m - before.x_m) +
                                             (at.slope_y + before.slope_y) * (at.y_m - before.y_m));
-                surface_work += 0.5 * (track.reaction_N - fz) * moved;
+                surface_work += 0.5 * (track->reaction_N - fz) * moved;
               }
             else
               // The step from the level without it: half the force over the surface's

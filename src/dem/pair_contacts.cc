@@ -388,7 +388,9 @@ namespace graindamp
                               const std::size_t    begin,
                               const std::size_t    end) const
   {
-    const ContactBatch &b           = batch_;
+    const ContactBatch &b = batch_;
+    if (b.size == 0)
+      return;
     const int *__restrict contact   = contact_of_slot_.data();
     const int *__restrict row_first = row_first_.data();
     const int *__restrict in_start  = neighbours.incoming_start.data();
@@ -399,8 +401,6 @@ namespace graindamp
                              *__restrict qz = qz_.data();
     const double *__restrict sx = second_torque(qx_, px_), *__restrict sy = second_torque(qy_, py_),
                              *__restrict sz = second_torque(qz_, pz_);
-    if (b.size == 0)
-      return;
     // Without a branch on whether a slot touches (as likely as not): a slot that does not
     // adds the exact identity of its operation, x - (+0) = x and x + (-0) = x (signed
     // zeros included), so that the sums are those of the touching slots alone.

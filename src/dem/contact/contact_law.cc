@@ -2,6 +2,7 @@
 
 #include "src/base/errors.h"
 #include "src/base/parallel_blocks.h"
+#include "src/base/resize_with_room.h"
 #include "src/dem/contact/rolling_resistance.h"
 #include "src/dem/contact/twisting_resistance.h"
 #include "src/dem/dem_blocks.h"
@@ -16,10 +17,9 @@ namespace graindamp
   {
     if (n > nx.size())
       {
-        // An eighth more than asked: a few contacts more at the next step do not move the
-        // arrays, and a large batch does not hold twice its size (std::vector's resize
-        // would double it: reserve first).
-        const std::size_t capacity = std::max<std::size_t>(64, n + n / 8);
+        // Room for a few contacts more at the next step, not twice the batch (std::vector's
+        // resize would double it: reserve first).
+        const std::size_t capacity = std::max<std::size_t>(64, capacity_with_room(n));
         for (auto *array : {&nx,
                             &ny,
                             &nz,
