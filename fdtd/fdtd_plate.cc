@@ -508,6 +508,7 @@ namespace graindamp
     for (int k = 0; k < grid_.size(); ++k)
       diagonal.emplace_back(k, k, grid_.mass()[k]);
     o.mass.setFromTriplets(diagonal.begin(), diagonal.end());
+    o.heave       = Eigen::VectorXd::Ones(grid_.size());
     o.description = "FDTD grid " + std::to_string(grid_.nodes_x()) + " x " +
                     std::to_string(grid_.nodes_y()) + " nodes";
     return o;

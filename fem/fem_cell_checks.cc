@@ -16,13 +16,13 @@ namespace graindamp
   // Coercivity is a property of the cells (their shape, p, c, nu), not of their number:
   // a mesh above `largest_checked_dofs` is checked on 8 x 8 cells of its own shape.
   bool
-  stiffness_is_semi_definite(const KirchhoffLoveC0ip &c0ip)
+  stiffness_is_semi_definite(const PlateDiscretisation &c0ip)
   {
     const PlateDescription &p     = c0ip.plate();
     const double            sigma = 1e-6 * p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2() /
                          std::pow(p.length_x_m * p.length_y_m, 2);
-    const KirchhoffLoveC0ip::SparseMatrix shifted = c0ip.stiffness() + sigma * c0ip.mass();
-    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> check;
+    const PlateDiscretisation::SparseMatrix shifted = c0ip.stiffness() + sigma * c0ip.mass();
+    Eigen::CholmodSupernodalLLT<PlateDiscretisation::SparseMatrix, Eigen::Lower> check;
     check.cholmod().print = 0; // the refusal says it
     check.compute(shifted);
     return check.info() == Eigen::Success;
@@ -50,7 +50,7 @@ namespace graindamp
   // the plate's own: the smallest over points of a corner, an edge and an interior cell
   // (the corner binds).
   double
-  smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis)
+  smallest_point_mass(const PlateDiscretisation &patch, const LagrangeCellBasis &basis)
   {
     const Eigen::MatrixXd inverse =
       Eigen::MatrixXd(patch.mass())

@@ -2,8 +2,8 @@
 // made on the mesh itself or, above largest_checked_dofs, on 8 x 8 cells of its own shape.
 #pragma once
 
-#include "fem/kirchhoff_love_c0ip.h"
 #include "fem/lagrange_cell_basis.h"
+#include "fem/plate_discretisation.h"
 
 #include "src/plate/plate_description.h"
 
@@ -13,7 +13,7 @@ namespace graindamp
   // K is positive semi-definite (zero only on the rigid motions of a free plate): too small
   // a penalty makes it indefinite.
   bool
-  stiffness_is_semi_definite(const KirchhoffLoveC0ip &c0ip);
+  stiffness_is_semi_definite(const PlateDiscretisation &c0ip);
   // 8 x 8 cells of the resolution's own size, and the plate they cover.
   C0ipResolution
   reference_resolution(C0ipResolution r);
@@ -21,5 +21,5 @@ namespace graindamp
   reference_plate(PlateDescription p, const C0ipResolution &r);
   // The smallest mass a point load sees over a short time, on `patch`.
   double
-  smallest_point_mass(const KirchhoffLoveC0ip &patch, const LagrangeCellBasis &basis);
+  smallest_point_mass(const PlateDiscretisation &patch, const LagrangeCellBasis &basis);
 } // namespace graindamp

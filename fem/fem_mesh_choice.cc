@@ -98,16 +98,26 @@ namespace graindamp
 
   } // namespace
 
+  double
+  mindlin_cell_size_m(const PlateDescription &plate)
+  {
+    return std::max(3 * plate.thickness_m, std::min(plate.length_x_m, plate.length_y_m) / 64);
+  }
+
   C0ipResolution
   automatic_fem_resolution(const PlateDescription &plate,
                            const double            frequency_band_Hz,
-                           const int               degree)
+                           const int               degree,
+                           const PlateTheory       theory)
   {
-    const double cell =
+    double cell =
       degree == 3 ?
         accuracy::fem_resolution(plate, frequency_band_Hz, default_mode_error, 3).cell_size_m :
         accuracy::bending_wavelength_m(plate, frequency_band_Hz) / cells_per_wavelength[degree];
+    if (theory == PlateTheory::mindlin)
+      cell = std::min(cell, mindlin_cell_size_m(plate));
     C0ipResolution r;
+    r.theory  = theory;
     r.degree  = degree;
     r.cells_x = cells_no_larger_than(plate.length_x_m, cell);
     r.cells_y = cells_no_larger_than(plate.length_y_m, cell);
@@ -119,10 +129,11 @@ namespace graindamp
                      const PlateDescription &plate,
                      const ModellingNeeds   &needs)
   {
-    int            degree = static_cast<int>(own.get_integer("Degree"));
-    C0ipResolution r      = automatic_fem_resolution(plate, needs.frequency_band_Hz, degree);
-    r.penalty_factor      = own.get_double("Penalty factor");
-    const double size     = own.get_double("Cell size");
+    int               degree = static_cast<int>(own.get_integer("Degree"));
+    const PlateTheory theory = theory_from_name(own.get("Theory"));
+    C0ipResolution    r = automatic_fem_resolution(plate, needs.frequency_band_Hz, degree, theory);
+    r.penalty_factor    = own.get_double("Penalty factor");
+    const double size   = own.get_double("Cell size");
     if (size > 0)
       {
         r.cells_x = cells_along(plate.length_x_m, size);
@@ -137,10 +148,13 @@ namespace graindamp
                                    needs.frequency_band_Hz,
                                    accuracy::space_share * needs.accuracy,
                                    own.was_set("Degree") ? degree : 0);
-        degree    = a.degree;
-        r.degree  = degree;
-        r.cells_x = cells_no_larger_than(plate.length_x_m, a.cell_size_m);
-        r.cells_y = cells_no_larger_than(plate.length_y_m, a.cell_size_m);
+        const double cell = theory == PlateTheory::mindlin ?
+                              std::min(a.cell_size_m, mindlin_cell_size_m(plate)) :
+                              a.cell_size_m;
+        degree            = a.degree;
+        r.degree          = degree;
+        r.cells_x         = cells_no_larger_than(plate.length_x_m, cell);
+        r.cells_y         = cells_no_larger_than(plate.length_y_m, cell);
       }
     // Unless the cell size was given: the fixed loads (the hammer) on nodes where a count
     // up to 1.5 times puts them there (a point load between nodes drives a smoothed near
@@ -163,7 +177,8 @@ namespace graindamp
           }
       }
     // About 1 kB per dof (matrices, factor, vectors): refuse a mesh beyond 2e6 dofs.
-    const double dofs = (r.cells_x * degree + 1.0) * (r.cells_y * degree + 1.0);
+    const double dofs = (theory == PlateTheory::mindlin ? 3 : 1) * (r.cells_x * degree + 1.0) *
+                        (r.cells_y * degree + 1.0);
     if (dofs > 2e6)
       throw InputError(own.path("Cell size"),
                        format_display(size),

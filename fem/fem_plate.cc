@@ -27,11 +27,29 @@ namespace graindamp
     // is 1e-4 at the band's top. The peaks would allow more; the accelerance's ringing tail
     // accumulates the phase error over its periods (validation/fem_time_step.py measures it).
     constexpr double automatic_period_error = 1e-4;
+
+    PlateTraits
+    traits_of_theory(const PlateTheory theory)
+    {
+      PlateTraits traits      = FemPlate::traits();
+      traits.thin_plate_model = theory == PlateTheory::kirchhoff;
+      return traits;
+    }
   } // namespace
 
   void
   FemPlate::declare_parameters(const ParameterSection &own)
   {
+    own.declare("Theory",
+                "kirchhoff",
+                ValueSpec::selection({"kirchhoff", "mindlin"}),
+                "The plate theory. kirchhoff: the thin plate (w alone, C0 interior penalty). "
+                "mindlin: the Reissner-Mindlin plate (w and two rotations, shear correction "
+                "5/6, rotary inertia; MITC shear strain, free of shear locking), which "
+                "resolves the free edges' boundary layer and the shear of a thick plate: "
+                "the choice when the thickness is not small against the bending wavelength "
+                "at the band (graindamp check gives Kirchhoff's model error). The particles "
+                "see w and its gradient either way.");
     own.declare("Degree",
                 "3",
                 ValueSpec::integer(2, 4),
@@ -84,7 +102,7 @@ namespace graindamp
     if (own.get_double("Cell size") == 0 && needs.load_reach_Hz > 0)
       {
         load_reach_Hz_  = needs.load_reach_Hz;
-        loads_on_nodes_ = fixed_loads_on_nodes(plate, needs, c0ip_.resolution());
+        loads_on_nodes_ = fixed_loads_on_nodes(plate, needs, discretisation_->resolution());
       }
     // Simulation/Accuracy: what the mesh left of the target goes to Newmark's step, unless
     // a step was given.
@@ -93,8 +111,9 @@ namespace graindamp
         accuracy_target_ = needs.accuracy;
         mesh_error_      = accuracy::fem_error(plate,
                                           needs.frequency_band_Hz,
-                                          c0ip_.resolution().degree,
-                                          std::max(c0ip_.cell_size_x(), c0ip_.cell_size_y()));
+                                          discretisation_->resolution().degree,
+                                          std::max(discretisation_->cell_size_x(),
+                                                   discretisation_->cell_size_y()));
       }
     if (needs.accuracy > 0 && user_time_step_ == 0)
       accuracy_time_step_ = accuracy::newmark_step_s(needs.frequency_band_Hz,
@@ -104,21 +123,23 @@ namespace graindamp
   FemPlate::FemPlate(const PlateDescription &plate,
                      const C0ipResolution   &resolution,
                      const double            time_step_s)
-    : PlateModel(traits())
+    : PlateModel(traits_of_theory(resolution.theory))
     , plate_(plate)
-    , c0ip_(plate, resolution)
-    , basis_(c0ip_.support_points_1d())
+    , discretisation_(make_plate_discretisation(plate, resolution))
+    , basis_(discretisation_->support_points_1d())
     , user_time_step_(time_step_s)
   {
-    load_.setZero(c0ip_.n_dofs());
+    load_.setZero(discretisation_->n_dofs());
     // 8 x 8 cells of the plate's own, for the checks that are properties of the cells.
-    const KirchhoffLoveC0ip patch(reference_plate(plate, resolution),
-                                  reference_resolution(resolution));
-    if (!stiffness_is_semi_definite(c0ip_.n_dofs() <= largest_checked_dofs ? c0ip_ : patch))
+    const std::shared_ptr<const PlateDiscretisation> patch =
+      make_plate_discretisation(reference_plate(plate, resolution),
+                                reference_resolution(resolution));
+    if (!stiffness_is_semi_definite(
+          discretisation_->n_dofs() <= largest_checked_dofs ? *discretisation_ : *patch))
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),
                        "a larger factor: with this one the C0IP stiffness is indefinite");
-    point_mass_kg_ = smallest_point_mass(patch, basis_);
+    point_mass_kg_ = smallest_point_mass(*patch, basis_);
   }
 
   TimeStepNeeds
@@ -155,9 +176,9 @@ namespace graindamp
     if (!(plan.time_step_s > 0))
       throw std::invalid_argument("FemPlate: the time step must be positive");
     dt_                        = plan.time_step_s;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(c0ip_.n_dofs());
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(discretisation_->n_dofs());
     build_damping(plan.phases.empty() ? 0.0 : plan.phases.front().extra_mass_damping_1_s);
-    newmark_.set_system(c0ip_.mass(), c0ip_.stiffness(), damping_, dt_);
+    newmark_.set_system(discretisation_->mass(), discretisation_->stiffness(), damping_, dt_);
     set_state(zero, zero);
   }
 
@@ -165,26 +186,26 @@ namespace graindamp
   FemPlate::enter_phase(const std::size_t phase)
   {
     build_damping(plan().phases.at(phase).extra_mass_damping_1_s);
-    newmark_.set_system(c0ip_.mass(), c0ip_.stiffness(), damping_, dt_);
+    newmark_.set_system(discretisation_->mass(), discretisation_->stiffness(), damping_, dt_);
     reset_energy_accounts();
   }
 
   // C = (mu + extra) M + xi K_b + the corner dashpots, with K_b = K - the corner springs:
   // Rayleigh damping (mu + extra) M + xi K plus the diagonal c - xi k at the corners. And
-  // C 1, K 1 for the supports' impulse.
+  // C 1, K 1 for the supports' impulse, 1 the unit vertical translation (the heave).
   void
   FemPlate::build_damping(const double extra_mass_damping_1_s)
   {
     damping_ = {plate_.mass_damping_1_s + extra_mass_damping_1_s, plate_.stiffness_damping_s, {}};
-    for (const int dof : c0ip_.corner_dofs())
+    for (const int dof : discretisation_->corner_dofs())
       damping_.diagonal_N_s_m.emplace_back(dof,
                                            plate_.corner_damping_N_s_m -
                                              plate_.stiffness_damping_s *
                                                plate_.corner_stiffness_N_m);
-    const Eigen::VectorXd ones = Eigen::VectorXd::Ones(c0ip_.n_dofs());
-    stiffness_of_unit_motion_  = c0ip_.stiffness() * ones;
-    damping_of_unit_motion_    = damping_.mass_coefficient_1_s * c0ip_.mass_of_unit_motion() +
-                              damping_.stiffness_coefficient_s * stiffness_of_unit_motion_;
+    stiffness_of_unit_motion_ = discretisation_->stiffness() * discretisation_->heave();
+    damping_of_unit_motion_ =
+      damping_.mass_coefficient_1_s * discretisation_->mass_of_unit_motion() +
+      damping_.stiffness_coefficient_s * stiffness_of_unit_motion_;
     for (const auto &[dof, value] : damping_.diagonal_N_s_m)
       damping_of_unit_motion_[dof] += value;
   }
@@ -204,9 +225,9 @@ namespace graindamp
   void
   FemPlate::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
-    const int n = c0ip_.dofs_per_cell(), nx = c0ip_.resolution().cells_x,
-              ny    = c0ip_.resolution().cells_y;
-    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    const int n = discretisation_->dofs_per_cell(), nx = discretisation_->resolution().cells_x,
+              ny    = discretisation_->resolution().cells_y;
+    const double hx = discretisation_->cell_size_x(), hy = discretisation_->cell_size_y();
     const int    stride = located_entries();
     located.reset(stride, values_per_point());
     std::vector<double> value(n), dx(n), dy(n);
@@ -232,7 +253,7 @@ namespace graindamp
             const double dbeta_dx = share.d_weight_dt / hx, dbeta_dy = share.d_weight_ds / hy;
             const int    ci = i + share.di, cj = j + share.dj;
             basis_.evaluate(u - ci, v - cj, value.data(), dx.data(), dy.data());
-            const int *cell = c0ip_.cell_dofs(ci, cj);
+            const int *cell = discretisation_->cell_dofs(ci, cj);
             for (int a = 0; a < n; ++a, ++count)
               {
                 dof[count]                  = cell[a];
@@ -346,8 +367,9 @@ namespace graindamp
     if (box.x1_m < 0 || box.y1_m < 0 || box.x0_m > plate_.length_x_m ||
         box.y0_m > plate_.length_y_m)
       return {inf, -inf};
-    const int    nx = c0ip_.resolution().cells_x, ny = c0ip_.resolution().cells_y;
-    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    const int nx    = discretisation_->resolution().cells_x,
+              ny    = discretisation_->resolution().cells_y;
+    const double hx = discretisation_->cell_size_x(), hy = discretisation_->cell_size_y();
     auto         cell = [](const double u, const int n) {
       return std::clamp(static_cast<int>(std::floor(u)), 0, n - 1);
     };
@@ -356,9 +378,9 @@ namespace graindamp
     for (int j = cell(box.y0_m / hy, ny); j <= cell(box.y1_m / hy, ny); ++j)
       for (int i = cell(box.x0_m / hx, nx); i <= cell(box.x1_m / hx, nx); ++i)
         {
-          const int *dof = c0ip_.cell_dofs(i, j);
+          const int *dof = discretisation_->cell_dofs(i, j);
           double     a = inf, b = -inf;
-          for (int k = 0; k < c0ip_.dofs_per_cell(); ++k)
+          for (int k = 0; k < discretisation_->dofs_per_cell(); ++k)
             a = std::min(a, w[dof[k]]), b = std::max(b, w[dof[k]]);
           const double mid = 0.5 * (a + b), reach = lebesgue_bound * 0.5 * (b - a);
           lo = std::min(lo, mid - reach), hi = std::max(hi, mid + reach);
@@ -441,13 +463,13 @@ namespace graindamp
     if (!(plate_.corner_stiffness_N_m > 0))
       throw std::invalid_argument("FemPlate: a free plate (no corner springs) has no static "
                                   "equilibrium under loads");
-    Eigen::VectorXd f = Eigen::VectorXd::Zero(c0ip_.n_dofs());
+    Eigen::VectorXd f = Eigen::VectorXd::Zero(discretisation_->n_dofs());
     add_loads(loads, f);
-    Eigen::CholmodSupernodalLLT<KirchhoffLoveC0ip::SparseMatrix, Eigen::Lower> cholesky(
-      c0ip_.stiffness());
+    Eigen::CholmodSupernodalLLT<PlateDiscretisation::SparseMatrix, Eigen::Lower> cholesky(
+      discretisation_->stiffness());
     if (cholesky.info() != Eigen::Success)
       throw std::runtime_error("FemPlate: the factorisation of K failed");
-    set_state(cholesky.solve(f), Eigen::VectorXd::Zero(c0ip_.n_dofs()));
+    set_state(cholesky.solve(f), Eigen::VectorXd::Zero(discretisation_->n_dofs()));
   }
 
   // ------------------------------------------------------------------- accounts
@@ -458,13 +480,13 @@ namespace graindamp
   // then carried a round-off of about 3e-12 J (eps sum |w_i| |K_ij| |w_j|), as large as the
   // energy a resting heavy sphere's creep moves (3e-11 J in 0.1 s). In long double 2e-15.
   double
-  FemPlate::quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x)
+  FemPlate::quadratic_form(const PlateDiscretisation::SparseMatrix &a, const Eigen::VectorXd &x)
   {
     long double sum = 0;
     for (Eigen::Index j = 0; j < a.outerSize(); ++j)
       {
         long double column = 0;
-        for (KirchhoffLoveC0ip::SparseMatrix::InnerIterator it(a, j); it; ++it)
+        for (PlateDiscretisation::SparseMatrix::InnerIterator it(a, j); it; ++it)
           column += static_cast<long double>(it.value()) * x[it.row()];
         sum += column * x[j];
       }
@@ -476,8 +498,8 @@ namespace graindamp
   {
     const Eigen::VectorXd &w = newmark_.displacement(), &v = newmark_.velocity();
     PlateEnergies          e;
-    e.kinetic_J      = 0.5 * quadratic_form(c0ip_.mass(), v);
-    e.strain_J       = 0.5 * quadratic_form(c0ip_.stiffness(), w);
+    e.kinetic_J      = 0.5 * quadratic_form(discretisation_->mass(), v);
+    e.strain_J       = 0.5 * quadratic_form(discretisation_->stiffness(), w);
     e.dissipated_J   = dissipated_;
     e.contact_work_J = contact_work_;
     e.hammer_work_J  = hammer_work_;
@@ -487,7 +509,7 @@ namespace graindamp
   PlateMomentum
   FemPlate::momentum() const
   {
-    return {c0ip_.mass_of_unit_motion().dot(newmark_.velocity()), support_impulse_};
+    return {discretisation_->mass_of_unit_motion().dot(newmark_.velocity()), support_impulse_};
   }
 
   void
@@ -510,8 +532,8 @@ namespace graindamp
   void
   FemPlate::make_state_non_finite()
   {
-    Eigen::VectorXd nan =
-      Eigen::VectorXd::Constant(c0ip_.n_dofs(), std::numeric_limits<double>::quiet_NaN());
+    Eigen::VectorXd nan = Eigen::VectorXd::Constant(discretisation_->n_dofs(),
+                                                    std::numeric_limits<double>::quiet_NaN());
     newmark_.set_state(nan, nan);
   }
 
@@ -519,7 +541,7 @@ namespace graindamp
   FemPlate::save_state(std::ostream &out) const
   {
     binary::write_tag(out, "fem");
-    binary::write<int>(out, c0ip_.n_dofs());
+    binary::write<int>(out, discretisation_->n_dofs());
     binary::write(out, dt_);
     for (const double v : {contact_work_, hammer_work_, dissipated_, support_impulse_})
       binary::write(out, v);
@@ -532,14 +554,14 @@ namespace graindamp
   FemPlate::load_state(std::istream &in)
   {
     binary::expect_tag(in, "fem");
-    if (binary::read<int>(in) != c0ip_.n_dofs())
+    if (binary::read<int>(in) != discretisation_->n_dofs())
       throw std::runtime_error("fem state file: another discretisation");
     if (binary::read<double>(in) != dt_)
       throw std::runtime_error("fem state file: another time step");
     for (double *v : {&contact_work_, &hammer_work_, &dissipated_, &support_impulse_})
       *v = binary::read<double>(in);
     for (Eigen::VectorXd *v : {&w_before_, &v_before_, &v_older_})
-      binary::read_vector(in, *v, c0ip_.n_dofs());
+      binary::read_vector(in, *v, discretisation_->n_dofs());
     newmark_.load_state(in);
     extrapolate_surface();
   }
@@ -547,39 +569,41 @@ namespace graindamp
   std::string
   FemPlate::resolution() const
   {
-    std::string text = c0ip_.description() + ", " + std::to_string(c0ip_.n_dofs()) + " dofs";
+    std::string text =
+      discretisation_->description() + ", " + std::to_string(discretisation_->n_dofs()) + " dofs";
     if (accuracy_target_ > 0)
       text += " (from Simulation/Accuracy = " + format_display(100 * accuracy_target_) +
               " %: the mesh's modes up to the band within " + format_display(100 * mesh_error_) +
               " %, predicted)";
     if (load_reach_Hz_ > 0)
-      text += " (under the loads: nodes " +
-              format_display(std::max(c0ip_.cell_size_x(), c0ip_.cell_size_y()) /
-                             c0ip_.resolution().degree) +
-              " m apart, " +
-              (loads_on_nodes_ ? "the hammer on a node" : "the hammer between nodes") +
-              ", for the loads' reach of " + format_display(load_reach_Hz_) + " Hz)";
+      text +=
+        " (under the loads: nodes " +
+        format_display(std::max(discretisation_->cell_size_x(), discretisation_->cell_size_y()) /
+                       discretisation_->resolution().degree) +
+        " m apart, " + (loads_on_nodes_ ? "the hammer on a node" : "the hammer between nodes") +
+        ", for the loads' reach of " + format_display(load_reach_Hz_) + " Hz)";
     return text;
   }
 
   std::string
   FemPlate::write_surface_picture(const std::string &stem, const PlateDescription & /*plate*/) const
   {
-    c0ip_.output_results(stem + ".vtu",
-                         {{"w_m", &newmark_.displacement()}, {"v_m_s", &newmark_.velocity()}});
+    discretisation_->output_results(stem + ".vtu",
+                                    {{"w_m", &newmark_.displacement()},
+                                     {"v_m_s", &newmark_.velocity()}});
     return ".vtu";
   }
 
   void
   FemPlate::describe(JsonWriter &json) const
   {
-    const C0ipResolution &r = c0ip_.resolution();
-    json.field("fem_discretisation", c0ip_.description());
+    const C0ipResolution &r = discretisation_->resolution();
+    json.field("fem_discretisation", discretisation_->description());
     json.field("fem_degree", r.degree);
     json.field("fem_cells_x", r.cells_x);
     json.field("fem_cells_y", r.cells_y);
-    json.field("fem_cell_size_m", c0ip_.cell_size_x());
-    json.field("fem_dofs", c0ip_.n_dofs());
+    json.field("fem_cell_size_m", discretisation_->cell_size_x());
+    json.field("fem_dofs", discretisation_->n_dofs());
     json.field("fem_penalty_factor", r.penalty_factor);
     json.field("fem_plate_time_step_s", dt_);
     if (accuracy_target_ > 0)
@@ -599,14 +623,18 @@ namespace graindamp
     json.field("fem_factorisation", "CHOLMOD simplicial Cholesky of 4M/dt^2 + 2C/dt + K");
     json.field("fem_factorisation_time_s", newmark_.factorisation_time_s());
     json.field("fem_factor_nonzeros", newmark_.factor_nonzeros());
-    json.field("fem_assembly_time_s", c0ip_.assembly_time_s());
+    json.field("fem_assembly_time_s", discretisation_->assembly_time_s());
     json.field("fem_smallest_point_mass_kg", point_mass_kg_);
   }
 
   DiscreteOperators
   FemPlate::discrete_operators() const
   {
-    return {c0ip_.mass(), c0ip_.stiffness(), c0ip_.bending_stiffness(), c0ip_.description()};
+    return {discretisation_->mass(),
+            discretisation_->stiffness(),
+            discretisation_->bending_stiffness(),
+            discretisation_->heave(),
+            discretisation_->description()};
   }
 
   void
@@ -644,8 +672,9 @@ namespace graindamp
   SurfaceBox
   FemPlate::cell_around(const SurfacePoint &point) const
   {
-    const int    nx = c0ip_.resolution().cells_x, ny = c0ip_.resolution().cells_y;
-    const double hx = c0ip_.cell_size_x(), hy = c0ip_.cell_size_y();
+    const int nx    = discretisation_->resolution().cells_x,
+              ny    = discretisation_->resolution().cells_y;
+    const double hx = discretisation_->cell_size_x(), hy = discretisation_->cell_size_y();
     const int    i = std::min(nx - 1, static_cast<int>(point.x_m / hx));
     const int    j = std::min(ny - 1, static_cast<int>(point.y_m / hy));
     return {i * hx, (i + 1) * hx, j * hy, (j + 1) * hy};

@@ -25,9 +25,9 @@
 // load's work F phi(x).d, exact for the scheme (the load is constant over the step).
 #pragma once
 
-#include "fem/kirchhoff_love_c0ip.h"
 #include "fem/lagrange_cell_basis.h"
 #include "fem/newmark_integrator.h"
+#include "fem/plate_discretisation.h"
 
 #include "src/base/parallel_blocks.h"
 #include "src/plate/discrete_plate.h"
@@ -71,9 +71,9 @@ namespace graindamp
     double
     step_cost_estimate_s(std::size_t surface_points) const
     {
-      const double n = c0ip_.n_dofs();
+      const double n = discretisation_->n_dofs();
       return 127e-9 * n * std::sqrt(n / 1369) +
-             42e-9 * c0ip_.dofs_per_cell() * static_cast<double>(surface_points);
+             42e-9 * discretisation_->dofs_per_cell() * static_cast<double>(surface_points);
     }
     void
     enter_phase(std::size_t phase) override;
@@ -127,10 +127,10 @@ namespace graindamp
     SurfaceBox
     cell_around(const SurfacePoint &point) const override;
 
-    const KirchhoffLoveC0ip &
+    const PlateDiscretisation &
     discretisation() const
     {
-      return c0ip_;
+      return *discretisation_;
     }
     const NewmarkAverageAcceleration &
     integrator() const
@@ -149,14 +149,14 @@ namespace graindamp
     void
     reset_energy_accounts();
     static double
-    quadratic_form(const KirchhoffLoveC0ip::SparseMatrix &a, const Eigen::VectorXd &x);
+    quadratic_form(const PlateDiscretisation::SparseMatrix &a, const Eigen::VectorXd &x);
     // A located point's entries: up to four cells' dofs (the surface is blended across cell
     // faces, src/plate/face_blend.h), each with its weights in the value, the x- and the
     // y-slope; then their count.
     int
     located_entries() const
     {
-      return 4 * c0ip_.dofs_per_cell();
+      return 4 * discretisation_->dofs_per_cell();
     }
     int
     values_per_point() const
@@ -199,11 +199,11 @@ namespace graindamp
       return value_at(located, k, u.data(), part);
     }
 
-    PlateDescription  plate_;
-    KirchhoffLoveC0ip c0ip_;
-    LagrangeCellBasis basis_;
-    double            point_mass_kg_  = 0;
-    double            user_time_step_ = 0;
+    PlateDescription                           plate_;
+    std::shared_ptr<const PlateDiscretisation> discretisation_;
+    LagrangeCellBasis                          basis_;
+    double                                     point_mass_kg_  = 0;
+    double                                     user_time_step_ = 0;
     // Simulation/Accuracy when it set the mesh (0 otherwise), the model's error of that
     // mesh, and the step it asks for (0 if none).
     double                     accuracy_target_ = 0, mesh_error_ = 0, accuracy_time_step_ = 0;

@@ -1,5 +1,7 @@
 #include "fem/kirchhoff_love_c0ip.h"
 
+#include "fem/deal_ii_to_eigen.h"
+
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/dofs/dof_tools.h>
@@ -83,33 +85,20 @@ namespace graindamp
       std::vector<types::global_dof_index> dof_indices;
       std::vector<FaceCopyData>            faces;
     };
-
-    KirchhoffLoveC0ip::SparseMatrix
-    to_eigen(const dealii::SparseMatrix<double> &m)
-    {
-      std::vector<Eigen::Triplet<double>> entries;
-      entries.reserve(m.n_nonzero_elements());
-      for (unsigned int row = 0; row < m.m(); ++row)
-        for (auto it = m.begin(row); it != m.end(row); ++it)
-          entries.emplace_back(row, it->column(), it->value());
-      KirchhoffLoveC0ip::SparseMatrix result(m.m(), m.n());
-      result.setFromTriplets(entries.begin(), entries.end());
-      result.makeCompressed();
-      return result;
-    }
   } // namespace
 
   KirchhoffLoveC0ip::KirchhoffLoveC0ip(const PlateDescription &plate,
                                        const C0ipResolution   &resolution)
-    : plate_(plate)
-    , resolution_(resolution)
+    : PlateDiscretisation(plate, resolution)
   {
     const auto    start = std::chrono::steady_clock::now();
     DealIiObjects objects(resolution.degree);
     setup_system(objects);
     assemble_system(objects);
-    add_corner_springs(objects);
+    find_corner_dofs(objects);
     tabulate_cells(objects);
+    heave_ = Eigen::VectorXd::Ones(n_dofs_); // w alone: every dof a displacement
+    finish_with_springs();
     assembly_time_s_ =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
@@ -315,14 +304,13 @@ namespace graindamp
                             MeshWorker::assemble_own_interior_faces_once,
                           nullptr,
                           face_worker);
-    mass_                = to_eigen(o.mass);
-    bending_             = to_eigen(o.bending);
-    mass_of_unit_motion_ = mass_ * Eigen::VectorXd::Ones(n_dofs_);
+    mass_    = to_eigen(o.mass);
+    bending_ = to_eigen(o.bending);
   }
 
-  // k w(x_c) v(x_c) at the corner vertices: the vertex dof is the displacement there.
+  // The corner vertices' dofs, the displacements there (where the springs act).
   void
-  KirchhoffLoveC0ip::add_corner_springs(DealIiObjects &o)
+  KirchhoffLoveC0ip::find_corner_dofs(DealIiObjects &o)
   {
     const double   tolerance  = 1e-9 * std::max(plate_.length_x_m, plate_.length_y_m);
     const Point<2> corners[4] = {Point<2>(0, 0),
@@ -334,9 +322,6 @@ namespace graindamp
         for (int c = 0; c < 4; ++c)
           if (cell->vertex(v).distance(corners[c]) < tolerance)
             corner_dofs_[c] = cell->vertex_dof_index(v, 0);
-    stiffness_ = bending_;
-    for (const int dof : corner_dofs_)
-      stiffness_.coeffRef(dof, dof) += plate_.corner_stiffness_N_m;
   }
 
   // The dofs of each cell in lexicographic order, by the cell's index (i, j) on the mesh,
@@ -362,10 +347,5 @@ namespace graindamp
     support_points_1d_.clear();
     for (int a = 0; a <= resolution_.degree; ++a)
       support_points_1d_.push_back(o.fe.get_unit_support_points()[hierarchic[a]][0]);
-    std::vector<Point<2>> positions(n_dofs_);
-    DoFTools::map_dofs_to_support_points(o.mapping, o.dof_handler, positions);
-    dof_positions_.resize(n_dofs_);
-    for (int k = 0; k < n_dofs_; ++k)
-      dof_positions_[k] = {positions[k][0], positions[k][1]};
   }
 } // namespace graindamp

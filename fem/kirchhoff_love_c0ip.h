@@ -36,126 +36,26 @@
 // else of deal.II. A point's cell is found by index arithmetic on the uniform mesh.
 #pragma once
 
-#include "src/plate/plate_description.h"
+#include "fem/plate_discretisation.h"
 
-#include <Eigen/Sparse>
-
-#include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace graindamp
 {
-  struct C0ipResolution
-  {
-    int    degree  = 3; // of FE_Q
-    int    cells_x = 12, cells_y = 12;
-    double penalty_factor = 1; // c in gamma = c p (p + 1)
-  };
-
-  class KirchhoffLoveC0ip
+  class KirchhoffLoveC0ip : public PlateDiscretisation
   {
   public:
-    using SparseMatrix = Eigen::SparseMatrix<double>; // column-major, both triangles stored
-
     KirchhoffLoveC0ip(const PlateDescription &plate, const C0ipResolution &resolution);
 
-    const C0ipResolution &
-    resolution() const
-    {
-      return resolution_;
-    }
-    const PlateDescription &
-    plate() const
-    {
-      return plate_;
-    }
-    int
-    n_dofs() const
-    {
-      return n_dofs_;
-    }
-    int
-    dofs_per_cell() const
-    {
-      return (resolution_.degree + 1) * (resolution_.degree + 1);
-    }
-    double
-    cell_size_x() const
-    {
-      return plate_.length_x_m / resolution_.cells_x;
-    }
-    double
-    cell_size_y() const
-    {
-      return plate_.length_y_m / resolution_.cells_y;
-    }
-
-    // Consistent mass (kg), the bending stiffness K_b and K = K_b + springs (N/m).
-    const SparseMatrix &
-    mass() const
-    {
-      return mass_;
-    }
-    const SparseMatrix &
-    bending_stiffness() const
-    {
-      return bending_;
-    }
-    const SparseMatrix &
-    stiffness() const
-    {
-      return stiffness_;
-    }
-    // The dofs at the four corner vertices (the corner displacements).
-    const std::array<int, 4> &
-    corner_dofs() const
-    {
-      return corner_dofs_;
-    }
-    // M 1: each dof's share of the plate's mass (its sum is the plate's mass), so that the
-    // plate's momentum is m1 . v.
-    const Eigen::VectorXd &
-    mass_of_unit_motion() const
-    {
-      return mass_of_unit_motion_;
-    }
-
-    // The dofs of cell (i, j) (0 <= i < cells_x, 0 <= j < cells_y) in lexicographic order
-    // of the tensor-product basis: dof a + (p + 1) b belongs to node (a, b) of the cell.
-    const int *
-    cell_dofs(const int i, const int j) const
-    {
-      return cell_dofs_.data() + (j * resolution_.cells_x + i) * dofs_per_cell();
-    }
-    // The 1D support points of the basis on [0, 1], ascending (the same in x and y).
-    const std::vector<double> &
-    support_points_1d() const
-    {
-      return support_points_1d_;
-    }
-    // The coordinates (m) of every dof's support point.
-    const std::vector<std::array<double, 2>> &
-    dof_positions() const
-    {
-      return dof_positions_;
-    }
-    // Assembly time (s).
-    double
-    assembly_time_s() const
-    {
-      return assembly_time_s_;
-    }
     std::string
-    description() const; // "C0IP FE_Q(3), 12 x 12 cells, penalty 1"
-
-    // Fields of one value per dof (named, with their units) as a VTU file for ParaView, by
-    // deal.II's DataOut on the mesh rebuilt as at construction (the same dofs), each cell
-    // subdivided `degree` times so that the picture follows the polynomials.
+    description() const override; // "C0IP FE_Q(3), 12 x 12 cells, penalty factor 1"
+    // Each cell subdivided `degree` times, so that the picture follows the polynomials.
     void
     output_results(
       const std::string                                                  &file,
-      const std::vector<std::pair<std::string, const Eigen::VectorXd *>> &fields) const;
+      const std::vector<std::pair<std::string, const Eigen::VectorXd *>> &fields) const override;
 
   private:
     struct DealIiObjects; // the triangulation, the element, the dof handler, the pattern
@@ -166,19 +66,8 @@ namespace graindamp
     void
     assemble_system(DealIiObjects &objects);
     void
-    add_corner_springs(DealIiObjects &objects);
+    find_corner_dofs(DealIiObjects &objects);
     void
     tabulate_cells(DealIiObjects &objects);
-
-    PlateDescription                   plate_;
-    C0ipResolution                     resolution_;
-    int                                n_dofs_ = 0;
-    SparseMatrix                       mass_, bending_, stiffness_;
-    std::array<int, 4>                 corner_dofs_{};
-    Eigen::VectorXd                    mass_of_unit_motion_;
-    std::vector<int>                   cell_dofs_;
-    std::vector<double>                support_points_1d_;
-    std::vector<std::array<double, 2>> dof_positions_;
-    double                             assembly_time_s_ = 0;
   };
 } // namespace graindamp

@@ -100,16 +100,17 @@ namespace graindamp
     // On springs K is positive definite: the residual responses are then K^-1 b exactly
     // (the static compliance at the points is the full discretisation's); a free plate
     // needs the shift below zero, which leaves a relative error of sigma / omega_cut^2.
-    const double          shift = plate_.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate_);
-    const Eigen::VectorXd ones  = Eigen::VectorXd::Ones(n);
+    const double           shift = plate_.corner_stiffness_N_m > 0 ? 0.0 : mode_shift_1_s2(plate_);
+    const Eigen::VectorXd &heave = o.heave;
     const AugmentationVectors aug =
-      truncation_augmentation(o.mass, o.stiffness, modes.shapes, omega2_, loads, shift, ones);
+      truncation_augmentation(o.mass, o.stiffness, modes.shapes, omega2_, loads, shift, heave);
     augmentation_s_ = stopwatch::seconds_since(start);
     static_points_  = points;
     // The heave is in the span unless the modes spanned it (then it was dropped).
     const Eigen::VectorXd heave_left =
-      ones - modes.shapes * (modes.shapes.transpose() * (o.mass * ones));
-    heave_added_ = std::sqrt(heave_left.dot(o.mass * heave_left) / ones.dot(o.mass * ones)) > 1e-8;
+      heave - modes.shapes * (modes.shapes.transpose() * (o.mass * heave));
+    heave_added_ =
+      std::sqrt(heave_left.dot(o.mass * heave_left) / heave.dot(o.mass * heave)) > 1e-8;
     const int extra = static_cast<int>(aug.shapes.cols());
     static_vectors_ = extra - (heave_added_ ? 1 : 0);
 
@@ -121,7 +122,7 @@ namespace graindamp
     Eigen::VectorXd all(N);
     all << omega2_, aug.omega2.cwiseMax(0.0);
     omega2_           = all;
-    momentum_weights_ = rows_.transpose() * (o.mass * ones);
+    momentum_weights_ = rows_.transpose() * (o.mass * heave);
     // |w| <= sum_r |q_r| bound_r: the largest nodal value, twice (an interpolant between
     // nodes overshoots them by less than its Lebesgue constant, below 2 for p <= 4).
     amplitude_bound_ = 2 * rows_.cwiseAbs().colwise().maxCoeff().transpose();

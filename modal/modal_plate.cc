@@ -75,11 +75,19 @@ namespace graindamp
     : ModalPlate(make_source(own, plate, needs), plate, needs, options_for(own, plate, needs))
   {}
 
+  PlateTraits
+  ModalPlate::traits_with_source(const PlateModel &source)
+  {
+    PlateTraits t      = traits();
+    t.thin_plate_model = source.traits().thin_plate_model; // its modes are the source's
+    return t;
+  }
+
   ModalPlate::ModalPlate(std::unique_ptr<PlateModel> source,
                          const PlateDescription     &plate,
                          const ModellingNeeds       &needs,
                          const ModalOptions         &options)
-    : PlateModel(traits())
+    : PlateModel(traits_with_source(*source))
     , plate_(plate)
     , options_(options)
     , band_Hz_(needs.frequency_band_Hz)

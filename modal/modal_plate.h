@@ -130,6 +130,9 @@ namespace graindamp
     resolution() const override;
     static PlateTraits
     traits();
+    // traits(), with the source's plate model.
+    static PlateTraits
+    traits_with_source(const PlateModel &source);
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // A cost per basis vector and step, and one per basis vector for each point read and

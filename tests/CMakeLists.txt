@@ -195,6 +195,7 @@ target_link_libraries(test_ritz_reference PRIVATE graindamp_ritz graindamp_flags
 gtest_discover_tests(test_ritz_reference DISCOVERY_TIMEOUT ${discovery_timeout}
                      PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
 graindamp_test(test_fem_plate)
+graindamp_test(test_reissner_mindlin)
 target_link_libraries(test_fem_plate PRIVATE graindamp_ritz)
 graindamp_test(test_modal_step)
 graindamp_test(test_modal_plate)

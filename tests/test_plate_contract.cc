@@ -1,5 +1,6 @@
 // The contract every plate backend whose surface deforms passes (TEST_P over the names in
-// the plate registry): `fdtd`, `fem`, `modal` and the tests' `piston` (tests/piston_plate.cc,
+// the plate registry, and `fem` with the Reissner-Mindlin theory: tests/contract_variants.h):
+// `fdtd`, `fem`, `fem_mindlin`, `modal` and the tests' `piston` (tests/piston_plate.cc,
 // the smallest backend; the command-line checks run graindamp_with_test_plates). Each check is an
 // invariant of a linear plate coupled to the DEM:
 //   Linearity       the bare plate's accelerance at 10 N and 100 N agree to 1e-9, or to
@@ -31,6 +32,7 @@
 #include "src/plate/plate_registry.h"
 
 #include "tests/cli_harness.h"
+#include "tests/contract_variants.h"
 #include "tests/scratch.h"
 
 #include <gtest/gtest.h>
@@ -61,7 +63,8 @@ namespace
     Scene
     scene(std::vector<std::string> overrides) const
     {
-      overrides.push_back("Backend/Type=" + GetParam());
+      for (const std::string &setting : graindamp::testing::variant_settings(GetParam()))
+        overrides.push_back(setting);
       return Scene::load(paper_scene, overrides);
     }
 
@@ -307,13 +310,14 @@ TEST_P(PlateContract, SlowHeavySphereRestingUndampedIsNotFedByTheCoupling)
   // scene at the default resolution): the coupling's step follows the point mass they give.
   const std::string heavy_sphere =
     std::string(GRAINDAMP_SOURCE_DIR) + "/validation/scenes/heavy_sphere.prm";
-  const Scene       s = Scene::load(heavy_sphere,
-                              {"Backend/Type=" + GetParam(),
-                                     "Container/Height=0.05",
-                                     "Backend/FEM/Cell size=0.05",
-                                     "Simulation/Settling time=0.1",
-                                     "Simulation/End time=0.1",
-                                     "Output/Plots=false"});
+  std::vector<std::string> settings = graindamp::testing::variant_settings(GetParam());
+  settings.insert(settings.end(),
+                  {"Container/Height=0.05",
+                   "Backend/FEM/Cell size=0.05",
+                   "Simulation/Settling time=0.1",
+                   "Simulation/End time=0.1",
+                   "Output/Plots=false"});
+  const Scene       s = Scene::load(heavy_sphere, settings);
   CoupledSimulation simulation(s);
   const RunResult   r = simulation.simulate();
   ASSERT_EQ(r.status, "ok");
@@ -605,13 +609,14 @@ TEST_P(PlateContract, LoadMomentsActAsOffsetLoads)
 
 TEST_P(PlateContract, UnknownParameterIsRefused)
 {
-  const auto       &entry = PlateRegistry::instance().find(GetParam(), "Backend/Type");
+  const auto &entry =
+    PlateRegistry::instance().find(graindamp::testing::variant_backend(GetParam()), "Backend/Type");
   const std::string path =
     "Backend/" +
     (entry.traits.subsection.empty() ? std::string("") : entry.traits.subsection + "/") +
     "No such parameter";
   const auto outcome = graindamp::testing::run_graindamp(
-    "run " + paper_scene + " --set \"Backend/Type=" + GetParam() + "\" --set \"" + path +
+    "run " + paper_scene + graindamp::testing::variant_options(GetParam()) + "--set \"" + path +
     "=1\" --output " + graindamp::testing::scratch_path("unknown"));
   EXPECT_EQ(outcome.status, 2) << outcome.output;
   EXPECT_NE(outcome.output.find("No such parameter"), std::string::npos) << outcome.output;
@@ -637,8 +642,8 @@ TEST_P(PlateContract, SlowACouplingThatMakesEnergyFailsTheRunWithItsRecords)
   const auto folder =
     std::filesystem::path(graindamp::testing::scratch_path("coupling_unstable_" + GetParam()));
   const std::string run =
-    "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
-    "\" --set \"Particles/Tsuji/Restitution=0.01\" --set "
+    "run " + paper_scene + graindamp::testing::variant_options(GetParam()) +
+    "--set \"Particles/Tsuji/Restitution=0.01\" --set "
     "\"Particles/Tsuji/Plate restitution=0.01\" --set \"Simulation/Settling "
     "time=0.01\" --set \"Simulation/End time=0.005\" --set Output/Plots=false "
     "--set \"Output/Particle interval=0\" --output ";
@@ -668,8 +673,8 @@ TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
     std::filesystem::path(graindamp::testing::scratch_path("blow_up_" + GetParam()));
   std::filesystem::remove_all(folder);
   const auto outcome = graindamp::testing::run_graindamp(
-    "run " + paper_scene + " --set \"Backend/Type=" + GetParam() +
-      "\" --set Particles/Count=0 --set \"Simulation/End time=0.1\" --set Output/Plots=false "
+    "run " + paper_scene + graindamp::testing::variant_options(GetParam()) +
+      "--set Particles/Count=0 --set \"Simulation/End time=0.1\" --set Output/Plots=false "
       "--output " +
       folder.string(),
     "GRAINDAMP_TEST_BLOW_UP_AT_STEP=400");
@@ -686,7 +691,7 @@ TEST_P(PlateContract, BlowUpIsDetectedWithPartialResults)
 
 INSTANTIATE_TEST_SUITE_P(EveryDeformingBackend,
                          PlateContract,
-                         ::testing::ValuesIn(deforming_backends()),
+                         ::testing::ValuesIn(graindamp::testing::contract_variants()),
                          [](const ::testing::TestParamInfo<std::string> &param) {
                            return param.param;
                          });

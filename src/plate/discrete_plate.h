@@ -22,13 +22,16 @@ namespace graindamp
     Matrix mass;                                                 // M (kg), consistent or lumped
     Matrix stiffness;         // K = K_b + the corner springs (N/m)
     Matrix bending_stiffness; // K_b
+    // The unit vertical translation, w = 1 everywhere (the ones for a plate of w alone; 1 on
+    // the w dofs and 0 on the rotations of a Reissner-Mindlin plate).
+    Eigen::VectorXd heave;
     // Identifies the discretisation (backend, resolution, element), for a mode set's hash.
     std::string description;
   };
 
   // A located point's nodal weights: a nodal field u has the value sum_a value[a] u[node[a]]
   // there, and the slopes likewise; a unit point load there is the load vector with
-  // value[a] at node[a]. (The fields are nodal: the vector of ones is the constant field.)
+  // value[a] at node[a]. (The fields are nodal: DiscreteOperators::heave is the unit field.)
   struct PointWeights
   {
     std::vector<int>    nodes;

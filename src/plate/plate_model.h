@@ -260,6 +260,10 @@ namespace graindamp
     // The balance error a coupled run on this backend closes to (its coupling defect
     // counted), on the paper's scene: the contract suite holds it to it.
     double energy_balance_tolerance = 1e-3;
+    // True where the plate is Kirchhoff's thin plate, whose model error against
+    // three-dimensional elasticity (accuracy::kirchhoff_model_error) then applies; false for
+    // a plate that models the shear (fem's mindlin, and modal on it).
+    bool thin_plate_model = true;
   };
 
   class PlateModel
