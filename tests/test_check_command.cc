@@ -171,7 +171,7 @@ TEST(CheckCommand, WarnsOfAnExcitationTheBackendIgnores)
 
 // The paper's scene on a 0.2 m plate (h / L = 0.4): before anything runs, check says that
 // the run would take hours (xi shrinks fdtd's step to 2.1e-9 s), that the Kirchhoff model is
-// far outside its range (Mindlin's correction about 40 % at 1 kHz), and that xi sets the step.
+// far outside its range (its model error about 40 % at 1 kHz), and that xi sets the step.
 TEST(CheckCommand, WarnsOfALongRunOfAThickPlate)
 {
   const Outcome o =
@@ -185,6 +185,34 @@ TEST(CheckCommand, WarnsOfALongRunOfAThickPlate)
   const Outcome paper_scene = run_graindamp("check " + paper + " --output " + output_of("paper"));
   EXPECT_EQ(paper_scene.status, 0) << paper_scene.output;
   EXPECT_NE(paper_scene.output.find("warnings:    none"), std::string::npos) << paper_scene.output;
+}
+
+// check states the plate's model: Kirchhoff's and its error at the band (the paper's plate:
+// about 3 % at 1 kHz), above a target of 0.5 % said so with what models it; the
+// Reissner-Mindlin plate, which no thin-plate warning concerns even on a thick plate.
+TEST(CheckCommand, StatesThePlatesModelAndItsError)
+{
+  const Outcome kirchhoff = run_graindamp(
+    "check " + paper + " --set Simulation/Accuracy=0.005 --output " + output_of("model_error"));
+  EXPECT_EQ(kirchhoff.status, 0) << kirchhoff.output;
+  EXPECT_NE(kirchhoff.output.find("model:       Kirchhoff's thin plate, about 3 % too stiff at "
+                                  "1000 Hz"),
+            std::string::npos)
+    << kirchhoff.output;
+  EXPECT_NE(kirchhoff.output.find("above Simulation/Accuracy's 0.5 %: Backend/Type = fem with "
+                                  "Backend/FEM/Theory = mindlin"),
+            std::string::npos)
+    << kirchhoff.output;
+  const Outcome mindlin =
+    run_graindamp("check " + paper +
+                  " --set Plate/Thickness=0.1 --set Backend/Type=fem --set "
+                  "Backend/FEM/Theory=mindlin --set \"Backend/FEM/Cell size=0.1\" "
+                  "--set Particles/Count=0 --output " +
+                  output_of("mindlin"));
+  EXPECT_EQ(mindlin.status, 0) << mindlin.output;
+  EXPECT_NE(mindlin.output.find("model:       the Reissner-Mindlin plate"), std::string::npos)
+    << mindlin.output;
+  EXPECT_EQ(mindlin.output.find("(thin plate)"), std::string::npos) << mindlin.output;
 }
 
 // Materials beyond every solid, and a contact so short that the run could not end: refused

@@ -12,6 +12,8 @@
 #include "fem/reissner_mindlin_mitc.h"
 #include "modal/plate_modes.h"
 
+#include "src/plate/accuracy_models.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -170,4 +172,19 @@ TEST(ReissnerMindlin, TheThinLimitIsTheKirchhoffPlate)
   EXPECT_LT(gap_thin, 5e-4);
   EXPECT_GT(gap_thin / gap_thick, 0.01);
   EXPECT_LT(gap_thin / gap_thick, 0.11);
+}
+
+TEST(ReissnerMindlin, KirchhoffsStatedModelErrorBoundsTheThreeDimensionalGap)
+{
+  // accuracy::kirchhoff_model_error against the paper's plate's gaps to the 3D model
+  // (../shared/REFERENCES.md): at least each gap, and within 30 % of it (an estimate
+  // that bounds, not a loose one).
+  const PlateDescription p = paper_plate();
+  for (const auto &[frequency_Hz, gap] :
+       std::vector<std::pair<double, double>>{{53.65, 0.0084}, {253.7, 0.0141}, {422.8, 0.0170}})
+    {
+      const double stated = accuracy::kirchhoff_model_error(p, frequency_Hz);
+      EXPECT_GE(stated, gap) << frequency_Hz << " Hz";
+      EXPECT_LT(stated, 1.3 * gap) << frequency_Hz << " Hz";
+    }
 }

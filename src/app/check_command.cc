@@ -5,8 +5,10 @@
 #include "src/base/threads.h"
 #include "src/coupling/coupled_simulation.h"
 #include "src/coupling/scene_validation.h"
+#include "src/plate/accuracy_models.h"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -63,6 +65,36 @@ namespace graindamp
       return warnings;
     }
 
+    // Two significant digits of a fraction, in per cent.
+    std::string
+    percent_text(const double fraction)
+    {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.2g", 100 * fraction);
+      return text;
+    }
+
+    // The plate's model and, for Kirchhoff's, its error at the band against
+    // three-dimensional elasticity, and whether that is above the target.
+    std::string
+    plate_model_text(const Scene &scene, const PlateModel &plate)
+    {
+      if (!plate.deforms())
+        return "a rigid floor";
+      if (!plate.traits().thin_plate_model)
+        return "the Reissner-Mindlin plate (shear, rotary inertia and the free edges' "
+               "boundary layer)";
+      const double band  = scene.simulation.frequency_band_Hz;
+      const double error = accuracy::kirchhoff_model_error(scene.plate, band);
+      std::string  text  = "Kirchhoff's thin plate, about " + percent_text(error) +
+                         " % too stiff at " + format_display(band) +
+                         " Hz against three-dimensional elasticity";
+      if (scene.simulation.accuracy > 0 && error > scene.simulation.accuracy)
+        text += ", above Simulation/Accuracy's " + percent_text(scene.simulation.accuracy) +
+                " %: Backend/Type = fem with Backend/FEM/Theory = mindlin models it";
+      return text;
+    }
+
     void
     print_summary(const std::string       &scene_file,
                   const Scene             &scene,
@@ -92,7 +124,8 @@ namespace graindamp
                 << (threads::count() == 1 ? " thread, " : " threads, ")
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
                 << "  results:     " << folder << "\n"
-                << "  promise:     " << accuracy_promise_text(scene) << "\n";
+                << "  promise:     " << accuracy_promise_text(scene) << "\n"
+                << "  model:       " << plate_model_text(scene, simulation.plate()) << "\n";
       if (simulation.backend_choice())
         std::cout << "  "
                   << backend_choice_text(*simulation.backend_choice(),

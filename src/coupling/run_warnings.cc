@@ -5,6 +5,7 @@
 #include "src/coupling/run_result.h"
 #include "src/dem/dem.h"
 #include "src/dem/dem_blocks.h"
+#include "src/plate/accuracy_models.h"
 #include "src/plate/plate_model.h"
 #include "src/plate/plate_registry.h"
 
@@ -69,18 +70,18 @@ namespace graindamp
     void
     warn_thick_plate(const Scene &scene, std::vector<RunWarning> &warnings)
     {
-      const PlateDescription &p     = scene.plate;
-      const double            ratio = p.thickness_m / std::min(p.length_x_m, p.length_y_m);
-      const double band_error = kirchhoff_frequency_error(p, scene.simulation.frequency_band_Hz);
+      const PlateDescription &p          = scene.plate;
+      const double            ratio      = p.thickness_m / std::min(p.length_x_m, p.length_y_m);
+      const double            band       = scene.simulation.frequency_band_Hz;
+      const double            band_error = accuracy::kirchhoff_model_error(p, band);
       if (ratio > thin_plate_thickness_ratio || band_error > thin_plate_frequency_error)
         warnings.push_back(
           {"thin plate",
            "the plate is thick for Kirchhoff's thin-plate model: h / L = " + rounded(ratio) +
-             ", and at the band's " + format_display(scene.simulation.frequency_band_Hz) +
-             " Hz Mindlin's first correction (shear and rotary inertia) would lower the frequency "
-             "by about " +
+             ", and at the band's " + format_display(band) + " Hz its frequencies are about " +
              rounded(100 * band_error) +
-             " %; the model holds for h / L below 0.1 and h well below the bending wavelength",
+             " % too high (the free edges' boundary layer and the shear and rotary inertia, "
+             "against three-dimensional elasticity); Backend/FEM/Theory = mindlin models both",
            band_error});
     }
 
@@ -131,15 +132,6 @@ namespace graindamp
     }
   } // namespace
 
-  double
-  kirchhoff_frequency_error(const PlateDescription &p, const double frequency_Hz)
-  {
-    const double omega = 2 * M_PI * frequency_Hz;
-    const double k =
-      std::pow(omega * omega * p.mass_per_area_kg_m2() / p.flexural_rigidity_N_m(), 0.25);
-    const double kh = k * p.thickness_m, kappa = M_PI * M_PI / 12;
-    return kh * kh / 24 * (1 + 2 / (kappa * (1 - p.poissons_ratio)));
-  }
 
   namespace
   {
@@ -227,7 +219,7 @@ namespace graindamp
   {
     std::vector<RunWarning> warnings;
     warn_long_or_large(estimate, warnings);
-    if (plate.deforms()) // the rigid floor has no bending to model
+    if (plate.deforms() && plate.traits().thin_plate_model) // (rigid: no bending to model)
       warn_thick_plate(scene, warnings);
     if (dem)
       warn_contact_resolution(step, warnings), warn_coupling_holds_step(step, warnings);

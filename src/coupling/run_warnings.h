@@ -98,12 +98,6 @@ namespace graindamp
   // differs from arrangement to arrangement.
   constexpr double largest_bed_fall_share = 0.1;
 
-  // Mindlin's first correction to Kirchhoff's bending frequency at wavenumber k: the thin
-  // plate is too stiff by about (k h)^2 / 24 (1 + 2 / (kappa (1 - nu))), kappa = pi^2 / 12
-  // (shear and rotary inertia; Timoshenko's beam correction with E / (1 - nu^2)).
-  double
-  kirchhoff_frequency_error(const PlateDescription &plate, double frequency_Hz);
-
   RunEstimate
   estimate_run(const Scene          &scene,
                const TimeStepChoice &step,

@@ -14,6 +14,16 @@ namespace graindamp::accuracy
   }
 
   double
+  kirchhoff_model_error(const PlateDescription &p, const double frequency_Hz)
+  {
+    const double k  = 2 * M_PI / bending_wavelength_m(p, frequency_Hz);
+    const double kh = k * p.thickness_m, kappa = M_PI * M_PI / 12;
+    const double edges = kirchhoff_edge_coefficient * p.thickness_m * 2 *
+                         (p.length_x_m + p.length_y_m) / (p.length_x_m * p.length_y_m);
+    return edges + kh * kh / 24 * (1 + 2 / (kappa * (1 - p.poissons_ratio)));
+  }
+
+  double
   reach_wavelength_share_m(const PlateDescription &plate,
                            const double            load_reach_Hz,
                            const double            count)

@@ -33,6 +33,18 @@ namespace graindamp::accuracy
   double
   reach_wavelength_share_m(const PlateDescription &plate, double load_reach_Hz, double count);
 
+  // The Kirchhoff plate's model error at `frequency_Hz`: how much too high its bending
+  // frequencies are against three-dimensional elasticity (and the Reissner-Mindlin plate),
+  //   c_e h P / A + (k h)^2 / 24 (1 + 2 / (kappa (1 - nu))),   kappa = pi^2 / 12:
+  // the free edges' boundary layer, first order in h (P / A the perimeter over the area),
+  // and the interior shear and rotary inertia, second order (Timoshenko's correction with
+  // E / (1 - nu^2)). c_e is the largest of the fits of validation/fit_model_error.py to the
+  // gap between the `fem` backend's two theories (doc/validation.md).
+  double
+  kirchhoff_model_error(const PlateDescription &plate, double frequency_Hz);
+  // The edge term's coefficient c_e.
+  constexpr double kirchhoff_edge_coefficient = 0.12;
+
   // The share of the target a discretisation in space gets (fem's mesh; modal's source),
   // the time step or the truncation the rest.
   constexpr double space_share = 0.8;
