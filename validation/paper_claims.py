@@ -35,9 +35,11 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 SCENE = os.path.join(HERE, "scenes", "paper.prm")
 
 
-def run(graindamp, folder, force, particles, backend):
+def run(graindamp, folder, force, particles, backend, extra=()):
     settings = ["--set", f"Excitation/Peak force={force}", "--set", "Output/Plots=false",
                 "--set", "Output/Particle interval=0", "--set", f"Backend/Type={backend}"]
+    for setting in extra:
+        settings += ["--set", setting]
     if particles == 0:
         settings += ["--set", "Particles/Count=0"]
     subprocess.run([graindamp, "run", SCENE, "--output", folder] + settings, check=True,
@@ -91,6 +93,8 @@ def main():
     parser.add_argument("--output", default=os.path.join("results", "paper_claims"))
     parser.add_argument("--jobs", type=int, default=os.cpu_count() or 1)
     parser.add_argument("--backend", default="fdtd")
+    parser.add_argument("--set", action="append", default=[], metavar="Section/Name=value",
+                        help="a setting of every run (e.g. Backend/FEM/Theory=mindlin)")
     args = parser.parse_args()
     os.makedirs(args.output, exist_ok=True)
 
@@ -98,7 +102,7 @@ def main():
     folders = {}
     with concurrent.futures.ThreadPoolExecutor(args.jobs) as pool:
         futures = {pool.submit(run, args.graindamp, os.path.join(args.output, f"p{n}_F{force}"),
-                               force, n, args.backend): (n, force) for n, force in cases}
+                               force, n, args.backend, args.set): (n, force) for n, force in cases}
         for future in concurrent.futures.as_completed(futures):
             folders[futures[future]] = future.result()
 
@@ -115,6 +119,7 @@ def main():
 
     report = {
         "backend": args.backend,
+        "settings": args.set,
         "linearity_without_particles_max_relative_spread": spread(bare),
         "nonlinearity_with_particles_max_relative_spread": spread(loaded),
         "resonance_11_without_particles": {"frequency_Hz": f_bare, "level_dB": db_bare},

@@ -13,9 +13,14 @@ def claims_case(runner, name, spec, mode, folder, result):
     figure that holds (1) or not (0), and the largest energy balance error of its runs."""
     jobs = {}
     for backend in spec["backends"]:
+        # A variant (spec["variants"]) is a backend with settings: modal on fem's mindlin.
+        variant = spec.get("variants", {}).get(backend, {"backend": backend, "set": []})
         where = os.path.join(folder, backend)
         args = [sys.executable, os.path.join(VALIDATION_FOLDER, "paper_claims.py"),
-                "--graindamp", runner.graindamp, "--backend", backend, "--output", where, "--jobs", "1"]
+                "--graindamp", runner.graindamp, "--backend", variant["backend"], "--output", where,
+                "--jobs", "1"]
+        for setting in variant["set"]:
+            args += ["--set", setting]
 
         def job(a=args, w=where):
             os.makedirs(w, exist_ok=True)
