@@ -1,6 +1,6 @@
 #include "fem/reissner_mindlin_mitc.h"
 
-#include "fem/deal_ii_to_eigen.h"
+#include "fem/deal_ii_tools.h"
 
 #include <deal.II/base/quadrature_lib.h>
 #include <deal.II/dofs/dof_handler.h>
@@ -222,11 +222,7 @@ namespace graindamp
   void
   ReissnerMindlinMitc::make_mesh(DealIiObjects &o) const
   {
-    GridGenerator::subdivided_hyper_rectangle(o.triangulation,
-                                              {static_cast<unsigned int>(resolution_.cells_x),
-                                               static_cast<unsigned int>(resolution_.cells_y)},
-                                              Point<2>(0, 0),
-                                              Point<2>(plate_.length_x_m, plate_.length_y_m));
+    make_plate_mesh(o.triangulation, plate_, resolution_.cells_x, resolution_.cells_y);
     o.dof_handler.distribute_dofs(o.fe);
   }
 
@@ -319,22 +315,14 @@ namespace graindamp
   {
     DealIiObjects o(resolution_.degree);
     make_mesh(o);
-    DataOut<2> data_out;
-    data_out.attach_dof_handler(o.dof_handler);
-    std::vector<dealii::Vector<double>> values;
-    values.reserve(fields.size());
-    for (const auto &[name, field] : fields)
-      {
-        values.emplace_back(field->data(), field->data() + field->size());
-        data_out.add_data_vector(values.back(),
-                                 std::vector<std::string>{name,
-                                                          name + "_rotation_x_rad",
-                                                          name + "_rotation_y_rad"});
-      }
-    data_out.build_patches(resolution_.degree);
-    std::ofstream out(file);
-    data_out.write_vtu(out);
-    if (!out)
-      throw std::runtime_error("cannot write " + file);
+    write_nodal_fields(
+      o.dof_handler,
+      fields,
+      [](const std::string &name) {
+        return std::vector<std::string>{name, name + "_rotation_x_rad", name + "_rotation_y_rad"};
+      },
+      resolution_.degree,
+      file);
   }
+
 } // namespace graindamp

@@ -19,10 +19,12 @@ set(two_core_test_cost 200)
 add_executable(graindamp_with_test_plates ${PROJECT_SOURCE_DIR}/src/app/main.cc piston_plate.cc)
 graindamp_link(graindamp_with_test_plates)
 
-# graindamp_test(name [WITH_TEST_PLATES]): a test program of name.cc; WITH_TEST_PLATES links
-# the tests' backends and runs the command line of graindamp_with_test_plates.
+# graindamp_test(name [WITH_TEST_PLATES] [LONG_ONLY filter]): a test program of name.cc;
+# WITH_TEST_PLATES links the tests' backends and runs the command line of
+# graindamp_with_test_plates; the slow tests that LONG_ONLY's gtest filter matches are labelled
+# `validation` (scripts/test --validation runs them; the default run does not).
 function(graindamp_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 option "WITH_TEST_PLATES" "" "")
+  cmake_parse_arguments(PARSE_ARGV 1 option "WITH_TEST_PLATES" "LONG_ONLY" "")
   set(program graindamp)
   add_executable(${name} ${name}.cc)
   if(option_WITH_TEST_PLATES)
@@ -40,8 +42,18 @@ function(graindamp_test name)
   # at the end while the other cores idle (ctest's measured costs replace these after a run).
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "-*.Slow*:*/*.Slow*"
                        PROPERTIES TIMEOUT ${test_timeout} LABELS fast)
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout} TEST_FILTER "*.Slow*:*/*.Slow*"
-                       PROPERTIES TIMEOUT ${test_timeout} LABELS slow COST ${slow_test_cost})
+  if(option_LONG_ONLY)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout}
+                         TEST_FILTER "*.Slow*:*/*.Slow*-${option_LONG_ONLY}"
+                         PROPERTIES TIMEOUT ${test_timeout} LABELS slow COST ${slow_test_cost})
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout}
+                         TEST_FILTER "${option_LONG_ONLY}"
+                         PROPERTIES TIMEOUT ${test_timeout} LABELS validation)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT ${discovery_timeout}
+                         TEST_FILTER "*.Slow*:*/*.Slow*"
+                         PROPERTIES TIMEOUT ${test_timeout} LABELS slow COST ${slow_test_cost})
+  endif()
 endfunction()
 
 graindamp_test(test_hertz)
@@ -64,7 +76,9 @@ graindamp_test(test_fdtd_stability)
 graindamp_test(test_fdtd_scheme)
 graindamp_test(test_fdtd_coupling)
 graindamp_test(test_fdtd_interpolation)
-graindamp_test(test_plate_contract WITH_TEST_PLATES)
+# fem_mindlin's slow contract checks (coupled runs, two minutes of the default run's CPU) run
+# with the validation label: its fast ones, and the theory's own tests, run by default.
+graindamp_test(test_plate_contract WITH_TEST_PLATES LONG_ONLY "*/PlateContract.Slow*/fem_mindlin")
 graindamp_test(test_subcycling WITH_TEST_PLATES)
 graindamp_test(test_coupling_order)
 graindamp_test(test_state)

@@ -8,7 +8,6 @@
 #include "src/plate/accuracy_models.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -65,15 +64,6 @@ namespace graindamp
       return warnings;
     }
 
-    // Two significant digits of a fraction, in per cent.
-    std::string
-    percent_text(const double fraction)
-    {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2g", 100 * fraction);
-      return text;
-    }
-
     // The plate's model and, for Kirchhoff's, its error at the band against
     // three-dimensional elasticity, and whether that is above the target.
     std::string
@@ -86,11 +76,12 @@ namespace graindamp
                "boundary layer)";
       const double band  = scene.simulation.frequency_band_Hz;
       const double error = accuracy::kirchhoff_model_error(scene.plate, band);
-      std::string  text  = "Kirchhoff's thin plate, about " + percent_text(error) +
+      std::string  text  = "Kirchhoff's thin plate, about " + format_estimate(100 * error) +
                          " % too stiff at " + format_display(band) +
                          " Hz against three-dimensional elasticity";
       if (scene.simulation.accuracy > 0 && error > scene.simulation.accuracy)
-        text += ", above Simulation/Accuracy's " + percent_text(scene.simulation.accuracy) +
+        text += ", above Simulation/Accuracy's " +
+                format_estimate(100 * scene.simulation.accuracy) +
                 " %: Backend/Type = fem with Backend/FEM/Theory = mindlin models it";
       return text;
     }

@@ -30,6 +30,14 @@ namespace graindamp
   }
 
   std::string
+  format_estimate(const double value)
+  {
+    char buffer[32];
+    std::snprintf(buffer, sizeof(buffer), "%.2g", value);
+    return buffer;
+  }
+
+  std::string
   format_limit(const double value)
   {
     if (!std::isfinite(value) || value == 0)

@@ -12,6 +12,9 @@ namespace graindamp
   // Six significant digits, for messages ("0.204", "1.01078e-05").
   std::string
   format_display(double value);
+  // Two significant digits, for an estimate's figure ("3", "0.84").
+  std::string
+  format_estimate(double value);
   // Six significant digits rounded towards zero: a limit shown this way is never exceeded
   // by a user who types it back in.
   std::string

@@ -31,15 +31,6 @@ namespace graindamp
       return resident * static_cast<double>(sysconf(_SC_PAGE_SIZE));
     }
 
-    // Two significant digits: an estimate's figure.
-    std::string
-    rounded(const double x)
-    {
-      char text[32];
-      std::snprintf(text, sizeof text, "%.2g", x);
-      return text;
-    }
-
     std::string
     duration_in_words(const double s)
     {
@@ -61,9 +52,9 @@ namespace graindamp
                             e.wall_s});
       if (e.machine_memory_B > 0 && e.memory_B > large_run_memory_share * e.machine_memory_B)
         warnings.push_back({"large run",
-                            "this run will need about " + rounded(e.memory_B / 1e9) +
+                            "this run will need about " + format_estimate(e.memory_B / 1e9) +
                               " GB, more than a quarter of this machine's " +
-                              rounded(e.machine_memory_B / 1e9) + " GB (" + e.cause + ")",
+                              format_estimate(e.machine_memory_B / 1e9) + " GB (" + e.cause + ")",
                             e.memory_B});
     }
 
@@ -77,9 +68,9 @@ namespace graindamp
       if (ratio > thin_plate_thickness_ratio || band_error > thin_plate_frequency_error)
         warnings.push_back(
           {"thin plate",
-           "the plate is thick for Kirchhoff's thin-plate model: h / L = " + rounded(ratio) +
-             ", and at the band's " + format_display(band) + " Hz its frequencies are about " +
-             rounded(100 * band_error) +
+           "the plate is thick for Kirchhoff's thin-plate model: h / L = " +
+             format_estimate(ratio) + ", and at the band's " + format_display(band) +
+             " Hz its frequencies are about " + format_estimate(100 * band_error) +
              " % too high (the free edges' boundary layer and the shear and rotary inertia, "
              "against three-dimensional elasticity); Backend/FEM/Theory = mindlin models both",
            band_error});
@@ -92,7 +83,7 @@ namespace graindamp
       if (std::isfinite(steps) && steps < fewest_steps_per_contact)
         warnings.push_back({"contact resolution",
                             "the shortest contact (" + format_display(c.contact_time_s) +
-                              " s) spans only " + rounded(steps) +
+                              " s) spans only " + format_estimate(steps) +
                               " steps: its force and restitution are resolved poorly (the "
                               "automatic step gives " +
                               format_display(steps_per_contact_time) + ")",
@@ -110,7 +101,7 @@ namespace graindamp
       if (std::isfinite(ratio) && ratio > coupling_step_ratio)
         warnings.push_back({"coupling",
                             "the coupling holds the plate step to " +
-                              format_display(c.coupling_step_s) + " s, " + rounded(ratio) +
+                              format_display(c.coupling_step_s) + " s, " + format_estimate(ratio) +
                               " times below the step the contacts need, for " + c.coupling_reason +
                               ": a longer one would make energy ('coupling unstable'); "
                               "fdtd's explicit plate shares the DEM's step",
@@ -124,7 +115,8 @@ namespace graindamp
       if (c.limited_by.find("stiffness damping") != std::string::npos && ratio > damping_step_ratio)
         warnings.push_back(
           {"stiffness damping",
-           "the plate's step is set by " + c.limited_by + ": the run takes " + rounded(ratio) +
+           "the plate's step is set by " + c.limited_by + ": the run takes " +
+             format_estimate(ratio) +
              " times the steps it would without it (explicit stiffness damping shrinks the "
              "step like h^4 on fine grids and thick plates; a semi-implicit one would cost "
              "more, doc/theory.md 'fdtd: Kirchhoff finite differences')",
@@ -235,7 +227,7 @@ namespace graindamp
     const double share = result.contacts.max_overlap_m / result.facts.particle_radius_m;
     if (share > largest_overlap_share)
       warnings.push_back({"overlap",
-                          "the largest overlap was " + rounded(100 * share) +
+                          "the largest overlap was " + format_estimate(100 * share) +
                             " % of the radius: Hertz's law assumes overlaps of a few per cent "
                             "at most (stiffer particles, Particles/Young's modulus, or a "
                             "smaller force would keep them small)",
@@ -245,8 +237,8 @@ namespace graindamp
     if (e.input_J() > 0 && fall > largest_bed_fall_share * e.input_J())
       warnings.push_back(
         {"bed settling",
-         "the bed sank during the run: its stored energy fell by " + rounded(fall) + " J, " +
-           rounded(fall / e.input_J()) +
+         "the bed sank during the run: its stored energy fell by " + format_estimate(fall) +
+           " J, " + format_estimate(fall / e.input_J()) +
            " times the energy put in by the hammer or a shaken floor (it had not settled by "
            "t = 0, a longer Simulation/Settling time would let it, or the blows or the shaking "
            "packed it closer); the particles' dissipation counts "
