@@ -308,6 +308,21 @@ namespace graindamp
         o.fe.base_element(0).get_unit_support_points()[hierarchic[a]][0]);
   }
 
+  namespace
+  {
+    // A field's components: w's name, and its rotations' (of a displacement w_m, in rad; of
+    // a velocity v_m_s, in rad/s; else the field's name with theta_x and theta_y).
+    std::vector<std::string>
+    rotation_names(const std::string &name)
+    {
+      if (name == "w_m")
+        return {name, "rotation_x_rad", "rotation_y_rad"};
+      if (name == "v_m_s")
+        return {name, "rotation_rate_x_rad_s", "rotation_rate_y_rad_s"};
+      return {name, name + "_theta_x", name + "_theta_y"};
+    }
+  } // namespace
+
   void
   ReissnerMindlinMitc::output_results(
     const std::string                                                  &file,
@@ -315,14 +330,7 @@ namespace graindamp
   {
     DealIiObjects o(resolution_.degree);
     make_mesh(o);
-    write_nodal_fields(
-      o.dof_handler,
-      fields,
-      [](const std::string &name) {
-        return std::vector<std::string>{name, name + "_rotation_x_rad", name + "_rotation_y_rad"};
-      },
-      resolution_.degree,
-      file);
+    write_nodal_fields(o.dof_handler, fields, rotation_names, resolution_.degree, file);
   }
 
 } // namespace graindamp
