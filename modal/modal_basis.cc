@@ -123,9 +123,14 @@ namespace graindamp
     all << omega2_, aug.omega2.cwiseMax(0.0);
     omega2_           = all;
     momentum_weights_ = rows_.transpose() * (o.mass * heave);
-    // |w| <= sum_r |q_r| bound_r: the largest nodal value, twice (an interpolant between
-    // nodes overshoots them by less than its Lebesgue constant, below 2 for p <= 4).
-    amplitude_bound_ = 2 * rows_.cwiseAbs().colwise().maxCoeff().transpose();
+    // |w| <= sum_r |q_r| bound_r: the largest nodal value of w (the heave's dofs: not a
+    // Reissner-Mindlin plate's rotations), twice (an interpolant between nodes overshoots
+    // them by less than its Lebesgue constant, below 2 for p <= 4).
+    Eigen::VectorXd largest = Eigen::VectorXd::Zero(N);
+    for (Eigen::Index i = 0; i < rows_.rows(); ++i)
+      if (heave[i] != 0)
+        largest = largest.cwiseMax(rows_.row(i).cwiseAbs().transpose());
+    amplitude_bound_ = 2 * largest;
   }
 
   // The corners' shapes (the dashpots' rank-4 term) and the smallest mass a point load sees
