@@ -1,12 +1,14 @@
 // What both plate theories' discretisations do with deal.II alike: the uniform mesh of the
-// rectangle, nodal fields written for ParaView, and a sparse matrix handed on as an Eigen
-// one (the time integrator, the eigen-solver and the point evaluations need nothing else of
-// deal.II).
+// rectangle, its corner dofs and the 1D support points of w's basis, nodal fields written for
+// ParaView, and a sparse matrix handed on as an Eigen one (the time integrator, the eigen-solver
+// and the point evaluations need nothing else of deal.II).
 #pragma once
 
 #include "src/plate/plate_description.h"
 
 #include <deal.II/dofs/dof_handler.h>
+#include <deal.II/fe/fe.h>
+#include <deal.II/fe/fe_tools.h>
 #include <deal.II/grid/grid_generator.h>
 #include <deal.II/grid/tria.h>
 #include <deal.II/lac/sparse_matrix.h>
@@ -15,6 +17,8 @@
 
 #include <Eigen/Sparse>
 
+#include <algorithm>
+#include <array>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -50,6 +54,37 @@ namespace graindamp
       {static_cast<unsigned int>(cells_x), static_cast<unsigned int>(cells_y)},
       dealii::Point<2>(0, 0),
       dealii::Point<2>(plate.length_x_m, plate.length_y_m));
+  }
+
+  // The first dof of each corner vertex of the plate (0, 0), (L_x, 0), (0, L_y), (L_x, L_y):
+  // the displacement there, w's for an element whose first component is w.
+  inline std::array<int, 4>
+  corner_vertex_dofs(const dealii::DoFHandler<2> &dofs, const PlateDescription &plate)
+  {
+    const double           tolerance  = 1e-9 * std::max(plate.length_x_m, plate.length_y_m);
+    const dealii::Point<2> corners[4] = {dealii::Point<2>(0, 0),
+                                         dealii::Point<2>(plate.length_x_m, 0),
+                                         dealii::Point<2>(0, plate.length_y_m),
+                                         dealii::Point<2>(plate.length_x_m, plate.length_y_m)};
+    std::array<int, 4>     found{};
+    for (const auto &cell : dofs.active_cell_iterators())
+      for (const unsigned int v : cell->vertex_indices())
+        for (int c = 0; c < 4; ++c)
+          if (cell->vertex(v).distance(corners[c]) < tolerance)
+            found[c] = static_cast<int>(cell->vertex_dof_index(v, 0));
+    return found;
+  }
+
+  // The 1D support points on [0, 1], ascending, of an FE_Q(degree) element `fe_q`.
+  inline std::vector<double>
+  lagrange_support_points_1d(const dealii::FiniteElement<2> &fe_q, const int degree)
+  {
+    const std::vector<unsigned int> hierarchic =
+      dealii::FETools::lexicographic_to_hierarchic_numbering<2>(degree);
+    std::vector<double> points;
+    for (int a = 0; a <= degree; ++a)
+      points.push_back(fe_q.get_unit_support_points()[hierarchic[a]][0]);
+    return points;
   }
 
   // Nodal fields on `dofs` as a VTU file, each cell subdivided `degree` times so that the

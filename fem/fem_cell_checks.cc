@@ -16,12 +16,13 @@ namespace graindamp
   // Coercivity is a property of the cells (their shape, p, c, nu), not of their number:
   // a mesh above `largest_checked_dofs` is checked on 8 x 8 cells of its own shape.
   bool
-  stiffness_is_semi_definite(const PlateDiscretisation &c0ip)
+  stiffness_is_semi_definite(const PlateDiscretisation &discretisation)
   {
-    const PlateDescription &p     = c0ip.plate();
+    const PlateDescription &p     = discretisation.plate();
     const double            sigma = 1e-6 * p.flexural_rigidity_N_m() / p.mass_per_area_kg_m2() /
                          std::pow(p.length_x_m * p.length_y_m, 2);
-    const PlateDiscretisation::SparseMatrix shifted = c0ip.stiffness() + sigma * c0ip.mass();
+    const PlateDiscretisation::SparseMatrix shifted =
+      discretisation.stiffness() + sigma * discretisation.mass();
     Eigen::CholmodSupernodalLLT<PlateDiscretisation::SparseMatrix, Eigen::Lower> check;
     check.cholmod().print = 0; // the refusal says it
     check.compute(shifted);

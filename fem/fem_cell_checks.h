@@ -13,7 +13,7 @@ namespace graindamp
   // K is positive semi-definite (zero only on the rigid motions of a free plate): too small
   // a penalty makes it indefinite.
   bool
-  stiffness_is_semi_definite(const PlateDiscretisation &c0ip);
+  stiffness_is_semi_definite(const PlateDiscretisation &discretisation);
   // 8 x 8 cells of the resolution's own size, and the plate they cover.
   C0ipResolution
   reference_resolution(C0ipResolution r);

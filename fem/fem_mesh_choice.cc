@@ -104,18 +104,28 @@ namespace graindamp
     return std::max(3 * plate.thickness_m, std::min(plate.length_x_m, plate.length_y_m) / 64);
   }
 
+  namespace
+  {
+    // A cell the interior asks for, no larger than the theory's edges need.
+    double
+    cell_for_theory_m(const double cell_m, const PlateDescription &plate, const PlateTheory theory)
+    {
+      return theory == PlateTheory::mindlin ? std::min(cell_m, mindlin_cell_size_m(plate)) : cell_m;
+    }
+  } // namespace
+
   C0ipResolution
   automatic_fem_resolution(const PlateDescription &plate,
                            const double            frequency_band_Hz,
                            const int               degree,
                            const PlateTheory       theory)
   {
-    double cell =
+    const double cell = cell_for_theory_m(
       degree == 3 ?
         accuracy::fem_resolution(plate, frequency_band_Hz, default_mode_error, 3).cell_size_m :
-        accuracy::bending_wavelength_m(plate, frequency_band_Hz) / cells_per_wavelength[degree];
-    if (theory == PlateTheory::mindlin)
-      cell = std::min(cell, mindlin_cell_size_m(plate));
+        accuracy::bending_wavelength_m(plate, frequency_band_Hz) / cells_per_wavelength[degree],
+      plate,
+      theory);
     C0ipResolution r;
     r.theory  = theory;
     r.degree  = degree;
@@ -148,9 +158,7 @@ namespace graindamp
                                    needs.frequency_band_Hz,
                                    accuracy::space_share * needs.accuracy,
                                    own.was_set("Degree") ? degree : 0);
-        const double cell = theory == PlateTheory::mindlin ?
-                              std::min(a.cell_size_m, mindlin_cell_size_m(plate)) :
-                              a.cell_size_m;
+        const double cell = cell_for_theory_m(a.cell_size_m, plate, theory);
         degree            = a.degree;
         r.degree          = degree;
         r.cells_x         = cells_no_larger_than(plate.length_x_m, cell);

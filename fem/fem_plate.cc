@@ -130,11 +130,13 @@ namespace graindamp
     , user_time_step_(time_step_s)
   {
     load_.setZero(discretisation_->n_dofs());
-    // 8 x 8 cells of the plate's own, for the checks that are properties of the cells.
+    // 8 x 8 cells of the plate's own, for the checks that are properties of the cells. The
+    // penalty's is C0IP's alone: Mindlin's energy is positive without one.
     const std::shared_ptr<const PlateDiscretisation> patch =
       make_plate_discretisation(reference_plate(plate, resolution),
                                 reference_resolution(resolution));
-    if (!stiffness_is_semi_definite(
+    if (resolution.theory == PlateTheory::kirchhoff &&
+        !stiffness_is_semi_definite(
           discretisation_->n_dofs() <= largest_checked_dofs ? *discretisation_ : *patch))
       throw InputError("Backend/FEM/Penalty factor",
                        format_display(resolution.penalty_factor),

@@ -95,7 +95,7 @@ namespace graindamp
     DealIiObjects objects(resolution.degree);
     setup_system(objects);
     assemble_system(objects);
-    find_corner_dofs(objects);
+    corner_dofs_ = corner_vertex_dofs(objects.dof_handler, plate_);
     tabulate_cells(objects);
     heave_ = Eigen::VectorXd::Ones(n_dofs_); // w alone: every dof a displacement
     finish_with_springs();
@@ -126,7 +126,6 @@ namespace graindamp
       resolution_.degree,
       file);
   }
-
 
   // The uniform mesh and its dofs, numbered as deal.II distributes them (no renumbering:
   // output_results relies on the same numbering).
@@ -297,22 +296,6 @@ namespace graindamp
     bending_ = to_eigen(o.bending);
   }
 
-  // The corner vertices' dofs, the displacements there (where the springs act).
-  void
-  KirchhoffLoveC0ip::find_corner_dofs(DealIiObjects &o)
-  {
-    const double   tolerance  = 1e-9 * std::max(plate_.length_x_m, plate_.length_y_m);
-    const Point<2> corners[4] = {Point<2>(0, 0),
-                                 Point<2>(plate_.length_x_m, 0),
-                                 Point<2>(0, plate_.length_y_m),
-                                 Point<2>(plate_.length_x_m, plate_.length_y_m)};
-    for (const auto &cell : o.dof_handler.active_cell_iterators())
-      for (const unsigned int v : cell->vertex_indices())
-        for (int c = 0; c < 4; ++c)
-          if (cell->vertex(v).distance(corners[c]) < tolerance)
-            corner_dofs_[c] = cell->vertex_dof_index(v, 0);
-  }
-
   // The dofs of each cell in lexicographic order, by the cell's index (i, j) on the mesh,
   // and the support points.
   void
@@ -333,8 +316,6 @@ namespace graindamp
         for (int lexicographic = 0; lexicographic < per_cell; ++lexicographic)
           dofs[lexicographic] = local[hierarchic[lexicographic]];
       }
-    support_points_1d_.clear();
-    for (int a = 0; a <= resolution_.degree; ++a)
-      support_points_1d_.push_back(o.fe.get_unit_support_points()[hierarchic[a]][0]);
+    support_points_1d_ = lagrange_support_points_1d(o.fe, resolution_.degree);
   }
 } // namespace graindamp

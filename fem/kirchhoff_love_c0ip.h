@@ -66,8 +66,6 @@ namespace graindamp
     void
     assemble_system(DealIiObjects &objects);
     void
-    find_corner_dofs(DealIiObjects &objects);
-    void
     tabulate_cells(DealIiObjects &objects);
   };
 } // namespace graindamp

@@ -7,12 +7,6 @@
 
 namespace graindamp
 {
-  std::string
-  theory_name(const PlateTheory theory)
-  {
-    return theory == PlateTheory::mindlin ? "mindlin" : "kirchhoff";
-  }
-
   PlateTheory
   theory_from_name(const std::string &name)
   {

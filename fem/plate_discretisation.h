@@ -27,8 +27,6 @@ namespace graindamp
   };
 
   // "kirchhoff" or "mindlin".
-  std::string
-  theory_name(PlateTheory theory);
   PlateTheory
   theory_from_name(const std::string &name);
 

@@ -276,11 +276,6 @@ namespace graindamp
     cell_dofs_.assign(resolution_.cells_x * resolution_.cells_y * per_cell, -1);
     heave_ = Eigen::VectorXd::Zero(n_dofs_);
     std::vector<types::global_dof_index> local(o.fe.dofs_per_cell);
-    const double   tolerance  = 1e-9 * std::max(plate_.length_x_m, plate_.length_y_m);
-    const Point<2> corners[4] = {Point<2>(0, 0),
-                                 Point<2>(plate_.length_x_m, 0),
-                                 Point<2>(0, plate_.length_y_m),
-                                 Point<2>(plate_.length_x_m, plate_.length_y_m)};
     for (const auto &cell : o.dof_handler.active_cell_iterators())
       {
         const int i = static_cast<int>(cell->center()[0] / cell_size_x());
@@ -295,17 +290,9 @@ namespace graindamp
             dofs[lexicographic[base_index]] = static_cast<int>(local[k]);
             heave_[local[k]]                = 1;
           }
-        for (const unsigned int v : cell->vertex_indices())
-          for (int c = 0; c < 4; ++c)
-            if (cell->vertex(v).distance(corners[c]) < tolerance)
-              corner_dofs_[c] = cell->vertex_dof_index(v, w_component);
       }
-    const std::vector<unsigned int> hierarchic =
-      FETools::lexicographic_to_hierarchic_numbering<2>(p);
-    support_points_1d_.clear();
-    for (int a = 0; a <= p; ++a)
-      support_points_1d_.push_back(
-        o.fe.base_element(0).get_unit_support_points()[hierarchic[a]][0]);
+    corner_dofs_       = corner_vertex_dofs(o.dof_handler, plate_); // w is the first component
+    support_points_1d_ = lagrange_support_points_1d(o.fe.base_element(0), p);
   }
 
   namespace
