@@ -15,7 +15,6 @@ namespace graindamp::threads
     int         threads_in_use   = 1;
     std::size_t parallel_from_at = std::numeric_limits<std::size_t>::max();
 
-
     // The ranks of this process's node (1 without mpirun, or before MPI is initialised).
     int
     ranks_on_this_node()
