@@ -49,18 +49,33 @@ namespace graindamp
   // (a load f at x accelerates the plate there by f phi^T M^-1 phi before the stiffness
   // acts). M^-1 decays fast away from a point, so it is found on `patch`, 8 x 8 cells of
   // the plate's own: the smallest over points of a corner, an edge and an interior cell
-  // (the corner binds).
+  // (the corner binds). A point load drives w alone, and M does not couple w to the
+  // rotations (a Reissner-Mindlin plate's rho h^3 / 12 block is apart), so the inverse is
+  // taken of M's w block: index[d] is dof d's place in it (the heave's dofs).
   double
   smallest_point_mass(const PlateDiscretisation &patch, const LagrangeCellBasis &basis)
   {
-    const Eigen::MatrixXd inverse =
-      Eigen::MatrixXd(patch.mass())
-        .llt()
-        .solve(Eigen::MatrixXd::Identity(patch.n_dofs(), patch.n_dofs()));
-    const int           n = patch.dofs_per_cell(), middle = patch.resolution().cells_x / 2;
-    constexpr int       samples = 8;
-    std::vector<double> phi(3 * n);
-    double              largest = 0;
+    std::vector<int> index(patch.n_dofs(), -1);
+    int              w_dofs = 0;
+    for (int d = 0; d < patch.n_dofs(); ++d)
+      if (patch.heave()[d] != 0)
+        index[d] = w_dofs++;
+    Eigen::MatrixXd w_block(w_dofs, w_dofs);
+    if (w_dofs == patch.n_dofs()) // Kirchhoff's: every dof is w's
+      w_block = Eigen::MatrixXd(patch.mass());
+    else
+      {
+        w_block.setZero();
+        for (int k = 0; k < patch.mass().outerSize(); ++k)
+          for (PlateDiscretisation::SparseMatrix::InnerIterator e(patch.mass(), k); e; ++e)
+            if (index[e.row()] >= 0 && index[e.col()] >= 0)
+              w_block(index[e.row()], index[e.col()]) = e.value();
+      }
+    const Eigen::MatrixXd inverse = w_block.llt().solve(Eigen::MatrixXd::Identity(w_dofs, w_dofs));
+    const int             n = patch.dofs_per_cell(), middle = patch.resolution().cells_x / 2;
+    constexpr int         samples = 8;
+    std::vector<double>   phi(3 * n);
+    double                largest = 0;
     for (const auto &[i, j] : {std::pair{0, 0}, std::pair{middle, 0}, std::pair{middle, middle}})
       for (int a = 0; a <= samples; ++a)
         for (int b = 0; b <= samples; ++b)
@@ -74,7 +89,7 @@ namespace graindamp
             double     q   = 0;
             for (int r = 0; r < n; ++r)
               for (int c = 0; c < n; ++c)
-                q += phi[r] * inverse(dof[r], dof[c]) * phi[c];
+                q += phi[r] * inverse(index[dof[r]], index[dof[c]]) * phi[c];
             largest = std::max(largest, q);
           }
     return 1 / largest;
