@@ -36,13 +36,14 @@ namespace graindamp
       const auto      built = std::make_shared<const FemPlate>(own, plate, needs);
       const FemPlate &fem   = *built;
       PlateForecast   f;
-      f.built          = built;
-      const auto &c0ip = fem.discretisation();
-      f.setup_s        = 0.18 + 40e-6 * c0ip.n_dofs();
-      f.phase_setup_s  = factorisation_s(c0ip.n_dofs());
-      f.setup_note     = "the mesh and the matrices, and a Cholesky factor per phase";
-      f.resolution     = fem.resolution();
-      f.step_needs     = fem.time_step_needs(needs.frequency_band_Hz);
+      f.built            = built;
+      const auto &c0ip   = fem.discretisation();
+      f.setup_s          = 0.18 + 40e-6 * c0ip.n_dofs();
+      f.phase_setup_s    = factorisation_s(c0ip.n_dofs());
+      f.setup_note       = "the mesh and the matrices, and a Cholesky factor per phase";
+      f.resolution       = fem.resolution();
+      f.thin_plate_model = static_cast<const PlateModel &>(fem).traits().thin_plate_model;
+      f.step_needs       = fem.time_step_needs(needs.frequency_band_Hz);
       // The step a run takes is at most the preferred one (the coupler may take less).
       const double step  = f.step_needs.preferred_s;
       const double omega = 2 * M_PI * needs.frequency_band_Hz;
@@ -62,6 +63,7 @@ namespace graindamp
     {
       PlateEntry entry                  = plate_entry<FemPlate>();
       entry.forecast                    = forecast_fem;
+      entry.model_alternatives          = {{"Backend/FEM/Theory", "mindlin"}};
       entry.tools.step_cost_estimate_s  = tool_of<FemPlate>(&FemPlate::step_cost_estimate_s);
       entry.tools.write_surface_picture = tool_of<FemPlate>(&FemPlate::write_surface_picture);
       entry.tools.make_state_non_finite = tool_of<FemPlate>(&FemPlate::make_state_non_finite);

@@ -121,8 +121,9 @@ namespace graindamp
 
       // The source's modes are its modes: their error is the source's mesh's (its time
       // step plays no part; accuracy_models.h).
-      f.space_error     = of_source.space_error;
-      f.predicted_error = f.space_error + ModalPlate::truncation_error(as_cutoff);
+      f.space_error      = of_source.space_error;
+      f.thin_plate_model = of_source.thin_plate_model;
+      f.predicted_error  = f.space_error + ModalPlate::truncation_error(as_cutoff);
       f.error_model = "the source's modes, " + of_source.error_model + ", and the truncation's " +
                       (o.static_correction ? "0.0074 / c^2" : "0.018 (no static correction)");
 

@@ -48,21 +48,27 @@ namespace
     const std::string file = name == "paper" ?
                                source + "/validation/scenes/paper.prm" :
                                source + "/validation/scenes/prediction/" + name + ".prm";
+    // Kirchhoff's plate, as the two prediction scenes pin it: these tests measure the
+    // discretisations' trade (auto's choice of the model: ...TheReissnerMindlinPlate... below).
     if (name == "paper")
-      overrides.insert(overrides.begin(), {"Backend/Type=auto", "Simulation/Accuracy=0.005"});
+      overrides.insert(overrides.begin(),
+                       {"Backend/Type=auto",
+                        "Simulation/Accuracy=0.005",
+                        "Backend/FEM/Theory=kirchhoff"});
     // No mode cache: a cached mode set makes modal's set-up free, and the choice with it
     // (the user's second run of a scene).
     overrides.insert(overrides.begin(), "Backend/Modal/Cache=none");
     return Scene::load(file, overrides);
   }
 
+  // `key`: "fem", or "fem with Backend/FEM/Theory=mindlin".
   const BackendCandidate &
-  candidate(const BackendChoice &choice, const std::string &backend)
+  candidate(const BackendChoice &choice, const std::string &key)
   {
     for (const auto &c : choice.candidates)
-      if (c.backend == backend)
+      if (candidate_key(c.backend, c.settings) == key)
         return c;
-    throw std::runtime_error("no candidate " + backend);
+    throw std::runtime_error("no candidate " + key);
   }
 
   // A bare plate whose fdtd step is its stable step (no particles, no explicit spacing).
@@ -250,7 +256,7 @@ TEST(BackendChoice, TheRunSaysWhatItChoseAndWhy)
   const std::string chosen   = check.output.substr(backend_line + 15, name_end - backend_line - 15);
   const std::string built =
     check.output.substr(name_end + 2, check.output.find('\n', name_end) - name_end - 2);
-  EXPECT_NE(check.output.find("predicted; " + built + " (as built)"), std::string::npos)
+  EXPECT_NE(check.output.find("(not counted); " + built + " (as built)"), std::string::npos)
     << chosen << " as built: " << built << "\n"
     << check.output;
 }

@@ -89,8 +89,10 @@ TEST(CheckCommand, SaysWhatTheAccuracyPromisesOfTheScene)
                                         " --output " + output_of("promise"));
   ASSERT_EQ(coupled.status, 0) << coupled.output;
   for (const char *words : {"promise:     Simulation/Accuracy 1 %: the modes up to the band "
-                            "within 1 %; the coupled response: the (1,1) peak within 1 %, the "
-                            "hammer's input energy and the particles' dissipation within 4 %",
+                            "within 1 % against the plate theory's exact modes (its model error "
+                            "apart: the model line); the coupled response: the (1,1) peak within "
+                            "1 %, the hammer's input energy and the particles' dissipation within "
+                            "4 %",
                             "reach of 5000 Hz",
                             "the contacts' of 9601.56 Hz (1 / t_c",
                             "on the mean over the bed's arrangements"})
@@ -99,7 +101,7 @@ TEST(CheckCommand, SaysWhatTheAccuracyPromisesOfTheScene)
                                      output_of("promise_bare"));
   ASSERT_EQ(bare.status, 0) << bare.output;
   EXPECT_NE(bare.output.find("promise:     the defaults, held to auto's 0.5 %: the modes up to "
-                             "the band within 0.5 % (no particles"),
+                             "the band within 0.5 % against the plate theory's exact modes"),
             std::string::npos)
     << bare.output;
 }
@@ -199,8 +201,8 @@ TEST(CheckCommand, StatesThePlatesModelAndItsError)
                                   "1000 Hz"),
             std::string::npos)
     << kirchhoff.output;
-  EXPECT_NE(kirchhoff.output.find("above Simulation/Accuracy's 0.5 %: Backend/Type = fem with "
-                                  "Backend/FEM/Theory = mindlin"),
+  EXPECT_NE(kirchhoff.output.find("above Simulation/Accuracy's 0.5 %: Backend/FEM/Theory = "
+                                  "mindlin models it"),
             std::string::npos)
     << kirchhoff.output;
   const Outcome mindlin =
@@ -211,6 +213,8 @@ TEST(CheckCommand, StatesThePlatesModelAndItsError)
                   output_of("mindlin"));
   EXPECT_EQ(mindlin.status, 0) << mindlin.output;
   EXPECT_NE(mindlin.output.find("model:       the Reissner-Mindlin plate"), std::string::npos)
+    << mindlin.output;
+  EXPECT_NE(mindlin.output.find("boundary layer), within about "), std::string::npos)
     << mindlin.output;
   EXPECT_EQ(mindlin.output.find("(thin plate)"), std::string::npos) << mindlin.output;
 }

@@ -26,7 +26,7 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCENES = {
     "paper": (os.path.join(HERE, "scenes", "paper.prm"),
-              ["Simulation/Accuracy=0.005", "Output/Plots=false"]),
+              ["Simulation/Accuracy=0.005", "Backend/FEM/Theory=kirchhoff", "Output/Plots=false"]),
     "steel_impulse": (os.path.join(HERE, "scenes", "prediction", "steel_impulse.prm"), []),
     "aluminium_shot": (os.path.join(HERE, "scenes", "prediction", "aluminium_shot.prm"), []),
 }

@@ -64,25 +64,29 @@ namespace graindamp
       return warnings;
     }
 
-    // The plate's model and, for Kirchhoff's, its error at the band against
-    // three-dimensional elasticity, and whether that is above the target.
+    // The plate's model, its error at the band against three-dimensional elasticity, and
+    // whether that is above the target.
     std::string
     plate_model_text(const Scene &scene, const PlateModel &plate)
     {
       if (!plate.deforms())
         return "a rigid floor";
-      if (!plate.traits().thin_plate_model)
-        return "the Reissner-Mindlin plate (shear, rotary inertia and the free edges' "
-               "boundary layer)";
-      const double band  = scene.simulation.frequency_band_Hz;
-      const double error = accuracy::kirchhoff_model_error(scene.plate, band);
-      std::string  text  = "Kirchhoff's thin plate, about " + format_estimate(100 * error) +
-                         " % too stiff at " + format_display(band) +
-                         " Hz against three-dimensional elasticity";
+      const bool        thin  = plate.traits().thin_plate_model;
+      const double      band  = scene.simulation.frequency_band_Hz;
+      const double      error = accuracy::plate_model_error(scene.plate, band, thin);
+      const std::string model =
+        thin ? "Kirchhoff's thin plate, about " + format_estimate(100 * error) + " % too stiff" :
+               "the Reissner-Mindlin plate (shear, rotary inertia and the free edges' boundary "
+               "layer), within about " +
+                 format_estimate(100 * error) + " %";
+      std::string text =
+        model + " at " + format_display(band) + " Hz against three-dimensional elasticity";
       if (scene.simulation.accuracy > 0 && error > scene.simulation.accuracy)
         text += ", above Simulation/Accuracy's " +
-                format_estimate(100 * scene.simulation.accuracy) +
-                " %: Backend/Type = fem with Backend/FEM/Theory = mindlin models it";
+                format_estimate(100 * scene.simulation.accuracy) + " %" +
+                (thin ? ": Backend/FEM/Theory = mindlin models it (on fem, and on modal from "
+                        "fem; Backend/Type = auto chooses it where only it meets the target)" :
+                        "");
       return text;
     }
 
@@ -115,7 +119,11 @@ namespace graindamp
                 << (threads::count() == 1 ? " thread, " : " threads, ")
                 << format_display(std::round(simulation.estimate().memory_B / 1e6)) << " MB\n"
                 << "  results:     " << folder << "\n"
-                << "  promise:     " << accuracy_promise_text(scene) << "\n"
+                << "  promise:     "
+                << accuracy_promise_text(scene,
+                                         simulation.backend_choice() &&
+                                           simulation.backend_choice()->counts_model_error)
+                << "\n"
                 << "  model:       " << plate_model_text(scene, simulation.plate()) << "\n";
       if (simulation.backend_choice())
         std::cout << "  "

@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 
 namespace graindamp
 {
@@ -318,12 +319,14 @@ namespace graindamp
     // rank's cache or memory would have said.
     if (scene.backend_type() == "auto")
       {
-        std::string chosen, target, error;
+        std::string chosen, settings, target, error;
         if (this_rank() == 0)
           try
             {
               backend_choice = choose_backend(scene);
               chosen         = backend_choice->chosen;
+              for (const std::string &setting : backend_choice->chosen_settings)
+                settings += setting + "\n";
               if (backend_choice->target_is_default)
                 target = format_number(backend_choice->target);
             }
@@ -335,6 +338,10 @@ namespace graindamp
         if (!error.empty())
           throw InputError(error);
         overrides.push_back("Backend/Type=" + broadcast_text_from_root(chosen));
+        // The model alternative chosen (fem's Theory = mindlin), as explicit settings.
+        std::istringstream lines(broadcast_text_from_root(settings));
+        for (std::string setting; std::getline(lines, setting);)
+          overrides.push_back(setting);
         if (const std::string t = broadcast_text_from_root(target); !t.empty())
           overrides.push_back("Simulation/Accuracy=" + t);
       }

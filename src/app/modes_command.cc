@@ -8,6 +8,7 @@
 #include "src/base/json_writer.h"
 #include "src/coupling/scene.h"
 #include "src/io/vtu_writer.h"
+#include "src/plate/accuracy_models.h"
 #include "src/plate/discrete_plate.h"
 
 #include <algorithm>
@@ -145,27 +146,37 @@ namespace graindamp
       return s;
     }
 
+    // model_error: how far the plate theory's bending frequency may lie from
+    // three-dimensional elasticity's (accuracy::plate_model_error); 0 for a rigid mode, which
+    // the springs carry.
     void
-    write_modes_csv(const std::string   &file,
-                    const ModeSet       &modes,
-                    const EigenPairs    &solve,
-                    const SampledShapes &shapes)
+    write_modes_csv(const std::string      &file,
+                    const ModeSet          &modes,
+                    const EigenPairs       &solve,
+                    const SampledShapes    &shapes,
+                    const PlateDescription &plate,
+                    const bool              thin_plate_model)
     {
       std::ofstream out(file);
-      out << "mode,frequency_Hz,kind,modal_mass_kg,residual\n";
+      out << "mode,frequency_Hz,kind,modal_mass_kg,residual,model_error\n";
       for (int m = 0; m < modes.count(); ++m)
         {
           // phi.M phi for the shape scaled to a largest |w| of 1: 1 / peak^2.
           const double modal_mass = 1 / (shapes.peak[m] * shapes.peak[m]);
-          char         line[200];
+          const double model_error =
+            modes.kinds[m] == "elastic" ?
+              accuracy::plate_model_error(plate, modes.frequency_Hz(m), thin_plate_model) :
+              0;
+          char line[220];
           std::snprintf(line,
                         sizeof line,
-                        "%d,%.9g,%s,%.9g,%.3e\n",
+                        "%d,%.9g,%s,%.9g,%.3e,%.3e\n",
                         m + 1,
                         modes.frequency_Hz(m),
                         modes.kinds[m].c_str(),
                         modal_mass,
-                        solve.residuals[m]);
+                        solve.residuals[m],
+                        model_error);
           out << line;
         }
     }
@@ -312,7 +323,8 @@ namespace graindamp
     const SampledShapes shapes =
       sample(*plate, *discrete, modes, scene.plate, grid, extra, at_extra);
 
-    write_modes_csv(folder + "/modes.csv", modes, solve, shapes);
+    write_modes_csv(
+      folder + "/modes.csv", modes, solve, shapes, scene.plate, plate->traits().thin_plate_model);
     write_shapes(folder, modes, shapes);
     if (o.sensors)
       write_at_sensors(folder + "/modes_at_sensors.csv", scene, modes, at_extra);

@@ -19,35 +19,40 @@ namespace graindamp
   namespace
   {
     // The candidate's cost on this scene, from its forecast.
+    // `backend`: the Backend section, the scene's or one with a model alternative's settings.
     BackendCandidate
-    cost_of(const Scene          &scene,
-            const DemModel       *dem,
-            const PlateEntry     &entry,
-            const ModellingNeeds &needs,
-            const double          target)
+    cost_of(const Scene                    &scene,
+            const ParameterSection         &backend,
+            const std::vector<std::string> &settings,
+            const DemModel                 *dem,
+            const PlateEntry               &entry,
+            const ModellingNeeds           &needs)
     {
       BackendCandidate c;
-      c.backend = entry.name;
+      c.backend  = entry.name;
+      c.settings = settings;
       try
         {
-          const ParameterSection backend = scene.parameters->section("Backend");
-          const PlateForecast    forecast =
+          const PlateForecast forecast =
             entry.forecast(backend.subsection(entry.traits.subsection), scene.plate, needs);
           const TimeStepChoice step =
             choose_time_step(scene, dem, PlateStepFacts{entry.name, true, 0, forecast.step_needs});
           const double particles = dem ? static_cast<double>(dem->particles().size()) : 0;
           const double settle =
             dem ? plate_steps_for(scene.simulation.settling_time_s, step.plate_step_s) : 0;
-          const double run  = plate_steps_for(scene.simulation.end_time_s, step.plate_step_s);
-          c.resolution      = forecast.resolution;
-          c.predicted_error = forecast.predicted_error;
-          c.error_model     = forecast.error_model;
-          c.meets_target    = forecast.predicted_error <= target * (1 + 1e-9);
-          c.setup_note      = forecast.setup_note;
-          c.step_limited_by = step.plate_limited_by;
-          c.plate_step_s    = step.plate_step_s;
-          c.plate_steps     = settle + run;
-          c.setup_s         = forecast.setup_s + (settle > 0 ? 2 : 1) * forecast.phase_setup_s;
+          const double run   = plate_steps_for(scene.simulation.end_time_s, step.plate_step_s);
+          c.resolution       = forecast.resolution;
+          c.predicted_error  = forecast.predicted_error;
+          c.error_model      = forecast.error_model;
+          c.thin_plate_model = forecast.thin_plate_model;
+          c.model_error      = accuracy::plate_model_error(scene.plate,
+                                                      needs.frequency_band_Hz,
+                                                      forecast.thin_plate_model);
+          c.setup_note       = forecast.setup_note;
+          c.step_limited_by  = step.plate_limited_by;
+          c.plate_step_s     = step.plate_step_s;
+          c.plate_steps      = settle + run;
+          c.setup_s          = forecast.setup_s + (settle > 0 ? 2 : 1) * forecast.phase_setup_s;
           c.plate_s =
             c.plate_steps * forecast.step_cost_s(predicted_points_on_plate(scene, particles));
           c.dem_steps = dem ? c.plate_steps * step.substeps : 0;
@@ -80,19 +85,50 @@ namespace graindamp
       return format_display(s < 10 ? std::round(10 * s) / 10 : std::round(s)) + " s";
     }
 
+    // The error a candidate is held to the target with: its discretisation's, and its
+    // model's where the choice counts it.
+    double
+    held_error(const BackendChoice &choice, const BackendCandidate &c)
+    {
+      return c.predicted_error + (choice.counts_model_error ? c.model_error : 0);
+    }
+
+    std::string
+    error_text(const BackendChoice &choice, const BackendCandidate &c)
+    {
+      return percent(held_error(choice, c)) +
+             (choice.counts_model_error ? " (the model's " + percent(c.model_error) + ")" : "");
+    }
+
+    void
+    mark_the_target(BackendChoice &choice)
+    {
+      for (auto &c : choice.candidates)
+        c.meets_target = c.refusal.empty() && held_error(choice, c) <= choice.target * (1 + 1e-9);
+    }
+
+    bool
+    any_meets_the_target(const BackendChoice &choice)
+    {
+      for (const auto &c : choice.candidates)
+        if (c.meets_target)
+          return true;
+      return false;
+    }
+
     // The fastest within the target, else the most accurate.
     void
     pick(BackendChoice &choice)
     {
       const BackendCandidate *best = nullptr;
       for (const auto &c : choice.candidates)
-        if (c.refusal.empty() && c.meets_target && (!best || c.wall_s < best->wall_s))
+        if (c.meets_target && (!best || c.wall_s < best->wall_s))
           best = &c;
       std::string why = "the fastest predicted within the target of " + percent(choice.target);
       if (!best)
         {
           for (const auto &c : choice.candidates)
-            if (c.refusal.empty() && (!best || c.predicted_error < best->predicted_error))
+            if (c.refusal.empty() && (!best || held_error(choice, c) < held_error(choice, *best)))
               best = &c;
           why = "no candidate is predicted within the target of " + percent(choice.target) +
                 " (explicit Backend parameters keep their values): the most accurate";
@@ -106,14 +142,94 @@ namespace graindamp
                            "auto",
                            "a scene some backend can run (" + reasons + ")");
         }
-      choice.chosen = best->backend;
-      choice.reason = why + ": " + seconds(best->wall_s) + " at " + percent(best->predicted_error);
+      choice.chosen          = best->backend;
+      choice.chosen_settings = best->settings;
+      choice.reason = why + ": " + seconds(best->wall_s) + " at " + error_text(choice, *best);
       for (const auto &c : choice.candidates)
         if (&c != best && c.refusal.empty())
-          choice.reason +=
-            "; " + c.backend + " " + seconds(c.wall_s) + " at " + percent(c.predicted_error);
+          choice.reason += "; " + candidate_key(c.backend, c.settings) + " " + seconds(c.wall_s) +
+                           " at " + error_text(choice, c);
+    }
+
+    // The model alternatives auto may try: those of every backend whose parameter the scene
+    // leaves unset; `pinned` if the scene sets one to another value (it has chosen its
+    // plate's model).
+    struct OpenAlternatives
+    {
+      std::vector<PlateEntry::ModelAlternative> open;
+      bool                                      pinned = false;
+    };
+
+    OpenAlternatives
+    open_alternatives(const Scene &scene)
+    {
+      OpenAlternatives result;
+      for (const auto &[name, entry] : PlateRegistry::instance().entries())
+        for (const auto &alternative : entry.model_alternatives)
+          if (!scene.parameters->was_set(alternative.parameter))
+            result.open.push_back(alternative);
+          else if (scene.parameters->get(alternative.parameter) != alternative.value)
+            result.pinned = true;
+      return result;
+    }
+
+    // Every backend's candidate with the alternative's setting, where it models the plate
+    // otherwise than the backend's candidate on the scene's own parameters.
+    void
+    add_alternative(BackendChoice                      &choice,
+                    const Scene                        &scene,
+                    const DemModel                     *dem,
+                    const PlateEntry::ModelAlternative &alternative,
+                    const ModellingNeeds               &needs)
+    {
+      const std::vector<std::string> settings = {alternative.parameter + "=" + alternative.value};
+      const auto                     with     = scene.parameters_with(settings);
+      const std::size_t              base     = choice.candidates.size();
+      for (std::size_t k = 0; k < base; ++k)
+        {
+          const BackendCandidate own = choice.candidates[k];
+          if (!own.settings.empty() || !own.refusal.empty())
+            continue;
+          const auto      &entry = PlateRegistry::instance().find(own.backend, "Backend/Type");
+          BackendCandidate c =
+            cost_of(scene, with->section("Backend"), settings, dem, entry, needs);
+          if (!c.refusal.empty() || c.thin_plate_model != own.thin_plate_model)
+            choice.candidates.push_back(c);
+        }
+    }
+
+    // A resumed run keeps the candidate its first process chose (`kept`, its candidate_key).
+    void
+    keep_the_resumed(BackendChoice &choice, const std::string &kept)
+    {
+      const std::string now = candidate_key(choice.chosen, choice.chosen_settings);
+      if (kept.empty() || kept == now)
+        return;
+      for (const auto &c : choice.candidates)
+        if (candidate_key(c.backend, c.settings) == kept)
+          {
+            choice.reason = "kept from the checkpoint the run continues (its first process "
+                            "chose " +
+                            kept + "; now " + now + " would be chosen, " + choice.reason + ")";
+            choice.chosen          = c.backend;
+            choice.chosen_settings = c.settings;
+            return;
+          }
+      throw InputError("--resume",
+                       kept,
+                       "a checkpoint of a candidate of Backend/Type = auto on this scene (" + now +
+                         " would be chosen)");
     }
   } // namespace
+
+  std::string
+  candidate_key(const std::string &backend, const std::vector<std::string> &settings)
+  {
+    std::string key = backend;
+    for (std::size_t k = 0; k < settings.size(); ++k)
+      key += (k == 0 ? " with " : "; ") + settings[k];
+    return key;
+  }
 
   BackendChoice
   choose_backend(const Scene &scene, const std::string &kept)
@@ -122,19 +238,22 @@ namespace graindamp
     const ModellingNeeds needs = scene.modelling_needs();
     choice.target              = needs.accuracy > 0 ? needs.accuracy : auto_default_accuracy;
     choice.target_is_default   = scene.simulation.accuracy == 0;
+    const OpenAlternatives alternatives = open_alternatives(scene);
+    choice.counts_model_error           = needs.accuracy > 0 && !alternatives.pinned;
     // The particles as the run places them (their count, the highest one's fall).
     const std::unique_ptr<DemModel> dem = create_particles(scene);
     for (const auto &[name, entry] : PlateRegistry::instance().entries())
       if (entry.forecast)
-        choice.candidates.push_back(cost_of(scene, dem.get(), entry, needs, choice.target));
+        choice.candidates.push_back(
+          cost_of(scene, scene.parameters->section("Backend"), {}, dem.get(), entry, needs));
+    mark_the_target(choice);
+    const bool keeps_an_alternative = kept.find(" with ") != std::string::npos;
+    if (choice.counts_model_error && (!any_meets_the_target(choice) || keeps_an_alternative))
+      for (const auto &alternative : alternatives.open)
+        add_alternative(choice, scene, dem.get(), alternative, needs);
+    mark_the_target(choice);
     pick(choice);
-    if (!kept.empty() && kept != choice.chosen)
-      {
-        choice.reason = "kept from the checkpoint the run continues (its first process chose " +
-                        kept + "; now " + choice.chosen + " would be chosen, " + choice.reason +
-                        ")";
-        choice.chosen = kept;
-      }
+    keep_the_resumed(choice, kept);
     return choice;
   }
 
@@ -143,7 +262,12 @@ namespace graindamp
   {
     json.key("backend_choice").begin_object();
     json.field("chosen", choice.chosen).field("reason", choice.reason);
+    json.key("chosen_settings").begin_array();
+    for (const std::string &setting : choice.chosen_settings)
+      json.value(setting);
+    json.end_array();
     json.field("target", choice.target);
+    json.field("counts_model_error", choice.counts_model_error);
     json.field("target_from",
                std::string(choice.target_is_default ?
                              "the default of auto (Simulation/Accuracy = 0)" :
@@ -153,6 +277,7 @@ namespace graindamp
       {
         json.begin_object();
         json.field("backend", c.backend);
+        json.field("candidate", candidate_key(c.backend, c.settings));
         if (!c.refusal.empty())
           json.field("refused", c.refusal);
         else
@@ -160,6 +285,8 @@ namespace graindamp
             json.field("resolution", c.resolution);
             json.field("predicted_mode_error", c.predicted_error);
             json.field("error_model", c.error_model);
+            json.field("predicted_model_error", c.model_error);
+            json.field("plate_theory", std::string(c.thin_plate_model ? "kirchhoff" : "mindlin"));
             json.field("meets_target", c.meets_target);
             json.field("predicted_wall_time_s", c.wall_s);
             json.field("predicted_setup_s", c.setup_s).field("setup", c.setup_note);
@@ -175,14 +302,18 @@ namespace graindamp
   }
 
   std::string
-  accuracy_promise_text(const Scene &scene)
+  accuracy_promise_text(const Scene &scene, const bool counts_model_error)
   {
     const ModellingNeeds needs  = scene.modelling_needs();
     const double         target = needs.accuracy > 0 ? needs.accuracy : auto_default_accuracy;
     const std::string    source =
       needs.accuracy > 0 ? "Simulation/Accuracy" : "the defaults, held to auto's";
     std::string text =
-      source + " " + percent(target) + ": the modes up to the band within " + percent(target);
+      source + " " + percent(target) + ": the modes up to the band within " + percent(target) +
+      (counts_model_error ? " against three-dimensional elasticity (the plate theory's "
+                            "model error counted)" :
+                            " against the plate theory's exact modes (its model "
+                            "error apart: the model line)");
     if (scene.particles.total_count() == 0)
       return text + " (no particles: nothing coupled to promise)";
     text += "; the coupled response: the (1,1) peak within " + percent(target) +
@@ -207,20 +338,29 @@ namespace graindamp
     // The chosen candidate's resolution as built, where the plate was built (its forecast
     // counts its basis before building it: modal's static vectors, of which the build drops
     // those that add nothing), so that one screen gives one set of figures.
-    std::string text =
-      "Backend/Type = auto chose " + choice.chosen + ", " + choice.reason +
-      (choice.target_is_default ? " (Simulation/Accuracy = 0: auto's 0.5 %)" : "") + "\n";
+    const std::string chosen = candidate_key(choice.chosen, choice.chosen_settings);
+    std::string       text =
+      "Backend/Type = auto chose " + chosen + ", " + choice.reason +
+      (choice.target_is_default ? " (Simulation/Accuracy = 0: auto's 0.5 %)" : "") +
+      (choice.counts_model_error ? " (each error with its plate theory's against "
+                                   "three-dimensional elasticity)" :
+                                   "") +
+      "\n";
     for (const auto &c : choice.candidates)
-      if (!c.refusal.empty())
-        text += "  " + c.backend + ": refused, " + c.refusal + "\n";
-      else
-        text += "  " + c.backend + ": " + seconds(c.wall_s) + " predicted (set-up " +
-                seconds(c.setup_s) + ", plate " + seconds(c.plate_s) + ", DEM " + seconds(c.dem_s) +
-                "), modes up to the band within " + percent(c.predicted_error) + " predicted; " +
-                (c.backend == choice.chosen && !chosen_as_built.empty() ?
-                   chosen_as_built + " (as built)" :
-                   c.resolution) +
-                "\n";
+      {
+        const std::string key = candidate_key(c.backend, c.settings);
+        if (!c.refusal.empty())
+          text += "  " + key + ": refused, " + c.refusal + "\n";
+        else
+          text += "  " + key + ": " + seconds(c.wall_s) + " predicted (set-up " +
+                  seconds(c.setup_s) + ", plate " + seconds(c.plate_s) + ", DEM " +
+                  seconds(c.dem_s) + "), modes up to the band within " +
+                  percent(c.predicted_error) + " predicted, the model's " + percent(c.model_error) +
+                  (choice.counts_model_error ? "" : " (not counted)") + "; " +
+                  (key == chosen && !chosen_as_built.empty() ? chosen_as_built + " (as built)" :
+                                                               c.resolution) +
+                  "\n";
+      }
     return text;
   }
 } // namespace graindamp

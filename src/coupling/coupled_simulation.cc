@@ -73,7 +73,9 @@ namespace graindamp
     , backend_choice_(scene.backend_type() == "auto" ?
                         std::optional(choose_backend(scene, resumed_backend)) :
                         std::nullopt)
-    , plate_(backend_choice_ ? scene.make_plate(backend_choice_->chosen) : scene.make_plate())
+    , plate_(backend_choice_ ?
+               scene.make_plate(backend_choice_->chosen, backend_choice_->chosen_settings) :
+               scene.make_plate())
     , dem_(create_particles(scene))
   {
     refuse_free_plate_under_weight(scene, *plate_, dem_ != nullptr);
@@ -349,8 +351,19 @@ namespace graindamp
   RunParts
   CoupledSimulation::parts()
   {
-    return {
-      scene_, *plate_, dem_.get(), *coupler_, *recorder_, snapshots_, settle_steps_, run_steps_};
+    // The checkpoint records the plate's backend; under auto, the candidate chosen.
+    const std::string plate_key =
+      backend_choice_ ? candidate_key(backend_choice_->chosen, backend_choice_->chosen_settings) :
+                        plate_->name();
+    return {scene_,
+            *plate_,
+            plate_key,
+            dem_.get(),
+            *coupler_,
+            *recorder_,
+            snapshots_,
+            settle_steps_,
+            run_steps_};
   }
 
   void

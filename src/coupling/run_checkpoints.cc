@@ -39,7 +39,7 @@ namespace graindamp
                               checkpoint::build_version(),
                               checkpoint::scene_text(*parts.scene.parameters),
                               step,
-                              parts.plate.name()});
+                              parts.plate_key});
     binary::write_tag(out, "run");
     binary::write<int>(out, static_cast<int>(stage));
     for (const long v :
@@ -75,10 +75,10 @@ namespace graindamp
                        RunResult         &result)
   {
     const checkpoint::Header header = checkpoint::resume_header(file, *parts.scene.parameters);
-    if (header.plate_backend != parts.plate.name())
+    if (header.plate_backend != parts.plate_key)
       throw InputError("--resume",
                        file,
-                       "a checkpoint of a plate on " + parts.plate.name() +
+                       "a checkpoint of a plate on " + parts.plate_key +
                          ", the backend this run builds; it holds one on " + header.plate_backend);
     std::ifstream in(file, std::ios::binary);
     RunPosition   at;

@@ -49,6 +49,7 @@ namespace graindamp
   {
     const Scene  &scene;
     PlateModel   &plate;
+    std::string   plate_key; // the plate's backend, under auto the candidate chosen
     DemModel     *dem;
     Coupler      &coupler;
     RunRecorder  &recorder;

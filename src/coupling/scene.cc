@@ -162,9 +162,25 @@ namespace graindamp
   }
 
   std::unique_ptr<PlateModel>
-  Scene::make_plate(const std::string &type) const
+  Scene::make_plate(const std::string &type, const std::vector<std::string> &settings) const
   {
-    return create_plate_of_type(type, parameters->section("Backend"), plate, modelling_needs());
+    if (settings.empty())
+      return create_plate_of_type(type, parameters->section("Backend"), plate, modelling_needs());
+    const auto with = parameters_with(settings);
+    return create_plate_of_type(type, with->section("Backend"), plate, modelling_needs());
+  }
+
+  std::shared_ptr<ParameterSet>
+  Scene::parameters_with(const std::vector<std::string> &settings) const
+  {
+    auto with = std::make_shared<ParameterSet>();
+    declare_parameters(*with);
+    for (const auto &[path, value] : parameters->values())
+      if (parameters->was_set(path))
+        with->set(path, value);
+    for (const std::string &setting : settings)
+      with->apply_override(setting);
+    return with;
   }
 
   std::unique_ptr<PlateModel>

@@ -87,9 +87,13 @@ namespace graindamp
     // choose_backend, src/coupling/backend_choice.h).
     std::unique_ptr<PlateModel>
     make_plate() const;
-    // The scene's plate on the backend `type` (a registered name).
+    // The scene's plate on the backend `type` (a registered name), with the "Section/Name=value"
+    // `settings` in place of the scene's (auto's choice of another plate model).
     std::unique_ptr<PlateModel>
-    make_plate(const std::string &type) const;
+    make_plate(const std::string &type, const std::vector<std::string> &settings = {}) const;
+    // The scene's parameters, the ones it sets, with `settings` applied on top.
+    std::shared_ptr<ParameterSet>
+    parameters_with(const std::vector<std::string> &settings) const;
     // Backend/Type as given ("auto" included).
     std::string
     backend_type() const;

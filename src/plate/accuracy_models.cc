@@ -24,6 +24,19 @@ namespace graindamp::accuracy
   }
 
   double
+  mindlin_model_error(const PlateDescription &p, const double frequency_Hz)
+  {
+    const double kh = 2 * M_PI / bending_wavelength_m(p, frequency_Hz) * p.thickness_m;
+    return mindlin_model_coefficient * kh * kh;
+  }
+
+  double
+  plate_model_error(const PlateDescription &p, const double frequency_Hz, const bool thin)
+  {
+    return thin ? kirchhoff_model_error(p, frequency_Hz) : mindlin_model_error(p, frequency_Hz);
+  }
+
+  double
   reach_wavelength_share_m(const PlateDescription &plate,
                            const double            load_reach_Hz,
                            const double            count)

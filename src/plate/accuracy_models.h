@@ -44,6 +44,18 @@ namespace graindamp::accuracy
   kirchhoff_model_error(const PlateDescription &plate, double frequency_Hz);
   // The edge term's coefficient c_e.
   constexpr double kirchhoff_edge_coefficient = 0.12;
+  // The Reissner-Mindlin plate's (Backend/FEM/Theory = mindlin) model error at
+  // `frequency_Hz`, |f / f_3D - 1| <= c_m (k h)^2: what the shear correction 5/6 and the
+  // plane-stress thickness leave of the three-dimensional dispersion and edge layer, second
+  // order in k h. c_m bounds every bending mode up to 1 kHz of the two plates that
+  // validation/solid_plate.py compares with CalculiX's bricks (doc/validation.md); its case
+  // fails if a mode's gap exceeds the bound.
+  double
+                   mindlin_model_error(const PlateDescription &plate, double frequency_Hz);
+  constexpr double mindlin_model_coefficient = 0.012;
+  // The model error of the plate theory a plate is of (PlateTraits::thin_plate_model).
+  double
+  plate_model_error(const PlateDescription &plate, double frequency_Hz, bool thin_plate_model);
 
   // The share of the target a discretisation in space gets (fem's mesh; modal's source),
   // the time step or the truncation the rest.

@@ -40,6 +40,9 @@ namespace graindamp
     // The plate the forecast built to read its figures off, if it built one: a forecast that
     // needs it as well (modal's, of its source) takes it rather than building it again.
     std::shared_ptr<const PlateModel> built;
+    // The plate theory (PlateTraits::thin_plate_model): its model error against
+    // three-dimensional elasticity is accuracy::plate_model_error's.
+    bool thin_plate_model = true;
 
     double
     step_cost_s(const double points) const

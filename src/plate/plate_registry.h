@@ -81,6 +81,17 @@ namespace graindamp
     Creator     create;
     Forecaster  forecast;
     PlateTools  tools;
+
+    // A setting of the backend's parameters that models the plate otherwise (fem's
+    // Theory = mindlin): Backend/Type = auto tries it where the scene leaves `parameter` unset
+    // and no candidate meets the target on the plate's default model
+    // (src/coupling/backend_choice.h).
+    struct ModelAlternative
+    {
+      std::string parameter; // its path: "Backend/FEM/Theory"
+      std::string value;
+    };
+    std::vector<ModelAlternative> model_alternatives;
   };
 
   class PlateRegistry : public NamedRegistry<PlateEntry>

@@ -1,6 +1,7 @@
 """The `solid_plate` kind: graindamp fem's bending modes, on each plate theory, against the
 three-dimensional elasticity of the same plate (CalculiX, validation/solid_plate.py, which
 shares no code with graindamp)."""
+import csv
 import os
 import shutil
 
@@ -38,12 +39,14 @@ def solid_plate_case(runner, name, spec, mode, folder, result):
     thin_limit_Hz = rows[:, 3]
     count = RIGID_MODES + len(reference_Hz) + EXTRA_MODES
     fem = solve_fem(runner, name, scene, base, theories, count, folder)
-    solid_tables(spec, band_Hz, solid_runs, rows, result)
+    changes = solid_tables(spec, band_Hz, solid_runs, rows, result)
+    best_Hz = reference_Hz * (1 + changes[spec["solid"]["best"]])
     curves = {}
     for theory, setting in theories.items():
         target_Hz = thin_limit_Hz if setting["reference"] == "thin_limit" else reference_Hz
         curves[theory] = compare_theory(theory, setting, plate, fem[theory], reference_Hz,
                                         reference_shapes, target_Hz, spec, result)
+        model_error_figure(theory, spec["solid"]["best"], curves[theory], best_Hz, result)
     comparison_table(reference_Hz, thin_limit_Hz, curves, result)
     differences_plot(runner, name, result, reference_Hz, thin_limit_Hz, curves, theories)
 
@@ -104,13 +107,14 @@ def solve_fem(runner, name, scene, base, theories, count, folder):
 
 def read_fem_modes(where):
     """A modes run's frequencies (Hz), kinds, shapes [mode, point] and their points (x, y)
-    on the 81 x 81 grid (its modes.csv, mode_shapes.csv), and its dofs."""
+    on the 81 x 81 grid (its modes.csv, mode_shapes.csv), its dofs, and the model error
+    graindamp states for each mode (modes.csv's model_error)."""
     with open(os.path.join(where, "modes.csv")) as f:
-        rows = [line.strip().split(",") for line in f.readlines()[1:]]
+        rows = list(csv.DictReader(f))
     shapes = np.loadtxt(os.path.join(where, "mode_shapes.csv"), delimiter=",", skiprows=1)
     dofs = read_json(os.path.join(where, "summary.json"))["dofs"]
-    return (np.array([float(r[1]) for r in rows]), [r[2] for r in rows], shapes[:, 2:].T,
-            shapes[:, :2], dofs)
+    return (np.array([float(r["frequency_Hz"]) for r in rows]), [r["kind"] for r in rows],
+            shapes[:, 2:].T, shapes[:, :2], dofs, np.array([float(r["model_error"]) for r in rows]))
 
 
 def compare_theory(theory, setting, plate, fem, reference_Hz, reference_shapes, target_Hz,
@@ -118,7 +122,7 @@ def compare_theory(theory, setting, plate, fem, reference_Hz, reference_shapes, 
     """One theory's elastic modes paired by MAC with the 3D bending modes (at h): its
     frequency of each, its relative difference to the 3D plate and to its target, the MAC.
     Adds the figures: the worst difference to the target, the smallest MAC."""
-    freq_Hz, kinds, shapes, points, dofs = fem
+    freq_Hz, kinds, shapes, points, dofs, model_error = fem
     check_grid(plate, points)
     elastic = [m for m, k in enumerate(kinds) if k == "elastic"]
     shapes = solid.orient_square_pairs(plate, freq_Hz[elastic], shapes[elastic])
@@ -137,7 +141,22 @@ def compare_theory(theory, setting, plate, fem, reference_Hz, reference_shapes, 
         float(np.min(macs)), spec.get("mac_tolerance", 0.99), "", "min",
         f"the MAC of the pairing of fem {theory}'s modes with the 3D ones"))
     return {"freq_Hz": paired_Hz, "to_solid": paired_Hz / reference_Hz - 1, "to_target": to_target,
-            "mac": macs, "against": against}
+            "mac": macs, "against": against,
+            "model_error": np.array([model_error[elastic][j] for j, _ in pairs])}
+
+
+def model_error_figure(theory, best_label, curve, best_Hz, result):
+    """The model error graindamp states (modes.csv's model_error, which Simulation/Accuracy,
+    auto and check use) against the theory's gap to the best 3D estimate (the reference mesh
+    corrected by its change on the `best` check's mesh, the most elements through the
+    thickness): the largest gap over the stated error, at most 1 (100 %) if the statement bounds
+    every mode."""
+    gap = np.abs(curve["freq_Hz"] / best_Hz - 1)
+    result.add(f"{theory}_model_error_bound", Figure(
+        float(np.max(gap / curve["model_error"])), 1.0, "", "max",
+        f"fem {theory}'s largest |f / f_3D - 1| (f_3D on the {best_label} mesh) over the model "
+        "error graindamp states for the mode (accuracy_models.h): at most 100 % if it bounds "
+        "every bending mode up to the band"))
 
 
 def check_grid(plate, points):
@@ -167,6 +186,7 @@ def solid_tables(spec, band_Hz, solid_runs, rows, result):
                  [[k + 1, f"{r[0]:.4f}", f"{r[1]:.4f}", f"{r[2]:.4f}", f"{r[3]:.4f}",
                    f"{100 * (r[0] / r[3] - 1):+.3f} %", f"{r[4]:.5f}"]
                   + [f"{100 * c[k]:+.4f} %" for c in changes.values()] for k, r in enumerate(rows)])
+    return changes
 
 
 def mesh_changes(setting, band_Hz, solid_runs, result):
@@ -205,8 +225,8 @@ def comparison_table(reference_Hz, thin_limit_Hz, curves, result):
 
 
 def differences_plot(runner, name, result, reference_Hz, thin_limit_Hz, curves, theories):
-    """Left: each theory's relative difference to the 3D plate (the model error) and the 3D
-    plate's own to its thin limit; right: each theory's |difference| to its target, with its
+    """Left: each theory's relative difference to the 3D plate (the model error), the model
+    error graindamp states for it, and the 3D plate's own to its thin limit; right: each theory's |difference| to its target, with its
     tolerance."""
     fig, (left, right) = plt.subplots(1, 2, figsize=(10, 4))
     left.plot(reference_Hz, 100 * (reference_Hz / thin_limit_Hz - 1), "k^", ms=4,
@@ -214,6 +234,12 @@ def differences_plot(runner, name, result, reference_Hz, thin_limit_Hz, curves, 
     for k, (theory, c) in enumerate(curves.items()):
         left.plot(reference_Hz, 100 * c["to_solid"], "o-", color=f"C{k}", ms=4, lw=0.8,
                   label=f"fem {theory} / 3D - 1")
+        # Kirchhoff's plate is too stiff (its error one-signed); Mindlin's either way.
+        signs = (1,) if theory == "kirchhoff" else (1, -1)
+        for sign in signs:
+            left.plot(reference_Hz, sign * 100 * c["model_error"], ":", color=f"C{k}", lw=1,
+                      label=(f"{theory}: the model error stated" + (" (+-)" if len(signs) > 1 else ""))
+                      if sign > 0 else None)
         right.semilogy(reference_Hz, np.maximum(np.abs(c["to_target"]), 1e-7), "o-", color=f"C{k}",
                        ms=4, lw=0.8, label=f"fem {theory} against {c['against']}")
         right.axhline(theories[theory]["tolerance"], color=f"C{k}", ls="--", lw=0.8)
