@@ -161,8 +161,10 @@ def main():
         ax0.semilogx(f[1:], [20 * math.log10(x) for x in h[1:]], lw=0.8, label=f"{force} N")
     for (f, h), force in zip(loaded, (20, 50, 80, 120, 200)):
         ax1.semilogx(f[1:], [20 * math.log10(x) for x in h[1:]], lw=0.8, label=f"{force} N")
-    ax0.set_title(f"no particles (paper Fig. 5), {args.backend}")
-    ax1.set_title(f"80 particles (paper Fig. 6), {args.backend}")
+    # The backend and the settings that make it a variant (modal on fem's mindlin).
+    what = args.backend + (" (" + "; ".join(s.split("/")[-1] for s in args.set) + ")" if args.set else "")
+    ax0.set_title(f"no particles (paper Fig. 5), {what}")
+    ax1.set_title(f"80 particles (paper Fig. 6), {what}")
     for ax in (ax0, ax1):
         ax.set_xlim(20, max(bare[0][0]))  # to the highest frequency written: the scene's band
         ax.set_xlabel("frequency (Hz)")
