@@ -60,17 +60,11 @@ namespace graindamp
     for (int d = 0; d < patch.n_dofs(); ++d)
       if (patch.heave()[d] != 0)
         index[d] = w_dofs++;
-    Eigen::MatrixXd w_block(w_dofs, w_dofs);
-    if (w_dofs == patch.n_dofs()) // Kirchhoff's: every dof is w's
-      w_block = Eigen::MatrixXd(patch.mass());
-    else
-      {
-        w_block.setZero();
-        for (int k = 0; k < patch.mass().outerSize(); ++k)
-          for (PlateDiscretisation::SparseMatrix::InnerIterator e(patch.mass(), k); e; ++e)
-            if (index[e.row()] >= 0 && index[e.col()] >= 0)
-              w_block(index[e.row()], index[e.col()]) = e.value();
-      }
+    Eigen::MatrixXd w_block = Eigen::MatrixXd::Zero(w_dofs, w_dofs);
+    for (int k = 0; k < patch.mass().outerSize(); ++k)
+      for (PlateDiscretisation::SparseMatrix::InnerIterator e(patch.mass(), k); e; ++e)
+        if (index[e.row()] >= 0 && index[e.col()] >= 0)
+          w_block(index[e.row()], index[e.col()]) = e.value();
     const Eigen::MatrixXd inverse = w_block.llt().solve(Eigen::MatrixXd::Identity(w_dofs, w_dofs));
     const int             n = patch.dofs_per_cell(), middle = patch.resolution().cells_x / 2;
     constexpr int         samples = 8;

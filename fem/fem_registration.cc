@@ -42,7 +42,7 @@ namespace graindamp
       f.phase_setup_s    = factorisation_s(c0ip.n_dofs());
       f.setup_note       = "the mesh and the matrices, and a Cholesky factor per phase";
       f.resolution       = fem.resolution();
-      f.thin_plate_model = static_cast<const PlateModel &>(fem).traits().thin_plate_model;
+      f.thin_plate_model = f.built->traits().thin_plate_model;
       f.step_needs       = fem.time_step_needs(needs.frequency_band_Hz);
       // The step a run takes is at most the preferred one (the coupler may take less).
       const double step  = f.step_needs.preferred_s;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace graindamp
 {
@@ -187,14 +188,16 @@ namespace graindamp
       const std::size_t              base     = choice.candidates.size();
       for (std::size_t k = 0; k < base; ++k)
         {
-          const BackendCandidate own = choice.candidates[k];
-          if (!own.settings.empty() || !own.refusal.empty())
+          // By value: the push below may move the candidates.
+          const std::string backend = choice.candidates[k].backend;
+          const bool        thin    = choice.candidates[k].thin_plate_model;
+          if (!choice.candidates[k].settings.empty() || !choice.candidates[k].refusal.empty())
             continue;
-          const auto      &entry = PlateRegistry::instance().find(own.backend, "Backend/Type");
+          const auto      &entry = PlateRegistry::instance().find(backend, "Backend/Type");
           BackendCandidate c =
             cost_of(scene, with->section("Backend"), settings, dem, entry, needs);
-          if (!c.refusal.empty() || c.thin_plate_model != own.thin_plate_model)
-            choice.candidates.push_back(c);
+          if (!c.refusal.empty() || c.thin_plate_model != thin)
+            choice.candidates.push_back(std::move(c));
         }
     }
 
@@ -247,7 +250,10 @@ namespace graindamp
         choice.candidates.push_back(
           cost_of(scene, scene.parameters->section("Backend"), {}, dem.get(), entry, needs));
     mark_the_target(choice);
-    const bool keeps_an_alternative = kept.find(" with ") != std::string::npos;
+    // A resumed run whose candidate is none of these kept an alternative.
+    bool keeps_an_alternative = !kept.empty();
+    for (const auto &c : choice.candidates)
+      keeps_an_alternative = keeps_an_alternative && candidate_key(c.backend, c.settings) != kept;
     if (choice.counts_model_error && (!any_meets_the_target(choice) || keeps_an_alternative))
       for (const auto &alternative : alternatives.open)
         add_alternative(choice, scene, dem.get(), alternative, needs);
