@@ -1,5 +1,7 @@
 #include "modal/mixed_precision_shapes.h"
 
+#include "src/base/parallel_blocks.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -7,6 +9,10 @@ namespace graindamp
 {
   namespace
   {
+    // Fewer rows (contact points) than this are summed on the calling thread: a pair of
+    // register blocks then takes well under a microsecond, less than a second thread's start.
+    constexpr long gather_parallel_from_rows = 64;
+
     long
     rounded_up(const long n, const long lanes)
     {
@@ -16,7 +22,8 @@ namespace graindamp
     // out[j] = sum_k m[3k] rows[k][j] + m[3k+1] rows[k][stride + j] + m[3k+2] rows[k][2 stride
     // + j] for j < length, in registers of `Register`: two blocks of a register's width at a
     // time with a sum per block and row, six chains of multiply-adds in flight (with one
-    // block and three, the sums waited on each other). Stored once per block.
+    // block and three, the sums waited on each other). Stored once per block. The pairs of
+    // blocks are independent sums: in parallel where the rows are many (each pair as alone).
     template <typename Register, typename Value>
     void
     weighted_row_sums(const std::vector<const Value *> &rows,
@@ -27,27 +34,37 @@ namespace graindamp
     {
       constexpr long lanes = sizeof(Register) / sizeof(Value);
       const long     count = static_cast<long>(rows.size());
-      Value          block[2 * lanes];
-      for (long r = 0; r < stride; r += 2 * lanes)
-        {
-          const bool two    = r + lanes < stride;
-          Register   sum[6] = {};
-          for (long k = 0; k < count; ++k)
-            {
-              const Value *b = rows[k] + r, *w = m + 3 * k;
-              for (int i = 0; i < 3; ++i)
-                {
-                  sum[i] += w[i] * simd::load(b + i * stride);
-                  if (two)
-                    sum[3 + i] += w[i] * simd::load(b + i * stride + lanes);
-                }
-            }
-          const Register a = sum[0] + sum[1] + sum[2], b = sum[3] + sum[4] + sum[5];
-          __builtin_memcpy(block, &a, sizeof a);
-          __builtin_memcpy(block + lanes, &b, sizeof b);
-          for (long j = 0; j < 2 * lanes && r + j < length; ++j)
-            out[r + j] = block[j];
-        }
+      const auto     pairs = [&](const std::size_t first, const std::size_t last) {
+        Value block[2 * lanes];
+        for (long r = 2 * lanes * static_cast<long>(first);
+             r < std::min(stride, 2 * lanes * static_cast<long>(last));
+             r += 2 * lanes)
+          {
+            const bool two    = r + lanes < stride;
+            Register   sum[6] = {};
+            for (long k = 0; k < count; ++k)
+              {
+                const Value *b = rows[k] + r, *w = m + 3 * k;
+                for (int i = 0; i < 3; ++i)
+                  {
+                    sum[i] += w[i] * simd::load(b + i * stride);
+                    if (two)
+                      sum[3 + i] += w[i] * simd::load(b + i * stride + lanes);
+                  }
+              }
+            const Register a = sum[0] + sum[1] + sum[2], b = sum[3] + sum[4] + sum[5];
+            __builtin_memcpy(block, &a, sizeof a);
+            __builtin_memcpy(block + lanes, &b, sizeof b);
+            for (long j = 0; j < 2 * lanes && r + j < length; ++j)
+              out[r + j] = block[j];
+          }
+      };
+      const std::size_t pair_count =
+        static_cast<std::size_t>((stride + 2 * lanes - 1) / (2 * lanes));
+      if (count < gather_parallel_from_rows)
+        pairs(0, pair_count);
+      else
+        parallel::for_blocks(pair_count, parallel::Blocks{1, 4}, pairs);
     }
   } // namespace
 

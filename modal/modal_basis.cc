@@ -168,28 +168,41 @@ namespace graindamp
     return out;
   }
 
-  // B, dB/dx, dB/dy at a point: its nodes' rows of B, weighted by the source's shape
-  // functions there.
   void
   ModalBasis::evaluate(const SurfacePoint &point, double *out, const long stride) const
   {
-    const long N = rows_.cols();
-    std::fill(out, out + 3 * stride, 0.0);
+    weights_at(point, weights_);
+    combine(weights_, out, stride);
+  }
+
+  void
+  ModalBasis::weights_at(const SurfacePoint &point, PointWeights &weights) const
+  {
     // Located afresh (no hints from the last point): an entry's shapes depend on its centre
     // alone, so that load_state evaluates them again to the same bits.
     source_located_.reset(0, 0);
     source_->locate({point}, source_located_);
     ++evaluations_;
-    if (!source_located_.on_plate(0))
-      return;
-    discrete_->point_weights(source_located_, 0, weights_);
+    if (source_located_.on_plate(0))
+      discrete_->point_weights(source_located_, 0, weights);
+    else
+      weights = PointWeights{};
+  }
+
+  // B, dB/dx, dB/dy at a point: its nodes' rows of B, weighted by the source's shape
+  // functions there.
+  void
+  ModalBasis::combine(const PointWeights &weights, double *out, const long stride) const
+  {
+    const long N = rows_.cols();
+    std::fill(out, out + 3 * stride, 0.0);
     Eigen::Map<Eigen::VectorXd> value(out, N), dx(out + stride, N), dy(out + 2 * stride, N);
-    for (std::size_t a = 0; a < weights_.nodes.size(); ++a)
+    for (std::size_t a = 0; a < weights.nodes.size(); ++a)
       {
-        const auto row = rows_.row(weights_.nodes[a]).transpose();
-        value += weights_.value[a] * row;
-        dx += weights_.slope_x[a] * row;
-        dy += weights_.slope_y[a] * row;
+        const auto row = rows_.row(weights.nodes[a]).transpose();
+        value += weights.value[a] * row;
+        dx += weights.slope_x[a] * row;
+        dy += weights.slope_y[a] * row;
       }
   }
 } // namespace graindamp

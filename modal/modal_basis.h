@@ -131,6 +131,13 @@ namespace graindamp
     // B, dB/dx, dB/dy at a point (3 x N values, `stride` apart), and as a vector (tests).
     void
     evaluate(const SurfacePoint &point, double *out, long stride) const;
+    // evaluate() in two steps: where the point lies on the source (its nodes and weights;
+    // none off the plate), then the rows of B they combine. combine() reads the basis alone,
+    // so points located in turn may be combined on any threads.
+    void
+    weights_at(const SurfacePoint &point, PointWeights &weights) const;
+    void
+    combine(const PointWeights &weights, double *out, long stride) const;
     std::vector<double>
     shapes_at(const SurfacePoint &point) const;
     // How many points evaluate() evaluated (restored with a saved state).

@@ -95,11 +95,28 @@ namespace graindamp
     entry.reach2_m2         = std::pow(reuse_radius_m(point), 2);
     entry.projection_window = entry.moment_window = -1;
     ++entry.generation;
-    const long N = basis_->size();
-    evaluation_.resize(3 * N);
-    basis_->evaluate(point, evaluation_.data(), N);
-    shapes_.store(e, evaluation_.data(), N);
+    basis_->weights_at(point, pending_shapes_.push(e));
     return e;
+  }
+
+  void
+  ModalShapeCache::store_pending_shapes() const
+  {
+    // Each entry's shapes are its own (the basis's rows by its weights): in blocks of a few
+    // entries, each combined as it would be alone.
+    constexpr parallel::Blocks blocks{2, 8};
+    const long                 N = basis_->size();
+    parallel::for_blocks(pending_shapes_.count, blocks, [&](std::size_t begin, std::size_t end) {
+      thread_local std::vector<double> rows;
+      rows.resize(3 * N);
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          const PendingShapes::Item &item = pending_shapes_.items[k];
+          basis_->combine(item.weights, rows.data(), N);
+          shapes_.store(item.entry, rows.data(), N);
+        }
+    });
+    pending_shapes_.count = 0;
   }
 
   double
@@ -205,6 +222,7 @@ namespace graindamp
         located.values(k)[0]  = p.x_m - entry.x;
         located.values(k)[1]  = p.y_m - entry.y;
       }
+    store_pending_shapes();
   }
 
   int
@@ -223,6 +241,7 @@ namespace graindamp
         if (forwarded_.size() > 4096)
           forwarded_.clear();
         const int fresh = new_entry(located.point(k));
+        store_pending_shapes();
         it = forwarded_.insert_or_assign(stale, std::pair{fresh, entries_[fresh].generation}).first;
       }
     const int e           = it->second.first;
@@ -335,13 +354,14 @@ namespace graindamp
       forwarded_[stale] = {static_cast<int>(entry), static_cast<int>(generation)};
     const long N = basis_->size();
     shapes_.reset(N, double_rows_);
-    evaluation_.resize(3 * N);
+    pending_shapes_.count = 0;
     for (std::size_t e = 0; e < entries_.size(); ++e)
       {
         shapes_.add_entry();
-        basis_->evaluate({entries_[e].x, entries_[e].y}, evaluation_.data(), N);
-        shapes_.store(static_cast<int>(e), evaluation_.data(), N);
+        basis_->weights_at({entries_[e].x, entries_[e].y},
+                           pending_shapes_.push(static_cast<int>(e)));
       }
+    store_pending_shapes();
     return counted;
   }
 } // namespace graindamp

@@ -43,6 +43,28 @@
 
 namespace graindamp
 {
+  // New entries whose shapes are still to be combined (ModalBasis::combine): the entry
+  // and its point's weights. The weights' vectors are kept from window to window.
+  struct PendingShapes
+  {
+    struct Item
+    {
+      int          entry;
+      PointWeights weights;
+    };
+    std::vector<Item> items;
+    std::size_t       count = 0;
+
+    PointWeights &
+    push(const int entry)
+    {
+      if (count == items.size())
+        items.emplace_back();
+      items[count].entry = entry;
+      return items[count++].weights;
+    }
+  };
+
   class ModalShapeCache
   {
   public:
@@ -193,8 +215,13 @@ namespace graindamp
     forwarded_entry(const LocatedPoints &located, std::size_t k, double &dx, double &dy) const;
     const double *
     project(int e) const;
+    // A new entry at `point`, located on the basis's source; its shapes wait in
+    // pending_shapes_ for store_pending_shapes().
     int
     new_entry(const SurfacePoint &point) const;
+    // The pending entries' shapes, combined in parallel (each its own) and stored.
+    void
+    store_pending_shapes() const;
     // Frees the entries unused since window `since` (exclusive).
     void
     evict_entries_unused_before(long since) const;
@@ -212,8 +239,8 @@ namespace graindamp
     double            dt_          = 0;
     // Mutable: locate() and the readers are const.
     mutable std::vector<Entry>   entries_;
-    mutable MixedPrecisionShapes shapes_;     // per entry B, dB/dx, dB/dy; the window's state
-    mutable std::vector<double>  evaluation_; // new_entry()'s
+    mutable MixedPrecisionShapes shapes_;         // per entry B, dB/dx, dB/dy; the window's state
+    mutable PendingShapes        pending_shapes_; // new_entry()'s
     mutable std::vector<int>     free_entries_;
     // The pool's size at which new_entry() makes room first (make_room_in_pool()).
     mutable long                shape_pool_limit_ = 0;
