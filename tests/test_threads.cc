@@ -5,6 +5,7 @@
 #include "fdtd/fdtd_plate.h"
 
 #include "src/base/parallel_blocks.h"
+#include "src/base/parallel_shares.h"
 #include "src/base/threads.h"
 #include "src/coupling/run_warnings.h"
 #include "src/coupling/scene.h"
@@ -131,6 +132,35 @@ TEST(ParallelBlocks, AShortLoopStaysOnTheCallingThreadAndALongOneUsesEvery)
   parallel::for_each_block(1000, parallel::Blocks{10, 1000}, record);
   EXPECT_EQ(seen, (std::set<int>{0, 1}));
   EXPECT_TRUE(in_parallel);
+}
+
+TEST(ParallelBlocks, SharesByWorkRunEveryBlockOnceInEqualWorkNotEqualCount)
+{
+  // Item i costs n - i: the first blocks hold most of the work, as a settled bed's lower
+  // rows hold most of the partners.
+  const std::size_t        n = 10000;
+  const parallel::Blocks   blocks{100, 0};
+  const auto               work_before = [&](std::size_t i) { return i * n - i * (i - 1) / 2; };
+  const ThreadCount        threads(2);
+  std::vector<int>         runs(parallel::block_count(n, blocks), 0);
+  std::vector<double>      work_of_thread(2, 0);
+  std::vector<std::size_t> blocks_of_thread(2, 0);
+  parallel::for_each_block_by_work(
+    n, blocks, work_before, [&](std::size_t b, std::size_t begin, std::size_t end) {
+      ++runs[b]; // each block on one thread: no race
+      const int t = omp_get_thread_num();
+#pragma omp critical
+      {
+        work_of_thread[t] += static_cast<double>(work_before(end) - work_before(begin));
+        blocks_of_thread[t] += 1;
+      }
+    });
+  EXPECT_EQ(std::count(runs.begin(), runs.end(), 1), static_cast<long>(runs.size()));
+  // Equal work to within a block's (at most the first block's, 1 % of it all).
+  const double total = static_cast<double>(work_before(n));
+  EXPECT_NEAR(work_of_thread[0] / total, 0.5, 0.01);
+  // Thread 0 takes the costly first blocks: fewer than half of them.
+  EXPECT_LT(blocks_of_thread[0], runs.size() / 3);
 }
 
 namespace

@@ -1,6 +1,7 @@
 #include "src/dem/pair_contacts.h"
 
 #include "src/base/parallel_blocks.h"
+#include "src/base/parallel_shares.h"
 #include "src/base/resize_with_room.h"
 #include "src/dem/dem_blocks.h"
 #include "src/dem/dem_energy_accounts.h"
@@ -33,12 +34,12 @@ namespace graindamp
     const std::size_t n = p.size(), blocks = parallel::block_count(n, dem_blocks::rows);
     block_first_.assign(blocks + 1, 0);
     released_.resize(blocks);
-    parallel::for_each_block(n,
-                             dem_blocks::rows,
-                             [&](std::size_t b, std::size_t begin, std::size_t end) {
-                               block_first_[b + 1] =
-                                 mark_touching(neighbours, p, begin, end, released_[b]);
-                             });
+    // A row costs about its partners (a settled bed's lower rows list more of them).
+    const auto partners_before = [&](const std::size_t i) { return neighbours.start[i] + i; };
+    parallel::for_each_block_by_work(
+      n, dem_blocks::rows, partners_before, [&](std::size_t b, std::size_t begin, std::size_t end) {
+        block_first_[b + 1] = mark_touching(neighbours, p, begin, end, released_[b]);
+      });
     for (std::size_t b = 0; b < blocks; ++b)
       block_first_[b + 1] += block_first_[b];
     const std::size_t count = block_first_[blocks];
@@ -47,8 +48,8 @@ namespace graindamp
     resize_with_room(contact_of_slot_, neighbours.partner.size());
     row_first_.resize(n + 1);
     row_first_[n] = static_cast<int>(count);
-    parallel::for_each_block(
-      n, dem_blocks::rows, [&](std::size_t b, std::size_t begin, std::size_t end) {
+    parallel::for_each_block_by_work(
+      n, dem_blocks::rows, partners_before, [&](std::size_t b, std::size_t begin, std::size_t end) {
         list_touching(neighbours, begin, end, block_first_[b], block_first_[b + 1]);
       });
     // A pair that stopped touching loses its history; what it held is dissipated, booked
@@ -289,9 +290,18 @@ namespace graindamp
     if (parallel::on_calling_thread(p.size(), dem_blocks::rows))
       scatter_forces(p);
     else
-      parallel::for_blocks(p.size(), dem_blocks::rows, [&](std::size_t begin, std::size_t end) {
-        gather_forces(neighbours, p, begin, end);
-      });
+      {
+        // A row costs about its incoming slots and its own contacts.
+        const auto gathered_before = [&](const std::size_t i) {
+          return neighbours.incoming_start[i] + row_first_[i] + i;
+        };
+        parallel::for_each_block_by_work(p.size(),
+                                         dem_blocks::rows,
+                                         gathered_before,
+                                         [&](std::size_t, std::size_t begin, std::size_t end) {
+                                           gather_forces(neighbours, p, begin, end);
+                                         });
+      }
   }
 
   void
