@@ -128,17 +128,29 @@ namespace graindamp
                                           const ParticleArrays &p,
                                           DemTimings           &timings)
   {
-    points_.clear(), missing_.clear();
-    for (std::size_t k = 0; k < floor_particles_.size(); ++k)
-      {
-        const int i = floor_particles_[k], patch = patch_of_[i];
-        if (patch >= 0 && patches_[patch].serves(p.x[i], p.y[i]))
-          surface_[k] = patches_[patch].at(p.x[i], p.y[i], lead_s);
-        else
-          points_.push_back({p.x[i], p.y[i]}), missing_.push_back(static_cast<int>(k));
-      }
+    // Each particle reads its own patch (tens of flops, as a contact's work); those it no
+    // longer serves are listed in order.
+    parallel::collect_blocks(floor_particles_.size(),
+                             dem_blocks::contacts,
+                             missing_,
+                             [&](std::size_t begin, std::size_t end, std::vector<int> &found) {
+                               for (std::size_t k = begin; k < end; ++k)
+                                 {
+                                   const int i = floor_particles_[k], patch = patch_of_[i];
+                                   if (patch >= 0 && patches_[patch].serves(p.x[i], p.y[i]))
+                                     surface_[k] = patches_[patch].at(p.x[i], p.y[i], lead_s);
+                                   else
+                                     found.push_back(static_cast<int>(k));
+                                 }
+                             });
     if (missing_.empty())
       return;
+    points_.clear();
+    for (const int k : missing_)
+      {
+        const int i = floor_particles_[static_cast<std::size_t>(k)];
+        points_.push_back({p.x[i], p.y[i]});
+      }
     const auto calls = stopwatch::now();
     plate.locate(points_, missing_located_);
     plate.surface_patches(missing_located_, lead_s, missing_patches_);
