@@ -5,6 +5,7 @@
 #include "src/base/binary_io.h"
 #include "src/base/errors.h"
 #include "src/base/json_writer.h"
+#include "src/base/parallel_blocks.h"
 #include "src/base/parameters.h"
 #include "src/base/text.h"
 #include "src/plate/accuracy_models.h"
@@ -32,6 +33,9 @@ namespace graindamp
     constexpr double coupling_radians_per_step = 0.5;
     // Below this damping ratio a basis vector counts as lightly damped (time_step_needs).
     constexpr double lightly_damped_ratio = 0.02;
+    // The surface read at located points, each from its entry's projection (tens of
+    // flops): in parallel from where a second thread pays.
+    constexpr parallel::Blocks point_blocks{256, 2048};
   } // namespace
 
   std::unique_ptr<PlateModel>
@@ -231,35 +235,42 @@ namespace graindamp
     patches.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
     find_entries(located);
-    for (std::size_t k = 0; k < located.size(); ++k)
+    parallel::for_blocks(located.size(), point_blocks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        patches[k] = patch_at(located, k, top);
+    });
+  }
+
+  SurfacePatch
+  ModalPlate::patch_at(const LocatedPoints &located, const std::size_t k, const double top) const
+  {
+    // The coefficients are in the lead from the window's start (lead_s = 0).
+    SurfacePatch patch;
+    patch.x_m = located.point(k).x_m;
+    patch.y_m = located.point(k).y_m;
+    if (!located.on_plate(k))
       {
-        // The coefficients are in the lead from the window's start (lead_s = 0).
-        SurfacePatch &patch = patches[k];
-        patch               = SurfacePatch();
-        patch.x_m           = located.point(k).x_m;
-        patch.y_m           = located.point(k).y_m;
-        if (!located.on_plate(k))
-          {
-            patch.height_m[0] = -std::numeric_limits<double>::infinity();
-            continue;
-          }
-        const int    e  = point_entries_.entry[k];
-        const double dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
-        const ModalShapeCache::Entry &entry = cache_.entry(e);
-        const double                 *p     = cache_.projection(e);
-        // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the
-        // entry's centre; the value at the point is moved to first order by its offset.
-        for (int j = 0; j < 3; ++j)
-          {
-            patch.height_m[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
-            patch.slope_x[j]  = p[3 + j];
-            patch.slope_y[j]  = p[6 + j];
-          }
-        patch.height_m[0] += top;
-        patch.centre_x_m = entry.x, patch.centre_y_m = entry.y;
-        patch.reach2_m2 = entry.reach2_m2;
-        patch.cell      = entry.cell;
+        patch.height_m[0] = -std::numeric_limits<double>::infinity();
+        return patch;
       }
+    const int                     e     = point_entries_.entry[k];
+    const double                  dx    = point_entries_.offset[2 * k];
+    const double                  dy    = point_entries_.offset[2 * k + 1];
+    const ModalShapeCache::Entry &entry = cache_.entry(e);
+    const double                 *p     = cache_.projection(e);
+    // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the entry's
+    // centre; the value at the point is moved to first order by its offset.
+    for (int j = 0; j < 3; ++j)
+      {
+        patch.height_m[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
+        patch.slope_x[j]  = p[3 + j];
+        patch.slope_y[j]  = p[6 + j];
+      }
+    patch.height_m[0] += top;
+    patch.centre_x_m = entry.x, patch.centre_y_m = entry.y;
+    patch.reach2_m2 = entry.reach2_m2;
+    patch.cell      = entry.cell;
+    return patch;
   }
 
   void
@@ -272,20 +283,22 @@ namespace graindamp
     states.resize(located.size());
     const double top = 0.5 * plate_.thickness_m;
     find_entries(located);
-    for (std::size_t k = 0; k < located.size(); ++k)
-      {
-        if (!located.on_plate(k))
-          {
-            states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
-            continue;
-          }
-        const double  dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
-        const double *p = cache_.projection(point_entries_.entry[k]);
-        double        value[3];
-        for (int j = 0; j < 3; ++j)
-          value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
-        states[k] = window_surface_state(value, p + 3, p + 6, s, top);
-      }
+    parallel::for_blocks(located.size(), point_blocks, [&](std::size_t begin, std::size_t end) {
+      for (std::size_t k = begin; k < end; ++k)
+        {
+          if (!located.on_plate(k))
+            {
+              states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
+              continue;
+            }
+          const double  dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
+          const double *p = cache_.projection(point_entries_.entry[k]);
+          double        value[3];
+          for (int j = 0; j < 3; ++j)
+            value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
+          states[k] = window_surface_state(value, p + 3, p + 6, s, top);
+        }
+    });
   }
 
   void

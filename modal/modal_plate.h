@@ -301,6 +301,10 @@ namespace graindamp
     // of them (surface(), surface_patches()).
     void
     find_entries(const LocatedPoints &located) const;
+    // The window's patch at located point k (found by find_entries); `top` the height of
+    // the plate's top above its mid-surface.
+    SurfacePatch
+    patch_at(const LocatedPoints &located, std::size_t k, double top) const;
 
     PlateDescription plate_;
     ModalOptions     options_;
