@@ -1,7 +1,8 @@
 // Threads benchmark: the speed-up of one scene on two threads over one, and the DEM's rate
 // per particle as the bed grows.
 //
-// Cases (medians of --repeat runs, one and two threads alternating, in one process):
+// Cases (medians of --repeat runs, one and two threads alternating, in one process; the
+// "paired" figure is the median of each repetition's own ratio):
 //   static-bed  10 000 lead spheres (r = 4 mm) settled on the rigid floor in a 200 x 200 mm
 //               box (settled once and kept in the build folder): particle-steps per second
 //               on 1 and 2 threads. Target: 2 threads >= 1.7 x one.
@@ -96,10 +97,12 @@ namespace
     return seconds_since(start);
   }
 
-  // Medians of `measure` (a rate) on 1 and on `threads` threads, alternating.
+  // Medians of `measure` (a rate) on 1 and on `threads` threads, alternating; and the
+  // median of each repetition's own ratio, its two runs side by side in time (on a shared
+  // machine the neighbours' load drifts between repetitions more than within one).
   struct SpeedUp
   {
-    double one = 0, many = 0;
+    double one = 0, many = 0, paired = 0;
     double
     ratio() const
     {
@@ -125,19 +128,23 @@ namespace
         threads::use(threads);
         many.push_back(measure());
       }
-    return {median(one), median(many)};
+    std::vector<double> pairs;
+    for (std::size_t r = 0; r < many.size() && !profile_only; ++r)
+      pairs.push_back(many[r] / one[r]);
+    return {median(one), median(many), profile_only ? 0.0 : median(pairs)};
   }
 
   bool
   report(const char *what, const SpeedUp s, const int threads, const double target)
   {
     const bool met = s.ratio() >= target;
-    std::printf("%s: 1 thread %.4g, %d threads %.4g: %.2f x (target %.1f x: %s)\n",
+    std::printf("%s: 1 thread %.4g, %d threads %.4g: %.2f x, paired %.2f x (target %.1f x: %s)\n",
                 what,
                 s.one,
                 threads,
                 s.many,
                 s.ratio(),
+                s.paired,
                 target,
                 met ? "met" : "missed");
     return met;
