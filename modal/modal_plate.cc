@@ -241,6 +241,18 @@ namespace graindamp
     });
   }
 
+  const double *
+  ModalPlate::value_at_point(const std::size_t k, double value[3]) const
+  {
+    // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the entry's
+    // centre; the value at the point is moved to first order by its offset.
+    const double *p  = cache_.projection(point_entries_.entry[k]);
+    const double  dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
+    for (int j = 0; j < 3; ++j)
+      value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
+    return p;
+  }
+
   SurfacePatch
   ModalPlate::patch_at(const LocatedPoints &located, const std::size_t k, const double top) const
   {
@@ -253,18 +265,12 @@ namespace graindamp
         patch.height_m[0] = -std::numeric_limits<double>::infinity();
         return patch;
       }
-    const int                     e     = point_entries_.entry[k];
-    const double                  dx    = point_entries_.offset[2 * k];
-    const double                  dy    = point_entries_.offset[2 * k + 1];
-    const ModalShapeCache::Entry &entry = cache_.entry(e);
-    const double                 *p     = cache_.projection(e);
-    // p[3 i + j]: value, x-slope, y-slope (i) as quadratics in the lead (j) at the entry's
-    // centre; the value at the point is moved to first order by its offset.
+    const ModalShapeCache::Entry &entry = cache_.entry(point_entries_.entry[k]);
+    const double                 *p     = value_at_point(k, patch.height_m);
     for (int j = 0; j < 3; ++j)
       {
-        patch.height_m[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
-        patch.slope_x[j]  = p[3 + j];
-        patch.slope_y[j]  = p[6 + j];
+        patch.slope_x[j] = p[3 + j];
+        patch.slope_y[j] = p[6 + j];
       }
     patch.height_m[0] += top;
     patch.centre_x_m = entry.x, patch.centre_y_m = entry.y;
@@ -291,12 +297,9 @@ namespace graindamp
               states[k] = {-std::numeric_limits<double>::infinity(), 0, 0, 0};
               continue;
             }
-          const double  dx = point_entries_.offset[2 * k], dy = point_entries_.offset[2 * k + 1];
-          const double *p = cache_.projection(point_entries_.entry[k]);
           double        value[3];
-          for (int j = 0; j < 3; ++j)
-            value[j] = p[j] + dx * p[3 + j] + dy * p[6 + j];
-          states[k] = window_surface_state(value, p + 3, p + 6, s, top);
+          const double *p = value_at_point(k, value);
+          states[k]       = window_surface_state(value, p + 3, p + 6, s, top);
         }
     });
   }

@@ -305,6 +305,11 @@ namespace graindamp
     // the plate's top above its mid-surface.
     SurfacePatch
     patch_at(const LocatedPoints &located, std::size_t k, double top) const;
+    // The window's value at located point k on the plate, as a quadratic in the lead (its
+    // entry's, moved by the point's offset), and the entry's projection it came from: the
+    // one reading of surface() and patch_at().
+    const double *
+    value_at_point(std::size_t k, double value[3]) const;
 
     PlateDescription plate_;
     ModalOptions     options_;

@@ -46,7 +46,7 @@ namespace graindamp::parallel
       return t == team ? count : low;
     };
     const auto share = [&](const int t, const int team) {
-      for (std::size_t b = first(t, team); b < first(t + 1, team); ++b)
+      for (std::size_t b = first(t, team), last = first(t + 1, team); b < last; ++b)
         {
           const std::size_t begin = b * blocks.size;
           body(b, begin, std::min(n, begin + blocks.size));
