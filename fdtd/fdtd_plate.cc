@@ -154,10 +154,10 @@ namespace graindamp
   void
   FdtdPlate::advance(const PlateLoads &loads)
   {
-    FdtdSurfaceReader::spread_loads(loads, force_, loaded_);
+    FdtdSurfaceReader::spread_loads(loads, force_, loaded_, load_shares_);
     const double loss = scheme_.update(force_.data(), loaded_);
-    loaded_.clear();
     account_load_work(loads);
+    loaded_.clear(), load_shares_.clear();
     scheme_.subtract_spring_impulse(plate_.corner_stiffness_N_m, dt_, spring_impulse_);
     dissipated_ += loss;
     scheme_.rotate();
@@ -168,16 +168,18 @@ namespace graindamp
   FdtdPlate::account_load_work(const PlateLoads &loads)
   {
     // Before the levels rotate: next() = w^{n+1}, previous() = w^{n-1}.
+    // The shares spread_loads listed, load by load in its order.
     const LocatedPoints &where = loads.where();
     const double *const up = scheme_.next().data(), *const down = scheme_.previous().data();
+    std::size_t m = 0;
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
         {
           double work = 0;
-          for (int c = 0; c < FdtdSurfaceReader::located_count(where.values(k)); ++c)
+          for (int c = 0; c < FdtdSurfaceReader::located_count(where.values(k)); ++c, ++m)
             {
-              const int node = where.indices(k)[c];
-              work += FdtdSurfaceReader::nodal_share(loads, k, c) * 0.5 * (up[node] - down[node]);
+              const int node = loaded_[m];
+              work += load_shares_[m] * 0.5 * (up[node] - down[node]);
             }
           (loads.source(k) == LoadSource::hammer ? hammer_work_ : contact_work_) += work;
         }
@@ -189,10 +191,10 @@ namespace graindamp
     if (!(plate_.corner_stiffness_N_m > 0))
       throw std::invalid_argument("FdtdPlate: a free plate (no corner springs) has no static "
                                   "equilibrium under loads");
-    FdtdSurfaceReader::spread_loads(loads, force_, loaded_);
+    FdtdSurfaceReader::spread_loads(loads, force_, loaded_, load_shares_);
     Eigen::VectorXd f = scheme_.unpadded(force_);
     std::fill(force_.begin(), force_.end(), 0.0);
-    loaded_.clear();
+    loaded_.clear(), load_shares_.clear();
     const Eigen::SparseMatrix<double>                  K = grid_.stiffness();
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> cholesky(K);
     if (cholesky.info() != Eigen::Success)

@@ -217,8 +217,9 @@ namespace graindamp
     long   steps_            = 0;
     double settling_damping_ = 0;
 
-    NodalArray       force_;  // padded nodal loads of this step
-    std::vector<int> loaded_; // padded nodes with a load this step
+    NodalArray          force_;       // padded nodal loads of this step
+    std::vector<int>    loaded_;      // padded nodes with a load this step
+    std::vector<double> load_shares_; // the share of a load at each of them
 
     // Energy accounts since the last reset: the work of the loads by source, the losses.
     double contact_work_ = 0, hammer_work_ = 0, dissipated_ = 0;

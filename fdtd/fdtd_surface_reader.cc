@@ -17,65 +17,71 @@ namespace graindamp
     , inverse_spacing_y_(1 / grid.spacing_y())
   {}
 
-  bool
+  int
   FdtdSurfaceReader::stencil_at(const double  x,
                                 const double  y,
                                 int *const    node,
                                 double *const v) const
   {
-    if (!plate_.contains(x, y))
-      return false;
-    const int     nx = grid_.intervals_x(), ny = grid_.intervals_y();
-    const double  u = x * inverse_spacing_x_, w = y * inverse_spacing_y_;
-    const int     i  = std::min(nx - 1, static_cast<int>(u));
-    const int     j  = std::min(ny - 1, static_cast<int>(w));
-    const double  rx = inverse_spacing_x_, ry = inverse_spacing_y_;
-    double *const weight = v, *const dx = v + located_entries, *const dy = v + 2 * located_entries;
-    int count = 0;
-    for (const CellShare &share : cell_blend(u - i, i, nx, w - j, j, ny))
-      {
-        const double beta = share.weight;
-        if (beta == 0)
-          continue;
-        // Cell (ci, cj)'s bilinear interpolant at (a, b), a little beyond [0, 1] for a
-        // neighbour, weighted by beta (src/plate/face_blend.h).
-        const double dbeta_dx = share.d_weight_dt * rx, dbeta_dy = share.d_weight_ds * ry;
-        const int    ci = i + share.di, cj = j + share.dj;
-        const double a = u - ci, b = w - cj;
-        const int    corner[4]  = {layout_.at(ci, cj),
-                                   layout_.at(ci + 1, cj),
-                                   layout_.at(ci, cj + 1),
-                                   layout_.at(ci + 1, cj + 1)};
-        const double value[4]   = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
-        const double slope_x[4] = {-(1 - b) * rx, (1 - b) * rx, -b * rx, b * rx};
-        const double slope_y[4] = {-(1 - a) * ry, -a * ry, (1 - a) * ry, a * ry};
-        for (int c = 0; c < 4; ++c, ++count)
-          {
-            node[count]   = corner[c];
-            weight[count] = beta * value[c];
-            dx[count]     = beta * slope_x[c] + dbeta_dx * value[c];
-            dy[count]     = beta * slope_y[c] + dbeta_dy * value[c];
-          }
-      }
-    v[3 * located_entries] = count;
-    return true;
+    const int    nx = grid_.intervals_x(), ny = grid_.intervals_y();
+    const double u = x * inverse_spacing_x_, w = y * inverse_spacing_y_;
+    const int    i  = std::min(nx - 1, static_cast<int>(u));
+    const int    j  = std::min(ny - 1, static_cast<int>(w));
+    const double rx = inverse_spacing_x_, ry = inverse_spacing_y_;
+    int          count = 0;
+    // Cell (ci, cj)'s bilinear interpolant at (a, b), a little beyond [0, 1] for a
+    // neighbour, weighted by beta (src/plate/face_blend.h).
+    auto add_cell = [&](const int    ci,
+                        const int    cj,
+                        const double beta,
+                        const double dbeta_dx,
+                        const double dbeta_dy) {
+      const double a = u - ci, b = w - cj;
+      const int    corner[4]  = {layout_.at(ci, cj),
+                                 layout_.at(ci + 1, cj),
+                                 layout_.at(ci, cj + 1),
+                                 layout_.at(ci + 1, cj + 1)};
+      const double value[4]   = {(1 - a) * (1 - b), a * (1 - b), (1 - a) * b, a * b};
+      const double slope_x[4] = {-(1 - b) * rx, (1 - b) * rx, -b * rx, b * rx};
+      const double slope_y[4] = {-(1 - a) * ry, -a * ry, (1 - a) * ry, a * ry};
+      for (int c = 0; c < 4; ++c, ++count)
+        {
+          double *const e = v + 1 + 3 * count;
+          node[count]     = corner[c];
+          e[0]            = beta * value[c];
+          e[1]            = beta * slope_x[c] + dbeta_dx * value[c];
+          e[2]            = beta * slope_y[c] + dbeta_dy * value[c];
+        }
+    };
+    if (!in_face_band(u - i, i, nx) && !in_face_band(w - j, j, ny))
+      add_cell(i, j, 1.0, 0.0, 0.0); // the blend's one share, off every band
+    else
+      for (const CellShare &share : cell_blend(u - i, i, nx, w - j, j, ny))
+        if (share.weight != 0)
+          add_cell(i + share.di,
+                   j + share.dj,
+                   share.weight,
+                   share.d_weight_dt * rx,
+                   share.d_weight_ds * ry);
+    v[0] = count;
+    return count;
   }
 
   void
   FdtdSurfaceReader::locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const
   {
     located.reset(located_entries, located_values);
-    int    nodes[located_entries];
-    double values[located_values];
     for (const SurfacePoint &p : points)
       {
-        const bool        inside = stencil_at(p.x_m, p.y_m, nodes, values);
+        const bool        inside = plate_.contains(p.x_m, p.y_m);
         const std::size_t k      = located.append(p, inside);
         if (inside)
           {
-            std::copy_n(nodes, located_entries, located.indices(k));
-            std::copy_n(values, located_values, located.values(k));
+            const int count = stencil_at(p.x_m, p.y_m, located.indices(k), located.values(k));
+            located.set_filled(k, count, 1 + 3 * count);
           }
+        else
+          located.set_filled(k, 0, 0);
       }
   }
 
@@ -98,18 +104,18 @@ namespace graindamp
             continue;
           }
         const int    *node   = located.indices(q);
-        const double *weight = located.values(q), *dx = weight + located_entries,
-                     *dy = weight + 2 * located_entries;
-        double height = 0, velocity = 0, sx = 0, sy = 0, rx = 0, ry = 0;
-        for (int c = 0; c < located_count(weight); ++c)
+        const double *values = located.values(q);
+        double        height = 0, velocity = 0, sx = 0, sy = 0, rx = 0, ry = 0;
+        for (int c = 0; c < located_count(values); ++c)
           {
-            const int p = node[c];
-            height += weight[c] * w[p];
+            const int     p = node[c];
+            const double *e = entry(values, c);
+            height += e[0] * w[p];
             // Second-order estimate of the velocity at t_n from w^n, w^{n-1}, w^{n-2}.
             const double v = (3 * w[p] - 4 * wo[p] + woo[p]) * half_rate;
-            velocity += weight[c] * v;
-            sx += dx[c] * w[p], sy += dy[c] * w[p];
-            rx += dx[c] * v, ry += dy[c] * v;
+            velocity += e[0] * v;
+            sx += e[1] * w[p], sy += e[2] * w[p];
+            rx += e[1] * v, ry += e[2] * v;
           }
         states[q] = {top + height + velocity * lead_s, velocity, sx, sy, rx, ry};
       }
@@ -131,13 +137,14 @@ namespace graindamp
         if (!located.on_plate(q))
           continue;
         const int    *node   = located.indices(q);
-        const double *weight = located.values(q);
-        for (int c = 0; c < located_count(weight); ++c)
+        const double *values = located.values(q);
+        for (int c = 0; c < located_count(values); ++c)
           {
-            const int p = node[c];
-            samples[q].displacement_m += weight[c] * wn[p];
-            samples[q].velocity_m_s += weight[c] * (up[p] - down[p]) * half_rate;
-            samples[q].acceleration_m_s2 += weight[c] * (up[p] - 2 * wn[p] + down[p]) * rate2;
+            const int    p      = node[c];
+            const double weight = entry(values, c)[0];
+            samples[q].displacement_m += weight * wn[p];
+            samples[q].velocity_m_s += weight * (up[p] - down[p]) * half_rate;
+            samples[q].acceleration_m_s2 += weight * (up[p] - 2 * wn[p] + down[p]) * rate2;
           }
       }
   }
@@ -173,9 +180,10 @@ namespace graindamp
   }
 
   void
-  FdtdSurfaceReader::spread_loads(const PlateLoads &loads,
-                                  NodalArray       &force,
-                                  std::vector<int> &loaded)
+  FdtdSurfaceReader::spread_loads(const PlateLoads    &loads,
+                                  NodalArray          &force,
+                                  std::vector<int>    &loaded,
+                                  std::vector<double> &shares)
   {
     // Each load over its four nodes, with its bilinear weights; its moments (a load at a
     // small offset from its point) with the weights' x- and y-derivatives (blended across
@@ -183,12 +191,19 @@ namespace graindamp
     const LocatedPoints &where = loads.where();
     for (std::size_t k = 0; k < loads.size(); ++k)
       if (where.on_plate(k))
-        for (int c = 0; c < located_count(where.values(k)); ++c)
-          {
-            const int node = where.indices(k)[c];
-            force[node] += nodal_share(loads, k, c);
-            loaded.push_back(node);
-          }
+        {
+          const double *values = where.values(k);
+          const double F = loads.force_N(k), Mx = loads.moment_x_N_m(k), My = loads.moment_y_N_m(k);
+          for (int c = 0; c < located_count(values); ++c)
+            {
+              const int     node  = where.indices(k)[c];
+              const double *e     = entry(values, c);
+              const double  share = F * e[0] + Mx * e[1] + My * e[2];
+              force[node] += share;
+              loaded.push_back(node);
+              shares.push_back(share);
+            }
+        }
   }
 
   // The located stencils hold padded node indices; nodal fields are unpadded.
@@ -222,14 +237,18 @@ namespace graindamp
                                    const std::size_t    k,
                                    PointWeights        &weights) const
   {
-    const double *w     = located.values(k);
-    const int     count = located_count(w);
+    const double *values = located.values(k);
+    const int     count  = located_count(values);
     weights.nodes.resize(count);
+    weights.value.resize(count), weights.slope_x.resize(count), weights.slope_y.resize(count);
     for (int c = 0; c < count; ++c)
-      weights.nodes[c] = layout_.node(located.indices(k)[c]);
-    weights.value.assign(w, w + count);
-    weights.slope_x.assign(w + located_entries, w + located_entries + count);
-    weights.slope_y.assign(w + 2 * located_entries, w + 2 * located_entries + count);
+      {
+        const double *e    = entry(values, c);
+        weights.nodes[c]   = layout_.node(located.indices(k)[c]);
+        weights.value[c]   = e[0];
+        weights.slope_x[c] = e[1];
+        weights.slope_y[c] = e[2];
+      }
   }
 
   SurfaceBox

@@ -24,14 +24,20 @@ namespace graindamp
     FdtdSurfaceReader(const PlateDescription &plate, const KirchhoffGridOperator &grid);
 
     // A located point: up to located_entries nodes (padded indices; the four around it, and
-    // those of the cells it is blended with) and, in its values, their weights in the value,
-    // then in the x- and in the y-slope, then their count.
+    // those of the cells it is blended with) and, in its values, their count, then each
+    // node's weights in the value, the x- and the y-slope side by side (node c's at
+    // entry(values, c)). Only the count's part is filled (LocatedPoints::set_filled).
     static constexpr int located_entries = 16;
-    static constexpr int located_values  = 3 * located_entries + 1;
+    static constexpr int located_values  = 1 + 3 * located_entries;
     static int
     located_count(const double *values)
     {
-      return static_cast<int>(values[3 * located_entries]);
+      return static_cast<int>(values[0]);
+    }
+    static const double *
+    entry(const double *values, const int c)
+    {
+      return values + 1 + 3 * c;
     }
     void
     locate(const std::vector<SurfacePoint> &points, LocatedPoints &located) const;
@@ -58,18 +64,14 @@ namespace graindamp
     std::pair<double, double>
     surface_height_range(const SurfaceBox &box, const NodalArray &w) const;
 
-    // Load k's share at its node c (0..3): F phi_c + M_x d phi_c/dx + M_y d phi_c/dy.
-    // (Inline: it is taken at every loaded node of every step.)
-    static double
-    nodal_share(const PlateLoads &loads, const std::size_t k, const int c)
-    {
-      const double *v = loads.where().values(k);
-      return loads.force_N(k) * v[c] + loads.moment_x_N_m(k) * v[located_entries + c] +
-             loads.moment_y_N_m(k) * v[2 * located_entries + c];
-    }
-    // Adds each load's shares to the padded nodal `force`, listing their nodes in `loaded`.
+    // Adds each load's shares to the padded nodal `force`, listing their nodes in `loaded`
+    // and the shares in `shares`, side by side: load k's at its node c,
+    //     F phi_c + M_x d phi_c/dx + M_y d phi_c/dy.
     static void
-    spread_loads(const PlateLoads &loads, NodalArray &force, std::vector<int> &loaded);
+    spread_loads(const PlateLoads    &loads,
+                 NodalArray          &force,
+                 std::vector<int>    &loaded,
+                 std::vector<double> &shares);
 
     // DiscretePlate's: the weights of a located point by unpadded node, a field of unpadded
     // nodal values at points, and the cell around a point.
@@ -85,8 +87,9 @@ namespace graindamp
     cell_around(const SurfacePoint &point) const;
 
   private:
-    // The stencil at (x, y) into `nodes` and `values`; false off the plate.
-    bool
+    // The stencil at (x, y), a point on the plate, into `nodes` and `values`; returns its
+    // count of nodes.
+    int
     stencil_at(double x, double y, int *nodes, double *values) const;
 
     const PlateDescription      &plate_;

@@ -82,6 +82,7 @@ graindamp_test(test_plate_contract WITH_TEST_PLATES LONG_ONLY "*/PlateContract.S
 graindamp_test(test_subcycling WITH_TEST_PLATES)
 graindamp_test(test_coupling_order)
 graindamp_test(test_state)
+graindamp_test(test_located_points)
 graindamp_test(test_contact_laws)
 graindamp_test(test_static_pack)
 graindamp_test(test_slepc_eigensolver)

@@ -87,7 +87,9 @@ namespace graindamp
     //   F_{m-1}      3/(2m): its own and the prediction of F_m (m = 1: F_0, 3/2).
     const double w = 1.0 / substeps_;
     compute_start_forces();
-    if (!trapezoidal_)
+    if (!trapezoidal_ && substeps_ == 1)
+      loads_.swap(start_forces_); // weight 1: they are the window's loads (loads_ is empty)
+    else if (!trapezoidal_)
       loads_.add_scaled(start_forces_, w);
     else
       {

@@ -287,6 +287,8 @@ namespace graindamp
     // from compute_forces). Each particle gathers its contacts in the order of the slots: as
     // the partner j of the rows before its own, then in its own row, the order in which a
     // loop over the contacts would add them.
+    if (batch_.size == 0)
+      return; // no pair touches: nothing to add
     if (parallel::on_calling_thread(p.size(), dem_blocks::rows))
       scatter_forces(p);
     else

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <atomic>
 #include <stdexcept>
+#include <utility>
 
 namespace graindamp
 {
@@ -26,6 +27,7 @@ namespace graindamp
     const std::size_t room = std::max<std::size_t>(16, 2 * points_.size());
     points_.resize(room);
     on_plate_.resize(room);
+    filled_.resize(room);
     index_data_.resize(room * indices_per_point_);
     value_data_.resize(room * values_per_point_);
   }
@@ -38,6 +40,7 @@ namespace graindamp
       grow();
     points_[k]   = point;
     on_plate_[k] = on_plate ? 1 : 0;
+    filled_[k]   = {indices_per_point_, values_per_point_};
     return k;
   }
 
@@ -50,10 +53,12 @@ namespace graindamp
   void
   LocatedPoints::assign_copy(const std::size_t j, const LocatedPoints &other, const std::size_t k)
   {
-    points_[j]   = other.point(k);
-    on_plate_[j] = other.on_plate(k) ? 1 : 0;
-    std::copy_n(other.indices(k), indices_per_point_, indices(j));
-    std::copy_n(other.values(k), values_per_point_, values(j));
+    points_[j]          = other.point(k);
+    on_plate_[j]        = other.on_plate(k) ? 1 : 0;
+    const Filled filled = other.filled_[k];
+    filled_[j]          = filled;
+    std::copy_n(other.indices(k), filled.indices, indices(j));
+    std::copy_n(other.values(k), filled.values, values(j));
   }
 
   void
@@ -83,6 +88,7 @@ namespace graindamp
     while (points_.size() < n)
       grow();
     size_ = n;
+    std::fill_n(filled_.begin(), n, Filled{indices_per_point_, values_per_point_});
     in.read(reinterpret_cast<char *>(points_.data()), n * sizeof(SurfacePoint));
     in.read(reinterpret_cast<char *>(on_plate_.data()), n);
     in.read(reinterpret_cast<char *>(index_data_.data()), n * indices_per_point_ * sizeof(int));
@@ -127,6 +133,15 @@ namespace graindamp
         serial_   = next_serial();
       }
     return *this;
+  }
+
+  void
+  PlateLoads::swap(PlateLoads &other) noexcept
+  {
+    std::swap(where_, other.where_);
+    force_.swap(other.force_), moment_x_.swap(other.moment_x_), moment_y_.swap(other.moment_y_);
+    source_.swap(other.source_);
+    std::swap(serial_, other.serial_);
   }
 
   void

@@ -39,6 +39,13 @@ namespace graindamp
     // Replaces point j by point k of `other` (same layout), with its located data.
     void
     assign_copy(std::size_t j, const LocatedPoints &other, std::size_t k);
+    // The leading part of point k's indices and values that the backend filled (all of
+    // them unless it says less): a copy of the point moves only that part.
+    void
+    set_filled(const std::size_t k, const int indices, const int values)
+    {
+      filled_[k] = {indices, values};
+    }
 
     std::size_t
     size() const
@@ -105,6 +112,11 @@ namespace graindamp
     std::vector<unsigned char> on_plate_;
     std::vector<int>           index_data_;
     std::vector<double>        value_data_;
+    struct Filled
+    {
+      int indices, values;
+    };
+    std::vector<Filled> filled_;
   };
 
   // Who applies a load: a contact of the DEM or the hammer (the backend reports the
@@ -128,6 +140,10 @@ namespace graindamp
     PlateLoads(const PlateLoads &other);
     PlateLoads &
     operator=(const PlateLoads &other);
+    // Exchanges the two sets, each keeping its loads' serial: the same sets under the other
+    // name, without a copy.
+    void
+    swap(PlateLoads &other) noexcept;
 
     // Empties the set; it is then a new set (serial()).
     void
