@@ -84,7 +84,7 @@ TEST_P(Determinism, TheSameSceneGivesBitIdenticalOutputs)
 INSTANTIATE_TEST_SUITE_P(EveryBackend,
                          Determinism,
                          ::testing::ValuesIn(graindamp::registered_backends()),
-                         [](const auto &info) { return info.param; });
+                         [](const auto &test_info) { return test_info.param; });
 
 TEST(ModeCache, TheFirstStoredEntryIsWhatEveryLaterRunReads)
 {

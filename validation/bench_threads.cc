@@ -137,6 +137,15 @@ namespace
   bool
   report(const char *what, const SpeedUp s, const int threads, const double target)
   {
+    if (profile_only)
+      {
+        // No one-thread side to compare with, and no verdict.
+        std::printf("%s: %d threads %.4g (--profile: no speed-up measured)\n",
+                    what,
+                    threads,
+                    s.many);
+        return true;
+      }
     const bool met = s.ratio() >= target;
     std::printf("%s: 1 thread %.4g, %d threads %.4g: %.2f x, paired %.2f x (target %.1f x: %s)\n",
                 what,
@@ -310,6 +319,14 @@ namespace
         double     contacts = 0;
         rate(scene, shaped, 10, &contacts);
         const SpeedUp s = alternate(repeat, threads, [&] { return rate(scene, shaped, steps); });
+        if (profile_only)
+          {
+            std::printf("%zu particles: %.4g particle-steps/s on %d threads (--profile)\n",
+                        shaped.particles().size(),
+                        s.many,
+                        threads);
+            continue;
+          }
         std::printf("%zu particles (%.2f particle-particle contacts a particle): %.4g "
                     "particle-steps/s on 1 thread, %.4g on %d (%.2f x)\n",
                     shaped.particles().size(),
