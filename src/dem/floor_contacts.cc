@@ -212,7 +212,19 @@ namespace graindamp
     first_contact_ = contacts.batch().size;
     contact_patch_.clear(), contact_offset_x_m_.clear(), contact_offset_y_m_.clear();
     floor_contact_count_ = 0;
-    for (std::size_t k = 0; k < floor_particles_.size(); ++k)
+    // The scale 1/|(-w_x, -w_y, 1)| of each surface's normal, in a pass of its own over the
+    // slopes copied side by side: a loop that vectorises its square roots and divisions.
+    const std::size_t n = floor_particles_.size();
+    normal_scale_.resize(n), slope_x_.resize(n), slope_y_.resize(n);
+    for (std::size_t k = 0; k < n; ++k)
+      slope_x_[k] = surface_[k].slope_x, slope_y_[k] = surface_[k].slope_y;
+    const double *const __restrict sx = slope_x_.data();
+    const double *const __restrict sy = slope_y_.data();
+    double *const __restrict scale    = normal_scale_.data();
+#pragma omp simd
+    for (std::size_t k = 0; k < n; ++k)
+      scale[k] = 1.0 / std::sqrt(1.0 + sx[k] * sx[k] + sy[k] * sy[k]);
+    for (std::size_t k = 0; k < n; ++k)
       {
         const std::size_t   i = floor_particles_[k];
         const double        r = p.radius[i];
@@ -220,9 +232,9 @@ namespace graindamp
         if (!std::isfinite(s.height_m))
           continue; // off the plate
         // Distance of the centre from the tangent plane, normal (-w_x, -w_y, 1)/|.|.
-        const double norm    = 1.0 / std::sqrt(1.0 + s.slope_x * s.slope_x + s.slope_y * s.slope_y);
-        const double overlap = r - (p.z[i] - s.height_m) * norm;
-        const std::size_t patch = static_cast<std::size_t>(patch_of_[i]);
+        const double      norm    = normal_scale_[k];
+        const double      overlap = r - (p.z[i] - s.height_m) * norm;
+        const std::size_t patch   = static_cast<std::size_t>(patch_of_[i]);
         if (overlap > 0)
           {
             // The contact point, centre - (r - overlap) n, stands off the centre by

@@ -97,6 +97,8 @@ namespace graindamp
     // The particles near the floor or the lid, and the surface under each.
     std::vector<int>          floor_particles_;
     std::vector<SurfaceState> surface_;
+    // push_contacts' scratch: the slopes under each and its normal's 1/|(-w_x, -w_y, 1)|.
+    std::vector<double> slope_x_, slope_y_, normal_scale_;
     // The patches: located_'s point k is patch k's, patch_of_ gives each particle's patch
     // (-1: none), patch_load_ the load it put in the plate's loads (-1: none yet), of the
     // set with serial patch_loads_serial_.
