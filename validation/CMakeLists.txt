@@ -22,3 +22,5 @@ add_subdirectory(ritz)
 # One scene on two threads against one: validation/bench_threads.cc.
 add_executable(bench_threads bench_threads.cc)
 graindamp_link(bench_threads)
+# The settled static bed it keeps, in its own build folder.
+target_compile_definitions(bench_threads PRIVATE GRAINDAMP_BENCH_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")

@@ -185,13 +185,13 @@ namespace
   }
 
   // The static bed, settled for 0.15 s with the scene's settling damping; kept in the
-  // working folder after the first run, under the checkpoint format's number (a bed kept
-  // by another build that does not load is settled again).
+  // benchmark's build folder after the first run, under the checkpoint format's number (a
+  // bed kept by another build that does not load is settled again).
   DemModel
   settled_static_bed(const Scene &scene)
   {
-    const std::string cache =
-      "bench_threads_static_bed." + std::to_string(checkpoint::checkpoint_format) + ".bin";
+    const std::string cache = std::string(GRAINDAMP_BENCH_FOLDER) + "/bench_threads_static_bed." +
+                              std::to_string(checkpoint::checkpoint_format) + ".bin";
     DemModel     dem = *create_particles(scene);
     const double dt  = scene.simulation.time_step_s;
     if (std::ifstream in{cache, std::ios::binary})
