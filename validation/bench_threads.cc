@@ -117,9 +117,7 @@ namespace
   SpeedUp
   alternate(const int repeat, const int threads, const std::function<double()> &measure)
   {
-    std::vector<double> one{1}, many;
-    if (!profile_only)
-      one.clear();
+    std::vector<double> one, many;
     for (int r = 0; r < repeat; ++r)
       {
         threads::use(1);
@@ -128,10 +126,12 @@ namespace
         threads::use(threads);
         many.push_back(measure());
       }
+    if (profile_only)
+      return {0, median(many), 0}; // no one-thread side
     std::vector<double> pairs;
-    for (std::size_t r = 0; r < many.size() && !profile_only; ++r)
+    for (std::size_t r = 0; r < many.size(); ++r)
       pairs.push_back(many[r] / one[r]);
-    return {median(one), median(many), profile_only ? 0.0 : median(pairs)};
+    return {median(one), median(many), median(pairs)};
   }
 
   bool
