@@ -1,6 +1,7 @@
 # The SLEPc eigen-solver and the modal-reduced plate backend: the lowest eigenpairs of
 # K x = lambda M x by shift-and-invert Krylov-Schur, generic over the discretisation.
 add_library(graindamp_modal OBJECT
+  cached_row_shapes.cc
   exact_modal_step.cc
   modal_basis.cc
   modal_options.cc
@@ -10,6 +11,7 @@ add_library(graindamp_modal OBJECT
   modal_oscillators.cc
   modal_plate.cc
   mode_cache.cc
+  nodal_field_shapes.cc
   plate_modes.cc
   shape_cache.cc
   slepc_eigensolver.cc

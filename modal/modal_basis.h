@@ -140,6 +140,12 @@ namespace graindamp
     combine(const PointWeights &weights, double *out, long stride) const;
     std::vector<double>
     shapes_at(const SurfacePoint &point) const;
+    // B's rows at the source's nodes (n x N): B(x) = sum_a N_a(x) row a.
+    const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> &
+    nodal_rows() const
+    {
+      return rows_;
+    }
     // How many points evaluate() evaluated (restored with a saved state).
     long
     evaluations() const

@@ -46,6 +46,14 @@ namespace graindamp
   }
 
 
+  bool
+  uses_nodal_fields(const ModalOptions &options, const long source_nodes)
+  {
+    if (options.shape_evaluation == "auto")
+      return options.predicted_points >= 0.5 * static_cast<double>(source_nodes);
+    return options.shape_evaluation == "nodal fields";
+  }
+
   ModalOptions
   modal_options_for(const ParameterSection &own,
                     const PlateDescription &plate,
@@ -56,6 +64,8 @@ namespace graindamp
     o.cutoff_factor                = own.get_double("Cutoff factor");
     o.static_correction            = own.get_bool("Static correction");
     o.double_shapes                = own.get("Shape precision") == "double";
+    o.shape_evaluation             = own.get("Shape evaluation");
+    o.predicted_points             = needs.predicted_contact_points;
     o.static_points_per_wavelength = own.get_double("Static points per wavelength");
     const std::string cache        = own.get("Cache");
     o.cache_folder                 = cache == "none"    ? "" :
@@ -156,6 +166,19 @@ namespace graindamp
                 "of their part of the surface and the loads and takes 0.7 of the time "
                 "(modal/mixed_precision_shapes.h); double = all in double, for checks at "
                 "double round-off.");
+    own.declare("Shape evaluation",
+                "auto",
+                ValueSpec::selection({"auto", "cached rows", "nodal fields"}),
+                "How the mode shapes at the contacts are evaluated: cached rows = each contact "
+                "point's shapes combined from the basis once and kept (3 x the basis's size "
+                "values a point, read each plate step: the cheaper for up to some hundreds of "
+                "points); nodal fields = the basis's displacement and velocity at the source's "
+                "nodes once a plate step, read at each point from its cell's nodes, and the "
+                "loads summed on the nodes (the cheaper for a bed that covers much of the "
+                "plate); auto = nodal fields where the contact points predicted on the plate "
+                "are at least half the source's nodes. Both are exact to round-off "
+                "(modal/entry_shapes.h); nodal fields are in double whatever the Shape "
+                "precision.");
     own.declare("Cache",
                 "default",
                 ValueSpec::text("a folder, 'default' or 'none'"),

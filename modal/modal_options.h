@@ -15,10 +15,14 @@ namespace graindamp
 
   struct ModalOptions
   {
-    int         modes                        = 0; // 0 = every mode below cutoff_factor x band
-    double      cutoff_factor                = 4;
-    bool        static_correction            = true;
-    bool        double_shapes                = false; // Shape precision = double
+    int    modes             = 0; // 0 = every mode below cutoff_factor x band
+    double cutoff_factor     = 4;
+    bool   static_correction = true;
+    bool   double_shapes     = false; // Shape precision = double
+    // Shape evaluation: "auto", "cached rows" or "nodal fields" (entry_shapes.h), and the
+    // contact points predicted on the plate at once that `auto` weighs against the nodes.
+    std::string shape_evaluation             = "auto";
+    double      predicted_points             = 0;
     double      static_points_per_wavelength = 10;
     std::string cache_folder;    // "" = no cache
     double      time_step_s = 0; // 0 = automatic
@@ -41,6 +45,12 @@ namespace graindamp
   modal_options_for(const ParameterSection &own,
                     const PlateDescription &plate,
                     const ModellingNeeds   &needs);
+
+  // Whether the shape cache reads its entries through the basis's nodal fields: asked for,
+  // or by `auto` where the predicted contact points are at least half the source's nodes
+  // (where the nodal fields stream fewer bytes a window than the rows; entry_shapes.h).
+  bool
+  uses_nodal_fields(const ModalOptions &options, long source_nodes);
 
   // The model's error of the truncation at these options (accuracy_models.h).
   double

@@ -96,7 +96,9 @@ namespace graindamp
     , options_(options)
     , band_Hz_(needs.frequency_band_Hz)
     , basis_(std::move(source), plate, needs, options)
-    , cache_(basis_, options.double_shapes)
+    , cache_(basis_,
+             options.double_shapes,
+             uses_nodal_fields(options, static_cast<long>(basis_.nodal_rows().rows())))
   {
     const long N = basis_size();
     contact_load_.setZero(N), hammer_load_.setZero(N);
@@ -566,7 +568,10 @@ namespace graindamp
         json.end_object();
       }
     json.field("modal_static_points", static_cast<long>(basis_.static_points().size()));
-    json.field("modal_shape_precision", std::string(options_.double_shapes ? "double" : "mixed"));
+    json.field("modal_shape_evaluation",
+               std::string(cache_.nodal_fields() ? "nodal fields" : "cached rows"));
+    json.field("modal_shape_precision",
+               std::string(options_.double_shapes || cache_.nodal_fields() ? "double" : "mixed"));
     json.field("modal_static_vectors", basis_.static_vectors());
     json.field("modal_heave_vector", basis_.heave_added());
     json.field("modal_basis_size", basis_size());

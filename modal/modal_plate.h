@@ -136,16 +136,20 @@ namespace graindamp
     TimeStepNeeds
     time_step_needs(double frequency_band_Hz) const override;
     // A cost per basis vector and step, and one per basis vector for each point read and
-    // loaded (fitted to the plate times validation/bench_modal.py prints).
+    // loaded: with cached rows fitted to the plate times validation/bench_modal.py prints,
+    // with nodal fields to the plate and surface times of validation/scenes/large_bed.prm
+    // (6668 points: the fields at the bed's nodes, the points' reads at their nodes).
     double
     step_cost_estimate_s(std::size_t surface_points) const
     {
-      return step_cost_s(static_cast<double>(basis_size()), static_cast<double>(surface_points));
+      return step_cost_s(static_cast<double>(basis_size()),
+                         static_cast<double>(surface_points),
+                         cache_.nodal_fields());
     }
     static double
-    step_cost_s(const double basis_vectors, const double surface_points)
+    step_cost_s(const double basis_vectors, const double surface_points, const bool nodal_fields)
     {
-      return (24e-9 + 0.86e-9 * surface_points) * basis_vectors;
+      return (24e-9 + (nodal_fields ? 0.2e-9 : 0.86e-9) * surface_points) * basis_vectors;
     }
     // The shape cache at its largest (see the header): 6 entries per point, at least
     // shape_pool_budget_B.

@@ -137,8 +137,9 @@ namespace graindamp
       else if (plate.stiffness_damping_s > 0)
         fastest = std::min(top, 2 * 0.02 / plate.stiffness_damping_s); // zeta ~ xi omega / 2
       f.step_needs       = ModalPlate::step_needs(o, band, point_mass, fastest);
-      f.step_base_s      = ModalPlate::step_cost_s(basis, 0);
-      f.step_per_point_s = ModalPlate::step_cost_s(basis, 1) - f.step_base_s;
+      const bool nodal   = uses_nodal_fields(o, static_cast<long>(dofs));
+      f.step_base_s      = ModalPlate::step_cost_s(basis, 0, nodal);
+      f.step_per_point_s = ModalPlate::step_cost_s(basis, 1, nodal) - f.step_base_s;
       return f;
     }
 

@@ -1,5 +1,8 @@
 #include "modal/shape_cache.h"
 
+#include "modal/cached_row_shapes.h"
+#include "modal/nodal_field_shapes.h"
+
 #include "src/base/binary_io.h"
 #include "src/base/parallel_blocks.h"
 #include "src/plate/face_blend.h"
@@ -27,19 +30,25 @@ namespace graindamp
     }
   } // namespace
 
-  ModalShapeCache::ModalShapeCache(const ModalBasis &basis, const bool double_shapes)
+  ModalShapeCache::ModalShapeCache(const ModalBasis &basis,
+                                   const bool        double_shapes,
+                                   const bool        nodal_fields)
     : basis_(&basis)
-    , double_rows_(double_shapes ? basis.size() : MixedPrecisionShapes::mixed_double_rows)
+    , nodal_fields_(nodal_fields)
   {
+    if (nodal_fields)
+      shapes_ = std::make_unique<NodalFieldShapes>(basis.nodal_rows());
+    else
+      shapes_ = std::make_unique<CachedRowShapes>(
+        basis, double_shapes ? basis.size() : MixedPrecisionShapes::mixed_double_rows);
     // The reuse radius from the highest kept mode (the test measures the static vectors'
     // error at it too).
     const double top_kept =
       std::sqrt(std::max(1.0, basis.omega2().head(basis.kept_modes()).maxCoeff()));
     tolerance_m_ = shape_reuse_k_dx / ModalBasis::wavenumber(basis.plate(), top_kept);
-    shapes_.reset(basis.size(), double_rows_);
     shape_pool_limit_ =
       std::max(1024L,
-               static_cast<long>(shape_pool_budget_B / (shapes_.entry_bytes() + sizeof(Entry))));
+               static_cast<long>(shape_pool_budget_B / (shapes_->entry_bytes() + sizeof(Entry))));
   }
 
   void
@@ -48,11 +57,7 @@ namespace graindamp
                                     const Eigen::VectorXd &q_before,
                                     const Eigen::VectorXd &v_before)
   {
-    // q_n, v_n, q_{n-1}, v_{n-1}, as the entries' rows are held.
-    shapes_.set_state(0, q);
-    shapes_.set_state(1, v);
-    shapes_.set_state(2, q_before);
-    shapes_.set_state(3, v_before);
+    shapes_->set_window_state(q, v, q_before, v_before);
   }
 
   void
@@ -82,11 +87,11 @@ namespace graindamp
           {
             const long room = std::min(std::max(64L, 2 * pool), shape_pool_limit_);
             entries_.reserve(room);
-            shapes_.reserve(room);
+            shapes_->reserve(room);
           }
         e = static_cast<int>(entries_.size());
         entries_.emplace_back();
-        shapes_.add_entry();
+        shapes_->add_entry();
       }
     Entry &entry            = entries_[e];
     entry.x                 = point.x_m;
@@ -102,20 +107,7 @@ namespace graindamp
   void
   ModalShapeCache::store_pending_shapes() const
   {
-    // Each entry's shapes are its own (the basis's rows by its weights): in blocks of a few
-    // entries, each combined as it would be alone.
-    constexpr parallel::Blocks blocks{2, 8};
-    const long                 N = basis_->size();
-    parallel::for_blocks(pending_shapes_.count, blocks, [&](std::size_t begin, std::size_t end) {
-      thread_local std::vector<double> rows;
-      rows.resize(3 * N);
-      for (std::size_t k = begin; k < end; ++k)
-        {
-          const PendingShapes::Item &item = pending_shapes_.items[k];
-          basis_->combine(item.weights, rows.data(), N);
-          shapes_.store(item.entry, rows.data(), N);
-        }
-    });
+    shapes_->store(pending_shapes_);
     pending_shapes_.count = 0;
   }
 
@@ -162,13 +154,13 @@ namespace graindamp
   double
   ModalShapeCache::bytes() const
   {
-    return shapes_.bytes() + static_cast<double>(entries_.capacity() * sizeof(Entry));
+    return shapes_->bytes() + static_cast<double>(entries_.capacity() * sizeof(Entry));
   }
 
   double
   ModalShapeCache::memory_estimate_B(const std::size_t surface_points) const
   {
-    const double entry = static_cast<double>(shapes_.entry_bytes() + sizeof(Entry));
+    const double entry = static_cast<double>(shapes_->entry_bytes() + sizeof(Entry));
     // The pool grows when more than 3/4 of it was used in two windows, at most 2 entries
     // per point, so to less than 2 x 8/3 entries per point.
     return std::max(shape_pool_budget_B, 6.0 * static_cast<double>(surface_points) * entry);
@@ -267,9 +259,9 @@ namespace graindamp
     if (entry.projection_window == window_ - 1 && entry.projection_window >= continuous_since_)
       std::copy(entry.state_dots + 1, entry.state_dots + 4, before);
     else
-      shapes_.products<3>(e, {0, 1, 2}, {3, 2, 2}, before);
+      shapes_->before_products(e, before);
     double *d = entry.state_dots; // B . q_n, B . v_n, dB/dx . q_n, dB/dy . q_n
-    shapes_.products<4>(e, {0, 0, 1, 2}, {0, 1, 0, 0}, d);
+    shapes_->window_products(e, d);
     double *p = entry.projection;
     p[0] = d[0], p[1] = d[1], p[2] = (0.5 / dt_) * (d[1] - before[0]);
     p[3] = d[2], p[4] = (d[2] - before[1]) / dt_, p[5] = 0;
@@ -318,7 +310,7 @@ namespace graindamp
         const double *m = entries_[entries[k]].moments + first_moment;
         std::copy(m, m + 3, gather_moments_.data() + 3 * k);
       }
-    shapes_.gather(entries, gather_moments_, load);
+    shapes_->gather(entries, gather_moments_, load);
   }
 
   void
@@ -352,12 +344,11 @@ namespace graindamp
     forwarded_.clear();
     for (const auto &[stale, entry, generation] : forwarded)
       forwarded_[stale] = {static_cast<int>(entry), static_cast<int>(generation)};
-    const long N = basis_->size();
-    shapes_.reset(N, double_rows_);
+    shapes_->clear();
     pending_shapes_.count = 0;
     for (std::size_t e = 0; e < entries_.size(); ++e)
       {
-        shapes_.add_entry();
+        shapes_->add_entry();
         basis_->weights_at({entries_[e].x, entries_[e].y},
                            pending_shapes_.push(static_cast<int>(e)));
       }

@@ -11,9 +11,10 @@
 // plate reuses its entry for the whole run; one that rolls makes a new entry every few
 // micrometres.
 //
-// Per window an entry costs 4 dot products of length N (its surface, project()) and,
-// loaded, 3N multiply-adds (its load, gather_loads()). Its values are held with the 8 lowest
-// basis vectors in double and the rest in float (`Shape precision`, MixedPrecisionShapes).
+// An entry's shapes are held as the basis's rows at its centre, then per window it costs 4
+// dot products of length N (its surface, project()) and, loaded, 3N multiply-adds (its load,
+// gather_loads()); or as its centre's weights on the source's nodes, read through the
+// basis's nodal fields, which a window evaluates once (`Shape evaluation`, entry_shapes.h).
 //
 // Memory. An entry unused for entry_lifetime_steps windows is freed for reuse. A point
 // that moves makes a new entry every window, so a pool of moving points would grow to that
@@ -28,7 +29,7 @@
 // point, found again through the forwarding table (entry_of).
 #pragma once
 
-#include "modal/mixed_precision_shapes.h"
+#include "modal/entry_shapes.h"
 #include "modal/modal_basis.h"
 
 #include "src/plate/plate_model.h"
@@ -37,34 +38,13 @@
 
 #include <algorithm>
 #include <iosfwd>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
 
 namespace graindamp
 {
-  // New entries whose shapes are still to be combined (ModalBasis::combine): the entry
-  // and its point's weights. The weights' vectors are kept from window to window.
-  struct PendingShapes
-  {
-    struct Item
-    {
-      int          entry;
-      PointWeights weights;
-    };
-    std::vector<Item> items;
-    std::size_t       count = 0;
-
-    PointWeights &
-    push(const int entry)
-    {
-      if (count == items.size())
-        items.emplace_back();
-      items[count].entry = entry;
-      return items[count++].weights;
-    }
-  };
-
   class ModalShapeCache
   {
   public:
@@ -88,8 +68,10 @@ namespace graindamp
       double     moments[6]    = {}; // the window's F, F dx, F dy: contacts, then hammer
     };
 
-    // For `basis` (which must outlive the cache), its shapes in double or mixed precision.
-    ModalShapeCache(const ModalBasis &basis, bool double_shapes);
+    // For `basis` (which must outlive the cache), its entries' shapes as the basis's rows in
+    // double or mixed precision, or as nodal weights read through the basis's nodal fields
+    // (entry_shapes.h).
+    ModalShapeCache(const ModalBasis &basis, bool double_shapes, bool nodal_fields = false);
 
     // ---- the windows: one per plate step
     void
@@ -141,7 +123,7 @@ namespace graindamp
     void
     combination(const int e, const double dx, const double dy, Eigen::VectorXd &phi) const
     {
-      shapes_.combination(e, dx, dy, phi);
+      shapes_->combination(e, dx, dy, phi);
     }
 
     // ---- the window's loads
@@ -194,7 +176,12 @@ namespace graindamp
     double
     unit_round_off() const
     {
-      return shapes_.unit_round_off();
+      return shapes_->unit_round_off();
+    }
+    bool
+    nodal_fields() const
+    {
+      return nodal_fields_;
     }
 
     // The entries (centre, cell, generation, last use, the window's projections and
@@ -234,12 +221,12 @@ namespace graindamp
     gather_load(const std::vector<int> &entries, int first_moment, Eigen::VectorXd &load) const;
 
     const ModalBasis *basis_;
-    long              double_rows_;
+    bool              nodal_fields_;
     double            tolerance_m_ = 0;
     double            dt_          = 0;
     // Mutable: locate() and the readers are const.
     mutable std::vector<Entry>   entries_;
-    mutable MixedPrecisionShapes shapes_;         // per entry B, dB/dx, dB/dy; the window's state
+    std::unique_ptr<EntryShapes> shapes_;         // per entry B, dB/dx, dB/dy; the window's state
     mutable PendingShapes        pending_shapes_; // new_entry()'s
     mutable std::vector<int>     free_entries_;
     // The pool's size at which new_entry() makes room first (make_room_in_pool()).

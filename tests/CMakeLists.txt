@@ -168,9 +168,20 @@ add_test(NAME Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
                  --set "Backend/FDTD/Grid spacing=0.0035" --set "Backend/Rigid/Motion amplitude=0.0005"
                  --set "Simulation/Settling time=0.003" --set "Simulation/End time=0.001"
                  --set "Output/Particle interval=0.0005")
+# The same bed on `modal` reading its shapes through the basis's nodal fields (a bed that
+# covers much of the plate chooses them).
+add_test(NAME Threads.ABedOnModalNodalFieldsHasTheBitsOfOneThreadOnTwoAndThree
+         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
+                 --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3 --backends modal
+                 --set Particles/Count=2000 --set "Container/Size x=0.2"
+                 --set "Container/Size y=0.2" --set "Particles/Lattice spacing=0.008"
+                 --set "Backend/Modal/Shape evaluation=nodal fields"
+                 --set "Simulation/Settling time=0.003" --set "Simulation/End time=0.001"
+                 --set "Output/Particle interval=0.0005")
 # GRAINDAMP_TEST_PARALLEL_FROM=0: every loop in parallel, however short (src/base/threads.h).
 set_tests_properties(Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
                      Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
+                     Threads.ABedOnModalNodalFieldsHasTheBitsOfOneThreadOnTwoAndThree
                      PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2
                                 COST ${two_core_test_cost}
                                 ENVIRONMENT GRAINDAMP_TEST_PARALLEL_FROM=0)
@@ -217,4 +228,5 @@ graindamp_test(test_modal_step)
 graindamp_test(test_modal_plate)
 graindamp_test(test_modal_shape_cache)
 graindamp_test(test_mixed_precision_shapes)
+graindamp_test(test_nodal_field_shapes)
 target_link_libraries(test_modal_plate PRIVATE graindamp_ritz)

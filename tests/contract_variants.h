@@ -1,6 +1,7 @@
 // The variants the plate contract runs (tests/test_plate_contract.cc): every deforming
-// backend of the registry by its name, and fem_mindlin, the `fem` backend with the
-// Reissner-Mindlin theory, which passes the same contract.
+// backend of the registry by its name, fem_mindlin, the `fem` backend with the
+// Reissner-Mindlin theory, and modal_nodal_fields, `modal` reading its shapes through the
+// basis's nodal fields (modal/entry_shapes.h), which pass the same contract.
 #pragma once
 
 #include "src/plate/plate_registry.h"
@@ -25,7 +26,8 @@ namespace graindamp::testing
   extra_variants()
   {
     static const std::map<std::string, ContractVariant> variants = {
-      {"fem_mindlin", {"fem", {"Backend/FEM/Theory=mindlin", "Backend/FEM/Cell size=0.05"}}}};
+      {"fem_mindlin", {"fem", {"Backend/FEM/Theory=mindlin", "Backend/FEM/Cell size=0.05"}}},
+      {"modal_nodal_fields", {"modal", {"Backend/Modal/Shape evaluation=nodal fields"}}}};
     return variants;
   }
 

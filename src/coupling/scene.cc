@@ -1,6 +1,7 @@
 #include "src/coupling/scene.h"
 
 #include "src/base/errors.h"
+#include "src/coupling/run_warnings.h"
 #include "src/coupling/time_step.h"
 #include "src/plate/accuracy_models.h"
 #include "src/plate/plate_registry.h"
@@ -157,7 +158,11 @@ namespace graindamp
                                        needs.frequency_band_Hz,
                                        accuracy::largest_reach_over_band * needs.frequency_band_Hz);
     if (particles.total_count() > 0)
-      needs.contact_reach_Hz = 1 / plate_contact_time_s(*this);
+      {
+        needs.contact_reach_Hz = 1 / plate_contact_time_s(*this);
+        needs.predicted_contact_points =
+          predicted_points_on_plate(*this, static_cast<double>(particles.total_count()));
+      }
     return needs;
   }
 

@@ -232,8 +232,12 @@ namespace graindamp
     // contact time of a particle on the plate at the scene's largest impact speed (the one
     // the time step resolves); 0 without particles. A truncated basis (modal)
     // keeps the modes up to it (src/plate/accuracy_models.h, "under the loads").
-    double                    contact_reach_Hz    = 0;
-    bool                      has_particle_region = false;
+    double contact_reach_Hz = 0;
+    // The particles predicted to rest on the plate at once (at most a layer's worth of the
+    // particle region); 0 without particles. A backend that evaluates its surface per point
+    // or per node (modal) chooses by it.
+    double                    predicted_contact_points = 0;
+    bool                      has_particle_region      = false;
     SurfaceBox                particle_region{0, 0, 0, 0};
     std::vector<SurfacePoint> load_points;
   };
