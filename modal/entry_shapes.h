@@ -12,11 +12,13 @@
 //   entry reads them at its nodes; the loads are summed on the nodes, f = sum N_a F, then
 //   taken onto the basis once, R^T f.
 //
-// The rows cost 24N bytes per contact point and window, the nodal fields 16 n N bytes per
-// window however many points: the second pays from about n/2 points on (a bed covering the
-// plate; Backend/Modal/Shape evaluation, modal_options.h). Both read the surface and take the
-// load through the same numbers, so the work that the plate receives (load . Delta q) and the
-// work that the DEM gives (F . surface velocity) stay equal to round-off either way.
+// The rows cost 24N bytes per contact point and window, the nodal fields at most 16 n N
+// bytes per window however many points, and the rows' bytes stay in the caches for the
+// smaller beds: the second pays from about n points on (a bed covering the plate;
+// Backend/Modal/Shape evaluation, modal_options.h; validation/bench_shape_evaluation.py
+// times both). Both read the surface and take the load through the same numbers, so the
+// work that the plate receives (load . Delta q) and the work that the DEM gives (F . surface
+// velocity) stay equal to round-off either way.
 #pragma once
 
 #include "src/plate/discrete_plate.h"

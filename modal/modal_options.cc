@@ -50,7 +50,7 @@ namespace graindamp
   uses_nodal_fields(const ModalOptions &options, const long source_nodes)
   {
     if (options.shape_evaluation == "auto")
-      return options.predicted_points >= 0.5 * static_cast<double>(source_nodes);
+      return options.predicted_points >= static_cast<double>(source_nodes);
     return options.shape_evaluation == "nodal fields";
   }
 
@@ -176,7 +176,7 @@ namespace graindamp
                 "nodes once a plate step, read at each point from its cell's nodes, and the "
                 "loads summed on the nodes (the cheaper for a bed that covers much of the "
                 "plate); auto = nodal fields where the contact points predicted on the plate "
-                "are at least half the source's nodes. Both are exact to round-off "
+                "are at least the source's nodes. Both are exact to round-off "
                 "(modal/entry_shapes.h); nodal fields are in double whatever the Shape "
                 "precision.");
     own.declare("Cache",

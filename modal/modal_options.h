@@ -47,8 +47,8 @@ namespace graindamp
                     const ModellingNeeds   &needs);
 
   // Whether the shape cache reads its entries through the basis's nodal fields: asked for,
-  // or by `auto` where the predicted contact points are at least half the source's nodes
-  // (where the nodal fields stream fewer bytes a window than the rows; entry_shapes.h).
+  // or by `auto` where the predicted contact points are at least the source's nodes (where
+  // the nodal fields are the faster; entry_shapes.h, validation/bench_shape_evaluation.py).
   bool
   uses_nodal_fields(const ModalOptions &options, long source_nodes);
 

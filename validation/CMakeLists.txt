@@ -24,3 +24,8 @@ add_executable(bench_threads bench_threads.cc)
 graindamp_link(bench_threads)
 # The settled static bed it keeps, in its own build folder.
 target_compile_definitions(bench_threads PRIVATE GRAINDAMP_BENCH_FOLDER="${CMAKE_CURRENT_BINARY_DIR}")
+
+# Whether a threaded sparse Cholesky would speed up the fem plate's step: its solve timed
+# with CHOLMOD's simplicial and supernodal factors (validation/bench_fem_solve.cc).
+add_executable(bench_fem_solve bench_fem_solve.cc)
+graindamp_link(bench_fem_solve)
