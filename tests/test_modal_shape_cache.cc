@@ -3,9 +3,9 @@
 // entry_lifetime_steps windows are freed and their slots reused, a point whose entry was
 // freed reads a fresh one at its own position, and the pool stays within its memory
 // estimate.
-#include "fem/fem_plate.h"
-#include "modal/modal_basis.h"
 #include "modal/shape_cache.h"
+
+#include "tests/coarse_modal_basis.h"
 
 #include <gtest/gtest.h>
 
@@ -16,36 +16,18 @@ using namespace graindamp;
 
 namespace
 {
-  // A coarse fem source (4 x 4 cells) and its 20 lowest modes, without the cache folder.
-  struct Fixture
+  // The coarse basis and its cache, at rest.
+  struct Fixture : graindamp::testing::CoarseModalBasis
   {
-    PlateDescription plate;
-    ModalBasis       basis;
-    ModalShapeCache  cache;
-    Eigen::VectorXd  zero;
+    ModalShapeCache cache;
+    Eigen::VectorXd zero;
 
     Fixture()
-      : basis(std::make_unique<FemPlate>(plate, resolution()), plate, {}, options())
-      , cache(basis, false)
+      : cache(basis, false)
       , zero(Eigen::VectorXd::Zero(basis.size()))
     {
       cache.set_time_step(1e-5);
       cache.set_window_state(zero, zero, zero, zero);
-    }
-    static C0ipResolution
-    resolution()
-    {
-      C0ipResolution r;
-      r.cells_x = r.cells_y = 4;
-      return r;
-    }
-    static ModalOptions
-    options()
-    {
-      ModalOptions o;
-      o.modes             = 20;
-      o.static_correction = false;
-      return o;
     }
   };
 } // namespace

@@ -2,10 +2,10 @@
 // (modal/cached_row_shapes.h, in double): the same surface, slopes, loads and combinations at
 // the same entries, to round-off, on a coarse fem source and its 20 lowest modes; the fields
 // of a continued window are those of the window before, to the bit.
-#include "fem/fem_plate.h"
 #include "modal/cached_row_shapes.h"
-#include "modal/modal_basis.h"
 #include "modal/nodal_field_shapes.h"
+
+#include "tests/coarse_modal_basis.h"
 
 #include <gtest/gtest.h>
 
@@ -17,30 +17,10 @@ using namespace graindamp;
 
 namespace
 {
-  struct Fixture
+  struct Fixture : graindamp::testing::CoarseModalBasis
   {
-    PlateDescription plate;
-    ModalBasis       basis;
-    std::mt19937     random{7};
+    std::mt19937 random{7};
 
-    Fixture()
-      : basis(std::make_unique<FemPlate>(plate, resolution()), plate, {}, options())
-    {}
-    static C0ipResolution
-    resolution()
-    {
-      C0ipResolution r;
-      r.cells_x = r.cells_y = 4;
-      return r;
-    }
-    static ModalOptions
-    options()
-    {
-      ModalOptions o;
-      o.modes             = 20;
-      o.static_correction = false;
-      return o;
-    }
     Eigen::VectorXd
     state()
     {
