@@ -533,6 +533,8 @@ namespace graindamp
       text += " (the contacts' reach 1 / t_c = " + format_display(options_.contact_reach_left_Hz) +
               " Hz left above the cut-off: more than " +
               format_display(accuracy::modal_most_modes_for_contacts) + " modes below it)";
+    if (cache_.nodal_fields())
+      text += " (the contact points read through the basis's nodal fields: Shape evaluation)";
     return text + ", of " + basis_.source().resolution();
   }
 

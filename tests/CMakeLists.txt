@@ -155,7 +155,8 @@ set_tests_properties(ExtremesSmall PROPERTIES TIMEOUT 1200 LABELS "slow;validati
 graindamp_use_deal_ii(test_slepc_eigensolver)
 
 # Threads: the paper's scene, and a bed of 2000 spheres on a finer grid, on every backend
-# with 1, 2 and 3 threads, to the same bits.
+# with 1, 2 and 3 threads, to the same bits (the bed's `modal` reading its contact points
+# through the basis's nodal fields, the paper scene's through its cached rows).
 add_test(NAME Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
          COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
                  --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3
@@ -166,22 +167,12 @@ add_test(NAME Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
                  --set Particles/Count=2000 --set "Container/Size x=0.2"
                  --set "Container/Size y=0.2" --set "Particles/Lattice spacing=0.008"
                  --set "Backend/FDTD/Grid spacing=0.0035" --set "Backend/Rigid/Motion amplitude=0.0005"
-                 --set "Simulation/Settling time=0.003" --set "Simulation/End time=0.001"
-                 --set "Output/Particle interval=0.0005")
-# The same bed on `modal` reading its shapes through the basis's nodal fields (a bed that
-# covers much of the plate chooses them).
-add_test(NAME Threads.ABedOnModalNodalFieldsHasTheBitsOfOneThreadOnTwoAndThree
-         COMMAND ${GRAINDAMP_PYTHON} ${CMAKE_SOURCE_DIR}/validation/bit_identity.py
-                 --graindamp $<TARGET_FILE:graindamp> --threads 1 2 3 --backends modal
-                 --set Particles/Count=2000 --set "Container/Size x=0.2"
-                 --set "Container/Size y=0.2" --set "Particles/Lattice spacing=0.008"
                  --set "Backend/Modal/Shape evaluation=nodal fields"
                  --set "Simulation/Settling time=0.003" --set "Simulation/End time=0.001"
                  --set "Output/Particle interval=0.0005")
 # GRAINDAMP_TEST_PARALLEL_FROM=0: every loop in parallel, however short (src/base/threads.h).
 set_tests_properties(Threads.ThePaperSceneHasTheBitsOfOneThreadOnTwoAndThree
                      Threads.ABedOf2000SpheresHasTheBitsOfOneThreadOnTwoAndThree
-                     Threads.ABedOnModalNodalFieldsHasTheBitsOfOneThreadOnTwoAndThree
                      PROPERTIES TIMEOUT ${test_timeout} LABELS slow PROCESSORS 2
                                 COST ${two_core_test_cost}
                                 ENVIRONMENT GRAINDAMP_TEST_PARALLEL_FROM=0)
