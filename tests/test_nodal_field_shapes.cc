@@ -30,8 +30,8 @@ namespace
         x[r] = u(random);
       return x;
     }
-    // Points across the plate's half left of x = half_from (0: left, 1: right), some next
-    // to the cells' faces (where the source blends its cells: more nodes than a cell's).
+    // Points across a half of the plate (half 0: x below the middle, 1: above it), some
+    // next to a cell's face (where the source blends its cells: more nodes than a cell's).
     PendingShapes
     entries(const int first, const int count, const int half = 0)
     {
@@ -47,7 +47,7 @@ namespace
     }
   };
 
-  // |a - b| within `relative` of the sum of |terms| (scale), entry by entry.
+  // |a[i] - b[i]| within 1e-13 of `scale` (a bound on the sum of the products' |terms|).
   void
   expect_close(const double *a, const double *b, const int count, const double scale)
   {
